@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(Paynter VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PAYNTER_WERROR "Treat warnings as errors (CI)" OFF)
+option(PAYNTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# One INTERFACE target carries warnings and sanitizer flags for every Paynter target.
+add_library(paynter_common INTERFACE)
+add_library(Paynter::Common ALIAS paynter_common)
+target_compile_options(paynter_common INTERFACE -Wall -Wextra -Wpedantic)
+if(PAYNTER_WERROR)
+  target_compile_options(paynter_common INTERFACE -Werror)
+endif()
+if(PAYNTER_SANITIZE)
+  target_compile_options(paynter_common INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(paynter_common INTERFACE -fsanitize=address,undefined)
+endif()
+target_compile_definitions(paynter_common INTERFACE QT_NO_KEYWORDS)
+
+find_package(Qt6 REQUIRED COMPONENTS Core Test)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

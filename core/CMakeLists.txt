@@ -1,0 +1,13 @@
+# The core library: model, causality, equations, solvers, analyses, file format.
+# It links QtCore, Eigen and SUNDIALS, never a GUI module.
+file(GLOB_RECURSE PAYNTER_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+
+add_library(paynter_core STATIC ${PAYNTER_CORE_SOURCES})
+add_library(Paynter::Core ALIAS paynter_core)
+target_include_directories(paynter_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(paynter_core
+  PUBLIC Qt6::Core Eigen3::Eigen paynter_common
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+          SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared)

@@ -1,0 +1,15 @@
+# Every tests/**/test_*.cpp is one Qt Test executable and one ctest case; the test tree
+# mirrors the source tree. Tests run offscreen and with a fixed C locale.
+file(GLOB_RECURSE PAYNTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(test_source ${PAYNTER_TEST_SOURCES})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source} ${CMAKE_CURRENT_SOURCE_DIR}/support/testsupport.h)
+  target_link_libraries(${test_name} PRIVATE Paynter::Core Qt6::Test paynter_common)
+  target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${test_name} PRIVATE
+    PAYNTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PAYNTER_CLI_PATH="$<TARGET_FILE:paynter-cli>")
+  add_dependencies(${test_name} paynter-cli)
+  add_test(NAME ${test_name} COMMAND ${test_name})
+  set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C" TIMEOUT 300)
+endforeach()
