@@ -1,0 +1,260 @@
+#include "commands.h"
+
+#include "core/equations/listing.h"
+#include "core/experiment/compiled_model.h"
+#include "core/experiment/transient.h"
+#include "core/io/project_file.h"
+#include "core/io/result_files.h"
+
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+
+#include <optional>
+
+namespace paynter::cli {
+
+namespace {
+
+    QTextStream& out()
+    {
+        static QTextStream stream(stdout);
+        return stream;
+    }
+    QTextStream& err()
+    {
+        static QTextStream stream(stderr);
+        return stream;
+    }
+
+    void printDiagnostics(const QString& project, const Diagnostics& diagnostics)
+    {
+        for (const auto& d : diagnostics)
+            err() << project << ": " << d.toString() << "\n";
+        err().flush();
+    }
+
+    // Parses the verb's arguments; on --help prints and returns Ok through `exitCode`.
+    std::optional<QString> parseProjectArgument(QCommandLineParser& parser, const QStringList& arguments,
+        const QString& description, int& exitCode)
+    {
+        parser.setApplicationDescription(description);
+        parser.addPositionalArgument(QStringLiteral("PROJECT"), QStringLiteral("the .bgproj file"));
+        const QCommandLineOption help({ QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
+        parser.addOption(help);
+        if (!parser.parse(arguments)) {
+            err() << "paynter-cli: " << parser.errorText() << "\n\n" << parser.helpText();
+            exitCode = UsageError;
+            return std::nullopt;
+        }
+        if (parser.isSet(help)) {
+            out() << parser.helpText();
+            exitCode = Ok;
+            return std::nullopt;
+        }
+        if (parser.positionalArguments().size() != 1) {
+            err() << "paynter-cli: expected exactly one PROJECT\n\n" << parser.helpText();
+            exitCode = UsageError;
+            return std::nullopt;
+        }
+        return parser.positionalArguments().front();
+    }
+
+    std::optional<Project> load(const QString& path)
+    {
+        auto project = io::loadProjectFile(path);
+        if (!project) {
+            printDiagnostics(path, project.errors());
+            return std::nullopt;
+        }
+        return std::move(project.value());
+    }
+
+    bool parseSets(const QStringList& sets, QMap<QString, QString>& overrides)
+    {
+        for (const QString& set : sets) {
+            const int eq = static_cast<int>(set.indexOf(QLatin1Char('=')));
+            if (eq <= 0) {
+                err() << "paynter-cli: --set expects NAME=VALUE, got '" << set << "'\n";
+                return false;
+            }
+            overrides.insert(set.left(eq).trimmed(), set.mid(eq + 1).trimmed());
+        }
+        return true;
+    }
+
+} // namespace
+
+int check(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    int code = Ok;
+    const auto path = parseProjectArgument(parser, arguments,
+        QStringLiteral("Checks a project: structure, parameters, causality and equations.\n"
+                       "Exit code 0 when it can be simulated, 1 otherwise."),
+        code);
+    if (!path)
+        return code;
+    const auto project = load(*path);
+    if (!project)
+        return ModelError;
+    auto model = CompiledModel::build(*project);
+    if (!model) {
+        printDiagnostics(*path, model.errors());
+        return ModelError;
+    }
+    printDiagnostics(*path, model->notes);
+    out() << *path << ": ok: " << project->graph.elements.size() << " elements, " << project->graph.bonds.size()
+          << " bonds, " << model->system.states.size() << " states, " << model->system.equations.size()
+          << " equations, " << model->causality.derivativeStorage.size() << " in derivative causality, "
+          << model->system.loops().size() << " algebraic loops\n";
+    return Ok;
+}
+
+int equations(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption format(QStringLiteral("format"), QStringLiteral("text (default) or latex"),
+        QStringLiteral("FORMAT"), QStringLiteral("text"));
+    parser.addOption(format);
+    int code = Ok;
+    const auto path = parseProjectArgument(parser, arguments, QStringLiteral("Prints the equations of a project."), code);
+    if (!path)
+        return code;
+    const QString formatName = parser.value(format);
+    if (formatName != QLatin1String("text") && formatName != QLatin1String("latex")) {
+        err() << "paynter-cli: --format must be text or latex, got '" << formatName << "'\n";
+        return UsageError;
+    }
+    const auto project = load(*path);
+    if (!project)
+        return ModelError;
+    auto model = CompiledModel::build(*project);
+    if (!model) {
+        printDiagnostics(*path, model.errors());
+        return ModelError;
+    }
+    out() << equations::listing(model->system,
+        formatName == QLatin1String("latex") ? equations::ListingFormat::Latex : equations::ListingFormat::Text);
+    return Ok;
+}
+
+int list(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("print JSON"));
+    parser.addOption(json);
+    int code = Ok;
+    const auto path = parseProjectArgument(
+        parser, arguments, QStringLiteral("Lists a project's experiments, parameters and outputs."), code);
+    if (!path)
+        return code;
+    const auto project = load(*path);
+    if (!project)
+        return ModelError;
+    auto model = CompiledModel::build(*project);
+    if (!model) {
+        printDiagnostics(*path, model.errors());
+        return ModelError;
+    }
+    const auto& table = model->system.parameters;
+    if (parser.isSet(json)) {
+        QJsonArray experiments, parameters, outputs;
+        for (const auto& e : project->experiments)
+            experiments.append(QJsonObject { { QStringLiteral("name"), e.name }, { QStringLiteral("kind"), e.kind },
+                { QStringLiteral("description"), e.description } });
+        for (int i = 0; i < table.size(); ++i)
+            parameters.append(QJsonObject { { QStringLiteral("name"), table.parameter(i).name },
+                { QStringLiteral("expression"), table.parameter(i).expression },
+                { QStringLiteral("unit"), table.parameter(i).unit }, { QStringLiteral("value"), table.value(i) } });
+        for (const auto& o : project->outputs)
+            outputs.append(QJsonObject { { QStringLiteral("name"), o.name }, { QStringLiteral("quantity"), o.quantity },
+                { QStringLiteral("unit"), o.unit } });
+        out() << QJsonDocument(QJsonObject { { QStringLiteral("experiments"), experiments },
+                                   { QStringLiteral("parameters"), parameters }, { QStringLiteral("outputs"), outputs } })
+                     .toJson(QJsonDocument::Indented);
+        return Ok;
+    }
+    out() << "experiments:\n";
+    for (const auto& e : project->experiments)
+        out() << "  " << e.name << " (" << e.kind << ")" << (e.description.isEmpty() ? QString() : QStringLiteral(": ") + e.description) << "\n";
+    out() << "parameters (SI values):\n";
+    for (int i = 0; i < table.size(); ++i)
+        out() << "  " << table.parameter(i).name << " = " << table.parameter(i).expression
+              << (table.parameter(i).unit.isEmpty() ? QString() : QStringLiteral(" [") + table.parameter(i).unit + QStringLiteral("]"))
+              << "  -> " << QString::number(table.value(i), 'g', 10) << "\n";
+    out() << "outputs:\n";
+    for (const auto& o : project->outputs)
+        out() << "  " << o.name << " = " << o.quantity << (o.unit.isEmpty() ? QString() : QStringLiteral(" [") + o.unit + QStringLiteral("]")) << "\n";
+    return Ok;
+}
+
+int run(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption experiment(QStringLiteral("experiment"), QStringLiteral("run only this experiment"), QStringLiteral("NAME"));
+    const QCommandLineOption all(QStringLiteral("all"), QStringLiteral("run every experiment (the default)"));
+    const QCommandLineOption set(QStringLiteral("set"), QStringLiteral("override a parameter for this run (repeatable)"), QStringLiteral("NAME=VALUE"));
+    const QCommandLineOption outDir(QStringLiteral("out"), QStringLiteral("output directory (default: results)"),
+        QStringLiteral("DIR"), QStringLiteral("results"));
+    parser.addOptions({ experiment, all, set, outDir });
+    int code = Ok;
+    const auto path = parseProjectArgument(parser, arguments,
+        QStringLiteral("Runs experiments and writes DIR/NAME.csv and DIR/NAME.json for each."), code);
+    if (!path)
+        return code;
+    if (parser.isSet(experiment) && parser.isSet(all)) {
+        err() << "paynter-cli: use either --experiment or --all\n";
+        return UsageError;
+    }
+    QMap<QString, QString> overrides;
+    if (!parseSets(parser.values(set), overrides))
+        return UsageError;
+    const auto project = load(*path);
+    if (!project)
+        return ModelError;
+    std::vector<const Experiment*> selected;
+    if (parser.isSet(experiment)) {
+        const Experiment* e = project->experiment(parser.value(experiment));
+        if (!e) {
+            QStringList names;
+            for (const auto& x : project->experiments)
+                names << x.name;
+            err() << *path << ": no experiment '" << parser.value(experiment) << "' (have: " << names.join(QStringLiteral(", ")) << ")\n";
+            return UsageError;
+        }
+        selected.push_back(e);
+    } else {
+        for (const auto& e : project->experiments)
+            selected.push_back(&e);
+    }
+    if (selected.empty()) {
+        err() << *path << ": the project has no experiments\n";
+        return ModelError;
+    }
+    int status = Ok;
+    for (const Experiment* e : selected) {
+        auto result = runExperiment(*project, *e, overrides);
+        if (!result) {
+            printDiagnostics(*path, result.errors());
+            status = ModelError;
+            continue;
+        }
+        printDiagnostics(*path, result->notes);
+        auto written = io::writeResultFiles(result.value(), parser.value(outDir));
+        if (!written) {
+            printDiagnostics(*path, written.errors());
+            status = ModelError;
+            continue;
+        }
+        out() << e->name << ": " << result->independent.size() << " points, " << result->statistics.steps << " steps ("
+              << result->statistics.method << ") -> " << written->join(QStringLiteral(", ")) << "\n";
+    }
+    return status;
+}
+
+} // namespace paynter::cli

@@ -1,0 +1,50 @@
+#include "commands.h"
+
+#include <QTextStream>
+
+namespace paynter::cli {
+
+namespace {
+
+    const char* const kUsage = R"(Usage: paynter-cli <command> [options]
+
+Commands:
+  check PROJECT                 validate structure, parameters and causality
+  equations PROJECT             print the equations (--format text|latex)
+  list PROJECT                  experiments, parameters and outputs (--json)
+  run PROJECT                   run experiments, write NAME.csv and NAME.json
+
+Run 'paynter-cli <command> --help' for a command's options.
+Exit codes: 0 ok, 1 model or solver error, 2 usage error.
+)";
+
+} // namespace
+
+int dispatch(const QString& verb, const QStringList& arguments)
+{
+    if (verb == QLatin1String("check"))
+        return check(arguments);
+    if (verb == QLatin1String("equations"))
+        return equations(arguments);
+    if (verb == QLatin1String("list"))
+        return list(arguments);
+    if (verb == QLatin1String("run"))
+        return run(arguments);
+    if (verb == QLatin1String("--help") || verb == QLatin1String("-h") || verb == QLatin1String("help")) {
+        QTextStream(stdout) << kUsage;
+        return Ok;
+    }
+    if (verb == QLatin1String("--version")) {
+        QTextStream(stdout) << "paynter-cli " << PAYNTER_VERSION << "\n";
+        return Ok;
+    }
+    QTextStream err(stderr);
+    if (verb.isEmpty())
+        err << "paynter-cli: no command given\n\n";
+    else
+        err << "paynter-cli: unknown command '" << verb << "'\n\n";
+    err << kUsage;
+    return UsageError;
+}
+
+} // namespace paynter::cli

@@ -1,0 +1,81 @@
+#pragma once
+// The flat equation system derived from a causal bond graph: variables, one defining
+// equation per non-state variable, the states with their derivative variables, and the
+// parameter table the equations refer to. It is built by SystemBuilder, ordered into
+// blocks by sortEquations(), and compiled to a Tape for evaluation.
+#include "core/expression/expr.h"
+#include "core/parameters/parameter_table.h"
+
+#include <QHash>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace paynter::equations {
+
+enum class VariableKind {
+    Time,
+    State,     // integrated by the solver
+    Input,     // source values: functions of time and parameters only (the B/D columns)
+    Algebraic, // everything else
+};
+
+struct Variable {
+    QString name; // "C1.e", "b3.f", "C1.q", "der(I2.p)", "u_in"
+    VariableKind kind = VariableKind::Algebraic;
+    QString origin; // element that defines it, for messages
+};
+
+struct Equation {
+    int target = -1;  // the variable this equation determines
+    expr::Expr rhs;   // explicit: target = rhs; implicit: 0 = rhs, solved for target
+    bool implicit = false;
+    int table = -1;   // >= 0: target = table[table](rhs) (piecewise-linear lookup)
+    QString origin;   // element name, for the listing and messages
+};
+
+struct State {
+    int variable = -1;   // the state variable
+    int derivative = -1; // variable whose value is d/dt of the state
+    expr::Expr initial;  // over parameters
+    QString origin;
+};
+
+struct LookupTable {
+    std::vector<double> x;
+    std::vector<double> y;
+    QString origin;
+};
+
+// A block of the evaluation order: one explicit equation, or several solved together
+// (an algebraic loop, or an implicit equation).
+struct Block {
+    std::vector<int> equations; // indices into EquationSystem::equations
+    bool simultaneous = false;
+};
+
+class EquationSystem {
+public:
+    std::vector<Variable> variables;
+    std::vector<Equation> equations;
+    std::vector<State> states;
+    std::vector<LookupTable> tables;
+    params::ParameterTable parameters;
+    std::vector<Block> blocks;          // evaluation order, filled by sortEquations()
+    std::vector<double> breakpoints;    // times of known input discontinuities
+    QHash<QString, int> aliases;        // extra names of variables ("TF1.p1.e", "C1.state")
+    int timeVariable = -1;
+
+    int addVariable(const QString& name, VariableKind kind, const QString& origin);
+    int findVariable(const QString& nameOrAlias) const; // -1 if unknown
+    const Equation* equationFor(int variable) const;
+
+    // Algebraic loops found by sortEquations: each a list of variable names.
+    std::vector<std::vector<QString>> loops() const;
+
+private:
+    QHash<QString, int> m_byName;
+};
+
+} // namespace paynter::equations

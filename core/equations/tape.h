@@ -1,0 +1,104 @@
+#pragma once
+// The compiled form of an equation system: a flat list of register instructions per
+// block, evaluated without any parsing, allocation or name look-up. Algebraic loops are
+// solved by Newton's method with exact Jacobians from forward-mode automatic
+// differentiation over the same instructions; for linear loops one step is exact.
+//
+// A Tape holds its registers, so each thread runs its own copy (copying is cheap).
+#include "core/equations/equation_system.h"
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace paynter::equations {
+
+enum class OpCode : unsigned char {
+    Copy, Const, Neg, Add, Sub, Mul, Div, Pow,
+    Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, And, Or, Not,
+    Select, Call1, Call2, Lookup,
+};
+
+struct Instruction {
+    OpCode op = OpCode::Copy;
+    expr::Func func = expr::Func::Sin;
+    int dst = 0;
+    int a = 0;
+    int b = 0;
+    int c = 0;
+    double constant = 0.0;
+};
+
+struct CompiledBlock {
+    int begin = 0; // instruction range
+    int end = 0;
+    bool simultaneous = false;
+    bool input = false;        // computes a source value only (skipped when linearising)
+    std::vector<int> unknowns;  // simultaneous: registers solved for
+    std::vector<int> residuals; // simultaneous: registers holding the residuals after the range
+    std::vector<int> equations; // indices into EquationSystem::equations
+};
+
+struct Dual {
+    double v = 0.0;
+    double d = 0.0;
+};
+
+class Tape {
+public:
+    static Result<Tape> compile(const EquationSystem& system);
+
+    int stateCount() const { return static_cast<int>(m_stateRegisters.size()); }
+    int variableCount() const { return m_variableCount; }
+
+    // Parameter values (SI), one per entry of the system's parameter table.
+    void setParameters(const std::vector<double>& values);
+    std::vector<double> initialState(const EquationSystem& system) const;
+
+    // d(state)/dt. Returns false when an algebraic loop cannot be solved or a value is
+    // not finite; failure() then says which and where.
+    bool derivatives(double t, const double* state, double* derivative);
+    // Evaluates every variable (for outputs); values then via value().
+    bool evaluateAll(double t, const double* state);
+    double value(int variable) const { return m_registers[variable]; }
+
+    // Jacobians at (t, state) of [state derivatives; chosen variables] with respect to
+    // [states; inputs]: the A, B, C, D of the linearised (for linear graphs: exact) model.
+    bool linearise(double t, const double* state, const std::vector<int>& inputs, const std::vector<int>& outputs,
+        Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c, Eigen::MatrixXd& d);
+
+    const QString& failure() const { return m_failure; }
+    // Names of variables the derivative program reads (for sparsity: which states each
+    // derivative depends on); used to find the Jacobian's bandwidth.
+    std::vector<std::vector<int>> derivativeDependencies(const EquationSystem& system) const;
+
+private:
+    template <typename T>
+    static void run(const Instruction* begin, const Instruction* end, T* registers, const std::vector<LookupTable>& tables);
+    bool runBlocks(const std::vector<int>& blocks, bool skipInputs);
+    bool solveSimultaneous(const CompiledBlock& block);
+    bool checkFinite(const CompiledBlock& block);
+    bool runDualBlocks(const std::vector<int>& blocks);
+
+    std::vector<Instruction> m_code;
+    std::vector<CompiledBlock> m_blocks;
+    std::vector<int> m_derivativeBlocks; // blocks needed for the state derivatives
+    std::vector<int> m_allBlocks;
+    std::vector<double> m_registers;
+    std::vector<Dual> m_dual;
+    std::vector<int> m_stateRegisters;
+    std::vector<int> m_derivativeRegisters;
+    std::vector<QString> m_variableNames;
+    std::vector<QString> m_blockOrigins;
+    std::vector<LookupTable> m_tables;
+    int m_variableCount = 0;
+    int m_parameterBase = 0;
+    int m_timeRegister = 0;
+    QString m_failure;
+    // Newton workspace for simultaneous blocks (kept to avoid allocation per call)
+    Eigen::MatrixXd m_jacobian;
+    Eigen::VectorXd m_residual;
+    Eigen::PartialPivLU<Eigen::MatrixXd> m_lu;
+};
+
+} // namespace paynter::equations

@@ -1,0 +1,42 @@
+#include "core/experiment/compiled_model.h"
+
+#include "core/equations/system_builder.h"
+#include "core/model/validation.h"
+
+namespace paynter {
+
+Result<CompiledModel> CompiledModel::build(const Project& project, const QMap<QString, QString>& overrides)
+{
+    Diagnostics structure = validateStructure(project.graph);
+    if (structure.hasErrors())
+        return Result<CompiledModel>(structure);
+    auto assignment = causality::assign(project.graph);
+    if (!assignment)
+        return Result<CompiledModel>(assignment.errors());
+    auto system = equations::buildSystem(project, assignment.value(), overrides);
+    if (!system)
+        return Result<CompiledModel>(system.errors());
+    auto tape = equations::Tape::compile(system.value());
+    if (!tape)
+        return Result<CompiledModel>(tape.errors());
+
+    CompiledModel model { std::move(assignment.value()), std::move(system.value()), std::move(tape.value()), structure };
+    model.tape.setParameters(model.system.parameters.values());
+    for (ElementId id : model.causality.derivativeStorage)
+        model.notes.warning(QStringLiteral("element '%1'").arg(project.graph.element(id)->name),
+            QStringLiteral("derivative causality; its state is not independent and is eliminated symbolically"));
+    for (const auto& loop : model.system.loops()) {
+        QStringList names(loop.begin(), loop.end());
+        model.notes.warning(QString(),
+            QStringLiteral("algebraic loop in %1; solved by Newton's method at every evaluation")
+                .arg(names.join(QStringLiteral(", "))));
+    }
+    return model;
+}
+
+int CompiledModel::resolveQuantity(const QString& quantity) const
+{
+    return system.findVariable(quantity);
+}
+
+} // namespace paynter

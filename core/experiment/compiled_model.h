@@ -1,0 +1,26 @@
+#pragma once
+// The whole path from a project to something that can be simulated: structure check,
+// causality, equations, tape. The CLI's `check`, `equations` and `run` and the GUI all
+// go through here, so they agree on every number.
+#include "core/causality/causality.h"
+#include "core/equations/equation_system.h"
+#include "core/equations/tape.h"
+#include "core/model/project.h"
+
+#include <QMap>
+
+namespace paynter {
+
+struct CompiledModel {
+    causality::Assignment causality;
+    equations::EquationSystem system;
+    equations::Tape tape; // parameters already set
+    Diagnostics notes;    // warnings: derivative causality, algebraic loops
+
+    static Result<CompiledModel> build(const Project& project, const QMap<QString, QString>& overrides = {});
+
+    // Resolves an output quantity ("C1.e", "C1.state", "u_in", ...) to a variable.
+    int resolveQuantity(const QString& quantity) const;
+};
+
+} // namespace paynter

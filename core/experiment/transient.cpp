@@ -1,0 +1,97 @@
+#include "core/experiment/transient.h"
+
+#include "core/units/unit.h"
+
+namespace paynter {
+
+Result<ExperimentResult> runTransient(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel)
+{
+    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    QMap<QString, QString> combined = experiment.parameters;
+    for (auto it = overrides.begin(); it != overrides.end(); ++it)
+        combined.insert(it.key(), it.value());
+    auto compiled = CompiledModel::build(project, combined);
+    if (!compiled)
+        return Result<ExperimentResult>(compiled.errors());
+    CompiledModel& model = compiled.value();
+
+    ExperimentResult result;
+    result.experiment = experiment.name;
+    result.kind = experiment.kind;
+    result.notes = model.notes;
+    solve::SimulationRequest request;
+    request.start = experiment.start;
+    request.stop = experiment.stop;
+    request.outputInterval = experiment.outputInterval;
+    request.settings = experiment.solver;
+    request.cancel = cancel;
+
+    Diagnostics errors;
+    const QStringList wanted = experiment.outputs;
+    std::vector<const OutputSpec*> outputs;
+    if (wanted.isEmpty()) {
+        for (const auto& o : project.outputs)
+            outputs.push_back(&o);
+    } else {
+        for (const QString& name : wanted) {
+            const OutputSpec* spec = project.output(name);
+            if (!spec)
+                errors.error(where, QStringLiteral("unknown output '%1'").arg(name));
+            else
+                outputs.push_back(spec);
+        }
+    }
+    for (const OutputSpec* spec : outputs) {
+        const int variable = model.resolveQuantity(spec->quantity);
+        if (variable < 0) {
+            errors.error(QStringLiteral("output '%1'").arg(spec->name),
+                QStringLiteral("unknown quantity '%1' (use ELEMENT.e, ELEMENT.f, ELEMENT.state, TWOPORT.p1.e, BOND.e or a signal block name)")
+                    .arg(spec->quantity));
+            continue;
+        }
+        OutputColumn column;
+        column.name = spec->name;
+        column.unit = spec->unit;
+        if (!spec->unit.isEmpty()) {
+            auto unit = units::parse(spec->unit);
+            if (!unit) {
+                errors.error(QStringLiteral("output '%1'").arg(spec->name), unit.errorText());
+                continue;
+            }
+            column.scale = unit->scale;
+        }
+        request.record.push_back(variable);
+        result.columns.push_back(std::move(column));
+    }
+    if (errors.hasErrors())
+        return Result<ExperimentResult>(errors);
+
+    auto simulated = solve::simulate(model.system, model.tape, request);
+    if (!simulated) {
+        Diagnostics failure;
+        for (const auto& d : simulated.errors())
+            failure.error(where, d.message);
+        return Result<ExperimentResult>(failure);
+    }
+    result.independent = std::move(simulated->times);
+    for (std::size_t i = 0; i < result.columns.size(); ++i) {
+        auto& column = result.columns[i];
+        column.values = std::move(simulated->columns[i]);
+        for (double& v : column.values)
+            v /= column.scale;
+    }
+    result.statistics = simulated->statistics;
+    return result;
+}
+
+Result<ExperimentResult> runExperiment(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel)
+{
+    if (experiment.kind == QLatin1String("transient"))
+        return runTransient(project, experiment, overrides, cancel);
+    return Result<ExperimentResult>::failure(QStringLiteral("experiment '%1'").arg(experiment.name),
+        QStringLiteral("unknown experiment kind '%1' (this version runs: transient)").arg(experiment.kind));
+}
+
+} // namespace paynter

@@ -1,0 +1,37 @@
+#pragma once
+// Runs a transient experiment: compiles the project with the experiment's and the
+// caller's parameter overrides, simulates, and collects the outputs in display units.
+#include "core/experiment/compiled_model.h"
+#include "core/solve/simulation.h"
+
+#include <QJsonObject>
+
+namespace paynter {
+
+struct OutputColumn {
+    QString name;
+    QString unit;        // display unit ("" = SI)
+    double scale = 1.0;  // SI value = scale * displayed value
+    std::vector<double> values; // in the display unit
+};
+
+struct ExperimentResult {
+    QString experiment;
+    QString kind;
+    QString independentName = QStringLiteral("time");
+    QString independentUnit = QStringLiteral("s");
+    std::vector<double> independent;
+    std::vector<OutputColumn> columns;
+    QJsonObject metrics; // NAME -> {"value": SI number, "unit": SI unit}
+    solve::SolverStatistics statistics;
+    Diagnostics notes;
+};
+
+Result<ExperimentResult> runTransient(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr);
+
+// Runs any experiment kind this version knows.
+Result<ExperimentResult> runExperiment(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr);
+
+} // namespace paynter

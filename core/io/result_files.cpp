@@ -1,0 +1,94 @@
+#include "core/io/result_files.h"
+
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+namespace paynter::io {
+
+namespace {
+
+    QString header(const QString& name, const QString& unit)
+    {
+        return QStringLiteral("%1 [%2]").arg(name, unit.isEmpty() ? QStringLiteral("SI") : unit);
+    }
+
+    QString quoted(const QString& field)
+    {
+        if (!field.contains(QLatin1Char(',')) && !field.contains(QLatin1Char('"')))
+            return field;
+        QString escaped = field;
+        escaped.replace(QLatin1Char('"'), QStringLiteral("\"\""));
+        return QLatin1Char('"') + escaped + QLatin1Char('"');
+    }
+
+    Diagnostics writeAtomically(const QString& path, const QByteArray& bytes)
+    {
+        Diagnostics errors;
+        QSaveFile file(path);
+        if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
+            errors.error(path, QStringLiteral("cannot write: %1").arg(file.errorString()));
+        return errors;
+    }
+
+} // namespace
+
+QByteArray resultCsv(const ExperimentResult& result)
+{
+    QByteArray out;
+    QStringList fields { quoted(header(result.independentName, result.independentUnit)) };
+    for (const auto& column : result.columns)
+        fields << quoted(header(column.name, column.unit));
+    out += fields.join(QLatin1Char(',')).toUtf8() + '\n';
+    for (std::size_t row = 0; row < result.independent.size(); ++row) {
+        out += QByteArray::number(result.independent[row], 'g', 15);
+        for (const auto& column : result.columns) {
+            out += ',';
+            out += QByteArray::number(column.values[row], 'g', 15);
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+QByteArray resultJson(const ExperimentResult& result)
+{
+    QJsonObject root;
+    root.insert(QStringLiteral("experiment"), result.experiment);
+    root.insert(QStringLiteral("kind"), result.kind);
+    root.insert(QStringLiteral("metrics"), result.metrics);
+    const auto& s = result.statistics;
+    root.insert(QStringLiteral("solver"),
+        QJsonObject { { QStringLiteral("method"), s.method }, { QStringLiteral("linearSolver"), s.linearSolver },
+            { QStringLiteral("steps"), static_cast<qint64>(s.steps) },
+            { QStringLiteral("rhsEvaluations"), static_cast<qint64>(s.rhsEvaluations) },
+            { QStringLiteral("errorTestFailures"), static_cast<qint64>(s.errorTestFailures) },
+            { QStringLiteral("convergenceFailures"), static_cast<qint64>(s.convergenceFailures) },
+            { QStringLiteral("jacobianEvaluations"), static_cast<qint64>(s.jacobianEvaluations) } });
+    QJsonArray outputs;
+    for (const auto& column : result.columns)
+        outputs.append(QJsonObject { { QStringLiteral("name"), column.name }, { QStringLiteral("unit"), column.unit } });
+    root.insert(QStringLiteral("outputs"), outputs);
+    QJsonArray notes;
+    for (const auto& d : result.notes)
+        notes.append(d.toString());
+    root.insert(QStringLiteral("notes"), notes);
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+Result<QStringList> writeResultFiles(const ExperimentResult& result, const QString& directory)
+{
+    if (!QDir().mkpath(directory))
+        return Result<QStringList>::failure(directory, QStringLiteral("cannot create the output directory"));
+    const QDir dir(directory);
+    const QString csvPath = dir.filePath(result.experiment + QStringLiteral(".csv"));
+    const QString jsonPath = dir.filePath(result.experiment + QStringLiteral(".json"));
+    Diagnostics errors = writeAtomically(csvPath, resultCsv(result));
+    errors.append(writeAtomically(jsonPath, resultJson(result)));
+    if (errors.hasErrors())
+        return Result<QStringList>(errors);
+    return QStringList { csvPath, jsonPath };
+}
+
+} // namespace paynter::io

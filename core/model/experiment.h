@@ -1,0 +1,46 @@
+#pragma once
+// What a user asks to record and how a simulation is run.
+#include <QMap>
+#include <QString>
+#include <QStringList>
+
+namespace paynter {
+
+struct OutputSpec {
+    QString name;
+    QString quantity; // "C1.e", "C1.f", "C1.state", "TF1.p2.f", "<bond>.e", "<signal block>"
+    QString unit;     // display unit; "" = SI
+    bool operator==(const OutputSpec&) const = default;
+};
+
+enum class SolverMethod { Adams, Bdf, Rk4 };
+enum class LinearSolverKind { Auto, Dense, Band };
+
+struct SolverSettings {
+    SolverMethod method = SolverMethod::Bdf;
+    LinearSolverKind linearSolver = LinearSolverKind::Auto;
+    double relTol = 1e-6;
+    double absTol = 1e-9;
+    double maxStep = 0.0; // 0 = no limit
+    long maxSteps = 100000; // per output interval
+    int rk4Substeps = 10;   // RK4 steps per output interval
+    bool operator==(const SolverSettings&) const = default;
+};
+
+struct Experiment {
+    QString name;
+    QString kind = QStringLiteral("transient");
+    QString description;
+    double start = 0.0;
+    double stop = 1.0;
+    double outputInterval = 0.01;
+    SolverSettings solver;
+    QStringList outputs; // names of OutputSpecs; empty = all
+    QMap<QString, QString> parameters; // overrides for this experiment: name -> expression
+    bool operator==(const Experiment&) const = default;
+};
+
+QString methodName(SolverMethod m);
+bool methodFromName(const QString& name, SolverMethod& m);
+
+} // namespace paynter

@@ -1,0 +1,164 @@
+#include "core/model/validation.h"
+
+#include <QRegularExpression>
+#include <QSet>
+
+namespace paynter {
+
+namespace {
+
+    const QStringList kSensorQuantities = { QStringLiteral("effort"), QStringLiteral("flow"),
+        QStringLiteral("effort_integral"), QStringLiteral("flow_integral"), QStringLiteral("state") };
+
+    void checkPorts(const Graph& graph, const Element& element, Diagnostics& out)
+    {
+        const auto where = describeElement(element);
+        const auto info = kindInfo(element.kind);
+        QMap<QString, int> perPort;
+        for (BondId bondId : graph.bondsOf(element.id)) {
+            const Bond& b = *graph.bond(bondId);
+            if (b.from.element == element.id)
+                perPort[b.from.port] += 1;
+            if (b.to.element == element.id)
+                perPort[b.to.port] += 1;
+        }
+        switch (info.ports) {
+        case PortArity::None:
+            if (!perPort.isEmpty())
+                out.error(where, QStringLiteral("a signal block cannot take power bonds"));
+            break;
+        case PortArity::OnePort:
+            if (perPort.value(QStringLiteral("p")) == 0)
+                out.error(where, QStringLiteral("port p is not connected"));
+            else if (perPort.value(QStringLiteral("p")) > 1)
+                out.error(where,
+                    QStringLiteral("port p has %1 bonds; a %2 takes exactly one")
+                        .arg(perPort.value(QStringLiteral("p")))
+                        .arg(info.displayName));
+            break;
+        case PortArity::TwoPort:
+            for (const auto& port : { QStringLiteral("p1"), QStringLiteral("p2") }) {
+                const int n = perPort.value(port);
+                if (n == 0)
+                    out.error(where, QStringLiteral("port %1 is not connected").arg(port));
+                else if (n > 1)
+                    out.error(where, QStringLiteral("port %1 has %2 bonds; it takes exactly one").arg(port).arg(n));
+            }
+            break;
+        case PortArity::Junction:
+            if (perPort.isEmpty())
+                out.error(where, QStringLiteral("junction has no bonds"));
+            break;
+        }
+        for (auto it = perPort.begin(); it != perPort.end(); ++it)
+            if (!portNames(element.kind).contains(it.key()))
+                out.error(where, QStringLiteral("has no port '%1'").arg(it.key()));
+    }
+
+    void checkSignals(const Graph& graph, const Element& element, Diagnostics& out)
+    {
+        const auto where = describeElement(element);
+        const auto info = kindInfo(element.kind);
+        const int n = static_cast<int>(element.inputs.size());
+        if (info.signalInputs >= 0 && n != info.signalInputs)
+            out.error(where,
+                QStringLiteral("needs %1 signal input%2, has %3")
+                    .arg(info.signalInputs)
+                    .arg(info.signalInputs == 1 ? QString() : QStringLiteral("s"))
+                    .arg(n));
+        if (info.signalInputs < 0 && n == 0)
+            out.error(where, QStringLiteral("needs at least one signal input"));
+        for (ElementId input : element.inputs) {
+            const Element* source = graph.element(input);
+            if (!source)
+                out.error(where, QStringLiteral("signal input refers to missing element id %1").arg(input.value));
+            else if (!kindInfo(source->kind).hasSignalOutput)
+                out.error(where, QStringLiteral("signal input '%1' is not a signal block").arg(source->name));
+        }
+        if (element.kind == ElementKind::Sum) {
+            const QString signs = element.settings.value(QStringLiteral("signs"));
+            if (!signs.isEmpty() && (signs.size() != n || QString(signs).remove(QLatin1Char('+')).remove(QLatin1Char('-')).size() != 0))
+                out.error(where, QStringLiteral("setting 'signs' must be one '+' or '-' per input, got '%1'").arg(signs));
+        }
+        if (element.kind == ElementKind::Chirp) {
+            const QString mode = element.settings.value(QStringLiteral("mode"), QStringLiteral("linear"));
+            if (mode != QLatin1String("linear") && mode != QLatin1String("log"))
+                out.error(where, QStringLiteral("setting 'mode' must be 'linear' or 'log', got '%1'").arg(mode));
+        }
+        if (element.kind == ElementKind::Table) {
+            if (element.table.empty())
+                out.error(where, QStringLiteral("table has no points"));
+            for (std::size_t i = 1; i < element.table.size(); ++i)
+                if (!(element.table[i].first > element.table[i - 1].first)) {
+                    out.error(where, QStringLiteral("table times must increase (row %1)").arg(i + 1));
+                    break;
+                }
+        }
+        if (element.kind == ElementKind::Sensor) {
+            const QString quantity = element.settings.value(QStringLiteral("quantity"));
+            if (!kSensorQuantities.contains(quantity))
+                out.error(where,
+                    QStringLiteral("setting 'quantity' must be one of %1, got '%2'")
+                        .arg(kSensorQuantities.join(QStringLiteral(", ")), quantity));
+            if (element.settings.value(QStringLiteral("of")).isEmpty())
+                out.error(where, QStringLiteral("setting 'of' must name the element, port or bond to measure"));
+        }
+    }
+
+} // namespace
+
+bool isValidName(const QString& name)
+{
+    static const QRegularExpression pattern(QStringLiteral("^[A-Za-z_][A-Za-z0-9_]*$"));
+    return pattern.match(name).hasMatch();
+}
+
+QString describeElement(const Element& element)
+{
+    return QStringLiteral("element '%1'").arg(element.name);
+}
+
+QString describeBond(const Graph& graph, const Bond& bond)
+{
+    const Element* from = graph.element(bond.from.element);
+    const Element* to = graph.element(bond.to.element);
+    const QString label = bond.name.isEmpty() ? QString::number(bond.id.value) : bond.name;
+    return QStringLiteral("bond %1 (%2 -> %3)")
+        .arg(label, from ? from->name : QStringLiteral("?"), to ? to->name : QStringLiteral("?"));
+}
+
+Diagnostics validateStructure(const Graph& graph)
+{
+    Diagnostics out;
+    QSet<QString> names;
+    for (const auto& [id, element] : graph.elements) {
+        if (!isValidName(element.name))
+            out.error(QStringLiteral("element %1").arg(id.value),
+                QStringLiteral("name '%1' is not valid: use letters, digits and '_', not starting with a digit")
+                    .arg(element.name));
+        else if (names.contains(element.name))
+            out.error(describeElement(element), QStringLiteral("name is used by another element"));
+        names.insert(element.name);
+        checkPorts(graph, element, out);
+        checkSignals(graph, element, out);
+        if (!element.law.isEmpty() && element.kind != ElementKind::C && element.kind != ElementKind::I
+            && element.kind != ElementKind::R)
+            out.error(describeElement(element), QStringLiteral("only C, I and R elements take a nonlinear law"));
+    }
+    for (const auto& [id, bond] : graph.bonds) {
+        if (!graph.element(bond.from.element) || !graph.element(bond.to.element))
+            out.error(QStringLiteral("bond %1").arg(id.value), QStringLiteral("refers to a missing element"));
+        else if (bond.from.element == bond.to.element)
+            out.error(describeBond(graph, bond), QStringLiteral("connects an element to itself"));
+    }
+    if (graph.bonds.empty() && !graph.elements.empty()) {
+        bool anyPower = false;
+        for (const auto& [id, element] : graph.elements)
+            anyPower = anyPower || !isSignalBlock(element.kind);
+        if (anyPower)
+            out.error(QString(), QStringLiteral("the graph has elements but no bonds"));
+    }
+    return out;
+}
+
+} // namespace paynter

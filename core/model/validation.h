@@ -1,0 +1,17 @@
+#pragma once
+// Structural checks of a graph that do not need causality: names, port connections,
+// signal inputs, sensor settings. Each problem names the element or bond.
+#include "core/model/graph.h"
+#include "core/util/diagnostic.h"
+
+namespace paynter {
+
+Diagnostics validateStructure(const Graph& graph);
+
+// Human-readable reference to a bond for messages: "bond 3 (Se1 -> J1)".
+QString describeBond(const Graph& graph, const Bond& bond);
+QString describeElement(const Element& element);
+
+bool isValidName(const QString& name);
+
+} // namespace paynter

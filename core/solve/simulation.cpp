@@ -1,0 +1,280 @@
+#include "core/solve/simulation.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_band.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace paynter::solve {
+
+namespace {
+
+    using equations::EquationSystem;
+    using equations::Tape;
+
+    struct RhsContext {
+        Tape* tape = nullptr;
+        QString lastFailure;
+        double failureTime = 0.0;
+    };
+
+    int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user)
+    {
+        auto* context = static_cast<RhsContext*>(user);
+        double* out = N_VGetArrayPointer(ydot);
+        if (!context->tape->derivatives(t, N_VGetArrayPointer(y), out)) {
+            context->lastFailure = context->tape->failure();
+            context->failureTime = t;
+            return 1; // recoverable: CVODE retries with a smaller step, then gives up
+        }
+        const sunindextype n = N_VGetLength(ydot);
+        for (sunindextype i = 0; i < n; ++i)
+            if (!std::isfinite(out[i])) {
+                context->lastFailure = QStringLiteral("the derivative of state %1 is not finite").arg(i);
+                context->failureTime = t;
+                return 1;
+            }
+        return 0;
+    }
+
+    // RAII owners for the SUNDIALS objects.
+    struct ContextDeleter { void operator()(SUNContext c) const { SUNContext_Free(&c); } };
+    struct VectorDeleter { void operator()(N_Vector v) const { N_VDestroy(v); } };
+    struct MatrixDeleter { void operator()(SUNMatrix m) const { SUNMatDestroy(m); } };
+    struct SolverDeleter { void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); } };
+    struct CvodeDeleter { void operator()(void* mem) const { CVodeFree(&mem); } };
+    using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+    using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+    using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
+    using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter>;
+    using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
+
+    std::vector<double> outputTimes(const SimulationRequest& r)
+    {
+        std::vector<double> times;
+        const double span = r.stop - r.start;
+        const long count = std::lround(std::floor(span / r.outputInterval + 1e-9));
+        for (long k = 0; k <= count; ++k)
+            times.push_back(r.start + static_cast<double>(k) * r.outputInterval);
+        if (times.back() < r.stop - 1e-12 * std::max(1.0, std::abs(r.stop)))
+            times.push_back(r.stop);
+        return times;
+    }
+
+    Result<SimulationResult> failure(double t, const QString& what, const QString& detail = {})
+    {
+        QString message = QStringLiteral("solver failed at t = %1 s: %2").arg(t, 0, 'g', 10).arg(what);
+        if (!detail.isEmpty())
+            message += QStringLiteral(" (%1)").arg(detail);
+        return Result<SimulationResult>::failure(QStringLiteral("simulation"), message);
+    }
+
+    bool record(Tape& tape, double t, const double* state, const SimulationRequest& request, SimulationResult& result)
+    {
+        if (!tape.evaluateAll(t, state))
+            return false;
+        result.times.push_back(t);
+        for (std::size_t i = 0; i < request.record.size(); ++i)
+            result.columns[i].push_back(tape.value(request.record[i]));
+        return true;
+    }
+
+    bool isCancelled(const SimulationRequest& r) { return r.cancel && r.cancel->load(std::memory_order_relaxed); }
+
+    Result<SimulationResult> simulateRk4(
+        const EquationSystem& system, Tape& tape, const SimulationRequest& request, const std::vector<double>& times)
+    {
+        SimulationResult result;
+        result.columns.resize(request.record.size());
+        result.statistics.method = QStringLiteral("rk4");
+        result.statistics.linearSolver = QStringLiteral("none");
+        const std::size_t n = system.states.size();
+        std::vector<double> x = tape.initialState(system), k1(n), k2(n), k3(n), k4(n), tmp(n);
+        if (!record(tape, times.front(), x.data(), request, result))
+            return failure(times.front(), tape.failure());
+        const int substeps = std::max(1, request.settings.rk4Substeps);
+        for (std::size_t k = 1; k < times.size(); ++k) {
+            if (isCancelled(request))
+                return failure(times[k - 1], QStringLiteral("cancelled"));
+            const double h = (times[k] - times[k - 1]) / substeps;
+            double t = times[k - 1];
+            for (int s = 0; s < substeps; ++s) {
+                const auto stage = [&](double tt, const std::vector<double>& base, const std::vector<double>* slope,
+                                       double factor, std::vector<double>& out) {
+                    for (std::size_t i = 0; i < n; ++i)
+                        tmp[i] = base[i] + (slope ? factor * (*slope)[i] : 0.0);
+                    return tape.derivatives(tt, tmp.data(), out.data());
+                };
+                if (!stage(t, x, nullptr, 0.0, k1) || !stage(t + h / 2, x, &k1, h / 2, k2)
+                    || !stage(t + h / 2, x, &k2, h / 2, k3) || !stage(t + h, x, &k3, h, k4))
+                    return failure(t, tape.failure());
+                for (std::size_t i = 0; i < n; ++i)
+                    x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+                result.statistics.rhsEvaluations += 4;
+                result.statistics.steps += 1;
+                t += h;
+            }
+            for (double v : x)
+                if (!std::isfinite(v))
+                    return failure(times[k], QStringLiteral("the state became NaN or infinite"));
+            if (!record(tape, times[k], x.data(), request, result))
+                return failure(times[k], tape.failure());
+        }
+        return result;
+    }
+
+    // Half-bandwidths of the state Jacobian from the equation structure.
+    void bandwidth(const EquationSystem& system, const Tape& tape, sunindextype& upper, sunindextype& lower)
+    {
+        upper = lower = 0;
+        const auto deps = tape.derivativeDependencies(system);
+        for (std::size_t i = 0; i < deps.size(); ++i)
+            for (int j : deps[i]) {
+                upper = std::max<sunindextype>(upper, static_cast<sunindextype>(j) - static_cast<sunindextype>(i));
+                lower = std::max<sunindextype>(lower, static_cast<sunindextype>(i) - static_cast<sunindextype>(j));
+            }
+    }
+
+} // namespace
+
+Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, const SimulationRequest& request)
+{
+    if (!(request.stop > request.start) || !(request.outputInterval > 0.0) || !std::isfinite(request.stop))
+        return Result<SimulationResult>::failure(QStringLiteral("experiment"),
+            QStringLiteral("need start < stop and a positive output interval (got start %1, stop %2, interval %3)")
+                .arg(request.start)
+                .arg(request.stop)
+                .arg(request.outputInterval));
+    const std::vector<double> times = outputTimes(request);
+    std::vector<double> x0 = tape.initialState(system);
+    for (std::size_t i = 0; i < x0.size(); ++i)
+        if (!std::isfinite(x0[i]))
+            return Result<SimulationResult>::failure(QStringLiteral("element '%1'").arg(system.states[i].origin),
+                QStringLiteral("initial value of '%1' is not finite").arg(system.variables[system.states[i].variable].name));
+
+    if (request.settings.method == SolverMethod::Rk4)
+        return simulateRk4(system, tape, request, times);
+
+    SimulationResult result;
+    result.columns.resize(request.record.size());
+    const sunindextype n = static_cast<sunindextype>(x0.size());
+    if (n == 0) {
+        // No storage: the model is algebraic; evaluate it at the output times.
+        result.statistics.method = QStringLiteral("algebraic");
+        for (double t : times)
+            if (!record(tape, t, nullptr, request, result))
+                return failure(t, tape.failure());
+        return result;
+    }
+
+    SUNContext rawContext = nullptr;
+    if (SUNContext_Create(nullptr, &rawContext) != 0)
+        return failure(request.start, QStringLiteral("cannot create the SUNDIALS context"));
+    ContextPtr context(rawContext);
+    VectorPtr y(N_VNew_Serial(n, rawContext));
+    std::copy(x0.begin(), x0.end(), N_VGetArrayPointer(y.get()));
+
+    const bool adams = request.settings.method == SolverMethod::Adams;
+    result.statistics.method = adams ? QStringLiteral("cvode-adams") : QStringLiteral("cvode-bdf");
+    CvodePtr mem(CVodeCreate(adams ? CV_ADAMS : CV_BDF, rawContext));
+    RhsContext rhsContext { &tape, {}, 0.0 };
+    if (CVodeInit(mem.get(), rightHandSide, request.start, y.get()) != CV_SUCCESS)
+        return failure(request.start, QStringLiteral("cannot initialise CVODE"));
+    CVodeSStolerances(mem.get(), request.settings.relTol, request.settings.absTol);
+    CVodeSetUserData(mem.get(), &rhsContext);
+    CVodeSetMaxNumSteps(mem.get(), request.settings.maxSteps);
+    if (request.settings.maxStep > 0)
+        CVodeSetMaxStep(mem.get(), request.settings.maxStep);
+
+    LinearSolverKind linear = request.settings.linearSolver;
+    sunindextype upper = 0, lower = 0;
+    if (linear != LinearSolverKind::Dense && n > 40) {
+        bandwidth(system, tape, upper, lower);
+        if (linear == LinearSolverKind::Auto)
+            linear = (upper + lower + 1) * 4 < n ? LinearSolverKind::Band : LinearSolverKind::Dense;
+    }
+    if (linear == LinearSolverKind::Auto)
+        linear = LinearSolverKind::Dense;
+    MatrixPtr matrix(linear == LinearSolverKind::Band ? SUNBandMatrix(n, upper, lower, rawContext)
+                                                       : SUNDenseMatrix(n, n, rawContext));
+    SolverPtr linearSolver(linear == LinearSolverKind::Band ? SUNLinSol_Band(y.get(), matrix.get(), rawContext)
+                                                            : SUNLinSol_Dense(y.get(), matrix.get(), rawContext));
+    result.statistics.linearSolver = linear == LinearSolverKind::Band
+        ? QStringLiteral("band(%1,%2)").arg(upper).arg(lower)
+        : QStringLiteral("dense");
+    if (CVodeSetLinearSolver(mem.get(), linearSolver.get(), matrix.get()) != CVLS_SUCCESS)
+        return failure(request.start, QStringLiteral("cannot attach the linear solver"));
+
+    // Integrate segment by segment between known input discontinuities, restarting the
+    // integrator at each so that no step straddles a jump.
+    std::vector<double> breaks;
+    for (double b : system.breakpoints)
+        if (b > request.start && b < request.stop)
+            breaks.push_back(b);
+    std::sort(breaks.begin(), breaks.end());
+    breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+    breaks.push_back(request.stop);
+
+    // CVodeReInit resets the counters, so they are summed per segment.
+    const auto accumulateStatistics = [&] {
+        long value = 0;
+        CVodeGetNumSteps(mem.get(), &value);
+        result.statistics.steps += value;
+        CVodeGetNumRhsEvals(mem.get(), &value);
+        result.statistics.rhsEvaluations += value;
+        CVodeGetNumErrTestFails(mem.get(), &value);
+        result.statistics.errorTestFailures += value;
+        CVodeGetNumNonlinSolvConvFails(mem.get(), &value);
+        result.statistics.convergenceFailures += value;
+        CVodeGetNumJacEvals(mem.get(), &value);
+        result.statistics.jacobianEvaluations += value;
+    };
+
+    double* state = N_VGetArrayPointer(y.get());
+    if (!record(tape, times.front(), state, request, result))
+        return failure(times.front(), tape.failure());
+    std::size_t nextOutput = 1;
+    double t = request.start;
+    for (double segmentEnd : breaks) {
+        CVodeSetStopTime(mem.get(), segmentEnd);
+        while (nextOutput < times.size() && times[nextOutput] <= segmentEnd * (1 + 1e-14)) {
+            if (isCancelled(request))
+                return failure(t, QStringLiteral("cancelled"));
+            const double target = std::min(times[nextOutput], segmentEnd);
+            const int flag = CVode(mem.get(), target, y.get(), &t, CV_NORMAL);
+            if (flag < 0)
+                return failure(t, QString::fromLatin1(CVodeGetReturnFlagName(flag)),
+                    rhsContext.lastFailure.isEmpty() ? QString()
+                                                     : QStringLiteral("last failed evaluation at t = %1 s: %2")
+                                                           .arg(rhsContext.failureTime, 0, 'g', 10)
+                                                           .arg(rhsContext.lastFailure));
+            for (sunindextype i = 0; i < n; ++i)
+                if (!std::isfinite(state[i]))
+                    return failure(t, QStringLiteral("state '%1' became NaN or infinite")
+                                          .arg(system.variables[system.states[static_cast<std::size_t>(i)].variable].name));
+            if (!record(tape, times[nextOutput], state, request, result))
+                return failure(t, tape.failure());
+            ++nextOutput;
+        }
+        if (segmentEnd < request.stop) {
+            if (t < segmentEnd) {
+                const int flag = CVode(mem.get(), segmentEnd, y.get(), &t, CV_NORMAL);
+                if (flag < 0)
+                    return failure(t, QString::fromLatin1(CVodeGetReturnFlagName(flag)), rhsContext.lastFailure);
+            }
+            accumulateStatistics();
+            CVodeReInit(mem.get(), segmentEnd, y.get());
+            t = segmentEnd;
+        }
+    }
+    accumulateStatistics();
+    return result;
+}
+
+} // namespace paynter::solve
