@@ -75,4 +75,10 @@ bool isConstant(const Expr& e); // contains no Symbol, Variable or Parameter
 bool functionByName(const QString& name, Func& func, int& arity);
 QString functionName(Func func);
 
+// The numeric meaning of functions and operators, shared by constant folding, evaluate()
+// and the tape so they can never disagree. Booleans are 1.0 / 0.0; any non-zero is true.
+// 'second' is ignored by one-argument functions and unary operators.
+double applyFunction(Func func, double first, double second = 0.0);
+double applyOperator(Op op, double first, double second = 0.0); // Neg .. Not, not If/Call/leaves
+
 } // namespace paynter::expr

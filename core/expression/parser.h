@@ -16,6 +16,9 @@ namespace paynter::expr {
 
 constexpr int kMaxDepth = 200;
 constexpr int kMaxLength = 100000;
+// Long operator chains ("a+b+c+...") nest the tree without nesting the text; the recursive
+// tree walkers (printer, differentiate, substitute, evaluate) need that bounded too.
+constexpr int kMaxTreeDepth = 2000;
 
 // Errors name the column (1-based) and what was expected, e.g. "column 7: expected ')'".
 Result<Expr> parse(QStringView text);

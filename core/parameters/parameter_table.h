@@ -26,6 +26,10 @@ struct Parameter {
 
 class ParameterTable {
 public:
+    // Value rule: an expression's numbers are in the entry's unit, referenced parameters
+    // contribute their SI values, and value(i) = evaluate(resolvedExpression(i)) * scale(i).
+    // So "45" with unit "GPa" is 45e9, and "d*t^3/12" with unit "" combines SI values.
+    //
     // Parses, resolves names, orders by dependency and evaluates. Errors name the
     // parameter: "parameter 'k_lb': unknown name 'k_l'", "parameter 'a': cycle a -> b -> a",
     // "parameter 'x': division by zero or non-finite value in '1/(l_h-l_h)'", unit errors.
@@ -36,6 +40,7 @@ public:
     const Parameter& parameter(int index) const { return m_parameters[index]; }
     double value(int index) const { return m_values[index]; } // SI
     const std::vector<double>& values() const { return m_values; }
+    double scale(int index) const { return m_scales[index]; } // the entry's unit to SI
     // The parsed expression with Parameter leaves (indices into this table).
     const expr::Expr& resolvedExpression(int index) const { return m_resolved[index]; }
     // Entries that depend directly on the given one.
@@ -46,6 +51,7 @@ public:
     Diagnostics setExpression(int index, const QString& expression);
 
     // Resolves a name as seen from the given scope ("" = global) using the scoped lookup.
+    // The scope of entry "a.b.x" is "a.b". Returns -1 for "pi" (a constant, not an entry).
     int resolve(const QString& name, const QString& scope) const;
 
 private:
