@@ -1,0 +1,52 @@
+#pragma once
+// The .bgproj file format: JSON <-> Project. The schema is documented in docs/file-format.md.
+//
+// The format has its own version number, independent of Paynter's. A newer file is refused;
+// an older one is upgraded in memory by a chain of migrations, each of which reports what it
+// changed. Reading never throws and never crashes: every problem becomes a Diagnostic whose
+// location is a JSON path such as "elements[3].parameters.C" or "bonds[2].to.element".
+#include "core/model/project.h"
+#include "core/util/result.h"
+
+#include <QByteArray>
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+
+#include <span>
+
+namespace paynter::io {
+
+inline constexpr int kFormatVersion = 1;
+
+// Parses a project file's contents. `sourceName` (usually the file path) appears in the
+// messages of document-level errors such as malformed JSON. Warnings that do not stop the
+// load (unknown keys, what migrations changed) go to `notes` when it is given.
+Result<Project> readProject(const QByteArray& json, const QString& sourceName, Diagnostics* notes = nullptr);
+
+// Canonical, indented JSON of the current version: elements and bonds in id order, object
+// keys sorted. Equal projects give equal bytes, and readProject(writeProject(p)) == p.
+QByteArray writeProject(const Project& project);
+
+// File names of the linear solver choices ("auto", "dense", "band"); the reader accepts any
+// case. (Solver method names are methodName()/methodFromName() in core/model/experiment.h.)
+QString linearSolverName(LinearSolverKind kind);
+bool linearSolverFromName(const QString& name, LinearSolverKind& kind);
+
+// One step of the upgrade chain: rewrites a root object of version `fromVersion` into
+// version fromVersion + 1, in place, and returns one human-readable line per change.
+struct Migration {
+    int fromVersion;
+    QStringList (*upgrade)(QJsonObject& root);
+};
+
+// The chain used by readProject (empty while kFormatVersion is 1).
+std::span<const Migration> migrations();
+
+// Upgrades `root` from `fromVersion` to `toVersion` with `chain`, setting its formatVersion.
+// Returns one warning per reported change, or an error if a step of the chain is missing
+// (the root is then left partly upgraded and must not be used).
+Diagnostics migrate(
+    QJsonObject& root, int fromVersion, std::span<const Migration> chain, int toVersion = kFormatVersion);
+
+} // namespace paynter::io

@@ -1,0 +1,120 @@
+#pragma once
+// The editable project: the only way the editor changes a Project. Every setter is guarded:
+// one that would change nothing, or that is refused, returns false and emits nothing; one
+// that changes something emits a typed signal, then modelChanged() unless only a position
+// changed, and marks the document modified.
+//
+// The Document keeps the project loadable: it refuses edits the file reader would reject
+// (duplicate or invalid names, bonds to missing elements or ports, signal inputs from missing
+// elements), so whatever it holds can be saved and opened again. Cross references by name
+// (output quantities, sensor "of" settings, parameter expressions) are not rewritten on
+// rename; the model checker reports the ones left dangling.
+#include "core/model/project.h"
+#include "core/util/result.h"
+
+#include <QObject>
+#include <QPointF>
+#include <QString>
+
+#include <memory>
+#include <vector>
+
+namespace paynter {
+
+enum class ElementChange { Name, Position, Parameters, Law, Inputs, Settings };
+
+class Document : public QObject {
+    Q_OBJECT
+
+public:
+    explicit Document(Project project = {}, QObject* parent = nullptr);
+
+    // Loads a project file; the document remembers the path and starts unmodified.
+    static Result<std::unique_ptr<Document>> open(const QString& path);
+    // Saves atomically. On success the path is remembered and the document is unmodified;
+    // on failure nothing changes.
+    Diagnostics save(const QString& path);
+
+    const Project& project() const { return m_project; }
+    // The path last opened or saved, "" for a new document.
+    const QString& filePath() const { return m_filePath; }
+
+    bool isModified() const { return m_modified; }
+    void setModified(bool modified);
+
+    // Elements. addElement assigns a fresh id if the element has none and returns it; it
+    // returns an invalid id if the id is taken, the name is invalid or taken, or an input
+    // does not exist. Ids are never reused within a document, except that an element may be
+    // added back with the id it had (undo of a removal).
+    ElementId addElement(Element element);
+    // Removes the element's bonds first (bondRemoved each), then drops it from other
+    // elements' inputs (elementChanged ... Inputs each), then emits elementRemoved.
+    bool removeElement(ElementId id);
+    bool setElementName(ElementId id, const QString& name); // refuses duplicates and invalid names
+    bool setElementPosition(ElementId id, QPointF position); // refuses non-finite coordinates
+    // An empty expression removes the entry, so the kind's default applies again.
+    bool setElementParameter(ElementId id, const QString& name, const QString& expression);
+    bool setElementLaw(ElementId id, const QString& law);
+    bool setElementInputs(ElementId id, std::vector<ElementId> inputs); // refuses missing elements
+    // An empty value removes the setting.
+    bool setElementSetting(ElementId id, const QString& key, const QString& value);
+
+    // Bonds. addBond assigns a fresh id if the bond has none; it returns an invalid id if the
+    // id is taken, an end names a missing element or a port its kind lacks, both ends are the
+    // same element, or the name is invalid or taken. An empty port is filled in when the
+    // element has only one.
+    BondId addBond(Bond bond);
+    bool removeBond(BondId id);
+    bool setBondName(BondId id, const QString& name); // "" clears it
+    bool reverseBond(BondId id); // swaps the ends, i.e. the assumed power direction
+
+    // Global parameters. Names must be non-empty and unique. addParameter returns the new
+    // index, or -1 if refused.
+    bool setParameters(std::vector<params::Parameter> parameters);
+    bool setParameter(int index, params::Parameter parameter);
+    int addParameter(params::Parameter parameter);
+    bool removeParameter(int index);
+
+    // Output and experiment names must be non-empty and unique.
+    bool setOutputs(std::vector<OutputSpec> outputs);
+    bool setExperiments(std::vector<Experiment> experiments);
+
+    // Free-form editor state stored with the project (view, zoom, ...). Not part of the model,
+    // so it emits only uiChanged().
+    bool setUi(const QJsonObject& ui);
+
+Q_SIGNALS:
+    void elementAdded(paynter::ElementId id);
+    void elementRemoved(paynter::ElementId id);
+    void elementChanged(paynter::ElementId id, paynter::ElementChange change);
+    void bondAdded(paynter::BondId id);
+    void bondRemoved(paynter::BondId id);
+    void bondChanged(paynter::BondId id);
+    void parametersChanged();
+    void outputsChanged();
+    void experimentsChanged();
+    void uiChanged();
+    void modifiedChanged(bool modified);
+    // After any change that can affect the equations or their results: everything except
+    // positions and ui state.
+    void modelChanged();
+
+private:
+    Element* findElement(ElementId id);
+    Bond* findBond(BondId id);
+    bool nameIsFree(const QString& name, ElementId except) const;
+    bool bondNameIsFree(const QString& name, BondId except) const;
+    bool inputsExist(const std::vector<ElementId>& inputs) const;
+    bool resolvePort(PortRef& end) const;
+    void elementChangedInModel(ElementId id, ElementChange change);
+    void changedModel();
+
+    Project m_project;
+    QString m_filePath;
+    bool m_modified = false;
+    // High-water marks, so that an id freed by a removal is not handed out again.
+    std::uint32_t m_nextElementId = 1;
+    std::uint32_t m_nextBondId = 1;
+};
+
+} // namespace paynter
