@@ -631,7 +631,7 @@ namespace {
         // ---- time derivatives for derivative causality -------------------------------
         Expr derivativeOf(int var)
         {
-            const Variable& v = m_sys.variables[var];
+            const Variable v = m_sys.variables[var]; // a copy: addVariable() below grows the table
             if (v.kind == VariableKind::Time)
                 return number(1.0);
             if (v.kind == VariableKind::State) {
@@ -666,7 +666,7 @@ namespace {
                 m_pendingDerivatives.pop_front();
                 const int d = m_derivative.at(var);
                 const Equation* eq = m_sys.equationFor(var);
-                const QString& origin = m_sys.variables[var].origin;
+                const QString origin = m_sys.variables[var].origin; // a copy: derivativeOf() grows the table
                 if (!eq) {
                     m_errors.error(QStringLiteral("element '%1'").arg(origin),
                         QStringLiteral("derivative causality needs d/dt of '%1', which has no equation").arg(m_sys.variables[var].name));

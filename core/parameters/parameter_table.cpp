@@ -60,7 +60,7 @@ namespace {
         for (const QString& name : expr::symbolNames(*parsed)) {
             if (name == kPi)
                 continue;
-            const int index = table.resolve(name, scope);
+            const int index = table.resolve(name, scope, table.indexOf(entryName));
             if (index < 0) {
                 unknown = true;
                 QString message = QStringLiteral("unknown name '%1'").arg(name);
@@ -95,19 +95,20 @@ namespace {
 
 } // namespace
 
-int ParameterTable::resolve(const QString& name, const QString& scope) const
+int ParameterTable::resolve(const QString& name, const QString& scope, int exclude) const
 {
     if (name == kPi)
         return -1;
     QString prefix = scope;
     while (!prefix.isEmpty()) {
         const auto found = m_index.constFind(prefix + QLatin1Char('.') + name);
-        if (found != m_index.constEnd())
+        if (found != m_index.constEnd() && *found != exclude)
             return *found;
         const qsizetype lastDot = prefix.lastIndexOf(QLatin1Char('.'));
         prefix.truncate(lastDot < 0 ? 0 : lastDot);
     }
-    return m_index.value(name, -1);
+    const int global = m_index.value(name, -1);
+    return global == exclude ? -1 : global;
 }
 
 int ParameterTable::indexOf(const QString& name) const { return m_index.value(name, -1); }

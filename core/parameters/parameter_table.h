@@ -5,7 +5,8 @@
 //
 // Name lookup is scoped: inside the entry "a.b.x", the symbol "y" means "a.b.y" if that
 // exists, else "a.y", else "y"; a dotted symbol "c.y" is looked up the same way. The
-// constant pi is always known.
+// constant pi is always known. An entry never refers to itself: in "R1.R = R" the name
+// R skips "R1.R" and finds the outer "R".
 #include "core/expression/expr.h"
 #include "core/util/result.h"
 
@@ -52,7 +53,9 @@ public:
 
     // Resolves a name as seen from the given scope ("" = global) using the scoped lookup.
     // The scope of entry "a.b.x" is "a.b". Returns -1 for "pi" (a constant, not an entry).
-    int resolve(const QString& name, const QString& scope) const;
+    // A name never resolves to the entry being defined (exclude): the element parameter
+    // "R1.R" with expression "R" means the outer "R", not itself.
+    int resolve(const QString& name, const QString& scope, int exclude = -1) const;
 
 private:
     std::vector<Parameter> m_parameters;

@@ -18,7 +18,7 @@ Element makeElement(std::uint32_t id, ElementKind kind, const QString& name)
     return e;
 }
 
-void connect(Graph& g, std::uint32_t id, std::uint32_t from, std::uint32_t to, const QString& fromPort = QStringLiteral("p"),
+void addBond(Graph& g, std::uint32_t id, std::uint32_t from, std::uint32_t to, const QString& fromPort = QStringLiteral("p"),
     const QString& toPort = QStringLiteral("p"))
 {
     g.bonds[BondId { id }] = Bond { BondId { id }, QString(), PortRef { ElementId { from }, fromPort }, PortRef { ElementId { to }, toPort } };
@@ -42,8 +42,8 @@ private Q_SLOTS:
         // The source sets the effort of its bond; the capacitor sets the effort of its own.
         QVERIFY(a->setsEffort(BondId { 1 }, causality::End::Tail));
         QVERIFY(a->setsEffort(BondId { 3 }, causality::End::Head));
-        // The resistor on the 1-junction takes flow and gives effort.
-        QVERIFY(a->setsEffort(BondId { 2 }, causality::End::Head));
+        // Source and capacitor both set an effort on the 1-junction, so the resistor must set its flow.
+        QVERIFY(a->setsEffort(BondId { 2 }, causality::End::Tail));
         QCOMPARE(a->strokeEnd(BondId { 1 }), causality::End::Head);
     }
 
@@ -74,9 +74,9 @@ private Q_SLOTS:
         add(g, makeElement(2, ElementKind::Se, QStringLiteral("Vb")));
         add(g, makeElement(3, ElementKind::ZeroJunction, QStringLiteral("node")));
         add(g, makeElement(4, ElementKind::R, QStringLiteral("R1")));
-        connect(g, 1, 1, 3);
-        connect(g, 2, 2, 3);
-        connect(g, 3, 3, 4);
+        addBond(g, 1, 1, 3);
+        addBond(g, 2, 2, 3);
+        addBond(g, 3, 3, 4);
         QVERIFY(!validateStructure(g).hasErrors());
         auto a = causality::assign(g);
         QVERIFY(!a.ok());
@@ -93,9 +93,9 @@ private Q_SLOTS:
         add(g, makeElement(2, ElementKind::Sf, QStringLiteral("Ib")));
         add(g, makeElement(3, ElementKind::OneJunction, QStringLiteral("series")));
         add(g, makeElement(4, ElementKind::C, QStringLiteral("C1")));
-        connect(g, 1, 1, 3);
-        connect(g, 2, 2, 3);
-        connect(g, 3, 3, 4);
+        addBond(g, 1, 1, 3);
+        addBond(g, 2, 2, 3);
+        addBond(g, 3, 3, 4);
         auto a = causality::assign(g);
         QVERIFY(!a.ok());
         const QString text = a.errorText();
@@ -114,11 +114,11 @@ private Q_SLOTS:
         add(g, makeElement(4, ElementKind::OneJunction, QStringLiteral("j2")));
         add(g, makeElement(5, ElementKind::I, QStringLiteral("m")));
         add(g, makeElement(6, ElementKind::C, QStringLiteral("k")));
-        connect(g, 1, 1, 2);
-        connect(g, 2, 2, 3, QStringLiteral("p"), QStringLiteral("p1"));
-        connect(g, 3, 3, 4, QStringLiteral("p2"), QStringLiteral("p"));
-        connect(g, 4, 4, 5);
-        connect(g, 5, 4, 6);
+        addBond(g, 1, 1, 2);
+        addBond(g, 2, 2, 3, QStringLiteral("p"), QStringLiteral("p1"));
+        addBond(g, 3, 3, 4, QStringLiteral("p2"), QStringLiteral("p"));
+        addBond(g, 4, 4, 5);
+        addBond(g, 5, 4, 6);
         auto a = causality::assign(g);
         QVERIFY2(a.ok(), qPrintable(a.errorText()));
         QCOMPARE(a->integralStorage.size(), std::size_t(2));
@@ -129,7 +129,7 @@ private Q_SLOTS:
         Graph g;
         add(g, makeElement(1, ElementKind::Se, QStringLiteral("S")));
         add(g, makeElement(2, ElementKind::TF, QStringLiteral("T")));
-        connect(g, 1, 1, 2, QStringLiteral("p"), QStringLiteral("p1"));
+        addBond(g, 1, 1, 2, QStringLiteral("p"), QStringLiteral("p1"));
         const auto d = validateStructure(g);
         QVERIFY(d.hasErrors());
         QVERIFY2(d.toString().contains(QStringLiteral("element 'T': port p2 is not connected")), qPrintable(d.toString()));

@@ -91,7 +91,8 @@ private Q_SLOTS:
         QCOMPARE(buildError({ entry("a", "b + 1"), entry("b", "2*a") }), QStringLiteral("parameter 'a': cycle a -> b -> a"));
         QCOMPARE(buildError({ entry("z", "1"), entry("c", "a"), entry("a", "b"), entry("b", "c*z") }),
             QStringLiteral("parameter 'c': cycle c -> a -> b -> c"));
-        QCOMPARE(buildError({ entry("x", "x + 1") }), QStringLiteral("parameter 'x': cycle x -> x"));
+        // An entry never refers to itself: the name looks further out and finds nothing.
+        QCOMPARE(buildError({ entry("x", "x + 1") }), QStringLiteral("parameter 'x': unknown name 'x'"));
         // An entry merely downstream of a cycle is not reported as one.
         QCOMPARE(buildError({ entry("user", "a"), entry("a", "b"), entry("b", "a") }),
             QStringLiteral("parameter 'a': cycle a -> b -> a"));
@@ -129,6 +130,16 @@ private Q_SLOTS:
         QVERIFY(!many);
         QCOMPARE(many.errors().size(), std::size_t(3));
         QCOMPARE(many.errors().items()[0].location, QStringLiteral("parameter 'a'"));
+    }
+
+    void elementParameterSeesTheOuterName()
+    {
+        // "R1.R = R": the element's own parameter named like a global one reads the global.
+        auto table = ParameterTable::build({ entry("R", "10"), entry("R1.R", "R"), entry("R1.Rtwice", "2*R") });
+        QVERIFY2(table.ok(), qPrintable(table.errorText()));
+        QCOMPARE(table->value(table->indexOf(QStringLiteral("R1.R"))), 10.0);
+        // Other entries of the element's scope still see its own entries first.
+        QCOMPARE(table->value(table->indexOf(QStringLiteral("R1.Rtwice"))), 20.0);
     }
 
     void resolvesNamesByScope()
@@ -236,7 +247,7 @@ private Q_SLOTS:
         QVERIFY(unchanged());
 
         errors = table.setExpression(a, "a + 1");
-        QCOMPARE(errors.toString(), QStringLiteral("parameter 'a': cycle a -> a"));
+        QCOMPARE(errors.toString(), QStringLiteral("parameter 'a': unknown name 'a'"));
         QVERIFY(unchanged());
 
         // A value that breaks a dependent: the dependent is named and nothing changes.

@@ -4,6 +4,9 @@
 // model itself (sensor -> product -> integrator blocks), so the check is independent of
 // the output grid. Graphs include derivative causality and algebraic loops.
 #include "core/experiment/transient.h"
+#include "core/io/project_format.h"
+
+#include <QFile>
 #include "support/project_support.h"
 
 #include <QTest>
@@ -134,20 +137,30 @@ private Q_SLOTS:
             QVERIFY2(r.ok(), qPrintable(r.errorText()));
             ++simulated;
             const auto final = [&](const QString& name) { return test::column(r.value(), name).values.back(); };
-            double stored = 0.0;
-            for (const QString& c : g.storageC) {
-                const double q = final(c);
-                stored += q * q / (2 * g.project.graph.elementByName(c)->parameters.value(QStringLiteral("C")).toDouble());
-            }
-            for (const QString& i : g.storageI) {
-                const double p = final(i);
-                stored += p * p / (2 * g.project.graph.elementByName(i)->parameters.value(QStringLiteral("I")).toDouble());
-            }
+            // Storage in derivative causality starts with the energy its constraint imposes.
+            const auto storedAt = [&](std::size_t row) {
+                double energy = 0.0;
+                for (const QString& c : g.storageC) {
+                    const double q = test::column(r.value(), c).values[row];
+                    energy += q * q / (2 * g.project.graph.elementByName(c)->parameters.value(QStringLiteral("C")).toDouble());
+                }
+                for (const QString& i : g.storageI) {
+                    const double p = test::column(r.value(), i).values[row];
+                    energy += p * p / (2 * g.project.graph.elementByName(i)->parameters.value(QStringLiteral("I")).toDouble());
+                }
+                return energy;
+            };
+            const double stored = storedAt(r->independent.size() - 1) - storedAt(0);
             double lost = 0.0;
             for (const QString& w : g.dissipated)
                 lost += final(w);
             const double delivered = final(QStringLiteral("W_in"));
             QVERIFY2(lost >= -1e-9, "resistors must not generate energy");
+            if (std::abs(stored - (delivered - lost)) > 1e-6 * std::max(1.0, std::abs(delivered)) && qEnvironmentVariableIsSet("PAYNTER_DUMP")) {
+                QFile dump(QStringLiteral("/tmp/energy-trial.bgproj"));
+                if (dump.open(QIODevice::WriteOnly))
+                    dump.write(io::writeProject(g.project));
+            }
             QVERIFY2(std::abs(stored - (delivered - lost)) <= 1e-6 * std::max(1.0, std::abs(delivered)),
                 qPrintable(QStringLiteral("trial %1: stored %2, delivered %3, dissipated %4").arg(trial).arg(stored).arg(delivered).arg(lost)));
         }
