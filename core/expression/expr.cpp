@@ -175,7 +175,7 @@ Expr parameter(int index)
 
 Expr neg(Expr a)
 {
-    double v;
+    double v = 0.0;
     if (asNumber(a, v))
         return number(-v);
     if (a->op == Op::Neg)
@@ -188,7 +188,7 @@ Expr neg(Expr a)
 
 Expr add(Expr a, Expr b)
 {
-    double va, vb;
+    double va = 0.0, vb = 0.0;
     const bool na = asNumber(a, va), nb = asNumber(b, vb);
     if (na && nb)
         if (auto folded = foldIfFinite(va + vb))
@@ -207,7 +207,7 @@ Expr add(Expr a, Expr b)
 
 Expr sub(Expr a, Expr b)
 {
-    double va, vb;
+    double va = 0.0, vb = 0.0;
     const bool na = asNumber(a, va), nb = asNumber(b, vb);
     if (na && nb)
         if (auto folded = foldIfFinite(va - vb))
@@ -225,7 +225,7 @@ Expr sub(Expr a, Expr b)
 
 Expr mul(Expr a, Expr b)
 {
-    double va, vb;
+    double va = 0.0, vb = 0.0;
     const bool na = asNumber(a, va), nb = asNumber(b, vb);
     if (na && nb)
         if (auto folded = foldIfFinite(va * vb))
@@ -248,7 +248,7 @@ Expr mul(Expr a, Expr b)
 
 Expr div(Expr a, Expr b)
 {
-    double va, vb;
+    double va = 0.0, vb = 0.0;
     const bool na = asNumber(a, va), nb = asNumber(b, vb);
     if (na && nb) {
         if (auto folded = foldIfFinite(va / vb))
@@ -268,7 +268,7 @@ Expr div(Expr a, Expr b)
 
 Expr pow(Expr a, Expr b)
 {
-    double va, vb;
+    double va = 0.0, vb = 0.0;
     const bool na = asNumber(a, va), nb = asNumber(b, vb);
     if (na && nb)
         if (auto folded = foldIfFinite(std::pow(va, vb)))
@@ -298,7 +298,7 @@ Expr binary(Op op, Expr a, Expr b)
     case Op::NotEqual:
     case Op::And:
     case Op::Or: {
-        double va, vb;
+        double va = 0.0, vb = 0.0;
         if (asNumber(a, va) && asNumber(b, vb))
             return number(applyOperator(op, va, vb));
         return makeNode(op, { std::move(a), std::move(b) });
@@ -312,7 +312,7 @@ Expr binary(Op op, Expr a, Expr b)
 
 Expr logicalNot(Expr a)
 {
-    double v;
+    double v = 0.0;
     if (asNumber(a, v))
         return number(applyOperator(Op::Not, v));
     if (a->op == Op::Not)
@@ -336,7 +336,7 @@ Expr logicalNot(Expr a)
 
 Expr ifThenElse(Expr condition, Expr thenValue, Expr elseValue)
 {
-    double v;
+    double v = 0.0;
     if (asNumber(condition, v))
         return truthy(v) ? thenValue : elseValue;
     if (thenValue == elseValue)

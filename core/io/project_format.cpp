@@ -8,6 +8,7 @@
 #include <QJsonParseError>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace paynter::io {
@@ -105,13 +106,38 @@ QJsonObject writeExperiment(const Experiment& experiment)
     QJsonObject parameters;
     for (auto it = experiment.parameters.constBegin(); it != experiment.parameters.constEnd(); ++it)
         parameters[it.key()] = it.value();
-    return QJsonObject { { QStringLiteral("name"), experiment.name },
+    QJsonObject result { { QStringLiteral("name"), experiment.name },
         { QStringLiteral("kind"), experiment.kind },
         { QStringLiteral("description"), experiment.description },
         { QStringLiteral("start"), experiment.start }, { QStringLiteral("stop"), experiment.stop },
         { QStringLiteral("outputInterval"), experiment.outputInterval }, { QStringLiteral("solver"), solver },
         { QStringLiteral("outputs"), QJsonArray::fromStringList(experiment.outputs) },
         { QStringLiteral("parameters"), parameters } };
+    if (!experiment.model.isEmpty())
+        result.insert(QStringLiteral("model"), experiment.model);
+    if (!experiment.metrics.empty()) {
+        QJsonArray metrics;
+        for (const auto& m : experiment.metrics) {
+            QJsonObject metric { { QStringLiteral("name"), m.name }, { QStringLiteral("kind"), m.kind } };
+            if (!m.output.isEmpty())
+                metric.insert(QStringLiteral("output"), m.output);
+            if (std::isfinite(m.from))
+                metric.insert(QStringLiteral("from"), m.from);
+            if (std::isfinite(m.to))
+                metric.insert(QStringLiteral("to"), m.to);
+            if (!m.options.isEmpty()) {
+                QJsonObject options;
+                for (auto it = m.options.constBegin(); it != m.options.constEnd(); ++it)
+                    options[it.key()] = it.value();
+                metric.insert(QStringLiteral("options"), options);
+            }
+            metrics.append(metric);
+        }
+        result.insert(QStringLiteral("metrics"), metrics);
+    }
+    if (!experiment.analysis.isEmpty())
+        result.insert(QStringLiteral("analysis"), experiment.analysis);
+    return result;
 }
 
 QString displayName(const QString& sourceName)

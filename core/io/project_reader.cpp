@@ -92,14 +92,21 @@ private:
     template <typename ReadItem>
     void forEachItem(const QJsonObject& root, const QString& key, ReadItem readItem)
     {
-        const auto value = m_json.lookup(root, QString(), key, Presence::Optional, {});
+        forEachItem(root, QString(), key, readItem);
+    }
+
+    template <typename ReadItem>
+    void forEachItem(const QJsonObject& object, const QString& path, const QString& key, ReadItem readItem)
+    {
+        const auto value = m_json.lookup(object, path, key, Presence::Optional, {});
         if (!value)
             return;
-        const auto array = m_json.asArray(*value, key);
+        const QString arrayPath = path.isEmpty() ? key : memberPath(path, key);
+        const auto array = m_json.asArray(*value, arrayPath);
         if (!array)
             return;
         for (qsizetype i = 0; i < array->size(); ++i)
-            readItem(array->at(i), itemPath(key, i));
+            readItem(array->at(i), itemPath(arrayPath, i));
     }
 
     // Reports a name already used by another entry of the same kind; remembers it otherwise.
@@ -482,7 +489,7 @@ private:
             return;
         m_json.checkKeys(*object, path,
             { "name", "kind", "description", "start", "stop", "outputInterval", "solver", "outputs",
-                "parameters" });
+                "parameters", "model", "metrics", "analysis" });
         Experiment experiment;
         if (m_json.readString(*object, path, QStringLiteral("name"), Presence::Required, experiment.name)) {
             if (experiment.name.isEmpty())
@@ -514,7 +521,32 @@ private:
                     }
         }
         experiment.parameters = readExpressionMap(*object, path, QStringLiteral("parameters"));
+        m_json.readString(*object, path, QStringLiteral("model"), Presence::Optional, experiment.model);
+        forEachItem(*object, path, QStringLiteral("metrics"),
+            [&](const QJsonValue& v, const QString& metricPath) { readMetric(v, metricPath, experiment); });
+        if (const auto analysis = m_json.lookup(*object, path, QStringLiteral("analysis"), Presence::Optional, {})) {
+            if (analysis->isObject())
+                experiment.analysis = analysis->toObject();
+            else
+                m_json.error(memberPath(path, QStringLiteral("analysis")), QStringLiteral("expected an object"));
+        }
         project.experiments.push_back(std::move(experiment));
+    }
+
+    void readMetric(const QJsonValue& value, const QString& path, Experiment& experiment)
+    {
+        const auto object = m_json.asObject(value, path);
+        if (!object)
+            return;
+        m_json.checkKeys(*object, path, { "name", "kind", "output", "from", "to", "options" });
+        MetricSpec metric;
+        m_json.readString(*object, path, QStringLiteral("name"), Presence::Required, metric.name);
+        m_json.readString(*object, path, QStringLiteral("kind"), Presence::Required, metric.kind);
+        m_json.readString(*object, path, QStringLiteral("output"), Presence::Optional, metric.output);
+        m_json.readNumber(*object, path, QStringLiteral("from"), Presence::Optional, metric.from);
+        m_json.readNumber(*object, path, QStringLiteral("to"), Presence::Optional, metric.to);
+        metric.options = readExpressionMap(*object, path, QStringLiteral("options"));
+        experiment.metrics.push_back(std::move(metric));
     }
 
     // A dangling output name only matters when the experiment runs, and editing the outputs

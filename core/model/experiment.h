@@ -1,8 +1,12 @@
 #pragma once
 // What a user asks to record and how a simulation is run.
+#include <QJsonObject>
 #include <QMap>
 #include <QString>
 #include <QStringList>
+
+#include <limits>
+#include <vector>
 
 namespace paynter {
 
@@ -27,6 +31,17 @@ struct SolverSettings {
     bool operator==(const SolverSettings&) const = default;
 };
 
+// A number computed from an experiment's result, e.g. the stroke of an output.
+struct MetricSpec {
+    QString name;   // key in the result JSON
+    QString kind;   // stroke, max, min, final, overshoot, settling_time, rise_time, peak_time, rms, ...
+    QString output; // the OutputSpec it reads (transient metrics)
+    double from = -std::numeric_limits<double>::infinity(); // time window
+    double to = std::numeric_limits<double>::infinity();
+    QMap<QString, QString> options; // kind-specific: "band" for settling_time, ...
+    bool operator==(const MetricSpec&) const = default;
+};
+
 struct Experiment {
     QString name;
     QString kind = QStringLiteral("transient");
@@ -37,6 +52,9 @@ struct Experiment {
     SolverSettings solver;
     QStringList outputs; // names of OutputSpecs; empty = all
     QMap<QString, QString> parameters; // overrides for this experiment: name -> expression
+    QString model; // which model of the project to simulate; "" = the main graph
+    std::vector<MetricSpec> metrics;
+    QJsonObject analysis; // kind-specific settings (linear, parameter_sweep, ...), read by the analysis
     bool operator==(const Experiment&) const = default;
 };
 

@@ -14,6 +14,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <limits>
+
 #include <algorithm>
 #include <optional>
 
@@ -98,6 +100,13 @@ Project everyFieldProject()
     run.outputs = { QStringLiteral("velocity"), QStringLiteral("sum") };
     run.parameters
         = { { QStringLiteral("m"), QStringLiteral("3") }, { QStringLiteral("E5.C"), QStringLiteral("k/2") } };
+    run.model = QStringLiteral("variant");
+    MetricSpec stroke { QStringLiteral("stroke_x"), QStringLiteral("stroke"), QStringLiteral("velocity"), 0.5, 2.0, {} };
+    MetricSpec settling { QStringLiteral("t_s"), QStringLiteral("settling_time"), QStringLiteral("velocity"),
+        -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+        { { QStringLiteral("band"), QStringLiteral("0.05") } } };
+    run.metrics = { stroke, settling };
+    run.analysis = QJsonObject { { QStringLiteral("input"), QStringLiteral("u") }, { QStringLiteral("points"), 100 } };
     Experiment defaults;
     defaults.name = QStringLiteral("defaults");
     defaults.solver.method = SolverMethod::Rk4;
