@@ -15,6 +15,13 @@ struct OutputColumn {
     std::vector<double> values; // in the display unit
 };
 
+// A secondary table of a result (the modes of a linear analysis, the time record of a
+// sweep, ...): written as NAME_<table>.csv and into NAME.json under "tables".
+struct ResultTable {
+    QString name;
+    std::vector<OutputColumn> columns; // values in each column's unit; scale unused
+};
+
 struct ExperimentResult {
     QString experiment;
     QString kind;
@@ -23,6 +30,8 @@ struct ExperimentResult {
     std::vector<double> independent;
     std::vector<OutputColumn> columns;
     QJsonObject metrics; // NAME -> {"value": SI number, "unit": SI unit}
+    std::vector<ResultTable> tables; // kind-specific extra tables
+    QJsonObject details;             // kind-specific extra JSON (written under "details" when not empty)
     solve::SolverStatistics statistics;
     Diagnostics notes;
 };

@@ -5,6 +5,8 @@
 #include <QJsonDocument>
 #include <QSaveFile>
 
+#include <algorithm>
+
 namespace paynter::io {
 
 namespace {
@@ -52,6 +54,29 @@ QByteArray resultCsv(const ExperimentResult& result)
     return out;
 }
 
+QByteArray tableCsv(const ResultTable& table)
+{
+    QByteArray out;
+    QStringList fields;
+    std::size_t rows = 0;
+    for (const auto& column : table.columns) {
+        fields << quoted(header(column.name, column.unit));
+        rows = std::max(rows, column.values.size());
+    }
+    out += fields.join(QLatin1Char(',')).toUtf8() + '\n';
+    for (std::size_t row = 0; row < rows; ++row) {
+        for (std::size_t c = 0; c < table.columns.size(); ++c) {
+            if (c > 0)
+                out += ',';
+            const auto& values = table.columns[c].values;
+            if (row < values.size())
+                out += QByteArray::number(values[row], 'g', 15);
+        }
+        out += '\n';
+    }
+    return out;
+}
+
 QByteArray resultJson(const ExperimentResult& result)
 {
     QJsonObject root;
@@ -70,6 +95,21 @@ QByteArray resultJson(const ExperimentResult& result)
     for (const auto& column : result.columns)
         outputs.append(QJsonObject { { QStringLiteral("name"), column.name }, { QStringLiteral("unit"), column.unit } });
     root.insert(QStringLiteral("outputs"), outputs);
+    if (!result.tables.empty()) {
+        // The values live in NAME_<table>.csv; the JSON says which columns are there.
+        QJsonObject tables;
+        for (const auto& table : result.tables) {
+            QJsonArray columns;
+            for (const auto& column : table.columns)
+                columns.append(QJsonObject { { QStringLiteral("name"), column.name }, { QStringLiteral("unit"), column.unit } });
+            tables.insert(table.name,
+                QJsonObject { { QStringLiteral("file"), result.experiment + QLatin1Char('_') + table.name + QStringLiteral(".csv") },
+                    { QStringLiteral("columns"), columns } });
+        }
+        root.insert(QStringLiteral("tables"), tables);
+    }
+    if (!result.details.isEmpty())
+        root.insert(QStringLiteral("details"), result.details);
     QJsonArray notes;
     for (const auto& d : result.notes)
         notes.append(d.toString());
@@ -86,9 +126,15 @@ Result<QStringList> writeResultFiles(const ExperimentResult& result, const QStri
     const QString jsonPath = dir.filePath(result.experiment + QStringLiteral(".json"));
     Diagnostics errors = writeAtomically(csvPath, resultCsv(result));
     errors.append(writeAtomically(jsonPath, resultJson(result)));
+    QStringList written { csvPath, jsonPath };
+    for (const auto& table : result.tables) {
+        const QString path = dir.filePath(result.experiment + QLatin1Char('_') + table.name + QStringLiteral(".csv"));
+        errors.append(writeAtomically(path, tableCsv(table)));
+        written << path;
+    }
     if (errors.hasErrors())
         return Result<QStringList>(errors);
-    return QStringList { csvPath, jsonPath };
+    return written;
 }
 
 } // namespace paynter::io

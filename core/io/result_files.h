@@ -9,6 +9,9 @@ namespace paynter::io {
 
 QByteArray resultCsv(const ExperimentResult& result);
 QByteArray resultJson(const ExperimentResult& result);
+QByteArray tableCsv(const ResultTable& table); // header "name [unit]", one row per value
+
+// Also writes NAME_<table>.csv for each of the result's tables.
 
 // Writes both files atomically into the directory (created if missing); returns the
 // paths written, or errors naming the path.
