@@ -1,5 +1,6 @@
 #include "core/experiment/transient.h"
 
+#include "core/analysis/metrics.h"
 #include "core/units/unit.h"
 
 namespace paynter {
@@ -64,8 +65,12 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
         request.record.push_back(variable);
         result.columns.push_back(std::move(column));
     }
+    // Metric specifications are checked before simulating, so a typo costs no run time.
+    errors.append(analysis::checkTransientMetrics(experiment, result, model.system.parameters));
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);
+    for (const auto& d : errors)
+        result.notes.add(d);
 
     auto simulated = solve::simulate(model.system, model.tape, request);
     if (!simulated) {
@@ -82,6 +87,8 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
             v /= column.scale;
     }
     result.statistics = simulated->statistics;
+    if (auto metrics = analysis::computeTransientMetrics(experiment, result, model.system.parameters); metrics.hasErrors())
+        return Result<ExperimentResult>(metrics);
     return result;
 }
 
