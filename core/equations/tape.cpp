@@ -267,6 +267,7 @@ Result<Tape> Tape::compile(const EquationSystem& system)
                 }
                 continue;
             }
+            compiled.implicitResiduals.push_back(eq.implicit);
             if (eq.implicit) {
                 compiled.residuals.push_back(compiler.compile(eq.rhs, compiler.newRegister()));
             } else {
@@ -358,8 +359,8 @@ bool Tape::solveSimultaneous(const CompiledBlock& block)
     const Instruction* end = m_code.data() + block.end;
     m_jacobian.resize(n, n);
     m_residual.resize(n);
-    bool haveJacobian = false;
-    for (int iteration = 0; iteration < 50; ++iteration) {
+    int perturbations = 0;
+    for (int iteration = 0; iteration < 100; ++iteration) {
         run(begin, end, m_registers.data(), m_tables);
         double scale = 0.0;
         for (int i = 0; i < n; ++i) {
@@ -368,7 +369,17 @@ bool Tape::solveSimultaneous(const CompiledBlock& block)
         }
         if (!m_residual.allFinite())
             break;
-        if (!haveJacobian || iteration % 4 == 3) {
+        // Explicit equations have residual = unknown - value, in the unknown's own scale,
+        // so a linear loop is recognised as solved after one step without a new Jacobian.
+        if (iteration > 0) {
+            bool converged = true;
+            for (int i = 0; i < n && converged; ++i)
+                converged = !block.implicitResiduals[i]
+                    && std::abs(m_residual[i]) <= 1e-14 * (1.0 + std::abs(m_registers[block.unknowns[i]]));
+            if (converged)
+                return checkFinite(block);
+        }
+        {
             // Column j of d(residual)/d(unknowns) by one forward-mode pass.
             for (std::size_t i = 0; i < m_registers.size(); ++i)
                 m_dual[i] = { m_registers[i], 0.0 };
@@ -380,9 +391,15 @@ bool Tape::solveSimultaneous(const CompiledBlock& block)
                 m_dual[block.unknowns[j]].d = 0.0;
             }
             m_lu.compute(m_jacobian);
-            haveJacobian = true;
             const double det = std::abs(m_lu.determinant());
             if (!std::isfinite(det) || det == 0.0) {
+                // A nonlinear law can be flat exactly at the guess (f*abs(f) at f = 0):
+                // nudge the guess a few times before calling the loop singular.
+                if (perturbations++ < 3) {
+                    for (int u : block.unknowns)
+                        m_registers[u] += 1e-6 * (1.0 + std::abs(m_registers[u]));
+                    continue;
+                }
                 m_failure = QStringLiteral("the algebraic loop through %1 is singular (it has no unique solution)")
                                 .arg(m_blockOrigins[&block - m_blocks.data()]);
                 return false;

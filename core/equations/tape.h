@@ -36,6 +36,7 @@ struct CompiledBlock {
     bool input = false;        // computes a source value only (skipped when linearising)
     std::vector<int> unknowns;  // simultaneous: registers solved for
     std::vector<int> residuals; // simultaneous: registers holding the residuals after the range
+    std::vector<bool> implicitResiduals; // true: residual of an implicit equation (no natural scale)
     std::vector<int> equations; // indices into EquationSystem::equations
 };
 
