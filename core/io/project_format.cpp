@@ -1,6 +1,7 @@
 #include "core/io/project_format.h"
 
 #include "core/io/json_reader.h"
+#include "core/io/parameter_csv.h"
 #include "core/io/project_reader.h"
 
 #include <QJsonArray>
@@ -41,6 +42,23 @@ namespace {
 QString quoted(const QString& text)
 {
     return QLatin1Char('\'') + text + QLatin1Char('\'');
+}
+
+// Tolerance and distribution only when they differ from the defaults, so files without
+// them are written as before.
+QJsonObject writeParameter(const params::Parameter& p)
+{
+    QJsonObject object { { QStringLiteral("name"), p.name }, { QStringLiteral("expression"), p.expression },
+        { QStringLiteral("unit"), p.unit }, { QStringLiteral("description"), p.description } };
+    if (p.tolerance != 0.0 || !p.toleranceIsRelative) {
+        if (p.toleranceIsRelative)
+            object[QStringLiteral("tolerance")] = formatTolerance(p);
+        else
+            object[QStringLiteral("tolerance")] = p.tolerance;
+    }
+    if (p.distribution != params::Distribution::Uniform)
+        object[QStringLiteral("distribution")] = distributionName(p.distribution);
+    return object;
 }
 
 QJsonObject writeElement(const Element& element)
@@ -244,9 +262,7 @@ QByteArray writeProject(const Project& project)
 {
     QJsonArray parameters;
     for (const auto& p : project.parameters)
-        parameters.append(
-            QJsonObject { { QStringLiteral("name"), p.name }, { QStringLiteral("expression"), p.expression },
-                { QStringLiteral("unit"), p.unit }, { QStringLiteral("description"), p.description } });
+        parameters.append(writeParameter(p));
     QJsonArray elements;
     for (const auto& [id, element] : project.graph.elements)
         elements.append(writeElement(element));

@@ -1,11 +1,13 @@
 #include "core/io/project_reader.h"
 
 #include "core/io/json_reader.h"
+#include "core/io/parameter_csv.h"
 #include "core/io/project_format.h"
 #include "core/model/validation.h"
 
 #include <QHash>
 
+#include <cmath>
 #include <limits>
 #include <map>
 #include <optional>
@@ -138,7 +140,7 @@ private:
         const auto object = m_json.asObject(value, path);
         if (!object)
             return;
-        m_json.checkKeys(*object, path, { "name", "expression", "unit", "description" });
+        m_json.checkKeys(*object, path, { "name", "expression", "unit", "description", "tolerance", "distribution" });
         params::Parameter parameter;
         if (m_json.readString(*object, path, QStringLiteral("name"), Presence::Required, parameter.name)) {
             if (parameter.name.isEmpty())
@@ -155,7 +157,33 @@ private:
         m_json.readString(*object, path, QStringLiteral("unit"), Presence::Optional, parameter.unit);
         m_json.readString(
             *object, path, QStringLiteral("description"), Presence::Optional, parameter.description);
+        readTolerance(*object, path, parameter);
         project.parameters.push_back(std::move(parameter));
+    }
+
+    // "20%" is relative (stored as 0.2), a number or "0.5" absolute; see core/io/parameter_csv.h.
+    void readTolerance(const QJsonObject& object, const QString& path, params::Parameter& parameter)
+    {
+        if (const auto v = m_json.lookup(object, path, QStringLiteral("tolerance"), Presence::Optional, {})) {
+            const QString where = memberPath(path, QStringLiteral("tolerance"));
+            QString error;
+            if (v->isDouble() && std::isfinite(v->toDouble()) && v->toDouble() >= 0.0) {
+                parameter.tolerance = v->toDouble();
+                parameter.toleranceIsRelative = false;
+            } else if (!v->isString()) {
+                m_json.error(where, QStringLiteral("expected a tolerance such as \"20%\" or 0.5, found %1").arg(describeJsonType(*v)));
+            } else if (const auto tolerance = parseTolerance(v->toString(), &error)) {
+                parameter.tolerance = tolerance->tolerance;
+                parameter.toleranceIsRelative = tolerance->relative;
+            } else {
+                m_json.error(where, error);
+            }
+        }
+        QString distribution;
+        if (m_json.readString(object, path, QStringLiteral("distribution"), Presence::Optional, distribution)
+            && !distribution.isEmpty() && !distributionFromName(distribution, parameter.distribution))
+            m_json.error(memberPath(path, QStringLiteral("distribution")),
+                QStringLiteral("unknown distribution %1; expected uniform or normal").arg(quoted(distribution)));
     }
 
     void readElement(const QJsonValue& value, const QString& path, Project& project)
