@@ -3,11 +3,13 @@
 #include "core/equations/ordering.h"
 #include "core/expression/calculus.h"
 #include "core/expression/parser.h"
+#include "core/model/graph_index.h"
 #include "core/model/validation.h"
 
 #include <deque>
 #include <map>
 #include <numbers>
+#include <unordered_map>
 
 namespace paynter::equations {
 
@@ -45,6 +47,7 @@ namespace {
         Builder(const Project& project, const causality::Assignment& causality)
             : m_project(project)
             , m_graph(project.graph)
+            , m_index(project.graph)
             , m_causality(causality)
         {
         }
@@ -175,7 +178,8 @@ namespace {
 
         PortBond portBond(const Element& element, const QString& port) const
         {
-            for (const auto& [id, bond] : m_graph.bonds) {
+            for (BondId id : m_index.bondsOf(element.id)) {
+                const Bond& bond = *m_graph.bond(id);
                 if (bond.from.element == element.id && bond.from.port == port)
                     return { id, End::Tail };
                 if (bond.to.element == element.id && bond.to.port == port)
@@ -192,10 +196,12 @@ namespace {
 
         void define(int target, Expr rhs, const QString& origin)
         {
+            m_equationOf.emplace(target, static_cast<int>(m_sys.equations.size()));
             m_sys.equations.push_back({ target, std::move(rhs), false, -1, origin });
         }
         void defineImplicit(int target, Expr residual, const QString& origin)
         {
+            m_equationOf.emplace(target, static_cast<int>(m_sys.equations.size()));
             m_sys.equations.push_back({ target, std::move(residual), true, -1, origin });
         }
 
@@ -466,7 +472,7 @@ namespace {
             // 1: common flow, set by the one bond on which the junction sets the effort.
             const bool zero = element.kind == ElementKind::ZeroJunction;
             std::vector<PortBond> bonds;
-            for (BondId id : m_graph.bondsOf(element.id)) {
+            for (BondId id : m_index.bondsOf(element.id)) {
                 const Bond& b = *m_graph.bond(id);
                 bonds.push_back({ id, b.to.element == element.id ? End::Head : End::Tail });
             }
@@ -553,6 +559,7 @@ namespace {
                 }
                 table.origin = o;
                 m_sys.tables.push_back(std::move(table));
+                m_equationOf.emplace(out, static_cast<int>(m_sys.equations.size()));
                 m_sys.equations.push_back({ out, t, false, static_cast<int>(m_sys.tables.size()) - 1, o });
                 break;
             }
@@ -665,7 +672,8 @@ namespace {
                 const int var = m_pendingDerivatives.front();
                 m_pendingDerivatives.pop_front();
                 const int d = m_derivative.at(var);
-                const Equation* eq = m_sys.equationFor(var);
+                const auto found = m_equationOf.find(var);
+                const Equation* eq = found == m_equationOf.end() ? nullptr : &m_sys.equations[found->second];
                 const QString origin = m_sys.variables[var].origin; // a copy: derivativeOf() grows the table
                 if (!eq) {
                     m_errors.error(QStringLiteral("element '%1'").arg(origin),
@@ -694,6 +702,7 @@ namespace {
 
         const Project& m_project;
         const Graph& m_graph;
+        const GraphIndex m_index;
         const causality::Assignment& m_causality;
         EquationSystem m_sys;
         Diagnostics m_errors;
@@ -702,6 +711,7 @@ namespace {
         std::map<ElementId, int> m_signal;
         std::map<ElementId, int> m_stateOf;
         std::map<int, int> m_derivative;
+        std::unordered_map<int, int> m_equationOf; // variable -> its equation
         std::deque<int> m_pendingDerivatives;
     };
 

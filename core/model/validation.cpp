@@ -1,5 +1,7 @@
 #include "core/model/validation.h"
 
+#include "core/model/graph_index.h"
+
 #include <QRegularExpression>
 #include <QSet>
 
@@ -10,12 +12,12 @@ namespace {
     const QStringList kSensorQuantities = { QStringLiteral("effort"), QStringLiteral("flow"),
         QStringLiteral("effort_integral"), QStringLiteral("flow_integral"), QStringLiteral("state") };
 
-    void checkPorts(const Graph& graph, const Element& element, Diagnostics& out)
+    void checkPorts(const Graph& graph, const GraphIndex& index, const Element& element, Diagnostics& out)
     {
         const auto where = describeElement(element);
         const auto info = kindInfo(element.kind);
         QMap<QString, int> perPort;
-        for (BondId bondId : graph.bondsOf(element.id)) {
+        for (BondId bondId : index.bondsOf(element.id)) {
             const Bond& b = *graph.bond(bondId);
             if (b.from.element == element.id)
                 perPort[b.from.port] += 1;
@@ -130,6 +132,7 @@ QString describeBond(const Graph& graph, const Bond& bond)
 Diagnostics validateStructure(const Graph& graph)
 {
     Diagnostics out;
+    const GraphIndex index(graph);
     QSet<QString> names;
     for (const auto& [id, element] : graph.elements) {
         if (!isValidName(element.name))
@@ -139,7 +142,7 @@ Diagnostics validateStructure(const Graph& graph)
         else if (names.contains(element.name))
             out.error(describeElement(element), QStringLiteral("name is used by another element"));
         names.insert(element.name);
-        checkPorts(graph, element, out);
+        checkPorts(graph, index, element, out);
         checkSignals(graph, element, out);
         if (!element.law.isEmpty() && element.kind != ElementKind::C && element.kind != ElementKind::I
             && element.kind != ElementKind::R)
