@@ -1,0 +1,330 @@
+#include "core/analysis/parallel_children.h"
+
+#include "core/analysis/parallel_for.h"
+
+#include <QJsonArray>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace paynter::analysis {
+
+QStringList childExperimentNames(const Experiment& experiment)
+{
+    QStringList names;
+    const QJsonValue direct = experiment.analysis.value(QStringLiteral("experiment"));
+    if (direct.isString())
+        names << direct.toString();
+    const QJsonValue axes = experiment.analysis.value(QStringLiteral("axes"));
+    if (axes.isArray())
+        for (const QJsonValue& axis : axes.toArray()) {
+            const QJsonValue name = axis.toObject().value(QStringLiteral("experiment"));
+            if (name.isString())
+                names << name.toString();
+        }
+    return names;
+}
+
+namespace {
+
+    // Depth-first search for a path of children from `from` back to `target`.
+    bool leadsTo(const Project& project, const QString& from, const QString& target, QStringList& path,
+        std::set<QString>& visited)
+    {
+        path << from;
+        if (from == target)
+            return true;
+        if (visited.insert(from).second)
+            if (const Experiment* e = project.experiment(from))
+                for (const QString& child : childExperimentNames(*e))
+                    if (leadsTo(project, child, target, path, visited))
+                        return true;
+        path.removeLast();
+        return false;
+    }
+
+} // namespace
+
+Result<const Experiment*> findChild(
+    const Project& project, const Experiment& parent, const QString& name, const QString& location)
+{
+    const Experiment* child = project.experiment(name);
+    if (!child) {
+        QStringList names;
+        for (const auto& e : project.experiments)
+            if (e.name != parent.name)
+                names << e.name;
+        return Result<const Experiment*>::failure(location,
+            QStringLiteral("no experiment '%1' (have: %2)").arg(name, names.join(QStringLiteral(", "))));
+    }
+    QStringList path { parent.name };
+    std::set<QString> visited;
+    if (leadsTo(project, name, parent.name, path, visited))
+        return Result<const Experiment*>::failure(location,
+            QStringLiteral("experiment '%1' leads back to '%2' (%3); an analysis cannot run itself")
+                .arg(name, parent.name, path.join(QStringLiteral(" -> "))));
+    return child;
+}
+
+QMap<QString, QString> parentOverrides(const Experiment& parent, const QMap<QString, QString>& overrides)
+{
+    QMap<QString, QString> combined = parent.parameters;
+    for (auto it = overrides.begin(); it != overrides.end(); ++it)
+        combined.insert(it.key(), it.value());
+    return combined;
+}
+
+QString exactText(double value)
+{
+    // 17 significant digits always read back as the same double.
+    return QString::number(value, 'g', 17);
+}
+
+namespace {
+
+    PointResult keep(const ExperimentResult& result, int seriesColumn)
+    {
+        PointResult point;
+        for (auto it = result.metrics.begin(); it != result.metrics.end(); ++it) {
+            const QJsonObject metric = it.value().toObject();
+            const QJsonValue value = metric.value(QStringLiteral("value"));
+            point.metrics.push_back({ it.key(), metric.value(QStringLiteral("unit")).toString(),
+                value.isDouble() ? value.toDouble() : std::numeric_limits<double>::quiet_NaN() });
+        }
+        if (seriesColumn >= 0) {
+            point.times = result.independent;
+            point.series = result.columns[static_cast<std::size_t>(seriesColumn)].values;
+            point.seriesUnit = result.columns[static_cast<std::size_t>(seriesColumn)].unit;
+        }
+        point.statistics = result.statistics;
+        point.notes = result.notes;
+        return point;
+    }
+
+} // namespace
+
+Result<std::vector<PointResult>> runChildPoints(
+    const ChildRuns& runs, const QString& where, const std::function<QString(int)>& describePoint)
+{
+    const int count = static_cast<int>(runs.overrides.size());
+    std::vector<std::optional<PointResult>> slots(static_cast<std::size_t>(count));
+    std::vector<Diagnostics> failures(static_cast<std::size_t>(count));
+    auto task = [&](int i) {
+        const auto index = static_cast<std::size_t>(i);
+        auto result = runExperiment(*runs.project, *runs.child, runs.overrides[index], runs.cancel, runs.sourceDirectory);
+        if (!result) {
+            failures[index] = result.errors();
+            return;
+        }
+        int column = -1;
+        if (!runs.seriesOutput.isEmpty()) {
+            for (std::size_t c = 0; c < result->columns.size(); ++c)
+                if (result->columns[c].name == runs.seriesOutput)
+                    column = static_cast<int>(c);
+            if (column < 0) {
+                failures[index].error(QStringLiteral("experiment '%1'").arg(runs.child->name),
+                    QStringLiteral("records no output '%1'").arg(runs.seriesOutput));
+                return;
+            }
+        }
+        slots[index] = keep(result.value(), column);
+    };
+    const bool complete = parallelFor(count, runs.threads, task, runs.cancel);
+
+    Diagnostics errors;
+    constexpr int kReported = 10; // a systematic failure would otherwise repeat at every point
+    int failed = 0;
+    for (int i = 0; i < count; ++i) {
+        const auto& f = failures[static_cast<std::size_t>(i)];
+        if (!f.hasErrors())
+            continue;
+        if (++failed <= kReported)
+            for (const auto& d : f)
+                errors.error(where, QStringLiteral("%1: %2").arg(describePoint(i), d.toString()));
+    }
+    if (failed > kReported)
+        errors.error(where, QStringLiteral("%1 more points failed").arg(failed - kReported));
+    if (!complete && !errors.hasErrors())
+        errors.error(where, QStringLiteral("cancelled"));
+    if (errors.hasErrors())
+        return Result<std::vector<PointResult>>(errors);
+
+    std::vector<PointResult> points;
+    points.reserve(slots.size());
+    for (auto& slot : slots)
+        points.push_back(std::move(*slot));
+    if (!runs.seriesOutput.isEmpty())
+        for (std::size_t i = 1; i < points.size(); ++i)
+            if (points[i].times != points[0].times)
+                return Result<std::vector<PointResult>>::failure(where,
+                    QStringLiteral("%1: output '%2' has other times than at the first point")
+                        .arg(describePoint(static_cast<int>(i)), runs.seriesOutput));
+    return points;
+}
+
+QMap<QString, QString> PointPlan::overrides(int point) const
+{
+    QMap<QString, QString> combined = base;
+    const auto& row = values[static_cast<std::size_t>(point)];
+    for (std::size_t j = 0; j < parameters.size(); ++j)
+        combined.insert(parameters[j].first, exactText(row[j]));
+    return combined;
+}
+
+QString PointPlan::describe(int point) const
+{
+    QStringList parts;
+    const auto& row = values[static_cast<std::size_t>(point)];
+    for (std::size_t j = 0; j < parameters.size(); ++j)
+        parts << QStringLiteral("%1 = %2%3").arg(parameters[j].first, QString::number(row[j], 'g', 10),
+                     parameters[j].second.isEmpty() ? QString() : QLatin1Char(' ') + parameters[j].second);
+    return QStringLiteral("point %1 (%2)").arg(point + 1).arg(parts.join(QStringLiteral(", ")));
+}
+
+Result<std::vector<PointResult>> PointPlan::run(const Project& project, const std::vector<int>& indices,
+    const std::atomic<bool>* cancel, const QString& sourceDirectory) const
+{
+    std::vector<int> chosen = indices;
+    if (chosen.empty())
+        for (int i = 0; i < size(); ++i)
+            chosen.push_back(i);
+    ChildRuns runs;
+    runs.project = &project;
+    runs.child = child;
+    for (int i : chosen)
+        runs.overrides.push_back(overrides(i));
+    runs.seriesOutput = seriesOutput;
+    runs.threads = threads;
+    runs.cancel = cancel;
+    runs.sourceDirectory = sourceDirectory;
+    return runChildPoints(runs, where, [&](int k) { return describe(chosen[static_cast<std::size_t>(k)]); });
+}
+
+Result<TableEntry> lookupParameter(const params::ParameterTable& table, const QString& name, const QString& location)
+{
+    const int index = table.indexOf(name);
+    if (index < 0) {
+        QStringList names;
+        for (int i = 0; i < table.size(); ++i)
+            names << table.parameter(i).name;
+        return Result<TableEntry>::failure(location,
+            QStringLiteral("no parameter '%1' (have: %2)").arg(name, names.join(QStringLiteral(", "))));
+    }
+    return TableEntry { table.parameter(index).unit, table.value(index) / table.scale(index), table.parameter(index) };
+}
+
+void fillPointTable(const PointPlan& plan, const std::vector<int>& indices, const std::vector<PointResult>& points,
+    const QString& indexName, ExperimentResult& result)
+{
+    std::size_t firstColumn = 0;
+    result.independent.clear();
+    result.columns.clear();
+    if (!indexName.isEmpty()) {
+        result.independentName = indexName;
+        result.independentUnit = QString();
+        for (int i : indices)
+            result.independent.push_back(i + 1);
+    } else {
+        result.independentName = plan.parameters.front().first;
+        result.independentUnit = plan.parameters.front().second;
+        for (int i : indices)
+            result.independent.push_back(plan.values[static_cast<std::size_t>(i)].front());
+        firstColumn = 1;
+    }
+    for (std::size_t j = firstColumn; j < plan.parameters.size(); ++j) {
+        OutputColumn column;
+        column.name = plan.parameters[j].first;
+        column.unit = plan.parameters[j].second;
+        for (int i : indices)
+            column.values.push_back(plan.values[static_cast<std::size_t>(i)][j]);
+        result.columns.push_back(std::move(column));
+    }
+    for (const auto& [name, unit] : metricNames(points)) {
+        OutputColumn column;
+        column.name = name;
+        column.unit = unit;
+        for (const auto& p : points)
+            column.values.push_back(metricValue(p, name));
+        result.columns.push_back(std::move(column));
+    }
+}
+
+QJsonValue jsonNumber(double value)
+{
+    return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonObject tableJson(const ExperimentResult& result)
+{
+    QJsonArray columns { QJsonObject { { QStringLiteral("name"), result.independentName },
+        { QStringLiteral("unit"), result.independentUnit } } };
+    for (const auto& c : result.columns)
+        columns.append(QJsonObject { { QStringLiteral("name"), c.name }, { QStringLiteral("unit"), c.unit } });
+    QJsonArray rows;
+    for (std::size_t r = 0; r < result.independent.size(); ++r) {
+        QJsonArray row { jsonNumber(result.independent[r]) };
+        for (const auto& c : result.columns)
+            row.append(jsonNumber(c.values[r]));
+        rows.append(row);
+    }
+    return { { QStringLiteral("columns"), columns }, { QStringLiteral("rows"), rows } };
+}
+
+solve::SolverStatistics sumStatistics(const std::vector<PointResult>& points)
+{
+    solve::SolverStatistics sum;
+    for (const auto& p : points) {
+        const auto& s = p.statistics;
+        sum.steps += s.steps;
+        sum.rhsEvaluations += s.rhsEvaluations;
+        sum.errorTestFailures += s.errorTestFailures;
+        sum.convergenceFailures += s.convergenceFailures;
+        sum.jacobianEvaluations += s.jacobianEvaluations;
+        if (sum.method.isEmpty()) {
+            sum.method = s.method;
+            sum.linearSolver = s.linearSolver;
+        }
+    }
+    return sum;
+}
+
+Diagnostics collectNotes(const std::vector<PointResult>& points)
+{
+    Diagnostics notes;
+    std::set<QString> seen;
+    for (const auto& p : points)
+        for (const auto& note : p.notes)
+            if (seen.insert(note.toString()).second)
+                notes.add(note);
+    return notes;
+}
+
+std::vector<std::pair<QString, QString>> metricNames(const std::vector<PointResult>& points)
+{
+    std::map<QString, QString> units;
+    for (const auto& p : points)
+        for (const auto& m : p.metrics)
+            units.emplace(m.name, m.unit);
+    return { units.begin(), units.end() };
+}
+
+double metricValue(const PointResult& point, const QString& name)
+{
+    for (const auto& m : point.metrics)
+        if (m.name == name)
+            return m.value;
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+Diagnostics located(const QString& where, const Diagnostics& diagnostics)
+{
+    Diagnostics out;
+    for (const auto& d : diagnostics)
+        out.add({ d.severity, d.location.isEmpty() ? where : where + QStringLiteral(": ") + d.location, d.message });
+    return out;
+}
+
+} // namespace paynter::analysis

@@ -1,0 +1,123 @@
+#pragma once
+// Child experiments of an analysis (the transient a sweep repeats, the experiments a
+// workspace combines): found by name with a check that no chain of analyses leads back to
+// itself, and run at many parameter points in parallel. Every point runs on its own copy
+// of the compiled model (runExperiment compiles its own tape), so points share nothing
+// mutable and their results do not depend on the number of threads.
+#include "core/experiment/transient.h"
+
+#include <QMap>
+#include <QStringList>
+
+#include <atomic>
+#include <functional>
+#include <vector>
+
+namespace paynter::analysis {
+
+struct ChildMetric {
+    QString name;
+    QString unit; // SI unit text, as the child reports it
+    double value = 0.0; // SI; NaN when the child reported no number
+};
+
+// What an analysis keeps of one child run.
+struct PointResult {
+    std::vector<ChildMetric> metrics; // in the order of the child's metrics object (by name)
+    std::vector<double> times;        // time base of the requested output, when one was requested
+    std::vector<double> series;       // the requested output, in its display unit
+    QString seriesUnit;
+    solve::SolverStatistics statistics;
+    Diagnostics notes;
+};
+
+// The names of the experiments an analysis runs (its "experiment" setting and the
+// "experiment" of each of its "axes").
+QStringList childExperimentNames(const Experiment& experiment);
+
+// The experiment `name` as a child of `parent`. Errors (at `location`) when it does not
+// exist or when following children from it leads back to `parent` ("a -> b -> a").
+Result<const Experiment*> findChild(
+    const Project& project, const Experiment& parent, const QString& name, const QString& location);
+
+// Overrides a child runs with: the parent experiment's own parameters, then the caller's.
+QMap<QString, QString> parentOverrides(const Experiment& parent, const QMap<QString, QString>& overrides);
+
+// A number as an expression that parses back to exactly the same double.
+QString exactText(double value);
+
+struct ChildRuns {
+    const Project* project = nullptr;
+    const Experiment* child = nullptr;
+    std::vector<QMap<QString, QString>> overrides; // complete overrides of each point
+    QString seriesOutput; // output to keep as PointResult::series ("" = none)
+    int threads = 1;
+    const std::atomic<bool>* cancel = nullptr;
+    QString sourceDirectory;
+};
+
+// Runs the child at every point in parallel; results in point order. Errors name the
+// parent (`where`) and the point (`describePoint(i)`, e.g. "point 3 (k = 120)").
+Result<std::vector<PointResult>> runChildPoints(
+    const ChildRuns& runs, const QString& where, const std::function<QString(int)>& describePoint);
+
+// A study that runs one child experiment at many points, each a set of parameter values
+// (a parameter sweep, a Monte Carlo run). A shard of it runs a subset of the points.
+struct PointPlan {
+    QString where;                              // "experiment 'NAME'"
+    const Experiment* child = nullptr;
+    QMap<QString, QString> base;                // parentOverrides() of the study
+    std::vector<std::pair<QString, QString>> parameters; // varied parameters: name, unit of their numbers
+    std::vector<std::vector<double>> values;    // [point][parameter], in the parameter's unit
+    QString seriesOutput;                       // output kept per point ("" = none)
+    int threads = 1;
+    Diagnostics notes;                          // from reading the settings
+    QJsonObject details;                        // for the result's details (seed, tolerances, ...)
+
+    int size() const { return static_cast<int>(values.size()); }
+    QMap<QString, QString> overrides(int point) const;
+    QString describe(int point) const; // "point 3 (k = 120)", counting from 1
+    // Runs the points with the given indices (all when empty) in parallel.
+    Result<std::vector<PointResult>> run(const Project& project, const std::vector<int>& indices,
+        const std::atomic<bool>* cancel, const QString& sourceDirectory) const;
+};
+
+// The table entry `name` as the child sees it (its unit and nominal value in that unit),
+// or an error at `location` listing what exists.
+struct TableEntry {
+    QString unit;
+    double nominal = 0.0; // in `unit`
+    params::Parameter parameter;
+};
+Result<TableEntry> lookupParameter(const params::ParameterTable& table, const QString& name, const QString& location);
+
+// Fills result.independent and result.columns with one row per point: the point number
+// (from 1, named `indexName`) when `indexName` is not empty, else the first varied
+// parameter; then the (other) varied parameters in their units; then every child metric
+// (SI; NaN where a point lacks it).
+void fillPointTable(const PointPlan& plan, const std::vector<int>& indices, const std::vector<PointResult>& points,
+    const QString& indexName, ExperimentResult& result);
+
+// result's independent and columns as {"columns": [{"name", "unit"}], "rows": [[...], ...]}
+// (non-finite numbers as null).
+QJsonObject tableJson(const ExperimentResult& result);
+
+// A number for JSON: null when not finite.
+QJsonValue jsonNumber(double value);
+
+// Sums the statistics of many runs (method and linear solver of the first).
+solve::SolverStatistics sumStatistics(const std::vector<PointResult>& points);
+
+// The distinct notes of all points, in point order, as warnings of the analysis.
+Diagnostics collectNotes(const std::vector<PointResult>& points);
+
+// Metric names over all points, sorted, with the unit first reported for each.
+std::vector<std::pair<QString, QString>> metricNames(const std::vector<PointResult>& points);
+
+// The value of metric `name` at a point; NaN when the point lacks it.
+double metricValue(const PointResult& point, const QString& name);
+
+// Rewrites every location of `diagnostics` as "<where>: <location>".
+Diagnostics located(const QString& where, const Diagnostics& diagnostics);
+
+} // namespace paynter::analysis

@@ -1,0 +1,44 @@
+#pragma once
+// The `parameter_sweep` experiment kind: runs a child experiment at every point of a grid
+// of one or two parameters and tabulates the child's metrics (the paper's load curve:
+// stroke against load mass). Points run in parallel; each is independent and written into
+// its own slot, so the table is the same whatever the number of threads.
+//
+// Settings (Experiment::analysis), documented in docs/file-format.md:
+//   { "experiment": "static",
+//     "parameters": [ { "name": "F0", "values": [0, 5, 10] },
+//                     { "name": "k", "from": 50, "to": 200, "points": 4, "spacing": "log" } ],
+//     "threads": 0 }
+#include "core/analysis/parallel_children.h"
+
+namespace paynter::analysis {
+
+struct SweepAxis {
+    QString name;
+    std::vector<double> values; // in the parameter's unit
+};
+
+struct SweepSettings {
+    QString experiment;
+    std::vector<SweepAxis> axes; // one or two; the first varies slowest
+};
+
+// Reads and checks the settings; errors are located ("experiment 'load':
+// analysis.parameters[0].values"); warnings (unknown keys) go to `notes`.
+Result<SweepSettings> readSweepSettings(const Experiment& experiment, Diagnostics& notes);
+
+// The points of the sweep, checked against the project (child exists, parameters exist).
+Result<PointPlan> planParameterSweep(
+    const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides);
+
+// The result from the points with the given indices (a whole run: all of them, in order).
+// CSV: one row per point, the first parameter as the first column, then the second
+// parameter, then every child metric (SI). Metrics: NAME.min and NAME.max over the points.
+// details.table holds the same table as JSON.
+ExperimentResult aggregateParameterSweep(const PointPlan& plan, const Experiment& experiment,
+    const std::vector<int>& indices, const std::vector<PointResult>& points);
+
+Result<ExperimentResult> runParameterSweep(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory);
+
+} // namespace paynter::analysis
