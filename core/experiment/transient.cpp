@@ -1,6 +1,8 @@
 #include "core/experiment/transient.h"
 
 #include "core/analysis/metrics.h"
+#include "core/analysis/monte_carlo.h"
+#include "core/analysis/parameter_sweep.h"
 #include "core/units/unit.h"
 
 namespace paynter {
@@ -93,10 +95,14 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
 }
 
 Result<ExperimentResult> runExperiment(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel)
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
 {
     if (experiment.kind == QLatin1String("transient"))
         return runTransient(project, experiment, overrides, cancel);
+    if (experiment.kind == QLatin1String("parameter_sweep"))
+        return analysis::runParameterSweep(project, experiment, overrides, cancel, sourceDirectory);
+    if (experiment.kind == QLatin1String("monte_carlo"))
+        return analysis::runMonteCarlo(project, experiment, overrides, cancel, sourceDirectory);
     return Result<ExperimentResult>::failure(QStringLiteral("experiment '%1'").arg(experiment.name),
         QStringLiteral("unknown experiment kind '%1' (this version runs: transient)").arg(experiment.kind));
 }

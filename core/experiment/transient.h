@@ -39,8 +39,10 @@ struct ExperimentResult {
 Result<ExperimentResult> runTransient(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr);
 
-// Runs any experiment kind this version knows.
+// Runs any experiment kind this version knows. `sourceDirectory` is the folder of the
+// project file: analyses resolve relative file names (a fit's measured data) against it.
 Result<ExperimentResult> runExperiment(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr);
+    const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr,
+    const QString& sourceDirectory = {});
 
 } // namespace paynter
