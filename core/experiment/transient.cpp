@@ -1,5 +1,6 @@
 #include "core/experiment/transient.h"
 
+#include "core/analysis/linear_analysis.h"
 #include "core/analysis/metrics.h"
 #include "core/analysis/monte_carlo.h"
 #include "core/analysis/parameter_sweep.h"
@@ -99,6 +100,8 @@ Result<ExperimentResult> runExperiment(const Project& project, const Experiment&
 {
     if (experiment.kind == QLatin1String("transient"))
         return runTransient(project, experiment, overrides, cancel);
+    if (experiment.kind == QLatin1String("linear"))
+        return analysis::runLinear(project, experiment, overrides, cancel);
     if (experiment.kind == QLatin1String("parameter_sweep"))
         return analysis::runParameterSweep(project, experiment, overrides, cancel, sourceDirectory);
     if (experiment.kind == QLatin1String("monte_carlo"))

@@ -1,0 +1,61 @@
+#pragma once
+// What the `linear` and `sweep_response` kinds share: the frequency grid, phase
+// unwrapping, resonance peak search and the CSV columns of a frequency response.
+#include "core/analysis/analysis_settings.h"
+#include "core/experiment/transient.h"
+
+#include <complex>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace paynter::analysis {
+
+using Complex = std::complex<double>;
+
+// "fmin", "fmax" (Hz), "points", "log" of an experiment's analysis settings. An absent fmin
+// or fmax is left for the analysis to choose.
+struct FrequencyGridSettings {
+    std::optional<double> fmin;
+    std::optional<double> fmax;
+    int points = 200;
+    bool log = true;
+};
+
+FrequencyGridSettings readFrequencyGrid(SettingsReader& reader);
+// The grid points; errors (fmin >= fmax, fmin <= 0 on a log grid) carry `location`.
+Result<std::vector<double>> frequencyGrid(double fmin, double fmax, int points, bool log, const QString& location);
+
+// Phase in degrees, unwrapped along the grid: each point is shifted by whole turns so that
+// it differs from its predecessor by at most 180 degrees; the first lies in (-180, 180].
+std::vector<double> unwrappedPhaseDegrees(const std::vector<Complex>& h);
+
+struct Peak {
+    double frequency = 0.0; // Hz
+    double magnitude = 0.0; // |H| (SI)
+    bool interior = false;  // false: the largest |H| is at an end of the grid, no resonance inside
+};
+
+// The largest |H| on the grid, refined by golden-section search on |H(f)| between the
+// neighbouring grid points when `evaluate` is given (on log f for a log grid).
+Peak findPeak(const std::vector<double>& frequencies, const std::vector<Complex>& h, bool logGrid,
+    const std::function<Complex(double)>& evaluate = {});
+
+// One input-to-output frequency response, H in SI units (output SI per input SI).
+struct FrequencyResponse {
+    QString output;
+    QString input;
+    QString magnitudeUnit;       // display unit of |H| (see docs/file-format.md)
+    double displayScale = 1.0;   // |H| display = |H| SI * displayScale
+    QString siUnit;              // SI unit text of H, "" when the dimensions are unknown
+    std::vector<Complex> h;
+};
+
+// Appends the columns "<label> |H|", "<label> dB", "<label> phase" (unit deg) where label
+// is the output, or "output/input" when there are several inputs.
+void appendResponseColumns(ExperimentResult& result, const FrequencyResponse& response, bool severalInputs);
+
+// The metric entry {"value", "unit"}.
+QJsonObject metricEntry(double value, const QString& unit);
+
+} // namespace paynter::analysis
