@@ -201,7 +201,10 @@ int run(const QStringList& arguments)
     const QCommandLineOption set(QStringLiteral("set"), QStringLiteral("override a parameter for this run (repeatable)"), QStringLiteral("NAME=VALUE"));
     const QCommandLineOption outDir(QStringLiteral("out"), QStringLiteral("output directory (default: results)"),
         QStringLiteral("DIR"), QStringLiteral("results"));
-    parser.addOptions({ experiment, all, set, outDir });
+    const QCommandLineOption shard(QStringLiteral("shard"),
+        QStringLiteral("run only part K of N of a parameter_sweep or monte_carlo (with --experiment); join the parts with 'merge'"),
+        QStringLiteral("K/N"));
+    parser.addOptions({ experiment, all, set, outDir, shard });
     int code = Ok;
     const auto path = parseProjectArgument(parser, arguments,
         QStringLiteral("Runs experiments and writes DIR/NAME.csv and DIR/NAME.json for each."), code);
@@ -227,8 +230,14 @@ int run(const QStringList& arguments)
             err() << *path << ": no experiment '" << parser.value(experiment) << "' (have: " << names.join(QStringLiteral(", ")) << ")\n";
             return UsageError;
         }
+        if (parser.isSet(shard))
+            return runShardPart(*path, *project, *e, overrides, parser.value(shard), parser.value(outDir));
         selected.push_back(e);
     } else {
+        if (parser.isSet(shard)) {
+            err() << "paynter-cli: --shard needs --experiment NAME\n";
+            return UsageError;
+        }
         for (const auto& e : project->experiments)
             selected.push_back(&e);
     }
@@ -238,7 +247,7 @@ int run(const QStringList& arguments)
     }
     int status = Ok;
     for (const Experiment* e : selected) {
-        auto result = runExperiment(*project, *e, overrides);
+        auto result = runExperiment(*project, *e, overrides, nullptr, QFileInfo(*path).absolutePath());
         if (!result) {
             printDiagnostics(*path, result.errors());
             status = ModelError;

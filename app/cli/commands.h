@@ -1,4 +1,7 @@
 #pragma once
+#include "core/model/project.h"
+
+#include <QMap>
 #include <QStringList>
 
 namespace paynter::cli {
@@ -12,5 +15,10 @@ int check(const QStringList& arguments);
 int equations(const QStringList& arguments);
 int list(const QStringList& arguments);
 int run(const QStringList& arguments);
+int merge(const QStringList& arguments);
+
+// `run --experiment E --shard K/N` (shard_commands.cpp).
+int runShardPart(const QString& path, const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const QString& shard, const QString& outDir);
 
 } // namespace paynter::cli

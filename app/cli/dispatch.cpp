@@ -13,6 +13,9 @@ Commands:
   equations PROJECT             print the equations (--format text|latex)
   list PROJECT                  experiments, parameters and outputs (--json)
   run PROJECT                   run experiments, write NAME.csv and NAME.json
+                                (--shard K/N: part K of N of a sweep or Monte Carlo run)
+  merge PROJECT --experiment E DIR|FILE...
+                                join shard files into the whole run's NAME.csv and NAME.json
 
 Run 'paynter-cli <command> --help' for a command's options.
 Exit codes: 0 ok, 1 model or solver error, 2 usage error.
@@ -30,6 +33,8 @@ int dispatch(const QString& verb, const QStringList& arguments)
         return list(arguments);
     if (verb == QLatin1String("run"))
         return run(arguments);
+    if (verb == QLatin1String("merge"))
+        return merge(arguments);
     if (verb == QLatin1String("--help") || verb == QLatin1String("-h") || verb == QLatin1String("help")) {
         QTextStream(stdout) << kUsage;
         return Ok;

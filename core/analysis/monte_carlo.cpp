@@ -341,12 +341,10 @@ Result<ExperimentResult> runMonteCarlo(const Project& project, const Experiment&
     auto plan = planMonteCarlo(project, experiment, overrides);
     if (!plan)
         return Result<ExperimentResult>(plan.errors());
-    auto points = plan->run(project, {}, cancel, sourceDirectory);
+    const std::vector<int> all = plan->allIndices();
+    auto points = plan->run(project, all, cancel, sourceDirectory);
     if (!points)
         return Result<ExperimentResult>(points.errors());
-    std::vector<int> all(static_cast<std::size_t>(plan->size()));
-    for (int i = 0; i < plan->size(); ++i)
-        all[static_cast<std::size_t>(i)] = i;
     return aggregateMonteCarlo(plan.value(), experiment, all, points.value());
 }
 

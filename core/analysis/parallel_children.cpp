@@ -184,13 +184,18 @@ QString PointPlan::describe(int point) const
     return QStringLiteral("point %1 (%2)").arg(point + 1).arg(parts.join(QStringLiteral(", ")));
 }
 
+std::vector<int> PointPlan::allIndices() const
+{
+    std::vector<int> all(static_cast<std::size_t>(size()));
+    for (int i = 0; i < size(); ++i)
+        all[static_cast<std::size_t>(i)] = i;
+    return all;
+}
+
 Result<std::vector<PointResult>> PointPlan::run(const Project& project, const std::vector<int>& indices,
     const std::atomic<bool>* cancel, const QString& sourceDirectory) const
 {
-    std::vector<int> chosen = indices;
-    if (chosen.empty())
-        for (int i = 0; i < size(); ++i)
-            chosen.push_back(i);
+    const std::vector<int>& chosen = indices;
     ChildRuns runs;
     runs.project = &project;
     runs.child = child;

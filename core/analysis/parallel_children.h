@@ -77,7 +77,8 @@ struct PointPlan {
     int size() const { return static_cast<int>(values.size()); }
     QMap<QString, QString> overrides(int point) const;
     QString describe(int point) const; // "point 3 (k = 120)", counting from 1
-    // Runs the points with the given indices (all when empty) in parallel.
+    std::vector<int> allIndices() const; // 0 .. size() - 1
+    // Runs the points with the given indices in parallel; results in the same order.
     Result<std::vector<PointResult>> run(const Project& project, const std::vector<int>& indices,
         const std::atomic<bool>* cancel, const QString& sourceDirectory) const;
 };

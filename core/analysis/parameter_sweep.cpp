@@ -197,12 +197,10 @@ Result<ExperimentResult> runParameterSweep(const Project& project, const Experim
     auto plan = planParameterSweep(project, experiment, overrides);
     if (!plan)
         return Result<ExperimentResult>(plan.errors());
-    auto points = plan->run(project, {}, cancel, sourceDirectory);
+    const std::vector<int> all = plan->allIndices();
+    auto points = plan->run(project, all, cancel, sourceDirectory);
     if (!points)
         return Result<ExperimentResult>(points.errors());
-    std::vector<int> all(static_cast<std::size_t>(plan->size()));
-    for (int i = 0; i < plan->size(); ++i)
-        all[static_cast<std::size_t>(i)] = i;
     return aggregateParameterSweep(plan.value(), experiment, all, points.value());
 }
 
