@@ -4,6 +4,8 @@
 #include "core/analysis/metrics.h"
 #include "core/analysis/monte_carlo.h"
 #include "core/analysis/parameter_sweep.h"
+#include "core/analysis/sensitivity.h"
+#include "core/analysis/workspace.h"
 #include "core/units/unit.h"
 
 namespace paynter {
@@ -106,6 +108,10 @@ Result<ExperimentResult> runExperiment(const Project& project, const Experiment&
         return analysis::runParameterSweep(project, experiment, overrides, cancel, sourceDirectory);
     if (experiment.kind == QLatin1String("monte_carlo"))
         return analysis::runMonteCarlo(project, experiment, overrides, cancel, sourceDirectory);
+    if (experiment.kind == QLatin1String("workspace"))
+        return analysis::runWorkspace(project, experiment, overrides, cancel, sourceDirectory);
+    if (experiment.kind == QLatin1String("sensitivity"))
+        return analysis::runSensitivity(project, experiment, overrides, cancel, sourceDirectory);
     return Result<ExperimentResult>::failure(QStringLiteral("experiment '%1'").arg(experiment.name),
         QStringLiteral("unknown experiment kind '%1' (this version runs: transient)").arg(experiment.kind));
 }

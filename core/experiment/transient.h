@@ -30,6 +30,10 @@ struct ExperimentResult {
     std::vector<double> independent;
     std::vector<OutputColumn> columns;
     QJsonObject metrics; // NAME -> {"value": SI number, "unit": SI unit}
+    // Optional text column written first in NAME.csv, one label per row of `independent`
+    // (a sensitivity ranking's parameter names); its header is `labelName`, without a unit.
+    QString labelName;
+    QStringList labels;
     std::vector<ResultTable> tables; // kind-specific extra tables
     QJsonObject details;             // kind-specific extra JSON (written under "details" when not empty)
     solve::SolverStatistics statistics;

@@ -39,11 +39,17 @@ namespace {
 QByteArray resultCsv(const ExperimentResult& result)
 {
     QByteArray out;
-    QStringList fields { quoted(header(result.independentName, result.independentUnit)) };
+    const bool labelled = !result.labels.isEmpty();
+    QStringList fields;
+    if (labelled)
+        fields << quoted(result.labelName);
+    fields << quoted(header(result.independentName, result.independentUnit));
     for (const auto& column : result.columns)
         fields << quoted(header(column.name, column.unit));
     out += fields.join(QLatin1Char(',')).toUtf8() + '\n';
     for (std::size_t row = 0; row < result.independent.size(); ++row) {
+        if (labelled)
+            out += quoted(result.labels.value(static_cast<qsizetype>(row))).toUtf8() + ',';
         out += QByteArray::number(result.independent[row], 'g', 15);
         for (const auto& column : result.columns) {
             out += ',';

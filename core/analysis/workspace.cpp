@@ -1,0 +1,201 @@
+#include "core/analysis/workspace.h"
+
+#include "core/analysis/parallel_for.h"
+#include "core/io/json_reader.h"
+#include "core/units/unit.h"
+
+#include <QJsonArray>
+#include <QRegularExpression>
+
+#include <cmath>
+
+namespace paynter::analysis {
+
+namespace {
+
+    constexpr qsizetype kMaxAxes = 10; // 1024 corners
+    const QString kRoot = QStringLiteral("analysis");
+
+} // namespace
+
+Result<std::vector<WorkspaceAxis>> readWorkspaceSettings(const Experiment& experiment, Diagnostics& notes)
+{
+    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    Diagnostics errors, warnings;
+    io::JsonReader reader(errors, &warnings);
+    const QJsonObject& analysis = experiment.analysis;
+    reader.checkKeys(analysis, kRoot, { "axes", "threads" });
+    qint64 threads = 0;
+    reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+    std::vector<WorkspaceAxis> axes;
+    const QString axesPath = io::memberPath(kRoot, QStringLiteral("axes"));
+    static const QRegularExpression identifier(QStringLiteral("^[A-Za-z_][A-Za-z0-9_]*$"));
+    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("axes"), io::Presence::Required,
+            QStringLiteral("a list of axes, each { \"axis\", \"experiment\", \"metric\", \"symmetric\" }"))) {
+        if (const auto array = reader.asArray(*value, axesPath)) {
+            if (array->isEmpty() || array->size() > kMaxAxes)
+                reader.error(axesPath, QStringLiteral("expected 1 to %1 axes, found %2").arg(kMaxAxes).arg(array->size()));
+            for (qsizetype i = 0; i < array->size() && i < kMaxAxes; ++i) {
+                const QString path = io::itemPath(axesPath, i);
+                const auto object = reader.asObject(array->at(i), path);
+                if (!object)
+                    continue;
+                reader.checkKeys(*object, path, { "axis", "experiment", "metric", "symmetric", "unit" });
+                WorkspaceAxis axis;
+                axis.metric = QStringLiteral("stroke");
+                bool ok = reader.readString(*object, path, QStringLiteral("axis"), io::Presence::Required, axis.axis);
+                ok = reader.readString(*object, path, QStringLiteral("experiment"), io::Presence::Required, axis.experiment) && ok;
+                ok = reader.readString(*object, path, QStringLiteral("metric"), io::Presence::Optional, axis.metric) && ok;
+                ok = reader.readString(*object, path, QStringLiteral("unit"), io::Presence::Optional, axis.unit) && ok;
+                if (const auto s = reader.lookup(*object, path, QStringLiteral("symmetric"), io::Presence::Optional, {})) {
+                    if (s->isBool())
+                        axis.symmetric = s->toBool();
+                    else {
+                        reader.error(io::memberPath(path, QStringLiteral("symmetric")),
+                            QStringLiteral("expected true or false, found %1").arg(io::describeJsonType(*s)));
+                        ok = false;
+                    }
+                }
+                if (ok && !identifier.match(axis.axis).hasMatch()) {
+                    reader.error(io::memberPath(path, QStringLiteral("axis")),
+                        QStringLiteral("expected a name of letters, digits and _ such as \"x\" or \"rz\", found \"%1\"").arg(axis.axis));
+                    ok = false;
+                }
+                for (const auto& earlier : axes)
+                    if (ok && earlier.axis == axis.axis) {
+                        reader.error(io::memberPath(path, QStringLiteral("axis")), QStringLiteral("axis '%1' is listed twice").arg(axis.axis));
+                        ok = false;
+                    }
+                if (ok && !axis.unit.isEmpty())
+                    if (auto unit = units::parse(axis.unit); !unit) {
+                        reader.error(io::memberPath(path, QStringLiteral("unit")), unit.errorText());
+                        ok = false;
+                    }
+                if (ok)
+                    axes.push_back(std::move(axis));
+            }
+        }
+    }
+    notes.append(located(where, warnings));
+    if (errors.hasErrors())
+        return Result<std::vector<WorkspaceAxis>>(located(where, errors));
+    return axes;
+}
+
+Result<ExperimentResult> runWorkspace(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
+{
+    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    Diagnostics notes;
+    auto settings = readWorkspaceSettings(experiment, notes);
+    if (!settings)
+        return Result<ExperimentResult>(settings.errors());
+    const auto& axes = settings.value();
+    Diagnostics errors;
+    std::vector<const Experiment*> children;
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+        auto child = findChild(project, experiment, axes[i].experiment, where + QStringLiteral(": analysis.axes[%1].experiment").arg(i));
+        if (!child)
+            errors.append(child.errors());
+        else
+            children.push_back(child.value());
+    }
+    if (errors.hasErrors())
+        return Result<ExperimentResult>(errors);
+
+    // Each axis runs its own experiment; they are independent, so in parallel.
+    const QMap<QString, QString> base = parentOverrides(experiment, overrides);
+    std::vector<std::optional<ExperimentResult>> results(axes.size());
+    std::vector<Diagnostics> failures(axes.size());
+    QString threadNote;
+    const int threads = workerCount(experiment.analysis, &threadNote);
+    if (!threadNote.isEmpty())
+        notes.warning(where, threadNote);
+    const bool complete = parallelFor(static_cast<int>(axes.size()), threads, [&](int i) {
+        const auto k = static_cast<std::size_t>(i);
+        auto r = runExperiment(project, *children[k], base, cancel, sourceDirectory);
+        if (r)
+            results[k] = std::move(r.value());
+        else
+            failures[k] = r.errors();
+    }, cancel);
+    for (std::size_t i = 0; i < axes.size(); ++i)
+        for (const auto& d : failures[i])
+            errors.error(where, QStringLiteral("axis '%1': %2").arg(axes[i].axis, d.toString()));
+    if (!complete && !errors.hasErrors())
+        errors.error(where, QStringLiteral("cancelled"));
+    if (errors.hasErrors())
+        return Result<ExperimentResult>(errors);
+
+    ExperimentResult result;
+    result.experiment = experiment.name;
+    result.kind = experiment.kind;
+    struct Interval {
+        double low, high, scale;
+        QString unit;
+    };
+    std::vector<Interval> intervals;
+    std::vector<PointResult> kept; // statistics and notes of the children
+    QJsonArray described;
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+        const auto& axis = axes[i];
+        const QJsonObject metric = results[i]->metrics.value(axis.metric).toObject();
+        const QJsonValue value = metric.value(QStringLiteral("value"));
+        if (!value.isDouble() || !std::isfinite(value.toDouble())) {
+            QStringList names = results[i]->metrics.keys();
+            errors.error(where + QStringLiteral(": analysis.axes[%1].metric").arg(i),
+                value.isUndefined() ? QStringLiteral("experiment '%1' has no metric '%2' (has: %3)")
+                                          .arg(axis.experiment, axis.metric, names.join(QStringLiteral(", ")))
+                                    : QStringLiteral("metric '%1' of experiment '%2' has no finite value").arg(axis.metric, axis.experiment));
+            continue;
+        }
+        const double stroke = value.toDouble();
+        const QString siUnit = metric.value(QStringLiteral("unit")).toString();
+        Interval interval { axis.symmetric ? -std::abs(stroke) : std::min(0.0, stroke),
+            axis.symmetric ? std::abs(stroke) : std::max(0.0, stroke), 1.0, axis.unit.isEmpty() ? siUnit : axis.unit };
+        if (!axis.unit.isEmpty()) {
+            const auto display = units::parse(axis.unit);
+            const auto si = units::parse(siUnit);
+            if (si && display->dimension != si->dimension) {
+                errors.error(where + QStringLiteral(": analysis.axes[%1].unit").arg(i),
+                    QStringLiteral("'%1' is not a unit of metric '%2' (%3)").arg(axis.unit, axis.metric, siUnit));
+                continue;
+            }
+            interval.scale = display->scale;
+        }
+        const double range = interval.high - interval.low;
+        result.metrics.insert(QStringLiteral("range_") + axis.axis,
+            QJsonObject { { QStringLiteral("value"), range }, { QStringLiteral("unit"), siUnit } });
+        described.append(QJsonObject { { QStringLiteral("axis"), axis.axis }, { QStringLiteral("experiment"), axis.experiment },
+            { QStringLiteral("metric"), axis.metric }, { QStringLiteral("stroke"), stroke }, { QStringLiteral("symmetric"), axis.symmetric },
+            { QStringLiteral("low"), interval.low }, { QStringLiteral("high"), interval.high }, { QStringLiteral("unit"), siUnit } });
+        intervals.push_back(interval);
+        kept.push_back({ {}, {}, {}, {}, results[i]->statistics, results[i]->notes });
+    }
+    if (errors.hasErrors())
+        return Result<ExperimentResult>(errors);
+
+    // Corners: bit j of the corner number (most significant first) picks low or high of axis j.
+    const std::size_t n = intervals.size();
+    const std::size_t corners = std::size_t(1) << n;
+    result.independentName = axes[0].axis;
+    result.independentUnit = intervals[0].unit;
+    for (std::size_t j = 1; j < n; ++j)
+        result.columns.push_back({ axes[j].axis, intervals[j].unit, 1.0, {} });
+    for (std::size_t c = 0; c < corners; ++c)
+        for (std::size_t j = 0; j < n; ++j) {
+            const bool high = (c >> (n - 1 - j)) & 1u;
+            const double v = (high ? intervals[j].high : intervals[j].low) / intervals[j].scale;
+            if (j == 0)
+                result.independent.push_back(v);
+            else
+                result.columns[j - 1].values.push_back(v);
+        }
+    result.details.insert(QStringLiteral("axes"), described);
+    result.statistics = sumStatistics(kept);
+    result.notes = notes;
+    result.notes.append(collectNotes(kept));
+    return result;
+}
+
+} // namespace paynter::analysis
