@@ -1,5 +1,6 @@
 #include "core/experiment/transient.h"
 
+#include "core/analysis/fit.h"
 #include "core/analysis/linear_analysis.h"
 #include "core/analysis/metrics.h"
 #include "core/analysis/monte_carlo.h"
@@ -112,6 +113,8 @@ Result<ExperimentResult> runExperiment(const Project& project, const Experiment&
         return analysis::runWorkspace(project, experiment, overrides, cancel, sourceDirectory);
     if (experiment.kind == QLatin1String("sensitivity"))
         return analysis::runSensitivity(project, experiment, overrides, cancel, sourceDirectory);
+    if (experiment.kind == QLatin1String("fit"))
+        return analysis::runFit(project, experiment, overrides, cancel, sourceDirectory);
     return Result<ExperimentResult>::failure(QStringLiteral("experiment '%1'").arg(experiment.name),
         QStringLiteral("unknown experiment kind '%1' (this version runs: transient)").arg(experiment.kind));
 }

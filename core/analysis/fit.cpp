@@ -1,0 +1,450 @@
+#include "core/analysis/fit.h"
+
+#include "core/analysis/parallel_for.h"
+#include "core/io/json_reader.h"
+#include "core/io/measured_data.h"
+#include "core/units/unit.h"
+
+#include <Eigen/Dense>
+
+#include <QDir>
+#include <QJsonArray>
+
+#include <algorithm>
+#include <cmath>
+
+namespace paynter::analysis {
+
+namespace {
+
+    const QString kRoot = QStringLiteral("analysis");
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+    std::optional<FitParameter> readParameter(io::JsonReader& reader, const QJsonValue& value, const QString& path)
+    {
+        const auto object = reader.asObject(value, path);
+        if (!object)
+            return std::nullopt;
+        reader.checkKeys(*object, path, { "name", "initial", "min", "max" });
+        FitParameter p;
+        bool ok = reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, p.name);
+        double initial = 0.0;
+        if (object->contains(QStringLiteral("initial"))) {
+            ok = reader.readNumber(*object, path, QStringLiteral("initial"), io::Presence::Optional, initial) && ok;
+            p.initial = initial;
+        }
+        ok = reader.readNumber(*object, path, QStringLiteral("min"), io::Presence::Optional, p.min) && ok;
+        ok = reader.readNumber(*object, path, QStringLiteral("max"), io::Presence::Optional, p.max) && ok;
+        if (ok && !(p.min < p.max)) {
+            reader.error(path, QStringLiteral("expected min < max, found %1 and %2").arg(p.min).arg(p.max));
+            ok = false;
+        }
+        if (ok && p.initial && !(*p.initial >= p.min && *p.initial <= p.max)) {
+            reader.error(io::memberPath(path, QStringLiteral("initial")),
+                QStringLiteral("%1 is outside [%2, %3]").arg(*p.initial).arg(p.min).arg(p.max));
+            ok = false;
+        }
+        return ok ? std::optional(p) : std::nullopt;
+    }
+
+    // The child run at many parameter sets, compared with the data.
+    struct Model {
+        const Project* project = nullptr;
+        const Experiment* child = nullptr;
+        QMap<QString, QString> base;
+        QStringList names;
+        QString output;
+        std::vector<double> t, y;
+        double dataScale = 0.0; // SI per data unit; 0 = the output's display unit
+        int threads = 1;
+        const std::atomic<bool>* cancel = nullptr;
+        QString sourceDirectory;
+        QString where;
+        std::vector<PointResult> runs; // statistics and notes of every run, in order
+
+        struct Evaluation {
+            Eigen::VectorXd fitted; // model at the data times, in the data unit
+            Diagnostics errors;
+            PointResult kept; // statistics and notes of the run
+        };
+
+        Evaluation evaluateOne(const Eigen::VectorXd& theta) const
+        {
+            Evaluation e;
+            QMap<QString, QString> o = base;
+            for (qsizetype j = 0; j < names.size(); ++j)
+                o.insert(names[j], exactText(theta[j]));
+            auto r = runExperiment(*project, *child, o, cancel, sourceDirectory);
+            if (!r) {
+                e.errors = r.errors();
+                return e;
+            }
+            const OutputColumn* column = nullptr;
+            for (const auto& c : r->columns)
+                if (c.name == output)
+                    column = &c;
+            if (!column) {
+                e.errors.error(QStringLiteral("experiment '%1'").arg(child->name), QStringLiteral("records no output '%1'").arg(output));
+                return e;
+            }
+            const auto& times = r->independent;
+            if (times.empty() || t.front() < times.front() || t.back() > times.back()) {
+                e.errors.error(QStringLiteral("experiment '%1'").arg(child->name),
+                    QStringLiteral("runs from %1 s to %2 s; the measured data span %3 s to %4 s")
+                        .arg(times.empty() ? kNaN : times.front()).arg(times.empty() ? kNaN : times.back()).arg(t.front()).arg(t.back()));
+                return e;
+            }
+            const double factor = dataScale > 0.0 ? column->scale / dataScale : 1.0;
+            e.fitted.resize(static_cast<Eigen::Index>(t.size()));
+            for (std::size_t i = 0; i < t.size(); ++i) {
+                auto upper = std::upper_bound(times.begin(), times.end(), t[i]);
+                std::size_t k = static_cast<std::size_t>(upper - times.begin());
+                k = std::clamp<std::size_t>(k, 1, times.size() - 1);
+                const double t0 = times[k - 1], t1 = times[k];
+                const double w = t1 > t0 ? (t[i] - t0) / (t1 - t0) : 0.0;
+                const double v = column->values[k - 1] + w * (column->values[k] - column->values[k - 1]);
+                e.fitted[static_cast<Eigen::Index>(i)] = v * factor;
+            }
+            e.kept.statistics = r->statistics;
+            e.kept.notes = r->notes;
+            return e;
+        }
+
+        std::vector<Evaluation> evaluate(const std::vector<Eigen::VectorXd>& thetas)
+        {
+            std::vector<Evaluation> out(thetas.size());
+            parallelFor(static_cast<int>(thetas.size()), threads,
+                [&](int i) { out[static_cast<std::size_t>(i)] = evaluateOne(thetas[static_cast<std::size_t>(i)]); }, cancel);
+            for (const auto& e : out) // in order, so the notes do not depend on the threads
+                runs.push_back(e.kept);
+            return out;
+        }
+
+        Eigen::VectorXd residual(const Eigen::VectorXd& fitted) const
+        {
+            return fitted - Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
+        }
+    };
+
+    QString describe(const QStringList& names, const Eigen::VectorXd& theta)
+    {
+        QStringList parts;
+        for (qsizetype j = 0; j < names.size(); ++j)
+            parts << QStringLiteral("%1 = %2").arg(names[j]).arg(theta[j], 0, 'g', 10);
+        return parts.join(QStringLiteral(", "));
+    }
+
+} // namespace
+
+Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& notes)
+{
+    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    Diagnostics errors, warnings;
+    io::JsonReader reader(errors, &warnings);
+    const QJsonObject& analysis = experiment.analysis;
+    reader.checkKeys(analysis, kRoot,
+        { "experiment", "output", "data", "unit", "parameters", "maxIterations", "tolerance", "step", "threads" });
+    FitSettings s;
+    reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, s.experiment);
+    reader.readString(analysis, kRoot, QStringLiteral("output"), io::Presence::Required, s.output);
+    reader.readString(analysis, kRoot, QStringLiteral("data"), io::Presence::Required, s.data);
+    if (reader.readString(analysis, kRoot, QStringLiteral("unit"), io::Presence::Optional, s.unit) && !s.unit.isEmpty())
+        if (auto unit = units::parse(s.unit); !unit)
+            reader.error(io::memberPath(kRoot, QStringLiteral("unit")), unit.errorText());
+    qint64 iterations = s.maxIterations, threads = 0;
+    if (reader.readInteger(analysis, kRoot, QStringLiteral("maxIterations"), io::Presence::Optional, 1, 100000, iterations))
+        s.maxIterations = static_cast<int>(iterations);
+    reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+    if (reader.readNumber(analysis, kRoot, QStringLiteral("tolerance"), io::Presence::Optional, s.tolerance) && !(s.tolerance > 0.0 && s.tolerance < 1.0))
+        reader.error(io::memberPath(kRoot, QStringLiteral("tolerance")), QStringLiteral("expected a number between 0 and 1"));
+    if (reader.readNumber(analysis, kRoot, QStringLiteral("step"), io::Presence::Optional, s.step) && !(s.step > 0.0 && s.step <= 0.1))
+        reader.error(io::memberPath(kRoot, QStringLiteral("step")), QStringLiteral("expected a relative step above 0 and at most 0.1"));
+    const QString parametersPath = io::memberPath(kRoot, QStringLiteral("parameters"));
+    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("parameters"), io::Presence::Required,
+            QStringLiteral("a list of parameters to estimate"))) {
+        if (const auto array = reader.asArray(*value, parametersPath)) {
+            if (array->isEmpty())
+                reader.error(parametersPath, QStringLiteral("expected at least one parameter"));
+            for (qsizetype i = 0; i < array->size(); ++i)
+                if (auto p = readParameter(reader, array->at(i), io::itemPath(parametersPath, i))) {
+                    for (const auto& earlier : s.parameters)
+                        if (earlier.name == p->name)
+                            reader.error(io::itemPath(parametersPath, i), QStringLiteral("parameter '%1' is listed twice").arg(p->name));
+                    s.parameters.push_back(std::move(*p));
+                }
+        }
+    }
+    notes.append(located(where, warnings));
+    if (errors.hasErrors())
+        return Result<FitSettings>(located(where, errors));
+    return s;
+}
+
+Result<ExperimentResult> runFit(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
+{
+    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    Diagnostics notes;
+    auto settings = readFitSettings(experiment, notes);
+    if (!settings)
+        return Result<ExperimentResult>(settings.errors());
+    auto child = findChild(project, experiment, settings->experiment, where + QStringLiteral(": analysis.experiment"));
+    if (!child)
+        return Result<ExperimentResult>(child.errors());
+
+    Model model;
+    model.project = &project;
+    model.child = child.value();
+    model.base = parentOverrides(experiment, overrides);
+    model.output = settings->output;
+    model.cancel = cancel;
+    model.sourceDirectory = sourceDirectory;
+    model.where = where;
+    QString threadNote;
+    model.threads = workerCount(experiment.analysis, &threadNote);
+    if (!threadNote.isEmpty())
+        notes.warning(where, threadNote);
+
+    const OutputSpec* output = project.output(settings->output);
+    if (!output)
+        return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.output"), QStringLiteral("no output '%1'").arg(settings->output));
+    QString dataUnit = output->unit;
+    if (!settings->unit.isEmpty()) {
+        const auto data = units::parse(settings->unit);
+        const auto shown = units::parse(output->unit);
+        if (!output->unit.isEmpty() && shown && data->dimension != shown->dimension)
+            return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.unit"),
+                QStringLiteral("'%1' is not a unit of output '%2' (shown in %3)").arg(settings->unit, output->name, output->unit));
+        model.dataScale = data->scale;
+        dataUnit = settings->unit;
+    }
+
+    const QString path = QDir(sourceDirectory.isEmpty() ? QDir::currentPath() : sourceDirectory).filePath(settings->data);
+    auto data = io::loadMeasuredData(path);
+    if (!data)
+        return Result<ExperimentResult>(located(where + QStringLiteral(": analysis.data"), data.errors()));
+    model.t = data->time;
+    model.y = data->value;
+
+    auto compiled = CompiledModel::build(project, parentOverrides(*model.child, model.base));
+    if (!compiled)
+        return Result<ExperimentResult>(located(where, compiled.errors()));
+    const auto& table = compiled->system.parameters;
+    const auto n = static_cast<Eigen::Index>(settings->parameters.size());
+    const auto m = static_cast<Eigen::Index>(model.t.size());
+    Eigen::VectorXd theta(n), low(n), high(n), scale(n);
+    std::vector<TableEntry> entries;
+    Diagnostics errors;
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const auto& p = settings->parameters[static_cast<std::size_t>(j)];
+        auto entry = lookupParameter(table, p.name, where + QStringLiteral(": analysis.parameters[%1].name").arg(j));
+        if (!entry) {
+            errors.append(entry.errors());
+            continue;
+        }
+        model.names << p.name;
+        theta[j] = p.initial.value_or(entry->nominal);
+        low[j] = p.min;
+        high[j] = p.max;
+        if (!(theta[j] >= low[j] && theta[j] <= high[j]))
+            errors.error(where + QStringLiteral(": analysis.parameters[%1]").arg(j),
+                QStringLiteral("the initial value %1 (the table's) is outside [%2, %3]; give \"initial\"").arg(theta[j]).arg(low[j]).arg(high[j]));
+        // Scale each parameter by its initial magnitude so that the damping acts alike on all.
+        scale[j] = theta[j] != 0.0 ? std::abs(theta[j])
+            : (std::isfinite(high[j] - low[j]) ? high[j] - low[j] : 1.0);
+        entries.push_back(entry.value());
+    }
+    if (errors.hasErrors())
+        return Result<ExperimentResult>(errors);
+    if (m <= n)
+        return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.data"),
+            QStringLiteral("%1 points cannot determine %2 parameters").arg(m).arg(n));
+
+    // Residuals and Jacobian at theta: run 0 at theta, then two runs per parameter.
+    auto linearise = [&](const Eigen::VectorXd& at, Eigen::VectorXd& r, Eigen::MatrixXd& J, Diagnostics& failure) {
+        std::vector<Eigen::VectorXd> thetas { at };
+        std::vector<double> a(static_cast<std::size_t>(n)), b(static_cast<std::size_t>(n));
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const double h = settings->step * std::max(std::abs(at[j]), scale[j]);
+            a[static_cast<std::size_t>(j)] = std::max(at[j] - h, low[j]);
+            b[static_cast<std::size_t>(j)] = std::min(at[j] + h, high[j]);
+            Eigen::VectorXd down = at, up = at;
+            down[j] = a[static_cast<std::size_t>(j)];
+            up[j] = b[static_cast<std::size_t>(j)];
+            thetas.push_back(down);
+            thetas.push_back(up);
+        }
+        auto results = model.evaluate(thetas);
+        for (std::size_t k = 0; k < results.size(); ++k)
+            for (const auto& d : results[k].errors)
+                failure.error(where, QStringLiteral("at %1: %2").arg(describe(model.names, thetas[k]), d.toString()));
+        if (failure.hasErrors())
+            return;
+        r = model.residual(results[0].fitted);
+        J.resize(m, n);
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const auto k = static_cast<std::size_t>(1 + 2 * j);
+            J.col(j) = (results[k + 1].fitted - results[k].fitted) / (b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
+        }
+    };
+
+    Eigen::VectorXd r;
+    Eigen::MatrixXd J;
+    Diagnostics failure;
+    linearise(theta, r, J, failure);
+    if (failure.hasErrors())
+        return Result<ExperimentResult>(failure);
+    const Eigen::VectorXd initialFitted = r + Eigen::Map<const Eigen::VectorXd>(model.y.data(), m);
+    const Eigen::VectorXd initialTheta = theta;
+    double cost = r.squaredNorm();
+    double lambda = -1.0, nu = 2.0;
+    int iterations = 0, rejected = 0;
+    QString reason = QStringLiteral("reached maxIterations");
+    bool converged = false;
+    while (iterations < settings->maxIterations) {
+        if (cancel && cancel->load())
+            return Result<ExperimentResult>::failure(where, QStringLiteral("cancelled"));
+        ++iterations;
+        const Eigen::MatrixXd Js = J * scale.asDiagonal();
+        const Eigen::MatrixXd A = Js.transpose() * Js;
+        const Eigen::VectorXd g = Js.transpose() * r;
+        if (g.lpNorm<Eigen::Infinity>() <= 1e-14 * std::max(cost, 1e-300)) {
+            converged = true;
+            reason = QStringLiteral("gradient vanished");
+            break;
+        }
+        const double largest = std::max(A.diagonal().maxCoeff(), 1e-300);
+        if (lambda < 0.0)
+            lambda = 1e-3;
+        Eigen::VectorXd diag = A.diagonal().cwiseMax(1e-12 * largest);
+        bool accepted = false;
+        while (!accepted) {
+            const Eigen::MatrixXd damped = A + lambda * Eigen::MatrixXd(diag.asDiagonal());
+            const Eigen::VectorXd dx = damped.ldlt().solve(-g);
+            Eigen::VectorXd trial = theta + scale.cwiseProduct(dx);
+            trial = trial.cwiseMax(low).cwiseMin(high);
+            const Eigen::VectorXd step = (trial - theta).cwiseQuotient(scale);
+            if (step.norm() <= settings->tolerance * (theta.cwiseQuotient(scale).norm() + settings->tolerance)) {
+                converged = true;
+                reason = QStringLiteral("step below tolerance");
+                break;
+            }
+            auto evaluated = model.evaluate({ trial });
+            double trialCost = std::numeric_limits<double>::infinity();
+            if (evaluated[0].errors.hasErrors()) {
+                notes.warning(where, QStringLiteral("a trial step failed (%1) and was rejected: %2")
+                                         .arg(describe(model.names, trial), evaluated[0].errors.items().front().message));
+            } else {
+                trialCost = model.residual(evaluated[0].fitted).squaredNorm();
+            }
+            const double predicted = -(2.0 * g.dot(step) + step.dot(A * step));
+            if (trialCost < cost) {
+                const double rho = predicted > 0.0 ? (cost - trialCost) / predicted : 1.0;
+                lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+                nu = 2.0;
+                const double decrease = cost - trialCost;
+                theta = trial;
+                Diagnostics f;
+                linearise(theta, r, J, f);
+                if (f.hasErrors())
+                    return Result<ExperimentResult>(f);
+                cost = r.squaredNorm();
+                accepted = true;
+                if (decrease <= settings->tolerance * cost) {
+                    converged = true;
+                    reason = QStringLiteral("sum of squares settled");
+                }
+            } else {
+                ++rejected;
+                lambda *= nu;
+                nu *= 2.0;
+                if (lambda > 1e16) {
+                    converged = true;
+                    reason = QStringLiteral("no step reduces the sum of squares further");
+                    break;
+                }
+            }
+        }
+        if (converged)
+            break;
+    }
+    if (!converged)
+        notes.warning(where, QStringLiteral("did not converge in %1 iterations; the estimates are the best found").arg(settings->maxIterations));
+
+    // Standard errors from s^2 (J^T J)^-1, computed in scaled parameters for conditioning.
+    const double dof = static_cast<double>(m - n);
+    const double s2 = cost / dof;
+    const Eigen::MatrixXd Js = J * scale.asDiagonal();
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Js);
+    qr.setThreshold(1e-10);
+    Eigen::MatrixXd covariance = Eigen::MatrixXd::Constant(n, n, kNaN);
+    if (qr.rank() == n) {
+        const Eigen::MatrixXd inverse = (Js.transpose() * Js).inverse();
+        covariance = s2 * scale.asDiagonal() * inverse * scale.asDiagonal();
+    } else {
+        notes.warning(where, QStringLiteral("the data do not determine all parameters (the Jacobian has rank %1 of %2); no standard errors")
+                                 .arg(qr.rank()).arg(n));
+    }
+
+    ExperimentResult result;
+    result.experiment = experiment.name;
+    result.kind = experiment.kind;
+    result.independent = model.t;
+    const Eigen::VectorXd fitted = r + Eigen::Map<const Eigen::VectorXd>(model.y.data(), m);
+    OutputColumn measured { QStringLiteral("measured"), dataUnit, 1.0, model.y };
+    OutputColumn curve { output->name + QStringLiteral(" fitted"), dataUnit, 1.0, {} };
+    OutputColumn residual { QStringLiteral("residual"), dataUnit, 1.0, {} };
+    OutputColumn initial { output->name + QStringLiteral(" initial"), dataUnit, 1.0, {} };
+    for (Eigen::Index i = 0; i < m; ++i) {
+        curve.values.push_back(fitted[i]);
+        residual.values.push_back(r[i]);
+        initial.values.push_back(initialFitted[i]);
+    }
+    result.columns = { measured, curve, residual, initial };
+
+    const double rms = std::sqrt(cost / static_cast<double>(m));
+    double dataToSi = 1.0;
+    QString siUnit;
+    if (const auto u = units::parse(dataUnit)) {
+        dataToSi = u->scale;
+        siUnit = dataUnit.isEmpty() ? QString() : units::format(u->dimension);
+    }
+    result.metrics.insert(QStringLiteral("residual_rms"), QJsonObject { { QStringLiteral("value"), rms * dataToSi }, { QStringLiteral("unit"), siUnit } });
+    result.metrics.insert(QStringLiteral("iterations"), QJsonObject { { QStringLiteral("value"), iterations }, { QStringLiteral("unit"), QStringLiteral("1") } });
+    QJsonArray estimates;
+    QJsonArray correlation;
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const auto& p = entries[static_cast<std::size_t>(j)];
+        const int index = table.indexOf(model.names[j]);
+        const double toSi = table.scale(index);
+        QString unitSi;
+        if (const auto u = units::parse(p.unit); u && !p.unit.isEmpty())
+            unitSi = units::format(u->dimension);
+        const double se = std::sqrt(covariance(j, j));
+        const bool atBound = theta[j] == low[j] || theta[j] == high[j];
+        if (atBound)
+            notes.warning(where, QStringLiteral("the estimate of '%1' is at its bound %2; its standard error treats it as free").arg(model.names[j]).arg(theta[j]));
+        result.metrics.insert(model.names[j], QJsonObject { { QStringLiteral("value"), theta[j] * toSi }, { QStringLiteral("unit"), unitSi } });
+        result.metrics.insert(model.names[j] + QStringLiteral(".stderr"),
+            QJsonObject { { QStringLiteral("value"), jsonNumber(se * toSi) }, { QStringLiteral("unit"), unitSi } });
+        estimates.append(QJsonObject { { QStringLiteral("name"), model.names[j] }, { QStringLiteral("unit"), p.unit },
+            { QStringLiteral("initial"), initialTheta[j] }, { QStringLiteral("estimate"), theta[j] }, { QStringLiteral("stderr"), jsonNumber(se) },
+            { QStringLiteral("min"), jsonNumber(low[j]) }, { QStringLiteral("max"), jsonNumber(high[j]) }, { QStringLiteral("atBound"), atBound } });
+        QJsonArray row;
+        for (Eigen::Index k = 0; k < n; ++k)
+            row.append(jsonNumber(covariance(j, k) / std::sqrt(covariance(j, j) * covariance(k, k))));
+        correlation.append(row);
+    }
+    result.details = QJsonObject { { QStringLiteral("child"), model.child->name }, { QStringLiteral("data"), path },
+        { QStringLiteral("points"), static_cast<qint64>(m) }, { QStringLiteral("estimates"), estimates },
+        { QStringLiteral("correlation"), correlation }, { QStringLiteral("residualRms"), rms }, { QStringLiteral("unit"), dataUnit },
+        { QStringLiteral("iterations"), iterations }, { QStringLiteral("rejectedSteps"), rejected },
+        { QStringLiteral("converged"), converged }, { QStringLiteral("reason"), reason },
+        { QStringLiteral("method"), QStringLiteral("bounded Levenberg-Marquardt, central finite-difference Jacobian") } };
+    result.statistics = sumStatistics(model.runs);
+    result.notes = notes;
+    result.notes.append(collectNotes(model.runs));
+    return result;
+}
+
+} // namespace paynter::analysis
