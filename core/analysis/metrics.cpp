@@ -90,6 +90,7 @@ namespace {
         double band = 0.02;
         std::optional<double> stiffness;
         std::optional<double> mass;
+        std::optional<double> measuredOvershoot; // fraction; replaces the simulated overshoot
         QString bUnit; // SI unit of b = 2 xi sqrt(k m), when the parameters' units tell
     };
 
@@ -97,7 +98,8 @@ namespace {
     {
         static const QStringList none;
         static const QStringList settling { QStringLiteral("band") };
-        static const QStringList damping { QStringLiteral("stiffness"), QStringLiteral("mass") };
+        static const QStringList damping { QStringLiteral("stiffness"), QStringLiteral("mass"),
+            QStringLiteral("measured_overshoot") };
         if (kind == QLatin1String("settling_time"))
             return settling;
         if (kind == QLatin1String("damping_from_overshoot"))
@@ -182,6 +184,18 @@ namespace {
                 else
                     prepared.mass = mv.value();
                 prepared.bUnit = dampingUnit(table, k, m);
+            }
+            // Identification from a measurement (the paper's Mp = 78.39 %): an expression
+            // over the table whose SI value is the overshoot as a fraction.
+            if (spec.options.contains(QStringLiteral("measured_overshoot"))) {
+                const QString text = spec.options.value(QStringLiteral("measured_overshoot"));
+                auto mp = evaluateOverTable(table, text, where + QStringLiteral(": option 'measured_overshoot'"));
+                if (!mp)
+                    errors.append(mp.errors());
+                else if (!(mp.value() > 0.0 && mp.value() <= 1.0))
+                    errors.error(where, QStringLiteral("measured_overshoot '%1' = %2 must be a fraction in (0, 1]").arg(text).arg(mp.value()));
+                else
+                    prepared.measuredOvershoot = mp.value();
             }
         }
         if (errors.hasErrors())
@@ -355,7 +369,8 @@ Diagnostics computeTransientMetrics(
             value = peakTime(trace);
             valueUnit = QStringLiteral("s");
         } else if (kind == QLatin1String("damping_from_overshoot")) {
-            auto overshoot = overshootPercent(trace);
+            auto overshoot = prepared->measuredOvershoot ? Result<double>(100.0 * *prepared->measuredOvershoot)
+                                                         : overshootPercent(trace);
             value = overshoot ? dampingFromOvershoot(overshoot.value()) : overshoot;
             valueUnit = QStringLiteral("1");
         }

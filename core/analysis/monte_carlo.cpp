@@ -199,8 +199,8 @@ Result<MonteCarloSettings> readMonteCarloSettings(const Experiment& experiment, 
     return readSettings(experiment, notes, nullptr);
 }
 
-Result<PointPlan> planMonteCarlo(
-    const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides)
+Result<PointPlan> planMonteCarlo(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const QString& sourceDirectory)
 {
     PointPlan plan;
     plan.where = QStringLiteral("experiment '%1'").arg(experiment.name);
@@ -214,7 +214,7 @@ Result<PointPlan> planMonteCarlo(
         return Result<PointPlan>(child.errors());
     plan.child = child.value();
     plan.base = parentOverrides(experiment, overrides);
-    auto model = CompiledModel::build(project, parentOverrides(*plan.child, plan.base));
+    auto model = CompiledModel::build(project, parentOverrides(*plan.child, plan.base), plan.child->model, sourceDirectory);
     if (!model)
         return Result<PointPlan>(located(plan.where, model.errors()));
     const auto& table = model->system.parameters;
@@ -338,7 +338,7 @@ ExperimentResult aggregateMonteCarlo(const PointPlan& plan, const Experiment& ex
 Result<ExperimentResult> runMonteCarlo(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
 {
-    auto plan = planMonteCarlo(project, experiment, overrides);
+    auto plan = planMonteCarlo(project, experiment, overrides, sourceDirectory);
     if (!plan)
         return Result<ExperimentResult>(plan.errors());
     const std::vector<int> all = plan->allIndices();

@@ -53,8 +53,8 @@ double percentile(const std::vector<double>& sorted, double p);
 
 Result<MonteCarloSettings> readMonteCarloSettings(const Experiment& experiment, Diagnostics& notes);
 
-Result<PointPlan> planMonteCarlo(
-    const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides);
+Result<PointPlan> planMonteCarlo(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const QString& sourceDirectory = {});
 
 // CSV: one row per sample (its number from 1, the sampled values, every child metric).
 // Metrics NAME.mean, .std (n - 1 in the denominator), .min, .max, .p5, .p50, .p95 over the

@@ -117,8 +117,8 @@ Result<SweepSettings> readSweepSettings(const Experiment& experiment, Diagnostic
     return settings;
 }
 
-Result<PointPlan> planParameterSweep(
-    const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides)
+Result<PointPlan> planParameterSweep(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const QString& sourceDirectory)
 {
     PointPlan plan;
     plan.where = QStringLiteral("experiment '%1'").arg(experiment.name);
@@ -130,7 +130,7 @@ Result<PointPlan> planParameterSweep(
         return Result<PointPlan>(child.errors());
     plan.child = child.value();
     plan.base = parentOverrides(experiment, overrides);
-    auto model = CompiledModel::build(project, parentOverrides(*plan.child, plan.base));
+    auto model = CompiledModel::build(project, parentOverrides(*plan.child, plan.base), plan.child->model, sourceDirectory);
     if (!model)
         return Result<PointPlan>(located(plan.where, model.errors()));
     Diagnostics errors;
@@ -194,7 +194,7 @@ ExperimentResult aggregateParameterSweep(const PointPlan& plan, const Experiment
 Result<ExperimentResult> runParameterSweep(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
 {
-    auto plan = planParameterSweep(project, experiment, overrides);
+    auto plan = planParameterSweep(project, experiment, overrides, sourceDirectory);
     if (!plan)
         return Result<ExperimentResult>(plan.errors());
     const std::vector<int> all = plan->allIndices();

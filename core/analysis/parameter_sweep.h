@@ -28,8 +28,9 @@ struct SweepSettings {
 Result<SweepSettings> readSweepSettings(const Experiment& experiment, Diagnostics& notes);
 
 // The points of the sweep, checked against the project (child exists, parameters exist).
-Result<PointPlan> planParameterSweep(
-    const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides);
+// Children compile their own `model`; library components are found from sourceDirectory.
+Result<PointPlan> planParameterSweep(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const QString& sourceDirectory = {});
 
 // The result from the points with the given indices (a whole run: all of them, in order).
 // CSV: one row per point, the first parameter as the first column, then the second

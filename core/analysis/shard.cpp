@@ -68,12 +68,13 @@ namespace {
         return QString::fromLatin1(hash.result().toHex());
     }
 
-    Result<PointPlan> plan(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides)
+    Result<PointPlan> plan(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides,
+        const QString& sourceDirectory = {})
     {
         if (experiment.kind == QLatin1String("parameter_sweep"))
-            return planParameterSweep(project, experiment, overrides);
+            return planParameterSweep(project, experiment, overrides, sourceDirectory);
         if (experiment.kind == QLatin1String("monte_carlo"))
-            return planMonteCarlo(project, experiment, overrides);
+            return planMonteCarlo(project, experiment, overrides, sourceDirectory);
         return Result<PointPlan>::failure(QStringLiteral("experiment '%1'").arg(experiment.name),
             QStringLiteral("a '%1' experiment cannot be split into shards (only parameter_sweep and monte_carlo)").arg(experiment.kind));
     }
@@ -208,7 +209,7 @@ Result<ShardOutput> runShard(const Project& project, const Experiment& experimen
     const QMap<QString, QString>& overrides, const ShardSpec& shard, const std::atomic<bool>* cancel,
     const QString& sourceDirectory)
 {
-    auto planned = plan(project, experiment, overrides);
+    auto planned = plan(project, experiment, overrides, sourceDirectory);
     if (!planned)
         return Result<ShardOutput>(planned.errors());
     const std::vector<int> indices = shardIndices(planned->size(), shard);

@@ -1,5 +1,6 @@
 #include "core/experiment/transient.h"
 
+#include "core/analysis/chirp_response.h"
 #include "core/analysis/fit.h"
 #include "core/analysis/linear_analysis.h"
 #include "core/analysis/metrics.h"
@@ -7,18 +8,19 @@
 #include "core/analysis/parameter_sweep.h"
 #include "core/analysis/sensitivity.h"
 #include "core/analysis/workspace.h"
+#include "core/io/library.h"
 #include "core/units/unit.h"
 
 namespace paynter {
 
 Result<ExperimentResult> runTransient(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel)
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     QMap<QString, QString> combined = experiment.parameters;
     for (auto it = overrides.begin(); it != overrides.end(); ++it)
         combined.insert(it.key(), it.value());
-    auto compiled = CompiledModel::build(project, combined);
+    auto compiled = CompiledModel::build(project, combined, experiment.model, sourceDirectory);
     if (!compiled)
         return Result<ExperimentResult>(compiled.errors());
     CompiledModel& model = compiled.value();
@@ -27,6 +29,8 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
     result.experiment = experiment.name;
     result.kind = experiment.kind;
     result.notes = model.notes;
+    for (const auto& problem : model.dimensions.problems) // deliberately inconsistent variants still run
+        result.notes.warning(problem.location, problem.message);
     solve::SimulationRequest request;
     request.start = experiment.start;
     request.stop = experiment.stop;
@@ -60,6 +64,8 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
         OutputColumn column;
         column.name = spec->name;
         column.unit = spec->unit;
+        if (const auto si = model.dimensions.quantity(spec->quantity))
+            column.siUnit = si->unit;
         if (!spec->unit.isEmpty()) {
             auto unit = units::parse(spec->unit);
             if (!unit) {
@@ -101,10 +107,27 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
 Result<ExperimentResult> runExperiment(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
 {
+    // Analyses made of child experiments (sweeps, Monte Carlo, workspace, sensitivity) leave
+    // flattening to each child, which may simulate another model of the project.
+    const bool composite = experiment.kind == QLatin1String("parameter_sweep")
+        || experiment.kind == QLatin1String("monte_carlo") || experiment.kind == QLatin1String("workspace")
+        || experiment.kind == QLatin1String("sensitivity");
+    if (!composite && (!experiment.model.isEmpty() || !isFlat(project.graph))) {
+        auto flat = io::flattenProject(project, experiment.model, sourceDirectory);
+        if (!flat)
+            return Result<ExperimentResult>(flat.errors());
+        for (auto& e : flat->project.experiments)
+            e.model.clear();
+        Experiment selected = experiment;
+        selected.model.clear();
+        return runExperiment(flat->project, selected, overrides, cancel, sourceDirectory);
+    }
     if (experiment.kind == QLatin1String("transient"))
-        return runTransient(project, experiment, overrides, cancel);
+        return runTransient(project, experiment, overrides, cancel, sourceDirectory);
     if (experiment.kind == QLatin1String("linear"))
         return analysis::runLinear(project, experiment, overrides, cancel);
+    if (experiment.kind == QLatin1String("sweep_response"))
+        return analysis::runSweepResponse(project, experiment, overrides, cancel);
     if (experiment.kind == QLatin1String("parameter_sweep"))
         return analysis::runParameterSweep(project, experiment, overrides, cancel, sourceDirectory);
     if (experiment.kind == QLatin1String("monte_carlo"))
