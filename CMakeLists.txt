@@ -26,11 +26,13 @@ if(PAYNTER_SANITIZE)
 endif()
 target_compile_definitions(paynter_common INTERFACE QT_NO_KEYWORDS)
 
-find_package(Qt6 REQUIRED COMPONENTS Core Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Widgets PrintSupport Svg Test)
+find_package(QCustomPlotQt6 REQUIRED) # the Qt 6 build; the plain QCustomPlot package is Qt 5's
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 include(CTest)

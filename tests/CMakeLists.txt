@@ -5,6 +5,9 @@ foreach(test_source ${PAYNTER_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source} ${CMAKE_CURRENT_SOURCE_DIR}/support/testsupport.h)
   target_link_libraries(${test_name} PRIVATE Paynter::Core Qt6::Test paynter_common)
+  if(test_source MATCHES "/tests/widgets/") # drawing tests (QTEST_MAIN, offscreen)
+    target_link_libraries(${test_name} PRIVATE Paynter::Widgets)
+  endif()
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${test_name} PRIVATE
     PAYNTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "plot_output.h"
 
 #include "core/equations/listing.h"
 #include "core/experiment/compiled_model.h"
@@ -204,7 +205,9 @@ int run(const QStringList& arguments)
     const QCommandLineOption shard(QStringLiteral("shard"),
         QStringLiteral("run only part K of N of a parameter_sweep or monte_carlo (with --experiment); join the parts with 'merge'"),
         QStringLiteral("K/N"));
-    parser.addOptions({ experiment, all, set, outDir, shard });
+    const QCommandLineOption plot(QStringLiteral("plot"), QStringLiteral("also draw each experiment's standard plot as DIR/NAME.FORMAT (png, svg or pdf)"),
+        QStringLiteral("FORMAT"));
+    parser.addOptions({ experiment, all, set, outDir, shard, plot });
     int code = Ok;
     const auto path = parseProjectArgument(parser, arguments,
         QStringLiteral("Runs experiments and writes DIR/NAME.csv and DIR/NAME.json for each."), code);
@@ -212,6 +215,10 @@ int run(const QStringList& arguments)
         return code;
     if (parser.isSet(experiment) && parser.isSet(all)) {
         err() << "paynter-cli: use either --experiment or --all\n";
+        return UsageError;
+    }
+    if (parser.isSet(plot) && !isPlotFormat(parser.value(plot))) {
+        err() << "paynter-cli: --plot must be png, svg or pdf, got '" << parser.value(plot) << "'\n";
         return UsageError;
     }
     QMap<QString, QString> overrides;
@@ -259,6 +266,14 @@ int run(const QStringList& arguments)
             printDiagnostics(*path, written.errors());
             status = ModelError;
             continue;
+        }
+        if (parser.isSet(plot)) {
+            if (auto plotted = writePlot(result.value(), parser.value(plot), parser.value(outDir))) {
+                written->append(plotted.value());
+            } else {
+                printDiagnostics(*path, plotted.errors());
+                status = ModelError;
+            }
         }
         out() << e->name << ": " << result->independent.size() << " points, " << result->statistics.steps << " steps ("
               << result->statistics.method << ") -> " << written->join(QStringLiteral(", ")) << "\n";

@@ -58,32 +58,6 @@ namespace {
         return array;
     }
 
-    Result<LinearInput> readInput(const QJsonValue& v, const QString& location)
-    {
-        LinearInput input;
-        if (v.isString()) {
-            input.name = v.toString();
-        } else if (v.isObject()) {
-            const QJsonObject o = v.toObject();
-            input.name = o.value(QStringLiteral("name")).toString();
-            input.unit = o.value(QStringLiteral("unit")).toString();
-            if (!o.value(QStringLiteral("name")).isString())
-                return Result<LinearInput>::failure(location + QStringLiteral(".name"), QStringLiteral("expected the input's name"));
-        } else {
-            return Result<LinearInput>::failure(location, QStringLiteral("expected a name or {\"name\": ..., \"unit\": ...}"));
-        }
-        if (!input.unit.isEmpty()) {
-            auto unit = units::parse(input.unit);
-            if (!unit)
-                return Result<LinearInput>::failure(location + QStringLiteral(".unit"), unit.errorText());
-            input.scale = unit->scale;
-            input.dimension = unit->dimension;
-            input.dimensionKnown = true;
-            input.siUnit = units::format(unit->dimension);
-        }
-        return input;
-    }
-
     // The default grid spans a decade below the slowest and above the fastest mode.
     std::pair<double, double> defaultBand(const std::vector<Mode>& modes)
     {
@@ -169,6 +143,32 @@ namespace {
 
 } // namespace
 
+Result<LinearInput> readInputSpec(const QJsonValue& v, const QString& location)
+{
+    LinearInput input;
+    if (v.isString()) {
+        input.name = v.toString();
+    } else if (v.isObject()) {
+        const QJsonObject o = v.toObject();
+        input.name = o.value(QStringLiteral("name")).toString();
+        input.unit = o.value(QStringLiteral("unit")).toString();
+        if (!o.value(QStringLiteral("name")).isString())
+            return Result<LinearInput>::failure(location + QStringLiteral(".name"), QStringLiteral("expected the input's name"));
+    } else {
+        return Result<LinearInput>::failure(location, QStringLiteral("expected a name or {\"name\": ..., \"unit\": ...}"));
+    }
+    if (!input.unit.isEmpty()) {
+        auto unit = units::parse(input.unit);
+        if (!unit)
+            return Result<LinearInput>::failure(location + QStringLiteral(".unit"), unit.errorText());
+        input.scale = unit->scale;
+        input.dimension = unit->dimension;
+        input.dimensionKnown = true;
+        input.siUnit = units::format(unit->dimension);
+    }
+    return input;
+}
+
 QStringList linearMetricKinds()
 {
     return { QStringLiteral("natural_frequency"), QStringLiteral("damping_ratio"), QStringLiteral("frf_peak_frequency"),
@@ -182,7 +182,7 @@ Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnost
     Diagnostics errors;
     const QJsonValue inputs = reader.value(QStringLiteral("inputs"));
     if (inputs.isString() || inputs.isObject()) {
-        auto input = readInput(inputs, reader.location(QStringLiteral("inputs")));
+        auto input = readInputSpec(inputs, reader.location(QStringLiteral("inputs")));
         if (input)
             settings.inputs.push_back(input.value());
         else
@@ -190,7 +190,7 @@ Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnost
     } else if (inputs.isArray()) {
         const QJsonArray array = inputs.toArray();
         for (int i = 0; i < array.size(); ++i) {
-            auto input = readInput(array[i], reader.location(QStringLiteral("inputs[%1]").arg(i)));
+            auto input = readInputSpec(array[i], reader.location(QStringLiteral("inputs[%1]").arg(i)));
             if (input)
                 settings.inputs.push_back(input.value());
             else

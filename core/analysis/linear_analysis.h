@@ -32,6 +32,9 @@ struct LinearSettings {
     FrequencyGridSettings grid;
 };
 
+// An input given as "name" or {"name": ..., "unit": ...}.
+Result<LinearInput> readInputSpec(const QJsonValue& value, const QString& location);
+
 // Reads and checks the settings; warnings (unknown keys) go to `notes`.
 Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnostics& notes);
 

@@ -1,0 +1,341 @@
+#include "core/analysis/chirp_response.h"
+
+#include "core/analysis/frf_estimate.h"
+#include "core/analysis/resolved_outputs.h"
+#include "core/solve/simulation.h"
+#include "core/units/unit.h"
+
+#include <QJsonArray>
+
+#include <cmath>
+
+namespace paynter::analysis {
+
+namespace {
+
+    const QStringList kKnownKeys { QStringLiteral("input"), QStringLiteral("outputs"), QStringLiteral("amplitude"),
+        QStringLiteral("f_start"), QStringLiteral("f_stop"), QStringLiteral("duration"), QStringLiteral("mode"),
+        QStringLiteral("gate"), QStringLiteral("fmin"), QStringLiteral("fmax"), QStringLiteral("points"), QStringLiteral("log") };
+
+    bool isSource(ElementKind k)
+    {
+        using K = ElementKind;
+        return k == K::Constant || k == K::Step || k == K::Ramp || k == K::Sine || k == K::CycloidalStep || k == K::Chirp
+            || k == K::Table;
+    }
+
+    QString unusedName(const Graph& graph, const QString& base)
+    {
+        QString name = base;
+        for (int i = 2; graph.elementByName(name); ++i)
+            name = base + QString::number(i);
+        return name;
+    }
+
+    Result<double> tableValue(const CompiledModel& model, const QString& name, const QString& location)
+    {
+        const int index = model.system.parameters.indexOf(name);
+        if (index < 0)
+            return Result<double>::failure(location, QStringLiteral("no parameter '%1'").arg(name));
+        return model.system.parameters.value(index);
+    }
+
+    struct Estimated {
+        FrequencyResponse response;
+        Peak peak;
+    };
+
+} // namespace
+
+QStringList sweepResponseMetricKinds() { return { QStringLiteral("frf_peak_frequency"), QStringLiteral("frf_peak_magnitude") }; }
+
+Result<SweepResponseSettings> readSweepResponseSettings(const Experiment& experiment, Diagnostics& notes)
+{
+    SettingsReader reader(experiment);
+    SweepResponseSettings settings;
+    Diagnostics errors;
+    if (!reader.has(QStringLiteral("input"))) {
+        errors.error(reader.location(QStringLiteral("input")),
+            QStringLiteral("missing; name the signal source block the chirp drives (e.g. \"force\")"));
+    } else {
+        auto input = readInputSpec(reader.value(QStringLiteral("input")), reader.location(QStringLiteral("input")));
+        if (input)
+            settings.input = input.value();
+        else
+            errors.append(input.errors());
+    }
+    settings.outputs = reader.stringList(QStringLiteral("outputs"));
+    settings.amplitude = reader.expression(QStringLiteral("amplitude"));
+    settings.fStart = reader.expression(QStringLiteral("f_start"));
+    settings.fStop = reader.expression(QStringLiteral("f_stop"));
+    settings.duration = reader.expression(QStringLiteral("duration"));
+    if (reader.has(QStringLiteral("mode")))
+        settings.mode = reader.choice(QStringLiteral("mode"), QStringLiteral("linear"), { QStringLiteral("linear"), QStringLiteral("log") });
+    settings.gate = reader.boolean(QStringLiteral("gate"), true);
+    settings.grid = readFrequencyGrid(reader);
+    reader.warnUnknownKeys(kKnownKeys, notes);
+    errors.append(reader.errors());
+    if (errors.hasErrors())
+        return Result<SweepResponseSettings>(errors);
+    return settings;
+}
+
+double gateTime(double fStart, double fStop, double duration, bool logMode)
+{
+    // Phase in cycles at the end of the sweep, as the chirp block computes it.
+    const double ratio = fStop / fStart;
+    const double cycles = logMode && ratio != 1.0 ? fStart * duration * (ratio - 1.0) / std::log(ratio)
+                                                  : fStart * duration + (fStop - fStart) * duration / 2.0;
+    const double remaining = std::ceil(cycles - 1e-9) - cycles;
+    return duration + std::max(0.0, remaining) / fStop;
+}
+
+Result<Project> chirpProject(const Project& project, const SweepResponseSettings& settings, const QString& location,
+    QString& recorded, QString& gateName)
+{
+    Project copy = project;
+    Graph& graph = copy.graph;
+    Element* source = nullptr;
+    for (auto& [id, element] : graph.elements)
+        if (element.name == settings.input.name)
+            source = &element;
+    if (!source || !isSource(source->kind))
+        return Result<Project>::failure(location + QStringLiteral(".input"),
+            source ? QStringLiteral("'%1' is a %2, not a signal source block (step, sine, chirp, ...)").arg(settings.input.name, kindInfo(source->kind).displayName)
+                   : QStringLiteral("no signal block named '%1'").arg(settings.input.name));
+    if (source->kind != ElementKind::Chirp) {
+        // Replace the source by a chirp: its own parameters mean nothing to a chirp.
+        Diagnostics errors;
+        const std::pair<const char*, const QString*> required[] = { { "f_start", &settings.fStart }, { "f_stop", &settings.fStop },
+            { "duration", &settings.duration } };
+        for (const auto& [key, value] : required)
+            if (value->isEmpty())
+                errors.error(location + QLatin1String(".") + QLatin1String(key),
+                    QStringLiteral("missing; '%1' is a %2, so the chirp that replaces it needs f_start, f_stop and duration")
+                        .arg(settings.input.name, kindInfo(source->kind).displayName));
+        if (errors.hasErrors())
+            return Result<Project>(errors);
+        source->kind = ElementKind::Chirp;
+        source->parameters.clear();
+        source->settings.clear();
+        source->table.clear();
+    }
+    const std::pair<const char*, const QString*> values[] = { { "amplitude", &settings.amplitude }, { "f_start", &settings.fStart },
+        { "f_stop", &settings.fStop }, { "duration", &settings.duration } };
+    for (const auto& [key, value] : values)
+        if (!value->isEmpty())
+            source->parameters.insert(QLatin1String(key), *value);
+    if (!settings.mode.isEmpty())
+        source->settings.insert(QStringLiteral("mode"), settings.mode);
+    recorded = source->name;
+    if (!settings.gate)
+        return copy;
+
+    // Gate: chirp * (1 until duration, then 0), fed to everything the chirp fed.
+    const ElementId chirpId = source->id;
+    const QString chirpName = source->name;
+    Element gate;
+    gate.id = graph.nextElementId();
+    gate.kind = ElementKind::Step;
+    gate.name = unusedName(graph, chirpName + QStringLiteral("_gate"));
+    gate.parameters = { { QStringLiteral("initial"), QStringLiteral("1") }, { QStringLiteral("amplitude"), QStringLiteral("0") },
+        { QStringLiteral("time"), chirpName + QStringLiteral(".duration") } };
+    gateName = gate.name;
+    const ElementId gateId = gate.id;
+    graph.elements.emplace(gateId, gate);
+    Element gated;
+    gated.id = graph.nextElementId();
+    gated.kind = ElementKind::Product;
+    gated.name = unusedName(graph, chirpName + QStringLiteral("_gated"));
+    gated.inputs = { chirpId, gateId };
+    const ElementId gatedId = gated.id;
+    for (auto& [id, element] : graph.elements)
+        for (ElementId& in : element.inputs)
+            if (in == chirpId)
+                in = gatedId;
+    recorded = gated.name;
+    graph.elements.emplace(gatedId, std::move(gated));
+    return copy;
+}
+
+Result<ExperimentResult> runSweepResponse(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel)
+{
+    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    Diagnostics notes;
+    auto settings = readSweepResponseSettings(experiment, notes);
+    if (!settings)
+        return Result<ExperimentResult>(settings.errors());
+    QString recorded, gate;
+    auto driven = chirpProject(project, settings.value(), where + QStringLiteral(": analysis"), recorded, gate);
+    if (!driven)
+        return Result<ExperimentResult>(driven.errors());
+    QMap<QString, QString> combined = experiment.parameters;
+    for (auto it = overrides.begin(); it != overrides.end(); ++it)
+        combined.insert(it.key(), it.value());
+    auto compiled = CompiledModel::build(driven.value(), combined);
+    if (!compiled)
+        return Result<ExperimentResult>(compiled.errors());
+
+    const QString& chirp = settings->input.name;
+    Diagnostics errors;
+    const auto number = [&](const char* key) {
+        auto v = tableValue(compiled.value(), chirp + QLatin1Char('.') + QLatin1String(key), where);
+        if (!v)
+            errors.append(v.errors());
+        return v ? v.value() : 0.0;
+    };
+    const double fStart = number("f_start");
+    const double fStop = number("f_stop");
+    const double duration = number("duration");
+    if (errors.hasErrors())
+        return Result<ExperimentResult>(errors);
+    if (!(fStart > 0.0 && fStop > 0.0 && duration > 0.0))
+        return Result<ExperimentResult>::failure(where,
+            QStringLiteral("the chirp needs f_start, f_stop and duration above 0, got %1 Hz, %2 Hz, %3 s").arg(fStart).arg(fStop).arg(duration));
+    double switchOff = duration;
+    if (!gate.isEmpty()) {
+        // Switch off at a whole cycle: the gated signal then has no jump. The gate's time is
+        // a number only known now, so the model is built once more with it.
+        const Element* block = driven->graph.elementByName(chirp);
+        const bool logMode = block && block->settings.value(QStringLiteral("mode")) == QLatin1String("log");
+        switchOff = gateTime(fStart, fStop, duration, logMode);
+        combined.insert(gate + QStringLiteral(".time"), QString::number(switchOff, 'g', 17));
+        compiled = CompiledModel::build(driven.value(), combined);
+        if (!compiled)
+            return Result<ExperimentResult>(compiled.errors());
+    }
+    CompiledModel& model = compiled.value();
+    notes.append(model.notes);
+    const double fmin = settings->grid.fmin.value_or(std::min(fStart, fStop));
+    const double fmax = settings->grid.fmax.value_or(std::max(fStart, fStop));
+    const double nyquist = 0.5 / experiment.outputInterval;
+    if (fmax >= nyquist)
+        errors.error(where, QStringLiteral("fmax = %1 Hz is not below the Nyquist frequency %2 Hz of the output interval; "
+                                           "record at least twice per period (better ten times)")
+                                .arg(fmax)
+                                .arg(nyquist));
+    if (experiment.stop - experiment.start < duration)
+        errors.error(where, QStringLiteral("the experiment (%1 s to %2 s) ends before the chirp's duration %3 s")
+                                .arg(experiment.start)
+                                .arg(experiment.stop)
+                                .arg(duration));
+    auto outputs = resolveOutputs(driven.value(), model, settings->outputs, experiment.outputs, where + QStringLiteral(": analysis.outputs"));
+    if (!outputs)
+        errors.append(outputs.errors());
+    const int inputVariable = model.resolveQuantity(recorded);
+    if (inputVariable < 0)
+        errors.error(where, QStringLiteral("the chirp signal '%1' has no variable in the model").arg(recorded));
+    for (const MetricSpec& spec : experiment.metrics)
+        if (!sweepResponseMetricKinds().contains(spec.kind))
+            errors.error(QStringLiteral("%1: metric '%2'").arg(where, spec.name),
+                QStringLiteral("unknown metric kind '%1' (a sweep_response experiment computes: %2)")
+                    .arg(spec.kind, sweepResponseMetricKinds().join(QStringLiteral(", "))));
+    auto grid = frequencyGrid(fmin, fmax, settings->grid.points, settings->grid.log, where + QStringLiteral(": analysis.fmin"));
+    if (!grid)
+        errors.append(grid.errors());
+    if (errors.hasErrors())
+        return Result<ExperimentResult>(errors);
+    if (experiment.outputInterval * fmax > 0.1)
+        notes.warning(where, QStringLiteral("fewer than ten samples per period at fmax = %1 Hz; the estimate loses accuracy there").arg(fmax));
+    if (settings->gate && experiment.stop <= switchOff + experiment.outputInterval)
+        notes.warning(where, QStringLiteral("the record ends with the chirp: the free decay after it is cut off, which biases "
+                                            "the estimate at lightly damped resonances; simulate beyond the chirp's duration"));
+
+    solve::SimulationRequest request;
+    request.start = experiment.start;
+    request.stop = experiment.stop;
+    request.outputInterval = experiment.outputInterval;
+    request.settings = experiment.solver;
+    request.cancel = cancel;
+    request.record.push_back(inputVariable);
+    for (const auto& o : outputs.value())
+        request.record.push_back(o.variable);
+    auto simulated = solve::simulate(model.system, model.tape, request);
+    if (!simulated) {
+        Diagnostics failure;
+        for (const auto& d : simulated.errors())
+            failure.error(where, d.message);
+        return Result<ExperimentResult>(failure);
+    }
+    const std::vector<double>& t = simulated->times;
+    const std::vector<double>& x = simulated->columns[0];
+
+    ExperimentResult result;
+    result.experiment = experiment.name;
+    result.kind = experiment.kind;
+    result.independentName = QStringLiteral("frequency");
+    result.independentUnit = QStringLiteral("Hz");
+    result.independent = grid.value();
+    result.statistics = simulated->statistics;
+    const LinearInput& in = settings->input;
+    std::vector<Estimated> estimates;
+    QJsonArray peaks;
+    ResultTable signals;
+    signals.name = QStringLiteral("signals");
+    signals.columns.push_back({ QStringLiteral("time"), QStringLiteral("s"), 1.0, t });
+    OutputColumn inputColumn { in.name, in.unit, in.scale, x };
+    for (double& v : inputColumn.values)
+        v /= in.scale;
+    signals.columns.push_back(std::move(inputColumn));
+    for (std::size_t o = 0; o < outputs->size(); ++o) {
+        if (cancel && cancel->load())
+            return Result<ExperimentResult>::failure(where, QStringLiteral("cancelled"));
+        const ResolvedOutput& out = outputs.value()[o];
+        const std::vector<double>& y = simulated->columns[o + 1];
+        Estimated e;
+        e.response.output = out.name;
+        e.response.input = in.name;
+        e.response.magnitudeUnit = ratioUnit(out.unit, in.unit);
+        e.response.displayScale = in.scale / out.scale;
+        e.response.siUnit = out.dimensionKnown && in.dimensionKnown ? units::format(out.dimension / in.dimension) : QString();
+        for (double f : grid.value())
+            e.response.h.push_back(transferEstimate(t, x, y, f));
+        e.peak = findPeak(grid.value(), e.response.h, settings->grid.log, [&](double f) { return transferEstimate(t, x, y, f); });
+        appendResponseColumns(result, e.response, false);
+        peaks.append(QJsonObject { { QStringLiteral("output"), out.name }, { QStringLiteral("input"), in.name },
+            { QStringLiteral("frequency"), e.peak.frequency }, { QStringLiteral("magnitude"), e.peak.magnitude },
+            { QStringLiteral("unit"), e.response.siUnit }, { QStringLiteral("interior"), e.peak.interior } });
+        if (!e.peak.interior)
+            notes.warning(where, QStringLiteral("the largest |H| of %1 is at the end of the frequency grid (%2 Hz): no resonance peak inside it")
+                                     .arg(out.name)
+                                     .arg(e.peak.frequency));
+        OutputColumn column { out.name, out.unit, out.scale, y };
+        for (double& v : column.values)
+            v /= out.scale;
+        signals.columns.push_back(std::move(column));
+        estimates.push_back(std::move(e));
+    }
+    result.tables.push_back(std::move(signals));
+    result.details = QJsonObject { { QStringLiteral("peaks"), peaks },
+        { QStringLiteral("estimator"), QStringLiteral("H1 = Sxy/Sxx over the whole record (Y/X by trapezoidal Fourier integrals at each grid frequency)") },
+        { QStringLiteral("chirp"),
+            QJsonObject { { QStringLiteral("block"), chirp }, { QStringLiteral("recorded"), recorded },
+                { QStringLiteral("f_start"), fStart }, { QStringLiteral("f_stop"), fStop }, { QStringLiteral("duration"), duration },
+                { QStringLiteral("gated"), settings->gate }, { QStringLiteral("switchOff"), switchOff } } } };
+    result.metrics.insert(QStringLiteral("frf_peak_frequency"), metricEntry(estimates.front().peak.frequency, QStringLiteral("Hz")));
+    result.metrics.insert(QStringLiteral("frf_peak_magnitude"), metricEntry(estimates.front().peak.magnitude, estimates.front().response.siUnit));
+    for (const MetricSpec& spec : experiment.metrics) {
+        const Estimated* chosen = &estimates.front();
+        if (!spec.output.isEmpty()) {
+            chosen = nullptr;
+            for (const auto& e : estimates)
+                if (e.response.output == spec.output)
+                    chosen = &e;
+        }
+        if (!chosen) {
+            errors.error(QStringLiteral("%1: metric '%2'").arg(where, spec.name),
+                QStringLiteral("output '%1' is not among the analysis's outputs").arg(spec.output));
+            continue;
+        }
+        result.metrics.insert(spec.name, spec.kind == QLatin1String("frf_peak_frequency")
+                ? metricEntry(chosen->peak.frequency, QStringLiteral("Hz"))
+                : metricEntry(chosen->peak.magnitude, chosen->response.siUnit));
+    }
+    if (errors.hasErrors())
+        return Result<ExperimentResult>(errors);
+    result.notes = notes;
+    return result;
+}
+
+} // namespace paynter::analysis

@@ -1,0 +1,102 @@
+#include "core/analysis/plot_spec.h"
+
+#include <algorithm>
+
+namespace paynter::analysis {
+
+namespace {
+
+    PlotSeries seriesOf(const QString& name, const std::vector<double>& x, const std::vector<double>& y)
+    {
+        PlotSeries s;
+        s.name = name;
+        s.x = x;
+        s.y = y;
+        s.x.resize(std::min(x.size(), y.size()));
+        s.y.resize(s.x.size());
+        return s;
+    }
+
+    QString trimmedSuffix(const QString& name, const QString& suffix)
+    {
+        return name.endsWith(suffix) ? name.left(name.size() - suffix.size()) : name;
+    }
+
+    QString title(const ExperimentResult& result)
+    {
+        return QStringLiteral("%1 (%2)").arg(result.experiment, result.kind);
+    }
+
+} // namespace
+
+QString PlotAxis::label() const
+{
+    return QStringLiteral("%1 [%2]").arg(quantity, unit.isEmpty() ? QStringLiteral("SI") : unit);
+}
+
+std::vector<PlotPanel> columnPanels(const QString& xQuantity, const QString& xUnit, const std::vector<double>& x,
+    const std::vector<OutputColumn>& columns, bool logX)
+{
+    std::vector<PlotPanel> panels;
+    for (const OutputColumn& column : columns) {
+        PlotPanel* panel = nullptr;
+        for (auto& p : panels)
+            if (p.y.unit == column.unit)
+                panel = &p;
+        if (!panel) {
+            PlotPanel p;
+            p.x = { xQuantity, xUnit, logX };
+            p.y = { column.name, column.unit, false };
+            panels.push_back(std::move(p));
+            panel = &panels.back();
+        } else {
+            // Several quantities share the axis: name it by what they have in common.
+            panel->y.quantity = QStringLiteral("value");
+        }
+        panel->series.push_back(seriesOf(column.name, x, column.values));
+    }
+    return panels;
+}
+
+std::vector<PlotPanel> bodePanels(const ExperimentResult& result)
+{
+    PlotPanel magnitude;
+    magnitude.title = QStringLiteral("magnitude");
+    magnitude.x = { result.independentName, result.independentUnit, true };
+    magnitude.y = { QStringLiteral("magnitude"), QStringLiteral("dB"), false };
+    PlotPanel phase;
+    phase.title = QStringLiteral("phase");
+    phase.x = magnitude.x;
+    phase.y = { QStringLiteral("phase"), QStringLiteral("deg"), false };
+    for (const OutputColumn& column : result.columns) {
+        if (column.unit == QLatin1String("dB"))
+            magnitude.series.push_back(seriesOf(trimmedSuffix(column.name, QStringLiteral(" dB")), result.independent, column.values));
+        else if (column.unit == QLatin1String("deg"))
+            phase.series.push_back(seriesOf(trimmedSuffix(column.name, QStringLiteral(" phase")), result.independent, column.values));
+    }
+    return { magnitude, phase };
+}
+
+PlotSpec standardPlot(const ExperimentResult& result)
+{
+    PlotSpec spec;
+    spec.title = title(result);
+    if (result.kind == QLatin1String("linear")) {
+        spec.panels = bodePanels(result);
+    } else if (result.kind == QLatin1String("sweep_response")) {
+        spec.panels = bodePanels(result);
+        for (const ResultTable& table : result.tables)
+            if (table.name == QLatin1String("signals") && !table.columns.empty()) {
+                const std::vector<OutputColumn> signals(table.columns.begin() + 1, table.columns.end());
+                for (PlotPanel& panel : columnPanels(table.columns[0].name, table.columns[0].unit, table.columns[0].values, signals)) {
+                    panel.title = QStringLiteral("sweep record");
+                    spec.panels.push_back(std::move(panel));
+                }
+            }
+    } else {
+        spec.panels = columnPanels(result.independentName, result.independentUnit, result.independent, result.columns);
+    }
+    return spec;
+}
+
+} // namespace paynter::analysis

@@ -1,0 +1,11 @@
+# Drawing: renders the core's plot definitions with QCustomPlot, on screen or offscreen.
+# The core never links any of this.
+file(GLOB_RECURSE PAYNTER_WIDGETS_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+
+add_library(paynter_widgets STATIC ${PAYNTER_WIDGETS_SOURCES})
+add_library(Paynter::Widgets ALIAS paynter_widgets)
+target_include_directories(paynter_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(paynter_widgets
+  PUBLIC Paynter::Core Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 paynter_common
+  PRIVATE Qt6::Svg)

@@ -1,0 +1,89 @@
+#include "widgets/plots/plot_export.h"
+
+#include "widgets/plots/plot_builder.h"
+
+#include "widgets/plots/qcustomplot_include.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QSvgGenerator>
+
+namespace paynter::widgets {
+
+std::optional<PlotFormat> plotFormatFromName(const QString& name)
+{
+    const QString n = name.toLower();
+    if (n == QLatin1String("png"))
+        return PlotFormat::Png;
+    if (n == QLatin1String("svg"))
+        return PlotFormat::Svg;
+    if (n == QLatin1String("pdf"))
+        return PlotFormat::Pdf;
+    return std::nullopt;
+}
+
+QString plotFormatSuffix(PlotFormat format)
+{
+    switch (format) {
+    case PlotFormat::Png:
+        return QStringLiteral("png");
+    case PlotFormat::Svg:
+        return QStringLiteral("svg");
+    case PlotFormat::Pdf:
+        return QStringLiteral("pdf");
+    }
+    return {};
+}
+
+Diagnostics exportPlot(const analysis::PlotSpec& spec, const QString& path, PlotFormat format, QSize size)
+{
+    Diagnostics errors;
+    if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
+        errors.error(path, QStringLiteral("cannot draw a plot: the program has no QApplication"));
+        return errors;
+    }
+    if (spec.panels.empty()) {
+        errors.error(path, QStringLiteral("nothing to plot"));
+        return errors;
+    }
+    if (!size.isValid())
+        size = QSize(900, 120 + 260 * static_cast<int>(spec.panels.size()));
+    if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
+        errors.error(path, QStringLiteral("cannot create the directory"));
+        return errors;
+    }
+    QCustomPlot plot;
+    plot.resize(size);
+    buildPlot(plot, spec);
+    plot.replot(QCustomPlot::rpImmediateRefresh);
+    bool ok = false;
+    switch (format) {
+    case PlotFormat::Png:
+        ok = plot.savePng(path, size.width(), size.height(), 1.0, -1, 96);
+        break;
+    case PlotFormat::Pdf:
+        ok = plot.savePdf(path, size.width(), size.height(), QCP::epNoCosmetic, QStringLiteral("Paynter"), spec.title);
+        break;
+    case PlotFormat::Svg: {
+        // QCustomPlot has no SVG export of its own; draw it onto an SVG generator.
+        QSvgGenerator generator;
+        generator.setFileName(path);
+        generator.setSize(size);
+        generator.setViewBox(QRect(QPoint(0, 0), size));
+        generator.setTitle(spec.title);
+        generator.setDescription(QStringLiteral("Paynter plot"));
+        QCPPainter painter;
+        if (painter.begin(&generator)) {
+            plot.toPainter(&painter, size.width(), size.height());
+            ok = painter.end();
+        }
+        break;
+    }
+    }
+    if (!ok)
+        errors.error(path, QStringLiteral("cannot write the %1 file").arg(plotFormatSuffix(format)));
+    return errors;
+}
+
+} // namespace paynter::widgets
