@@ -1,5 +1,6 @@
 // Pins the flagship's validated numbers (docs/validation.md) and checks the static ones
 // against the closed forms of docs/flagship-model.md, computed here from Tables 1-2.
+#include "core/experiment/compiled_model.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_file.h"
 #include "support/testsupport.h"
@@ -86,6 +87,23 @@ private Q_SLOTS:
         QVERIFY2(std::abs(overshoot - 63.42) < 0.5, qPrintable(QString::number(overshoot)));
         // The cycloidal step removes the overshoot (the paper: below 0.5 %).
         QVERIFY(metric(QStringLiteral("cycloidal-x"), QStringLiteral("overshoot")) < 0.5);
+    }
+
+    void printedTransformerChainFailsTheUnitCheck()
+    {
+        // Fig. 7's moduli 1/cos(theta), cos(theta)/v, 1/v between force, hinge torque, arm
+        // force and output force: each is reported with the dimension it would need.
+        auto p = io::loadProjectFile(test::sourcePath(QStringLiteral("tests/data/bridge-tf-as-printed.bgproj")));
+        QVERIFY2(p.ok(), qPrintable(p.errorText()));
+        auto model = CompiledModel::build(p.value());
+        QVERIFY2(model.ok(), qPrintable(model.errorText()));
+        QStringList problems;
+        for (const auto& d : model->dimensions.problems)
+            problems << d.toString();
+        const QString text = problems.join(QLatin1Char('\n'));
+        QVERIFY2(text.contains(QStringLiteral("element 'to_output': parameter n: expected 1")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("element 'to_arm_force': parameter n: expected N*m/N = m")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("element 'to_torque': parameter n")), qPrintable(text));
     }
 
     void dampingFromMeasuredOvershoot()
