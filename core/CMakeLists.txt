@@ -11,3 +11,6 @@ target_link_libraries(paynter_core
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared)
+# Where core/io/library.cpp finds the component library when running from the build tree.
+set_source_files_properties(io/library.cpp PROPERTIES
+  COMPILE_DEFINITIONS PAYNTER_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/resources/library")

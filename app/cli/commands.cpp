@@ -1,4 +1,6 @@
 #include "commands.h"
+
+#include "cli_support.h"
 #include "plot_output.h"
 
 #include "core/equations/listing.h"
@@ -19,60 +21,75 @@
 
 namespace paynter::cli {
 
+// Shared by the verbs (cli_support.h).
+QTextStream& out()
+{
+    static QTextStream stream(stdout);
+    return stream;
+}
+QTextStream& err()
+{
+    static QTextStream stream(stderr);
+    return stream;
+}
+
+void printDiagnostics(const QString& project, const Diagnostics& diagnostics)
+{
+    for (const auto& d : diagnostics)
+        err() << project << ": " << d.toString() << "\n";
+    err().flush();
+}
+
+// Parses the verb's arguments; on --help prints and returns Ok through `exitCode`.
+std::optional<QString> parseProjectArgument(QCommandLineParser& parser, const QStringList& arguments,
+    const QString& description, int& exitCode)
+{
+    parser.setApplicationDescription(description);
+    parser.addPositionalArgument(QStringLiteral("PROJECT"), QStringLiteral("the .bgproj file"));
+    const QCommandLineOption help({ QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
+    parser.addOption(help);
+    if (!parser.parse(arguments)) {
+        err() << "paynter-cli: " << parser.errorText() << "\n\n" << parser.helpText();
+        exitCode = UsageError;
+        return std::nullopt;
+    }
+    if (parser.isSet(help)) {
+        out() << parser.helpText();
+        exitCode = Ok;
+        return std::nullopt;
+    }
+    if (parser.positionalArguments().size() != 1) {
+        err() << "paynter-cli: expected exactly one PROJECT\n\n" << parser.helpText();
+        exitCode = UsageError;
+        return std::nullopt;
+    }
+    return parser.positionalArguments().front();
+}
+
+std::optional<Project> load(const QString& path)
+{
+    auto project = io::loadProjectFile(path);
+    if (!project) {
+        printDiagnostics(path, project.errors());
+        return std::nullopt;
+    }
+    return std::move(project.value());
+}
+
 namespace {
 
-    QTextStream& out()
+    // The main graph unless only models are used, and every experiment's model.
+    QStringList modelsToCheck(const Project& project, const std::optional<QString>& only)
     {
-        static QTextStream stream(stdout);
-        return stream;
-    }
-    QTextStream& err()
-    {
-        static QTextStream stream(stderr);
-        return stream;
-    }
-
-    void printDiagnostics(const QString& project, const Diagnostics& diagnostics)
-    {
-        for (const auto& d : diagnostics)
-            err() << project << ": " << d.toString() << "\n";
-        err().flush();
-    }
-
-    // Parses the verb's arguments; on --help prints and returns Ok through `exitCode`.
-    std::optional<QString> parseProjectArgument(QCommandLineParser& parser, const QStringList& arguments,
-        const QString& description, int& exitCode)
-    {
-        parser.setApplicationDescription(description);
-        parser.addPositionalArgument(QStringLiteral("PROJECT"), QStringLiteral("the .bgproj file"));
-        const QCommandLineOption help({ QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
-        parser.addOption(help);
-        if (!parser.parse(arguments)) {
-            err() << "paynter-cli: " << parser.errorText() << "\n\n" << parser.helpText();
-            exitCode = UsageError;
-            return std::nullopt;
-        }
-        if (parser.isSet(help)) {
-            out() << parser.helpText();
-            exitCode = Ok;
-            return std::nullopt;
-        }
-        if (parser.positionalArguments().size() != 1) {
-            err() << "paynter-cli: expected exactly one PROJECT\n\n" << parser.helpText();
-            exitCode = UsageError;
-            return std::nullopt;
-        }
-        return parser.positionalArguments().front();
-    }
-
-    std::optional<Project> load(const QString& path)
-    {
-        auto project = io::loadProjectFile(path);
-        if (!project) {
-            printDiagnostics(path, project.errors());
-            return std::nullopt;
-        }
-        return std::move(project.value());
+        if (only)
+            return { *only };
+        QStringList models;
+        for (const auto& e : project.experiments)
+            if (!e.model.isEmpty() && !models.contains(e.model))
+                models << e.model;
+        if (!project.graph.elements.empty() || models.isEmpty())
+            models.prepend(QString());
+        return models;
     }
 
     bool parseSets(const QStringList& sets, QMap<QString, QString>& overrides)
@@ -94,26 +111,44 @@ int check(const QStringList& arguments)
 {
     QCommandLineParser parser;
     int code = Ok;
+    const QCommandLineOption modelOption(QStringLiteral("model"),
+        QStringLiteral("check only this model, a submodel definition of the project (default: the main graph and every "
+                       "experiment's model)"),
+        QStringLiteral("NAME"));
+    parser.addOption(modelOption);
     const auto path = parseProjectArgument(parser, arguments,
-        QStringLiteral("Checks a project: structure, parameters, causality and equations.\n"
-                       "Exit code 0 when it can be simulated, 1 otherwise."),
+        QStringLiteral("Checks a project: structure, submodels, parameters, dimensions and units, causality and equations.\n"
+                       "Exit code 0 when it can be simulated and its dimensions agree, 1 otherwise."),
         code);
     if (!path)
         return code;
     const auto project = load(*path);
     if (!project)
         return ModelError;
-    auto model = CompiledModel::build(*project);
-    if (!model) {
-        printDiagnostics(*path, model.errors());
-        return ModelError;
+    const QString directory = QFileInfo(*path).absolutePath();
+    int status = Ok;
+    for (const QString& name : modelsToCheck(*project, parser.isSet(modelOption) ? parser.value(modelOption) : std::optional<QString>())) {
+        const QString label = name.isEmpty() ? *path : QStringLiteral("%1: model '%2'").arg(*path, name);
+        auto model = CompiledModel::build(*project, {}, name, directory);
+        if (!model) {
+            printDiagnostics(label, model.errors());
+            status = ModelError;
+            continue;
+        }
+        printDiagnostics(label, model->notes);
+        printDiagnostics(label, model->dimensions.notes);
+        printDiagnostics(label, model->dimensions.problems);
+        if (model->dimensions.problems.hasErrors()) {
+            status = ModelError;
+            continue;
+        }
+        const Graph& graph = model->flat.graph;
+        out() << label << ": ok: " << graph.elements.size() << " elements, " << graph.bonds.size()
+              << " bonds, " << model->system.states.size() << " states, " << model->system.equations.size()
+              << " equations, " << model->causality.derivativeStorage.size() << " in derivative causality, "
+              << model->system.loops().size() << " algebraic loops\n";
     }
-    printDiagnostics(*path, model->notes);
-    out() << *path << ": ok: " << project->graph.elements.size() << " elements, " << project->graph.bonds.size()
-          << " bonds, " << model->system.states.size() << " states, " << model->system.equations.size()
-          << " equations, " << model->causality.derivativeStorage.size() << " in derivative causality, "
-          << model->system.loops().size() << " algebraic loops\n";
-    return Ok;
+    return status;
 }
 
 int equations(const QStringList& arguments)
@@ -121,7 +156,9 @@ int equations(const QStringList& arguments)
     QCommandLineParser parser;
     const QCommandLineOption format(QStringLiteral("format"), QStringLiteral("text (default) or latex"),
         QStringLiteral("FORMAT"), QStringLiteral("text"));
-    parser.addOption(format);
+    const QCommandLineOption modelOption(QStringLiteral("model"),
+        QStringLiteral("the model to list, a submodel definition of the project (default: the main graph)"), QStringLiteral("NAME"));
+    parser.addOptions({ format, modelOption });
     int code = Ok;
     const auto path = parseProjectArgument(parser, arguments, QStringLiteral("Prints the equations of a project."), code);
     if (!path)
@@ -134,63 +171,13 @@ int equations(const QStringList& arguments)
     const auto project = load(*path);
     if (!project)
         return ModelError;
-    auto model = CompiledModel::build(*project);
+    auto model = CompiledModel::build(*project, {}, parser.value(modelOption), QFileInfo(*path).absolutePath());
     if (!model) {
         printDiagnostics(*path, model.errors());
         return ModelError;
     }
     out() << equations::listing(model->system,
         formatName == QLatin1String("latex") ? equations::ListingFormat::Latex : equations::ListingFormat::Text);
-    return Ok;
-}
-
-int list(const QStringList& arguments)
-{
-    QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("print JSON"));
-    parser.addOption(json);
-    int code = Ok;
-    const auto path = parseProjectArgument(
-        parser, arguments, QStringLiteral("Lists a project's experiments, parameters and outputs."), code);
-    if (!path)
-        return code;
-    const auto project = load(*path);
-    if (!project)
-        return ModelError;
-    auto model = CompiledModel::build(*project);
-    if (!model) {
-        printDiagnostics(*path, model.errors());
-        return ModelError;
-    }
-    const auto& table = model->system.parameters;
-    if (parser.isSet(json)) {
-        QJsonArray experiments, parameters, outputs;
-        for (const auto& e : project->experiments)
-            experiments.append(QJsonObject { { QStringLiteral("name"), e.name }, { QStringLiteral("kind"), e.kind },
-                { QStringLiteral("description"), e.description } });
-        for (int i = 0; i < table.size(); ++i)
-            parameters.append(QJsonObject { { QStringLiteral("name"), table.parameter(i).name },
-                { QStringLiteral("expression"), table.parameter(i).expression },
-                { QStringLiteral("unit"), table.parameter(i).unit }, { QStringLiteral("value"), table.value(i) } });
-        for (const auto& o : project->outputs)
-            outputs.append(QJsonObject { { QStringLiteral("name"), o.name }, { QStringLiteral("quantity"), o.quantity },
-                { QStringLiteral("unit"), o.unit } });
-        out() << QJsonDocument(QJsonObject { { QStringLiteral("experiments"), experiments },
-                                   { QStringLiteral("parameters"), parameters }, { QStringLiteral("outputs"), outputs } })
-                     .toJson(QJsonDocument::Indented);
-        return Ok;
-    }
-    out() << "experiments:\n";
-    for (const auto& e : project->experiments)
-        out() << "  " << e.name << " (" << e.kind << ")" << (e.description.isEmpty() ? QString() : QStringLiteral(": ") + e.description) << "\n";
-    out() << "parameters (SI values):\n";
-    for (int i = 0; i < table.size(); ++i)
-        out() << "  " << table.parameter(i).name << " = " << table.parameter(i).expression
-              << (table.parameter(i).unit.isEmpty() ? QString() : QStringLiteral(" [") + table.parameter(i).unit + QStringLiteral("]"))
-              << "  -> " << QString::number(table.value(i), 'g', 10) << "\n";
-    out() << "outputs:\n";
-    for (const auto& o : project->outputs)
-        out() << "  " << o.name << " = " << o.quantity << (o.unit.isEmpty() ? QString() : QStringLiteral(" [") + o.unit + QStringLiteral("]")) << "\n";
     return Ok;
 }
 

@@ -13,7 +13,8 @@ int dispatch(const QString& verb, const QStringList& arguments);
 
 int check(const QStringList& arguments);
 int equations(const QStringList& arguments);
-int list(const QStringList& arguments);
+int list(const QStringList& arguments);       // model_commands.cpp
+int parameters(const QStringList& arguments); // model_commands.cpp
 int run(const QStringList& arguments);
 int merge(const QStringList& arguments);
 

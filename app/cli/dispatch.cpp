@@ -11,7 +11,12 @@ namespace {
 Commands:
   check PROJECT                 validate structure, parameters and causality
   equations PROJECT             print the equations (--format text|latex)
-  list PROJECT                  experiments, parameters and outputs (--json)
+  check PROJECT --model NAME    check one model (a submodel definition) only
+  list PROJECT                  models, experiments, instance tree, parameters with SI values
+                                and units, outputs (--json, --model NAME)
+  parameters export|import PROJECT [FILE.csv]
+                                the parameter table as CSV (name, expression, unit,
+                                description, tolerance, distribution)
   run PROJECT                   run experiments, write NAME.csv and NAME.json
                                 (--shard K/N: part K of N of a sweep or Monte Carlo run)
   merge PROJECT --experiment E DIR|FILE...
@@ -31,6 +36,8 @@ int dispatch(const QString& verb, const QStringList& arguments)
         return equations(arguments);
     if (verb == QLatin1String("list"))
         return list(arguments);
+    if (verb == QLatin1String("parameters"))
+        return parameters(arguments);
     if (verb == QLatin1String("run"))
         return run(arguments);
     if (verb == QLatin1String("merge"))

@@ -1,12 +1,22 @@
 #include "core/experiment/compiled_model.h"
 
 #include "core/equations/system_builder.h"
+#include "core/io/library.h"
 #include "core/model/validation.h"
 
 namespace paynter {
 
-Result<CompiledModel> CompiledModel::build(const Project& project, const QMap<QString, QString>& overrides)
+Result<CompiledModel> CompiledModel::build(const Project& unflattened, const QMap<QString, QString>& overrides,
+    const QString& modelName, const QString& sourceDirectory)
 {
+    std::optional<FlatModel> flattened;
+    if (!modelName.isEmpty() || !isFlat(unflattened.graph)) {
+        auto flat = io::flattenProject(unflattened, modelName, sourceDirectory);
+        if (!flat)
+            return Result<CompiledModel>(flat.errors());
+        flattened = std::move(flat.value());
+    }
+    const Project& project = flattened ? flattened->project : unflattened;
     Diagnostics structure = validateStructure(project.graph);
     if (structure.hasErrors())
         return Result<CompiledModel>(structure);
@@ -22,6 +32,7 @@ Result<CompiledModel> CompiledModel::build(const Project& project, const QMap<QS
 
     CompiledModel model { std::move(assignment.value()), std::move(system.value()), std::move(tape.value()), structure };
     model.tape.setParameters(model.system.parameters.values());
+    model.dimensions = checkDimensions(project, model.system.parameters);
     for (ElementId id : model.causality.derivativeStorage)
         model.notes.warning(QStringLiteral("element '%1'").arg(project.graph.element(id)->name),
             QStringLiteral("derivative causality; its state is not independent and is eliminated symbolically"));
@@ -31,6 +42,8 @@ Result<CompiledModel> CompiledModel::build(const Project& project, const QMap<QS
             QStringLiteral("algebraic loop in %1; solved by Newton's method at every evaluation")
                 .arg(names.join(QStringLiteral(", "))));
     }
+    // Last: `project` may refer to the flattened copy being moved.
+    model.flat = flattened ? std::move(flattened->project) : project;
     return model;
 }
 

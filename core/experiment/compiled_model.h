@@ -5,6 +5,7 @@
 #include "core/causality/causality.h"
 #include "core/equations/equation_system.h"
 #include "core/equations/tape.h"
+#include "core/model/domain_check.h"
 #include "core/model/project.h"
 
 #include <QMap>
@@ -16,8 +17,15 @@ struct CompiledModel {
     equations::EquationSystem system;
     equations::Tape tape; // parameters already set
     Diagnostics notes;    // warnings: derivative causality, algebraic loops
+    Project flat {};      // what was compiled: the chosen model with its submodels flattened
+    ModelDimensions dimensions {}; // domains, SI units of quantities, dimension problems
 
-    static Result<CompiledModel> build(const Project& project, const QMap<QString, QString>& overrides = {});
+    // Flattens first (core/model/flatten.h): `model` names a submodel definition of the
+    // project to compile instead of the main graph; library components are searched in
+    // `sourceDirectory` (the project's folder) first. Dimension problems do not stop the
+    // build: they are in `dimensions.problems` (`check` fails on them, runs warn).
+    static Result<CompiledModel> build(const Project& project, const QMap<QString, QString>& overrides = {},
+        const QString& model = {}, const QString& sourceDirectory = {});
 
     // Resolves an output quantity ("C1.e", "C1.state", "u_in", ...) to a variable.
     int resolveQuantity(const QString& quantity) const;

@@ -13,6 +13,7 @@ struct OutputColumn {
     QString unit;        // display unit ("" = SI)
     double scale = 1.0;  // SI value = scale * displayed value
     std::vector<double> values; // in the display unit
+    QString siUnit {};   // the quantity's SI unit from its domain ("m/s"); "" if unknown
 };
 
 // A secondary table of a result (the modes of a linear analysis, the time record of a
@@ -40,11 +41,18 @@ struct ExperimentResult {
     Diagnostics notes;
 };
 
+// Simulates the experiment's model (Experiment::model, "" = the main graph), flattening
+// submodels first; library components are searched in `sourceDirectory` first.
 Result<ExperimentResult> runTransient(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr);
+    const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr,
+    const QString& sourceDirectory = {});
 
 // Runs any experiment kind this version knows. `sourceDirectory` is the folder of the
-// project file: analyses resolve relative file names (a fit's measured data) against it.
+// project file: analyses resolve relative file names (a fit's measured data) against it,
+// and library components are searched there first. The experiment's model is flattened
+// first and becomes the main graph of the project the analysis sees; analyses made of
+// child experiments (sweeps, Monte Carlo, ...) leave that to each child, which may
+// simulate another model.
 Result<ExperimentResult> runExperiment(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr,
     const QString& sourceDirectory = {});

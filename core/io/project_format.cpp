@@ -1,6 +1,7 @@
 #include "core/io/project_format.h"
 
 #include "core/io/json_reader.h"
+#include "core/io/library_format.h"
 #include "core/io/parameter_csv.h"
 #include "core/io/project_reader.h"
 
@@ -158,6 +159,30 @@ QJsonObject writeExperiment(const Experiment& experiment)
     return result;
 }
 
+// Only when present, so that files without submodels keep their bytes.
+void writeSubmodelSections(const Project& project, QJsonObject& root)
+{
+    if (!project.ports.empty())
+        root.insert(QStringLiteral("ports"), writePorts(project.ports));
+    if (project.submodels.empty())
+        return;
+    QJsonArray definitions;
+    for (const auto& d : project.submodels) {
+        QJsonArray parameters, elements, bonds;
+        for (const auto& p : d.parameters)
+            parameters.append(writeParameter(p));
+        for (const auto& [id, element] : d.graph.elements)
+            elements.append(writeElement(element));
+        for (const auto& [id, bond] : d.graph.bonds)
+            bonds.append(writeBond(bond));
+        definitions.append(QJsonObject { { QStringLiteral("name"), d.name },
+            { QStringLiteral("description"), d.description }, { QStringLiteral("parameters"), parameters },
+            { QStringLiteral("elements"), elements }, { QStringLiteral("bonds"), bonds },
+            { QStringLiteral("ports"), writePorts(d.ports) } });
+    }
+    root.insert(QStringLiteral("submodels"), definitions);
+}
+
 QString displayName(const QString& sourceName)
 {
     return sourceName.isEmpty() ? QStringLiteral("the project") : quoted(sourceName);
@@ -277,7 +302,7 @@ QByteArray writeProject(const Project& project)
     for (const auto& e : project.experiments)
         experiments.append(writeExperiment(e));
 
-    const QJsonObject root { { QStringLiteral("formatVersion"), kFormatVersion },
+    QJsonObject root { { QStringLiteral("formatVersion"), kFormatVersion },
         { QStringLiteral("name"), project.name }, { QStringLiteral("description"), project.description },
         { QStringLiteral("parameters"), parameters }, { QStringLiteral("elements"), elements },
         { QStringLiteral("bonds"), bonds }, { QStringLiteral("outputs"), outputs },
@@ -286,3 +311,4 @@ QByteArray writeProject(const Project& project)
 }
 
 } // namespace paynter::io
+    writeSubmodelSections(project, root);

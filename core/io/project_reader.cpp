@@ -1,6 +1,7 @@
 #include "core/io/project_reader.h"
 
 #include "core/io/json_reader.h"
+#include "core/io/library_format.h"
 #include "core/io/parameter_csv.h"
 #include "core/io/project_format.h"
 #include "core/model/validation.h"
@@ -47,7 +48,7 @@ public:
     {
         m_json.checkKeys(root, QString(),
             { "formatVersion", "name", "description", "parameters", "elements", "bonds", "outputs",
-                "experiments", "ui" });
+                "experiments", "ui", "ports", "submodels" });
         Project project;
         m_json.readString(root, QString(), QStringLiteral("name"), Presence::Optional, project.name);
         m_json.readString(
@@ -227,7 +228,7 @@ private:
                     *position, memberPath(path, QStringLiteral("position")), QStringLiteral("[x, y]")))
                 element.position = QPointF(xy->first, xy->second);
         element.parameters = readExpressionMap(*object, path, QStringLiteral("parameters"));
-        if (kind)
+        if (kind && !isSubmodelInstance(*kind)) // an instance's overrides are checked when flattening
             warnAboutUnknownParameters(
                 *kind, element.parameters, memberPath(path, QStringLiteral("parameters")));
         m_json.readString(*object, path, QStringLiteral("law"), Presence::Optional, element.law);
@@ -407,6 +408,13 @@ private:
                     .arg(what, quoted(ref.port), ports.join(QStringLiteral(", "))));
         }
         return ref;
+        if (isSubmodelInstance(kind)) {
+            // The definition, perhaps a library file, names the ports; flattening checks them.
+            if (ref.port.isEmpty())
+                m_json.error(memberPath(endPath, QStringLiteral("port")),
+                    QStringLiteral("missing; %1 is a submodel instance, so the port must be named").arg(what));
+            return ref;
+        }
     }
 
     void readBond(const QJsonValue& value, const QString& path, Project& project)
@@ -593,7 +601,9 @@ private:
 
 Project readProjectObject(const QJsonObject& root, Diagnostics& errors, Diagnostics* notes)
 {
-    return ProjectReader(errors, notes).read(root);
+    Project project = ProjectReader(errors, notes).read(root);
+    readSubmodelSections(root, project, errors, notes);
+    return project;
 }
 
 } // namespace paynter::io

@@ -13,6 +13,7 @@ namespace {
 
     QString header(const QString& name, const QString& unit)
     {
+    // Without a display unit a column is in SI, and its domain usually says which SI unit.
         return QStringLiteral("%1 [%2]").arg(name, unit.isEmpty() ? QStringLiteral("SI") : unit);
     }
 
@@ -45,7 +46,7 @@ QByteArray resultCsv(const ExperimentResult& result)
         fields << quoted(result.labelName);
     fields << quoted(header(result.independentName, result.independentUnit));
     for (const auto& column : result.columns)
-        fields << quoted(header(column.name, column.unit));
+        fields << quoted(header(column.name, column.unit.isEmpty() ? column.siUnit : column.unit));
     out += fields.join(QLatin1Char(',')).toUtf8() + '\n';
     for (std::size_t row = 0; row < result.independent.size(); ++row) {
         if (labelled)
@@ -66,7 +67,7 @@ QByteArray tableCsv(const ResultTable& table)
     QStringList fields;
     std::size_t rows = 0;
     for (const auto& column : table.columns) {
-        fields << quoted(header(column.name, column.unit));
+        fields << quoted(header(column.name, column.unit.isEmpty() ? column.siUnit : column.unit));
         rows = std::max(rows, column.values.size());
     }
     out += fields.join(QLatin1Char(',')).toUtf8() + '\n';

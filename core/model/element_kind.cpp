@@ -52,6 +52,9 @@ namespace {
             { K::Integrator, s("integrator"), s("Integrator"), P::None, 1, true,
                 { { s("initial"), s("0"), s("initial value") } } },
             { K::Sensor, s("sensor"), s("Sensor"), P::None, 0, true, {} },
+            // Its parameters are overrides of the definition's, its inputs feed the
+            // definition's input ports in order; both are checked when flattening.
+            { K::Submodel, s("submodel"), s("Submodel instance"), P::Named, -1, true, {} },
         };
     }
 
@@ -65,7 +68,7 @@ const ElementKindInfo& kindInfo(ElementKind kind)
 
 std::optional<ElementKind> kindFromTypeName(const QString& typeName)
 {
-    for (int k = 0; k <= static_cast<int>(ElementKind::Sensor); ++k) {
+    for (int k = 0; k <= static_cast<int>(ElementKind::Submodel); ++k) {
         const auto kind = static_cast<ElementKind>(k);
         if (kindInfo(kind).typeName == typeName)
             return kind;
@@ -76,7 +79,7 @@ std::optional<ElementKind> kindFromTypeName(const QString& typeName)
 QStringList allTypeNames()
 {
     QStringList names;
-    for (int k = 0; k <= static_cast<int>(ElementKind::Sensor); ++k)
+    for (int k = 0; k <= static_cast<int>(ElementKind::Submodel); ++k)
         names << kindInfo(static_cast<ElementKind>(k)).typeName;
     return names;
 }
@@ -91,6 +94,8 @@ QStringList portNames(ElementKind kind)
         return { QStringLiteral("p") };
     case PortArity::TwoPort:
         return { QStringLiteral("p1"), QStringLiteral("p2") };
+    case PortArity::Named:
+        return {};
     }
     return {};
 }

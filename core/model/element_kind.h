@@ -14,9 +14,12 @@ enum class ElementKind {
     Se, Sf, MSe, MSf, C, I, R, TF, MTF, GY, MGY, ZeroJunction, OneJunction,
     // signal blocks
     Constant, Step, Ramp, Sine, CycloidalStep, Chirp, Table, Gain, Sum, Product, Integrator, Sensor,
+    // an instance of a submodel (core/model/submodel.h); flattened before causality
+    Submodel,
 };
 
-enum class PortArity { None, OnePort, TwoPort, Junction };
+// Named: the ports are those of the instance's submodel definition.
+enum class PortArity { None, OnePort, TwoPort, Junction, Named };
 
 struct ParameterSpec {
     QString name;
@@ -42,6 +45,7 @@ inline bool isSignalBlock(ElementKind k) { return kindInfo(k).ports == PortArity
 inline bool isJunction(ElementKind k) { return k == ElementKind::ZeroJunction || k == ElementKind::OneJunction; }
 inline bool isStorage(ElementKind k) { return k == ElementKind::C || k == ElementKind::I; }
 inline bool isTwoPort(ElementKind k) { return kindInfo(k).ports == PortArity::TwoPort; }
+inline bool isSubmodelInstance(ElementKind k) { return k == ElementKind::Submodel; }
 
 // Port names: one-ports and junctions use "p", two-ports "p1" (power in) and "p2" (power out).
 QStringList portNames(ElementKind kind);

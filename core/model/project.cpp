@@ -10,6 +10,14 @@ const Experiment* Project::experiment(const QString& experimentName) const
     return nullptr;
 }
 
+const SubmodelDefinition* Project::submodel(const QString& definitionName) const
+{
+    for (const auto& d : submodels)
+        if (d.name == definitionName)
+            return &d;
+    return nullptr;
+}
+
 const OutputSpec* Project::output(const QString& outputName) const
 {
     for (const auto& o : outputs)

@@ -51,6 +51,8 @@ namespace {
             if (perPort.isEmpty())
                 out.error(where, QStringLiteral("junction has no bonds"));
             break;
+        case PortArity::Named:
+            return; // the definition names the ports; flattening checks them
         }
         for (auto it = perPort.begin(); it != perPort.end(); ++it)
             if (!portNames(element.kind).contains(it.key()))
@@ -68,7 +70,7 @@ namespace {
                     .arg(info.signalInputs)
                     .arg(info.signalInputs == 1 ? QString() : QStringLiteral("s"))
                     .arg(n));
-        if (info.signalInputs < 0 && n == 0)
+        if (info.signalInputs < 0 && n == 0 && !isSubmodelInstance(element.kind))
             out.error(where, QStringLiteral("needs at least one signal input"));
         for (ElementId input : element.inputs) {
             const Element* source = graph.element(input);
@@ -115,6 +117,17 @@ bool isValidName(const QString& name)
     return pattern.match(name).hasMatch();
 }
 
+// Flattened submodels name their elements "instance.inner.name"; each segment is a name.
+bool isValidHierarchicalName(const QString& name)
+{
+    if (name.isEmpty())
+        return false;
+    for (const QStringView segment : QStringView(name).split(QLatin1Char('.')))
+        if (!isValidName(segment.toString()))
+            return false;
+    return true;
+}
+
 QString describeElement(const Element& element)
 {
     return QStringLiteral("element '%1'").arg(element.name);
@@ -135,7 +148,7 @@ Diagnostics validateStructure(const Graph& graph)
     const GraphIndex index(graph);
     QSet<QString> names;
     for (const auto& [id, element] : graph.elements) {
-        if (!isValidName(element.name))
+        if (!isValidHierarchicalName(element.name))
             out.error(QStringLiteral("element %1").arg(id.value),
                 QStringLiteral("name '%1' is not valid: use letters, digits and '_', not starting with a digit")
                     .arg(element.name));

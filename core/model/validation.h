@@ -13,5 +13,7 @@ QString describeBond(const Graph& graph, const Bond& bond);
 QString describeElement(const Element& element);
 
 bool isValidName(const QString& name);
+// Dot-separated valid names ("pzt.Kp"), as flattening produces.
+bool isValidHierarchicalName(const QString& name);
 
 } // namespace paynter

@@ -359,6 +359,42 @@ Result<Unit> parse(QStringView text)
     return UnitParser(text).run();
 }
 
+QString describe(const Dimension& d)
+{
+    if (d == dim::none / dim::time)
+        return QStringLiteral("1/s"); // format() says rad/s, the rotational flow; out of context a rate is clearer
+    for (const auto& derived : kDerivedNames)
+        if (derived.dimension == d)
+            return QLatin1String(derived.text);
+    // Two base units read fine as they are ("1/m", "m^2/s").
+    int bases = 0;
+    for (int e : d.exponents)
+        bases += e != 0 ? 1 : 0;
+    if (bases <= 2)
+        return format(d);
+    // Simple names first, so that the pair found reads like what a person would write.
+    constexpr const char* kSimple[] = { "N", "V", "A", "m", "s", "kg", "Pa", "W", "J", "K", "C", "m^2", "m^3" };
+    const auto dimensionOf = [](const char* text) {
+        for (const auto& derived : kDerivedNames)
+            if (QLatin1String(derived.text) == QLatin1String(text))
+                return derived.dimension;
+        return Dimension {};
+    };
+    const auto wrapped = [](const char* text) {
+        const QString s = QLatin1String(text);
+        return s.contains(QLatin1Char('/')) || s.contains(QLatin1Char('*')) ? QLatin1Char('(') + s + QLatin1Char(')') : s;
+    };
+    for (const char* numerator : kSimple)
+        for (const auto& denominator : kDerivedNames)
+            if (dimensionOf(numerator) / denominator.dimension == d && QLatin1String(denominator.text) != QLatin1String("rad/s"))
+                return QLatin1String(numerator) + QLatin1Char('/') + wrapped(denominator.text);
+    for (const char* first : kSimple)
+        for (const auto& second : kDerivedNames)
+            if (dimensionOf(first) * second.dimension == d && !QLatin1String(second.text).contains(QLatin1Char('/')))
+                return QLatin1String(first) + QLatin1Char('*') + second.text;
+    return format(d);
+}
+
 // Base-unit form puts positive exponents over negative ones: "kg*m^2/(s^3*A)", "1/s^2".
 // The result parses back with parse() to the same dimension.
 QString format(const Dimension& d)

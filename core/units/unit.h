@@ -81,4 +81,8 @@ Result<Unit> parse(QStringView text);
 // ("N", "V", "m/N", ...) where one fits exactly; "1" for dimensionless.
 QString format(const Dimension& d);
 
+// Like format(), but a dimension without a name of its own is written as a ratio or
+// product of two named ones where one fits ("V/N" rather than "m/(s*A)"), for messages.
+QString describe(const Dimension& d);
+
 } // namespace paynter::units

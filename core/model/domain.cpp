@@ -1,0 +1,236 @@
+#include "core/model/domain.h"
+
+#include <QStringList>
+
+#include <numeric>
+
+namespace paynter {
+
+namespace {
+
+    // Bonds joined through junctions, by union-find over bond positions.
+    class Clusters {
+    public:
+        explicit Clusters(std::size_t count) : m_parent(count) { std::iota(m_parent.begin(), m_parent.end(), 0); }
+        std::size_t find(std::size_t i)
+        {
+            while (m_parent[i] != i) {
+                m_parent[i] = m_parent[m_parent[i]];
+                i = m_parent[i];
+            }
+            return i;
+        }
+        void join(std::size_t a, std::size_t b) { m_parent[find(a)] = find(b); }
+
+    private:
+        std::vector<std::size_t> m_parent;
+    };
+
+    struct Statement {
+        Domain domain;
+        QString element;
+        bool stated; // from a setting or port, not implied by a parameter
+        QString reason; // for implied ones: "its I is kg"
+    };
+
+    QString quoted(const QString& s) { return QLatin1Char('\'') + s + QLatin1Char('\''); }
+
+} // namespace
+
+std::optional<Domain> domainFromName(const QString& name)
+{
+    for (const auto& info : domains::kAll)
+        if (name.trimmed().compare(QLatin1String(info.name), Qt::CaseInsensitive) == 0)
+            return info.domain;
+    return std::nullopt;
+}
+
+QStringList domainNames()
+{
+    QStringList names;
+    for (const auto& info : domains::kAll)
+        names << QLatin1String(info.name);
+    return names;
+}
+
+std::vector<Domain> domainsWith(units::Dimension (DomainInfo::*which)() const, const units::Dimension& d)
+{
+    std::vector<Domain> result;
+    for (const auto& info : domains::kAll)
+        if ((info.*which)() == d)
+            result.push_back(info.domain);
+    return result;
+}
+
+std::optional<Domain> DomainAssignment::of(BondId bond) const
+{
+    const auto it = bonds.find(bond);
+    return it == bonds.end() ? std::nullopt : it->second;
+}
+
+Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimension& parameterDimension)
+{
+    std::vector<BondId> bondIds;
+    std::map<BondId, std::size_t> position;
+    for (const auto& [id, bond] : graph.bonds) {
+        position[id] = bondIds.size();
+        bondIds.push_back(id);
+    }
+    // Which bond sits at each element port.
+    std::map<ElementId, std::vector<std::pair<QString, std::size_t>>> portsOf;
+    for (const auto& [id, bond] : graph.bonds) {
+        portsOf[bond.from.element].emplace_back(bond.from.port, position[id]);
+        portsOf[bond.to.element].emplace_back(bond.to.port, position[id]);
+    }
+    Clusters clusters(bondIds.size());
+    for (const auto& [id, element] : graph.elements)
+        if (isJunction(element.kind)) {
+            const auto& ports = portsOf[id];
+            for (std::size_t i = 1; i < ports.size(); ++i)
+                clusters.join(ports[0].second, ports[i].second);
+        }
+
+    Diagnostics errors;
+    std::map<std::size_t, std::vector<Statement>> statements; // cluster root -> statements
+    const auto bondAt = [&](ElementId id, const QString& port) -> std::optional<std::size_t> {
+        for (const auto& [name, bond] : portsOf[id])
+            if (port.isEmpty() || name == port)
+                return bond;
+        return std::nullopt;
+    };
+    const auto state = [&](const Element& element, const QString& key, const QString& port) {
+        const auto setting = element.settings.constFind(key);
+        if (setting == element.settings.constEnd())
+            return;
+        const std::optional<Domain> domain = domainFromName(*setting);
+        if (!domain) {
+            errors.error(QStringLiteral("element %1").arg(quoted(element.name)),
+                QStringLiteral("setting '%1': unknown domain %2; expected one of: %3")
+                    .arg(key, quoted(*setting), domainNames().join(QStringLiteral(", "))));
+            return;
+        }
+        if (const auto bond = bondAt(element.id, port))
+            statements[clusters.find(*bond)].push_back({ *domain, element.name, true, {} });
+    };
+    for (const auto& [id, element] : graph.elements) {
+        if (isSignalBlock(element.kind))
+            continue;
+        if (isTwoPort(element.kind)) {
+            const bool sided = element.settings.contains(QStringLiteral("domain1")) || element.settings.contains(QStringLiteral("domain2"));
+            state(element, sided ? QStringLiteral("domain1") : QStringLiteral("domain"), QStringLiteral("p1"));
+            state(element, sided ? QStringLiteral("domain2") : QStringLiteral("domain"), QStringLiteral("p2"));
+        } else {
+            state(element, QStringLiteral("domain"), QString());
+        }
+    }
+    if (errors.hasErrors())
+        return errors;
+
+    DomainAssignment result;
+    std::map<std::size_t, Domain> decided;
+    for (const auto& [root, list] : statements) {
+        for (const Statement& s : list)
+            if (s.domain != list.front().domain) {
+                errors.error(QStringLiteral("element %1").arg(quoted(s.element)),
+                    QStringLiteral("domain %1 conflicts with domain %2 stated by element %3; they are joined through junctions")
+                        .arg(quoted(QLatin1String(domainInfo(s.domain).name)),
+                            quoted(QLatin1String(domainInfo(list.front().domain).name)), quoted(list.front().element)));
+                break;
+            }
+        decided[root] = list.front().domain;
+    }
+    if (errors.hasErrors())
+        return errors;
+
+    // What unstated clusters' parameters imply.
+    if (parameterDimension) {
+        using Which = units::Dimension (DomainInfo::*)() const;
+        struct Implication {
+            ElementKind kind;
+            const char* parameter;
+            Which which;
+        };
+        const Implication implications[] = {
+            { ElementKind::C, "C", &DomainInfo::compliance },
+            { ElementKind::C, "q0", &DomainInfo::displacement },
+            { ElementKind::I, "I", &DomainInfo::inertance },
+            { ElementKind::I, "p0", &DomainInfo::momentum },
+            { ElementKind::R, "R", &DomainInfo::resistance },
+        };
+        std::map<std::size_t, std::vector<Statement>> implied;
+        const auto imply = [&](const Element& element, const QString& parameter, std::vector<Domain> matches, std::size_t root) {
+            if (matches.size() != 1)
+                return;
+            const auto d = parameterDimension(element, parameter);
+            implied[root].push_back({ matches.front(), element.name, false,
+                QStringLiteral("its %1 is %2").arg(parameter, d ? units::format(*d) : QString()) });
+        };
+        for (const auto& [id, element] : graph.elements) {
+            if (kindInfo(element.kind).ports != PortArity::OnePort)
+                continue;
+            const auto bond = bondAt(id, QString());
+            if (!bond || decided.contains(clusters.find(*bond)))
+                continue;
+            const std::size_t root = clusters.find(*bond);
+            for (const auto& i : implications)
+                if (i.kind == element.kind)
+                    if (const auto d = parameterDimension(element, QLatin1String(i.parameter)))
+                        imply(element, QLatin1String(i.parameter), domainsWith(i.which, *d), root);
+            const auto sourceDimension = [&](const char* parameter, const units::Dimension DomainInfo::*member) {
+                const auto d = parameterDimension(element, QLatin1String(parameter));
+                if (!d)
+                    return;
+                std::vector<Domain> matches;
+                for (const auto& info : domains::kAll)
+                    if (info.*member == *d)
+                        matches.push_back(info.domain);
+                imply(element, QLatin1String(parameter), matches, root);
+            };
+            if (element.kind == ElementKind::Se)
+                sourceDimension("effort", &DomainInfo::effort);
+            if (element.kind == ElementKind::Sf)
+                sourceDimension("flow", &DomainInfo::flow);
+        }
+        for (const auto& [root, list] : implied) {
+            bool agree = true;
+            for (const Statement& s : list)
+                if (s.domain != list.front().domain) {
+                    agree = false;
+                    result.problems.error(QStringLiteral("element %1").arg(quoted(s.element)),
+                        QStringLiteral("its parameters say %1 (%2) but element %3 joined to it through junctions says %4 (%5); "
+                                       "one of them has the wrong unit, or state the domain with the setting 'domain'")
+                            .arg(QLatin1String(domainInfo(s.domain).name), s.reason, quoted(list.front().element),
+                                QLatin1String(domainInfo(list.front().domain).name), list.front().reason));
+                    break;
+                }
+            if (agree)
+                decided[root] = list.front().domain;
+        }
+    }
+
+    std::map<std::size_t, QStringList> unresolved;
+    for (std::size_t i = 0; i < bondIds.size(); ++i) {
+        const std::size_t root = clusters.find(i);
+        const auto found = decided.find(root);
+        result.bonds[bondIds[i]] = found == decided.end() ? std::nullopt : std::optional<Domain>(found->second);
+        if (found == decided.end()) {
+            const Bond& bond = graph.bonds.at(bondIds[i]);
+            for (ElementId end : { bond.from.element, bond.to.element })
+                if (const Element* e = graph.element(end); e && !unresolved[root].contains(e->name))
+                    unresolved[root] << e->name;
+        }
+    }
+    for (auto& [root, names] : unresolved) {
+        const QString first = names.front();
+        QStringList shown = names.mid(0, 4);
+        if (names.size() > 4)
+            shown << QStringLiteral("...");
+        result.notes.warning(QStringLiteral("element %1").arg(quoted(first)),
+            QStringLiteral("the domain of the bonds joining %1 is neither stated nor implied by units; treated as "
+                           "generic and not checked (state it with the setting 'domain')")
+                .arg(shown.join(QStringLiteral(", "))));
+    }
+    return result;
+}
+
+} // namespace paynter
