@@ -129,7 +129,7 @@ int merge(const QStringList& arguments)
         }
         contents.emplace_back(file, f.readAll());
     }
-    auto merged = analysis::mergeShards(project.value(), *experiment, contents);
+    auto merged = analysis::mergeShards(project.value(), *experiment, contents, QFileInfo(path).absolutePath());
     if (!merged) {
         print(err, path, merged.errors());
         return ModelError;

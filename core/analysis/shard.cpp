@@ -237,7 +237,7 @@ Result<ShardOutput> runShard(const Project& project, const Experiment& experimen
 }
 
 Result<ExperimentResult> mergeShards(const Project& project, const Experiment& experiment,
-    const std::vector<std::pair<QString, QByteArray>>& files)
+    const std::vector<std::pair<QString, QByteArray>>& files, const QString& sourceDirectory)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     if (files.empty())
@@ -326,7 +326,7 @@ Result<ExperimentResult> mergeShards(const Project& project, const Experiment& e
     if (fingerprint(project, *overrides) != print)
         return Result<ExperimentResult>::failure(where,
             QStringLiteral("the shards were computed from another version of the project (or other --set values); run them again"));
-    auto planned = plan(project, experiment, *overrides);
+    auto planned = plan(project, experiment, *overrides, sourceDirectory);
     if (!planned)
         return Result<ExperimentResult>(planned.errors());
     if (planned->size() != total)

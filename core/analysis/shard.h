@@ -43,7 +43,8 @@ Result<ShardOutput> runShard(const Project& project, const Experiment& experimen
 // Joins shard files (their contents and names for messages) into the whole run's result.
 // Every point must be present exactly once; all shards must come from the same
 // experiment, kind, shard count, project and overrides.
+// `sourceDirectory` is the project's folder, where library components are looked up.
 Result<ExperimentResult> mergeShards(const Project& project, const Experiment& experiment,
-    const std::vector<std::pair<QString, QByteArray>>& files);
+    const std::vector<std::pair<QString, QByteArray>>& files, const QString& sourceDirectory = {});
 
 } // namespace paynter::analysis
