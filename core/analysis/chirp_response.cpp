@@ -86,7 +86,8 @@ double gateTime(double fStart, double fStop, double duration, bool logMode)
     const double ratio = fStop / fStart;
     const double cycles = logMode && ratio != 1.0 ? fStart * duration * (ratio - 1.0) / std::log(ratio)
                                                   : fStart * duration + (fStop - fStart) * duration / 2.0;
-    const double remaining = std::ceil(cycles - 1e-9) - cycles;
+    // The sine is zero at every half cycle.
+    const double remaining = (std::ceil(2.0 * cycles - 1e-9) - 2.0 * cycles) / 2.0;
     return duration + std::max(0.0, remaining) / fStop;
 }
 
@@ -195,7 +196,7 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
             QStringLiteral("the chirp needs f_start, f_stop and duration above 0, got %1 Hz, %2 Hz, %3 s").arg(fStart).arg(fStop).arg(duration));
     double switchOff = duration;
     if (!gate.isEmpty()) {
-        // Switch off at a whole cycle: the gated signal then has no jump. The gate's time is
+        // Switch off at a zero of the sine: the gated signal then has no jump. The gate's time is
         // a number only known now, so the model is built once more with it.
         const Element* block = driven->graph.elementByName(chirp);
         const bool logMode = block && block->settings.value(QStringLiteral("mode")) == QLatin1String("log");

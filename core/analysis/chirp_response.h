@@ -35,8 +35,8 @@ Result<SweepResponseSettings> readSweepResponseSettings(const Experiment& experi
 Result<Project> chirpProject(const Project& project, const SweepResponseSettings& settings, const QString& location,
     QString& recorded, QString& gate);
 
-// The first time at or after the chirp's end at which its phase completes a whole cycle,
-// so that switching it off there leaves no jump in the signal.
+// The first time at or after the chirp's end at which its sine is zero (a whole number of
+// half cycles), so that switching it off there leaves no jump in the signal.
 double gateTime(double fStart, double fStop, double duration, bool logMode);
 
 QStringList sweepResponseMetricKinds();

@@ -80,6 +80,28 @@ private Q_SLOTS:
         }
     }
 
+    void gateFallsOnAWholeCycle()
+    {
+        // The phase, integrated independently from the instantaneous frequency (Simpson),
+        // is a whole number of half cycles at the gate time (a zero of the sine), which lies
+        // within half a period of f_stop after the sweep's end.
+        for (bool logMode : { false, true }) {
+            const double f0 = 0.5, f1 = 5, T = 20;
+            const double tGate = gateTime(f0, f1, T, logMode);
+            const auto frequency = [&](double t) { return logMode ? f0 * std::pow(f1 / f0, t / T) : f0 + (f1 - f0) * t / T; };
+            const int n = 20000;
+            double cycles = 0;
+            for (int i = 0; i < n; ++i) {
+                const double a = T * i / n, b = T * (i + 1) / n;
+                cycles += (b - a) / 6 * (frequency(a) + 4 * frequency(0.5 * (a + b)) + frequency(b));
+            }
+            cycles += f1 * (tGate - T);
+            QVERIFY2(std::abs(2 * cycles - std::round(2 * cycles)) < 1e-9, qPrintable(QString::number(cycles, 'g', 15)));
+            QVERIFY(tGate >= T && tGate < T + 0.5 / f1);
+        }
+        QCOMPARE(gateTime(0.5, 5, 30, false), 30.0); // 15 + 67.5 = 82.5 cycles: already a zero
+    }
+
     void linearChirpAgreesWithLinearAnalysis()
     {
         const Project p = test::loadExample(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
@@ -157,7 +179,9 @@ private Q_SLOTS:
         const Deviation d = compare(r.value(), QStringLiteral("displacement"), 1.2, 2.0,
             [&](std::size_t, double f) { return std::pair { std::abs(receptance(f)), std::arg(receptance(f)) * 180 / kPi }; });
         qInfo("log chirp vs exact, 1.2-2 Hz: |H| %.2g relative, phase %.2g deg", d.magnitude, d.phase);
-        QVERIFY2(d.magnitude < 2e-3 && d.phase < 0.2, qPrintable(QStringLiteral("%1 %2").arg(d.magnitude).arg(d.phase)));
+        // Measured: 3e-5 and 0.002 degrees (the gate falls on a zero of the sine, so the
+        // record has no jump).
+        QVERIFY2(d.magnitude < 5e-4 && d.phase < 0.02, qPrintable(QStringLiteral("%1 %2").arg(d.magnitude).arg(d.phase)));
         QVERIFY(std::abs(metric(r.value(), "frf_peak_frequency") / (10 * std::sqrt(0.98) / (2 * kPi)) - 1) < 1e-3);
     }
 
