@@ -131,6 +131,14 @@ namespace {
             QStringList& stack, QStringList& names, LevelMap& map)
         {
             std::map<std::uint32_t, QString> forcedBondNames; // bonds a sensor names "b<id>"
+            // Instances of instances multiply: a few levels of wide fan-out would otherwise
+            // build a graph no machine holds.
+            if (m_out.elements.size() + graph.elements.size() > m_options.maxElements) {
+                if (!m_errors.hasErrors())
+                    m_errors.error(path.isEmpty() ? QString() : elementAt(path),
+                        QStringLiteral("flattening would make more than %1 elements").arg(m_options.maxElements));
+                return;
+            }
             for (const auto& [id, element] : graph.elements) {
                 if (isSubmodelInstance(element.kind))
                     continue;

@@ -42,6 +42,7 @@ struct FlattenOptions {
     QString directory;      // the project's folder, searched first for library components
     LibraryResolver library; // empty: library references are an error
     int maxDepth = 32;      // nesting deeper than this is refused
+    std::size_t maxElements = 1'000'000; // a flat graph larger than this is refused (fan-out multiplies)
 };
 
 // One instance of the hierarchy, for listings.

@@ -413,6 +413,28 @@ private Q_SLOTS:
         QCOMPARE(flattenError(deep, 2), QStringLiteral("element 'top.n.n': submodels nest deeper than 2 levels"));
     }
 
+    void exponentialHierarchiesAreRefusedNotBuilt()
+    {
+        // Seven levels of ten instances each would be ten million oscillators; the limit (a
+        // million elements by default, a thousand here) stops it early.
+        QByteArray definitions;
+        for (int level = 1; level <= 7; ++level) {
+            QByteArray elements;
+            for (int i = 1; i <= 10; ++i)
+                elements += (i > 1 ? ", " : "") + QStringLiteral(R"j({ "id": %1, "type": "submodel", "name": "n%1", "settings": { "definition": "%2" } })j")
+                                                      .arg(i)
+                                                      .arg(level == 7 ? QStringLiteral("osc") : QStringLiteral("f%1").arg(level + 1))
+                                                      .toUtf8();
+            definitions += (level > 1 ? ", " : "") + QStringLiteral(R"j({ "name": "f%1", "elements": [ )j").arg(level).toUtf8() + elements + R"j( ], "bonds": [] })j";
+        }
+        const Project p = withDefinitions("[]", R"j([ { "id": 1, "type": "submodel", "name": "top", "settings": { "definition": "f1" } } ])j", "[]", definitions);
+        FlattenOptions options;
+        options.maxElements = 1000;
+        const auto flat = flatten(p, options);
+        QVERIFY(!flat);
+        QVERIFY2(flat.errorText().endsWith(QStringLiteral("flattening would make more than 1000 elements")), qPrintable(flat.errorText()));
+    }
+
     void instanceErrorsNameTheInstance()
     {
         const auto instance = [&](const char* settings, const char* parameters = "{}", const QByteArray& more = {}) {
