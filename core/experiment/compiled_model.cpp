@@ -10,7 +10,7 @@ Result<CompiledModel> CompiledModel::build(const Project& unflattened, const QMa
     const QString& modelName, const QString& sourceDirectory)
 {
     std::optional<FlatModel> flattened;
-    if (!modelName.isEmpty() || !isFlat(unflattened.graph)) {
+    if (needsFlattening(unflattened, modelName)) {
         auto flat = io::flattenProject(unflattened, modelName, sourceDirectory);
         if (!flat)
             return Result<CompiledModel>(flat.errors());

@@ -108,6 +108,18 @@ namespace {
             expandGraph(*top, QString(), scope, 0, stack, names, map);
             if (m_errors.hasErrors())
                 return m_errors;
+            // The model's own ports lead nowhere outside, but their domains hold inside: a
+            // library component run on its own is checked as when it is instantiated.
+            const std::vector<SubmodelPort>& topPorts = m_options.model.isEmpty() ? m_project.ports : m_project.submodel(m_options.model)->ports;
+            if (!topPorts.empty()) {
+                const SubmodelDefinition self { m_options.model.isEmpty() ? QStringLiteral("main graph") : m_options.model, {}, {}, *top, topPorts };
+                Interface face;
+                face.definition = self.name;
+                for (const SubmodelPort& port : topPorts)
+                    addPort(face, port, self, map);
+                if (m_errors.hasErrors())
+                    return m_errors;
+            }
             finish();
             if (m_errors.hasErrors())
                 return m_errors;
@@ -118,7 +130,8 @@ namespace {
             flat.project.outputs = m_project.outputs;
             flat.project.experiments = m_project.experiments;
             flat.project.ui = m_project.ui;
-            flat.project.ports = m_options.model.isEmpty() ? m_project.ports : m_project.submodel(m_options.model)->ports;
+            // No ports and no submodels: their domains now sit on the elements, so the flat
+            // project flattens to itself.
             flat.project.parameters = std::move(m_parameters);
             flat.project.graph = std::move(m_out);
             flat.instances = std::move(m_instances);
@@ -396,7 +409,7 @@ namespace {
 
         void addPort(Interface& face, const SubmodelPort& port, const SubmodelDefinition& definition, const LevelMap& inner)
         {
-            const QString where = elementAt(face.path);
+            const QString where = face.path.isEmpty() ? QStringLiteral("ports") : elementAt(face.path);
             const QString what = QStringLiteral("port %1 of submodel '%2'").arg(quoted(port.name), definition.name);
             const Element* local = definition.graph.elementByName(port.element);
             if (!local) {
@@ -598,6 +611,12 @@ namespace {
 bool isFlat(const Graph& graph)
 {
     return std::none_of(graph.elements.begin(), graph.elements.end(), [](const auto& entry) { return isSubmodelInstance(entry.second.kind); });
+}
+
+bool needsFlattening(const Project& project, const QString& model)
+{
+    return !model.isEmpty() || !isFlat(project.graph)
+        || std::any_of(project.ports.begin(), project.ports.end(), [](const SubmodelPort& p) { return !p.domain.isEmpty(); });
 }
 
 Result<FlatModel> flatten(const Project& project, const FlattenOptions& options)

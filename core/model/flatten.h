@@ -54,7 +54,7 @@ struct InstanceInfo {
 };
 
 struct FlatModel {
-    Project project; // plain graph; parameters = globals then instance parameters; no submodels
+    Project project; // plain graph; parameters = globals then instance parameters; no ports, no submodels
     std::vector<InstanceInfo> instances; // in expansion order (a parent before its children)
 };
 
@@ -63,7 +63,10 @@ struct FlatModel {
 // overrides, ports that lead nowhere valid.
 Result<FlatModel> flatten(const Project& project, const FlattenOptions& options);
 
-// True if the graph has no submodel instances (flattening would only copy it).
+// True if the graph has no submodel instances.
 bool isFlat(const Graph& graph);
+// False when flattening the model would only copy the project: the main graph, flat, and
+// no port domains to state.
+bool needsFlattening(const Project& project, const QString& model);
 
 } // namespace paynter

@@ -388,6 +388,18 @@ private Q_SLOTS:
             QStringLiteral("model 'nothing': the project has no submodel definition of that name (it has: osc, assembly)"));
     }
 
+    void aComponentRunOnItsOwnKeepsItsPortDomains()
+    {
+        // Untyped parameters imply nothing; the port says the mass moves in rotation.
+        const Project component = read(R"j({"formatVersion": 1,
+            "ports": [ { "name": "p", "domain": "rotation", "element": "v" } ],
+            "elements": [ { "id": 1, "type": "1", "name": "v" }, { "id": 2, "type": "I", "name": "mass" } ],
+            "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2 } } ] })j");
+        const CompiledModel model = compiled(component);
+        QCOMPARE(model.dimensions.quantity(QStringLiteral("mass.f"))->unit, QStringLiteral("rad/s"));
+        QCOMPARE(model.flat.graph.elementByName(QStringLiteral("v"))->settings.value(QStringLiteral("domain")), QStringLiteral("rotation"));
+    }
+
     void recursiveAndTooDeepDefinitionsAreRefused()
     {
         const QByteArray selfish = R"j(
