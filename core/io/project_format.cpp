@@ -307,8 +307,8 @@ QByteArray writeProject(const Project& project)
         { QStringLiteral("parameters"), parameters }, { QStringLiteral("elements"), elements },
         { QStringLiteral("bonds"), bonds }, { QStringLiteral("outputs"), outputs },
         { QStringLiteral("experiments"), experiments }, { QStringLiteral("ui"), project.ui } };
+    writeSubmodelSections(project, root);
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
 } // namespace paynter::io
-    writeSubmodelSections(project, root);
