@@ -254,6 +254,12 @@ Result<ExperimentResult> runLinear(const Project& project, const Experiment& exp
             inputVariables.push_back(v.value());
         else
             errors.append(v.errors());
+        LinearInput& input = settings->inputs[i];
+        if (const auto si = model.dimensions.quantity(input.name); si && !input.dimensionKnown) {
+            input.dimension = si->dimension; // an Se's effort or Sf's flow: its domain's unit
+            input.dimensionKnown = true;
+            input.siUnit = si->unit;
+        }
     }
     auto outputs = resolveOutputs(project, model, settings->outputs, experiment.outputs, where + QStringLiteral(": analysis.outputs"));
     if (!outputs)

@@ -60,14 +60,14 @@ namespace {
         return std::nullopt;
     }
 
-    // The SI unit text of an output column: its display unit's dimension, or "" when the
-    // column has no unit (SI of an unknown dimension).
+    // The SI unit text of an output column: its display unit's dimension, else the unit its
+    // quantity has in its domain, else "" (SI of an unknown dimension).
     QString siUnitOf(const OutputColumn& column)
     {
         if (column.unit.isEmpty())
-            return QString();
+            return column.siUnit;
         auto unit = units::parse(column.unit);
-        return unit ? units::format(unit->dimension) : QString();
+        return unit ? units::format(unit->dimension) : column.siUnit;
     }
 
     Result<double> parseBand(const QString& text)

@@ -44,6 +44,11 @@ Result<std::vector<ResolvedOutput>> resolveOutputs(const Project& project, const
             out.dimension = unit->dimension;
             out.dimensionKnown = true;
             out.siUnit = units::format(unit->dimension);
+        } else if (const auto si = model.dimensions.quantity(spec->quantity)) {
+            // No display unit: the quantity's SI unit from its domain.
+            out.dimension = si->dimension;
+            out.dimensionKnown = true;
+            out.siUnit = si->unit;
         }
         outputs.push_back(out);
     }

@@ -13,7 +13,7 @@ struct ResolvedOutput {
     QString name;
     QString unit;        // display unit ("" = SI)
     double scale = 1.0;  // SI value = scale * displayed value
-    QString siUnit;      // SI unit text of the dimension, "" when the output has no unit
+    QString siUnit;      // SI unit text: of the display unit, else of the quantity's domain; "" when unknown
     bool dimensionKnown = false;
     units::Dimension dimension;
     int variable = -1;

@@ -280,6 +280,18 @@ private Q_SLOTS:
         QVERIFY(std::abs(value("damping") - zeta) < 1e-4);
         QVERIFY(std::abs(value("damping_b") - 2.0) < 2e-3); // eq. 18 recovers b
         QVERIFY(std::abs(value("stroke") - 0.1 * (1 + overshoot / 100)) < 1e-5);
+
+        // Without a display unit the metric takes the quantity's SI unit from its domain
+        // (the spring's state in translation is a displacement).
+        Project bare = p;
+        for (auto& o : bare.outputs)
+            if (o.name == QLatin1String("displacement"))
+                o.unit.clear();
+        Experiment e = *p.experiment(QStringLiteral("step"));
+        e.stop = 1;
+        auto unitless = runExperiment(bare, e);
+        QVERIFY2(unitless.ok(), qPrintable(unitless.errorText()));
+        QCOMPARE(unitless->metrics.value(QStringLiteral("stroke")).toObject().value(QStringLiteral("unit")).toString(), QStringLiteral("m"));
     }
 };
 
