@@ -388,6 +388,13 @@ private:
         const ElementKind kind = *seen->second.kind;
         const QStringList ports = portNames(kind);
         const QString what = describeKindAndName(seen->second.name, kind);
+        if (isSubmodelInstance(kind)) {
+            // The definition, perhaps a library file, names the ports; flattening checks them.
+            if (ref.port.isEmpty())
+                m_json.error(memberPath(endPath, QStringLiteral("port")),
+                    QStringLiteral("missing; %1 is a submodel instance, so the port must be named").arg(what));
+            return ref;
+        }
         if (ports.isEmpty()) {
             m_json.error(memberPath(endPath, QStringLiteral("element")),
                 QStringLiteral("%1 is a signal block and has no power ports; bonds connect power elements")
@@ -408,13 +415,6 @@ private:
                     .arg(what, quoted(ref.port), ports.join(QStringLiteral(", "))));
         }
         return ref;
-        if (isSubmodelInstance(kind)) {
-            // The definition, perhaps a library file, names the ports; flattening checks them.
-            if (ref.port.isEmpty())
-                m_json.error(memberPath(endPath, QStringLiteral("port")),
-                    QStringLiteral("missing; %1 is a submodel instance, so the port must be named").arg(what));
-            return ref;
-        }
     }
 
     void readBond(const QJsonValue& value, const QString& path, Project& project)
