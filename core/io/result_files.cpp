@@ -11,9 +11,9 @@ namespace paynter::io {
 
 namespace {
 
+    // Without a display unit a column is in SI, and its domain usually says which SI unit.
     QString header(const QString& name, const QString& unit)
     {
-    // Without a display unit a column is in SI, and its domain usually says which SI unit.
         return QStringLiteral("%1 [%2]").arg(name, unit.isEmpty() ? QStringLiteral("SI") : unit);
     }
 
