@@ -12,6 +12,7 @@ endif()
 
 option(PAYNTER_WERROR "Treat warnings as errors (CI)" OFF)
 option(PAYNTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PAYNTER_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
 
 # One INTERFACE target carries warnings and sanitizer flags for every Paynter target.
 add_library(paynter_common INTERFACE)
@@ -24,6 +25,11 @@ if(PAYNTER_SANITIZE)
   target_compile_options(paynter_common INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(paynter_common INTERFACE -fsanitize=address,undefined)
 endif()
+if(PAYNTER_FUZZ)
+  # Coverage instrumentation for every target; libFuzzer's main only in fuzz/.
+  target_compile_options(paynter_common INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(paynter_common INTERFACE -fsanitize=address,undefined)
+endif()
 target_compile_definitions(paynter_common INTERFACE QT_NO_KEYWORDS)
 
 find_package(Qt6 REQUIRED COMPONENTS Core Widgets PrintSupport Svg Test)
@@ -34,6 +40,9 @@ find_package(SUNDIALS REQUIRED)
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
+if(PAYNTER_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

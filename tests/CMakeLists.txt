@@ -16,3 +16,10 @@ foreach(test_source ${PAYNTER_TEST_SOURCES})
   add_test(NAME ${test_name} COMMAND ${test_name})
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C" TIMEOUT 300)
 endforeach()
+
+# Helper programs that tests start as child processes (not tests themselves).
+add_executable(save_child reliability/save_child.cpp reliability/large_project.h)
+target_link_libraries(save_child PRIVATE Paynter::Core paynter_common)
+target_include_directories(save_child PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_kill_during_save PRIVATE PAYNTER_SAVE_CHILD_PATH="$<TARGET_FILE:save_child>")
+add_dependencies(test_kill_during_save save_child)

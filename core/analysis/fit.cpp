@@ -3,6 +3,7 @@
 #include "core/analysis/parallel_for.h"
 #include "core/io/json_reader.h"
 #include "core/io/measured_data.h"
+#include "core/io/project_paths.h"
 #include "core/units/unit.h"
 
 #include <Eigen/Dense>
@@ -211,6 +212,8 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
     QString dataUnit = output->unit;
     if (!settings->unit.isEmpty()) {
         const auto data = units::parse(settings->unit);
+        if (!data)
+            return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.unit"), data.errorText());
         const auto shown = units::parse(output->unit);
         if (!output->unit.isEmpty() && shown && data->dimension != shown->dimension)
             return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.unit"),
@@ -219,7 +222,10 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         dataUnit = settings->unit;
     }
 
-    const QString path = QDir(sourceDirectory.isEmpty() ? QDir::currentPath() : sourceDirectory).filePath(settings->data);
+    const auto resolved = io::resolveProjectDataFile(sourceDirectory, settings->data, settings->data);
+    if (!resolved)
+        return Result<ExperimentResult>(located(where + QStringLiteral(": analysis.data"), resolved.errors()));
+    const QString path = resolved.value();
     auto data = io::loadMeasuredData(path);
     if (!data)
         return Result<ExperimentResult>(located(where + QStringLiteral(": analysis.data"), data.errors()));

@@ -80,7 +80,7 @@ namespace {
     }
 
     inline double flag(bool b) { return b ? 1.0 : 0.0; }
-    template <typename T> inline T fromFlag(bool b) { return T(flag(b)); }
+    template <typename T> inline T fromFlag(bool b) { return T { flag(b) }; }
     template <> inline Dual fromFlag<Dual>(bool b) { return { flag(b), 0.0 }; }
 
     double lookup(const LookupTable& table, double x, double& slope)
@@ -196,7 +196,7 @@ void Tape::run(const Instruction* begin, const Instruction* end, T* r, const std
     for (const Instruction* in = begin; in != end; ++in) {
         switch (in->op) {
         case OpCode::Copy: r[in->dst] = r[in->a]; break;
-        case OpCode::Const: r[in->dst] = T(in->constant); break;
+        case OpCode::Const: r[in->dst] = T { in->constant }; break;
         case OpCode::Neg: r[in->dst] = -r[in->a]; break;
         case OpCode::Add: r[in->dst] = r[in->a] + r[in->b]; break;
         case OpCode::Sub: r[in->dst] = r[in->a] - r[in->b]; break;

@@ -1,6 +1,7 @@
 #include "core/experiment/compiled_model.h"
 
 #include "core/equations/system_builder.h"
+#include "core/experiment/parameter_sanity.h"
 #include "core/io/library.h"
 #include "core/model/validation.h"
 
@@ -26,6 +27,11 @@ Result<CompiledModel> CompiledModel::build(const Project& unflattened, const QMa
     auto system = equations::buildSystem(project, assignment.value(), overrides);
     if (!system)
         return Result<CompiledModel>(system.errors());
+    // Before anything runs: a zero mass is a clear message here, a division by zero later.
+    const Diagnostics values = checkParameterValues(project.graph, system.value());
+    if (values.hasErrors())
+        return Result<CompiledModel>(values);
+    structure.append(values);
     auto tape = equations::Tape::compile(system.value());
     if (!tape)
         return Result<CompiledModel>(tape.errors());

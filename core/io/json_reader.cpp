@@ -1,5 +1,7 @@
 #include "core/io/json_reader.h"
 
+#include "core/model/limits.h"
+
 #include <QLocale>
 #include <QStringList>
 
@@ -140,8 +142,16 @@ std::optional<qint64> JsonReader::asInteger(
 
 std::optional<QString> JsonReader::asExpression(const QJsonValue& value, const QString& path)
 {
-    if (value.isString())
-        return value.toString();
+    if (value.isString()) {
+        QString text = value.toString();
+        if (text.size() > limits::kMaxExpressionLength) {
+            error(path, QStringLiteral("expression is %1 characters long; the limit is %2")
+                            .arg(text.size())
+                            .arg(limits::kMaxExpressionLength));
+            return std::nullopt;
+        }
+        return text;
+    }
     if (value.isDouble() && std::isfinite(value.toDouble()))
         return QString::number(value.toDouble(), 'g', QLocale::FloatingPointShortest);
     wrongType(path, QStringLiteral("an expression (a string or a number)"), value);

@@ -1,6 +1,7 @@
 #pragma once
 // Reading and writing .bgproj files on disk. Errors name the file; the core never shows a
 // dialog, the caller decides how to present them.
+#include "core/io/project_format.h"
 #include "core/model/project.h"
 #include "core/util/result.h"
 
@@ -15,6 +16,24 @@ inline constexpr qint64 kMaxProjectFileSize = qint64(64) * 1024 * 1024;
 // Reads and parses a project file; never modifies it. File problems are reported at the
 // file's path; format problems at their JSON path (see readProject). Warnings go to `notes`.
 Result<Project> loadProjectFile(const QString& path, Diagnostics* notes = nullptr);
+
+// A project opened for editing, and what opening it did.
+struct OpenedProject {
+    Project project;
+    int fileVersion = kFormatVersion; // the format version the file was written in
+    QString backupPath;               // the copy made before migrating it; "" if none was needed
+};
+
+// What the editor calls (Document::open does): loadProjectFile, except that a file of an
+// older format version is first copied, byte for byte and atomically, to a backup next to
+// it, "<file>.v<version>.bak" (or "<file>.v<version>-2.bak", ... if that name holds other
+// bytes), before it is migrated in memory; saving then writes the current version over the
+// original, and the backup keeps what an older Paynter can read. If the backup cannot be
+// written the file is not opened. The file itself is never modified. `chain` and
+// `currentVersion` exist for tests of the backup before a real format version 2 exists.
+Result<OpenedProject> openProjectForEditing(const QString& path, Diagnostics* notes = nullptr);
+Result<OpenedProject> openProjectForEditing(const QString& path, Diagnostics* notes,
+    std::span<const Migration> chain, int currentVersion);
 
 // Writes the project atomically: the old file stays intact unless the new one was written
 // completely. Errors name the path and the operating system's reason.

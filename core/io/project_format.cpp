@@ -238,6 +238,12 @@ Diagnostics migrate(QJsonObject& root, int fromVersion, std::span<const Migratio
 
 Result<Project> readProject(const QByteArray& json, const QString& sourceName, Diagnostics* notes)
 {
+    return readProject(json, sourceName, notes, migrations(), kFormatVersion, nullptr);
+}
+
+Result<Project> readProject(const QByteArray& json, const QString& sourceName, Diagnostics* notes,
+    std::span<const Migration> chain, int currentVersion, int* fileVersion)
+{
     QJsonParseError parseError;
     const QJsonDocument document = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError)
@@ -263,14 +269,16 @@ Result<Project> readProject(const QByteArray& json, const QString& sourceName, D
     if (!versionReader.readInteger(
             root, QString(), versionKey, Presence::Required, 1, std::numeric_limits<int>::max(), version))
         return errors;
-    if (version > kFormatVersion)
+    if (fileVersion)
+        *fileVersion = static_cast<int>(version);
+    if (version > currentVersion)
         return Result<Project>::failure(versionKey,
             QStringLiteral("file format version %1 is newer than this Paynter supports (%2); open it with a "
                            "newer Paynter")
                 .arg(version)
-                .arg(kFormatVersion));
-    if (version < kFormatVersion) {
-        const Diagnostics report = migrate(root, static_cast<int>(version), migrations());
+                .arg(currentVersion));
+    if (version < currentVersion) {
+        const Diagnostics report = migrate(root, static_cast<int>(version), chain, currentVersion);
         if (report.hasErrors())
             return report;
         if (notes)

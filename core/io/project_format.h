@@ -49,4 +49,11 @@ std::span<const Migration> migrations();
 Diagnostics migrate(
     QJsonObject& root, int fromVersion, std::span<const Migration> chain, int toVersion = kFormatVersion);
 
+// readProject with an explicit migration chain and current version (readProject itself uses
+// migrations() and kFormatVersion); `fileVersion`, if given, receives the version the file
+// was written in once it is known. Opening for editing needs that version to back a file up
+// before migrating it; tests use the chain to exercise migration before a version 2 exists.
+Result<Project> readProject(const QByteArray& json, const QString& sourceName, Diagnostics* notes,
+    std::span<const Migration> chain, int currentVersion, int* fileVersion);
+
 } // namespace paynter::io

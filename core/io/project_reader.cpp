@@ -4,6 +4,7 @@
 #include "core/io/library_format.h"
 #include "core/io/parameter_csv.h"
 #include "core/io/project_format.h"
+#include "core/model/limits.h"
 #include "core/model/validation.h"
 
 #include <QHash>
@@ -108,6 +109,11 @@ private:
         const auto array = m_json.asArray(*value, arrayPath);
         if (!array)
             return;
+        if (array->size() > limits::kMaxItems) {
+            m_json.error(arrayPath,
+                QStringLiteral("%1 entries; at most %2 are supported").arg(array->size()).arg(limits::kMaxItems));
+            return;
+        }
         for (qsizetype i = 0; i < array->size(); ++i)
             readItem(array->at(i), itemPath(arrayPath, i));
     }
@@ -116,6 +122,14 @@ private:
     bool claimName(QHash<QString, QString>& used, const QString& name, const QString& what,
         const QString& ownerPath, const QString& namePath)
     {
+        if (name.size() > limits::kMaxNameLength) {
+            m_json.error(namePath,
+                QStringLiteral("%1 name is %2 characters long; the limit is %3")
+                    .arg(what)
+                    .arg(name.size())
+                    .arg(limits::kMaxNameLength));
+            return false;
+        }
         const auto it = used.constFind(name);
         if (it != used.constEnd()) {
             m_json.error(namePath,
@@ -129,7 +143,8 @@ private:
 
     void checkIdentifier(const QString& name, const QString& path)
     {
-        if (!isValidName(name))
+        // Over-long names are reported by claimName, with their length rather than their text.
+        if (name.size() <= limits::kMaxNameLength && !isValidName(name))
             m_json.error(path,
                 QStringLiteral("invalid name %1: expected an identifier (a letter or '_' followed by "
                                "letters, digits or '_')")
@@ -231,7 +246,12 @@ private:
         if (kind && !isSubmodelInstance(*kind)) // an instance's overrides are checked when flattening
             warnAboutUnknownParameters(
                 *kind, element.parameters, memberPath(path, QStringLiteral("parameters")));
-        m_json.readString(*object, path, QStringLiteral("law"), Presence::Optional, element.law);
+        if (m_json.readString(*object, path, QStringLiteral("law"), Presence::Optional, element.law)
+            && element.law.size() > limits::kMaxExpressionLength)
+            m_json.error(memberPath(path, QStringLiteral("law")),
+                QStringLiteral("law is %1 characters long; the limit is %2")
+                    .arg(element.law.size())
+                    .arg(limits::kMaxExpressionLength));
         readInputs(*object, path, element);
         readSettings(*object, path, element);
         readTable(*object, path, element);

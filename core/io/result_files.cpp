@@ -1,5 +1,7 @@
 #include "core/io/result_files.h"
 
+#include "core/io/project_paths.h"
+
 #include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -128,16 +130,21 @@ Result<QStringList> writeResultFiles(const ExperimentResult& result, const QStri
 {
     if (!QDir().mkpath(directory))
         return Result<QStringList>::failure(directory, QStringLiteral("cannot create the output directory"));
-    const QDir dir(directory);
-    const QString csvPath = dir.filePath(result.experiment + QStringLiteral(".csv"));
-    const QString jsonPath = dir.filePath(result.experiment + QStringLiteral(".json"));
-    Diagnostics errors = writeAtomically(csvPath, resultCsv(result));
+    // The names come from the project, so they must not lead out of the directory.
+    const QString where = QStringLiteral("experiment '%1'").arg(result.experiment);
+    const auto csvPath = fileInDirectory(directory, result.experiment, QStringLiteral(".csv"), where);
+    if (!csvPath)
+        return csvPath.errors();
+    const QString jsonPath = fileInDirectory(directory, result.experiment, QStringLiteral(".json"), where).value();
+    Diagnostics errors = writeAtomically(csvPath.value(), resultCsv(result));
     errors.append(writeAtomically(jsonPath, resultJson(result)));
-    QStringList written { csvPath, jsonPath };
+    QStringList written { csvPath.value(), jsonPath };
     for (const auto& table : result.tables) {
-        const QString path = dir.filePath(result.experiment + QLatin1Char('_') + table.name + QStringLiteral(".csv"));
-        errors.append(writeAtomically(path, tableCsv(table)));
-        written << path;
+        const auto path = fileInDirectory(directory, result.experiment + QLatin1Char('_') + table.name, QStringLiteral(".csv"), where);
+        if (!path)
+            return path.errors();
+        errors.append(writeAtomically(path.value(), tableCsv(table)));
+        written << path.value();
     }
     if (errors.hasErrors())
         return Result<QStringList>(errors);

@@ -1,6 +1,7 @@
 #include "core/model/document.h"
 
 #include "core/io/project_file.h"
+#include "core/model/limits.h"
 #include "core/model/validation.h"
 
 #include <QSet>
@@ -24,7 +25,7 @@ bool namesNonEmptyAndUnique(const std::vector<Item>& items, NameOf nameOf)
     QSet<QString> seen;
     for (const Item& item : items) {
         const QString name = nameOf(item);
-        if (name.isEmpty() || seen.contains(name))
+        if (name.isEmpty() || name.size() > limits::kMaxNameLength || seen.contains(name))
             return false;
         seen.insert(name);
     }
@@ -87,11 +88,13 @@ Document::Document(Project project, QObject* parent)
 
 Result<std::unique_ptr<Document>> Document::open(const QString& path)
 {
-    auto project = io::loadProjectFile(path);
-    if (!project)
-        return project.errors();
-    auto document = std::make_unique<Document>(std::move(project).value());
+    auto opened = io::openProjectForEditing(path);
+    if (!opened)
+        return opened.errors();
+    auto document = std::make_unique<Document>(std::move(opened->project));
     document->m_filePath = path;
+    // An upgraded file differs from what is on disk until it is saved (its backup is kept).
+    document->m_modified = opened->fileVersion < io::kFormatVersion;
     return document;
 }
 

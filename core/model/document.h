@@ -29,7 +29,9 @@ class Document : public QObject {
 public:
     explicit Document(Project project = {}, QObject* parent = nullptr);
 
-    // Loads a project file; the document remembers the path and starts unmodified.
+    // Opens a project file for editing (io::openProjectForEditing: an older format version is
+    // backed up, then upgraded); the document remembers the path and starts unmodified, or
+    // modified if the file was upgraded.
     static Result<std::unique_ptr<Document>> open(const QString& path);
     // Saves atomically. On success the path is remembered and the document is unmodified;
     // on failure nothing changes.

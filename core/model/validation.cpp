@@ -1,6 +1,7 @@
 #include "core/model/validation.h"
 
 #include "core/model/graph_index.h"
+#include "core/model/limits.h"
 
 #include <QRegularExpression>
 #include <QSet>
@@ -114,7 +115,7 @@ namespace {
 bool isValidName(const QString& name)
 {
     static const QRegularExpression pattern(QStringLiteral("^[A-Za-z_][A-Za-z0-9_]*$"));
-    return pattern.match(name).hasMatch();
+    return name.size() <= limits::kMaxNameLength && pattern.match(name).hasMatch();
 }
 
 // Flattened submodels name their elements "instance.inner.name"; each segment is a name.
@@ -172,7 +173,7 @@ Diagnostics validateStructure(const Graph& graph)
         for (const auto& [id, element] : graph.elements)
             anyPower = anyPower || !isSignalBlock(element.kind);
         if (anyPower)
-            out.error(QString(), QStringLiteral("the graph has elements but no bonds"));
+            out.error(QStringLiteral("bonds"), QStringLiteral("the graph has elements but no bonds"));
     }
     return out;
 }

@@ -22,11 +22,22 @@ namespace {
         Tape* tape = nullptr;
         QString lastFailure;
         double failureTime = 0.0;
+        const std::atomic<bool>* cancel = nullptr;
+        bool cancelled = false;
     };
+
+    // Far beyond any physical quantity in SI units; a state this large means the model is
+    // unstable (a negative resistance, positive feedback), not that the curve is right.
+    constexpr double kBlowUpBound = 1e100;
 
     int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user)
     {
         auto* context = static_cast<RhsContext*>(user);
+        // Checked here too, so that a run stuck inside one long output interval still stops.
+        if (context->cancel && context->cancel->load(std::memory_order_relaxed)) {
+            context->cancelled = true;
+            return -1; // unrecoverable: CVODE returns at once
+        }
         double* out = N_VGetArrayPointer(ydot);
         if (!context->tape->derivatives(t, N_VGetArrayPointer(y), out)) {
             context->lastFailure = context->tape->failure();
@@ -67,6 +78,29 @@ namespace {
         return times;
     }
 
+    // CVODE's flag names, in words a user can act on.
+    QString describeFlag(int flag, const SimulationRequest& request)
+    {
+        switch (flag) {
+        case CV_TOO_MUCH_WORK:
+            return QStringLiteral("too much work: more than %1 steps in one output interval (maxSteps); the model "
+                                  "may be stiff (use the bdf method), unstable, or need a larger maxSteps")
+                .arg(request.settings.maxSteps);
+        case CV_TOO_MUCH_ACC:
+            return QStringLiteral("the requested accuracy cannot be reached (relTol %1, absTol %2 are too small "
+                                  "for double precision)")
+                .arg(request.settings.relTol)
+                .arg(request.settings.absTol);
+        case CV_ERR_FAILURE:
+            return QStringLiteral("repeated error test failures: the step size became too small (a discontinuity "
+                                  "or a singularity?)");
+        case CV_CONV_FAILURE:
+            return QStringLiteral("repeated Newton convergence failures: the step size became too small");
+        default:
+            return QString::fromLatin1(CVodeGetReturnFlagName(flag));
+        }
+    }
+
     Result<SimulationResult> failure(double t, const QString& what, const QString& detail = {})
     {
         QString message = QStringLiteral("solver failed at t = %1 s: %2").arg(t, 0, 'g', 10).arg(what);
@@ -87,6 +121,24 @@ namespace {
 
     bool isCancelled(const SimulationRequest& r) { return r.cancel && r.cancel->load(std::memory_order_relaxed); }
 
+    // A state that is not finite or beyond kBlowUpBound, named with its element; "" if none.
+    QString blowUp(const EquationSystem& system, const double* state)
+    {
+        for (std::size_t i = 0; i < system.states.size(); ++i) {
+            const double v = state[i];
+            if (std::isfinite(v) && std::abs(v) <= kBlowUpBound)
+                continue;
+            const auto& s = system.states[i];
+            const QString which = QStringLiteral("state '%1' of element '%2'").arg(system.variables[s.variable].name, s.origin);
+            if (!std::isfinite(v))
+                return QStringLiteral("%1 became %2; the model is unstable or singular").arg(which, std::isnan(v) ? QStringLiteral("NaN") : QStringLiteral("infinite"));
+            return QStringLiteral("%1 reached %2, beyond %3; the model is unstable (a negative resistance or "
+                                  "positive feedback?)")
+                .arg(which, QString::number(v, 'g', 6), QString::number(kBlowUpBound, 'g', 6));
+        }
+        return {};
+    }
+
     Result<SimulationResult> simulateRk4(
         const EquationSystem& system, Tape& tape, const SimulationRequest& request, const std::vector<double>& times)
     {
@@ -99,30 +151,47 @@ namespace {
         if (!record(tape, times.front(), x.data(), request, result))
             return failure(times.front(), tape.failure());
         const int substeps = std::max(1, request.settings.rk4Substeps);
+        // A fixed step that straddles an input discontinuity is only first-order accurate
+        // there, so steps are split at the known ones; the piece that ends at a jump is
+        // evaluated just before it (inputs switch at t >= the jump time).
+        std::vector<double> breaks = system.breakpoints;
+        std::sort(breaks.begin(), breaks.end());
+        const auto step = [&](double a, double c, bool endsAtJump) {
+            const double h = c - a;
+            const double end = endsAtJump ? std::nextafter(c, a) : c;
+            const auto stage = [&](double tt, const std::vector<double>* slope, double factor, std::vector<double>& out) {
+                for (std::size_t i = 0; i < n; ++i)
+                    tmp[i] = x[i] + (slope ? factor * (*slope)[i] : 0.0);
+                return tape.derivatives(tt, tmp.data(), out.data());
+            };
+            if (!stage(a, nullptr, 0.0, k1) || !stage(a + h / 2, &k1, h / 2, k2) || !stage(a + h / 2, &k2, h / 2, k3)
+                || !stage(end, &k3, h, k4))
+                return false;
+            for (std::size_t i = 0; i < n; ++i)
+                x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+            result.statistics.rhsEvaluations += 4;
+            result.statistics.steps += 1;
+            return true;
+        };
         for (std::size_t k = 1; k < times.size(); ++k) {
             if (isCancelled(request))
                 return failure(times[k - 1], QStringLiteral("cancelled"));
             const double h = (times[k] - times[k - 1]) / substeps;
-            double t = times[k - 1];
             for (int s = 0; s < substeps; ++s) {
-                const auto stage = [&](double tt, const std::vector<double>& base, const std::vector<double>* slope,
-                                       double factor, std::vector<double>& out) {
-                    for (std::size_t i = 0; i < n; ++i)
-                        tmp[i] = base[i] + (slope ? factor * (*slope)[i] : 0.0);
-                    return tape.derivatives(tt, tmp.data(), out.data());
-                };
-                if (!stage(t, x, nullptr, 0.0, k1) || !stage(t + h / 2, x, &k1, h / 2, k2)
-                    || !stage(t + h / 2, x, &k2, h / 2, k3) || !stage(t + h, x, &k3, h, k4))
+                if ((s & 1023) == 1023 && isCancelled(request))
+                    return failure(times[k - 1] + s * h, QStringLiteral("cancelled"));
+                double t = times[k - 1] + s * h;
+                const double next = s + 1 == substeps ? times[k] : times[k - 1] + (s + 1) * h;
+                for (auto b = std::upper_bound(breaks.begin(), breaks.end(), t); b != breaks.end() && *b < next; ++b) {
+                    if (!step(t, *b, true))
+                        return failure(t, tape.failure());
+                    t = *b;
+                }
+                if (!step(t, next, std::binary_search(breaks.begin(), breaks.end(), next)))
                     return failure(t, tape.failure());
-                for (std::size_t i = 0; i < n; ++i)
-                    x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-                result.statistics.rhsEvaluations += 4;
-                result.statistics.steps += 1;
-                t += h;
             }
-            for (double v : x)
-                if (!std::isfinite(v))
-                    return failure(times[k], QStringLiteral("the state became NaN or infinite"));
+            if (const QString problem = blowUp(system, x.data()); !problem.isEmpty())
+                return failure(times[k], problem);
             if (!record(tape, times[k], x.data(), request, result))
                 return failure(times[k], tape.failure());
         }
@@ -151,6 +220,16 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
                 .arg(request.start)
                 .arg(request.stop)
                 .arg(request.outputInterval));
+    // Every output point costs memory for each recorded variable; a typo such as an
+    // interval of 1e-9 s over 1000 s would otherwise allocate until the machine gives up.
+    constexpr double kMaxOutputPoints = 1e7;
+    if ((request.stop - request.start) / request.outputInterval > kMaxOutputPoints)
+        return Result<SimulationResult>::failure(QStringLiteral("experiment"),
+            QStringLiteral("%1 output points (from %2 s to %3 s every %4 s); at most %5 are supported: use a "
+                           "larger output interval")
+                .arg(QString::number((request.stop - request.start) / request.outputInterval, 'g', 3),
+                    QString::number(request.start, 'g', 10), QString::number(request.stop, 'g', 10),
+                    QString::number(request.outputInterval, 'g', 10), QString::number(kMaxOutputPoints, 'g', 3)));
     const std::vector<double> times = outputTimes(request);
     std::vector<double> x0 = tape.initialState(system);
     for (std::size_t i = 0; i < x0.size(); ++i)
@@ -183,11 +262,13 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
     const bool adams = request.settings.method == SolverMethod::Adams;
     result.statistics.method = adams ? QStringLiteral("cvode-adams") : QStringLiteral("cvode-bdf");
     CvodePtr mem(CVodeCreate(adams ? CV_ADAMS : CV_BDF, rawContext));
-    RhsContext rhsContext { &tape, {}, 0.0 };
+    RhsContext rhsContext { &tape, {}, 0.0, request.cancel, false };
     if (CVodeInit(mem.get(), rightHandSide, request.start, y.get()) != CV_SUCCESS)
         return failure(request.start, QStringLiteral("cannot initialise CVODE"));
     CVodeSStolerances(mem.get(), request.settings.relTol, request.settings.absTol);
     CVodeSetUserData(mem.get(), &rhsContext);
+    // Failures come back as Diagnostics; CVODE's own printing to stderr would only repeat them.
+    CVodeSetErrHandlerFn(mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr);
     CVodeSetMaxNumSteps(mem.get(), request.settings.maxSteps);
     if (request.settings.maxStep > 0)
         CVodeSetMaxStep(mem.get(), request.settings.maxStep);
@@ -248,16 +329,16 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
                 return failure(t, QStringLiteral("cancelled"));
             const double target = std::min(times[nextOutput], segmentEnd);
             const int flag = CVode(mem.get(), target, y.get(), &t, CV_NORMAL);
+            if (rhsContext.cancelled)
+                return failure(t, QStringLiteral("cancelled"));
             if (flag < 0)
-                return failure(t, QString::fromLatin1(CVodeGetReturnFlagName(flag)),
+                return failure(t, describeFlag(flag, request),
                     rhsContext.lastFailure.isEmpty() ? QString()
                                                      : QStringLiteral("last failed evaluation at t = %1 s: %2")
                                                            .arg(rhsContext.failureTime, 0, 'g', 10)
                                                            .arg(rhsContext.lastFailure));
-            for (sunindextype i = 0; i < n; ++i)
-                if (!std::isfinite(state[i]))
-                    return failure(t, QStringLiteral("state '%1' became NaN or infinite")
-                                          .arg(system.variables[system.states[static_cast<std::size_t>(i)].variable].name));
+            if (const QString problem = blowUp(system, state); !problem.isEmpty())
+                return failure(t, problem);
             if (!record(tape, times[nextOutput], state, request, result))
                 return failure(t, tape.failure());
             ++nextOutput;
@@ -265,8 +346,10 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
         if (segmentEnd < request.stop) {
             if (t < segmentEnd) {
                 const int flag = CVode(mem.get(), segmentEnd, y.get(), &t, CV_NORMAL);
+                if (rhsContext.cancelled)
+                    return failure(t, QStringLiteral("cancelled"));
                 if (flag < 0)
-                    return failure(t, QString::fromLatin1(CVodeGetReturnFlagName(flag)), rhsContext.lastFailure);
+                    return failure(t, describeFlag(flag, request), rhsContext.lastFailure);
             }
             accumulateStatistics();
             CVodeReInit(mem.get(), segmentEnd, y.get());

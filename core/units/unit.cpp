@@ -221,7 +221,8 @@ namespace {
                     return fail(QStringLiteral("expected ')' after the exponent"));
                 ++m_pos;
             }
-            if (std::abs(exponent) > kMaxExponent)
+            // Not std::abs: it overflows for the most negative int, which "^-2147483648" gives.
+            if (exponent > kMaxExponent || exponent < -kMaxExponent)
                 return fail(QStringLiteral("exponent %1 is out of range").arg(exponent));
             return Unit { std::pow(base->scale, exponent), base->dimension.power(exponent) };
         }
