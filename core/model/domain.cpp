@@ -165,7 +165,10 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
             implied[root].push_back({ matches.front(), element.name, false,
                 QStringLiteral("its %1 is %2").arg(parameter, d ? units::format(*d) : QString()) });
         };
-        for (const auto& [id, element] : graph.elements) {
+        for (const auto& entry : graph.elements) {
+            // Not a structured binding: clang 14 cannot capture one in the lambda below.
+            const auto& id = entry.first;
+            const Element& element = entry.second;
             if (kindInfo(element.kind).ports != PortArity::OnePort)
                 continue;
             const auto bond = bondAt(id, QString());

@@ -259,7 +259,10 @@ namespace {
 
         void checkLaws(Diagnostics& problems) const
         {
-            for (const auto& [id, element] : m_graph.elements) {
+            for (const auto& entry : m_graph.elements) {
+                // Not a structured binding: clang 14 cannot capture one in the lambdas below.
+                const auto& id = entry.first;
+                const Element& element = entry.second;
                 if (element.law.isEmpty())
                     continue;
                 const auto d = domainAt(id, QStringLiteral("p"));

@@ -142,6 +142,11 @@ namespace {
                 return Result<Unit>::failure(QString(), m_error);
             if (!std::isfinite(unit->scale) || unit->scale == 0.0)
                 return Result<Unit>::failure(QString(), QStringLiteral("unit scale out of range in '%1'").arg(m_text));
+            // Products can pile up exponents that no single '^' may write ("m m m ..."); a
+            // unit must stay writable, so the same bound holds for the whole dimension.
+            for (const int e : unit->dimension.exponents)
+                if (e > kMaxExponent || e < -kMaxExponent)
+                    return Result<Unit>::failure(QString(), QStringLiteral("exponent %1 is out of range in '%2'").arg(e).arg(m_text));
             return *unit;
         }
 

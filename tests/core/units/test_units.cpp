@@ -125,6 +125,9 @@ private Q_SLOTS:
         QTest::newRow("offset unit") << "degC" << "offset unit 'degC'";
         QTest::newRow("stray character") << "m#" << "unexpected '#'";
         QTest::newRow("overflow") << "Ym^99*Ym^99" << "out of range";
+        // Found by fuzz_units: juxtaposed factors summed to m^161, which format() then wrote
+        // as a name that parse() refused.
+        QTest::newRow("exponents piled up by products") << "m^60 m^60" << "exponent 120 is out of range";
     }
     void reportsErrors()
     {
