@@ -3,6 +3,8 @@
 // oracle, and hand-written ones at the limits (deep nesting, long names, huge counts).
 // A harness that finds a broken promise aborts, which fails this test like a crash.
 #include "fuzz/harness_expression.h"
+#include "fuzz/harness_measured_data.h"
+#include "fuzz/harness_parameter_csv.h"
 #include "fuzz/harness_parameter_table.h"
 #include "fuzz/harness_project_reader.h"
 #include "fuzz/harness_units.h"
@@ -28,6 +30,8 @@ const std::map<QString, Harness>& harnesses()
         { QStringLiteral("expression"), &fuzz::fuzzExpression },
         { QStringLiteral("units"), &fuzz::fuzzUnits },
         { QStringLiteral("parameter_table"), &fuzz::fuzzParameterTable },
+        { QStringLiteral("parameter_csv"), &fuzz::fuzzParameterCsv },
+        { QStringLiteral("measured_data"), &fuzz::fuzzMeasuredData },
     };
     return all;
 }
