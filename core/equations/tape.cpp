@@ -322,7 +322,29 @@ Result<Tape> Tape::compile(const EquationSystem& system)
         if (needed[b])
             tape.m_derivativeBlocks.push_back(b);
     }
+    tape.m_derivativeSegments = tape.segmentsOf(tape.m_derivativeBlocks);
+    tape.m_allSegments = tape.segmentsOf(tape.m_allBlocks);
     return tape;
+}
+
+std::vector<Tape::Segment> Tape::segmentsOf(const std::vector<int>& blocks)
+{
+    std::vector<Segment> segments;
+    for (int b : blocks) {
+        const CompiledBlock& block = m_blocks[b];
+        if (block.simultaneous) {
+            segments.push_back({ block.begin, block.end, b, 0, 0 });
+            continue;
+        }
+        if (segments.empty() || segments.back().block >= 0 || segments.back().end != block.begin) {
+            const int check = static_cast<int>(m_checks.size());
+            segments.push_back({ block.begin, block.begin, -1, check, check });
+        }
+        segments.back().end = block.end;
+        m_checks.push_back({ block.unknowns.front(), b });
+        segments.back().endCheck = static_cast<int>(m_checks.size());
+    }
+    return segments;
 }
 
 void Tape::setParameters(const std::vector<double>& values)
@@ -420,18 +442,19 @@ bool Tape::solveSimultaneous(const CompiledBlock& block)
     return false;
 }
 
-bool Tape::runBlocks(const std::vector<int>& blocks, bool skipInputs)
+bool Tape::runSegments(const std::vector<Segment>& segments)
 {
-    for (int b : blocks) {
-        const CompiledBlock& block = m_blocks[b];
-        if (skipInputs && block.input)
-            continue;
-        if (block.simultaneous) {
-            if (!solveSimultaneous(block))
+    for (const Segment& segment : segments) {
+        if (segment.block >= 0) {
+            if (!solveSimultaneous(m_blocks[segment.block]))
                 return false;
-        } else {
-            run(m_code.data() + block.begin, m_code.data() + block.end, m_registers.data(), m_tables);
-            if (!std::isfinite(m_registers[block.unknowns.front()]) && !checkFinite(block))
+            continue;
+        }
+        run(m_code.data() + segment.begin, m_code.data() + segment.end, m_registers.data(), m_tables);
+        // The first non-finite unknown in evaluation order is the one to report.
+        for (int i = segment.firstCheck; i < segment.endCheck; ++i) {
+            const FiniteCheck& check = m_checks[static_cast<std::size_t>(i)];
+            if (!std::isfinite(m_registers[check.reg]) && !checkFinite(m_blocks[check.block]))
                 return false;
         }
     }
@@ -443,7 +466,7 @@ bool Tape::derivatives(double t, const double* state, double* derivative)
     m_registers[m_timeRegister] = t;
     for (std::size_t i = 0; i < m_stateRegisters.size(); ++i)
         m_registers[m_stateRegisters[i]] = state[i];
-    if (!runBlocks(m_derivativeBlocks, false))
+    if (!runSegments(m_derivativeSegments))
         return false;
     for (std::size_t i = 0; i < m_derivativeRegisters.size(); ++i)
         derivative[i] = m_registers[m_derivativeRegisters[i]];
@@ -455,7 +478,7 @@ bool Tape::evaluateAll(double t, const double* state)
     m_registers[m_timeRegister] = t;
     for (std::size_t i = 0; i < m_stateRegisters.size(); ++i)
         m_registers[m_stateRegisters[i]] = state[i];
-    return runBlocks(m_allBlocks, false);
+    return runSegments(m_allSegments);
 }
 
 bool Tape::runDualBlocks(const std::vector<int>& blocks)

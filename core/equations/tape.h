@@ -76,7 +76,22 @@ public:
 private:
     template <typename T>
     static void run(const Instruction* begin, const Instruction* end, T* registers, const std::vector<LookupTable>& tables);
-    bool runBlocks(const std::vector<int>& blocks, bool skipInputs);
+    // A stretch of a block list: one simultaneous block, or consecutive explicit blocks
+    // whose instructions are contiguous, run as one range. On flattened models the
+    // per-block loop cost as much as the arithmetic (bench/, row 1).
+    struct Segment {
+        int begin = 0; // instruction range of an explicit stretch
+        int end = 0;
+        int block = -1; // >= 0: the simultaneous block to solve instead
+        int firstCheck = 0; // the stretch's entries in m_checks
+        int endCheck = 0;
+    };
+    struct FiniteCheck {
+        int reg = 0;   // the explicit block's unknown
+        int block = 0; // for the message
+    };
+    std::vector<Segment> segmentsOf(const std::vector<int>& blocks);
+    bool runSegments(const std::vector<Segment>& segments);
     bool solveSimultaneous(const CompiledBlock& block);
     bool checkFinite(const CompiledBlock& block);
     bool runDualBlocks(const std::vector<int>& blocks);
@@ -85,6 +100,9 @@ private:
     std::vector<CompiledBlock> m_blocks;
     std::vector<int> m_derivativeBlocks; // blocks needed for the state derivatives
     std::vector<int> m_allBlocks;
+    std::vector<Segment> m_derivativeSegments;
+    std::vector<Segment> m_allSegments;
+    std::vector<FiniteCheck> m_checks;
     std::vector<double> m_registers;
     std::vector<Dual> m_dual;
     std::vector<int> m_stateRegisters;

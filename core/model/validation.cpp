@@ -3,7 +3,6 @@
 #include "core/model/graph_index.h"
 #include "core/model/limits.h"
 
-#include <QRegularExpression>
 #include <QSet>
 
 namespace paynter {
@@ -112,10 +111,28 @@ namespace {
 
 } // namespace
 
+namespace {
+
+    // [A-Za-z_][A-Za-z0-9_]* by hand: a regular expression per name showed in profiles of
+    // 100,000-element models (bench/, row 3).
+    bool isIdentifier(QStringView name)
+    {
+        if (name.isEmpty() || name.size() > limits::kMaxNameLength)
+            return false;
+        for (qsizetype i = 0; i < name.size(); ++i) {
+            const char16_t c = name[i].unicode();
+            const bool letter = (c >= u'A' && c <= u'Z') || (c >= u'a' && c <= u'z') || c == u'_';
+            if (!letter && (i == 0 || c < u'0' || c > u'9'))
+                return false;
+        }
+        return true;
+    }
+
+} // namespace
+
 bool isValidName(const QString& name)
 {
-    static const QRegularExpression pattern(QStringLiteral("^[A-Za-z_][A-Za-z0-9_]*$"));
-    return name.size() <= limits::kMaxNameLength && pattern.match(name).hasMatch();
+    return isIdentifier(name);
 }
 
 // Flattened submodels name their elements "instance.inner.name"; each segment is a name.
@@ -124,7 +141,7 @@ bool isValidHierarchicalName(const QString& name)
     if (name.isEmpty())
         return false;
     for (const QStringView segment : QStringView(name).split(QLatin1Char('.')))
-        if (!isValidName(segment.toString()))
+        if (!isIdentifier(segment))
             return false;
     return true;
 }
