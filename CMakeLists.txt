@@ -13,6 +13,7 @@ endif()
 option(PAYNTER_WERROR "Treat warnings as errors (CI)" OFF)
 option(PAYNTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PAYNTER_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
+option(PAYNTER_BENCH "Build the benchmarks in bench/ (bench/run turns this on in its own build)" OFF)
 
 # One INTERFACE target carries warnings and sanitizer flags for every Paynter target.
 add_library(paynter_common INTERFACE)
@@ -42,6 +43,9 @@ add_subdirectory(widgets)
 add_subdirectory(app)
 if(PAYNTER_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(PAYNTER_BENCH)
+  add_subdirectory(bench)
 endif()
 
 include(CTest)
