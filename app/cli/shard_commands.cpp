@@ -1,5 +1,6 @@
 // Splitting a study over machines: `run --shard K/N` writes one part, `merge` joins them.
 #include "commands.h"
+#include "plot_output.h"
 
 #include "core/analysis/shard.h"
 #include "core/io/project_file.h"
@@ -78,7 +79,9 @@ int merge(const QStringList& arguments)
     const QCommandLineOption experimentOption(QStringLiteral("experiment"), QStringLiteral("the experiment that was split"), QStringLiteral("NAME"));
     const QCommandLineOption outDir(QStringLiteral("out"), QStringLiteral("output directory (default: results)"),
         QStringLiteral("DIR"), QStringLiteral("results"));
-    parser.addOptions({ help, experimentOption, outDir });
+    const QCommandLineOption plot(QStringLiteral("plot"), QStringLiteral("also draw the merged result's standard plot as DIR/NAME.FORMAT (png, svg or pdf)"),
+        QStringLiteral("FORMAT"));
+    parser.addOptions({ help, experimentOption, outDir, plot });
     if (!parser.parse(arguments)) {
         err << "paynter-cli: " << parser.errorText() << "\n\n" << parser.helpText();
         return UsageError;
@@ -90,6 +93,10 @@ int merge(const QStringList& arguments)
     const QStringList positional = parser.positionalArguments();
     if (positional.size() < 2 || !parser.isSet(experimentOption)) {
         err << "paynter-cli: merge needs PROJECT, --experiment NAME and at least one shard file or directory\n\n" << parser.helpText();
+        return UsageError;
+    }
+    if (parser.isSet(plot) && !isPlotFormat(parser.value(plot))) {
+        err << "paynter-cli: --plot must be png, svg or pdf, got '" << parser.value(plot) << "'\n";
         return UsageError;
     }
     const QString path = positional.front();
@@ -139,6 +146,14 @@ int merge(const QStringList& arguments)
     if (!written) {
         print(err, path, written.errors());
         return ModelError;
+    }
+    if (parser.isSet(plot)) {
+        auto plotted = writePlot(merged.value(), parser.value(plot), parser.value(outDir));
+        if (!plotted) {
+            print(err, path, plotted.errors());
+            return ModelError;
+        }
+        written->append(plotted.value());
     }
     out << name << ": merged " << contents.size() << " shard files -> " << written->join(QStringLiteral(", ")) << "\n";
     return Ok;

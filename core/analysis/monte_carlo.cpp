@@ -130,7 +130,9 @@ namespace {
         double min = std::numeric_limits<double>::quiet_NaN();
         double max = std::numeric_limits<double>::quiet_NaN();
         double p5 = std::numeric_limits<double>::quiet_NaN();
+        double p25 = std::numeric_limits<double>::quiet_NaN();
         double p50 = std::numeric_limits<double>::quiet_NaN();
+        double p75 = std::numeric_limits<double>::quiet_NaN();
         double p95 = std::numeric_limits<double>::quiet_NaN();
         std::size_t count = 0;
     };
@@ -155,7 +157,9 @@ namespace {
         s.min = values.front();
         s.max = values.back();
         s.p5 = percentile(values, 0.05);
+        s.p25 = percentile(values, 0.25);
         s.p50 = percentile(values, 0.50);
+        s.p75 = percentile(values, 0.75);
         s.p95 = percentile(values, 0.95);
         return s;
     }
@@ -305,6 +309,9 @@ ExperimentResult aggregateMonteCarlo(const PointPlan& plan, const Experiment& ex
         OutputColumn p50 { output + QStringLiteral(" p50"), unit, 1.0, {} };
         OutputColumn p95 { output + QStringLiteral(" p95"), unit, 1.0, {} };
         OutputColumn mean { output + QStringLiteral(" mean"), unit, 1.0, {} };
+        // After the mean, so that the first columns keep their places in older scripts.
+        OutputColumn p25 { output + QStringLiteral(" p25"), unit, 1.0, {} };
+        OutputColumn p75 { output + QStringLiteral(" p75"), unit, 1.0, {} };
         std::vector<double> across(points.size());
         for (std::size_t t = 0; t < times.size(); ++t) {
             for (std::size_t i = 0; i < points.size(); ++i)
@@ -314,11 +321,15 @@ ExperimentResult aggregateMonteCarlo(const PointPlan& plan, const Experiment& ex
             p50.values.push_back(s.p50);
             p95.values.push_back(s.p95);
             mean.values.push_back(s.mean);
+            p25.values.push_back(s.p25);
+            p75.values.push_back(s.p75);
         }
         bands.columns.push_back(std::move(p5));
         bands.columns.push_back(std::move(p50));
         bands.columns.push_back(std::move(p95));
         bands.columns.push_back(std::move(mean));
+        bands.columns.push_back(std::move(p25));
+        bands.columns.push_back(std::move(p75));
         result.tables.push_back(std::move(bands));
     }
     QJsonObject details = plan.details;

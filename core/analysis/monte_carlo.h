@@ -59,7 +59,7 @@ Result<PointPlan> planMonteCarlo(const Project& project, const Experiment& exper
 // CSV: one row per sample (its number from 1, the sampled values, every child metric).
 // Metrics NAME.mean, .std (n - 1 in the denominator), .min, .max, .p5, .p50, .p95 over the
 // samples with a finite value. Table "bands" (NAME_bands.csv) when an output is chosen:
-// time, then its p5, p50, p95 and mean across samples at every time.
+// time, then its p5, p50, p95, mean, p25 and p75 across samples at every time.
 ExperimentResult aggregateMonteCarlo(const PointPlan& plan, const Experiment& experiment,
     const std::vector<int>& indices, const std::vector<PointResult>& points);
 

@@ -65,6 +65,7 @@ namespace {
         if (!ok)
             return std::nullopt;
         const bool log = spacing == QLatin1String("log");
+        axis.spacing = spacing;
         if (!log && spacing != QLatin1String("linear")) {
             reader.error(io::memberPath(path, QStringLiteral("spacing")),
                 QStringLiteral("expected \"linear\" or \"log\", found \"%1\"").arg(spacing));
@@ -134,6 +135,7 @@ Result<PointPlan> planParameterSweep(const Project& project, const Experiment& e
     if (!model)
         return Result<PointPlan>(located(plan.where, model.errors()));
     Diagnostics errors;
+    QJsonArray described;
     for (std::size_t j = 0; j < settings->axes.size(); ++j) {
         const auto& axis = settings->axes[j];
         auto entry = lookupParameter(model->system.parameters, axis.name,
@@ -143,7 +145,10 @@ Result<PointPlan> planParameterSweep(const Project& project, const Experiment& e
             continue;
         }
         plan.parameters.emplace_back(axis.name, entry->unit);
+        described.append(QJsonObject { { QStringLiteral("name"), axis.name }, { QStringLiteral("unit"), entry->unit },
+            { QStringLiteral("spacing"), axis.spacing } });
     }
+    plan.details.insert(QStringLiteral("parameters"), described);
     if (errors.hasErrors())
         return Result<PointPlan>(errors);
     const auto& first = settings->axes.front().values;
@@ -183,6 +188,7 @@ ExperimentResult aggregateParameterSweep(const PointPlan& plan, const Experiment
         result.metrics.insert(name + QStringLiteral(".max"),
             QJsonObject { { QStringLiteral("value"), jsonNumber(high) }, { QStringLiteral("unit"), unit } });
     }
+    result.details = plan.details;
     result.details.insert(QStringLiteral("child"), plan.child->name);
     result.details.insert(QStringLiteral("table"), tableJson(result));
     result.statistics = sumStatistics(points);

@@ -16,6 +16,7 @@ namespace paynter::analysis {
 struct SweepAxis {
     QString name;
     std::vector<double> values; // in the parameter's unit
+    QString spacing = QStringLiteral("values"); // "linear" or "log" for a range, "values" for a list
 };
 
 struct SweepSettings {
@@ -35,7 +36,8 @@ Result<PointPlan> planParameterSweep(const Project& project, const Experiment& e
 // The result from the points with the given indices (a whole run: all of them, in order).
 // CSV: one row per point, the first parameter as the first column, then the second
 // parameter, then every child metric (SI). Metrics: NAME.min and NAME.max over the points.
-// details.table holds the same table as JSON.
+// details.table holds the same table as JSON; details.parameters the varied parameters
+// ({"name", "unit", "spacing"}), so a plot knows them and draws a log sweep on a log axis.
 ExperimentResult aggregateParameterSweep(const PointPlan& plan, const Experiment& experiment,
     const std::vector<int>& indices, const std::vector<PointResult>& points);
 

@@ -1,37 +1,36 @@
 #include "core/analysis/plot_spec.h"
 
+#include "core/analysis/plots/plot_support.h"
+
 #include <algorithm>
 
 namespace paynter::analysis {
 
 namespace {
 
-    PlotSeries seriesOf(const QString& name, const std::vector<double>& x, const std::vector<double>& y)
-    {
-        PlotSeries s;
-        s.name = name;
-        s.x = x;
-        s.y = y;
-        s.x.resize(std::min(x.size(), y.size()));
-        s.y.resize(s.x.size());
-        return s;
-    }
-
     QString trimmedSuffix(const QString& name, const QString& suffix)
     {
         return name.endsWith(suffix) ? name.left(name.size() - suffix.size()) : name;
-    }
-
-    QString title(const ExperimentResult& result)
-    {
-        return QStringLiteral("%1 (%2)").arg(result.experiment, result.kind);
     }
 
 } // namespace
 
 QString PlotAxis::label() const
 {
+    if (!ticks.empty())
+        return quantity;
     return QStringLiteral("%1 [%2]").arg(quantity, unit.isEmpty() ? QStringLiteral("SI") : unit);
+}
+
+PlotSeries lineSeries(const QString& name, const std::vector<double>& x, const std::vector<double>& y)
+{
+    PlotSeries s;
+    s.name = name;
+    s.x = x;
+    s.y = y;
+    s.x.resize(std::min(x.size(), y.size()));
+    s.y.resize(s.x.size());
+    return s;
 }
 
 std::vector<PlotPanel> columnPanels(const QString& xQuantity, const QString& xUnit, const std::vector<double>& x,
@@ -53,7 +52,7 @@ std::vector<PlotPanel> columnPanels(const QString& xQuantity, const QString& xUn
             // Several quantities share the axis: name it by what they have in common.
             panel->y.quantity = QStringLiteral("value");
         }
-        panel->series.push_back(seriesOf(column.name, x, column.values));
+        panel->series.push_back(lineSeries(column.name, x, column.values));
     }
     return panels;
 }
@@ -70,9 +69,9 @@ std::vector<PlotPanel> bodePanels(const ExperimentResult& result)
     phase.y = { QStringLiteral("phase"), QStringLiteral("deg"), false };
     for (const OutputColumn& column : result.columns) {
         if (column.unit == QLatin1String("dB"))
-            magnitude.series.push_back(seriesOf(trimmedSuffix(column.name, QStringLiteral(" dB")), result.independent, column.values));
+            magnitude.series.push_back(lineSeries(trimmedSuffix(column.name, QStringLiteral(" dB")), result.independent, column.values));
         else if (column.unit == QLatin1String("deg"))
-            phase.series.push_back(seriesOf(trimmedSuffix(column.name, QStringLiteral(" phase")), result.independent, column.values));
+            phase.series.push_back(lineSeries(trimmedSuffix(column.name, QStringLiteral(" phase")), result.independent, column.values));
     }
     return { magnitude, phase };
 }
@@ -80,7 +79,7 @@ std::vector<PlotPanel> bodePanels(const ExperimentResult& result)
 PlotSpec standardPlot(const ExperimentResult& result)
 {
     PlotSpec spec;
-    spec.title = title(result);
+    spec.title = plots::plotTitle(result);
     if (result.kind == QLatin1String("linear")) {
         spec.panels = bodePanels(result);
     } else if (result.kind == QLatin1String("sweep_response")) {
@@ -93,6 +92,16 @@ PlotSpec standardPlot(const ExperimentResult& result)
                     spec.panels.push_back(std::move(panel));
                 }
             }
+    } else if (result.kind == QLatin1String("parameter_sweep")) {
+        return parameterSweepPlot(result);
+    } else if (result.kind == QLatin1String("monte_carlo")) {
+        return monteCarloPlot(result);
+    } else if (result.kind == QLatin1String("workspace")) {
+        return workspacePlot(result);
+    } else if (result.kind == QLatin1String("sensitivity")) {
+        return sensitivityPlot(result);
+    } else if (result.kind == QLatin1String("fit")) {
+        return fitPlot(result);
     } else {
         spec.panels = columnPanels(result.independentName, result.independentUnit, result.independent, result.columns);
     }

@@ -1,10 +1,13 @@
 // `paynter-cli run --experiment bode --plot png` end to end: exit code, CSV, JSON, the
-// modes table and a PNG of the expected size; a bad format is a usage error.
+// modes table and a PNG of the expected size; a bad format is a usage error. Every kind's
+// plot as PNG and SVG of its size; `merge --plot` draws the same plot as the whole run.
+#include "support/plot_studies.h"
 #include "support/testsupport.h"
 
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QDir>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -41,6 +44,26 @@ quint32 bigEndian(const QByteArray& bytes, int offset)
     return v;
 }
 
+// The studies' project and measured data in `directory`; returns the project file.
+QString writeStudies(const QString& directory)
+{
+    const QString path = QDir(directory).filePath(QStringLiteral("studies.bgproj"));
+    QFile file(path);
+    const QByteArray json = test::springProjectJson(test::plotStudiesJson());
+    if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size())
+        qFatal("cannot write %s", qPrintable(path));
+    file.close();
+    test::writeMeasuredData(test::plotStudiesProject(), directory);
+    return path;
+}
+
+QSize pngSize(const QByteArray& png)
+{
+    if (!png.startsWith("\x89PNG\r\n\x1a\n") || png.size() < 24)
+        return {};
+    return QSize(static_cast<int>(bigEndian(png, 16)), static_cast<int>(bigEndian(png, 20)));
+}
+
 } // namespace
 
 class TestPlotCli : public QObject {
@@ -69,6 +92,63 @@ private Q_SLOTS:
         QCOMPARE(bigEndian(png, 16), quint32(900)); // IHDR width and height: two panels
         QCOMPARE(bigEndian(png, 20), quint32(640));
         QVERIFY2(png.size() > 20000, qPrintable(QString::number(png.size())));
+    }
+
+    void everyKindAsPngAndSvg()
+    {
+        QTemporaryDir dir;
+        const QString project = writeStudies(dir.path());
+        // 900 wide (420 per column beyond two), 120 + 260 per row of panels high.
+        const QMap<QString, QSize> sizes { { QStringLiteral("static"), { 900, 380 } }, { QStringLiteral("sweep_k"), { 900, 380 } },
+            { QStringLiteral("sweep_kF"), { 900, 380 } }, { QStringLiteral("tolerance"), { 900, 640 } },
+            { QStringLiteral("push_y"), { 900, 380 } }, { QStringLiteral("push_z"), { 900, 380 } },
+            { QStringLiteral("reach"), { 1260, 380 } }, { QStringLiteral("reach_xy"), { 900, 380 } },
+            { QStringLiteral("tornado"), { 900, 380 } }, { QStringLiteral("identify"), { 900, 640 } } };
+        for (const QString& format : { QStringLiteral("png"), QStringLiteral("svg") }) {
+            const QString out = dir.filePath(QStringLiteral("out-") + format);
+            QString errors;
+            const int code = runCli({ QStringLiteral("run"), project, QStringLiteral("--all"), QStringLiteral("--out"), out,
+                                        QStringLiteral("--plot"), format },
+                &errors);
+            QVERIFY2(code == 0, qPrintable(errors));
+            for (auto it = sizes.begin(); it != sizes.end(); ++it) {
+                const QByteArray bytes = contents(QDir(out).filePath(it.key() + QLatin1Char('.') + format));
+                QVERIFY2(bytes.size() > 10000, qPrintable(it.key()));
+                if (format == QLatin1String("png"))
+                    QCOMPARE(pngSize(bytes), it.value());
+                else
+                    QVERIFY2(bytes.contains(QStringLiteral("viewBox=\"0 0 %1 %2\"").arg(it.value().width()).arg(it.value().height()).toUtf8()),
+                        qPrintable(it.key()));
+            }
+        }
+    }
+
+    void mergeDrawsTheWholeRunsPlot()
+    {
+        QTemporaryDir dir;
+        const QString project = writeStudies(dir.path());
+        const QString experiment = QStringLiteral("tolerance");
+        QString errors;
+        QCOMPARE(runCli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), experiment, QStringLiteral("--out"),
+                     dir.filePath(QStringLiteral("whole")), QStringLiteral("--plot"), QStringLiteral("png") }),
+            0);
+        for (const char* shard : { "1/2", "2/2" })
+            QCOMPARE(runCli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), experiment, QStringLiteral("--shard"),
+                         QLatin1String(shard), QStringLiteral("--out"), dir.filePath(QStringLiteral("shards")) }),
+                0);
+        const int code = runCli({ QStringLiteral("merge"), project, QStringLiteral("--experiment"), experiment, dir.filePath(QStringLiteral("shards")),
+                                    QStringLiteral("--out"), dir.filePath(QStringLiteral("merged")), QStringLiteral("--plot"), QStringLiteral("png") },
+            &errors);
+        QVERIFY2(code == 0, qPrintable(errors));
+        const QByteArray merged = contents(dir.filePath(QStringLiteral("merged/tolerance.png")));
+        QCOMPARE(pngSize(merged), QSize(900, 640));
+        // Drawn from the same data, so the same picture.
+        QVERIFY(merged == contents(dir.filePath(QStringLiteral("whole/tolerance.png"))));
+        QCOMPARE(runCli({ QStringLiteral("merge"), project, QStringLiteral("--experiment"), experiment, dir.filePath(QStringLiteral("shards")),
+                             QStringLiteral("--out"), dir.filePath(QStringLiteral("bad")), QStringLiteral("--plot"), QStringLiteral("gif") },
+                     &errors),
+            2);
+        QVERIFY(errors.contains(QStringLiteral("--plot must be png, svg or pdf")));
     }
 
     void badPlotFormatIsAUsageError()

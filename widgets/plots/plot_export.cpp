@@ -9,6 +9,8 @@
 #include <QFileInfo>
 #include <QSvgGenerator>
 
+#include <algorithm>
+
 namespace paynter::widgets {
 
 std::optional<PlotFormat> plotFormatFromName(const QString& name)
@@ -36,6 +38,13 @@ QString plotFormatSuffix(PlotFormat format)
     return {};
 }
 
+QSize defaultPlotSize(const analysis::PlotSpec& spec)
+{
+    const int columns = std::max(1, spec.columns);
+    const int rows = (static_cast<int>(spec.panels.size()) + columns - 1) / columns;
+    return QSize(columns <= 2 ? 900 : 420 * columns, 120 + 260 * std::max(1, rows));
+}
+
 Diagnostics exportPlot(const analysis::PlotSpec& spec, const QString& path, PlotFormat format, QSize size)
 {
     Diagnostics errors;
@@ -48,7 +57,7 @@ Diagnostics exportPlot(const analysis::PlotSpec& spec, const QString& path, Plot
         return errors;
     }
     if (!size.isValid())
-        size = QSize(900, 120 + 260 * static_cast<int>(spec.panels.size()));
+        size = defaultPlotSize(spec);
     if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
         errors.error(path, QStringLiteral("cannot create the directory"));
         return errors;

@@ -16,7 +16,10 @@ enum class PlotFormat { Png, Svg, Pdf };
 std::optional<PlotFormat> plotFormatFromName(const QString& name); // "png", "svg", "pdf"
 QString plotFormatSuffix(PlotFormat format);                      // "png", ...
 
-// The panels share the height; the default size gives each of three panels ~250 px.
+// 900 px wide (420 px per column beyond two), 120 px plus 260 px per row of panels high.
+QSize defaultPlotSize(const analysis::PlotSpec& spec);
+
+// The panels share the size; the default is defaultPlotSize(spec).
 Diagnostics exportPlot(const analysis::PlotSpec& spec, const QString& path, PlotFormat format, QSize size = {});
 
 } // namespace paynter::widgets

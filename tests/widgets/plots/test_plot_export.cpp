@@ -1,6 +1,8 @@
 // Offscreen rendering of standard plots to PNG, SVG and PDF: the files exist, have the
-// requested size and actually contain a drawing (many colours, the curve's colour).
+// requested size and actually contain a drawing (many colours, the curve's colour); every
+// kind's plot shows what is particular to it (filled bands, bars, outlines, markers).
 #include "core/analysis/plot_spec.h"
+#include "support/plot_studies.h"
 #include "support/project_support.h"
 #include "widgets/plots/plot_export.h"
 
@@ -9,6 +11,8 @@
 #include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cmath>
 
 using namespace paynter;
 
@@ -28,6 +32,28 @@ QByteArray contents(const QString& path)
     QFile file(path);
     return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
 }
+
+// `colour` drawn with opacity `alpha` over white, as the plot fills bands and bars.
+QColor overWhite(QColor colour, double alpha)
+{
+    auto mix = [alpha](int c) { return static_cast<int>(std::lround(255 + (c - 255) * alpha)); };
+    return QColor(mix(colour.red()), mix(colour.green()), mix(colour.blue()));
+}
+
+int pixelsNear(const QImage& image, const QColor& colour, int tolerance)
+{
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QRgb c = image.pixel(x, y);
+            if (std::abs(qRed(c) - colour.red()) <= tolerance && std::abs(qGreen(c) - colour.green()) <= tolerance
+                && std::abs(qBlue(c) - colour.blue()) <= tolerance)
+                ++n;
+        }
+    return n;
+}
+
+const QColor kBlue(0x1f, 0x77, 0xb4), kRed(0xd6, 0x27, 0x28);
 
 } // namespace
 
@@ -79,6 +105,62 @@ private Q_SLOTS:
         const QByteArray pdfBytes = contents(pdf);
         QVERIFY(pdfBytes.startsWith("%PDF-"));
         QVERIFY2(pdfBytes.size() > 5000, qPrintable(QString::number(pdfBytes.size())));
+    }
+
+    void everyKindDrawsItsPlot_data()
+    {
+        QTest::addColumn<QString>("study");
+        QTest::addColumn<QString>("label");  // an axis label the SVG must show
+        QTest::addColumn<QColor>("colour");  // a colour the PNG must show ...
+        QTest::addColumn<int>("tolerance");  // ... give or take this much per channel (antialiased lines need more) ...
+        QTest::addColumn<int>("pixels");     // ... on at least this many pixels
+        QTest::newRow("sweep") << QStringLiteral("sweep_kF") << QStringLiteral("k [N/m]") << kRed << 40 << 300;
+        QTest::newRow("monte carlo bands") << QStringLiteral("tolerance") << QStringLiteral("displacement [mm]") << overWhite(kBlue, 60 / 255.0) << 6 << 3000;
+        QTest::newRow("monte carlo bars") << QStringLiteral("tolerance") << QStringLiteral("samples [1]") << overWhite(kBlue, 170 / 255.0) << 6 << 3000;
+        QTest::newRow("workspace") << QStringLiteral("reach") << QStringLiteral("z [m]") << kBlue << 40 << 600;
+        QTest::newRow("tornado raises") << QStringLiteral("tornado") << QStringLiteral("parameter") << overWhite(kBlue, 170 / 255.0) << 6 << 3000;
+        QTest::newRow("tornado lowers") << QStringLiteral("tornado") << QStringLiteral("S = d ln(deflection) / d ln(p) [1]") << overWhite(kRed, 170 / 255.0) << 6 << 3000;
+        QTest::newRow("fit") << QStringLiteral("identify") << QStringLiteral("residual [mm]") << kRed << 40 << 300;
+    }
+
+    void everyKindDrawsItsPlot()
+    {
+        QFETCH(QString, study);
+        QFETCH(QString, label);
+        QFETCH(QColor, colour);
+        QFETCH(int, tolerance);
+        QFETCH(int, pixels);
+        QTemporaryDir dir;
+        const Project p = test::plotStudiesProject();
+        test::writeMeasuredData(p, dir.path());
+        const analysis::PlotSpec spec = analysis::standardPlot(test::runPlotStudy(p, study, dir.path()));
+        const QSize size = widgets::defaultPlotSize(spec);
+        const QString png = dir.filePath(study + QStringLiteral(".png"));
+        const Diagnostics d = widgets::exportPlot(spec, png, widgets::PlotFormat::Png);
+        QVERIFY2(!d.hasErrors(), qPrintable(d.toString()));
+        const QImage image(png);
+        QCOMPARE(image.size(), size);
+        const int found = pixelsNear(image, colour, tolerance);
+        QVERIFY2(found >= pixels, qPrintable(QString::number(found)));
+        QVERIFY2(found < size.width() * size.height() / 3, qPrintable(QString::number(found)));
+        const QString svg = dir.filePath(study + QStringLiteral(".svg"));
+        QVERIFY(!widgets::exportPlot(spec, svg, widgets::PlotFormat::Svg).hasErrors());
+        const QByteArray svgText = contents(svg);
+        QVERIFY(svgText.contains(QStringLiteral("viewBox=\"0 0 %1 %2\"").arg(size.width()).arg(size.height()).toUtf8()));
+        QVERIFY2(svgText.contains(label.toUtf8()), qPrintable(label));
+        QVERIFY(svgText.contains(spec.title.toUtf8()));
+    }
+
+    void gridSizes()
+    {
+        analysis::PlotSpec spec;
+        spec.panels.resize(3);
+        QCOMPARE(widgets::defaultPlotSize(spec), QSize(900, 120 + 3 * 260));
+        spec.columns = 3;
+        QCOMPARE(widgets::defaultPlotSize(spec), QSize(1260, 120 + 260));
+        spec.panels.resize(5);
+        spec.columns = 2;
+        QCOMPARE(widgets::defaultPlotSize(spec), QSize(900, 120 + 3 * 260));
     }
 
     void errorsAreReported()
