@@ -17,7 +17,6 @@
 #include <QThread>
 
 #include <algorithm>
-#include <limits>
 #include <random>
 
 using namespace paynter;
@@ -45,20 +44,36 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("large.bgproj"));
 
-        // How long one save takes here (the fastest of three), to spread the kills over a
-        // little more than one save cycle of the child, which saves without pause.
-        qint64 saveMicroseconds = std::numeric_limits<qint64>::max();
-        for (int k = 0; k < 3; ++k) {
+        QVERIFY(io::saveProjectFile(test::largeProject(0), path).empty());
+        // How long one save cycle of the child takes here, measured on a child itself (its
+        // saves include the sync to disk, which a save of ours may not predict): from its
+        // "ready" to its third "end". The kills are spread over 2.5 cycles after "ready", so
+        // most land inside the first or second save and some after a completed one.
+        qint64 cycleMicroseconds = 0;
+        {
+            QProcess child;
+            child.start(QStringLiteral(PAYNTER_SAVE_CHILD_PATH), { path, QStringLiteral("0") });
+            QVERIFY2(child.waitForStarted(), qPrintable(child.errorString()));
+            QByteArray log;
             QElapsedTimer timer;
-            timer.start();
-            QVERIFY(io::saveProjectFile(test::largeProject(0), path).empty());
-            saveMicroseconds = std::min(saveMicroseconds, std::max<qint64>(1000, timer.nsecsElapsed() / 1000));
+            while (!log.contains("end 2\n") && child.waitForReadyRead(60000)) {
+                log += child.readAllStandardOutput();
+                if (log.contains("ready\n") && !timer.isValid())
+                    timer.start();
+            }
+            QVERIFY2(log.contains("end 2\n"), qPrintable(QString::fromLocal8Bit(child.readAllStandardError())));
+            cycleMicroseconds = std::max<qint64>(1000, timer.nsecsElapsed() / 3000);
+            child.kill();
+            QVERIFY(child.waitForFinished(60000));
         }
-        qInfo("project file of %lld bytes; one save takes %lld us here", static_cast<long long>(versions[0].size()),
-            static_cast<long long>(saveMicroseconds));
+        for (const QString& name : QDir(dir.path()).entryList(QDir::Files | QDir::Hidden))
+            QFile::remove(dir.filePath(name));
+        QVERIFY(io::saveProjectFile(test::largeProject(0), path).empty());
+        qInfo("project file of %lld bytes; one save cycle of the child takes %lld us here",
+            static_cast<long long>(versions[0].size()), static_cast<long long>(cycleMicroseconds));
 
         std::mt19937 rng(7);
-        std::uniform_int_distribution<qint64> delay(0, saveMicroseconds + saveMicroseconds / 4);
+        std::uniform_int_distribution<qint64> delay(0, cycleMicroseconds * 5 / 2);
         int insideSave = 0, keptOld = 0, gotNew = 0, loaded = 0;
         long completedSaves = 0;
         int current = 0; // the version on disk before this child starts
