@@ -1,5 +1,7 @@
 # The core library: model, causality, equations, solvers, analyses, file format.
-# It links QtCore, Eigen and SUNDIALS, never a GUI module.
+# It links QtCore, Eigen and SUNDIALS, never a GUI module. CVODES (forward sensitivities) is a
+# superset of CVODE exporting the same symbols, so it replaces CVODE: linking both would bind
+# each CVode* call to whichever library the loader finds first.
 file(GLOB_RECURSE PAYNTER_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
@@ -8,7 +10,7 @@ add_library(Paynter::Core ALIAS paynter_core)
 target_include_directories(paynter_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(paynter_core
   PUBLIC Qt6::Core Eigen3::Eigen paynter_common
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared)
 # Where core/io/library.cpp finds the component library when running from the build tree.

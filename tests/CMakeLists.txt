@@ -21,5 +21,8 @@ endforeach()
 add_executable(save_child reliability/save_child.cpp reliability/large_project.h)
 target_link_libraries(save_child PRIVATE Paynter::Core paynter_common)
 target_include_directories(save_child PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The banded chain of the benchmarks is the test model of the exact banded Jacobian.
+target_sources(test_state_jacobian PRIVATE ${PROJECT_SOURCE_DIR}/bench/chain_model.cpp)
+target_include_directories(test_state_jacobian PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_kill_during_save PRIVATE PAYNTER_SAVE_CHILD_PATH="$<TARGET_FILE:save_child>")
 add_dependencies(test_kill_during_save save_child)

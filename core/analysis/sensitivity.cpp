@@ -1,5 +1,6 @@
 #include "core/analysis/sensitivity.h"
 
+#include "core/analysis/exact_sensitivity.h"
 #include "core/analysis/parallel_for.h"
 #include "core/expression/expr.h"
 #include "core/io/json_reader.h"
@@ -16,6 +17,8 @@ namespace {
 
     const QString kRoot = QStringLiteral("analysis");
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    const QString kCvodes = QStringLiteral("cvodes");
+    const QString kFiniteDifference = QStringLiteral("finite-difference");
 
     std::optional<QStringList> readNames(io::JsonReader& reader, const QJsonObject& object, const QString& key)
     {
@@ -43,12 +46,43 @@ namespace {
         return ok ? std::optional(names) : std::nullopt;
     }
 
+    struct Chosen {
+        QString name;
+        double nominal = 0.0;   // in its unit
+        double nominalSi = 0.0;
+        int index = -1;         // in the child's parameter table
+    };
+
     struct Row {
         QString parameter;
         double nominalSi = 0.0;
-        std::vector<double> s; // per metric
-        double key = -1.0;     // ranking key
+        std::vector<double> s;       // per metric
+        std::vector<double> fd;      // per metric: the finite difference (NaN when not run)
+        std::vector<bool> exact;     // per metric: s is from CVODES
+        double key = -1.0;           // ranking key
     };
+
+    // S from a derivative or a difference quotient, NaN (with a warning) where M(p) = 0.
+    double normalised(double dm, double p, double m0, const QString& metric, const QString& parameter,
+        const QString& where, Diagnostics& notes)
+    {
+        const double s = dm * p / m0;
+        if (m0 != 0.0 && std::isfinite(s))
+            return s;
+        notes.warning(where, QStringLiteral("the sensitivity of '%1' to '%2' is not defined (metric %3 at the nominal point)")
+                                 .arg(metric, parameter)
+                                 .arg(m0));
+        return kNaN;
+    }
+
+    QString methodText(SensitivityMethod method)
+    {
+        switch (method) {
+        case SensitivityMethod::Cvodes: return kCvodes;
+        case SensitivityMethod::FiniteDifference: return kFiniteDifference;
+        default: return QStringLiteral("auto");
+        }
+    }
 
 } // namespace
 
@@ -58,7 +92,7 @@ Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot, { "experiment", "parameters", "metrics", "step", "rankBy", "threads" });
+    reader.checkKeys(analysis, kRoot, { "experiment", "parameters", "metrics", "step", "rankBy", "threads", "method", "check" });
     SensitivitySettings settings;
     reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
     if (reader.readNumber(analysis, kRoot, QStringLiteral("step"), io::Presence::Optional, settings.step)
@@ -68,6 +102,24 @@ Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment
     reader.readString(analysis, kRoot, QStringLiteral("rankBy"), io::Presence::Optional, settings.rankBy);
     qint64 threads = 0;
     reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+    QString method = QStringLiteral("auto");
+    if (reader.readString(analysis, kRoot, QStringLiteral("method"), io::Presence::Optional, method)) {
+        if (method == QLatin1String("auto"))
+            settings.method = SensitivityMethod::Auto;
+        else if (method == kCvodes)
+            settings.method = SensitivityMethod::Cvodes;
+        else if (method == kFiniteDifference)
+            settings.method = SensitivityMethod::FiniteDifference;
+        else
+            reader.error(io::memberPath(kRoot, QStringLiteral("method")),
+                QStringLiteral("expected \"auto\", \"cvodes\" or \"finite-difference\", found \"%1\"").arg(method));
+    }
+    if (const auto check = reader.lookup(analysis, kRoot, QStringLiteral("check"), io::Presence::Optional, {})) {
+        if (check->isBool())
+            settings.check = check->toBool();
+        else
+            reader.error(io::memberPath(kRoot, QStringLiteral("check")), QStringLiteral("expected true or false"));
+    }
     if (auto names = readNames(reader, analysis, QStringLiteral("parameters")))
         settings.parameters = *names;
     if (auto names = readNames(reader, analysis, QStringLiteral("metrics")))
@@ -96,11 +148,6 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     const auto& table = model->system.parameters;
 
     // The parameters and their nominal values (in their units).
-    struct Chosen {
-        QString name;
-        double nominal;
-        double nominalSi;
-    };
     std::vector<Chosen> chosen;
     QJsonArray skipped;
     Diagnostics errors;
@@ -112,7 +159,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                 skipped.append(table.parameter(i).name);
                 continue;
             }
-            chosen.push_back({ table.parameter(i).name, table.value(i) / table.scale(i), table.value(i) });
+            chosen.push_back({ table.parameter(i).name, table.value(i) / table.scale(i), table.value(i), i });
         }
     } else {
         for (qsizetype j = 0; j < settings->parameters.size(); ++j) {
@@ -128,7 +175,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                 continue;
             }
             const int index = table.indexOf(settings->parameters[j]);
-            chosen.push_back({ settings->parameters[j], entry->nominal, table.value(index) });
+            chosen.push_back({ settings->parameters[j], entry->nominal, table.value(index), index });
         }
     }
     if (errors.hasErrors())
@@ -136,37 +183,26 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     if (chosen.empty())
         return Result<ExperimentResult>::failure(where, QStringLiteral("no parameter to vary (every independent parameter is 0)"));
 
-    // Run 0 is the nominal point; runs 2j+1 and 2j+2 move parameter j up and down.
-    const double h = settings->step;
     ChildRuns runs;
     runs.project = &project;
     runs.child = child.value();
-    runs.overrides.push_back(base);
-    for (const auto& c : chosen)
-        for (double sign : { 1.0, -1.0 }) {
-            QMap<QString, QString> o = base;
-            o.insert(c.name, exactText(c.nominal * (1.0 + sign * h)));
-            runs.overrides.push_back(o);
-        }
     QString threadNote;
     runs.threads = workerCount(experiment.analysis, &threadNote);
     if (!threadNote.isEmpty())
         notes.warning(where, threadNote);
     runs.cancel = cancel;
     runs.sourceDirectory = sourceDirectory;
-    auto points = runChildPoints(runs, where, [&](int i) {
-        if (i == 0)
-            return QStringLiteral("nominal run");
-        const auto& c = chosen[static_cast<std::size_t>((i - 1) / 2)];
-        return QStringLiteral("%1 * (1 %2 %3)").arg(c.name, i % 2 ? QStringLiteral("+") : QStringLiteral("-")).arg(h);
-    });
-    if (!points)
-        return Result<ExperimentResult>(points.errors());
-    const auto& p = points.value();
 
-    // The metrics of the nominal run (or the chosen subset).
+    // The nominal run first: its metrics say what there is to differentiate.
+    runs.overrides = { base };
+    auto nominalRun = runChildPoints(runs, where, [](int) { return QStringLiteral("nominal run"); });
+    if (!nominalRun)
+        return Result<ExperimentResult>(nominalRun.errors());
+    std::vector<PointResult> points = std::move(nominalRun.value());
+    const PointResult& nominal = points.front();
+
     std::vector<std::pair<QString, QString>> metrics;
-    for (const auto& m : p.front().metrics)
+    for (const auto& m : nominal.metrics)
         if (settings->metrics.isEmpty() || settings->metrics.contains(m.name))
             metrics.emplace_back(m.name, m.unit);
     for (qsizetype j = 0; j < settings->metrics.size(); ++j)
@@ -184,20 +220,137 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);
 
-    std::vector<Row> rows;
-    for (std::size_t j = 0; j < chosen.size(); ++j) {
-        Row row { chosen[j].name, chosen[j].nominalSi, {}, -1.0 };
-        for (const auto& [name, unit] : metrics) {
-            const double m0 = metricValue(p[0], name);
-            const double up = metricValue(p[2 * j + 1], name);
-            const double down = metricValue(p[2 * j + 2], name);
-            double s = (up - down) / (2.0 * h * m0);
-            if (!(m0 != 0.0) || !std::isfinite(s)) {
-                s = kNaN;
-                notes.warning(where, QStringLiteral("the sensitivity of '%1' to '%2' is not defined (metric %3 at the nominal point)")
-                                         .arg(name, chosen[j].name).arg(m0));
+    const std::size_t metricCount = metrics.size(), parameterCount = chosen.size();
+    std::vector<std::vector<double>> exactS(metricCount, std::vector<double>(parameterCount, kNaN));
+    std::vector<std::vector<bool>> isExact(metricCount, std::vector<bool>(parameterCount, false));
+    std::vector<std::vector<QString>> reasons(metricCount, std::vector<QString>(parameterCount));
+    std::vector<double> m0(metricCount);
+    for (std::size_t m = 0; m < metricCount; ++m)
+        m0[m] = metricValue(nominal, metrics[m].first);
+    const QString methodLocation = where + QStringLiteral(": analysis.method");
+    const bool strict = settings->method == SensitivityMethod::Cvodes;
+    QJsonObject cvodesDetails;
+    long extraSteps = 0, extraRhs = 0;
+
+    if (settings->method != SensitivityMethod::FiniteDifference) {
+        std::vector<int> indices;
+        std::vector<QString> names;
+        for (const auto& c : chosen)
+            indices.push_back(c.index);
+        for (const auto& m : metrics)
+            names.push_back(m.first);
+        ExactPlan plan = planExact(model.value(), *child.value(), indices, names);
+        if (!plan.stateSwitch.isEmpty() && plan.obstacle.isEmpty()) {
+            const QString message = QStringLiteral("the equations of element '%1' switch on a model variable; the sensitivity "
+                                                   "equations do not see the jumps at state-dependent switching times")
+                                        .arg(plan.stateSwitch);
+            if (strict)
+                notes.warning(methodLocation, message + QStringLiteral(" (compare with \"check\": true)"));
+            else
+                plan.obstacle = message;
+        }
+        bool anyExact = false;
+        for (std::size_t m = 0; m < metricCount; ++m)
+            for (std::size_t j = 0; j < parameterCount; ++j) {
+                if (plan.exact(m, j)) {
+                    anyExact = true;
+                    continue;
+                }
+                reasons[m][j] = !plan.obstacle.isEmpty() ? plan.obstacle
+                    : !plan.metricObstacle[m].isEmpty() ? QStringLiteral("metric '%1': %2").arg(metrics[m].first, plan.metricObstacle[m])
+                                                        : QStringLiteral("parameter '%1': %2").arg(chosen[j].name, plan.parameterObstacle[j]);
+                if (strict)
+                    errors.error(methodLocation, QStringLiteral("CVODES cannot give the sensitivity of '%1' to '%2': %3")
+                                                     .arg(metrics[m].first, chosen[j].name, reasons[m][j]));
             }
-            row.s.push_back(s);
+        if (errors.hasErrors())
+            return Result<ExperimentResult>(errors);
+        if (anyExact) {
+            auto exact = runExact(model.value(), *child.value(), plan, cancel, where);
+            if (!exact && (strict || (cancel && cancel->load())))
+                return Result<ExperimentResult>(exact.errors());
+            if (!exact) {
+                notes.warning(methodLocation, QStringLiteral("CVODES with sensitivities failed, so finite differences were used: %1")
+                                                  .arg(exact.errors().items().front().message));
+                for (auto& row : reasons)
+                    for (auto& reason : row)
+                        if (reason.isEmpty())
+                            reason = QStringLiteral("CVODES with sensitivities failed");
+            } else {
+                for (std::size_t m = 0; m < metricCount; ++m)
+                    for (std::size_t j = 0; j < parameterCount; ++j) {
+                        const auto& d = exact->derivatives[m][j];
+                        if (!plan.exact(m, j))
+                            continue;
+                        if (!d) {
+                            reasons[m][j] = QStringLiteral("metric '%1': %2").arg(metrics[m].first, exact->reasons[m][j]);
+                            if (strict)
+                                errors.error(methodLocation, QStringLiteral("CVODES cannot give the sensitivity of '%1' to '%2': %3")
+                                                                 .arg(metrics[m].first, chosen[j].name, reasons[m][j]));
+                            continue;
+                        }
+                        isExact[m][j] = true;
+                        exactS[m][j] = normalised(*d, chosen[j].nominalSi, m0[m], metrics[m].first, chosen[j].name, where, notes);
+                    }
+                if (errors.hasErrors())
+                    return Result<ExperimentResult>(errors);
+                const auto& st = exact->statistics;
+                cvodesDetails = QJsonObject { { QStringLiteral("solver"), st.method }, { QStringLiteral("linearSolver"), st.linearSolver },
+                    { QStringLiteral("steps"), static_cast<double>(st.steps) },
+                    { QStringLiteral("rhsEvaluations"), static_cast<double>(st.rhsEvaluations) },
+                    { QStringLiteral("sensitivityRhsEvaluations"), static_cast<double>(exact->sensitivityRhsEvaluations) } };
+                extraSteps = st.steps;
+                extraRhs = st.rhsEvaluations;
+            }
+        }
+    }
+
+    // Finite differences where CVODES gave nothing, or everywhere to check it: runs 2k and
+    // 2k+1 of the batch move parameter differenced[k] up and down.
+    const double h = settings->step;
+    std::vector<std::size_t> differenced;
+    for (std::size_t j = 0; j < parameterCount; ++j) {
+        bool need = settings->check || settings->method == SensitivityMethod::FiniteDifference;
+        for (std::size_t m = 0; m < metricCount && !need; ++m)
+            need = !isExact[m][j];
+        if (need)
+            differenced.push_back(j);
+    }
+    std::vector<std::vector<double>> fdS(metricCount, std::vector<double>(parameterCount, kNaN));
+    if (!differenced.empty()) {
+        runs.overrides.clear();
+        for (std::size_t j : differenced)
+            for (double sign : { 1.0, -1.0 }) {
+                QMap<QString, QString> o = base;
+                o.insert(chosen[j].name, exactText(chosen[j].nominal * (1.0 + sign * h)));
+                runs.overrides.push_back(o);
+            }
+        auto moved = runChildPoints(runs, where, [&](int i) {
+            const auto& c = chosen[differenced[static_cast<std::size_t>(i / 2)]];
+            return QStringLiteral("%1 * (1 %2 %3)").arg(c.name, i % 2 ? QStringLiteral("-") : QStringLiteral("+")).arg(h);
+        });
+        if (!moved)
+            return Result<ExperimentResult>(moved.errors());
+        for (std::size_t k = 0; k < differenced.size(); ++k) {
+            const std::size_t j = differenced[k];
+            for (std::size_t m = 0; m < metricCount; ++m) {
+                const double up = metricValue(moved.value()[2 * k], metrics[m].first);
+                const double down = metricValue(moved.value()[2 * k + 1], metrics[m].first);
+                Diagnostics quiet; // an undefined S is reported once, for the value that is used
+                fdS[m][j] = normalised((up - down) / (2.0 * h * chosen[j].nominalSi), chosen[j].nominalSi, m0[m],
+                    metrics[m].first, chosen[j].name, where, isExact[m][j] ? quiet : notes);
+            }
+        }
+        points.insert(points.end(), moved.value().begin(), moved.value().end());
+    }
+
+    std::vector<Row> rows;
+    for (std::size_t j = 0; j < parameterCount; ++j) {
+        Row row { chosen[j].name, chosen[j].nominalSi, {}, {}, {}, -1.0 };
+        for (std::size_t m = 0; m < metricCount; ++m) {
+            row.s.push_back(isExact[m][j] ? exactS[m][j] : fdS[m][j]);
+            row.fd.push_back(fdS[m][j]);
+            row.exact.push_back(isExact[m][j]);
         }
         for (std::size_t m = 0; m < row.s.size(); ++m)
             if ((rankColumn < 0 || static_cast<int>(m) == rankColumn) && std::isfinite(row.s[m]))
@@ -216,18 +369,31 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     result.columns.push_back({ QStringLiteral("nominal"), QString(), 1.0, {} });
     for (const auto& m : metrics)
         result.columns.push_back({ QStringLiteral("S_") + m.first, QString(), 1.0, {} });
+    if (settings->check)
+        for (const auto& m : metrics)
+            result.columns.push_back({ QStringLiteral("fd_") + m.first, QString(), 1.0, {} });
+    for (const auto& m : metrics)
+        result.textColumns.emplace_back(QStringLiteral("method_") + m.first, QStringList());
     for (std::size_t r = 0; r < rows.size(); ++r) {
         result.labels << rows[r].parameter;
         result.independent.push_back(static_cast<double>(r + 1));
         result.columns[0].values.push_back(rows[r].nominalSi);
-        for (std::size_t m = 0; m < metrics.size(); ++m) {
+        for (std::size_t m = 0; m < metricCount; ++m) {
             result.columns[m + 1].values.push_back(rows[r].s[m]);
+            if (settings->check)
+                result.columns[m + 1 + metricCount].values.push_back(rows[r].fd[m]);
+            result.textColumns[m].second << (rows[r].exact[m] ? kCvodes : kFiniteDifference);
             result.metrics.insert(QStringLiteral("S.%1.%2").arg(metrics[m].first, rows[r].parameter),
                 QJsonObject { { QStringLiteral("value"), jsonNumber(rows[r].s[m]) }, { QStringLiteral("unit"), QStringLiteral("1") } });
         }
     }
-    QJsonObject rankings, nominal;
-    for (std::size_t m = 0; m < metrics.size(); ++m) {
+
+    QJsonObject rankings, nominalJson, methods, checkJson;
+    QJsonArray fallbacks;
+    double maxRelDiff = -1.0;
+    int exactCount = 0;
+    for (std::size_t m = 0; m < metricCount; ++m) {
+        const QString& name = metrics[m].first;
         std::vector<const Row*> order;
         for (const auto& row : rows)
             order.push_back(&row);
@@ -238,16 +404,58 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
         QJsonArray list;
         for (const Row* r : order)
             list.append(QJsonObject { { QStringLiteral("parameter"), r->parameter }, { QStringLiteral("sensitivity"), jsonNumber(r->s[m]) } });
-        rankings.insert(metrics[m].first, list);
-        nominal.insert(metrics[m].first,
-            QJsonObject { { QStringLiteral("value"), jsonNumber(metricValue(p[0], metrics[m].first)) }, { QStringLiteral("unit"), metrics[m].second } });
+        rankings.insert(name, list);
+        nominalJson.insert(name, QJsonObject { { QStringLiteral("value"), jsonNumber(m0[m]) }, { QStringLiteral("unit"), metrics[m].second } });
+        const auto exactHere = static_cast<int>(std::count(isExact[m].begin(), isExact[m].end(), true));
+        exactCount += exactHere;
+        methods.insert(name, exactHere == static_cast<int>(parameterCount) ? kCvodes : exactHere == 0 ? kFiniteDifference : QStringLiteral("mixed"));
+        for (std::size_t j = 0; j < parameterCount; ++j)
+            if (!isExact[m][j] && settings->method != SensitivityMethod::FiniteDifference)
+                fallbacks.append(QJsonObject { { QStringLiteral("metric"), name }, { QStringLiteral("parameter"), chosen[j].name },
+                    { QStringLiteral("reason"), reasons[m][j] } });
+        if (!settings->check)
+            continue;
+        // The chart's scale: a sensitivity 1e-9 next to one of 1 needs no relative accuracy.
+        double scale = 0.0, diff = 0.0;
+        QJsonObject fd;
+        for (std::size_t j = 0; j < parameterCount; ++j) {
+            fd.insert(chosen[j].name, jsonNumber(fdS[m][j]));
+            if (!isExact[m][j] || !std::isfinite(exactS[m][j]) || !std::isfinite(fdS[m][j]))
+                continue;
+            scale = std::max({ scale, std::abs(exactS[m][j]), std::abs(fdS[m][j]) });
+            diff = std::max(diff, std::abs(exactS[m][j] - fdS[m][j]));
+        }
+        const double relative = scale > 0.0 ? diff / scale : (diff == 0.0 && exactHere > 0 ? 0.0 : kNaN);
+        if (std::isfinite(relative))
+            maxRelDiff = std::max(maxRelDiff, relative);
+        checkJson.insert(name, QJsonObject { { QStringLiteral("maxRelDiff"), jsonNumber(relative) }, { QStringLiteral("finiteDifference"), fd } });
     }
-    result.details = QJsonObject { { QStringLiteral("child"), child.value()->name }, { QStringLiteral("method"), QStringLiteral("central finite differences") },
-        { QStringLiteral("step"), h }, { QStringLiteral("nominal"), nominal }, { QStringLiteral("rankings"), rankings },
+    if (settings->check) {
+        const double value = maxRelDiff >= 0.0 ? maxRelDiff : kNaN;
+        if (!(maxRelDiff >= 0.0))
+            notes.warning(where, QStringLiteral("check: no sensitivity was computed by both methods"));
+        result.metrics.insert(QStringLiteral("check.max_rel_diff"),
+            QJsonObject { { QStringLiteral("value"), jsonNumber(value) }, { QStringLiteral("unit"), QStringLiteral("1") } });
+    }
+    const int total = static_cast<int>(metricCount * parameterCount);
+    result.details = QJsonObject { { QStringLiteral("child"), child.value()->name },
+        { QStringLiteral("requestedMethod"), methodText(settings->method) },
+        { QStringLiteral("method"), exactCount == total ? kCvodes : exactCount == 0 ? kFiniteDifference : QStringLiteral("mixed") },
+        { QStringLiteral("methods"), methods }, { QStringLiteral("nominal"), nominalJson }, { QStringLiteral("rankings"), rankings },
         { QStringLiteral("skipped"), skipped } };
-    result.statistics = sumStatistics(p);
+    if (!differenced.empty())
+        result.details.insert(QStringLiteral("step"), h);
+    if (!fallbacks.isEmpty())
+        result.details.insert(QStringLiteral("fallbacks"), fallbacks);
+    if (!cvodesDetails.isEmpty())
+        result.details.insert(QStringLiteral("cvodes"), cvodesDetails);
+    if (settings->check)
+        result.details.insert(QStringLiteral("check"), checkJson);
+    result.statistics = sumStatistics(points);
+    result.statistics.steps += extraSteps;
+    result.statistics.rhsEvaluations += extraRhs;
     result.notes = notes;
-    result.notes.append(collectNotes(p));
+    result.notes.append(collectNotes(points));
     return result;
 }
 

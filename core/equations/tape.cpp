@@ -233,6 +233,7 @@ Result<Tape> Tape::compile(const EquationSystem& system)
     Tape tape;
     tape.m_variableCount = static_cast<int>(system.variables.size());
     tape.m_parameterBase = tape.m_variableCount;
+    tape.m_parameterCount = static_cast<int>(system.parameters.size());
     tape.m_timeRegister = system.timeVariable;
     tape.m_tables = system.tables;
     std::vector<double> initial(system.variables.size() + static_cast<std::size_t>(system.parameters.size()), 0.0);
@@ -481,11 +482,11 @@ bool Tape::evaluateAll(double t, const double* state)
     return runSegments(m_allSegments);
 }
 
-bool Tape::runDualBlocks(const std::vector<int>& blocks)
+bool Tape::runDualBlocks(const std::vector<int>& blocks, bool withInputs)
 {
     for (int b : blocks) {
         const CompiledBlock& block = m_blocks[b];
-        if (block.input)
+        if (block.input && !withInputs)
             continue;
         const Instruction* begin = m_code.data() + block.begin;
         const Instruction* end = m_code.data() + block.end;
@@ -536,11 +537,39 @@ bool Tape::linearise(double t, const double* state, const std::vector<int>& inpu
             m_dual[i] = { m_registers[i], 0.0 };
         const int seedRegister = seed < n ? m_stateRegisters[seed] : inputs[seed - n];
         m_dual[seedRegister].d = 1.0;
-        runDualBlocks(m_allBlocks);
+        runDualBlocks(m_allBlocks, false);
         for (int i = 0; i < n; ++i)
             (seed < n ? a(i, seed) : b(i, seed - n)) = m_dual[m_derivativeRegisters[i]].d;
         for (int i = 0; i < p; ++i)
             (seed < n ? c(i, seed) : d(i, seed - n)) = m_dual[outputs[i]].d;
+    }
+    return true;
+}
+
+bool Tape::tangents(double t, const double* state, int directions, const double* const* ds, const double* const* dp,
+    double* const* derivativeTangent, const std::vector<int>& variables, double* const* variableTangent)
+{
+    const bool all = !variables.empty();
+    m_registers[m_timeRegister] = t;
+    for (std::size_t i = 0; i < m_stateRegisters.size(); ++i)
+        m_registers[m_stateRegisters[i]] = state[i];
+    if (!runSegments(all ? m_allSegments : m_derivativeSegments))
+        return false;
+    // Every register a pass reads is either a seed (state, parameter) or written by the
+    // pass before it is read, so the values are copied once for all directions.
+    for (std::size_t i = 0; i < m_registers.size(); ++i)
+        m_dual[i] = { m_registers[i], 0.0 };
+    const int n = stateCount();
+    for (int k = 0; k < directions; ++k) {
+        for (int i = 0; i < n; ++i)
+            m_dual[m_stateRegisters[i]].d = ds ? ds[k][i] : 0.0;
+        for (int i = 0; i < m_parameterCount; ++i)
+            m_dual[m_parameterBase + i].d = dp ? dp[k][i] : 0.0;
+        runDualBlocks(all ? m_allBlocks : m_derivativeBlocks, true);
+        for (int i = 0; i < n; ++i)
+            derivativeTangent[k][i] = m_dual[m_derivativeRegisters[i]].d;
+        for (std::size_t i = 0; i < variables.size(); ++i)
+            variableTangent[k][i] = m_dual[variables[i]].d;
     }
     return true;
 }

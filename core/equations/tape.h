@@ -68,6 +68,21 @@ public:
     bool linearise(double t, const double* state, const std::vector<int>& inputs, const std::vector<int>& outputs,
         Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c, Eigen::MatrixXd& d);
 
+    // Forward-mode directional derivatives at (t, state) along `directions` tangents of the
+    // states (ds[k], one entry per state; nullptr = none) and of the parameters (dp[k], one
+    // entry per entry of the parameter table; nullptr = none, which with unit ds gives the
+    // columns of the state Jacobian): the right-hand side of the forward
+    // sensitivity equations, derivativeTangent[k] = J ds[k] + (df/dp) dp[k]. With
+    // `variables` not empty every block runs and variableTangent[k] receives those
+    // variables' tangents (outputs). Unlike linearise(), inputs follow dp (a step's
+    // amplitude); comparisons have derivative 0, so a parameter that moves a switching time
+    // is not differentiated correctly (callers check for that). Loops: implicit function
+    // theorem. Returns false when the evaluation fails (failure() says why).
+    bool tangents(double t, const double* state, int directions, const double* const* ds, const double* const* dp,
+        double* const* derivativeTangent, const std::vector<int>& variables = {},
+        double* const* variableTangent = nullptr);
+    int parameterCount() const { return m_parameterCount; }
+
     const QString& failure() const { return m_failure; }
     // Names of variables the derivative program reads (for sparsity: which states each
     // derivative depends on); used to find the Jacobian's bandwidth.
@@ -94,7 +109,7 @@ private:
     bool runSegments(const std::vector<Segment>& segments);
     bool solveSimultaneous(const CompiledBlock& block);
     bool checkFinite(const CompiledBlock& block);
-    bool runDualBlocks(const std::vector<int>& blocks);
+    bool runDualBlocks(const std::vector<int>& blocks, bool withInputs);
 
     std::vector<Instruction> m_code;
     std::vector<CompiledBlock> m_blocks;
@@ -112,6 +127,7 @@ private:
     std::vector<LookupTable> m_tables;
     int m_variableCount = 0;
     int m_parameterBase = 0;
+    int m_parameterCount = 0;
     int m_timeRegister = 0;
     QString m_failure;
     // Newton workspace for simultaneous blocks (kept to avoid allocation per call)

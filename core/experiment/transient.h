@@ -35,6 +35,9 @@ struct ExperimentResult {
     // (a sensitivity ranking's parameter names); its header is `labelName`, without a unit.
     QString labelName;
     QStringList labels;
+    // Further text columns written after the numeric ones in NAME.csv (a sensitivity's
+    // method per metric): header and one entry per row of `independent`.
+    std::vector<std::pair<QString, QStringList>> textColumns {};
     std::vector<ResultTable> tables; // kind-specific extra tables
     QJsonObject details;             // kind-specific extra JSON (written under "details" when not empty)
     solve::SolverStatistics statistics;

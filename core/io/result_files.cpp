@@ -49,6 +49,8 @@ QByteArray resultCsv(const ExperimentResult& result)
     fields << quoted(header(result.independentName, result.independentUnit));
     for (const auto& column : result.columns)
         fields << quoted(header(column.name, column.unit.isEmpty() ? column.siUnit : column.unit));
+    for (const auto& text : result.textColumns)
+        fields << quoted(text.first);
     out += fields.join(QLatin1Char(',')).toUtf8() + '\n';
     for (std::size_t row = 0; row < result.independent.size(); ++row) {
         if (labelled)
@@ -58,6 +60,8 @@ QByteArray resultCsv(const ExperimentResult& result)
             out += ',';
             out += QByteArray::number(column.values[row], 'g', 15);
         }
+        for (const auto& text : result.textColumns)
+            out += ',' + quoted(text.second.value(static_cast<qsizetype>(row))).toUtf8();
         out += '\n';
     }
     return out;

@@ -1,15 +1,9 @@
 #include "core/solve/simulation.h"
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_band.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_band.h>
-#include <sunmatrix/sunmatrix_dense.h>
+#include "core/solve/cvode_setup.h"
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 namespace paynter::solve {
 
@@ -18,88 +12,68 @@ namespace {
     using equations::EquationSystem;
     using equations::Tape;
 
-    struct RhsContext {
-        Tape* tape = nullptr;
-        QString lastFailure;
-        double failureTime = 0.0;
-        const std::atomic<bool>* cancel = nullptr;
-        bool cancelled = false;
-    };
-
     // Far beyond any physical quantity in SI units; a state this large means the model is
     // unstable (a negative resistance, positive feedback), not that the curve is right.
     constexpr double kBlowUpBound = 1e100;
 
     int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user)
     {
-        auto* context = static_cast<RhsContext*>(user);
+        auto* state = static_cast<cvode::CallbackState*>(user);
         // Checked here too, so that a run stuck inside one long output interval still stops.
-        if (context->cancel && context->cancel->load(std::memory_order_relaxed)) {
-            context->cancelled = true;
+        if (state->stopRequested())
             return -1; // unrecoverable: CVODE returns at once
-        }
         double* out = N_VGetArrayPointer(ydot);
-        if (!context->tape->derivatives(t, N_VGetArrayPointer(y), out)) {
-            context->lastFailure = context->tape->failure();
-            context->failureTime = t;
+        if (!state->tape->derivatives(t, N_VGetArrayPointer(y), out)) {
+            state->failed(t, state->tape->failure());
             return 1; // recoverable: CVODE retries with a smaller step, then gives up
         }
         const sunindextype n = N_VGetLength(ydot);
         for (sunindextype i = 0; i < n; ++i)
             if (!std::isfinite(out[i])) {
-                context->lastFailure = QStringLiteral("the derivative of state %1 is not finite").arg(i);
-                context->failureTime = t;
+                state->failed(t, QStringLiteral("the derivative of state %1 is not finite").arg(i));
                 return 1;
             }
         return 0;
     }
 
-    // RAII owners for the SUNDIALS objects.
-    struct ContextDeleter { void operator()(SUNContext c) const { SUNContext_Free(&c); } };
-    struct VectorDeleter { void operator()(N_Vector v) const { N_VDestroy(v); } };
-    struct MatrixDeleter { void operator()(SUNMatrix m) const { SUNMatDestroy(m); } };
-    struct SolverDeleter { void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); } };
-    struct CvodeDeleter { void operator()(void* mem) const { CVodeFree(&mem); } };
-    using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
-    using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
-    using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
-    using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter>;
-    using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
+} // namespace
 
-    std::vector<double> outputTimes(const SimulationRequest& r)
-    {
-        std::vector<double> times;
-        const double span = r.stop - r.start;
-        const long count = std::lround(std::floor(span / r.outputInterval + 1e-9));
-        for (long k = 0; k <= count; ++k)
-            times.push_back(r.start + static_cast<double>(k) * r.outputInterval);
-        if (times.back() < r.stop - 1e-12 * std::max(1.0, std::abs(r.stop)))
-            times.push_back(r.stop);
-        return times;
-    }
+std::vector<double> outputTimes(const SimulationRequest& r)
+{
+    std::vector<double> times;
+    const double span = r.stop - r.start;
+    const long count = std::lround(std::floor(span / r.outputInterval + 1e-9));
+    for (long k = 0; k <= count; ++k)
+        times.push_back(r.start + static_cast<double>(k) * r.outputInterval);
+    if (times.back() < r.stop - 1e-12 * std::max(1.0, std::abs(r.stop)))
+        times.push_back(r.stop);
+    return times;
+}
 
-    // CVODE's flag names, in words a user can act on.
-    QString describeFlag(int flag, const SimulationRequest& request)
-    {
-        switch (flag) {
-        case CV_TOO_MUCH_WORK:
-            return QStringLiteral("too much work: more than %1 steps in one output interval (maxSteps); the model "
-                                  "may be stiff (use the bdf method), unstable, or need a larger maxSteps")
-                .arg(request.settings.maxSteps);
-        case CV_TOO_MUCH_ACC:
-            return QStringLiteral("the requested accuracy cannot be reached (relTol %1, absTol %2 are too small "
-                                  "for double precision)")
-                .arg(request.settings.relTol)
-                .arg(request.settings.absTol);
-        case CV_ERR_FAILURE:
-            return QStringLiteral("repeated error test failures: the step size became too small (a discontinuity "
-                                  "or a singularity?)");
-        case CV_CONV_FAILURE:
-            return QStringLiteral("repeated Newton convergence failures: the step size became too small");
-        default:
-            return QString::fromLatin1(CVodeGetReturnFlagName(flag));
-        }
+// CVODE's flag names, in words a user can act on.
+QString describeCvodeFlag(int flag, const SimulationRequest& request)
+{
+    switch (flag) {
+    case CV_TOO_MUCH_WORK:
+        return QStringLiteral("too much work: more than %1 steps in one output interval (maxSteps); the model "
+                              "may be stiff (use the bdf method), unstable, or need a larger maxSteps")
+            .arg(request.settings.maxSteps);
+    case CV_TOO_MUCH_ACC:
+        return QStringLiteral("the requested accuracy cannot be reached (relTol %1, absTol %2 are too small "
+                              "for double precision)")
+            .arg(request.settings.relTol)
+            .arg(request.settings.absTol);
+    case CV_ERR_FAILURE:
+        return QStringLiteral("repeated error test failures: the step size became too small (a discontinuity "
+                              "or a singularity?)");
+    case CV_CONV_FAILURE:
+        return QStringLiteral("repeated Newton convergence failures: the step size became too small");
+    default:
+        return QString::fromLatin1(CVodeGetReturnFlagName(flag));
     }
+}
+
+namespace {
 
     Result<SimulationResult> failure(double t, const QString& what, const QString& detail = {})
     {
@@ -198,18 +172,6 @@ namespace {
         return result;
     }
 
-    // Half-bandwidths of the state Jacobian from the equation structure.
-    void bandwidth(const EquationSystem& system, const Tape& tape, sunindextype& upper, sunindextype& lower)
-    {
-        upper = lower = 0;
-        const auto deps = tape.derivativeDependencies(system);
-        for (std::size_t i = 0; i < deps.size(); ++i)
-            for (int j : deps[i]) {
-                upper = std::max<sunindextype>(upper, static_cast<sunindextype>(j) - static_cast<sunindextype>(i));
-                lower = std::max<sunindextype>(lower, static_cast<sunindextype>(i) - static_cast<sunindextype>(j));
-            }
-    }
-
 } // namespace
 
 Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, const SimulationRequest& request)
@@ -255,88 +217,40 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
     SUNContext rawContext = nullptr;
     if (SUNContext_Create(nullptr, &rawContext) != 0)
         return failure(request.start, QStringLiteral("cannot create the SUNDIALS context"));
-    ContextPtr context(rawContext);
-    VectorPtr y(N_VNew_Serial(n, rawContext));
+    cvode::ContextPtr context(rawContext);
+    cvode::VectorPtr y(N_VNew_Serial(n, rawContext));
     std::copy(x0.begin(), x0.end(), N_VGetArrayPointer(y.get()));
 
-    const bool adams = request.settings.method == SolverMethod::Adams;
-    result.statistics.method = adams ? QStringLiteral("cvode-adams") : QStringLiteral("cvode-bdf");
-    CvodePtr mem(CVodeCreate(adams ? CV_ADAMS : CV_BDF, rawContext));
-    RhsContext rhsContext { &tape, {}, 0.0, request.cancel, false };
-    if (CVodeInit(mem.get(), rightHandSide, request.start, y.get()) != CV_SUCCESS)
+    result.statistics.method = request.settings.method == SolverMethod::Adams ? QStringLiteral("cvode-adams") : QStringLiteral("cvode-bdf");
+    cvode::CallbackState callbacks;
+    callbacks.tape = &tape;
+    callbacks.cancel = request.cancel;
+    const cvode::IntegratorPtr mem = cvode::createIntegrator(rawContext, request.settings, rightHandSide, request.start, y.get(), callbacks);
+    if (!mem)
         return failure(request.start, QStringLiteral("cannot initialise CVODE"));
-    CVodeSStolerances(mem.get(), request.settings.relTol, request.settings.absTol);
-    CVodeSetUserData(mem.get(), &rhsContext);
-    // Failures come back as Diagnostics; CVODE's own printing to stderr would only repeat them.
-    CVodeSetErrHandlerFn(mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr);
-    CVodeSetMaxNumSteps(mem.get(), request.settings.maxSteps);
-    if (request.settings.maxStep > 0)
-        CVodeSetMaxStep(mem.get(), request.settings.maxStep);
-
-    LinearSolverKind linear = request.settings.linearSolver;
-    sunindextype upper = 0, lower = 0;
-    if (linear != LinearSolverKind::Dense && n > 40) {
-        bandwidth(system, tape, upper, lower);
-        if (linear == LinearSolverKind::Auto)
-            linear = (upper + lower + 1) * 4 < n ? LinearSolverKind::Band : LinearSolverKind::Dense;
-    }
-    if (linear == LinearSolverKind::Auto)
-        linear = LinearSolverKind::Dense;
-    MatrixPtr matrix(linear == LinearSolverKind::Band ? SUNBandMatrix(n, upper, lower, rawContext)
-                                                       : SUNDenseMatrix(n, n, rawContext));
-    SolverPtr linearSolver(linear == LinearSolverKind::Band ? SUNLinSol_Band(y.get(), matrix.get(), rawContext)
-                                                            : SUNLinSol_Dense(y.get(), matrix.get(), rawContext));
-    result.statistics.linearSolver = linear == LinearSolverKind::Band
-        ? QStringLiteral("band(%1,%2)").arg(upper).arg(lower)
-        : QStringLiteral("dense");
-    if (CVodeSetLinearSolver(mem.get(), linearSolver.get(), matrix.get()) != CVLS_SUCCESS)
+    const auto linear = cvode::attachLinearSolver(mem.get(), y.get(), rawContext, request.settings.linearSolver, system, callbacks);
+    if (!linear)
         return failure(request.start, QStringLiteral("cannot attach the linear solver"));
+    result.statistics.linearSolver = linear->description;
 
     // Integrate segment by segment between known input discontinuities, restarting the
     // integrator at each so that no step straddles a jump.
-    std::vector<double> breaks;
-    for (double b : system.breakpoints)
-        if (b > request.start && b < request.stop)
-            breaks.push_back(b);
-    std::sort(breaks.begin(), breaks.end());
-    breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
-    breaks.push_back(request.stop);
-
-    // CVodeReInit resets the counters, so they are summed per segment.
-    const auto accumulateStatistics = [&] {
-        long value = 0;
-        CVodeGetNumSteps(mem.get(), &value);
-        result.statistics.steps += value;
-        CVodeGetNumRhsEvals(mem.get(), &value);
-        result.statistics.rhsEvaluations += value;
-        CVodeGetNumErrTestFails(mem.get(), &value);
-        result.statistics.errorTestFailures += value;
-        CVodeGetNumNonlinSolvConvFails(mem.get(), &value);
-        result.statistics.convergenceFailures += value;
-        CVodeGetNumJacEvals(mem.get(), &value);
-        result.statistics.jacobianEvaluations += value;
-    };
-
     double* state = N_VGetArrayPointer(y.get());
     if (!record(tape, times.front(), state, request, result))
         return failure(times.front(), tape.failure());
     std::size_t nextOutput = 1;
     double t = request.start;
-    for (double segmentEnd : breaks) {
+    for (double segmentEnd : cvode::segmentEnds(system, request.start, request.stop)) {
         CVodeSetStopTime(mem.get(), segmentEnd);
         while (nextOutput < times.size() && times[nextOutput] <= segmentEnd * (1 + 1e-14)) {
             if (isCancelled(request))
                 return failure(t, QStringLiteral("cancelled"));
             const double target = std::min(times[nextOutput], segmentEnd);
             const int flag = CVode(mem.get(), target, y.get(), &t, CV_NORMAL);
-            if (rhsContext.cancelled)
+            if (callbacks.cancelled)
                 return failure(t, QStringLiteral("cancelled"));
             if (flag < 0)
-                return failure(t, describeFlag(flag, request),
-                    rhsContext.lastFailure.isEmpty() ? QString()
-                                                     : QStringLiteral("last failed evaluation at t = %1 s: %2")
-                                                           .arg(rhsContext.failureTime, 0, 'g', 10)
-                                                           .arg(rhsContext.lastFailure));
+                return failure(t, describeCvodeFlag(flag, request), callbacks.failureDetail());
             if (const QString problem = blowUp(system, state); !problem.isEmpty())
                 return failure(t, problem);
             if (!record(tape, times[nextOutput], state, request, result))
@@ -346,17 +260,17 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
         if (segmentEnd < request.stop) {
             if (t < segmentEnd) {
                 const int flag = CVode(mem.get(), segmentEnd, y.get(), &t, CV_NORMAL);
-                if (rhsContext.cancelled)
+                if (callbacks.cancelled)
                     return failure(t, QStringLiteral("cancelled"));
                 if (flag < 0)
-                    return failure(t, describeFlag(flag, request), rhsContext.lastFailure);
+                    return failure(t, describeCvodeFlag(flag, request), callbacks.failureDetail());
             }
-            accumulateStatistics();
+            cvode::addCounters(mem.get(), result.statistics);
             CVodeReInit(mem.get(), segmentEnd, y.get());
             t = segmentEnd;
         }
     }
-    accumulateStatistics();
+    cvode::addCounters(mem.get(), result.statistics);
     return result;
 }
 

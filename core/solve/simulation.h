@@ -37,6 +37,11 @@ struct SimulationResult {
     SolverStatistics statistics;
 };
 
+// The output times of a request: start, every outputInterval, and stop.
+std::vector<double> outputTimes(const SimulationRequest& request);
+// A CVODE return flag in words a user can act on.
+QString describeCvodeFlag(int flag, const SimulationRequest& request);
+
 // The tape's parameters must be set. Errors name the time reached and, when an
 // evaluation failed, the variable and element.
 Result<SimulationResult> simulate(

@@ -92,10 +92,11 @@ namespace {
 
 } // namespace
 
-Qt::Alignment emptiestCorner(const analysis::PlotPanel& panel, const AxisView& x, const AxisView& y, int entries)
+double legendHeight(int entries) { return std::min(0.7, 0.1 + 0.1 * entries); }
+
+Qt::Alignment emptiestCorner(const analysis::PlotPanel& panel, const AxisView& x, const AxisView& y, double height)
 {
-    // A legend of n entries takes about 0.08 + 0.075 n of a panel's height, a third of its width.
-    Counter counter(x, y, 0.36, std::min(0.9, 0.08 + 0.075 * entries));
+    Counter counter(x, y, 0.4, height);
     for (const analysis::PlotSeries& s : panel.series)
         addSeries(counter, s);
     const auto& counts = counter.counts();

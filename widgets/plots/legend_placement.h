@@ -15,7 +15,11 @@ struct AxisView {
     bool reversed = false;
 };
 
-// Top right unless another corner is emptier; `entries` sizes the legend.
-Qt::Alignment emptiestCorner(const analysis::PlotPanel& panel, const AxisView& x, const AxisView& y, int entries);
+// The part of a panel's height a legend of `entries` entries takes, about.
+double legendHeight(int entries);
+
+// Top right unless another corner is emptier, for a legend 0.4 of the width and `height`
+// (a fraction) of the height.
+Qt::Alignment emptiestCorner(const analysis::PlotPanel& panel, const AxisView& x, const AxisView& y, double height);
 
 } // namespace paynter::widgets

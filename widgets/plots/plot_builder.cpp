@@ -235,12 +235,12 @@ void buildPlot(QCustomPlot& plot, const analysis::PlotSpec& spec)
         padRange(xAxis, onlyLines ? 1.0 : 1.12);
         padRange(yAxis, onlyLines ? 1.05 : 1.12);
         if (verticalBars && withLegend) // room above a histogram's bars for the legend
-            yAxis->setRangeUpper(yAxis->range().lower + 1.35 * yAxis->range().size());
+            yAxis->setRangeUpper(yAxis->range().lower + yAxis->range().size() / (1.0 - legendHeight(named)));
         if (withLegend) {
             auto* legend = new QCPLegend; // owned by the rect's inset layout
             const AxisView x { xAxis->range().lower, xAxis->range().upper, panel.x.log, panel.x.reversed };
             const AxisView y { yAxis->range().lower, yAxis->range().upper, panel.y.log, panel.y.reversed };
-            rect->insetLayout()->addElement(legend, emptiestCorner(panel, x, y, named));
+            rect->insetLayout()->addElement(legend, emptiestCorner(panel, x, y, legendHeight(named)));
             legend->setLayer(QStringLiteral("legend"));
             legend->setFont(QFont(QStringLiteral("sans"), 8));
             legend->setBrush(QColor(255, 255, 255, 210));

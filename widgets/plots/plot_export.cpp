@@ -64,6 +64,9 @@ Diagnostics exportPlot(const analysis::PlotSpec& spec, const QString& path, Plot
     }
     QCustomPlot plot;
     plot.resize(size);
+    // A widget never shown gets no resize event: give the layout its size now, so that the
+    // equal scales fitted while building hold in the file.
+    plot.setViewport(QRect(QPoint(0, 0), size));
     buildPlot(plot, spec);
     plot.replot(QCustomPlot::rpImmediateRefresh);
     bool ok = false;

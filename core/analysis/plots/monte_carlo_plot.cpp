@@ -57,13 +57,15 @@ namespace {
     // Equal bins over [min, max] of the finite values: about sqrt(n) of them, 5 to 40.
     PlotPanel histogramPanel(const ExperimentResult& result, const OutputColumn& column)
     {
+        // Metrics are SI: 0.00029 m reads better as 290 um.
+        const plots::DisplayScale display = plots::displayScale(column.values, column.unit);
         std::vector<double> values;
         for (double v : column.values)
             if (std::isfinite(v))
-                values.push_back(v);
+                values.push_back(v / display.factor);
         PlotPanel panel;
         panel.title = QStringLiteral("%1 over %2 samples").arg(column.name).arg(values.size());
-        panel.x = { column.name, column.unit, false };
+        panel.x = { column.name, display.unit, false };
         panel.y = { QStringLiteral("samples"), QStringLiteral("1"), false };
         if (values.empty())
             return panel;
@@ -85,13 +87,15 @@ namespace {
             counts[static_cast<std::size_t>(b)] += 1.0;
         }
         const double tallest = *std::max_element(counts.begin(), counts.end());
-        PlotSeries bars = plots::seriesOf(SeriesStyle::Bars, QStringLiteral("samples"), centres, counts, kBandColour);
+        // The bars unnamed and p5 and p95 under one name: a legend of two entries.
+        PlotSeries bars = plots::seriesOf(SeriesStyle::Bars, QString(), centres, counts, kBandColour);
         bars.width = width;
         panel.series.push_back(std::move(bars));
-        const std::pair<const char*, const char*> marks[] = { { ".p5", "p5" }, { ".p50", "median" }, { ".p95", "p95" } };
+        const std::pair<const char*, const char*> marks[] = { { ".p5", "p5, p95" }, { ".p50", "median" }, { ".p95", "" } };
         for (const auto& [suffix, name] : marks)
             if (const auto value = plots::metricSi(result, column.name + QLatin1String(suffix)))
-                panel.series.push_back(plots::seriesOf(SeriesStyle::Path, QLatin1String(name), { *value, *value }, { 0.0, tallest },
+                panel.series.push_back(plots::seriesOf(SeriesStyle::Path, QLatin1String(name),
+                    { *value / display.factor, *value / display.factor }, { 0.0, tallest },
                     QLatin1String(suffix) == QLatin1String(".p50") ? kMeanColour : 2));
         return panel;
     }

@@ -1,6 +1,9 @@
 // sensitivity: a tornado chart per metric, the parameters ranked by |S| from the top, bars
 // of S = d ln(metric) / d ln(p) coloured by sign. Read from details.rankings (each metric's
 // own order); a result without it falls back to the S_<metric> columns and the labels.
+// A chart shows the kMostBars largest: beyond that the names no longer fit beside their
+// bars, and the small ones are the ones a tornado chart is there to rule out (all of them
+// are in the CSV).
 #include "core/analysis/plots/plot_support.h"
 
 #include <QJsonArray>
@@ -13,6 +16,8 @@
 namespace paynter::analysis {
 
 namespace {
+
+    constexpr std::size_t kMostBars = 15;
 
     struct Ranked {
         QString parameter;
@@ -57,14 +62,18 @@ PlotSpec sensitivityPlot(const ExperimentResult& result)
     spec.title = plots::plotTitle(result);
     for (const auto& ranked : rankings(result)) {
         const QString& metric = ranked.first;
-        const std::vector<Ranked>& list = ranked.second;
+        const std::vector<Ranked>& all = ranked.second;
+        const std::vector<Ranked> list(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(std::min(all.size(), kMostBars)));
         PlotPanel panel;
-        panel.title = metric;
+        panel.title = list.size() < all.size()
+            ? QStringLiteral("%1: the %2 largest of %3 parameters").arg(metric).arg(list.size()).arg(all.size())
+            : metric;
         panel.x = { QStringLiteral("S = d ln(%1) / d ln(p)").arg(metric), QStringLiteral("1"), false };
         panel.y.quantity = QStringLiteral("parameter");
         panel.y.reversed = true; // the largest at the top
-        PlotSeries raises = plots::seriesOf(SeriesStyle::Bars, QStringLiteral("S > 0: raises it"), {}, {}, 0);
-        PlotSeries lowers = plots::seriesOf(SeriesStyle::Bars, QStringLiteral("S < 0: lowers it"), {}, {}, 1);
+        // Unnamed: the colours by sign need no legend, which would cover the longest bars.
+        PlotSeries raises = plots::seriesOf(SeriesStyle::Bars, QString(), {}, {}, 0);  // S > 0
+        PlotSeries lowers = plots::seriesOf(SeriesStyle::Bars, QString(), {}, {}, 1); // S < 0
         for (std::size_t r = 0; r < list.size(); ++r) {
             const double rank = static_cast<double>(r + 1);
             panel.y.ticks.emplace_back(rank, list[r].parameter);

@@ -55,20 +55,23 @@ PlotSpec parameterSweepPlot(const ExperimentResult& result)
     for (const OutputColumn& column : result.columns) {
         if (&column == second)
             continue;
+        // Metrics are SI: 0.00029 m reads better as 290 um.
+        const plots::DisplayScale display = plots::displayScale(column.values, column.unit);
+        const std::vector<double> values = plots::scaled(column.values, display.factor);
         PlotPanel panel;
         panel.title = column.name;
         panel.x = { swept.front().name, swept.front().unit, swept.front().log };
-        panel.y = { column.name, column.unit, false };
+        panel.y = { column.name, display.unit, false };
         if (!second) {
-            panel.series.push_back(lineSeries(column.name, result.independent, column.values));
+            panel.series.push_back(lineSeries(column.name, result.independent, values));
             panel.series.back().style = SeriesStyle::LineMarkers;
         } else {
             for (double level : levels) {
                 std::vector<double> x, y;
-                for (std::size_t i = 0; i < second->values.size() && i < column.values.size() && i < result.independent.size(); ++i)
+                for (std::size_t i = 0; i < second->values.size() && i < values.size() && i < result.independent.size(); ++i)
                     if (second->values[i] == level) {
                         x.push_back(result.independent[i]);
-                        y.push_back(column.values[i]);
+                        y.push_back(values[i]);
                     }
                 panel.series.push_back(plots::seriesOf(SeriesStyle::LineMarkers, valueText(swept[1], level), x, y));
             }

@@ -83,12 +83,12 @@ private Q_SLOTS:
         const PlotPanel& panel = spec.panels[0];
         QCOMPARE(panel.x.label(), QStringLiteral("k [N/m]"));
         QVERIFY(panel.x.log);
-        QCOMPARE(panel.y.label(), QStringLiteral("deflection [m]"));
+        QCOMPARE(panel.y.label(), QStringLiteral("deflection [mm]")); // SI metrics get a prefix: 200 mm, not 0.2 m
         QCOMPARE(panel.series.size(), std::size_t(1));
         QCOMPARE(panel.series[0].style, SeriesStyle::LineMarkers);
         QCOMPARE(panel.series[0].x, (std::vector<double> { 50, 100, 200 }));
         for (std::size_t i = 0; i < 3; ++i)
-            QVERIFY(test::closeRelative(panel.series[0].y[i], 10.0 / panel.series[0].x[i], 1e-8));
+            QVERIFY(test::closeRelative(panel.series[0].y[i], 1000 * 10.0 / panel.series[0].x[i], 1e-8));
     }
 
     void sweepOfTwoParametersGivesACurvePerValueOfTheSecond()
@@ -107,7 +107,7 @@ private Q_SLOTS:
             const double force = c == 0 ? 5.0 : 10.0;
             QCOMPARE(panel.series[c].x, (std::vector<double> { 50, 100, 200 }));
             for (std::size_t i = 0; i < 3; ++i)
-                QVERIFY(test::closeRelative(panel.series[c].y[i], force / panel.series[c].x[i], 1e-8));
+                QVERIFY(test::closeRelative(panel.series[c].y[i], 1000 * force / panel.series[c].x[i], 1e-8));
         }
     }
 
@@ -142,18 +142,20 @@ private Q_SLOTS:
         QVERIFY(outer->y.back() > 1000 * 10.0 / 120 && outer->upper.back() < 1000 * 10.0 / 80);
 
         const PlotPanel& histogram = spec.panels[1];
-        QCOMPARE(histogram.x.label(), QStringLiteral("deflection [m]"));
+        QCOMPARE(histogram.x.label(), QStringLiteral("deflection [mm]"));
         QCOMPARE(histogram.y.label(), QStringLiteral("samples [1]"));
         const PlotSeries& bars = histogram.series[0];
         QCOMPARE(bars.style, SeriesStyle::Bars);
         QCOMPARE(std::accumulate(bars.y.begin(), bars.y.end(), 0.0), 40.0);
         QCOMPARE(bars.x.size(), std::size_t(7)); // ceil(sqrt(40)) bins
-        // The bins tile [min, max] of the samples.
-        const double low = metric(r, QStringLiteral("deflection.min")), high = metric(r, QStringLiteral("deflection.max"));
+        // The bins tile [min, max] of the samples (metrics in m, the axis in mm).
+        const double low = 1000 * metric(r, QStringLiteral("deflection.min")), high = 1000 * metric(r, QStringLiteral("deflection.max"));
         QVERIFY(test::closeRelative(bars.x.front() - bars.width / 2, low, 1e-12));
         QVERIFY(test::closeRelative(bars.x.back() + bars.width / 2, high, 1e-12));
         // Counted independently from the sample table.
-        const auto& samples = test::column(r, QStringLiteral("deflection")).values;
+        std::vector<double> samples = test::column(r, QStringLiteral("deflection")).values;
+        for (double& v : samples)
+            v *= 1000;
         for (std::size_t b = 0; b < bars.x.size(); ++b) {
             const double from = bars.x[b] - bars.width / 2, to = bars.x[b] + bars.width / 2;
             const auto inBin = std::count_if(samples.begin(), samples.end(), [&](double v) {
@@ -163,7 +165,8 @@ private Q_SLOTS:
         }
         const PlotSeries* p50 = seriesNamed(histogram, QStringLiteral("median"));
         QVERIFY(p50);
-        QCOMPARE(p50->x, (std::vector<double> { metric(r, QStringLiteral("deflection.p50")), metric(r, QStringLiteral("deflection.p50")) }));
+        QVERIFY(test::closeRelative(p50->x[0], 1000 * metric(r, QStringLiteral("deflection.p50")), 1e-15));
+        QCOMPARE(p50->x[1], p50->x[0]);
     }
 
     void workspaceProjectionsSpanTheRanges()
@@ -239,7 +242,7 @@ private Q_SLOTS:
             QVERIFY(s.horizontal);
             for (std::size_t i = 0; i < s.x.size(); ++i) {
                 bars[panel.y.ticks[static_cast<std::size_t>(s.x[i]) - 1].second] = s.y[i];
-                QVERIFY(s.name.startsWith(QStringLiteral("S < 0")) == (s.y[i] < 0));
+                QCOMPARE(s.colour, s.y[i] < 0 ? 1 : 0); // by sign
             }
         }
         QCOMPARE(bars.size(), std::size_t(3));
@@ -247,6 +250,32 @@ private Q_SLOTS:
         QVERIFY(std::abs(bars[QStringLiteral("k")] + 1) < 1e-5);
         QVERIFY(std::abs(bars[QStringLiteral("b")]) < 1e-5);
         QCOMPARE(bars[QStringLiteral("k")], metric(r, QStringLiteral("S.deflection.k")));
+    }
+
+    void tornadoShowsTheFifteenLargest()
+    {
+        // 40 parameters ranked by |S| = 40, 39, ..., 1 with alternating signs.
+        ExperimentResult r;
+        r.experiment = QStringLiteral("many");
+        r.kind = QStringLiteral("sensitivity");
+        QJsonArray ranking;
+        for (int i = 0; i < 40; ++i)
+            ranking.append(QJsonObject { { QStringLiteral("parameter"), QStringLiteral("p%1").arg(i) },
+                { QStringLiteral("sensitivity"), (i % 2 ? -1.0 : 1.0) * (40 - i) } });
+        r.details.insert(QStringLiteral("rankings"), QJsonObject { { QStringLiteral("stroke"), ranking } });
+        const PlotSpec spec = standardPlot(r);
+        QCOMPARE(spec.panels.size(), std::size_t(1));
+        const PlotPanel& panel = spec.panels[0];
+        QCOMPARE(panel.title, QStringLiteral("stroke: the 15 largest of 40 parameters"));
+        QCOMPARE(panel.y.ticks.size(), std::size_t(15));
+        QCOMPARE(panel.y.ticks.back().second, QStringLiteral("p14"));
+        std::size_t bars = 0;
+        for (const PlotSeries& s : panel.series) {
+            bars += s.x.size();
+            for (double y : s.y)
+                QVERIFY(std::abs(y) >= 26);
+        }
+        QCOMPARE(bars, std::size_t(15));
     }
 
     void fitMeasuredAgainstFitted()
@@ -277,6 +306,31 @@ private Q_SLOTS:
         QVERIFY(residual);
         for (std::size_t i = 0; i < residual->y.size(); ++i)
             QVERIFY(std::abs(residual->y[i] - (fitted->y[i] - measured->y[i])) < 1e-9);
+    }
+
+    void siMetricsGetAPrefix()
+    {
+        ExperimentResult r;
+        r.experiment = QStringLiteral("load");
+        r.kind = QStringLiteral("parameter_sweep");
+        r.independentName = QStringLiteral("m_load");
+        r.independentUnit = QStringLiteral("kg");
+        r.independent = { 0, 0.1, 0.2 };
+        r.columns.push_back({ QStringLiteral("stroke"), QStringLiteral("m"), 1.0, { 2.9e-4, 2.5e-4, 2e-4 } });
+        r.columns.push_back({ QStringLiteral("force"), QStringLiteral("N"), 1.0, { 1500, 2500, 900 } });
+        r.columns.push_back({ QStringLiteral("mass"), QStringLiteral("kg"), 1.0, { 1e-3, 2e-3, 3e-3 } });
+        r.columns.push_back({ QStringLiteral("damping_b"), QStringLiteral("N*s/m"), 1.0, { 1e-3, 2e-3, 3e-3 } });
+        r.columns.push_back({ QStringLiteral("time"), QStringLiteral("s"), 1.0, { 0.5, 2, 3 } });
+        const PlotSpec spec = standardPlot(r);
+        QCOMPARE(spec.panels.size(), std::size_t(5));
+        QCOMPARE(spec.panels[0].y.label(), QStringLiteral("stroke [um]"));
+        QVERIFY(test::closeRelative(spec.panels[0].series[0].y[0], 290, 1e-12));
+        QCOMPARE(spec.panels[1].y.label(), QStringLiteral("force [kN]"));
+        QVERIFY(test::closeRelative(spec.panels[1].series[0].y[1], 2.5, 1e-12));
+        QCOMPARE(spec.panels[2].y.label(), QStringLiteral("mass [kg]")); // "mkg" is no unit
+        QCOMPARE(spec.panels[3].y.label(), QStringLiteral("damping_b [N*s/m]")); // a compound unit stays
+        QCOMPARE(spec.panels[4].y.label(), QStringLiteral("time [s]")); // 3 s needs no prefix
+        QCOMPARE(spec.panels[4].series[0].y, (std::vector<double> { 0.5, 2, 3 }));
     }
 
     void otherKindsGetTheirColumns()
