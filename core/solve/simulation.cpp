@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
 
 namespace paynter::solve {
 
@@ -68,8 +70,11 @@ QString describeCvodeFlag(int flag, const SimulationRequest& request)
                               "or a singularity?)");
     case CV_CONV_FAILURE:
         return QStringLiteral("repeated Newton convergence failures: the step size became too small");
-    default:
-        return QString::fromLatin1(CVodeGetReturnFlagName(flag));
+    default: {
+        // SUNDIALS allocates the name with malloc and leaves it to the caller to free.
+        const std::unique_ptr<char, decltype(&std::free)> name(CVodeGetReturnFlagName(flag), &std::free);
+        return name ? QString::fromLatin1(name.get()) : QStringLiteral("CVODE error %1").arg(flag);
+    }
     }
 }
 

@@ -5,6 +5,7 @@
 #include "core/experiment/compiled_model.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_format.h"
+#include "core/solve/simulation.h"
 #include "core/reliability/random_graphs.h"
 #include "support/project_support.h"
 
@@ -201,6 +202,15 @@ private Q_SLOTS:
             qInfo("step input, %s: max error %.3g V", qPrintable(methodName(method)), error);
             QVERIFY2(error < 1e-5, qPrintable(QStringLiteral("%1: %2").arg(methodName(method)).arg(error)));
         }
+    }
+
+    void rareSolverFlagsAreNamedWithoutLeaking()
+    {
+        // A flag without words of our own is named by SUNDIALS, whose string the caller must
+        // free (the sanitizer suite found it leaking on a mutated random graph).
+        const solve::SimulationRequest request;
+        QCOMPARE(solve::describeCvodeFlag(-6, request), QStringLiteral("CV_LSETUP_FAIL"));
+        QCOMPARE(solve::describeCvodeFlag(-8, request), QStringLiteral("CV_RHSFUNC_FAIL"));
     }
 
     void tooManyOutputPointsAreRefused()
