@@ -1,7 +1,9 @@
 #include "core/expression/parser.h"
 
 #include "core/expression/calculus.h"
+#include "core/expression/printer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <string>
 
@@ -36,13 +38,17 @@ namespace {
             return result;
         }
 
+        // The deepest nesting the text reached (levels counted as against kMaxDepth).
+        int deepest() const { return m_deepest; }
+
     private:
         // RAII depth counter; the guard that pushes past kMaxDepth records the error.
         class DepthGuard {
         public:
             explicit DepthGuard(Parser& parser) : m_parser(parser)
             {
-                if (++m_parser.m_depth > kMaxDepth && !m_parser.failed())
+                m_parser.m_deepest = std::max(m_parser.m_deepest, ++m_parser.m_depth);
+                if (m_parser.m_depth > kMaxDepth && !m_parser.failed())
                     m_parser.fail(m_parser.m_pos,
                         QStringLiteral("expression nested deeper than %1 levels").arg(kMaxDepth));
             }
@@ -389,6 +395,7 @@ namespace {
         QStringView m_text;
         qsizetype m_pos = 0;
         int m_depth = 0;
+        int m_deepest = 0;
         QString m_error;
     };
 
@@ -401,7 +408,8 @@ Result<Expr> parse(QStringView text)
             QStringLiteral("expression is %1 characters long; the limit is %2").arg(text.size()).arg(kMaxLength));
     if (text.trimmed().isEmpty())
         return Result<Expr>::failure(QString(), QStringLiteral("column 1: empty expression"));
-    Result<Expr> parsed = Parser(text).run();
+    Parser parser(text);
+    Result<Expr> parsed = parser.run();
     if (parsed) {
         const int treeDepth = depth(*parsed);
         if (treeDepth > kMaxTreeDepth)
@@ -409,6 +417,19 @@ Result<Expr> parse(QStringView text)
                 QStringLiteral("expression has %1 levels of operators; the limit is %2 (split it into parameters)")
                     .arg(treeDepth)
                     .arg(kMaxTreeDepth));
+    }
+    // The printer's promise, that its text parses to the same expression, must hold up to
+    // the limits. Its brackets for clarity ("a^(-b)", "-(-x)") add at most one level per
+    // operator and its spaces lengthen the text, so an expression near a limit is printed
+    // and refused if the printed text would pass one (found by fuzz_expression). After the
+    // tree depth check: the printer recurses.
+    if (parsed && (parser.deepest() > kMaxDepth / 2 || text.size() > kMaxLength / 4)) {
+        const QString printed = toText(*parsed);
+        if (printed.size() > kMaxLength)
+            return Result<Expr>::failure(QString(),
+                QStringLiteral("expression prints to %1 characters; the limit is %2").arg(printed.size()).arg(kMaxLength));
+        if (const auto again = Parser(printed).run(); !again)
+            return Result<Expr>::failure(QString(), again.errorText() + QStringLiteral(" (as printed: %1...)").arg(printed.left(40)));
     }
     return parsed;
 }

@@ -324,6 +324,23 @@ private Q_SLOTS:
         QVERIFY2(parseErrorOf(fine).isEmpty(), qPrintable(parseErrorOf(fine)));
     }
 
+    void whatParsesPrintsToTextThatParses()
+    {
+        // "2^-2^-...^-x" nests two levels per power as typed and three as printed
+        // ("2^(-2^(-x))"): 99 powers fit the limit as typed but not as printed, so parse
+        // refuses them (fuzz_expression found the printed text failing to parse).
+        const QString error = parseErrorOf(QStringLiteral("2^-").repeated(99) + QStringLiteral("x"));
+        QVERIFY2(error.contains(QStringLiteral("nested deeper than 200")) && error.contains(QStringLiteral("as printed")), qPrintable(error));
+        // 60 powers, deeper than half the limit so the printed text is checked, round-trip.
+        const Result<Expr> deep = parse(QStringLiteral("2^-").repeated(60) + QStringLiteral("x"));
+        QVERIFY2(deep, qPrintable(deep.errorText()));
+        const QString printed = toText(*deep);
+        QVERIFY(printed.startsWith(QStringLiteral("2^(-2^(-")));
+        const Result<Expr> again = parse(printed);
+        QVERIFY2(again, qPrintable(again.errorText()));
+        QCOMPARE(toText(*again), printed);
+    }
+
     void refusesOverlongTextAndTrees()
     {
         const QString tooLong(kMaxLength + 1, QLatin1Char(' '));
