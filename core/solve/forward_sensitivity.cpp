@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace paynter::solve {
 
@@ -266,8 +267,17 @@ Result<SensitivityResult> simulateSensitivities(const EquationSystem& system, Ta
             result.sensitivityRhsEvaluations += value;
         }
     };
-    const auto solverFailure = [&](double t, int flag) {
-        return failure(t, describeCvodeFlag(flag, simulation), context.failureDetail());
+    // Integrates to `target` and reads the sensitivities there: nullopt, or the failure to return.
+    double t = simulation.start;
+    const auto advance = [&](double target) -> std::optional<Result<SensitivityResult>> {
+        const int flag = CVode(mem.get(), target, y.get(), &t, CV_NORMAL);
+        if (context.cancelled)
+            return failure(t, QStringLiteral("cancelled"));
+        if (flag < 0)
+            return failure(t, describeCvodeFlag(flag, simulation), context.failureDetail());
+        if (directions > 0 && CVodeGetSens(mem.get(), &t, yS.get()) != CV_SUCCESS)
+            return failure(t, QStringLiteral("cannot read the sensitivities"));
+        return std::nullopt;
     };
 
     double* state = N_VGetArrayPointer(y.get());
@@ -277,34 +287,21 @@ Result<SensitivityResult> simulateSensitivities(const EquationSystem& system, Ta
     if (!record(tape, times.front(), state, ds, context, request, result))
         return failure(times.front(), tape.failure());
     std::size_t nextOutput = 1;
-    double t = simulation.start;
     for (double segmentEnd : cvode::segmentEnds(system, simulation.start, simulation.stop)) {
         CVodeSetStopTime(mem.get(), segmentEnd);
         while (nextOutput < times.size() && times[nextOutput] <= segmentEnd * (1 + 1e-14)) {
             if (context.stopRequested())
                 return failure(t, QStringLiteral("cancelled"));
-            const double target = std::min(times[nextOutput], segmentEnd);
-            const int flag = CVode(mem.get(), target, y.get(), &t, CV_NORMAL);
-            if (context.cancelled)
-                return failure(t, QStringLiteral("cancelled"));
-            if (flag < 0)
-                return solverFailure(t, flag);
-            if (directions > 0 && CVodeGetSens(mem.get(), &t, yS.get()) != CV_SUCCESS)
-                return failure(t, QStringLiteral("cannot read the sensitivities"));
+            if (auto failed = advance(std::min(times[nextOutput], segmentEnd)))
+                return std::move(*failed);
             if (!record(tape, times[nextOutput], state, ds, context, request, result))
                 return failure(t, tape.failure());
             ++nextOutput;
         }
         if (segmentEnd < simulation.stop) {
-            if (t < segmentEnd) {
-                const int flag = CVode(mem.get(), segmentEnd, y.get(), &t, CV_NORMAL);
-                if (context.cancelled)
-                    return failure(t, QStringLiteral("cancelled"));
-                if (flag < 0)
-                    return solverFailure(t, flag);
-                if (directions > 0 && CVodeGetSens(mem.get(), &t, yS.get()) != CV_SUCCESS)
-                    return failure(t, QStringLiteral("cannot read the sensitivities"));
-            }
+            if (t < segmentEnd)
+                if (auto failed = advance(segmentEnd))
+                    return std::move(*failed);
             accumulate();
             CVodeReInit(mem.get(), segmentEnd, y.get());
             if (directions > 0)
