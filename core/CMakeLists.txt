@@ -13,6 +13,11 @@ target_link_libraries(paynter_core
   PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared)
+# The Qt, Eigen and standard headers most files include, parsed once: they were 4 of the 9 s a
+# typical file takes to compile (tape.h brings Eigen everywhere), and CI builds the core twice.
+target_precompile_headers(paynter_core PRIVATE
+  <QString> <QStringList> <QJsonObject> <QJsonArray> <QJsonValue> <QMap> <QHash>
+  <Eigen/Dense> <algorithm> <cmath> <functional> <map> <memory> <optional> <vector>)
 # Where core/io/library.cpp finds the component library when running from the build tree.
 set_source_files_properties(io/library.cpp PROPERTIES
   COMPILE_DEFINITIONS PAYNTER_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/resources/library")
