@@ -67,7 +67,10 @@ namespace {
 
     QString csvField(const QString& field)
     {
-        if (!field.contains(QLatin1Char(',')) && !field.contains(QLatin1Char('"'))
+        // Quoted also when it starts or ends with white space, which the reader trims from
+        // unquoted fields (a description "a " came back as "a"; found by fuzz_parameter_csv).
+        const bool padded = !field.isEmpty() && (field.front().isSpace() || field.back().isSpace());
+        if (!padded && !field.contains(QLatin1Char(',')) && !field.contains(QLatin1Char('"'))
             && !field.contains(QLatin1Char('\n')) && !field.contains(QLatin1Char('\r')))
             return field;
         QString escaped = field;

@@ -144,6 +144,20 @@ private Q_SLOTS:
         QCOMPARE(io::parametersToCsv(*back), csv);
     }
 
+    void descriptionsKeepTheirWhiteSpace()
+    {
+        // The reader trims unquoted fields, so the writer quotes padded ones (fuzz_parameter_csv).
+        std::vector<Parameter> table = sampleTable();
+        table[0].description = QStringLiteral("a ");
+        table[1].description = QStringLiteral(" leading");
+        const QByteArray csv = io::parametersToCsv(table);
+        QVERIFY2(csv.contains(",\"a \",") && csv.contains(",\" leading\","), csv.constData());
+        const auto back = io::parametersFromCsv(csv, QStringLiteral("t.csv"));
+        QVERIFY2(back, qPrintable(back.errorText()));
+        QCOMPARE(back->at(0).description, QStringLiteral("a "));
+        QCOMPARE(back->at(1).description, QStringLiteral(" leading"));
+    }
+
     void csvImportAcceptsSpreadsheetForms()
     {
         // Columns in any order and case, CRLF line ends, a byte order mark, optional columns
