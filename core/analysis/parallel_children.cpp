@@ -96,6 +96,8 @@ namespace {
         }
         if (seriesColumn >= 0) {
             point.times = result.independent;
+            point.timesName = result.independentName;
+            point.timesUnit = result.independentUnit;
             point.series = result.columns[static_cast<std::size_t>(seriesColumn)].values;
             point.seriesUnit = result.columns[static_cast<std::size_t>(seriesColumn)].unit;
         }

@@ -25,6 +25,7 @@ struct ChildMetric {
 struct PointResult {
     std::vector<ChildMetric> metrics; // in the order of the child's metrics object (by name)
     std::vector<double> times;        // time base of the requested output, when one was requested
+    QString timesName, timesUnit;     // what the time base is ("time", "s"; "frequency", "Hz" for a linear child)
     std::vector<double> series;       // the requested output, in its display unit
     QString seriesUnit;
     solve::SolverStatistics statistics;

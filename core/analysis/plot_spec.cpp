@@ -100,6 +100,15 @@ PlotSpec standardPlot(const ExperimentResult& result)
         return workspacePlot(result);
     } else if (result.kind == QLatin1String("sensitivity")) {
         return sensitivityPlot(result);
+    } else if (result.kind == QLatin1String("variants")) {
+        // The child's independent variable: a frequency axis of a linear child is logarithmic.
+        const QString childKind = result.details.value(QStringLiteral("childKind")).toString();
+        const bool logX = childKind == QLatin1String("linear") || childKind == QLatin1String("sweep_response");
+        spec.panels = columnPanels(result.independentName, result.independentUnit, result.independent, result.columns, logX);
+        const QString output = result.details.value(QStringLiteral("output")).toString();
+        if (!output.isEmpty())
+            for (PlotPanel& panel : spec.panels)
+                panel.y.quantity = output;
     } else if (result.kind == QLatin1String("fit")) {
         return fitPlot(result);
     } else {

@@ -69,6 +69,7 @@ struct PlotSpec {
 //   workspace       the projections (XY, XZ, YZ, ...) of the reachable box with its corners
 //   sensitivity     a tornado chart (ranked horizontal bars of S) per metric
 //   fit             measured data against the fitted (and initial) curve, and the residuals
+//   variants        the output under every variant in one panel (log frequency for a linear child)
 // Any other kind gets its columns against its independent variable, one panel per unit.
 PlotSpec standardPlot(const ExperimentResult& result);
 

@@ -170,7 +170,10 @@ Result<ExperimentResult> runWorkspace(const Project& project, const Experiment& 
             { QStringLiteral("metric"), axis.metric }, { QStringLiteral("stroke"), stroke }, { QStringLiteral("symmetric"), axis.symmetric },
             { QStringLiteral("low"), interval.low }, { QStringLiteral("high"), interval.high }, { QStringLiteral("unit"), siUnit } });
         intervals.push_back(interval);
-        kept.push_back({ {}, {}, {}, {}, results[i]->statistics, results[i]->notes });
+        PointResult child;
+        child.statistics = results[i]->statistics;
+        child.notes = results[i]->notes;
+        kept.push_back(std::move(child));
     }
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);

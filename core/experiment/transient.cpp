@@ -7,6 +7,7 @@
 #include "core/analysis/monte_carlo.h"
 #include "core/analysis/parameter_sweep.h"
 #include "core/analysis/sensitivity.h"
+#include "core/analysis/variants.h"
 #include "core/analysis/workspace.h"
 #include "core/io/library.h"
 #include "core/units/unit.h"
@@ -111,7 +112,7 @@ Result<ExperimentResult> runExperiment(const Project& project, const Experiment&
     // flattening to each child, which may simulate another model of the project.
     const bool composite = experiment.kind == QLatin1String("parameter_sweep")
         || experiment.kind == QLatin1String("monte_carlo") || experiment.kind == QLatin1String("workspace")
-        || experiment.kind == QLatin1String("sensitivity");
+        || experiment.kind == QLatin1String("sensitivity") || experiment.kind == QLatin1String("variants");
     if (!composite && (!experiment.model.isEmpty() || !isFlat(project.graph))) {
         auto flat = io::flattenProject(project, experiment.model, sourceDirectory);
         if (!flat)
@@ -136,10 +137,14 @@ Result<ExperimentResult> runExperiment(const Project& project, const Experiment&
         return analysis::runWorkspace(project, experiment, overrides, cancel, sourceDirectory);
     if (experiment.kind == QLatin1String("sensitivity"))
         return analysis::runSensitivity(project, experiment, overrides, cancel, sourceDirectory);
+    if (experiment.kind == QLatin1String("variants"))
+        return analysis::runVariants(project, experiment, overrides, cancel, sourceDirectory);
     if (experiment.kind == QLatin1String("fit"))
         return analysis::runFit(project, experiment, overrides, cancel, sourceDirectory);
     return Result<ExperimentResult>::failure(QStringLiteral("experiment '%1'").arg(experiment.name),
-        QStringLiteral("unknown experiment kind '%1' (this version runs: transient)").arg(experiment.kind));
+        QStringLiteral("unknown experiment kind '%1' (this version runs: transient, linear, sweep_response, "
+                       "parameter_sweep, monte_carlo, workspace, sensitivity, variants, fit)")
+            .arg(experiment.kind));
 }
 
 } // namespace paynter

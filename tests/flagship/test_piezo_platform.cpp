@@ -5,6 +5,7 @@
 #include "core/io/project_file.h"
 #include "support/testsupport.h"
 
+#include <Eigen/Dense>
 #include <QTest>
 
 #include <cmath>
@@ -48,6 +49,74 @@ struct Closed {
     double Y0(double volts) const { return T * volts / Kp / std::tan(theta); }
 };
 
+// A bridge as a transformer n, a series spring k_s and a spring k_g to the frame, and the
+// static strokes of docs/flagship-model.md for any such bridge: a source n*T*V/K_p behind
+// the compliance c_s = n^2 (1/K_p + 2/k_in) + 1/k_s. Z: against k_g + k_loadz = 2 k_g.
+// X: per side the own k_g, then the non-driven bridge (k_g) in series; two sides against
+// 2 k_loadx.
+struct Bridge {
+    double n, ks, kg;
+};
+
+double travelZ(const Closed& c, const Bridge& b, double volts)
+{
+    const double cs = b.n * b.n * (1 / c.Kp + 2 / c.kin) + 1 / b.ks;
+    return b.n * c.T * volts / c.Kp / (1 + cs * 2 * b.kg);
+}
+
+double travelX(const Closed& c, const Bridge& b, double volts)
+{
+    const double cs = b.n * b.n * (1 / c.Kp + 2 / c.kin) + 1 / b.ks;
+    const double y0 = b.n * c.T * volts / c.Kp / (1 + cs * b.kg);
+    const double side = 1 / (cs / (1 + cs * b.kg) + 1 / b.kg);
+    return y0 * 2 * side / (2 * side + 2 * c.kloadx);
+}
+
+// The compliance-matrix bridge by matrix algebra, independent of the component's scalar
+// formulas: eq. 12's in-plane compliance of hinge, link, hinge (corrected C_22), rotated and
+// moved to the arm's input end; both ends kept from turning; the four arms assembled over
+// (elongation u, input-end height s, output Y) and s condensed out.
+Bridge complianceMatrixBridge(const Closed& c)
+{
+    using Eigen::Matrix2d, Eigen::Matrix3d, Eigen::Vector2d;
+    const double G = c.E / (2 * (1 + 0.34));
+    auto segment = [&](double l, double t) {
+        Matrix3d C = Matrix3d::Zero();
+        C(0, 0) = l / (c.E * c.d * t);
+        C(1, 1) = 4 * l * l * l / (c.E * c.d * t * t * t) + l / (G * c.d * t);
+        C(1, 2) = C(2, 1) = 6 * l * l / (c.E * c.d * t * t * t);
+        C(2, 2) = 12 * l / (c.E * c.d * t * t * t);
+        return C;
+    };
+    // Output end at the origin, hinge (horizontal), link (down by v), hinge, input end.
+    const Vector2d p0(0, 0), p1(c.lh, 0), p2(c.lh + c.ll, -c.v), p3(2 * c.lh + c.ll, -c.v);
+    auto movedTo = [&](const Vector2d& from, const Vector2d& to, double t) {
+        const Vector2d axis = to - from;
+        const double phi = std::atan2(axis.y(), axis.x());
+        Matrix3d rotation = Matrix3d::Identity();
+        rotation.topLeftCorner<2, 2>() = Eigen::Rotation2Dd(phi).toRotationMatrix();
+        const Vector2d r = p3 - to;
+        Matrix3d transport = Matrix3d::Identity(); // end displacements -> input-end displacements
+        transport(0, 2) = -r.y();
+        transport(1, 2) = r.x();
+        return Matrix3d(transport * rotation * segment(axis.norm(), t) * rotation.transpose() * transport.transpose());
+    };
+    const Matrix3d arm = movedTo(p0, p1, c.th) + movedTo(p1, p2, c.tl) + movedTo(p2, p3, c.th);
+    const Matrix2d guided = arm.topLeftCorner<2, 2>() - arm.topRightCorner<2, 1>() * arm.bottomLeftCorner<1, 2>() / arm(2, 2);
+    const Matrix2d k = guided.inverse();
+    // Upper arms move by (u/2, s - Y), lower arms (mirrored in y) by (u/2, s); two of each.
+    Eigen::Matrix<double, 2, 3> upper, lower;
+    upper << 0.5, 0, 0, 0, 1, -1;
+    lower << 0.5, 0, 0, 0, 1, 0;
+    const Matrix2d mirror = Eigen::Vector2d(1, -1).asDiagonal();
+    const Matrix3d K = 2 * (upper.transpose() * k * upper + lower.transpose() * mirror * k * mirror * lower);
+    auto at = [&](int i, int j) { return K(i, j) - K(i, 1) * K(1, j) / K(1, 1); };
+    const double kuu = at(0, 0), kuy = at(0, 2), kyy = at(2, 2);
+    // n < 0: spreading the input ends pulls the output ends together; the component counts
+    // the output's motion in its own sense, so only |n| matters.
+    return { std::abs(kuu / kuy), kuy * kuy / kuu, kyy - kuy * kuy / kuu };
+}
+
 } // namespace
 
 class TestPiezoPlatform : public QObject {
@@ -58,17 +127,44 @@ private Q_SLOTS:
     {
         const Closed c;
         QVERIFY(std::abs(c.kout - 13211) < 1); // the paper's k_loadz = 13.21 N/mm
+        const Bridge rigid { 1 / std::tan(c.theta), c.klb * std::pow(std::sin(c.theta), 2), c.kout };
+        QVERIFY(test::closeRelative(rigid.n * rigid.n * (1 / c.Kp + 2 / c.kin) + 1 / rigid.ks, c.cs, 1e-12));
         // Z: Y0 / (1 + c_s (k_out + k_loadz)), k_loadz = k_out.
-        const double z = c.Y0(120) / (1 + c.cs * 2 * c.kout);
+        const double z = travelZ(c, rigid, 120);
         QVERIFY2(test::closeRelative(metric(QStringLiteral("travel-z"), QStringLiteral("stroke")), z, 1e-4),
             qPrintable(QString::number(z)));
         // X: per side the own hinges, then the non-driven bridge in series; two sides against 2 k_loadx.
-        const double y0 = c.Y0(120) / (1 + c.cs * c.kout);
-        const double side = 1 / (c.cs / (1 + c.cs * c.kout) + 1 / c.kout);
-        const double x = y0 * 2 * side / (2 * side + 2 * c.kloadx);
         // 1e-3: the 1 Hz drive is 1/60.7 of the X mode, a dynamic amplification of 2.7e-4.
+        const double x = travelX(c, rigid, 120);
         QVERIFY2(test::closeRelative(metric(QStringLiteral("travel-x"), QStringLiteral("stroke")), x, 1e-3),
             qPrintable(QString::number(x)));
+    }
+
+    void complianceMatrixVariant()
+    {
+        const Closed c;
+        const Bridge expected = complianceMatrixBridge(c);
+        auto component = io::loadProjectFile(test::sourcePath(QStringLiteral("resources/library/bridge-amplifier.bgproj")));
+        QVERIFY2(component.ok(), qPrintable(component.errorText()));
+        auto table = params::ParameterTable::build(component->parameters);
+        QVERIFY2(table.ok(), qPrintable(table.errorText()));
+        auto value = [&](const char* name) { return table->value(table->indexOf(QLatin1String(name))); };
+        QVERIFY2(test::closeRelative(value("amplification_cm"), expected.n, 1e-10), qPrintable(QString::number(expected.n)));
+        QVERIFY2(test::closeRelative(value("k_arms_cm"), expected.ks, 1e-10), qPrintable(QString::number(expected.ks)));
+        QVERIFY2(test::closeRelative(value("k_out_cm"), expected.kg, 1e-10), qPrintable(QString::number(expected.kg)));
+        // The rigid-link reading, for scale: cot(theta), k_lb sin^2(theta), eq. 15.
+        const Bridge rigid { 1 / std::tan(c.theta), c.klb * std::pow(std::sin(c.theta), 2), c.kout };
+        QVERIFY(std::abs(expected.n / rigid.n - 1) < 0.02);
+        QVERIFY(std::abs(expected.kg / rigid.kg - 1) < 0.01);
+
+        // The variants' strokes against the closed forms with either bridge.
+        QVERIFY(test::closeRelative(metric(QStringLiteral("readings-z"), QStringLiteral("as-built.stroke")), travelZ(c, rigid, 120), 1e-4));
+        QVERIFY(test::closeRelative(metric(QStringLiteral("readings-z"), QStringLiteral("compliance-matrix.stroke")),
+            travelZ(c, expected, 120), 1e-4));
+        QVERIFY(test::closeRelative(metric(QStringLiteral("readings-x"), QStringLiteral("compliance-matrix.stroke")),
+            travelX(c, expected, 120), 1e-3));
+        QVERIFY(test::closeRelative(metric(QStringLiteral("readings-x"), QStringLiteral("as-built.stroke")),
+            metric(QStringLiteral("travel-x"), QStringLiteral("stroke")), 1e-12));
     }
 
     void pinnedDynamics()

@@ -1,0 +1,172 @@
+#include "core/analysis/variants.h"
+
+#include "core/analysis/parallel_for.h"
+#include "core/io/json_reader.h"
+
+#include <QJsonArray>
+#include <QRegularExpression>
+
+namespace paynter::analysis {
+
+namespace {
+
+    constexpr qsizetype kMaxVariants = 100;
+    const QString kRoot = QStringLiteral("analysis");
+
+    QMap<QString, QString> readParameters(io::JsonReader& reader, const QJsonObject& object, const QString& path)
+    {
+        QMap<QString, QString> parameters;
+        const auto value = reader.lookup(object, path, QStringLiteral("parameters"), io::Presence::Optional, {});
+        if (!value)
+            return parameters;
+        const QString mapPath = io::memberPath(path, QStringLiteral("parameters"));
+        const auto map = reader.asObject(*value, mapPath);
+        if (!map)
+            return parameters;
+        for (auto it = map->begin(); it != map->end(); ++it)
+            if (const auto expression = reader.asExpression(it.value(), io::memberPath(mapPath, it.key())))
+                parameters.insert(it.key(), *expression);
+        return parameters;
+    }
+
+} // namespace
+
+Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagnostics& notes)
+{
+    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    Diagnostics errors, warnings;
+    io::JsonReader reader(errors, &warnings);
+    const QJsonObject& analysis = experiment.analysis;
+    reader.checkKeys(analysis, kRoot, { "experiment", "output", "variants", "threads" });
+    VariantSettings settings;
+    reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
+    reader.readString(analysis, kRoot, QStringLiteral("output"), io::Presence::Optional, settings.output);
+    qint64 threads = 0;
+    reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+    const QString listPath = io::memberPath(kRoot, QStringLiteral("variants"));
+    static const QRegularExpression identifier(QStringLiteral("^[A-Za-z_][A-Za-z0-9_-]*$"));
+    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("variants"), io::Presence::Required,
+            QStringLiteral("a list of variants, each { \"name\", \"description\", \"parameters\" }"))) {
+        if (const auto array = reader.asArray(*value, listPath)) {
+            if (array->isEmpty() || array->size() > kMaxVariants)
+                reader.error(listPath, QStringLiteral("expected 1 to %1 variants, found %2").arg(kMaxVariants).arg(array->size()));
+            for (qsizetype i = 0; i < array->size() && i < kMaxVariants; ++i) {
+                const QString path = io::itemPath(listPath, i);
+                const auto object = reader.asObject(array->at(i), path);
+                if (!object)
+                    continue;
+                reader.checkKeys(*object, path, { "name", "description", "parameters" });
+                Variant variant;
+                bool ok = reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, variant.name);
+                reader.readString(*object, path, QStringLiteral("description"), io::Presence::Optional, variant.description);
+                variant.parameters = readParameters(reader, *object, path);
+                if (ok && !identifier.match(variant.name).hasMatch()) {
+                    reader.error(io::memberPath(path, QStringLiteral("name")),
+                        QStringLiteral("expected a name of letters, digits, _ and - such as \"paper\" or \"cp-parallel\", found \"%1\"")
+                            .arg(variant.name));
+                    ok = false;
+                }
+                for (const auto& earlier : settings.variants)
+                    if (ok && earlier.name == variant.name) {
+                        reader.error(io::memberPath(path, QStringLiteral("name")),
+                            QStringLiteral("variant '%1' is listed twice").arg(variant.name));
+                        ok = false;
+                    }
+                if (ok)
+                    settings.variants.push_back(std::move(variant));
+            }
+        }
+    }
+    notes.append(located(where, warnings));
+    if (errors.hasErrors())
+        return Result<VariantSettings>(located(where, errors));
+    return settings;
+}
+
+Result<ExperimentResult> runVariants(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
+{
+    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    Diagnostics notes;
+    auto read = readVariantSettings(experiment, notes);
+    if (!read)
+        return Result<ExperimentResult>(read.errors());
+    const VariantSettings& settings = read.value();
+    auto child = findChild(project, experiment, settings.experiment, where + QStringLiteral(": analysis.experiment"));
+    if (!child)
+        return Result<ExperimentResult>(child.errors());
+
+    ChildRuns runs;
+    runs.project = &project;
+    runs.child = child.value();
+    const QMap<QString, QString> base = parentOverrides(experiment, overrides);
+    for (const Variant& variant : settings.variants) {
+        QMap<QString, QString> combined = base;
+        for (auto it = variant.parameters.begin(); it != variant.parameters.end(); ++it)
+            combined.insert(it.key(), it.value());
+        runs.overrides.push_back(std::move(combined));
+    }
+    runs.seriesOutput = settings.output;
+    QString threadNote;
+    runs.threads = workerCount(experiment.analysis, &threadNote);
+    if (!threadNote.isEmpty())
+        notes.warning(where, threadNote);
+    runs.cancel = cancel;
+    runs.sourceDirectory = sourceDirectory;
+    auto points = runChildPoints(runs, where, [&](int i) {
+        return QStringLiteral("variant '%1'").arg(settings.variants[static_cast<std::size_t>(i)].name);
+    });
+    if (!points)
+        return Result<ExperimentResult>(points.errors());
+
+    ExperimentResult result;
+    result.experiment = experiment.name;
+    result.kind = experiment.kind;
+    QJsonArray described;
+    for (std::size_t i = 0; i < settings.variants.size(); ++i) {
+        const Variant& variant = settings.variants[i];
+        const PointResult& point = (*points)[i];
+        for (const ChildMetric& m : point.metrics)
+            result.metrics.insert(variant.name + QLatin1Char('.') + m.name,
+                QJsonObject { { QStringLiteral("value"), jsonNumber(m.value) }, { QStringLiteral("unit"), m.unit } });
+        QJsonObject parameters;
+        for (auto it = variant.parameters.begin(); it != variant.parameters.end(); ++it)
+            parameters.insert(it.key(), it.value());
+        described.append(QJsonObject { { QStringLiteral("name"), variant.name },
+            { QStringLiteral("description"), variant.description }, { QStringLiteral("parameters"), parameters } });
+        if (!settings.output.isEmpty()) {
+            if (i == 0) {
+                result.independentName = point.timesName;
+                result.independentUnit = point.timesUnit;
+                result.independent = point.times;
+            }
+            result.columns.push_back({ QStringLiteral("%1 (%2)").arg(settings.output, variant.name), point.seriesUnit, 1.0, point.series });
+        }
+    }
+    if (settings.output.isEmpty()) {
+        // No output to overlay: one row per variant with its metrics.
+        result.independentName = QStringLiteral("variant");
+        result.independentUnit = QString();
+        result.labelName = QStringLiteral("name");
+        for (std::size_t i = 0; i < settings.variants.size(); ++i) {
+            result.independent.push_back(static_cast<double>(i + 1));
+            result.labels << settings.variants[i].name;
+        }
+        for (const auto& [name, unit] : metricNames(*points)) {
+            OutputColumn column { name, unit, 1.0, {} };
+            for (const PointResult& p : *points)
+                column.values.push_back(metricValue(p, name));
+            result.columns.push_back(std::move(column));
+        }
+    }
+    result.details.insert(QStringLiteral("experiment"), settings.experiment);
+    result.details.insert(QStringLiteral("childKind"), child.value()->kind);
+    result.details.insert(QStringLiteral("output"), settings.output);
+    result.details.insert(QStringLiteral("variants"), described);
+    result.statistics = sumStatistics(*points);
+    result.notes = notes;
+    result.notes.append(collectNotes(*points));
+    return result;
+}
+
+} // namespace paynter::analysis
