@@ -1,0 +1,3 @@
+# paynter: the GUI program (the window itself lives in widgets/editor).
+add_executable(paynter main.cpp)
+target_link_libraries(paynter PRIVATE Paynter::Widgets Qt6::Widgets paynter_common)

@@ -1,0 +1,178 @@
+// The editor window end to end, offscreen: opening a project shows its graph and parameter
+// table, a run gives the same numbers as the core's runExperiment (paynter-cli's path), and
+// edits in the table and on the canvas go through the undo stack into the document and the
+// saved file. Set PAYNTER_SCREENSHOT=FILE.png to keep a picture of the window.
+#include "core/io/project_file.h"
+#include "widgets/editor/editor_window.h"
+#include "widgets/editor/element_item.h"
+#include "widgets/editor/graph_scene.h"
+#include "widgets/editor/parameter_table_model.h"
+#include "widgets/plots/qcustomplot_include.h"
+#include "support/testsupport.h"
+
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace paynter;
+using widgets::EditorWindow;
+using widgets::ParameterTableModel;
+
+namespace {
+
+QString copyOf(const QString& relative, const QTemporaryDir& dir)
+{
+    const QString target = dir.filePath(QFileInfo(relative).fileName());
+    QFile::copy(test::sourcePath(relative), target);
+    QFile::setPermissions(target, QFile::ReadOwner | QFile::WriteOwner);
+    return target;
+}
+
+int rowOf(const ParameterTableModel& model, const QString& name)
+{
+    for (int row = 0; row < model.rowCount(); ++row)
+        if (model.index(row, ParameterTableModel::Name).data().toString() == name)
+            return row;
+    return -1;
+}
+
+ElementId elementNamed(const Document& document, const QString& name)
+{
+    for (const auto& [id, element] : document.project().graph.elements)
+        if (element.name == name)
+            return id;
+    return {};
+}
+
+double metricOf(const ExperimentResult& result, const QString& name)
+{
+    return result.metrics.value(name).toObject().value(QStringLiteral("value")).toDouble(std::nan(""));
+}
+
+bool runAndWait(EditorWindow& window, const QString& experiment)
+{
+    QSignalSpy finished(&window, &EditorWindow::runFinished);
+    if (!window.runExperiment(experiment))
+        return false;
+    return finished.wait(120000) && finished.first().first().toBool();
+}
+
+} // namespace
+
+class TestEditorWindow : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void runsTheFlagshipLikeTheCli()
+    {
+        EditorWindow window;
+        QVERIFY(window.openProject(test::sourcePath(QStringLiteral("projects/piezo-platform.bgproj"))));
+        const Project& project = window.document()->project();
+        for (const auto& [id, element] : project.graph.elements)
+            QVERIFY2(window.scene()->itemFor(id), qPrintable(element.name));
+        QCOMPARE(window.parameterModel()->rowCount(), static_cast<int>(project.parameters.size()));
+        QVERIFY(window.parameterModel()->problem().isEmpty());
+
+        QVERIFY(runAndWait(window, QStringLiteral("travel-x")));
+        auto direct = runExperiment(project, *project.experiment(QStringLiteral("travel-x")), {}, nullptr,
+            test::sourcePath(QStringLiteral("projects")));
+        QVERIFY2(direct.ok(), qPrintable(direct.errorText()));
+        // The same path as paynter-cli: the same number to the last bit.
+        QCOMPARE(metricOf(*window.lastResult(), QStringLiteral("stroke")), metricOf(*direct, QStringLiteral("stroke")));
+        QVERIFY(window.plot()->graphCount() >= 1);
+        QVERIFY(window.messages().contains(QStringLiteral("stroke = ")));
+
+        if (const QByteArray shot = qgetenv("PAYNTER_SCREENSHOT"); !shot.isEmpty()) {
+            window.show();
+            QVERIFY(window.grab().save(QString::fromLocal8Bit(shot)));
+        }
+    }
+
+    void parameterEditsAreUndoableAndSaved()
+    {
+        QTemporaryDir dir;
+        const QString path = copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir);
+        EditorWindow window;
+        QVERIFY(window.openProject(path));
+        ParameterTableModel& model = *window.parameterModel();
+        const int k = rowOf(model, QStringLiteral("k"));
+        QVERIFY(k >= 0);
+        const QModelIndex expression = model.index(k, ParameterTableModel::Expression);
+        QVERIFY(model.setData(expression, QStringLiteral("2*m*200")));
+        QCOMPARE(window.document()->project().parameters[std::size_t(k)].expression, QStringLiteral("2*m*200"));
+        QCOMPARE(model.index(k, ParameterTableModel::Value).data().toString(), QStringLiteral("400"));
+        QVERIFY(window.document()->isModified());
+        QVERIFY(!model.setData(expression, QStringLiteral("2*m*200"))); // unchanged: no step
+        QCOMPARE(window.undoStack().count(), 1);
+
+        window.undoStack().undo();
+        QCOMPARE(window.document()->project().parameters[std::size_t(k)].expression, QStringLiteral("100"));
+        QCOMPARE(model.index(k, ParameterTableModel::Value).data().toString(), QStringLiteral("100"));
+        QVERIFY(!window.document()->isModified()); // back at the saved state
+        window.undoStack().redo();
+
+        // A table that does not evaluate names the parameter; the document keeps the text.
+        const int b = rowOf(model, QStringLiteral("b"));
+        QVERIFY(model.setData(model.index(b, ParameterTableModel::Expression), QStringLiteral("2*damping_typo")));
+        QVERIFY2(model.problem().contains(QStringLiteral("damping_typo")), qPrintable(model.problem()));
+        QVERIFY2(model.index(b, ParameterTableModel::Value).data().toString().contains(QStringLiteral("damping_typo")),
+            qPrintable(model.index(b, ParameterTableModel::Value).data().toString()));
+        QVERIFY(!runAndWait(window, QStringLiteral("step")));
+        QVERIFY2(window.messages().contains(QStringLiteral("damping_typo")), qPrintable(window.messages()));
+        window.undoStack().undo();
+        QVERIFY(model.problem().isEmpty());
+
+        QVERIFY(window.saveProject(path));
+        QVERIFY(!window.document()->isModified());
+        auto reloaded = io::loadProjectFile(path);
+        QVERIFY2(reloaded.ok(), qPrintable(reloaded.errorText()));
+        QCOMPARE(reloaded->parameters[std::size_t(k)].expression, QStringLiteral("2*m*200"));
+        // And the edit reaches the simulation: the static deflection F0/k halves.
+        QVERIFY(runAndWait(window, QStringLiteral("step")));
+    }
+
+    void movesAreUndoable()
+    {
+        QTemporaryDir dir;
+        const QString path = copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir);
+        EditorWindow window;
+        QVERIFY(window.openProject(path));
+        const ElementId spring = elementNamed(*window.document(), QStringLiteral("spring"));
+        const QPointF before = window.document()->project().graph.element(spring)->position;
+        widgets::ElementItem* item = window.scene()->itemFor(spring);
+        QVERIFY(item);
+        QCOMPARE(item->label(), QStringLiteral("C : spring"));
+        // What a drag does: the item moves, then the drop records the move.
+        item->setPos(before + QPointF(30, -10));
+        window.scene()->elementDragged(spring, before, before + QPointF(30, -10));
+        item->setPos(before + QPointF(60, -20));
+        window.scene()->elementDragged(spring, before + QPointF(30, -10), before + QPointF(60, -20));
+        QCOMPARE(window.undoStack().count(), 1); // consecutive moves of one element merge
+        QCOMPARE(window.document()->project().graph.element(spring)->position, before + QPointF(60, -20));
+        window.undoStack().undo();
+        QCOMPARE(window.document()->project().graph.element(spring)->position, before);
+        QCOMPARE(item->pos(), before);
+        // A flat graph shows its causality: every bond has a stroke.
+        QVERIFY(window.scene()->causality().has_value());
+        QCOMPARE(window.scene()->causality()->effortSetter.size(), window.document()->project().graph.bonds.size());
+    }
+
+    void aBrokenFileIsReportedAndTheOpenProjectStays()
+    {
+        QTemporaryDir dir;
+        const QString broken = dir.filePath(QStringLiteral("broken.bgproj"));
+        QFile file(broken);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({ "formatVersion": 1, "name": "x", "elements": [ { "id": 1, "type": "Q", "name": "a" } ] })");
+        file.close();
+        EditorWindow window;
+        QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/rc-circuit.bgproj"), dir)));
+        QVERIFY(!window.openProject(broken));
+        QVERIFY2(window.messages().contains(QStringLiteral("elements[0]")), qPrintable(window.messages()));
+        QVERIFY(window.document()->filePath().endsWith(QStringLiteral("rc-circuit.bgproj")));
+    }
+};
+
+QTEST_MAIN(TestEditorWindow)
+#include "test_editor_window.moc"

@@ -1,0 +1,78 @@
+#pragma once
+// Paynter's main window: the bond graph of the open project, its parameter table, the
+// experiments with a Run button and the result's standard plot (the same plot as
+// `paynter-cli run --plot`), and the messages of loading, checking and running, each naming
+// its element or parameter. Edits go through the undo stack; closing or opening another
+// project with unsaved edits asks first.
+#include "core/experiment/transient.h"
+#include "core/model/document.h"
+
+#include <QMainWindow>
+#include <QUndoStack>
+
+#include <memory>
+#include <optional>
+
+class QComboBox;
+class QCustomPlot;
+class QPlainTextEdit;
+class QTableView;
+
+namespace paynter::widgets {
+
+class ExperimentRunner;
+class GraphScene;
+class GraphView;
+class ParameterTableModel;
+
+class EditorWindow : public QMainWindow {
+    Q_OBJECT
+
+public:
+    explicit EditorWindow(QWidget* parent = nullptr);
+    ~EditorWindow() override;
+
+    // Opens a project; on failure the messages say why and the current project stays.
+    bool openProject(const QString& path);
+    bool saveProject(const QString& path);
+    // Runs the experiment selected in the tool bar (or `name`); the result arrives with runFinished().
+    bool runExperiment(const QString& name = {});
+
+    Document* document() const { return m_document.get(); }
+    QUndoStack& undoStack() { return m_undoStack; }
+    GraphScene* scene() const { return m_scene.get(); }
+    ParameterTableModel* parameterModel() const { return m_parameters.get(); }
+    QCustomPlot* plot() const { return m_plot; }
+    const std::optional<ExperimentResult>& lastResult() const { return m_lastResult; }
+    QString messages() const;
+
+Q_SIGNALS:
+    void runFinished(bool ok);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildActions();
+    void showDocument();
+    void showResult(const QString& experiment, const Result<ExperimentResult>& result);
+    void report(const Diagnostics& diagnostics, const QString& heading);
+    bool maySwitchAway(); // saves or discards unsaved edits as the user says; false = cancel
+    void updateTitle();
+
+    std::unique_ptr<Document> m_document;
+    QUndoStack m_undoStack;
+    std::unique_ptr<GraphScene> m_scene;
+    std::unique_ptr<ParameterTableModel> m_parameters;
+    std::optional<ExperimentResult> m_lastResult;
+    ExperimentRunner* m_runner = nullptr; // child QObject
+    GraphView* m_view = nullptr;
+    QTableView* m_table = nullptr;
+    QCustomPlot* m_plot = nullptr;
+    QComboBox* m_experiments = nullptr;
+    QPlainTextEdit* m_messages = nullptr;
+    QAction* m_runAction = nullptr;
+    QAction* m_cancelAction = nullptr;
+};
+
+} // namespace paynter::widgets

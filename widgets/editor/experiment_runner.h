@@ -1,0 +1,39 @@
+#pragma once
+// Runs one experiment of a snapshot of the project on a worker thread, so the window stays
+// responsive, and reports the result on the thread that owns the runner. The same
+// runExperiment() as paynter-cli, so the numbers are the CLI's. Cancel stops the solver at
+// its next step; destroying the runner cancels and waits.
+#include "core/experiment/transient.h"
+
+#include <QObject>
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+namespace paynter::widgets {
+
+class ExperimentRunner : public QObject {
+    Q_OBJECT
+
+public:
+    explicit ExperimentRunner(QObject* parent = nullptr);
+    ~ExperimentRunner() override;
+
+    bool isRunning() const { return m_running; }
+    // Starts the run; false if one is running already.
+    bool start(Project project, const QString& experiment, const QString& sourceDirectory);
+    void cancel();
+
+Q_SIGNALS:
+    void finished(const QString& experiment, std::shared_ptr<const Result<ExperimentResult>> result);
+
+private:
+    void join();
+
+    std::thread m_worker;
+    std::atomic<bool> m_cancel { false };
+    bool m_running = false;
+};
+
+} // namespace paynter::widgets

@@ -1,0 +1,124 @@
+#include "widgets/editor/parameter_table_model.h"
+
+#include "core/parameters/parameter_table.h"
+#include "widgets/editor/edit_commands.h"
+
+#include <QBrush>
+#include <QRegularExpression>
+
+namespace paynter::widgets {
+
+ParameterTableModel::ParameterTableModel(Document& document, QUndoStack& undoStack, QObject* parent)
+    : QAbstractTableModel(parent)
+    , m_document(document)
+    , m_undoStack(undoStack)
+{
+    reevaluate();
+    connect(&m_document, &Document::parametersChanged, this, [this] {
+        beginResetModel();
+        reevaluate();
+        endResetModel();
+    });
+}
+
+int ParameterTableModel::rowCount(const QModelIndex& parent) const
+{
+    return parent.isValid() ? 0 : static_cast<int>(m_document.project().parameters.size());
+}
+
+int ParameterTableModel::columnCount(const QModelIndex& parent) const
+{
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant ParameterTableModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+        return {};
+    switch (section) {
+    case Name: return tr("Name");
+    case Expression: return tr("Expression");
+    case Unit: return tr("Unit");
+    case Value: return tr("Value (SI)");
+    case Description: return tr("Description");
+    default: return {};
+    }
+}
+
+QVariant ParameterTableModel::data(const QModelIndex& index, int role) const
+{
+    if (!index.isValid() || index.row() >= rowCount())
+        return {};
+    const params::Parameter& p = m_document.project().parameters[static_cast<std::size_t>(index.row())];
+    const auto problem = m_problems.find(p.name);
+    if (role == Qt::ToolTipRole && problem != m_problems.end())
+        return problem->second;
+    if (role == Qt::ForegroundRole && index.column() == Value && problem != m_problems.end())
+        return QBrush(Qt::red);
+    if (role != Qt::DisplayRole && role != Qt::EditRole)
+        return {};
+    switch (index.column()) {
+    case Name: return p.name;
+    case Expression: return p.expression;
+    case Unit: return p.unit;
+    case Description: return p.description;
+    case Value: {
+        if (role == Qt::EditRole)
+            return {};
+        if (problem != m_problems.end())
+            return problem->second;
+        const auto value = m_values.find(p.name);
+        return value == m_values.end() ? QVariant() : QVariant(QString::number(value->second, 'g', 10));
+    }
+    default: return {};
+    }
+}
+
+Qt::ItemFlags ParameterTableModel::flags(const QModelIndex& index) const
+{
+    Qt::ItemFlags f = QAbstractTableModel::flags(index);
+    if (index.column() == Expression || index.column() == Unit || index.column() == Description)
+        f |= Qt::ItemIsEditable;
+    return f;
+}
+
+bool ParameterTableModel::setData(const QModelIndex& index, const QVariant& value, int role)
+{
+    if (role != Qt::EditRole || !index.isValid() || !(flags(index) & Qt::ItemIsEditable))
+        return false;
+    params::Parameter edited = m_document.project().parameters[static_cast<std::size_t>(index.row())];
+    const QString text = value.toString();
+    switch (index.column()) {
+    case Expression: edited.expression = text.trimmed(); break;
+    case Unit: edited.unit = text.trimmed(); break;
+    case Description: edited.description = text; break;
+    default: return false;
+    }
+    if (edited == m_document.project().parameters[static_cast<std::size_t>(index.row())])
+        return false;
+    const int before = m_undoStack.count();
+    m_undoStack.push(new SetParameterCommand(m_document, index.row(), std::move(edited))); // the stack owns it
+    return m_undoStack.count() != before;
+}
+
+void ParameterTableModel::reevaluate()
+{
+    m_values.clear();
+    m_problems.clear();
+    m_problem.clear();
+    auto table = params::ParameterTable::build(m_document.project().parameters);
+    if (!table) {
+        m_problem = table.errorText();
+        static const QRegularExpression named(QStringLiteral("parameter '([^']+)'"));
+        for (const Diagnostic& d : table.errors()) {
+            const auto match = named.match(d.location);
+            if (match.hasMatch())
+                m_problems.emplace(match.captured(1), d.message);
+        }
+        return;
+    }
+    for (int i = 0; i < table->size(); ++i)
+        m_values.emplace(table->parameter(i).name, table->value(i));
+}
+
+} // namespace paynter::widgets

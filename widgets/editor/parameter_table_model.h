@@ -1,0 +1,44 @@
+#pragma once
+// The document's global parameters as an editable table (name, expression, unit, value in
+// SI, description), 20-sim's parameter table. Edits become SetParameterCommands on the undo
+// stack; the value column is recomputed from the whole table after every change, and a
+// table that does not evaluate (an unknown name, a cycle, a division by zero) shows the
+// message on the parameter it names.
+#include "core/model/document.h"
+
+#include <QAbstractTableModel>
+#include <QUndoStack>
+
+#include <map>
+
+namespace paynter::widgets {
+
+class ParameterTableModel : public QAbstractTableModel {
+    Q_OBJECT
+
+public:
+    enum Column { Name, Expression, Unit, Value, Description, ColumnCount };
+
+    ParameterTableModel(Document& document, QUndoStack& undoStack, QObject* parent = nullptr);
+
+    int rowCount(const QModelIndex& parent = {}) const override;
+    int columnCount(const QModelIndex& parent = {}) const override;
+    QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+    Qt::ItemFlags flags(const QModelIndex& index) const override;
+    bool setData(const QModelIndex& index, const QVariant& value, int role = Qt::EditRole) override;
+
+    // What evaluating the table reported ("" when every value is known).
+    const QString& problem() const { return m_problem; }
+
+private:
+    void reevaluate();
+
+    Document& m_document;
+    QUndoStack& m_undoStack;
+    std::map<QString, double> m_values; // SI, by name
+    std::map<QString, QString> m_problems; // message, by the parameter it names
+    QString m_problem;
+};
+
+} // namespace paynter::widgets
