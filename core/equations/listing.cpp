@@ -4,29 +4,14 @@
 
 namespace paynter::equations {
 
-namespace {
-
-    QString latexName(const QString& name)
-    {
-        QString escaped = name;
-        escaped.replace(QLatin1Char('_'), QStringLiteral("\\_"));
-        return QStringLiteral("\\mathrm{%1}").arg(escaped);
-    }
-
-} // namespace
-
 QString listing(const EquationSystem& system, ListingFormat format)
 {
     const bool latex = format == ListingFormat::Latex;
-    const auto variableName = [&](int i) {
-        const QString& name = system.variables[static_cast<std::size_t>(i)].name;
-        return latex ? latexName(name) : name;
-    };
-    const auto parameterName = [&](int i) {
-        const QString& name = system.parameters.parameter(i).name;
-        return latex ? latexName(name) : name;
-    };
-    const expr::LeafNames names { variableName, parameterName };
+    // The printers format leaf names themselves; the left-hand sides are formatted alike.
+    const auto plainVariable = [&](int i) { return system.variables[static_cast<std::size_t>(i)].name; };
+    const auto plainParameter = [&](int i) { return system.parameters.parameter(i).name; };
+    const auto variableName = [&](int i) { return latex ? expr::latexName(plainVariable(i)) : plainVariable(i); };
+    const expr::LeafNames names { plainVariable, plainParameter };
     const auto print = [&](const expr::Expr& e) { return latex ? expr::toLatex(e, names) : expr::toText(e, names); };
 
     QStringList lines;

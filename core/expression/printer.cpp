@@ -201,34 +201,6 @@ namespace {
         return QStringLiteral("\\mathrm{%1}").arg(latexEscape(word));
     }
 
-    // "k_lh" -> "k_{lh}", "omega_0" -> "\omega_{0}", "C1.q" -> "\mathrm{C1.q}",
-    // "arm.k_lh" -> "\mathrm{arm.k}_{lh}": the dotted path stays upright with its base name.
-    QString latexName(const QString& name)
-    {
-        const qsizetype lastDot = name.lastIndexOf(QLatin1Char('.'));
-        const QString prefix = lastDot >= 0 ? name.left(lastDot + 1) : QString();
-        const QString segment = name.mid(lastDot + 1);
-        const qsizetype underscore = segment.indexOf(QLatin1Char('_'));
-        const bool hasSubscript = underscore > 0 && underscore + 1 < segment.size();
-        const QString base = hasSubscript ? segment.left(underscore) : segment;
-        QString text;
-        if (prefix.isEmpty())
-            text = latexWord(base);
-        else if (const QString greek = greekLetter(base); !greek.isEmpty())
-            text = QStringLiteral("\\mathrm{%1}").arg(latexEscape(prefix)) + greek;
-        else
-            text = QStringLiteral("\\mathrm{%1}").arg(latexEscape(prefix + base));
-        if (hasSubscript) {
-            QStringList subscripts;
-            for (const QString& part : segment.mid(underscore + 1).split(QLatin1Char('_'), Qt::SkipEmptyParts)) {
-                const QString greek = greekLetter(part);
-                subscripts << (greek.isEmpty() ? latexEscape(part) : greek);
-            }
-            text += QStringLiteral("_{") + subscripts.join(QLatin1Char(',')) + QLatin1Char('}');
-        }
-        return text;
-    }
-
     QString latexNumber(double value)
     {
         if (std::isnan(value))
@@ -361,6 +333,34 @@ namespace {
     };
 
 } // namespace
+
+// "k_lh" -> "k_{lh}", "omega_0" -> "\omega_{0}", "C1.q" -> "\mathrm{C1.q}",
+// "arm.k_lh" -> "\mathrm{arm.k}_{lh}": the dotted path stays upright with its base name.
+QString latexName(const QString& name)
+{
+    const qsizetype lastDot = name.lastIndexOf(QLatin1Char('.'));
+    const QString prefix = lastDot >= 0 ? name.left(lastDot + 1) : QString();
+    const QString segment = name.mid(lastDot + 1);
+    const qsizetype underscore = segment.indexOf(QLatin1Char('_'));
+    const bool hasSubscript = underscore > 0 && underscore + 1 < segment.size();
+    const QString base = hasSubscript ? segment.left(underscore) : segment;
+    QString text;
+    if (prefix.isEmpty())
+        text = latexWord(base);
+    else if (const QString greek = greekLetter(base); !greek.isEmpty())
+        text = QStringLiteral("\\mathrm{%1}").arg(latexEscape(prefix)) + greek;
+    else
+        text = QStringLiteral("\\mathrm{%1}").arg(latexEscape(prefix + base));
+    if (hasSubscript) {
+        QStringList subscripts;
+        for (const QString& part : segment.mid(underscore + 1).split(QLatin1Char('_'), Qt::SkipEmptyParts)) {
+            const QString greek = greekLetter(part);
+            subscripts << (greek.isEmpty() ? latexEscape(part) : greek);
+        }
+        text += QStringLiteral("_{") + subscripts.join(QLatin1Char(',')) + QLatin1Char('}');
+    }
+    return text;
+}
 
 QString toText(const Expr& e, const LeafNames& names)
 {

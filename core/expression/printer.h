@@ -15,5 +15,7 @@ struct LeafNames {
 
 QString toText(const Expr& e, const LeafNames& names = {});
 QString toLatex(const Expr& e, const LeafNames& names = {});
+// A name as toLatex prints it: "k_lh" -> "k_{lh}", "omega_0" -> "\omega_{0}", "C1.q" -> "\mathrm{C1.q}".
+QString latexName(const QString& name);
 
 } // namespace paynter::expr

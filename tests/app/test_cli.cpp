@@ -99,6 +99,9 @@ private Q_SLOTS:
         QCOMPARE(latex.exitCode, 0);
         QVERIFY(latex.out.contains(QStringLiteral("\\begin{align}")));
         QVERIFY(latex.out.contains(QStringLiteral("\\frac")));
+        // Each name formatted once (it was wrapped twice, with its braces escaped).
+        QVERIFY2(latex.out.contains(QStringLiteral("\\mathrm{C1.e} &= \\frac{\\mathrm{C1.q}}{\\mathrm{C1.C}}")), qPrintable(latex.out));
+        QVERIFY2(!latex.out.contains(QStringLiteral("\\{")), qPrintable(latex.out));
     }
 
     void listShowsParametersWithSiValues()
