@@ -1,5 +1,8 @@
 #include "widgets/editor/edit_commands.h"
 
+#include <algorithm>
+#include <set>
+
 namespace paynter::widgets {
 
 MoveElementCommand::MoveElementCommand(Document& document, ElementId element, QPointF from, QPointF to)
@@ -54,6 +57,139 @@ void SetParameterCommand::redo()
 void SetParameterCommand::undo()
 {
     m_document.setParameter(m_index, m_before);
+}
+
+SetElementParameterCommand::SetElementParameterCommand(Document& document, ElementId element, QString parameter, QString expression)
+    : m_document(document)
+    , m_element(element)
+    , m_parameter(std::move(parameter))
+    , m_after(std::move(expression))
+{
+    const Element* e = document.project().graph.element(element);
+    m_before = e ? e->parameters.value(m_parameter) : QString();
+    setText(QStringLiteral("set %1.%2").arg(e ? e->name : QString(), m_parameter));
+}
+
+void SetElementParameterCommand::redo()
+{
+    if (!m_document.setElementParameter(m_element, m_parameter, m_after))
+        setObsolete(true);
+}
+
+void SetElementParameterCommand::undo()
+{
+    m_document.setElementParameter(m_element, m_parameter, m_before);
+}
+
+RenameElementCommand::RenameElementCommand(Document& document, ElementId element, QString name)
+    : m_document(document)
+    , m_element(element)
+    , m_after(std::move(name))
+{
+    const Element* e = document.project().graph.element(element);
+    m_before = e ? e->name : QString();
+    setText(QStringLiteral("rename %1 to %2").arg(m_before, m_after));
+}
+
+void RenameElementCommand::redo()
+{
+    if (!m_document.setElementName(m_element, m_after))
+        setObsolete(true);
+}
+
+void RenameElementCommand::undo()
+{
+    m_document.setElementName(m_element, m_before);
+}
+
+AddElementCommand::AddElementCommand(Document& document, Element element)
+    : m_document(document)
+    , m_element(std::move(element))
+{
+    setText(QStringLiteral("add %1").arg(m_element.name));
+}
+
+void AddElementCommand::redo()
+{
+    const ElementId id = m_document.addElement(m_element);
+    if (!id.valid()) {
+        setObsolete(true);
+        return;
+    }
+    m_element.id = id;
+}
+
+void AddElementCommand::undo()
+{
+    m_document.removeElement(m_element.id);
+}
+
+RemoveCommand::RemoveCommand(Document& document, std::vector<ElementId> elements, std::vector<BondId> bonds)
+    : m_document(document)
+{
+    const Graph& graph = document.project().graph;
+    std::set<ElementId> removed(elements.begin(), elements.end());
+    std::set<BondId> bondIds(bonds.begin(), bonds.end());
+    for (ElementId id : elements)
+        if (const Element* e = graph.element(id))
+            m_elements.push_back(*e);
+    for (const auto& [id, bond] : graph.bonds)
+        if (bondIds.contains(id) || removed.contains(bond.from.element) || removed.contains(bond.to.element))
+            m_bonds.push_back(bond);
+    for (const auto& [id, element] : graph.elements)
+        if (!removed.contains(id)
+            && std::any_of(element.inputs.begin(), element.inputs.end(), [&](ElementId in) { return removed.contains(in); }))
+            m_inputsBefore.emplace_back(id, element.inputs);
+    setText(m_elements.size() + m_bonds.size() == 1 && !m_elements.empty()
+            ? QStringLiteral("delete %1").arg(m_elements.front().name)
+            : QStringLiteral("delete %1 elements, %2 bonds").arg(m_elements.size()).arg(m_bonds.size()));
+}
+
+void RemoveCommand::redo()
+{
+    if (m_elements.empty() && m_bonds.empty()) {
+        setObsolete(true);
+        return;
+    }
+    for (const Bond& bond : m_bonds)
+        m_document.removeBond(bond.id);
+    for (const Element& element : m_elements)
+        m_document.removeElement(element.id);
+}
+
+void RemoveCommand::undo()
+{
+    for (const Element& element : m_elements)
+        m_document.addElement(element);
+    for (const Bond& bond : m_bonds)
+        m_document.addBond(bond);
+    for (const auto& [id, inputs] : m_inputsBefore)
+        m_document.setElementInputs(id, inputs);
+}
+
+AddBondCommand::AddBondCommand(Document& document, Bond bond)
+    : m_document(document)
+    , m_bond(std::move(bond))
+{
+    const Graph& graph = document.project().graph;
+    const Element* from = graph.element(m_bond.from.element);
+    const Element* to = graph.element(m_bond.to.element);
+    setText(QStringLiteral("bond %1 -> %2").arg(from ? from->name : QString(), to ? to->name : QString()));
+}
+
+void AddBondCommand::redo()
+{
+    const BondId id = m_document.addBond(m_bond);
+    if (!id.valid()) {
+        setObsolete(true);
+        return;
+    }
+    m_bond.id = id;
+}
+
+void AddBondCommand::undo()
+{
+    m_document.removeBond(m_bond.id);
 }
 
 } // namespace paynter::widgets

@@ -37,4 +37,70 @@ private:
     params::Parameter m_before, m_after;
 };
 
+// Setting one parameter expression of an element ("" = back to the kind's default).
+class SetElementParameterCommand : public QUndoCommand {
+public:
+    SetElementParameterCommand(Document& document, ElementId element, QString parameter, QString expression);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document& m_document;
+    ElementId m_element;
+    QString m_parameter, m_before, m_after;
+};
+
+// Renaming an element (the document refuses invalid and duplicate names).
+class RenameElementCommand : public QUndoCommand {
+public:
+    RenameElementCommand(Document& document, ElementId element, QString name);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document& m_document;
+    ElementId m_element;
+    QString m_before, m_after;
+};
+
+// Adding an element; the document assigns its id on the first redo and keeps it after.
+class AddElementCommand : public QUndoCommand {
+public:
+    AddElementCommand(Document& document, Element element);
+    void redo() override;
+    void undo() override;
+    ElementId elementId() const { return m_element.id; }
+
+private:
+    Document& m_document;
+    Element m_element;
+};
+
+// Removing elements and bonds. Undo puts back the elements with their ids, every bond that
+// went with them, and the signal inputs that referred to them.
+class RemoveCommand : public QUndoCommand {
+public:
+    RemoveCommand(Document& document, std::vector<ElementId> elements, std::vector<BondId> bonds);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document& m_document;
+    std::vector<Element> m_elements;
+    std::vector<Bond> m_bonds;
+    std::vector<std::pair<ElementId, std::vector<ElementId>>> m_inputsBefore; // of elements that stay
+};
+
+// Adding a bond (power from `from` to `to`).
+class AddBondCommand : public QUndoCommand {
+public:
+    AddBondCommand(Document& document, Bond bond);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document& m_document;
+    Bond m_bond;
+};
+
 } // namespace paynter::widgets

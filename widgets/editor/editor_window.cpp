@@ -2,6 +2,10 @@
 
 #include "core/analysis/plot_spec.h"
 #include "core/experiment/compiled_model.h"
+#include "core/model/element_kind.h"
+#include "widgets/editor/edit_commands.h"
+#include "widgets/editor/element_item.h"
+#include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/experiment_runner.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
@@ -17,6 +21,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
@@ -24,6 +29,7 @@
 #include <QStatusBar>
 #include <QTableView>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 namespace paynter::widgets {
 
@@ -46,6 +52,38 @@ EditorWindow::EditorWindow(QWidget* parent)
     parametersDock->setObjectName(QStringLiteral("parameters"));
     parametersDock->setWidget(m_table);
     addDockWidget(Qt::RightDockWidgetArea, parametersDock);
+
+    auto* elementPanel = new QWidget(this);
+    auto* elementLayout = new QVBoxLayout(elementPanel);
+    elementLayout->setContentsMargins(2, 2, 2, 2);
+    m_elementName = new QLineEdit(elementPanel);
+    m_elementName->setPlaceholderText(tr("select an element"));
+    m_elementName->setEnabled(false);
+    m_elementTable = new QTableView(elementPanel);
+    m_elementTable->horizontalHeader()->setStretchLastSection(true);
+    m_elementTable->verticalHeader()->hide();
+    elementLayout->addWidget(m_elementName);
+    elementLayout->addWidget(m_elementTable);
+    auto* elementDock = new QDockWidget(tr("Element"), this);
+    elementDock->setObjectName(QStringLiteral("element"));
+    elementDock->setWidget(elementPanel);
+    addDockWidget(Qt::RightDockWidgetArea, elementDock);
+    connect(m_elementName, &QLineEdit::editingFinished, this, [this] {
+        if (!m_elementParameters || !m_elementParameters->element().valid())
+            return;
+        const ElementId id = m_elementParameters->element();
+        const Element* e = m_document->project().graph.element(id);
+        const QString name = m_elementName->text().trimmed();
+        if (!e || name == e->name)
+            return;
+        const int before = m_undoStack.count();
+        m_undoStack.push(new RenameElementCommand(*m_document, id, name)); // the stack owns it
+        if (m_undoStack.count() == before) {
+            m_messages->appendPlainText(tr("Cannot rename '%1' to '%2': names are letters, digits and _, unique in the graph")
+                                            .arg(e->name, name));
+            m_elementName->setText(e->name);
+        }
+    });
 
     m_messages = new QPlainTextEdit(this);
     m_messages->setReadOnly(true);
@@ -71,10 +109,25 @@ EditorWindow::EditorWindow(QWidget* parent)
 
 EditorWindow::~EditorWindow()
 {
-    // Commands refer to the document, the scene and the table to both: they go first.
+    closeDocument();
+}
+
+void EditorWindow::closeDocument()
+{
+    // Commands refer to the document, the views to the models and the models to the
+    // document: they go in that order, and nothing the scene emits on its way out reaches us.
     m_undoStack.clear();
+    if (m_scene)
+        m_scene->disconnect(this);
+    if (m_document)
+        m_document->disconnect(this);
     m_view->setScene(nullptr);
     m_table->setModel(nullptr);
+    m_elementTable->setModel(nullptr);
+    m_elementParameters.reset();
+    m_parameters.reset();
+    m_scene.reset();
+    m_document.reset();
 }
 
 void EditorWindow::buildActions()
@@ -106,6 +159,12 @@ void EditorWindow::buildActions()
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    QAction* bond = edit->addAction(tr("&Bond the two selected elements"), this, [this] { bondSelected(); });
+    bond->setShortcut(Qt::CTRL | Qt::Key_B);
+    QAction* remove = edit->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
+    remove->setShortcut(QKeySequence::Delete);
+    buildInsertMenu();
 
     QToolBar* tools = addToolBar(tr("Simulation"));
     tools->setObjectName(QStringLiteral("simulation"));
@@ -125,6 +184,136 @@ void EditorWindow::buildActions()
     simulation->addAction(m_cancelAction);
 }
 
+void EditorWindow::buildInsertMenu()
+{
+    QMenu* insert = menuBar()->addMenu(tr("&Insert"));
+    QMenu* signalMenu = insert->addMenu(tr("&Signal blocks"));
+    for (const QString& type : allTypeNames()) {
+        const auto kind = kindFromTypeName(type);
+        if (!kind || isSubmodelInstance(*kind))
+            continue;
+        QMenu* menu = isSignalBlock(*kind) ? signalMenu : insert;
+        menu->addAction(QStringLiteral("%1  (%2)").arg(type, kindInfo(*kind).displayName), this, [this, type] {
+            addElement(type, m_view->mapToScene(m_view->viewport()->rect().center()));
+        });
+    }
+}
+
+ElementId EditorWindow::addElement(const QString& typeName, QPointF position)
+{
+    const auto kind = kindFromTypeName(typeName);
+    if (!m_document || !kind)
+        return {};
+    // "C1", "Se2"; junctions "zero1", "one1" (a name starts with a letter).
+    const QString base = *kind == ElementKind::ZeroJunction ? QStringLiteral("zero")
+        : *kind == ElementKind::OneJunction                  ? QStringLiteral("one")
+                                                             : typeName;
+    const Graph& graph = m_document->project().graph;
+    auto taken = [&](const QString& name) {
+        for (const auto& [id, e] : graph.elements)
+            if (e.name == name)
+                return true;
+        return false;
+    };
+    int n = 1;
+    while (taken(base + QString::number(n)))
+        ++n;
+    Element element;
+    element.kind = *kind;
+    element.name = base + QString::number(n);
+    element.position = position;
+    auto* command = new AddElementCommand(*m_document, std::move(element));
+    m_undoStack.push(command); // the stack owns it
+    const ElementId id = command->elementId();
+    if (ElementItem* item = m_scene ? m_scene->itemFor(id) : nullptr) {
+        m_scene->clearSelection();
+        item->setSelected(true);
+    }
+    return id;
+}
+
+bool EditorWindow::bondSelected()
+{
+    if (!m_scene)
+        return false;
+    const std::vector<ElementId>& selected = m_scene->selectedElements();
+    if (selected.size() != 2) {
+        m_messages->appendPlainText(tr("To bond, select two elements: power flows from the first to the second"));
+        return false;
+    }
+    const Graph& graph = m_document->project().graph;
+    // A two-port takes power in at p1 and gives it out at p2, the other port if that one is bonded.
+    auto port = [&](ElementId id, bool outgoing) -> std::optional<QString> {
+        const Element* e = graph.element(id);
+        if (!e || isSignalBlock(e->kind))
+            return std::nullopt;
+        if (isSubmodelInstance(e->kind))
+            return std::nullopt;
+        if (!isTwoPort(e->kind))
+            return QString();
+        auto used = [&](const QString& name) {
+            for (const auto& [bondId, b] : graph.bonds)
+                if ((b.from.element == id && b.from.port == name) || (b.to.element == id && b.to.port == name))
+                    return true;
+            return false;
+        };
+        const QString preferred = outgoing ? QStringLiteral("p2") : QStringLiteral("p1");
+        const QString other = outgoing ? QStringLiteral("p1") : QStringLiteral("p2");
+        return used(preferred) && !used(other) ? other : preferred;
+    };
+    // Junctions take any number of bonds; every other port one.
+    auto occupied = [&](ElementId id, const QString& port) {
+        const Element* e = graph.element(id);
+        if (!e || isJunction(e->kind))
+            return false;
+        for (const auto& [bondId, b] : graph.bonds)
+            if ((b.from.element == id && (port.isEmpty() || b.from.port == port)) || (b.to.element == id && (port.isEmpty() || b.to.port == port)))
+                return true;
+        return false;
+    };
+    const auto from = port(selected[0], true);
+    const auto to = port(selected[1], false);
+    if (!from || !to) {
+        m_messages->appendPlainText(tr("A bond joins two power elements; signal blocks and submodel ports are connected in the file"));
+        return false;
+    }
+    for (const auto& [id, port] : { std::pair { selected[0], *from }, std::pair { selected[1], *to } })
+        if (occupied(id, port)) {
+            m_messages->appendPlainText(tr("'%1' is bonded already: a one-port takes one bond, a two-port one per port")
+                                            .arg(graph.element(id)->name));
+            return false;
+        }
+    Bond bond;
+    bond.from = { selected[0], *from };
+    bond.to = { selected[1], *to };
+    const int before = m_undoStack.count();
+    m_undoStack.push(new AddBondCommand(*m_document, std::move(bond))); // the stack owns it
+    if (m_undoStack.count() == before) {
+        m_messages->appendPlainText(tr("The document refused the bond (a one-port takes one bond, a two-port one per port)"));
+        return false;
+    }
+    return true;
+}
+
+bool EditorWindow::deleteSelection()
+{
+    if (!m_scene || m_scene->selectedElements().empty())
+        return false;
+    m_undoStack.push(new RemoveCommand(*m_document, m_scene->selectedElements(), {})); // the stack owns it
+    return true;
+}
+
+void EditorWindow::showSelectedElement()
+{
+    const std::vector<ElementId>& selected = m_scene->selectedElements();
+    const ElementId id = selected.empty() ? ElementId {} : selected.back();
+    m_elementParameters->showElement(id);
+    const Element* e = id.valid() ? m_document->project().graph.element(id) : nullptr;
+    m_elementName->setEnabled(e != nullptr);
+    m_elementName->setText(e ? e->name : QString());
+    m_elementTable->resizeColumnsToContents();
+}
+
 bool EditorWindow::openProject(const QString& path)
 {
     if (!maySwitchAway())
@@ -135,11 +324,7 @@ bool EditorWindow::openProject(const QString& path)
         statusBar()->showMessage(tr("Cannot open %1").arg(QFileInfo(path).fileName()));
         return false;
     }
-    m_undoStack.clear();
-    m_view->setScene(nullptr);
-    m_table->setModel(nullptr);
-    m_parameters.reset();
-    m_scene.reset();
+    closeDocument();
     m_document = std::move(opened.value());
     m_lastResult.reset();
     m_plot->clearPlottables();
@@ -158,6 +343,14 @@ void EditorWindow::showDocument()
     m_parameters = std::make_unique<ParameterTableModel>(*m_document, m_undoStack);
     m_table->setModel(m_parameters.get());
     m_table->resizeColumnsToContents();
+    m_elementParameters = std::make_unique<ElementParameterModel>(*m_document, m_undoStack);
+    m_elementTable->setModel(m_elementParameters.get());
+    connect(m_scene.get(), &GraphScene::elementSelectionChanged, this, &EditorWindow::showSelectedElement);
+    connect(m_document.get(), &Document::elementChanged, this, [this](ElementId id, ElementChange change) {
+        if (change == ElementChange::Name && id == m_elementParameters->element())
+            showSelectedElement();
+    });
+    showSelectedElement();
     m_experiments->clear();
     for (const Experiment& e : m_document->project().experiments) {
         m_experiments->addItem(e.name);

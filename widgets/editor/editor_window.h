@@ -14,12 +14,14 @@
 #include <optional>
 
 class QComboBox;
+class QLineEdit;
 class QCustomPlot;
 class QPlainTextEdit;
 class QTableView;
 
 namespace paynter::widgets {
 
+class ElementParameterModel;
 class ExperimentRunner;
 class GraphScene;
 class GraphView;
@@ -38,10 +40,18 @@ public:
     // Runs the experiment selected in the tool bar (or `name`); the result arrives with runFinished().
     bool runExperiment(const QString& name = {});
 
+    // Drawing, each one undoable step. addElement names the element after its kind ("C1")
+    // and selects it; bondSelected joins the first two selected elements, power from the
+    // first; deleteSelection removes the selected elements with their bonds.
+    ElementId addElement(const QString& typeName, QPointF position);
+    bool bondSelected();
+    bool deleteSelection();
+
     Document* document() const { return m_document.get(); }
     QUndoStack& undoStack() { return m_undoStack; }
     GraphScene* scene() const { return m_scene.get(); }
     ParameterTableModel* parameterModel() const { return m_parameters.get(); }
+    ElementParameterModel* elementParameterModel() const { return m_elementParameters.get(); }
     QCustomPlot* plot() const { return m_plot; }
     const std::optional<ExperimentResult>& lastResult() const { return m_lastResult; }
     QString messages() const;
@@ -54,6 +64,9 @@ protected:
 
 private:
     void buildActions();
+    void closeDocument();
+    void buildInsertMenu();
+    void showSelectedElement();
     void showDocument();
     void showResult(const QString& experiment, const Result<ExperimentResult>& result);
     void report(const Diagnostics& diagnostics, const QString& heading);
@@ -64,10 +77,13 @@ private:
     QUndoStack m_undoStack;
     std::unique_ptr<GraphScene> m_scene;
     std::unique_ptr<ParameterTableModel> m_parameters;
+    std::unique_ptr<ElementParameterModel> m_elementParameters;
     std::optional<ExperimentResult> m_lastResult;
     ExperimentRunner* m_runner = nullptr; // child QObject
     GraphView* m_view = nullptr;
     QTableView* m_table = nullptr;
+    QTableView* m_elementTable = nullptr;
+    QLineEdit* m_elementName = nullptr;
     QCustomPlot* m_plot = nullptr;
     QComboBox* m_experiments = nullptr;
     QPlainTextEdit* m_messages = nullptr;

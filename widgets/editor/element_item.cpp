@@ -58,7 +58,7 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
     const bool selected = option->state & QStyle::State_Selected;
     if (m_boxed || selected) {
         painter->setPen(QPen(selected ? QColor(0, 90, 200) : QColor(90, 90, 90), selected ? 1.6 : 1.0));
-        painter->setBrush(m_boxed ? QColor(245, 247, 250) : Qt::NoBrush);
+        painter->setBrush(m_boxed ? QBrush(QColor(245, 247, 250)) : QBrush(Qt::NoBrush));
         painter->drawRoundedRect(m_rect, 4, 4);
     }
     painter->setPen(Qt::black);
@@ -82,9 +82,12 @@ void ElementItem::mouseReleaseEvent(QGraphicsSceneMouseEvent* event)
 QVariant ElementItem::itemChange(GraphicsItemChange change, const QVariant& value)
 {
     // Bonds follow while dragging; the document learns the position when the drag ends.
-    if (change == ItemPositionHasChanged)
-        if (auto* graph = dynamic_cast<GraphScene*>(scene()))
+    if (auto* graph = dynamic_cast<GraphScene*>(scene())) {
+        if (change == ItemPositionHasChanged)
             graph->refreshConnections();
+        else if (change == ItemSelectedHasChanged)
+            graph->selectionOf(m_id, value.toBool());
+    }
     return QGraphicsItem::itemChange(change, value);
 }
 

@@ -6,6 +6,8 @@
 #include "widgets/editor/edit_commands.h"
 #include "widgets/editor/element_item.h"
 
+#include <algorithm>
+
 namespace paynter::widgets {
 
 GraphScene::GraphScene(Document& document, QUndoStack& undoStack, QObject* parent)
@@ -49,8 +51,11 @@ void GraphScene::elementDragged(ElementId id, QPointF from, QPointF to)
 
 void GraphScene::rebuild()
 {
+    const std::vector<ElementId> selected = m_selectionOrder;
     clear(); // deletes the items
     m_items.clear();
+    m_selectionOrder.clear();
+    Q_EMIT elementSelectionChanged();
     for (const auto& [id, element] : m_document.project().graph.elements) {
         auto* item = new ElementItem(element); // the scene owns it
         addItem(item);
@@ -61,12 +66,23 @@ void GraphScene::rebuild()
         m_document, [this](ElementId id) { return itemFor(id); },
         [this]() { return m_causality ? &*m_causality : nullptr; }); // the scene owns it
     addItem(m_connections);
+    for (ElementId id : selected)
+        if (ElementItem* item = itemFor(id))
+            item->setSelected(true);
 }
 
 void GraphScene::refreshConnections()
 {
     if (m_connections)
         m_connections->refresh();
+}
+
+void GraphScene::selectionOf(ElementId id, bool selected)
+{
+    std::erase(m_selectionOrder, id);
+    if (selected)
+        m_selectionOrder.push_back(id);
+    Q_EMIT elementSelectionChanged();
 }
 
 void GraphScene::updateCausality()

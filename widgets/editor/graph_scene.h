@@ -30,8 +30,17 @@ public:
     void elementDragged(ElementId id, QPointF from, QPointF to);
     // Called by an item while it moves, so that its bonds follow.
     void refreshConnections();
+    // Called by an item when it is selected or deselected.
+    void selectionOf(ElementId id, bool selected);
+    // The selected elements in the order they were selected (a bond goes from the first to
+    // the second).
+    const std::vector<ElementId>& selectedElements() const { return m_selectionOrder; }
     // Causality of the main graph, when it is flat and assignable.
     const std::optional<causality::Assignment>& causality() const { return m_causality; }
+
+Q_SIGNALS:
+    // The selected elements changed (as soon as an item is selected or deselected).
+    void elementSelectionChanged();
 
 private:
     void rebuild();
@@ -42,6 +51,7 @@ private:
     std::map<ElementId, ElementItem*> m_items;          // owned by the scene
     ConnectionLayer* m_connections = nullptr;           // owned by the scene
     std::optional<causality::Assignment> m_causality;
+    std::vector<ElementId> m_selectionOrder;
 };
 
 } // namespace paynter::widgets

@@ -4,6 +4,7 @@
 // saved file. Set PAYNTER_SCREENSHOT=FILE.png to keep a picture of the window.
 #include "core/io/project_file.h"
 #include "widgets/editor/editor_window.h"
+#include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/element_item.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/parameter_table_model.h"
@@ -11,6 +12,7 @@
 #include "support/testsupport.h"
 
 #include <QFile>
+#include <QLineEdit>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -84,6 +86,7 @@ private Q_SLOTS:
         QVERIFY(window.messages().contains(QStringLiteral("stroke = ")));
 
         if (const QByteArray shot = qgetenv("PAYNTER_SCREENSHOT"); !shot.isEmpty()) {
+            window.scene()->itemFor(elementNamed(*window.document(), QStringLiteral("nondriven_spring_I")))->setSelected(true);
             window.show();
             QVERIFY(window.grab().save(QString::fromLocal8Bit(shot)));
         }
@@ -156,6 +159,115 @@ private Q_SLOTS:
         // A flat graph shows its causality: every bond has a stroke.
         QVERIFY(window.scene()->causality().has_value());
         QCOMPARE(window.scene()->causality()->effortSetter.size(), window.document()->project().graph.bonds.size());
+    }
+
+    void drawsAnRcCircuitAndSimulatesIt()
+    {
+        // An empty graph with an output and an experiment that name the elements to come.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("drawn.bgproj"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({ "formatVersion": 1, "name": "drawn",
+            "outputs": [ { "name": "q", "quantity": "C1.state" } ],
+            "experiments": [ { "name": "charge", "kind": "transient", "stop": 20, "outputInterval": 0.1,
+              "solver": { "method": "bdf", "relTol": 1e-10, "absTol": 1e-14 },
+              "metrics": [ { "name": "q_end", "kind": "final", "output": "q" } ] } ] })");
+        file.close();
+        EditorWindow window;
+        QVERIFY(window.openProject(path));
+        auto select = [&](std::initializer_list<ElementId> ids) {
+            window.scene()->clearSelection();
+            for (ElementId id : ids)
+                window.scene()->itemFor(id)->setSelected(true);
+        };
+        const ElementId source = window.addElement(QStringLiteral("Se"), { 0, 0 });
+        const ElementId node = window.addElement(QStringLiteral("1"), { 100, 0 });
+        const ElementId capacitor = window.addElement(QStringLiteral("C"), { 200, -50 });
+        const ElementId resistor = window.addElement(QStringLiteral("R"), { 200, 50 });
+        QVERIFY(source.valid() && node.valid() && capacitor.valid() && resistor.valid());
+        QCOMPARE(window.document()->project().graph.element(capacitor)->name, QStringLiteral("C1"));
+        QCOMPARE(window.document()->project().graph.element(node)->name, QStringLiteral("one1"));
+        select({ source });
+        QCOMPARE(window.scene()->selectedItems().size(), 1);
+        QCOMPARE(window.scene()->selectedElements(), std::vector<ElementId> { source });
+        QVERIFY(!window.bondSelected()); // needs two
+        for (ElementId to : { node, capacitor, resistor }) {
+            select({ to == node ? source : node });
+            window.scene()->itemFor(to)->setSelected(true); // second: the power goes to it
+            QVERIFY(window.bondSelected());
+        }
+        select({ source, capacitor }); // a one-port takes one bond
+        QVERIFY(!window.bondSelected());
+
+        // Element parameters through the element table: E = 5 V, C = 1 mF, R = 1 kOhm.
+        auto setParameter = [&](ElementId id, const QString& name, const QString& expression) {
+            select({ id });
+            widgets::ElementParameterModel& model = *window.elementParameterModel();
+            if (model.element() != id) // the panel shows the selected element
+                return false;
+            for (int row = 0; row < model.rowCount(); ++row)
+                if (model.index(row, widgets::ElementParameterModel::Parameter).data().toString() == name)
+                    return model.setData(model.index(row, widgets::ElementParameterModel::Expression), expression);
+            return false;
+        };
+        QVERIFY(setParameter(source, QStringLiteral("effort"), QStringLiteral("5")));
+        QVERIFY(setParameter(capacitor, QStringLiteral("C"), QStringLiteral("1e-3")));
+        QVERIFY(setParameter(resistor, QStringLiteral("R"), QStringLiteral("1000")));
+        QVERIFY(window.scene()->causality().has_value()); // flat: strokes drawn
+        const int steps = window.undoStack().count();
+        QCOMPARE(steps, 4 + 3 + 3);
+
+        // q(20 s) = C E (1 - exp(-t/RC)), RC = 1 s.
+        QVERIFY2(runAndWait(window, QStringLiteral("charge")), qPrintable(window.messages()));
+        const double expected = 1e-3 * 5 * (1 - std::exp(-20.0));
+        QVERIFY(test::closeRelative(metricOf(*window.lastResult(), QStringLiteral("q_end")), expected, 1e-6));
+
+        // Deleting the node takes its three bonds; undo brings all back with their ids.
+        const auto bondsBefore = window.document()->project().graph.bonds;
+        select({ node });
+        QVERIFY(window.deleteSelection());
+        QVERIFY(window.document()->project().graph.bonds.empty());
+        QVERIFY(!window.scene()->itemFor(node));
+        window.undoStack().undo();
+        QCOMPARE(window.document()->project().graph.bonds, bondsBefore);
+        QVERIFY(window.scene()->itemFor(node));
+
+        // Everything undoes to the empty graph and redoes (up to the deletion) to the same numbers.
+        while (window.undoStack().canUndo())
+            window.undoStack().undo();
+        QVERIFY(window.document()->project().graph.elements.empty());
+        QVERIFY(!window.document()->isModified());
+        for (int i = 0; i < steps; ++i)
+            window.undoStack().redo();
+        QVERIFY2(runAndWait(window, QStringLiteral("charge")), qPrintable(window.messages()));
+        QVERIFY(test::closeRelative(metricOf(*window.lastResult(), QStringLiteral("q_end")), expected, 1e-6));
+        QVERIFY(window.saveProject(path));
+        auto reloaded = io::loadProjectFile(path);
+        QVERIFY2(reloaded.ok(), qPrintable(reloaded.errorText()));
+        QCOMPARE(reloaded->graph.bonds.size(), std::size_t(3));
+    }
+
+    void renamesThroughTheElementPanel()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/rc-circuit.bgproj"), dir)));
+        const ElementId c1 = elementNamed(*window.document(), QStringLiteral("C1"));
+        window.scene()->itemFor(c1)->setSelected(true);
+        auto* name = window.findChild<QLineEdit*>();
+        QVERIFY(name && name->isEnabled());
+        QCOMPARE(name->text(), QStringLiteral("C1"));
+        name->setText(QStringLiteral("C_load"));
+        Q_EMIT name->editingFinished();
+        QCOMPARE(window.document()->project().graph.element(c1)->name, QStringLiteral("C_load"));
+        QCOMPARE(window.scene()->itemFor(c1)->label(), QStringLiteral("C : C_load"));
+        name->setText(QStringLiteral("R1")); // taken
+        Q_EMIT name->editingFinished();
+        QCOMPARE(window.document()->project().graph.element(c1)->name, QStringLiteral("C_load"));
+        QVERIFY(window.messages().contains(QStringLiteral("Cannot rename")));
+        window.undoStack().undo();
+        QCOMPARE(window.document()->project().graph.element(c1)->name, QStringLiteral("C1"));
     }
 
     void aBrokenFileIsReportedAndTheOpenProjectStays()

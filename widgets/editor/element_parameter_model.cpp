@@ -1,0 +1,114 @@
+#include "widgets/editor/element_parameter_model.h"
+
+#include "core/model/element_kind.h"
+#include "widgets/editor/edit_commands.h"
+
+#include <QBrush>
+
+namespace paynter::widgets {
+
+ElementParameterModel::ElementParameterModel(Document& document, QUndoStack& undoStack, QObject* parent)
+    : QAbstractTableModel(parent)
+    , m_document(document)
+    , m_undoStack(undoStack)
+{
+    connect(&m_document, &Document::elementChanged, this, [this](ElementId id, ElementChange change) {
+        if (id == m_element && change == ElementChange::Parameters)
+            Q_EMIT dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+    });
+    connect(&m_document, &Document::elementRemoved, this, [this](ElementId id) {
+        if (id == m_element)
+            showElement({});
+    });
+}
+
+void ElementParameterModel::showElement(ElementId id)
+{
+    beginResetModel();
+    m_element = id;
+    endResetModel();
+}
+
+const Element* ElementParameterModel::current() const
+{
+    return m_element.valid() ? m_document.project().graph.element(m_element) : nullptr;
+}
+
+std::vector<ParameterSpec> ElementParameterModel::rows() const
+{
+    const Element* e = current();
+    if (!e)
+        return {};
+    if (!isSubmodelInstance(e->kind))
+        return kindInfo(e->kind).parameters;
+    // A submodel instance lists the overrides it writes; its definition's table is elsewhere.
+    std::vector<ParameterSpec> overrides;
+    for (auto it = e->parameters.begin(); it != e->parameters.end(); ++it)
+        overrides.push_back({ it.key(), QString(), tr("override of the submodel's parameter") });
+    return overrides;
+}
+
+int ElementParameterModel::rowCount(const QModelIndex& parent) const
+{
+    return parent.isValid() ? 0 : static_cast<int>(rows().size());
+}
+
+int ElementParameterModel::columnCount(const QModelIndex& parent) const
+{
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant ElementParameterModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+        return {};
+    switch (section) {
+    case Parameter: return tr("Parameter");
+    case Expression: return tr("Expression");
+    case Description: return tr("Description");
+    default: return {};
+    }
+}
+
+QVariant ElementParameterModel::data(const QModelIndex& index, int role) const
+{
+    const Element* e = current();
+    if (!e || !index.isValid() || index.row() >= rowCount())
+        return {};
+    const ParameterSpec spec = rows()[static_cast<std::size_t>(index.row())];
+    const bool own = e->parameters.contains(spec.name);
+    if (role == Qt::ForegroundRole && index.column() == Expression && !own)
+        return QBrush(Qt::gray);
+    if (role != Qt::DisplayRole && role != Qt::EditRole)
+        return {};
+    switch (index.column()) {
+    case Parameter: return spec.name;
+    case Expression: return own ? e->parameters.value(spec.name) : (role == Qt::EditRole ? QString() : spec.defaultExpression);
+    case Description: return spec.description;
+    default: return {};
+    }
+}
+
+Qt::ItemFlags ElementParameterModel::flags(const QModelIndex& index) const
+{
+    Qt::ItemFlags f = QAbstractTableModel::flags(index);
+    if (index.column() == Expression)
+        f |= Qt::ItemIsEditable;
+    return f;
+}
+
+bool ElementParameterModel::setData(const QModelIndex& index, const QVariant& value, int role)
+{
+    const Element* e = current();
+    if (!e || role != Qt::EditRole || index.column() != Expression || index.row() >= rowCount())
+        return false;
+    const QString name = rows()[static_cast<std::size_t>(index.row())].name;
+    const QString expression = value.toString().trimmed();
+    if (e->parameters.value(name) == expression)
+        return false;
+    const int before = m_undoStack.count();
+    m_undoStack.push(new SetElementParameterCommand(m_document, m_element, name, expression)); // the stack owns it
+    return m_undoStack.count() != before;
+}
+
+} // namespace paynter::widgets
