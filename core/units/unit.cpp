@@ -390,6 +390,9 @@ QString describe(const Dimension& d)
         const QString s = QLatin1String(text);
         return s.contains(QLatin1Char('/')) || s.contains(QLatin1Char('*')) ? QLatin1Char('(') + s + QLatin1Char(')') : s;
     };
+    for (const auto& denominator : kDerivedNames)
+        if (dim::none / denominator.dimension == d)
+            return QStringLiteral("1/") + wrapped(denominator.text);
     for (const char* numerator : kSimple)
         for (const auto& denominator : kDerivedNames)
             if (dimensionOf(numerator) / denominator.dimension == d && QLatin1String(denominator.text) != QLatin1String("rad/s"))

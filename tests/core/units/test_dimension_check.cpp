@@ -188,6 +188,10 @@ private Q_SLOTS:
         QCOMPARE(describe(dim::voltage / dim::force), QStringLiteral("V/N"));
         QCOMPARE(describe(dim::force / dim::voltage), QStringLiteral("N/V"));
         QCOMPARE(describe(dim::none / dim::length), QStringLiteral("1/m"));
+        // Reciprocals of a named unit as such, not as a ratio that cancels ("m/J", "s/(N*m*s)").
+        QCOMPARE(describe(dim::none / dim::force), QStringLiteral("1/N"));
+        QCOMPARE(describe(dim::none / dim::energy), QStringLiteral("1/J"));
+        QCOMPARE(describe(dim::none / (dim::force / dim::length.power(2))), QStringLiteral("1/Pa"));
         QCOMPARE(describe(dim::length.power(4)), QStringLiteral("m^4"));
         QCOMPARE(describe(dim::none), QStringLiteral("1"));
         // Whatever describe() writes parses back to the same dimension.
