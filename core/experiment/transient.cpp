@@ -9,13 +9,15 @@
 #include "core/analysis/sensitivity.h"
 #include "core/analysis/variants.h"
 #include "core/analysis/workspace.h"
+#include "core/experiment/live_result.h"
 #include "core/io/library.h"
 #include "core/units/unit.h"
 
 namespace paynter {
 
 Result<ExperimentResult> runTransient(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
+    LiveResult* live)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     QMap<QString, QString> combined = experiment.parameters;
@@ -85,6 +87,10 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
     for (const auto& d : errors)
         result.notes.add(d);
 
+    if (live) {
+        live->begin(result);
+        request.onRecord = [live](const solve::SimulationResult& soFar) { live->update(soFar); };
+    }
     auto simulated = solve::simulate(model.system, model.tape, request);
     if (!simulated) {
         Diagnostics failure;
@@ -106,7 +112,8 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
 }
 
 Result<ExperimentResult> runExperiment(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
+    LiveResult* live)
 {
     // Analyses made of child experiments (sweeps, Monte Carlo, workspace, sensitivity) leave
     // flattening to each child, which may simulate another model of the project.
@@ -121,10 +128,10 @@ Result<ExperimentResult> runExperiment(const Project& project, const Experiment&
             e.model.clear();
         Experiment selected = experiment;
         selected.model.clear();
-        return runExperiment(flat->project, selected, overrides, cancel, sourceDirectory);
+        return runExperiment(flat->project, selected, overrides, cancel, sourceDirectory, live);
     }
     if (experiment.kind == QLatin1String("transient"))
-        return runTransient(project, experiment, overrides, cancel, sourceDirectory);
+        return runTransient(project, experiment, overrides, cancel, sourceDirectory, live);
     if (experiment.kind == QLatin1String("linear"))
         return analysis::runLinear(project, experiment, overrides, cancel);
     if (experiment.kind == QLatin1String("sweep_response"))

@@ -44,20 +44,24 @@ struct ExperimentResult {
     Diagnostics notes;
 };
 
+class LiveResult;
+
 // Simulates the experiment's model (Experiment::model, "" = the main graph), flattening
-// submodels first; library components are searched in `sourceDirectory` first.
+// submodels first; library components are searched in `sourceDirectory` first. `live`,
+// when given, receives the rows as they are computed.
 Result<ExperimentResult> runTransient(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr,
-    const QString& sourceDirectory = {});
+    const QString& sourceDirectory = {}, LiveResult* live = nullptr);
 
 // Runs any experiment kind this version knows. `sourceDirectory` is the folder of the
 // project file: analyses resolve relative file names (a fit's measured data) against it,
 // and library components are searched there first. The experiment's model is flattened
 // first and becomes the main graph of the project the analysis sees; analyses made of
 // child experiments (sweeps, Monte Carlo, ...) leave that to each child, which may
-// simulate another model.
+// simulate another model. `live` follows a transient run as it goes (other kinds leave it
+// empty).
 Result<ExperimentResult> runExperiment(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr,
-    const QString& sourceDirectory = {});
+    const QString& sourceDirectory = {}, LiveResult* live = nullptr);
 
 } // namespace paynter

@@ -95,6 +95,8 @@ namespace {
         result.times.push_back(t);
         for (std::size_t i = 0; i < request.record.size(); ++i)
             result.columns[i].push_back(tape.value(request.record[i]));
+        if (request.onRecord)
+            request.onRecord(result);
         return true;
     }
 

@@ -8,6 +8,7 @@
 #include "core/util/result.h"
 
 #include <atomic>
+#include <functional>
 #include <vector>
 
 namespace paynter::solve {
@@ -19,6 +20,9 @@ struct SimulationRequest {
     SolverSettings settings;
     std::vector<int> record;                  // variables to record at each output time
     const std::atomic<bool>* cancel = nullptr; // set from another thread to stop the run
+    // Called on the solving thread after every recorded output time with the result so far
+    // (a live view copies the new rows); empty = nobody watches.
+    std::function<void(const struct SimulationResult& soFar)> onRecord {};
 };
 
 struct SolverStatistics {

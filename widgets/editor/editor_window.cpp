@@ -28,6 +28,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -36,7 +37,10 @@ namespace paynter::widgets {
 EditorWindow::EditorWindow(QWidget* parent)
     : QMainWindow(parent)
     , m_runner(new ExperimentRunner(this))
+    , m_liveTimer(new QTimer(this))
 {
+    m_liveTimer->setInterval(200);
+    connect(m_liveTimer, &QTimer::timeout, this, &EditorWindow::showLiveRows);
     auto* splitter = new QSplitter(Qt::Vertical, this);
     m_view = new GraphView(splitter);
     m_plot = new QCustomPlot(splitter);
@@ -400,12 +404,30 @@ bool EditorWindow::runExperiment(const QString& name)
         return false;
     m_runAction->setEnabled(false);
     m_cancelAction->setEnabled(true);
+    m_liveRowsShown = 0;
+    m_liveTimer->start();
     statusBar()->showMessage(tr("Running %1...").arg(experiment));
     return true;
 }
 
+void EditorWindow::showLiveRows()
+{
+    const std::size_t rows = m_runner->live().rows();
+    if (rows <= m_liveRowsShown)
+        return;
+    m_liveRowsShown = rows;
+    const ExperimentResult partial = m_runner->live().snapshot();
+    buildPlot(*m_plot, analysis::standardPlot(partial));
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+    if (!partial.independent.empty())
+        statusBar()->showMessage(tr("Running %1... t = %2 %3").arg(partial.experiment)
+                                     .arg(partial.independent.back(), 0, 'g', 4).arg(partial.independentUnit));
+    Q_EMIT livePlotUpdated(static_cast<int>(rows));
+}
+
 void EditorWindow::showResult(const QString& experiment, const Result<ExperimentResult>& result)
 {
+    m_liveTimer->stop();
     m_runAction->setEnabled(true);
     m_cancelAction->setEnabled(false);
     if (!result) {

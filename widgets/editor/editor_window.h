@@ -18,6 +18,7 @@ class QLineEdit;
 class QCustomPlot;
 class QPlainTextEdit;
 class QTableView;
+class QTimer;
 
 namespace paynter::widgets {
 
@@ -58,6 +59,7 @@ public:
 
 Q_SIGNALS:
     void runFinished(bool ok);
+    void livePlotUpdated(int rows); // the plot shows the rows a running transient has so far
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -69,6 +71,7 @@ private:
     void showSelectedElement();
     void showDocument();
     void showResult(const QString& experiment, const Result<ExperimentResult>& result);
+    void showLiveRows(); // while a run goes
     void report(const Diagnostics& diagnostics, const QString& heading);
     bool maySwitchAway(); // saves or discards unsaved edits as the user says; false = cancel
     void updateTitle();
@@ -80,6 +83,8 @@ private:
     std::unique_ptr<ElementParameterModel> m_elementParameters;
     std::optional<ExperimentResult> m_lastResult;
     ExperimentRunner* m_runner = nullptr; // child QObject
+    QTimer* m_liveTimer = nullptr;        // child QObject
+    std::size_t m_liveRowsShown = 0;
     GraphView* m_view = nullptr;
     QTableView* m_table = nullptr;
     QTableView* m_elementTable = nullptr;

@@ -22,11 +22,12 @@ bool ExperimentRunner::start(Project project, const QString& experiment, const Q
     join();
     m_running = true;
     m_cancel = false;
-    m_worker = std::thread([this, project = std::move(project), experiment, sourceDirectory] {
+    m_live = std::make_shared<LiveResult>(); // a fresh one: the last run's view may still read the old
+    m_worker = std::thread([this, live = m_live, project = std::move(project), experiment, sourceDirectory] {
         std::shared_ptr<const Result<ExperimentResult>> result;
         if (const Experiment* e = project.experiment(experiment))
             result = std::make_shared<const Result<ExperimentResult>>(
-                runExperiment(project, *e, {}, &m_cancel, sourceDirectory));
+                runExperiment(project, *e, {}, &m_cancel, sourceDirectory, live.get()));
         else
             result = std::make_shared<const Result<ExperimentResult>>(Result<ExperimentResult>::failure(
                 QStringLiteral("experiment '%1'").arg(experiment), QStringLiteral("no such experiment")));

@@ -1,8 +1,10 @@
 #pragma once
 // Runs one experiment of a snapshot of the project on a worker thread, so the window stays
-// responsive, and reports the result on the thread that owns the runner. The same
+// responsive, and reports the result on the thread that owns the runner; meanwhile live()
+// holds the rows computed so far. The same
 // runExperiment() as paynter-cli, so the numbers are the CLI's. Cancel stops the solver at
 // its next step; destroying the runner cancels and waits.
+#include "core/experiment/live_result.h"
 #include "core/experiment/transient.h"
 
 #include <QObject>
@@ -21,6 +23,8 @@ public:
     ~ExperimentRunner() override;
 
     bool isRunning() const { return m_running; }
+    // The rows a transient run has computed so far (empty for other kinds).
+    const LiveResult& live() const { return *m_live; }
     // Starts the run; false if one is running already.
     bool start(Project project, const QString& experiment, const QString& sourceDirectory);
     void cancel();
@@ -31,6 +35,7 @@ Q_SIGNALS:
 private:
     void join();
 
+    std::shared_ptr<LiveResult> m_live = std::make_shared<LiveResult>();
     std::thread m_worker;
     std::atomic<bool> m_cancel { false };
     bool m_running = false;

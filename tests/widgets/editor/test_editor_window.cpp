@@ -92,6 +92,22 @@ private Q_SLOTS:
         }
     }
 
+    void plotsATransientWhileItRuns()
+    {
+        // 594k solver steps, seconds even in Release: the 200 ms live timer fires meanwhile.
+        EditorWindow window;
+        QVERIFY(window.openProject(test::sourcePath(QStringLiteral("projects/piezo-platform.bgproj"))));
+        QSignalSpy live(&window, &EditorWindow::livePlotUpdated);
+        QSignalSpy finished(&window, &EditorWindow::runFinished);
+        QVERIFY(window.runExperiment(QStringLiteral("travel-x-cp-parallel")));
+        QVERIFY(live.wait(60000));
+        const int rowsWhileRunning = live.first().first().toInt();
+        QVERIFY(rowsWhileRunning > 0);
+        QVERIFY(finished.wait(120000));
+        QVERIFY(finished.first().first().toBool());
+        QVERIFY(static_cast<std::size_t>(rowsWhileRunning) <= window.lastResult()->independent.size());
+    }
+
     void parameterEditsAreUndoableAndSaved()
     {
         QTemporaryDir dir;
