@@ -1,12 +1,29 @@
 # Every tests/**/test_*.cpp is one Qt Test executable and one ctest case; the test tree
 # mirrors the source tree. Tests run offscreen and with a fixed C locale.
 file(GLOB_RECURSE PAYNTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+
+# The headers every core test includes, parsed once and reused by the tests whose compile
+# options match (not the widget tests, which see the Qt Widgets definitions, nor tests with
+# definitions of their own): compiling the tests was a third of each CI build.
+add_library(paynter_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/support/precompiled.cpp)
+target_link_libraries(paynter_test_pch PRIVATE Paynter::Core Qt6::Test paynter_common)
+target_include_directories(paynter_test_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(paynter_test_pch PRIVATE
+  PAYNTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PAYNTER_CLI_PATH="$<TARGET_FILE:paynter-cli>")
+target_precompile_headers(paynter_test_pch PRIVATE
+  <QTest> <QString> <QStringList> <QJsonObject> <QJsonArray> <QJsonDocument> <QMap>
+  <Eigen/Dense> <algorithm> <cmath> <functional> <map> <memory> <optional> <vector>
+  [["core/experiment/transient.h"]] [["core/io/project_file.h"]])
+
 foreach(test_source ${PAYNTER_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source} ${CMAKE_CURRENT_SOURCE_DIR}/support/testsupport.h)
   target_link_libraries(${test_name} PRIVATE Paynter::Core Qt6::Test paynter_common)
   if(test_source MATCHES "/tests/widgets/") # drawing tests (QTEST_MAIN, offscreen)
     target_link_libraries(${test_name} PRIVATE Paynter::Widgets)
+  elseif(NOT test_name MATCHES "^(test_kill_during_save|test_state_jacobian)$")
+    target_precompile_headers(${test_name} REUSE_FROM paynter_test_pch)
   endif()
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${test_name} PRIVATE

@@ -9,3 +9,7 @@ target_include_directories(paynter_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
 target_link_libraries(paynter_widgets
   PUBLIC Paynter::Core Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 paynter_common
   PRIVATE Qt6::Svg)
+# Qt Widgets and QCustomPlot headers parsed once for the library's files (CI builds it twice).
+target_precompile_headers(paynter_widgets PRIVATE
+  <QGraphicsItem> <QGraphicsScene> <QGraphicsView> <QMainWindow> <QAbstractTableModel> <QUndoStack>
+  <QPainter> <QWidget> [["widgets/plots/qcustomplot_include.h"]])

@@ -98,6 +98,14 @@ Result<std::unique_ptr<Document>> Document::open(const QString& path)
     return document;
 }
 
+std::unique_ptr<Document> Document::recovered(Project project, const QString& path)
+{
+    auto document = std::make_unique<Document>(std::move(project));
+    document->m_filePath = path;
+    document->m_modified = true;
+    return document;
+}
+
 Diagnostics Document::save(const QString& path)
 {
     Diagnostics errors = io::saveProjectFile(m_project, path);

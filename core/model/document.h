@@ -33,6 +33,9 @@ public:
     // backed up, then upgraded); the document remembers the path and starts unmodified, or
     // modified if the file was upgraded.
     static Result<std::unique_ptr<Document>> open(const QString& path);
+    // A document holding the recovered autosave of the file at `path`: it belongs to that
+    // file and starts modified, since its edits are not in the file yet.
+    static std::unique_ptr<Document> recovered(Project project, const QString& path);
     // Saves atomically. On success the path is remembered and the document is unmodified;
     // on failure nothing changes.
     Diagnostics save(const QString& path);

@@ -6,6 +6,7 @@
 #include "support/testsupport.h"
 
 #include <Eigen/Dense>
+#include <QJsonArray>
 #include <QTest>
 
 #include <cmath>
@@ -161,10 +162,21 @@ private Q_SLOTS:
         QVERIFY(test::closeRelative(metric(QStringLiteral("readings-z"), QStringLiteral("as-built.stroke")), travelZ(c, rigid, 120), 1e-4));
         QVERIFY(test::closeRelative(metric(QStringLiteral("readings-z"), QStringLiteral("compliance-matrix.stroke")),
             travelZ(c, expected, 120), 1e-4));
-        QVERIFY(test::closeRelative(metric(QStringLiteral("readings-x"), QStringLiteral("compliance-matrix.stroke")),
-            travelX(c, expected, 120), 1e-3));
-        QVERIFY(test::closeRelative(metric(QStringLiteral("readings-x"), QStringLiteral("as-built.stroke")),
-            metric(QStringLiteral("travel-x"), QStringLiteral("stroke")), 1e-12));
+        // readings-x without its C_p variant (600k solver steps; R2 is pinned by travel-x-cp-parallel).
+        Experiment readingsX = *flagship().experiment(QStringLiteral("readings-x"));
+        QJsonArray variants = readingsX.analysis.value(QStringLiteral("variants")).toArray();
+        for (qsizetype i = variants.size() - 1; i >= 0; --i)
+            if (variants[i].toObject().value(QStringLiteral("name")).toString() == QLatin1String("cp-parallel"))
+                variants.removeAt(i);
+        QCOMPARE(variants.size(), 2);
+        readingsX.analysis.insert(QStringLiteral("variants"), variants);
+        auto x = runExperiment(flagship(), readingsX, {}, nullptr, test::sourcePath(QStringLiteral("projects")));
+        QVERIFY2(x.ok(), qPrintable(x.errorText()));
+        auto strokeOf = [&](const char* variant) {
+            return x->metrics.value(QLatin1String(variant) + QStringLiteral(".stroke")).toObject().value(QStringLiteral("value")).toDouble();
+        };
+        QVERIFY(test::closeRelative(strokeOf("compliance-matrix"), travelX(c, expected, 120), 1e-3));
+        QVERIFY(test::closeRelative(strokeOf("as-built"), metric(QStringLiteral("travel-x"), QStringLiteral("stroke")), 1e-12));
     }
 
     void pinnedDynamics()

@@ -22,6 +22,7 @@
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QLineEdit>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
@@ -41,6 +42,16 @@ EditorWindow::EditorWindow(QWidget* parent)
 {
     m_liveTimer->setInterval(200);
     connect(m_liveTimer, &QTimer::timeout, this, &EditorWindow::showLiveRows);
+    m_autosaveTimer = new QTimer(this);
+    connect(m_autosaveTimer, &QTimer::timeout, this, &EditorWindow::autosaveNow);
+    setAutosaveInterval(30000);
+    m_recoveryPrompt = [this](const io::RecoverableFile& file) {
+        return QMessageBox::question(this, tr("Recover unsaved edits?"),
+                   tr("An autosave of %1 from %2 holds edits that were never saved. Recover them?")
+                       .arg(QFileInfo(file.projectPath).fileName(), QLocale().toString(file.autosaved, QLocale::ShortFormat)),
+                   QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes)
+            == QMessageBox::Yes;
+    };
     auto* splitter = new QSplitter(Qt::Vertical, this);
     m_view = new GraphView(splitter);
     m_plot = new QCustomPlot(splitter);
@@ -183,6 +194,8 @@ void EditorWindow::buildActions()
     m_runAction->setShortcut(Qt::Key_F5);
     m_cancelAction = tools->addAction(tr("Cancel"), m_runner, &ExperimentRunner::cancel);
     m_cancelAction->setEnabled(false);
+    m_runAction->setObjectName(QStringLiteral("run"));
+    m_cancelAction->setObjectName(QStringLiteral("cancel"));
     QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
     simulation->addAction(m_runAction);
     simulation->addAction(m_cancelAction);
@@ -322,7 +335,8 @@ bool EditorWindow::openProject(const QString& path)
 {
     if (!maySwitchAway())
         return false;
-    auto opened = Document::open(path);
+    m_messages->clear();
+    auto opened = openOrRecover(path);
     if (!opened) {
         report(opened.errors(), tr("Cannot open %1").arg(path));
         statusBar()->showMessage(tr("Cannot open %1").arg(QFileInfo(path).fileName()));
@@ -334,7 +348,6 @@ bool EditorWindow::openProject(const QString& path)
     m_plot->clearPlottables();
     m_plot->plotLayout()->clear();
     m_plot->replot();
-    m_messages->clear();
     showDocument();
     return true;
 }
@@ -379,6 +392,55 @@ void EditorWindow::showDocument()
                                  .arg(m_document->project().experiments.size()));
 }
 
+Result<std::unique_ptr<Document>> EditorWindow::openOrRecover(const QString& path)
+{
+    auto opened = Document::open(path);
+    if (!opened)
+        return opened;
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    for (const io::RecoverableFile& file : io::findRecoverable(QFileInfo(path).absolutePath())) {
+        if (!file.newerThanProject || QFileInfo(file.projectPath).absoluteFilePath() != absolute)
+            continue;
+        if (!m_recoveryPrompt(file)) {
+            report(io::discardAutosave({ path, {}, {} }), tr("Discarded the autosave of %1").arg(QFileInfo(path).fileName()));
+            continue;
+        }
+        Diagnostics notes;
+        auto recovered = io::recoverAutosave(file.autosavePath, &notes);
+        if (!recovered) {
+            report(recovered.errors(), tr("The autosave %1 cannot be read; opening the file as saved").arg(file.autosavePath));
+            continue;
+        }
+        report(notes, tr("Recovered the unsaved edits of %1 (autosaved %2); save to keep them")
+                          .arg(QFileInfo(path).fileName(), QLocale().toString(file.autosaved, QLocale::ShortFormat)));
+        return Document::recovered(std::move(recovered.value()), path);
+    }
+    return opened;
+}
+
+io::AutosaveSlot EditorWindow::autosaveSlot() const
+{
+    return { m_document ? m_document->filePath() : QString(), {}, {} };
+}
+
+void EditorWindow::setAutosaveInterval(int milliseconds)
+{
+    m_autosaveTimer->start(milliseconds);
+}
+
+bool EditorWindow::autosaveNow()
+{
+    if (!m_document || !m_document->isModified() || m_document->filePath().isEmpty())
+        return false;
+    const Diagnostics problems = io::writeAutosave(m_document->project(), autosaveSlot());
+    if (problems.hasErrors()) {
+        report(problems, tr("Autosave failed"));
+        return false;
+    }
+    statusBar()->showMessage(tr("Autosaved unsaved edits"), 3000);
+    return true;
+}
+
 bool EditorWindow::saveProject(const QString& path)
 {
     if (!m_document)
@@ -389,6 +451,7 @@ bool EditorWindow::saveProject(const QString& path)
         return false;
     }
     m_undoStack.setClean();
+    io::discardAutosave(autosaveSlot()); // the file holds the edits now
     statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()));
     updateTitle();
     return true;
@@ -475,6 +538,7 @@ bool EditorWindow::maySwitchAway()
         return false;
     if (answer == QMessageBox::Save)
         return !m_document->filePath().isEmpty() && saveProject(m_document->filePath());
+    io::discardAutosave(autosaveSlot()); // the user chose to lose these edits
     return true;
 }
 

@@ -5,11 +5,13 @@
 // its element or parameter. Edits go through the undo stack; closing or opening another
 // project with unsaved edits asks first.
 #include "core/experiment/transient.h"
+#include "core/io/autosave.h"
 #include "core/model/document.h"
 
 #include <QMainWindow>
 #include <QUndoStack>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -48,6 +50,14 @@ public:
     bool bondSelected();
     bool deleteSelection();
 
+    // Crash safety: every interval (30 s by default) unsaved edits go to a side file next to
+    // the project (io/autosave); opening a project whose side file is newer asks the prompt
+    // whether to recover it (the default asks the user; declining discards the side file).
+    using RecoveryPrompt = std::function<bool(const io::RecoverableFile&)>;
+    void setRecoveryPrompt(RecoveryPrompt prompt) { m_recoveryPrompt = std::move(prompt); }
+    void setAutosaveInterval(int milliseconds);
+    bool autosaveNow(); // false when there is nothing to save or it failed (the messages say why)
+
     Document* document() const { return m_document.get(); }
     QUndoStack& undoStack() { return m_undoStack; }
     GraphScene* scene() const { return m_scene.get(); }
@@ -74,6 +84,9 @@ private:
     void showLiveRows(); // while a run goes
     void report(const Diagnostics& diagnostics, const QString& heading);
     bool maySwitchAway(); // saves or discards unsaved edits as the user says; false = cancel
+    io::AutosaveSlot autosaveSlot() const;
+    // The document for `path`: its newer autosave if the prompt accepts it, else the file.
+    Result<std::unique_ptr<Document>> openOrRecover(const QString& path);
     void updateTitle();
 
     std::unique_ptr<Document> m_document;
@@ -84,6 +97,8 @@ private:
     std::optional<ExperimentResult> m_lastResult;
     ExperimentRunner* m_runner = nullptr; // child QObject
     QTimer* m_liveTimer = nullptr;        // child QObject
+    QTimer* m_autosaveTimer = nullptr;    // child QObject
+    RecoveryPrompt m_recoveryPrompt;
     std::size_t m_liveRowsShown = 0;
     GraphView* m_view = nullptr;
     QTableView* m_table = nullptr;

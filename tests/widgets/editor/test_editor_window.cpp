@@ -11,6 +11,8 @@
 #include "widgets/plots/qcustomplot_include.h"
 #include "support/testsupport.h"
 
+#include <QAction>
+#include <QDateTime>
 #include <QFile>
 #include <QLineEdit>
 #include <QSignalSpy>
@@ -92,20 +94,39 @@ private Q_SLOTS:
         }
     }
 
-    void plotsATransientWhileItRuns()
+    void plotsATransientWhileItRunsAndCancels()
     {
-        // 594k solver steps, seconds even in Release: the 200 ms live timer fires meanwhile.
+        // A run far too long to finish (10,000 s in steps of at most 0.1 ms): the
+        // live plot shows its first rows, then Cancel stops it with a message.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("long.bgproj"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({ "formatVersion": 1, "name": "long",
+            "elements": [ { "id": 1, "type": "Se", "name": "E", "parameters": { "effort": "1" } },
+                          { "id": 2, "type": "1", "name": "loop" },
+                          { "id": 3, "type": "R", "name": "R1", "parameters": { "R": "1" } },
+                          { "id": 4, "type": "C", "name": "C1", "parameters": { "C": "1" } } ],
+            "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2 } },
+                       { "id": 2, "from": { "element": 2 }, "to": { "element": 3 } },
+                       { "id": 3, "from": { "element": 2 }, "to": { "element": 4 } } ],
+            "outputs": [ { "name": "q", "quantity": "C1.state" } ],
+            "experiments": [ { "name": "forever", "kind": "transient", "stop": 1e4, "outputInterval": 0.01,
+              "solver": { "method": "bdf", "relTol": 1e-8, "absTol": 1e-12, "maxStep": 1e-4 } } ] })");
+        file.close();
         EditorWindow window;
-        QVERIFY(window.openProject(test::sourcePath(QStringLiteral("projects/piezo-platform.bgproj"))));
+        QVERIFY(window.openProject(path));
         QSignalSpy live(&window, &EditorWindow::livePlotUpdated);
         QSignalSpy finished(&window, &EditorWindow::runFinished);
-        QVERIFY(window.runExperiment(QStringLiteral("travel-x-cp-parallel")));
-        QVERIFY(live.wait(60000));
-        const int rowsWhileRunning = live.first().first().toInt();
-        QVERIFY(rowsWhileRunning > 0);
-        QVERIFY(finished.wait(120000));
-        QVERIFY(finished.first().first().toBool());
-        QVERIFY(static_cast<std::size_t>(rowsWhileRunning) <= window.lastResult()->independent.size());
+        QVERIFY(window.runExperiment(QStringLiteral("forever")));
+        QVERIFY(!window.runExperiment(QStringLiteral("forever"))); // one run at a time
+        QVERIFY2(live.wait(60000), qPrintable(window.messages()));
+        QVERIFY(live.first().first().toInt() > 0);
+        QVERIFY(window.plot()->graphCount() >= 1);
+        window.findChild<QAction*>(QStringLiteral("cancel"))->trigger();
+        QVERIFY(finished.wait(60000));
+        QVERIFY(!finished.first().first().toBool());
+        QVERIFY2(window.messages().contains(QStringLiteral("cancelled")), qPrintable(window.messages()));
     }
 
     void parameterEditsAreUndoableAndSaved()
@@ -149,6 +170,60 @@ private Q_SLOTS:
         QCOMPARE(reloaded->parameters[std::size_t(k)].expression, QStringLiteral("2*m*200"));
         // And the edit reaches the simulation: the static deflection F0/k halves.
         QVERIFY(runAndWait(window, QStringLiteral("step")));
+    }
+
+    void recoversAnAutosaveAfterACrash()
+    {
+        QTemporaryDir dir;
+        const QString path = copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir);
+        {
+            // The file is older than any autosave (file times may be as coarse as a second).
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::ReadWrite));
+            QVERIFY(file.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime));
+        }
+        const QString sideFile = dir.filePath(QStringLiteral(".mass-spring-damper.bgproj.autosave"));
+        {
+            EditorWindow crashed;
+            QVERIFY(crashed.openProject(path));
+            QVERIFY(!crashed.autosaveNow()); // nothing unsaved
+            ParameterTableModel& model = *crashed.parameterModel();
+            QVERIFY(model.setData(model.index(rowOf(model, QStringLiteral("k")), ParameterTableModel::Expression), QStringLiteral("250")));
+            QVERIFY(crashed.autosaveNow());
+            QVERIFY(QFileInfo::exists(sideFile));
+        } // gone without saving, as in a crash
+
+        int asked = 0;
+        EditorWindow declined;
+        declined.setRecoveryPrompt([&](const io::RecoverableFile&) { ++asked; return false; });
+        {
+            EditorWindow recovering;
+            recovering.setRecoveryPrompt([&](const io::RecoverableFile& file) {
+                ++asked;
+                return file.projectPath.endsWith(QStringLiteral("mass-spring-damper.bgproj"));
+            });
+            QVERIFY(recovering.openProject(path));
+            QCOMPARE(asked, 1);
+            const int k = rowOf(*recovering.parameterModel(), QStringLiteral("k"));
+            QCOMPARE(recovering.document()->project().parameters[std::size_t(k)].expression, QStringLiteral("250"));
+            QVERIFY(recovering.document()->isModified());
+            QCOMPARE(recovering.document()->filePath(), path);
+            QVERIFY(recovering.messages().contains(QStringLiteral("Recovered")));
+            QVERIFY(recovering.saveProject(path));
+            QVERIFY(!QFileInfo::exists(sideFile)); // the file holds the edits now
+            // A later autosave that the user declines is discarded; the file as saved opens.
+            ParameterTableModel& model = *recovering.parameterModel();
+            QVERIFY(model.setData(model.index(k, ParameterTableModel::Expression), QStringLiteral("300")));
+            QVERIFY(recovering.autosaveNow());
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::ReadWrite));
+            QVERIFY(file.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime));
+        }
+        QVERIFY(declined.openProject(path));
+        QCOMPARE(asked, 2);
+        const int k = rowOf(*declined.parameterModel(), QStringLiteral("k"));
+        QCOMPARE(declined.document()->project().parameters[std::size_t(k)].expression, QStringLiteral("250"));
+        QVERIFY(!QFileInfo::exists(sideFile));
     }
 
     void movesAreUndoable()
