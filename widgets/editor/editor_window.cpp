@@ -35,6 +35,20 @@
 
 namespace paynter::widgets {
 
+namespace {
+
+    // Whether a bond ends at the element's `port` ("" = at any of its ports).
+    bool bonded(const Graph& graph, ElementId id, const QString& port)
+    {
+        for (const auto& [bondId, b] : graph.bonds)
+            for (const PortRef& end : { b.from, b.to })
+                if (end.element == id && (port.isEmpty() || end.port == port))
+                    return true;
+        return false;
+    }
+
+} // namespace
+
 EditorWindow::EditorWindow(QWidget* parent)
     : QMainWindow(parent)
     , m_runner(new ExperimentRunner(this))
@@ -131,6 +145,7 @@ void EditorWindow::closeDocument()
 {
     // Commands refer to the document, the views to the models and the models to the
     // document: they go in that order, and nothing the scene emits on its way out reaches us.
+    m_runner->cancel(); // a run of the old project would report into the new one
     m_undoStack.clear();
     if (m_scene)
         m_scene->disconnect(this);
@@ -262,31 +277,18 @@ bool EditorWindow::bondSelected()
     // A two-port takes power in at p1 and gives it out at p2, the other port if that one is bonded.
     auto port = [&](ElementId id, bool outgoing) -> std::optional<QString> {
         const Element* e = graph.element(id);
-        if (!e || isSignalBlock(e->kind))
-            return std::nullopt;
-        if (isSubmodelInstance(e->kind))
+        if (!e || isSignalBlock(e->kind) || isSubmodelInstance(e->kind))
             return std::nullopt;
         if (!isTwoPort(e->kind))
             return QString();
-        auto used = [&](const QString& name) {
-            for (const auto& [bondId, b] : graph.bonds)
-                if ((b.from.element == id && b.from.port == name) || (b.to.element == id && b.to.port == name))
-                    return true;
-            return false;
-        };
         const QString preferred = outgoing ? QStringLiteral("p2") : QStringLiteral("p1");
         const QString other = outgoing ? QStringLiteral("p1") : QStringLiteral("p2");
-        return used(preferred) && !used(other) ? other : preferred;
+        return bonded(graph, id, preferred) && !bonded(graph, id, other) ? other : preferred;
     };
     // Junctions take any number of bonds; every other port one.
     auto occupied = [&](ElementId id, const QString& port) {
         const Element* e = graph.element(id);
-        if (!e || isJunction(e->kind))
-            return false;
-        for (const auto& [bondId, b] : graph.bonds)
-            if ((b.from.element == id && (port.isEmpty() || b.from.port == port)) || (b.to.element == id && (port.isEmpty() || b.to.port == port)))
-                return true;
-        return false;
+        return e && !isJunction(e->kind) && bonded(graph, id, port);
     };
     const auto from = port(selected[0], true);
     const auto to = port(selected[1], false);
@@ -306,7 +308,8 @@ bool EditorWindow::bondSelected()
     const int before = m_undoStack.count();
     m_undoStack.push(new AddBondCommand(*m_document, std::move(bond))); // the stack owns it
     if (m_undoStack.count() == before) {
-        m_messages->appendPlainText(tr("The document refused the bond (a one-port takes one bond, a two-port one per port)"));
+        m_messages->appendPlainText(tr("The document refused the bond between '%1' and '%2'")
+                                        .arg(graph.element(selected[0])->name, graph.element(selected[1])->name));
         return false;
     }
     return true;
