@@ -13,22 +13,6 @@ namespace {
     constexpr qsizetype kMaxVariants = 100;
     const QString kRoot = QStringLiteral("analysis");
 
-    QMap<QString, QString> readParameters(io::JsonReader& reader, const QJsonObject& object, const QString& path)
-    {
-        QMap<QString, QString> parameters;
-        const auto value = reader.lookup(object, path, QStringLiteral("parameters"), io::Presence::Optional, {});
-        if (!value)
-            return parameters;
-        const QString mapPath = io::memberPath(path, QStringLiteral("parameters"));
-        const auto map = reader.asObject(*value, mapPath);
-        if (!map)
-            return parameters;
-        for (auto it = map->begin(); it != map->end(); ++it)
-            if (const auto expression = reader.asExpression(it.value(), io::memberPath(mapPath, it.key())))
-                parameters.insert(it.key(), *expression);
-        return parameters;
-    }
-
 } // namespace
 
 Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagnostics& notes)
@@ -59,7 +43,7 @@ Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagno
                 Variant variant;
                 bool ok = reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, variant.name);
                 reader.readString(*object, path, QStringLiteral("description"), io::Presence::Optional, variant.description);
-                variant.parameters = readParameters(reader, *object, path);
+                variant.parameters = reader.readExpressionMap(*object, path, QStringLiteral("parameters"));
                 if (ok && !identifier.match(variant.name).hasMatch()) {
                     reader.error(io::memberPath(path, QStringLiteral("name")),
                         QStringLiteral("expected a name of letters, digits, _ and - such as \"paper\" or \"cp-parallel\", found \"%1\"")

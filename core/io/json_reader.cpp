@@ -197,6 +197,27 @@ bool JsonReader::readNumber(
     return number.has_value();
 }
 
+QMap<QString, QString> JsonReader::readExpressionMap(const QJsonObject& object, const QString& path, const QString& key)
+{
+    QMap<QString, QString> result;
+    const auto value = lookup(object, path, key, Presence::Optional, {});
+    if (!value)
+        return result;
+    const QString mapPath = memberPath(path, key);
+    const auto map = asObject(*value, mapPath);
+    if (!map)
+        return result;
+    for (auto it = map->constBegin(); it != map->constEnd(); ++it) {
+        if (it.key().isEmpty()) {
+            error(mapPath, QStringLiteral("a parameter name is empty"));
+            continue;
+        }
+        if (const auto expression = asExpression(it.value(), memberPath(mapPath, it.key())))
+            result.insert(it.key(), *expression);
+    }
+    return result;
+}
+
 bool JsonReader::readInteger(const QJsonObject& object, const QString& path, const QString& key,
     Presence presence, qint64 min, qint64 max, qint64& target)
 {

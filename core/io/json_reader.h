@@ -7,6 +7,7 @@
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QJsonValue>
+#include <QMap>
 #include <QString>
 
 #include <initializer_list>
@@ -63,6 +64,9 @@ public:
         double& target);
     bool readInteger(const QJsonObject& object, const QString& path, const QString& key, Presence presence,
         qint64 min, qint64 max, qint64& target);
+    // An optional object {name: expression} (element parameters, experiment overrides, metric
+    // options); wrong entries and empty names are reported and left out.
+    QMap<QString, QString> readExpressionMap(const QJsonObject& object, const QString& path, const QString& key);
 
 private:
     void wrongType(const QString& path, const QString& expected, const QJsonValue& found);

@@ -242,7 +242,7 @@ private:
             if (const auto xy = m_json.asNumberPair(
                     *position, memberPath(path, QStringLiteral("position")), QStringLiteral("[x, y]")))
                 element.position = QPointF(xy->first, xy->second);
-        element.parameters = readExpressionMap(*object, path, QStringLiteral("parameters"));
+        element.parameters = m_json.readExpressionMap(*object, path, QStringLiteral("parameters"));
         if (kind && !isSubmodelInstance(*kind)) // an instance's overrides are checked when flattening
             warnAboutUnknownParameters(
                 *kind, element.parameters, memberPath(path, QStringLiteral("parameters")));
@@ -263,28 +263,6 @@ private:
             element.kind = *kind;
             project.graph.elements.emplace(element.id, std::move(element));
         }
-    }
-
-    QMap<QString, QString> readExpressionMap(
-        const QJsonObject& object, const QString& path, const QString& key)
-    {
-        QMap<QString, QString> result;
-        const auto value = m_json.lookup(object, path, key, Presence::Optional, {});
-        if (!value)
-            return result;
-        const QString mapPath = memberPath(path, key);
-        const auto map = m_json.asObject(*value, mapPath);
-        if (!map)
-            return result;
-        for (auto it = map->constBegin(); it != map->constEnd(); ++it) {
-            if (it.key().isEmpty()) {
-                m_json.error(mapPath, QStringLiteral("a parameter name is empty"));
-                continue;
-            }
-            if (const auto expression = m_json.asExpression(it.value(), memberPath(mapPath, it.key())))
-                result.insert(it.key(), *expression);
-        }
-        return result;
     }
 
     // A parameter the kind does not define is most likely a misspelling. The file stays
@@ -576,7 +554,7 @@ private:
                         m_experimentOutputReferences.emplace_back(itemPath(outputsPath, i), *name);
                     }
         }
-        experiment.parameters = readExpressionMap(*object, path, QStringLiteral("parameters"));
+        experiment.parameters = m_json.readExpressionMap(*object, path, QStringLiteral("parameters"));
         m_json.readString(*object, path, QStringLiteral("model"), Presence::Optional, experiment.model);
         forEachItem(*object, path, QStringLiteral("metrics"),
             [&](const QJsonValue& v, const QString& metricPath) { readMetric(v, metricPath, experiment); });
@@ -601,7 +579,7 @@ private:
         m_json.readString(*object, path, QStringLiteral("output"), Presence::Optional, metric.output);
         m_json.readNumber(*object, path, QStringLiteral("from"), Presence::Optional, metric.from);
         m_json.readNumber(*object, path, QStringLiteral("to"), Presence::Optional, metric.to);
-        metric.options = readExpressionMap(*object, path, QStringLiteral("options"));
+        metric.options = m_json.readExpressionMap(*object, path, QStringLiteral("options"));
         experiment.metrics.push_back(std::move(metric));
     }
 

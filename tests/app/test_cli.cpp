@@ -136,9 +136,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("conflict.bgproj"));
-        QFile file(path);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write(R"({"formatVersion": 1, "name": "conflict",
+        QVERIFY(paynter::test::writeFile(path, R"({"formatVersion": 1, "name": "conflict",
             "elements": [
               {"id": 1, "type": "Se", "name": "Va", "parameters": {"effort": "1"}},
               {"id": 2, "type": "Se", "name": "Vb", "parameters": {"effort": "2"}},
@@ -147,8 +145,7 @@ private Q_SLOTS:
             "bonds": [
               {"id": 1, "from": {"element": 1}, "to": {"element": 3}},
               {"id": 2, "from": {"element": 2}, "to": {"element": 3}},
-              {"id": 3, "from": {"element": 3}, "to": {"element": 4}}]})");
-        file.close();
+              {"id": 3, "from": {"element": 3}, "to": {"element": 4}}]})"));
         const Run r = cli({ QStringLiteral("check"), path });
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains(path + QStringLiteral(": element 'node': causality conflict")), qPrintable(r.err));

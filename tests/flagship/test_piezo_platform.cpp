@@ -3,7 +3,7 @@
 #include "core/experiment/compiled_model.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_file.h"
-#include "support/testsupport.h"
+#include "support/project_support.h"
 
 #include <Eigen/Dense>
 #include <QJsonArray>
@@ -172,11 +172,9 @@ private Q_SLOTS:
         readingsX.analysis.insert(QStringLiteral("variants"), variants);
         auto x = runExperiment(flagship(), readingsX, {}, nullptr, test::sourcePath(QStringLiteral("projects")));
         QVERIFY2(x.ok(), qPrintable(x.errorText()));
-        auto strokeOf = [&](const char* variant) {
-            return x->metrics.value(QLatin1String(variant) + QStringLiteral(".stroke")).toObject().value(QStringLiteral("value")).toDouble();
-        };
-        QVERIFY(test::closeRelative(strokeOf("compliance-matrix"), travelX(c, expected, 120), 1e-3));
-        QVERIFY(test::closeRelative(strokeOf("as-built"), metric(QStringLiteral("travel-x"), QStringLiteral("stroke")), 1e-12));
+        QVERIFY(test::closeRelative(test::metricValue(*x, QStringLiteral("compliance-matrix.stroke")), travelX(c, expected, 120), 1e-3));
+        QVERIFY(test::closeRelative(test::metricValue(*x, QStringLiteral("as-built.stroke")),
+            metric(QStringLiteral("travel-x"), QStringLiteral("stroke")), 1e-12));
     }
 
     void pinnedDynamics()

@@ -6,6 +6,8 @@
 
 #include <QTest>
 
+#include <cmath>
+
 namespace paynter::test {
 
 inline Project loadExample(const QString& relative)
@@ -14,6 +16,12 @@ inline Project loadExample(const QString& relative)
     if (!project)
         qFatal("cannot load %s: %s", qPrintable(relative), qPrintable(project.errorText()));
     return project.value();
+}
+
+// A metric's SI value in a result; NaN when it has none.
+inline double metricValue(const ExperimentResult& result, const QString& name)
+{
+    return result.metrics.value(name).toObject().value(QStringLiteral("value")).toDouble(std::nan(""));
 }
 
 inline const OutputColumn& column(const ExperimentResult& result, const QString& name)

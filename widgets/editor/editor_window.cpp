@@ -241,14 +241,8 @@ ElementId EditorWindow::addElement(const QString& typeName, QPointF position)
         : *kind == ElementKind::OneJunction                  ? QStringLiteral("one")
                                                              : typeName;
     const Graph& graph = m_document->project().graph;
-    auto taken = [&](const QString& name) {
-        for (const auto& [id, e] : graph.elements)
-            if (e.name == name)
-                return true;
-        return false;
-    };
     int n = 1;
-    while (taken(base + QString::number(n)))
+    while (graph.elementByName(base + QString::number(n)))
         ++n;
     Element element;
     element.kind = *kind;

@@ -35,22 +35,24 @@ public:
     // The selected elements in the order they were selected (a bond goes from the first to
     // the second).
     const std::vector<ElementId>& selectedElements() const { return m_selectionOrder; }
-    // Causality of the main graph, when it is flat and assignable.
-    const std::optional<causality::Assignment>& causality() const { return m_causality; }
+    // Causality of the main graph, when it is flat and assignable; assigned again after
+    // the model changed, when first asked for.
+    const std::optional<causality::Assignment>& causality() const;
 
 Q_SIGNALS:
     // The selected elements changed (as soon as an item is selected or deselected).
     void elementSelectionChanged();
 
 private:
-    void rebuild();
-    void updateCausality();
+    void addElementItem(ElementId id);
+    const causality::Assignment* causalityOrNull() const;
 
     Document& m_document;
     QUndoStack& m_undoStack;
     std::map<ElementId, ElementItem*> m_items;          // owned by the scene
     ConnectionLayer* m_connections = nullptr;           // owned by the scene
-    std::optional<causality::Assignment> m_causality;
+    mutable std::optional<causality::Assignment> m_causality; // a cache of causality()
+    mutable bool m_causalityStale = true;
     std::vector<ElementId> m_selectionOrder;
 };
 

@@ -4,7 +4,7 @@
 #include "core/analysis/plot_spec.h"
 #include "core/analysis/variants.h"
 #include "study_projects.h"
-#include "support/testsupport.h"
+#include "support/project_support.h"
 
 #include <QJsonArray>
 #include <QTest>
@@ -28,10 +28,6 @@ const QString kExperiments = QStringLiteral(R"(
     { "name": "badly_named", "kind": "variants",
       "analysis": { "experiment": "statik", "variants": [ { "name": "a b" }, { "name": "c" }, { "name": "c" } ] } })");
 
-double metric(const ExperimentResult& r, const QString& name)
-{
-    return r.metrics.value(name).toObject().value(QStringLiteral("value")).toDouble(-1);
-}
 
 } // namespace
 
@@ -45,9 +41,9 @@ private Q_SLOTS:
         auto r = runExperiment(p, *p.experiment(QStringLiteral("compare")));
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         // The study's F = 20 N holds for every variant; "light-load" overrides it.
-        QVERIFY(test::closeRelative(metric(*r, QStringLiteral("nominal.deflection")), 20.0 / 100, 1e-8));
-        QVERIFY(test::closeRelative(metric(*r, QStringLiteral("soft.deflection")), 20.0 / 50, 1e-8));
-        QVERIFY(test::closeRelative(metric(*r, QStringLiteral("light-load.deflection")), 5.0 / 100, 1e-8));
+        QVERIFY(test::closeRelative(test::metricValue(*r, QStringLiteral("nominal.deflection")), 20.0 / 100, 1e-8));
+        QVERIFY(test::closeRelative(test::metricValue(*r, QStringLiteral("soft.deflection")), 20.0 / 50, 1e-8));
+        QVERIFY(test::closeRelative(test::metricValue(*r, QStringLiteral("light-load.deflection")), 5.0 / 100, 1e-8));
         QCOMPARE(r->metrics.value(QStringLiteral("soft.deflection")).toObject().value(QStringLiteral("unit")).toString(), QStringLiteral("m"));
 
         QCOMPARE(r->independentName, QStringLiteral("time"));

@@ -9,7 +9,7 @@
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/plots/qcustomplot_include.h"
-#include "support/testsupport.h"
+#include "support/project_support.h"
 
 #include <QAction>
 #include <QDateTime>
@@ -49,9 +49,12 @@ ElementId elementNamed(const Document& document, const QString& name)
     return {};
 }
 
-double metricOf(const ExperimentResult& result, const QString& name)
+// Dates the file a minute back.
+bool makeOlder(const QString& path)
 {
-    return result.metrics.value(name).toObject().value(QStringLiteral("value")).toDouble(std::nan(""));
+    QFile file(path);
+    return file.open(QIODevice::ReadWrite)
+        && file.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime);
 }
 
 bool runAndWait(EditorWindow& window, const QString& experiment)
@@ -83,7 +86,7 @@ private Q_SLOTS:
             test::sourcePath(QStringLiteral("projects")));
         QVERIFY2(direct.ok(), qPrintable(direct.errorText()));
         // The same path as paynter-cli: the same number to the last bit.
-        QCOMPARE(metricOf(*window.lastResult(), QStringLiteral("stroke")), metricOf(*direct, QStringLiteral("stroke")));
+        QCOMPARE(test::metricValue(*window.lastResult(), QStringLiteral("stroke")), test::metricValue(*direct, QStringLiteral("stroke")));
         QVERIFY(window.plot()->graphCount() >= 1);
         QVERIFY(window.messages().contains(QStringLiteral("stroke = ")));
 
@@ -100,9 +103,7 @@ private Q_SLOTS:
         // live plot shows its first rows, then Cancel stops it with a message.
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("long.bgproj"));
-        QFile file(path);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write(R"({ "formatVersion": 1, "name": "long",
+        QVERIFY(test::writeFile(path, R"({ "formatVersion": 1, "name": "long",
             "elements": [ { "id": 1, "type": "Se", "name": "E", "parameters": { "effort": "1" } },
                           { "id": 2, "type": "1", "name": "loop" },
                           { "id": 3, "type": "R", "name": "R1", "parameters": { "R": "1" } },
@@ -112,8 +113,7 @@ private Q_SLOTS:
                        { "id": 3, "from": { "element": 2 }, "to": { "element": 4 } } ],
             "outputs": [ { "name": "q", "quantity": "C1.state" } ],
             "experiments": [ { "name": "forever", "kind": "transient", "stop": 1e4, "outputInterval": 0.01,
-              "solver": { "method": "bdf", "relTol": 1e-8, "absTol": 1e-12, "maxStep": 1e-4 } } ] })");
-        file.close();
+              "solver": { "method": "bdf", "relTol": 1e-8, "absTol": 1e-12, "maxStep": 1e-4 } } ] })"));
         EditorWindow window;
         QVERIFY(window.openProject(path));
         QSignalSpy live(&window, &EditorWindow::livePlotUpdated);
@@ -176,12 +176,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir);
-        {
-            // The file is older than any autosave (file times may be as coarse as a second).
-            QFile file(path);
-            QVERIFY(file.open(QIODevice::ReadWrite));
-            QVERIFY(file.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime));
-        }
+        QVERIFY(makeOlder(path)); // older than any autosave (file times may be as coarse as a second)
         const QString sideFile = dir.filePath(QStringLiteral(".mass-spring-damper.bgproj.autosave"));
         {
             EditorWindow crashed;
@@ -215,9 +210,7 @@ private Q_SLOTS:
             ParameterTableModel& model = *recovering.parameterModel();
             QVERIFY(model.setData(model.index(k, ParameterTableModel::Expression), QStringLiteral("300")));
             QVERIFY(recovering.autosaveNow());
-            QFile file(path);
-            QVERIFY(file.open(QIODevice::ReadWrite));
-            QVERIFY(file.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime));
+            QVERIFY(makeOlder(path));
         }
         QVERIFY(declined.openProject(path));
         QCOMPARE(asked, 2);
@@ -257,14 +250,11 @@ private Q_SLOTS:
         // An empty graph with an output and an experiment that name the elements to come.
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("drawn.bgproj"));
-        QFile file(path);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write(R"({ "formatVersion": 1, "name": "drawn",
+        QVERIFY(test::writeFile(path, R"({ "formatVersion": 1, "name": "drawn",
             "outputs": [ { "name": "q", "quantity": "C1.state" } ],
             "experiments": [ { "name": "charge", "kind": "transient", "stop": 20, "outputInterval": 0.1,
               "solver": { "method": "bdf", "relTol": 1e-10, "absTol": 1e-14 },
-              "metrics": [ { "name": "q_end", "kind": "final", "output": "q" } ] } ] })");
-        file.close();
+              "metrics": [ { "name": "q_end", "kind": "final", "output": "q" } ] } ] })"));
         EditorWindow window;
         QVERIFY(window.openProject(path));
         auto select = [&](std::initializer_list<ElementId> ids) {
@@ -312,7 +302,7 @@ private Q_SLOTS:
         // q(20 s) = C E (1 - exp(-t/RC)), RC = 1 s.
         QVERIFY2(runAndWait(window, QStringLiteral("charge")), qPrintable(window.messages()));
         const double expected = 1e-3 * 5 * (1 - std::exp(-20.0));
-        QVERIFY(test::closeRelative(metricOf(*window.lastResult(), QStringLiteral("q_end")), expected, 1e-6));
+        QVERIFY(test::closeRelative(test::metricValue(*window.lastResult(), QStringLiteral("q_end")), expected, 1e-6));
 
         // Deleting the node takes its three bonds; undo brings all back with their ids.
         const auto bondsBefore = window.document()->project().graph.bonds;
@@ -332,7 +322,7 @@ private Q_SLOTS:
         for (int i = 0; i < steps; ++i)
             window.undoStack().redo();
         QVERIFY2(runAndWait(window, QStringLiteral("charge")), qPrintable(window.messages()));
-        QVERIFY(test::closeRelative(metricOf(*window.lastResult(), QStringLiteral("q_end")), expected, 1e-6));
+        QVERIFY(test::closeRelative(test::metricValue(*window.lastResult(), QStringLiteral("q_end")), expected, 1e-6));
         QVERIFY(window.saveProject(path));
         auto reloaded = io::loadProjectFile(path);
         QVERIFY2(reloaded.ok(), qPrintable(reloaded.errorText()));
@@ -365,10 +355,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString broken = dir.filePath(QStringLiteral("broken.bgproj"));
-        QFile file(broken);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write(R"({ "formatVersion": 1, "name": "x", "elements": [ { "id": 1, "type": "Q", "name": "a" } ] })");
-        file.close();
+        QVERIFY(test::writeFile(broken, R"({ "formatVersion": 1, "name": "x", "elements": [ { "id": 1, "type": "Q", "name": "a" } ] })"));
         EditorWindow window;
         QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/rc-circuit.bgproj"), dir)));
         QVERIFY(!window.openProject(broken));
