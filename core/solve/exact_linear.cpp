@@ -102,7 +102,13 @@ namespace {
             Eigen::VectorXd w(static_cast<Eigen::Index>(m_linear.signals.size()));
             for (std::size_t j = 0; j < m_linear.signals.size(); ++j)
                 w[static_cast<Eigen::Index>(j)] = m_tape.value(m_linear.signals[j]);
-            const Eigen::VectorXd c = Eigen::Map<const Eigen::VectorXd>(f.data(), m_n) - a * Eigen::Map<const Eigen::VectorXd>(x0.data(), m_n) - b * w;
+            Eigen::VectorXd c = Eigen::Map<const Eigen::VectorXd>(f.data(), m_n) - a * Eigen::Map<const Eigen::VectorXd>(x0.data(), m_n) - b * w;
+            // States at rest are held exactly (linearity.h), whatever their Jacobian rows say.
+            for (int k : m_linear.atRest) {
+                a.row(k).setZero();
+                b.row(k).setZero();
+                c[k] = 0.0;
+            }
             if (!a.allFinite() || !b.allFinite() || !c.allFinite())
                 return QStringLiteral("the model's Jacobian at the start is not finite");
             const int r = m_generators.size();
@@ -275,6 +281,16 @@ namespace {
                            .arg(interpolated.join(QStringLiteral(", ")))
                            .arg(m_generators.degree())
                            .arg(m_interpolationError, 0, 'g', 2);
+            if (!m_linear.atRest.empty()) {
+                QStringList elements;
+                for (int k : m_linear.atRest)
+                    if (const QString& origin = m_system.states[static_cast<std::size_t>(k)].origin; !elements.contains(origin))
+                        elements << origin;
+                why += QStringLiteral("; %1 states held at rest, nonlinear but decoupled by a zero parameter and not moving "
+                                      "at the start (elements %2)")
+                           .arg(m_linear.atRest.size())
+                           .arg(elements.join(QStringLiteral(", ")));
+            }
             return why;
         }
 

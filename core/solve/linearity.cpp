@@ -3,6 +3,7 @@
 #include "core/expression/calculus.h"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 namespace paynter::solve {
@@ -10,6 +11,7 @@ namespace paynter::solve {
 namespace {
 
     using equations::EquationSystem;
+    using equations::Tape;
     using equations::VariableKind;
     using expr::Expr;
     using expr::Op;
@@ -26,26 +28,54 @@ namespace {
 
     class Analysis {
     public:
-        explicit Analysis(const EquationSystem& system)
+        Analysis(const EquationSystem& system, Tape* tape, double start)
             : m_system(system)
             , m_class(system.variables.size())
             , m_blockOf(system.variables.size(), -1)
+            , m_atRest(system.variables.size(), false)
         {
+            for (std::size_t b = 0; b < m_system.blocks.size(); ++b)
+                for (int e : m_system.blocks[b].equations)
+                    m_blockOf[static_cast<std::size_t>(m_system.equations[static_cast<std::size_t>(e)].target)] = static_cast<int>(b);
+            if (tape) {
+                const std::vector<double> x0 = tape->initialState(system);
+                m_derivativesAtStart.resize(system.states.size());
+                if (tape->derivatives(start, x0.data(), m_derivativesAtStart.data()))
+                    m_tape = tape;
+            }
         }
 
         LinearStructure run()
         {
+            LinearStructure out = classifyAll();
+            if (out.linear || !m_tape)
+                return out;
+            const std::vector<int> atRest = statesAtRest();
+            if (atRest.empty())
+                return out;
+            for (int k : atRest)
+                m_atRest[static_cast<std::size_t>(m_system.states[static_cast<std::size_t>(k)].variable)] = true;
+            LinearStructure folded = classifyAll();
+            if (!folded.linear)
+                return out;
+            folded.atRest = atRest;
+            return folded;
+        }
+
+    private:
+        LinearStructure classifyAll()
+        {
             LinearStructure out;
-            for (std::size_t b = 0; b < m_system.blocks.size(); ++b)
-                for (int e : m_system.blocks[b].equations)
-                    m_blockOf[static_cast<std::size_t>(m_system.equations[static_cast<std::size_t>(e)].target)] = static_cast<int>(b);
+            m_frontier.clear();
             const std::vector<bool> needed = neededVariables();
             for (std::size_t i = 0; i < m_system.variables.size(); ++i) {
                 const auto kind = m_system.variables[i].kind;
                 if (kind == VariableKind::State)
-                    m_class[i] = { Dependence::Affine };
+                    m_class[i] = { m_atRest[i] ? Dependence::Constant : Dependence::Affine };
                 else if (kind == VariableKind::Time)
                     m_class[i] = { Dependence::TimeOnly };
+                else
+                    m_class[i] = {};
             }
             for (const auto& block : m_system.blocks) {
                 const bool any = std::any_of(block.equations.begin(), block.equations.end(),
@@ -71,7 +101,83 @@ namespace {
             return out;
         }
 
-    private:
+        // The states with a nonlinear derivative and every state their derivatives reach
+        // (zero products folded), when these form an autonomous system (they reach no time
+        // and no input) at rest at the start; otherwise none.
+        std::vector<int> statesAtRest() const
+        {
+            std::vector<int> held;
+            std::vector<bool> isHeld(m_system.variables.size(), false);
+            std::vector<int> stack;
+            const auto hold = [&](std::size_t k) {
+                const auto& state = m_system.states[k];
+                if (isHeld[static_cast<std::size_t>(state.variable)])
+                    return true;
+                if (m_derivativesAtStart[k] != 0.0)
+                    return false;
+                isHeld[static_cast<std::size_t>(state.variable)] = true;
+                held.push_back(static_cast<int>(k));
+                stack.push_back(state.derivative);
+                return true;
+            };
+            std::vector<int> stateOf(m_system.variables.size(), -1);
+            for (std::size_t k = 0; k < m_system.states.size(); ++k) {
+                stateOf[static_cast<std::size_t>(m_system.states[k].variable)] = static_cast<int>(k);
+                if (m_class[static_cast<std::size_t>(m_system.states[k].derivative)].dependence == Dependence::Nonlinear && !hold(k))
+                    return {};
+            }
+            std::vector<bool> visited(m_system.variables.size(), false);
+            while (!stack.empty()) {
+                const int v = stack.back();
+                stack.pop_back();
+                if (visited[static_cast<std::size_t>(v)])
+                    continue;
+                visited[static_cast<std::size_t>(v)] = true;
+                const auto kind = m_system.variables[static_cast<std::size_t>(v)].kind;
+                if (kind == VariableKind::State) {
+                    if (!hold(static_cast<std::size_t>(stateOf[static_cast<std::size_t>(v)])))
+                        return {};
+                    continue;
+                }
+                const int block = m_blockOf[static_cast<std::size_t>(v)];
+                if (kind == VariableKind::Time || block < 0)
+                    return {};
+                for (int e : m_system.blocks[static_cast<std::size_t>(block)].equations) {
+                    const auto& eq = m_system.equations[static_cast<std::size_t>(e)];
+                    if (eq.table >= 0 && m_class[static_cast<std::size_t>(eq.target)].dependence == Dependence::TimeOnly)
+                        return {};
+                    foldedLeaves(eq.rhs, stack);
+                }
+            }
+            std::sort(held.begin(), held.end());
+            return held;
+        }
+
+        // The variables e depends on, leaving out the factors of products with a zero.
+        void foldedLeaves(const Expr& e, std::vector<int>& leaves) const
+        {
+            if (e->op == Op::Variable) {
+                leaves.push_back(e->index);
+                return;
+            }
+            if (e->op == Op::Mul && (isZero(e->args[0]) || isZero(e->args[1])))
+                return;
+            if (e->op == Op::Div && isZero(e->args[0]))
+                return;
+            for (const auto& arg : e->args)
+                foldedLeaves(arg, leaves);
+        }
+
+        // A constant sub-expression whose value, with the parameters, is exactly zero.
+        bool isZero(const Expr& e) const
+        {
+            if (!m_tape || !constantExpr(e))
+                return false;
+            const std::optional<double> value = expr::evaluate(e,
+                { [&](int v) { return m_tape->value(v); }, [&](int p) { return m_tape->parameter(p); } });
+            return value && *value == 0.0;
+        }
+
         std::vector<bool> neededVariables() const
         {
             std::vector<bool> needed(m_system.variables.size(), false);
@@ -170,6 +276,9 @@ namespace {
             case Op::Mul: {
                 const Classified a = classify(e->args[0]);
                 const Classified b = classify(e->args[1]);
+                if ((a.dependence == Dependence::Constant && isZero(e->args[0]))
+                    || (b.dependence == Dependence::Constant && isZero(e->args[1])))
+                    return { Dependence::Constant };
                 if (a.dependence == Dependence::Nonlinear)
                     return a;
                 if (b.dependence == Dependence::Nonlinear)
@@ -185,6 +294,8 @@ namespace {
             case Op::Div: {
                 const Classified a = classify(e->args[0]);
                 const Classified b = classify(e->args[1]);
+                if (a.dependence == Dependence::Constant && isZero(e->args[0]))
+                    return { Dependence::Constant };
                 if (a.dependence == Dependence::Nonlinear)
                     return a;
                 if (b.dependence == Dependence::Nonlinear)
@@ -326,14 +437,22 @@ namespace {
         }
 
         const EquationSystem& m_system;
+        Tape* m_tape = nullptr; // set when the model could be evaluated at the start
+        std::vector<double> m_derivativesAtStart;
         std::vector<Classified> m_class;
         std::vector<int> m_blockOf;
+        std::vector<bool> m_atRest; // per variable: a state held at its initial value
         std::set<int> m_frontier; // state-free variables met by state-dependent ones
         int m_target = -1;        // the equation being classified, for messages
     };
 
 } // namespace
 
-LinearStructure analyseLinearity(const EquationSystem& system) { return Analysis(system).run(); }
+LinearStructure analyseLinearity(const EquationSystem& system) { return Analysis(system, nullptr, 0.0).run(); }
+
+LinearStructure analyseLinearity(const EquationSystem& system, equations::Tape& tape, double start)
+{
+    return Analysis(system, &tape, start).run();
+}
 
 } // namespace paynter::solve

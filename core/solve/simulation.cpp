@@ -216,7 +216,7 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
     QString reason = QStringLiteral("requested by the experiment's solver method");
     const SolverMethod method = request.settings.method;
     if (method == SolverMethod::Auto || method == SolverMethod::Exact) {
-        const LinearStructure linear = analyseLinearity(system);
+        const LinearStructure linear = analyseLinearity(system, tape, request.start);
         if (linear.linear) {
             ExactAttempt exact = simulateExactLinear(system, tape, request, linear);
             if (exact.result)

@@ -143,6 +143,43 @@ Project ladderProject(int sections)
     return p.value();
 }
 
+// The RC circuit of rcProject driven by a unit ramp from 0, with a branch across the
+// capacitor switched by the parameter `on` (a transformer of ratio `on`): a capacitor Ch in
+// series with a slider Rs that sticks below 0.5 V (a dead-zone conductance), the
+// Maxwell-slip element of the flagship's PZT hysteresis. The transformer is turned so that
+// its ratio multiplies (e1 = n e2, f2 = n f1), as in the flagship. `q0` is Ch's initial charge.
+Project switchedBranchProject(const QString& on, const QString& q0)
+{
+    const QString json = QStringLiteral(R"({ "formatVersion": 1, "name": "switched",
+  "parameters": [ { "name": "on", "expression": "%1" } ],
+  "elements": [ { "id": 1, "type": "ramp", "name": "u", "position": [-100, 0] },
+    { "id": 2, "type": "MSe", "name": "Vs", "position": [0, 0], "inputs": [1] },
+    { "id": 3, "type": "1", "name": "loop", "position": [100, 0] },
+    { "id": 4, "type": "R", "name": "R1", "position": [100, -80], "parameters": { "R": "1" } },
+    { "id": 5, "type": "0", "name": "node", "position": [200, 0] },
+    { "id": 6, "type": "C", "name": "C1", "position": [300, 0], "parameters": { "C": "0.1" } },
+    { "id": 7, "type": "TF", "name": "sw", "position": [200, 80], "parameters": { "n": "on" } },
+    { "id": 8, "type": "1", "name": "hb", "position": [200, 160] },
+    { "id": 9, "type": "C", "name": "Ch", "position": [100, 160], "parameters": { "C": "0.01", "q0": "%2" } },
+    { "id": 10, "type": "R", "name": "Rs", "position": [300, 160], "parameters": { "R": "0.1" },
+      "law": "f = (e - max(-0.5, min(0.5, e)))/R" } ],
+  "bonds": [ { "id": 1, "from": { "element": 2 }, "to": { "element": 3 } },
+    { "id": 2, "from": { "element": 3 }, "to": { "element": 4 } },
+    { "id": 3, "from": { "element": 3 }, "to": { "element": 5 } },
+    { "id": 4, "from": { "element": 5 }, "to": { "element": 6 } },
+    { "id": 5, "from": { "element": 5 }, "to": { "element": 7, "port": "p2" } },
+    { "id": 6, "from": { "element": 7, "port": "p1" }, "to": { "element": 8 } },
+    { "id": 7, "from": { "element": 8 }, "to": { "element": 9 } },
+    { "id": 8, "from": { "element": 8 }, "to": { "element": 10 } } ],
+  "outputs": [ { "name": "v_C", "quantity": "C1.e" }, { "name": "q_h", "quantity": "Ch.state" } ],
+  "experiments": [ { "name": "run", "stop": 1, "outputInterval": 0.001, "solver": { "relTol": 1e-12, "absTol": 1e-14 } } ] })")
+                             .arg(on, q0);
+    auto p = io::readProject(json.toUtf8(), QStringLiteral("switched"));
+    if (!p)
+        qFatal("%s", qPrintable(p.errorText()));
+    return p.value();
+}
+
 } // namespace
 
 class TestExactLinear : public QObject {
@@ -343,6 +380,46 @@ private Q_SLOTS:
         const auto refused = runExperiment(p, e);
         QVERIFY(!refused.ok());
         QVERIFY2(refused.errorText().contains(QStringLiteral("abs()")), qPrintable(refused.errorText()));
+    }
+
+    void branchSwitchedOffByAZeroParameterIsHeldAtRest()
+    {
+        // on = 0: the branch neither loads the loop nor is driven by it, and Ch starts at
+        // rest, so it stays there; the rest is the linear RC circuit under a ramp.
+        const Project off = switchedBranchProject(QStringLiteral("0"), QStringLiteral("0"));
+        const auto structure = [](const Project& p) {
+            auto model = CompiledModel::build(p);
+            if (!model)
+                qFatal("%s", qPrintable(model.errorText()));
+            equations::Tape tape = model->tape;
+            return solve::analyseLinearity(model->system, tape, 0.0);
+        };
+        const auto folded = structure(off);
+        QVERIFY2(folded.linear, qPrintable(folded.reason));
+        QCOMPARE(folded.atRest.size(), std::size_t(1));
+        QVERIFY(!solve::analyseLinearity(CompiledModel::build(off).value().system).linear); // structure alone cannot tell
+        const auto r = run(off, off.experiments.front());
+        QCOMPARE(r.statistics.method, QStringLiteral("exact"));
+        QVERIFY2(r.statistics.reason.contains(QStringLiteral("held at rest")) && r.statistics.reason.contains(QStringLiteral("Ch")),
+            qPrintable(r.statistics.reason));
+        QVERIFY(relativeError(r, QStringLiteral("v_C"), [](double t) { return rampResponse(t, 0.0); }) < 1e-10);
+        for (double q : column(r, QStringLiteral("q_h")).values)
+            QCOMPARE(q, 0.0);
+
+        // Switched on, the slider acts on the loop: CVODE, with the reason.
+        const Project on = switchedBranchProject(QStringLiteral("1"), QStringLiteral("0"));
+        QVERIFY(!structure(on).linear);
+        const auto cvode = run(on, on.experiments.front());
+        QCOMPARE(cvode.statistics.method, QStringLiteral("cvode-bdf"));
+        QVERIFY2(cvode.statistics.reason.contains(QStringLiteral("min()")), qPrintable(cvode.statistics.reason));
+
+        // Off but charged past breakaway (0.02 C on 0.01 F = 2 V > 0.5 V): the slider slips,
+        // the branch moves, nothing can be held.
+        const Project moving = switchedBranchProject(QStringLiteral("0"), QStringLiteral("0.02"));
+        QVERIFY(!structure(moving).linear);
+        const auto slipping = run(moving, moving.experiments.front());
+        QCOMPARE(slipping.statistics.method, QStringLiteral("cvode-bdf"));
+        QVERIFY(column(slipping, QStringLiteral("q_h")).values.back() < 0.02 * 0.5);
     }
 
     void timeVaryingCoefficientIsNotLinear()
