@@ -296,33 +296,23 @@ Result<Tape> Tape::compile(const EquationSystem& system)
         tape.m_derivativeRegisters.push_back(s.derivative);
     }
 
-    // Blocks needed for the state derivatives: walk back from the derivative variables.
-    std::vector<int> blockOf(system.variables.size(), -1);
+    // Which blocks each block reads, to find the blocks any set of variables needs.
+    tape.m_blockOf.assign(system.variables.size(), -1);
     for (int b = 0; b < static_cast<int>(tape.m_blocks.size()); ++b)
         for (int u : tape.m_blocks[b].unknowns)
-            blockOf[u] = b;
-    std::vector<bool> needed(tape.m_blocks.size(), false);
-    std::vector<int> work;
-    for (int d : tape.m_derivativeRegisters)
-        if (blockOf[d] >= 0 && !needed[blockOf[d]]) {
-            needed[blockOf[d]] = true;
-            work.push_back(blockOf[d]);
-        }
-    while (!work.empty()) {
-        const int b = work.back();
-        work.pop_back();
+            tape.m_blockOf[u] = b;
+    tape.m_blockReads.resize(tape.m_blocks.size());
+    for (int b = 0; b < static_cast<int>(tape.m_blocks.size()); ++b) {
+        std::set<int> reads;
         for (int eqIndex : tape.m_blocks[b].equations)
             for (int v : expr::leafIndices(system.equations[eqIndex].rhs, Op::Variable))
-                if (v >= 0 && blockOf[v] >= 0 && !needed[blockOf[v]]) {
-                    needed[blockOf[v]] = true;
-                    work.push_back(blockOf[v]);
-                }
+                if (v >= 0 && tape.m_blockOf[v] >= 0 && tape.m_blockOf[v] != b)
+                    reads.insert(tape.m_blockOf[v]);
+        tape.m_blockReads[b].assign(reads.begin(), reads.end());
     }
-    for (int b = 0; b < static_cast<int>(tape.m_blocks.size()); ++b) {
+    for (int b = 0; b < static_cast<int>(tape.m_blocks.size()); ++b)
         tape.m_allBlocks.push_back(b);
-        if (needed[b])
-            tape.m_derivativeBlocks.push_back(b);
-    }
+    tape.m_derivativeBlocks = tape.blocksFor(tape.m_derivativeRegisters);
     tape.m_derivativeSegments = tape.segmentsOf(tape.m_derivativeBlocks);
     tape.m_allSegments = tape.segmentsOf(tape.m_allBlocks);
     return tape;
@@ -480,6 +470,44 @@ bool Tape::evaluateAll(double t, const double* state)
     for (std::size_t i = 0; i < m_stateRegisters.size(); ++i)
         m_registers[m_stateRegisters[i]] = state[i];
     return runSegments(m_allSegments);
+}
+
+std::vector<int> Tape::blocksFor(const std::vector<int>& variables) const
+{
+    std::vector<bool> needed(m_blocks.size(), false);
+    std::vector<int> work;
+    const auto need = [&](int b) {
+        if (b >= 0 && !needed[b]) {
+            needed[b] = true;
+            work.push_back(b);
+        }
+    };
+    for (int v : variables)
+        if (v >= 0 && v < static_cast<int>(m_blockOf.size()))
+            need(m_blockOf[v]);
+    while (!work.empty()) {
+        const int b = work.back();
+        work.pop_back();
+        for (int read : m_blockReads[b])
+            need(read);
+    }
+    std::vector<int> blocks;
+    for (int b = 0; b < static_cast<int>(m_blocks.size()); ++b)
+        if (needed[b])
+            blocks.push_back(b);
+    return blocks;
+}
+
+void Tape::setRecorded(const std::vector<int>& variables) { m_recordedSegments = segmentsOf(blocksFor(variables)); }
+
+bool Tape::evaluateRecorded(double t, const double* state)
+{
+    if (!m_recordedSegments)
+        return evaluateAll(t, state);
+    m_registers[m_timeRegister] = t;
+    for (std::size_t i = 0; i < m_stateRegisters.size(); ++i)
+        m_registers[m_stateRegisters[i]] = state[i];
+    return runSegments(*m_recordedSegments);
 }
 
 bool Tape::runDualBlocks(const std::vector<int>& blocks, bool withInputs)

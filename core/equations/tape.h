@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include <optional>
 #include <vector>
 
 namespace paynter::equations {
@@ -61,6 +62,11 @@ public:
     bool derivatives(double t, const double* state, double* derivative);
     // Evaluates every variable (for outputs); values then via value().
     bool evaluateAll(double t, const double* state);
+    // Evaluates only what the given variables need (the outputs a run records: on the
+    // flattened flagship a small part of the whole tape). Until setRecorded is called,
+    // evaluateRecorded evaluates everything.
+    void setRecorded(const std::vector<int>& variables);
+    bool evaluateRecorded(double t, const double* state);
     double value(int variable) const { return m_registers[variable]; }
 
     // Jacobians at (t, state) of [state derivatives; chosen variables] with respect to
@@ -115,6 +121,8 @@ private:
         int block = 0; // for the message
     };
     std::vector<Segment> segmentsOf(const std::vector<int>& blocks);
+    // The blocks the variables depend on (their own included), in evaluation order.
+    std::vector<int> blocksFor(const std::vector<int>& variables) const;
     bool runSegments(const std::vector<Segment>& segments);
     bool solveSimultaneous(const CompiledBlock& block);
     bool checkFinite(const CompiledBlock& block);
@@ -127,6 +135,9 @@ private:
     std::vector<int> m_allBlocks;
     std::vector<Segment> m_derivativeSegments;
     std::vector<Segment> m_allSegments;
+    std::optional<std::vector<Segment>> m_recordedSegments;
+    std::vector<int> m_blockOf;                // per variable: the block that sets it, or -1
+    std::vector<std::vector<int>> m_blockReads; // per block: the other blocks it reads
     std::vector<FiniteCheck> m_checks;
     std::vector<double> m_registers;
     std::vector<Dual> m_dual;

@@ -120,6 +120,11 @@ namespace {
             m_state.head(m_n) = Eigen::Map<const Eigen::VectorXd>(x0.data(), m_n);
             m_state[constantRow()] = 1.0;
             m_scale.assign(m_linear.signals.size(), 0.0);
+            // signalsAgree reads the generators' variables after each record().
+            std::vector<int> recorded = m_request.record;
+            for (const Generator& g : m_generators.generators())
+                recorded.push_back(g.variable);
+            m_tape.setRecorded(recorded);
             return {};
         }
 
@@ -184,7 +189,7 @@ namespace {
 
         bool record(double t)
         {
-            if (!m_tape.evaluateAll(t, m_state.data()))
+            if (!m_tape.evaluateRecorded(t, m_state.data()))
                 return false;
             m_result.times.push_back(t);
             for (std::size_t i = 0; i < m_request.record.size(); ++i)

@@ -102,7 +102,7 @@ namespace {
         }
 
         // The states with a nonlinear derivative and every state their derivatives reach
-        // (zero products folded), when these form an autonomous system (they reach no time
+        // (zero products folded), when these form an autonomous set (they reach no time
         // and no input) at rest at the start; otherwise none.
         std::vector<int> statesAtRest() const
         {

@@ -130,6 +130,10 @@ SignalGenerators::SignalGenerators(
         }
     }
     m_scale.assign(signals.size(), 0.0);
+    m_interpolates = std::any_of(m_generators.begin(), m_generators.end(),
+        [](const Generator& g) { return g.kind == Generator::Kind::Interpolated; });
+    if (!m_interpolates)
+        m_longestStep = std::numeric_limits<double>::infinity();
 }
 
 void SignalGenerators::chooseDegree(const equations::Tape& tape, double timeStep)

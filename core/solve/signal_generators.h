@@ -38,7 +38,7 @@ public:
     int size() const { return m_size; }     // rows of z
     int signalCount() const { return static_cast<int>(m_generators.size()); }
     const std::vector<Generator>& generators() const { return m_generators; }
-    bool interpolates() const { return m_degree > 0; }
+    bool interpolates() const { return m_interpolates; }
     int degree() const { return m_degree; }
     // Steps of at most this length keep the interpolation error bound (infinity if no signal
     // is interpolated).
@@ -75,6 +75,7 @@ private:
     Eigen::MatrixXd m_fixedDynamics; // exact generators' G; interpolated blocks filled by dynamics(h)
     int m_size = 0;
     int m_degree = 0;
+    bool m_interpolates = false; // some signal is interpolated (a chirp)
     double m_longestStep = 0.0;
     Eigen::MatrixXd m_nodesToState; // (p+1) x (p+1): node values -> generator state at the start
     Eigen::RowVectorXd m_checkRow;  // node values -> interpolant at the check point

@@ -25,7 +25,7 @@ namespace {
 
 bool recordOutputs(Tape& tape, double t, const double* state, const SimulationRequest& request, SimulationResult& result)
 {
-    if (!tape.evaluateAll(t, state))
+    if (!tape.evaluateRecorded(t, state))
         return false;
     result.times.push_back(t);
     for (std::size_t i = 0; i < request.record.size(); ++i)
@@ -189,6 +189,7 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
             return Result<SimulationResult>::failure(QStringLiteral("element '%1'").arg(system.states[i].origin),
                 QStringLiteral("initial value of '%1' is not finite").arg(system.variables[system.states[i].variable].name));
 
+    tape.setRecorded(request.record);
     if (request.settings.method == SolverMethod::Rk4)
         return simulateRk4(system, tape, request, times);
     if (isArkodeMethod(request.settings.method) && !x0.empty())

@@ -297,6 +297,9 @@ private Q_SLOTS:
             const auto r = run(p, p.experiments.front());
             QCOMPARE(r.statistics.method, QStringLiteral("exact"));
             QVERIFY2(!r.statistics.reason.contains(QStringLiteral("interpolated")), qPrintable(r.statistics.reason));
+            // Nothing interpolated, so the tape runs once per smooth piece of the input, not
+            // at interpolation nodes in every step (it did, 10 times per step, for a sine).
+            QVERIFY2(r.statistics.rhsEvaluations < 10, qPrintable(QString::number(r.statistics.rhsEvaluations)));
             const double error = relativeError(r, QStringLiteral("v_C"), c.exact);
             qInfo("source %zu: %.2g", i, error);
             QVERIFY2(error < 1e-10, qPrintable(c.block));

@@ -60,8 +60,14 @@ QString trimmedFlagship(const QTemporaryDir& dir)
     for (qsizetype i = 0; i < experiments.size(); ++i) {
         QJsonObject e = experiments[i].toObject();
         const QString name = e.value(QStringLiteral("name")).toString();
-        if (name == QLatin1String("load-z-point"))
+        if (name == QLatin1String("load-z-point")) {
             e.insert(QStringLiteral("stop"), 1.0);
+            // CVODE, not the exact solver: about a second a point, a sweep long enough to
+            // watch grow and to stop (the exact solver finishes all four in milliseconds).
+            QJsonObject solver = e.value(QStringLiteral("solver")).toObject();
+            solver.insert(QStringLiteral("method"), QStringLiteral("bdf"));
+            e.insert(QStringLiteral("solver"), solver);
+        }
         if (name == QLatin1String("load-z")) {
             QJsonObject analysis = e.value(QStringLiteral("analysis")).toObject();
             analysis.insert(QStringLiteral("threads"), 1);
