@@ -1,6 +1,7 @@
 #include "core/analysis/parallel_children.h"
 
 #include "core/analysis/parallel_for.h"
+#include "core/experiment/repeated_transient.h"
 
 #include <QJsonArray>
 
@@ -114,9 +115,17 @@ Result<std::vector<PointResult>> runChildPoints(
     const int count = static_cast<int>(runs.overrides.size());
     std::vector<std::optional<PointResult>> slots(static_cast<std::size_t>(count));
     std::vector<Diagnostics> failures(static_cast<std::size_t>(count));
+    // Compiled once when the points differ only in parameter values (a transient child).
+    const std::optional<RepeatedTransient> repeated = count == 0
+        ? std::nullopt
+        : RepeatedTransient::prepare(*runs.project, *runs.child, runs.overrides.front(), runs.sourceDirectory);
     auto task = [&](int i) {
         const auto index = static_cast<std::size_t>(i);
-        auto result = runExperiment(*runs.project, *runs.child, runs.overrides[index], runs.cancel, runs.sourceDirectory);
+        std::optional<Result<ExperimentResult>> reused;
+        if (repeated)
+            reused = repeated->run(runs.overrides[index], runs.cancel);
+        auto result = reused ? std::move(*reused)
+                             : runExperiment(*runs.project, *runs.child, runs.overrides[index], runs.cancel, runs.sourceDirectory);
         if (!result) {
             failures[index] = result.errors();
             return;

@@ -2,8 +2,9 @@
 // Child experiments of an analysis (the transient a sweep repeats, the experiments a
 // workspace combines): found by name with a check that no chain of analyses leads back to
 // itself, and run at many parameter points in parallel. Every point runs on its own copy
-// of the compiled model (runExperiment compiles its own tape), so points share nothing
-// mutable and their results do not depend on the number of threads.
+// of the compiled model (a transient child is compiled once and copied with its values
+// changed, core/experiment/repeated_transient.h; other kinds compile their own), so points
+// share nothing mutable and their results do not depend on the number of threads.
 #include "core/experiment/transient.h"
 
 #include <QMap>

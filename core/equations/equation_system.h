@@ -79,6 +79,7 @@ public:
     params::ParameterTable parameters;
     std::vector<Block> blocks;          // evaluation order, filled by sortEquations()
     std::vector<double> breakpoints;    // times of known input discontinuities
+    std::vector<int> breakpointParameters; // per breakpoint: the parameter it is the value of, or -1
     std::vector<SourceSignal> sources;  // the time-varying source blocks
     QHash<QString, int> aliases;        // extra names of variables ("TF1.p1.e", "C1.state")
     // Variables that derivative causality differentiates -> the variable holding d/dt of each

@@ -562,6 +562,7 @@ namespace {
                     table.x.push_back(x);
                     table.y.push_back(y);
                     m_sys.breakpoints.push_back(x);
+                    m_sys.breakpointParameters.push_back(-1);
                 }
                 table.origin = o;
                 m_sys.tables.push_back(std::move(table));
@@ -646,8 +647,10 @@ namespace {
         void addBreakpoint(const Element& element, const QString& parameterName)
         {
             const int index = m_sys.parameters.indexOf(element.name + QLatin1Char('.') + parameterName);
-            if (index >= 0)
+            if (index >= 0) {
                 m_sys.breakpoints.push_back(m_sys.parameters.value(index));
+                m_sys.breakpointParameters.push_back(index);
+            }
         }
 
         // ---- time derivatives for derivative causality -------------------------------

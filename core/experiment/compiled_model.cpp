@@ -31,26 +31,52 @@ Result<CompiledModel> CompiledModel::build(const Project& unflattened, const QMa
     const Diagnostics values = checkParameterValues(project.graph, system.value());
     if (values.hasErrors())
         return Result<CompiledModel>(values);
-    structure.append(values);
     auto tape = equations::Tape::compile(system.value());
     if (!tape)
         return Result<CompiledModel>(tape.errors());
 
-    CompiledModel model { std::move(assignment.value()), std::move(system.value()), std::move(tape.value()), structure };
+    CompiledModel model { std::move(assignment.value()), std::move(system.value()), std::move(tape.value()), {} };
+    model.structureNotes = structure;
     model.tape.setParameters(model.system.parameters.values());
     model.dimensions = checkDimensions(project, model.system.parameters);
     for (ElementId id : model.causality.derivativeStorage)
-        model.notes.warning(QStringLiteral("element '%1'").arg(project.graph.element(id)->name),
+        model.causalityNotes.warning(QStringLiteral("element '%1'").arg(project.graph.element(id)->name),
             QStringLiteral("derivative causality; its state is not independent and is eliminated symbolically"));
     for (const auto& loop : model.system.loops()) {
         QStringList names(loop.begin(), loop.end());
-        model.notes.warning(QString(),
+        model.causalityNotes.warning(QString(),
             QStringLiteral("algebraic loop in %1; solved by Newton's method at every evaluation")
                 .arg(names.join(QStringLiteral(", "))));
     }
+    model.notes = model.structureNotes;
+    model.notes.append(values);
+    model.notes.append(model.causalityNotes);
     // Last: `project` may refer to the flattened copy being moved.
     model.flat = flattened ? std::move(flattened->project) : project;
     return model;
+}
+
+std::optional<CompiledModel> CompiledModel::withParameters(const QMap<QString, QString>& expressions) const
+{
+    CompiledModel changed = *this;
+    for (auto it = expressions.begin(); it != expressions.end(); ++it) {
+        const int index = changed.system.parameters.indexOf(it.key());
+        if (index < 0 || changed.system.parameters.setExpression(index, it.value()).hasErrors())
+            return std::nullopt;
+    }
+    const Diagnostics values = checkParameterValues(changed.flat.graph, changed.system);
+    if (values.hasErrors())
+        return std::nullopt;
+    auto& system = changed.system;
+    for (std::size_t k = 0; k < system.breakpoints.size(); ++k)
+        if (const int p = system.breakpointParameters[k]; p >= 0)
+            system.breakpoints[k] = system.parameters.value(p);
+    changed.tape.setParameters(system.parameters.values());
+    changed.dimensions = checkDimensions(changed.flat, system.parameters);
+    changed.notes = changed.structureNotes;
+    changed.notes.append(values);
+    changed.notes.append(changed.causalityNotes);
+    return changed;
 }
 
 int CompiledModel::resolveQuantity(const QString& quantity) const

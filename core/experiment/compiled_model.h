@@ -10,6 +10,8 @@
 
 #include <QMap>
 
+#include <optional>
+
 namespace paynter {
 
 struct CompiledModel {
@@ -27,8 +29,21 @@ struct CompiledModel {
     static Result<CompiledModel> build(const Project& project, const QMap<QString, QString>& overrides = {},
         const QString& model = {}, const QString& sourceDirectory = {});
 
+    // This model with the expressions of some parameters (names as in `overrides`) changed:
+    // the parameter table re-evaluated from the changed entries on, the tape's values, the
+    // input breakpoints, the value checks and the dimensions refilled; the graph, causality,
+    // equations and tape program are kept. Only values can change, so the result equals
+    // build() with the same overrides, value for value (tests/core/experiment/
+    // test_compiled_model_parameters). nullopt when an expression does not apply (an
+    // unknown name, a syntax error, a cycle, a value check failing): build() then says why.
+    std::optional<CompiledModel> withParameters(const QMap<QString, QString>& expressions) const;
+
     // Resolves an output quantity ("C1.e", "C1.state", "u_in", ...) to a variable.
     int resolveQuantity(const QString& quantity) const;
+
+    // `notes` is structureNotes, then the value checks' notes, then causalityNotes.
+    Diagnostics structureNotes {};
+    Diagnostics causalityNotes {};
 };
 
 } // namespace paynter

@@ -19,15 +19,19 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
     LiveResult* live)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     QMap<QString, QString> combined = experiment.parameters;
     for (auto it = overrides.begin(); it != overrides.end(); ++it)
         combined.insert(it.key(), it.value());
     auto compiled = CompiledModel::build(project, combined, experiment.model, sourceDirectory);
     if (!compiled)
         return Result<ExperimentResult>(compiled.errors());
-    CompiledModel& model = compiled.value();
+    return runCompiledTransient(project, experiment, compiled.value(), cancel, live);
+}
 
+Result<ExperimentResult> runCompiledTransient(const Project& project, const Experiment& experiment, CompiledModel& model,
+    const std::atomic<bool>* cancel, LiveResult* live)
+{
+    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     ExperimentResult result;
     result.experiment = experiment.name;
     result.kind = experiment.kind;

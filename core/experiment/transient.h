@@ -53,6 +53,14 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
     const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr,
     const QString& sourceDirectory = {}, LiveResult* live = nullptr);
 
+struct CompiledModel;
+
+// runTransient on a model already compiled for `project` (flat) with the experiment's and
+// the caller's parameters: studies compile once and change only values between points
+// (CompiledModel::withParameters).
+Result<ExperimentResult> runCompiledTransient(const Project& project, const Experiment& experiment, CompiledModel& model,
+    const std::atomic<bool>* cancel = nullptr, LiveResult* live = nullptr);
+
 // Runs any experiment kind this version knows. `sourceDirectory` is the folder of the
 // project file: analyses resolve relative file names (a fit's measured data) against it,
 // and library components are searched there first. The experiment's model is flattened
