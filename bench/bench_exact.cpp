@@ -4,8 +4,10 @@
 #include "bench_context.h"
 #include "state_space.h"
 
+#include "core/experiment/compiled_model.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_file.h"
+#include "core/solve/simulation.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -119,7 +121,34 @@ void benchExactSolver(BenchContext& context)
             .arg(cvodeRun.statistics.steps)
             .arg(cvodeError, 0, 'g', 2),
         formatRatio(speedUp), QStringLiteral(">= 20x at error <= 1e-10"), status(speedUp >= 20 && exactError <= 1e-10) });
+    // 7a': the solvers alone (solve::simulate on one compiled model), which is what the
+    // goal compares; 7a includes flattening the four library components and compiling.
+    Timing solveExact, solveCvode;
+    auto model = CompiledModel::build(project, travel->parameters, travel->model, folder);
+    const OutputSpec* output = project.output(travel->outputs.value(0, QStringLiteral("x")));
+    if (model && output && model->resolveQuantity(output->quantity) >= 0) {
+        solve::SimulationRequest request;
+        request.start = travel->start;
+        request.stop = travel->stop;
+        request.outputInterval = travel->outputInterval;
+        request.record = { model->resolveQuantity(output->quantity) };
+        std::vector<double> exactSolve, cvodeSolve;
+        for (int r = 0; r < context.repeats; ++r)
+            for (SolverMethod method : { SolverMethod::Auto, SolverMethod::Bdf }) {
+                request.settings = forced(*travel, method).solver;
+                const Stopwatch watch;
+                const auto simulated = solve::simulate(model->system, model->tape, request);
+                (method == SolverMethod::Auto ? exactSolve : cvodeSolve).push_back(simulated ? watch.wall() : std::nan(""));
+            }
+        solveExact = summarise(exactSolve);
+        solveCvode = summarise(cvodeSolve);
+        const double solveSpeedUp = solveCvode.median / solveExact.median;
+        report.addRow({ QStringLiteral("7a'"), QStringLiteral("  the solvers alone: solve::simulate on the compiled model, exact vs CVODE BDF"),
+            QStringLiteral("%1 vs %2").arg(formatSeconds(solveExact.median), formatSeconds(solveCvode.median)), formatRatio(solveSpeedUp),
+            QStringLiteral(">= 20x at error <= 1e-10"), status(solveSpeedUp >= 20 && exactError <= 1e-10) });
+    }
     QJsonObject json { { QStringLiteral("travelExact"), toJson(tExact) }, { QStringLiteral("travelCvode"), toJson(tCvode) },
+        { QStringLiteral("travelSolveExact"), toJson(solveExact) }, { QStringLiteral("travelSolveCvode"), toJson(solveCvode) },
         { QStringLiteral("travelExactError"), exactError }, { QStringLiteral("travelCvodeError"), cvodeError },
         { QStringLiteral("travelExactReason"), exactRun.statistics.reason } };
 

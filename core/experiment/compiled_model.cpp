@@ -59,9 +59,20 @@ Result<CompiledModel> CompiledModel::build(const Project& unflattened, const QMa
 std::optional<CompiledModel> CompiledModel::withParameters(const QMap<QString, QString>& expressions) const
 {
     CompiledModel changed = *this;
+    // A number for a number keeps every unit: the dimension check (a sixth of a sweep
+    // point's time on the flagship) need not run again.
+    const auto isNumber = [](const QString& text) {
+        bool ok = false;
+        text.trimmed().toDouble(&ok);
+        return ok;
+    };
+    bool numbersOnly = true;
     for (auto it = expressions.begin(); it != expressions.end(); ++it) {
         const int index = changed.system.parameters.indexOf(it.key());
-        if (index < 0 || changed.system.parameters.setExpression(index, it.value()).hasErrors())
+        if (index < 0)
+            return std::nullopt;
+        numbersOnly = numbersOnly && isNumber(changed.system.parameters.parameter(index).expression) && isNumber(it.value());
+        if (changed.system.parameters.setExpression(index, it.value()).hasErrors())
             return std::nullopt;
     }
     const Diagnostics values = checkParameterValues(changed.flat.graph, changed.system);
@@ -72,7 +83,8 @@ std::optional<CompiledModel> CompiledModel::withParameters(const QMap<QString, Q
         if (const int p = system.breakpointParameters[k]; p >= 0)
             system.breakpoints[k] = system.parameters.value(p);
     changed.tape.setParameters(system.parameters.values());
-    changed.dimensions = checkDimensions(changed.flat, system.parameters);
+    if (!numbersOnly)
+        changed.dimensions = checkDimensions(changed.flat, system.parameters);
     changed.notes = changed.structureNotes;
     changed.notes.append(values);
     changed.notes.append(changed.causalityNotes);

@@ -160,7 +160,8 @@ namespace {
                     return false;
                 }
             }
-            m_state = transition(h) * m_state;
+            m_next.noalias() = transition(h) * m_state;
+            m_state.swap(m_next);
             ++m_result.statistics.steps;
             return true;
         }
@@ -218,6 +219,9 @@ namespace {
         {
             m_result.columns.resize(m_request.record.size());
             const std::vector<double> times = outputTimes(m_request);
+            m_result.times.reserve(times.size());
+            for (auto& column : m_result.columns)
+                column.reserve(times.size());
             const double longest = m_generators.longestStep();
             std::size_t next = 1;
             double t = m_request.start;
@@ -307,6 +311,7 @@ namespace {
         int m_n = 0;
         Eigen::MatrixXd m_coupling;  // M without the generators' dynamics
         Eigen::VectorXd m_state;     // (x, z, 1)
+        Eigen::VectorXd m_next;      // the state after a step, before it becomes m_state
         std::vector<std::pair<double, Eigen::MatrixXd>> m_transitions; // (h, exp(M h))
         std::vector<double> m_scale; // per signal: largest |w| seen
         double m_interpolationError = 0.0;
