@@ -188,6 +188,10 @@ bool Document::resolvePort(PortRef& end) const
 
 // ---- elements ----
 
+ElementId Document::nextElementId() const { return ElementId { std::max(m_nextElementId, m_project.graph.nextElementId().value) }; }
+
+BondId Document::nextBondId() const { return BondId { std::max(m_nextBondId, m_project.graph.nextBondId().value) }; }
+
 ElementId Document::addElement(Element element)
 {
     if (!element.id.valid())

@@ -58,6 +58,9 @@ public:
     // does not exist. Ids are never reused within a document, except that an element may be
     // added back with the id it had (undo of a removal).
     ElementId addElement(Element element);
+    // The ids addElement and addBond give out next (ids are never reused).
+    ElementId nextElementId() const;
+    BondId nextBondId() const;
     // Removes the element's bonds first (bondRemoved each), then drops it from other
     // elements' inputs (elementChanged ... Inputs each), then emits elementRemoved.
     bool removeElement(ElementId id);

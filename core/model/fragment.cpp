@@ -48,7 +48,7 @@ Project fragmentOf(const Project& project, const std::vector<ElementId>& element
     return fragment;
 }
 
-PastePlan planPaste(const Project& target, const Project& fragment, QPointF offset)
+PastePlan planPaste(const Project& target, const Project& fragment, QPointF offset, ElementId firstElement, BondId firstBond)
 {
     PastePlan plan;
     std::set<QString> taken;
@@ -56,7 +56,7 @@ PastePlan planPaste(const Project& target, const Project& fragment, QPointF offs
         taken.insert(e.name);
     std::map<ElementId, ElementId> newId;
     std::map<QString, QString> newName;
-    ElementId next = target.graph.nextElementId();
+    ElementId next = firstElement;
     for (const auto& [id, e] : fragment.graph.elements) {
         if (isSubmodelInstance(e.kind) && e.settings.contains(kDefinitionSetting)
             && !target.submodel(e.settings.value(kDefinitionSetting))) {
@@ -83,7 +83,7 @@ PastePlan planPaste(const Project& target, const Project& fragment, QPointF offs
         if (auto it = newName.find(e.settings.value(QStringLiteral("of"))); it != newName.end())
             e.settings.insert(QStringLiteral("of"), it->second);
     }
-    BondId nextBond = target.graph.nextBondId();
+    BondId nextBond = firstBond;
     for (const auto& [id, bond] : fragment.graph.bonds) {
         const auto from = newId.find(bond.from.element), to = newId.find(bond.to.element);
         if (from == newId.end() || to == newId.end())

@@ -23,6 +23,7 @@ struct PastePlan {
     std::vector<Bond> bonds;
     QStringList notes;
 };
-PastePlan planPaste(const Project& target, const Project& fragment, QPointF offset);
+// `firstElement` and `firstBond` are the ids the target gives out next (Document never reuses one).
+PastePlan planPaste(const Project& target, const Project& fragment, QPointF offset, ElementId firstElement, BondId firstBond);
 
 } // namespace paynter

@@ -14,6 +14,14 @@
 
 namespace paynter::test {
 
+// The widget as a PNG in $PAYNTER_SCREENSHOT_DIR, when it is set (to look at a change).
+inline void screenshot(QWidget& widget, const QString& name)
+{
+    const QString dir = qEnvironmentVariable("PAYNTER_SCREENSHOT_DIR");
+    if (!dir.isEmpty())
+        widget.grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+}
+
 // A writable copy of a shipped project in `dir`.
 inline QString copyOf(const QString& relative, const QTemporaryDir& dir)
 {

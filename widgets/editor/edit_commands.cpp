@@ -180,6 +180,55 @@ void RemoveCommand::undo()
         m_document.setElementInputs(id, inputs);
 }
 
+PasteCommand::PasteCommand(Document& document, PastePlan plan)
+    : m_document(document)
+    , m_plan(std::move(plan))
+{
+    setText(m_plan.elements.size() == 1 ? QStringLiteral("paste %1").arg(m_plan.elements.front().name)
+                                        : QStringLiteral("paste %1 elements").arg(m_plan.elements.size()));
+}
+
+void PasteCommand::redo()
+{
+    std::vector<ElementId> added;
+    bool refused = false;
+    for (const Element& e : m_plan.elements) {
+        Element withoutInputs = e;
+        withoutInputs.inputs.clear();
+        const ElementId id = m_document.addElement(std::move(withoutInputs));
+        if (!id.valid()) {
+            refused = true;
+            break;
+        }
+        added.push_back(id);
+    }
+    for (const Element& e : m_plan.elements)
+        if (!refused && !e.inputs.empty() && !m_document.setElementInputs(e.id, e.inputs))
+            refused = true;
+    for (const Bond& b : m_plan.bonds)
+        if (!refused && !m_document.addBond(b).valid())
+            refused = true;
+    if (refused) { // the plan no longer fits the document: leave it as it was
+        for (ElementId id : added)
+            m_document.removeElement(id);
+        setObsolete(true);
+    }
+}
+
+void PasteCommand::undo()
+{
+    for (auto it = m_plan.elements.rbegin(); it != m_plan.elements.rend(); ++it)
+        m_document.removeElement(it->id); // its bonds go with it
+}
+
+std::vector<ElementId> PasteCommand::elements() const
+{
+    std::vector<ElementId> ids;
+    for (const Element& e : m_plan.elements)
+        ids.push_back(e.id);
+    return ids;
+}
+
 AddBondCommand::AddBondCommand(Document& document, Bond bond)
     : m_document(document)
     , m_bond(std::move(bond))

@@ -3,6 +3,7 @@
 // window can be undone and redone. A command whose first redo() the document refuses (an
 // unchanged value, an invalid name) marks itself obsolete and leaves the stack untouched.
 #include "core/model/document.h"
+#include "core/model/fragment.h"
 
 #include <QPointF>
 #include <QUndoCommand>
@@ -104,6 +105,21 @@ private:
     std::vector<Element> m_elements;
     std::vector<Bond> m_bonds;
     std::vector<std::pair<ElementId, std::vector<ElementId>>> m_inputsBefore; // of elements that stay
+};
+
+// Pasting a fragment (core/model/fragment.h): its elements, then its signal inputs and
+// bonds, as one step. Elements are added without inputs first, so that inputs may refer to
+// elements pasted after them (a feedback loop of blocks).
+class PasteCommand : public QUndoCommand {
+public:
+    PasteCommand(Document& document, PastePlan plan);
+    void redo() override;
+    void undo() override;
+    std::vector<ElementId> elements() const;
+
+private:
+    Document& m_document;
+    PastePlan m_plan;
 };
 
 // Adding a bond (power from `from` to `to`).

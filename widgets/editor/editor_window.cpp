@@ -24,26 +24,31 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QClipboard>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QSaveFile>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTableView>
-#include <QPushButton>
 #include <QTimer>
 #include <QToolBar>
 #include <QUndoView>
 #include <QVBoxLayout>
+
+#include <memory>
 
 namespace paynter::widgets {
 
@@ -277,6 +282,7 @@ void EditorWindow::buildActions()
     bond->setShortcut(Qt::CTRL | Qt::Key_B);
     QAction* remove = edit->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
     remove->setShortcut(QKeySequence::Delete);
+    buildClipboardActions(edit);
     QAction* reverse = edit->addAction(tr("&Reverse the selected bond"), this, [this] {
         if (m_scene)
             m_scene->reverseSelectedBonds();
@@ -411,6 +417,60 @@ bool EditorWindow::bondSelected()
         return false;
     }
     return m_scene->connectElements(selected[0], {}, selected[1], {});
+}
+
+void EditorWindow::buildClipboardActions(QMenu* edit)
+{
+    // The clipboard carries project JSON: another window pastes it, a text editor shows it.
+    static constexpr char kFragmentMime[] = "application/x-paynter-project";
+    const auto copy = [this] {
+        const QByteArray json = m_scene ? m_scene->copySelection() : QByteArray();
+        if (json.isEmpty()) {
+            statusBar()->showMessage(tr("Select the elements to copy first"), 4000);
+            return false;
+        }
+        auto mime = std::make_unique<QMimeData>();
+        mime->setData(QString::fromLatin1(kFragmentMime), json);
+        mime->setText(QString::fromUtf8(json));
+        QGuiApplication::clipboard()->setMimeData(mime.release()); // the clipboard owns it
+        return true;
+    };
+    const auto paste = [this] {
+        const QMimeData* mime = QGuiApplication::clipboard()->mimeData();
+        if (!m_scene || !mime)
+            return;
+        if (m_scene->paste(mime->hasFormat(QString::fromLatin1(kFragmentMime)) ? mime->data(QString::fromLatin1(kFragmentMime))
+                                                                               : mime->text().toUtf8()))
+            showSelection();
+    };
+    QAction* cut = edit->addAction(tr("Cu&t"), this, [this, copy] {
+        if (copy())
+            deleteSelection();
+    });
+    cut->setShortcut(QKeySequence::Cut);
+    cut->setObjectName(QStringLiteral("cut"));
+    QAction* copyAction = edit->addAction(tr("&Copy"), this, copy);
+    copyAction->setShortcut(QKeySequence::Copy);
+    copyAction->setObjectName(QStringLiteral("copy"));
+    QAction* pasteAction = edit->addAction(tr("&Paste"), this, paste);
+    pasteAction->setShortcut(QKeySequence::Paste);
+    pasteAction->setObjectName(QStringLiteral("paste"));
+    QAction* duplicate = edit->addAction(tr("D&uplicate"), this, [this] {
+        if (m_scene && !m_scene->selectedElements().empty() && m_scene->paste(m_scene->copySelection()))
+            showSelection();
+    });
+    duplicate->setShortcut(Qt::CTRL | Qt::Key_D);
+    duplicate->setObjectName(QStringLiteral("duplicate"));
+}
+
+void EditorWindow::showSelection()
+{
+    QRectF shown;
+    for (ElementId id : m_scene->selectedElements())
+        if (const ElementItem* item = m_scene->itemFor(id))
+            shown = shown.united(item->sceneBoundingRect());
+    if (!shown.isEmpty())
+        m_view->ensureVisible(shown);
 }
 
 bool EditorWindow::deleteSelection()

@@ -124,6 +124,8 @@ protected:
 private:
     void buildActions();
     void buildFileMenu(QMenu* file);
+    void buildClipboardActions(QMenu* edit); // cut, copy, paste, duplicate
+    void showSelection(); // scrolls the canvas to the selected elements (a paste)
     void buildViewAndHelpMenus();
     void addRecentFile(const QString& path);
     void refreshEquations();

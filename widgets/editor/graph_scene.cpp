@@ -1,6 +1,8 @@
 #include "widgets/editor/graph_scene.h"
 
 #include "core/io/library.h"
+#include "core/io/project_format.h"
+#include "core/model/fragment.h"
 #include "core/model/flatten.h"
 #include "core/model/validation.h"
 #include "widgets/editor/connection_layer.h"
@@ -217,18 +219,7 @@ ElementId GraphScene::addElement(const QString& kind, QPointF at)
                                                                      : kind);
     }
     // Never on another element: the nearest free spot on the grid.
-    ElementItem probe(element);
-    if (isSubmodelInstance(element.kind))
-        if (const auto definition = definitions()(element)) {
-            InstancePorts ports;
-            for (const SubmodelPort& port : definition->ports)
-                (port.kind == PortKind::Power ? ports.power : port.kind == PortKind::Input ? ports.inputs : ports.outputs) << port.name;
-            probe.setPorts(std::move(ports));
-        }
-    std::vector<QRectF> occupied;
-    for (const auto& [id, item] : m_items)
-        occupied.push_back(item->symbolSceneRect());
-    element.position = freeSpotNear(at, probe.symbolSceneRect().size(), occupied);
+    element.position = freeSpotNear(at, footprintOf(element).size(), occupiedRects());
     auto* command = new AddElementCommand(m_document, std::move(element));
     m_undoStack.push(command); // the stack owns it
     const ElementId id = command->elementId();
@@ -239,6 +230,83 @@ ElementId GraphScene::addElement(const QString& kind, QPointF at)
         item->setSelected(true);
     }
     return id;
+}
+
+QRectF GraphScene::footprintOf(const Element& element) const
+{
+    ElementItem probe(element);
+    if (isSubmodelInstance(element.kind))
+        if (const auto definition = definitions()(element)) {
+            InstancePorts ports;
+            for (const SubmodelPort& port : definition->ports)
+                (port.kind == PortKind::Power ? ports.power : port.kind == PortKind::Input ? ports.inputs : ports.outputs) << port.name;
+            probe.setPorts(std::move(ports));
+        }
+    return probe.symbolSceneRect();
+}
+
+std::vector<QRectF> GraphScene::occupiedRects() const
+{
+    std::vector<QRectF> occupied;
+    for (const auto& [id, item] : m_items)
+        occupied.push_back(item->symbolSceneRect());
+    return occupied;
+}
+
+QByteArray GraphScene::copySelection() const
+{
+    if (m_selectionOrder.empty())
+        return {};
+    return io::writeProject(fragmentOf(m_document.project(), m_selectionOrder));
+}
+
+bool GraphScene::paste(const QByteArray& fragmentJson)
+{
+    if (m_readOnly) {
+        Q_EMIT message(tr("A submodel's definition is read-only here: paste into the main graph"));
+        return false;
+    }
+    auto fragment = io::readProject(fragmentJson, tr("the clipboard"));
+    if (!fragment || fragment->graph.elements.empty()) {
+        Q_EMIT message(tr("The clipboard holds no elements to paste"));
+        return false;
+    }
+    // Down and to the right of where it was copied, two grid steps at a time, until the
+    // copy's outline, with a margin, covers no element already drawn: a copy beside the
+    // original, not threaded through it.
+    const std::vector<QRectF> occupied = occupiedRects();
+    const auto lands = [&](const PastePlan& plan) {
+        QRectF outline;
+        for (const Element& e : plan.elements)
+            outline = outline.united(footprintOf(e));
+        outline.adjust(-kGrid, -kGrid, kGrid, kGrid);
+        return std::any_of(occupied.begin(), occupied.end(), [&](const QRectF& o) { return o.intersects(outline); });
+    };
+    PastePlan plan;
+    for (int step = 1; step <= 200; ++step) {
+        plan = planPaste(m_document.project(), *fragment, QPointF(step * 2 * kGrid, step * 2 * kGrid), m_document.nextElementId(),
+            m_document.nextBondId());
+        if (!lands(plan))
+            break;
+    }
+    for (const QString& note : plan.notes)
+        Q_EMIT message(note);
+    if (plan.elements.empty())
+        return false;
+    auto* command = new PasteCommand(m_document, std::move(plan));
+    const int before = m_undoStack.count();
+    m_undoStack.push(command); // the stack owns it
+    if (m_undoStack.count() == before) {
+        Q_EMIT message(tr("The document refused the pasted elements"));
+        return false;
+    }
+    clearSelection();
+    m_selectedBonds.clear();
+    m_connections->setSelectedBonds({});
+    for (ElementId id : command->elements())
+        if (ElementItem* item = itemFor(id))
+            item->setSelected(true);
+    return true;
 }
 
 bool GraphScene::connectElements(ElementId from, const QString& fromPort, ElementId to, const QString& toPort)

@@ -52,6 +52,13 @@ public:
     bool connectElements(ElementId from, const QString& fromPort, ElementId to, const QString& toPort);
     bool deleteSelection();
     bool reverseSelectedBonds();
+    // The selected elements and the bonds between them as project JSON (core/model/
+    // fragment.h); empty when nothing is selected.
+    QByteArray copySelection() const;
+    // Pastes a fragment (project JSON, from this window or another) as one step, moved from
+    // where it was copied until none of it lands on an element; the pasted elements end up
+    // selected. False, with a message, when the text is not a project or adds nothing.
+    bool paste(const QByteArray& fragmentJson);
 
     // The kind the next click places ("" = none); typed kinds and drops need none.
     void setPlacing(const QString& kind);
@@ -88,6 +95,8 @@ protected:
     void helpEvent(QGraphicsSceneHelpEvent* event) override;
 
 private:
+    QRectF footprintOf(const Element& element) const; // the symbol's rect at its position
+    std::vector<QRectF> occupiedRects() const;
     void addElementItem(ElementId id);
     ElementItem* elementAt(QPointF scenePosition, ElementId except = {}) const;
     bool pressTool(QGraphicsSceneMouseEvent* event); // placing, connecting, bond selection; false = none
