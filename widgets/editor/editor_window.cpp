@@ -18,6 +18,7 @@
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_panel.h"
 #include "widgets/editor/run_panel.h"
+#include "widgets/plots/display_units.h"
 #include "widgets/plots/plot_builder.h"
 #include "widgets/plots/qcustomplot_include.h"
 #include "widgets/report/html_report.h"
@@ -775,8 +776,9 @@ void EditorWindow::showResult(const QString& experiment, const Result<Experiment
     QStringList metrics;
     for (auto it = m_lastResult->metrics.begin(); it != m_lastResult->metrics.end(); ++it) {
         const QJsonObject m = it.value().toObject();
-        metrics << QStringLiteral("  %1 = %2 %3").arg(it.key(), QString::number(m.value(QStringLiteral("value")).toDouble(), 'g', 8),
-                       m.value(QStringLiteral("unit")).toString());
+        const QJsonValue value = m.value(QStringLiteral("value"));
+        metrics << QStringLiteral("  %1 = %2").arg(it.key(),
+                       value.isDouble() ? formatQuantity(value.toDouble(), m.value(QStringLiteral("unit")).toString()) : QStringLiteral("-"));
     }
     report(m_lastResult->notes, tr("%1: %2 steps (%3)").arg(experiment).arg(m_lastResult->statistics.steps).arg(m_lastResult->statistics.method));
     if (!metrics.isEmpty())

@@ -92,7 +92,8 @@ private Q_SLOTS:
         // The same path as paynter-cli: the same number to the last bit.
         QCOMPARE(test::metricValue(*window.lastResult(), QStringLiteral("stroke")), test::metricValue(*direct, QStringLiteral("stroke")));
         QVERIFY(window.plot()->graphCount() >= 1);
-        QVERIFY(window.messages().contains(QStringLiteral("stroke = ")));
+        // In the unit a reader expects, as in the metrics table, not in SI (0.00028982985 m).
+        QVERIFY2(window.messages().contains(QStringLiteral("stroke = 289.8 um")), qPrintable(window.messages()));
 
         if (const QByteArray shot = qgetenv("PAYNTER_SCREENSHOT"); !shot.isEmpty()) {
             window.scene()->itemFor(elementNamed(*window.document(), QStringLiteral("nondriven_spring_I")))->setSelected(true);
