@@ -284,6 +284,7 @@ void EditorWindow::buildActions()
     QAction* remove = edit->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
     remove->setShortcut(QKeySequence::Delete);
     buildClipboardActions(edit);
+    buildAlignMenu(edit);
     QAction* reverse = edit->addAction(tr("&Reverse the selected bond"), this, [this] {
         if (m_scene)
             m_scene->reverseSelectedBonds();
@@ -566,6 +567,7 @@ void EditorWindow::adopt(std::unique_ptr<Document> document)
 void EditorWindow::showDocument()
 {
     m_scene = std::make_unique<GraphScene>(*m_document, m_undoStack);
+    m_scene->setSnapToGrid(snapsToGrid());
     m_view->setScene(m_scene.get());
     m_view->fitGraph();
     m_powerFlow->setScene(m_scene.get(), [this](const QString& name) {

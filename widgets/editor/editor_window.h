@@ -125,6 +125,8 @@ private:
     void buildActions();
     void buildFileMenu(QMenu* file);
     void buildClipboardActions(QMenu* edit); // cut, copy, paste, duplicate
+    void buildAlignMenu(QMenu* edit);
+    bool snapsToGrid() const; // the user's choice (QSettings), on by default
     void showSelection(); // scrolls the canvas to the selected elements (a paste)
     void buildViewAndHelpMenus();
     void addRecentFile(const QString& path);

@@ -2,6 +2,7 @@
 // (QSettings), revert, save, export of the diagram, zoom, the docks, About.
 #include "core/io/project_format.h"
 #include "widgets/editor/editor_window.h"
+#include "widgets/editor/placement.h"
 
 #include "core/equations/listing.h"
 #include "core/experiment/compiled_model.h"
@@ -28,6 +29,7 @@ namespace {
 
     constexpr int kMaxRecentFiles = 8;
     const QString kRecentKey = QStringLiteral("recentFiles");
+    constexpr char kSnapKey[] = "editor/snapToGrid";
 
     // File > New: nothing drawn yet, and a transient experiment so Run works once it is.
     Project blankProject()
@@ -102,10 +104,43 @@ void EditorWindow::buildViewAndHelpMenus()
     view->addAction(tr("Zoom &in"), QKeySequence::ZoomIn, this, [this] { m_view->setZoom(m_view->zoom() * 1.25); });
     view->addAction(tr("Zoom &out"), QKeySequence::ZoomOut, this, [this] { m_view->setZoom(m_view->zoom() / 1.25); });
     view->addSeparator();
+    QAction* snap = view->addAction(tr("&Snap to grid"));
+    snap->setObjectName(QStringLiteral("snapToGrid"));
+    snap->setCheckable(true);
+    snap->setChecked(snapsToGrid());
+    snap->setToolTip(tr("A moved element ends on the %1-unit grid").arg(kGrid));
+    connect(snap, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue(QString::fromLatin1(kSnapKey), on);
+        if (m_scene)
+            m_scene->setSnapToGrid(on);
+    });
+    view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         view->addAction(dock->toggleViewAction());
 
     buildHelpMenu();
+}
+
+bool EditorWindow::snapsToGrid() const { return QSettings().value(QString::fromLatin1(kSnapKey), true).toBool(); }
+
+void EditorWindow::buildAlignMenu(QMenu* edit)
+{
+    QMenu* align = edit->addMenu(tr("&Align"));
+    align->setToolTipsVisible(true);
+    const std::pair<Alignment, QString> entries[] = { { Alignment::Left, tr("&Left edges") },
+        { Alignment::HorizontalCentre, tr("&Centres, one above another") }, { Alignment::Right, tr("&Right edges") },
+        { Alignment::Top, tr("&Top edges") }, { Alignment::VerticalCentre, tr("&Middles, side by side") },
+        { Alignment::Bottom, tr("&Bottom edges") } };
+    const char* names[] = { "alignLeft", "alignCentre", "alignRight", "alignTop", "alignMiddle", "alignBottom" };
+    for (std::size_t i = 0; i < std::size(entries); ++i) {
+        const Alignment how = entries[i].first;
+        QAction* action = align->addAction(entries[i].second, this, [this, how] {
+            if (m_scene)
+                m_scene->alignSelection(how);
+        });
+        action->setObjectName(QString::fromLatin1(names[i]));
+        action->setToolTip(tr("Lines the selection up with the element selected first"));
+    }
 }
 
 bool EditorWindow::newProject()

@@ -309,6 +309,23 @@ bool GraphScene::paste(const QByteArray& fragmentJson)
     return true;
 }
 
+bool GraphScene::alignSelection(Alignment how)
+{
+    if (m_readOnly || m_selectionOrder.size() < 2) {
+        Q_EMIT message(tr("To align, select two or more elements: the first one selected stays, the others line up with it"));
+        return false;
+    }
+    std::vector<PlacedSymbol> symbols;
+    for (ElementId id : m_selectionOrder)
+        if (const Element* e = m_document.project().graph.element(id); e && itemFor(id))
+            symbols.push_back({ id, e->position, itemFor(id)->symbolSceneRect() });
+    std::vector<ElementMove> moves = alignmentMoves(symbols, how);
+    if (moves.empty())
+        return false; // already in line
+    m_undoStack.push(new MoveElementsCommand(m_document, std::move(moves))); // the stack owns it
+    return true;
+}
+
 bool GraphScene::connectElements(ElementId from, const QString& fromPort, ElementId to, const QString& toPort)
 {
     const Graph& graph = m_document.project().graph;
@@ -488,7 +505,7 @@ void GraphScene::finishMove()
     std::vector<ElementMove> moves;
     for (const auto& [id, start] : m_dragStart)
         if (ElementItem* item = itemFor(id); item && item->pos() != start) {
-            const QPointF to = snapToGrid(item->pos());
+            const QPointF to = m_snapToGrid ? snapToGrid(item->pos()) : item->pos();
             item->setPos(to);
             if (to != start)
                 moves.push_back({ id, start, to });

@@ -13,6 +13,7 @@
 #include "core/causality/causality.h"
 #include "core/model/connection_plan.h"
 #include "core/model/document.h"
+#include "widgets/editor/alignment.h"
 
 #include <QGraphicsScene>
 #include <QTimer>
@@ -59,6 +60,12 @@ public:
     // where it was copied until none of it lands on an element; the pasted elements end up
     // selected. False, with a message, when the text is not a project or adds nothing.
     bool paste(const QByteArray& fragmentJson);
+    // Lines the selected symbols up with the first one selected, as one step
+    // (widgets/editor/alignment.h). False, with a message, for fewer than two.
+    bool alignSelection(Alignment how);
+    // Whether a drag ends on the grid (on by default).
+    void setSnapToGrid(bool on) { m_snapToGrid = on; }
+    bool snapsToGrid() const { return m_snapToGrid; }
 
     // The kind the next click places ("" = none); typed kinds and drops need none.
     void setPlacing(const QString& kind);
@@ -126,6 +133,7 @@ private:
     QString m_placing;
     bool m_connectMode = false;
     bool m_readOnly = false;
+    bool m_snapToGrid = true;
     QPointF m_cursor;
     QString m_typed;
     QTimer m_typedTimer;
