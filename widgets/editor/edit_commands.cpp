@@ -289,4 +289,23 @@ void SetOutputsCommand::undo()
     m_document.setOutputs(m_before);
 }
 
+SetUiCommand::SetUiCommand(Document& document, QJsonObject ui, const QString& text)
+    : m_document(document)
+    , m_before(document.project().ui)
+    , m_after(std::move(ui))
+{
+    setText(text);
+}
+
+void SetUiCommand::redo()
+{
+    if (!m_document.setUi(m_after))
+        setObsolete(true);
+}
+
+void SetUiCommand::undo()
+{
+    m_document.setUi(m_before);
+}
+
 } // namespace paynter::widgets

@@ -168,4 +168,16 @@ private:
     std::vector<OutputSpec> m_before, m_after;
 };
 
+// Replacing the editor state kept with the project (its ui section: the parameter sliders).
+class SetUiCommand : public QUndoCommand {
+public:
+    SetUiCommand(Document& document, QJsonObject ui, const QString& text);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document& m_document;
+    QJsonObject m_before, m_after;
+};
+
 } // namespace paynter::widgets

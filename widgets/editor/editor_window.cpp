@@ -14,10 +14,12 @@
 #include "widgets/editor/experiments_panel.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
+#include "widgets/editor/live_rerun.h"
 #include "widgets/editor/palette.h"
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_panel.h"
 #include "widgets/editor/run_panel.h"
+#include "widgets/editor/slider_panel.h"
 #include "widgets/plots/plot_builder.h"
 #include "widgets/plots/qcustomplot_include.h"
 #include "widgets/report/html_report.h"
@@ -194,6 +196,7 @@ EditorWindow::EditorWindow(QWidget* parent)
     powerDock->setWidget(m_powerFlow);
     addDockWidget(Qt::RightDockWidgetArea, powerDock);
     tabifyDockWidget(elementDock, powerDock);
+    buildSliders(powerDock);
     elementDock->raise();
 
     m_experimentsPanel = new ExperimentsPanel(this);
@@ -239,6 +242,8 @@ void EditorWindow::closeDocument()
     // Commands refer to the document, the views to the models and the models to the
     // document: they go in that order, and nothing the scene emits on its way out reaches us.
     m_runner->cancel(); // a run of the old project would report into the new one
+    m_liveRerun->cancel();
+    m_sliders->setDocument(nullptr, nullptr);
     // Clearing makes the stack clean; that must not count as "back to the saved state" and
     // discard the autosave of unsaved edits (a crash, or closing without saving).
     disconnect(m_cleanConnection);
@@ -552,6 +557,9 @@ void EditorWindow::showDocument()
             m_experiments->setCurrentIndex(index);
     };
     m_experimentsPanel->setDocument(m_document.get(), &m_undoStack);
+    m_sliders->setDocument(m_document.get(), &m_undoStack);
+    if (auto* dock = qobject_cast<QDockWidget*>(m_sliders->parentWidget()); dock && m_sliders->sliderCount() > 0)
+        dock->raise(); // the project's sliders, where it was left
     fillExperimentChoices();
     connect(m_document.get(), &Document::experimentsChanged, this, fillExperimentChoices);
     // A recovered autosave or an upgraded file differs from the file on disk, and no undo

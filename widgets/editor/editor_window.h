@@ -16,6 +16,8 @@
 #include <optional>
 
 class QComboBox;
+class QDockWidget;
+class QElapsedTimer;
 class QMenu;
 class QLineEdit;
 class QCustomPlot;
@@ -27,6 +29,8 @@ namespace paynter::widgets {
 
 class ElementParameterModel;
 class ExperimentRunner;
+class LiveRerun;
+class SliderPanel;
 class GraphScene;
 class GraphView;
 class Palette;
@@ -111,12 +115,16 @@ public:
     RunPanel* runPanel() const { return m_runPanel; }
     PowerFlowPanel* powerFlowPanel() const { return m_powerFlow; }
     ExperimentsPanel* experimentsPanel() const { return m_experimentsPanel; }
+    SliderPanel* sliderPanel() const { return m_sliders; }
+    LiveRerun* liveRerun() const { return m_liveRerun; }
     const std::optional<ExperimentResult>& lastResult() const { return m_lastResult; }
     QString messages() const;
 
 Q_SIGNALS:
     void runFinished(bool ok);
     void livePlotUpdated(int rows); // the plot shows the rows (a study: points) a run has so far
+    // A slider's rerun is plotted, `milliseconds` after the value change that asked for it.
+    void sliderReplotted(double milliseconds);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -155,6 +163,12 @@ private:
     };
     void updateBreadcrumb();
 
+    // Parameter sliders (editor_window_sliders.cpp): the dock, tabbed with `besides`.
+    void buildSliders(QDockWidget* besides);
+    void rerunWith(const QMap<QString, QString>& overrides);
+    void showRerun(const QString& experiment, const QMap<QString, QString>& overrides,
+        const std::shared_ptr<const Result<ExperimentResult>>& result, const QElapsedTimer& sinceRequest);
+
     std::unique_ptr<Document> m_document;
     QUndoStack m_undoStack;
     std::vector<std::unique_ptr<DefinitionLevel>> m_levels; // the open definitions, outermost first
@@ -179,6 +193,8 @@ private:
     RunPanel* m_runPanel = nullptr;
     PowerFlowPanel* m_powerFlow = nullptr; // in its dock
     ExperimentsPanel* m_experimentsPanel = nullptr; // in its dock
+    SliderPanel* m_sliders = nullptr;  // in its dock
+    LiveRerun* m_liveRerun = nullptr;  // child QObject
     QStringList m_runAllQueue;         // experiments Run all has still to start
     QComboBox* m_experiments = nullptr;
     QPlainTextEdit* m_messages = nullptr;

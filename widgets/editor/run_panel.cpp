@@ -201,6 +201,12 @@ void RunPanel::showResult(const ExperimentResult& result)
     }
 }
 
+void RunPanel::showRerun(const ExperimentResult& result, QMap<QString, QString> parameters)
+{
+    m_parameters = std::move(parameters);
+    showResult(result);
+}
+
 void RunPanel::runFailed(const QString& experiment)
 {
     m_running = false;

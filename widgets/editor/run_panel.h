@@ -39,6 +39,9 @@ public:
     int showLive(const LiveResult& live);
     // A finished or stopped (wasStopped) run: plot, metrics, and it joins the comparison.
     void showResult(const ExperimentResult& result);
+    // A rerun made for a parameter slider, with the parameters it ran with: shown as a
+    // finished run, the one before it faint under it.
+    void showRerun(const ExperimentResult& result, QMap<QString, QString> parameters);
     void runFailed(const QString& experiment);
     void clear();
 

@@ -1,0 +1,412 @@
+// Parameter sliders in the window, offscreen, with real clicks, drags and keys: "Add
+// slider" from a parameter row's context menu (the RC circuit's C) or by Ctrl+L (the
+// flagship's hinge thickness t_h) puts a slider of +-50 % into the Sliders dock; dragging
+// its handle reruns the selected experiment and the plotted curve is, value for value,
+// what runExperiment() gives with the parameter overridden to the slider's value; a fast
+// drag cancels the stale runs and plots only the newest; releasing makes one undoable edit
+// of the expression; Escape during a drag makes none and plots the document's value again;
+// the range and log scale are edited in the dock, saved in the project's ui section and
+// back on reopen, and a project with sliders saves byte for byte as opened. The time from
+// a value change to the replot is logged.
+// Set PAYNTER_SCREENSHOT_DIR=DIR to keep pictures of the window.
+#include "core/io/project_file.h"
+#include "widgets/editor/drag_slider.h"
+#include "widgets/editor/editor_window.h"
+#include "widgets/editor/live_rerun.h"
+#include "widgets/editor/parameter_slider.h"
+#include "widgets/editor/parameter_table_model.h"
+#include "widgets/editor/run_panel.h"
+#include "widgets/editor/slider_panel.h"
+#include "widgets/plots/interactive_plot.h"
+#include "widgets/plots/qcustomplot_include.h"
+#include "support/editor_support.h"
+#include "support/project_support.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QContextMenuEvent>
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QSignalSpy>
+#include <QStyleOptionSlider>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QToolButton>
+
+#include <cmath>
+
+using namespace paynter;
+using widgets::DragSlider;
+using widgets::EditorWindow;
+using widgets::ParameterSlider;
+
+namespace {
+
+void select(EditorWindow& window, const QString& experiment)
+{
+    auto* combo = window.findChild<QComboBox*>(QStringLiteral("experimentChoice"));
+    QVERIFY(combo);
+    const int index = combo->findText(experiment);
+    QVERIFY(index >= 0);
+    combo->setCurrentIndex(index);
+}
+
+void screenshot(QWidget& widget, const QString& name)
+{
+    const QString dir = qEnvironmentVariable("PAYNTER_SCREENSHOT_DIR");
+    if (!dir.isEmpty())
+        widget.grab().save(QDir(dir).filePath(name + QStringLiteral(".png")));
+}
+
+// Clicks the parameter's row in the parameter table, as a user picks it.
+void clickParameterRow(EditorWindow& window, const QString& parameter)
+{
+    QTableView* table = test::parameterTable(window);
+    QVERIFY(table);
+    const int row = test::parameterRow(*window.parameterModel(), parameter);
+    QVERIFY(row >= 0);
+    const QModelIndex index = window.parameterModel()->index(row, widgets::ParameterTableModel::Name);
+    table->scrollTo(index);
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, table->visualRect(index).center());
+    QCOMPARE(table->currentIndex().row(), row);
+}
+
+// Right-clicks the row and picks "Add slider" from the context menu with a click.
+void addSliderFromContextMenu(EditorWindow& window, const QString& parameter)
+{
+    clickParameterRow(window, parameter);
+    QTableView* table = test::parameterTable(window);
+    const QModelIndex index = table->currentIndex();
+    bool picked = false;
+    QTimer::singleShot(50, [&] {
+        auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+        if (!menu)
+            return;
+        for (QAction* action : menu->actions())
+            if (action->text() == QLatin1String("Add slider")) {
+                QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(action).center());
+                picked = true;
+            }
+        if (!picked)
+            menu->close();
+    });
+    const QPoint at = table->visualRect(index).center();
+    QContextMenuEvent event(QContextMenuEvent::Mouse, at, table->viewport()->mapToGlobal(at));
+    QApplication::sendEvent(table->viewport(), &event); // the menu runs its own loop until the pick
+    QTRY_VERIFY(picked);
+}
+
+QPoint handleCentre(DragSlider* slider)
+{
+    QStyleOptionSlider option;
+    option.initFrom(slider);
+    option.orientation = slider->orientation();
+    option.minimum = slider->minimum();
+    option.maximum = slider->maximum();
+    option.sliderPosition = slider->sliderPosition();
+    option.sliderValue = slider->value();
+    option.singleStep = slider->singleStep();
+    option.pageStep = slider->pageStep();
+    option.subControls = QStyle::SC_SliderGroove | QStyle::SC_SliderHandle;
+    return slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, slider).center();
+}
+
+// The curves the window's plot draws for its current result (the faint overlays left out).
+std::vector<std::vector<double>> plottedCurves(QCustomPlot* plot)
+{
+    std::vector<std::vector<double>> curves;
+    for (int i = 0; i < plot->plottableCount(); ++i) {
+        auto* graph = qobject_cast<QCPGraph*>(plot->plottable(i));
+        if (!graph || graph->property("overlay").toBool())
+            continue;
+        std::vector<double> values;
+        for (auto it = graph->data()->constBegin(); it != graph->data()->constEnd(); ++it) {
+            values.push_back(it->key);
+            values.push_back(it->value);
+        }
+        curves.push_back(std::move(values));
+    }
+    return curves;
+}
+
+bool sameCurves(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b, double relTol)
+{
+    if (a.size() != b.size() || a.empty())
+        return false;
+    for (std::size_t c = 0; c < a.size(); ++c) {
+        if (a[c].size() != b[c].size() || a[c].empty())
+            return false;
+        for (std::size_t i = 0; i < a[c].size(); ++i)
+            if (!test::closeRelative(a[c][i], b[c][i], relTol, 1e-300))
+                return false;
+    }
+    return true;
+}
+
+// What runExperiment() gives for the window's project with the overrides, drawn as the
+// window's plot draws it.
+std::vector<std::vector<double>> expectedCurves(EditorWindow& window, const QString& experiment,
+    const QMap<QString, QString>& overrides, ExperimentResult* result = nullptr)
+{
+    const Project& project = window.document()->project();
+    const Experiment* e = project.experiment(experiment);
+    if (!e)
+        return {};
+    auto run = runExperiment(project, *e, overrides, nullptr, QFileInfo(window.document()->filePath()).absolutePath());
+    if (!run)
+        return {};
+    if (result)
+        *result = run.value();
+    widgets::InteractivePlot plot;
+    plot.resize(window.runPanel()->plotView()->size());
+    plot.showResult(run.value());
+    return plottedCurves(plot.plot());
+}
+
+bool sameColumns(const ExperimentResult& a, const ExperimentResult& b, double relTol)
+{
+    if (a.independent.size() != b.independent.size() || a.columns.size() != b.columns.size() || a.independent.empty())
+        return false;
+    for (std::size_t c = 0; c < a.columns.size(); ++c)
+        for (std::size_t i = 0; i < a.independent.size(); ++i)
+            if (!test::closeRelative(a.columns[c].values[i], b.columns[c].values[i], relTol, 1e-300))
+                return false;
+    return true;
+}
+
+// The value text a slider stands at.
+QString textAt(ParameterSlider* slider)
+{
+    return slider->setting().text(slider->setting().valueAt(slider->slider()->value()));
+}
+
+QJsonArray savedSliders(const QString& path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    return QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("ui")).toObject().value(QStringLiteral("sliders")).toArray();
+}
+
+} // namespace
+
+class TestParameterSliders : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase() { qunsetenv("PAYNTER_THREADS"); }
+
+    void rcCircuitCapacitanceFromTheContextMenu()
+    {
+        QTemporaryDir dir;
+        const QString path = test::copyOf(QStringLiteral("projects/examples/rc-circuit.bgproj"), dir);
+        EditorWindow window;
+        QVERIFY(test::showAndActivate(window));
+        QVERIFY(window.openProject(path));
+        select(window, QStringLiteral("charge"));
+        QVERIFY(window.runExperiment());
+        QSignalSpy finished(&window, &EditorWindow::runFinished);
+        QVERIFY(finished.wait(60000));
+        const auto nominal = plottedCurves(window.plot());
+
+        // A formula gets no slider; a plain number does, +-50 % of it, in its unit.
+        clickParameterRow(window, QStringLiteral("tau"));
+        QTest::keyClick(test::parameterTable(window), Qt::Key_L, Qt::ControlModifier);
+        QCOMPARE(window.sliderPanel()->sliderCount(), 0);
+        const int beforeAdd = window.undoStack().count();
+        addSliderFromContextMenu(window, QStringLiteral("C"));
+        ParameterSlider* slider = window.sliderPanel()->sliderFor(QStringLiteral("C"));
+        QVERIFY(slider);
+        QCOMPARE(window.undoStack().count(), beforeAdd + 1);
+        QCOMPARE(slider->setting().minimum, 500.0);
+        QCOMPARE(slider->setting().maximum, 1500.0);
+        QVERIFY(!slider->setting().logScale);
+        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("1000 uF")), qPrintable(slider->valueLabel()->text()));
+        QTRY_VERIFY(slider->isVisible()); // the dock came to the front with it
+        QCOMPARE(slider->slider()->value(), 500);
+
+        // Drag: the plot follows with C overridden to the slider's value, the nominal run faint under it.
+        QSignalSpy replotted(&window, &EditorWindow::sliderReplotted);
+        DragSlider* track = slider->slider();
+        const QPoint start = handleCentre(track);
+        QTest::mousePress(track, Qt::LeftButton, {}, start);
+        QTest::mouseMove(track, start + QPoint(track->width() / 4, 0));
+        QVERIFY(track->value() > 500);
+        const QString dragged = textAt(slider);
+        QVERIFY2(slider->valueLabel()->text().contains(dragged + QStringLiteral(" uF")), qPrintable(slider->valueLabel()->text()));
+        QVERIFY(replotted.wait(30000));
+        qInfo("RC charge: value change to replot %.1f ms", replotted.last().first().toDouble());
+        QVERIFY(replotted.last().first().toDouble() < 5000.0);
+        ExperimentResult expected;
+        const auto curves = expectedCurves(window, QStringLiteral("charge"), { { QStringLiteral("C"), dragged } }, &expected);
+        QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
+        QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
+        QVERIFY(!sameCurves(plottedCurves(window.plot()), nominal, 1e-6)); // it did change
+        QVERIFY(window.runPanel()->runsList()->count() >= 1); // the run before, faint
+        QVERIFY(window.runPanel()->runsList()->item(window.runPanel()->runsList()->count() - 1)->text().contains(QStringLiteral("C = 1000 (now %1)").arg(dragged)));
+        QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1000")); // no edit while dragging
+        screenshot(window, QStringLiteral("rc-slider-dragged"));
+
+        // Release: one undoable edit of the expression.
+        const int beforeRelease = window.undoStack().count();
+        QTest::mouseRelease(track, Qt::LeftButton, {}, start + QPoint(track->width() / 4, 0));
+        QCOMPARE(window.undoStack().count(), beforeRelease + 1);
+        QCOMPARE(test::expressionOf(window, QStringLiteral("C")), dragged);
+        QVERIFY(window.isModified());
+        test::press(window, QKeySequence::Undo);
+        QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1000"));
+        QCOMPARE(track->value(), 500); // the slider follows the document
+        test::press(window, QKeySequence::Redo);
+        QCOMPARE(test::expressionOf(window, QStringLiteral("C")), dragged);
+        test::press(window, QKeySequence::Undo);
+
+        // Escape during a drag: the value goes back, no edit, the plot shows C = 1000 again.
+        const int beforeEscape = window.undoStack().index();
+        const QPoint again = handleCentre(track);
+        QTest::mousePress(track, Qt::LeftButton, {}, again);
+        QTest::mouseMove(track, again - QPoint(track->width() / 5, 0));
+        QVERIFY(track->value() < 500);
+        QVERIFY(replotted.wait(30000));
+        QVERIFY(!sameCurves(plottedCurves(window.plot()), nominal, 1e-6));
+        QTest::keyClick(track, Qt::Key_Escape);
+        QCOMPARE(track->value(), 500);
+        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("1000 uF")), qPrintable(slider->valueLabel()->text()));
+        QTest::mouseMove(track, again + QPoint(track->width() / 5, 0)); // ignored until the release
+        QCOMPARE(track->value(), 500);
+        QTest::mouseRelease(track, Qt::LeftButton, {}, again + QPoint(track->width() / 5, 0));
+        QCOMPARE(window.undoStack().index(), beforeEscape);
+        QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1000"));
+        QTRY_VERIFY_WITH_TIMEOUT(sameCurves(plottedCurves(window.plot()), expectedCurves(window, QStringLiteral("charge"), {}), 1e-12), 30000);
+
+        // Undo of the slider's addition removes it; redo brings it back.
+        window.undoStack().undo();
+        QCOMPARE(window.sliderPanel()->sliderCount(), 0);
+        window.undoStack().redo();
+        QVERIFY(window.sliderPanel()->sliderFor(QStringLiteral("C")));
+    }
+
+    void flagshipHingeThicknessMovesTravelX()
+    {
+        QTemporaryDir dir;
+        const QString path = test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir);
+        EditorWindow window;
+        QVERIFY(test::showAndActivate(window));
+        QVERIFY(window.openProject(path));
+        select(window, QStringLiteral("travel-x"));
+        clickParameterRow(window, QStringLiteral("t_h"));
+        QTest::keyClick(test::parameterTable(window), Qt::Key_L, Qt::ControlModifier);
+        ParameterSlider* slider = window.sliderPanel()->sliderFor(QStringLiteral("t_h"));
+        QVERIFY(slider);
+        QCOMPARE(slider->setting().minimum, 0.4);
+        QCOMPARE(slider->setting().maximum, 1.2); // not 1.2000000000000002, 1.5 * 0.8 in doubles
+        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("0.8 mm")), qPrintable(slider->valueLabel()->text()));
+
+        // A fast drag: several values while runs go; the stale ones are cancelled, and the
+        // plot ends with the newest value's curve.
+        QSignalSpy replotted(&window, &EditorWindow::sliderReplotted);
+        DragSlider* track = slider->slider();
+        const QPoint start = handleCentre(track);
+        QTest::mousePress(track, Qt::LeftButton, {}, start);
+        for (int step = 1; step <= 6; ++step)
+            QTest::mouseMove(track, start - QPoint(step * track->width() / 30, 0));
+        const QString dragged = textAt(slider);
+        QVERIFY(dragged.toDouble() < 0.8);
+        QTRY_VERIFY_WITH_TIMEOUT(!replotted.isEmpty() && !window.liveRerun()->isBusy(), 60000);
+        QTest::qWait(50); // nothing stale arrives after the newest
+        QCOMPARE(window.liveRerun()->isBusy(), false);
+        qInfo("travel-x: %lld replots for 6 values (%d runs cancelled, %d requests dropped); value change to replot %.1f ms",
+            static_cast<long long>(replotted.size()), window.liveRerun()->cancelledRuns(), window.liveRerun()->droppedRequests(),
+            replotted.last().first().toDouble());
+        QVERIFY(replotted.last().first().toDouble() < 5000.0);
+        QVERIFY(replotted.size() < 6);
+        ExperimentResult expected;
+        const auto curves = expectedCurves(window, QStringLiteral("travel-x"), { { QStringLiteral("t_h"), dragged } }, &expected);
+        QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
+        QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
+        // The hinge thickness moves the travel.
+        ExperimentResult nominal;
+        expectedCurves(window, QStringLiteral("travel-x"), {}, &nominal);
+        const double stroke = test::metricValue(*window.lastResult(), QStringLiteral("stroke"));
+        qInfo("travel-x stroke: %.6g m at t_h = 0.8 mm, %.6g m at t_h = %s mm", test::metricValue(nominal, QStringLiteral("stroke")), stroke,
+            qPrintable(dragged));
+        QVERIFY(!test::closeRelative(stroke, test::metricValue(nominal, QStringLiteral("stroke")), 1e-3));
+        // The metrics table follows the newest run.
+        const QString strokeShown = window.runPanel()->metricsTable()->item(0, 1)->toolTip();
+        QVERIFY2(strokeShown.startsWith(QString::number(test::metricValue(expected, QStringLiteral("stroke")), 'g', 12)), qPrintable(strokeShown));
+        screenshot(window, QStringLiteral("flagship-t_h-dragged"));
+
+        // One more value after the last replot: its latency alone.
+        QTest::mouseMove(track, start - QPoint(7 * track->width() / 30, 0));
+        const QString last = textAt(slider);
+        QVERIFY(replotted.wait(30000));
+        qInfo("travel-x: one value change to replot %.1f ms", replotted.last().first().toDouble());
+        const int beforeRelease = window.undoStack().count();
+        QTest::mouseRelease(track, Qt::LeftButton, {}, start - QPoint(7 * track->width() / 30, 0));
+        QCOMPARE(window.undoStack().count(), beforeRelease + 1);
+        QCOMPARE(test::expressionOf(window, QStringLiteral("t_h")), last);
+        test::press(window, QKeySequence::Undo);
+        QCOMPARE(test::expressionOf(window, QStringLiteral("t_h")), QStringLiteral("0.8"));
+
+        // The range and the log scale, edited in the dock: undoable edits of the ui section.
+        const int beforeRange = window.undoStack().index();
+        QLineEdit* minimum = slider->minimumField();
+        minimum->setFocus();
+        QTest::keyClick(minimum, Qt::Key_A, Qt::ControlModifier);
+        QTest::keyClicks(minimum, QStringLiteral("0.2"));
+        QTest::keyClick(minimum, Qt::Key_Return);
+        QCOMPARE(slider->setting().minimum, 0.2);
+        QCOMPARE(window.undoStack().index(), beforeRange + 1);
+        QTest::mouseClick(slider->logBox(), Qt::LeftButton);
+        QVERIFY(slider->setting().logScale);
+        QCOMPARE(window.undoStack().index(), beforeRange + 2);
+        QCOMPARE(track->value(), slider->setting().positionOf(0.8));
+        // A range that is not one is refused and the field shows the range again.
+        QLineEdit* maximum = slider->maximumField();
+        maximum->setFocus();
+        QTest::keyClick(maximum, Qt::Key_A, Qt::ControlModifier);
+        QTest::keyClicks(maximum, QStringLiteral("0.1"));
+        QTest::keyClick(maximum, Qt::Key_Return);
+        QCOMPARE(window.undoStack().index(), beforeRange + 2);
+        QCOMPARE(maximum->text(), QStringLiteral("1.2"));
+
+        // Saved in the ui section, back on reopen; a project with sliders saves as opened.
+        QVERIFY(window.saveProject(path));
+        const QJsonArray saved = savedSliders(path);
+        QCOMPARE(saved.size(), 1);
+        QCOMPARE(saved[0].toObject().value(QStringLiteral("parameter")).toString(), QStringLiteral("t_h"));
+        QCOMPARE(saved[0].toObject().value(QStringLiteral("min")).toDouble(), 0.2);
+        QCOMPARE(saved[0].toObject().value(QStringLiteral("log")).toBool(), true);
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray bytes = file.readAll();
+        file.close();
+
+        EditorWindow reopened;
+        QVERIFY(test::showAndActivate(reopened));
+        QVERIFY(reopened.openProject(path));
+        ParameterSlider* back = reopened.sliderPanel()->sliderFor(QStringLiteral("t_h"));
+        QVERIFY(back);
+        QCOMPARE(back->setting(), slider->setting());
+        QTRY_VERIFY(back->isVisible()); // the dock shows itself for a project with sliders
+        QVERIFY(!reopened.isModified());
+        const QString copy = dir.filePath(QStringLiteral("again.bgproj"));
+        QVERIFY(reopened.saveProject(copy));
+        QFile again(copy);
+        QVERIFY(again.open(QIODevice::ReadOnly));
+        QCOMPARE(again.readAll(), bytes);
+
+        // Removing the slider is an edit too, and the saved file then has no sliders.
+        QTest::mouseClick(back->removeButton(), Qt::LeftButton);
+        QTRY_COMPARE(reopened.sliderPanel()->sliderCount(), 0);
+        QVERIFY(reopened.isModified());
+        QVERIFY(reopened.saveProject(copy));
+        QCOMPARE(savedSliders(copy).size(), 0);
+    }
+};
+
+QTEST_MAIN(TestParameterSliders)
+#include "test_parameter_sliders.moc"

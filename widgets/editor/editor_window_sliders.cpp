@@ -1,0 +1,115 @@
+// The window's parameter sliders: "Add slider" on a row of the parameter table or of the
+// element's parameters (context menu, Ctrl+L) puts the parameter into the Sliders dock;
+// dragging reruns the experiment selected in the tool bar on a worker thread with the
+// parameter overridden (widgets/editor/live_rerun: a newer value cancels the stale run) and
+// shows each newest result in the run panel, the run before it faint under it; the time from
+// the value change to the replot goes to the status bar and to sliderReplotted().
+#include "widgets/editor/editor_window.h"
+
+#include "widgets/editor/element_parameter_model.h"
+#include "widgets/editor/experiment_runner.h"
+#include "widgets/editor/live_rerun.h"
+#include "widgets/editor/parameter_table_model.h"
+#include "widgets/editor/run_panel.h"
+#include "widgets/editor/slider_panel.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QPlainTextEdit>
+#include <QStatusBar>
+#include <QTableView>
+
+namespace paynter::widgets {
+
+void EditorWindow::buildSliders(QDockWidget* besides)
+{
+    m_sliders = new SliderPanel(this);
+    m_sliders->setObjectName(QStringLiteral("sliderPanel"));
+    auto* dock = new QDockWidget(tr("Sliders"), this);
+    dock->setObjectName(QStringLiteral("sliders"));
+    dock->setWidget(m_sliders);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    tabifyDockWidget(besides, dock);
+    connect(m_sliders, &SliderPanel::sliderAdded, dock, [dock] {
+        dock->show();
+        dock->raise();
+    });
+
+    m_liveRerun = new LiveRerun(this);
+    connect(m_sliders, &SliderPanel::liveValue, this, [this](const QString& parameter, const QString& valueText) {
+        rerunWith({ { parameter, valueText } });
+    });
+    // Escape: the document's value again (the drag made no edit).
+    connect(m_sliders, &SliderPanel::liveRestored, this, [this] { rerunWith({}); });
+    connect(m_liveRerun, &LiveRerun::finished, this, &EditorWindow::showRerun);
+
+    // "Add slider" on both parameter tables, for the row under the cursor (or the current one).
+    const auto addSliderAction = [this](QTableView* table, std::function<QString(int row)> parameterOfRow) {
+        auto* action = new QAction(tr("Add slider"), table);
+        action->setObjectName(QStringLiteral("addSlider"));
+        action->setShortcut(Qt::CTRL | Qt::Key_L);
+        action->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+        table->addAction(action);
+        table->setContextMenuPolicy(Qt::ActionsContextMenu);
+        connect(action, &QAction::triggered, this, [this, table, parameterOfRow] {
+            const QModelIndex current = table->currentIndex();
+            const QString parameter = current.isValid() ? parameterOfRow(current.row()) : QString();
+            if (!m_document || parameter.isEmpty())
+                return;
+            if (m_sliders->hasSlider(parameter))
+                statusBar()->showMessage(tr("%1 has a slider already").arg(parameter));
+            else if (!SliderPanel::numericValue(m_document->project(), parameter))
+                statusBar()->showMessage(tr("%1 is not a plain number: a slider sets a number").arg(parameter));
+            else if (m_sliders->addSlider(parameter))
+                statusBar()->showMessage(tr("Slider for %1 added; drag it to rerun %2").arg(parameter, m_experiments->currentText()));
+        });
+    };
+    addSliderAction(m_table, [this](int row) {
+        return m_parameters ? m_parameters->index(row, ParameterTableModel::Name).data().toString() : QString();
+    });
+    addSliderAction(m_elementTable, [this](int row) {
+        const Element* e = m_document && m_elementParameters ? m_document->project().graph.element(m_elementParameters->element()) : nullptr;
+        return e ? e->name + QLatin1Char('.') + m_elementParameters->index(row, ElementParameterModel::Parameter).data().toString() : QString();
+    });
+}
+
+void EditorWindow::rerunWith(const QMap<QString, QString>& overrides)
+{
+    if (!m_document)
+        return;
+    const QString experiment = m_experiments->currentText();
+    if (experiment.isEmpty())
+        return;
+    if (m_runner->isRunning()) { // the slider's run is the one that counts now
+        m_runAllQueue.clear();
+        m_runner->cancel();
+    }
+    m_liveRerun->request(m_document->project(), experiment, overrides, QFileInfo(m_document->filePath()).absolutePath());
+}
+
+void EditorWindow::showRerun(const QString& experiment, const QMap<QString, QString>& overrides,
+    const std::shared_ptr<const Result<ExperimentResult>>& result, const QElapsedTimer& sinceRequest)
+{
+    if (!m_document)
+        return;
+    const QString what = overrides.isEmpty() ? experiment
+                                             : QStringLiteral("%1 (%2 = %3)").arg(experiment, overrides.firstKey(), overrides.first());
+    if (!*result) {
+        report(result->errors(), tr("%1 failed").arg(what));
+        statusBar()->showMessage(tr("%1 failed (see the messages)").arg(what));
+        m_runPanel->runFailed(experiment);
+        return;
+    }
+    m_lastResult = result->value();
+    QMap<QString, QString> parameters = RunPanel::runParameters(m_document->project(), experiment);
+    for (auto it = overrides.begin(); it != overrides.end(); ++it)
+        parameters.insert(it.key(), it.value());
+    m_runPanel->showRerun(*m_lastResult, std::move(parameters));
+    const double milliseconds = static_cast<double>(sinceRequest.nsecsElapsed()) / 1e6;
+    statusBar()->showMessage(tr("%1: replotted %2 ms after the change").arg(what).arg(milliseconds, 0, 'f', 1));
+    Q_EMIT sliderReplotted(milliseconds);
+}
+
+} // namespace paynter::widgets

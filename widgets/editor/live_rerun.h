@@ -1,0 +1,63 @@
+#pragma once
+// Reruns one experiment again and again as a slider moves: each request (the project, the
+// experiment, the parameter overrides of the slider's value) supersedes the one before. A
+// run still going when a newer request comes is cancelled at its next solver step, a
+// request that never started is dropped, and only the newest request's result is reported,
+// on the thread that owns the rerunner, with the clock started when that request was made. One
+// worker thread does the runs; destroying the rerunner cancels and joins it.
+#include "core/experiment/transient.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace paynter::widgets {
+
+class LiveRerun : public QObject {
+    Q_OBJECT
+
+public:
+    explicit LiveRerun(QObject* parent = nullptr);
+    ~LiveRerun() override;
+
+    void request(Project project, const QString& experiment, QMap<QString, QString> overrides, const QString& sourceDirectory);
+    // Forgets the newest request: nothing more is reported until the next one.
+    void cancel();
+    bool isBusy() const { return m_outstanding; }
+    int cancelledRuns() const { return m_cancelledRuns; } // superseded while running
+    int droppedRequests() const { return m_droppedRequests; } // superseded before they started
+
+Q_SIGNALS:
+    void finished(const QString& experiment, const QMap<QString, QString>& overrides,
+        std::shared_ptr<const Result<ExperimentResult>> result, const QElapsedTimer& sinceRequest);
+
+private:
+    struct Request {
+        quint64 number = 0;
+        Project project;
+        QString experiment;
+        QMap<QString, QString> overrides;
+        QString sourceDirectory;
+        QElapsedTimer since;
+    };
+    void work();
+
+    std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::optional<Request> m_pending;                 // guarded by m_mutex
+    std::shared_ptr<std::atomic<bool>> m_runningCancel; // of the run going, guarded by m_mutex
+    bool m_stopping = false;                          // guarded by m_mutex
+    quint64 m_newest = 0;                             // the number of the newest request (GUI thread)
+    bool m_outstanding = false;                       // the newest request is not reported yet (GUI thread)
+    std::atomic<int> m_cancelledRuns { 0 };
+    int m_droppedRequests = 0;                        // GUI thread
+    std::thread m_worker;
+};
+
+} // namespace paynter::widgets

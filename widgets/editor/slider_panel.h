@@ -1,0 +1,62 @@
+#pragma once
+// The "Sliders" dock: one ParameterSlider per slider the project keeps in its ui section
+// (widgets/editor/slider_settings), each for a parameter whose expression is a plain number
+// (a global one, "t_h", or an element's, "C1.C"). Adding, removing and editing the range
+// of a slider are undoable edits of the ui section (SetUiCommand); releasing a drag (or a
+// step by key) is one undoable edit of the parameter's expression. While the handle moves
+// it asks for reruns with the parameter overridden (liveValue); Escape takes the drag back
+// and asks for the rerun without the override (liveRestored).
+#include "core/model/document.h"
+#include "widgets/editor/slider_settings.h"
+
+#include <QUndoStack>
+#include <QWidget>
+
+#include <optional>
+
+class QLabel;
+class QVBoxLayout;
+
+namespace paynter::widgets {
+
+class ParameterSlider;
+
+class SliderPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit SliderPanel(QWidget* parent = nullptr);
+
+    void setDocument(Document* document, QUndoStack* undoStack); // nullptr: no project
+    // The plain number a parameter's expression is, and the unit it is in; nothing when it
+    // is a formula or there is no such parameter.
+    static std::optional<double> numericValue(const Project& project, const QString& parameter);
+    static QString unitOf(const Project& project, const QString& parameter);
+
+    // Adds a slider for the parameter (+-50 % of its value), one undo step; false when it is
+    // not a plain number or has a slider already.
+    bool addSlider(const QString& parameter);
+    bool hasSlider(const QString& parameter) const;
+    ParameterSlider* sliderFor(const QString& parameter) const;
+    int sliderCount() const;
+
+Q_SIGNALS:
+    void liveValue(const QString& parameter, const QString& valueText);
+    void liveRestored(const QString& parameter);
+    void sliderAdded(const QString& parameter); // so the dock shows itself
+
+private:
+    void rebuild();       // the rows, from the ui section
+    void refreshValues(); // the values, from the parameters
+    void setSliders(std::vector<SliderSetting> sliders, const QString& text);
+    void commit(const QString& parameter, const QString& valueText);
+
+    Document* m_document = nullptr;
+    QUndoStack* m_undoStack = nullptr;
+    QVBoxLayout* m_rows = nullptr;
+    QLabel* m_hint = nullptr;
+    std::vector<ParameterSlider*> m_sliders; // children, in the order of the ui section
+    QMetaObject::Connection m_uiConnection, m_parametersConnection, m_elementsConnection;
+};
+
+} // namespace paynter::widgets
