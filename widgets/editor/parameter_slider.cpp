@@ -46,11 +46,14 @@ ParameterSlider::ParameterSlider(SliderSetting setting, QString unit, QWidget* p
     m_log = new QCheckBox(tr("log"), this);
     m_log->setObjectName(QStringLiteral("sliderLog"));
     m_log->setToolTip(tr("Logarithmic track, for ranges over decades (above zero)"));
+    for (QLineEdit* field : { m_min, m_max })
+        field->setMaximumWidth(fontMetrics().horizontalAdvance(QStringLiteral("-0.000000000e-00"))); // numbers, not prose
     auto* range = new QHBoxLayout;
     range->addWidget(m_min, 1);
     range->addWidget(new QLabel(QStringLiteral("..."), this));
     range->addWidget(m_max, 1);
     range->addWidget(m_log);
+    range->addStretch(1);
     layout->addWidget(m_label, 0, 0);
     layout->addWidget(m_remove, 0, 1);
     layout->addWidget(m_slider, 1, 0, 1, 2);
@@ -103,7 +106,7 @@ void ParameterSlider::showValue(std::optional<double> value, const QString& unit
     if (m_slider->isDragging())
         return;
     if (!value) {
-        m_label->setText(tr("%1: not a plain number now").arg(m_setting.parameter));
+        m_label->setText(tr("%1: not a plain number now, or no such parameter").arg(m_setting.parameter));
         return;
     }
     m_value = *value;

@@ -12,6 +12,7 @@
 #include "core/io/project_file.h"
 #include "widgets/editor/drag_slider.h"
 #include "widgets/editor/editor_window.h"
+#include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/live_rerun.h"
 #include "widgets/editor/parameter_slider.h"
 #include "widgets/editor/parameter_table_model.h"
@@ -20,6 +21,7 @@
 #include "widgets/plots/interactive_plot.h"
 #include "widgets/plots/qcustomplot_include.h"
 #include "support/editor_support.h"
+#include "canvas_support.h"
 #include "support/project_support.h"
 
 #include <QCheckBox>
@@ -287,6 +289,61 @@ private Q_SLOTS:
         QCOMPARE(window.sliderPanel()->sliderCount(), 0);
         window.undoStack().redo();
         QVERIFY(window.sliderPanel()->sliderFor(QStringLiteral("C")));
+    }
+
+    void elementParameterFromTheInspector()
+    {
+        // The mass-spring-damper's step force starts at "time": "0", an element's own number.
+        QTemporaryDir dir;
+        const QString path = test::copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir);
+        EditorWindow window;
+        QVERIFY(test::showAndActivate(window));
+        QVERIFY(window.openProject(path));
+        select(window, QStringLiteral("step"));
+        const Element* force = window.document()->project().graph.elementByName(QStringLiteral("force"));
+        QVERIFY(force);
+        const ElementId id = force->id;
+        test::Canvas canvas(window);
+        canvas.click(canvas.centre(id));
+        QCOMPARE(window.elementParameterModel()->element(), id);
+        auto* inspector = window.findChild<QTableView*>(QStringLiteral("elementParameters"));
+        QVERIFY(inspector);
+        int row = -1;
+        for (int r = 0; r < window.elementParameterModel()->rowCount(); ++r)
+            if (window.elementParameterModel()->index(r, widgets::ElementParameterModel::Parameter).data().toString() == QLatin1String("time"))
+                row = r;
+        QVERIFY(row >= 0);
+        const QModelIndex index = window.elementParameterModel()->index(row, widgets::ElementParameterModel::Parameter);
+        QTest::mouseClick(inspector->viewport(), Qt::LeftButton, {}, inspector->visualRect(index).center());
+        QTest::keyClick(inspector, Qt::Key_L, Qt::ControlModifier);
+        ParameterSlider* slider = window.sliderPanel()->sliderFor(QStringLiteral("force.time"));
+        QVERIFY(slider);
+        QCOMPARE(slider->setting().minimum, 0.0); // a zero value: 0 .. 1
+        QCOMPARE(slider->setting().maximum, 1.0);
+
+        QSignalSpy replotted(&window, &EditorWindow::sliderReplotted);
+        DragSlider* track = slider->slider();
+        const QPoint start = handleCentre(track);
+        QTest::mousePress(track, Qt::LeftButton, {}, start);
+        QTest::mouseMove(track, start + QPoint(track->width() / 3, 0));
+        const QString dragged = textAt(slider);
+        QVERIFY(dragged.toDouble() > 0.1);
+        QVERIFY(replotted.wait(30000));
+        QTRY_VERIFY_WITH_TIMEOUT(!window.liveRerun()->isBusy(), 30000);
+        ExperimentResult expected;
+        const auto curves = expectedCurves(window, QStringLiteral("step"), { { QStringLiteral("force.time"), dragged } }, &expected);
+        QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
+        QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
+        // Before the delayed step nothing moves.
+        QCOMPARE(test::column(*window.lastResult(), QStringLiteral("displacement")).values[1], 0.0);
+
+        const int before = window.undoStack().index();
+        QTest::mouseRelease(track, Qt::LeftButton, {}, start + QPoint(track->width() / 3, 0));
+        QCOMPARE(window.undoStack().index(), before + 1);
+        QCOMPARE(window.document()->project().graph.element(id)->parameters.value(QStringLiteral("time")), dragged);
+        test::press(window, QKeySequence::Undo);
+        QCOMPARE(window.document()->project().graph.element(id)->parameters.value(QStringLiteral("time")), QStringLiteral("0"));
+        QCOMPARE(track->value(), 0);
     }
 
     void flagshipHingeThicknessMovesTravelX()
