@@ -1,5 +1,7 @@
 #include "widgets/editor/edit_commands.h"
 
+#include "widgets/editor/slider_settings.h"
+
 #include <algorithm>
 #include <set>
 
@@ -87,13 +89,18 @@ RenameElementCommand::RenameElementCommand(Document& document, ElementId element
 
 void RenameElementCommand::redo()
 {
-    if (m_document.renameElement(m_element, m_after).hasErrors())
+    m_uiBefore = m_document.project().ui;
+    if (m_document.renameElement(m_element, m_after).hasErrors()) {
         setObsolete(true);
+        return;
+    }
+    m_document.setUi(withRenamedSliders(m_uiBefore, m_before, m_after, true)); // its parameters' sliders follow
 }
 
 void RenameElementCommand::undo()
 {
     m_document.renameElement(m_element, m_before);
+    m_document.setUi(m_uiBefore);
 }
 
 RenameParameterCommand::RenameParameterCommand(Document& document, QString from, QString to)
@@ -106,13 +113,18 @@ RenameParameterCommand::RenameParameterCommand(Document& document, QString from,
 
 void RenameParameterCommand::redo()
 {
-    if (m_document.renameParameter(m_from, m_to).hasErrors())
+    m_uiBefore = m_document.project().ui;
+    if (m_document.renameParameter(m_from, m_to).hasErrors()) {
         setObsolete(true);
+        return;
+    }
+    m_document.setUi(withRenamedSliders(m_uiBefore, m_from, m_to, false)); // its slider follows
 }
 
 void RenameParameterCommand::undo()
 {
     m_document.renameParameter(m_to, m_from);
+    m_document.setUi(m_uiBefore);
 }
 
 AddElementCommand::AddElementCommand(Document& document, Element element)

@@ -52,8 +52,9 @@ private:
     QString m_parameter, m_before, m_after;
 };
 
-// Renaming an element with every reference to it (Document::renameElement), one step; undo
-// renames back, which restores every reference. Refused renames make it obsolete.
+// Renaming an element with every reference to it (Document::renameElement) and the sliders
+// of its parameters, one step; undo renames back, which restores every reference. Refused
+// renames make it obsolete.
 class RenameElementCommand : public QUndoCommand {
 public:
     RenameElementCommand(Document& document, ElementId element, QString name);
@@ -64,9 +65,10 @@ private:
     Document& m_document;
     ElementId m_element;
     QString m_before, m_after;
+    QJsonObject m_uiBefore;
 };
 
-// Renaming a global parameter with every reference to it, one step.
+// Renaming a global parameter with every reference to it and its slider, one step.
 class RenameParameterCommand : public QUndoCommand {
 public:
     RenameParameterCommand(Document& document, QString from, QString to);
@@ -76,6 +78,7 @@ public:
 private:
     Document& m_document;
     QString m_from, m_to;
+    QJsonObject m_uiBefore;
 };
 
 // Adding an element; the document assigns its id on the first redo and keeps it after.

@@ -99,4 +99,19 @@ QJsonObject withSliders(QJsonObject ui, const std::vector<SliderSetting>& slider
     return ui;
 }
 
+QJsonObject withRenamedSliders(const QJsonObject& ui, const QString& from, const QString& to, bool element)
+{
+    if (!ui.contains(kSliders))
+        return ui;
+    std::vector<SliderSetting> sliders = slidersOf(ui);
+    const QString prefix = from + QLatin1Char('.');
+    for (SliderSetting& s : sliders) {
+        if (!element && s.parameter == from)
+            s.parameter = to;
+        else if (element && s.parameter.startsWith(prefix))
+            s.parameter = to + QLatin1Char('.') + s.parameter.mid(prefix.size());
+    }
+    return withSliders(ui, sliders);
+}
+
 } // namespace paynter::widgets

@@ -38,4 +38,8 @@ std::vector<SliderSetting> slidersOf(const QJsonObject& ui);
 // `ui` with its "sliders" replaced (removed when there are none); other keys stay as they are.
 QJsonObject withSliders(QJsonObject ui, const std::vector<SliderSetting>& sliders);
 
+// `ui` with its sliders following a rename: of a global parameter (`element` false: the
+// slider named `from`), or of an element (its parameters' sliders, "from.X").
+QJsonObject withRenamedSliders(const QJsonObject& ui, const QString& from, const QString& to, bool element);
+
 } // namespace paynter::widgets

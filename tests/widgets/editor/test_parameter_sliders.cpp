@@ -289,6 +289,19 @@ private Q_SLOTS:
         QCOMPARE(window.sliderPanel()->sliderCount(), 0);
         window.undoStack().redo();
         QVERIFY(window.sliderPanel()->sliderFor(QStringLiteral("C")));
+
+        // Renaming the parameter takes its slider along, in the same undo step.
+        const int beforeRename = window.undoStack().index();
+        QVERIFY(test::typeIntoParameterCell(window, QStringLiteral("C"), widgets::ParameterTableModel::Name, QStringLiteral("C_1")));
+        QCOMPARE(window.undoStack().index(), beforeRename + 1);
+        QVERIFY(!window.sliderPanel()->sliderFor(QStringLiteral("C")));
+        ParameterSlider* renamed = window.sliderPanel()->sliderFor(QStringLiteral("C_1"));
+        QVERIFY(renamed);
+        QCOMPARE(renamed->setting().minimum, 500.0);
+        QVERIFY(renamed->slider()->isEnabled());
+        window.undoStack().undo();
+        QVERIFY(window.sliderPanel()->sliderFor(QStringLiteral("C")));
+        QVERIFY(!window.sliderPanel()->sliderFor(QStringLiteral("C_1")));
     }
 
     void elementParameterFromTheInspector()

@@ -84,6 +84,22 @@ private Q_SLOTS:
                                                       QJsonObject { { QStringLiteral("min"), 0 }, { QStringLiteral("max"), 1 } } });
         QVERIFY(paynter::widgets::slidersOf(broken).empty());
     }
+
+    void renames()
+    {
+        const std::vector<SliderSetting> sliders { { QStringLiteral("C"), 1, 2, false }, { QStringLiteral("C1.C"), 1, 2, false },
+            { QStringLiteral("C1x.C"), 1, 2, false } };
+        const QJsonObject ui = paynter::widgets::withSliders({}, sliders);
+        const auto parameter = paynter::widgets::slidersOf(paynter::widgets::withRenamedSliders(ui, QStringLiteral("C"), QStringLiteral("Cap"), false));
+        QCOMPARE(parameter[0].parameter, QStringLiteral("Cap"));
+        QCOMPARE(parameter[1].parameter, QStringLiteral("C1.C")); // an element's parameter is not the global C
+        const auto element = paynter::widgets::slidersOf(paynter::widgets::withRenamedSliders(ui, QStringLiteral("C1"), QStringLiteral("cap"), true));
+        QCOMPARE(element[0].parameter, QStringLiteral("C"));
+        QCOMPARE(element[1].parameter, QStringLiteral("cap.C"));
+        QCOMPARE(element[2].parameter, QStringLiteral("C1x.C")); // another element whose name starts alike
+        const QJsonObject none { { QStringLiteral("zoom"), 2 } };
+        QCOMPARE(paynter::widgets::withRenamedSliders(none, QStringLiteral("C"), QStringLiteral("D"), false), none);
+    }
 };
 
 QTEST_MAIN(TestSliderSettings)
