@@ -284,6 +284,19 @@ private Q_SLOTS:
         QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1000"));
         QTRY_VERIFY_WITH_TIMEOUT(sameCurves(plottedCurves(window.plot()), expectedCurves(window, QStringLiteral("charge"), {}), 1e-12), 30000);
 
+        // A key step (no drag to take back) is one edit, and reruns.
+        const int beforeKey = window.undoStack().index();
+        const int replotsBeforeKey = static_cast<int>(replotted.size());
+        track->setFocus();
+        QTest::keyClick(track, Qt::Key_Right);
+        QCOMPARE(track->value(), 501);
+        QTRY_COMPARE(window.undoStack().index(), beforeKey + 1);
+        QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1001"));
+        QTRY_VERIFY_WITH_TIMEOUT(replotted.size() > replotsBeforeKey, 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(sameCurves(plottedCurves(window.plot()), expectedCurves(window, QStringLiteral("charge"), {}), 1e-12), 30000);
+        test::press(window, QKeySequence::Undo);
+        QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1000"));
+
         // Undo of the slider's addition removes it; redo brings it back.
         window.undoStack().undo();
         QCOMPARE(window.sliderPanel()->sliderCount(), 0);
