@@ -108,7 +108,12 @@ void EditorWindow::showRerun(const QString& experiment, const QMap<QString, QStr
         parameters.insert(it.key(), it.value());
     m_runPanel->showRerun(*m_lastResult, std::move(parameters));
     const double milliseconds = static_cast<double>(sinceRequest.nsecsElapsed()) / 1e6;
-    statusBar()->showMessage(tr("%1: replotted %2 ms after the change").arg(what).arg(milliseconds, 0, 'f', 1));
+    QString message = tr("%1: replotted %2 ms after the change").arg(what).arg(milliseconds, 0, 'f', 1);
+    // The slider overrides the experiment's own value while dragging, but the edit it makes on
+    // release is the table's, which this experiment does not use: say so.
+    if (const Experiment* e = m_document->project().experiment(experiment); e && !overrides.isEmpty() && e->parameters.contains(overrides.firstKey()))
+        message += tr("; %1 sets %2 itself, so the edit on release does not change its runs").arg(experiment, overrides.firstKey());
+    statusBar()->showMessage(message);
     Q_EMIT sliderReplotted(milliseconds);
 }
 
