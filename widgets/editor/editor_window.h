@@ -167,7 +167,8 @@ private:
     void buildSliders(QDockWidget* besides);
     void rerunWith(const QMap<QString, QString>& overrides);
     void showRerun(const QString& experiment, const QMap<QString, QString>& overrides,
-        const std::shared_ptr<const Result<ExperimentResult>>& result, const QElapsedTimer& sinceRequest);
+        const std::shared_ptr<const Result<ExperimentResult>>& result,
+        const std::shared_ptr<const Result<ExperimentResult>>& baseline, const QElapsedTimer& sinceRequest);
 
     std::unique_ptr<Document> m_document;
     QUndoStack m_undoStack;

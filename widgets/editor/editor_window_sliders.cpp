@@ -86,11 +86,15 @@ void EditorWindow::rerunWith(const QMap<QString, QString>& overrides)
         m_runAllQueue.clear();
         m_runner->cancel();
     }
-    m_liveRerun->request(m_document->project(), experiment, overrides, QFileInfo(m_document->filePath()).absolutePath());
+    // With nothing of this experiment shown yet, the document's own run comes first, to be
+    // drawn faint under the slider's.
+    const bool baseline = !overrides.isEmpty() && !m_runPanel->hasRunOf(experiment);
+    m_liveRerun->request(m_document->project(), experiment, overrides, QFileInfo(m_document->filePath()).absolutePath(), baseline);
 }
 
 void EditorWindow::showRerun(const QString& experiment, const QMap<QString, QString>& overrides,
-    const std::shared_ptr<const Result<ExperimentResult>>& result, const QElapsedTimer& sinceRequest)
+    const std::shared_ptr<const Result<ExperimentResult>>& result,
+    const std::shared_ptr<const Result<ExperimentResult>>& baseline, const QElapsedTimer& sinceRequest)
 {
     if (!m_document)
         return;
@@ -102,6 +106,8 @@ void EditorWindow::showRerun(const QString& experiment, const QMap<QString, QStr
         m_runPanel->runFailed(experiment);
         return;
     }
+    if (baseline && *baseline) // remembered first, so that it is the faint one
+        m_runPanel->showRerun(baseline->value(), RunPanel::runParameters(m_document->project(), experiment));
     m_lastResult = result->value();
     QMap<QString, QString> parameters = RunPanel::runParameters(m_document->project(), experiment);
     for (auto it = overrides.begin(); it != overrides.end(); ++it)

@@ -23,9 +23,10 @@ LiveRerun::~LiveRerun()
     m_worker.join();
 }
 
-void LiveRerun::request(Project project, const QString& experiment, QMap<QString, QString> overrides, const QString& sourceDirectory)
+void LiveRerun::request(Project project, const QString& experiment, QMap<QString, QString> overrides, const QString& sourceDirectory,
+    bool withBaseline)
 {
-    Request r { ++m_newest, std::move(project), experiment, std::move(overrides), sourceDirectory, {} };
+    Request r { ++m_newest, std::move(project), experiment, std::move(overrides), sourceDirectory, withBaseline, {} };
     r.since.start();
     m_outstanding = true;
     {
@@ -67,13 +68,19 @@ void LiveRerun::work()
             m_pending.reset();
             m_runningCancel = cancelled;
         }
-        std::shared_ptr<const Result<ExperimentResult>> result;
-        if (const Experiment* e = r.project.experiment(r.experiment))
-            result = std::make_shared<const Result<ExperimentResult>>(
-                runExperiment(r.project, *e, r.overrides, cancelled.get(), r.sourceDirectory));
-        else
-            result = std::make_shared<const Result<ExperimentResult>>(Result<ExperimentResult>::failure(
+        const auto run = [&](const QMap<QString, QString>& overrides) {
+            if (const Experiment* e = r.project.experiment(r.experiment))
+                return std::make_shared<const Result<ExperimentResult>>(
+                    runExperiment(r.project, *e, overrides, cancelled.get(), r.sourceDirectory));
+            return std::make_shared<const Result<ExperimentResult>>(Result<ExperimentResult>::failure(
                 QStringLiteral("experiment '%1'").arg(r.experiment), QStringLiteral("no such experiment")));
+        };
+        std::shared_ptr<const Result<ExperimentResult>> baseline;
+        if (r.withBaseline)
+            baseline = run({});
+        std::shared_ptr<const Result<ExperimentResult>> result;
+        if (!*cancelled)
+            result = run(r.overrides);
         {
             const std::lock_guard lock(m_mutex);
             m_runningCancel.reset();
@@ -85,11 +92,11 @@ void LiveRerun::work()
         // Back on the GUI thread; the destructor joins this thread before `this` goes, and a
         // queued call to a destroyed receiver is discarded.
         QMetaObject::invokeMethod(this, [this, number = r.number, experiment = r.experiment, overrides = r.overrides, result,
-                                            since = r.since] {
+                                            baseline, since = r.since] {
             if (number != m_newest)
                 return; // superseded while it was on its way
             m_outstanding = false;
-            Q_EMIT finished(experiment, overrides, result, since);
+            Q_EMIT finished(experiment, overrides, result, baseline, since);
         }, Qt::QueuedConnection);
     }
 }

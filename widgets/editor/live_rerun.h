@@ -3,8 +3,10 @@
 // experiment, the parameter overrides of the slider's value) supersedes the one before. A
 // run still going when a newer request comes is cancelled at its next solver step, a
 // request that never started is dropped, and only the newest request's result is reported,
-// on the thread that owns the rerunner, with the clock started when that request was made. One
-// worker thread does the runs; destroying the rerunner cancels and joins it.
+// on the thread that owns the rerunner, with the clock started when that request was made. A
+// request can ask for a baseline too, the run without the overrides before the one with them
+// (the window has nothing yet to draw faint under the slider's curve). One worker thread does
+// the runs; destroying the rerunner cancels and joins it.
 #include "core/experiment/transient.h"
 
 #include <QElapsedTimer>
@@ -26,7 +28,8 @@ public:
     explicit LiveRerun(QObject* parent = nullptr);
     ~LiveRerun() override;
 
-    void request(Project project, const QString& experiment, QMap<QString, QString> overrides, const QString& sourceDirectory);
+    void request(Project project, const QString& experiment, QMap<QString, QString> overrides, const QString& sourceDirectory,
+        bool withBaseline = false);
     // Forgets the newest request: nothing more is reported until the next one.
     void cancel();
     bool isBusy() const { return m_outstanding; }
@@ -34,8 +37,10 @@ public:
     int droppedRequests() const { return m_droppedRequests; } // superseded before they started
 
 Q_SIGNALS:
+    // `baseline` is null unless the request asked for one.
     void finished(const QString& experiment, const QMap<QString, QString>& overrides,
-        std::shared_ptr<const Result<ExperimentResult>> result, const QElapsedTimer& sinceRequest);
+        std::shared_ptr<const Result<ExperimentResult>> result, std::shared_ptr<const Result<ExperimentResult>> baseline,
+        const QElapsedTimer& sinceRequest);
 
 private:
     struct Request {
@@ -44,6 +49,7 @@ private:
         QString experiment;
         QMap<QString, QString> overrides;
         QString sourceDirectory;
+        bool withBaseline = false;
         QElapsedTimer since;
     };
     void work();

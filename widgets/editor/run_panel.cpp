@@ -207,6 +207,12 @@ void RunPanel::showRerun(const ExperimentResult& result, QMap<QString, QString> 
     showResult(result);
 }
 
+bool RunPanel::hasRunOf(const QString& experiment) const
+{
+    const auto runs = m_history.find(experiment);
+    return runs != m_history.end() && !runs->second.empty();
+}
+
 void RunPanel::runFailed(const QString& experiment)
 {
     m_running = false;

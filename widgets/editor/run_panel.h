@@ -42,6 +42,7 @@ public:
     // A rerun made for a parameter slider, with the parameters it ran with: shown as a
     // finished run, the one before it faint under it.
     void showRerun(const ExperimentResult& result, QMap<QString, QString> parameters);
+    bool hasRunOf(const QString& experiment) const; // finished or stopped, remembered
     void runFailed(const QString& experiment);
     void clear();
 

@@ -217,9 +217,38 @@ void InteractivePlot::drawOverlays()
                 graph->setData(QVector<double>(series.x.begin(), series.x.end()), QVector<double>(series.y.begin(), series.y.end()), true);
                 graph->setLayer(QStringLiteral("background"));
                 graph->setProperty("overlay", true);
+                if (!m_userView)
+                    widenToShow(graph);
             }
         }
     }
+}
+
+void InteractivePlot::widenToShow(QCPGraph* overlay)
+{
+    // The panel was fitted to the current result; an earlier run that goes beyond it (a
+    // slider's previous value) is widened into view rather than cut off at the frame.
+    const auto widen = [](QCPAxis* axis, const QCPRange& data) {
+        const QCPRange shown = axis->range();
+        if (data.lower >= shown.lower && data.upper <= shown.upper)
+            return;
+        QCPRange wider(std::min(shown.lower, data.lower), std::max(shown.upper, data.upper));
+        if (axis->scaleType() == QCPAxis::stLinear) {
+            const double margin = 0.05 * wider.size();
+            wider = QCPRange(data.lower < shown.lower ? wider.lower - margin : wider.lower,
+                data.upper > shown.upper ? wider.upper + margin : wider.upper);
+        }
+        axis->setRange(wider);
+    };
+    const bool logKeys = overlay->keyAxis()->scaleType() == QCPAxis::stLogarithmic;
+    const bool logValues = overlay->valueAxis()->scaleType() == QCPAxis::stLogarithmic;
+    bool found = false;
+    const QCPRange keys = overlay->getKeyRange(found, logKeys ? QCP::sdPositive : QCP::sdBoth);
+    if (found)
+        widen(overlay->keyAxis(), keys);
+    const QCPRange values = overlay->getValueRange(found, logValues ? QCP::sdPositive : QCP::sdBoth);
+    if (found)
+        widen(overlay->valueAxis(), values);
 }
 
 void InteractivePlot::spaceTicks()

@@ -19,6 +19,7 @@
 class QCustomPlot;
 class QCPAxis;
 class QCPAxisRect;
+class QCPGraph;
 class QLabel;
 class QMouseEvent;
 class QScrollArea;
@@ -67,6 +68,7 @@ Q_SIGNALS:
 private:
     void render();
     void drawOverlays();
+    void widenToShow(QCPGraph* overlay);
     void drawCursors();
     void updateReadout();
     void spaceTicks();

@@ -410,6 +410,10 @@ private Q_SLOTS:
         const auto curves = expectedCurves(window, QStringLiteral("travel-x"), { { QStringLiteral("t_h"), dragged } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
+        // Nothing had run before: the document's own run came first and is the faint one.
+        QCOMPARE(window.runPanel()->runsList()->count(), 1);
+        QVERIFY2(window.runPanel()->runsList()->item(0)->text().contains(QStringLiteral("t_h = 0.8 (now %1)").arg(dragged)),
+            qPrintable(window.runPanel()->runsList()->item(0)->text()));
         // The hinge thickness moves the travel.
         ExperimentResult nominal;
         expectedCurves(window, QStringLiteral("travel-x"), {}, &nominal);
