@@ -166,6 +166,7 @@ private:
     // Parameter sliders (editor_window_sliders.cpp): the dock, tabbed with `besides`.
     void buildSliders(QDockWidget* besides);
     void rerunWith(const QMap<QString, QString>& overrides);
+    void showRerunProgress(); // a slow rerun's rows or points so far
     void showRerun(const QString& experiment, const QMap<QString, QString>& overrides,
         const std::shared_ptr<const Result<ExperimentResult>>& result,
         const std::shared_ptr<const Result<ExperimentResult>>& baseline, const QElapsedTimer& sinceRequest);
@@ -196,6 +197,10 @@ private:
     ExperimentsPanel* m_experimentsPanel = nullptr; // in its dock
     SliderPanel* m_sliders = nullptr;  // in its dock
     LiveRerun* m_liveRerun = nullptr;  // child QObject
+    QTimer* m_rerunTimer = nullptr;    // child QObject: polls a slow rerun
+    QString m_rerunExperiment;         // of the newest rerun asked for
+    QMap<QString, QString> m_rerunOverrides;
+    bool m_rerunProgressShown = false; // the run panel follows the newest rerun's live result
     QStringList m_runAllQueue;         // experiments Run all has still to start
     QComboBox* m_experiments = nullptr;
     QPlainTextEdit* m_messages = nullptr;

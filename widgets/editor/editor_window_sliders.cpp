@@ -2,8 +2,9 @@
 // element's parameters (context menu, Ctrl+L) puts the parameter into the Sliders dock;
 // dragging reruns the experiment selected in the tool bar on a worker thread with the
 // parameter overridden (widgets/editor/live_rerun: a newer value cancels the stale run) and
-// shows each newest result in the run panel, the run before it faint under it; the time from
-// the value change to the replot goes to the status bar and to sliderReplotted().
+// shows each newest result in the run panel, the run before it faint under it (a slow one,
+// such as the load curve, grows there point by point); the time from the value change to the
+// replot goes to the status bar and to sliderReplotted().
 #include "widgets/editor/editor_window.h"
 
 #include "widgets/editor/element_parameter_model.h"
@@ -20,6 +21,7 @@
 #include <QPlainTextEdit>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTimer>
 
 namespace paynter::widgets {
 
@@ -44,6 +46,9 @@ void EditorWindow::buildSliders(QDockWidget* besides)
     // Escape: the document's value again (the drag made no edit).
     connect(m_sliders, &SliderPanel::liveRestored, this, [this] { rerunWith({}); });
     connect(m_liveRerun, &LiveRerun::finished, this, &EditorWindow::showRerun);
+    m_rerunTimer = new QTimer(this);
+    m_rerunTimer->setInterval(200); // a run faster than this shows only its result
+    connect(m_rerunTimer, &QTimer::timeout, this, &EditorWindow::showRerunProgress);
 
     // "Add slider" on both parameter tables, for the row under the cursor (or the current one).
     const auto addSliderAction = [this](QTableView* table, std::function<QString(int row)> parameterOfRow) {
@@ -90,12 +95,37 @@ void EditorWindow::rerunWith(const QMap<QString, QString>& overrides)
     // drawn faint under the slider's.
     const bool baseline = !overrides.isEmpty() && !m_runPanel->hasRunOf(experiment);
     m_liveRerun->request(m_document->project(), experiment, overrides, QFileInfo(m_document->filePath()).absolutePath(), baseline);
+    m_rerunExperiment = experiment;
+    m_rerunOverrides = overrides;
+    m_rerunProgressShown = false;
+    m_rerunTimer->start();
+}
+
+void EditorWindow::showRerunProgress()
+{
+    const LiveResult* live = m_liveRerun->newestLive();
+    if (!m_document || !m_liveRerun->isBusy() || !live) {
+        m_rerunTimer->stop();
+        return;
+    }
+    if (live->version() == 0)
+        return; // its baseline, or its start, is not done yet
+    if (!m_rerunProgressShown) { // the panel follows this run from now on, the shown one faint under it
+        QMap<QString, QString> parameters = RunPanel::runParameters(m_document->project(), m_rerunExperiment);
+        for (auto it = m_rerunOverrides.begin(); it != m_rerunOverrides.end(); ++it)
+            parameters.insert(it.key(), it.value());
+        m_runPanel->runStarted(m_rerunExperiment, std::move(parameters));
+        m_rerunProgressShown = true;
+    }
+    if (const int rows = m_runPanel->showLive(*live); rows > 0)
+        Q_EMIT livePlotUpdated(rows);
 }
 
 void EditorWindow::showRerun(const QString& experiment, const QMap<QString, QString>& overrides,
     const std::shared_ptr<const Result<ExperimentResult>>& result,
     const std::shared_ptr<const Result<ExperimentResult>>& baseline, const QElapsedTimer& sinceRequest)
 {
+    m_rerunTimer->stop();
     if (!m_document)
         return;
     const QString what = overrides.isEmpty() ? experiment

@@ -26,8 +26,10 @@ LiveRerun::~LiveRerun()
 void LiveRerun::request(Project project, const QString& experiment, QMap<QString, QString> overrides, const QString& sourceDirectory,
     bool withBaseline)
 {
-    Request r { ++m_newest, std::move(project), experiment, std::move(overrides), sourceDirectory, withBaseline, {} };
+    Request r { ++m_newest, std::move(project), experiment, std::move(overrides), sourceDirectory, withBaseline, {},
+        std::make_shared<LiveResult>() };
     r.since.start();
+    m_newestLive = r.live; // a fresh one: the run it replaces may still be writing the old
     m_outstanding = true;
     {
         const std::lock_guard lock(m_mutex);
@@ -68,19 +70,19 @@ void LiveRerun::work()
             m_pending.reset();
             m_runningCancel = cancelled;
         }
-        const auto run = [&](const QMap<QString, QString>& overrides) {
+        const auto run = [&](const QMap<QString, QString>& overrides, LiveResult* live) {
             if (const Experiment* e = r.project.experiment(r.experiment))
                 return std::make_shared<const Result<ExperimentResult>>(
-                    runExperiment(r.project, *e, overrides, cancelled.get(), r.sourceDirectory));
+                    runExperiment(r.project, *e, overrides, cancelled.get(), r.sourceDirectory, live));
             return std::make_shared<const Result<ExperimentResult>>(Result<ExperimentResult>::failure(
                 QStringLiteral("experiment '%1'").arg(r.experiment), QStringLiteral("no such experiment")));
         };
         std::shared_ptr<const Result<ExperimentResult>> baseline;
         if (r.withBaseline)
-            baseline = run({});
+            baseline = run({}, nullptr);
         std::shared_ptr<const Result<ExperimentResult>> result;
         if (!*cancelled)
-            result = run(r.overrides);
+            result = run(r.overrides, r.live.get());
         {
             const std::lock_guard lock(m_mutex);
             m_runningCancel.reset();

@@ -6,7 +6,9 @@
 // on the thread that owns the rerunner, with the clock started when that request was made. A
 // request can ask for a baseline too, the run without the overrides before the one with them
 // (the window has nothing yet to draw faint under the slider's curve). One worker thread does
-// the runs; destroying the rerunner cancels and joins it.
+// the runs; destroying the rerunner cancels and joins it. While the newest request's run goes,
+// newestLive() holds what it has computed so far (rows, or a study's finished points).
+#include "core/experiment/live_result.h"
 #include "core/experiment/transient.h"
 
 #include <QElapsedTimer>
@@ -33,6 +35,8 @@ public:
     // Forgets the newest request: nothing more is reported until the next one.
     void cancel();
     bool isBusy() const { return m_outstanding; }
+    // The growing result of the newest request's run (not of its baseline); nullptr before any.
+    const LiveResult* newestLive() const { return m_newestLive.get(); }
     int cancelledRuns() const { return m_cancelledRuns; } // superseded while running
     int droppedRequests() const { return m_droppedRequests; } // superseded before they started
 
@@ -51,6 +55,7 @@ private:
         QString sourceDirectory;
         bool withBaseline = false;
         QElapsedTimer since;
+        std::shared_ptr<LiveResult> live;
     };
     void work();
 
@@ -60,6 +65,7 @@ private:
     std::shared_ptr<std::atomic<bool>> m_runningCancel; // of the run going, guarded by m_mutex
     bool m_stopping = false;                          // guarded by m_mutex
     quint64 m_newest = 0;                             // the number of the newest request (GUI thread)
+    std::shared_ptr<LiveResult> m_newestLive;         // of the newest request (GUI thread; its run writes it)
     bool m_outstanding = false;                       // the newest request is not reported yet (GUI thread)
     std::atomic<int> m_cancelledRuns { 0 };
     int m_droppedRequests = 0;                        // GUI thread

@@ -31,6 +31,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
 #include <QLineEdit>
 #include <QMenu>
 #include <QSignalSpy>
@@ -184,6 +186,37 @@ bool sameColumns(const ExperimentResult& a, const ExperimentResult& b, double re
 QString textAt(ParameterSlider* slider)
 {
     return slider->setting().text(slider->setting().valueAt(slider->slider()->value()));
+}
+
+// The flagship with load-z cut to 4 load masses on one thread and each point to the first
+// second (the 0.5 Hz drive's peak), so a run takes a few seconds and its points arrive apart.
+QString trimmedFlagship(const QTemporaryDir& dir)
+{
+    QFile in(test::sourcePath(QStringLiteral("projects/piezo-platform.bgproj")));
+    if (!in.open(QIODevice::ReadOnly))
+        qFatal("cannot read the flagship");
+    QJsonObject project = QJsonDocument::fromJson(in.readAll()).object();
+    QJsonArray experiments = project.value(QStringLiteral("experiments")).toArray();
+    for (qsizetype i = 0; i < experiments.size(); ++i) {
+        QJsonObject e = experiments[i].toObject();
+        const QString name = e.value(QStringLiteral("name")).toString();
+        if (name == QLatin1String("load-z-point"))
+            e.insert(QStringLiteral("stop"), 1.0);
+        if (name == QLatin1String("load-z")) {
+            QJsonObject analysis = e.value(QStringLiteral("analysis")).toObject();
+            analysis.insert(QStringLiteral("threads"), 1);
+            analysis.insert(QStringLiteral("parameters"),
+                QJsonArray { QJsonObject { { QStringLiteral("name"), QStringLiteral("m_load") },
+                    { QStringLiteral("values"), QJsonArray { 0.0, 0.1, 0.2, 0.3 } } } });
+            e.insert(QStringLiteral("analysis"), analysis);
+        }
+        experiments[i] = e;
+    }
+    project.insert(QStringLiteral("experiments"), experiments);
+    const QString path = dir.filePath(QStringLiteral("piezo-platform.bgproj"));
+    if (!test::writeFile(path, QJsonDocument(project).toJson()))
+        qFatal("cannot write %s", qPrintable(path));
+    return path;
 }
 
 QJsonArray savedSliders(const QString& path)
@@ -370,6 +403,45 @@ private Q_SLOTS:
         test::press(window, QKeySequence::Undo);
         QCOMPARE(window.document()->project().graph.element(id)->parameters.value(QStringLiteral("time")), QStringLiteral("0"));
         QCOMPARE(track->value(), 0);
+    }
+
+    void flagshipLoadCurveGrowsWhileItReruns()
+    {
+        // The load curve takes seconds: while it reruns for the slider's value its points
+        // arrive in the plot one by one, with the progress, and the end is runExperiment's.
+        QTemporaryDir dir;
+        const QString path = trimmedFlagship(dir);
+        EditorWindow window;
+        QVERIFY(test::showAndActivate(window));
+        QVERIFY(window.openProject(path));
+        select(window, QStringLiteral("load-z"));
+        clickParameterRow(window, QStringLiteral("t_h"));
+        QTest::keyClick(test::parameterTable(window), Qt::Key_L, Qt::ControlModifier);
+        ParameterSlider* slider = window.sliderPanel()->sliderFor(QStringLiteral("t_h"));
+        QVERIFY(slider);
+        std::vector<int> plotted; // after every live update
+        connect(&window, &EditorWindow::livePlotUpdated, this, [&] { plotted.push_back(window.runPanel()->plottedPoints()); });
+        QSignalSpy replotted(&window, &EditorWindow::sliderReplotted);
+        DragSlider* track = slider->slider();
+        const QPoint start = handleCentre(track);
+        QTest::mousePress(track, Qt::LeftButton, {}, start);
+        QTest::mouseMove(track, start + QPoint(track->width() / 6, 0));
+        const QString dragged = textAt(slider);
+        QTRY_VERIFY_WITH_TIMEOUT(window.runPanel()->progressLabel()->text().contains(QStringLiteral("of 4 points")), 120000);
+        QVERIFY(replotted.wait(120000));
+        qInfo("load-z (4 points): value change to replot %.1f ms; plotted points while it ran: %s", replotted.last().first().toDouble(),
+            qPrintable([&] { QStringList s; for (int n : plotted) s << QString::number(n); return s.join(QLatin1Char(' ')); }()));
+        QVERIFY(std::count_if(plotted.begin(), plotted.end(), [](int n) { return n > 0 && n < 4; }) >= 1);
+        QCOMPARE(window.runPanel()->plottedPoints(), 4);
+        ExperimentResult expected;
+        const auto curves = expectedCurves(window, QStringLiteral("load-z"), { { QStringLiteral("t_h"), dragged } }, &expected);
+        QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
+        QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
+        screenshot(window, QStringLiteral("flagship-load-z-slider"));
+        const int before = window.undoStack().index();
+        QTest::mouseRelease(track, Qt::LeftButton, {}, start + QPoint(track->width() / 6, 0));
+        QCOMPARE(window.undoStack().index(), before + 1);
+        QCOMPARE(test::expressionOf(window, QStringLiteral("t_h")), dragged);
     }
 
     void flagshipHingeThicknessMovesTravelX()
