@@ -3,7 +3,8 @@
 // experiments with a Run button and the result's standard plot (the same plot as
 // `paynter-cli run --plot`), and the messages of loading, checking and running, each naming
 // its element or parameter. Edits go through the undo stack; closing or opening another
-// project with unsaved edits asks first.
+// project with unsaved edits asks first. Parameter sliders rerun the selected experiment
+// live as they move (editor_window_sliders.cpp).
 #include "core/experiment/transient.h"
 #include "core/io/autosave.h"
 #include "core/model/document.h"
