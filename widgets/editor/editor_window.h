@@ -3,7 +3,8 @@
 // experiments with a Run button and the result's standard plot (the same plot as
 // `paynter-cli run --plot`), and the messages of loading, checking and running, each naming
 // its element or parameter. Edits go through the undo stack; closing or opening another
-// project with unsaved edits asks first.
+// project with unsaved edits asks first. Parameter sliders rerun the selected experiment
+// live as they move (editor_window_sliders.cpp).
 #include "core/experiment/transient.h"
 #include "core/io/autosave.h"
 #include "core/model/document.h"
@@ -16,6 +17,8 @@
 #include <optional>
 
 class QComboBox;
+class QDockWidget;
+class QElapsedTimer;
 class QMenu;
 class QLineEdit;
 class QCustomPlot;
@@ -27,6 +30,8 @@ namespace paynter::widgets {
 
 class ElementParameterModel;
 class ExperimentRunner;
+class LiveRerun;
+class SliderPanel;
 class GraphScene;
 class GraphView;
 class Palette;
@@ -111,12 +116,16 @@ public:
     RunPanel* runPanel() const { return m_runPanel; }
     PowerFlowPanel* powerFlowPanel() const { return m_powerFlow; }
     ExperimentsPanel* experimentsPanel() const { return m_experimentsPanel; }
+    SliderPanel* sliderPanel() const { return m_sliders; }
+    LiveRerun* liveRerun() const { return m_liveRerun; }
     const std::optional<ExperimentResult>& lastResult() const { return m_lastResult; }
     QString messages() const;
 
 Q_SIGNALS:
     void runFinished(bool ok);
     void livePlotUpdated(int rows); // the plot shows the rows (a study: points) a run has so far
+    // A slider's rerun is plotted, `milliseconds` after the value change that asked for it.
+    void sliderReplotted(double milliseconds);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -159,6 +168,14 @@ private:
     };
     void updateBreadcrumb();
 
+    // Parameter sliders (editor_window_sliders.cpp): the dock, tabbed with `besides`.
+    void buildSliders(QDockWidget* besides);
+    void rerunWith(const QMap<QString, QString>& overrides);
+    void showRerunProgress(); // a slow rerun's rows or points so far
+    void showRerun(const QString& experiment, const QMap<QString, QString>& overrides,
+        const std::shared_ptr<const Result<ExperimentResult>>& result,
+        const std::shared_ptr<const Result<ExperimentResult>>& baseline, const QElapsedTimer& sinceRequest);
+
     std::unique_ptr<Document> m_document;
     QUndoStack m_undoStack;
     std::vector<std::unique_ptr<DefinitionLevel>> m_levels; // the open definitions, outermost first
@@ -183,6 +200,12 @@ private:
     RunPanel* m_runPanel = nullptr;
     PowerFlowPanel* m_powerFlow = nullptr; // in its dock
     ExperimentsPanel* m_experimentsPanel = nullptr; // in its dock
+    SliderPanel* m_sliders = nullptr;  // in its dock
+    LiveRerun* m_liveRerun = nullptr;  // child QObject
+    QTimer* m_rerunTimer = nullptr;    // child QObject: polls a slow rerun
+    QString m_rerunExperiment;         // of the newest rerun asked for
+    QMap<QString, QString> m_rerunOverrides;
+    bool m_rerunProgressShown = false; // the run panel follows the newest rerun's live result
     QStringList m_runAllQueue;         // experiments Run all has still to start
     QComboBox* m_experiments = nullptr;
     QPlainTextEdit* m_messages = nullptr;

@@ -201,6 +201,18 @@ void RunPanel::showResult(const ExperimentResult& result)
     }
 }
 
+void RunPanel::showRerun(const ExperimentResult& result, QMap<QString, QString> parameters)
+{
+    m_parameters = std::move(parameters);
+    showResult(result);
+}
+
+bool RunPanel::hasRunOf(const QString& experiment) const
+{
+    const auto runs = m_history.find(experiment);
+    return runs != m_history.end() && !runs->second.empty();
+}
+
 void RunPanel::runFailed(const QString& experiment)
 {
     m_running = false;
