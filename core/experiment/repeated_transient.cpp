@@ -51,7 +51,7 @@ std::optional<RepeatedTransient> RepeatedTransient::prepare(const Project& proje
 }
 
 std::optional<Result<ExperimentResult>> RepeatedTransient::run(
-    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel) const
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, LiveResult* live) const
 {
     const QMap<QString, QString> parameters = combinedParameters(m_experiment, overrides);
     if (parameters.keys() != m_parameters.keys())
@@ -63,7 +63,7 @@ std::optional<Result<ExperimentResult>> RepeatedTransient::run(
     std::optional<CompiledModel> model = m_model.withParameters(changed);
     if (!model)
         return std::nullopt;
-    return runCompiledTransient(m_flat, m_experiment, *model, cancel);
+    return runCompiledTransient(m_flat, m_experiment, *model, cancel, live);
 }
 
 } // namespace paynter

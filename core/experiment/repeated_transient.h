@@ -22,7 +22,9 @@ public:
 
     // nullopt when the point's overrides do not fit the compiled model (other names than
     // the first point's, an expression that does not apply): run it with runExperiment.
-    std::optional<Result<ExperimentResult>> run(const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel) const;
+    // `live`, when given, receives the rows as they are computed.
+    std::optional<Result<ExperimentResult>> run(
+        const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, LiveResult* live = nullptr) const;
 
 private:
     RepeatedTransient(Project flat, Experiment experiment, QMap<QString, QString> parameters, CompiledModel model);

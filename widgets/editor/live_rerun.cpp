@@ -71,9 +71,23 @@ void LiveRerun::work()
             m_runningCancel = cancelled;
         }
         const auto run = [&](const QMap<QString, QString>& overrides, LiveResult* live) {
-            if (const Experiment* e = r.project.experiment(r.experiment))
+            if (const Experiment* e = r.project.experiment(r.experiment)) {
+                // A transient is compiled once per project state and experiment; a slider's
+                // next value then changes only the parameter values (RepeatedTransient).
+                if (!(m_compiledProject == r.project) || m_compiledExperiment != r.experiment || m_compiledSource != r.sourceDirectory
+                    || m_compiledNames != overrides.keys()) {
+                    m_compiled = RepeatedTransient::prepare(r.project, *e, overrides, r.sourceDirectory);
+                    m_compiledProject = r.project;
+                    m_compiledExperiment = r.experiment;
+                    m_compiledSource = r.sourceDirectory;
+                    m_compiledNames = overrides.keys();
+                }
+                if (m_compiled)
+                    if (auto reused = m_compiled->run(overrides, cancelled.get(), live))
+                        return std::make_shared<const Result<ExperimentResult>>(std::move(*reused));
                 return std::make_shared<const Result<ExperimentResult>>(
                     runExperiment(r.project, *e, overrides, cancelled.get(), r.sourceDirectory, live));
+            }
             return std::make_shared<const Result<ExperimentResult>>(Result<ExperimentResult>::failure(
                 QStringLiteral("experiment '%1'").arg(r.experiment), QStringLiteral("no such experiment")));
         };

@@ -9,6 +9,7 @@
 // the runs; destroying the rerunner cancels and joins it. While the newest request's run goes,
 // newestLive() holds what it has computed so far (rows, or a study's finished points).
 #include "core/experiment/live_result.h"
+#include "core/experiment/repeated_transient.h"
 #include "core/experiment/transient.h"
 
 #include <QElapsedTimer>
@@ -58,6 +59,13 @@ private:
         std::shared_ptr<LiveResult> live;
     };
     void work();
+
+    // The worker thread's compiled transient, for the project and experiment it was made for.
+    std::optional<RepeatedTransient> m_compiled;
+    Project m_compiledProject;
+    QString m_compiledExperiment;
+    QString m_compiledSource;
+    QStringList m_compiledNames; // of the overrides it was compiled with
 
     std::mutex m_mutex;
     std::condition_variable m_wake;

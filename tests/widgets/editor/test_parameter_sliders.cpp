@@ -23,6 +23,7 @@
 #include "support/editor_support.h"
 #include "canvas_support.h"
 #include "support/project_support.h"
+#include "support/slow_load_curve.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -186,37 +187,6 @@ bool sameColumns(const ExperimentResult& a, const ExperimentResult& b, double re
 QString textAt(ParameterSlider* slider)
 {
     return slider->setting().text(slider->setting().valueAt(slider->slider()->value()));
-}
-
-// The flagship with load-z cut to 4 load masses on one thread and each point to the first
-// second (the 0.5 Hz drive's peak), so a run takes a few seconds and its points arrive apart.
-QString trimmedFlagship(const QTemporaryDir& dir)
-{
-    QFile in(test::sourcePath(QStringLiteral("projects/piezo-platform.bgproj")));
-    if (!in.open(QIODevice::ReadOnly))
-        qFatal("cannot read the flagship");
-    QJsonObject project = QJsonDocument::fromJson(in.readAll()).object();
-    QJsonArray experiments = project.value(QStringLiteral("experiments")).toArray();
-    for (qsizetype i = 0; i < experiments.size(); ++i) {
-        QJsonObject e = experiments[i].toObject();
-        const QString name = e.value(QStringLiteral("name")).toString();
-        if (name == QLatin1String("load-z-point"))
-            e.insert(QStringLiteral("stop"), 1.0);
-        if (name == QLatin1String("load-z")) {
-            QJsonObject analysis = e.value(QStringLiteral("analysis")).toObject();
-            analysis.insert(QStringLiteral("threads"), 1);
-            analysis.insert(QStringLiteral("parameters"),
-                QJsonArray { QJsonObject { { QStringLiteral("name"), QStringLiteral("m_load") },
-                    { QStringLiteral("values"), QJsonArray { 0.0, 0.1, 0.2, 0.3 } } } });
-            e.insert(QStringLiteral("analysis"), analysis);
-        }
-        experiments[i] = e;
-    }
-    project.insert(QStringLiteral("experiments"), experiments);
-    const QString path = dir.filePath(QStringLiteral("piezo-platform.bgproj"));
-    if (!test::writeFile(path, QJsonDocument(project).toJson()))
-        qFatal("cannot write %s", qPrintable(path));
-    return path;
 }
 
 QJsonArray savedSliders(const QString& path)
@@ -410,7 +380,7 @@ private Q_SLOTS:
         // The load curve takes seconds: while it reruns for the slider's value its points
         // arrive in the plot one by one, with the progress, and the end is runExperiment's.
         QTemporaryDir dir;
-        const QString path = trimmedFlagship(dir);
+        const QString path = test::slowLoadCurveFlagship(dir);
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
         QVERIFY(window.openProject(path));
@@ -442,6 +412,41 @@ private Q_SLOTS:
         QTest::mouseRelease(track, Qt::LeftButton, {}, start + QPoint(track->width() / 6, 0));
         QCOMPARE(window.undoStack().index(), before + 1);
         QCOMPARE(test::expressionOf(window, QStringLiteral("t_h")), dragged);
+    }
+
+    void flagshipLoadCurveFollowsTheHingeLive()
+    {
+        // The whole load curve (7 masses) of the shipped flagship on the exact solver, rerun
+        // for each value of the hinge thickness: Fig. 18 moving under the mouse.
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(test::showAndActivate(window));
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        select(window, QStringLiteral("load-z"));
+        clickParameterRow(window, QStringLiteral("t_h"));
+        QTest::keyClick(test::parameterTable(window), Qt::Key_L, Qt::ControlModifier);
+        ParameterSlider* slider = window.sliderPanel()->sliderFor(QStringLiteral("t_h"));
+        QVERIFY(slider);
+        QSignalSpy replotted(&window, &EditorWindow::sliderReplotted);
+        DragSlider* track = slider->slider();
+        const QPoint start = handleCentre(track);
+        QTest::mousePress(track, Qt::LeftButton, {}, start);
+        QTest::mouseMove(track, start - QPoint(track->width() / 5, 0));
+        QVERIFY(replotted.wait(60000)); // with the baseline, the first time
+        const QString dragged = textAt(slider);
+        QTest::mouseMove(track, start - QPoint(track->width() / 4, 0));
+        QVERIFY(replotted.wait(60000));
+        const QString second = textAt(slider);
+        QVERIFY(second != dragged);
+        qInfo("load-z (7 points, exact): value change to replot %.1f ms", replotted.last().first().toDouble());
+        QCOMPARE(window.runPanel()->plottedPoints(), 7);
+        ExperimentResult expected;
+        const auto curves = expectedCurves(window, QStringLiteral("load-z"), { { QStringLiteral("t_h"), second } }, &expected);
+        QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
+        QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
+        screenshot(window, QStringLiteral("flagship-load-z-exact-slider"));
+        QTest::mouseRelease(track, Qt::LeftButton, {}, start - QPoint(track->width() / 4, 0));
+        QCOMPARE(test::expressionOf(window, QStringLiteral("t_h")), second);
     }
 
     void flagshipHingeThicknessMovesTravelX()

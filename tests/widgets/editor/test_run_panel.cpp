@@ -17,6 +17,7 @@
 #include "widgets/plots/qcustomplot_include.h"
 #include "support/plot_studies.h"
 #include "support/project_support.h"
+#include "support/slow_load_curve.h"
 
 #include <QAction>
 #include <QApplication>
@@ -47,43 +48,6 @@ using widgets::EditorWindow;
 using widgets::RunPanel;
 
 namespace {
-
-// The flagship with load-z cut to 4 load masses on one thread and each point to the first
-// second (the 0.5 Hz drive's peak), so a run takes a few seconds and its points arrive apart.
-QString trimmedFlagship(const QTemporaryDir& dir)
-{
-    QFile in(test::sourcePath(QStringLiteral("projects/piezo-platform.bgproj")));
-    if (!in.open(QIODevice::ReadOnly))
-        qFatal("cannot read the flagship");
-    QJsonObject project = QJsonDocument::fromJson(in.readAll()).object();
-    QJsonArray experiments = project.value(QStringLiteral("experiments")).toArray();
-    for (qsizetype i = 0; i < experiments.size(); ++i) {
-        QJsonObject e = experiments[i].toObject();
-        const QString name = e.value(QStringLiteral("name")).toString();
-        if (name == QLatin1String("load-z-point")) {
-            e.insert(QStringLiteral("stop"), 1.0);
-            // CVODE, not the exact solver: about a second a point, a sweep long enough to
-            // watch grow and to stop (the exact solver finishes all four in milliseconds).
-            QJsonObject solver = e.value(QStringLiteral("solver")).toObject();
-            solver.insert(QStringLiteral("method"), QStringLiteral("bdf"));
-            e.insert(QStringLiteral("solver"), solver);
-        }
-        if (name == QLatin1String("load-z")) {
-            QJsonObject analysis = e.value(QStringLiteral("analysis")).toObject();
-            analysis.insert(QStringLiteral("threads"), 1);
-            analysis.insert(QStringLiteral("parameters"),
-                QJsonArray { QJsonObject { { QStringLiteral("name"), QStringLiteral("m_load") },
-                    { QStringLiteral("values"), QJsonArray { 0.0, 0.1, 0.2, 0.3 } } } });
-            e.insert(QStringLiteral("analysis"), analysis);
-        }
-        experiments[i] = e;
-    }
-    project.insert(QStringLiteral("experiments"), experiments);
-    const QString path = dir.filePath(QStringLiteral("piezo-platform.bgproj"));
-    if (!test::writeFile(path, QJsonDocument(project).toJson()))
-        qFatal("cannot write %s", qPrintable(path));
-    return path;
-}
 
 QString copyOf(const QString& relative, const QTemporaryDir& dir)
 {
@@ -145,7 +109,7 @@ private Q_SLOTS:
     void loadCurveGrowsPointByPointAndEqualsTheCli()
     {
         QTemporaryDir dir;
-        const QString path = trimmedFlagship(dir);
+        const QString path = test::slowLoadCurveFlagship(dir);
         EditorWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
@@ -250,7 +214,7 @@ private Q_SLOTS:
     void escapeStopsAndKeepsTheFinishedPoints()
     {
         QTemporaryDir dir;
-        const QString path = trimmedFlagship(dir);
+        const QString path = test::slowLoadCurveFlagship(dir);
         EditorWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
