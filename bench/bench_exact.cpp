@@ -4,7 +4,9 @@
 #include "bench_context.h"
 #include "state_space.h"
 
+#include "core/analysis/parallel_children.h"
 #include "core/experiment/compiled_model.h"
+#include "core/experiment/repeated_transient.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_file.h"
 #include "core/solve/simulation.h"
@@ -191,6 +193,32 @@ void benchExactSolver(BenchContext& context)
         json.insert(QLatin1String(c.name),
             QJsonObject { { QStringLiteral("timing"), toJson(t.timing) }, { QStringLiteral("method"), t.result.statistics.method },
                 { QStringLiteral("reason"), t.result.statistics.reason } });
+    }
+    // 7f: a slider's rerun, core part (the window adds the replot; test_parameter_sliders
+    // logs the whole): travel-x on the compiled model with t_h changed (RepeatedTransient,
+    // as LiveRerun does), and the load curve with t_h changed (its children compile once).
+    if (const Experiment* load = experiment("load-z")) {
+        const auto thickness = [](int r) { return QMap<QString, QString> { { QStringLiteral("t_h"), analysis::exactText(0.6 + 0.01 * r) } }; };
+        const auto repeated = RepeatedTransient::prepare(project, *travel, thickness(0), folder);
+        std::vector<double> travelSamples, loadSamples;
+        bool failed = !repeated;
+        for (int r = 1; r <= context.repeats && !failed; ++r) {
+            const Stopwatch watch;
+            const auto run = repeated->run(thickness(r), nullptr);
+            travelSamples.push_back(watch.wall());
+            failed = !run || !run->ok();
+            const Stopwatch loadWatch;
+            failed = failed || !runExperiment(project, *load, thickness(r), nullptr, folder).ok();
+            loadSamples.push_back(loadWatch.wall());
+        }
+        if (!failed) {
+            const Timing t = summarise(travelSamples), l = summarise(loadSamples);
+            report.addRow({ QStringLiteral("7f"), QStringLiteral("a slider's rerun without the replot: travel-x with t_h changed on the compiled model; load-z with t_h changed"),
+                QStringLiteral("%1; %2").arg(formatSeconds(t.median), formatSeconds(l.median)), QStringLiteral("-"),
+                QStringLiteral("< 16 ms; < 50 ms (with the replot)"), status(t.median < 0.016 && l.median < 0.050) });
+            json.insert(QStringLiteral("sliderTravel"), toJson(t));
+            json.insert(QStringLiteral("sliderLoadCurve"), toJson(l));
+        }
     }
     report.set(QStringLiteral("exactSolver"), json);
 }
