@@ -106,7 +106,8 @@ namespace {
             // States at rest are held exactly (linearity.h), whatever their Jacobian rows say.
             for (int k : m_linear.atRest) {
                 a.row(k).setZero();
-                b.row(k).setZero();
+                if (b.cols() > 0) // a block of a matrix without columns has no data to point into
+                    b.row(k).setZero();
                 c[k] = 0.0;
             }
             if (!a.allFinite() || !b.allFinite() || !c.allFinite())
