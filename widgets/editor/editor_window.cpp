@@ -177,8 +177,11 @@ EditorWindow::EditorWindow(QWidget* parent)
     });
 
     m_equations = new QPlainTextEdit(this);
+    m_equations->setObjectName(QStringLiteral("equationsListing"));
     m_equations->setReadOnly(true);
     m_equations->setLineWrapMode(QPlainTextEdit::NoWrap);
+    m_equations->setToolTip(tr("Click an equation to select its element on the canvas"));
+    connect(m_equations, &QPlainTextEdit::cursorPositionChanged, this, &EditorWindow::selectElementOfEquation);
     auto* equationsDock = new QDockWidget(tr("Equations"), this);
     equationsDock->setObjectName(QStringLiteral("equations"));
     equationsDock->setWidget(m_equations);

@@ -135,6 +135,7 @@ private:
     void buildFileMenu(QMenu* file);
     void buildClipboardActions(QMenu* edit); // cut, copy, paste, duplicate
     void buildAlignMenu(QMenu* edit);
+    void selectElementOfEquation(); // the line the user clicked in the Equations dock
     bool snapsToGrid() const; // the user's choice (QSettings), on by default
     void showSelection(); // scrolls the canvas to the selected elements (a paste)
     void buildViewAndHelpMenus();

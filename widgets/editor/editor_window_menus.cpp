@@ -6,6 +6,7 @@
 
 #include "core/equations/listing.h"
 #include "core/experiment/compiled_model.h"
+#include "widgets/editor/element_item.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
 
@@ -22,6 +23,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QSvgGenerator>
+#include <QTextBlock>
 
 namespace paynter::widgets {
 
@@ -222,6 +224,30 @@ void EditorWindow::addRecentFile(const QString& path)
     while (files.size() > kMaxRecentFiles)
         files.removeLast();
     QSettings().setValue(kRecentKey, files);
+}
+
+void EditorWindow::selectElementOfEquation()
+{
+    // Only a click or a key in the listing, not the cursor a refresh puts back.
+    if (!m_document || !m_scene || !m_equations->hasFocus())
+        return;
+    QString target = m_equations->textCursor().block().text().section(QStringLiteral(" = "), 0, 0).trimmed();
+    if (target.startsWith(QStringLiteral("d/dt ")))
+        target = target.mid(5);
+    if (target.startsWith(QStringLiteral("der(")) && target.endsWith(QLatin1Char(')')))
+        target = target.mid(4, target.size() - 5);
+    // "R1.e" is R1's; "pzt_I.h_slider_1.f" is inside the instance pzt_I, which the canvas shows.
+    const QStringList parts = target.split(QLatin1Char('.'));
+    for (qsizetype n = parts.size() - 1; n >= 1; --n) {
+        const Element* e = m_document->project().graph.elementByName(parts.mid(0, n).join(QLatin1Char('.')));
+        ElementItem* item = e ? m_scene->itemFor(e->id) : nullptr;
+        if (!item)
+            continue;
+        m_scene->clearSelection();
+        item->setSelected(true);
+        m_view->centerOn(item);
+        return;
+    }
 }
 
 void EditorWindow::refreshEquations()
