@@ -5,6 +5,7 @@
 #include "widgets/editor/parameter_table_model.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QLineEdit>
@@ -13,6 +14,16 @@
 #include <QTest>
 
 namespace paynter::test {
+
+// Chooses an experiment in the tool bar's list, as a user picks it.
+inline void selectExperiment(widgets::EditorWindow& window, const QString& experiment)
+{
+    auto* combo = window.findChild<QComboBox*>(QStringLiteral("experimentChoice"));
+    QVERIFY(combo);
+    const int index = combo->findText(experiment);
+    QVERIFY(index >= 0);
+    combo->setCurrentIndex(index);
+}
 
 // The widget as a PNG in $PAYNTER_SCREENSHOT_DIR, when it is set (to look at a change).
 inline void screenshot(QWidget& widget, const QString& name)

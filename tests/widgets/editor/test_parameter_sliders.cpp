@@ -51,22 +51,6 @@ using widgets::ParameterSlider;
 
 namespace {
 
-void select(EditorWindow& window, const QString& experiment)
-{
-    auto* combo = window.findChild<QComboBox*>(QStringLiteral("experimentChoice"));
-    QVERIFY(combo);
-    const int index = combo->findText(experiment);
-    QVERIFY(index >= 0);
-    combo->setCurrentIndex(index);
-}
-
-void screenshot(QWidget& widget, const QString& name)
-{
-    const QString dir = qEnvironmentVariable("PAYNTER_SCREENSHOT_DIR");
-    if (!dir.isEmpty())
-        widget.grab().save(QDir(dir).filePath(name + QStringLiteral(".png")));
-}
-
 // Clicks the parameter's row in the parameter table, as a user picks it.
 void clickParameterRow(EditorWindow& window, const QString& parameter)
 {
@@ -212,7 +196,7 @@ private Q_SLOTS:
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
         QVERIFY(window.openProject(path));
-        select(window, QStringLiteral("charge"));
+        test::selectExperiment(window, QStringLiteral("charge"));
         QVERIFY(window.runExperiment());
         QSignalSpy finished(&window, &EditorWindow::runFinished);
         QVERIFY(finished.wait(60000));
@@ -254,7 +238,7 @@ private Q_SLOTS:
         QVERIFY(window.runPanel()->runsList()->count() >= 1); // the run before, faint
         QVERIFY(window.runPanel()->runsList()->item(window.runPanel()->runsList()->count() - 1)->text().contains(QStringLiteral("C = 1000 (now %1)").arg(dragged)));
         QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1000")); // no edit while dragging
-        screenshot(window, QStringLiteral("rc-slider-dragged"));
+        test::screenshot(window, QStringLiteral("rc-slider-dragged"));
 
         // Release: one undoable edit of the expression.
         const int beforeRelease = window.undoStack().count();
@@ -328,7 +312,7 @@ private Q_SLOTS:
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
         QVERIFY(window.openProject(path));
-        select(window, QStringLiteral("step"));
+        test::selectExperiment(window, QStringLiteral("step"));
         const Element* force = window.document()->project().graph.elementByName(QStringLiteral("force"));
         QVERIFY(force);
         const ElementId id = force->id;
@@ -384,7 +368,7 @@ private Q_SLOTS:
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
         QVERIFY(window.openProject(path));
-        select(window, QStringLiteral("load-z"));
+        test::selectExperiment(window, QStringLiteral("load-z"));
         clickParameterRow(window, QStringLiteral("t_h"));
         QTest::keyClick(test::parameterTable(window), Qt::Key_L, Qt::ControlModifier);
         ParameterSlider* slider = window.sliderPanel()->sliderFor(QStringLiteral("t_h"));
@@ -407,7 +391,7 @@ private Q_SLOTS:
         const auto curves = expectedCurves(window, QStringLiteral("load-z"), { { QStringLiteral("t_h"), dragged } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
-        screenshot(window, QStringLiteral("flagship-load-z-slider"));
+        test::screenshot(window, QStringLiteral("flagship-load-z-slider"));
         const int before = window.undoStack().index();
         QTest::mouseRelease(track, Qt::LeftButton, {}, start + QPoint(track->width() / 6, 0));
         QCOMPARE(window.undoStack().index(), before + 1);
@@ -422,7 +406,7 @@ private Q_SLOTS:
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
         QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
-        select(window, QStringLiteral("load-z"));
+        test::selectExperiment(window, QStringLiteral("load-z"));
         clickParameterRow(window, QStringLiteral("t_h"));
         QTest::keyClick(test::parameterTable(window), Qt::Key_L, Qt::ControlModifier);
         ParameterSlider* slider = window.sliderPanel()->sliderFor(QStringLiteral("t_h"));
@@ -444,7 +428,7 @@ private Q_SLOTS:
         const auto curves = expectedCurves(window, QStringLiteral("load-z"), { { QStringLiteral("t_h"), second } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
-        screenshot(window, QStringLiteral("flagship-load-z-exact-slider"));
+        test::screenshot(window, QStringLiteral("flagship-load-z-exact-slider"));
         QTest::mouseRelease(track, Qt::LeftButton, {}, start - QPoint(track->width() / 4, 0));
         QCOMPARE(test::expressionOf(window, QStringLiteral("t_h")), second);
     }
@@ -456,7 +440,7 @@ private Q_SLOTS:
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
         QVERIFY(window.openProject(path));
-        select(window, QStringLiteral("travel-x"));
+        test::selectExperiment(window, QStringLiteral("travel-x"));
         clickParameterRow(window, QStringLiteral("t_h"));
         QTest::keyClick(test::parameterTable(window), Qt::Key_L, Qt::ControlModifier);
         ParameterSlider* slider = window.sliderPanel()->sliderFor(QStringLiteral("t_h"));
@@ -516,7 +500,7 @@ private Q_SLOTS:
         // The metrics table follows the newest run.
         const QString strokeShown = window.runPanel()->metricsTable()->item(0, 1)->toolTip();
         QVERIFY2(strokeShown.startsWith(QString::number(test::metricValue(expected, QStringLiteral("stroke")), 'g', 12)), qPrintable(strokeShown));
-        screenshot(window, QStringLiteral("flagship-t_h-dragged"));
+        test::screenshot(window, QStringLiteral("flagship-t_h-dragged"));
 
         // One more value after the last replot: its latency alone.
         QTest::mouseMove(track, start - QPoint(7 * track->width() / 30, 0));

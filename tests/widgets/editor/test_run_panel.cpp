@@ -16,6 +16,7 @@
 #include "widgets/plots/interactive_plot.h"
 #include "widgets/plots/qcustomplot_include.h"
 #include "support/plot_studies.h"
+#include "support/editor_support.h"
 #include "support/project_support.h"
 #include "support/slow_load_curve.h"
 
@@ -55,22 +56,6 @@ QString copyOf(const QString& relative, const QTemporaryDir& dir)
     QFile::copy(test::sourcePath(relative), target);
     QFile::setPermissions(target, QFile::ReadOwner | QFile::WriteOwner);
     return target;
-}
-
-void select(EditorWindow& window, const QString& experiment)
-{
-    auto* combo = window.findChild<QComboBox*>(QStringLiteral("experimentChoice"));
-    QVERIFY(combo);
-    const int index = combo->findText(experiment);
-    QVERIFY(index >= 0);
-    combo->setCurrentIndex(index);
-}
-
-void screenshot(QWidget& widget, const QString& name)
-{
-    const QString dir = qEnvironmentVariable("PAYNTER_SCREENSHOT_DIR");
-    if (!dir.isEmpty())
-        widget.grab().save(QDir(dir).filePath(name + QStringLiteral(".png")));
 }
 
 // Measures the longest time the event loop went without running a 5 ms timer.
@@ -114,7 +99,7 @@ private Q_SLOTS:
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         QVERIFY(window.openProject(path));
-        select(window, QStringLiteral("load-z"));
+        test::selectExperiment(window, QStringLiteral("load-z"));
         RunPanel* panel = window.runPanel();
         std::vector<int> plotted; // after every live update
         connect(&window, &EditorWindow::livePlotUpdated, this, [&] { plotted.push_back(panel->plottedPoints()); });
@@ -124,7 +109,7 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(panel->progressBar()->value() > 0, 60000);
         QVERIFY(panel->progressLabel()->text().contains(QStringLiteral("of 4 points")));
         QVERIFY(panel->progressLabel()->text().contains(QStringLiteral("left")));
-        screenshot(window, QStringLiteral("load-z-running"));
+        test::screenshot(window, QStringLiteral("load-z-running"));
         QVERIFY(finished.wait(120000));
         QVERIFY2(finished.first().first().toBool(), qPrintable(window.messages()));
         qInfo("load-z: plotted points after each live update: %s; worst event-loop gap %lld ms",
@@ -137,7 +122,7 @@ private Q_SLOTS:
         QVERIFY(plotted.front() < 4);
         QCOMPARE(std::count_if(plotted.begin(), plotted.end(), [](int n) { return n > 0 && n < 4; }) >= 2, true);
         QCOMPARE(panel->plottedPoints(), 4);
-        screenshot(window, QStringLiteral("load-z-done"));
+        test::screenshot(window, QStringLiteral("load-z-done"));
 
         // The window's result is paynter-cli's, byte for byte.
         QVERIFY(window.lastResult().has_value());
@@ -185,7 +170,7 @@ private Q_SLOTS:
         QSignalSpy finished(&window, &EditorWindow::runFinished);
         QStringList kinds;
         for (const Experiment& e : project->experiments) {
-            select(window, e.name);
+            test::selectExperiment(window, e.name);
             finished.clear();
             QTest::keyClick(&window, Qt::Key_F5);
             QVERIFY(finished.wait(60000));
@@ -198,7 +183,7 @@ private Q_SLOTS:
             QVERIFY(window.runPanel()->plottedPoints() > 0);
             if (!kinds.contains(e.kind))
                 kinds << e.kind;
-            screenshot(window, QStringLiteral("kind-") + e.name);
+            test::screenshot(window, QStringLiteral("kind-") + e.name);
         }
         kinds.sort();
         QCOMPARE(kinds.join(QLatin1Char(' ')), QStringLiteral("fit monte_carlo parameter_sweep sensitivity transient variants workspace"));
@@ -219,7 +204,7 @@ private Q_SLOTS:
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         QVERIFY(window.openProject(path));
-        select(window, QStringLiteral("load-z"));
+        test::selectExperiment(window, QStringLiteral("load-z"));
         RunPanel* panel = window.runPanel();
         QSignalSpy finished(&window, &EditorWindow::runFinished);
         QTest::keyClick(&window, Qt::Key_F5);
@@ -238,7 +223,7 @@ private Q_SLOTS:
         // The points kept are the sweep's first ones, as a whole run computes them.
         const std::vector<double> loads { 0.0, 0.1, 0.2, 0.3 };
         QCOMPARE(kept.independent, std::vector<double>(loads.begin(), loads.begin() + static_cast<std::ptrdiff_t>(kept.independent.size())));
-        screenshot(window, QStringLiteral("load-z-stopped"));
+        test::screenshot(window, QStringLiteral("load-z-stopped"));
     }
 
     void thePlotIsInteractive()
@@ -249,7 +234,7 @@ private Q_SLOTS:
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
-        select(window, QStringLiteral("step"));
+        test::selectExperiment(window, QStringLiteral("step"));
         QSignalSpy finished(&window, &EditorWindow::runFinished);
         QTest::keyClick(&window, Qt::Key_F5);
         QVERIFY(finished.wait(60000));
@@ -288,7 +273,7 @@ private Q_SLOTS:
         const QString readout = view->readout();
         QVERIFY2(readout.contains(QStringLiteral("B-A  dtime = ")), qPrintable(readout));
         QVERIFY(window.findChild<QLabel*>(QStringLiteral("cursorReadout"))->isVisible());
-        screenshot(window, QStringLiteral("cursors"));
+        test::screenshot(window, QStringLiteral("cursors"));
         // A sits where the click was (within a pixel of t = 0.5 s) and reads the result
         // there, interpolated between the rows recorded every 10 ms.
         const QRegularExpression a(QStringLiteral("A  time = ([0-9.e+-]+) s   displacement = ([0-9.e+-]+) mm"));
@@ -347,7 +332,7 @@ private Q_SLOTS:
         QVERIFY(QTest::qWaitForWindowActive(&window));
         QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
         QSignalSpy finished(&window, &EditorWindow::runFinished);
-        select(window, QStringLiteral("step"));
+        test::selectExperiment(window, QStringLiteral("step"));
         QTest::keyClick(&window, Qt::Key_F5);
         QVERIFY(finished.wait(60000));
         QCustomPlot* plot = window.plot();
@@ -377,7 +362,7 @@ private Q_SLOTS:
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
-        select(window, QStringLiteral("step"));
+        test::selectExperiment(window, QStringLiteral("step"));
         widgets::PowerFlowPanel* panel = window.powerFlowPanel();
         QSignalSpy computed(panel, &widgets::PowerFlowPanel::computed);
         window.findChild<QAction*>(QStringLiteral("powerFlow"))->trigger();
@@ -417,7 +402,7 @@ private Q_SLOTS:
             if (std::abs(drawn.power - it->power[back]) < 1e-15 && sourceRect.adjusted(-2, -2, 2, 2).contains(drawn.line.p2()))
                 drawnBack = true;
         QVERIFY(drawnBack); // the half-arrow points at the source: it takes power back
-        screenshot(window, QStringLiteral("power-flow"));
+        test::screenshot(window, QStringLiteral("power-flow"));
     }
 
     void earlierRunsStayAsOverlays()
@@ -427,7 +412,7 @@ private Q_SLOTS:
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
-        select(window, QStringLiteral("step"));
+        test::selectExperiment(window, QStringLiteral("step"));
         QSignalSpy finished(&window, &EditorWindow::runFinished);
         auto run = [&] {
             finished.clear();
@@ -457,7 +442,7 @@ private Q_SLOTS:
         QCOMPARE(runs->count(), 1);
         QVERIFY2(runs->item(0)->text().contains(QStringLiteral("k = %1 (now 400)").arg(before)), qPrintable(runs->item(0)->text()));
         QVERIFY(overlays() > 0);
-        screenshot(window, QStringLiteral("compare"));
+        test::screenshot(window, QStringLiteral("compare"));
         // Pin the first run; four more runs push the other unpinned ones out, not it.
         runs->item(0)->setCheckState(Qt::Checked);
         for (int i = 0; i < 4; ++i)
