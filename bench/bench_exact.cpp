@@ -9,6 +9,7 @@
 #include "core/experiment/repeated_transient.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_file.h"
+#include "core/kinds/run_experiment.h"
 #include "core/solve/simulation.h"
 
 #include <QDir>

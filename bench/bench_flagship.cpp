@@ -9,6 +9,7 @@
 #include "core/experiment/transient.h"
 #include "core/io/project_file.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 #include "core/units/unit.h"
 
 #include <QDir>

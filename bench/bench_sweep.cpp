@@ -6,6 +6,7 @@
 #include "core/analysis/parallel_for.h"
 #include "core/experiment/transient.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

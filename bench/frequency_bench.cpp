@@ -1,6 +1,7 @@
 #include "frequency_bench.h"
 
 #include "core/experiment/transient.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QDir>
 #include <QFile>

@@ -8,6 +8,7 @@
 #include "core/experiment/transient.h"
 #include "core/io/project_file.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QCommandLineParser>
 #include <QDir>
@@ -15,6 +16,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSet>
 #include <QTextStream>
 
 #include <optional>
@@ -127,6 +129,7 @@ int check(const QStringList& arguments)
         return ModelError;
     const QString directory = QFileInfo(*path).absolutePath();
     int status = Ok;
+    QSet<QString> printed;
     for (const QString& name : modelsToCheck(*project, parser.isSet(modelOption) ? parser.value(modelOption) : std::optional<QString>())) {
         const QString label = name.isEmpty() ? *path : QStringLiteral("%1: model '%2'").arg(*path, name);
         auto model = CompiledModel::build(*project, {}, name, directory);
@@ -138,6 +141,9 @@ int check(const QStringList& arguments)
         printDiagnostics(label, model->notes);
         printDiagnostics(label, model->dimensions.notes);
         printDiagnostics(label, model->dimensions.problems);
+        for (const Diagnostics* shown : { &model->notes, &model->dimensions.notes, &model->dimensions.problems })
+            for (const Diagnostic& d : *shown)
+                printed.insert(d.toString());
         if (model->dimensions.problems.hasErrors()) {
             status = ModelError;
             continue;
@@ -147,6 +153,21 @@ int check(const QStringList& arguments)
               << " bonds, " << model->system.states.size() << " states, " << model->system.equations.size()
               << " equations, " << model->causality.derivativeStorage.size() << " in derivative causality, "
               << model->system.loops().size() << " algebraic loops\n";
+    }
+    // Every experiment's settings, children and outputs, as a run would find them; what the
+    // model checks above printed already (its notes) is not repeated.
+    const std::optional<QString> onlyModel = parser.isSet(modelOption) ? parser.value(modelOption) : std::optional<QString>();
+    for (const Experiment& experiment : project->experiments) {
+        if (onlyModel && experiment.model != *onlyModel)
+            continue;
+        const Diagnostics found = checkExperiment(kinds::RunContext { *project, {}, nullptr, directory, nullptr }, experiment);
+        Diagnostics fresh;
+        for (const Diagnostic& d : found)
+            if (!printed.contains(d.toString()))
+                fresh.add(d);
+        printDiagnostics(*path, fresh);
+        if (found.hasErrors())
+            status = ModelError;
     }
     return status;
 }

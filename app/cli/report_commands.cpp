@@ -4,6 +4,7 @@
 #include "commands.h"
 
 #include "core/experiment/transient.h"
+#include "core/kinds/run_experiment.h"
 #include "widgets/report/html_report.h"
 
 #include <QCommandLineParser>

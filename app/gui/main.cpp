@@ -8,6 +8,7 @@
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/power_flow_panel.h"
 
+#include "core/kinds/run_experiment.h"
 #include "core/model/document.h"
 
 #include <QApplication>

@@ -13,9 +13,6 @@ namespace paynter::analysis {
 
 namespace {
 
-    const QStringList kKnownKeys { QStringLiteral("input"), QStringLiteral("outputs"), QStringLiteral("amplitude"),
-        QStringLiteral("f_start"), QStringLiteral("f_stop"), QStringLiteral("duration"), QStringLiteral("mode"),
-        QStringLiteral("gate"), QStringLiteral("fmin"), QStringLiteral("fmax"), QStringLiteral("points"), QStringLiteral("log") };
 
     bool isSource(ElementKind k)
     {
@@ -49,6 +46,31 @@ namespace {
 
 QStringList sweepResponseMetricKinds() { return { QStringLiteral("frf_peak_frequency"), QStringLiteral("frf_peak_magnitude") }; }
 
+std::vector<kinds::SettingField> sweepResponseSettings()
+{
+    using kinds::SettingType;
+    std::vector<kinds::SettingField> fields {
+        { .key = "input", .type = SettingType::Input,
+            .help = "the signal source block to drive; a chirp keeps its own values unless set below, another source is replaced by a chirp",
+            .required = true },
+        { .key = "amplitude", .type = SettingType::Number, .help = "chirp amplitude", .defaultText = "the chirp block's", .expression = true },
+        { .key = "f_start", .type = SettingType::Number, .help = "start frequency", .defaultText = "the chirp block's", .expression = true,
+            .unit = "Hz", .minimum = 0.0 },
+        { .key = "f_stop", .type = SettingType::Number, .help = "stop frequency", .defaultText = "the chirp block's", .expression = true,
+            .unit = "Hz", .minimum = 0.0 },
+        { .key = "duration", .type = SettingType::Number, .help = "sweep duration", .defaultText = "the chirp block's", .expression = true,
+            .unit = "s", .minimum = 0.0 },
+        { .key = "mode", .type = SettingType::Choice, .help = "linear or logarithmic frequency rise", .defaultText = "the block's (linear)",
+            .choices = { "linear", "log" } },
+        { .key = "gate", .type = SettingType::Boolean, .help = "switch the chirp off after its duration, at a zero of the sine",
+            .defaultText = "true" },
+        { .key = "outputs", .type = SettingType::TextList, .help = "output names", .defaultText = "the experiment's outputs, else all" },
+    };
+    for (auto& field : frequencyGridSettings("f_start", "f_stop"))
+        fields.push_back(std::move(field));
+    return fields;
+}
+
 Result<SweepResponseSettings> readSweepResponseSettings(const Experiment& experiment, Diagnostics& notes)
 {
     SettingsReader reader(experiment);
@@ -73,7 +95,7 @@ Result<SweepResponseSettings> readSweepResponseSettings(const Experiment& experi
         settings.mode = reader.choice(QStringLiteral("mode"), QStringLiteral("linear"), { QStringLiteral("linear"), QStringLiteral("log") });
     settings.gate = reader.boolean(QStringLiteral("gate"), true);
     settings.grid = readFrequencyGrid(reader);
-    reader.warnUnknownKeys(kKnownKeys, notes);
+    reader.warnUnknownKeys(kinds::settingKeys(sweepResponseSettings()), notes);
     errors.append(reader.errors());
     if (errors.hasErrors())
         return Result<SweepResponseSettings>(errors);
@@ -209,7 +231,8 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     CompiledModel& model = compiled.value();
     notes.append(model.notes);
     const double fmin = settings->grid.fmin.value_or(std::min(fStart, fStop));
-    const double fmax = settings->grid.fmax.value_or(std::max(fStart, fStop));
+    const double fmax = settings->grid.frequencies.empty() ? settings->grid.fmax.value_or(std::max(fStart, fStop))
+                                                           : settings->grid.frequencies.back();
     const double nyquist = 0.5 / experiment.outputInterval;
     if (fmax >= nyquist)
         errors.error(where, QStringLiteral("fmax = %1 Hz is not below the Nyquist frequency %2 Hz of the output interval; "
@@ -232,7 +255,7 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
             errors.error(QStringLiteral("%1: metric '%2'").arg(where, spec.name),
                 QStringLiteral("unknown metric kind '%1' (a sweep_response experiment computes: %2)")
                     .arg(spec.kind, sweepResponseMetricKinds().join(QStringLiteral(", "))));
-    auto grid = frequencyGrid(fmin, fmax, settings->grid.points, settings->grid.log, where + QStringLiteral(": analysis.fmin"));
+    auto grid = frequencyPoints(settings->grid, fmin, fmax, where + QStringLiteral(": analysis.fmin"));
     if (!grid)
         errors.append(grid.errors());
     if (errors.hasErrors())

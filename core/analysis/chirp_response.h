@@ -27,6 +27,9 @@ struct SweepResponseSettings {
     FrequencyGridSettings grid; // default: f_start to f_stop
 };
 
+// The settings a `sweep_response` experiment reads.
+std::vector<kinds::SettingField> sweepResponseSettings();
+
 Result<SweepResponseSettings> readSweepResponseSettings(const Experiment& experiment, Diagnostics& notes);
 
 // The project with the chosen source replaced by (or set up as) the chirp and, when asked,

@@ -4,6 +4,7 @@
 #include "core/io/json_reader.h"
 #include "core/io/measured_data.h"
 #include "core/io/project_paths.h"
+#include "core/kinds/run_experiment.h"
 #include "core/units/unit.h"
 
 #include <Eigen/Dense>
@@ -26,7 +27,7 @@ namespace {
         const auto object = reader.asObject(value, path);
         if (!object)
             return std::nullopt;
-        reader.checkKeys(*object, path, { "name", "initial", "min", "max" });
+        reader.checkKeys(*object, path, kinds::settingKeys(kinds::recordFields(fitSettings(), QStringLiteral("parameters"))));
         FitParameter p;
         bool ok = reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, p.name);
         double initial = 0.0;
@@ -137,14 +138,37 @@ namespace {
 
 } // namespace
 
+std::vector<kinds::SettingField> fitSettings()
+{
+    using kinds::SettingType;
+    return {
+        childExperimentSetting("the child experiment (a transient)"),
+        { .key = "output", .type = SettingType::Output, .help = "the child's output compared with the data", .required = true },
+        { .key = "data", .type = SettingType::Text, .help = "CSV file of measured time,value, relative to the project's folder",
+            .required = true },
+        { .key = "unit", .type = SettingType::Text, .help = "unit of the data's values", .defaultText = "the output's display unit" },
+        { .key = "parameters", .type = SettingType::Records, .help = "the parameters to estimate, with bounds", .required = true,
+            .items = {
+                { .key = "name", .type = SettingType::Text, .help = "the parameter", .required = true },
+                { .key = "initial", .type = SettingType::Number, .help = "initial value, in the parameter's unit", .defaultText = "the table's" },
+                { .key = "min", .type = SettingType::Number, .help = "lower bound", .defaultText = "none" },
+                { .key = "max", .type = SettingType::Number, .help = "upper bound", .defaultText = "none" },
+            } },
+        { .key = "maxIterations", .type = SettingType::Integer, .help = "iteration limit", .defaultText = "100", .minimum = 1 },
+        { .key = "tolerance", .type = SettingType::Number, .help = "relative decrease of the sum of squares that stops the search",
+            .defaultText = "1e-10", .minimum = 0.0 },
+        { .key = "step", .type = SettingType::Number, .help = "relative finite-difference step", .defaultText = "1e-6", .minimum = 0.0 },
+        threadsSetting(),
+    };
+}
+
 Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& notes)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot,
-        { "experiment", "output", "data", "unit", "parameters", "maxIterations", "tolerance", "step", "threads" });
+    reader.checkKeys(analysis, kRoot, kinds::settingKeys(fitSettings()));
     FitSettings s;
     reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, s.experiment);
     reader.readString(analysis, kRoot, QStringLiteral("output"), io::Presence::Required, s.output);

@@ -43,6 +43,9 @@ struct FitSettings {
     double step = 1e-6;       // finite-difference step relative to the parameter
 };
 
+// The settings a `fit` experiment reads.
+std::vector<kinds::SettingField> fitSettings();
+
 Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& notes);
 
 // CSV: time, measured, fitted, residual (= fitted - measured) and the initial model, in

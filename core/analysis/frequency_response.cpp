@@ -1,5 +1,7 @@
 #include "core/analysis/frequency_response.h"
 
+#include <QJsonArray>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -15,7 +17,47 @@ FrequencyGridSettings readFrequencyGrid(SettingsReader& reader)
         grid.fmax = reader.positiveNumber(QStringLiteral("fmax"), 100.0);
     grid.points = reader.integer(QStringLiteral("points"), grid.points, 2);
     grid.log = reader.boolean(QStringLiteral("log"), grid.log);
+    if (reader.has(QStringLiteral("frequencies"))) {
+        const QJsonValue value = reader.value(QStringLiteral("frequencies"));
+        const QJsonArray list = value.toArray();
+        if (!value.isArray() || list.isEmpty())
+            reader.error(QStringLiteral("frequencies"), QStringLiteral("expected a list of frequencies in Hz, e.g. [10, 100, 1000]"));
+        for (qsizetype i = 0; i < list.size(); ++i) {
+            const double f = list[i].toDouble(-1.0);
+            if (!list[i].isDouble() || !(f > 0.0) || !std::isfinite(f)) {
+                reader.error(QStringLiteral("frequencies[%1]").arg(i), QStringLiteral("expected a frequency above 0 Hz"));
+            } else if (!grid.frequencies.empty() && !(f > grid.frequencies.back())) {
+                reader.error(QStringLiteral("frequencies[%1]").arg(i),
+                    QStringLiteral("%1 Hz does not increase (the one before is %2 Hz)").arg(f).arg(grid.frequencies.back()));
+            } else {
+                grid.frequencies.push_back(f);
+            }
+        }
+    }
     return grid;
+}
+
+std::vector<kinds::SettingField> frequencyGridSettings(const QString& fminDefault, const QString& fmaxDefault)
+{
+    using kinds::SettingType;
+    return {
+        { .key = "fmin", .type = SettingType::Number, .help = "lowest frequency of the grid", .defaultText = fminDefault,
+            .unit = "Hz", .minimum = 0.0 },
+        { .key = "fmax", .type = SettingType::Number, .help = "highest frequency of the grid", .defaultText = fmaxDefault,
+            .unit = "Hz", .minimum = 0.0 },
+        { .key = "points", .type = SettingType::Integer, .help = "number of grid points", .defaultText = "200", .minimum = 2 },
+        { .key = "log", .type = SettingType::Boolean, .help = "logarithmic grid (else evenly spaced)", .defaultText = "true" },
+        { .key = "frequencies", .type = SettingType::NumberList,
+            .help = "explicit frequencies in Hz, increasing, in place of the grid (fmin, fmax, points, log are then unused)",
+            .defaultText = "the grid", .unit = "Hz" },
+    };
+}
+
+Result<std::vector<double>> frequencyPoints(const FrequencyGridSettings& grid, double fmin, double fmax, const QString& location)
+{
+    if (!grid.frequencies.empty())
+        return grid.frequencies;
+    return frequencyGrid(grid.fmin.value_or(fmin), grid.fmax.value_or(fmax), grid.points, grid.log, location);
 }
 
 Result<std::vector<double>> frequencyGrid(double fmin, double fmax, int points, bool log, const QString& location)

@@ -3,6 +3,7 @@
 // unwrapping, resonance peak search and the CSV columns of a frequency response.
 #include "core/analysis/analysis_settings.h"
 #include "core/experiment/transient.h"
+#include "core/kinds/setting_field.h"
 
 #include <complex>
 #include <functional>
@@ -20,9 +21,16 @@ struct FrequencyGridSettings {
     std::optional<double> fmax;
     int points = 200;
     bool log = true;
+    std::vector<double> frequencies; // "frequencies": explicit points (Hz, increasing) in place of the grid
 };
 
 FrequencyGridSettings readFrequencyGrid(SettingsReader& reader);
+// The grid's settings as the kinds describe them; `fminDefault`, `fmaxDefault` say what
+// applies when fmin or fmax is absent.
+std::vector<kinds::SettingField> frequencyGridSettings(const QString& fminDefault, const QString& fmaxDefault);
+// The explicit frequencies when given, else the grid from fmin to fmax (their defaults
+// `fmin`, `fmax` when absent).
+Result<std::vector<double>> frequencyPoints(const FrequencyGridSettings& grid, double fmin, double fmax, const QString& location);
 // The grid points; errors (fmin >= fmax, fmin <= 0 on a log grid) carry `location`.
 Result<std::vector<double>> frequencyGrid(double fmin, double fmax, int points, bool log, const QString& location);
 

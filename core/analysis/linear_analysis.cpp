@@ -13,8 +13,6 @@ namespace paynter::analysis {
 
 namespace {
 
-    const QStringList kKnownKeys { QStringLiteral("inputs"), QStringLiteral("outputs"), QStringLiteral("operatingPoint"),
-        QStringLiteral("time"), QStringLiteral("fmin"), QStringLiteral("fmax"), QStringLiteral("points"), QStringLiteral("log") };
 
     QJsonValue jsonNumber(double x) { return std::isfinite(x) ? QJsonValue(x) : QJsonValue(QJsonValue::Null); }
 
@@ -176,6 +174,26 @@ QStringList linearMetricKinds()
         QStringLiteral("frf_peak_magnitude") };
 }
 
+std::vector<kinds::SettingField> linearSettings()
+{
+    using kinds::SettingType;
+    std::vector<kinds::SettingField> fields {
+        { .key = "inputs", .type = SettingType::Inputs,
+            .help = "the inputs: a signal source block (\"force\"), an Se's effort (\"Vs.e\") or an Sf's flow (\"Is.f\"); "
+                    "a unit only labels and scales |H|",
+            .required = true },
+        { .key = "outputs", .type = SettingType::TextList, .help = "output names", .defaultText = "the experiment's outputs, else all" },
+        { .key = "operatingPoint", .type = SettingType::Choice,
+            .help = "initial: the states' initial values; steady: the steady state for the inputs' values at `time`",
+            .defaultText = "initial", .choices = { "initial", "steady" } },
+        { .key = "time", .type = SettingType::Number, .help = "when the source values are taken", .defaultText = "the experiment's start",
+            .unit = "s" },
+    };
+    for (auto& field : frequencyGridSettings("a decade below the slowest mode", "a decade above the fastest mode"))
+        fields.push_back(std::move(field));
+    return fields;
+}
+
 Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnostics& notes)
 {
     SettingsReader reader(experiment);
@@ -209,7 +227,7 @@ Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnost
         : OperatingPoint::Initial;
     settings.time = reader.number(QStringLiteral("time"), experiment.start);
     settings.grid = readFrequencyGrid(reader);
-    reader.warnUnknownKeys(kKnownKeys, notes);
+    reader.warnUnknownKeys(kinds::settingKeys(linearSettings()), notes);
     errors.append(reader.errors());
     if (errors.hasErrors())
         return Result<LinearSettings>(errors);
@@ -230,46 +248,82 @@ Result<int> resolveInputVariable(const CompiledModel& model, const QString& name
     return variable;
 }
 
+namespace {
+
+    // What a linear analysis needs before it linearises: its settings, the compiled model and
+    // the input and output variables; every problem with them (located) in between.
+    struct PreparedLinear {
+        LinearSettings settings;
+        CompiledModel model;
+        std::vector<int> inputVariables;
+        std::vector<int> outputVariables;
+        std::vector<ResolvedOutput> outputs;
+        Diagnostics notes;
+    };
+
+    Result<PreparedLinear> prepareLinear(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides)
+    {
+        const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+        Diagnostics notes;
+        auto settings = readLinearSettings(experiment, notes);
+        if (!settings)
+            return Result<PreparedLinear>(settings.errors());
+        QMap<QString, QString> combined = experiment.parameters;
+        for (auto it = overrides.begin(); it != overrides.end(); ++it)
+            combined.insert(it.key(), it.value());
+        auto compiled = CompiledModel::build(project, combined);
+        if (!compiled)
+            return Result<PreparedLinear>(compiled.errors());
+        CompiledModel& model = compiled.value();
+        notes.append(model.notes);
+
+        Diagnostics errors;
+        std::vector<int> inputVariables;
+        for (std::size_t i = 0; i < settings->inputs.size(); ++i) {
+            auto v = resolveInputVariable(model, settings->inputs[i].name, where + QStringLiteral(": analysis.inputs[%1]").arg(i));
+            if (v)
+                inputVariables.push_back(v.value());
+            else
+                errors.append(v.errors());
+            LinearInput& input = settings->inputs[i];
+            if (const auto si = model.dimensions.quantity(input.name); si && !input.dimensionKnown) {
+                input.dimension = si->dimension; // an Se's effort or Sf's flow: its domain's unit
+                input.dimensionKnown = true;
+                input.siUnit = si->unit;
+            }
+        }
+        auto outputs = resolveOutputs(project, model, settings->outputs, experiment.outputs, where + QStringLiteral(": analysis.outputs"));
+        if (!outputs)
+            errors.append(outputs.errors());
+        if (errors.hasErrors())
+            return Result<PreparedLinear>(errors);
+        std::vector<int> outputVariables;
+        for (const auto& o : outputs.value())
+            outputVariables.push_back(o.variable);
+        return PreparedLinear { std::move(settings.value()), std::move(model), std::move(inputVariables), std::move(outputVariables),
+            std::move(outputs.value()), std::move(notes) };
+    }
+
+} // namespace
+
+Diagnostics checkLinear(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides)
+{
+    auto prepared = prepareLinear(project, experiment, overrides);
+    return prepared ? prepared->notes : prepared.errors();
+}
+
 Result<ExperimentResult> runLinear(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
-    Diagnostics notes;
-    auto settings = readLinearSettings(experiment, notes);
-    if (!settings)
-        return Result<ExperimentResult>(settings.errors());
-    QMap<QString, QString> combined = experiment.parameters;
-    for (auto it = overrides.begin(); it != overrides.end(); ++it)
-        combined.insert(it.key(), it.value());
-    auto compiled = CompiledModel::build(project, combined);
-    if (!compiled)
-        return Result<ExperimentResult>(compiled.errors());
-    CompiledModel& model = compiled.value();
-    notes.append(model.notes);
-
-    Diagnostics errors;
-    std::vector<int> inputVariables;
-    for (std::size_t i = 0; i < settings->inputs.size(); ++i) {
-        auto v = resolveInputVariable(model, settings->inputs[i].name, where + QStringLiteral(": analysis.inputs[%1]").arg(i));
-        if (v)
-            inputVariables.push_back(v.value());
-        else
-            errors.append(v.errors());
-        LinearInput& input = settings->inputs[i];
-        if (const auto si = model.dimensions.quantity(input.name); si && !input.dimensionKnown) {
-            input.dimension = si->dimension; // an Se's effort or Sf's flow: its domain's unit
-            input.dimensionKnown = true;
-            input.siUnit = si->unit;
-        }
-    }
-    auto outputs = resolveOutputs(project, model, settings->outputs, experiment.outputs, where + QStringLiteral(": analysis.outputs"));
-    if (!outputs)
-        errors.append(outputs.errors());
-    if (errors.hasErrors())
-        return Result<ExperimentResult>(errors);
-    std::vector<int> outputVariables;
-    for (const auto& o : outputs.value())
-        outputVariables.push_back(o.variable);
+    auto prepared = prepareLinear(project, experiment, overrides);
+    if (!prepared)
+        return Result<ExperimentResult>(prepared.errors());
+    CompiledModel& model = prepared->model;
+    LinearSettings* settings = &prepared->settings;
+    Diagnostics& notes = prepared->notes;
+    const std::vector<int>& inputVariables = prepared->inputVariables;
+    const std::vector<int>& outputVariables = prepared->outputVariables;
 
     auto linear = linearise(model, settings->operatingPoint, settings->time, inputVariables, outputVariables, where);
     if (!linear)
@@ -277,13 +331,12 @@ Result<ExperimentResult> runLinear(const Project& project, const Experiment& exp
     const std::vector<Mode> modes = modesOf(linear->a);
 
     const auto [bandLow, bandHigh] = defaultBand(modes);
-    auto grid = frequencyGrid(settings->grid.fmin.value_or(bandLow), settings->grid.fmax.value_or(bandHigh), settings->grid.points,
-        settings->grid.log, where + QStringLiteral(": analysis.fmin"));
+    auto grid = frequencyPoints(settings->grid, bandLow, bandHigh, where + QStringLiteral(": analysis.fmin"));
     if (!grid)
         return Result<ExperimentResult>(grid.errors());
 
     const auto& ins = settings->inputs;
-    const auto& outs = outputs.value();
+    const auto& outs = prepared->outputs;
     std::vector<Channel> channels;
     for (std::size_t o = 0; o < outs.size(); ++o)
         for (std::size_t i = 0; i < ins.size(); ++i) {
@@ -371,6 +424,7 @@ Result<ExperimentResult> runLinear(const Project& project, const Experiment& exp
                 QStringLiteral("the largest |H| of %1/%2 is at the end of the frequency grid (%3 Hz): no resonance peak inside it")
                     .arg(channel.response.output, channel.response.input)
                     .arg(channel.peak.frequency));
+    Diagnostics errors;
     userMetrics(experiment, modes, channels, outs, ins, result, errors);
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);

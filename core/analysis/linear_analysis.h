@@ -35,6 +35,9 @@ struct LinearSettings {
 // An input given as "name" or {"name": ..., "unit": ...}.
 Result<LinearInput> readInputSpec(const QJsonValue& value, const QString& location);
 
+// The settings a `linear` experiment reads.
+std::vector<kinds::SettingField> linearSettings();
+
 // Reads and checks the settings; warnings (unknown keys) go to `notes`.
 Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnostics& notes);
 
@@ -43,6 +46,9 @@ Result<int> resolveInputVariable(const CompiledModel& model, const QString& name
 
 // The metric kinds a `linear` experiment's "metrics" list may use.
 QStringList linearMetricKinds();
+
+// What runLinear would refuse before linearising (settings, model, inputs, outputs), or its notes.
+Diagnostics checkLinear(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides = {});
 
 Result<ExperimentResult> runLinear(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr);

@@ -36,7 +36,7 @@ namespace {
         const auto object = reader.asObject(value, path);
         if (!object)
             return std::nullopt;
-        reader.checkKeys(*object, path, { "name", "tolerance", "distribution" });
+        reader.checkKeys(*object, path, kinds::settingKeys(kinds::recordFields(monteCarloSettings(), QStringLiteral("parameters"))));
         VariedParameter varied;
         if (!reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, varied.name))
             return std::nullopt;
@@ -89,7 +89,7 @@ namespace {
         Diagnostics errors, warnings;
         io::JsonReader reader(errors, &warnings);
         const QJsonObject& analysis = experiment.analysis;
-        reader.checkKeys(analysis, kRoot, { "experiment", "samples", "seed", "parameters", "output", "threads" });
+        reader.checkKeys(analysis, kRoot, kinds::settingKeys(monteCarloSettings()));
         MonteCarloSettings settings;
         reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
         qint64 samples = settings.samples, seed = static_cast<qint64>(settings.seed), threads = 0;
@@ -197,6 +197,29 @@ double percentile(const std::vector<double>& sorted, double p)
     if (low + 1 >= sorted.size())
         return sorted.back();
     return sorted[low] + (h - static_cast<double>(low)) * (sorted[low + 1] - sorted[low]);
+}
+
+std::vector<kinds::SettingField> monteCarloSettings()
+{
+    using kinds::SettingType;
+    return {
+        childExperimentSetting(),
+        { .key = "samples", .type = SettingType::Integer, .help = "number of samples", .defaultText = "100", .minimum = 1 },
+        { .key = "seed", .type = SettingType::Integer, .help = "the same seed gives the same samples everywhere", .defaultText = "1",
+            .minimum = 0, .maximum = 9007199254740992.0 },
+        { .key = "parameters", .type = SettingType::Records, .help = "the parameters to sample",
+            .defaultText = "every parameter of the table with a tolerance",
+            .items = {
+                { .key = "name", .type = SettingType::Text, .help = "the parameter", .required = true },
+                { .key = "tolerance", .type = SettingType::Text,
+                    .help = "\"20%\" (relative) or a number (absolute, in the parameter's unit)", .defaultText = "the table's" },
+                { .key = "distribution", .type = SettingType::Choice,
+                    .help = "uniform: nominal +- tolerance; normal: the tolerance is one standard deviation",
+                    .defaultText = "the table's, else uniform", .choices = { "uniform", "normal" } },
+            } },
+        { .key = "output", .type = SettingType::Output, .help = "a time output of the child for percentile bands", .defaultText = "none" },
+        threadsSetting(),
+    };
 }
 
 Result<MonteCarloSettings> readMonteCarloSettings(const Experiment& experiment, Diagnostics& notes)

@@ -51,6 +51,9 @@ std::vector<double> drawSample(std::uint64_t seed, std::uint64_t index, const st
 // h = (n - 1) p, x[floor h] + (h - floor h) (x[floor h + 1] - x[floor h]). `sorted` ascending.
 double percentile(const std::vector<double>& sorted, double p);
 
+// The settings a `monte_carlo` experiment reads.
+std::vector<kinds::SettingField> monteCarloSettings();
+
 Result<MonteCarloSettings> readMonteCarloSettings(const Experiment& experiment, Diagnostics& notes);
 
 Result<PointPlan> planMonteCarlo(const Project& project, const Experiment& experiment,

@@ -2,6 +2,7 @@
 
 #include "core/analysis/parallel_for.h"
 #include "core/experiment/repeated_transient.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QJsonArray>
 
@@ -12,6 +13,18 @@
 #include <set>
 
 namespace paynter::analysis {
+
+kinds::SettingField childExperimentSetting(const QString& help)
+{
+    return { .key = "experiment", .type = kinds::SettingType::Experiment, .help = help, .required = true };
+}
+
+kinds::SettingField threadsSetting()
+{
+    return { .key = "threads", .type = kinds::SettingType::Integer,
+        .help = "worker threads (PAYNTER_THREADS in the environment comes first)", .defaultText = "0 (all cores)",
+        .minimum = 0, .maximum = 4096 };
+}
 
 QStringList childExperimentNames(const Experiment& experiment)
 {

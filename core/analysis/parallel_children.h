@@ -6,6 +6,7 @@
 // changed, core/experiment/repeated_transient.h; other kinds compile their own), so points
 // share nothing mutable and their results do not depend on the number of threads.
 #include "core/experiment/transient.h"
+#include "core/kinds/setting_field.h"
 
 #include <QMap>
 #include <QStringList>
@@ -32,6 +33,10 @@ struct PointResult {
     solve::SolverStatistics statistics;
     Diagnostics notes;
 };
+
+// The settings every study has: its child experiment, and its worker threads.
+kinds::SettingField childExperimentSetting(const QString& help = QStringLiteral("the child experiment"));
+kinds::SettingField threadsSetting();
 
 // The names of the experiments an analysis runs (its "experiment" setting and the
 // "experiment" of each of its "axes").

@@ -23,7 +23,7 @@ namespace {
         const auto object = reader.asObject(value, path);
         if (!object)
             return std::nullopt;
-        reader.checkKeys(*object, path, { "name", "values", "from", "to", "points", "spacing" });
+        reader.checkKeys(*object, path, kinds::settingKeys(kinds::recordFields(parameterSweepSettings(), QStringLiteral("parameters"))));
         SweepAxis axis;
         bool ok = reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, axis.name);
         if (ok && axis.name.isEmpty()) {
@@ -86,13 +86,36 @@ namespace {
 
 } // namespace
 
+std::vector<kinds::SettingField> parameterSweepSettings()
+{
+    using kinds::SettingType;
+    return {
+        childExperimentSetting(),
+        { .key = "parameters", .type = SettingType::Records,
+            .help = "one or two parameters to vary, each by a list of values or a range; with two, the first varies slowest",
+            .required = true,
+            .items = {
+                { .key = "name", .type = SettingType::Text, .help = "the parameter (global k, element spring.C, submodel pzt.K_p)",
+                    .required = true },
+                { .key = "values", .type = SettingType::NumberList, .help = "the values, in the parameter's unit", .defaultText = "the range" },
+                { .key = "from", .type = SettingType::Number, .help = "first value of the range, in the parameter's unit" },
+                { .key = "to", .type = SettingType::Number, .help = "last value of the range (included exactly)" },
+                { .key = "points", .type = SettingType::Integer, .help = "number of values of the range", .minimum = 1,
+                    .maximum = kMaxPointsPerAxis },
+                { .key = "spacing", .type = SettingType::Choice, .help = "linear or logarithmic range (log needs from, to > 0)",
+                    .defaultText = "linear", .choices = { "linear", "log" } },
+            } },
+        threadsSetting(),
+    };
+}
+
 Result<SweepSettings> readSweepSettings(const Experiment& experiment, Diagnostics& notes)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot, { "experiment", "parameters", "threads" });
+    reader.checkKeys(analysis, kRoot, kinds::settingKeys(parameterSweepSettings()));
     SweepSettings settings;
     reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
     qint64 threads = 0;

@@ -24,6 +24,9 @@ struct SweepSettings {
     std::vector<SweepAxis> axes; // one or two; the first varies slowest
 };
 
+// The settings a `parameter_sweep` experiment reads.
+std::vector<kinds::SettingField> parameterSweepSettings();
+
 // Reads and checks the settings; errors are located ("experiment 'load':
 // analysis.parameters[0].values"); warnings (unknown keys) go to `notes`.
 Result<SweepSettings> readSweepSettings(const Experiment& experiment, Diagnostics& notes);

@@ -1,6 +1,7 @@
 #include "core/analysis/plot_spec.h"
 
 #include "core/analysis/plots/plot_support.h"
+#include "core/kinds/experiment_kinds.h"
 
 #include <algorithm>
 
@@ -76,45 +77,55 @@ std::vector<PlotPanel> bodePanels(const ExperimentResult& result)
     return { magnitude, phase };
 }
 
-PlotSpec standardPlot(const ExperimentResult& result)
+PlotSpec columnsPlot(const ExperimentResult& result)
 {
     PlotSpec spec;
     spec.title = plots::plotTitle(result);
-    if (result.kind == QLatin1String("linear")) {
-        spec.panels = bodePanels(result);
-    } else if (result.kind == QLatin1String("sweep_response")) {
-        spec.panels = bodePanels(result);
-        for (const ResultTable& table : result.tables)
-            if (table.name == QLatin1String("signals") && !table.columns.empty()) {
-                const std::vector<OutputColumn> signals(table.columns.begin() + 1, table.columns.end());
-                for (PlotPanel& panel : columnPanels(table.columns[0].name, table.columns[0].unit, table.columns[0].values, signals)) {
-                    panel.title = QStringLiteral("sweep record");
-                    spec.panels.push_back(std::move(panel));
-                }
-            }
-    } else if (result.kind == QLatin1String("parameter_sweep")) {
-        return parameterSweepPlot(result);
-    } else if (result.kind == QLatin1String("monte_carlo")) {
-        return monteCarloPlot(result);
-    } else if (result.kind == QLatin1String("workspace")) {
-        return workspacePlot(result);
-    } else if (result.kind == QLatin1String("sensitivity")) {
-        return sensitivityPlot(result);
-    } else if (result.kind == QLatin1String("variants")) {
-        // The child's independent variable: a frequency axis of a linear child is logarithmic.
-        const QString childKind = result.details.value(QStringLiteral("childKind")).toString();
-        const bool logX = childKind == QLatin1String("linear") || childKind == QLatin1String("sweep_response");
-        spec.panels = columnPanels(result.independentName, result.independentUnit, result.independent, result.columns, logX);
-        const QString output = result.details.value(QStringLiteral("output")).toString();
-        if (!output.isEmpty())
-            for (PlotPanel& panel : spec.panels)
-                panel.y.quantity = output;
-    } else if (result.kind == QLatin1String("fit")) {
-        return fitPlot(result);
-    } else {
-        spec.panels = columnPanels(result.independentName, result.independentUnit, result.independent, result.columns);
-    }
+    spec.panels = columnPanels(result.independentName, result.independentUnit, result.independent, result.columns);
     return spec;
+}
+
+PlotSpec linearPlot(const ExperimentResult& result)
+{
+    PlotSpec spec;
+    spec.title = plots::plotTitle(result);
+    spec.panels = bodePanels(result);
+    return spec;
+}
+
+PlotSpec sweepResponsePlot(const ExperimentResult& result)
+{
+    PlotSpec spec = linearPlot(result);
+    for (const ResultTable& table : result.tables)
+        if (table.name == QLatin1String("signals") && !table.columns.empty()) {
+            const std::vector<OutputColumn> signals(table.columns.begin() + 1, table.columns.end());
+            for (PlotPanel& panel : columnPanels(table.columns[0].name, table.columns[0].unit, table.columns[0].values, signals)) {
+                panel.title = QStringLiteral("sweep record");
+                spec.panels.push_back(std::move(panel));
+            }
+        }
+    return spec;
+}
+
+PlotSpec variantsPlot(const ExperimentResult& result)
+{
+    PlotSpec spec;
+    spec.title = plots::plotTitle(result);
+    // The child's independent variable: a frequency axis of a linear child is logarithmic.
+    const QString childKind = result.details.value(QStringLiteral("childKind")).toString();
+    const bool logX = childKind == QLatin1String("linear") || childKind == QLatin1String("sweep_response");
+    spec.panels = columnPanels(result.independentName, result.independentUnit, result.independent, result.columns, logX);
+    const QString output = result.details.value(QStringLiteral("output")).toString();
+    if (!output.isEmpty())
+        for (PlotPanel& panel : spec.panels)
+            panel.y.quantity = output;
+    return spec;
+}
+
+PlotSpec standardPlot(const ExperimentResult& result)
+{
+    const kinds::ExperimentKind* kind = kinds::findExperimentKind(result.kind);
+    return kind && kind->plot ? kind->plot(result) : columnsPlot(result);
 }
 
 } // namespace paynter::analysis

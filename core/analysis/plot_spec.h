@@ -4,7 +4,7 @@
 // widgets library renders a PlotSpec (offscreen for `paynter-cli run --plot`, on screen in
 // the GUI), so both show the same plot. Plots are built from a result's data alone (its
 // columns, tables, metrics and details), so a merged or reloaded result plots the same.
-#include "core/experiment/transient.h"
+#include "core/experiment/experiment_result.h"
 
 #include <QString>
 
@@ -58,7 +58,7 @@ struct PlotSpec {
     int columns = 1; // panels per row
 };
 
-// The standard plot of a result, by its kind:
+// The standard plot of a result, by its kind (the table core/kinds/experiment_kinds):
 //   transient       one panel per unit of the outputs against time
 //   linear          Bode: magnitude in dB and unwrapped phase over a log frequency axis
 //   sweep_response  Bode plus the recorded sweep
@@ -82,7 +82,11 @@ std::vector<PlotPanel> columnPanels(const QString& xQuantity, const QString& xUn
 // Magnitude (dB columns) and phase (deg columns) panels over a log frequency axis.
 std::vector<PlotPanel> bodePanels(const ExperimentResult& result);
 
-// The kinds' own panels (core/analysis/plots/), for a result of that kind.
+// The kinds' own plots (core/analysis/plots/), for a result of that kind.
+PlotSpec columnsPlot(const ExperimentResult& result); // every column against the independent variable
+PlotSpec linearPlot(const ExperimentResult& result);
+PlotSpec sweepResponsePlot(const ExperimentResult& result);
+PlotSpec variantsPlot(const ExperimentResult& result);
 PlotSpec parameterSweepPlot(const ExperimentResult& result);
 PlotSpec monteCarloPlot(const ExperimentResult& result);
 PlotSpec workspacePlot(const ExperimentResult& result);

@@ -87,13 +87,33 @@ namespace {
 
 } // namespace
 
+std::vector<kinds::SettingField> sensitivitySettings()
+{
+    using kinds::SettingType;
+    return {
+        childExperimentSetting(),
+        { .key = "parameters", .type = SettingType::TextList, .help = "names of the parameters to vary",
+            .defaultText = "every numeric, non-zero parameter" },
+        { .key = "metrics", .type = SettingType::TextList, .help = "names of the metrics to differentiate", .defaultText = "all of the child's" },
+        { .key = "method", .type = SettingType::Choice,
+            .help = "cvodes: exact forward sensitivities; finite-difference: central differences; auto: cvodes wherever it is defined",
+            .defaultText = "auto", .choices = { "auto", "cvodes", "finite-difference" } },
+        { .key = "check", .type = SettingType::Boolean, .help = "also run the finite differences and compare", .defaultText = "false" },
+        { .key = "step", .type = SettingType::Number, .help = "relative step h of the finite differences", .defaultText = "1e-4",
+            .minimum = 0.0, .maximum = 0.1 },
+        { .key = "rankBy", .type = SettingType::Text, .help = "the metric whose |S| orders the table",
+            .defaultText = "the largest |S| over the metrics" },
+        threadsSetting(),
+    };
+}
+
 Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment, Diagnostics& notes)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot, { "experiment", "parameters", "metrics", "step", "rankBy", "threads", "method", "check" });
+    reader.checkKeys(analysis, kRoot, kinds::settingKeys(sensitivitySettings()));
     SensitivitySettings settings;
     reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
     if (reader.readNumber(analysis, kRoot, QStringLiteral("step"), io::Presence::Optional, settings.step)

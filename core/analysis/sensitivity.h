@@ -46,6 +46,9 @@ struct SensitivitySettings {
     bool check = false; // also run the finite differences and compare
 };
 
+// The settings a `sensitivity` experiment reads.
+std::vector<kinds::SettingField> sensitivitySettings();
+
 Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment, Diagnostics& notes);
 
 // CSV: one row per parameter, ranked: parameter, rank, nominal value (SI), then one column

@@ -1,9 +1,9 @@
 #include "core/analysis/shard.h"
 
-#include "core/analysis/monte_carlo.h"
-#include "core/analysis/parameter_sweep.h"
+#include "core/analysis/parallel_children.h"
 #include "core/io/project_format.h"
 #include "core/io/result_files.h"
+#include "core/kinds/experiment_kinds.h"
 
 #include <QCryptographicHash>
 #include <QJsonArray>
@@ -68,23 +68,32 @@ namespace {
         return QString::fromLatin1(hash.result().toHex());
     }
 
+    Result<const kinds::PointStudy*> pointStudy(const Experiment& experiment)
+    {
+        const kinds::ExperimentKind* kind = kinds::findExperimentKind(experiment.kind);
+        if (kind && kind->shards.plan && kind->shards.aggregate)
+            return &kind->shards;
+        QStringList splittable;
+        for (const kinds::ExperimentKind& k : kinds::experimentKinds())
+            if (k.shards.plan)
+                splittable << k.name;
+        return Result<const kinds::PointStudy*>::failure(QStringLiteral("experiment '%1'").arg(experiment.name),
+            QStringLiteral("a '%1' experiment cannot be split into shards (only %2)").arg(experiment.kind, splittable.join(QStringLiteral(" and "))));
+    }
+
     Result<PointPlan> plan(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides,
         const QString& sourceDirectory = {})
     {
-        if (experiment.kind == QLatin1String("parameter_sweep"))
-            return planParameterSweep(project, experiment, overrides, sourceDirectory);
-        if (experiment.kind == QLatin1String("monte_carlo"))
-            return planMonteCarlo(project, experiment, overrides, sourceDirectory);
-        return Result<PointPlan>::failure(QStringLiteral("experiment '%1'").arg(experiment.name),
-            QStringLiteral("a '%1' experiment cannot be split into shards (only parameter_sweep and monte_carlo)").arg(experiment.kind));
+        auto study = pointStudy(experiment);
+        if (!study)
+            return Result<PointPlan>(study.errors());
+        return study.value()->plan(project, experiment, overrides, sourceDirectory);
     }
 
     ExperimentResult aggregate(const PointPlan& plan, const Experiment& experiment, const std::vector<int>& indices,
         const std::vector<PointResult>& points)
     {
-        if (experiment.kind == QLatin1String("monte_carlo"))
-            return aggregateMonteCarlo(plan, experiment, indices, points);
-        return aggregateParameterSweep(plan, experiment, indices, points);
+        return kinds::findExperimentKind(experiment.kind)->shards.aggregate(plan, experiment, indices, points);
     }
 
     QJsonObject statisticsJson(const solve::SolverStatistics& s)

@@ -16,13 +16,29 @@ namespace {
 
 } // namespace
 
+std::vector<kinds::SettingField> variantsSettings()
+{
+    using kinds::SettingType;
+    return {
+        childExperimentSetting(),
+        { .key = "variants", .type = SettingType::Records, .help = "1 to 100 named sets of parameter values", .required = true,
+            .items = {
+                { .key = "name", .type = SettingType::Text, .help = "letters, digits, _ and -; unique", .required = true },
+                { .key = "description", .type = SettingType::Text, .help = "what the variant is" },
+                { .key = "parameters", .type = SettingType::Assignments, .help = "values: name = expression", .defaultText = "none" },
+            } },
+        { .key = "output", .type = SettingType::Text, .help = "a column of the child's result to overlay", .defaultText = "none" },
+        threadsSetting(),
+    };
+}
+
 Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagnostics& notes)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot, { "experiment", "output", "variants", "threads" });
+    reader.checkKeys(analysis, kRoot, kinds::settingKeys(variantsSettings()));
     VariantSettings settings;
     reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
     reader.readString(analysis, kRoot, QStringLiteral("output"), io::Presence::Optional, settings.output);
@@ -40,7 +56,7 @@ Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagno
                 const auto object = reader.asObject(array->at(i), path);
                 if (!object)
                     continue;
-                reader.checkKeys(*object, path, { "name", "description", "parameters" });
+                reader.checkKeys(*object, path, kinds::settingKeys(kinds::recordFields(variantsSettings(), QStringLiteral("variants"))));
                 Variant variant;
                 bool ok = reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, variant.name);
                 reader.readString(*object, path, QStringLiteral("description"), io::Presence::Optional, variant.description);

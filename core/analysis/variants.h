@@ -29,6 +29,9 @@ struct VariantSettings {
 
 // Reads and checks the settings; errors are located ("experiment 'compare':
 // analysis.variants[1].name"); warnings (unknown keys) go to `notes`.
+// The settings a `variants` experiment reads.
+std::vector<kinds::SettingField> variantsSettings();
+
 Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagnostics& notes);
 
 // `live`, when given, receives the partial result (the variants finished so far) as they finish.

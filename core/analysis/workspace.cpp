@@ -3,6 +3,7 @@
 #include "core/analysis/live_points.h"
 #include "core/analysis/parallel_for.h"
 #include "core/io/json_reader.h"
+#include "core/kinds/run_experiment.h"
 #include "core/units/unit.h"
 
 #include <QJsonArray>
@@ -19,13 +20,31 @@ namespace {
 
 } // namespace
 
+std::vector<kinds::SettingField> workspaceSettings()
+{
+    using kinds::SettingType;
+    return {
+        { .key = "axes", .type = SettingType::Records, .help = "1 to 10 directions, each with the experiment that moves along it",
+            .required = true,
+            .items = {
+                { .key = "axis", .type = SettingType::Text, .help = "a name: x, z, rz", .required = true },
+                { .key = "experiment", .type = SettingType::Experiment, .help = "the child that moves along the axis", .required = true },
+                { .key = "metric", .type = SettingType::Text, .help = "the child's metric holding the stroke", .defaultText = "stroke" },
+                { .key = "symmetric", .type = SettingType::Boolean,
+                    .help = "the stroke is reached in both senses: the interval is [-s, s]", .defaultText = "false" },
+                { .key = "unit", .type = SettingType::Text, .help = "display unit of the corners", .defaultText = "the metric's SI unit" },
+            } },
+        threadsSetting(),
+    };
+}
+
 Result<std::vector<WorkspaceAxis>> readWorkspaceSettings(const Experiment& experiment, Diagnostics& notes)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot, { "axes", "threads" });
+    reader.checkKeys(analysis, kRoot, kinds::settingKeys(workspaceSettings()));
     qint64 threads = 0;
     reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
     std::vector<WorkspaceAxis> axes;
@@ -41,7 +60,7 @@ Result<std::vector<WorkspaceAxis>> readWorkspaceSettings(const Experiment& exper
                 const auto object = reader.asObject(array->at(i), path);
                 if (!object)
                     continue;
-                reader.checkKeys(*object, path, { "axis", "experiment", "metric", "symmetric", "unit" });
+                reader.checkKeys(*object, path, kinds::settingKeys(kinds::recordFields(workspaceSettings(), QStringLiteral("axes"))));
                 WorkspaceAxis axis;
                 axis.metric = QStringLiteral("stroke");
                 bool ok = reader.readString(*object, path, QStringLiteral("axis"), io::Presence::Required, axis.axis);

@@ -23,6 +23,9 @@ struct WorkspaceAxis {
     QString unit;       // display unit of the corners; "" = the metric's SI unit
 };
 
+// The settings a `workspace` experiment reads.
+std::vector<kinds::SettingField> workspaceSettings();
+
 Result<std::vector<WorkspaceAxis>> readWorkspaceSettings(const Experiment& experiment, Diagnostics& notes);
 
 // `live`, when given, receives the box of the axes finished so far as each axis finishes.

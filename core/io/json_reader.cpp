@@ -49,11 +49,16 @@ void JsonReader::wrongType(const QString& path, const QString& expected, const Q
 void JsonReader::checkKeys(
     const QJsonObject& object, const QString& path, std::initializer_list<const char*> known)
 {
-    if (!m_notes)
-        return;
     QStringList knownKeys;
     for (const char* key : known)
         knownKeys << QString::fromLatin1(key);
+    checkKeys(object, path, knownKeys);
+}
+
+void JsonReader::checkKeys(const QJsonObject& object, const QString& path, const QStringList& knownKeys)
+{
+    if (!m_notes)
+        return;
     for (auto it = object.constBegin(); it != object.constEnd(); ++it)
         if (!knownKeys.contains(it.key()))
             m_notes->warning(memberPath(path, it.key()),

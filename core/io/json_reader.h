@@ -37,6 +37,7 @@ public:
     void error(const QString& path, const QString& message) { m_errors.error(path, message); }
     // Warns about keys that the format does not define (likely typos) at `path`.
     void checkKeys(const QJsonObject& object, const QString& path, std::initializer_list<const char*> known);
+    void checkKeys(const QJsonObject& object, const QString& path, const QStringList& known);
 
     // The member `key` of `object`; nullopt if absent, reported if required (`expected`
     // says what should be there).

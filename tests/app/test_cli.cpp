@@ -153,6 +153,30 @@ private Q_SLOTS:
         QCOMPARE(missing.exitCode, 1);
         QVERIFY(!missing.err.isEmpty());
     }
+
+    // `check` validates experiments as `run` would: a misspelt key of a sweep's range is an
+    // error with its JSON path, an unknown top-level key a warning; nothing is simulated.
+    void checkFindsExperimentSettingsErrors()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("typo.bgproj"));
+        QVERIFY(paynter::test::writeFile(path, R"({"formatVersion": 1, "name": "typo",
+            "parameters": [{"name": "k", "expression": "100"}],
+            "elements": [
+              {"id": 1, "type": "Se", "name": "F", "parameters": {"effort": "1"}},
+              {"id": 2, "type": "C", "name": "spring", "parameters": {"C": "1/k"}}],
+            "bonds": [{"id": 1, "from": {"element": 1}, "to": {"element": 2}}],
+            "outputs": [{"name": "x", "quantity": "spring.state"}],
+            "experiments": [
+              {"name": "static", "kind": "transient", "stop": 0.1},
+              {"name": "load", "kind": "parameter_sweep", "analysis": {"experiment": "static", "thread": 2,
+                "parameters": [{"name": "k", "form": 50, "to": 200, "points": 4}]}}]})"));
+        const Run r = cli({ QStringLiteral("check"), path });
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains(QStringLiteral("experiment 'load': analysis.parameters[0].from: missing")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("experiment 'load': analysis.thread: warning: unknown field")), qPrintable(r.err));
+        QVERIFY2(r.out.contains(QStringLiteral(": ok: 2 elements")), qPrintable(r.out));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCli)

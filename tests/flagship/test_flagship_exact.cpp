@@ -9,6 +9,7 @@
 #include "support/project_support.h"
 
 #include "core/io/project_file.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QTest>
 

@@ -3,6 +3,7 @@
 #include "core/experiment/compiled_model.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_file.h"
+#include "core/kinds/run_experiment.h"
 #include "support/project_support.h"
 
 #include <Eigen/Dense>

@@ -3,6 +3,7 @@
 // core/analysis/study_projects.h (x = F/k = 0.1 m after 0.5 s): for the plot definition,
 // export and command-line tests.
 #include "core/analysis/study_projects.h"
+#include "core/kinds/run_experiment.h"
 #include "support/project_support.h"
 
 #include <QDir>

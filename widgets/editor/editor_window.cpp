@@ -5,6 +5,7 @@
 #include "core/experiment/live_result.h"
 #include "core/io/bgt_import.h"
 #include "core/io/project_format.h"
+#include "core/kinds/run_experiment.h"
 #include "core/model/element_kind.h"
 #include "core/model/rename.h"
 #include "widgets/editor/edit_commands.h"

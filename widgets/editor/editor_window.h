@@ -7,6 +7,7 @@
 // live as they move (editor_window_sliders.cpp).
 #include "core/experiment/transient.h"
 #include "core/io/autosave.h"
+#include "core/kinds/run_experiment.h"
 #include "core/model/document.h"
 
 #include <QMainWindow>

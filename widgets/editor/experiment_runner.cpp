@@ -1,4 +1,5 @@
 #include "widgets/editor/experiment_runner.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QMetaObject>
 

@@ -1,4 +1,5 @@
 #include "widgets/editor/live_rerun.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QMetaObject>
 

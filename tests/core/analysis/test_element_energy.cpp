@@ -5,6 +5,7 @@
 #include "core/analysis/energy_balance.h"
 #include "core/analysis/study_projects.h"
 #include "core/io/project_file.h"
+#include "core/kinds/run_experiment.h"
 #include "support/testsupport.h"
 
 #include <QTest>

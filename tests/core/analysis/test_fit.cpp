@@ -3,6 +3,7 @@
 // the estimate and its standard error equal the closed-form linear least-squares ones.
 #include "core/analysis/fit.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 #include "study_projects.h"
 #include "support/testsupport.h"
 

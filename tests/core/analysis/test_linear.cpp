@@ -2,6 +2,7 @@
 // damping ratio and its receptance, an RLC circuit's Bode magnitude and phase, the two
 // modes of a two-mass system, and the Jacobian of a hardening spring at its steady state.
 #include "core/analysis/linear_analysis.h"
+#include "core/kinds/run_experiment.h"
 #include "support/project_support.h"
 
 #include <QJsonArray>

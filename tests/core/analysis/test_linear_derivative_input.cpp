@@ -4,6 +4,7 @@
 // R-L circuit, |Z| = |R + j w L|, and of a current-driven loudspeaker,
 // Z = R_e + j w L_e + (Bl)^2 / (R_m + j w m + 1/(j w C_m)).
 #include "core/analysis/linear_analysis.h"
+#include "core/kinds/run_experiment.h"
 #include "support/project_support.h"
 
 #include <QJsonArray>

@@ -2,6 +2,7 @@
 // responses whose overshoot, peak, rise and settling times are known independently
 // (closed form, or bisection on the analytic function rather than on the samples).
 #include "core/analysis/metrics.h"
+#include "core/kinds/run_experiment.h"
 #include "core/units/unit.h"
 #include "support/project_support.h"
 

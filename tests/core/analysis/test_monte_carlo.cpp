@@ -2,6 +2,7 @@
 // statistics of a metric linear in the sampled parameters match their closed forms.
 #include "core/analysis/monte_carlo.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 #include "study_projects.h"
 #include "support/testsupport.h"
 

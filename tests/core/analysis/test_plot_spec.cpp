@@ -2,6 +2,7 @@
 // series hold the result's data (checked against the spring's closed form x = F/k where
 // the data are the model's).
 #include "core/analysis/plot_spec.h"
+#include "core/kinds/run_experiment.h"
 #include "support/plot_studies.h"
 #include "support/project_support.h"
 

@@ -11,6 +11,7 @@
 // = -pi zeta / (1 - zeta^2)^(3/2) and S_k = S_m = S_F0 = 0.
 #include "core/analysis/sensitivity.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 #include "study_projects.h"
 #include "support/project_support.h"
 #include "support/testsupport.h"

@@ -2,6 +2,7 @@
 // files; incomplete, duplicated or foreign shards are refused with a reason.
 #include "core/analysis/shard.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 #include "study_projects.h"
 
 #include <QJsonDocument>

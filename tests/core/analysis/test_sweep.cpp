@@ -2,6 +2,7 @@
 // table does not depend on the number of threads; settings errors are located.
 #include "core/analysis/parameter_sweep.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 #include "study_projects.h"
 #include "support/testsupport.h"
 

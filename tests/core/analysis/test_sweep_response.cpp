@@ -3,6 +3,7 @@
 // mass-spring-damper, for a linear chirp replacing a step and for a log chirp block.
 #include "core/analysis/chirp_response.h"
 #include "core/analysis/frf_estimate.h"
+#include "core/kinds/run_experiment.h"
 #include "support/project_support.h"
 
 #include <QJsonArray>

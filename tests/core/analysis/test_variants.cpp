@@ -3,6 +3,7 @@
 // for every variant and a variant's values win over them.
 #include "core/analysis/plot_spec.h"
 #include "core/analysis/variants.h"
+#include "core/kinds/run_experiment.h"
 #include "study_projects.h"
 #include "support/project_support.h"
 

@@ -2,6 +2,7 @@
 // design is symmetric) and the eight corners of the box, in each axis's display unit.
 #include "core/analysis/workspace.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 #include "study_projects.h"
 #include "support/testsupport.h"
 

@@ -3,6 +3,7 @@
 #include "core/equations/listing.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_format.h"
+#include "core/kinds/run_experiment.h"
 #include "support/project_support.h"
 
 #include <QTest>

@@ -1,6 +1,7 @@
 // Signal sources and blocks evaluated through the whole pipeline (no power part: the
 // model is algebraic, or has only integrator states), against their defining formulas.
 #include "core/experiment/transient.h"
+#include "core/kinds/run_experiment.h"
 #include "support/project_support.h"
 
 #include <QTest>

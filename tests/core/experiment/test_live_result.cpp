@@ -2,6 +2,7 @@
 // whole of it, value for value, at the end; a second run starts from nothing.
 #include "core/experiment/live_result.h"
 #include "core/io/project_file.h"
+#include "core/kinds/run_experiment.h"
 #include "support/testsupport.h"
 
 #include <QTest>

@@ -5,6 +5,7 @@
 #include "core/analysis/study_projects.h"
 #include "core/experiment/live_result.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 #include "support/testsupport.h"
 
 #include <QTest>

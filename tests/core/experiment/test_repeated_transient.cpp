@@ -8,6 +8,7 @@
 #include "core/experiment/repeated_transient.h"
 #include "core/io/project_file.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QTest>
 

@@ -7,6 +7,7 @@
 // f_0 = -r f_1; GY e_1 = -R f_0, e_0 = R f_1; Sf f_0 = -f; a bond makes f_tail = -f_head).
 #include "core/analysis/linear_model.h"
 #include "core/io/bgt_import.h"
+#include "core/kinds/run_experiment.h"
 #include "support/project_support.h"
 
 #include <QTemporaryDir>

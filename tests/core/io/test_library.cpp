@@ -7,6 +7,7 @@
 #include "core/io/parameter_csv.h"
 #include "core/io/project_file.h"
 #include "core/io/project_format.h"
+#include "core/kinds/run_experiment.h"
 #include "support/project_support.h"
 
 #include <QDir>

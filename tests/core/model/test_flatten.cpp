@@ -5,6 +5,7 @@
 #include "core/experiment/compiled_model.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_format.h"
+#include "core/kinds/run_experiment.h"
 #include "core/model/flatten.h"
 #include "support/testsupport.h"
 

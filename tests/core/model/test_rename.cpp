@@ -4,6 +4,7 @@
 #include "core/experiment/compiled_model.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_file.h"
+#include "core/kinds/run_experiment.h"
 #include "core/model/document.h"
 #include "core/model/rename.h"
 #include "core/parameters/parameter_table.h"

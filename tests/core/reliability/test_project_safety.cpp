@@ -9,6 +9,7 @@
 #include "core/io/project_format.h"
 #include "core/io/project_paths.h"
 #include "core/io/result_files.h"
+#include "core/kinds/run_experiment.h"
 #include "core/model/document.h"
 #include "support/project_support.h"
 

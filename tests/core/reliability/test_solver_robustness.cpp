@@ -5,6 +5,7 @@
 #include "core/experiment/compiled_model.h"
 #include "core/experiment/transient.h"
 #include "core/io/project_format.h"
+#include "core/kinds/run_experiment.h"
 #include "core/solve/simulation.h"
 #include "core/reliability/random_graphs.h"
 #include "support/project_support.h"

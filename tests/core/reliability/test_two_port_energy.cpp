@@ -6,6 +6,7 @@
 // gain -> integrator), so the check does not depend on the output grid.
 #include "core/experiment/compiled_model.h"
 #include "core/experiment/transient.h"
+#include "core/kinds/run_experiment.h"
 #include "core/reliability/random_graphs.h"
 #include "support/project_support.h"
 

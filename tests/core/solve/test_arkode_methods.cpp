@@ -4,6 +4,7 @@
 #include "support/project_support.h"
 
 #include "core/io/project_format.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QTest>
 

@@ -2,6 +2,7 @@
 // derived) solution. Tolerances are stated per test; they are far above the solver
 // tolerances set in the projects, and far below any modelling error.
 #include "support/project_support.h"
+#include "core/kinds/run_experiment.h"
 
 #include <unsupported/Eigen/MatrixFunctions>
 

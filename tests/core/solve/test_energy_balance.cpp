@@ -5,6 +5,7 @@
 // the output grid. Graphs include derivative causality and algebraic loops.
 #include "core/experiment/transient.h"
 #include "core/io/project_format.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QFile>
 #include "support/project_support.h"

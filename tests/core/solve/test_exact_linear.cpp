@@ -5,6 +5,7 @@
 #include "support/project_support.h"
 
 #include "core/io/project_format.h"
+#include "core/kinds/run_experiment.h"
 #include "core/solve/linearity.h"
 
 #include <Eigen/Eigenvalues>

@@ -2,6 +2,7 @@
 // in one undo step (Ctrl+Z brings all of them back), the model still runs, and a taken name
 // is refused with the reason in the messages and nothing changed.
 #include "core/experiment/transient.h"
+#include "core/kinds/run_experiment.h"
 #include "support/editor_support.h"
 
 #include <QTemporaryDir>

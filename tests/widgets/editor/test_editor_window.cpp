@@ -6,6 +6,7 @@
 #include "core/io/bgt_import.h"
 #include "core/io/project_file.h"
 #include "core/io/project_format.h"
+#include "core/kinds/run_experiment.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/element_item.h"

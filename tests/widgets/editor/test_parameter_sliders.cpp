@@ -10,6 +10,7 @@
 // a value change to the replot is logged.
 // Set PAYNTER_SCREENSHOT_DIR=DIR to keep pictures of the window.
 #include "core/io/project_file.h"
+#include "core/kinds/run_experiment.h"
 #include "widgets/editor/drag_slider.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/element_parameter_model.h"

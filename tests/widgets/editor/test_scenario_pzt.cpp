@@ -8,6 +8,7 @@
 // actions (a drop, a drag, a click, one cell edit) and prints `actions: N`.
 #include "canvas_support.h"
 #include "support/project_support.h"
+#include "core/kinds/run_experiment.h"
 
 #include <QAction>
 #include <QLineEdit>

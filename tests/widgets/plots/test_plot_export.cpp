@@ -2,6 +2,7 @@
 // requested size and actually contain a drawing (many colours, the curve's colour); every
 // kind's plot shows what is particular to it (filled bands, bars, outlines, markers).
 #include "core/analysis/plot_spec.h"
+#include "core/kinds/run_experiment.h"
 #include "support/plot_studies.h"
 #include "support/project_support.h"
 #include "widgets/plots/plot_export.h"

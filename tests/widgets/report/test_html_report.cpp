@@ -3,6 +3,7 @@
 // standard plot as inline SVG, every project parameter with its SI value, every metric of the
 // run with its value, the solver settings and statistics, and the messages.
 #include "core/io/project_file.h"
+#include "core/kinds/run_experiment.h"
 #include "support/project_support.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/report/html_report.h"

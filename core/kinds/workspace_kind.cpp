@@ -1,0 +1,44 @@
+#include "core/analysis/plot_spec.h"
+#include "core/analysis/workspace.h"
+#include "core/kinds/experiment_kind.h"
+
+namespace paynter::kinds {
+
+namespace {
+
+    Diagnostics check(const RunContext& context, const Experiment& experiment)
+    {
+        Diagnostics found;
+        auto axes = analysis::readWorkspaceSettings(experiment, found);
+        if (!axes) {
+            found.append(axes.errors());
+            return found;
+        }
+        for (std::size_t i = 0; i < axes->size(); ++i) {
+            auto child = analysis::findChild(context.project, experiment, axes.value()[i].experiment,
+                QStringLiteral("experiment '%1': analysis.axes[%2].experiment").arg(experiment.name).arg(i));
+            if (!child)
+                found.append(child.errors());
+        }
+        return found;
+    }
+
+} // namespace
+
+ExperimentKind workspaceKind()
+{
+    return {
+        .name = "workspace",
+        .title = "Workspace",
+        .description = "combines the strokes of single-direction experiments into the reachable box and its corners",
+        .hasChildren = true,
+        .settings = analysis::workspaceSettings(),
+        .check = check,
+        .run = [](const RunContext& c, const Experiment& e) {
+            return analysis::runWorkspace(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+        },
+        .plot = analysis::workspacePlot,
+    };
+}
+
+} // namespace paynter::kinds
