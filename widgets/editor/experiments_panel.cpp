@@ -1,9 +1,14 @@
 #include "widgets/editor/experiments_panel.h"
 
+#include "core/kinds/experiment_kinds.h"
+#include "core/kinds/run_experiment.h"
 #include "core/model/document.h"
 #include "widgets/editor/experiment_commands.h"
+#include "widgets/editor/settings_form.h"
 
+#include <QAction>
 #include <QComboBox>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QJsonArray>
@@ -17,6 +22,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QScopedValueRollback>
+#include <QScrollArea>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -32,8 +38,8 @@ namespace {
     // Kinds whose analysis names one child experiment under "experiment".
     bool hasChild(const QString& kind)
     {
-        return kind == QLatin1String("parameter_sweep") || kind == QLatin1String("monte_carlo")
-            || kind == QLatin1String("sensitivity") || kind == QLatin1String("variants");
+        const kinds::ExperimentKind* k = kinds::findExperimentKind(kind);
+        return k && k->hasChildren && kinds::findSetting(k->settings, QStringLiteral("experiment"));
     }
 
     QString number(double v) { return QString::number(v, 'g', 12); }
@@ -59,9 +65,7 @@ namespace {
 
 QStringList ExperimentsPanel::kinds()
 {
-    return { QStringLiteral("transient"), QStringLiteral("linear"), QStringLiteral("sweep_response"),
-        QStringLiteral("parameter_sweep"), QStringLiteral("monte_carlo"), QStringLiteral("workspace"),
-        QStringLiteral("sensitivity"), QStringLiteral("variants"), QStringLiteral("fit") };
+    return kinds::experimentKindNames();
 }
 
 ExperimentsPanel::ExperimentsPanel(QWidget* parent)
@@ -82,8 +86,13 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     m_new->setPopupMode(QToolButton::InstantPopup);
     auto* kindsMenu = new QMenu(m_new); // the button owns it
     kindsMenu->setObjectName(QStringLiteral("experimentKinds"));
-    for (const QString& kind : kinds())
-        kindsMenu->addAction(kind, this, [this, kind] { create(kind); });
+    for (const kinds::ExperimentKind& kind : kinds::experimentKinds()) {
+        const QString name = kind.name;
+        QAction* action = kindsMenu->addAction(QStringLiteral("%1  (%2)").arg(kind.title, name), this, [this, name] { create(name); });
+        action->setToolTip(kind.description);
+        action->setStatusTip(kind.description);
+    }
+    kindsMenu->setToolTipsVisible(true);
     m_new->setMenu(kindsMenu);
     m_duplicate = button(tr("Duplicate"), QStringLiteral("duplicateExperiment"), tr("Copy the selected experiment"));
     m_delete = button(tr("Delete"), QStringLiteral("deleteExperiment"), tr("Delete the selected experiment"));
@@ -97,7 +106,12 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     m_list->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     layout->addWidget(m_list, 2);
 
-    m_form = new QWidget(this);
+    // The form scrolls: a study's settings are longer than a dock is high.
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("experimentFormScroll"));
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    m_form = new QWidget(scroll);
     auto* form = new QFormLayout(m_form);
     form->setContentsMargins(0, 0, 0, 0);
     auto line = [this](const QString& name) {
@@ -118,8 +132,10 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     form->addRow(tr("Output interval [s]"), m_interval);
     m_method = new QComboBox(m_form);
     m_method->setObjectName(QStringLiteral("experimentMethod"));
-    for (SolverMethod m : { SolverMethod::Bdf, SolverMethod::Adams, SolverMethod::Rk4 })
+    for (SolverMethod m : { SolverMethod::Auto, SolverMethod::Exact, SolverMethod::Bdf, SolverMethod::Adams, SolverMethod::Rk4,
+             SolverMethod::ArkodeEsdirk, SolverMethod::ArkodeSdirk, SolverMethod::ArkodeKvaerno })
         m_method->addItem(methodName(m));
+    m_method->setToolTip(tr("auto: the exact solver for a linear model, CVODE BDF otherwise"));
     form->addRow(tr("Solver"), m_method);
     m_relTol = line(QStringLiteral("experimentRelTol"));
     form->addRow(tr("Relative tolerance"), m_relTol);
@@ -131,10 +147,16 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     m_model = line(QStringLiteral("experimentModel"));
     m_model->setToolTip(tr("The model to simulate; empty = the main graph"));
     form->addRow(tr("Model"), m_model);
-    m_child = new QComboBox(m_form);
-    m_child->setObjectName(QStringLiteral("experimentChild"));
-    m_child->setToolTip(tr("The experiment this study runs for each point"));
-    form->addRow(tr("Child experiment"), m_child);
+    m_settings = new SettingsForm(m_form);
+    m_settings->setObjectName(QStringLiteral("experimentSettings"));
+    m_settingsTitle = new QLabel(tr("<b>Settings of the kind</b>"), m_form);
+    form->addRow(m_settingsTitle);
+    form->addRow(m_settings);
+    m_problems = new QLabel(m_form);
+    m_problems->setObjectName(QStringLiteral("experimentProblems"));
+    m_problems->setWordWrap(true);
+    m_problems->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    form->addRow(m_problems);
     m_analysis = new QPlainTextEdit(m_form);
     m_analysis->setObjectName(QStringLiteral("experimentAnalysis"));
     m_analysis->setToolTip(tr("The kind's own settings as a JSON object"));
@@ -149,7 +171,8 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     applyRow->addWidget(m_analysisStatus, 1);
     applyRow->addWidget(m_apply);
     form->addRow(QString(), applyRow);
-    layout->addWidget(m_form, 3);
+    scroll->setWidget(m_form);
+    layout->addWidget(scroll, 3);
 
     connect(m_duplicate, &QToolButton::clicked, this, &ExperimentsPanel::duplicate);
     connect(m_delete, &QToolButton::clicked, this, &ExperimentsPanel::remove);
@@ -217,10 +240,13 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
         const QString model = m_model->text().trimmed();
         edit(tr("set the model of %1").arg(m_current), [model](Experiment& e) { e.model = model; });
     });
-    connect(m_child, &QComboBox::currentTextChanged, this, [this](const QString& child) {
-        if (m_filling || child.isEmpty())
-            return;
-        edit(tr("set the child experiment of %1").arg(m_current), [child](Experiment& e) { e.analysis.insert(QStringLiteral("experiment"), child); });
+    connect(m_settings, &SettingsForm::edited, this, [this](const QJsonObject& analysis, const QString& key) {
+        // Not while a table cell's editor commits: the edit refills the form under it.
+        const QString experiment = m_current;
+        QMetaObject::invokeMethod(this, [this, analysis, key, experiment] {
+            if (experiment == m_current)
+                edit(tr("set %1 of %2").arg(key, experiment), [analysis](Experiment& e) { e.analysis = analysis; });
+        }, Qt::QueuedConnection);
     });
     connect(m_analysis, &QPlainTextEdit::textChanged, this, &ExperimentsPanel::checkAnalysis);
     connect(m_apply, &QPushButton::clicked, this, &ExperimentsPanel::applyAnalysis);
@@ -306,7 +332,8 @@ void ExperimentsPanel::showForm()
         m_kind->clear();
         for (QLineEdit* field : { m_description, m_start, m_stop, m_interval, m_relTol, m_absTol, m_outputs, m_model })
             field->clear();
-        m_child->clear();
+        m_settings->setSettings({}, {}, {});
+        m_problems->clear();
         m_analysis->clear();
         m_analysisStatus->clear();
         return;
@@ -321,19 +348,41 @@ void ExperimentsPanel::showForm()
     m_absTol->setText(number(e->solver.absTol));
     m_outputs->setText(e->outputs.join(QStringLiteral(", ")));
     m_model->setText(e->model);
-    m_child->clear();
-    const bool study = hasChild(e->kind);
-    m_child->setEnabled(study);
-    if (study) {
-        for (const Experiment& other : m_document->project().experiments)
-            if (other.name != e->name)
-                m_child->addItem(other.name);
-        const QString child = e->analysis.value(QStringLiteral("experiment")).toString();
-        m_child->setCurrentIndex(m_child->findText(child));
-    }
+    SettingsForm::Names names;
+    for (const Experiment& other : m_document->project().experiments)
+        if (other.name != e->name)
+            names.experiments << other.name;
+    for (const OutputSpec& output : m_document->project().outputs)
+        names.outputs << output.name;
+    const kinds::ExperimentKind* kind = kinds::findExperimentKind(e->kind);
+    m_settings->setSettings(kind ? kind->settings : std::vector<kinds::SettingField> {}, e->analysis, names);
+    m_settingsTitle->setVisible(!m_settings->isEmpty());
+    showProblems(*e);
     m_analysis->setPlainText(QString::fromUtf8(QJsonDocument(e->analysis).toJson(QJsonDocument::Indented)));
     m_analysisStatus->clear();
     m_apply->setEnabled(false);
+}
+
+void ExperimentsPanel::showProblems(const Experiment& experiment)
+{
+    // What a run would refuse, found without running: the fields it is about turn red.
+    const QString folder = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
+    const Diagnostics problems = checkExperiment(kinds::RunContext { m_document->project(), {}, nullptr, folder, nullptr }, experiment);
+    m_settings->showProblems(problems);
+    QStringList lines;
+    for (const Diagnostic& d : problems) {
+        QString where = d.location;
+        const QString prefix = QStringLiteral("experiment '%1': ").arg(experiment.name);
+        if (where.startsWith(prefix))
+            where = where.mid(prefix.size());
+        else if (where == prefix.left(prefix.size() - 2))
+            where.clear();
+        const QString text = (where.isEmpty() ? QString() : where + QStringLiteral(": ")) + d.message;
+        lines << (d.severity == Severity::Error ? QStringLiteral("<span style='color:#b00000'>%1</span>") : QStringLiteral("<span style='color:#806000'>%1</span>"))
+                     .arg(text.toHtmlEscaped());
+    }
+    m_problems->setText(lines.join(QStringLiteral("<br>")));
+    m_problems->setVisible(!lines.isEmpty());
 }
 
 void ExperimentsPanel::push(std::vector<Experiment> after, const QString& text)

@@ -1,15 +1,14 @@
 #pragma once
 // The project's experiments in the window: a list showing each with its kind; New (a menu
-// of the kinds), Duplicate, Delete, Up and Down; a name is edited in place (F2 or a
-// double-click). Below the list a form edits the selected experiment's settings: the ones
-// every kind has (description, time span, output interval, solver, outputs, model) as typed
-// fields validated as you type (a field that does not read turns red and is not applied),
-// the child experiment of a study, and the kind's own settings ("analysis") as JSON,
-// checked as you type and applied with Apply. Every change is one SetExperimentsCommand on
-// the window's undo stack, so it is undoable and saved with the project.
-//
-// The settings the kinds read are not described in one place yet (the experiment-kind
-// registry will be): until then the kind's own settings are edited as JSON.
+// of the kinds from the table core/kinds/experiment_kinds), Duplicate, Delete, Up and Down; a
+// name is edited in place (F2 or a double-click). Below the list a form edits the selected
+// experiment's settings: the ones every kind has (description, time span, output interval,
+// solver, outputs, model) as typed fields validated as you type (a field that does not read
+// turns red and is not applied), then the kind's own settings in a form built from the
+// kind's description (SettingsForm), then what a run would refuse (checkExperiment) with its
+// fields marked, and the same settings as JSON for hand editing (applied with Apply). Every
+// change is one SetExperimentsCommand on the window's undo stack, so it is undoable and saved
+// with the project.
 #include "core/model/experiment.h"
 
 #include <QWidget>
@@ -31,6 +30,8 @@ class Document;
 }
 
 namespace paynter::widgets {
+
+class SettingsForm;
 
 class ExperimentsPanel : public QWidget {
     Q_OBJECT
@@ -63,6 +64,7 @@ private:
     void moveCurrent(int by);
     void renamed(const QString& oldName, const QString& newName);
     void commitNumber(QLineEdit* field, double Experiment::*member, const QString& what);
+    void showProblems(const Experiment& experiment);
     void checkAnalysis();
     void applyAnalysis();
     const Experiment* current() const;
@@ -89,7 +91,9 @@ private:
     QLineEdit* m_absTol = nullptr;
     QLineEdit* m_outputs = nullptr;
     QLineEdit* m_model = nullptr;
-    QComboBox* m_child = nullptr;
+    SettingsForm* m_settings = nullptr;
+    QLabel* m_settingsTitle = nullptr;
+    QLabel* m_problems = nullptr; // what a run would refuse (checkExperiment), as you edit
     QPlainTextEdit* m_analysis = nullptr;
     QLabel* m_analysisStatus = nullptr;
     QPushButton* m_apply = nullptr;

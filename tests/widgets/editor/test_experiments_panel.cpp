@@ -204,7 +204,7 @@ private Q_SLOTS:
         const Experiment* sweep = document.project().experiment(QStringLiteral("parameter_sweep"));
         QVERIFY(sweep);
         QCOMPARE(sweep->analysis.value(QStringLiteral("experiment")).toString(), QStringLiteral("push"));
-        QCOMPARE(panel->findChild<QComboBox*>(QStringLiteral("experimentChild"))->currentText(), QStringLiteral("push"));
+        QCOMPARE(panel->findChild<QComboBox*>(QStringLiteral("setting_experiment"))->currentText(), QStringLiteral("push"));
         auto* json = panel->findChild<QPlainTextEdit*>(QStringLiteral("experimentAnalysis"));
         auto* apply = panel->findChild<QPushButton*>(QStringLiteral("applyAnalysis"));
         auto* status = panel->findChild<QLabel*>(QStringLiteral("analysisStatus"));
