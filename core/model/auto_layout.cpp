@@ -80,4 +80,12 @@ void layoutGraph(Graph& graph)
     }
 }
 
+bool lacksLayout(const Graph& graph)
+{
+    if (graph.elements.size() < 2)
+        return false;
+    const QPointF first = graph.elements.begin()->second.position;
+    return std::all_of(graph.elements.begin(), graph.elements.end(), [&](const auto& entry) { return entry.second.position == first; });
+}
+
 } // namespace paynter

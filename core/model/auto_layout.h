@@ -12,4 +12,8 @@ inline constexpr double kLayoutRowSpacing = 90.0;
 // Sets every element's position. Unconnected parts follow each other to the right.
 void layoutGraph(Graph& graph);
 
+// True when a graph of two or more elements has every element at the same place: a file
+// written without positions (by hand, by another tool), which the editor lays out.
+bool lacksLayout(const Graph& graph);
+
 } // namespace paynter

@@ -6,6 +6,7 @@
 #include "core/io/bgt_import.h"
 #include "core/io/project_format.h"
 #include "core/kinds/run_experiment.h"
+#include "core/model/auto_layout.h"
 #include "core/model/element_kind.h"
 #include "core/model/rename.h"
 #include "widgets/editor/edit_commands.h"
@@ -540,7 +541,26 @@ bool EditorWindow::openProject(const QString& path)
     }
     adopt(std::move(opened.value()));
     addRecentFile(path);
+    layOutIfUnplaced();
     return true;
+}
+
+void EditorWindow::layOutIfUnplaced()
+{
+    const Graph& graph = m_document->project().graph;
+    if (!lacksLayout(graph))
+        return;
+    // One undoable edit, so the file changes only when the user keeps the layout and saves.
+    Graph placed = graph;
+    layoutGraph(placed);
+    std::vector<ElementMove> moves;
+    for (const auto& [id, element] : graph.elements)
+        moves.push_back({ id, element.position, placed.elements.at(id).position });
+    auto* command = new MoveElementsCommand(*m_document, std::move(moves)); // the stack owns it
+    command->setText(tr("lay out the diagram"));
+    m_undoStack.push(command);
+    m_view->fitGraph();
+    m_messages->appendPlainText(tr("The file has no positions for its elements: laid them out (Edit > Undo restores the file's)."));
 }
 
 bool EditorWindow::importBondGraphTools(const QString& path)

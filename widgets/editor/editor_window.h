@@ -148,6 +148,8 @@ private:
     bool saveAs(); // false when cancelled or failed
     // Shows a document that replaced the previous one (opened or imported).
     void adopt(std::unique_ptr<Document> document);
+    // A main graph whose elements all sit at one place is laid out, as one undoable edit.
+    void layOutIfUnplaced();
     void showSelectedElement();
     void showDocument();
     void showResult(const QString& experiment, const Result<ExperimentResult>& result);
