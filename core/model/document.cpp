@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace paynter {
 
@@ -297,6 +298,58 @@ Diagnostics Document::adoptRenamed(Result<Project> renamed)
         Q_EMIT experimentsChanged();
     changedModel();
     return {};
+}
+
+bool Document::replaceProject(Project project)
+{
+    if (project == m_project)
+        return false;
+    Project old = std::exchange(m_project, std::move(project));
+    const Graph& now = m_project.graph;
+    m_nextElementId = std::max(m_nextElementId, now.nextElementId().value);
+    m_nextBondId = std::max(m_nextBondId, now.nextBondId().value);
+    for (const auto& [id, bond] : old.graph.bonds)
+        if (!now.bond(id))
+            Q_EMIT bondRemoved(id);
+    for (const auto& [id, element] : old.graph.elements)
+        if (!now.element(id))
+            Q_EMIT elementRemoved(id);
+    for (const auto& [id, element] : now.elements)
+        if (!old.graph.element(id))
+            Q_EMIT elementAdded(id);
+    for (const auto& [id, bond] : now.bonds)
+        if (!old.graph.bond(id))
+            Q_EMIT bondAdded(id);
+    for (const auto& [id, element] : now.elements) {
+        const Element* before = old.graph.element(id);
+        if (!before)
+            continue;
+        if (before->name != element.name)
+            Q_EMIT elementChanged(id, ElementChange::Name);
+        if (before->position.x() != element.position.x() || before->position.y() != element.position.y())
+            Q_EMIT elementChanged(id, ElementChange::Position);
+        if (before->parameters != element.parameters)
+            Q_EMIT elementChanged(id, ElementChange::Parameters);
+        if (before->law != element.law)
+            Q_EMIT elementChanged(id, ElementChange::Law);
+        if (before->inputs != element.inputs)
+            Q_EMIT elementChanged(id, ElementChange::Inputs);
+        if (before->settings != element.settings)
+            Q_EMIT elementChanged(id, ElementChange::Settings);
+    }
+    for (const auto& [id, bond] : now.bonds)
+        if (const Bond* before = old.graph.bond(id); before && !(*before == bond))
+            Q_EMIT bondChanged(id);
+    if (old.parameters != m_project.parameters)
+        Q_EMIT parametersChanged();
+    if (old.outputs != m_project.outputs)
+        Q_EMIT outputsChanged();
+    if (old.experiments != m_project.experiments)
+        Q_EMIT experimentsChanged();
+    if (old.ui != m_project.ui)
+        Q_EMIT uiChanged();
+    changedModel();
+    return true;
 }
 
 bool Document::setElementPosition(ElementId id, QPointF position)

@@ -73,6 +73,11 @@ public:
     Diagnostics renameParameter(const QString& from, const QString& to);
     Diagnostics renameOutput(const QString& from, const QString& to);
     Diagnostics renamePort(const QString& definition, const QString& from, const QString& to);
+    // Takes a whole new project as one edit (making a submodel from a selection, and its
+    // undo): removed bonds and elements are signalled first, then added elements and bonds,
+    // then changed ones and the tables. The caller vouches that it is loadable. False if it
+    // equals the current project.
+    bool replaceProject(Project project);
     bool setElementPosition(ElementId id, QPointF position); // refuses non-finite coordinates
     // An empty expression removes the entry, so the kind's default applies again.
     bool setElementParameter(ElementId id, const QString& name, const QString& expression);

@@ -345,6 +345,12 @@ Result<Project> renameOutput(const Project& project, const QString& from, const 
     return result;
 }
 
+void rewriteElementReferences(Project& project, const QString& from, const QString& to)
+{
+    Renamer renamer(NameKind::Element, from, to);
+    rewriteReferences(project, renamer, NameKind::Element, from);
+}
+
 Result<Project> renamePort(const Project& project, const QString& definition, const QString& from, const QString& to)
 {
     const QString what = QStringLiteral("port");

@@ -27,4 +27,10 @@ Result<Project> renameOutput(const Project& project, const QString& from, const 
 // `definition` is a local submodel definition's name, or "" for the project's own ports.
 Result<Project> renamePort(const Project& project, const QString& definition, const QString& from, const QString& to);
 
+// The rewriting of renameElement without its checks, for a name that may be hierarchical:
+// making a submodel moves element `C1` into instance `sub`, and what stays outside then
+// refers to `sub.C1`. Rewrites the main graph's elements, the global parameters, the
+// outputs, the project's ports and the experiments on the main graph; not the definitions.
+void rewriteElementReferences(Project& project, const QString& from, const QString& to);
+
 } // namespace paynter

@@ -241,6 +241,27 @@ std::vector<ElementId> PasteCommand::elements() const
     return ids;
 }
 
+MakeSubmodelCommand::MakeSubmodelCommand(Document& document, SubmodelExtraction extraction)
+    : m_document(document)
+    , m_before(document.project())
+    , m_after(std::move(extraction.project))
+    , m_instance(extraction.instance)
+{
+    const Element* instance = m_after.graph.element(m_instance);
+    setText(QStringLiteral("make submodel %1").arg(instance ? instance->settings.value(kDefinitionSetting) : QString()));
+}
+
+void MakeSubmodelCommand::redo()
+{
+    if (!m_document.replaceProject(m_after))
+        setObsolete(true);
+}
+
+void MakeSubmodelCommand::undo()
+{
+    m_document.replaceProject(m_before);
+}
+
 AddBondCommand::AddBondCommand(Document& document, Bond bond)
     : m_document(document)
     , m_bond(std::move(bond))

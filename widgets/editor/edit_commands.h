@@ -3,6 +3,7 @@
 // window can be undone and redone. A command whose first redo() the document refuses (an
 // unchanged value, an invalid name) marks itself obsolete and leaves the stack untouched.
 #include "core/model/document.h"
+#include "core/model/extract_submodel.h"
 #include "core/model/fragment.h"
 
 #include <QPointF>
@@ -123,6 +124,23 @@ public:
 private:
     Document& m_document;
     PastePlan m_plan;
+};
+
+// Making a submodel from a selection (core/model/extract_submodel.h): the document's
+// project before and after, swapped whole, since the edit touches the graph, the
+// definitions, the outputs and the expressions at once.
+class MakeSubmodelCommand : public QUndoCommand {
+public:
+    MakeSubmodelCommand(Document& document, SubmodelExtraction extraction);
+    void redo() override;
+    void undo() override;
+    ElementId instance() const { return m_instance; }
+
+private:
+    Document& m_document;
+    Project m_before;
+    Project m_after;
+    ElementId m_instance;
 };
 
 // Adding a bond (power from `from` to `to`).

@@ -294,6 +294,7 @@ void EditorWindow::buildActions()
     remove->setShortcut(QKeySequence::Delete);
     buildClipboardActions(edit);
     buildAlignMenu(edit);
+    buildSubmodelAction(edit);
     QAction* reverse = edit->addAction(tr("&Reverse the selected bond"), this, [this] {
         if (m_scene)
             m_scene->reverseSelectedBonds();
@@ -519,6 +520,8 @@ void EditorWindow::showSelectedElement()
     const std::vector<ElementId>& selected = m_scene->selectedElements();
     const ElementId id = selected.empty() ? ElementId {} : selected.back();
     m_elementParameters->showElement(id);
+    if (m_makeSubmodelAction)
+        m_makeSubmodelAction->setEnabled(!selected.empty() && definitionDepth() == 0);
     const Element* e = id.valid() ? m_document->project().graph.element(id) : nullptr;
     const Bond* bond = !e && m_scene->selectedBonds().size() == 1 ? m_document->project().graph.bond(*m_scene->selectedBonds().begin()) : nullptr;
     m_elementName->setEnabled(e || bond);

@@ -74,6 +74,11 @@ public:
     ElementId addElement(const QString& typeName, QPointF position);
     bool bondSelected();
     bool deleteSelection();
+    // Edit > Make submodel from selection (editor_window_submodel.cpp): the selected elements
+    // of the main graph become a new local definition "Submodel<n>" and one instance of it
+    // (core/model/extract_submodel.h), one undo step; the instance ends up selected. False,
+    // with the reason in the Messages pane, when it is refused.
+    bool makeSubmodelFromSelection();
 
     // Submodels (editor_window_definitions.cpp): the definition of an instance of the graph
     // shown on the canvas (double-click), read-only with its causal strokes, a breadcrumb
@@ -136,6 +141,7 @@ private:
     void buildFileMenu(QMenu* file);
     void buildClipboardActions(QMenu* edit); // cut, copy, paste, duplicate
     void buildAlignMenu(QMenu* edit);
+    void buildSubmodelAction(QMenu* edit);
     void selectElementOfEquation(); // the line the user clicked in the Equations dock
     bool snapsToGrid() const; // the user's choice (QSettings), on by default
     void showSelection(); // scrolls the canvas to the selected elements (a paste)
@@ -216,6 +222,7 @@ private:
     Palette* m_palette = nullptr;
     QComboBox* m_outputQuantity = nullptr;
     QMenu* m_recentMenu = nullptr;
+    QAction* m_makeSubmodelAction = nullptr; // enabled while elements are selected
     QAction* m_runAction = nullptr;
     QAction* m_cancelAction = nullptr;
 };

@@ -1,5 +1,6 @@
 // The window's File, View and Help menus and what they do: new, open, recent files
-// (QSettings), revert, save, export of the diagram, zoom, the docks, About.
+// (QSettings), revert, save, export of the diagram, zoom, the docks, About; the Edit menu's
+// Align submenu and Make submodel action.
 #include "core/io/project_format.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/placement.h"
@@ -143,6 +144,15 @@ void EditorWindow::buildAlignMenu(QMenu* edit)
         action->setObjectName(QString::fromLatin1(names[i]));
         action->setToolTip(tr("Lines the selection up with the element selected first"));
     }
+}
+
+void EditorWindow::buildSubmodelAction(QMenu* edit)
+{
+    m_makeSubmodelAction = edit->addAction(tr("Make &submodel from selection"), this, [this] { makeSubmodelFromSelection(); });
+    m_makeSubmodelAction->setObjectName(QStringLiteral("makeSubmodel"));
+    m_makeSubmodelAction->setShortcut(Qt::CTRL | Qt::Key_G);
+    m_makeSubmodelAction->setToolTip(tr("Puts the selected elements into a new submodel; the bonds and signals across the border become its ports"));
+    m_makeSubmodelAction->setEnabled(false); // nothing is selected yet
 }
 
 bool EditorWindow::newProject()

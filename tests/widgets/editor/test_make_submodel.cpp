@@ -1,0 +1,138 @@
+// Edit > Make submodel from selection as a user uses it: a rubber band over the RLC loop,
+// Ctrl+G, and the loop is one instance of a new definition, selected, drawn with its port
+// and the source's bond on it; it runs to the same result; double-click shows the
+// definition; Ctrl+Z gives back the project exactly. Nothing selected: the action is off;
+// a refused selection says why in the Messages pane and changes nothing.
+#include "canvas_support.h"
+#include "support/editor_support.h"
+
+#include <QAction>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+using namespace paynter;
+using widgets::EditorWindow;
+
+namespace {
+
+ElementId named(const Document& document, const QString& name)
+{
+    const Element* e = document.project().graph.elementByName(name);
+    return e ? e->id : ElementId {};
+}
+
+// A rubber band from above left of the named elements to below right of them.
+void bandAround(EditorWindow& window, test::Canvas& canvas, const QStringList& names)
+{
+    QRectF band;
+    for (const QString& name : names)
+        band = band.united(canvas.item(named(*window.document(), name))->symbolSceneRect());
+    band.adjust(-12, -12, 12, 12);
+    canvas.drag(band.topLeft(), band.bottomRight());
+}
+
+ExperimentResult runShown(EditorWindow& window)
+{
+    QSignalSpy finished(&window, &EditorWindow::runFinished);
+    if (!window.runExperiment(QStringLiteral("step")) || !finished.wait(60000) || !finished.first().first().toBool()
+        || !window.lastResult())
+        qFatal("the run failed: %s", qPrintable(window.messages()));
+    return *window.lastResult();
+}
+
+} // namespace
+
+class TestMakeSubmodel : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void rubberBandThenCtrlGMakesOneInstanceAndUndoRestores()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/series-rlc.bgproj"), dir)));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        test::Canvas canvas(window);
+        const Document& document = *window.document();
+        const Project original = document.project();
+        const ExperimentResult before = runShown(window);
+
+        auto* action = window.findChild<QAction*>(QStringLiteral("makeSubmodel"));
+        QVERIFY(action);
+        QVERIFY(!action->isEnabled()); // nothing selected yet
+        bandAround(window, canvas, { "loop", "R1", "L1", "C1" });
+        QCOMPARE(window.scene()->selectedElements().size(), std::size_t(4));
+        QVERIFY(action->isEnabled());
+
+        QTest::keyClick(canvas.viewport(), Qt::Key_G, Qt::ControlModifier);
+        QCOMPARE(window.undoStack().count(), 1);
+        const Project& made = document.project();
+        QCOMPARE(made.submodels.size(), std::size_t(1));
+        QCOMPARE(made.submodels.front().name, QStringLiteral("Submodel1"));
+        QCOMPARE(made.submodels.front().graph.elements.size(), std::size_t(4));
+        QCOMPARE(made.graph.elements.size(), std::size_t(3));
+        const ElementId instance = named(document, QStringLiteral("Submodel1"));
+        QVERIFY(instance.valid());
+        QCOMPARE(made.graph.element(instance)->kind, ElementKind::Submodel);
+        QCOMPARE(window.scene()->selectedElements(), std::vector<ElementId> { instance });
+        QVERIFY(window.scene()->itemFor(instance));
+        const ElementId loop = original.graph.elementByName(QStringLiteral("loop"))->id;
+        QVERIFY(!named(document, QStringLiteral("loop")).valid());
+        QVERIFY(!window.scene()->itemFor(loop)); // its symbol went with it
+        // The source's bond now ends at the instance's port, and the canvas assigns causality.
+        QCOMPARE(made.graph.bonds.at(BondId { 1 }).to, (PortRef { instance, QStringLiteral("loop") }));
+        const auto& causality = window.scene()->causality();
+        QVERIFY2(causality.has_value(), qPrintable(window.scene()->causalityProblems().toString()));
+        test::screenshot(window, QStringLiteral("make-submodel"));
+
+        const ExperimentResult after = runShown(window);
+        QCOMPARE(after.columns.size(), before.columns.size());
+        for (std::size_t c = 0; c < before.columns.size(); ++c) {
+            QCOMPARE(after.columns[c].name, before.columns[c].name);
+            QCOMPARE(after.columns[c].values.size(), before.columns[c].values.size());
+            for (std::size_t i = 0; i < before.columns[c].values.size(); ++i)
+                QVERIFY(test::closeRelative(after.columns[c].values[i], before.columns[c].values[i], 1e-9, 1e-15));
+        }
+
+        // Double-click: the definition, with the four elements moved into it.
+        QTest::mouseDClick(canvas.viewport(), Qt::LeftButton, {}, canvas.toView(canvas.centre(instance)));
+        QCOMPARE(window.definitionDepth(), 1);
+        int drawn = 0;
+        for (QGraphicsItem* item : window.shownScene()->items())
+            drawn += qgraphicsitem_cast<widgets::ElementItem*>(item) ? 1 : 0;
+        QCOMPARE(drawn, 4);
+        test::screenshot(window, QStringLiteral("make-submodel-definition"));
+        window.showLevel(0);
+
+        QTest::keyClick(canvas.viewport(), Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(document.project() == original);
+        QVERIFY(window.scene()->itemFor(named(document, QStringLiteral("loop"))));
+        QVERIFY(!window.scene()->itemFor(instance));
+        QVERIFY(!document.isModified());
+        QTest::keyClick(canvas.viewport(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier); // redo
+        QCOMPARE(document.project().submodels.size(), std::size_t(1));
+    }
+
+    void aRefusedSelectionSaysWhyAndChangesNothing()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        test::Canvas canvas(window);
+        const Project original = window.document()->project();
+        // The displacement sensor alone: what it measures would stay outside.
+        QTest::mouseClick(canvas.viewport(), Qt::LeftButton, {}, canvas.toView(canvas.centre(named(*window.document(), QStringLiteral("x")))));
+        QCOMPARE(window.scene()->selectedElements().size(), std::size_t(1));
+        window.findChild<QAction*>(QStringLiteral("makeSubmodel"))->trigger();
+        QCOMPARE(window.undoStack().count(), 0);
+        QVERIFY(window.document()->project() == original);
+        QVERIFY2(window.messages().contains(QStringLiteral("element 'x': the sensor measures 'mass', which stays outside the selection")),
+            qPrintable(window.messages()));
+    }
+};
+
+QTEST_MAIN(TestMakeSubmodel)
+#include "test_make_submodel.moc"
