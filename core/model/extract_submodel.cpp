@@ -34,6 +34,22 @@ namespace {
         return parsed ? expr::symbolNames(*parsed) : std::set<QString> {};
     }
 
+    // The names on the right of a law "e = R*f*abs(f)" (its left names a port variable); the
+    // '=' is the first one that is not part of ==, <=, >= or !=.
+    std::set<QString> namesInLaw(const QString& law)
+    {
+        for (qsizetype i = 0; i < law.size(); ++i) {
+            if (law[i] != u'=')
+                continue;
+            const QChar before = i > 0 ? law[i - 1] : QChar();
+            const QChar after = i + 1 < law.size() ? law[i + 1] : QChar();
+            if (after == u'=' || before == u'=' || before == u'<' || before == u'>' || before == u'!')
+                continue;
+            return namesIn(law.mid(i + 1));
+        }
+        return {};
+    }
+
     // A name for `wanted` that `taken` does not hold yet ("J1", then "J1_2", "J1_3").
     QString uniqueName(const QString& wanted, QSet<QString>& taken)
     {
@@ -297,7 +313,7 @@ namespace {
                 for (const QString& expression : e.parameters)
                     for (const QString& name : namesIn(expression))
                         pending << name;
-                for (const QString& name : namesIn(e.law))
+                for (const QString& name : namesInLaw(e.law))
                     pending << name;
             }
             std::set<std::size_t> used;

@@ -105,7 +105,7 @@ class TestExtractSubmodel : public QObject {
         }
     }
 
-private slots:
+private Q_SLOTS:
     // The loop of the series RLC, its source outside: one power port at the junction, the
     // parameters in mH and uF still from the global table, the outputs through the instance.
     void seriesRlcLoop()
