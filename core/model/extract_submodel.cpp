@@ -330,26 +330,33 @@ namespace {
                 copy.tolerance = 0.0;
                 copy.toleranceIsRelative = true;
                 copy.distribution = params::Distribution::Uniform;
+                inSiUnit(copy);
                 m_definition.parameters.push_back(copy);
-                m_instance.parameters.insert(copy.name, overrideOf(copy));
+                m_instance.parameters.insert(copy.name, copy.name);
             }
         }
 
-        // An override's numbers are in the entry's unit, but a name contributes its SI
-        // value: the global "L" in mH is "L/0.001" in an entry in mH.
-        QString overrideOf(const params::Parameter& parameter)
+        // An entry's numbers are in its unit, but a name in its formula contributes an SI
+        // value: the override "L" fits only an entry in SI units. So a copy of a global in
+        // mH states its default in H ("100" mH becomes "0.1" H), as the same value.
+        void inSiUnit(params::Parameter& parameter)
         {
             if (parameter.unit.isEmpty())
-                return parameter.name;
+                return;
             const auto unit = units::parse(parameter.unit);
             if (!unit) {
                 m_errors.error(QStringLiteral("parameter %1").arg(quoted(parameter.name)),
                     QStringLiteral("its unit %1 is not known, so the submodel cannot take its value").arg(quoted(parameter.unit)));
-                return parameter.name;
+                return;
             }
             if (unit->scale == 1.0)
-                return parameter.name;
-            return QStringLiteral("%1/%2").arg(parameter.name, QString::number(unit->scale, 'g', QLocale::FloatingPointShortest));
+                return;
+            const QString scale = QString::number(unit->scale, 'g', QLocale::FloatingPointShortest);
+            bool plainNumber = false;
+            const double number = parameter.expression.trimmed().toDouble(&plainNumber);
+            parameter.expression = plainNumber ? QString::number(number * unit->scale, 'g', QLocale::FloatingPointShortest)
+                                               : QStringLiteral("(%1)*%2").arg(parameter.expression, scale);
+            parameter.unit = units::format(unit->dimension);
         }
 
         // Outside, a moved element or bond is now "instance.name".

@@ -57,6 +57,15 @@ QString refusal(const Project& project, const std::vector<ElementId>& selection,
     return result ? QString() : result.errorText();
 }
 
+// The project with the instance's overrides taken away: the definition's defaults alone.
+Project withDefaults(Project project, const QString& instance)
+{
+    for (auto& [id, e] : project.graph.elements)
+        if (e.name == instance)
+            e.parameters.clear();
+    return project;
+}
+
 // The first experiment, run with a solver whose steps do not depend on the order of the
 // states (flattening numbers the moved elements anew): exact for linear models, RK4 else.
 ExperimentResult run(const Project& project, SolverMethod method)
@@ -130,8 +139,18 @@ private Q_SLOTS:
         QCOMPARE(instance->kind, ElementKind::Submodel);
         QCOMPARE(instance->settings.value(kDefinitionSetting), QStringLiteral("RLC"));
         QCOMPARE(instance->position, QPointF(150, -40)); // the centre of the selection
-        QCOMPARE(instance->parameters.value(QStringLiteral("L")), QStringLiteral("L/0.001"));
+        QCOMPARE(instance->parameters.value(QStringLiteral("L")), QStringLiteral("L"));
         QCOMPARE(instance->parameters.value(QStringLiteral("R")), QStringLiteral("R"));
+        // The copies' defaults are the globals' values, in SI units where the global's is
+        // scaled (an override's names give SI values, whatever the entry's unit).
+        const auto copy = [&](const char* name) {
+            return *std::find_if(d.parameters.begin(), d.parameters.end(), [&](const auto& p) { return p.name == QLatin1String(name); });
+        };
+        QCOMPARE(copy("L").expression, QStringLiteral("0.1"));
+        QCOMPARE(copy("L").unit, QStringLiteral("H"));
+        QCOMPARE(copy("R").unit, QStringLiteral("Ohm"));
+        QCOMPARE(copy("R").expression, QStringLiteral("10"));
+        expectSameModel(original, withDefaults(p, QStringLiteral("RLC")), SolverMethod::Exact);
         const Bond& outer = p.graph.bonds.at(BondId { 1 });
         QCOMPARE(outer.to, (PortRef { result->instance, QStringLiteral("loop") }));
         QCOMPARE(p.output(QStringLiteral("v_C"))->quantity, QStringLiteral("RLC.C1.e"));
@@ -241,7 +260,7 @@ private Q_SLOTS:
     void parametersTransitively()
     {
         const Project original = read(R"j({"formatVersion": 1, "name": "t",
-            "parameters": [ { "name": "k", "expression": "2*k0", "unit": "N/m" }, { "name": "k0", "expression": "50", "unit": "N/m" },
+            "parameters": [ { "name": "k", "expression": "0.002*k0", "unit": "kN/m" }, { "name": "k0", "expression": "50", "unit": "N/m" },
                             { "name": "a", "expression": "3" }, { "name": "unused", "expression": "7" } ],
             "elements": [
               { "id": 1, "type": "Sf", "name": "push", "parameters": { "flow": "0.5" } },
@@ -261,6 +280,7 @@ private Q_SLOTS:
         // The damper outside still reads the spring's parameter, now inside the instance.
         QCOMPARE(p.graph.elementByName(QStringLiteral("damp"))->parameters.value(QStringLiteral("R")), QStringLiteral("Sub.spring.C*0 + 4"));
         expectSameModel(original, p, SolverMethod::Rk4);
+        expectSameModel(original, withDefaults(p, QStringLiteral("Sub")), SolverMethod::Rk4);
     }
 
     // A submodel made of a submodel and more: the instance re-exports its port.

@@ -110,8 +110,9 @@ private Q_SLOTS:
         QVERIFY(window.scene()->itemFor(named(document, QStringLiteral("loop"))));
         QVERIFY(!window.scene()->itemFor(instance));
         QVERIFY(!document.isModified());
-        QTest::keyClick(canvas.viewport(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier); // redo
+        QTest::keySequence(canvas.viewport(), QKeySequence(QKeySequence::Redo)); // the platform's redo keys
         QCOMPARE(document.project().submodels.size(), std::size_t(1));
+        QVERIFY(window.scene()->itemFor(instance));
     }
 
     void aRefusedSelectionSaysWhyAndChangesNothing()
