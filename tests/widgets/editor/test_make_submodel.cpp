@@ -115,6 +115,31 @@ private Q_SLOTS:
         QVERIFY(window.scene()->itemFor(instance));
     }
 
+    // The motor's electrical side: the supply's bond and the shaft's each end at a port of
+    // their own, and the canvas assigns causality through the instance.
+    void twoBondsAcrossTheBorderTwoPorts()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/dc-motor.bgproj"), dir)));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        test::Canvas canvas(window);
+        const Document& document = *window.document();
+        bandAround(window, canvas, { "armature", "Ra", "La", "motor" });
+        QCOMPARE(window.scene()->selectedElements().size(), std::size_t(4));
+        QTest::keyClick(canvas.viewport(), Qt::Key_G, Qt::ControlModifier);
+        const ElementId instance = named(document, QStringLiteral("Submodel1"));
+        QVERIFY2(instance.valid(), qPrintable(window.messages()));
+        const Graph& graph = document.project().graph;
+        QCOMPARE(graph.bonds.size(), std::size_t(4)); // supply's, the shaft's and the two of the shaft junction
+        QCOMPARE(graph.bonds.at(BondId { 1 }).to, (PortRef { instance, QStringLiteral("armature") }));
+        QCOMPARE(graph.bonds.at(BondId { 5 }).from, (PortRef { instance, QStringLiteral("motor_p2") }));
+        const auto& causality = window.scene()->causality();
+        QVERIFY2(causality.has_value(), qPrintable(window.scene()->causalityProblems().toString()));
+        test::screenshot(window, QStringLiteral("make-submodel-two-ports"));
+    }
+
     void aRefusedSelectionSaysWhyAndChangesNothing()
     {
         QTemporaryDir dir;
