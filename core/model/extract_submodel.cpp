@@ -119,7 +119,12 @@ namespace {
             rewriteOuterReferences();
             m_result.graph.elements.emplace(m_instance.id, m_instance);
             m_result.submodels.push_back(std::move(m_definition));
-            return SubmodelExtraction { std::move(m_result), m_instanceId };
+            std::vector<std::pair<QString, QString>> renamed;
+            for (const ElementId id : m_selection) {
+                const QString& name = m_project.graph.elements.at(id).name;
+                renamed.emplace_back(name, m_instance.name + QLatin1Char('.') + name);
+            }
+            return SubmodelExtraction { std::move(m_result), m_instanceId, std::move(renamed) };
         }
 
     private:

@@ -25,6 +25,7 @@
 #include "core/model/project.h"
 #include "core/util/result.h"
 
+#include <utility>
 #include <vector>
 
 namespace paynter {
@@ -32,6 +33,9 @@ namespace paynter {
 struct SubmodelExtraction {
     Project project;   // with the new definition and its instance
     ElementId instance; // the instance in project.graph
+    // What the moved elements are called outside now ("C1" -> "sub.C1"), for the editor's
+    // own references (its sliders in Project::ui).
+    std::vector<std::pair<QString, QString>> renamed;
 };
 
 // `instanceId` is the id the instance gets (the document's next id); invalid = the graph's next.

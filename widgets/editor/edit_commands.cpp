@@ -247,6 +247,9 @@ MakeSubmodelCommand::MakeSubmodelCommand(Document& document, SubmodelExtraction 
     , m_after(std::move(extraction.project))
     , m_instance(extraction.instance)
 {
+    // The sliders of the moved elements' parameters follow them into the instance.
+    for (const auto& [from, to] : extraction.renamed)
+        m_after.ui = withRenamedSliders(m_after.ui, from, to, true);
     const Element* instance = m_after.graph.element(m_instance);
     setText(QStringLiteral("make submodel %1").arg(instance ? instance->settings.value(kDefinitionSetting) : QString()));
 }

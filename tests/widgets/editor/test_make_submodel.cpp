@@ -6,6 +6,10 @@
 #include "canvas_support.h"
 #include "support/editor_support.h"
 
+#include "core/io/project_file.h"
+#include "core/io/project_format.h"
+#include "widgets/editor/slider_settings.h"
+
 #include <QAction>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -50,7 +54,13 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         EditorWindow window;
-        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/series-rlc.bgproj"), dir)));
+        // The example with a slider on the resistor's own parameter, which has to follow it.
+        const QString path = test::copyOf(QStringLiteral("projects/examples/series-rlc.bgproj"), dir);
+        auto withSlider = io::loadProjectFile(path);
+        QVERIFY(withSlider);
+        withSlider->ui = widgets::withSliders(withSlider->ui, { { QStringLiteral("R1.R"), 5, 20, false } });
+        QVERIFY(test::writeFile(path, io::writeProject(withSlider.value())));
+        QVERIFY(window.openProject(path));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         test::Canvas canvas(window);
@@ -82,6 +92,7 @@ private Q_SLOTS:
         QVERIFY(!window.scene()->itemFor(loop)); // its symbol went with it
         // The source's bond now ends at the instance's port, and the canvas assigns causality.
         QCOMPARE(made.graph.bonds.at(BondId { 1 }).to, (PortRef { instance, QStringLiteral("loop") }));
+        QCOMPARE(widgets::slidersOf(made.ui).front().parameter, QStringLiteral("Submodel1.R1.R"));
         const auto& causality = window.scene()->causality();
         QVERIFY2(causality.has_value(), qPrintable(window.scene()->causalityProblems().toString()));
         test::screenshot(window, QStringLiteral("make-submodel"));
