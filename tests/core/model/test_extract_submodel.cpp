@@ -304,6 +304,44 @@ private Q_SLOTS:
         expectSameModel(original, p, SolverMethod::Exact);
     }
 
+    // Studies go on as before: a linear analysis whose input moved, an experiment's
+    // override of a global, a parameter sweep and Monte Carlo scatter of the globals the
+    // submodel now takes through its instance.
+    void studiesGoOn()
+    {
+        Project original = example(QStringLiteral("mass-spring-damper.bgproj"));
+        for (Experiment& e : original.experiments)
+            e.solver.method = SolverMethod::Exact; // linear: the same numbers whatever the state order
+        const Project moved = extracted(original, { "force", "v_mass", "mass", "spring", "damper" });
+        QCOMPARE(moved.experiment(QStringLiteral("bode"))->analysis.value(QStringLiteral("inputs")).toArray().first().toObject().value(QStringLiteral("name")).toString(),
+            QStringLiteral("Sub.force"));
+        for (const char* name : { "bode", "step_stiff", "load_curve", "tolerance" }) {
+            Experiment experiment = *original.experiment(QString::fromLatin1(name));
+            if (experiment.kind == QLatin1String("monte_carlo")) {
+                QJsonObject analysis = experiment.analysis;
+                analysis.insert(QStringLiteral("samples"), 20);
+                experiment.analysis = analysis;
+            }
+            auto before = runExperiment(original, experiment);
+            auto after = runExperiment(moved, experiment.kind == QLatin1String("linear") ? *moved.experiment(experiment.name) : experiment);
+            QVERIFY2(before, qPrintable(before.errorText()));
+            QVERIFY2(after, qPrintable(QStringLiteral("%1: %2").arg(name, after.errorText())));
+            QCOMPARE(after->columns.size(), before->columns.size());
+            QVERIFY(!before->columns.empty() && !before->independent.empty());
+            for (std::size_t c = 0; c < before->columns.size(); ++c)
+                for (std::size_t i = 0; i < before->columns[c].values.size(); ++i)
+                    QVERIFY2(test::closeRelative(after->columns[c].values[i], before->columns[c].values[i], 1e-9, 1e-12),
+                        qPrintable(QStringLiteral("%1 %2 row %3").arg(name, before->columns[c].name).arg(i)));
+            const QStringList keys = before->metrics.keys();
+            QCOMPARE(after->metrics.keys(), keys);
+            for (const QString& key : keys) {
+                const double a = after->metrics.value(key).toObject().value(QStringLiteral("value")).toDouble();
+                const double b = before->metrics.value(key).toObject().value(QStringLiteral("value")).toDouble();
+                QVERIFY2(test::closeRelative(a, b, 1e-9, 1e-12), qPrintable(QStringLiteral("%1 metric %2: %3 vs %4").arg(name, key).arg(a).arg(b)));
+            }
+        }
+    }
+
     void refusals()
     {
         const Project rlc = example(QStringLiteral("series-rlc.bgproj"));
