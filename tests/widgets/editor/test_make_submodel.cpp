@@ -124,6 +124,11 @@ private Q_SLOTS:
         QTest::keySequence(canvas.viewport(), QKeySequence(QKeySequence::Redo)); // the platform's redo keys
         QCOMPARE(document.project().submodels.size(), std::size_t(1));
         QVERIFY(window.scene()->itemFor(instance));
+        // Saved as an edit of the file's text, it reads back as it is.
+        QVERIFY2(window.saveProject(path), qPrintable(window.messages()));
+        auto saved = io::loadProjectFile(path);
+        QVERIFY2(saved, qPrintable(saved.errorText()));
+        QVERIFY(saved.value() == document.project());
     }
 
     // The motor's electrical side: the supply's bond and the shaft's each end at a port of
