@@ -200,6 +200,31 @@ private Q_SLOTS:
         QCOMPARE(log.take(), QStringList { "uiChanged" });
     }
 
+    // A whole new project (making a submodel, and its undo): removals first, then additions,
+    // then changes and the tables, so a view never draws a bond to a missing element.
+    void replaceProjectSignalsWhatChanged()
+    {
+        Document doc(circuit());
+        SignalLog log(doc);
+        Project next = circuit();
+        next.graph.elements.erase(kC);
+        next.graph.bonds.erase(BondId { 2 });
+        next.graph.elements.emplace(ElementId { 8 }, makeElement(8, ElementKind::R, "R1"));
+        next.graph.bonds.emplace(BondId { 4 }, makeBond(4, 2, "p", 8, "p"));
+        next.graph.elements.at(kGain).name = QStringLiteral("G2");
+        next.outputs.front().quantity = QStringLiteral("R1.e");
+        QVERIFY(doc.replaceProject(next));
+        QCOMPARE(log.take(), (QStringList { "bondRemoved(2)", "elementRemoved(3)", "elementAdded(8)", "bondAdded(4)",
+                                 "elementChanged(5,Name)", "outputsChanged", "modified", "modelChanged" }));
+        QVERIFY(doc.project() == next);
+        QVERIFY(!doc.replaceProject(next)); // the same project: nothing to do, nothing emitted
+        QVERIFY(log.take().isEmpty());
+        QCOMPARE(doc.nextElementId(), ElementId { 9 });
+        QVERIFY(doc.replaceProject(circuit())); // and back
+        QVERIFY(doc.project() == circuit());
+        QCOMPARE(doc.nextElementId(), ElementId { 9 }); // ids are still never reused
+    }
+
     void removeElementRemovesItsBondsAndInputReferences()
     {
         Document doc(circuit());
