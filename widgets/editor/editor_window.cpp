@@ -604,6 +604,7 @@ void EditorWindow::showDocument()
     connect(m_scene.get(), &GraphScene::elementSelectionChanged, this, &EditorWindow::showSelectedElement);
     connect(m_scene.get(), &GraphScene::message, m_messages, &QPlainTextEdit::appendPlainText);
     connect(m_scene.get(), &GraphScene::instanceOpened, this, &EditorWindow::openInstance);
+    connect(m_scene.get(), &GraphScene::contextMenuRequested, this, &EditorWindow::showCanvasMenu);
     connect(m_document.get(), &Document::modelChanged, m_equationsTimer, qOverload<>(&QTimer::start));
     connect(m_document.get(), &Document::modelChanged, this, [this] {
         statusBar()->showMessage(tr("%1 elements, %2 bonds").arg(m_document->project().graph.elements.size()).arg(m_document->project().graph.bonds.size()));

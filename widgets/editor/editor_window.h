@@ -142,6 +142,9 @@ private:
     void buildClipboardActions(QMenu* edit); // cut, copy, paste, duplicate
     void buildAlignMenu(QMenu* edit);
     void buildSubmodelAction(QMenu* edit);
+    // The canvas's context menu on a right click at an element (selected first if it was
+    // not): the Edit menu's actions on the selection.
+    void showCanvasMenu(ElementId element, QPoint screenPosition);
     void selectElementOfEquation(); // the line the user clicked in the Equations dock
     bool snapsToGrid() const; // the user's choice (QSettings), on by default
     void showSelection(); // scrolls the canvas to the selected elements (a paste)

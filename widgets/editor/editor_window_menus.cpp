@@ -1,6 +1,6 @@
 // The window's File, View and Help menus and what they do: new, open, recent files
 // (QSettings), revert, save, export of the diagram, zoom, the docks, About; the Edit menu's
-// Align submenu and Make submodel action.
+// Align submenu and Make submodel action; the canvas's context menu.
 #include "core/io/project_format.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/placement.h"
@@ -15,6 +15,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
@@ -25,6 +26,8 @@
 #include <QStatusBar>
 #include <QSvgGenerator>
 #include <QTextBlock>
+
+#include <algorithm>
 
 namespace paynter::widgets {
 
@@ -153,6 +156,25 @@ void EditorWindow::buildSubmodelAction(QMenu* edit)
     m_makeSubmodelAction->setShortcut(Qt::CTRL | Qt::Key_G);
     m_makeSubmodelAction->setToolTip(tr("Puts the selected elements into a new submodel; the bonds and signals across the border become its ports"));
     m_makeSubmodelAction->setEnabled(false); // nothing is selected yet
+}
+
+void EditorWindow::showCanvasMenu(ElementId element, QPoint screenPosition)
+{
+    if (!m_scene)
+        return;
+    const auto& selected = m_scene->selectedElements();
+    if (std::find(selected.begin(), selected.end(), element) == selected.end()) {
+        m_scene->clearSelection();
+        if (ElementItem* item = m_scene->itemFor(element))
+            item->setSelected(true);
+    }
+    auto* menu = new QMenu(this);
+    menu->setObjectName(QStringLiteral("canvasMenu"));
+    menu->setAttribute(Qt::WA_DeleteOnClose);
+    for (const char* name : { "cut", "copy", "duplicate", "makeSubmodel" })
+        if (QAction* action = findChild<QAction*>(QString::fromLatin1(name)))
+            menu->addAction(action);
+    menu->popup(screenPosition); // not exec(): the window goes on while it is open
 }
 
 bool EditorWindow::newProject()

@@ -10,12 +10,14 @@
 #include "widgets/editor/element_item.h"
 #include "widgets/editor/placement.h"
 
+#include <QApplication>
 #include <QFileInfo>
 #include <QGraphicsLineItem>
 #include <QGraphicsSceneDragDropEvent>
 #include <QGraphicsSceneHelpEvent>
 #include <QGraphicsSceneMouseEvent>
 #include <QKeyEvent>
+#include <QLineF>
 #include <QMimeData>
 #include <QToolTip>
 
@@ -414,6 +416,7 @@ bool GraphScene::pressTool(QGraphicsSceneMouseEvent* event)
     if (item && (event->button() == Qt::RightButton || (event->button() == Qt::LeftButton && (m_connectMode || item->startsConnection(p))))) {
         m_connectFrom = item->elementId();
         m_connectPort = item->portAt(p);
+        m_rightPress = event->button() == Qt::RightButton ? std::optional<QPointF>(event->screenPos()) : std::nullopt;
         const QPointF start = item->portAnchor(m_connectPort).value_or(item->symbolSceneRect().center());
         m_rubberLine = addLine(QLineF(start, p), QPen(QColor(0, 90, 200), 1.4, Qt::DashLine));
         m_rubberLine->setZValue(3);
@@ -490,6 +493,15 @@ void GraphScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event)
 void GraphScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event)
 {
     m_cursor = event->scenePos();
+    // A right click in place is a context menu, not a connection to nowhere.
+    if (m_rubberLine && m_rightPress && event->button() == Qt::RightButton
+        && QLineF(*m_rightPress, event->screenPos()).length() < QApplication::startDragDistance()) {
+        const ElementId clicked = m_connectFrom;
+        finishConnection(std::nullopt);
+        Q_EMIT contextMenuRequested(clicked, event->screenPos());
+        event->accept();
+        return;
+    }
     if (m_rubberLine) {
         finishConnection(event->scenePos());
         event->accept();
@@ -515,22 +527,25 @@ void GraphScene::finishMove()
         m_undoStack.push(new MoveElementsCommand(m_document, std::move(moves))); // the stack owns it
 }
 
-void GraphScene::finishConnection(QPointF at)
+void GraphScene::finishConnection(std::optional<QPointF> at)
 {
     std::unique_ptr<QGraphicsLineItem> line(m_rubberLine); // taken back from the scene
     removeItem(line.get());
     m_rubberLine = nullptr;
+    m_rightPress.reset();
     if (m_target)
         m_target->setHighlighted(false);
     m_target = nullptr;
     const ElementId from = m_connectFrom;
     m_connectFrom = {};
-    ElementItem* target = elementAt(at, from);
+    if (!at)
+        return; // given up
+    ElementItem* target = elementAt(*at, from);
     if (!target) {
         Q_EMIT message(tr("Drop the bond on the element it goes to"));
         return;
     }
-    connectElements(from, m_connectPort, target->elementId(), target->portAt(at));
+    connectElements(from, m_connectPort, target->elementId(), target->portAt(*at));
 }
 
 void GraphScene::keyPressEvent(QKeyEvent* event)

@@ -89,6 +89,9 @@ Q_SIGNALS:
     void message(const QString& text);
     void placingChanged(const QString& kind);
     void instanceOpened(paynter::ElementId id); // a submodel instance was double-clicked
+    // A right click on an element, pressed and released in place (a right drag draws a
+    // connection instead): the editor shows its context menu there.
+    void contextMenuRequested(paynter::ElementId id, QPoint screenPosition);
 
 protected:
     void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
@@ -109,7 +112,7 @@ private:
     bool pressTool(QGraphicsSceneMouseEvent* event); // placing, connecting, bond selection; false = none
     void rememberDragStart();
     void finishMove();
-    void finishConnection(QPointF at);
+    void finishConnection(std::optional<QPointF> at); // nullopt: give the drag up
     void placeTyped();
     const causality::Assignment* causalityOrNull() const;
     QString uniqueName(const QString& base) const;
@@ -128,6 +131,7 @@ private:
     // A connection being dragged.
     ElementId m_connectFrom;
     QString m_connectPort;
+    std::optional<QPointF> m_rightPress; // where a right-button connection drag began
     QGraphicsLineItem* m_rubberLine = nullptr; // owned by the scene while it exists
     ElementItem* m_target = nullptr;
     QString m_placing;

@@ -11,6 +11,7 @@
 #include "widgets/editor/slider_settings.h"
 
 #include <QAction>
+#include <QMenu>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
@@ -154,6 +155,33 @@ private Q_SLOTS:
         const auto& causality = window.scene()->causality();
         QVERIFY2(causality.has_value(), qPrintable(window.scene()->causalityProblems().toString()));
         test::screenshot(window, QStringLiteral("make-submodel-two-ports"));
+    }
+
+    // Right click on one of the selected elements: the canvas's menu, with the action.
+    void fromTheCanvasContextMenu()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/series-rlc.bgproj"), dir)));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        test::Canvas canvas(window);
+        const Document& document = *window.document();
+        bandAround(window, canvas, { "R1", "L1" });
+        QCOMPARE(window.scene()->selectedElements().size(), std::size_t(2));
+        QTest::mouseClick(canvas.viewport(), Qt::RightButton, {}, canvas.toView(canvas.centre(named(document, QStringLiteral("L1")))));
+        QCOMPARE(window.scene()->selectedElements().size(), std::size_t(2)); // the selection stays
+        QVERIFY(!window.messages().contains(QStringLiteral("Drop the bond"))); // a click is no connection
+        auto* menu = window.findChild<QMenu*>(QStringLiteral("canvasMenu"));
+        QVERIFY(menu);
+        QTRY_VERIFY(menu->isVisible());
+        auto* action = window.findChild<QAction*>(QStringLiteral("makeSubmodel"));
+        QVERIFY(menu->actions().contains(action));
+        test::screenshot(window, QStringLiteral("make-submodel-context-menu"));
+        QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(action).center());
+        QCOMPARE(document.project().submodels.size(), std::size_t(1));
+        QCOMPARE(document.project().submodels.front().ports.size(), std::size_t(2));
+        QCOMPARE(window.scene()->selectedElements(), std::vector<ElementId> { named(document, QStringLiteral("Submodel1")) });
     }
 
     void aRefusedSelectionSaysWhyAndChangesNothing()
