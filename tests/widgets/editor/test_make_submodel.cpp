@@ -182,6 +182,12 @@ private Q_SLOTS:
         QCOMPARE(document.project().submodels.size(), std::size_t(1));
         QCOMPARE(document.project().submodels.front().ports.size(), std::size_t(2));
         QCOMPARE(window.scene()->selectedElements(), std::vector<ElementId> { named(document, QStringLiteral("Submodel1")) });
+        QTRY_VERIFY(!window.findChild<QMenu*>(QStringLiteral("canvasMenu")));
+        // A right drag is still a connection being drawn, not a menu: dropped on nothing, it says so.
+        const QPointF c1 = canvas.centre(named(document, QStringLiteral("C1")));
+        canvas.drag(c1, c1 + QPointF(0, 90), {}, Qt::RightButton);
+        QVERIFY2(window.messages().contains(QStringLiteral("Drop the bond on the element it goes to")), qPrintable(window.messages()));
+        QVERIFY(!window.findChild<QMenu*>(QStringLiteral("canvasMenu")));
     }
 
     void aRefusedSelectionSaysWhyAndChangesNothing()
