@@ -9,6 +9,8 @@
 #include "core/model/validation.h"
 #include "support/testsupport.h"
 
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QTest>
 
 using namespace paynter;
