@@ -232,9 +232,8 @@ namespace {
         void makeInputPorts()
         {
             std::map<ElementId, ElementId> constantFor; // outer block -> its constant inside
-            ElementId nextInner = m_project.graph.nextElementId();
-            if (nextInner == m_instanceId)
-                nextInner = ElementId { nextInner.value + 1 };
+            std::vector<Element> constants;
+            ElementId nextInner = m_project.graph.nextElementId(); // free in the definition, which holds a part of the graph
             for (auto& [id, reader] : m_definition.graph.elements)
                 for (ElementId& input : reader.inputs) {
                     if (m_selection.contains(input))
@@ -257,7 +256,7 @@ namespace {
                         block.kind = ElementKind::Constant;
                         block.name = source->name;
                         block.position = source->position;
-                        m_pendingConstants.push_back(block);
+                        constants.push_back(block);
                         constant = constantFor.emplace(input, block.id).first;
                         m_definition.ports.push_back({ uniqueName(source->name, m_portNames), PortKind::Input, QString(), source->name, QString(),
                             QStringLiteral("the signal %1 of the enclosing graph").arg(quoted(source->name)) });
@@ -265,7 +264,7 @@ namespace {
                     }
                     input = constant->second;
                 }
-            for (Element& block : m_pendingConstants)
+            for (Element& block : constants)
                 m_definition.graph.elements.emplace(block.id, std::move(block));
         }
 
@@ -274,7 +273,12 @@ namespace {
         void makeOutputPorts()
         {
             std::map<ElementId, QString> portFor;
-            std::vector<std::pair<ElementId, std::size_t>> readers; // (outer reader, input index)
+            struct Reading {
+                ElementId reader;
+                std::size_t input; // index into the reader's inputs
+                QString port;
+            };
+            std::vector<Reading> readings;
             for (auto& [id, reader] : m_result.graph.elements) {
                 if (m_selection.contains(id))
                     continue;
@@ -296,14 +300,13 @@ namespace {
                         m_definition.ports.push_back({ name, PortKind::Output, QString(), source.name, QString(), QString() });
                     }
                     reader.inputs[k] = m_instanceId;
-                    readers.emplace_back(id, k);
-                    m_readPorts.push_back(portFor.at(input));
+                    readings.push_back({ id, k, portFor.at(input) });
                 }
             }
             if (portFor.size() < 2)
                 return;
-            for (std::size_t i = 0; i < readers.size(); ++i)
-                m_result.graph.elements.at(readers[i].first).settings.insert(QStringLiteral("input%1").arg(readers[i].second + 1), m_readPorts[i]);
+            for (const Reading& r : readings)
+                m_result.graph.elements.at(r.reader).settings.insert(QStringLiteral("input%1").arg(r.input + 1), r.port);
         }
 
         // The globals the moved elements use, directly or through other globals.
@@ -410,9 +413,7 @@ namespace {
         Project m_result;
         SubmodelDefinition m_definition;
         Element m_instance;
-        QSet<QString> m_portNames;
-        std::vector<Element> m_pendingConstants;
-        QStringList m_readPorts;
+        QSet<QString> m_portNames; // of the definition's ports, so far
     };
 
 } // namespace
