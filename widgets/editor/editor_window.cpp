@@ -33,6 +33,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QInputDialog>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QHeaderView>
@@ -79,6 +80,9 @@ EditorWindow::EditorWindow(QWidget* parent)
     };
     m_chooseSave = [this](const QString& caption, const QString& filter, const QString& start) {
         return QFileDialog::getSaveFileName(this, caption, start, filter);
+    };
+    m_askSubmodelName = [this](const QString& suggested) {
+        return QInputDialog::getText(this, tr("Make submodel"), tr("Name of the new submodel definition:"), QLineEdit::Normal, suggested).trimmed();
     };
     auto* splitter = new QSplitter(Qt::Vertical, this);
     // The canvas, under the breadcrumb of the submodel definitions opened from it.

@@ -75,10 +75,15 @@ public:
     bool bondSelected();
     bool deleteSelection();
     // Edit > Make submodel from selection (editor_window_submodel.cpp): the selected elements
-    // of the main graph become a new local definition "Submodel<n>" and one instance of it
-    // (core/model/extract_submodel.h), one undo step; the instance ends up selected. False,
-    // with the reason in the Messages pane, when it is refused.
+    // of the main graph become a new local definition, named by the user (the prompt offers
+    // "Submodel<n>"), and one instance of it (core/model/extract_submodel.h), one undo step;
+    // the instance ends up selected. False, with the reason in the Messages pane, when it is
+    // refused; false and nothing said when the prompt is cancelled.
     bool makeSubmodelFromSelection();
+    // The name asked for a new submodel definition (a test answers it): given the suggested
+    // name, the chosen one, or "" for cancel.
+    using NamePrompt = std::function<QString(const QString& suggested)>;
+    void setSubmodelNamePrompt(NamePrompt prompt) { m_askSubmodelName = std::move(prompt); }
 
     // Submodels (editor_window_definitions.cpp): the definition of an instance of the graph
     // shown on the canvas (double-click), read-only with its causal strokes, a breadcrumb
@@ -201,6 +206,7 @@ private:
     RecoveryPrompt m_recoveryPrompt;
     FileChooser m_chooseOpen;
     FileChooser m_chooseSave;
+    NamePrompt m_askSubmodelName;
     QMetaObject::Connection m_cleanConnection; // the stack's cleanChanged while a document is shown
     std::size_t m_liveRowsShown = 0;
     GraphView* m_view = nullptr;

@@ -15,7 +15,7 @@ namespace paynter::widgets {
 namespace {
 
     // "Submodel1", "Submodel2", ...: the first name neither a definition nor an element has,
-    // so the instance can carry it too.
+    // so the instance can carry it too; the user's suggestion to start from.
     QString freeDefinitionName(const Project& project)
     {
         for (int n = 1;; ++n) {
@@ -36,7 +36,13 @@ bool EditorWindow::makeSubmodelFromSelection()
         return false;
     }
     const Project& project = m_document->project();
-    const QString name = freeDefinitionName(project);
+    if (m_scene->selectedElements().empty()) {
+        m_messages->appendPlainText(tr("To make a submodel, select its elements first"));
+        return false;
+    }
+    const QString name = m_askSubmodelName ? m_askSubmodelName(freeDefinitionName(project)) : freeDefinitionName(project);
+    if (name.isEmpty())
+        return false; // cancelled
     auto extraction = extractSubmodel(project, m_scene->selectedElements(), name, m_document->nextElementId());
     if (!extraction) {
         report(extraction.errors(), tr("Cannot make a submodel from the selection:"));

@@ -55,6 +55,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         EditorWindow window;
+        window.setSubmodelNamePrompt([](const QString& suggested) { return suggested; });
         // The example with a slider on the resistor's own parameter, which has to follow it.
         const QString path = test::copyOf(QStringLiteral("projects/examples/series-rlc.bgproj"), dir);
         auto withSlider = io::loadProjectFile(path);
@@ -138,6 +139,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         EditorWindow window;
+        window.setSubmodelNamePrompt([](const QString& suggested) { return suggested; });
         QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/dc-motor.bgproj"), dir)));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
@@ -162,6 +164,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         EditorWindow window;
+        window.setSubmodelNamePrompt([](const QString& suggested) { return suggested; });
         QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/series-rlc.bgproj"), dir)));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
@@ -190,10 +193,53 @@ private Q_SLOTS:
         QVERIFY(!window.findChild<QMenu*>(QStringLiteral("canvasMenu")));
     }
 
+    // The user names the definition: the prompt suggests the first free "Submodel<n>"; a
+    // cancel does nothing; a name that is not an identifier, or taken, is refused with why.
+    void theUserNamesTheDefinition()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QStringList suggested;
+        QString answer;
+        window.setSubmodelNamePrompt([&](const QString& s) {
+            suggested << s;
+            return answer;
+        });
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/series-rlc.bgproj"), dir)));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        test::Canvas canvas(window);
+        const Document& document = *window.document();
+        bandAround(window, canvas, { "R1", "L1" });
+        const auto makeIt = [&](const QString& name) {
+            answer = name;
+            QTest::keyClick(canvas.viewport(), Qt::Key_G, Qt::ControlModifier);
+        };
+        makeIt(QString()); // cancelled
+        QCOMPARE(suggested, QStringList { "Submodel1" });
+        QCOMPARE(window.undoStack().count(), 0);
+        makeIt(QStringLiteral("2x"));
+        QVERIFY2(window.messages().contains(QStringLiteral("submodel '2x': invalid name")), qPrintable(window.messages()));
+        QCOMPARE(window.undoStack().count(), 0);
+        makeIt(QStringLiteral("Losses"));
+        QCOMPARE(window.undoStack().count(), 1);
+        QCOMPARE(document.project().submodels.front().name, QStringLiteral("Losses"));
+        const ElementId losses = named(document, QStringLiteral("Losses"));
+        QVERIFY(losses.valid());
+        // The next one: the name just used is taken (the suggestion is still the first free one).
+        bandAround(window, canvas, { "C1" });
+        makeIt(QStringLiteral("Losses"));
+        QCOMPARE(suggested.last(), QStringLiteral("Submodel1"));
+        QVERIFY2(window.messages().contains(QStringLiteral("submodel 'Losses': the project has a submodel definition of that name already")),
+            qPrintable(window.messages()));
+        QCOMPARE(window.undoStack().count(), 1);
+    }
+
     void aRefusedSelectionSaysWhyAndChangesNothing()
     {
         QTemporaryDir dir;
         EditorWindow window;
+        window.setSubmodelNamePrompt([](const QString& suggested) { return suggested; });
         QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
