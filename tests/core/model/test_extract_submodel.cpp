@@ -2,6 +2,7 @@
 // project checks clean, saves and reads back unchanged, and simulates to the same outputs
 // as the original; what cannot be extracted is refused with a message naming the element.
 #include "core/experiment/transient.h"
+#include "core/kinds/run_experiment.h"
 #include "core/io/project_file.h"
 #include "core/io/project_format.h"
 #include "core/model/extract_submodel.h"
