@@ -297,6 +297,35 @@ private Q_SLOTS:
         expectSameModel(original, outer, SolverMethod::Exact);
     }
 
+    // An instance moved with its reader: the outer signal it read reaches it through the new
+    // input port and the port of its own definition.
+    void signalIntoNestedInstance()
+    {
+        const Project original = read(R"j({"formatVersion": 1, "name": "t",
+            "submodels": [ { "name": "Amp", "parameters": [ { "name": "g", "expression": "3" } ],
+                "ports": [ { "name": "in", "kind": "input", "element": "in" }, { "name": "out", "kind": "output", "element": "k" } ],
+                "elements": [ { "id": 1, "type": "constant", "name": "in" },
+                              { "id": 2, "type": "gain", "name": "k", "inputs": [1], "parameters": { "k": "g" } } ], "bonds": [] } ],
+            "elements": [
+              { "id": 1, "type": "sine", "name": "u", "parameters": { "amplitude": "1", "frequency": "2" } },
+              { "id": 2, "type": "submodel", "name": "amp", "inputs": [1], "settings": { "definition": "Amp" } },
+              { "id": 3, "type": "MSe", "name": "E", "inputs": [2] },
+              { "id": 4, "type": "1", "name": "J" },
+              { "id": 5, "type": "R", "name": "R1", "parameters": { "R": "2" } },
+              { "id": 6, "type": "I", "name": "I1", "parameters": { "I": "0.1" } } ],
+            "bonds": [ { "id": 1, "from": { "element": 3 }, "to": { "element": 4 } },
+                       { "id": 2, "from": { "element": 4 }, "to": { "element": 5 } },
+                       { "id": 3, "from": { "element": 4 }, "to": { "element": 6 } } ],
+            "outputs": [ { "name": "i", "quantity": "I1.f" }, { "name": "drive", "quantity": "amp.k" } ],
+            "experiments": [ { "name": "run", "stop": 2, "outputInterval": 0.01 } ] })j");
+        const Project p = extracted(original, { "amp", "E", "J" }, QStringLiteral("Drive"));
+        const SubmodelDefinition& d = *p.submodel(QStringLiteral("Drive"));
+        QVERIFY(d.port(QStringLiteral("u")) && d.port(QStringLiteral("u"))->kind == PortKind::Input);
+        QCOMPARE(d.graph.elementByName(QStringLiteral("amp"))->inputs, std::vector<ElementId> { d.graph.elementByName(QStringLiteral("u"))->id });
+        QCOMPARE(p.output(QStringLiteral("drive"))->quantity, QStringLiteral("Drive.amp.k"));
+        expectSameModel(original, p, SolverMethod::Exact);
+    }
+
     // The whole graph: an instance with no ports that simulates as before.
     void wholeGraph()
     {
