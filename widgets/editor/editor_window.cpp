@@ -34,6 +34,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QInputDialog>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QHeaderView>
@@ -80,6 +81,9 @@ EditorWindow::EditorWindow(QWidget* parent)
     };
     m_chooseSave = [this](const QString& caption, const QString& filter, const QString& start) {
         return QFileDialog::getSaveFileName(this, caption, start, filter);
+    };
+    m_askSubmodelName = [this](const QString& suggested) {
+        return QInputDialog::getText(this, tr("Make submodel"), tr("Name of the new submodel definition:"), QLineEdit::Normal, suggested).trimmed();
     };
     auto* splitter = new QSplitter(Qt::Vertical, this);
     // The canvas, under the breadcrumb of the submodel definitions opened from it.
@@ -295,6 +299,7 @@ void EditorWindow::buildActions()
     remove->setShortcut(QKeySequence::Delete);
     buildClipboardActions(edit);
     buildAlignMenu(edit);
+    buildSubmodelAction(edit);
     QAction* reverse = edit->addAction(tr("&Reverse the selected bond"), this, [this] {
         if (m_scene)
             m_scene->reverseSelectedBonds();
@@ -520,6 +525,8 @@ void EditorWindow::showSelectedElement()
     const std::vector<ElementId>& selected = m_scene->selectedElements();
     const ElementId id = selected.empty() ? ElementId {} : selected.back();
     m_elementParameters->showElement(id);
+    if (m_makeSubmodelAction)
+        m_makeSubmodelAction->setEnabled(!selected.empty() && definitionDepth() == 0);
     const Element* e = id.valid() ? m_document->project().graph.element(id) : nullptr;
     const Bond* bond = !e && m_scene->selectedBonds().size() == 1 ? m_document->project().graph.bond(*m_scene->selectedBonds().begin()) : nullptr;
     m_elementName->setEnabled(e || bond);
@@ -621,6 +628,7 @@ void EditorWindow::showDocument()
     connect(m_scene.get(), &GraphScene::elementSelectionChanged, this, &EditorWindow::showSelectedElement);
     connect(m_scene.get(), &GraphScene::message, m_messages, &QPlainTextEdit::appendPlainText);
     connect(m_scene.get(), &GraphScene::instanceOpened, this, &EditorWindow::openInstance);
+    connect(m_scene.get(), &GraphScene::contextMenuRequested, this, &EditorWindow::showCanvasMenu);
     connect(m_document.get(), &Document::modelChanged, m_equationsTimer, qOverload<>(&QTimer::start));
     connect(m_document.get(), &Document::modelChanged, this, [this] {
         statusBar()->showMessage(tr("%1 elements, %2 bonds").arg(m_document->project().graph.elements.size()).arg(m_document->project().graph.bonds.size()));

@@ -74,6 +74,16 @@ public:
     ElementId addElement(const QString& typeName, QPointF position);
     bool bondSelected();
     bool deleteSelection();
+    // Edit > Make submodel from selection (editor_window_submodel.cpp): the selected elements
+    // of the main graph become a new local definition, named by the user (the prompt offers
+    // "Submodel<n>"), and one instance of it (core/model/extract_submodel.h), one undo step;
+    // the instance ends up selected. False, with the reason in the Messages pane, when it is
+    // refused; false and nothing said when the prompt is cancelled.
+    bool makeSubmodelFromSelection();
+    // The name asked for a new submodel definition (a test answers it): given the suggested
+    // name, the chosen one, or "" for cancel.
+    using NamePrompt = std::function<QString(const QString& suggested)>;
+    void setSubmodelNamePrompt(NamePrompt prompt) { m_askSubmodelName = std::move(prompt); }
 
     // Submodels (editor_window_definitions.cpp): the definition of an instance of the graph
     // shown on the canvas (double-click), read-only with its causal strokes, a breadcrumb
@@ -136,6 +146,10 @@ private:
     void buildFileMenu(QMenu* file);
     void buildClipboardActions(QMenu* edit); // cut, copy, paste, duplicate
     void buildAlignMenu(QMenu* edit);
+    void buildSubmodelAction(QMenu* edit);
+    // The canvas's context menu on a right click at an element (selected first if it was
+    // not): the Edit menu's actions on the selection.
+    void showCanvasMenu(ElementId element, QPoint screenPosition);
     void selectElementOfEquation(); // the line the user clicked in the Equations dock
     bool snapsToGrid() const; // the user's choice (QSettings), on by default
     void showSelection(); // scrolls the canvas to the selected elements (a paste)
@@ -194,6 +208,7 @@ private:
     RecoveryPrompt m_recoveryPrompt;
     FileChooser m_chooseOpen;
     FileChooser m_chooseSave;
+    NamePrompt m_askSubmodelName;
     QMetaObject::Connection m_cleanConnection; // the stack's cleanChanged while a document is shown
     std::size_t m_liveRowsShown = 0;
     GraphView* m_view = nullptr;
@@ -218,6 +233,7 @@ private:
     Palette* m_palette = nullptr;
     QComboBox* m_outputQuantity = nullptr;
     QMenu* m_recentMenu = nullptr;
+    QAction* m_makeSubmodelAction = nullptr; // enabled while elements are selected
     QAction* m_runAction = nullptr;
     QAction* m_cancelAction = nullptr;
 };
