@@ -201,7 +201,7 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
         return Result<ExperimentResult>(compiled.errors());
 
     const QString& chirp = settings->input.name;
-    Diagnostics errors;
+    Diagnostics errors = evaluateGridBounds(settings->grid, compiled->system.parameters, where);
     const auto number = [&](const char* key) {
         auto v = tableValue(compiled.value(), chirp + QLatin1Char('.') + QLatin1String(key), where);
         if (!v)

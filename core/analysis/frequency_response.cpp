@@ -1,5 +1,7 @@
 #include "core/analysis/frequency_response.h"
 
+#include "core/analysis/table_expression.h"
+
 #include <QJsonArray>
 
 #include <algorithm>
@@ -11,9 +13,14 @@ namespace paynter::analysis {
 FrequencyGridSettings readFrequencyGrid(SettingsReader& reader)
 {
     FrequencyGridSettings grid;
-    if (reader.has(QStringLiteral("fmin")))
+    // A bound is a number or an expression over the parameters, evaluated once the model is built.
+    if (reader.value(QStringLiteral("fmin")).isString())
+        grid.fminExpression = reader.expression(QStringLiteral("fmin"));
+    else if (reader.has(QStringLiteral("fmin")))
         grid.fmin = reader.positiveNumber(QStringLiteral("fmin"), 1.0);
-    if (reader.has(QStringLiteral("fmax")))
+    if (reader.value(QStringLiteral("fmax")).isString())
+        grid.fmaxExpression = reader.expression(QStringLiteral("fmax"));
+    else if (reader.has(QStringLiteral("fmax")))
         grid.fmax = reader.positiveNumber(QStringLiteral("fmax"), 100.0);
     grid.points = reader.integer(QStringLiteral("points"), grid.points, 2);
     grid.log = reader.boolean(QStringLiteral("log"), grid.log);
@@ -37,14 +44,34 @@ FrequencyGridSettings readFrequencyGrid(SettingsReader& reader)
     return grid;
 }
 
+Diagnostics evaluateGridBounds(FrequencyGridSettings& grid, const params::ParameterTable& table, const QString& where)
+{
+    Diagnostics errors;
+    const auto evaluate = [&](const QString& expression, const char* key, std::optional<double>& bound) {
+        if (expression.isEmpty())
+            return;
+        const QString location = where + QStringLiteral(": analysis.") + QLatin1String(key);
+        auto value = evaluateOverTable(table, expression, location);
+        if (!value)
+            errors.append(value.errors());
+        else if (!(value.value() > 0.0) || !std::isfinite(value.value()))
+            errors.error(location, QStringLiteral("'%1' is %2 Hz; a frequency must be above 0").arg(expression).arg(value.value()));
+        else
+            bound = value.value();
+    };
+    evaluate(grid.fminExpression, "fmin", grid.fmin);
+    evaluate(grid.fmaxExpression, "fmax", grid.fmax);
+    return errors;
+}
+
 std::vector<kinds::SettingField> frequencyGridSettings(const QString& fminDefault, const QString& fmaxDefault)
 {
     using kinds::SettingType;
     return {
         { .key = "fmin", .type = SettingType::Number, .help = "lowest frequency of the grid", .defaultText = fminDefault,
-            .unit = "Hz", .minimum = 0.0 },
+            .expression = true, .unit = "Hz", .minimum = 0.0 },
         { .key = "fmax", .type = SettingType::Number, .help = "highest frequency of the grid", .defaultText = fmaxDefault,
-            .unit = "Hz", .minimum = 0.0 },
+            .expression = true, .unit = "Hz", .minimum = 0.0 },
         { .key = "points", .type = SettingType::Integer, .help = "number of grid points", .defaultText = "200", .minimum = 2 },
         { .key = "log", .type = SettingType::Boolean, .help = "logarithmic grid (else evenly spaced)", .defaultText = "true" },
         { .key = "frequencies", .type = SettingType::NumberList,

@@ -19,12 +19,17 @@ using Complex = std::complex<double>;
 struct FrequencyGridSettings {
     std::optional<double> fmin;
     std::optional<double> fmax;
+    QString fminExpression; // "f0/10": evaluated over the model's parameters by evaluateGridBounds
+    QString fmaxExpression;
     int points = 200;
     bool log = true;
     std::vector<double> frequencies; // "frequencies": explicit points (Hz, increasing) in place of the grid
 };
 
 FrequencyGridSettings readFrequencyGrid(SettingsReader& reader);
+// Sets fmin and fmax from their expressions over the compiled model's parameters; errors
+// (a bad expression, a bound not above 0) are located at "<where>: analysis.fmin".
+Diagnostics evaluateGridBounds(FrequencyGridSettings& grid, const params::ParameterTable& table, const QString& where);
 // The grid's settings as the kinds describe them; `fminDefault`, `fmaxDefault` say what
 // applies when fmin or fmax is absent.
 std::vector<kinds::SettingField> frequencyGridSettings(const QString& fminDefault, const QString& fmaxDefault);

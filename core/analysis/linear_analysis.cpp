@@ -277,7 +277,7 @@ namespace {
         CompiledModel& model = compiled.value();
         notes.append(model.notes);
 
-        Diagnostics errors;
+        Diagnostics errors = evaluateGridBounds(settings->grid, model.system.parameters, where);
         std::vector<int> inputVariables;
         for (std::size_t i = 0; i < settings->inputs.size(); ++i) {
             auto v = resolveInputVariable(model, settings->inputs[i].name, where + QStringLiteral(": analysis.inputs[%1]").arg(i));

@@ -184,6 +184,27 @@ private Q_SLOTS:
         }
     }
 
+    // A grid bound given as an expression over the parameters: "fmin": "f0/10" with f0 the
+    // undamped natural frequency sqrt(k/m)/(2 pi) of the mass-spring-damper.
+    void gridBoundsAreExpressions()
+    {
+        const Project project = withExperiment(QStringLiteral(
+            R"({ "name": "bode", "kind": "linear", "parameters": { "F0": "10" }, "outputs": ["displacement"],
+                 "analysis": { "inputs": ["force"], "fmin": "sqrt(k/m)/(2*pi)/10", "fmax": "sqrt(k/m)/(2*pi)*10", "points": 5 } })"));
+        auto result = runExperiment(project, last(project));
+        QVERIFY2(result, qPrintable(result.errorText()));
+        const double f0 = 10.0 / (2 * M_PI);
+        QVERIFY(std::abs(result->independent.front() - f0 / 10) <= 1e-12 * f0);
+        QVERIFY(std::abs(result->independent.back() - f0 * 10) <= 1e-12 * f0);
+
+        const Project broken = withExperiment(QStringLiteral(
+            R"({ "name": "bode", "kind": "linear", "analysis": { "inputs": ["force"], "fmin": "k/", "fmax": "-k" } })"));
+        const QStringList checked = errorTexts(check(broken, last(broken)));
+        QVERIFY2(checked.size() == 2 && checked[0].contains(QLatin1String("analysis.fmin")) && checked[1].contains(QLatin1String("analysis.fmax")),
+            qPrintable(checked.join(QLatin1Char('\n'))));
+        QCOMPARE(checked, errorTexts(runExperiment(broken, last(broken)).errors()));
+    }
+
     // The standard plot comes from the kind's entry: a linear result gets Bode panels.
     void standardPlotFollowsTheTable()
     {
