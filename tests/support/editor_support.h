@@ -2,6 +2,7 @@
 // Helpers for tests that drive the editor window with real key events.
 #include "support/testsupport.h"
 #include "widgets/editor/editor_window.h"
+#include "widgets/editor/experiments_panel.h"
 #include "widgets/editor/parameter_table_model.h"
 
 #include <QApplication>
@@ -9,9 +10,12 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QLineEdit>
+#include <QMenu>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
+#include <QToolButton>
 
 namespace paynter::test {
 
@@ -23,6 +27,28 @@ inline void selectExperiment(widgets::EditorWindow& window, const QString& exper
     const int index = combo->findText(experiment);
     QVERIFY(index >= 0);
     combo->setCurrentIndex(index);
+}
+
+// Opens the experiments panel's New menu with a click and picks `kind` with the keyboard,
+// as a user does.
+inline void chooseNewKind(widgets::ExperimentsPanel* panel, const QString& kind)
+{
+    auto* button = panel->findChild<QToolButton*>(QStringLiteral("newExperiment"));
+    QVERIFY(button);
+    const int steps = static_cast<int>(widgets::ExperimentsPanel::kinds().indexOf(kind));
+    QVERIFY(steps >= 0);
+    bool picked = false;
+    QTimer::singleShot(50, [&] {
+        auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+        if (!menu)
+            return;
+        for (int i = 0; i <= steps; ++i)
+            QTest::keyClick(menu, Qt::Key_Down);
+        QTest::keyClick(menu, Qt::Key_Return);
+        picked = true;
+    });
+    QTest::mouseClick(button, Qt::LeftButton); // the menu runs its own loop until the pick
+    QTRY_VERIFY(picked);
 }
 
 // The widget as a PNG in $PAYNTER_SCREENSHOT_DIR, when it is set (to look at a change).

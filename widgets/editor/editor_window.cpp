@@ -21,6 +21,7 @@
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_panel.h"
 #include "widgets/editor/run_panel.h"
+#include "widgets/plots/interactive_plot.h"
 #include "widgets/editor/slider_panel.h"
 #include "widgets/plots/display_units.h"
 #include "widgets/plots/plot_builder.h"
@@ -228,6 +229,7 @@ EditorWindow::EditorWindow(QWidget* parent)
     });
 
     m_messages = new QPlainTextEdit(this);
+    connect(m_runPanel->plotView(), &InteractivePlot::message, m_messages, &QPlainTextEdit::appendPlainText);
     m_messages->setReadOnly(true);
     auto* messagesDock = new QDockWidget(tr("Messages"), this);
     messagesDock->setObjectName(QStringLiteral("messages"));

@@ -80,6 +80,20 @@ InteractivePlot::InteractivePlot(QWidget* parent)
     m_cursorButton->setCheckable(true);
     QToolButton* exportButton = button(tr("Export..."), QStringLiteral("export"), tr("Save the plot as PNG, SVG or PDF, or its data as CSV"));
     QToolButton* copyButton = button(tr("Copy"), QStringLiteral("copy"), tr("Copy the picture and the data (CSV) to the clipboard"));
+    QToolButton* measuredButton = button(tr("Measured"), QStringLiteral("measured"),
+        tr("Draw measured data (a CSV of time and value) over the plot, to compare"));
+    measuredButton->setPopupMode(QToolButton::InstantPopup);
+    auto* measuredMenu = new QMenu(measuredButton); // the button owns it
+    measuredMenu->setObjectName(QStringLiteral("measuredMenu"));
+    measuredMenu->addAction(tr("Add measured data..."), this, [this] {
+        const QString path = m_measuredPrompt
+            ? m_measuredPrompt()
+            : QFileDialog::getOpenFileName(this, tr("Measured data"), QString(), tr("CSV files (*.csv *.txt);;All files (*)"));
+        if (!path.isEmpty())
+            addMeasured(path);
+    })->setObjectName(QStringLiteral("addMeasured"));
+    measuredMenu->addAction(tr("Remove measured data"), this, &InteractivePlot::removeMeasured)->setObjectName(QStringLiteral("removeMeasured"));
+    measuredButton->setMenu(measuredMenu);
     tools->addStretch(1);
     layout->addLayout(tools);
 
@@ -146,6 +160,32 @@ void InteractivePlot::setOverlays(std::vector<PlotOverlay> overlays)
         render();
 }
 
+bool InteractivePlot::addMeasured(const QString& path)
+{
+    // Without a unit in the header the values are taken in the unit the first output is shown in.
+    const QString fallback = m_result && !m_result->columns.empty() ? m_result->columns.front().unit : QString();
+    auto loaded = loadMeasuredOverlay(path, fallback);
+    if (!loaded) {
+        Q_EMIT message(tr("Cannot overlay %1:\n%2").arg(path, loaded.errorText()));
+        return false;
+    }
+    m_measured.push_back(std::move(loaded.value()));
+    if (m_result)
+        render();
+    const MeasuredOverlay& added = m_measured.back();
+    const bool shown = !m_unplacedMeasured.contains(added.label);
+    Q_EMIT message(shown && m_result ? tr("Overlaid %1 points of %2 [%3]").arg(added.time.size()).arg(added.label, added.valueUnit)
+                                     : tr("%1 [%2] is kept; no panel of this plot shows time against that unit").arg(added.label, added.valueUnit));
+    return true;
+}
+
+void InteractivePlot::removeMeasured()
+{
+    m_measured.clear();
+    if (m_result)
+        render();
+}
+
 void InteractivePlot::clear()
 {
     m_result.reset();
@@ -178,6 +218,7 @@ void InteractivePlot::render()
     m_plot->clearItems();
     buildPlot(*m_plot, m_shown);
     drawOverlays();
+    m_unplacedMeasured = drawMeasured(*m_plot, m_shown, m_measured);
     const auto rects = m_plot->axisRects();
     for (QCPAxisRect* rect : rects) {
         rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);

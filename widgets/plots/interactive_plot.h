@@ -4,15 +4,18 @@
 // (click: A, Shift+click: B) with the values of every curve at each and their differences,
 // a display unit per axis (right-click an axis: m, mm, um, ...; readable ones by default),
 // ticks spaced for the panel's size, export to PNG, SVG, PDF and CSV and a copy to the
-// clipboard (the picture and the CSV). Earlier runs can be drawn under the current one,
+// clipboard (the picture and the CSV), measured data (CSV) drawn over a time plot as
+// markers (widgets/plots/measured_overlay). Earlier runs can be drawn under the current one,
 // faint, in the same units. While a run goes, show() is called again and again: a view
 // the user zoomed stays where it is.
 #include "core/analysis/plot_spec.h"
 #include "widgets/plots/display_units.h"
+#include "widgets/plots/measured_overlay.h"
 #include "widgets/plots/plot_export.h"
 
 #include <QWidget>
 
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -59,11 +62,19 @@ public:
     void setCursorsEnabled(bool enabled);
 
     void fit(); // rescales every panel to its data (what double-click does)
+
+    // Measured data over a time plot ("Measured" button): kept across runs until removed.
+    // The file to add is asked for with a dialog, or by `prompt` when set (tests answer it).
+    bool addMeasured(const QString& path);
+    void removeMeasured();
+    const std::vector<MeasuredOverlay>& measured() const { return m_measured; }
+    void setMeasuredPrompt(std::function<QString()> prompt) { m_measuredPrompt = std::move(prompt); }
     Diagnostics exportTo(const QString& path) const; // by suffix: png, svg, pdf, csv
     void copyToClipboard() const;
 
 Q_SIGNALS:
     void replotted();
+    void message(const QString& text); // for the window's messages (a file that did not read)
 
 private:
     void render();
@@ -87,6 +98,9 @@ private:
     analysis::PlotSpec m_shown; // in the display units
     std::map<AxisRef, QString> m_units; // the user's choices
     std::vector<PlotOverlay> m_overlays;
+    std::vector<MeasuredOverlay> m_measured;
+    std::function<QString()> m_measuredPrompt;
+    QStringList m_unplacedMeasured; // labels of measured data no panel of the plot shows
     struct Cursor {
         int panel = 0;
         double x = 0.0;

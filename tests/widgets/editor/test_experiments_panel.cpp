@@ -8,6 +8,7 @@
 #include "core/analysis/study_projects.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/experiments_panel.h"
+#include "support/editor_support.h"
 #include "support/project_support.h"
 
 #include <QApplication>
@@ -43,27 +44,6 @@ QString blankSpring(const QTemporaryDir& dir)
     if (!test::writeFile(path, QJsonDocument(project).toJson()))
         qFatal("cannot write %s", qPrintable(path));
     return path;
-}
-
-// Opens the New menu with a click and picks `kind` with the keyboard, as a user does.
-void chooseNewKind(ExperimentsPanel* panel, const QString& kind)
-{
-    auto* button = panel->findChild<QToolButton*>(QStringLiteral("newExperiment"));
-    QVERIFY(button);
-    const int steps = static_cast<int>(ExperimentsPanel::kinds().indexOf(kind));
-    QVERIFY(steps >= 0);
-    bool picked = false;
-    QTimer::singleShot(50, [&] {
-        auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
-        if (!menu)
-            return;
-        for (int i = 0; i <= steps; ++i)
-            QTest::keyClick(menu, Qt::Key_Down);
-        QTest::keyClick(menu, Qt::Key_Return);
-        picked = true;
-    });
-    QTest::mouseClick(button, Qt::LeftButton); // the menu runs its own loop until the pick
-    QTRY_VERIFY(picked);
 }
 
 // Replaces a line edit's text by typing, then Return.
@@ -115,7 +95,7 @@ private Q_SLOTS:
         const Document& document = *window.document();
 
         // New -> transient: "run", with the defaults (0 .. 1 s every 10 ms).
-        chooseNewKind(panel, QStringLiteral("transient"));
+        test::chooseNewKind(panel, QStringLiteral("transient"));
         QCOMPARE(names(document), QStringList { QStringLiteral("run") });
         QCOMPARE(panel->list()->count(), 1);
         QVERIFY(panel->list()->item(0)->text().contains(QStringLiteral("(transient)")));
@@ -199,7 +179,7 @@ private Q_SLOTS:
         QCOMPARE(panel->currentExperiment(), QStringLiteral("push"));
 
         // A parameter sweep of k on it, its settings typed as JSON.
-        chooseNewKind(panel, QStringLiteral("parameter_sweep"));
+        test::chooseNewKind(panel, QStringLiteral("parameter_sweep"));
         QCOMPARE(panel->currentExperiment(), QStringLiteral("parameter_sweep"));
         const Experiment* sweep = document.project().experiment(QStringLiteral("parameter_sweep"));
         QVERIFY(sweep);

@@ -32,26 +32,6 @@ using widgets::ExperimentsPanel;
 
 namespace {
 
-void chooseNewKind(ExperimentsPanel* panel, const QString& kind)
-{
-    auto* button = panel->findChild<QToolButton*>(QStringLiteral("newExperiment"));
-    QVERIFY(button);
-    const int steps = static_cast<int>(ExperimentsPanel::kinds().indexOf(kind));
-    QVERIFY(steps >= 0);
-    bool picked = false;
-    QTimer::singleShot(50, [&] {
-        auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
-        if (!menu)
-            return;
-        for (int i = 0; i <= steps; ++i)
-            QTest::keyClick(menu, Qt::Key_Down);
-        QTest::keyClick(menu, Qt::Key_Return);
-        picked = true;
-    });
-    QTest::mouseClick(button, Qt::LeftButton);
-    QTRY_VERIFY(picked);
-}
-
 // Scrolls the experiment form until `widget` shows, as a user scrolls to it.
 void scrollTo(QWidget* widget)
 {
@@ -116,7 +96,7 @@ private Q_SLOTS:
         ExperimentsPanel* panel = window.experimentsPanel();
         const Document& document = *window.document();
 
-        chooseNewKind(panel, QStringLiteral("parameter_sweep"));
+        test::chooseNewKind(panel, QStringLiteral("parameter_sweep"));
         QCOMPARE(panel->currentExperiment(), QStringLiteral("parameter_sweep"));
         QCOMPARE(analysisOf(document, QStringLiteral("parameter_sweep")).value(QStringLiteral("experiment")).toString(), QStringLiteral("static"));
         auto* child = panel->findChild<QComboBox*>(QStringLiteral("setting_experiment"));
@@ -191,7 +171,7 @@ private Q_SLOTS:
         QVERIFY(window.openProject(path));
         ExperimentsPanel* panel = window.experimentsPanel();
         for (const QString& kind : ExperimentsPanel::kinds()) {
-            chooseNewKind(panel, kind);
+            test::chooseNewKind(panel, kind);
             const kinds::ExperimentKind* described = kinds::findExperimentKind(kind);
             QVERIFY(described);
             for (const kinds::SettingField& field : described->settings)
