@@ -18,6 +18,13 @@
 
 namespace paynter::test {
 
+// The id of the element of the main graph named `name`; none when there is no such element.
+inline ElementId named(const Document& document, const QString& name)
+{
+    const Element* e = document.project().graph.elementByName(name);
+    return e ? e->id : ElementId {};
+}
+
 class Canvas {
 public:
     explicit Canvas(widgets::EditorWindow& window)

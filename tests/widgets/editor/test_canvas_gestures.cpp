@@ -24,12 +24,6 @@ QString copyOf(const QString& relative, const QTemporaryDir& dir)
     return target;
 }
 
-ElementId named(const Document& document, const QString& name)
-{
-    const Element* e = document.project().graph.elementByName(name);
-    return e ? e->id : ElementId {};
-}
-
 QPointF position(const EditorWindow& window, ElementId id)
 {
     return window.document()->project().graph.element(id)->position;
@@ -60,8 +54,8 @@ private Q_SLOTS:
         QVERIFY(QTest::qWaitForWindowActive(&window));
         test::Canvas canvas(window);
         const Document& document = *window.document();
-        const ElementId mass = named(document, QStringLiteral("mass")), spring = named(document, QStringLiteral("spring")),
-                        node = named(document, QStringLiteral("v_mass"));
+        const ElementId mass = test::named(document, QStringLiteral("mass")), spring = test::named(document, QStringLiteral("spring")),
+                        node = test::named(document, QStringLiteral("v_mass"));
         // A rubber band around the mass, the junction and the spring only.
         QRectF band = canvas.item(mass)->symbolSceneRect().united(canvas.item(spring)->symbolSceneRect()).united(canvas.item(node)->symbolSceneRect());
         band.adjust(-12, -12, 12, 12);
@@ -77,7 +71,7 @@ private Q_SLOTS:
         QCOMPARE(window.undoStack().count(), 1);
         for (ElementId id : { mass, spring, node })
             QCOMPARE(position(window, id), before[id] + QPointF(40, 20));
-        QCOMPARE(position(window, named(document, QStringLiteral("F"))), before[named(document, QStringLiteral("F"))]);
+        QCOMPARE(position(window, test::named(document, QStringLiteral("F"))), before[test::named(document, QStringLiteral("F"))]);
         // A second drag is a second step; undo takes back one drag at a time.
         canvas.drag(canvas.centre(node), canvas.centre(node) + QPointF(-20, 0));
         QCOMPARE(window.undoStack().count(), 2);

@@ -19,12 +19,6 @@ using widgets::EditorWindow;
 
 namespace {
 
-ElementId named(const Document& document, const QString& name)
-{
-    const Element* e = document.project().graph.elementByName(name);
-    return e ? e->id : ElementId {};
-}
-
 bool overlapsAnother(const EditorWindow& window, ElementId id)
 {
     const QRectF mine = window.scene()->itemFor(id)->symbolSceneRect();
@@ -38,9 +32,9 @@ bool overlapsAnother(const EditorWindow& window, ElementId id)
 void selectMassJunctionSpring(EditorWindow& window, test::Canvas& canvas)
 {
     const Document& document = *window.document();
-    QRectF band = canvas.item(named(document, QStringLiteral("mass")))->symbolSceneRect();
+    QRectF band = canvas.item(test::named(document, QStringLiteral("mass")))->symbolSceneRect();
     for (const char* name : { "v_mass", "spring" })
-        band = band.united(canvas.item(named(document, QString::fromLatin1(name)))->symbolSceneRect());
+        band = band.united(canvas.item(test::named(document, QString::fromLatin1(name)))->symbolSceneRect());
     band.adjust(-12, -12, 12, 12);
     canvas.drag(band.topLeft(), band.bottomRight());
 }
@@ -81,7 +75,7 @@ private Q_SLOTS:
         QCOMPARE(window.undoStack().count(), 1);
         QCOMPARE(document.project().graph.elements.size(), elements + 3);
         QCOMPARE(document.project().graph.bonds.size(), bonds + innerBonds);
-        QVERIFY(named(document, QStringLiteral("mass_2")).valid());
+        QVERIFY(test::named(document, QStringLiteral("mass_2")).valid());
         QCOMPARE(window.scene()->selectedElements().size(), std::size_t(3));
         for (ElementId id : window.scene()->selectedElements())
             QVERIFY2(!overlapsAnother(window, id), qPrintable(document.project().graph.element(id)->name));
@@ -89,7 +83,7 @@ private Q_SLOTS:
         QTest::keyClick(canvas.viewport(), Qt::Key_D, Qt::ControlModifier);
         QCOMPARE(window.undoStack().count(), 2);
         QCOMPARE(document.project().graph.elements.size(), elements + 6);
-        QVERIFY(named(document, QStringLiteral("mass_3")).valid());
+        QVERIFY(test::named(document, QStringLiteral("mass_3")).valid());
         for (ElementId id : window.scene()->selectedElements())
             QVERIFY(!overlapsAnother(window, id));
         test::screenshot(window, QStringLiteral("clipboard-duplicated"));
@@ -105,7 +99,7 @@ private Q_SLOTS:
         selectMassJunctionSpring(window, canvas);
         QTest::keyClick(canvas.viewport(), Qt::Key_X, Qt::ControlModifier);
         QCOMPARE(document.project().graph.elements.size(), elements - 3);
-        QVERIFY(!named(document, QStringLiteral("mass")).valid());
+        QVERIFY(!test::named(document, QStringLiteral("mass")).valid());
         window.undoStack().undo();
         QCOMPARE(document.project().graph.elements.size(), elements);
 
@@ -119,7 +113,7 @@ private Q_SLOTS:
         test::Canvas otherCanvas(other);
         QTest::keyClick(otherCanvas.viewport(), Qt::Key_V, Qt::ControlModifier);
         QCOMPARE(other.document()->project().graph.elements.size(), otherElements + 3);
-        QVERIFY(named(*other.document(), QStringLiteral("mass")).valid()); // free there: kept
+        QVERIFY(test::named(*other.document(), QStringLiteral("mass")).valid()); // free there: kept
         QTest::keyClick(&other, Qt::Key_S, Qt::ControlModifier);
         auto saved = io::loadProjectFile(otherPath);
         QVERIFY2(saved.ok(), qPrintable(saved.errorText()));

@@ -20,18 +20,12 @@ using widgets::EditorWindow;
 
 namespace {
 
-ElementId named(const Document& document, const QString& name)
-{
-    const Element* e = document.project().graph.elementByName(name);
-    return e ? e->id : ElementId {};
-}
-
 // A rubber band from above left of the named elements to below right of them.
 void bandAround(EditorWindow& window, test::Canvas& canvas, const QStringList& names)
 {
     QRectF band;
     for (const QString& name : names)
-        band = band.united(canvas.item(named(*window.document(), name))->symbolSceneRect());
+        band = band.united(canvas.item(test::named(*window.document(), name))->symbolSceneRect());
     band.adjust(-12, -12, 12, 12);
     canvas.drag(band.topLeft(), band.bottomRight());
 }
@@ -84,13 +78,13 @@ private Q_SLOTS:
         QCOMPARE(made.submodels.front().name, QStringLiteral("Submodel1"));
         QCOMPARE(made.submodels.front().graph.elements.size(), std::size_t(4));
         QCOMPARE(made.graph.elements.size(), std::size_t(3));
-        const ElementId instance = named(document, QStringLiteral("Submodel1"));
+        const ElementId instance = test::named(document, QStringLiteral("Submodel1"));
         QVERIFY(instance.valid());
         QCOMPARE(made.graph.element(instance)->kind, ElementKind::Submodel);
         QCOMPARE(window.scene()->selectedElements(), std::vector<ElementId> { instance });
         QVERIFY(window.scene()->itemFor(instance));
         const ElementId loop = original.graph.elementByName(QStringLiteral("loop"))->id;
-        QVERIFY(!named(document, QStringLiteral("loop")).valid());
+        QVERIFY(!test::named(document, QStringLiteral("loop")).valid());
         QVERIFY(!window.scene()->itemFor(loop)); // its symbol went with it
         // The source's bond now ends at the instance's port, and the canvas assigns causality.
         QCOMPARE(made.graph.bonds.at(BondId { 1 }).to, (PortRef { instance, QStringLiteral("loop") }));
@@ -120,7 +114,7 @@ private Q_SLOTS:
 
         QTest::keyClick(canvas.viewport(), Qt::Key_Z, Qt::ControlModifier);
         QVERIFY(document.project() == original);
-        QVERIFY(window.scene()->itemFor(named(document, QStringLiteral("loop"))));
+        QVERIFY(window.scene()->itemFor(test::named(document, QStringLiteral("loop"))));
         QVERIFY(!window.scene()->itemFor(instance));
         QVERIFY(!document.isModified());
         QTest::keySequence(canvas.viewport(), QKeySequence(QKeySequence::Redo)); // the platform's redo keys
@@ -148,7 +142,7 @@ private Q_SLOTS:
         bandAround(window, canvas, { "armature", "Ra", "La", "motor" });
         QCOMPARE(window.scene()->selectedElements().size(), std::size_t(4));
         QTest::keyClick(canvas.viewport(), Qt::Key_G, Qt::ControlModifier);
-        const ElementId instance = named(document, QStringLiteral("Submodel1"));
+        const ElementId instance = test::named(document, QStringLiteral("Submodel1"));
         QVERIFY2(instance.valid(), qPrintable(window.messages()));
         const Graph& graph = document.project().graph;
         QCOMPARE(graph.bonds.size(), std::size_t(4)); // supply's, the shaft's and the two of the shaft junction
@@ -172,7 +166,7 @@ private Q_SLOTS:
         const Document& document = *window.document();
         bandAround(window, canvas, { "R1", "L1" });
         QCOMPARE(window.scene()->selectedElements().size(), std::size_t(2));
-        QTest::mouseClick(canvas.viewport(), Qt::RightButton, {}, canvas.toView(canvas.centre(named(document, QStringLiteral("L1")))));
+        QTest::mouseClick(canvas.viewport(), Qt::RightButton, {}, canvas.toView(canvas.centre(test::named(document, QStringLiteral("L1")))));
         QCOMPARE(window.scene()->selectedElements().size(), std::size_t(2)); // the selection stays
         QVERIFY(!window.messages().contains(QStringLiteral("Drop the bond"))); // a click is no connection
         auto* menu = window.findChild<QMenu*>(QStringLiteral("canvasMenu"));
@@ -184,10 +178,10 @@ private Q_SLOTS:
         QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(action).center());
         QCOMPARE(document.project().submodels.size(), std::size_t(1));
         QCOMPARE(document.project().submodels.front().ports.size(), std::size_t(2));
-        QCOMPARE(window.scene()->selectedElements(), std::vector<ElementId> { named(document, QStringLiteral("Submodel1")) });
+        QCOMPARE(window.scene()->selectedElements(), std::vector<ElementId> { test::named(document, QStringLiteral("Submodel1")) });
         QTRY_VERIFY(!window.findChild<QMenu*>(QStringLiteral("canvasMenu")));
         // A right drag is still a connection being drawn, not a menu: dropped on nothing, it says so.
-        const QPointF c1 = canvas.centre(named(document, QStringLiteral("C1")));
+        const QPointF c1 = canvas.centre(test::named(document, QStringLiteral("C1")));
         canvas.drag(c1, c1 + QPointF(0, 90), {}, Qt::RightButton);
         QVERIFY2(window.messages().contains(QStringLiteral("Drop the bond on the element it goes to")), qPrintable(window.messages()));
         QVERIFY(!window.findChild<QMenu*>(QStringLiteral("canvasMenu")));
@@ -224,7 +218,7 @@ private Q_SLOTS:
         makeIt(QStringLiteral("Losses"));
         QCOMPARE(window.undoStack().count(), 1);
         QCOMPARE(document.project().submodels.front().name, QStringLiteral("Losses"));
-        const ElementId losses = named(document, QStringLiteral("Losses"));
+        const ElementId losses = test::named(document, QStringLiteral("Losses"));
         QVERIFY(losses.valid());
         // The next one: the name just used is taken (the suggestion is still the first free one).
         bandAround(window, canvas, { "C1" });
@@ -246,7 +240,7 @@ private Q_SLOTS:
         test::Canvas canvas(window);
         const Project original = window.document()->project();
         // The displacement sensor alone: what it measures would stay outside.
-        QTest::mouseClick(canvas.viewport(), Qt::LeftButton, {}, canvas.toView(canvas.centre(named(*window.document(), QStringLiteral("x")))));
+        QTest::mouseClick(canvas.viewport(), Qt::LeftButton, {}, canvas.toView(canvas.centre(test::named(*window.document(), QStringLiteral("x")))));
         QCOMPARE(window.scene()->selectedElements().size(), std::size_t(1));
         window.findChild<QAction*>(QStringLiteral("makeSubmodel"))->trigger();
         QCOMPARE(window.undoStack().count(), 0);

@@ -18,12 +18,6 @@ using widgets::EditorWindow;
 
 namespace {
 
-ElementId named(const Document& document, const QString& name)
-{
-    const Element* e = document.project().graph.elementByName(name);
-    return e ? e->id : ElementId {};
-}
-
 int rowNamed(const QAbstractItemModel& model, const QString& name)
 {
     for (int row = 0; row < model.rowCount(); ++row)
@@ -66,7 +60,7 @@ private Q_SLOTS:
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         test::Canvas canvas(window);
-        const ElementId pzt = named(*window.document(), QStringLiteral("pzt_I"));
+        const ElementId pzt = test::named(*window.document(), QStringLiteral("pzt_I"));
         QVERIFY(pzt.valid());
         QTest::mouseDClick(canvas.viewport(), Qt::LeftButton, {}, canvas.toView(canvas.centre(pzt)));
         QCOMPARE(window.definitionDepth(), 1);
@@ -106,7 +100,7 @@ private Q_SLOTS:
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         test::Canvas canvas(window);
-        const ElementId pzt = named(*window.document(), QStringLiteral("pzt_I"));
+        const ElementId pzt = test::named(*window.document(), QStringLiteral("pzt_I"));
         canvas.click(canvas.centre(pzt));
         QCOMPARE(window.scene()->selectedElements(), std::vector<ElementId> { pzt });
         auto* table = window.findChild<QTableView*>(QStringLiteral("elementParameters"));
