@@ -272,33 +272,34 @@ void SettingsForm::commitRecords(const SettingField& field)
     const QJsonArray before = m_analysis.value(field.key).toArray();
     QJsonArray records;
     bool valid = true;
-    const QScopedValueRollback filling(m_filling, true); // colouring a cell is no edit
-    for (int r = 0; r < table->rowCount(); ++r) {
-        // Keys a record has that the description does not list are kept.
-        QJsonObject record = r < before.size() ? before[r].toObject() : QJsonObject();
-        bool empty = true;
-        for (int c = 0; c < table->columnCount(); ++c) {
-            const SettingField& item = field.items[static_cast<std::size_t>(c)];
-            QTableWidgetItem* cell = table->item(r, c);
-            const QString text = cell ? cell->text() : QString();
-            empty = empty && text.trimmed().isEmpty();
-            kinds::SettingField optional = item; // a record's required item is checked by the kind's reader
-            optional.required = false;
-            const auto parsed = kinds::parseSetting(optional, text);
-            if (cell) {
-                cell->setBackground(parsed.ok() ? QBrush() : QBrush(QColor(0xf8, 0xd0, 0xd0)));
-                cell->setToolTip(parsed.ok() ? helpTip(item) : parsed.problem);
+    {
+        const QScopedValueRollback filling(m_filling, true); // colouring a cell is no edit
+        for (int r = 0; r < table->rowCount(); ++r) {
+            // Keys a record has that the description does not list are kept.
+            QJsonObject record = r < before.size() ? before[r].toObject() : QJsonObject();
+            bool empty = true;
+            for (int c = 0; c < table->columnCount(); ++c) {
+                const SettingField& item = field.items[static_cast<std::size_t>(c)];
+                QTableWidgetItem* cell = table->item(r, c);
+                const QString text = cell ? cell->text() : QString();
+                empty = empty && text.trimmed().isEmpty();
+                kinds::SettingField optional = item; // a record's required item is checked by the kind's reader
+                optional.required = false;
+                const auto parsed = kinds::parseSetting(optional, text);
+                if (cell) {
+                    cell->setBackground(parsed.ok() ? QBrush() : QBrush(QColor(0xf8, 0xd0, 0xd0)));
+                    cell->setToolTip(parsed.ok() ? helpTip(item) : parsed.problem);
+                }
+                valid = valid && parsed.ok();
+                if (parsed.value.isUndefined())
+                    record.remove(item.key);
+                else
+                    record.insert(item.key, parsed.value);
             }
-            valid = valid && parsed.ok();
-            if (parsed.value.isUndefined())
-                record.remove(item.key);
-            else
-                record.insert(item.key, parsed.value);
+            if (!empty)
+                records.append(record);
         }
-        if (!empty)
-            records.append(record);
     }
-    m_filling = false;
     if (valid)
         commit(field.key, records.isEmpty() && !m_analysis.contains(field.key) ? QJsonValue(QJsonValue::Undefined) : QJsonValue(records));
 }
@@ -333,10 +334,16 @@ void SettingsForm::showProblems(const Diagnostics& problems)
     for (const SettingField& field : m_fields) {
         QWidget* editor = m_editors.at(field.key);
         const auto found = byKey.find(field.key);
-        mark(editor, found == byKey.end() ? QString() : found->second.join(QLatin1Char('\n')), m_helpTips[field.key]);
+        const QString problem = found == byKey.end() ? QString() : found->second.join(QLatin1Char('\n'));
         auto* table = field.type == SettingType::Records ? editor->findChild<QTableWidget*>(QStringLiteral("records")) : nullptr;
-        if (!table)
+        if (!table) {
+            mark(editor, problem, m_helpTips[field.key]);
             continue;
+        }
+        // A table is framed, and the cells the problems name are coloured below.
+        table->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("QTableWidget { border: 1px solid #c00000; }"));
+        editor->setProperty("invalid", !problem.isEmpty());
+        table->setToolTip(problem);
         const QScopedValueRollback filling(m_filling, true); // colouring a cell is no edit
         for (const auto& [subject, message] : cells[field.key]) {
             int column = 0;
