@@ -652,6 +652,7 @@ void EditorWindow::showDocument()
             m_experiments->setCurrentIndex(index);
     };
     m_experimentsPanel->setDocument(m_document.get(), &m_undoStack);
+    m_sliders->setDefinitions(m_scene->definitions());
     m_sliders->setDocument(m_document.get(), &m_undoStack);
     if (auto* dock = qobject_cast<QDockWidget*>(m_sliders->parentWidget()); dock && m_sliders->sliderCount() > 0)
         dock->raise(); // the project's sliders, where it was left

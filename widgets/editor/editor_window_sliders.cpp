@@ -39,6 +39,10 @@ void EditorWindow::buildSliders(QDockWidget* besides)
         dock->raise();
     });
 
+    connect(m_sliders, &SliderPanel::commitRefused, this, [this](const QString& parameter, const QString& why) {
+        statusBar()->showMessage(tr("The slider for %1 changes nothing: %2").arg(parameter, why));
+    });
+
     m_liveRerun = new LiveRerun(this);
     connect(m_sliders, &SliderPanel::liveValue, this, [this](const QString& parameter, const QString& valueText) {
         rerunWith({ { parameter, valueText } });
@@ -63,10 +67,11 @@ void EditorWindow::buildSliders(QDockWidget* besides)
             const QString parameter = current.isValid() ? parameterOfRow(current.row()) : QString();
             if (!m_document || parameter.isEmpty())
                 return;
+            QString why;
             if (m_sliders->hasSlider(parameter))
                 statusBar()->showMessage(tr("%1 has a slider already").arg(parameter));
-            else if (!SliderPanel::numericValue(m_document->project(), parameter))
-                statusBar()->showMessage(tr("%1 is not a plain number: a slider sets a number").arg(parameter));
+            else if (!m_sliders->numericValue(parameter, &why))
+                statusBar()->showMessage(why);
             else if (m_sliders->addSlider(parameter))
                 statusBar()->showMessage(tr("Slider for %1 added; drag it to rerun %2").arg(parameter, m_experiments->currentText()));
         });

@@ -2,6 +2,7 @@
 
 #include "core/model/element_kind.h"
 #include "widgets/editor/edit_commands.h"
+#include "widgets/editor/slider_mark.h"
 
 #include <QBrush>
 #include <QFont>
@@ -16,6 +17,10 @@ ElementParameterModel::ElementParameterModel(Document& document, QUndoStack& und
     connect(&m_document, &Document::elementChanged, this, [this](ElementId id, ElementChange change) {
         if (id == m_element && change == ElementChange::Parameters)
             Q_EMIT dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+    });
+    connect(&m_document, &Document::uiChanged, this, [this] { // a slider added or removed
+        if (rowCount() > 0)
+            Q_EMIT dataChanged(index(0, Parameter), index(rowCount() - 1, Parameter), { Qt::DecorationRole, Qt::ToolTipRole });
     });
     connect(&m_document, &Document::elementRemoved, this, [this](ElementId id) {
         if (id == m_element)
@@ -94,6 +99,12 @@ QVariant ElementParameterModel::data(const QModelIndex& index, int role) const
         return {};
     const ParameterSpec spec = rows()[static_cast<std::size_t>(index.row())];
     const bool own = e->parameters.contains(spec.name);
+    // The slider's name is the one overrides use: "C1.C", "pzt_I.K_p".
+    const bool slider = index.column() == Parameter && hasSliderFor(m_document.project(), e->name + QLatin1Char('.') + spec.name);
+    if (role == Qt::DecorationRole && slider)
+        return sliderMarkIcon();
+    if (role == Qt::ToolTipRole && slider)
+        return sliderMarkToolTip();
     if (role == Qt::ForegroundRole && index.column() == Expression && !own)
         return QBrush(Qt::gray);
     if (role == Qt::FontRole && own && isSubmodelInstance(e->kind)) { // an override stands out

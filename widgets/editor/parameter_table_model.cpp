@@ -3,6 +3,7 @@
 #include "core/model/rename.h"
 #include "core/parameters/parameter_table.h"
 #include "widgets/editor/edit_commands.h"
+#include "widgets/editor/slider_mark.h"
 
 #include <QBrush>
 #include <QRegularExpression>
@@ -30,6 +31,11 @@ ParameterTableModel::ParameterTableModel(Document& document, QUndoStack& undoSta
         endResetModel();
     });
     m_rowsShown = static_cast<int>(m_document.project().parameters.size());
+    // A slider added or removed marks or unmarks its row.
+    connect(&m_document, &Document::uiChanged, this, [this] {
+        if (m_rowsShown > 0)
+            Q_EMIT dataChanged(index(0, Name), index(m_rowsShown - 1, Name), { Qt::DecorationRole, Qt::ToolTipRole });
+    });
 }
 
 int ParameterTableModel::rowCount(const QModelIndex& parent) const
@@ -62,8 +68,13 @@ QVariant ParameterTableModel::data(const QModelIndex& index, int role) const
         return {};
     const params::Parameter& p = m_document.project().parameters[static_cast<std::size_t>(index.row())];
     const auto problem = m_problems.find(p.name);
+    const bool slider = index.column() == Name && hasSliderFor(m_document.project(), p.name);
+    if (role == Qt::DecorationRole && slider)
+        return sliderMarkIcon();
     if (role == Qt::ToolTipRole && problem != m_problems.end())
-        return problem->second;
+        return slider ? problem->second + QLatin1Char('\n') + sliderMarkToolTip() : problem->second;
+    if (role == Qt::ToolTipRole && slider)
+        return sliderMarkToolTip();
     if (role == Qt::ForegroundRole && index.column() == Value && problem != m_problems.end())
         return QBrush(Qt::red);
     if (role != Qt::DisplayRole && role != Qt::EditRole)

@@ -3,36 +3,13 @@
 #include "core/model/element_kind.h"
 #include "widgets/editor/edit_commands.h"
 #include "widgets/editor/parameter_slider.h"
+#include "widgets/editor/slider_target.h"
 
 #include <QLabel>
 #include <QScrollArea>
 #include <QVBoxLayout>
 
 namespace paynter::widgets {
-
-namespace {
-
-    const params::Parameter* globalParameter(const Project& project, const QString& name)
-    {
-        for (const params::Parameter& p : project.parameters)
-            if (p.name == name)
-                return &p;
-        return nullptr;
-    }
-
-    // "C1.C": the element and the parameter's name; nothing for a global name.
-    std::optional<std::pair<const Element*, QString>> elementParameter(const Project& project, const QString& name)
-    {
-        const qsizetype dot = name.indexOf(QLatin1Char('.'));
-        if (dot <= 0)
-            return std::nullopt;
-        const Element* e = project.graph.elementByName(name.left(dot));
-        if (!e)
-            return std::nullopt;
-        return std::make_pair(e, name.mid(dot + 1));
-    }
-
-} // namespace
 
 SliderPanel::SliderPanel(QWidget* parent)
     : QWidget(parent)
@@ -69,23 +46,29 @@ void SliderPanel::setDocument(Document* document, QUndoStack* undoStack)
     rebuild();
 }
 
-std::optional<double> SliderPanel::numericValue(const Project& project, const QString& parameter)
+void SliderPanel::setDefinitions(DefinitionLookup definitions)
 {
-    if (const params::Parameter* p = globalParameter(project, parameter))
-        return plainNumber(p->expression);
-    if (const auto ep = elementParameter(project, parameter)) {
-        const auto& specs = kindInfo(ep->first->kind).parameters;
-        if (std::none_of(specs.begin(), specs.end(), [&](const ParameterSpec& s) { return s.name == ep->second; }))
-            return std::nullopt;
-        return plainNumber(ep->first->parameterExpression(ep->second));
-    }
-    return std::nullopt;
+    m_definitions = std::move(definitions);
+    refreshValues();
 }
 
-QString SliderPanel::unitOf(const Project& project, const QString& parameter)
+std::optional<double> SliderPanel::numericValue(const QString& parameter, QString* why) const
 {
-    const params::Parameter* p = globalParameter(project, parameter);
-    return p ? p->unit : QString(); // an element's parameters are in SI
+    if (!m_document)
+        return std::nullopt;
+    const auto target = sliderTarget(m_document->project(), parameter, m_definitions, why);
+    if (!target)
+        return std::nullopt;
+    const auto value = plainNumber(target->expression);
+    if (!value && why)
+        *why = tr("%1 is not a plain number (%2): a slider sets a number").arg(parameter, target->expression);
+    return value;
+}
+
+QString SliderPanel::unitOf(const QString& parameter) const
+{
+    const auto target = m_document ? sliderTarget(m_document->project(), parameter, m_definitions) : std::nullopt;
+    return target ? target->unit : QString();
 }
 
 bool SliderPanel::hasSlider(const QString& parameter) const
@@ -110,7 +93,7 @@ bool SliderPanel::addSlider(const QString& parameter)
 {
     if (!m_document || hasSlider(parameter))
         return false;
-    const auto value = numericValue(m_document->project(), parameter);
+    const auto value = numericValue(parameter);
     if (!value)
         return false;
     std::vector<SliderSetting> sliders = slidersOf(m_document->project().ui);
@@ -136,7 +119,7 @@ void SliderPanel::rebuild()
         if (row) {
             row->setSetting(s);
         } else {
-            row = new ParameterSlider(s, unitOf(m_document->project(), s.parameter), this); // the panel owns it
+            row = new ParameterSlider(s, unitOf(s.parameter), this); // the panel owns it
             connect(row, &ParameterSlider::valueDragged, this, &SliderPanel::liveValue);
             connect(row, &ParameterSlider::valueReleased, this, &SliderPanel::commit);
             connect(row, &ParameterSlider::valueStepped, this, [this](const QString& parameter, const QString& text) {
@@ -180,7 +163,7 @@ void SliderPanel::refreshValues()
         return;
     for (ParameterSlider* row : m_sliders) {
         const QString& name = row->setting().parameter;
-        row->showValue(numericValue(m_document->project(), name), unitOf(m_document->project(), name));
+        row->showValue(numericValue(name), unitOf(name));
     }
 }
 
@@ -189,17 +172,22 @@ void SliderPanel::commit(const QString& parameter, const QString& valueText)
     if (!m_document)
         return;
     const Project& project = m_document->project();
-    for (std::size_t i = 0; i < project.parameters.size(); ++i) {
-        if (project.parameters[i].name != parameter)
-            continue;
-        params::Parameter edited = project.parameters[i];
-        edited.expression = valueText;
-        if (edited != project.parameters[i])
-            m_undoStack->push(new SetParameterCommand(*m_document, static_cast<int>(i), std::move(edited))); // the stack owns it
+    QString why;
+    const auto target = sliderTarget(project, parameter, m_definitions, &why);
+    if (!target) { // the slider was added when it had one; say why the release changes nothing
+        Q_EMIT commitRefused(parameter, why);
         return;
     }
-    if (const auto ep = elementParameter(project, parameter); ep && ep->first->parameterExpression(ep->second) != valueText)
-        m_undoStack->push(new SetElementParameterCommand(*m_document, ep->first->id, ep->second, valueText)); // the stack owns it
+    if (target->expression == valueText)
+        return;
+    if (target->kind == SliderTarget::Kind::Global) {
+        params::Parameter edited = project.parameters[static_cast<std::size_t>(target->parameterIndex)];
+        edited.expression = valueText;
+        m_undoStack->push(new SetParameterCommand(*m_document, target->parameterIndex, std::move(edited))); // the stack owns it
+        return;
+    }
+    // An element's own parameter, or the instance's override (as the Element panel sets it).
+    m_undoStack->push(new SetElementParameterCommand(*m_document, target->element, target->key, valueText)); // the stack owns it
 }
 
 } // namespace paynter::widgets

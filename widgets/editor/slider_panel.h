@@ -1,12 +1,14 @@
 #pragma once
 // The "Sliders" dock: one ParameterSlider per slider the project keeps in its ui section
 // (widgets/editor/slider_settings), each for a parameter whose expression is a plain number
-// (a global one, "t_h", or an element's, "C1.C"). Adding, removing and editing the range
+// (a global one, "t_h", an element's, "C1.C", or a submodel instance's override, "pzt_I.K_p",
+// "Sub.R1.R": widgets/editor/slider_target). Adding, removing and editing the range
 // of a slider are undoable edits of the ui section (SetUiCommand); releasing a drag (or a
 // step by key) is one undoable edit of the parameter's expression. While the handle moves
 // it asks for reruns with the parameter overridden (liveValue); Escape takes the drag back
 // and asks for the rerun without the override (liveRestored).
 #include "core/model/document.h"
+#include "core/model/connection_plan.h"
 #include "widgets/editor/slider_settings.h"
 
 #include <QUndoStack>
@@ -28,10 +30,12 @@ public:
     explicit SliderPanel(QWidget* parent = nullptr);
 
     void setDocument(Document* document, QUndoStack* undoStack); // nullptr: no project
+    // Where an instance's definition is found (the scene resolves library components).
+    void setDefinitions(DefinitionLookup definitions);
     // The plain number a parameter's expression is, and the unit it is in; nothing when it
-    // is a formula or there is no such parameter.
-    static std::optional<double> numericValue(const Project& project, const QString& parameter);
-    static QString unitOf(const Project& project, const QString& parameter);
+    // is a formula or there is no such parameter (`why` says which).
+    std::optional<double> numericValue(const QString& parameter, QString* why = nullptr) const;
+    QString unitOf(const QString& parameter) const;
 
     // Adds a slider for the parameter (+-50 % of its value), one undo step; false when it is
     // not a plain number or has a slider already.
@@ -44,6 +48,8 @@ Q_SIGNALS:
     void liveValue(const QString& parameter, const QString& valueText);
     void liveRestored(const QString& parameter);
     void sliderAdded(const QString& parameter); // so the dock shows itself
+    // A release or step that cannot be written (the parameter went away since), and why.
+    void commitRefused(const QString& parameter, const QString& why);
 
 private:
     void rebuild();       // the rows, from the ui section
@@ -53,6 +59,7 @@ private:
 
     Document* m_document = nullptr;
     QUndoStack* m_undoStack = nullptr;
+    DefinitionLookup m_definitions;
     QVBoxLayout* m_rows = nullptr;
     QLabel* m_hint = nullptr;
     std::vector<ParameterSlider*> m_sliders; // children, in the order of the ui section
