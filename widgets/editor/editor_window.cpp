@@ -653,6 +653,9 @@ void EditorWindow::showDocument()
     };
     m_experimentsPanel->setDocument(m_document.get(), &m_undoStack);
     m_sliders->setDefinitions(m_scene->definitions());
+    // A slider's mark widens the name cell; keep the names readable.
+    connect(m_document.get(), &Document::uiChanged, m_table, [this] { m_table->resizeColumnToContents(ParameterTableModel::Name); });
+    connect(m_document.get(), &Document::uiChanged, m_elementTable, [this] { m_elementTable->resizeColumnToContents(ElementParameterModel::Parameter); });
     m_sliders->setDocument(m_document.get(), &m_undoStack);
     if (auto* dock = qobject_cast<QDockWidget*>(m_sliders->parentWidget()); dock && m_sliders->sliderCount() > 0)
         dock->raise(); // the project's sliders, where it was left

@@ -25,6 +25,22 @@
 
 namespace paynter::widgets {
 
+namespace {
+
+    // A run's parameters as the run panel lists them, with the sliders' document values it
+    // does not know (an instance parameter at its definition's default), so that a live run
+    // compares as "pzt_I.K_p = 60 (now 75)" rather than against nothing.
+    QMap<QString, QString> withSliderValues(QMap<QString, QString> parameters, const SliderPanel& sliders)
+    {
+        const QMap<QString, QString> values = sliders.documentExpressions();
+        for (auto it = values.begin(); it != values.end(); ++it)
+            if (!parameters.contains(it.key()))
+                parameters.insert(it.key(), it.value());
+        return parameters;
+    }
+
+} // namespace
+
 void EditorWindow::buildSliders(QDockWidget* besides)
 {
     m_sliders = new SliderPanel(this);
@@ -116,7 +132,7 @@ void EditorWindow::showRerunProgress()
     if (live->version() == 0)
         return; // its baseline, or its start, is not done yet
     if (!m_rerunProgressShown) { // the panel follows this run from now on, the shown one faint under it
-        QMap<QString, QString> parameters = RunPanel::runParameters(m_document->project(), m_rerunExperiment);
+        QMap<QString, QString> parameters = withSliderValues(RunPanel::runParameters(m_document->project(), m_rerunExperiment), *m_sliders);
         for (auto it = m_rerunOverrides.begin(); it != m_rerunOverrides.end(); ++it)
             parameters.insert(it.key(), it.value());
         m_runPanel->runStarted(m_rerunExperiment, std::move(parameters));
@@ -142,9 +158,9 @@ void EditorWindow::showRerun(const QString& experiment, const QMap<QString, QStr
         return;
     }
     if (baseline && *baseline) // remembered first, so that it is the faint one
-        m_runPanel->showRerun(baseline->value(), RunPanel::runParameters(m_document->project(), experiment));
+        m_runPanel->showRerun(baseline->value(), withSliderValues(RunPanel::runParameters(m_document->project(), experiment), *m_sliders));
     m_lastResult = result->value();
-    QMap<QString, QString> parameters = RunPanel::runParameters(m_document->project(), experiment);
+    QMap<QString, QString> parameters = withSliderValues(RunPanel::runParameters(m_document->project(), experiment), *m_sliders);
     for (auto it = overrides.begin(); it != overrides.end(); ++it)
         parameters.insert(it.key(), it.value());
     m_runPanel->showRerun(*m_lastResult, std::move(parameters));

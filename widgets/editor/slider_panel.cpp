@@ -71,6 +71,15 @@ QString SliderPanel::unitOf(const QString& parameter) const
     return target ? target->unit : QString();
 }
 
+QMap<QString, QString> SliderPanel::documentExpressions() const
+{
+    QMap<QString, QString> expressions;
+    for (const ParameterSlider* row : m_sliders)
+        if (const auto target = m_document ? sliderTarget(m_document->project(), row->setting().parameter, m_definitions) : std::nullopt)
+            expressions.insert(row->setting().parameter, target->expression);
+    return expressions;
+}
+
 bool SliderPanel::hasSlider(const QString& parameter) const
 {
     return sliderFor(parameter) != nullptr;

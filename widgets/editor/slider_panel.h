@@ -36,6 +36,9 @@ public:
     // is a formula or there is no such parameter (`why` says which).
     std::optional<double> numericValue(const QString& parameter, QString* why = nullptr) const;
     QString unitOf(const QString& parameter) const;
+    // Every slider's parameter with the expression the document gives it now (an instance's
+    // definition default included, which the project's own parameter lists do not show).
+    QMap<QString, QString> documentExpressions() const;
 
     // Adds a slider for the parameter (+-50 % of its value), one undo step; false when it is
     // not a plain number or has a slider already.

@@ -24,6 +24,7 @@
 
 #include <QFile>
 #include <QLabel>
+#include <QListWidget>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QStyleOptionSlider>
@@ -366,6 +367,8 @@ private Q_SLOTS:
         QVERIFY(window.sliderPanel()->sliderFor(QStringLiteral("V0")));
         QVERIFY(marked(name));
         QCOMPARE(name.data().toString(), QStringLiteral("V0")); // the name itself stays as typed
+        QVERIFY(table->columnWidth(widgets::ParameterTableModel::Name) > 16 + table->fontMetrics().horizontalAdvance(QStringLiteral("V0"))); // mark and name, not elided
+        QTRY_VERIFY(window.sliderPanel()->sliderFor(QStringLiteral("V0"))->isVisible());
         test::screenshot(window, QStringLiteral("parameter-table-slider-mark"));
         test::press(window, QKeySequence::Undo); // the slider goes, and its mark
         QCOMPARE(window.sliderPanel()->sliderCount(), 0);
@@ -404,6 +407,11 @@ private Q_SLOTS:
         const auto curves = expectedCurves(window, QStringLiteral("travel-x"), { { QStringLiteral("pzt_I.K_p"), dragged } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
+        // The run before is listed with the definition's value it had.
+        QListWidget* runs = window.runPanel()->runsList();
+        QVERIFY(runs->count() >= 1);
+        QVERIFY2(runs->item(runs->count() - 1)->text().contains(QStringLiteral("pzt_I.K_p = 60 (now %1)").arg(dragged)),
+            qPrintable(runs->item(runs->count() - 1)->text()));
         test::screenshot(window, QStringLiteral("flagship-pzt-slider"));
 
         const int before = window.undoStack().index();
