@@ -226,6 +226,7 @@ private Q_SLOTS:
         QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("1000 uF")), qPrintable(slider->valueLabel()->text()));
         QVERIFY(slider->slider()->isEnabled());
         QVERIFY(marked(capRow)); // the Element panel's row shows it has a slider
+        test::screenshot(*elementTable(window), QStringLiteral("element-panel-slider-mark"));
         QTRY_VERIFY(slider->isVisible());
 
         // Drag: the rerun overrides Sub.Cap, as runExperiment with that override gives.
