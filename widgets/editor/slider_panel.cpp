@@ -172,7 +172,9 @@ void SliderPanel::refreshValues()
         return;
     for (ParameterSlider* row : m_sliders) {
         const QString& name = row->setting().parameter;
-        row->showValue(numericValue(name), unitOf(name));
+        QString why;
+        row->showValue(numericValue(name, &why), unitOf(name));
+        row->setToolTip(why); // a disabled slider says why it has no value
     }
 }
 

@@ -335,6 +335,8 @@ private Q_SLOTS:
         QVERIFY(slider);
         QVERIFY(!slider->slider()->isEnabled()); // no value to start from
         QVERIFY(slider->valueLabel()->text().contains(QStringLiteral("no such parameter")));
+        QVERIFY2(slider->toolTip().contains(QStringLiteral("submodel 'Sub' (rc) has no parameter and no inner element's parameter 'R9.R'")),
+            qPrintable(slider->toolTip()));
     }
 
     void formulaOverrideGetsNoSlider()
