@@ -21,7 +21,8 @@ void benchEditing(BenchContext& context)
     Document document(chainProject(modules, false));
     const Bond added = lastChainBond(modules);
     const int repeats = std::max(context.repeats, 21); // cheap: more samples, steadier median
-    std::vector<double> total, totalCpu, strokes, strokesCpu, add, validate, causal, equations, tape, dimensions;
+    std::vector<double> total, totalCpu, strokes, strokesCpu, add, validate, causal, equations, tape,
+        dimensions;
     QString error;
     for (int r = 0; r < repeats && error.isEmpty(); ++r) {
         // What the editor needs to redraw causal strokes: the edit, the check, causality.
@@ -72,26 +73,37 @@ void benchEditing(BenchContext& context)
     const Timing tTotalCpu = summarise(totalCpu), tStrokesCpu = summarise(strokesCpu);
     const bool met = error.isEmpty() && tTotal.median < 5e-3;
     report.addRow({ QStringLiteral("6"),
-        QStringLiteral("edit: Document::addBond on a %1-element project, then CompiledModel::build (check, causality, equations, tape)")
+        QStringLiteral("edit: Document::addBond on a %1-element project, then CompiledModel::build (check, "
+                       "causality, equations, tape)")
             .arg(document.project().graph.elements.size()),
-        error.isEmpty() ? QStringLiteral("wall %1, CPU %2 (in CPU: addBond %3, check %4, causality %5, equations %6, tape %7, units %8)")
-                              .arg(formatSeconds(tTotal.median), formatSeconds(tTotalCpu.median), formatSeconds(median(add)), formatSeconds(median(validate)),
-                                  formatSeconds(median(causal)), formatSeconds(median(equations)), formatSeconds(median(tape)),
-                                  formatSeconds(median(dimensions)))
+        error.isEmpty() ? QStringLiteral(
+            "wall %1, CPU %2 (in CPU: addBond %3, check %4, causality %5, equations %6, tape %7, units %8)")
+                              .arg(formatSeconds(tTotal.median), formatSeconds(tTotalCpu.median),
+                                  formatSeconds(median(add)), formatSeconds(median(validate)),
+                                  formatSeconds(median(causal)), formatSeconds(median(equations)),
+                                  formatSeconds(median(tape)), formatSeconds(median(dimensions)))
                         : error,
-        QStringLiteral("-"), QStringLiteral("< 5 ms"), met ? QStringLiteral("met") : QStringLiteral("MISSED") });
-    report.addRow({ QStringLiteral("6a"), QStringLiteral("  the part causal strokes need: addBond, check, causality::assign"),
-        QStringLiteral("wall %1, CPU %2").arg(formatSeconds(tStrokes.median), formatSeconds(tStrokesCpu.median)), QStringLiteral("-"),
-        QStringLiteral("< 5 ms"),
+        QStringLiteral("-"), QStringLiteral("< 5 ms"),
+        met ? QStringLiteral("met") : QStringLiteral("MISSED") });
+    report.addRow({ QStringLiteral("6a"),
+        QStringLiteral("  the part causal strokes need: addBond, check, causality::assign"),
+        QStringLiteral("wall %1, CPU %2")
+            .arg(formatSeconds(tStrokes.median), formatSeconds(tStrokesCpu.median)),
+        QStringLiteral("-"), QStringLiteral("< 5 ms"),
         error.isEmpty() && tStrokes.median < 5e-3 ? QStringLiteral("met") : QStringLiteral("MISSED") });
     report.set(QStringLiteral("editing"),
-        QJsonObject { { QStringLiteral("elements"), static_cast<int>(document.project().graph.elements.size()) },
+        QJsonObject {
+            { QStringLiteral("elements"), static_cast<int>(document.project().graph.elements.size()) },
             { QStringLiteral("total"), toJson(tTotal) }, { QStringLiteral("strokes"), toJson(tStrokes) },
-            { QStringLiteral("totalCpu"), toJson(tTotalCpu) }, { QStringLiteral("strokesCpu"), toJson(tStrokesCpu) },
+            { QStringLiteral("totalCpu"), toJson(tTotalCpu) },
+            { QStringLiteral("strokesCpu"), toJson(tStrokesCpu) },
             { QStringLiteral("addBond"), toJson(summarise(add)) },
-            { QStringLiteral("validate"), toJson(summarise(validate)) }, { QStringLiteral("causality"), toJson(summarise(causal)) },
-            { QStringLiteral("equations"), toJson(summarise(equations)) }, { QStringLiteral("tape"), toJson(summarise(tape)) },
-            { QStringLiteral("dimensions"), toJson(summarise(dimensions)) }, { QStringLiteral("error"), error } });
+            { QStringLiteral("validate"), toJson(summarise(validate)) },
+            { QStringLiteral("causality"), toJson(summarise(causal)) },
+            { QStringLiteral("equations"), toJson(summarise(equations)) },
+            { QStringLiteral("tape"), toJson(summarise(tape)) },
+            { QStringLiteral("dimensions"), toJson(summarise(dimensions)) },
+            { QStringLiteral("error"), error } });
 }
 
 } // namespace paynter::bench

@@ -41,7 +41,8 @@ namespace {
             return run;
         }
         const Experiment* experiment = project->experiment(f.experiment);
-        auto result = runExperiment(project.value(), *experiment, {}, nullptr, QFileInfo(f.path).absolutePath());
+        auto result
+            = runExperiment(project.value(), *experiment, {}, nullptr, QFileInfo(f.path).absolutePath());
         if (!result) {
             run.error = result.errorText();
             return run;
@@ -116,7 +117,10 @@ namespace {
         return file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size();
     }
 
-    QString status(bool met) { return met ? QStringLiteral("met") : QStringLiteral("MISSED"); }
+    QString status(bool met)
+    {
+        return met ? QStringLiteral("met") : QStringLiteral("MISSED");
+    }
 
 } // namespace
 
@@ -125,7 +129,8 @@ void benchFlagship(BenchContext& context)
     Report& report = *context.report;
     auto prepared = prepareFlagship(context);
     if (!prepared) {
-        report.addRow({ QStringLiteral("1"), QStringLiteral("flagship transient"), prepared.errorText(), {}, {}, QStringLiteral("error") });
+        report.addRow({ QStringLiteral("1"), QStringLiteral("flagship transient"), prepared.errorText(), {},
+            {}, QStringLiteral("error") });
         return;
     }
     const FlagshipModel& f = prepared.value();
@@ -162,8 +167,9 @@ void benchFlagship(BenchContext& context)
         solveOnly.push_back(b.solve);
         write.push_back(b.write);
         format.push_back(b.format);
-        const auto process = runProcess({ context.cliPath, QStringLiteral("run"), f.path, QStringLiteral("--experiment"), f.experiment,
-            QStringLiteral("--out"), work.filePath(QStringLiteral("flagship-cli")) });
+        const auto process
+            = runProcess({ context.cliPath, QStringLiteral("run"), f.path, QStringLiteral("--experiment"),
+                f.experiment, QStringLiteral("--out"), work.filePath(QStringLiteral("flagship-cli")) });
         if (process.exitCode != 0)
             cliError = process.errors.trimmed();
         cli.push_back(process.seconds);
@@ -182,7 +188,8 @@ void benchFlagship(BenchContext& context)
     const HandwrittenRun& lastHand = handRuns[best];
     const Timing tPipeline = summarise(pipeline), tCli = summarise(cli), tHand = tHands[best];
     const Timing tPipelineCpu = summarise(pipelineCpu), tHandCpu = summarise(handCpu[best]);
-    const Timing tLoad = summarise(load), tCompile = summarise(compile), tSolve = summarise(solveOnly), tWrite = summarise(write);
+    const Timing tLoad = summarise(load), tCompile = summarise(compile), tSolve = summarise(solveOnly),
+                 tWrite = summarise(write);
     const Timing tFormat = summarise(format);
     const double outside = tLoad.median + tCompile.median + tWrite.median;
     const double share = outside / (outside + tSolve.median);
@@ -194,8 +201,9 @@ void benchFlagship(BenchContext& context)
     const QString scipyJson = work.filePath(QStringLiteral("scipy.json"));
     QFile::remove(scipyJson);
     const QString script = QDir(context.sourceDir).filePath(QStringLiteral("bench/scipy_peer.py"));
-    const auto python = runProcess({ context.python, script, QStringLiteral("--model"), modelJson, QStringLiteral("--exact"), exactCsv,
-        QStringLiteral("--frequency"), frequency.responseJson, QStringLiteral("--repeats"), QString::number(context.quick ? 1 : std::min(context.repeats, 5)),
+    const auto python = runProcess({ context.python, script, QStringLiteral("--model"), modelJson,
+        QStringLiteral("--exact"), exactCsv, QStringLiteral("--frequency"), frequency.responseJson,
+        QStringLiteral("--repeats"), QString::number(context.quick ? 1 : std::min(context.repeats, 5)),
         QStringLiteral("--out"), scipyJson });
     QJsonObject scipy;
     {
@@ -211,16 +219,23 @@ void benchFlagship(BenchContext& context)
                                    .arg(times.size());
     const QString model = QStringLiteral("%1, %2 states").arg(f.label).arg(ss.a.rows());
     const double ratio = tPipeline.median / tHand.median;
-    report.addRow({ QStringLiteral("1a"), QStringLiteral("%1 (%2): Paynter whole pipeline in-process vs hand-written CVODE").arg(model, tolerances),
+    report.addRow({ QStringLiteral("1a"),
+        QStringLiteral("%1 (%2): Paynter whole pipeline in-process vs hand-written CVODE")
+            .arg(model, tolerances),
         QStringLiteral("%1 vs %2 (CPU %3 vs %4: %5)")
-            .arg(formatSeconds(tPipeline.median), formatSeconds(tHand.median), formatSeconds(tPipelineCpu.median),
-                formatSeconds(tHandCpu.median), formatRatio(tPipelineCpu.median / tHandCpu.median)),
+            .arg(formatSeconds(tPipeline.median), formatSeconds(tHand.median),
+                formatSeconds(tPipelineCpu.median), formatSeconds(tHandCpu.median),
+                formatRatio(tPipelineCpu.median / tHandCpu.median)),
         formatRatio(ratio), QStringLiteral("<= 1.2x"), status(ratio <= 1.2) });
-    report.addRow({ QStringLiteral("1b"), QStringLiteral("  Paynter solve only (solve::simulate) vs hand-written"),
-        QStringLiteral("%1 vs %2").arg(formatSeconds(tSolve.median), formatSeconds(tHand.median)),
-        formatRatio(tSolve.median / tHand.median), QStringLiteral("-"), QStringLiteral("n/a") });
-    const double perStep = (tSolve.median / static_cast<double>(lastPipeline.statistics.steps)) / (tHand.median / static_cast<double>(lastHand.steps));
-    report.addRow({ QStringLiteral("1b'"), QStringLiteral("  solve time per CVODE step, Paynter vs hand-written (independent of how many steps each took)"),
+    report.addRow(
+        { QStringLiteral("1b"), QStringLiteral("  Paynter solve only (solve::simulate) vs hand-written"),
+            QStringLiteral("%1 vs %2").arg(formatSeconds(tSolve.median), formatSeconds(tHand.median)),
+            formatRatio(tSolve.median / tHand.median), QStringLiteral("-"), QStringLiteral("n/a") });
+    const double perStep = (tSolve.median / static_cast<double>(lastPipeline.statistics.steps))
+        / (tHand.median / static_cast<double>(lastHand.steps));
+    report.addRow({ QStringLiteral("1b'"),
+        QStringLiteral(
+            "  solve time per CVODE step, Paynter vs hand-written (independent of how many steps each took)"),
         QStringLiteral("%1 vs %2 per step (%3 vs %4 steps)")
             .arg(formatSeconds(tSolve.median / static_cast<double>(lastPipeline.statistics.steps)),
                 formatSeconds(tHand.median / static_cast<double>(lastHand.steps)))
@@ -231,7 +246,8 @@ void benchFlagship(BenchContext& context)
     for (std::size_t v = 0; v < variants.size(); ++v) {
         const HandwrittenRun& h = handRuns[v];
         report.addRow({ QStringLiteral("1a.%1").arg(v + 1),
-            QStringLiteral("  hand-written variant: %1%2").arg(variants[v].name(), v == best ? QStringLiteral(" (the limit above)") : QString()),
+            QStringLiteral("  hand-written variant: %1%2")
+                .arg(variants[v].name(), v == best ? QStringLiteral(" (the limit above)") : QString()),
             h.ok ? QStringLiteral("%1, %2 steps, %3 f-evals, error %4")
                        .arg(formatSeconds(tHands[v].median))
                        .arg(h.steps)
@@ -239,27 +255,36 @@ void benchFlagship(BenchContext& context)
                        .arg(formatNumber(maxRelativeError(h.output, exact), 2))
                  : h.error,
             formatRatio(tPipeline.median / tHands[v].median), QStringLiteral("-"), QStringLiteral("n/a") });
-        handJson.append(QJsonObject { { QStringLiteral("variant"), variants[v].name() }, { QStringLiteral("time"), toJson(tHands[v]) },
-            { QStringLiteral("steps"), static_cast<double>(h.steps) }, { QStringLiteral("rhsEvaluations"), static_cast<double>(h.rhsEvaluations) },
+        handJson.append(QJsonObject { { QStringLiteral("variant"), variants[v].name() },
+            { QStringLiteral("time"), toJson(tHands[v]) },
+            { QStringLiteral("steps"), static_cast<double>(h.steps) },
+            { QStringLiteral("rhsEvaluations"), static_cast<double>(h.rhsEvaluations) },
             { QStringLiteral("errorTestFailures"), static_cast<double>(h.errorTestFailures) },
             { QStringLiteral("jacobianEvaluations"), static_cast<double>(h.jacobianEvaluations) },
             { QStringLiteral("error"), maxRelativeError(h.output, exact) } });
     }
-    report.addRow({ QStringLiteral("1c"), QStringLiteral("  time outside the solver: load %1, check+causality+equations+tape %2, CSV+JSON files %3 (of which text %4)")
-                                              .arg(formatSeconds(tLoad.median), formatSeconds(tCompile.median), formatSeconds(tWrite.median),
-                                                  formatSeconds(tFormat.median)),
+    report.addRow({ QStringLiteral("1c"),
+        QStringLiteral("  time outside the solver: load %1, check+causality+equations+tape %2, CSV+JSON "
+                       "files %3 (of which text %4)")
+            .arg(formatSeconds(tLoad.median), formatSeconds(tCompile.median), formatSeconds(tWrite.median),
+                formatSeconds(tFormat.median)),
         QStringLiteral("%1 of %2").arg(formatSeconds(outside), formatSeconds(outside + tSolve.median)),
-        QStringLiteral("%1 %").arg(100.0 * share, 0, 'f', 1), QStringLiteral("<= 10 %"), status(share <= 0.10) });
+        QStringLiteral("%1 %").arg(100.0 * share, 0, 'f', 1), QStringLiteral("<= 10 %"),
+        status(share <= 0.10) });
     const double cliRatio = tCli.median / tHand.median;
-    report.addRow({ QStringLiteral("1d"), QStringLiteral("  paynter-cli run (a process: start, load, ..., CSV) vs hand-written"),
-        cliError.isEmpty() ? QStringLiteral("%1 vs %2").arg(formatSeconds(tCli.median), formatSeconds(tHand.median)) : cliError,
+    report.addRow({ QStringLiteral("1d"),
+        QStringLiteral("  paynter-cli run (a process: start, load, ..., CSV) vs hand-written"),
+        cliError.isEmpty()
+            ? QStringLiteral("%1 vs %2").arg(formatSeconds(tCli.median), formatSeconds(tHand.median))
+            : cliError,
         formatRatio(cliRatio), QStringLiteral("<= 1.2x"), status(cliError.isEmpty() && cliRatio <= 1.2) });
 
     QJsonObject scipyTransient = scipy.value(QStringLiteral("transient")).toObject();
     double fastest = std::numeric_limits<double>::infinity();
     QString fastestName;
     int letter = 0;
-    for (const QString& method : { QStringLiteral("LSODA"), QStringLiteral("BDF"), QStringLiteral("DOP853") }) {
+    for (const QString& method :
+        { QStringLiteral("LSODA"), QStringLiteral("BDF"), QStringLiteral("DOP853") }) {
         const QJsonObject m = scipyTransient.value(method).toObject();
         const double seconds = m.value(QStringLiteral("median_s")).toDouble(std::nan(""));
         const bool ok = m.value(QStringLiteral("success")).toBool();
@@ -275,14 +300,17 @@ void benchFlagship(BenchContext& context)
                         : QStringLiteral("%1, %2 f-evals, error %3")
                               .arg(formatSeconds(seconds))
                               .arg(m.value(QStringLiteral("nfev")).toInt())
-                              .arg(formatNumber(m.value(QStringLiteral("max_relative_error")).toDouble(std::nan("")), 2)),
-            QStringLiteral("Paynter %1 faster").arg(formatRatio(seconds / tPipeline.median)), QStringLiteral("-"),
-            ok ? QStringLiteral("n/a") : QStringLiteral("failed") });
+                              .arg(formatNumber(
+                                  m.value(QStringLiteral("max_relative_error")).toDouble(std::nan("")), 2)),
+            QStringLiteral("Paynter %1 faster").arg(formatRatio(seconds / tPipeline.median)),
+            QStringLiteral("-"), ok ? QStringLiteral("n/a") : QStringLiteral("failed") });
     }
     const double sameTolerance = fastest / tPipeline.median;
-    report.addRow({ QStringLiteral("1h"), QStringLiteral("  Paynter vs SciPy's fastest at the same tolerances (%1)").arg(fastestName),
+    report.addRow({ QStringLiteral("1h"),
+        QStringLiteral("  Paynter vs SciPy's fastest at the same tolerances (%1)").arg(fastestName),
         QStringLiteral("%1 vs %2").arg(formatSeconds(tPipeline.median), formatSeconds(fastest)),
-        QStringLiteral("%1 faster").arg(formatRatio(sameTolerance)), QStringLiteral("-"), QStringLiteral("n/a") });
+        QStringLiteral("%1 faster").arg(formatRatio(sameTolerance)), QStringLiteral("-"),
+        QStringLiteral("n/a") });
     // At equal accuracy: the fastest SciPy run (the three methods, and the fastest one at
     // 10, 100 and 1000 times looser tolerances) whose error is no larger than Paynter's.
     double equalSeconds = std::numeric_limits<double>::infinity();
@@ -296,24 +324,44 @@ void benchFlagship(BenchContext& context)
         }
     };
     for (auto it = scipyTransient.begin(); it != scipyTransient.end(); ++it)
-        consider(it.value().toObject(), QStringLiteral("%1 at rtol %2").arg(it.key()).arg(ss.relTol, 0, 'g', 2));
+        consider(
+            it.value().toObject(), QStringLiteral("%1 at rtol %2").arg(it.key()).arg(ss.relTol, 0, 'g', 2));
     for (const auto& v : scipy.value(QStringLiteral("fastest_loosened")).toArray()) {
         const QJsonObject m = v.toObject();
-        consider(m, QStringLiteral("%1 at rtol %2").arg(scipy.value(QStringLiteral("fastest")).toString())
-                        .arg(m.value(QStringLiteral("rtol")).toDouble(), 0, 'g', 2));
+        consider(m,
+            QStringLiteral("%1 at rtol %2")
+                .arg(scipy.value(QStringLiteral("fastest")).toString())
+                .arg(m.value(QStringLiteral("rtol")).toDouble(), 0, 'g', 2));
     }
     const double speedup = equalSeconds / tPipeline.median;
-    report.addRow({ QStringLiteral("1h'"), QStringLiteral("  Paynter vs SciPy's fastest at equal or better accuracy than Paynter's %1 (%2)")
-                                              .arg(formatNumber(errPaynter, 2), equalName.isEmpty() ? QStringLiteral("none as accurate") : equalName),
+    report.addRow({ QStringLiteral("1h'"),
+        QStringLiteral("  Paynter vs SciPy's fastest at equal or better accuracy than Paynter's %1 (%2)")
+            .arg(formatNumber(errPaynter, 2),
+                equalName.isEmpty() ? QStringLiteral("none as accurate") : equalName),
         QStringLiteral("%1 vs %2").arg(formatSeconds(tPipeline.median), formatSeconds(equalSeconds)),
-        QStringLiteral("%1 faster").arg(formatRatio(speedup)), QStringLiteral(">= 14x"), status(std::isfinite(speedup) && speedup >= 14.0) });
-    report.addRow({ QStringLiteral("1i"), QStringLiteral("  accuracy: max |y - exact| / max |exact| (exact: exp(A t) + steady state; check vs augmented expm %1)")
-                                              .arg(formatNumber(exactSelfCheck, 2)),
+        QStringLiteral("%1 faster").arg(formatRatio(speedup)), QStringLiteral(">= 14x"),
+        status(std::isfinite(speedup) && speedup >= 14.0) });
+    report.addRow({ QStringLiteral("1i"),
+        QStringLiteral("  accuracy: max |y - exact| / max |exact| (exact: exp(A t) + steady state; check vs "
+                       "augmented expm %1)")
+            .arg(formatNumber(exactSelfCheck, 2)),
         QStringLiteral("Paynter %1, hand-written %2, LSODA %3, BDF %4, DOP853 %5")
             .arg(formatNumber(errPaynter, 2), formatNumber(errHand, 2),
-                formatNumber(scipyTransient.value(QStringLiteral("LSODA")).toObject().value(QStringLiteral("max_relative_error")).toDouble(std::nan("")), 2),
-                formatNumber(scipyTransient.value(QStringLiteral("BDF")).toObject().value(QStringLiteral("max_relative_error")).toDouble(std::nan("")), 2),
-                formatNumber(scipyTransient.value(QStringLiteral("DOP853")).toObject().value(QStringLiteral("max_relative_error")).toDouble(std::nan("")), 2)),
+                formatNumber(scipyTransient.value(QStringLiteral("LSODA"))
+                                 .toObject()
+                                 .value(QStringLiteral("max_relative_error"))
+                                 .toDouble(std::nan("")),
+                    2),
+                formatNumber(scipyTransient.value(QStringLiteral("BDF"))
+                                 .toObject()
+                                 .value(QStringLiteral("max_relative_error"))
+                                 .toDouble(std::nan("")),
+                    2),
+                formatNumber(scipyTransient.value(QStringLiteral("DOP853"))
+                                 .toObject()
+                                 .value(QStringLiteral("max_relative_error"))
+                                 .toDouble(std::nan("")),
+                    2)),
         QStringLiteral("-"), QStringLiteral("-"), QStringLiteral("n/a") });
     addFrequencyRows(context, frequency, scipy.value(QStringLiteral("frequency")).toObject());
 
@@ -342,15 +390,22 @@ void benchFlagship(BenchContext& context)
             { QStringLiteral("ratio_cli_vs_handwritten"), cliRatio },
             { QStringLiteral("outside_solver_share"), share },
             { QStringLiteral("paynter_steps"), static_cast<double>(lastPipeline.statistics.steps) },
-            { QStringLiteral("paynter_rhs_evaluations"), static_cast<double>(lastPipeline.statistics.rhsEvaluations) },
+            { QStringLiteral("paynter_rhs_evaluations"),
+                static_cast<double>(lastPipeline.statistics.rhsEvaluations) },
             { QStringLiteral("handwritten_steps"), static_cast<double>(lastHand.steps) },
             { QStringLiteral("handwritten_rhs_evaluations"), static_cast<double>(lastHand.rhsEvaluations) },
-            { QStringLiteral("paynter_error_test_failures"), static_cast<double>(lastPipeline.statistics.errorTestFailures) },
-            { QStringLiteral("paynter_convergence_failures"), static_cast<double>(lastPipeline.statistics.convergenceFailures) },
-            { QStringLiteral("paynter_jacobian_evaluations"), static_cast<double>(lastPipeline.statistics.jacobianEvaluations) },
-            { QStringLiteral("handwritten_error_test_failures"), static_cast<double>(lastHand.errorTestFailures) },
-            { QStringLiteral("handwritten_convergence_failures"), static_cast<double>(lastHand.convergenceFailures) },
-            { QStringLiteral("handwritten_jacobian_evaluations"), static_cast<double>(lastHand.jacobianEvaluations) },
+            { QStringLiteral("paynter_error_test_failures"),
+                static_cast<double>(lastPipeline.statistics.errorTestFailures) },
+            { QStringLiteral("paynter_convergence_failures"),
+                static_cast<double>(lastPipeline.statistics.convergenceFailures) },
+            { QStringLiteral("paynter_jacobian_evaluations"),
+                static_cast<double>(lastPipeline.statistics.jacobianEvaluations) },
+            { QStringLiteral("handwritten_error_test_failures"),
+                static_cast<double>(lastHand.errorTestFailures) },
+            { QStringLiteral("handwritten_convergence_failures"),
+                static_cast<double>(lastHand.convergenceFailures) },
+            { QStringLiteral("handwritten_jacobian_evaluations"),
+                static_cast<double>(lastHand.jacobianEvaluations) },
             { QStringLiteral("paynter_linear_solver"), lastPipeline.statistics.linearSolver },
             { QStringLiteral("error_paynter"), errPaynter },
             { QStringLiteral("error_handwritten"), errHand },

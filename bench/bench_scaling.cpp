@@ -36,10 +36,15 @@ namespace {
     // Fewer repetitions where one takes long, so the whole run stays within minutes.
     int repeatsFor(const BenchContext& context, int modules)
     {
-        return modules >= 100000 ? std::min(context.repeats, 2) : modules >= 10000 ? std::min(context.repeats, 5) : context.repeats;
+        return modules >= 100000 ? std::min(context.repeats, 2)
+            : modules >= 10000   ? std::min(context.repeats, 5)
+                                 : context.repeats;
     }
 
-    QString status(bool met) { return met ? QStringLiteral("met") : QStringLiteral("MISSED"); }
+    QString status(bool met)
+    {
+        return met ? QStringLiteral("met") : QStringLiteral("MISSED");
+    }
 
 } // namespace
 
@@ -112,11 +117,13 @@ void benchModelScaling(BenchContext& context)
             dimensions.push_back(watch.cpu());
         }
         if (!error.isEmpty()) {
-            report.addRow({ QStringLiteral("3"), QStringLiteral("model processing, N = %1").arg(n), error.left(200), {}, {}, QStringLiteral("error") });
+            report.addRow({ QStringLiteral("3"), QStringLiteral("model processing, N = %1").arg(n),
+                error.left(200), {}, {}, QStringLiteral("error") });
             continue;
         }
         const Timing tTotal = summarise(total), tBuild = summarise(build), tLoad = summarise(load);
-        const Timing tTotalCpu = summarise(totalCpu), tBuildCpu = summarise(buildCpu), tLoadCpu = summarise(loadCpu);
+        const Timing tTotalCpu = summarise(totalCpu), tBuildCpu = summarise(buildCpu),
+                     tLoadCpu = summarise(loadCpu);
         ns.push_back(n);
         totals.push_back(tTotal.median);
         totalsCpu.push_back(tTotalCpu.median);
@@ -131,18 +138,28 @@ void benchModelScaling(BenchContext& context)
                 .arg(2 * n)
                 .arg(bytes.size() / 1e6, 0, 'f', 2)
                 .arg(tooLarge ? QStringLiteral(", over the 64 MiB file limit: read from memory") : QString()),
-            QStringLiteral("wall %1 (CPU %2 = load %3 + build %4; build's phases in CPU: check %5, causality %6, equations %7, tape %8, units %9)")
-                .arg(formatSeconds(tTotal.median), formatSeconds(tTotalCpu.median), formatSeconds(tLoadCpu.median),
-                    formatSeconds(tBuildCpu.median), formatSeconds(median(validate)), formatSeconds(median(causal)),
-                    formatSeconds(median(equations)), formatSeconds(median(tape)), formatSeconds(median(dimensions))),
-            QStringLiteral("CPU %1 per module").arg(formatSeconds(tTotalCpu.median / n)), QStringLiteral("-"), QStringLiteral("n/a") });
-        entries.append(QJsonObject { { QStringLiteral("modules"), n }, { QStringLiteral("elements"), static_cast<int>(project.graph.elements.size()) },
-            { QStringLiteral("fileBytes"), static_cast<double>(bytes.size()) }, { QStringLiteral("loadFromMemory"), tooLarge },
-            { QStringLiteral("total"), toJson(tTotal) }, { QStringLiteral("load"), toJson(tLoad) }, { QStringLiteral("build"), toJson(tBuild) },
-            { QStringLiteral("totalCpu"), toJson(tTotalCpu) }, { QStringLiteral("loadCpu"), toJson(tLoadCpu) },
-            { QStringLiteral("buildCpu"), toJson(tBuildCpu) }, { QStringLiteral("validateCpu"), toJson(summarise(validate)) },
-            { QStringLiteral("causalityCpu"), toJson(summarise(causal)) }, { QStringLiteral("equationsCpu"), toJson(summarise(equations)) },
-            { QStringLiteral("tapeCpu"), toJson(summarise(tape)) }, { QStringLiteral("dimensionsCpu"), toJson(summarise(dimensions)) } });
+            QStringLiteral("wall %1 (CPU %2 = load %3 + build %4; build's phases in CPU: check %5, causality "
+                           "%6, equations %7, tape %8, units %9)")
+                .arg(formatSeconds(tTotal.median), formatSeconds(tTotalCpu.median),
+                    formatSeconds(tLoadCpu.median), formatSeconds(tBuildCpu.median),
+                    formatSeconds(median(validate)), formatSeconds(median(causal)),
+                    formatSeconds(median(equations)), formatSeconds(median(tape)),
+                    formatSeconds(median(dimensions))),
+            QStringLiteral("CPU %1 per module").arg(formatSeconds(tTotalCpu.median / n)), QStringLiteral("-"),
+            QStringLiteral("n/a") });
+        entries.append(QJsonObject { { QStringLiteral("modules"), n },
+            { QStringLiteral("elements"), static_cast<int>(project.graph.elements.size()) },
+            { QStringLiteral("fileBytes"), static_cast<double>(bytes.size()) },
+            { QStringLiteral("loadFromMemory"), tooLarge }, { QStringLiteral("total"), toJson(tTotal) },
+            { QStringLiteral("load"), toJson(tLoad) }, { QStringLiteral("build"), toJson(tBuild) },
+            { QStringLiteral("totalCpu"), toJson(tTotalCpu) },
+            { QStringLiteral("loadCpu"), toJson(tLoadCpu) },
+            { QStringLiteral("buildCpu"), toJson(tBuildCpu) },
+            { QStringLiteral("validateCpu"), toJson(summarise(validate)) },
+            { QStringLiteral("causalityCpu"), toJson(summarise(causal)) },
+            { QStringLiteral("equationsCpu"), toJson(summarise(equations)) },
+            { QStringLiteral("tapeCpu"), toJson(summarise(tape)) },
+            { QStringLiteral("dimensionsCpu"), toJson(summarise(dimensions)) } });
     }
     const double exponent = logLogSlope(ns, totals);
     const double exponentCpu = logLogSlope(ns, totalsCpu);
@@ -154,16 +171,22 @@ void benchModelScaling(BenchContext& context)
         }
     const double exponentLarge = logLogSlope(nsLarge, cpuLarge);
     report.addRow({ QStringLiteral("3a"),
-        QStringLiteral("model processing (load + check + causality + equations + tape + units): fitted exponent, N = 10 .. %1").arg(ns.empty() ? 0 : ns.back()),
-        QStringLiteral("wall %1, CPU %2 (CPU, N >= 1,000: %3)").arg(formatNumber(exponent, 3), formatNumber(exponentCpu, 3), formatNumber(exponentLarge, 3)),
+        QStringLiteral("model processing (load + check + causality + equations + tape + units): fitted "
+                       "exponent, N = 10 .. %1")
+            .arg(ns.empty() ? 0 : ns.back()),
+        QStringLiteral("wall %1, CPU %2 (CPU, N >= 1,000: %3)")
+            .arg(formatNumber(exponent, 3), formatNumber(exponentCpu, 3), formatNumber(exponentLarge, 3)),
         formatNumber(exponent, 3), QStringLiteral("<= 1.1"), status(exponent <= 1.1) });
-    report.addRow({ QStringLiteral("3b"), QStringLiteral("model processing at N = 10,000 (50,002 elements, 20,000 states)"),
-        QStringLiteral("wall %1, CPU %2").arg(formatSeconds(at10k), formatSeconds(at10kCpu)), QStringLiteral("-"), QStringLiteral("< 100 ms"),
+    report.addRow({ QStringLiteral("3b"),
+        QStringLiteral("model processing at N = 10,000 (50,002 elements, 20,000 states)"),
+        QStringLiteral("wall %1, CPU %2").arg(formatSeconds(at10k), formatSeconds(at10kCpu)),
+        QStringLiteral("-"), QStringLiteral("< 100 ms"),
         std::isfinite(at10k) ? status(at10k < 0.1) : QStringLiteral("not run") });
     report.set(QStringLiteral("modelScaling"),
         QJsonObject { { QStringLiteral("sizes"), entries }, { QStringLiteral("exponent"), exponent },
-            { QStringLiteral("exponentCpu"), exponentCpu }, { QStringLiteral("exponentCpuLarge"), exponentLarge },
-            { QStringLiteral("at10000_s"), at10k }, { QStringLiteral("at10000_cpu_s"), at10kCpu } });
+            { QStringLiteral("exponentCpu"), exponentCpu },
+            { QStringLiteral("exponentCpuLarge"), exponentLarge }, { QStringLiteral("at10000_s"), at10k },
+            { QStringLiteral("at10000_cpu_s"), at10kCpu } });
 }
 
 int simulateChainChild(int modules, int repeats)
@@ -174,7 +197,8 @@ int simulateChainChild(int modules, int repeats)
     auto compiled = CompiledModel::build(project);
     const double compileSeconds = secondsSince(start);
     if (!compiled) {
-        out << QJsonDocument(QJsonObject { { QStringLiteral("error"), compiled.errorText() } }).toJson(QJsonDocument::Compact);
+        out << QJsonDocument(QJsonObject { { QStringLiteral("error"), compiled.errorText() } })
+                   .toJson(QJsonDocument::Compact);
         return 1;
     }
     const long long rssAfterBuild = peakRssBytes();
@@ -193,26 +217,29 @@ int simulateChainChild(int modules, int repeats)
         samples.push_back(watch.wall());
         cpu.push_back(watch.cpu());
         if (!simulated) {
-            out << QJsonDocument(QJsonObject { { QStringLiteral("error"), simulated.errorText() } }).toJson(QJsonDocument::Compact);
+            out << QJsonDocument(QJsonObject { { QStringLiteral("error"), simulated.errorText() } })
+                       .toJson(QJsonDocument::Compact);
             return 1;
         }
         last = std::move(simulated.value());
     }
-    out << QJsonDocument(QJsonObject {
-                             { QStringLiteral("modules"), modules },
-                             { QStringLiteral("states"), compiled->tape.stateCount() },
-                             { QStringLiteral("compile_s"), compileSeconds },
-                             { QStringLiteral("simulate"), toJson(summarise(samples)) },
-                             { QStringLiteral("simulateCpu"), toJson(summarise(cpu)) },
-                             { QStringLiteral("linearSolver"), last.statistics.linearSolver },
-                             { QStringLiteral("method"), last.statistics.method },
-                             { QStringLiteral("steps"), static_cast<double>(last.statistics.steps) },
-                             { QStringLiteral("rhsEvaluations"), static_cast<double>(last.statistics.rhsEvaluations) },
-                             { QStringLiteral("jacobianEvaluations"), static_cast<double>(last.statistics.jacobianEvaluations) },
-                             { QStringLiteral("finalValue"), last.columns.front().back() },
-                             { QStringLiteral("rssAfterBuildBytes"), static_cast<double>(rssAfterBuild) },
-                             { QStringLiteral("peakRssBytes"), static_cast<double>(peakRssBytes()) },
-                         })
+    out << QJsonDocument(
+        QJsonObject {
+            { QStringLiteral("modules"), modules },
+            { QStringLiteral("states"), compiled->tape.stateCount() },
+            { QStringLiteral("compile_s"), compileSeconds },
+            { QStringLiteral("simulate"), toJson(summarise(samples)) },
+            { QStringLiteral("simulateCpu"), toJson(summarise(cpu)) },
+            { QStringLiteral("linearSolver"), last.statistics.linearSolver },
+            { QStringLiteral("method"), last.statistics.method },
+            { QStringLiteral("steps"), static_cast<double>(last.statistics.steps) },
+            { QStringLiteral("rhsEvaluations"), static_cast<double>(last.statistics.rhsEvaluations) },
+            { QStringLiteral("jacobianEvaluations"),
+                static_cast<double>(last.statistics.jacobianEvaluations) },
+            { QStringLiteral("finalValue"), last.columns.front().back() },
+            { QStringLiteral("rssAfterBuildBytes"), static_cast<double>(rssAfterBuild) },
+            { QStringLiteral("peakRssBytes"), static_cast<double>(peakRssBytes()) },
+        })
                .toJson(QJsonDocument::Compact);
     return 0;
 }
@@ -223,16 +250,19 @@ void benchSimulationScaling(BenchContext& context)
     std::vector<double> ns, times, cpuTimes;
     QJsonArray entries;
     for (int n : sizes(context, 100000)) {
-        const auto child = runProcess({ context.selfPath, QStringLiteral("--child-simulate"), QString::number(n), QStringLiteral("--repeats"),
-            QString::number(repeatsFor(context, n)) });
+        const auto child = runProcess({ context.selfPath, QStringLiteral("--child-simulate"),
+            QString::number(n), QStringLiteral("--repeats"), QString::number(repeatsFor(context, n)) });
         const QJsonObject r = QJsonDocument::fromJson(child.output.toUtf8()).object();
         if (child.exitCode != 0 || r.contains(QStringLiteral("error")) || r.isEmpty()) {
             report.addRow({ QStringLiteral("4"), QStringLiteral("simulation, N = %1").arg(n),
-                (r.value(QStringLiteral("error")).toString() + child.errors).trimmed().left(200), {}, {}, QStringLiteral("error") });
+                (r.value(QStringLiteral("error")).toString() + child.errors).trimmed().left(200), {}, {},
+                QStringLiteral("error") });
             continue;
         }
-        const double seconds = r.value(QStringLiteral("simulate")).toObject().value(QStringLiteral("median_s")).toDouble();
-        const double cpu = r.value(QStringLiteral("simulateCpu")).toObject().value(QStringLiteral("median_s")).toDouble();
+        const double seconds
+            = r.value(QStringLiteral("simulate")).toObject().value(QStringLiteral("median_s")).toDouble();
+        const double cpu
+            = r.value(QStringLiteral("simulateCpu")).toObject().value(QStringLiteral("median_s")).toDouble();
         const int states = r.value(QStringLiteral("states")).toInt();
         if (n <= 10000) {
             ns.push_back(n);
@@ -243,7 +273,8 @@ void benchSimulationScaling(BenchContext& context)
             QStringLiteral("  N = %1 (%2 states), 1 s simulated, %3, linear solver %4, %5 steps")
                 .arg(n)
                 .arg(states)
-                .arg(r.value(QStringLiteral("method")).toString(), r.value(QStringLiteral("linearSolver")).toString())
+                .arg(r.value(QStringLiteral("method")).toString(),
+                    r.value(QStringLiteral("linearSolver")).toString())
                 .arg(r.value(QStringLiteral("steps")).toDouble()),
             QStringLiteral("wall %1 per simulated s (CPU %2), CPU %3 per state, peak RSS %4 MB")
                 .arg(formatSeconds(seconds), formatSeconds(cpu), formatSeconds(cpu / states))
@@ -253,11 +284,14 @@ void benchSimulationScaling(BenchContext& context)
     }
     const double exponent = logLogSlope(ns, times);
     const double exponentCpu = logLogSlope(ns, cpuTimes);
-    report.addRow({ QStringLiteral("4a"), QStringLiteral("simulation time per simulated second: fitted exponent, N = 10 .. %1").arg(ns.empty() ? 0 : static_cast<int>(ns.back())),
-        QStringLiteral("wall %1, CPU %2").arg(formatNumber(exponent, 3), formatNumber(exponentCpu, 3)), formatNumber(exponent, 3),
-        QStringLiteral("<= 1.2"), status(exponent <= 1.2) });
+    report.addRow({ QStringLiteral("4a"),
+        QStringLiteral("simulation time per simulated second: fitted exponent, N = 10 .. %1")
+            .arg(ns.empty() ? 0 : static_cast<int>(ns.back())),
+        QStringLiteral("wall %1, CPU %2").arg(formatNumber(exponent, 3), formatNumber(exponentCpu, 3)),
+        formatNumber(exponent, 3), QStringLiteral("<= 1.2"), status(exponent <= 1.2) });
     report.set(QStringLiteral("simulationScaling"),
-        QJsonObject { { QStringLiteral("sizes"), entries }, { QStringLiteral("exponent"), exponent }, { QStringLiteral("exponentCpu"), exponentCpu } });
+        QJsonObject { { QStringLiteral("sizes"), entries }, { QStringLiteral("exponent"), exponent },
+            { QStringLiteral("exponentCpu"), exponentCpu } });
 }
 
 } // namespace paynter::bench

@@ -41,7 +41,10 @@ namespace {
             + QJsonDocument(r.metrics).toJson(QJsonDocument::Compact);
     }
 
-    QString status(bool met) { return met ? QStringLiteral("met") : QStringLiteral("MISSED"); }
+    QString status(bool met)
+    {
+        return met ? QStringLiteral("met") : QStringLiteral("MISSED");
+    }
 
 } // namespace
 
@@ -50,13 +53,15 @@ void benchParallelSweep(BenchContext& context)
     Report& report = *context.report;
     auto prepared = prepareFlagship(context);
     if (!prepared) {
-        report.addRow({ QStringLiteral("5"), QStringLiteral("parallel sweep"), prepared.errorText(), {}, {}, QStringLiteral("error") });
+        report.addRow({ QStringLiteral("5"), QStringLiteral("parallel sweep"), prepared.errorText(), {}, {},
+            QStringLiteral("error") });
         return;
     }
     const FlagshipModel& f = prepared.value();
     const auto parameter = sweptParameter(f.project);
     if (!parameter) {
-        report.addRow({ QStringLiteral("5"), QStringLiteral("parallel sweep"), QStringLiteral("no numeric parameter to sweep"), {}, {}, QStringLiteral("error") });
+        report.addRow({ QStringLiteral("5"), QStringLiteral("parallel sweep"),
+            QStringLiteral("no numeric parameter to sweep"), {}, {}, QStringLiteral("error") });
         return;
     }
     const int points = context.quick ? 8 : kPoints;
@@ -64,10 +69,13 @@ void benchParallelSweep(BenchContext& context)
     Experiment sweep;
     sweep.name = QStringLiteral("bench-sweep");
     sweep.kind = QStringLiteral("parameter_sweep");
-    sweep.analysis = QJsonObject { { QStringLiteral("experiment"), f.experiment },
-        { QStringLiteral("parameters"), QJsonArray { QJsonObject { { QStringLiteral("name"), parameter->first },
-                                            { QStringLiteral("from"), 0.9 * parameter->second }, { QStringLiteral("to"), 1.1 * parameter->second },
-                                            { QStringLiteral("points"), points } } } } };
+    sweep.analysis = QJsonObject {
+        { QStringLiteral("experiment"), f.experiment },
+        { QStringLiteral("parameters"),
+            QJsonArray { QJsonObject { { QStringLiteral("name"), parameter->first },
+                { QStringLiteral("from"), 0.9 * parameter->second },
+                { QStringLiteral("to"), 1.1 * parameter->second }, { QStringLiteral("points"), points } } } }
+    };
     project.experiments.push_back(sweep);
     const auto runWith = [&](int threads, QByteArray& bytes, QString& error) {
         Experiment e = project.experiments.back();
@@ -91,7 +99,10 @@ void benchParallelSweep(BenchContext& context)
     QString label = QStringLiteral("`parameter_sweep` kind, threads = 1 vs 2");
     std::function<double(int, QByteArray&, QString&)> run = runWith;
     if (!kind) {
-        label = QStringLiteral("%1 runExperiment calls on 1 vs 2 std::threads (no `parameter_sweep` kind: %2)").arg(points).arg(probeError.left(120));
+        label
+            = QStringLiteral("%1 runExperiment calls on 1 vs 2 std::threads (no `parameter_sweep` kind: %2)")
+                  .arg(points)
+                  .arg(probeError.left(120));
         run = [&](int threads, QByteArray& bytes, QString& error) {
             const Experiment* child = f.project.experiment(f.experiment);
             std::vector<QByteArray> slots(static_cast<std::size_t>(points));
@@ -99,7 +110,8 @@ void benchParallelSweep(BenchContext& context)
             const auto start = Clock::now();
             analysis::parallelFor(points, threads, [&](int i) {
                 const double value = parameter->second * (0.9 + 0.2 * i / (points - 1));
-                auto r = runExperiment(f.project, *child, { { parameter->first, QString::number(value, 'g', 17) } });
+                auto r = runExperiment(
+                    f.project, *child, { { parameter->first, QString::number(value, 'g', 17) } });
                 if (r)
                     slots[static_cast<std::size_t>(i)] = resultBytes(r.value());
                 else
@@ -141,23 +153,29 @@ void benchParallelSweep(BenchContext& context)
     const double cpuOne = median(busyOne) * tOne.median, cpuTwo = median(busyTwo) * tTwo.median;
     const int cores = static_cast<int>(std::thread::hardware_concurrency());
     report.addRow({ QStringLiteral("5"),
-        QStringLiteral("%1-point sweep of %2 over %3 +-10 %: %4 (%5 logical CPUs)").arg(points).arg(f.label, parameter->first, label).arg(cores),
-        error.isEmpty() ? QStringLiteral("%1 vs %2; results %3 (%4 bytes); CPUs busy %5 vs %6; CPU time %7 vs %8")
-                              .arg(formatSeconds(tOne.median), formatSeconds(tTwo.median),
-                                  identical ? QStringLiteral("identical") : QStringLiteral("DIFFER"))
-                              .arg(bytesOne.size())
-                              .arg(median(busyOne), 0, 'f', 2)
-                              .arg(median(busyTwo), 0, 'f', 2)
-                              .arg(formatSeconds(cpuOne), formatSeconds(cpuTwo))
-                        : error.left(200),
-        formatRatio(speedup), QStringLiteral(">= 1.8x, identical"), status(error.isEmpty() && identical && speedup >= 1.8) });
+        QStringLiteral("%1-point sweep of %2 over %3 +-10 %: %4 (%5 logical CPUs)")
+            .arg(points)
+            .arg(f.label, parameter->first, label)
+            .arg(cores),
+        error.isEmpty()
+            ? QStringLiteral("%1 vs %2; results %3 (%4 bytes); CPUs busy %5 vs %6; CPU time %7 vs %8")
+                  .arg(formatSeconds(tOne.median), formatSeconds(tTwo.median),
+                      identical ? QStringLiteral("identical") : QStringLiteral("DIFFER"))
+                  .arg(bytesOne.size())
+                  .arg(median(busyOne), 0, 'f', 2)
+                  .arg(median(busyTwo), 0, 'f', 2)
+                  .arg(formatSeconds(cpuOne), formatSeconds(cpuTwo))
+            : error.left(200),
+        formatRatio(speedup), QStringLiteral(">= 1.8x, identical"),
+        status(error.isEmpty() && identical && speedup >= 1.8) });
     report.set(QStringLiteral("parallelSweep"),
-        QJsonObject { { QStringLiteral("label"), label }, { QStringLiteral("points"), points }, { QStringLiteral("parameter"), parameter->first },
-            { QStringLiteral("threads1"), toJson(tOne) }, { QStringLiteral("threads2"), toJson(tTwo) }, { QStringLiteral("speedup"), speedup },
-            { QStringLiteral("identical"), identical },
-            { QStringLiteral("cpuPerWall1"), median(busyOne) }, { QStringLiteral("cpuPerWall2"), median(busyTwo) },
-            { QStringLiteral("cpuSeconds1"), cpuOne }, { QStringLiteral("cpuSeconds2"), cpuTwo },
-{ QStringLiteral("bytes"), static_cast<double>(bytesOne.size()) },
+        QJsonObject { { QStringLiteral("label"), label }, { QStringLiteral("points"), points },
+            { QStringLiteral("parameter"), parameter->first }, { QStringLiteral("threads1"), toJson(tOne) },
+            { QStringLiteral("threads2"), toJson(tTwo) }, { QStringLiteral("speedup"), speedup },
+            { QStringLiteral("identical"), identical }, { QStringLiteral("cpuPerWall1"), median(busyOne) },
+            { QStringLiteral("cpuPerWall2"), median(busyTwo) }, { QStringLiteral("cpuSeconds1"), cpuOne },
+            { QStringLiteral("cpuSeconds2"), cpuTwo },
+            { QStringLiteral("bytes"), static_cast<double>(bytesOne.size()) },
             { QStringLiteral("logicalCpus"), cores }, { QStringLiteral("error"), error } });
 }
 

@@ -4,9 +4,18 @@ namespace paynter::bench {
 
 namespace {
 
-    std::uint32_t junctionId(int module) { return 3 + 5 * static_cast<std::uint32_t>(module); }  // 1-junction
-    std::uint32_t zeroId(int module) { return junctionId(module) + 3; }
-    std::uint32_t springId(int module) { return junctionId(module) + 4; }
+    std::uint32_t junctionId(int module)
+    {
+        return 3 + 5 * static_cast<std::uint32_t>(module);
+    } // 1-junction
+    std::uint32_t zeroId(int module)
+    {
+        return junctionId(module) + 3;
+    }
+    std::uint32_t springId(int module)
+    {
+        return junctionId(module) + 4;
+    }
 
 } // namespace
 
@@ -15,12 +24,16 @@ Project chainProject(int modules, bool withLastBond)
     Project p;
     p.name = QStringLiteral("Chain of %1 mass-spring-damper modules").arg(modules);
     p.parameters = {
-        { QStringLiteral("m"), QStringLiteral("1"), QStringLiteral("kg"), QStringLiteral("mass of each module") },
-        { QStringLiteral("k"), QStringLiteral("100"), QStringLiteral("N/m"), QStringLiteral("spring of each module") },
-        { QStringLiteral("b"), QStringLiteral("2"), QStringLiteral("N*s/m"), QStringLiteral("damper of each module") },
+        { QStringLiteral("m"), QStringLiteral("1"), QStringLiteral("kg"),
+            QStringLiteral("mass of each module") },
+        { QStringLiteral("k"), QStringLiteral("100"), QStringLiteral("N/m"),
+            QStringLiteral("spring of each module") },
+        { QStringLiteral("b"), QStringLiteral("2"), QStringLiteral("N*s/m"),
+            QStringLiteral("damper of each module") },
         { QStringLiteral("F0"), QStringLiteral("1"), QStringLiteral("N"), QStringLiteral("step force") },
     };
-    const auto add = [&](std::uint32_t id, ElementKind kind, const QString& name, double x, double y) -> Element& {
+    const auto add
+        = [&](std::uint32_t id, ElementKind kind, const QString& name, double x, double y) -> Element& {
         Element e;
         e.id = ElementId { id };
         e.kind = kind;
@@ -28,7 +41,8 @@ Project chainProject(int modules, bool withLastBond)
         e.position = QPointF(x, y);
         return p.graph.elements[e.id] = e;
     };
-    add(1, ElementKind::Step, QStringLiteral("force"), -200, 0).parameters = { { QStringLiteral("amplitude"), QStringLiteral("F0") } };
+    add(1, ElementKind::Step, QStringLiteral("force"), -200, 0).parameters
+        = { { QStringLiteral("amplitude"), QStringLiteral("F0") } };
     add(2, ElementKind::MSe, QStringLiteral("F"), -100, 0).inputs = { ElementId { 1 } };
     std::uint32_t bondId = 1;
     const auto bond = [&](std::uint32_t from, std::uint32_t to) {
@@ -42,10 +56,13 @@ Project chainProject(int modules, bool withLastBond)
         const double x = 200.0 * i;
         const QString n = QString::number(i + 1);
         add(junctionId(i), ElementKind::OneJunction, QStringLiteral("v") + n, x, 0);
-        add(junctionId(i) + 1, ElementKind::I, QStringLiteral("m") + n, x, -80).parameters = { { QStringLiteral("I"), QStringLiteral("m") } };
-        add(junctionId(i) + 2, ElementKind::R, QStringLiteral("b") + n, x, 80).parameters = { { QStringLiteral("R"), QStringLiteral("b") } };
+        add(junctionId(i) + 1, ElementKind::I, QStringLiteral("m") + n, x, -80).parameters
+            = { { QStringLiteral("I"), QStringLiteral("m") } };
+        add(junctionId(i) + 2, ElementKind::R, QStringLiteral("b") + n, x, 80).parameters
+            = { { QStringLiteral("R"), QStringLiteral("b") } };
         add(zeroId(i), ElementKind::ZeroJunction, QStringLiteral("s") + n, x + 100, 0);
-        add(springId(i), ElementKind::C, QStringLiteral("k") + n, x + 100, -80).parameters = { { QStringLiteral("C"), QStringLiteral("1/k") } };
+        add(springId(i), ElementKind::C, QStringLiteral("k") + n, x + 100, -80).parameters
+            = { { QStringLiteral("C"), QStringLiteral("1/k") } };
         bond(i == 0 ? 2 : zeroId(i - 1), junctionId(i));
         bond(junctionId(i), junctionId(i) + 1);
         bond(junctionId(i), junctionId(i) + 2);
@@ -56,11 +73,13 @@ Project chainProject(int modules, bool withLastBond)
     const QString last = QString::number(modules);
     p.outputs = {
         { QStringLiteral("v_first"), QStringLiteral("m1.f"), QStringLiteral("m/s") },
-        { QStringLiteral("x_last"), QStringLiteral("k") + last + QStringLiteral(".state"), QStringLiteral("mm") },
+        { QStringLiteral("x_last"), QStringLiteral("k") + last + QStringLiteral(".state"),
+            QStringLiteral("mm") },
     };
     Experiment e;
     e.name = QStringLiteral("sim");
-    e.description = QStringLiteral("1 s after a step force, CVODE BDF with the automatic (banded) linear solver");
+    e.description
+        = QStringLiteral("1 s after a step force, CVODE BDF with the automatic (banded) linear solver");
     e.start = 0.0;
     e.stop = 1.0;
     e.outputInterval = 0.01;

@@ -19,7 +19,8 @@ namespace {
         Eigen::MatrixXd m(rows.size(), cols);
         for (Eigen::Index i = 0; i < m.rows(); ++i)
             for (Eigen::Index j = 0; j < cols; ++j)
-                m(i, j) = rows[static_cast<qsizetype>(i)].toArray()[static_cast<qsizetype>(j)].toDouble(std::nan(""));
+                m(i, j) = rows[static_cast<qsizetype>(i)].toArray()[static_cast<qsizetype>(j)].toDouble(
+                    std::nan(""));
         return m;
     }
 
@@ -43,9 +44,10 @@ namespace {
         linear.kind = QStringLiteral("linear");
         linear.parameters = transient->parameters;
         linear.analysis = QJsonObject { { QStringLiteral("inputs"), QJsonArray { f.model.inputName } },
-            { QStringLiteral("outputs"), QJsonArray { f.model.outputName } }, { QStringLiteral("operatingPoint"), QStringLiteral("initial") },
-            { QStringLiteral("time"), f.model.start }, { QStringLiteral("fmin"), 1.0 }, { QStringLiteral("fmax"), 100.0 },
-            { QStringLiteral("points"), 10 } };
+            { QStringLiteral("outputs"), QJsonArray { f.model.outputName } },
+            { QStringLiteral("operatingPoint"), QStringLiteral("initial") },
+            { QStringLiteral("time"), f.model.start }, { QStringLiteral("fmin"), 1.0 },
+            { QStringLiteral("fmax"), 100.0 }, { QStringLiteral("points"), 10 } };
         copy.experiments.push_back(linear);
         const QString projectPath = QDir(context.workDir).filePath(QStringLiteral("flagship-linear.bgproj"));
         if (const auto saved = io::saveProjectFile(copy, projectPath); saved.hasErrors()) {
@@ -53,10 +55,11 @@ namespace {
             return false;
         }
         const QString outDir = QDir(context.workDir).filePath(QStringLiteral("cli-linear"));
-        const auto run = runProcess({ context.cliPath, QStringLiteral("run"), projectPath, QStringLiteral("--experiment"),
-            linear.name, QStringLiteral("--out"), outDir });
+        const auto run = runProcess({ context.cliPath, QStringLiteral("run"), projectPath,
+            QStringLiteral("--experiment"), linear.name, QStringLiteral("--out"), outDir });
         if (run.exitCode != 0) {
-            why = QStringLiteral("paynter-cli run of a linear experiment failed: %1").arg(run.errors.trimmed());
+            why = QStringLiteral("paynter-cli run of a linear experiment failed: %1")
+                      .arg(run.errors.trimmed());
             return false;
         }
         QFile json(QDir(outDir).filePath(linear.name + QStringLiteral(".json")));
@@ -81,14 +84,16 @@ namespace {
         const double worst = std::max({ relativeDifference(a, f.model.a), relativeDifference(b, f.model.b),
             relativeDifference(c, f.model.c), relativeDifference(d, f.model.d) });
         if (!(worst <= 1e-12)) {
-            why = QStringLiteral("paynter-cli's A, B, C, D differ from Tape::linearise by %1 (relative)").arg(worst);
+            why = QStringLiteral("paynter-cli's A, B, C, D differ from Tape::linearise by %1 (relative)")
+                      .arg(worst);
             return false;
         }
         f.model.a = a;
         f.model.b = b;
         f.model.c = c;
         f.model.d = d;
-        f.matrixSource = QStringLiteral("paynter-cli run (linear kind, details.linearModel); equal to Tape::linearise to %1")
+        f.matrixSource = QStringLiteral(
+            "paynter-cli run (linear kind, details.linearModel); equal to Tape::linearise to %1")
                              .arg(worst, 0, 'g', 2);
         return true;
     }
@@ -108,7 +113,9 @@ namespace {
         // file leaves the choice to the exact solver (row 7 measures that).
         if (e->solver.method == SolverMethod::Auto || e->solver.method == SolverMethod::Exact) {
             e->solver.method = SolverMethod::Bdf;
-            const QString copy = QDir(context.workDir).filePath(QFileInfo(path).completeBaseName() + QStringLiteral("-cvode-bdf.bgproj"));
+            const QString copy
+                = QDir(context.workDir)
+                      .filePath(QFileInfo(path).completeBaseName() + QStringLiteral("-cvode-bdf.bgproj"));
             if (const Diagnostics saved = io::saveProjectFile(project.value(), copy); saved.hasErrors())
                 return Result<FlagshipModel>(saved);
             path = copy;
@@ -129,7 +136,8 @@ namespace {
 
 Result<FlagshipModel> prepareFlagship(const BenchContext& context)
 {
-    const QString flagship = QDir(context.sourceDir).filePath(QStringLiteral("projects/piezo-platform.bgproj"));
+    const QString flagship
+        = QDir(context.sourceDir).filePath(QStringLiteral("projects/piezo-platform.bgproj"));
     QString note;
     std::optional<FlagshipModel> chosen;
     if (QFileInfo::exists(flagship)) {
@@ -139,13 +147,15 @@ Result<FlagshipModel> prepareFlagship(const BenchContext& context)
             chosen->standIn = false;
             chosen->label = QStringLiteral("flagship travel-x");
         } else {
-            note = QStringLiteral("projects/piezo-platform.bgproj travel-x not usable: %1").arg(f.errorText());
+            note
+                = QStringLiteral("projects/piezo-platform.bgproj travel-x not usable: %1").arg(f.errorText());
         }
     } else {
         note = QStringLiteral("projects/piezo-platform.bgproj does not exist yet");
     }
     if (!chosen) {
-        auto f = tryModel(context, QDir(context.sourceDir).filePath(QStringLiteral("bench/models/flagship-standin.bgproj")),
+        auto f = tryModel(context,
+            QDir(context.sourceDir).filePath(QStringLiteral("bench/models/flagship-standin.bgproj")),
             QStringLiteral("travel-x"));
         if (!f)
             return f;

@@ -11,10 +11,10 @@ struct FlagshipModel {
     QString path;
     QString experiment;
     bool standIn = true;
-    QString label;        // for the table
-    QString note;         // why the stand-in was used, when it was
+    QString label; // for the table
+    QString note; // why the stand-in was used, when it was
     Project project;
-    StateSpace model;     // matrices as handed to the peers
+    StateSpace model; // matrices as handed to the peers
     QString matrixSource; // where the matrices came from
 };
 

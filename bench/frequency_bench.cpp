@@ -42,9 +42,11 @@ FrequencyBench benchFrequency(const BenchContext& context, const FlagshipModel& 
     linear.kind = QStringLiteral("linear");
     linear.parameters = transient->parameters;
     linear.analysis = QJsonObject { { QStringLiteral("inputs"), QJsonArray { f.model.inputName } },
-        { QStringLiteral("outputs"), QJsonArray { f.model.outputName } }, { QStringLiteral("operatingPoint"), QStringLiteral("initial") },
-        { QStringLiteral("time"), f.model.start }, { QStringLiteral("fmin"), kFmin }, { QStringLiteral("fmax"), kFmax },
-        { QStringLiteral("points"), kPoints }, { QStringLiteral("log"), true } };
+        { QStringLiteral("outputs"), QJsonArray { f.model.outputName } },
+        { QStringLiteral("operatingPoint"), QStringLiteral("initial") },
+        { QStringLiteral("time"), f.model.start }, { QStringLiteral("fmin"), kFmin },
+        { QStringLiteral("fmax"), kFmax }, { QStringLiteral("points"), kPoints },
+        { QStringLiteral("log"), true } };
     copy.experiments.push_back(linear);
 
     std::vector<double> samples;
@@ -57,16 +59,20 @@ FrequencyBench benchFrequency(const BenchContext& context, const FlagshipModel& 
             break;
     }
     if (last && last->columns.size() >= 3 && last->independent.size() == kPoints) {
-        bench.label = QStringLiteral("Paynter `linear` kind (compile, linearise, modes, %1 points, peak search)").arg(kPoints);
+        bench.label
+            = QStringLiteral("Paynter `linear` kind (compile, linearise, modes, %1 points, peak search)")
+                  .arg(kPoints);
         bench.paynter = summarise(samples);
         bench.hz = last->independent;
         const OutputColumn& magnitude = last->columns[0];
         const OutputColumn& phase = last->columns[2];
         for (std::size_t i = 0; i < bench.hz.size(); ++i)
-            bench.h.push_back(std::polar(magnitude.values[i] * magnitude.scale, phase.values[i] * std::numbers::pi / 180.0));
+            bench.h.push_back(std::polar(
+                magnitude.values[i] * magnitude.scale, phase.values[i] * std::numbers::pi / 180.0));
     } else {
         // No linear kind in this build: the same formula from Paynter's exported matrices.
-        bench.label = QStringLiteral("Eigen on Paynter's A, B, C, D (no `linear` kind: %1)").arg(last ? QStringLiteral("unexpected columns") : last.errorText());
+        bench.label = QStringLiteral("Eigen on Paynter's A, B, C, D (no `linear` kind: %1)")
+                          .arg(last ? QStringLiteral("unexpected columns") : last.errorText());
         for (int i = 0; i < kPoints; ++i)
             bench.hz.push_back(kFmin * std::pow(kFmax / kFmin, static_cast<double>(i) / (kPoints - 1)));
         bench.paynter = measure(context.repeats, [&] {
@@ -95,9 +101,10 @@ FrequencyBench benchFrequency(const BenchContext& context, const FlagshipModel& 
     bench.responseJson = QDir(context.workDir).filePath(QStringLiteral("flagship-frequency.json"));
     QFile file(bench.responseJson);
     if (file.open(QIODevice::WriteOnly))
-        file.write(QJsonDocument(QJsonObject { { QStringLiteral("label"), bench.label }, { QStringLiteral("hz"), hz },
-                                     { QStringLiteral("re"), re }, { QStringLiteral("im"), im }, { QStringLiteral("ref_re"), refRe },
-                                     { QStringLiteral("ref_im"), refIm } })
+        file.write(QJsonDocument(
+            QJsonObject { { QStringLiteral("label"), bench.label }, { QStringLiteral("hz"), hz },
+                { QStringLiteral("re"), re }, { QStringLiteral("im"), im },
+                { QStringLiteral("ref_re"), refRe }, { QStringLiteral("ref_im"), refIm } })
                        .toJson(QJsonDocument::Compact));
     return bench;
 }
@@ -107,7 +114,9 @@ void addFrequencyRows(BenchContext& context, const FrequencyBench& bench, const 
     const double scipySeconds = scipy.value(QStringLiteral("median_s")).toDouble(std::nan(""));
     const QJsonObject direct = scipy.value(QStringLiteral("numpy_solve")).toObject();
     const double directSeconds = direct.value(QStringLiteral("median_s")).toDouble(std::nan(""));
-    const auto number = [](const QJsonObject& o, const char* key) { return o.value(QLatin1String(key)).toDouble(std::nan("")); };
+    const auto number = [](const QJsonObject& o, const char* key) {
+        return o.value(QLatin1String(key)).toDouble(std::nan(""));
+    };
     context.report->addRow({ QStringLiteral("2"),
         QStringLiteral("Bode, %1 log-spaced points %2 Hz .. %3 Hz: %4 vs scipy.signal.freqresp (%5 runs)")
             .arg(kPoints)
@@ -116,22 +125,28 @@ void addFrequencyRows(BenchContext& context, const FrequencyBench& bench, const 
             .arg(bench.label)
             .arg(scipy.value(QStringLiteral("repeats")).toInt()),
         QStringLiteral("%1 vs %2").arg(formatSeconds(bench.paynter.median), formatSeconds(scipySeconds)),
-        QStringLiteral("Paynter %1 faster").arg(formatRatio(scipySeconds / bench.paynter.median)), QStringLiteral("-"),
-        scipy.isEmpty() ? QStringLiteral("no SciPy") : QStringLiteral("n/a") });
-    context.report->addRow({ QStringLiteral("2b"), QStringLiteral("  vs NumPy, one complex solve per frequency (what a careful SciPy user writes)"),
+        QStringLiteral("Paynter %1 faster").arg(formatRatio(scipySeconds / bench.paynter.median)),
+        QStringLiteral("-"), scipy.isEmpty() ? QStringLiteral("no SciPy") : QStringLiteral("n/a") });
+    context.report->addRow({ QStringLiteral("2b"),
+        QStringLiteral("  vs NumPy, one complex solve per frequency (what a careful SciPy user writes)"),
         QStringLiteral("%1 vs %2").arg(formatSeconds(bench.paynter.median), formatSeconds(directSeconds)),
-        QStringLiteral("Paynter %1 faster").arg(formatRatio(directSeconds / bench.paynter.median)), QStringLiteral("-"), QStringLiteral("n/a") });
+        QStringLiteral("Paynter %1 faster").arg(formatRatio(directSeconds / bench.paynter.median)),
+        QStringLiteral("-"), QStringLiteral("n/a") });
     context.report->addRow({ QStringLiteral("2c"),
-        QStringLiteral("  max |H - H_ref| / |H_ref|, H_ref = C (jwI - A)^-1 B + D by full-pivoting LU (Eigen)"),
+        QStringLiteral(
+            "  max |H - H_ref| / |H_ref|, H_ref = C (jwI - A)^-1 B + D by full-pivoting LU (Eigen)"),
         QStringLiteral("Paynter %1; freqresp %2 (up to 100 Hz: %3); NumPy solve %4")
-            .arg(formatNumber(bench.errorVsReference, 2), formatNumber(number(scipy, "max_relative_error_vs_reference"), 2),
+            .arg(formatNumber(bench.errorVsReference, 2),
+                formatNumber(number(scipy, "max_relative_error_vs_reference"), 2),
                 formatNumber(number(scipy, "max_relative_error_vs_reference_up_to_100hz"), 2),
                 formatNumber(number(direct, "max_relative_error_vs_reference"), 2)),
         QStringLiteral("-"), QStringLiteral("-"), QStringLiteral("n/a") });
     context.report->set(QStringLiteral("frequency"),
         QJsonObject { { QStringLiteral("label"), bench.label }, { QStringLiteral("points"), kPoints },
-            { QStringLiteral("fmin_hz"), kFmin }, { QStringLiteral("fmax_hz"), kFmax }, { QStringLiteral("paynter"), toJson(bench.paynter) },
-            { QStringLiteral("paynter_error_vs_reference"), bench.errorVsReference }, { QStringLiteral("scipy"), scipy },
+            { QStringLiteral("fmin_hz"), kFmin }, { QStringLiteral("fmax_hz"), kFmax },
+            { QStringLiteral("paynter"), toJson(bench.paynter) },
+            { QStringLiteral("paynter_error_vs_reference"), bench.errorVsReference },
+            { QStringLiteral("scipy"), scipy },
             { QStringLiteral("speedup_vs_freqresp"), scipySeconds / bench.paynter.median },
             { QStringLiteral("speedup_vs_numpy_solve"), directSeconds / bench.paynter.median } });
 }

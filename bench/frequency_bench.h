@@ -12,7 +12,7 @@ struct FrequencyBench {
     QString label;
     Timing paynter;
     std::vector<double> hz;
-    std::vector<std::complex<double>> h;         // Paynter's, SI
+    std::vector<std::complex<double>> h; // Paynter's, SI
     std::vector<std::complex<double>> reference; // C (jwI - A)^-1 B + D by full-pivoting LU
     double errorVsReference = 0.0;
     QString responseJson; // hz, Paynter's and the reference H, for the SciPy script

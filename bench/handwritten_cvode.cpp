@@ -41,7 +41,8 @@ namespace {
         return 0;
     }
 
-    int exactJacobian(sunrealtype, N_Vector, N_Vector, SUNMatrix jacobian, void* user, N_Vector, N_Vector, N_Vector)
+    int exactJacobian(
+        sunrealtype, N_Vector, N_Vector, SUNMatrix jacobian, void* user, N_Vector, N_Vector, N_Vector)
     {
         const auto* m = static_cast<const HandRhs*>(user);
         const Eigen::Index n = m->a.rows();
@@ -57,7 +58,8 @@ namespace {
 
 QString HandwrittenVariant::name() const
 {
-    return QStringLiteral("%1, %2").arg(inputFirst ? QStringLiteral("(e + B u) + A x") : QStringLiteral("A x + (B u + e)"),
+    return QStringLiteral("%1, %2").arg(
+        inputFirst ? QStringLiteral("(e + B u) + A x") : QStringLiteral("A x + (B u + e)"),
         exactJacobian ? QStringLiteral("exact Jacobian A") : QStringLiteral("difference-quotient Jacobian"));
 }
 
@@ -121,7 +123,9 @@ HandwrittenRun solveHandwritten(const StateSpace& model, HandwrittenVariant vari
         const int flag = CVode(mem, times[k], y, &t, CV_NORMAL);
         if (flag < 0) {
             run.ok = false;
-            run.error = QStringLiteral("CVODE failed at t = %1: %2").arg(t).arg(QString::fromLatin1(CVodeGetReturnFlagName(flag)));
+            run.error = QStringLiteral("CVODE failed at t = %1: %2")
+                            .arg(t)
+                            .arg(QString::fromLatin1(CVodeGetReturnFlagName(flag)));
             break;
         }
         record(times[k]);

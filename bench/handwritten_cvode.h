@@ -17,7 +17,7 @@
 namespace paynter::bench {
 
 struct HandwrittenVariant {
-    bool inputFirst = false;    // dx_i = (e_i + b_i u) + sum_j A_ij x_j, else sum first
+    bool inputFirst = false; // dx_i = (e_i + b_i u) + sum_j A_ij x_j, else sum first
     bool exactJacobian = false; // CVodeSetJacFn with A, else CVODE's difference quotients
     QString name() const;
 };

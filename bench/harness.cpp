@@ -10,8 +10,8 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
-#include <time.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 extern char** environ;
@@ -44,8 +44,9 @@ QJsonObject toJson(const Timing& timing)
     QJsonArray samples;
     for (double s : timing.samples)
         samples.append(s);
-    return QJsonObject { { QStringLiteral("median_s"), timing.median }, { QStringLiteral("min_s"), timing.min },
-        { QStringLiteral("max_s"), timing.max }, { QStringLiteral("repeats"), static_cast<int>(timing.samples.size()) },
+    return QJsonObject { { QStringLiteral("median_s"), timing.median },
+        { QStringLiteral("min_s"), timing.min }, { QStringLiteral("max_s"), timing.max },
+        { QStringLiteral("repeats"), static_cast<int>(timing.samples.size()) },
         { QStringLiteral("samples_s"), samples } };
 }
 
@@ -87,7 +88,9 @@ double processCpuSeconds()
     rusage usage {};
     if (getrusage(RUSAGE_SELF, &usage) != 0)
         return std::nan("");
-    const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    const auto seconds = [](const timeval& t) {
+        return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+    };
     return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
@@ -134,8 +137,10 @@ ProcessResult runProcess(const QStringList& argv, const QStringList& extraEnviro
 
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, outPath.constData(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, errPath.constData(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addopen(
+        &actions, STDOUT_FILENO, outPath.constData(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addopen(
+        &actions, STDERR_FILENO, errPath.constData(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     pid_t pid = 0;
     const auto start = Clock::now();
     const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), env.data());
@@ -144,10 +149,10 @@ ProcessResult runProcess(const QStringList& argv, const QStringList& extraEnviro
         return result;
     result.started = true;
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) { }
     result.seconds = secondsSince(start);
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    result.exitCode
+        = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     QFile out(dir.filePath(QStringLiteral("stdout")));
     if (out.open(QIODevice::ReadOnly))
         result.output = QString::fromUtf8(out.readAll());
@@ -159,8 +164,9 @@ ProcessResult runProcess(const QStringList& argv, const QStringList& extraEnviro
 
 QString Report::table() const
 {
-    const QStringList headers { QStringLiteral("row"), QStringLiteral("measurement"), QStringLiteral("medians"),
-        QStringLiteral("ratio (same run)"), QStringLiteral("goal"), QStringLiteral("status") };
+    const QStringList headers { QStringLiteral("row"), QStringLiteral("measurement"),
+        QStringLiteral("medians"), QStringLiteral("ratio (same run)"), QStringLiteral("goal"),
+        QStringLiteral("status") };
     std::vector<QStringList> cells;
     for (const Row& r : m_rows)
         cells.push_back({ r.id, r.what, r.value, r.ratio, r.goal, r.status });

@@ -27,7 +27,11 @@ double threadCpuSeconds();
 // Wall-clock and thread CPU time from construction.
 class Stopwatch {
 public:
-    Stopwatch() : m_wall(Clock::now()), m_cpu(threadCpuSeconds()) {}
+    Stopwatch()
+        : m_wall(Clock::now())
+        , m_cpu(threadCpuSeconds())
+    {
+    }
     double wall() const { return secondsSince(m_wall); }
     double cpu() const { return threadCpuSeconds() - m_cpu; }
 
@@ -64,8 +68,8 @@ struct ProcessResult {
     bool started = false;
     int exitCode = -1;
     double seconds = 0.0; // wall time from spawn to exit
-    QString output;       // stdout
-    QString errors;       // stderr
+    QString output; // stdout
+    QString errors; // stderr
 };
 
 // Runs a program (found on PATH if not a path) and waits; stdout and stderr are collected
@@ -74,12 +78,12 @@ ProcessResult runProcess(const QStringList& argv, const QStringList& extraEnviro
 
 // One line of the printed table.
 struct Row {
-    QString id;      // "1a", "3", ...
-    QString what;    // what was measured
-    QString value;   // medians
-    QString ratio;   // the ratio measured in the same run, or "-"
-    QString goal;    // the goal of issue 6, or "-"
-    QString status;  // "met", "MISSED", "n/a"
+    QString id; // "1a", "3", ...
+    QString what; // what was measured
+    QString value; // medians
+    QString ratio; // the ratio measured in the same run, or "-"
+    QString goal; // the goal of issue 6, or "-"
+    QString status; // "met", "MISSED", "n/a"
 };
 
 class Report {
@@ -94,8 +98,8 @@ private:
     QJsonObject m_json;
 };
 
-QString formatSeconds(double seconds);   // "12.3 ms", "1.52 s", "85 us"
-QString formatRatio(double ratio);       // "1.08x"
+QString formatSeconds(double seconds); // "12.3 ms", "1.52 s", "85 us"
+QString formatRatio(double ratio); // "1.08x"
 QString formatNumber(double value, int precision = 3);
 
 } // namespace paynter::bench

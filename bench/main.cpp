@@ -60,17 +60,30 @@ int main(int argc, char** argv)
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("paynter-bench"));
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Paynter's benchmarks (issue 6): prints one table, writes JSON."));
+    parser.setApplicationDescription(
+        QStringLiteral("Paynter's benchmarks (issue 6): prints one table, writes JSON."));
     parser.addHelpOption();
-    const QCommandLineOption repeats(QStringLiteral("repeats"), QStringLiteral("timed repetitions per measurement (default 7)"), QStringLiteral("N"), QStringLiteral("7"));
-    const QCommandLineOption quick(QStringLiteral("quick"), QStringLiteral("small sizes and few repetitions, to try the harness"));
-    const QCommandLineOption rows(QStringLiteral("rows"), QStringLiteral("comma-separated rows to run (1,3,4,5,6,7,8; 1 includes 2); default all"), QStringLiteral("LIST"));
-    const QCommandLineOption out(QStringLiteral("out"), QStringLiteral("results JSON (default bench/results.json)"), QStringLiteral("FILE"));
-    const QCommandLineOption work(QStringLiteral("work"), QStringLiteral("scratch directory (default: bench-work next to this program)"), QStringLiteral("DIR"));
-    const QCommandLineOption source(QStringLiteral("source"), QStringLiteral("repository root"), QStringLiteral("DIR"), QStringLiteral(PAYNTER_SOURCE_DIR));
-    const QCommandLineOption cli(QStringLiteral("cli"), QStringLiteral("paynter-cli to time"), QStringLiteral("PATH"), QStringLiteral(PAYNTER_CLI_PATH));
-    const QCommandLineOption python(QStringLiteral("python"), QStringLiteral("Python with SciPy"), QStringLiteral("PATH"), QStringLiteral("/usr/bin/python3"));
-    const QCommandLineOption child(QStringLiteral("child-simulate"), QStringLiteral("internal: simulate a chain of N modules, print JSON"), QStringLiteral("N"));
+    const QCommandLineOption repeats(QStringLiteral("repeats"),
+        QStringLiteral("timed repetitions per measurement (default 7)"), QStringLiteral("N"),
+        QStringLiteral("7"));
+    const QCommandLineOption quick(
+        QStringLiteral("quick"), QStringLiteral("small sizes and few repetitions, to try the harness"));
+    const QCommandLineOption rows(QStringLiteral("rows"),
+        QStringLiteral("comma-separated rows to run (1,3,4,5,6,7,8; 1 includes 2); default all"),
+        QStringLiteral("LIST"));
+    const QCommandLineOption out(QStringLiteral("out"),
+        QStringLiteral("results JSON (default bench/results.json)"), QStringLiteral("FILE"));
+    const QCommandLineOption work(QStringLiteral("work"),
+        QStringLiteral("scratch directory (default: bench-work next to this program)"),
+        QStringLiteral("DIR"));
+    const QCommandLineOption source(QStringLiteral("source"), QStringLiteral("repository root"),
+        QStringLiteral("DIR"), QStringLiteral(PAYNTER_SOURCE_DIR));
+    const QCommandLineOption cli(QStringLiteral("cli"), QStringLiteral("paynter-cli to time"),
+        QStringLiteral("PATH"), QStringLiteral(PAYNTER_CLI_PATH));
+    const QCommandLineOption python(QStringLiteral("python"), QStringLiteral("Python with SciPy"),
+        QStringLiteral("PATH"), QStringLiteral("/usr/bin/python3"));
+    const QCommandLineOption child(QStringLiteral("child-simulate"),
+        QStringLiteral("internal: simulate a chain of N modules, print JSON"), QStringLiteral("N"));
     for (const auto& o : { repeats, quick, rows, out, work, source, cli, python, child })
         parser.addOption(o);
     parser.process(app);
@@ -87,23 +100,29 @@ int main(int argc, char** argv)
     Report report;
     context.report = &report;
     context.sourceDir = QDir(parser.value(source)).absolutePath();
-    context.workDir = parser.isSet(work) ? parser.value(work) : QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("bench-work"));
+    context.workDir = parser.isSet(work)
+        ? parser.value(work)
+        : QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("bench-work"));
     QDir().mkpath(context.workDir);
     context.selfPath = QCoreApplication::applicationFilePath();
     context.cliPath = parser.value(cli);
     context.python = parser.value(python);
     context.quick = parser.isSet(quick);
     context.repeats = context.quick ? std::min(repeatCount, 3) : repeatCount;
-    const QStringList selected = parser.isSet(rows) ? parser.value(rows).split(QLatin1Char(','))
-                                                    : QStringList { QStringLiteral("1"), QStringLiteral("3"), QStringLiteral("4"),
-                                                          QStringLiteral("5"), QStringLiteral("6"), QStringLiteral("7"), QStringLiteral("8") };
-    const QString outPath = parser.isSet(out) ? parser.value(out) : QDir(context.sourceDir).filePath(QStringLiteral("bench/results.json"));
+    const QStringList selected = parser.isSet(rows)
+        ? parser.value(rows).split(QLatin1Char(','))
+        : QStringList { QStringLiteral("1"), QStringLiteral("3"), QStringLiteral("4"), QStringLiteral("5"),
+              QStringLiteral("6"), QStringLiteral("7"), QStringLiteral("8") };
+    const QString outPath = parser.isSet(out)
+        ? parser.value(out)
+        : QDir(context.sourceDir).filePath(QStringLiteral("bench/results.json"));
 
     QTextStream console(stdout);
     const QJsonObject machineInfo = machine();
     console << "paynter-bench " << machineInfo.value(QStringLiteral("date")).toString() << " on "
-            << machineInfo.value(QStringLiteral("cpu")).toString() << " x" << machineInfo.value(QStringLiteral("logicalCpus")).toInt()
-            << ", load " << machineInfo.value(QStringLiteral("loadAverageAtStart")).toString() << "; " << context.repeats
+            << machineInfo.value(QStringLiteral("cpu")).toString() << " x"
+            << machineInfo.value(QStringLiteral("logicalCpus")).toInt() << ", load "
+            << machineInfo.value(QStringLiteral("loadAverageAtStart")).toString() << "; " << context.repeats
             << " repeats per measurement, medians\n";
     console.flush();
     const auto start = Clock::now();
@@ -129,7 +148,8 @@ int main(int argc, char** argv)
     info.insert(QStringLiteral("seconds"), secondsSince(start));
     report.set(QStringLiteral("machine"), info);
     console << "\n" << report.table();
-    console << "load average at the end: " << info.value(QStringLiteral("loadAverageAtEnd")).toString() << "\n";
+    console << "load average at the end: " << info.value(QStringLiteral("loadAverageAtEnd")).toString()
+            << "\n";
     QFile file(outPath);
     if (!file.open(QIODevice::WriteOnly) || file.write(QJsonDocument(report.json()).toJson()) < 0) {
         console << "cannot write " << outPath << "\n";

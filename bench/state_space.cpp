@@ -73,16 +73,21 @@ namespace {
 
 } // namespace
 
-double SineInput::at(double t) const { return offset + amplitude * std::sin(omega * t + phase); }
+double SineInput::at(double t) const
+{
+    return offset + amplitude * std::sin(omega * t + phase);
+}
 
 Result<StateSpace> exportStateSpace(const Project& project, const Experiment& experiment)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     if (experiment.kind != QLatin1String("transient"))
-        return Result<StateSpace>::failure(where, QStringLiteral("the benchmark needs a transient experiment"));
+        return Result<StateSpace>::failure(
+            where, QStringLiteral("the benchmark needs a transient experiment"));
     const Element* sine = sineBlock(project);
     if (!sine)
-        return Result<StateSpace>::failure(where, QStringLiteral("the benchmark needs exactly one sine block as the input"));
+        return Result<StateSpace>::failure(
+            where, QStringLiteral("the benchmark needs exactly one sine block as the input"));
     auto compiled = CompiledModel::build(project, experiment.parameters);
     if (!compiled)
         return Result<StateSpace>(compiled.errors());
@@ -110,8 +115,9 @@ Result<StateSpace> exportStateSpace(const Project& project, const Experiment& ex
     ss.input.omega = 2.0 * std::numbers::pi * parameter("frequency");
     ss.input.phase = parameter("phase");
 
-    const QString outputName = experiment.outputs.isEmpty() ? (project.outputs.empty() ? QString() : project.outputs.front().name)
-                                                            : experiment.outputs.front();
+    const QString outputName = experiment.outputs.isEmpty()
+        ? (project.outputs.empty() ? QString() : project.outputs.front().name)
+        : experiment.outputs.front();
     const OutputSpec* output = project.output(outputName);
     if (!output)
         return Result<StateSpace>::failure(where, QStringLiteral("the benchmark needs an output"));
@@ -120,7 +126,8 @@ Result<StateSpace> exportStateSpace(const Project& project, const Experiment& ex
     if (!output->unit.isEmpty()) {
         auto unit = units::parse(output->unit);
         if (!unit)
-            return Result<StateSpace>::failure(QStringLiteral("output '%1'").arg(output->name), unit.errorText());
+            return Result<StateSpace>::failure(
+                QStringLiteral("output '%1'").arg(output->name), unit.errorText());
         ss.outputScale = unit->scale;
     }
     const int outputVariable = model.resolveQuantity(output->quantity);
@@ -132,7 +139,8 @@ Result<StateSpace> exportStateSpace(const Project& project, const Experiment& ex
     const int n = model.tape.stateCount();
     for (const auto& s : model.system.states)
         ss.stateNames << model.system.variables[static_cast<std::size_t>(s.variable)].name;
-    if (!model.tape.linearise(ss.start, x0.data(), { inputVariable }, { outputVariable }, ss.a, ss.b, ss.c, ss.d))
+    if (!model.tape.linearise(
+            ss.start, x0.data(), { inputVariable }, { outputVariable }, ss.a, ss.b, ss.c, ss.d))
         return Result<StateSpace>::failure(where, model.tape.failure());
     ss.x0 = Eigen::Map<const Eigen::VectorXd>(x0.data(), n);
 
@@ -162,13 +170,15 @@ Result<StateSpace> exportStateSpace(const Project& project, const Experiment& ex
         const double scale = fx->cwiseAbs().maxCoeff() + predicted.cwiseAbs().maxCoeff();
         if ((*fx - predicted).cwiseAbs().maxCoeff() > 1e-9 * scale)
             return Result<StateSpace>::failure(where,
-                QStringLiteral("the model is not linear in its states with the sine input %1 (or the sine is not its only input)")
+                QStringLiteral("the model is not linear in its states with the sine input %1 (or the sine is "
+                               "not its only input)")
                     .arg(sine->name));
         if (!model.tape.evaluateAll(t, x.data()))
             return Result<StateSpace>::failure(where, model.tape.failure());
         const double u = model.tape.value(inputVariable);
         if (std::abs(u - ss.input.at(t)) > 1e-12 * (std::abs(ss.input.offset) + std::abs(ss.input.amplitude)))
-            return Result<StateSpace>::failure(where, QStringLiteral("the sine read from the parameters does not match the tape"));
+            return Result<StateSpace>::failure(
+                where, QStringLiteral("the sine read from the parameters does not match the tape"));
     }
     return ss;
 }
@@ -177,11 +187,13 @@ QJsonObject stateSpaceJson(const StateSpace& m)
 {
     return QJsonObject {
         { QStringLiteral("experiment"), m.experiment },
-        { QStringLiteral("input"), QJsonObject { { QStringLiteral("name"), m.inputName },
-                                       { QStringLiteral("U0"), m.input.offset }, { QStringLiteral("U1"), m.input.amplitude },
-                                       { QStringLiteral("omega"), m.input.omega }, { QStringLiteral("phase"), m.input.phase } } },
-        { QStringLiteral("output"), QJsonObject { { QStringLiteral("name"), m.outputName },
-                                        { QStringLiteral("unit"), m.outputUnit }, { QStringLiteral("scale"), m.outputScale } } },
+        { QStringLiteral("input"),
+            QJsonObject { { QStringLiteral("name"), m.inputName }, { QStringLiteral("U0"), m.input.offset },
+                { QStringLiteral("U1"), m.input.amplitude }, { QStringLiteral("omega"), m.input.omega },
+                { QStringLiteral("phase"), m.input.phase } } },
+        { QStringLiteral("output"),
+            QJsonObject { { QStringLiteral("name"), m.outputName }, { QStringLiteral("unit"), m.outputUnit },
+                { QStringLiteral("scale"), m.outputScale } } },
         { QStringLiteral("states"), QJsonArray::fromStringList(m.stateNames) },
         { QStringLiteral("A"), matrixJson(m.a) },
         { QStringLiteral("B"), matrixJson(m.b) },
@@ -192,10 +204,11 @@ QJsonObject stateSpaceJson(const StateSpace& m)
         { QStringLiteral("start"), m.start },
         { QStringLiteral("stop"), m.stop },
         { QStringLiteral("outputInterval"), m.outputInterval },
-        { QStringLiteral("solver"), QJsonObject { { QStringLiteral("method"), m.method },
-                                        { QStringLiteral("relTol"), m.relTol }, { QStringLiteral("absTol"), m.absTol },
-                                        { QStringLiteral("maxSteps"), static_cast<double>(m.maxSteps) },
-                                        { QStringLiteral("maxStep"), m.maxStep } } },
+        { QStringLiteral("solver"),
+            QJsonObject { { QStringLiteral("method"), m.method }, { QStringLiteral("relTol"), m.relTol },
+                { QStringLiteral("absTol"), m.absTol },
+                { QStringLiteral("maxSteps"), static_cast<double>(m.maxSteps) },
+                { QStringLiteral("maxStep"), m.maxStep } } },
     };
 }
 
@@ -230,7 +243,8 @@ Result<StateSpace> stateSpaceFromJson(const QJsonObject& json)
     m.maxSteps = static_cast<long>(solver.value(QStringLiteral("maxSteps")).toDouble(100000));
     m.maxStep = solver.value(QStringLiteral("maxStep")).toDouble();
     if (m.a.rows() != n || m.b.rows() != n || m.e.size() != n || m.c.rows() != 1 || !m.a.allFinite())
-        return Result<StateSpace>::failure(QStringLiteral("state space"), QStringLiteral("inconsistent matrix sizes"));
+        return Result<StateSpace>::failure(
+            QStringLiteral("state space"), QStringLiteral("inconsistent matrix sizes"));
     return m;
 }
 
@@ -261,7 +275,8 @@ namespace {
     // z(t_k) for z' = G z, z(start) = z0: exp(G * interval) propagates along the output
     // grid (every mode of a stable model decays or keeps its size, so rounding does not
     // grow); an off-grid last time gets its own exponential.
-    std::vector<RVector> propagate(const RMatrix& g, const RVector& z0, double start, double interval, const std::vector<double>& times)
+    std::vector<RVector> propagate(
+        const RMatrix& g, const RVector& z0, double start, double interval, const std::vector<double>& times)
     {
         const RMatrix step = (g * static_cast<Real>(interval)).exp();
         std::vector<RVector> out;
@@ -284,7 +299,9 @@ namespace {
 
     Real sineAt(const SineInput& u, double t)
     {
-        return static_cast<Real>(u.offset) + static_cast<Real>(u.amplitude) * std::sin(static_cast<Real>(u.omega) * t + static_cast<Real>(u.phase));
+        return static_cast<Real>(u.offset)
+            + static_cast<Real>(u.amplitude)
+            * std::sin(static_cast<Real>(u.omega) * t + static_cast<Real>(u.phase));
     }
 
 } // namespace
@@ -302,15 +319,18 @@ std::vector<double> exactOutput(const StateSpace& m, const std::vector<double>& 
     const RVector forcing = -(b * static_cast<Real>(m.input.offset) + e);
     const RVector xs = a.completeOrthogonalDecomposition().solve(forcing);
     const Real residual = (a * xs - forcing).cwiseAbs().maxCoeff();
-    const CMatrix shifted = CReal(0, static_cast<Real>(m.input.omega)) * CMatrix::Identity(n, n) - a.cast<CReal>();
+    const CMatrix shifted
+        = CReal(0, static_cast<Real>(m.input.omega)) * CMatrix::Identity(n, n) - a.cast<CReal>();
     const CVector x1 = shifted.fullPivLu().solve((b * static_cast<Real>(m.input.amplitude)).cast<CReal>());
     const auto particular = [&](double t) -> RVector {
         const Real phase = static_cast<Real>(m.input.omega) * t + static_cast<Real>(m.input.phase);
         return xs + (x1 * std::exp(CReal(0, phase))).imag();
     };
     if (!(residual <= 1e-12L * (1 + forcing.cwiseAbs().maxCoeff())))
-        return std::vector<double>(times.size(), std::nan("")); // no steady state: the input drives a free motion
-    const std::vector<RVector> homogeneous = propagate(a, m.x0.cast<Real>() - particular(m.start), m.start, m.outputInterval, times);
+        return std::vector<double>(
+            times.size(), std::nan("")); // no steady state: the input drives a free motion
+    const std::vector<RVector> homogeneous
+        = propagate(a, m.x0.cast<Real>() - particular(m.start), m.start, m.outputInterval, times);
     std::vector<double> y;
     y.reserve(times.size());
     for (std::size_t k = 0; k < times.size(); ++k) {
@@ -327,7 +347,7 @@ std::vector<double> exactOutputAugmented(const StateSpace& m, const std::vector<
     aug.topLeftCorner(n, n) = m.a.cast<Real>();
     aug.block(0, n, n, 1) = (m.b.col(0) * m.input.offset + m.e).cast<Real>();
     aug.block(0, n + 1, n, 1) = (m.b.col(0) * m.input.amplitude).cast<Real>();
-    aug(n + 1, n + 2) = static_cast<Real>(m.input.omega);  // (sin)' = w cos
+    aug(n + 1, n + 2) = static_cast<Real>(m.input.omega); // (sin)' = w cos
     aug(n + 2, n + 1) = -static_cast<Real>(m.input.omega); // (cos)' = -w sin
     RVector z0(n + 3);
     const Real phase0 = static_cast<Real>(m.input.omega) * m.start + static_cast<Real>(m.input.phase);
@@ -337,7 +357,8 @@ std::vector<double> exactOutputAugmented(const StateSpace& m, const std::vector<
     std::vector<double> y;
     y.reserve(times.size());
     for (std::size_t k = 0; k < times.size(); ++k)
-        y.push_back(static_cast<double>(c.dot(z[k].head(n)) + static_cast<Real>(m.d(0, 0)) * sineAt(m.input, times[k])));
+        y.push_back(static_cast<double>(
+            c.dot(z[k].head(n)) + static_cast<Real>(m.d(0, 0)) * sineAt(m.input, times[k])));
     return y;
 }
 

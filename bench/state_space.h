@@ -22,18 +22,18 @@
 namespace paynter::bench {
 
 struct SineInput {
-    double offset = 0.0;    // U0
+    double offset = 0.0; // U0
     double amplitude = 0.0; // U1
-    double omega = 0.0;     // rad/s
-    double phase = 0.0;     // rad
+    double omega = 0.0; // rad/s
+    double phase = 0.0; // rad
     double at(double t) const;
 };
 
 struct StateSpace {
     QString experiment;
-    QString inputName;   // the sine block
-    QString outputName;  // the recorded output
-    QString outputUnit;  // its display unit
+    QString inputName; // the sine block
+    QString outputName; // the recorded output
+    QString outputUnit; // its display unit
     double outputScale = 1.0; // SI per display unit
     QStringList stateNames;
     Eigen::MatrixXd a, b, c, d;

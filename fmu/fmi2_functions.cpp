@@ -36,23 +36,34 @@ fmi2Status toFmi(Instance::Status s)
     return fmi2Error;
 }
 
-Component* component(fmi2Component c) { return static_cast<Component*>(c); }
+Component* component(fmi2Component c)
+{
+    return static_cast<Component*>(c);
+}
 
 fmi2Status unsupported(fmi2Component c, const char* what)
 {
     Component* self = component(c);
     if (self && self->callbacks.logger)
-        self->callbacks.logger(self->callbacks.componentEnvironment, self->name.constData(), fmi2Error, "logStatusError",
-            "%s is not supported by Paynter's FMU (co-simulation with real variables only)", what);
+        self->callbacks.logger(self->callbacks.componentEnvironment, self->name.constData(), fmi2Error,
+            "logStatusError", "%s is not supported by Paynter's FMU (co-simulation with real variables only)",
+            what);
     return fmi2Error;
 }
 
 } // namespace
 
-PAYNTER_FMI2_EXPORT const char* fmi2GetTypesPlatform(void) { return "default"; }
-PAYNTER_FMI2_EXPORT const char* fmi2GetVersion(void) { return "2.0"; }
+PAYNTER_FMI2_EXPORT const char* fmi2GetTypesPlatform(void)
+{
+    return "default";
+}
+PAYNTER_FMI2_EXPORT const char* fmi2GetVersion(void)
+{
+    return "2.0";
+}
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t, const fmi2String[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2SetDebugLogging(
+    fmi2Component c, fmi2Boolean loggingOn, size_t, const fmi2String[])
 {
     if (!c)
         return fmi2Error;
@@ -67,11 +78,13 @@ PAYNTER_FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2T
         return nullptr;
     const char* name = instanceName ? instanceName : "";
     if (type != fmi2CoSimulation) {
-        callbacks->logger(callbacks->componentEnvironment, name, fmi2Error, "logStatusError", "this FMU supports co-simulation only");
+        callbacks->logger(callbacks->componentEnvironment, name, fmi2Error, "logStatusError",
+            "this FMU supports co-simulation only");
         return nullptr;
     }
     if (!resourceLocation) {
-        callbacks->logger(callbacks->componentEnvironment, name, fmi2Error, "logStatusError", "no resource location given");
+        callbacks->logger(
+            callbacks->componentEnvironment, name, fmi2Error, "logStatusError", "no resource location given");
         return nullptr;
     }
     auto* self = new Component { nullptr, QByteArray(name), *callbacks, loggingOn != fmi2False, 0.0 };
@@ -81,7 +94,8 @@ PAYNTER_FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2T
         self->callbacks.logger(self->callbacks.componentEnvironment, self->name.constData(), toFmi(status),
             category.toUtf8().constData(), "%s", message.toUtf8().constData());
     };
-    self->instance = Instance::instantiate(QString::fromUtf8(resourceLocation), QString::fromUtf8(guid ? guid : ""), logger);
+    self->instance = Instance::instantiate(
+        QString::fromUtf8(resourceLocation), QString::fromUtf8(guid ? guid : ""), logger);
     if (!self->instance) {
         delete self;
         return nullptr;
@@ -89,15 +103,18 @@ PAYNTER_FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2T
     return self;
 }
 
-PAYNTER_FMI2_EXPORT void fmi2FreeInstance(fmi2Component c) { delete component(c); }
+PAYNTER_FMI2_EXPORT void fmi2FreeInstance(fmi2Component c)
+{
+    delete component(c);
+}
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
-    fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
+PAYNTER_FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined,
+    fmi2Real tolerance, fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
     if (!c)
         return fmi2Error;
-    const fmi2Status s = toFmi(component(c)->instance->setupExperiment(toleranceDefined != fmi2False, tolerance, startTime,
-        stopTimeDefined != fmi2False, stopTime));
+    const fmi2Status s = toFmi(component(c)->instance->setupExperiment(
+        toleranceDefined != fmi2False, tolerance, startTime, stopTimeDefined != fmi2False, stopTime));
     component(c)->lastSuccessfulTime = startTime;
     return s;
 }
@@ -112,10 +129,17 @@ PAYNTER_FMI2_EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c)
     return c ? toFmi(component(c)->instance->exitInitialization()) : fmi2Error;
 }
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2Terminate(fmi2Component c) { return c ? toFmi(component(c)->instance->terminate()) : fmi2Error; }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c) { return c ? toFmi(component(c)->instance->reset()) : fmi2Error; }
+PAYNTER_FMI2_EXPORT fmi2Status fmi2Terminate(fmi2Component c)
+{
+    return c ? toFmi(component(c)->instance->terminate()) : fmi2Error;
+}
+PAYNTER_FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c)
+{
+    return c ? toFmi(component(c)->instance->reset()) : fmi2Error;
+}
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2GetReal(
+    fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[])
 {
     if (!c || (nvr > 0 && (!vr || !value)))
         return fmi2Error;
@@ -125,7 +149,8 @@ PAYNTER_FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueRefer
     return fmi2OK;
 }
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2SetReal(
+    fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[])
 {
     if (!c || (nvr > 0 && (!vr || !value)))
         return fmi2Error;
@@ -135,34 +160,49 @@ PAYNTER_FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueRefer
     return fmi2OK;
 }
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference[], size_t nvr, fmi2Integer[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2GetInteger(
+    fmi2Component c, const fmi2ValueReference[], size_t nvr, fmi2Integer[])
 {
     return nvr == 0 ? fmi2OK : unsupported(c, "fmi2GetInteger");
 }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference[], size_t nvr, fmi2Boolean[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2GetBoolean(
+    fmi2Component c, const fmi2ValueReference[], size_t nvr, fmi2Boolean[])
 {
     return nvr == 0 ? fmi2OK : unsupported(c, "fmi2GetBoolean");
 }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference[], size_t nvr, fmi2String[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2GetString(
+    fmi2Component c, const fmi2ValueReference[], size_t nvr, fmi2String[])
 {
     return nvr == 0 ? fmi2OK : unsupported(c, "fmi2GetString");
 }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2Integer[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2SetInteger(
+    fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2Integer[])
 {
     return nvr == 0 ? fmi2OK : unsupported(c, "fmi2SetInteger");
 }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2Boolean[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2SetBoolean(
+    fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2Boolean[])
 {
     return nvr == 0 ? fmi2OK : unsupported(c, "fmi2SetBoolean");
 }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2String[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2SetString(
+    fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2String[])
 {
     return nvr == 0 ? fmi2OK : unsupported(c, "fmi2SetString");
 }
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate*) { return unsupported(c, "fmi2GetFMUstate"); }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate) { return unsupported(c, "fmi2SetFMUstate"); }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate*) { return unsupported(c, "fmi2FreeFMUstate"); }
+PAYNTER_FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate*)
+{
+    return unsupported(c, "fmi2GetFMUstate");
+}
+PAYNTER_FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate)
+{
+    return unsupported(c, "fmi2SetFMUstate");
+}
+PAYNTER_FMI2_EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate*)
+{
+    return unsupported(c, "fmi2FreeFMUstate");
+}
 PAYNTER_FMI2_EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate, size_t*)
 {
     return unsupported(c, "fmi2SerializedFMUstateSize");
@@ -171,37 +211,48 @@ PAYNTER_FMI2_EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUsta
 {
     return unsupported(c, "fmi2SerializeFMUstate");
 }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte[], size_t, fmi2FMUstate*)
+PAYNTER_FMI2_EXPORT fmi2Status fmi2DeSerializeFMUstate(
+    fmi2Component c, const fmi2Byte[], size_t, fmi2FMUstate*)
 {
     return unsupported(c, "fmi2DeSerializeFMUstate");
 }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
-    const fmi2ValueReference[], size_t, const fmi2Real[], fmi2Real[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[],
+    size_t, const fmi2ValueReference[], size_t, const fmi2Real[], fmi2Real[])
 {
     return unsupported(c, "fmi2GetDirectionalDerivative");
 }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2Integer[], const fmi2Real[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2SetRealInputDerivatives(
+    fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2Integer[], const fmi2Real[])
 {
     return nvr == 0 ? fmi2OK : unsupported(c, "fmi2SetRealInputDerivatives");
 }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2Integer[], fmi2Real[])
+PAYNTER_FMI2_EXPORT fmi2Status fmi2GetRealOutputDerivatives(
+    fmi2Component c, const fmi2ValueReference[], size_t nvr, const fmi2Integer[], fmi2Real[])
 {
     return nvr == 0 ? fmi2OK : unsupported(c, "fmi2GetRealOutputDerivatives");
 }
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize, fmi2Boolean)
+PAYNTER_FMI2_EXPORT fmi2Status fmi2DoStep(
+    fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize, fmi2Boolean)
 {
     if (!c)
         return fmi2Error;
-    const fmi2Status s = toFmi(component(c)->instance->doStep(currentCommunicationPoint, communicationStepSize));
+    const fmi2Status s
+        = toFmi(component(c)->instance->doStep(currentCommunicationPoint, communicationStepSize));
     if (s == fmi2OK)
         component(c)->lastSuccessfulTime = currentCommunicationPoint + communicationStepSize;
     return s;
 }
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2CancelStep(fmi2Component c) { return unsupported(c, "fmi2CancelStep"); }
+PAYNTER_FMI2_EXPORT fmi2Status fmi2CancelStep(fmi2Component c)
+{
+    return unsupported(c, "fmi2CancelStep");
+}
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind, fmi2Status*) { return unsupported(c, "fmi2GetStatus"); }
+PAYNTER_FMI2_EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind, fmi2Status*)
+{
+    return unsupported(c, "fmi2GetStatus");
+}
 
 PAYNTER_FMI2_EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind kind, fmi2Real* value)
 {
@@ -213,7 +264,10 @@ PAYNTER_FMI2_EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2Stat
     return fmi2OK;
 }
 
-PAYNTER_FMI2_EXPORT fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind, fmi2Integer*) { return unsupported(c, "fmi2GetIntegerStatus"); }
+PAYNTER_FMI2_EXPORT fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind, fmi2Integer*)
+{
+    return unsupported(c, "fmi2GetIntegerStatus");
+}
 PAYNTER_FMI2_EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind, fmi2Boolean* value)
 {
     if (!c || !value)
@@ -221,4 +275,7 @@ PAYNTER_FMI2_EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2S
     *value = fmi2False; // never terminated by the FMU itself
     return fmi2OK;
 }
-PAYNTER_FMI2_EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind, fmi2String*) { return unsupported(c, "fmi2GetStringStatus"); }
+PAYNTER_FMI2_EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind, fmi2String*)
+{
+    return unsupported(c, "fmi2GetStringStatus");
+}

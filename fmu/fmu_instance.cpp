@@ -32,14 +32,17 @@ std::unique_ptr<Instance> Instance::instantiate(const QString& resources, const 
     const QString path = QDir(folder).filePath(QStringLiteral("model.bgproj"));
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
-        logger(Status::Fatal, QStringLiteral("logStatusFatal"), QStringLiteral("%1: cannot read: %2").arg(path, file.errorString()));
+        logger(Status::Fatal, QStringLiteral("logStatusFatal"),
+            QStringLiteral("%1: cannot read: %2").arg(path, file.errorString()));
         return nullptr;
     }
     const QByteArray bytes = file.readAll();
     // The GUID is the model's fingerprint (core/fmi/fmu_export): a description of another model is refused.
-    const QString own = QUuid::fromRfc4122(QCryptographicHash::hash(bytes, QCryptographicHash::Md5)).toString(QUuid::WithBraces);
+    const QString own = QUuid::fromRfc4122(QCryptographicHash::hash(bytes, QCryptographicHash::Md5))
+                            .toString(QUuid::WithBraces);
     if (!guid.isEmpty() && guid != own) {
-        logger(Status::Fatal, QStringLiteral("logStatusFatal"), QStringLiteral("GUID %1 is not this FMU's %2").arg(guid, own));
+        logger(Status::Fatal, QStringLiteral("logStatusFatal"),
+            QStringLiteral("GUID %1 is not this FMU's %2").arg(guid, own));
         return nullptr;
     }
     auto project = io::readProject(bytes, path);
@@ -49,7 +52,8 @@ std::unique_ptr<Instance> Instance::instantiate(const QString& resources, const 
     }
     const Experiment* experiment = project->experiment(QString::fromLatin1(fmi::kFmuExperiment));
     if (!experiment) {
-        logger(Status::Fatal, QStringLiteral("logStatusFatal"), QStringLiteral("%1: no experiment '%2'").arg(path, QString::fromLatin1(fmi::kFmuExperiment)));
+        logger(Status::Fatal, QStringLiteral("logStatusFatal"),
+            QStringLiteral("%1: no experiment '%2'").arg(path, QString::fromLatin1(fmi::kFmuExperiment)));
         return nullptr;
     }
     std::unique_ptr<Instance> instance(new Instance(project.value(), *experiment, std::move(logger)));
@@ -62,7 +66,9 @@ Instance::Status Instance::fail(const QString& message, Status status)
 {
     if (status == Status::Error || status == Status::Fatal)
         m_phase = Phase::Failed;
-    m_log(status, status == Status::Discard ? QStringLiteral("logStatusDiscard") : QStringLiteral("logStatusError"), message);
+    m_log(status,
+        status == Status::Discard ? QStringLiteral("logStatusDiscard") : QStringLiteral("logStatusError"),
+        message);
     return status;
 }
 
@@ -84,7 +90,8 @@ Instance::Status Instance::compile()
     return Status::Ok;
 }
 
-Instance::Status Instance::setupExperiment(bool toleranceDefined, double tolerance, double start, bool stopDefined, double stop)
+Instance::Status Instance::setupExperiment(
+    bool toleranceDefined, double tolerance, double start, bool stopDefined, double stop)
 {
     if (m_phase != Phase::Instantiated)
         return fail(QStringLiteral("fmi2SetupExperiment is allowed only after fmi2Instantiate"));
@@ -105,7 +112,8 @@ Instance::Status Instance::setupExperiment(bool toleranceDefined, double toleran
 Instance::Status Instance::enterInitialization()
 {
     if (m_phase != Phase::Instantiated)
-        return fail(QStringLiteral("fmi2EnterInitializationMode is allowed only once, after fmi2Instantiate"));
+        return fail(
+            QStringLiteral("fmi2EnterInitializationMode is allowed only once, after fmi2Instantiate"));
     m_phase = Phase::Initializing;
     return Status::Ok;
 }
@@ -130,7 +138,9 @@ Instance::Status Instance::doStep(double current, double step)
         return fail(QStringLiteral("fmi2DoStep before initialisation ended or after an error"));
     const double now = m_stepper->time();
     if (std::abs(current - now) > 1e-12 * std::max(1.0, std::abs(now)))
-        return fail(QStringLiteral("fmi2DoStep from t = %1 s, but the FMU is at t = %2 s").arg(current, 0, 'g', 17).arg(now, 0, 'g', 17));
+        return fail(QStringLiteral("fmi2DoStep from t = %1 s, but the FMU is at t = %2 s")
+                        .arg(current, 0, 'g', 17)
+                        .arg(now, 0, 'g', 17));
     if (!(step >= 0.0))
         return fail(QStringLiteral("negative communication step %1").arg(step));
     const Diagnostics problems = m_stepper->advanceTo(current + step);
@@ -162,7 +172,8 @@ Instance::Status Instance::getReal(unsigned int reference, double& value)
         return fail(QStringLiteral("no variable with value reference %1").arg(reference));
     const fmi::ScalarVariable& v = m_variables[reference];
     if (v.causality == fmi::Causality::Output) {
-        if (!m_stepper && !m_model->tape.evaluateAll(m_start, m_model->tape.initialState(m_model->system).data()))
+        if (!m_stepper
+            && !m_model->tape.evaluateAll(m_start, m_model->tape.initialState(m_model->system).data()))
             return fail(m_model->tape.failure()); // before initialisation ends: the model at its start
         value = m_model->tape.value(v.variable);
     } else {

@@ -23,9 +23,11 @@ public:
 
     // `resources` is the FMU's resources folder (a path or a file: URI); `guid` must be the
     // one of its modelDescription.xml. Null (after logging why) on failure.
-    static std::unique_ptr<Instance> instantiate(const QString& resources, const QString& guid, Logger logger);
+    static std::unique_ptr<Instance> instantiate(
+        const QString& resources, const QString& guid, Logger logger);
 
-    Status setupExperiment(bool toleranceDefined, double tolerance, double start, bool stopDefined, double stop);
+    Status setupExperiment(
+        bool toleranceDefined, double tolerance, double start, bool stopDefined, double stop);
     Status enterInitialization();
     Status exitInitialization();
     Status doStep(double current, double step);

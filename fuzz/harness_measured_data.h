@@ -17,7 +17,8 @@ inline void fuzzMeasuredData(const std::uint8_t* data, std::size_t size)
         return;
     }
     const auto& d = series.value();
-    require(d.time.size() == d.value.size() && d.time.size() == d.lines.size(), "columns of different lengths");
+    require(
+        d.time.size() == d.value.size() && d.time.size() == d.lines.size(), "columns of different lengths");
     for (std::size_t i = 0; i < d.time.size(); ++i) {
         require(std::isfinite(d.time[i]) && std::isfinite(d.value[i]), "a non-finite number was accepted");
         if (i > 0) {

@@ -24,7 +24,8 @@ inline void fuzzParameterCsv(const std::uint8_t* data, std::size_t size)
         QString error;
         const auto tolerance = io::parseTolerance(io::formatTolerance(p), &error);
         require(tolerance.has_value(), "a formatted tolerance does not parse");
-        require(tolerance->tolerance == p.tolerance && (p.tolerance == 0.0 || tolerance->relative == p.toleranceIsRelative),
+        require(tolerance->tolerance == p.tolerance
+                && (p.tolerance == 0.0 || tolerance->relative == p.toleranceIsRelative),
             "format/parse changed a tolerance");
     }
     if (rows->size() <= 256) {

@@ -17,7 +17,8 @@ inline void fuzzUnits(const std::uint8_t* data, std::size_t size)
         requireExplained(unit.errors());
         return;
     }
-    require(std::isfinite(unit->scale) && unit->scale > 0, "a parsed unit has a non-finite or non-positive scale");
+    require(std::isfinite(unit->scale) && unit->scale > 0,
+        "a parsed unit has a non-finite or non-positive scale");
     const QString name = units::format(unit->dimension);
     const auto again = units::parse(name);
     require(again.ok(), "the formatted name of a dimension does not parse");

@@ -14,8 +14,8 @@ QTextStream& err();
 // One line per diagnostic, prefixed with the project path.
 void printDiagnostics(const QString& project, const Diagnostics& diagnostics);
 // Parses the verb's arguments (one PROJECT); on --help prints and returns Ok through `exitCode`.
-std::optional<QString> parseProjectArgument(QCommandLineParser& parser, const QStringList& arguments,
-    const QString& description, int& exitCode);
+std::optional<QString> parseProjectArgument(
+    QCommandLineParser& parser, const QStringList& arguments, const QString& description, int& exitCode);
 // Loads the project, printing the errors if it cannot.
 std::optional<Project> load(const QString& path);
 

@@ -43,12 +43,13 @@ void printDiagnostics(const QString& project, const Diagnostics& diagnostics)
 }
 
 // Parses the verb's arguments; on --help prints and returns Ok through `exitCode`.
-std::optional<QString> parseProjectArgument(QCommandLineParser& parser, const QStringList& arguments,
-    const QString& description, int& exitCode)
+std::optional<QString> parseProjectArgument(
+    QCommandLineParser& parser, const QStringList& arguments, const QString& description, int& exitCode)
 {
     parser.setApplicationDescription(description);
     parser.addPositionalArgument(QStringLiteral("PROJECT"), QStringLiteral("the .bgproj file"));
-    const QCommandLineOption help({ QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
+    const QCommandLineOption help(
+        { QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
     parser.addOption(help);
     if (!parser.parse(arguments)) {
         err() << "paynter-cli: " << parser.errorText() << "\n\n" << parser.helpText();
@@ -114,12 +115,14 @@ int check(const QStringList& arguments)
     QCommandLineParser parser;
     int code = Ok;
     const QCommandLineOption modelOption(QStringLiteral("model"),
-        QStringLiteral("check only this model, a submodel definition of the project (default: the main graph and every "
-                       "experiment's model)"),
+        QStringLiteral(
+            "check only this model, a submodel definition of the project (default: the main graph and every "
+            "experiment's model)"),
         QStringLiteral("NAME"));
     parser.addOption(modelOption);
     const auto path = parseProjectArgument(parser, arguments,
-        QStringLiteral("Checks a project: structure, submodels, parameters, dimensions and units, causality and equations.\n"
+        QStringLiteral("Checks a project: structure, submodels, parameters, dimensions and units, causality "
+                       "and equations.\n"
                        "Exit code 0 when it can be simulated and its dimensions agree, 1 otherwise."),
         code);
     if (!path)
@@ -130,7 +133,8 @@ int check(const QStringList& arguments)
     const QString directory = QFileInfo(*path).absolutePath();
     int status = Ok;
     QSet<QString> printed;
-    for (const QString& name : modelsToCheck(*project, parser.isSet(modelOption) ? parser.value(modelOption) : std::optional<QString>())) {
+    for (const QString& name : modelsToCheck(
+             *project, parser.isSet(modelOption) ? parser.value(modelOption) : std::optional<QString>())) {
         const QString label = name.isEmpty() ? *path : QStringLiteral("%1: model '%2'").arg(*path, name);
         auto model = CompiledModel::build(*project, {}, name, directory);
         if (!model) {
@@ -141,7 +145,8 @@ int check(const QStringList& arguments)
         printDiagnostics(label, model->notes);
         printDiagnostics(label, model->dimensions.notes);
         printDiagnostics(label, model->dimensions.problems);
-        for (const Diagnostics* shown : { &model->notes, &model->dimensions.notes, &model->dimensions.problems })
+        for (const Diagnostics* shown :
+            { &model->notes, &model->dimensions.notes, &model->dimensions.problems })
             for (const Diagnostic& d : *shown)
                 printed.insert(d.toString());
         if (model->dimensions.problems.hasErrors()) {
@@ -156,11 +161,13 @@ int check(const QStringList& arguments)
     }
     // Every experiment's settings, children and outputs, as a run would find them; what the
     // model checks above printed already (its notes) is not repeated.
-    const std::optional<QString> onlyModel = parser.isSet(modelOption) ? parser.value(modelOption) : std::optional<QString>();
+    const std::optional<QString> onlyModel
+        = parser.isSet(modelOption) ? parser.value(modelOption) : std::optional<QString>();
     for (const Experiment& experiment : project->experiments) {
         if (onlyModel && experiment.model != *onlyModel)
             continue;
-        const Diagnostics found = checkExperiment(kinds::RunContext { *project, {}, nullptr, directory, nullptr }, experiment);
+        const Diagnostics found
+            = checkExperiment(kinds::RunContext { *project, {}, nullptr, directory, nullptr }, experiment);
         Diagnostics fresh;
         for (const Diagnostic& d : found)
             if (!printed.contains(d.toString()))
@@ -178,10 +185,12 @@ int equations(const QStringList& arguments)
     const QCommandLineOption format(QStringLiteral("format"), QStringLiteral("text (default) or latex"),
         QStringLiteral("FORMAT"), QStringLiteral("text"));
     const QCommandLineOption modelOption(QStringLiteral("model"),
-        QStringLiteral("the model to list, a submodel definition of the project (default: the main graph)"), QStringLiteral("NAME"));
+        QStringLiteral("the model to list, a submodel definition of the project (default: the main graph)"),
+        QStringLiteral("NAME"));
     parser.addOptions({ format, modelOption });
     int code = Ok;
-    const auto path = parseProjectArgument(parser, arguments, QStringLiteral("Prints the equations of a project."), code);
+    const auto path
+        = parseProjectArgument(parser, arguments, QStringLiteral("Prints the equations of a project."), code);
     if (!path)
         return code;
     const QString formatName = parser.value(format);
@@ -192,28 +201,35 @@ int equations(const QStringList& arguments)
     const auto project = load(*path);
     if (!project)
         return ModelError;
-    auto model = CompiledModel::build(*project, {}, parser.value(modelOption), QFileInfo(*path).absolutePath());
+    auto model
+        = CompiledModel::build(*project, {}, parser.value(modelOption), QFileInfo(*path).absolutePath());
     if (!model) {
         printDiagnostics(*path, model.errors());
         return ModelError;
     }
     out() << equations::listing(model->system,
-        formatName == QLatin1String("latex") ? equations::ListingFormat::Latex : equations::ListingFormat::Text);
+        formatName == QLatin1String("latex") ? equations::ListingFormat::Latex
+                                             : equations::ListingFormat::Text);
     return Ok;
 }
 
 int run(const QStringList& arguments)
 {
     QCommandLineParser parser;
-    const QCommandLineOption experiment(QStringLiteral("experiment"), QStringLiteral("run only this experiment"), QStringLiteral("NAME"));
+    const QCommandLineOption experiment(
+        QStringLiteral("experiment"), QStringLiteral("run only this experiment"), QStringLiteral("NAME"));
     const QCommandLineOption all(QStringLiteral("all"), QStringLiteral("run every experiment (the default)"));
-    const QCommandLineOption set(QStringLiteral("set"), QStringLiteral("override a parameter for this run (repeatable)"), QStringLiteral("NAME=VALUE"));
-    const QCommandLineOption outDir(QStringLiteral("out"), QStringLiteral("output directory (default: results)"),
-        QStringLiteral("DIR"), QStringLiteral("results"));
+    const QCommandLineOption set(QStringLiteral("set"),
+        QStringLiteral("override a parameter for this run (repeatable)"), QStringLiteral("NAME=VALUE"));
+    const QCommandLineOption outDir(QStringLiteral("out"),
+        QStringLiteral("output directory (default: results)"), QStringLiteral("DIR"),
+        QStringLiteral("results"));
     const QCommandLineOption shard(QStringLiteral("shard"),
-        QStringLiteral("run only part K of N of a parameter_sweep or monte_carlo (with --experiment); join the parts with 'merge'"),
+        QStringLiteral("run only part K of N of a parameter_sweep or monte_carlo (with --experiment); join "
+                       "the parts with 'merge'"),
         QStringLiteral("K/N"));
-    const QCommandLineOption plot(QStringLiteral("plot"), QStringLiteral("also draw each experiment's standard plot as DIR/NAME.FORMAT (png, svg or pdf)"),
+    const QCommandLineOption plot(QStringLiteral("plot"),
+        QStringLiteral("also draw each experiment's standard plot as DIR/NAME.FORMAT (png, svg or pdf)"),
         QStringLiteral("FORMAT"));
     parser.addOptions({ experiment, all, set, outDir, shard, plot });
     int code = Ok;
@@ -242,7 +258,8 @@ int run(const QStringList& arguments)
             QStringList names;
             for (const auto& x : project->experiments)
                 names << x.name;
-            err() << *path << ": no experiment '" << parser.value(experiment) << "' (have: " << names.join(QStringLiteral(", ")) << ")\n";
+            err() << *path << ": no experiment '" << parser.value(experiment)
+                  << "' (have: " << names.join(QStringLiteral(", ")) << ")\n";
             return UsageError;
         }
         if (parser.isSet(shard))
@@ -283,8 +300,9 @@ int run(const QStringList& arguments)
                 status = ModelError;
             }
         }
-        out() << e->name << ": " << result->independent.size() << " points, " << result->statistics.steps << " steps ("
-              << result->statistics.method << ") -> " << written->join(QStringLiteral(", ")) << "\n";
+        out() << e->name << ": " << result->independent.size() << " points, " << result->statistics.steps
+              << " steps (" << result->statistics.method << ") -> " << written->join(QStringLiteral(", "))
+              << "\n";
     }
     return status;
 }

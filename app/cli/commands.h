@@ -13,16 +13,16 @@ int dispatch(const QString& verb, const QStringList& arguments);
 
 int check(const QStringList& arguments);
 int equations(const QStringList& arguments);
-int list(const QStringList& arguments);       // model_commands.cpp
+int list(const QStringList& arguments); // model_commands.cpp
 int parameters(const QStringList& arguments); // model_commands.cpp
 int run(const QStringList& arguments);
 int merge(const QStringList& arguments);
-int version(const QStringList& arguments);  // about_commands.cpp
+int version(const QStringList& arguments); // about_commands.cpp
 int examples(const QStringList& arguments); // about_commands.cpp
 int importModel(const QStringList& arguments); // import_commands.cpp
 int exportModelica(const QStringList& arguments); // export_commands.cpp
-int exportFmu(const QStringList& arguments);      // export_commands.cpp
-int report(const QStringList& arguments);         // report_commands.cpp
+int exportFmu(const QStringList& arguments); // export_commands.cpp
+int report(const QStringList& arguments); // report_commands.cpp
 
 // `run --experiment E --shard K/N` (shard_commands.cpp).
 int runShardPart(const QString& path, const Project& project, const Experiment& experiment,

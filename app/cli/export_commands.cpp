@@ -18,12 +18,16 @@ namespace paynter::cli {
 int exportModelica(const QStringList& arguments)
 {
     QCommandLineParser parser;
-    const QCommandLineOption modelOption(QStringLiteral("model"), QStringLiteral("a submodel definition to export instead of the main graph"), QStringLiteral("M"));
-    const QCommandLineOption outOption(QStringLiteral("out"), QStringLiteral("the Modelica file to write"), QStringLiteral("FILE.mo"));
+    const QCommandLineOption modelOption(QStringLiteral("model"),
+        QStringLiteral("a submodel definition to export instead of the main graph"), QStringLiteral("M"));
+    const QCommandLineOption outOption(
+        QStringLiteral("out"), QStringLiteral("the Modelica file to write"), QStringLiteral("FILE.mo"));
     parser.addOptions({ modelOption, outOption });
     int code = Ok;
     const auto path = parseProjectArgument(parser, arguments,
-        QStringLiteral("Writes the model as one flat Modelica model: parameters with SI units, the equations in the element names."), code);
+        QStringLiteral("Writes the model as one flat Modelica model: parameters with SI units, the equations "
+                       "in the element names."),
+        code);
     if (!path)
         return code;
     if (!parser.isSet(outOption)) {
@@ -53,8 +57,9 @@ namespace {
     // or the build tree's when run from there (both paths from app/cli/CMakeLists.txt).
     QString fmuRuntimeLibrary()
     {
-        const QString installed = QDir::cleanPath(QDir(QCoreApplication::applicationDirPath())
-                                                      .filePath(QStringLiteral(PAYNTER_BIN_TO_FMU_RUNTIME "/paynter-fmu.so")));
+        const QString installed
+            = QDir::cleanPath(QDir(QCoreApplication::applicationDirPath())
+                                  .filePath(QStringLiteral(PAYNTER_BIN_TO_FMU_RUNTIME "/paynter-fmu.so")));
         return QFileInfo::exists(installed) ? installed : QStringLiteral(PAYNTER_BUILD_FMU_RUNTIME);
     }
 
@@ -63,14 +68,20 @@ namespace {
 int exportFmu(const QStringList& arguments)
 {
     QCommandLineParser parser;
-    const QCommandLineOption modelOption(QStringLiteral("model"), QStringLiteral("a submodel definition to export instead of the main graph"), QStringLiteral("M"));
+    const QCommandLineOption modelOption(QStringLiteral("model"),
+        QStringLiteral("a submodel definition to export instead of the main graph"), QStringLiteral("M"));
     const QCommandLineOption experimentOption(QStringLiteral("experiment"),
-        QStringLiteral("a transient experiment whose solver settings, times, outputs and parameter values the FMU takes"), QStringLiteral("E"));
-    const QCommandLineOption outOption(QStringLiteral("out"), QStringLiteral("the FMU to write"), QStringLiteral("FILE.fmu"));
+        QStringLiteral("a transient experiment whose solver settings, times, outputs and parameter values "
+                       "the FMU takes"),
+        QStringLiteral("E"));
+    const QCommandLineOption outOption(
+        QStringLiteral("out"), QStringLiteral("the FMU to write"), QStringLiteral("FILE.fmu"));
     parser.addOptions({ modelOption, experimentOption, outOption });
     int code = Ok;
     const auto path = parseProjectArgument(parser, arguments,
-        QStringLiteral("Writes an FMI 2.0 co-simulation FMU: parameters with SI units, the project's outputs, Paynter's solver inside."), code);
+        QStringLiteral("Writes an FMI 2.0 co-simulation FMU: parameters with SI units, the project's "
+                       "outputs, Paynter's solver inside."),
+        code);
     if (!path)
         return code;
     if (!parser.isSet(outOption)) {
@@ -85,7 +96,8 @@ int exportFmu(const QStringList& arguments)
     options.experiment = parser.value(experimentOption);
     options.runtimeLibrary = fmuRuntimeLibrary();
     options.generationTool = QStringLiteral("Paynter " PAYNTER_VERSION);
-    const Diagnostics problems = fmi::writeFmu(*project, options, QFileInfo(*path).absolutePath(), parser.value(outOption));
+    const Diagnostics problems
+        = fmi::writeFmu(*project, options, QFileInfo(*path).absolutePath(), parser.value(outOption));
     if (problems.hasErrors()) {
         printDiagnostics(*path, problems);
         return ModelError;

@@ -14,13 +14,17 @@ namespace paynter::cli {
 int importModel(const QStringList& arguments)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
-        "Converts a BondGraphTools model file (.bg, format 0.1) into a Paynter project with the same state equations.\n"
-        "Compound models become submodel definitions; positions are laid out automatically. An existing output file is\n"
-        "not overwritten unless --force is given."));
+    parser.setApplicationDescription(QStringLiteral("Converts a BondGraphTools model file (.bg, format 0.1) "
+                                                    "into a Paynter project with the same state equations.\n"
+                                                    "Compound models become submodel definitions; positions "
+                                                    "are laid out automatically. An existing output file is\n"
+                                                    "not overwritten unless --force is given."));
     parser.addPositionalArgument(QStringLiteral("FILE.bg"), QStringLiteral("the BondGraphTools model"));
-    const QCommandLineOption help({ QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
-    const QCommandLineOption outOption(QStringLiteral("out"), QStringLiteral("the project to write (default: FILE.bgproj next to FILE.bg)"), QStringLiteral("FILE.bgproj"));
+    const QCommandLineOption help(
+        { QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
+    const QCommandLineOption outOption(QStringLiteral("out"),
+        QStringLiteral("the project to write (default: FILE.bgproj next to FILE.bg)"),
+        QStringLiteral("FILE.bgproj"));
     const QCommandLineOption force(QStringLiteral("force"), QStringLiteral("overwrite an existing project"));
     parser.addOptions({ help, outOption, force });
     if (!parser.parse(arguments)) {
@@ -37,8 +41,9 @@ int importModel(const QStringList& arguments)
     }
     const QString source = parser.positionalArguments().front();
     const QFileInfo info(source);
-    const QString target = parser.isSet(outOption) ? parser.value(outOption)
-                                                   : info.dir().filePath(info.completeBaseName() + QStringLiteral(".bgproj"));
+    const QString target = parser.isSet(outOption)
+        ? parser.value(outOption)
+        : info.dir().filePath(info.completeBaseName() + QStringLiteral(".bgproj"));
     if (QFileInfo::exists(target) && !parser.isSet(force)) {
         err() << target << ": exists; not overwritten (use --force)\n";
         return UsageError;
@@ -57,8 +62,8 @@ int importModel(const QStringList& arguments)
         printDiagnostics(target, saved);
         return ModelError;
     }
-    out() << target << ": imported " << project->graph.elements.size() << " elements, " << project->submodels.size()
-          << " submodel definitions\n";
+    out() << target << ": imported " << project->graph.elements.size() << " elements, "
+          << project->submodels.size() << " submodel definitions\n";
     return Ok;
 }
 

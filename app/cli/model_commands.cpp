@@ -40,8 +40,9 @@ namespace {
     {
         QJsonArray array;
         for (const auto& i : instances)
-            array.append(QJsonObject { { QStringLiteral("path"), i.path }, { QStringLiteral("definition"), i.definition },
-                { QStringLiteral("source"), i.source }, { QStringLiteral("depth"), i.depth } });
+            array.append(QJsonObject { { QStringLiteral("path"), i.path },
+                { QStringLiteral("definition"), i.definition }, { QStringLiteral("source"), i.source },
+                { QStringLiteral("depth"), i.depth } });
         return array;
     }
 
@@ -72,11 +73,13 @@ int list(const QStringList& arguments)
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("print JSON"));
     const QCommandLineOption modelOption(QStringLiteral("model"),
-        QStringLiteral("list this model, a submodel definition of the project (default: the main graph)"), QStringLiteral("NAME"));
+        QStringLiteral("list this model, a submodel definition of the project (default: the main graph)"),
+        QStringLiteral("NAME"));
     parser.addOptions({ json, modelOption });
     int code = Ok;
     const auto path = parseProjectArgument(parser, arguments,
-        QStringLiteral("Lists a project's models, experiments, submodel instances, parameters (with SI values and units) and outputs."),
+        QStringLiteral("Lists a project's models, experiments, submodel instances, parameters (with SI "
+                       "values and units) and outputs."),
         code);
     if (!path)
         return code;
@@ -101,72 +104,92 @@ int list(const QStringList& arguments)
     if (parser.isSet(json)) {
         QJsonArray experiments, parameters, outputs;
         for (const auto& e : project->experiments)
-            experiments.append(QJsonObject { { QStringLiteral("name"), e.name }, { QStringLiteral("kind"), e.kind },
-                { QStringLiteral("description"), e.description }, { QStringLiteral("model"), e.model } });
+            experiments.append(
+                QJsonObject { { QStringLiteral("name"), e.name }, { QStringLiteral("kind"), e.kind },
+                    { QStringLiteral("description"), e.description }, { QStringLiteral("model"), e.model } });
         for (int i = 0; i < table.size(); ++i) {
             const auto& p = table.parameter(i);
-            parameters.append(QJsonObject { { QStringLiteral("name"), p.name }, { QStringLiteral("expression"), p.expression },
-                { QStringLiteral("unit"), p.unit }, { QStringLiteral("value"), table.value(i) },
-                { QStringLiteral("siUnit"), siUnitOf(*model, i) }, { QStringLiteral("description"), p.description },
+            parameters.append(QJsonObject { { QStringLiteral("name"), p.name },
+                { QStringLiteral("expression"), p.expression }, { QStringLiteral("unit"), p.unit },
+                { QStringLiteral("value"), table.value(i) },
+                { QStringLiteral("siUnit"), siUnitOf(*model, i) },
+                { QStringLiteral("description"), p.description },
                 { QStringLiteral("tolerance"), io::formatTolerance(p) },
                 { QStringLiteral("distribution"), io::distributionName(p.distribution) } });
         }
         for (const auto& o : project->outputs)
-            outputs.append(QJsonObject { { QStringLiteral("name"), o.name }, { QStringLiteral("quantity"), o.quantity },
-                { QStringLiteral("unit"), o.unit }, { QStringLiteral("siUnit"), model->dimensions.quantity(o.quantity).value_or(QuantityUnit {}).unit } });
-        out() << QJsonDocument(QJsonObject { { QStringLiteral("model"), modelName },
-                                   { QStringLiteral("submodels"), QJsonArray::fromStringList(definitions) },
-                                   { QStringLiteral("experiments"), experiments },
-                                   { QStringLiteral("instances"), instancesJson(flat->instances) },
-                                   { QStringLiteral("parameters"), parameters }, { QStringLiteral("outputs"), outputs } })
+            outputs.append(QJsonObject { { QStringLiteral("name"), o.name },
+                { QStringLiteral("quantity"), o.quantity }, { QStringLiteral("unit"), o.unit },
+                { QStringLiteral("siUnit"),
+                    model->dimensions.quantity(o.quantity).value_or(QuantityUnit {}).unit } });
+        out() << QJsonDocument(
+            QJsonObject { { QStringLiteral("model"), modelName },
+                { QStringLiteral("submodels"), QJsonArray::fromStringList(definitions) },
+                { QStringLiteral("experiments"), experiments },
+                { QStringLiteral("instances"), instancesJson(flat->instances) },
+                { QStringLiteral("parameters"), parameters }, { QStringLiteral("outputs"), outputs } })
                      .toJson(QJsonDocument::Indented);
         return Ok;
     }
     out() << "model: " << (modelName.isEmpty() ? QStringLiteral("the main graph") : modelName) << " ("
-          << model->flat.graph.elements.size() << " elements flattened); submodel definitions: "
-          << text::listOrNone(definitions) << "\n";
+          << model->flat.graph.elements.size()
+          << " elements flattened); submodel definitions: " << text::listOrNone(definitions) << "\n";
     out() << "experiments:\n";
     for (const auto& e : project->experiments)
-        out() << "  " << e.name << " (" << e.kind << (e.model.isEmpty() ? QString() : QStringLiteral(", model ") + e.model) << ")"
+        out() << "  " << e.name << " (" << e.kind
+              << (e.model.isEmpty() ? QString() : QStringLiteral(", model ") + e.model) << ")"
               << (e.description.isEmpty() ? QString() : QStringLiteral(": ") + e.description) << "\n";
     if (!flat->instances.empty()) {
         out() << "instances:\n";
         for (const auto& i : flat->instances)
-            out() << QString(2 * i.depth, QLatin1Char(' ')) << i.path.section(QLatin1Char('.'), -1) << ": " << i.definition << " ("
-                  << (i.source == QLatin1String("local") ? QStringLiteral("local") : QStringLiteral("library ") + i.source) << ")\n";
+            out() << QString(2 * i.depth, QLatin1Char(' ')) << i.path.section(QLatin1Char('.'), -1) << ": "
+                  << i.definition << " ("
+                  << (i.source == QLatin1String("local") ? QStringLiteral("local")
+                                                         : QStringLiteral("library ") + i.source)
+                  << ")\n";
     }
     out() << "parameters (SI values):\n";
     for (int i = 0; i < table.size(); ++i) {
         const auto& p = table.parameter(i);
         const QString si = siUnitOf(*model, i);
         const QString tolerance = toleranceText(p);
-        out() << "  " << p.name << " = " << p.expression << (p.unit.isEmpty() ? QString() : QStringLiteral(" [") + p.unit + QStringLiteral("]"))
-              << "  -> " << QString::number(table.value(i), 'g', 10) << (si.isEmpty() || si == QLatin1String("1") ? QString() : QLatin1Char(' ') + si)
+        out() << "  " << p.name << " = " << p.expression
+              << (p.unit.isEmpty() ? QString() : QStringLiteral(" [") + p.unit + QStringLiteral("]"))
+              << "  -> " << QString::number(table.value(i), 'g', 10)
+              << (si.isEmpty() || si == QLatin1String("1") ? QString() : QLatin1Char(' ') + si)
               << (tolerance.isEmpty() ? QString() : QStringLiteral("  ") + tolerance) << "\n";
     }
     out() << "outputs:\n";
     for (const auto& o : project->outputs) {
         const auto si = model->dimensions.quantity(o.quantity);
-        out() << "  " << o.name << " = " << o.quantity << " [" << (o.unit.isEmpty() ? (si ? si->unit : QStringLiteral("SI")) : o.unit)
-              << "]\n";
+        out() << "  " << o.name << " = " << o.quantity << " ["
+              << (o.unit.isEmpty() ? (si ? si->unit : QStringLiteral("SI")) : o.unit) << "]\n";
     }
     return Ok;
 }
 
 int parameters(const QStringList& arguments)
 {
-    const QString usage = QStringLiteral(
-        "Usage: paynter-cli parameters export PROJECT [--submodel NAME] [--out FILE.csv]\n"
-        "       paynter-cli parameters import PROJECT FILE.csv [--submodel NAME] [--replace] [--out PROJECT]\n"
-        "CSV columns: name, expression, unit, description, tolerance (\"20%\" relative, \"0.5\" absolute), distribution "
-        "(uniform, normal).\n"
-        "import merges by name (rows replace entries of the same name, new names are appended); --replace makes the "
-        "CSV the whole table. It writes the project back to PROJECT, or to --out, changing only the lines of the parameters it changed.\n");
+    const QString usage
+        = QStringLiteral("Usage: paynter-cli parameters export PROJECT [--submodel NAME] [--out FILE.csv]\n"
+                         "       paynter-cli parameters import PROJECT FILE.csv [--submodel NAME] "
+                         "[--replace] [--out PROJECT]\n"
+                         "CSV columns: name, expression, unit, description, tolerance (\"20%\" relative, "
+                         "\"0.5\" absolute), distribution "
+                         "(uniform, normal).\n"
+                         "import merges by name (rows replace entries of the same name, new names are "
+                         "appended); --replace makes the "
+                         "CSV the whole table. It writes the project back to PROJECT, or to --out, changing "
+                         "only the lines of the parameters it changed.\n");
     QCommandLineParser parser;
-    const QCommandLineOption help({ QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
-    const QCommandLineOption submodel(QStringLiteral("submodel"), QStringLiteral("a local submodel definition's table instead of the globals"), QStringLiteral("NAME"));
-    const QCommandLineOption outOption(QStringLiteral("out"), QStringLiteral("where to write"), QStringLiteral("FILE"));
-    const QCommandLineOption replace(QStringLiteral("replace"), QStringLiteral("import: the CSV replaces the whole table"));
+    const QCommandLineOption help(
+        { QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
+    const QCommandLineOption submodel(QStringLiteral("submodel"),
+        QStringLiteral("a local submodel definition's table instead of the globals"), QStringLiteral("NAME"));
+    const QCommandLineOption outOption(
+        QStringLiteral("out"), QStringLiteral("where to write"), QStringLiteral("FILE"));
+    const QCommandLineOption replace(
+        QStringLiteral("replace"), QStringLiteral("import: the CSV replaces the whole table"));
     parser.addOptions({ help, submodel, outOption, replace });
     if (!parser.parse(arguments)) {
         err() << "paynter-cli: " << parser.errorText() << "\n\n" << usage;
@@ -179,7 +202,8 @@ int parameters(const QStringList& arguments)
     const QStringList positional = parser.positionalArguments();
     const QString action = positional.value(0);
     const bool exporting = action == QLatin1String("export");
-    if (!(exporting && positional.size() == 2) && !(action == QLatin1String("import") && positional.size() == 3)) {
+    if (!(exporting && positional.size() == 2)
+        && !(action == QLatin1String("import") && positional.size() == 3)) {
         err() << "paynter-cli: expected 'export PROJECT' or 'import PROJECT FILE.csv'\n\n" << usage;
         return UsageError;
     }
@@ -221,7 +245,8 @@ int parameters(const QStringList& arguments)
     const QString target = parser.isSet(outOption) ? parser.value(outOption) : path;
     // Written as an edit of the file's text, so only the imported parameters' lines change.
     const auto text = io::readProjectText(path);
-    if (const Diagnostics saved = io::saveProjectFile(*project, target, text ? &*text : nullptr); saved.hasErrors()) {
+    if (const Diagnostics saved = io::saveProjectFile(*project, target, text ? &*text : nullptr);
+        saved.hasErrors()) {
         printDiagnostics(target, saved);
         return ModelError;
     }

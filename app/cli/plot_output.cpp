@@ -9,7 +9,10 @@
 
 namespace paynter::cli {
 
-bool isPlotFormat(const QString& format) { return widgets::plotFormatFromName(format).has_value(); }
+bool isPlotFormat(const QString& format)
+{
+    return widgets::plotFormatFromName(format).has_value();
+}
 
 bool wantsPlot(int argc, char* argv[])
 {
@@ -25,8 +28,10 @@ Result<QString> writePlot(const ExperimentResult& result, const QString& format,
 {
     const auto kind = widgets::plotFormatFromName(format);
     if (!kind)
-        return Result<QString>::failure(QString(), QStringLiteral("--plot must be png, svg or pdf, got '%1'").arg(format));
-    const QString path = QDir(directory).filePath(result.experiment + QLatin1Char('.') + widgets::plotFormatSuffix(*kind));
+        return Result<QString>::failure(
+            QString(), QStringLiteral("--plot must be png, svg or pdf, got '%1'").arg(format));
+    const QString path
+        = QDir(directory).filePath(result.experiment + QLatin1Char('.') + widgets::plotFormatSuffix(*kind));
     const Diagnostics errors = widgets::exportPlot(analysis::standardPlot(result), path, *kind);
     if (errors.hasErrors())
         return Result<QString>(errors);

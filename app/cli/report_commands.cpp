@@ -16,12 +16,15 @@ namespace paynter::cli {
 int report(const QStringList& arguments)
 {
     QCommandLineParser parser;
-    const QCommandLineOption experimentOption(QStringLiteral("experiment"), QStringLiteral("the experiment to run and report"), QStringLiteral("E"));
-    const QCommandLineOption outOption(QStringLiteral("out"), QStringLiteral("the HTML file to write"), QStringLiteral("FILE.html"));
+    const QCommandLineOption experimentOption(QStringLiteral("experiment"),
+        QStringLiteral("the experiment to run and report"), QStringLiteral("E"));
+    const QCommandLineOption outOption(
+        QStringLiteral("out"), QStringLiteral("the HTML file to write"), QStringLiteral("FILE.html"));
     parser.addOptions({ experimentOption, outOption });
     int code = Ok;
     const auto path = parseProjectArgument(parser, arguments,
-        QStringLiteral("Runs an experiment and writes one self-contained HTML file: the bond graph and plots as SVG, parameters, metrics, solver settings, messages."),
+        QStringLiteral("Runs an experiment and writes one self-contained HTML file: the bond graph and plots "
+                       "as SVG, parameters, metrics, solver settings, messages."),
         code);
     if (!path)
         return code;
@@ -43,7 +46,8 @@ int report(const QStringList& arguments)
         printDiagnostics(*path, result.errors());
         return ModelError;
     }
-    auto html = widgets::htmlReport({ *project, *path, *experiment, *result, QStringLiteral("Paynter " PAYNTER_VERSION) });
+    auto html = widgets::htmlReport(
+        { *project, *path, *experiment, *result, QStringLiteral("Paynter " PAYNTER_VERSION) });
     if (!html) {
         printDiagnostics(*path, html.errors());
         return ModelError;

@@ -48,7 +48,8 @@ int runShardPart(const QString& path, const Project& project, const Experiment& 
             << " experiment; only parameter_sweep and monte_carlo can be split with --shard\n";
         return UsageError;
     }
-    auto part = analysis::runShard(project, experiment, overrides, *shard, nullptr, QFileInfo(path).absolutePath());
+    auto part
+        = analysis::runShard(project, experiment, overrides, *shard, nullptr, QFileInfo(path).absolutePath());
     if (!part) {
         print(err, path, part.errors());
         return ModelError;
@@ -62,7 +63,8 @@ int runShardPart(const QString& path, const Project& project, const Experiment& 
     const QString json = dir.filePath(part->baseName + QStringLiteral(".json"));
     if (!writeFile(csv, part->csv, err) || !writeFile(json, part->json, err))
         return ModelError;
-    out << experiment.name << ": shard " << shard->index << " of " << shard->count << " -> " << csv << ", " << json << "\n";
+    out << experiment.name << ": shard " << shard->index << " of " << shard->count << " -> " << csv << ", "
+        << json << "\n";
     return Ok;
 }
 
@@ -70,16 +72,24 @@ int merge(const QStringList& arguments)
 {
     QTextStream out(stdout), err(stderr);
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
-        "Joins the shard files of `run --experiment E --shard K/N` (all N of them) into the files one whole run writes:\n"
-        "DIR/E.csv and DIR/E.json, identical to a run without --shard. Directories are searched for E.shard-*-of-*.json."));
-    parser.addPositionalArgument(QStringLiteral("PROJECT"), QStringLiteral("the .bgproj file the shards were run from"));
-    parser.addPositionalArgument(QStringLiteral("SHARDS"), QStringLiteral("shard .json files or directories holding them"), QStringLiteral("DIR|FILE..."));
-    const QCommandLineOption help({ QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
-    const QCommandLineOption experimentOption(QStringLiteral("experiment"), QStringLiteral("the experiment that was split"), QStringLiteral("NAME"));
-    const QCommandLineOption outDir(QStringLiteral("out"), QStringLiteral("output directory (default: results)"),
-        QStringLiteral("DIR"), QStringLiteral("results"));
-    const QCommandLineOption plot(QStringLiteral("plot"), QStringLiteral("also draw the merged result's standard plot as DIR/NAME.FORMAT (png, svg or pdf)"),
+    parser.setApplicationDescription(
+        QStringLiteral("Joins the shard files of `run --experiment E --shard K/N` (all N of them) into the "
+                       "files one whole run writes:\n"
+                       "DIR/E.csv and DIR/E.json, identical to a run without --shard. Directories are "
+                       "searched for E.shard-*-of-*.json."));
+    parser.addPositionalArgument(
+        QStringLiteral("PROJECT"), QStringLiteral("the .bgproj file the shards were run from"));
+    parser.addPositionalArgument(QStringLiteral("SHARDS"),
+        QStringLiteral("shard .json files or directories holding them"), QStringLiteral("DIR|FILE..."));
+    const QCommandLineOption help(
+        { QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("show this help"));
+    const QCommandLineOption experimentOption(QStringLiteral("experiment"),
+        QStringLiteral("the experiment that was split"), QStringLiteral("NAME"));
+    const QCommandLineOption outDir(QStringLiteral("out"),
+        QStringLiteral("output directory (default: results)"), QStringLiteral("DIR"),
+        QStringLiteral("results"));
+    const QCommandLineOption plot(QStringLiteral("plot"),
+        QStringLiteral("also draw the merged result's standard plot as DIR/NAME.FORMAT (png, svg or pdf)"),
         QStringLiteral("FORMAT"));
     parser.addOptions({ help, experimentOption, outDir, plot });
     if (!parser.parse(arguments)) {
@@ -92,7 +102,9 @@ int merge(const QStringList& arguments)
     }
     const QStringList positional = parser.positionalArguments();
     if (positional.size() < 2 || !parser.isSet(experimentOption)) {
-        err << "paynter-cli: merge needs PROJECT, --experiment NAME and at least one shard file or directory\n\n" << parser.helpText();
+        err << "paynter-cli: merge needs PROJECT, --experiment NAME and at least one shard file or "
+               "directory\n\n"
+            << parser.helpText();
         return UsageError;
     }
     if (parser.isSet(plot) && !isPlotFormat(parser.value(plot))) {
@@ -116,7 +128,8 @@ int merge(const QStringList& arguments)
         const QFileInfo info(positional[i]);
         if (info.isDir()) {
             const QDir dir(positional[i]);
-            const QStringList found = dir.entryList({ name + QStringLiteral(".shard-*-of-*.json") }, QDir::Files, QDir::Name);
+            const QStringList found
+                = dir.entryList({ name + QStringLiteral(".shard-*-of-*.json") }, QDir::Files, QDir::Name);
             if (found.isEmpty()) {
                 err << positional[i] << ": no shard files " << name << ".shard-*-of-*.json\n";
                 return ModelError;
@@ -136,7 +149,8 @@ int merge(const QStringList& arguments)
         }
         contents.emplace_back(file, f.readAll());
     }
-    auto merged = analysis::mergeShards(project.value(), *experiment, contents, QFileInfo(path).absolutePath());
+    auto merged
+        = analysis::mergeShards(project.value(), *experiment, contents, QFileInfo(path).absolutePath());
     if (!merged) {
         print(err, path, merged.errors());
         return ModelError;
@@ -155,7 +169,8 @@ int merge(const QStringList& arguments)
         }
         written->append(plotted.value());
     }
-    out << name << ": merged " << contents.size() << " shard files -> " << written->join(QStringLiteral(", ")) << "\n";
+    out << name << ": merged " << contents.size() << " shard files -> " << written->join(QStringLiteral(", "))
+        << "\n";
     return Ok;
 }
 

@@ -50,12 +50,16 @@ int main(int argc, char** argv)
     // --version prints "Paynter 0.1.0 (project file format 1)".
     const QCommandLineOption versionOption({ QStringLiteral("v"), QStringLiteral("version") },
         QStringLiteral("Displays the program and project file format versions."));
-    parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("a .bgproj file to open (default: the flagship)"));
-    const QCommandLineOption run(QStringLiteral("run"), QStringLiteral("run this experiment once the project is open"), QStringLiteral("EXPERIMENT"));
+    parser.addPositionalArgument(
+        QStringLiteral("project"), QStringLiteral("a .bgproj file to open (default: the flagship)"));
+    const QCommandLineOption run(QStringLiteral("run"),
+        QStringLiteral("run this experiment once the project is open"), QStringLiteral("EXPERIMENT"));
     const QCommandLineOption screenshot(QStringLiteral("screenshot"),
-        QStringLiteral("save the window as this PNG (with --run: when the run is done), then exit"), QStringLiteral("FILE"));
+        QStringLiteral("save the window as this PNG (with --run: when the run is done), then exit"),
+        QStringLiteral("FILE"));
     const QCommandLineOption powerFlow(QStringLiteral("power-flow"),
-        QStringLiteral("with --run and --screenshot: also replay the transient's power flow on the diagram (at TIME s; 0 = its end) in the picture"),
+        QStringLiteral("with --run and --screenshot: also replay the transient's power flow on the diagram "
+                       "(at TIME s; 0 = its end) in the picture"),
         QStringLiteral("TIME"));
     parser.addOptions({ versionOption, run, screenshot, powerFlow });
     parser.process(app);
@@ -64,17 +68,21 @@ int main(int argc, char** argv)
         return 0;
     }
     paynter::widgets::EditorWindow window;
-    const QString project = parser.positionalArguments().isEmpty() ? flagshipProject() : parser.positionalArguments().constFirst();
+    const QString project = parser.positionalArguments().isEmpty()
+        ? flagshipProject()
+        : parser.positionalArguments().constFirst();
     const bool opened = !project.isEmpty() && window.openProject(project);
     if (!opened && parser.isSet(screenshot)) {
-        std::fprintf(stderr, "paynter: cannot open '%s':\n%s\n", qPrintable(project), qPrintable(window.messages()));
+        std::fprintf(
+            stderr, "paynter: cannot open '%s':\n%s\n", qPrintable(project), qPrintable(window.messages()));
         return 1;
     }
     window.show();
     const QString picture = parser.value(screenshot);
     const auto save = [&window, picture](bool ok) {
         const bool saved = window.grab().save(picture);
-        std::fprintf(saved ? stdout : stderr, "%s: %s\n", qPrintable(picture), saved ? "written" : "cannot write");
+        std::fprintf(
+            saved ? stdout : stderr, "%s: %s\n", qPrintable(picture), saved ? "written" : "cannot write");
         QApplication::exit(ok && saved ? 0 : 1);
     };
     if (!parser.isSet(run)) {
@@ -87,20 +95,25 @@ int main(int argc, char** argv)
     if (!picture.isEmpty() && parser.isSet(powerFlow)) {
         const double at = parser.value(powerFlow).toDouble();
         auto* flow = window.powerFlowPanel();
-        QObject::connect(&window, &paynter::widgets::EditorWindow::runFinished, &app, [&window, flow, experiment = parser.value(run), save](bool ok) {
-            if (!ok || !window.document() || !flow->compute(window.document()->project(), experiment, QFileInfo(window.document()->filePath()).absolutePath()))
-                save(false);
-        });
-        QObject::connect(flow, &paynter::widgets::PowerFlowPanel::computed, &app, [&window, flow, at, save](bool ok) {
-            if (ok && at > 0.0)
-                flow->showTime(at);
-            if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("powerFlow")))
-                dock->raise();
-            save(ok);
-        });
+        QObject::connect(&window, &paynter::widgets::EditorWindow::runFinished, &app,
+            [&window, flow, experiment = parser.value(run), save](bool ok) {
+                if (!ok || !window.document()
+                    || !flow->compute(window.document()->project(), experiment,
+                        QFileInfo(window.document()->filePath()).absolutePath()))
+                    save(false);
+            });
+        QObject::connect(
+            flow, &paynter::widgets::PowerFlowPanel::computed, &app, [&window, flow, at, save](bool ok) {
+                if (ok && at > 0.0)
+                    flow->showTime(at);
+                if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("powerFlow")))
+                    dock->raise();
+                save(ok);
+            });
     }
     if (!window.runExperiment(parser.value(run))) {
-        std::fprintf(stderr, "paynter: cannot run '%s'\n%s\n", qPrintable(parser.value(run)), qPrintable(window.messages()));
+        std::fprintf(stderr, "paynter: cannot run '%s'\n%s\n", qPrintable(parser.value(run)),
+            qPrintable(window.messages()));
         return 1;
     }
     return app.exec();

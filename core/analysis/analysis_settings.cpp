@@ -12,7 +12,10 @@ SettingsReader::SettingsReader(const Experiment& experiment)
 {
 }
 
-QString SettingsReader::experimentLocation() const { return QStringLiteral("experiment '%1'").arg(m_experiment.name); }
+QString SettingsReader::experimentLocation() const
+{
+    return QStringLiteral("experiment '%1'").arg(m_experiment.name);
+}
 
 QString SettingsReader::location(const QString& key) const
 {
@@ -69,7 +72,10 @@ int SettingsReader::integer(const QString& key, int fallback, int minimum)
     const QJsonValue v = value(key);
     const double x = v.toDouble();
     if (!v.isDouble() || x != std::floor(x) || x < minimum || x > 1e7) {
-        error(key, QStringLiteral("expected an integer from %1 to 10000000, found %2").arg(minimum).arg(describe(v)));
+        error(key,
+            QStringLiteral("expected an integer from %1 to 10000000, found %2")
+                .arg(minimum)
+                .arg(describe(v)));
         return fallback;
     }
     return static_cast<int>(x);
@@ -103,7 +109,8 @@ QString SettingsReader::choice(const QString& key, const QString& fallback, cons
 {
     const QString s = string(key, fallback);
     if (!allowed.contains(s)) {
-        error(key, QStringLiteral("expected one of %1, found \"%2\"").arg(allowed.join(QStringLiteral(", ")), s));
+        error(key,
+            QStringLiteral("expected one of %1, found \"%2\"").arg(allowed.join(QStringLiteral(", ")), s));
         return fallback;
     }
     return s;
@@ -150,7 +157,8 @@ void SettingsReader::warnUnknownKeys(const QStringList& known, Diagnostics& note
     for (auto it = m_object.begin(); it != m_object.end(); ++it)
         if (!known.contains(it.key()))
             notes.warning(location(it.key()),
-                QStringLiteral("not a setting of a %1 experiment (known: %2)").arg(m_experiment.kind, known.join(QStringLiteral(", "))));
+                QStringLiteral("not a setting of a %1 experiment (known: %2)")
+                    .arg(m_experiment.kind, known.join(QStringLiteral(", "))));
 }
 
 } // namespace paynter::analysis

@@ -17,7 +17,7 @@ public:
     explicit SettingsReader(const Experiment& experiment);
 
     QString location(const QString& key) const; // "experiment 'E': analysis.KEY"
-    QString experimentLocation() const;         // "experiment 'E'"
+    QString experimentLocation() const; // "experiment 'E'"
     bool has(const QString& key) const { return m_object.contains(key); }
     QJsonValue value(const QString& key) const { return m_object.value(key); }
 

@@ -13,12 +13,11 @@ namespace paynter::analysis {
 
 namespace {
 
-
     bool isSource(ElementKind k)
     {
         using K = ElementKind;
-        return k == K::Constant || k == K::Step || k == K::Ramp || k == K::Sine || k == K::CycloidalStep || k == K::Chirp
-            || k == K::Table;
+        return k == K::Constant || k == K::Step || k == K::Ramp || k == K::Sine || k == K::CycloidalStep
+            || k == K::Chirp || k == K::Table;
     }
 
     QString unusedName(const Graph& graph, const QString& base)
@@ -44,27 +43,59 @@ namespace {
 
 } // namespace
 
-QStringList sweepResponseMetricKinds() { return { QStringLiteral("frf_peak_frequency"), QStringLiteral("frf_peak_magnitude") }; }
+QStringList sweepResponseMetricKinds()
+{
+    return { QStringLiteral("frf_peak_frequency"), QStringLiteral("frf_peak_magnitude") };
+}
 
 std::vector<kinds::SettingField> sweepResponseSettings()
 {
     using kinds::SettingType;
     std::vector<kinds::SettingField> fields {
-        { .key = "input", .type = SettingType::Input,
-            .help = "the signal source block to drive; a chirp keeps its own values unless set below, another source is replaced by a chirp",
+        { .key = "input",
+            .type = SettingType::Input,
+            .help = "the signal source block to drive; a chirp keeps its own values unless set below, "
+                    "another source is replaced by a chirp",
             .required = true },
-        { .key = "amplitude", .type = SettingType::Number, .help = "chirp amplitude", .defaultText = "the chirp block's", .expression = true },
-        { .key = "f_start", .type = SettingType::Number, .help = "start frequency", .defaultText = "the chirp block's", .expression = true,
-            .unit = "Hz", .minimum = 0.0 },
-        { .key = "f_stop", .type = SettingType::Number, .help = "stop frequency", .defaultText = "the chirp block's", .expression = true,
-            .unit = "Hz", .minimum = 0.0 },
-        { .key = "duration", .type = SettingType::Number, .help = "sweep duration", .defaultText = "the chirp block's", .expression = true,
-            .unit = "s", .minimum = 0.0 },
-        { .key = "mode", .type = SettingType::Choice, .help = "linear or logarithmic frequency rise", .defaultText = "the block's (linear)",
+        { .key = "amplitude",
+            .type = SettingType::Number,
+            .help = "chirp amplitude",
+            .defaultText = "the chirp block's",
+            .expression = true },
+        { .key = "f_start",
+            .type = SettingType::Number,
+            .help = "start frequency",
+            .defaultText = "the chirp block's",
+            .expression = true,
+            .unit = "Hz",
+            .minimum = 0.0 },
+        { .key = "f_stop",
+            .type = SettingType::Number,
+            .help = "stop frequency",
+            .defaultText = "the chirp block's",
+            .expression = true,
+            .unit = "Hz",
+            .minimum = 0.0 },
+        { .key = "duration",
+            .type = SettingType::Number,
+            .help = "sweep duration",
+            .defaultText = "the chirp block's",
+            .expression = true,
+            .unit = "s",
+            .minimum = 0.0 },
+        { .key = "mode",
+            .type = SettingType::Choice,
+            .help = "linear or logarithmic frequency rise",
+            .defaultText = "the block's (linear)",
             .choices = { "linear", "log" } },
-        { .key = "gate", .type = SettingType::Boolean, .help = "switch the chirp off after its duration, at a zero of the sine",
+        { .key = "gate",
+            .type = SettingType::Boolean,
+            .help = "switch the chirp off after its duration, at a zero of the sine",
             .defaultText = "true" },
-        { .key = "outputs", .type = SettingType::TextList, .help = "output names", .defaultText = "the experiment's outputs, else all" },
+        { .key = "outputs",
+            .type = SettingType::TextList,
+            .help = "output names",
+            .defaultText = "the experiment's outputs, else all" },
     };
     for (auto& field : frequencyGridSettings("f_start", "f_stop"))
         fields.push_back(std::move(field));
@@ -80,7 +111,8 @@ Result<SweepResponseSettings> readSweepResponseSettings(const Experiment& experi
         errors.error(reader.location(QStringLiteral("input")),
             QStringLiteral("missing; name the signal source block the chirp drives (e.g. \"force\")"));
     } else {
-        auto input = readInputSpec(reader.value(QStringLiteral("input")), reader.location(QStringLiteral("input")));
+        auto input
+            = readInputSpec(reader.value(QStringLiteral("input")), reader.location(QStringLiteral("input")));
         if (input)
             settings.input = input.value();
         else
@@ -92,7 +124,8 @@ Result<SweepResponseSettings> readSweepResponseSettings(const Experiment& experi
     settings.fStop = reader.expression(QStringLiteral("f_stop"));
     settings.duration = reader.expression(QStringLiteral("duration"));
     if (reader.has(QStringLiteral("mode")))
-        settings.mode = reader.choice(QStringLiteral("mode"), QStringLiteral("linear"), { QStringLiteral("linear"), QStringLiteral("log") });
+        settings.mode = reader.choice(QStringLiteral("mode"), QStringLiteral("linear"),
+            { QStringLiteral("linear"), QStringLiteral("log") });
     settings.gate = reader.boolean(QStringLiteral("gate"), true);
     settings.grid = readFrequencyGrid(reader);
     reader.warnUnknownKeys(kinds::settingKeys(sweepResponseSettings()), notes);
@@ -113,8 +146,8 @@ double gateTime(double fStart, double fStop, double duration, bool logMode)
     return duration + std::max(0.0, remaining) / fStop;
 }
 
-Result<Project> chirpProject(const Project& project, const SweepResponseSettings& settings, const QString& location,
-    QString& recorded, QString& gateName)
+Result<Project> chirpProject(const Project& project, const SweepResponseSettings& settings,
+    const QString& location, QString& recorded, QString& gateName)
 {
     Project copy = project;
     Graph& graph = copy.graph;
@@ -124,17 +157,19 @@ Result<Project> chirpProject(const Project& project, const SweepResponseSettings
             source = &element;
     if (!source || !isSource(source->kind))
         return Result<Project>::failure(location + QStringLiteral(".input"),
-            source ? QStringLiteral("'%1' is a %2, not a signal source block (step, sine, chirp, ...)").arg(settings.input.name, kindInfo(source->kind).displayName)
+            source ? QStringLiteral("'%1' is a %2, not a signal source block (step, sine, chirp, ...)")
+                         .arg(settings.input.name, kindInfo(source->kind).displayName)
                    : QStringLiteral("no signal block named '%1'").arg(settings.input.name));
     if (source->kind != ElementKind::Chirp) {
         // Replace the source by a chirp: its own parameters mean nothing to a chirp.
         Diagnostics errors;
-        const std::pair<const char*, const QString*> required[] = { { "f_start", &settings.fStart }, { "f_stop", &settings.fStop },
-            { "duration", &settings.duration } };
+        const std::pair<const char*, const QString*> required[] = { { "f_start", &settings.fStart },
+            { "f_stop", &settings.fStop }, { "duration", &settings.duration } };
         for (const auto& [key, value] : required)
             if (value->isEmpty())
                 errors.error(location + QLatin1String(".") + QLatin1String(key),
-                    QStringLiteral("missing; '%1' is a %2, so the chirp that replaces it needs f_start, f_stop and duration")
+                    QStringLiteral("missing; '%1' is a %2, so the chirp that replaces it needs f_start, "
+                                   "f_stop and duration")
                         .arg(settings.input.name, kindInfo(source->kind).displayName));
         if (errors.hasErrors())
             return Result<Project>(errors);
@@ -143,8 +178,8 @@ Result<Project> chirpProject(const Project& project, const SweepResponseSettings
         source->settings.clear();
         source->table.clear();
     }
-    const std::pair<const char*, const QString*> values[] = { { "amplitude", &settings.amplitude }, { "f_start", &settings.fStart },
-        { "f_stop", &settings.fStop }, { "duration", &settings.duration } };
+    const std::pair<const char*, const QString*> values[] = { { "amplitude", &settings.amplitude },
+        { "f_start", &settings.fStart }, { "f_stop", &settings.fStop }, { "duration", &settings.duration } };
     for (const auto& [key, value] : values)
         if (!value->isEmpty())
             source->parameters.insert(QLatin1String(key), *value);
@@ -161,7 +196,8 @@ Result<Project> chirpProject(const Project& project, const SweepResponseSettings
     gate.id = graph.nextElementId();
     gate.kind = ElementKind::Step;
     gate.name = unusedName(graph, chirpName + QStringLiteral("_gate"));
-    gate.parameters = { { QStringLiteral("initial"), QStringLiteral("1") }, { QStringLiteral("amplitude"), QStringLiteral("0") },
+    gate.parameters = { { QStringLiteral("initial"), QStringLiteral("1") },
+        { QStringLiteral("amplitude"), QStringLiteral("0") },
         { QStringLiteral("time"), chirpName + QStringLiteral(".duration") } };
     gateName = gate.name;
     const ElementId gateId = gate.id;
@@ -190,7 +226,8 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     if (!settings)
         return Result<ExperimentResult>(settings.errors());
     QString recorded, gate;
-    auto driven = chirpProject(project, settings.value(), where + QStringLiteral(": analysis"), recorded, gate);
+    auto driven
+        = chirpProject(project, settings.value(), where + QStringLiteral(": analysis"), recorded, gate);
     if (!driven)
         return Result<ExperimentResult>(driven.errors());
     QMap<QString, QString> combined = experiment.parameters;
@@ -215,7 +252,10 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
         return Result<ExperimentResult>(errors);
     if (!(fStart > 0.0 && fStop > 0.0 && duration > 0.0))
         return Result<ExperimentResult>::failure(where,
-            QStringLiteral("the chirp needs f_start, f_stop and duration above 0, got %1 Hz, %2 Hz, %3 s").arg(fStart).arg(fStop).arg(duration));
+            QStringLiteral("the chirp needs f_start, f_stop and duration above 0, got %1 Hz, %2 Hz, %3 s")
+                .arg(fStart)
+                .arg(fStop)
+                .arg(duration));
     double switchOff = duration;
     if (!gate.isEmpty()) {
         // Switch off at a zero of the sine: the gated signal then has no jump. The gate's time is
@@ -231,25 +271,30 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     CompiledModel& model = compiled.value();
     notes.append(model.notes);
     const double fmin = settings->grid.fmin.value_or(std::min(fStart, fStop));
-    const double fmax = settings->grid.frequencies.empty() ? settings->grid.fmax.value_or(std::max(fStart, fStop))
-                                                           : settings->grid.frequencies.back();
+    const double fmax = settings->grid.frequencies.empty()
+        ? settings->grid.fmax.value_or(std::max(fStart, fStop))
+        : settings->grid.frequencies.back();
     const double nyquist = 0.5 / experiment.outputInterval;
     if (fmax >= nyquist)
-        errors.error(where, QStringLiteral("fmax = %1 Hz is not below the Nyquist frequency %2 Hz of the output interval; "
-                                           "record at least twice per period (better ten times)")
-                                .arg(fmax)
-                                .arg(nyquist));
+        errors.error(where,
+            QStringLiteral("fmax = %1 Hz is not below the Nyquist frequency %2 Hz of the output interval; "
+                           "record at least twice per period (better ten times)")
+                .arg(fmax)
+                .arg(nyquist));
     if (experiment.stop - experiment.start < duration)
-        errors.error(where, QStringLiteral("the experiment (%1 s to %2 s) ends before the chirp's duration %3 s")
-                                .arg(experiment.start)
-                                .arg(experiment.stop)
-                                .arg(duration));
-    auto outputs = resolveOutputs(driven.value(), model, settings->outputs, experiment.outputs, where + QStringLiteral(": analysis.outputs"));
+        errors.error(where,
+            QStringLiteral("the experiment (%1 s to %2 s) ends before the chirp's duration %3 s")
+                .arg(experiment.start)
+                .arg(experiment.stop)
+                .arg(duration));
+    auto outputs = resolveOutputs(driven.value(), model, settings->outputs, experiment.outputs,
+        where + QStringLiteral(": analysis.outputs"));
     if (!outputs)
         errors.append(outputs.errors());
     const int inputVariable = model.resolveQuantity(recorded);
     if (inputVariable < 0)
-        errors.error(where, QStringLiteral("the chirp signal '%1' has no variable in the model").arg(recorded));
+        errors.error(
+            where, QStringLiteral("the chirp signal '%1' has no variable in the model").arg(recorded));
     for (const MetricSpec& spec : experiment.metrics)
         if (!sweepResponseMetricKinds().contains(spec.kind))
             errors.error(QStringLiteral("%1: metric '%2'").arg(where, spec.name),
@@ -261,10 +306,15 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);
     if (experiment.outputInterval * fmax > 0.1)
-        notes.warning(where, QStringLiteral("fewer than ten samples per period at fmax = %1 Hz; the estimate loses accuracy there").arg(fmax));
+        notes.warning(where,
+            QStringLiteral(
+                "fewer than ten samples per period at fmax = %1 Hz; the estimate loses accuracy there")
+                .arg(fmax));
     if (settings->gate && experiment.stop <= switchOff + experiment.outputInterval)
-        notes.warning(where, QStringLiteral("the record ends with the chirp: the free decay after it is cut off, which biases "
-                                            "the estimate at lightly damped resonances; simulate beyond the chirp's duration"));
+        notes.warning(where,
+            QStringLiteral(
+                "the record ends with the chirp: the free decay after it is cut off, which biases "
+                "the estimate at lightly damped resonances; simulate beyond the chirp's duration"));
 
     solve::SimulationRequest request;
     request.start = experiment.start;
@@ -312,18 +362,24 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
         e.response.input = in.name;
         e.response.magnitudeUnit = ratioUnit(out.unit, in.unit);
         e.response.displayScale = in.scale / out.scale;
-        e.response.siUnit = out.dimensionKnown && in.dimensionKnown ? units::format(out.dimension / in.dimension) : QString();
+        e.response.siUnit = out.dimensionKnown && in.dimensionKnown
+            ? units::format(out.dimension / in.dimension)
+            : QString();
         for (double f : grid.value())
             e.response.h.push_back(transferEstimate(t, x, y, f));
-        e.peak = findPeak(grid.value(), e.response.h, settings->grid.log, [&](double f) { return transferEstimate(t, x, y, f); });
+        e.peak = findPeak(grid.value(), e.response.h, settings->grid.log,
+            [&](double f) { return transferEstimate(t, x, y, f); });
         appendResponseColumns(result, e.response, false);
-        peaks.append(QJsonObject { { QStringLiteral("output"), out.name }, { QStringLiteral("input"), in.name },
-            { QStringLiteral("frequency"), e.peak.frequency }, { QStringLiteral("magnitude"), e.peak.magnitude },
-            { QStringLiteral("unit"), e.response.siUnit }, { QStringLiteral("interior"), e.peak.interior } });
+        peaks.append(QJsonObject { { QStringLiteral("output"), out.name },
+            { QStringLiteral("input"), in.name }, { QStringLiteral("frequency"), e.peak.frequency },
+            { QStringLiteral("magnitude"), e.peak.magnitude }, { QStringLiteral("unit"), e.response.siUnit },
+            { QStringLiteral("interior"), e.peak.interior } });
         if (!e.peak.interior)
-            notes.warning(where, QStringLiteral("the largest |H| of %1 is at the end of the frequency grid (%2 Hz): no resonance peak inside it")
-                                     .arg(out.name)
-                                     .arg(e.peak.frequency));
+            notes.warning(where,
+                QStringLiteral("the largest |H| of %1 is at the end of the frequency grid (%2 Hz): no "
+                               "resonance peak inside it")
+                    .arg(out.name)
+                    .arg(e.peak.frequency));
         OutputColumn column { out.name, out.unit, out.scale, y };
         for (double& v : column.values)
             v /= out.scale;
@@ -332,13 +388,18 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     }
     result.tables.push_back(std::move(signals));
     result.details = QJsonObject { { QStringLiteral("peaks"), peaks },
-        { QStringLiteral("estimator"), QStringLiteral("H1 = Sxy/Sxx over the whole record (Y/X by trapezoidal Fourier integrals at each grid frequency)") },
+        { QStringLiteral("estimator"),
+            QStringLiteral("H1 = Sxy/Sxx over the whole record (Y/X by trapezoidal Fourier integrals at each "
+                           "grid frequency)") },
         { QStringLiteral("chirp"),
             QJsonObject { { QStringLiteral("block"), chirp }, { QStringLiteral("recorded"), recorded },
-                { QStringLiteral("f_start"), fStart }, { QStringLiteral("f_stop"), fStop }, { QStringLiteral("duration"), duration },
-                { QStringLiteral("gated"), settings->gate }, { QStringLiteral("switchOff"), switchOff } } } };
-    result.metrics.insert(QStringLiteral("frf_peak_frequency"), metricEntry(estimates.front().peak.frequency, QStringLiteral("Hz")));
-    result.metrics.insert(QStringLiteral("frf_peak_magnitude"), metricEntry(estimates.front().peak.magnitude, estimates.front().response.siUnit));
+                { QStringLiteral("f_start"), fStart }, { QStringLiteral("f_stop"), fStop },
+                { QStringLiteral("duration"), duration }, { QStringLiteral("gated"), settings->gate },
+                { QStringLiteral("switchOff"), switchOff } } } };
+    result.metrics.insert(QStringLiteral("frf_peak_frequency"),
+        metricEntry(estimates.front().peak.frequency, QStringLiteral("Hz")));
+    result.metrics.insert(QStringLiteral("frf_peak_magnitude"),
+        metricEntry(estimates.front().peak.magnitude, estimates.front().response.siUnit));
     for (const MetricSpec& spec : experiment.metrics) {
         const Estimated* chosen = &estimates.front();
         if (!spec.output.isEmpty()) {
@@ -352,7 +413,8 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
                 QStringLiteral("output '%1' is not among the analysis's outputs").arg(spec.output));
             continue;
         }
-        result.metrics.insert(spec.name, spec.kind == QLatin1String("frf_peak_frequency")
+        result.metrics.insert(spec.name,
+            spec.kind == QLatin1String("frf_peak_frequency")
                 ? metricEntry(chosen->peak.frequency, QStringLiteral("Hz"))
                 : metricEntry(chosen->peak.magnitude, chosen->response.siUnit));
     }

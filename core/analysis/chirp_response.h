@@ -17,12 +17,12 @@
 namespace paynter::analysis {
 
 struct SweepResponseSettings {
-    LinearInput input;   // the signal source block driven by the chirp
+    LinearInput input; // the signal source block driven by the chirp
     QStringList outputs; // empty: the experiment's outputs, or all
     // Chirp parameters as expressions over the parameter table; empty = keep the chirp
     // block's own (an error when the named block is not a chirp).
     QString amplitude, fStart, fStop, duration;
-    QString mode;   // "linear", "log", or empty = keep
+    QString mode; // "linear", "log", or empty = keep
     bool gate = true; // switch the chirp off at t = duration and record the free decay
     FrequencyGridSettings grid; // default: f_start to f_stop
 };
@@ -35,8 +35,8 @@ Result<SweepResponseSettings> readSweepResponseSettings(const Experiment& experi
 // The project with the chosen source replaced by (or set up as) the chirp and, when asked,
 // multiplied by a gate: a step from 1 to 0 named `gate` (its time set by the caller).
 // `recorded` receives the name of the signal to record as the input.
-Result<Project> chirpProject(const Project& project, const SweepResponseSettings& settings, const QString& location,
-    QString& recorded, QString& gate);
+Result<Project> chirpProject(const Project& project, const SweepResponseSettings& settings,
+    const QString& location, QString& recorded, QString& gate);
 
 // The first time at or after the chirp's end at which its sine is zero (a whole number of
 // half cycles), so that switching it off there leaves no jump in the signal.

@@ -62,7 +62,8 @@ namespace {
 
     QJsonObject joule(double value)
     {
-        return { { QStringLiteral("value"), std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null) },
+        return { { QStringLiteral("value"),
+                     std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null) },
             { QStringLiteral("unit"), QStringLiteral("J") } };
     }
 
@@ -83,7 +84,9 @@ double integrate(const std::vector<double>& times, const std::vector<double>& va
             continue;
         }
         const double h = h0 + h1;
-        sum += h / 6.0 * ((2.0 - h1 / h0) * values[i] + h * h / (h0 * h1) * values[i + 1] + (2.0 - h0 / h1) * values[i + 2]);
+        sum += h / 6.0
+            * ((2.0 - h1 / h0) * values[i] + h * h / (h0 * h1) * values[i + 1]
+                + (2.0 - h0 / h1) * values[i + 2]);
     }
     if (i + 1 < n)
         sum += 0.5 * (times[i + 1] - times[i]) * (values[i] + values[i + 1]);
@@ -118,7 +121,8 @@ Result<EnergyBalance> computeEnergyBalance(const Project& project, const Experim
         const int e = model.system.findVariable(QStringLiteral("b%1.e").arg(id.value));
         const int f = model.system.findVariable(QStringLiteral("b%1.f").arg(id.value));
         if (e < 0 || f < 0)
-            return Result<EnergyBalance>::failure(where, QStringLiteral("bond %1 has no effort or flow variable").arg(id.value));
+            return Result<EnergyBalance>::failure(
+                where, QStringLiteral("bond %1 has no effort or flow variable").arg(id.value));
         request.record.push_back(e);
         request.record.push_back(f);
         bondIds.push_back(id);
@@ -187,7 +191,8 @@ Result<EnergyBalance> computeEnergyBalance(const Project& project, const Experim
         case EnergyRole::Storage: {
             const auto bonds = graph.bondsOf(id);
             const auto column = stateColumn.find(id);
-            energy.fromState = element.law.trimmed().isEmpty() && bonds.size() == 1 && column != stateColumn.end();
+            energy.fromState
+                = element.law.trimmed().isEmpty() && bonds.size() == 1 && column != stateColumn.end();
             if (!energy.fromState) {
                 energy.storedStart = kNaN;
                 energy.storedEnd = kNaN;
@@ -195,7 +200,8 @@ Result<EnergyBalance> computeEnergyBalance(const Project& project, const Experim
                 break;
             }
             // e q / 2 (C) or f p / 2 (I) from the bond's effort or flow and the state.
-            const auto b = static_cast<std::size_t>(std::find(bondIds.begin(), bondIds.end(), bonds.front()) - bondIds.begin());
+            const auto b = static_cast<std::size_t>(
+                std::find(bondIds.begin(), bondIds.end(), bonds.front()) - bondIds.begin());
             const auto& conjugate = run->columns[2 * b + (element.kind == ElementKind::C ? 0 : 1)];
             const auto& state = run->columns[column->second];
             for (std::size_t r = 0; r < rows; ++r)
@@ -214,7 +220,8 @@ Result<EnergyBalance> computeEnergyBalance(const Project& project, const Experim
         balance.energyOverTime.push_back(std::move(overTime));
     }
     balance.residual = balance.supplied - balance.dissipated - balance.storedChange;
-    const double scale = std::max({ std::abs(balance.supplied), std::abs(balance.dissipated), largestStored });
+    const double scale
+        = std::max({ std::abs(balance.supplied), std::abs(balance.dissipated), largestStored });
     balance.relativeResidual = scale > 0.0 ? std::abs(balance.residual) / scale : 0.0;
     return balance;
 }
@@ -251,7 +258,8 @@ ExperimentResult energyTable(const EnergyBalance& balance, const QString& experi
     result.metrics.insert(QStringLiteral("stored_change"), joule(balance.storedChange));
     result.metrics.insert(QStringLiteral("residual"), joule(balance.residual));
     result.metrics.insert(QStringLiteral("relative_residual"),
-        QJsonObject { { QStringLiteral("value"), balance.relativeResidual }, { QStringLiteral("unit"), QStringLiteral("1") } });
+        QJsonObject { { QStringLiteral("value"), balance.relativeResidual },
+            { QStringLiteral("unit"), QStringLiteral("1") } });
     return result;
 }
 

@@ -23,30 +23,30 @@ namespace paynter::analysis {
 enum class EnergyRole { Source, Storage, Dissipator, Conserving };
 
 struct ElementEnergy {
-    QString element;    // flattened name ("pzt_I.C_p")
-    QString type;       // "Se", "C", "TF", ...
+    QString element; // flattened name ("pzt_I.C_p")
+    QString type; // "Se", "C", "TF", ...
     EnergyRole role = EnergyRole::Conserving;
-    double supplied = 0.0;    // J, sources: integral of the power given out
-    double dissipated = 0.0;  // J, resistors: integral of the power taken in
+    double supplied = 0.0; // J, sources: integral of the power given out
+    double dissipated = 0.0; // J, resistors: integral of the power taken in
     double storedStart = 0.0; // J, storages (NaN for a nonlinear one)
-    double storedEnd = 0.0;   // J, storages (NaN for a nonlinear one)
-    double netIn = 0.0;       // J, integral of the power taken in through all its bonds
-    bool fromState = false;   // a storage whose energy comes from its state (linear)
+    double storedEnd = 0.0; // J, storages (NaN for a nonlinear one)
+    double netIn = 0.0; // J, integral of the power taken in through all its bonds
+    bool fromState = false; // a storage whose energy comes from its state (linear)
 };
 
 // The power on one bond of the flattened model over the run.
 struct BondPower {
-    BondId bond;                // in the flattened graph (the main graph's ids when it was flat)
-    QString from, to;           // element names at its ends
-    std::vector<double> power;  // W at every time, positive from `from` to `to`
+    BondId bond; // in the flattened graph (the main graph's ids when it was flat)
+    QString from, to; // element names at its ends
+    std::vector<double> power; // W at every time, positive from `from` to `to`
 };
 
 struct EnergyBalance {
     std::vector<ElementEnergy> elements; // in the flattened graph's element order
-    double supplied = 0.0;     // sum over sources
-    double dissipated = 0.0;   // sum over resistors
+    double supplied = 0.0; // sum over sources
+    double dissipated = 0.0; // sum over resistors
     double storedChange = 0.0; // sum over linear storages of end - start
-    double residual = 0.0;     // supplied - dissipated - storedChange
+    double residual = 0.0; // supplied - dissipated - storedChange
     // |residual| over the largest of |supplied|, |dissipated|, the largest stored energy
     // (a run that only moves stored energy around has supplied near zero).
     double relativeResidual = 0.0;

@@ -27,12 +27,16 @@ ExactPlan planExact(const CompiledModel& model, const Experiment& child, const s
         QString obstacle;
         if (std::any_of(tangent.begin(), tangent.end(), [](double v) { return !std::isfinite(v); }))
             obstacle = QStringLiteral("the derivative of a parameter formula depending on it is not finite");
-        else if (const auto moves = solve::switchingDependence(model.system, tangent); !moves.parameterMoves.isEmpty())
-            obstacle = QStringLiteral("it moves a switching condition of element '%1' (a jump the sensitivity equations miss)")
+        else if (const auto moves = solve::switchingDependence(model.system, tangent);
+                 !moves.parameterMoves.isEmpty())
+            obstacle = QStringLiteral(
+                "it moves a switching condition of element '%1' (a jump the sensitivity equations miss)")
                            .arg(moves.parameterMoves);
         plan.parameterObstacle.push_back(obstacle);
     }
-    plan.stateSwitch = solve::switchingDependence(model.system, std::vector<double>(static_cast<std::size_t>(table.size()), 0.0)).stateMoves;
+    plan.stateSwitch = solve::switchingDependence(
+        model.system, std::vector<double>(static_cast<std::size_t>(table.size()), 0.0))
+                           .stateMoves;
 
     for (const QString& name : metrics) {
         const MetricSpec* spec = nullptr;
@@ -106,10 +110,11 @@ Result<ExactSensitivities> runExact(CompiledModel& model, const Experiment& chil
                     : plan.obstacle;
                 continue;
             }
-            const std::size_t k = static_cast<std::size_t>(std::find(directions.begin(), directions.end(), j) - directions.begin());
+            const std::size_t k = static_cast<std::size_t>(
+                std::find(directions.begin(), directions.end(), j) - directions.begin());
             const auto c = static_cast<std::size_t>(column[m]);
-            const auto derivative = metricDerivative(*plan.specs[m], solved->nominal.times, solved->nominal.columns[c],
-                solved->sensitivities[k][c]);
+            const auto derivative = metricDerivative(*plan.specs[m], solved->nominal.times,
+                solved->nominal.columns[c], solved->sensitivities[k][c]);
             exact.derivatives[m][j] = derivative.value;
             exact.reasons[m][j] = derivative.reason;
         }

@@ -25,14 +25,15 @@ struct ExactPlan {
     QString stateSwitch; // an element whose equations switch on a model variable ("" = none)
     std::vector<int> parameters; // table indices of the chosen parameters
     std::vector<QString> parameterObstacle; // per parameter: why its direction is not exact
-    std::vector<QString> metrics;           // the child's metric names
-    std::vector<const MetricSpec*> specs;   // per metric: its spec (nullptr: a derived metric)
-    std::vector<int> variables;             // per metric: the output variable (-1: none)
-    std::vector<QString> metricObstacle;    // per metric: why it is not differentiated
+    std::vector<QString> metrics; // the child's metric names
+    std::vector<const MetricSpec*> specs; // per metric: its spec (nullptr: a derived metric)
+    std::vector<int> variables; // per metric: the output variable (-1: none)
+    std::vector<QString> metricObstacle; // per metric: why it is not differentiated
     std::vector<std::vector<double>> tangents; // per parameter: tangent of the whole table
     bool exact(std::size_t metric, std::size_t parameter) const
     {
-        return obstacle.isEmpty() && metricObstacle[metric].isEmpty() && parameterObstacle[parameter].isEmpty();
+        return obstacle.isEmpty() && metricObstacle[metric].isEmpty()
+            && parameterObstacle[parameter].isEmpty();
     }
 };
 

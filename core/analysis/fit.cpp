@@ -22,17 +22,20 @@ namespace {
     const QString kRoot = QStringLiteral("analysis");
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-    std::optional<FitParameter> readParameter(io::JsonReader& reader, const QJsonValue& value, const QString& path)
+    std::optional<FitParameter> readParameter(
+        io::JsonReader& reader, const QJsonValue& value, const QString& path)
     {
         const auto object = reader.asObject(value, path);
         if (!object)
             return std::nullopt;
-        reader.checkKeys(*object, path, kinds::settingKeys(kinds::recordFields(fitSettings(), QStringLiteral("parameters"))));
+        reader.checkKeys(*object, path,
+            kinds::settingKeys(kinds::recordFields(fitSettings(), QStringLiteral("parameters"))));
         FitParameter p;
         bool ok = reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, p.name);
         double initial = 0.0;
         if (object->contains(QStringLiteral("initial"))) {
-            ok = reader.readNumber(*object, path, QStringLiteral("initial"), io::Presence::Optional, initial) && ok;
+            ok = reader.readNumber(*object, path, QStringLiteral("initial"), io::Presence::Optional, initial)
+                && ok;
             p.initial = initial;
         }
         ok = reader.readNumber(*object, path, QStringLiteral("min"), io::Presence::Optional, p.min) && ok;
@@ -86,14 +89,18 @@ namespace {
                 if (c.name == output)
                     column = &c;
             if (!column) {
-                e.errors.error(QStringLiteral("experiment '%1'").arg(child->name), QStringLiteral("records no output '%1'").arg(output));
+                e.errors.error(QStringLiteral("experiment '%1'").arg(child->name),
+                    QStringLiteral("records no output '%1'").arg(output));
                 return e;
             }
             const auto& times = r->independent;
             if (times.empty() || t.front() < times.front() || t.back() > times.back()) {
                 e.errors.error(QStringLiteral("experiment '%1'").arg(child->name),
                     QStringLiteral("runs from %1 s to %2 s; the measured data span %3 s to %4 s")
-                        .arg(times.empty() ? kNaN : times.front()).arg(times.empty() ? kNaN : times.back()).arg(t.front()).arg(t.back()));
+                        .arg(times.empty() ? kNaN : times.front())
+                        .arg(times.empty() ? kNaN : times.back())
+                        .arg(t.front())
+                        .arg(t.back()));
                 return e;
             }
             const double factor = dataScale > 0.0 ? column->scale / dataScale : 1.0;
@@ -115,8 +122,12 @@ namespace {
         std::vector<Evaluation> evaluate(const std::vector<Eigen::VectorXd>& thetas)
         {
             std::vector<Evaluation> out(thetas.size());
-            parallelFor(static_cast<int>(thetas.size()), threads,
-                [&](int i) { out[static_cast<std::size_t>(i)] = evaluateOne(thetas[static_cast<std::size_t>(i)]); }, cancel);
+            parallelFor(
+                static_cast<int>(thetas.size()), threads,
+                [&](int i) {
+                    out[static_cast<std::size_t>(i)] = evaluateOne(thetas[static_cast<std::size_t>(i)]);
+                },
+                cancel);
             for (const auto& e : out) // in order, so the notes do not depend on the threads
                 runs.push_back(e.kept);
             return out;
@@ -173,20 +184,26 @@ Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& n
     reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, s.experiment);
     reader.readString(analysis, kRoot, QStringLiteral("output"), io::Presence::Required, s.output);
     reader.readString(analysis, kRoot, QStringLiteral("data"), io::Presence::Required, s.data);
-    if (reader.readString(analysis, kRoot, QStringLiteral("unit"), io::Presence::Optional, s.unit) && !s.unit.isEmpty())
+    if (reader.readString(analysis, kRoot, QStringLiteral("unit"), io::Presence::Optional, s.unit)
+        && !s.unit.isEmpty())
         if (auto unit = units::parse(s.unit); !unit)
             reader.error(io::memberPath(kRoot, QStringLiteral("unit")), unit.errorText());
     qint64 iterations = s.maxIterations, threads = 0;
-    if (reader.readInteger(analysis, kRoot, QStringLiteral("maxIterations"), io::Presence::Optional, 1, 100000, iterations))
+    if (reader.readInteger(
+            analysis, kRoot, QStringLiteral("maxIterations"), io::Presence::Optional, 1, 100000, iterations))
         s.maxIterations = static_cast<int>(iterations);
     reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
-    if (reader.readNumber(analysis, kRoot, QStringLiteral("tolerance"), io::Presence::Optional, s.tolerance) && !(s.tolerance > 0.0 && s.tolerance < 1.0))
-        reader.error(io::memberPath(kRoot, QStringLiteral("tolerance")), QStringLiteral("expected a number between 0 and 1"));
-    if (reader.readNumber(analysis, kRoot, QStringLiteral("step"), io::Presence::Optional, s.step) && !(s.step > 0.0 && s.step <= 0.1))
-        reader.error(io::memberPath(kRoot, QStringLiteral("step")), QStringLiteral("expected a relative step above 0 and at most 0.1"));
+    if (reader.readNumber(analysis, kRoot, QStringLiteral("tolerance"), io::Presence::Optional, s.tolerance)
+        && !(s.tolerance > 0.0 && s.tolerance < 1.0))
+        reader.error(io::memberPath(kRoot, QStringLiteral("tolerance")),
+            QStringLiteral("expected a number between 0 and 1"));
+    if (reader.readNumber(analysis, kRoot, QStringLiteral("step"), io::Presence::Optional, s.step)
+        && !(s.step > 0.0 && s.step <= 0.1))
+        reader.error(io::memberPath(kRoot, QStringLiteral("step")),
+            QStringLiteral("expected a relative step above 0 and at most 0.1"));
     const QString parametersPath = io::memberPath(kRoot, QStringLiteral("parameters"));
-    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("parameters"), io::Presence::Required,
-            QStringLiteral("a list of parameters to estimate"))) {
+    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("parameters"),
+            io::Presence::Required, QStringLiteral("a list of parameters to estimate"))) {
         if (const auto array = reader.asArray(*value, parametersPath)) {
             if (array->isEmpty())
                 reader.error(parametersPath, QStringLiteral("expected at least one parameter"));
@@ -194,7 +211,8 @@ Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& n
                 if (auto p = readParameter(reader, array->at(i), io::itemPath(parametersPath, i))) {
                     for (const auto& earlier : s.parameters)
                         if (earlier.name == p->name)
-                            reader.error(io::itemPath(parametersPath, i), QStringLiteral("parameter '%1' is listed twice").arg(p->name));
+                            reader.error(io::itemPath(parametersPath, i),
+                                QStringLiteral("parameter '%1' is listed twice").arg(p->name));
                     s.parameters.push_back(std::move(*p));
                 }
         }
@@ -213,7 +231,8 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
     auto settings = readFitSettings(experiment, notes);
     if (!settings)
         return Result<ExperimentResult>(settings.errors());
-    auto child = findChild(project, experiment, settings->experiment, where + QStringLiteral(": analysis.experiment"));
+    auto child = findChild(
+        project, experiment, settings->experiment, where + QStringLiteral(": analysis.experiment"));
     if (!child)
         return Result<ExperimentResult>(child.errors());
 
@@ -232,23 +251,27 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
 
     const OutputSpec* output = project.output(settings->output);
     if (!output)
-        return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.output"), QStringLiteral("no output '%1'").arg(settings->output));
+        return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.output"),
+            QStringLiteral("no output '%1'").arg(settings->output));
     QString dataUnit = output->unit;
     if (!settings->unit.isEmpty()) {
         const auto data = units::parse(settings->unit);
         if (!data)
-            return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.unit"), data.errorText());
+            return Result<ExperimentResult>::failure(
+                where + QStringLiteral(": analysis.unit"), data.errorText());
         const auto shown = units::parse(output->unit);
         if (!output->unit.isEmpty() && shown && data->dimension != shown->dimension)
             return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.unit"),
-                QStringLiteral("'%1' is not a unit of output '%2' (shown in %3)").arg(settings->unit, output->name, output->unit));
+                QStringLiteral("'%1' is not a unit of output '%2' (shown in %3)")
+                    .arg(settings->unit, output->name, output->unit));
         model.dataScale = data->scale;
         dataUnit = settings->unit;
     }
 
     const auto resolved = io::resolveProjectDataFile(sourceDirectory, settings->data, settings->data);
     if (!resolved)
-        return Result<ExperimentResult>(located(where + QStringLiteral(": analysis.data"), resolved.errors()));
+        return Result<ExperimentResult>(
+            located(where + QStringLiteral(": analysis.data"), resolved.errors()));
     const QString path = resolved.value();
     auto data = io::loadMeasuredData(path);
     if (!data)
@@ -267,7 +290,8 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
     Diagnostics errors;
     for (Eigen::Index j = 0; j < n; ++j) {
         const auto& p = settings->parameters[static_cast<std::size_t>(j)];
-        auto entry = lookupParameter(table, p.name, where + QStringLiteral(": analysis.parameters[%1].name").arg(j));
+        auto entry
+            = lookupParameter(table, p.name, where + QStringLiteral(": analysis.parameters[%1].name").arg(j));
         if (!entry) {
             errors.append(entry.errors());
             continue;
@@ -278,10 +302,13 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         high[j] = p.max;
         if (!(theta[j] >= low[j] && theta[j] <= high[j]))
             errors.error(where + QStringLiteral(": analysis.parameters[%1]").arg(j),
-                QStringLiteral("the initial value %1 (the table's) is outside [%2, %3]; give \"initial\"").arg(theta[j]).arg(low[j]).arg(high[j]));
+                QStringLiteral("the initial value %1 (the table's) is outside [%2, %3]; give \"initial\"")
+                    .arg(theta[j])
+                    .arg(low[j])
+                    .arg(high[j]));
         // Scale each parameter by its initial magnitude so that the damping acts alike on all.
         scale[j] = theta[j] != 0.0 ? std::abs(theta[j])
-            : (std::isfinite(high[j] - low[j]) ? high[j] - low[j] : 1.0);
+                                   : (std::isfinite(high[j] - low[j]) ? high[j] - low[j] : 1.0);
         entries.push_back(entry.value());
     }
     if (errors.hasErrors())
@@ -291,32 +318,35 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
             QStringLiteral("%1 points cannot determine %2 parameters").arg(m).arg(n));
 
     // Residuals and Jacobian at theta: run 0 at theta, then two runs per parameter.
-    auto linearise = [&](const Eigen::VectorXd& at, Eigen::VectorXd& r, Eigen::MatrixXd& J, Diagnostics& failure) {
-        std::vector<Eigen::VectorXd> thetas { at };
-        std::vector<double> a(static_cast<std::size_t>(n)), b(static_cast<std::size_t>(n));
-        for (Eigen::Index j = 0; j < n; ++j) {
-            const double h = settings->step * std::max(std::abs(at[j]), scale[j]);
-            a[static_cast<std::size_t>(j)] = std::max(at[j] - h, low[j]);
-            b[static_cast<std::size_t>(j)] = std::min(at[j] + h, high[j]);
-            Eigen::VectorXd down = at, up = at;
-            down[j] = a[static_cast<std::size_t>(j)];
-            up[j] = b[static_cast<std::size_t>(j)];
-            thetas.push_back(down);
-            thetas.push_back(up);
-        }
-        auto results = model.evaluate(thetas);
-        for (std::size_t k = 0; k < results.size(); ++k)
-            for (const auto& d : results[k].errors)
-                failure.error(where, QStringLiteral("at %1: %2").arg(describe(model.names, thetas[k]), d.toString()));
-        if (failure.hasErrors())
-            return;
-        r = model.residual(results[0].fitted);
-        J.resize(m, n);
-        for (Eigen::Index j = 0; j < n; ++j) {
-            const auto k = static_cast<std::size_t>(1 + 2 * j);
-            J.col(j) = (results[k + 1].fitted - results[k].fitted) / (b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
-        }
-    };
+    auto linearise
+        = [&](const Eigen::VectorXd& at, Eigen::VectorXd& r, Eigen::MatrixXd& J, Diagnostics& failure) {
+              std::vector<Eigen::VectorXd> thetas { at };
+              std::vector<double> a(static_cast<std::size_t>(n)), b(static_cast<std::size_t>(n));
+              for (Eigen::Index j = 0; j < n; ++j) {
+                  const double h = settings->step * std::max(std::abs(at[j]), scale[j]);
+                  a[static_cast<std::size_t>(j)] = std::max(at[j] - h, low[j]);
+                  b[static_cast<std::size_t>(j)] = std::min(at[j] + h, high[j]);
+                  Eigen::VectorXd down = at, up = at;
+                  down[j] = a[static_cast<std::size_t>(j)];
+                  up[j] = b[static_cast<std::size_t>(j)];
+                  thetas.push_back(down);
+                  thetas.push_back(up);
+              }
+              auto results = model.evaluate(thetas);
+              for (std::size_t k = 0; k < results.size(); ++k)
+                  for (const auto& d : results[k].errors)
+                      failure.error(where,
+                          QStringLiteral("at %1: %2").arg(describe(model.names, thetas[k]), d.toString()));
+              if (failure.hasErrors())
+                  return;
+              r = model.residual(results[0].fitted);
+              J.resize(m, n);
+              for (Eigen::Index j = 0; j < n; ++j) {
+                  const auto k = static_cast<std::size_t>(1 + 2 * j);
+                  J.col(j) = (results[k + 1].fitted - results[k].fitted)
+                      / (b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
+              }
+          };
 
     Eigen::VectorXd r;
     Eigen::MatrixXd J;
@@ -354,7 +384,8 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
             Eigen::VectorXd trial = theta + scale.cwiseProduct(dx);
             trial = trial.cwiseMax(low).cwiseMin(high);
             const Eigen::VectorXd step = (trial - theta).cwiseQuotient(scale);
-            if (step.norm() <= settings->tolerance * (theta.cwiseQuotient(scale).norm() + settings->tolerance)) {
+            if (step.norm()
+                <= settings->tolerance * (theta.cwiseQuotient(scale).norm() + settings->tolerance)) {
                 converged = true;
                 reason = QStringLiteral("step below tolerance");
                 break;
@@ -362,8 +393,9 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
             auto evaluated = model.evaluate({ trial });
             double trialCost = std::numeric_limits<double>::infinity();
             if (evaluated[0].errors.hasErrors()) {
-                notes.warning(where, QStringLiteral("a trial step failed (%1) and was rejected: %2")
-                                         .arg(describe(model.names, trial), evaluated[0].errors.items().front().message));
+                notes.warning(where,
+                    QStringLiteral("a trial step failed (%1) and was rejected: %2")
+                        .arg(describe(model.names, trial), evaluated[0].errors.items().front().message));
             } else {
                 trialCost = model.residual(evaluated[0].fitted).squaredNorm();
             }
@@ -399,7 +431,9 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
             break;
     }
     if (!converged)
-        notes.warning(where, QStringLiteral("did not converge in %1 iterations; the estimates are the best found").arg(settings->maxIterations));
+        notes.warning(where,
+            QStringLiteral("did not converge in %1 iterations; the estimates are the best found")
+                .arg(settings->maxIterations));
 
     // Standard errors from s^2 (J^T J)^-1, computed in scaled parameters for conditioning.
     const double dof = static_cast<double>(m - n);
@@ -412,8 +446,11 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         const Eigen::MatrixXd inverse = (Js.transpose() * Js).inverse();
         covariance = s2 * scale.asDiagonal() * inverse * scale.asDiagonal();
     } else {
-        notes.warning(where, QStringLiteral("the data do not determine all parameters (the Jacobian has rank %1 of %2); no standard errors")
-                                 .arg(qr.rank()).arg(n));
+        notes.warning(where,
+            QStringLiteral("the data do not determine all parameters (the Jacobian has rank %1 of %2); no "
+                           "standard errors")
+                .arg(qr.rank())
+                .arg(n));
     }
 
     ExperimentResult result;
@@ -439,8 +476,11 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         dataToSi = u->scale;
         siUnit = dataUnit.isEmpty() ? QString() : units::format(u->dimension);
     }
-    result.metrics.insert(QStringLiteral("residual_rms"), QJsonObject { { QStringLiteral("value"), rms * dataToSi }, { QStringLiteral("unit"), siUnit } });
-    result.metrics.insert(QStringLiteral("iterations"), QJsonObject { { QStringLiteral("value"), iterations }, { QStringLiteral("unit"), QStringLiteral("1") } });
+    result.metrics.insert(QStringLiteral("residual_rms"),
+        QJsonObject { { QStringLiteral("value"), rms * dataToSi }, { QStringLiteral("unit"), siUnit } });
+    result.metrics.insert(QStringLiteral("iterations"),
+        QJsonObject {
+            { QStringLiteral("value"), iterations }, { QStringLiteral("unit"), QStringLiteral("1") } });
     QJsonArray estimates;
     QJsonArray correlation;
     for (Eigen::Index j = 0; j < n; ++j) {
@@ -453,24 +493,34 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         const double se = std::sqrt(covariance(j, j));
         const bool atBound = theta[j] == low[j] || theta[j] == high[j];
         if (atBound)
-            notes.warning(where, QStringLiteral("the estimate of '%1' is at its bound %2; its standard error treats it as free").arg(model.names[j]).arg(theta[j]));
-        result.metrics.insert(model.names[j], QJsonObject { { QStringLiteral("value"), theta[j] * toSi }, { QStringLiteral("unit"), unitSi } });
+            notes.warning(where,
+                QStringLiteral(
+                    "the estimate of '%1' is at its bound %2; its standard error treats it as free")
+                    .arg(model.names[j])
+                    .arg(theta[j]));
+        result.metrics.insert(model.names[j],
+            QJsonObject { { QStringLiteral("value"), theta[j] * toSi }, { QStringLiteral("unit"), unitSi } });
         result.metrics.insert(model.names[j] + QStringLiteral(".stderr"),
-            QJsonObject { { QStringLiteral("value"), jsonNumber(se * toSi) }, { QStringLiteral("unit"), unitSi } });
-        estimates.append(QJsonObject { { QStringLiteral("name"), model.names[j] }, { QStringLiteral("unit"), p.unit },
-            { QStringLiteral("initial"), initialTheta[j] }, { QStringLiteral("estimate"), theta[j] }, { QStringLiteral("stderr"), jsonNumber(se) },
-            { QStringLiteral("min"), jsonNumber(low[j]) }, { QStringLiteral("max"), jsonNumber(high[j]) }, { QStringLiteral("atBound"), atBound } });
+            QJsonObject {
+                { QStringLiteral("value"), jsonNumber(se * toSi) }, { QStringLiteral("unit"), unitSi } });
+        estimates.append(
+            QJsonObject { { QStringLiteral("name"), model.names[j] }, { QStringLiteral("unit"), p.unit },
+                { QStringLiteral("initial"), initialTheta[j] }, { QStringLiteral("estimate"), theta[j] },
+                { QStringLiteral("stderr"), jsonNumber(se) }, { QStringLiteral("min"), jsonNumber(low[j]) },
+                { QStringLiteral("max"), jsonNumber(high[j]) }, { QStringLiteral("atBound"), atBound } });
         QJsonArray row;
         for (Eigen::Index k = 0; k < n; ++k)
             row.append(jsonNumber(covariance(j, k) / std::sqrt(covariance(j, j) * covariance(k, k))));
         correlation.append(row);
     }
-    result.details = QJsonObject { { QStringLiteral("child"), model.child->name }, { QStringLiteral("data"), path },
-        { QStringLiteral("points"), static_cast<qint64>(m) }, { QStringLiteral("estimates"), estimates },
-        { QStringLiteral("correlation"), correlation }, { QStringLiteral("residualRms"), rms }, { QStringLiteral("unit"), dataUnit },
+    result.details = QJsonObject { { QStringLiteral("child"), model.child->name },
+        { QStringLiteral("data"), path }, { QStringLiteral("points"), static_cast<qint64>(m) },
+        { QStringLiteral("estimates"), estimates }, { QStringLiteral("correlation"), correlation },
+        { QStringLiteral("residualRms"), rms }, { QStringLiteral("unit"), dataUnit },
         { QStringLiteral("iterations"), iterations }, { QStringLiteral("rejectedSteps"), rejected },
         { QStringLiteral("converged"), converged }, { QStringLiteral("reason"), reason },
-        { QStringLiteral("method"), QStringLiteral("bounded Levenberg-Marquardt, central finite-difference Jacobian") } };
+        { QStringLiteral("method"),
+            QStringLiteral("bounded Levenberg-Marquardt, central finite-difference Jacobian") } };
     result.statistics = sumStatistics(model.runs);
     result.notes = notes;
     result.notes.append(collectNotes(model.runs));

@@ -40,7 +40,7 @@ struct FitSettings {
     std::vector<FitParameter> parameters;
     int maxIterations = 100;
     double tolerance = 1e-10; // relative decrease of the sum of squares, and relative step
-    double step = 1e-6;       // finite-difference step relative to the parameter
+    double step = 1e-6; // finite-difference step relative to the parameter
 };
 
 // The settings a `fit` experiment reads.

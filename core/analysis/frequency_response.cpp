@@ -28,14 +28,18 @@ FrequencyGridSettings readFrequencyGrid(SettingsReader& reader)
         const QJsonValue value = reader.value(QStringLiteral("frequencies"));
         const QJsonArray list = value.toArray();
         if (!value.isArray() || list.isEmpty())
-            reader.error(QStringLiteral("frequencies"), QStringLiteral("expected a list of frequencies in Hz, e.g. [10, 100, 1000]"));
+            reader.error(QStringLiteral("frequencies"),
+                QStringLiteral("expected a list of frequencies in Hz, e.g. [10, 100, 1000]"));
         for (qsizetype i = 0; i < list.size(); ++i) {
             const double f = list[i].toDouble(-1.0);
             if (!list[i].isDouble() || !(f > 0.0) || !std::isfinite(f)) {
-                reader.error(QStringLiteral("frequencies[%1]").arg(i), QStringLiteral("expected a frequency above 0 Hz"));
+                reader.error(QStringLiteral("frequencies[%1]").arg(i),
+                    QStringLiteral("expected a frequency above 0 Hz"));
             } else if (!grid.frequencies.empty() && !(f > grid.frequencies.back())) {
                 reader.error(QStringLiteral("frequencies[%1]").arg(i),
-                    QStringLiteral("%1 Hz does not increase (the one before is %2 Hz)").arg(f).arg(grid.frequencies.back()));
+                    QStringLiteral("%1 Hz does not increase (the one before is %2 Hz)")
+                        .arg(f)
+                        .arg(grid.frequencies.back()));
             } else {
                 grid.frequencies.push_back(f);
             }
@@ -44,7 +48,8 @@ FrequencyGridSettings readFrequencyGrid(SettingsReader& reader)
     return grid;
 }
 
-Diagnostics evaluateGridBounds(FrequencyGridSettings& grid, const params::ParameterTable& table, const QString& where)
+Diagnostics evaluateGridBounds(
+    FrequencyGridSettings& grid, const params::ParameterTable& table, const QString& where)
 {
     Diagnostics errors;
     const auto evaluate = [&](const QString& expression, const char* key, std::optional<double>& bound) {
@@ -55,7 +60,10 @@ Diagnostics evaluateGridBounds(FrequencyGridSettings& grid, const params::Parame
         if (!value)
             errors.append(value.errors());
         else if (!(value.value() > 0.0) || !std::isfinite(value.value()))
-            errors.error(location, QStringLiteral("'%1' is %2 Hz; a frequency must be above 0").arg(expression).arg(value.value()));
+            errors.error(location,
+                QStringLiteral("'%1' is %2 Hz; a frequency must be above 0")
+                    .arg(expression)
+                    .arg(value.value()));
         else
             bound = value.value();
     };
@@ -68,33 +76,57 @@ std::vector<kinds::SettingField> frequencyGridSettings(const QString& fminDefaul
 {
     using kinds::SettingType;
     return {
-        { .key = "fmin", .type = SettingType::Number, .help = "lowest frequency of the grid", .defaultText = fminDefault,
-            .expression = true, .unit = "Hz", .minimum = 0.0 },
-        { .key = "fmax", .type = SettingType::Number, .help = "highest frequency of the grid", .defaultText = fmaxDefault,
-            .expression = true, .unit = "Hz", .minimum = 0.0 },
-        { .key = "points", .type = SettingType::Integer, .help = "number of grid points", .defaultText = "200", .minimum = 2 },
-        { .key = "log", .type = SettingType::Boolean, .help = "logarithmic grid (else evenly spaced)", .defaultText = "true" },
-        { .key = "frequencies", .type = SettingType::NumberList,
-            .help = "explicit frequencies in Hz, increasing, in place of the grid (fmin, fmax, points, log are then unused)",
-            .defaultText = "the grid", .unit = "Hz" },
+        { .key = "fmin",
+            .type = SettingType::Number,
+            .help = "lowest frequency of the grid",
+            .defaultText = fminDefault,
+            .expression = true,
+            .unit = "Hz",
+            .minimum = 0.0 },
+        { .key = "fmax",
+            .type = SettingType::Number,
+            .help = "highest frequency of the grid",
+            .defaultText = fmaxDefault,
+            .expression = true,
+            .unit = "Hz",
+            .minimum = 0.0 },
+        { .key = "points",
+            .type = SettingType::Integer,
+            .help = "number of grid points",
+            .defaultText = "200",
+            .minimum = 2 },
+        { .key = "log",
+            .type = SettingType::Boolean,
+            .help = "logarithmic grid (else evenly spaced)",
+            .defaultText = "true" },
+        { .key = "frequencies",
+            .type = SettingType::NumberList,
+            .help = "explicit frequencies in Hz, increasing, in place of the grid (fmin, fmax, points, log "
+                    "are then unused)",
+            .defaultText = "the grid",
+            .unit = "Hz" },
     };
 }
 
-Result<std::vector<double>> frequencyPoints(const FrequencyGridSettings& grid, double fmin, double fmax, const QString& location)
+Result<std::vector<double>> frequencyPoints(
+    const FrequencyGridSettings& grid, double fmin, double fmax, const QString& location)
 {
     if (!grid.frequencies.empty())
         return grid.frequencies;
     return frequencyGrid(grid.fmin.value_or(fmin), grid.fmax.value_or(fmax), grid.points, grid.log, location);
 }
 
-Result<std::vector<double>> frequencyGrid(double fmin, double fmax, int points, bool log, const QString& location)
+Result<std::vector<double>> frequencyGrid(
+    double fmin, double fmax, int points, bool log, const QString& location)
 {
     if (!(fmin < fmax))
         return Result<std::vector<double>>::failure(location,
-            QStringLiteral("the frequency grid is empty: fmin = %1 Hz is not below fmax = %2 Hz").arg(fmin).arg(fmax));
+            QStringLiteral("the frequency grid is empty: fmin = %1 Hz is not below fmax = %2 Hz")
+                .arg(fmin)
+                .arg(fmax));
     if (log && !(fmin > 0.0))
-        return Result<std::vector<double>>::failure(location,
-            QStringLiteral("a logarithmic frequency grid needs fmin > 0, got %1 Hz").arg(fmin));
+        return Result<std::vector<double>>::failure(
+            location, QStringLiteral("a logarithmic frequency grid needs fmin > 0, got %1 Hz").arg(fmin));
     std::vector<double> f(static_cast<std::size_t>(points));
     for (int i = 0; i < points; ++i) {
         const double u = static_cast<double>(i) / (points - 1);
@@ -146,7 +178,8 @@ Peak findPeak(const std::vector<double>& frequencies, const std::vector<Complex>
     double d = a + ratio * (b - a);
     double gc = g(c);
     double gd = g(d);
-    for (int iteration = 0; iteration < 80 && std::abs(b - a) > 1e-12 * std::max(1.0, std::abs(a)); ++iteration) {
+    for (int iteration = 0; iteration < 80 && std::abs(b - a) > 1e-12 * std::max(1.0, std::abs(a));
+         ++iteration) {
         if (gc > gd) {
             b = d;
             d = c;
@@ -172,10 +205,13 @@ Peak findPeak(const std::vector<double>& frequencies, const std::vector<Complex>
 
 void appendResponseColumns(ExperimentResult& result, const FrequencyResponse& response, bool severalInputs)
 {
-    const QString label = severalInputs ? response.output + QLatin1Char('/') + response.input : response.output;
-    OutputColumn magnitude { label + QStringLiteral(" |H|"), response.magnitudeUnit, 1.0 / response.displayScale, {} };
+    const QString label
+        = severalInputs ? response.output + QLatin1Char('/') + response.input : response.output;
+    OutputColumn magnitude { label + QStringLiteral(" |H|"), response.magnitudeUnit,
+        1.0 / response.displayScale, {} };
     OutputColumn decibel { label + QStringLiteral(" dB"), QStringLiteral("dB"), 1.0, {} };
-    OutputColumn phase { label + QStringLiteral(" phase"), QStringLiteral("deg"), 1.0, unwrappedPhaseDegrees(response.h) };
+    OutputColumn phase { label + QStringLiteral(" phase"), QStringLiteral("deg"), 1.0,
+        unwrappedPhaseDegrees(response.h) };
     for (const Complex& value : response.h) {
         const double m = std::abs(value) * response.displayScale;
         magnitude.values.push_back(m);

@@ -29,15 +29,19 @@ struct FrequencyGridSettings {
 FrequencyGridSettings readFrequencyGrid(SettingsReader& reader);
 // Sets fmin and fmax from their expressions over the compiled model's parameters; errors
 // (a bad expression, a bound not above 0) are located at "<where>: analysis.fmin".
-Diagnostics evaluateGridBounds(FrequencyGridSettings& grid, const params::ParameterTable& table, const QString& where);
+Diagnostics evaluateGridBounds(
+    FrequencyGridSettings& grid, const params::ParameterTable& table, const QString& where);
 // The grid's settings as the kinds describe them; `fminDefault`, `fmaxDefault` say what
 // applies when fmin or fmax is absent.
-std::vector<kinds::SettingField> frequencyGridSettings(const QString& fminDefault, const QString& fmaxDefault);
+std::vector<kinds::SettingField> frequencyGridSettings(
+    const QString& fminDefault, const QString& fmaxDefault);
 // The explicit frequencies when given, else the grid from fmin to fmax (their defaults
 // `fmin`, `fmax` when absent).
-Result<std::vector<double>> frequencyPoints(const FrequencyGridSettings& grid, double fmin, double fmax, const QString& location);
+Result<std::vector<double>> frequencyPoints(
+    const FrequencyGridSettings& grid, double fmin, double fmax, const QString& location);
 // The grid points; errors (fmin >= fmax, fmin <= 0 on a log grid) carry `location`.
-Result<std::vector<double>> frequencyGrid(double fmin, double fmax, int points, bool log, const QString& location);
+Result<std::vector<double>> frequencyGrid(
+    double fmin, double fmax, int points, bool log, const QString& location);
 
 // Phase in degrees, unwrapped along the grid: each point is shifted by whole turns so that
 // it differs from its predecessor by at most 180 degrees; the first lies in (-180, 180].
@@ -46,7 +50,7 @@ std::vector<double> unwrappedPhaseDegrees(const std::vector<Complex>& h);
 struct Peak {
     double frequency = 0.0; // Hz
     double magnitude = 0.0; // |H| (SI)
-    bool interior = false;  // false: the largest |H| is at an end of the grid, no resonance inside
+    bool interior = false; // false: the largest |H| is at an end of the grid, no resonance inside
 };
 
 // The largest |H| on the grid, refined by golden-section search on |H(f)| between the
@@ -58,9 +62,9 @@ Peak findPeak(const std::vector<double>& frequencies, const std::vector<Complex>
 struct FrequencyResponse {
     QString output;
     QString input;
-    QString magnitudeUnit;       // display unit of |H| (see docs/file-format.md)
-    double displayScale = 1.0;   // |H| display = |H| SI * displayScale
-    QString siUnit;              // SI unit text of H, "" when the dimensions are unknown
+    QString magnitudeUnit; // display unit of |H| (see docs/file-format.md)
+    double displayScale = 1.0; // |H| display = |H| SI * displayScale
+    QString siUnit; // SI unit text of H, "" when the dimensions are unknown
     std::vector<Complex> h;
 };
 

@@ -21,7 +21,8 @@ Complex fourierIntegral(const std::vector<double>& t, const std::vector<double>&
     return sum;
 }
 
-Complex transferEstimate(const std::vector<double>& t, const std::vector<double>& x, const std::vector<double>& y, double frequency)
+Complex transferEstimate(const std::vector<double>& t, const std::vector<double>& x,
+    const std::vector<double>& y, double frequency)
 {
     return fourierIntegral(t, y, frequency) / fourierIntegral(t, x, frequency);
 }

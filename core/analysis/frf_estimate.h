@@ -18,6 +18,7 @@ namespace paynter::analysis {
 Complex fourierIntegral(const std::vector<double>& t, const std::vector<double>& x, double frequency);
 
 // Y(f) / X(f) at one frequency.
-Complex transferEstimate(const std::vector<double>& t, const std::vector<double>& x, const std::vector<double>& y, double frequency);
+Complex transferEstimate(const std::vector<double>& t, const std::vector<double>& x,
+    const std::vector<double>& y, double frequency);
 
 } // namespace paynter::analysis

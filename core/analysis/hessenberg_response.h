@@ -19,9 +19,9 @@ public:
     Eigen::MatrixXcd at(double frequency) const;
 
 private:
-    Eigen::MatrixXd m_t;   // Q^T A Q, upper Hessenberg
+    Eigen::MatrixXd m_t; // Q^T A Q, upper Hessenberg
     Eigen::MatrixXd m_qtb; // Q^T B
-    Eigen::MatrixXd m_cq;  // C Q
+    Eigen::MatrixXd m_cq; // C Q
     Eigen::MatrixXd m_d;
     // Derivative causality at an input (LinearModel::inputDerivatives): (j w)^order times
     // these add to Q^T B and to D.

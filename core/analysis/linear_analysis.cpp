@@ -13,8 +13,10 @@ namespace paynter::analysis {
 
 namespace {
 
-
-    QJsonValue jsonNumber(double x) { return std::isfinite(x) ? QJsonValue(x) : QJsonValue(QJsonValue::Null); }
+    QJsonValue jsonNumber(double x)
+    {
+        return std::isfinite(x) ? QJsonValue(x) : QJsonValue(QJsonValue::Null);
+    }
 
     QJsonArray matrixJson(const Eigen::MatrixXd& m)
     {
@@ -51,9 +53,12 @@ namespace {
     {
         QJsonArray array;
         for (const Mode& m : modes)
-            array.append(QJsonObject { { QStringLiteral("real"), m.eigenvalue.real() }, { QStringLiteral("imag"), m.eigenvalue.imag() },
-                { QStringLiteral("naturalFrequency"), m.naturalFrequency }, { QStringLiteral("dampedFrequency"), m.dampedFrequency },
-                { QStringLiteral("dampingRatio"), jsonNumber(m.dampingRatio) }, { QStringLiteral("lightlyDamped"), isLightlyDamped(m) } });
+            array.append(QJsonObject { { QStringLiteral("real"), m.eigenvalue.real() },
+                { QStringLiteral("imag"), m.eigenvalue.imag() },
+                { QStringLiteral("naturalFrequency"), m.naturalFrequency },
+                { QStringLiteral("dampedFrequency"), m.dampedFrequency },
+                { QStringLiteral("dampingRatio"), jsonNumber(m.dampingRatio) },
+                { QStringLiteral("lightlyDamped"), isLightlyDamped(m) } });
         return array;
     }
 
@@ -68,7 +73,8 @@ namespace {
             }
         if (hi == 0.0)
             return { 0.01, 100.0 };
-        return { std::pow(10.0, std::floor(std::log10(lo)) - 1.0), std::pow(10.0, std::ceil(std::log10(hi)) + 1.0) };
+        return { std::pow(10.0, std::floor(std::log10(lo)) - 1.0),
+            std::pow(10.0, std::ceil(std::log10(hi)) + 1.0) };
     }
 
     struct Channel {
@@ -86,30 +92,37 @@ namespace {
     }
 
     // The metrics the experiment lists; natural_frequency/damping_ratio take option "mode".
-    void userMetrics(const Experiment& experiment, const std::vector<Mode>& modes, const std::vector<Channel>& channels,
-        const std::vector<ResolvedOutput>& outputs, const std::vector<LinearInput>& inputs, ExperimentResult& result,
-        Diagnostics& errors)
+    void userMetrics(const Experiment& experiment, const std::vector<Mode>& modes,
+        const std::vector<Channel>& channels, const std::vector<ResolvedOutput>& outputs,
+        const std::vector<LinearInput>& inputs, ExperimentResult& result, Diagnostics& errors)
     {
         for (const MetricSpec& spec : experiment.metrics) {
-            const QString where = QStringLiteral("experiment '%1': metric '%2'").arg(experiment.name, spec.name);
+            const QString where
+                = QStringLiteral("experiment '%1': metric '%2'").arg(experiment.name, spec.name);
             if (!linearMetricKinds().contains(spec.kind)) {
-                errors.error(where, QStringLiteral("unknown metric kind '%1' (a linear experiment computes: %2)")
-                                        .arg(spec.kind, linearMetricKinds().join(QStringLiteral(", "))));
+                errors.error(where,
+                    QStringLiteral("unknown metric kind '%1' (a linear experiment computes: %2)")
+                        .arg(spec.kind, linearMetricKinds().join(QStringLiteral(", "))));
                 continue;
             }
-            if (spec.kind == QLatin1String("natural_frequency") || spec.kind == QLatin1String("damping_ratio")) {
+            if (spec.kind == QLatin1String("natural_frequency")
+                || spec.kind == QLatin1String("damping_ratio")) {
                 bool ok = true;
                 const int n = spec.options.value(QStringLiteral("mode"), QStringLiteral("1")).toInt(&ok);
                 if (!ok || n < 1) {
-                    errors.error(where, QStringLiteral("option 'mode' must be 1, 2, ... (the n-th lightly damped mode)"));
+                    errors.error(where,
+                        QStringLiteral("option 'mode' must be 1, 2, ... (the n-th lightly damped mode)"));
                     continue;
                 }
                 const auto mode = lightlyDampedMode(modes, n);
                 if (!mode) {
-                    errors.error(where, QStringLiteral("the model has no lightly damped mode number %1 (damping ratio < 0.7)").arg(n));
+                    errors.error(where,
+                        QStringLiteral("the model has no lightly damped mode number %1 (damping ratio < 0.7)")
+                            .arg(n));
                     continue;
                 }
-                result.metrics.insert(spec.name, spec.kind == QLatin1String("damping_ratio")
+                result.metrics.insert(spec.name,
+                    spec.kind == QLatin1String("damping_ratio")
                         ? metricEntry(mode->dampingRatio, QStringLiteral("1"))
                         : metricEntry(mode->naturalFrequency, QStringLiteral("Hz")));
                 continue;
@@ -129,12 +142,15 @@ namespace {
                         i = static_cast<int>(k);
             }
             if (o < 0 || i < 0) {
-                errors.error(where, o < 0 ? QStringLiteral("output '%1' is not among the analysis's outputs").arg(spec.output)
-                                          : QStringLiteral("input '%1' is not among the analysis's inputs").arg(inputName));
+                errors.error(where,
+                    o < 0 ? QStringLiteral("output '%1' is not among the analysis's outputs").arg(spec.output)
+                          : QStringLiteral("input '%1' is not among the analysis's inputs").arg(inputName));
                 continue;
             }
-            const Channel& channel = channels[static_cast<std::size_t>(o) * inputs.size() + static_cast<std::size_t>(i)];
-            result.metrics.insert(spec.name, spec.kind == QLatin1String("frf_peak_frequency")
+            const Channel& channel
+                = channels[static_cast<std::size_t>(o) * inputs.size() + static_cast<std::size_t>(i)];
+            result.metrics.insert(spec.name,
+                spec.kind == QLatin1String("frf_peak_frequency")
                     ? metricEntry(channel.peak.frequency, QStringLiteral("Hz"))
                     : metricEntry(channel.peak.magnitude, channel.response.siUnit));
         }
@@ -152,9 +168,11 @@ Result<LinearInput> readInputSpec(const QJsonValue& v, const QString& location)
         input.name = o.value(QStringLiteral("name")).toString();
         input.unit = o.value(QStringLiteral("unit")).toString();
         if (!o.value(QStringLiteral("name")).isString())
-            return Result<LinearInput>::failure(location + QStringLiteral(".name"), QStringLiteral("expected the input's name"));
+            return Result<LinearInput>::failure(
+                location + QStringLiteral(".name"), QStringLiteral("expected the input's name"));
     } else {
-        return Result<LinearInput>::failure(location, QStringLiteral("expected a name or {\"name\": ..., \"unit\": ...}"));
+        return Result<LinearInput>::failure(
+            location, QStringLiteral("expected a name or {\"name\": ..., \"unit\": ...}"));
     }
     if (!input.unit.isEmpty()) {
         auto unit = units::parse(input.unit);
@@ -170,26 +188,38 @@ Result<LinearInput> readInputSpec(const QJsonValue& v, const QString& location)
 
 QStringList linearMetricKinds()
 {
-    return { QStringLiteral("natural_frequency"), QStringLiteral("damping_ratio"), QStringLiteral("frf_peak_frequency"),
-        QStringLiteral("frf_peak_magnitude") };
+    return { QStringLiteral("natural_frequency"), QStringLiteral("damping_ratio"),
+        QStringLiteral("frf_peak_frequency"), QStringLiteral("frf_peak_magnitude") };
 }
 
 std::vector<kinds::SettingField> linearSettings()
 {
     using kinds::SettingType;
     std::vector<kinds::SettingField> fields {
-        { .key = "inputs", .type = SettingType::Inputs,
-            .help = "the inputs: a signal source block (\"force\"), an Se's effort (\"Vs.e\") or an Sf's flow (\"Is.f\"); "
+        { .key = "inputs",
+            .type = SettingType::Inputs,
+            .help = "the inputs: a signal source block (\"force\"), an Se's effort (\"Vs.e\") or an Sf's "
+                    "flow (\"Is.f\"); "
                     "a unit only labels and scales |H|",
             .required = true },
-        { .key = "outputs", .type = SettingType::TextList, .help = "output names", .defaultText = "the experiment's outputs, else all" },
-        { .key = "operatingPoint", .type = SettingType::Choice,
-            .help = "initial: the states' initial values; steady: the steady state for the inputs' values at `time`",
-            .defaultText = "initial", .choices = { "initial", "steady" } },
-        { .key = "time", .type = SettingType::Number, .help = "when the source values are taken", .defaultText = "the experiment's start",
+        { .key = "outputs",
+            .type = SettingType::TextList,
+            .help = "output names",
+            .defaultText = "the experiment's outputs, else all" },
+        { .key = "operatingPoint",
+            .type = SettingType::Choice,
+            .help = "initial: the states' initial values; steady: the steady state for the inputs' values at "
+                    "`time`",
+            .defaultText = "initial",
+            .choices = { "initial", "steady" } },
+        { .key = "time",
+            .type = SettingType::Number,
+            .help = "when the source values are taken",
+            .defaultText = "the experiment's start",
             .unit = "s" },
     };
-    for (auto& field : frequencyGridSettings("a decade below the slowest mode", "a decade above the fastest mode"))
+    for (auto& field :
+        frequencyGridSettings("a decade below the slowest mode", "a decade above the fastest mode"))
         fields.push_back(std::move(field));
     return fields;
 }
@@ -218,7 +248,8 @@ Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnost
     }
     if (settings.inputs.empty() && !errors.hasErrors())
         errors.error(reader.location(QStringLiteral("inputs")),
-            QStringLiteral("missing; name at least one input: a signal source block (\"force\"), an Se's effort (\"Vs.e\") or an Sf's flow (\"Is.f\")"));
+            QStringLiteral("missing; name at least one input: a signal source block (\"force\"), an Se's "
+                           "effort (\"Vs.e\") or an Sf's flow (\"Is.f\")"));
     settings.outputs = reader.stringList(QStringLiteral("outputs"));
     settings.operatingPoint = reader.choice(QStringLiteral("operatingPoint"), QStringLiteral("initial"),
                                   { QStringLiteral("initial"), QStringLiteral("steady") })
@@ -241,9 +272,10 @@ Result<int> resolveInputVariable(const CompiledModel& model, const QString& name
         return Result<int>::failure(location, QStringLiteral("unknown input '%1'").arg(name));
     if (model.system.variables[static_cast<std::size_t>(variable)].kind != equations::VariableKind::Input)
         return Result<int>::failure(location,
-            QStringLiteral("'%1' is not a source value; an input is a signal source block (step, sine, chirp, ...), the "
-                           "effort of an Se (\"Vs.e\") or the flow of an Sf (\"Is.f\"); for a modulated source name the "
-                           "block that drives it")
+            QStringLiteral(
+                "'%1' is not a source value; an input is a signal source block (step, sine, chirp, ...), the "
+                "effort of an Se (\"Vs.e\") or the flow of an Sf (\"Is.f\"); for a modulated source name the "
+                "block that drives it")
                 .arg(name));
     return variable;
 }
@@ -261,7 +293,8 @@ namespace {
         Diagnostics notes;
     };
 
-    Result<PreparedLinear> prepareLinear(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides)
+    Result<PreparedLinear> prepareLinear(
+        const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides)
     {
         const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
         Diagnostics notes;
@@ -280,7 +313,8 @@ namespace {
         Diagnostics errors = evaluateGridBounds(settings->grid, model.system.parameters, where);
         std::vector<int> inputVariables;
         for (std::size_t i = 0; i < settings->inputs.size(); ++i) {
-            auto v = resolveInputVariable(model, settings->inputs[i].name, where + QStringLiteral(": analysis.inputs[%1]").arg(i));
+            auto v = resolveInputVariable(
+                model, settings->inputs[i].name, where + QStringLiteral(": analysis.inputs[%1]").arg(i));
             if (v)
                 inputVariables.push_back(v.value());
             else
@@ -292,7 +326,8 @@ namespace {
                 input.siUnit = si->unit;
             }
         }
-        auto outputs = resolveOutputs(project, model, settings->outputs, experiment.outputs, where + QStringLiteral(": analysis.outputs"));
+        auto outputs = resolveOutputs(project, model, settings->outputs, experiment.outputs,
+            where + QStringLiteral(": analysis.outputs"));
         if (!outputs)
             errors.append(outputs.errors());
         if (errors.hasErrors())
@@ -300,13 +335,14 @@ namespace {
         std::vector<int> outputVariables;
         for (const auto& o : outputs.value())
             outputVariables.push_back(o.variable);
-        return PreparedLinear { std::move(settings.value()), std::move(model), std::move(inputVariables), std::move(outputVariables),
-            std::move(outputs.value()), std::move(notes) };
+        return PreparedLinear { std::move(settings.value()), std::move(model), std::move(inputVariables),
+            std::move(outputVariables), std::move(outputs.value()), std::move(notes) };
     }
 
 } // namespace
 
-Diagnostics checkLinear(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides)
+Diagnostics checkLinear(
+    const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides)
 {
     auto prepared = prepareLinear(project, experiment, overrides);
     return prepared ? prepared->notes : prepared.errors();
@@ -325,7 +361,8 @@ Result<ExperimentResult> runLinear(const Project& project, const Experiment& exp
     const std::vector<int>& inputVariables = prepared->inputVariables;
     const std::vector<int>& outputVariables = prepared->outputVariables;
 
-    auto linear = linearise(model, settings->operatingPoint, settings->time, inputVariables, outputVariables, where);
+    auto linear
+        = linearise(model, settings->operatingPoint, settings->time, inputVariables, outputVariables, where);
     if (!linear)
         return Result<ExperimentResult>(linear.errors());
     const std::vector<Mode> modes = modesOf(linear->a);
@@ -374,12 +411,15 @@ Result<ExperimentResult> runLinear(const Project& project, const Experiment& exp
     result.tables.push_back(modesTable(modes));
 
     QJsonObject operatingPoint { { QStringLiteral("kind"),
-                                     settings->operatingPoint == OperatingPoint::Steady ? QStringLiteral("steady") : QStringLiteral("initial") },
+                                     settings->operatingPoint == OperatingPoint::Steady
+                                         ? QStringLiteral("steady")
+                                         : QStringLiteral("initial") },
         { QStringLiteral("time"), linear->time } };
     QJsonObject states;
     QJsonArray stateNames, inputNames, outputNames, peaks;
     for (std::size_t i = 0; i < model.system.states.size(); ++i) {
-        const QString name = model.system.variables[static_cast<std::size_t>(model.system.states[i].variable)].name;
+        const QString name
+            = model.system.variables[static_cast<std::size_t>(model.system.states[i].variable)].name;
         states.insert(name, linear->operatingPoint[i]);
         stateNames.append(name);
     }
@@ -389,39 +429,49 @@ Result<ExperimentResult> runLinear(const Project& project, const Experiment& exp
     for (const auto& out : outs)
         outputNames.append(out.name);
     for (const auto& channel : channels)
-        peaks.append(QJsonObject { { QStringLiteral("output"), channel.response.output }, { QStringLiteral("input"), channel.response.input },
-            { QStringLiteral("frequency"), channel.peak.frequency }, { QStringLiteral("magnitude"), channel.peak.magnitude },
-            { QStringLiteral("unit"), channel.response.siUnit }, { QStringLiteral("interior"), channel.peak.interior } });
-    result.details = QJsonObject { { QStringLiteral("operatingPoint"), operatingPoint }, { QStringLiteral("modes"), modesJson(modes) },
-        { QStringLiteral("peaks"), peaks },
+        peaks.append(QJsonObject { { QStringLiteral("output"), channel.response.output },
+            { QStringLiteral("input"), channel.response.input },
+            { QStringLiteral("frequency"), channel.peak.frequency },
+            { QStringLiteral("magnitude"), channel.peak.magnitude },
+            { QStringLiteral("unit"), channel.response.siUnit },
+            { QStringLiteral("interior"), channel.peak.interior } });
+    result.details = QJsonObject { { QStringLiteral("operatingPoint"), operatingPoint },
+        { QStringLiteral("modes"), modesJson(modes) }, { QStringLiteral("peaks"), peaks },
         { QStringLiteral("linearModel"),
             QJsonObject { { QStringLiteral("states"), stateNames }, { QStringLiteral("inputs"), inputNames },
                 { QStringLiteral("outputs"), outputNames }, { QStringLiteral("A"), matrixJson(linear->a) },
-                { QStringLiteral("B"), matrixJson(linear->b) }, { QStringLiteral("C"), matrixJson(linear->c) },
+                { QStringLiteral("B"), matrixJson(linear->b) },
+                { QStringLiteral("C"), matrixJson(linear->c) },
                 { QStringLiteral("D"), matrixJson(linear->d) } } } };
 
     if (!linear->inputDerivatives.empty()) { // derivative causality at an input: B(s), D(s)
         QJsonArray terms;
         for (const InputDerivativeTerm& term : linear->inputDerivatives)
-            terms.append(QJsonObject { { QStringLiteral("order"), term.order }, { QStringLiteral("B"), matrixJson(term.b) },
-                { QStringLiteral("D"), matrixJson(term.d) } });
+            terms.append(QJsonObject { { QStringLiteral("order"), term.order },
+                { QStringLiteral("B"), matrixJson(term.b) }, { QStringLiteral("D"), matrixJson(term.d) } });
         QJsonObject model = result.details.value(QStringLiteral("linearModel")).toObject();
         model.insert(QStringLiteral("inputDerivatives"), terms);
         result.details.insert(QStringLiteral("linearModel"), model);
     }
     if (const auto mode = lightlyDampedMode(modes)) {
-        result.metrics.insert(QStringLiteral("natural_frequency"), metricEntry(mode->naturalFrequency, QStringLiteral("Hz")));
-        result.metrics.insert(QStringLiteral("damping_ratio"), metricEntry(mode->dampingRatio, QStringLiteral("1")));
+        result.metrics.insert(
+            QStringLiteral("natural_frequency"), metricEntry(mode->naturalFrequency, QStringLiteral("Hz")));
+        result.metrics.insert(
+            QStringLiteral("damping_ratio"), metricEntry(mode->dampingRatio, QStringLiteral("1")));
     } else {
-        notes.warning(where, QStringLiteral("no lightly damped mode (damping ratio < 0.7), so no natural_frequency metric"));
+        notes.warning(where,
+            QStringLiteral("no lightly damped mode (damping ratio < 0.7), so no natural_frequency metric"));
     }
     const Channel& first = channels.front();
-    result.metrics.insert(QStringLiteral("frf_peak_frequency"), metricEntry(first.peak.frequency, QStringLiteral("Hz")));
-    result.metrics.insert(QStringLiteral("frf_peak_magnitude"), metricEntry(first.peak.magnitude, first.response.siUnit));
+    result.metrics.insert(
+        QStringLiteral("frf_peak_frequency"), metricEntry(first.peak.frequency, QStringLiteral("Hz")));
+    result.metrics.insert(
+        QStringLiteral("frf_peak_magnitude"), metricEntry(first.peak.magnitude, first.response.siUnit));
     for (const auto& channel : channels)
         if (!channel.peak.interior)
             notes.warning(where,
-                QStringLiteral("the largest |H| of %1/%2 is at the end of the frequency grid (%3 Hz): no resonance peak inside it")
+                QStringLiteral("the largest |H| of %1/%2 is at the end of the frequency grid (%3 Hz): no "
+                               "resonance peak inside it")
                     .arg(channel.response.output, channel.response.input)
                     .arg(channel.peak.frequency));
     Diagnostics errors;

@@ -16,8 +16,8 @@
 namespace paynter::analysis {
 
 struct LinearInput {
-    QString name;  // a source variable: a signal source block ("force"), "Vs.e" of an Se, "Is.f" of an Sf
-    QString unit;  // display unit of the input for |H| ("" = SI)
+    QString name; // a source variable: a signal source block ("force"), "Vs.e" of an Se, "Is.f" of an Sf
+    QString unit; // display unit of the input for |H| ("" = SI)
     double scale = 1.0;
     QString siUnit;
     bool dimensionKnown = false;
@@ -48,7 +48,8 @@ Result<int> resolveInputVariable(const CompiledModel& model, const QString& name
 QStringList linearMetricKinds();
 
 // What runLinear would refuse before linearising (settings, model, inputs, outputs), or its notes.
-Diagnostics checkLinear(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides = {});
+Diagnostics checkLinear(
+    const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides = {});
 
 Result<ExperimentResult> runLinear(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr);

@@ -23,7 +23,8 @@ namespace {
     // decomposition), so that states the derivatives do not depend on (an integrating
     // sensor, a free rigid-body position) keep their initial values instead of making the
     // Jacobian singular.
-    Diagnostics solveSteadyState(CompiledModel& model, double time, std::vector<double>& x, const QString& location)
+    Diagnostics solveSteadyState(
+        CompiledModel& model, double time, std::vector<double>& x, const QString& location)
     {
         Diagnostics errors;
         const int n = model.tape.stateCount();
@@ -32,7 +33,8 @@ namespace {
         double initialNorm = -1.0;
         for (int step = 0; step <= kMaxNewtonSteps; ++step) {
             if (!model.tape.derivatives(time, x.data(), f.data())) {
-                errors.error(location, QStringLiteral("searching the steady state: %1").arg(model.tape.failure()));
+                errors.error(
+                    location, QStringLiteral("searching the steady state: %1").arg(model.tape.failure()));
                 return errors;
             }
             const Eigen::Map<Eigen::VectorXd> residual(f.data(), n);
@@ -43,7 +45,8 @@ namespace {
             if (norm <= 1e-10 * (1.0 + initialNorm))
                 return errors;
             if (!model.tape.linearise(time, x.data(), {}, {}, a, b, c, d)) {
-                errors.error(location, QStringLiteral("searching the steady state: %1").arg(model.tape.failure()));
+                errors.error(
+                    location, QStringLiteral("searching the steady state: %1").arg(model.tape.failure()));
                 return errors;
             }
             const Eigen::VectorXd delta = a.completeOrthogonalDecomposition().solve(-residual);
@@ -59,7 +62,8 @@ namespace {
             if (std::abs(f[static_cast<std::size_t>(i)]) > std::abs(f[static_cast<std::size_t>(worst)]))
                 worst = i;
         errors.error(location,
-            QStringLiteral("no steady state for the inputs' values at t = %1 s: d/dt of '%2' stays %3 (the inputs may drive "
+            QStringLiteral("no steady state for the inputs' values at t = %1 s: d/dt of '%2' stays %3 (the "
+                           "inputs may drive "
                            "an integrator or a free motion); use \"operatingPoint\": \"initial\"")
                 .arg(time)
                 .arg(n > 0 ? stateName(model, worst) : QString())
@@ -69,12 +73,13 @@ namespace {
 
     struct InputDerivativeSeed {
         int variable = 0; // der(u), der(der(u)), ...
-        int input = 0;    // index of u among the inputs
+        int input = 0; // index of u among the inputs
         int order = 1;
     };
 
     // The time derivatives of the inputs that the equations use (derivative causality).
-    std::vector<InputDerivativeSeed> inputDerivativeSeeds(const equations::EquationSystem& system, const std::vector<int>& inputs)
+    std::vector<InputDerivativeSeed> inputDerivativeSeeds(
+        const equations::EquationSystem& system, const std::vector<int>& inputs)
     {
         std::vector<InputDerivativeSeed> seeds;
         for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -88,8 +93,8 @@ namespace {
 
 } // namespace
 
-Result<LinearModel> linearise(CompiledModel& model, OperatingPoint point, double time, const std::vector<int>& inputs,
-    const std::vector<int>& outputs, const QString& location)
+Result<LinearModel> linearise(CompiledModel& model, OperatingPoint point, double time,
+    const std::vector<int>& inputs, const std::vector<int>& outputs, const QString& location)
 {
     LinearModel linear;
     linear.time = time;
@@ -97,7 +102,8 @@ Result<LinearModel> linearise(CompiledModel& model, OperatingPoint point, double
     for (std::size_t i = 0; i < linear.operatingPoint.size(); ++i)
         if (!std::isfinite(linear.operatingPoint[i]))
             return Result<LinearModel>::failure(location,
-                QStringLiteral("the initial value of state '%1' is not finite").arg(stateName(model, static_cast<int>(i))));
+                QStringLiteral("the initial value of state '%1' is not finite")
+                    .arg(stateName(model, static_cast<int>(i))));
     if (point == OperatingPoint::Steady)
         if (auto errors = solveSteadyState(model, time, linear.operatingPoint, location); errors.hasErrors())
             return Result<LinearModel>(errors);
@@ -108,10 +114,12 @@ Result<LinearModel> linearise(CompiledModel& model, OperatingPoint point, double
         columns.push_back(seed.variable);
     Eigen::MatrixXd b, d;
     if (!model.tape.linearise(time, linear.operatingPoint.data(), columns, outputs, linear.a, b, linear.c, d))
-        return Result<LinearModel>::failure(location, QStringLiteral("linearising: %1").arg(model.tape.failure()));
+        return Result<LinearModel>::failure(
+            location, QStringLiteral("linearising: %1").arg(model.tape.failure()));
     if (!linear.a.allFinite() || !b.allFinite() || !linear.c.allFinite() || !d.allFinite())
         return Result<LinearModel>::failure(location,
-            QStringLiteral("the Jacobian at the operating point is not finite (a law is not differentiable there)"));
+            QStringLiteral(
+                "the Jacobian at the operating point is not finite (a law is not differentiable there)"));
     const Eigen::Index m = static_cast<Eigen::Index>(inputs.size());
     linear.b = b.leftCols(m);
     linear.d = d.leftCols(m);
@@ -119,7 +127,8 @@ Result<LinearModel> linearise(CompiledModel& model, OperatingPoint point, double
     for (const InputDerivativeSeed& seed : seeds)
         highestOrder = std::max(highestOrder, seed.order);
     for (int order = 1; order <= highestOrder; ++order)
-        linear.inputDerivatives.push_back({ order, Eigen::MatrixXd::Zero(b.rows(), m), Eigen::MatrixXd::Zero(d.rows(), m) });
+        linear.inputDerivatives.push_back(
+            { order, Eigen::MatrixXd::Zero(b.rows(), m), Eigen::MatrixXd::Zero(d.rows(), m) });
     for (std::size_t k = 0; k < seeds.size(); ++k) {
         InputDerivativeTerm& term = linear.inputDerivatives[static_cast<std::size_t>(seeds[k].order - 1)];
         const Eigen::Index column = m + static_cast<Eigen::Index>(k);
@@ -162,7 +171,10 @@ std::vector<Mode> modesOf(const Eigen::MatrixXd& a)
     return modes;
 }
 
-bool isLightlyDamped(const Mode& mode) { return mode.eigenvalue.imag() > 0.0 && mode.dampingRatio < 0.7; }
+bool isLightlyDamped(const Mode& mode)
+{
+    return mode.eigenvalue.imag() > 0.0 && mode.dampingRatio < 0.7;
+}
 
 std::optional<Mode> lightlyDampedMode(const std::vector<Mode>& modes, int n)
 {

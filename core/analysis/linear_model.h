@@ -25,26 +25,27 @@ struct InputDerivativeTerm {
 // B(s) = B + sum_k s^k B_k and D(s) = D + sum_k s^k D_k: exact, nothing dropped.
 struct LinearModel {
     Eigen::MatrixXd a, b, c, d;
-    std::vector<InputDerivativeTerm> inputDerivatives; // by order; empty without derivative causality at an input
-    double time = 0.0;                // where the source values were taken
+    std::vector<InputDerivativeTerm>
+        inputDerivatives; // by order; empty without derivative causality at an input
+    double time = 0.0; // where the source values were taken
     std::vector<double> operatingPoint; // state values
 };
 
 enum class OperatingPoint {
     Initial, // the states' initial values
-    Steady,  // f(x, u(time)) = 0, by Newton's method from the initial values
+    Steady, // f(x, u(time)) = 0, by Newton's method from the initial values
 };
 
 // Linearises the compiled model at `time` about the chosen operating point, from the
 // given input variables to the given output variables. Errors carry `location`.
-Result<LinearModel> linearise(CompiledModel& model, OperatingPoint point, double time, const std::vector<int>& inputs,
-    const std::vector<int>& outputs, const QString& location);
+Result<LinearModel> linearise(CompiledModel& model, OperatingPoint point, double time,
+    const std::vector<int>& inputs, const std::vector<int>& outputs, const QString& location);
 
 struct Mode {
     Complex eigenvalue;
     double naturalFrequency = 0.0; // |lambda| / 2 pi, Hz
-    double dampedFrequency = 0.0;  // |Im lambda| / 2 pi, Hz
-    double dampingRatio = 0.0;     // -Re lambda / |lambda|; NaN for a zero eigenvalue
+    double dampedFrequency = 0.0; // |Im lambda| / 2 pi, Hz
+    double dampingRatio = 0.0; // -Re lambda / |lambda|; NaN for a zero eigenvalue
 };
 
 // Eigenvalues of A as modes, by natural frequency, then the positive imaginary part first.

@@ -15,10 +15,10 @@
 
 namespace paynter::analysis {
 
-template <typename Point>
-class LivePoints {
+template <typename Point> class LivePoints {
 public:
-    using Assemble = std::function<ExperimentResult(const std::vector<int>& indices, const std::vector<Point>& points)>;
+    using Assemble
+        = std::function<ExperimentResult(const std::vector<int>& indices, const std::vector<Point>& points)>;
 
     // `live` may be null (nobody watches): then add() does nothing.
     LivePoints(LiveResult* live, const ExperimentResult& shape, int total, Assemble assemble)

@@ -10,7 +10,10 @@ namespace paynter::analysis {
 
 namespace {
 
-    MetricDerivative none(const QString& reason) { return { std::nullopt, reason }; }
+    MetricDerivative none(const QString& reason)
+    {
+        return { std::nullopt, reason };
+    }
 
     std::size_t indexOf(const std::vector<double>& y, std::vector<double>::const_iterator it)
     {
@@ -21,8 +24,9 @@ namespace {
     std::size_t peakIndex(const Trace& trace)
     {
         const bool rising = trace.y.back() - trace.y.front() > 0.0;
-        return indexOf(trace.y, rising ? std::max_element(trace.y.begin(), trace.y.end())
-                                       : std::min_element(trace.y.begin(), trace.y.end()));
+        return indexOf(trace.y,
+            rising ? std::max_element(trace.y.begin(), trace.y.end())
+                   : std::min_element(trace.y.begin(), trace.y.end()));
     }
 
     // The first index from `from` at which y has reached `level` in the step direction.
@@ -47,7 +51,8 @@ namespace {
         if (fraction < 0.0 || fraction > 1.0)
             return 0.0; // clamped: flat
         const double dy0 = d.y[i - 1], dy1 = d.y[i];
-        const double dFraction = ((dLevel - dy0) * (y1 - y0) - (level - y0) * (dy1 - dy0)) / ((y1 - y0) * (y1 - y0));
+        const double dFraction
+            = ((dLevel - dy0) * (y1 - y0) - (level - y0) * (dy1 - dy0)) / ((y1 - y0) * (y1 - y0));
         return dFraction * (trace.t[i] - trace.t[i - 1]);
     }
 
@@ -73,17 +78,19 @@ QString metricDerivativeObstacle(const MetricSpec& spec)
         return QStringLiteral("peak_time is the time of a sample, piecewise constant in the parameters");
     if (kind == QLatin1String("settling_time"))
         return QStringLiteral("settling_time is not differentiated from sensitivities");
-    if (kind == QLatin1String("damping_from_overshoot") && spec.options.contains(QStringLiteral("measured_overshoot")))
+    if (kind == QLatin1String("damping_from_overshoot")
+        && spec.options.contains(QStringLiteral("measured_overshoot")))
         return QStringLiteral("it is computed from a measured overshoot, not from the outputs");
-    const QStringList exact { QStringLiteral("stroke"), QStringLiteral("max"), QStringLiteral("min"), QStringLiteral("final"),
-        QStringLiteral("rms"), QStringLiteral("overshoot"), QStringLiteral("rise_time"), QStringLiteral("damping_from_overshoot") };
+    const QStringList exact { QStringLiteral("stroke"), QStringLiteral("max"), QStringLiteral("min"),
+        QStringLiteral("final"), QStringLiteral("rms"), QStringLiteral("overshoot"),
+        QStringLiteral("rise_time"), QStringLiteral("damping_from_overshoot") };
     if (!exact.contains(kind))
         return QStringLiteral("metric kind '%1' is not differentiated from sensitivities").arg(kind);
     return QString();
 }
 
-MetricDerivative metricDerivative(
-    const MetricSpec& spec, const std::vector<double>& t, const std::vector<double>& y, const std::vector<double>& dy)
+MetricDerivative metricDerivative(const MetricSpec& spec, const std::vector<double>& t,
+    const std::vector<double>& y, const std::vector<double>& dy)
 {
     if (const QString obstacle = metricDerivativeObstacle(spec); !obstacle.isEmpty())
         return none(obstacle);
@@ -122,7 +129,8 @@ MetricDerivative metricDerivative(
     double overshoot = 0.0;
     if (kind == QLatin1String("overshoot")) {
         const auto derivative = overshootDerivative(trace, d, overshoot);
-        return derivative ? MetricDerivative { *derivative, {} } : none(QStringLiteral("there is no step in the window"));
+        return derivative ? MetricDerivative { *derivative, {} }
+                          : none(QStringLiteral("there is no step in the window"));
     }
     if (kind == QLatin1String("damping_from_overshoot")) {
         // xi = -l / sqrt(pi^2 + l^2), l = ln(Mp): dxi/dl = -pi^2 / (pi^2 + l^2)^(3/2).

@@ -25,11 +25,11 @@ QString metricDerivativeObstacle(const MetricSpec& spec);
 
 struct MetricDerivative {
     std::optional<double> value; // d(metric) / dp in the metric's SI unit per SI unit of p
-    QString reason;              // why there is none
+    QString reason; // why there is none
 };
 
 // t, y, dy: the whole record of the spec's output; the spec's window is cut here.
-MetricDerivative metricDerivative(
-    const MetricSpec& spec, const std::vector<double>& t, const std::vector<double>& y, const std::vector<double>& dy);
+MetricDerivative metricDerivative(const MetricSpec& spec, const std::vector<double>& t,
+    const std::vector<double>& y, const std::vector<double>& dy);
 
 } // namespace paynter::analysis

@@ -14,9 +14,15 @@ namespace paynter::analysis {
 
 namespace {
 
-    Result<double> fail(const QString& message) { return Result<double>::failure(QString(), message); }
+    Result<double> fail(const QString& message)
+    {
+        return Result<double>::failure(QString(), message);
+    }
 
-    double stepOf(const Trace& trace) { return trace.y.back() - trace.y.front(); }
+    double stepOf(const Trace& trace)
+    {
+        return trace.y.back() - trace.y.front();
+    }
 
     Diagnostics needStep(const Trace& trace)
     {
@@ -25,7 +31,8 @@ namespace {
             errors.error(QString(), QStringLiteral("needs at least two samples in the window"));
         else if (!(std::abs(stepOf(trace)) > 0.0))
             errors.error(QString(),
-                QStringLiteral("the final value equals the initial value (%1) in the window, so there is no step to measure")
+                QStringLiteral("the final value equals the initial value (%1) in the window, so there is no "
+                               "step to measure")
                     .arg(trace.y.front(), 0, 'g', 6));
         return errors;
     }
@@ -81,7 +88,9 @@ namespace {
         bool ok = false;
         const double value = t.toDouble(&ok) / divisor;
         if (!ok || !(value > 0.0 && value < 1.0))
-            return fail(QStringLiteral("option 'band' must be a fraction between 0 and 1 such as \"0.02\" or \"0.05\" (or \"2%\"), got '%1'").arg(text));
+            return fail(QStringLiteral("option 'band' must be a fraction between 0 and 1 such as \"0.02\" or "
+                                       "\"0.05\" (or \"2%\"), got '%1'")
+                            .arg(text));
         return value;
     }
 
@@ -128,8 +137,8 @@ namespace {
         return units::format(root);
     }
 
-    Result<Prepared> prepare(const MetricSpec& spec, const ExperimentResult& result, const params::ParameterTable& table,
-        const QString& where, Diagnostics& warnings)
+    Result<Prepared> prepare(const MetricSpec& spec, const ExperimentResult& result,
+        const params::ParameterTable& table, const QString& where, Diagnostics& warnings)
     {
         Diagnostics errors;
         Prepared prepared;
@@ -146,14 +155,19 @@ namespace {
                 recorded << c.name;
             errors.error(where,
                 QStringLiteral("unknown output '%1' (this experiment records: %2)")
-                    .arg(spec.output, recorded.isEmpty() ? QStringLiteral("nothing") : recorded.join(QStringLiteral(", "))));
+                    .arg(spec.output,
+                        recorded.isEmpty() ? QStringLiteral("nothing")
+                                           : recorded.join(QStringLiteral(", "))));
         }
         if (!(spec.from <= spec.to))
-            errors.error(where, QStringLiteral("the window is empty: from %1 s is after to %2 s").arg(spec.from).arg(spec.to));
+            errors.error(where,
+                QStringLiteral("the window is empty: from %1 s is after to %2 s")
+                    .arg(spec.from)
+                    .arg(spec.to));
         for (auto it = spec.options.begin(); it != spec.options.end(); ++it)
             if (!knownOptions(spec.kind).contains(it.key()))
-                warnings.warning(where,
-                    QStringLiteral("option '%1' is not used by a %2 metric").arg(it.key(), spec.kind));
+                warnings.warning(
+                    where, QStringLiteral("option '%1' is not used by a %2 metric").arg(it.key(), spec.kind));
         if (spec.kind == QLatin1String("settling_time") && spec.options.contains(QStringLiteral("band"))) {
             auto band = parseBand(spec.options.value(QStringLiteral("band")));
             if (band)
@@ -165,7 +179,9 @@ namespace {
             const bool hasK = spec.options.contains(QStringLiteral("stiffness"));
             const bool hasM = spec.options.contains(QStringLiteral("mass"));
             if (hasK != hasM)
-                errors.error(where, QStringLiteral("give both options 'stiffness' and 'mass' (to report %1_b) or neither").arg(spec.name));
+                errors.error(where,
+                    QStringLiteral("give both options 'stiffness' and 'mass' (to report %1_b) or neither")
+                        .arg(spec.name));
             if (hasK && hasM) {
                 const QString k = spec.options.value(QStringLiteral("stiffness"));
                 const QString m = spec.options.value(QStringLiteral("mass"));
@@ -174,13 +190,15 @@ namespace {
                 if (!kv)
                     errors.append(kv.errors());
                 else if (!(kv.value() > 0.0))
-                    errors.error(where, QStringLiteral("stiffness '%1' = %2 must be positive").arg(k).arg(kv.value()));
+                    errors.error(
+                        where, QStringLiteral("stiffness '%1' = %2 must be positive").arg(k).arg(kv.value()));
                 else
                     prepared.stiffness = kv.value();
                 if (!mv)
                     errors.append(mv.errors());
                 else if (!(mv.value() > 0.0))
-                    errors.error(where, QStringLiteral("mass '%1' = %2 must be positive").arg(m).arg(mv.value()));
+                    errors.error(
+                        where, QStringLiteral("mass '%1' = %2 must be positive").arg(m).arg(mv.value()));
                 else
                     prepared.mass = mv.value();
                 prepared.bUnit = dampingUnit(table, k, m);
@@ -189,11 +207,15 @@ namespace {
             // over the table whose SI value is the overshoot as a fraction.
             if (spec.options.contains(QStringLiteral("measured_overshoot"))) {
                 const QString text = spec.options.value(QStringLiteral("measured_overshoot"));
-                auto mp = evaluateOverTable(table, text, where + QStringLiteral(": option 'measured_overshoot'"));
+                auto mp
+                    = evaluateOverTable(table, text, where + QStringLiteral(": option 'measured_overshoot'"));
                 if (!mp)
                     errors.append(mp.errors());
                 else if (!(mp.value() > 0.0 && mp.value() <= 1.0))
-                    errors.error(where, QStringLiteral("measured_overshoot '%1' = %2 must be a fraction in (0, 1]").arg(text).arg(mp.value()));
+                    errors.error(where,
+                        QStringLiteral("measured_overshoot '%1' = %2 must be a fraction in (0, 1]")
+                            .arg(text)
+                            .arg(mp.value()));
                 else
                     prepared.measuredOvershoot = mp.value();
             }
@@ -222,10 +244,22 @@ Trace cutWindow(const std::vector<double>& t, const std::vector<double>& y, doub
     return trace;
 }
 
-double stroke(const Trace& trace) { return maximum(trace) - minimum(trace); }
-double maximum(const Trace& trace) { return *std::max_element(trace.y.begin(), trace.y.end()); }
-double minimum(const Trace& trace) { return *std::min_element(trace.y.begin(), trace.y.end()); }
-double finalValue(const Trace& trace) { return trace.y.back(); }
+double stroke(const Trace& trace)
+{
+    return maximum(trace) - minimum(trace);
+}
+double maximum(const Trace& trace)
+{
+    return *std::max_element(trace.y.begin(), trace.y.end());
+}
+double minimum(const Trace& trace)
+{
+    return *std::min_element(trace.y.begin(), trace.y.end());
+}
+double finalValue(const Trace& trace)
+{
+    return trace.y.back();
+}
 
 double rms(const Trace& trace)
 {
@@ -233,7 +267,8 @@ double rms(const Trace& trace)
         return std::abs(trace.y.front());
     double integral = 0.0;
     for (std::size_t i = 1; i < trace.y.size(); ++i)
-        integral += 0.5 * (trace.y[i - 1] * trace.y[i - 1] + trace.y[i] * trace.y[i]) * (trace.t[i] - trace.t[i - 1]);
+        integral += 0.5 * (trace.y[i - 1] * trace.y[i - 1] + trace.y[i] * trace.y[i])
+            * (trace.t[i] - trace.t[i - 1]);
     const double duration = trace.t.back() - trace.t.front();
     return duration > 0.0 ? std::sqrt(integral / duration) : std::abs(trace.y.front());
 }
@@ -280,7 +315,8 @@ Result<double> riseTime(const Trace& trace, double low, double high)
     const auto lowIndex = firstReaching(trace, lowLevel, 0);
     const auto highIndex = lowIndex ? firstReaching(trace, highLevel, *lowIndex) : std::nullopt;
     if (!lowIndex || !highIndex)
-        return fail(QStringLiteral("the signal never reaches %1 % of the step in the window").arg(100.0 * (lowIndex ? high : low)));
+        return fail(QStringLiteral("the signal never reaches %1 % of the step in the window")
+                        .arg(100.0 * (lowIndex ? high : low)));
     return crossing(trace, *highIndex, highLevel) - crossing(trace, *lowIndex, lowLevel);
 }
 
@@ -288,10 +324,12 @@ Result<double> dampingFromOvershoot(double overshootPercentValue)
 {
     const double mp = overshootPercentValue / 100.0;
     if (!(mp > 0.0))
-        return fail(QStringLiteral("the overshoot is %1 %; eq. 17 needs an overshoot above 0 (an underdamped response)")
+        return fail(QStringLiteral(
+            "the overshoot is %1 %; eq. 17 needs an overshoot above 0 (an underdamped response)")
                         .arg(overshootPercentValue, 0, 'g', 6));
     if (!(mp <= 1.0))
-        return fail(QStringLiteral("the overshoot is %1 %; a damped second-order response overshoots by at most 100 %")
+        return fail(QStringLiteral(
+            "the overshoot is %1 %; a damped second-order response overshoots by at most 100 %")
                         .arg(overshootPercentValue, 0, 'g', 6));
     const double l = std::log(mp);
     return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
@@ -369,8 +407,9 @@ Diagnostics computeTransientMetrics(
             value = peakTime(trace);
             valueUnit = QStringLiteral("s");
         } else if (kind == QLatin1String("damping_from_overshoot")) {
-            auto overshoot = prepared->measuredOvershoot ? Result<double>(100.0 * *prepared->measuredOvershoot)
-                                                         : overshootPercent(trace);
+            auto overshoot = prepared->measuredOvershoot
+                ? Result<double>(100.0 * *prepared->measuredOvershoot)
+                : overshootPercent(trace);
             value = overshoot ? dampingFromOvershoot(overshoot.value()) : overshoot;
             valueUnit = QStringLiteral("1");
         }
@@ -382,7 +421,8 @@ Diagnostics computeTransientMetrics(
         result.metrics.insert(spec.name, entry(value.value(), valueUnit));
         if (kind == QLatin1String("damping_from_overshoot") && prepared->stiffness && prepared->mass)
             result.metrics.insert(spec.name + QStringLiteral("_b"),
-                entry(2.0 * value.value() * std::sqrt(*prepared->stiffness * *prepared->mass), prepared->bUnit));
+                entry(2.0 * value.value() * std::sqrt(*prepared->stiffness * *prepared->mass),
+                    prepared->bUnit));
     }
     return diagnostics;
 }

@@ -28,15 +28,19 @@ namespace {
         return x ^ (x >> 31);
     }
 
-    double unitUniform(std::mt19937_64& engine) { return static_cast<double>(engine() >> 11) * 0x1.0p-53; }
+    double unitUniform(std::mt19937_64& engine)
+    {
+        return static_cast<double>(engine() >> 11) * 0x1.0p-53;
+    }
 
-    std::optional<VariedParameter> readVaried(io::JsonReader& reader, const QJsonValue& value, const QString& path,
-        const params::ParameterTable* table)
+    std::optional<VariedParameter> readVaried(io::JsonReader& reader, const QJsonValue& value,
+        const QString& path, const params::ParameterTable* table)
     {
         const auto object = reader.asObject(value, path);
         if (!object)
             return std::nullopt;
-        reader.checkKeys(*object, path, kinds::settingKeys(kinds::recordFields(monteCarloSettings(), QStringLiteral("parameters"))));
+        reader.checkKeys(*object, path,
+            kinds::settingKeys(kinds::recordFields(monteCarloSettings(), QStringLiteral("parameters"))));
         VariedParameter varied;
         if (!reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, varied.name))
             return std::nullopt;
@@ -50,14 +54,16 @@ namespace {
         }
         bool ok = true;
         const QString tolerancePath = io::memberPath(path, QStringLiteral("tolerance"));
-        if (const auto t = reader.lookup(*object, path, QStringLiteral("tolerance"), io::Presence::Optional, {})) {
+        if (const auto t
+            = reader.lookup(*object, path, QStringLiteral("tolerance"), io::Presence::Optional, {})) {
             QString error;
             if (t->isDouble() && std::isfinite(t->toDouble()) && t->toDouble() >= 0.0) {
                 varied.tolerance = t->toDouble();
                 varied.relative = false;
             } else if (!t->isString()) {
                 reader.error(tolerancePath,
-                    QStringLiteral("expected a tolerance such as \"20%\" or 0.5, found %1").arg(io::describeJsonType(*t)));
+                    QStringLiteral("expected a tolerance such as \"20%\" or 0.5, found %1")
+                        .arg(io::describeJsonType(*t)));
                 ok = false;
             } else if (const auto parsed = io::parseTolerance(t->toString(), &error)) {
                 varied.tolerance = parsed->tolerance;
@@ -68,7 +74,8 @@ namespace {
             }
         }
         QString distribution;
-        if (reader.readString(*object, path, QStringLiteral("distribution"), io::Presence::Optional, distribution)
+        if (reader.readString(
+                *object, path, QStringLiteral("distribution"), io::Presence::Optional, distribution)
             && !distribution.isEmpty() && !io::distributionFromName(distribution, varied.distribution)) {
             reader.error(io::memberPath(path, QStringLiteral("distribution")),
                 QStringLiteral("unknown distribution \"%1\"; expected uniform or normal").arg(distribution));
@@ -76,7 +83,9 @@ namespace {
         }
         if (ok && index >= 0 && !(varied.tolerance > 0.0)) {
             reader.error(tolerancePath,
-                QStringLiteral("parameter '%1' has no tolerance in the table; give one here (\"20%\" or an absolute value)").arg(varied.name));
+                QStringLiteral("parameter '%1' has no tolerance in the table; give one here (\"20%\" or an "
+                               "absolute value)")
+                    .arg(varied.name));
             ok = false;
         }
         return ok ? std::optional(varied) : std::nullopt;
@@ -91,21 +100,29 @@ namespace {
         const QJsonObject& analysis = experiment.analysis;
         reader.checkKeys(analysis, kRoot, kinds::settingKeys(monteCarloSettings()));
         MonteCarloSettings settings;
-        reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
+        reader.readString(
+            analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
         qint64 samples = settings.samples, seed = static_cast<qint64>(settings.seed), threads = 0;
-        if (reader.readInteger(analysis, kRoot, QStringLiteral("samples"), io::Presence::Optional, 1, kMaxSamples, samples))
+        if (reader.readInteger(
+                analysis, kRoot, QStringLiteral("samples"), io::Presence::Optional, 1, kMaxSamples, samples))
             settings.samples = static_cast<int>(samples);
-        if (reader.readInteger(analysis, kRoot, QStringLiteral("seed"), io::Presence::Optional, 0, kMaxSeed, seed))
+        if (reader.readInteger(
+                analysis, kRoot, QStringLiteral("seed"), io::Presence::Optional, 0, kMaxSeed, seed))
             settings.seed = static_cast<std::uint64_t>(seed);
-        reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+        reader.readInteger(
+            analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
         reader.readString(analysis, kRoot, QStringLiteral("output"), io::Presence::Optional, settings.output);
         const QString parametersPath = io::memberPath(kRoot, QStringLiteral("parameters"));
-        if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("parameters"), io::Presence::Optional, {})) {
+        if (const auto value
+            = reader.lookup(analysis, kRoot, QStringLiteral("parameters"), io::Presence::Optional, {})) {
             if (const auto array = reader.asArray(*value, parametersPath)) {
                 if (array->isEmpty())
-                    reader.error(parametersPath, QStringLiteral("expected at least one parameter (or leave it out to vary every parameter with a tolerance)"));
+                    reader.error(parametersPath,
+                        QStringLiteral("expected at least one parameter (or leave it out to vary every "
+                                       "parameter with a tolerance)"));
                 for (qsizetype i = 0; i < array->size(); ++i)
-                    if (auto varied = readVaried(reader, array->at(i), io::itemPath(parametersPath, i), table)) {
+                    if (auto varied
+                        = readVaried(reader, array->at(i), io::itemPath(parametersPath, i), table)) {
                         for (const auto& earlier : settings.parameters)
                             if (earlier.name == varied->name)
                                 reader.error(io::itemPath(parametersPath, i),
@@ -167,22 +184,27 @@ namespace {
 
 } // namespace
 
-std::uint64_t sampleSeed(std::uint64_t seed, std::uint64_t index) { return splitmix64(splitmix64(seed) + index); }
+std::uint64_t sampleSeed(std::uint64_t seed, std::uint64_t index)
+{
+    return splitmix64(splitmix64(seed) + index);
+}
 
-std::vector<double> drawSample(std::uint64_t seed, std::uint64_t index, const std::vector<VariedParameter>& varied,
-    const std::vector<double>& nominal)
+std::vector<double> drawSample(std::uint64_t seed, std::uint64_t index,
+    const std::vector<VariedParameter>& varied, const std::vector<double>& nominal)
 {
     std::mt19937_64 engine(sampleSeed(seed, index));
     std::vector<double> values;
     values.reserve(varied.size());
     for (std::size_t j = 0; j < varied.size(); ++j) {
-        const double width = varied[j].relative ? varied[j].tolerance * std::abs(nominal[j]) : varied[j].tolerance;
+        const double width
+            = varied[j].relative ? varied[j].tolerance * std::abs(nominal[j]) : varied[j].tolerance;
         if (varied[j].distribution == params::Distribution::Uniform) {
             values.push_back(nominal[j] + width * (2.0 * unitUniform(engine) - 1.0));
         } else {
             const double u1 = unitUniform(engine);
             const double u2 = unitUniform(engine);
-            values.push_back(nominal[j] + width * std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * std::numbers::pi * u2));
+            values.push_back(nominal[j]
+                + width * std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * std::numbers::pi * u2));
         }
     }
     return values;
@@ -237,12 +259,14 @@ Result<PointPlan> planMonteCarlo(const Project& project, const Experiment& exper
     auto early = readSettings(experiment, ignored, nullptr);
     if (!early)
         return Result<PointPlan>(early.errors());
-    auto child = findChild(project, experiment, early->experiment, plan.where + QStringLiteral(": analysis.experiment"));
+    auto child = findChild(
+        project, experiment, early->experiment, plan.where + QStringLiteral(": analysis.experiment"));
     if (!child)
         return Result<PointPlan>(child.errors());
     plan.child = child.value();
     plan.base = parentOverrides(experiment, overrides);
-    auto model = CompiledModel::build(project, parentOverrides(*plan.child, plan.base), plan.child->model, sourceDirectory);
+    auto model = CompiledModel::build(
+        project, parentOverrides(*plan.child, plan.base), plan.child->model, sourceDirectory);
     if (!model)
         return Result<PointPlan>(located(plan.where, model.errors()));
     const auto& table = model->system.parameters;
@@ -257,31 +281,37 @@ Result<PointPlan> planMonteCarlo(const Project& project, const Experiment& exper
                     table.parameter(i).toleranceIsRelative, table.parameter(i).distribution });
         if (varied.empty())
             return Result<PointPlan>::failure(plan.where + QStringLiteral(": analysis.parameters"),
-                QStringLiteral("no parameter of the table has a tolerance; list the parameters to vary with their tolerances"));
+                QStringLiteral("no parameter of the table has a tolerance; list the parameters to vary with "
+                               "their tolerances"));
     }
     Diagnostics errors;
     std::vector<double> nominal;
     QJsonArray described;
     for (std::size_t j = 0; j < varied.size(); ++j) {
-        auto entry = lookupParameter(table, varied[j].name, plan.where + QStringLiteral(": analysis.parameters[%1].name").arg(j));
+        auto entry = lookupParameter(
+            table, varied[j].name, plan.where + QStringLiteral(": analysis.parameters[%1].name").arg(j));
         if (!entry) {
             errors.append(entry.errors());
             continue;
         }
         plan.parameters.emplace_back(varied[j].name, entry->unit);
         nominal.push_back(entry->nominal);
-        described.append(QJsonObject { { QStringLiteral("name"), varied[j].name }, { QStringLiteral("unit"), entry->unit },
-            { QStringLiteral("nominal"), entry->nominal }, { QStringLiteral("tolerance"), varied[j].tolerance },
+        described.append(QJsonObject { { QStringLiteral("name"), varied[j].name },
+            { QStringLiteral("unit"), entry->unit }, { QStringLiteral("nominal"), entry->nominal },
+            { QStringLiteral("tolerance"), varied[j].tolerance },
             { QStringLiteral("relative"), varied[j].relative },
             { QStringLiteral("distribution"), io::distributionName(varied[j].distribution) } });
     }
     plan.details.insert(QStringLiteral("seed"), static_cast<qint64>(settings->seed));
     plan.details.insert(QStringLiteral("parameters"), described);
     if (!settings->output.isEmpty() && !project.output(settings->output))
-        errors.error(plan.where + QStringLiteral(": analysis.output"), QStringLiteral("no output '%1'").arg(settings->output));
-    else if (!settings->output.isEmpty() && !plan.child->outputs.isEmpty() && !plan.child->outputs.contains(settings->output))
         errors.error(plan.where + QStringLiteral(": analysis.output"),
-            QStringLiteral("experiment '%1' does not record output '%2'").arg(plan.child->name, settings->output));
+            QStringLiteral("no output '%1'").arg(settings->output));
+    else if (!settings->output.isEmpty() && !plan.child->outputs.isEmpty()
+        && !plan.child->outputs.contains(settings->output))
+        errors.error(plan.where + QStringLiteral(": analysis.output"),
+            QStringLiteral("experiment '%1' does not record output '%2'")
+                .arg(plan.child->name, settings->output));
     if (errors.hasErrors())
         return Result<PointPlan>(errors);
     plan.seriesOutput = settings->output;
@@ -320,7 +350,9 @@ ExperimentResult aggregateMonteCarlo(const PointPlan& plan, const Experiment& ex
         if (s.count < points.size())
             result.notes.warning(plan.where,
                 QStringLiteral("metric '%1' has no value in %2 of %3 samples; its statistics leave them out")
-                    .arg(name).arg(points.size() - s.count).arg(points.size()));
+                    .arg(name)
+                    .arg(points.size() - s.count)
+                    .arg(points.size()));
     }
     if (!plan.seriesOutput.isEmpty() && !points.empty()) {
         const auto& times = points.front().times;
@@ -384,7 +416,8 @@ Result<ExperimentResult> runMonteCarlo(const Project& project, const Experiment&
         std::vector<int> sameIndices;
         std::vector<PointResult> same;
         for (std::size_t i = 0; i < points.size(); ++i)
-            if (points[i].times == points.front().times && points[i].series.size() == points.front().times.size()) {
+            if (points[i].times == points.front().times
+                && points[i].series.size() == points.front().times.size()) {
                 sameIndices.push_back(indices[i]);
                 same.push_back(points[i]);
             }

@@ -37,15 +37,15 @@ struct MonteCarloSettings {
     int samples = 100;
     std::uint64_t seed = kDefaultMonteCarloSeed;
     std::vector<VariedParameter> parameters; // empty: those of the table with a tolerance
-    QString output;                          // time output for percentile bands ("" = none)
+    QString output; // time output for percentile bands ("" = none)
 };
 
 // splitmix64(splitmix64(seed) + index): well-mixed, distinct seeds for neighbouring indices.
 std::uint64_t sampleSeed(std::uint64_t seed, std::uint64_t index);
 
 // The values of one sample, in the parameters' order: nominal[j] scattered by varied[j].
-std::vector<double> drawSample(std::uint64_t seed, std::uint64_t index, const std::vector<VariedParameter>& varied,
-    const std::vector<double>& nominal);
+std::vector<double> drawSample(std::uint64_t seed, std::uint64_t index,
+    const std::vector<VariedParameter>& varied, const std::vector<double>& nominal);
 
 // Linear interpolation between order statistics (the "type 7" definition of R and numpy):
 // h = (n - 1) p, x[floor h] + (h - floor h) (x[floor h + 1] - x[floor h]). `sorted` ascending.

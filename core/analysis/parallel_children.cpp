@@ -21,9 +21,12 @@ kinds::SettingField childExperimentSetting(const QString& help)
 
 kinds::SettingField threadsSetting()
 {
-    return { .key = "threads", .type = kinds::SettingType::Integer,
-        .help = "worker threads (PAYNTER_THREADS in the environment comes first)", .defaultText = "0 (all cores)",
-        .minimum = 0, .maximum = 4096 };
+    return { .key = "threads",
+        .type = kinds::SettingType::Integer,
+        .help = "worker threads (PAYNTER_THREADS in the environment comes first)",
+        .defaultText = "0 (all cores)",
+        .minimum = 0,
+        .maximum = 4096 };
 }
 
 QStringList childExperimentNames(const Experiment& experiment)
@@ -131,14 +134,16 @@ Result<std::vector<PointResult>> runChildPoints(
     // Compiled once when the points differ only in parameter values (a transient child).
     const std::optional<RepeatedTransient> repeated = count == 0
         ? std::nullopt
-        : RepeatedTransient::prepare(*runs.project, *runs.child, runs.overrides.front(), runs.sourceDirectory);
+        : RepeatedTransient::prepare(
+            *runs.project, *runs.child, runs.overrides.front(), runs.sourceDirectory);
     auto task = [&](int i) {
         const auto index = static_cast<std::size_t>(i);
         std::optional<Result<ExperimentResult>> reused;
         if (repeated)
             reused = repeated->run(runs.overrides[index], runs.cancel);
         auto result = reused ? std::move(*reused)
-                             : runExperiment(*runs.project, *runs.child, runs.overrides[index], runs.cancel, runs.sourceDirectory);
+                             : runExperiment(*runs.project, *runs.child, runs.overrides[index], runs.cancel,
+                                 runs.sourceDirectory);
         if (!result) {
             failures[index] = result.errors();
             return;
@@ -205,8 +210,10 @@ QString PointPlan::describe(int point) const
     QStringList parts;
     const auto& row = values[static_cast<std::size_t>(point)];
     for (std::size_t j = 0; j < parameters.size(); ++j)
-        parts << QStringLiteral("%1 = %2%3").arg(parameters[j].first, QString::number(row[j], 'g', 10),
-                     parameters[j].second.isEmpty() ? QString() : QLatin1Char(' ') + parameters[j].second);
+        parts << QStringLiteral("%1 = %2%3")
+                     .arg(parameters[j].first, QString::number(row[j], 'g', 10),
+                         parameters[j].second.isEmpty() ? QString()
+                                                        : QLatin1Char(' ') + parameters[j].second);
     return QStringLiteral("point %1 (%2)").arg(point + 1).arg(parts.join(QStringLiteral(", ")));
 }
 
@@ -236,7 +243,8 @@ Result<std::vector<PointResult>> PointPlan::run(const Project& project, const st
     return runChildPoints(runs, where, [&](int k) { return describe(chosen[static_cast<std::size_t>(k)]); });
 }
 
-Result<TableEntry> lookupParameter(const params::ParameterTable& table, const QString& name, const QString& location)
+Result<TableEntry> lookupParameter(
+    const params::ParameterTable& table, const QString& name, const QString& location)
 {
     const int index = table.indexOf(name);
     if (index < 0) {
@@ -246,11 +254,12 @@ Result<TableEntry> lookupParameter(const params::ParameterTable& table, const QS
         return Result<TableEntry>::failure(location,
             QStringLiteral("no parameter '%1' (have: %2)").arg(name, names.join(QStringLiteral(", "))));
     }
-    return TableEntry { table.parameter(index).unit, table.value(index) / table.scale(index), table.parameter(index) };
+    return TableEntry { table.parameter(index).unit, table.value(index) / table.scale(index),
+        table.parameter(index) };
 }
 
-void fillPointTable(const PointPlan& plan, const std::vector<int>& indices, const std::vector<PointResult>& points,
-    const QString& indexName, ExperimentResult& result)
+void fillPointTable(const PointPlan& plan, const std::vector<int>& indices,
+    const std::vector<PointResult>& points, const QString& indexName, ExperimentResult& result)
 {
     std::size_t firstColumn = 0;
     result.independent.clear();
@@ -295,7 +304,8 @@ QJsonObject tableJson(const ExperimentResult& result)
     QJsonArray columns { QJsonObject { { QStringLiteral("name"), result.independentName },
         { QStringLiteral("unit"), result.independentUnit } } };
     for (const auto& c : result.columns)
-        columns.append(QJsonObject { { QStringLiteral("name"), c.name }, { QStringLiteral("unit"), c.unit } });
+        columns.append(
+            QJsonObject { { QStringLiteral("name"), c.name }, { QStringLiteral("unit"), c.unit } });
     QJsonArray rows;
     for (std::size_t r = 0; r < result.independent.size(); ++r) {
         QJsonArray row { jsonNumber(result.independent[r]) };
@@ -357,7 +367,8 @@ Diagnostics located(const QString& where, const Diagnostics& diagnostics)
 {
     Diagnostics out;
     for (const auto& d : diagnostics)
-        out.add({ d.severity, d.location.isEmpty() ? where : where + QStringLiteral(": ") + d.location, d.message });
+        out.add({ d.severity, d.location.isEmpty() ? where : where + QStringLiteral(": ") + d.location,
+            d.message });
     return out;
 }
 

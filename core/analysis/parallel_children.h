@@ -26,9 +26,9 @@ struct ChildMetric {
 // What an analysis keeps of one child run.
 struct PointResult {
     std::vector<ChildMetric> metrics; // in the order of the child's metrics object (by name)
-    std::vector<double> times;        // time base of the requested output, when one was requested
-    QString timesName, timesUnit;     // what the time base is ("time", "s"; "frequency", "Hz" for a linear child)
-    std::vector<double> series;       // the requested output, in its display unit
+    std::vector<double> times; // time base of the requested output, when one was requested
+    QString timesName, timesUnit; // what the time base is ("time", "s"; "frequency", "Hz" for a linear child)
+    std::vector<double> series; // the requested output, in its display unit
     QString seriesUnit;
     solve::SolverStatistics statistics;
     Diagnostics notes;
@@ -74,15 +74,15 @@ Result<std::vector<PointResult>> runChildPoints(
 // A study that runs one child experiment at many points, each a set of parameter values
 // (a parameter sweep, a Monte Carlo run). A shard of it runs a subset of the points.
 struct PointPlan {
-    QString where;                              // "experiment 'NAME'"
+    QString where; // "experiment 'NAME'"
     const Experiment* child = nullptr;
-    QMap<QString, QString> base;                // parentOverrides() of the study
+    QMap<QString, QString> base; // parentOverrides() of the study
     std::vector<std::pair<QString, QString>> parameters; // varied parameters: name, unit of their numbers
-    std::vector<std::vector<double>> values;    // [point][parameter], in the parameter's unit
-    QString seriesOutput;                       // output kept per point ("" = none)
+    std::vector<std::vector<double>> values; // [point][parameter], in the parameter's unit
+    QString seriesOutput; // output kept per point ("" = none)
     int threads = 1;
-    Diagnostics notes;                          // from reading the settings
-    QJsonObject details;                        // for the result's details (seed, tolerances, ...)
+    Diagnostics notes; // from reading the settings
+    QJsonObject details; // for the result's details (seed, tolerances, ...)
 
     int size() const { return static_cast<int>(values.size()); }
     QMap<QString, QString> overrides(int point) const;
@@ -102,14 +102,15 @@ struct TableEntry {
     double nominal = 0.0; // in `unit`
     params::Parameter parameter;
 };
-Result<TableEntry> lookupParameter(const params::ParameterTable& table, const QString& name, const QString& location);
+Result<TableEntry> lookupParameter(
+    const params::ParameterTable& table, const QString& name, const QString& location);
 
 // Fills result.independent and result.columns with one row per point: the point number
 // (from 1, named `indexName`) when `indexName` is not empty, else the first varied
 // parameter; then the (other) varied parameters in their units; then every child metric
 // (SI; NaN where a point lacks it).
-void fillPointTable(const PointPlan& plan, const std::vector<int>& indices, const std::vector<PointResult>& points,
-    const QString& indexName, ExperimentResult& result);
+void fillPointTable(const PointPlan& plan, const std::vector<int>& indices,
+    const std::vector<PointResult>& points, const QString& indexName, ExperimentResult& result);
 
 // result's independent and columns as {"columns": [{"name", "unit"}], "rows": [[...], ...]}
 // (non-finite numbers as null).

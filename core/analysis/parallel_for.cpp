@@ -17,7 +17,8 @@ int workerCount(const QJsonObject& analysis, QString* note)
         if (ok && n > 0)
             return n;
         if (note)
-            *note = QStringLiteral("PAYNTER_THREADS='%1' is not a positive integer; ignored").arg(fromEnvironment);
+            *note = QStringLiteral("PAYNTER_THREADS='%1' is not a positive integer; ignored")
+                        .arg(fromEnvironment);
     }
     const int requested = analysis.value(QStringLiteral("threads")).toInt(0);
     if (requested > 0)
@@ -25,7 +26,8 @@ int workerCount(const QJsonObject& analysis, QString* note)
     return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-bool parallelFor(int count, int threads, const std::function<void(int)>& task, const std::atomic<bool>* cancel)
+bool parallelFor(
+    int count, int threads, const std::function<void(int)>& task, const std::atomic<bool>* cancel)
 {
     std::atomic<int> next { 0 };
     std::atomic<int> done { 0 };

@@ -19,7 +19,7 @@ int workerCount(const QJsonObject& analysis, QString* note = nullptr);
 // Calls task(i) for every i in [0, count) on `threads` threads (the calling thread is one
 // of them). Tasks are handed out in index order; once `cancel` is set no new task starts.
 // Returns false when cancelled before every task ran.
-bool parallelFor(int count, int threads, const std::function<void(int)>& task,
-    const std::atomic<bool>* cancel = nullptr);
+bool parallelFor(
+    int count, int threads, const std::function<void(int)>& task, const std::atomic<bool>* cancel = nullptr);
 
 } // namespace paynter::analysis

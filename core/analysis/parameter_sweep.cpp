@@ -23,19 +23,22 @@ namespace {
         const auto object = reader.asObject(value, path);
         if (!object)
             return std::nullopt;
-        reader.checkKeys(*object, path, kinds::settingKeys(kinds::recordFields(parameterSweepSettings(), QStringLiteral("parameters"))));
+        reader.checkKeys(*object, path,
+            kinds::settingKeys(kinds::recordFields(parameterSweepSettings(), QStringLiteral("parameters"))));
         SweepAxis axis;
         bool ok = reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, axis.name);
         if (ok && axis.name.isEmpty()) {
-            reader.error(io::memberPath(path, QStringLiteral("name")), QStringLiteral("expected a parameter name"));
+            reader.error(
+                io::memberPath(path, QStringLiteral("name")), QStringLiteral("expected a parameter name"));
             ok = false;
         }
         const bool hasValues = object->contains(QStringLiteral("values"));
-        const bool hasRange = object->contains(QStringLiteral("from")) || object->contains(QStringLiteral("to"))
-            || object->contains(QStringLiteral("points"));
+        const bool hasRange = object->contains(QStringLiteral("from"))
+            || object->contains(QStringLiteral("to")) || object->contains(QStringLiteral("points"));
         if (hasValues == hasRange) {
             reader.error(path,
-                QStringLiteral("expected either \"values\" (a list of numbers) or a range \"from\", \"to\", \"points\" (and optional \"spacing\")"));
+                QStringLiteral("expected either \"values\" (a list of numbers) or a range \"from\", \"to\", "
+                               "\"points\" (and optional \"spacing\")"));
             return std::nullopt;
         }
         if (hasValues) {
@@ -44,7 +47,10 @@ namespace {
             if (!array)
                 return std::nullopt;
             if (array->isEmpty() || array->size() > kMaxPointsPerAxis) {
-                reader.error(valuesPath, QStringLiteral("expected 1 to %1 numbers, found %2").arg(kMaxPointsPerAxis).arg(array->size()));
+                reader.error(valuesPath,
+                    QStringLiteral("expected 1 to %1 numbers, found %2")
+                        .arg(kMaxPointsPerAxis)
+                        .arg(array->size()));
                 return std::nullopt;
             }
             for (qsizetype i = 0; i < array->size(); ++i) {
@@ -61,8 +67,11 @@ namespace {
         QString spacing = QStringLiteral("linear");
         ok = reader.readNumber(*object, path, QStringLiteral("from"), io::Presence::Required, from) && ok;
         ok = reader.readNumber(*object, path, QStringLiteral("to"), io::Presence::Required, to) && ok;
-        ok = reader.readInteger(*object, path, QStringLiteral("points"), io::Presence::Required, 1, kMaxPointsPerAxis, points) && ok;
-        ok = reader.readString(*object, path, QStringLiteral("spacing"), io::Presence::Optional, spacing) && ok;
+        ok = reader.readInteger(*object, path, QStringLiteral("points"), io::Presence::Required, 1,
+                 kMaxPointsPerAxis, points)
+            && ok;
+        ok = reader.readString(*object, path, QStringLiteral("spacing"), io::Presence::Optional, spacing)
+            && ok;
         if (!ok)
             return std::nullopt;
         const bool log = spacing == QLatin1String("log");
@@ -73,7 +82,8 @@ namespace {
             return std::nullopt;
         }
         if (log && !(from > 0.0 && to > 0.0)) {
-            reader.error(path, QStringLiteral("a log range needs from > 0 and to > 0 (found %1 and %2)").arg(from).arg(to));
+            reader.error(path,
+                QStringLiteral("a log range needs from > 0 and to > 0 (found %1 and %2)").arg(from).arg(to));
             return std::nullopt;
         }
         for (qint64 i = 0; i < points; ++i) {
@@ -117,23 +127,28 @@ Result<SweepSettings> readSweepSettings(const Experiment& experiment, Diagnostic
     const QJsonObject& analysis = experiment.analysis;
     reader.checkKeys(analysis, kRoot, kinds::settingKeys(parameterSweepSettings()));
     SweepSettings settings;
-    reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
+    reader.readString(
+        analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
     qint64 threads = 0;
     reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
     const QString parametersPath = io::memberPath(kRoot, QStringLiteral("parameters"));
-    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("parameters"), io::Presence::Required,
-            QStringLiteral("a list of one or two parameters to vary"))) {
+    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("parameters"),
+            io::Presence::Required, QStringLiteral("a list of one or two parameters to vary"))) {
         if (const auto array = reader.asArray(*value, parametersPath)) {
             if (array->isEmpty() || array->size() > 2)
-                reader.error(parametersPath, QStringLiteral("expected one or two parameters, found %1").arg(array->size()));
+                reader.error(parametersPath,
+                    QStringLiteral("expected one or two parameters, found %1").arg(array->size()));
             else
                 for (qsizetype i = 0; i < array->size(); ++i)
                     if (auto axis = readAxis(reader, array->at(i), io::itemPath(parametersPath, i)))
                         settings.axes.push_back(std::move(*axis));
             if (settings.axes.size() == 2 && settings.axes[0].name == settings.axes[1].name)
-                reader.error(parametersPath, QStringLiteral("parameter '%1' is listed twice").arg(settings.axes[0].name));
-            if (settings.axes.size() == 2 && settings.axes[0].values.size() * settings.axes[1].values.size() > kMaxPoints)
-                reader.error(parametersPath, QStringLiteral("the grid has more than %1 points").arg(kMaxPoints));
+                reader.error(parametersPath,
+                    QStringLiteral("parameter '%1' is listed twice").arg(settings.axes[0].name));
+            if (settings.axes.size() == 2
+                && settings.axes[0].values.size() * settings.axes[1].values.size() > kMaxPoints)
+                reader.error(
+                    parametersPath, QStringLiteral("the grid has more than %1 points").arg(kMaxPoints));
         }
     }
     notes.append(located(where, warnings));
@@ -150,12 +165,14 @@ Result<PointPlan> planParameterSweep(const Project& project, const Experiment& e
     auto settings = readSweepSettings(experiment, plan.notes);
     if (!settings)
         return Result<PointPlan>(settings.errors());
-    auto child = findChild(project, experiment, settings->experiment, plan.where + QStringLiteral(": analysis.experiment"));
+    auto child = findChild(
+        project, experiment, settings->experiment, plan.where + QStringLiteral(": analysis.experiment"));
     if (!child)
         return Result<PointPlan>(child.errors());
     plan.child = child.value();
     plan.base = parentOverrides(experiment, overrides);
-    auto model = CompiledModel::build(project, parentOverrides(*plan.child, plan.base), plan.child->model, sourceDirectory);
+    auto model = CompiledModel::build(
+        project, parentOverrides(*plan.child, plan.base), plan.child->model, sourceDirectory);
     if (!model)
         return Result<PointPlan>(located(plan.where, model.errors()));
     Diagnostics errors;
@@ -169,8 +186,8 @@ Result<PointPlan> planParameterSweep(const Project& project, const Experiment& e
             continue;
         }
         plan.parameters.emplace_back(axis.name, entry->unit);
-        described.append(QJsonObject { { QStringLiteral("name"), axis.name }, { QStringLiteral("unit"), entry->unit },
-            { QStringLiteral("spacing"), axis.spacing } });
+        described.append(QJsonObject { { QStringLiteral("name"), axis.name },
+            { QStringLiteral("unit"), entry->unit }, { QStringLiteral("spacing"), axis.spacing } });
     }
     plan.details.insert(QStringLiteral("parameters"), described);
     if (errors.hasErrors())

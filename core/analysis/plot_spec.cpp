@@ -34,8 +34,8 @@ PlotSeries lineSeries(const QString& name, const std::vector<double>& x, const s
     return s;
 }
 
-std::vector<PlotPanel> columnPanels(const QString& xQuantity, const QString& xUnit, const std::vector<double>& x,
-    const std::vector<OutputColumn>& columns, bool logX)
+std::vector<PlotPanel> columnPanels(const QString& xQuantity, const QString& xUnit,
+    const std::vector<double>& x, const std::vector<OutputColumn>& columns, bool logX)
 {
     std::vector<PlotPanel> panels;
     for (const OutputColumn& column : columns) {
@@ -70,9 +70,11 @@ std::vector<PlotPanel> bodePanels(const ExperimentResult& result)
     phase.y = { QStringLiteral("phase"), QStringLiteral("deg"), false };
     for (const OutputColumn& column : result.columns) {
         if (column.unit == QLatin1String("dB"))
-            magnitude.series.push_back(lineSeries(trimmedSuffix(column.name, QStringLiteral(" dB")), result.independent, column.values));
+            magnitude.series.push_back(lineSeries(
+                trimmedSuffix(column.name, QStringLiteral(" dB")), result.independent, column.values));
         else if (column.unit == QLatin1String("deg"))
-            phase.series.push_back(lineSeries(trimmedSuffix(column.name, QStringLiteral(" phase")), result.independent, column.values));
+            phase.series.push_back(lineSeries(
+                trimmedSuffix(column.name, QStringLiteral(" phase")), result.independent, column.values));
     }
     return { magnitude, phase };
 }
@@ -81,7 +83,8 @@ PlotSpec columnsPlot(const ExperimentResult& result)
 {
     PlotSpec spec;
     spec.title = plots::plotTitle(result);
-    spec.panels = columnPanels(result.independentName, result.independentUnit, result.independent, result.columns);
+    spec.panels
+        = columnPanels(result.independentName, result.independentUnit, result.independent, result.columns);
     return spec;
 }
 
@@ -99,7 +102,8 @@ PlotSpec sweepResponsePlot(const ExperimentResult& result)
     for (const ResultTable& table : result.tables)
         if (table.name == QLatin1String("signals") && !table.columns.empty()) {
             const std::vector<OutputColumn> signals(table.columns.begin() + 1, table.columns.end());
-            for (PlotPanel& panel : columnPanels(table.columns[0].name, table.columns[0].unit, table.columns[0].values, signals)) {
+            for (PlotPanel& panel : columnPanels(
+                     table.columns[0].name, table.columns[0].unit, table.columns[0].values, signals)) {
                 panel.title = QStringLiteral("sweep record");
                 spec.panels.push_back(std::move(panel));
             }
@@ -114,7 +118,8 @@ PlotSpec variantsPlot(const ExperimentResult& result)
     // The child's independent variable: a frequency axis of a linear child is logarithmic.
     const QString childKind = result.details.value(QStringLiteral("childKind")).toString();
     const bool logX = childKind == QLatin1String("linear") || childKind == QLatin1String("sweep_response");
-    spec.panels = columnPanels(result.independentName, result.independentUnit, result.independent, result.columns, logX);
+    spec.panels = columnPanels(
+        result.independentName, result.independentUnit, result.independent, result.columns, logX);
     const QString output = result.details.value(QStringLiteral("output")).toString();
     if (!output.isEmpty())
         for (PlotPanel& panel : spec.panels)

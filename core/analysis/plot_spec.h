@@ -15,7 +15,7 @@ namespace paynter::analysis {
 
 struct PlotAxis {
     QString quantity; // "time", "magnitude", "phase"
-    QString unit;     // "s", "dB", "deg"; "" = SI of an unknown dimension
+    QString unit; // "s", "dB", "deg"; "" = SI of an unknown dimension
     bool log = false;
     // Labelled ticks (a tornado's parameter names) in place of numbers; such an axis
     // counts categories and has no unit.
@@ -25,12 +25,12 @@ struct PlotAxis {
 };
 
 enum class SeriesStyle {
-    Line,    // y against x, joined in the order of x
+    Line, // y against x, joined in the order of x
     Markers, // points, not joined (measured data, corners)
     LineMarkers, // a line with every point marked (the points of a sweep)
-    Path,    // points joined in the order given (an outline, which may turn back in x)
-    Band,    // the area between y (lower edge) and `upper`
-    Bars,    // a bar from 0 to y at each x, `width` wide (histograms, tornado charts)
+    Path, // points joined in the order given (an outline, which may turn back in x)
+    Band, // the area between y (lower edge) and `upper`
+    Bars, // a bar from 0 to y at each x, `width` wide (histograms, tornado charts)
 };
 
 struct PlotSeries {
@@ -39,9 +39,9 @@ struct PlotSeries {
     std::vector<double> y; // Band: the lower edge
     SeriesStyle style = SeriesStyle::Line;
     std::vector<double> upper {}; // Band: the upper edge, one per x
-    double width = 0.0;           // Bars: bar width in x units
-    bool horizontal = false;      // Bars: x runs along the vertical axis, y along the horizontal one
-    int colour = -1;              // palette index; -1 = the series' position in its panel
+    double width = 0.0; // Bars: bar width in x units
+    bool horizontal = false; // Bars: x runs along the vertical axis, y along the horizontal one
+    int colour = -1; // palette index; -1 = the series' position in its panel
 };
 
 struct PlotPanel {
@@ -77,8 +77,8 @@ PlotSpec standardPlot(const ExperimentResult& result);
 // A line series; x and y are cut to the shorter of the two.
 PlotSeries lineSeries(const QString& name, const std::vector<double>& x, const std::vector<double>& y);
 // One panel per distinct unit of the columns, every column a series against `independent`.
-std::vector<PlotPanel> columnPanels(const QString& xQuantity, const QString& xUnit, const std::vector<double>& x,
-    const std::vector<OutputColumn>& columns, bool logX = false);
+std::vector<PlotPanel> columnPanels(const QString& xQuantity, const QString& xUnit,
+    const std::vector<double>& x, const std::vector<OutputColumn>& columns, bool logX = false);
 // Magnitude (dB columns) and phase (deg columns) panels over a log frequency axis.
 std::vector<PlotPanel> bodePanels(const ExperimentResult& result);
 

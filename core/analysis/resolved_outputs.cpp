@@ -21,7 +21,9 @@ Result<std::vector<ResolvedOutput>> resolveOutputs(const Project& project, const
             QStringList known;
             for (const auto& o : project.outputs)
                 known << o.name;
-            errors.error(location, QStringLiteral("unknown output '%1' (the project has: %2)").arg(name, known.join(QStringLiteral(", "))));
+            errors.error(location,
+                QStringLiteral("unknown output '%1' (the project has: %2)")
+                    .arg(name, known.join(QStringLiteral(", "))));
             continue;
         }
         ResolvedOutput out;
@@ -30,7 +32,8 @@ Result<std::vector<ResolvedOutput>> resolveOutputs(const Project& project, const
         out.variable = model.resolveQuantity(spec->quantity);
         if (out.variable < 0) {
             errors.error(QStringLiteral("output '%1'").arg(spec->name),
-                QStringLiteral("unknown quantity '%1' (use ELEMENT.e, ELEMENT.f, ELEMENT.state, TWOPORT.p1.e, BOND.e or a signal block name)")
+                QStringLiteral("unknown quantity '%1' (use ELEMENT.e, ELEMENT.f, ELEMENT.state, "
+                               "TWOPORT.p1.e, BOND.e or a signal block name)")
                     .arg(spec->quantity));
             continue;
         }

@@ -11,9 +11,9 @@ namespace paynter::analysis {
 
 struct ResolvedOutput {
     QString name;
-    QString unit;        // display unit ("" = SI)
-    double scale = 1.0;  // SI value = scale * displayed value
-    QString siUnit;      // SI unit text: of the display unit, else of the quantity's domain; "" when unknown
+    QString unit; // display unit ("" = SI)
+    double scale = 1.0; // SI value = scale * displayed value
+    QString siUnit; // SI unit text: of the display unit, else of the quantity's domain; "" when unknown
     bool dimensionKnown = false;
     units::Dimension dimension;
     int variable = -1;

@@ -21,7 +21,8 @@ namespace {
     const QString kCvodes = QStringLiteral("cvodes");
     const QString kFiniteDifference = QStringLiteral("finite-difference");
 
-    std::optional<QStringList> readNames(io::JsonReader& reader, const QJsonObject& object, const QString& key)
+    std::optional<QStringList> readNames(
+        io::JsonReader& reader, const QJsonObject& object, const QString& key)
     {
         const QString path = io::memberPath(kRoot, key);
         const auto value = reader.lookup(object, kRoot, key, io::Presence::Optional, {});
@@ -49,18 +50,18 @@ namespace {
 
     struct Chosen {
         QString name;
-        double nominal = 0.0;   // in its unit
+        double nominal = 0.0; // in its unit
         double nominalSi = 0.0;
-        int index = -1;         // in the child's parameter table
+        int index = -1; // in the child's parameter table
     };
 
     struct Row {
         QString parameter;
         double nominalSi = 0.0;
-        std::vector<double> s;       // per metric
-        std::vector<double> fd;      // per metric: the finite difference (NaN when not run)
-        std::vector<bool> exact;     // per metric: s is from CVODES
-        double key = -1.0;           // ranking key
+        std::vector<double> s; // per metric
+        std::vector<double> fd; // per metric: the finite difference (NaN when not run)
+        std::vector<bool> exact; // per metric: s is from CVODES
+        double key = -1.0; // ranking key
     };
 
     // S from a derivative or a difference quotient, NaN (with a warning) where M(p) = 0.
@@ -70,18 +71,22 @@ namespace {
         const double s = dm * p / m0;
         if (m0 != 0.0 && std::isfinite(s))
             return s;
-        notes.warning(where, QStringLiteral("the sensitivity of '%1' to '%2' is not defined (metric %3 at the nominal point)")
-                                 .arg(metric, parameter)
-                                 .arg(m0));
+        notes.warning(where,
+            QStringLiteral("the sensitivity of '%1' to '%2' is not defined (metric %3 at the nominal point)")
+                .arg(metric, parameter)
+                .arg(m0));
         return kNaN;
     }
 
     QString methodText(SensitivityMethod method)
     {
         switch (method) {
-        case SensitivityMethod::Cvodes: return kCvodes;
-        case SensitivityMethod::FiniteDifference: return kFiniteDifference;
-        default: return QStringLiteral("auto");
+        case SensitivityMethod::Cvodes:
+            return kCvodes;
+        case SensitivityMethod::FiniteDifference:
+            return kFiniteDifference;
+        default:
+            return QStringLiteral("auto");
         }
     }
 
@@ -92,16 +97,33 @@ std::vector<kinds::SettingField> sensitivitySettings()
     using kinds::SettingType;
     return {
         childExperimentSetting(),
-        { .key = "parameters", .type = SettingType::TextList, .help = "names of the parameters to vary",
+        { .key = "parameters",
+            .type = SettingType::TextList,
+            .help = "names of the parameters to vary",
             .defaultText = "every numeric, non-zero parameter" },
-        { .key = "metrics", .type = SettingType::TextList, .help = "names of the metrics to differentiate", .defaultText = "all of the child's" },
-        { .key = "method", .type = SettingType::Choice,
-            .help = "cvodes: exact forward sensitivities; finite-difference: central differences; auto: cvodes wherever it is defined",
-            .defaultText = "auto", .choices = { "auto", "cvodes", "finite-difference" } },
-        { .key = "check", .type = SettingType::Boolean, .help = "also run the finite differences and compare", .defaultText = "false" },
-        { .key = "step", .type = SettingType::Number, .help = "relative step h of the finite differences", .defaultText = "1e-4",
-            .minimum = 0.0, .maximum = 0.1 },
-        { .key = "rankBy", .type = SettingType::Text, .help = "the metric whose |S| orders the table",
+        { .key = "metrics",
+            .type = SettingType::TextList,
+            .help = "names of the metrics to differentiate",
+            .defaultText = "all of the child's" },
+        { .key = "method",
+            .type = SettingType::Choice,
+            .help = "cvodes: exact forward sensitivities; finite-difference: central differences; auto: "
+                    "cvodes wherever it is defined",
+            .defaultText = "auto",
+            .choices = { "auto", "cvodes", "finite-difference" } },
+        { .key = "check",
+            .type = SettingType::Boolean,
+            .help = "also run the finite differences and compare",
+            .defaultText = "false" },
+        { .key = "step",
+            .type = SettingType::Number,
+            .help = "relative step h of the finite differences",
+            .defaultText = "1e-4",
+            .minimum = 0.0,
+            .maximum = 0.1 },
+        { .key = "rankBy",
+            .type = SettingType::Text,
+            .help = "the metric whose |S| orders the table",
             .defaultText = "the largest |S| over the metrics" },
         threadsSetting(),
     };
@@ -115,7 +137,8 @@ Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment
     const QJsonObject& analysis = experiment.analysis;
     reader.checkKeys(analysis, kRoot, kinds::settingKeys(sensitivitySettings()));
     SensitivitySettings settings;
-    reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
+    reader.readString(
+        analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
     if (reader.readNumber(analysis, kRoot, QStringLiteral("step"), io::Presence::Optional, settings.step)
         && !(settings.step > 0.0 && settings.step <= 0.1))
         reader.error(io::memberPath(kRoot, QStringLiteral("step")),
@@ -133,13 +156,16 @@ Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment
             settings.method = SensitivityMethod::FiniteDifference;
         else
             reader.error(io::memberPath(kRoot, QStringLiteral("method")),
-                QStringLiteral("expected \"auto\", \"cvodes\" or \"finite-difference\", found \"%1\"").arg(method));
+                QStringLiteral("expected \"auto\", \"cvodes\" or \"finite-difference\", found \"%1\"")
+                    .arg(method));
     }
-    if (const auto check = reader.lookup(analysis, kRoot, QStringLiteral("check"), io::Presence::Optional, {})) {
+    if (const auto check
+        = reader.lookup(analysis, kRoot, QStringLiteral("check"), io::Presence::Optional, {})) {
         if (check->isBool())
             settings.check = check->toBool();
         else
-            reader.error(io::memberPath(kRoot, QStringLiteral("check")), QStringLiteral("expected true or false"));
+            reader.error(
+                io::memberPath(kRoot, QStringLiteral("check")), QStringLiteral("expected true or false"));
     }
     if (auto names = readNames(reader, analysis, QStringLiteral("parameters")))
         settings.parameters = *names;
@@ -160,11 +186,13 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     auto settings = readSensitivitySettings(experiment, notes);
     if (!settings)
         return Result<ExperimentResult>(settings.errors());
-    auto child = findChild(project, experiment, settings->experiment, where + QStringLiteral(": analysis.experiment"));
+    auto child = findChild(
+        project, experiment, settings->experiment, where + QStringLiteral(": analysis.experiment"));
     if (!child)
         return Result<ExperimentResult>(child.errors());
     const QMap<QString, QString> base = parentOverrides(experiment, overrides);
-    auto model = CompiledModel::build(project, parentOverrides(*child.value(), base), child.value()->model, sourceDirectory);
+    auto model = CompiledModel::build(
+        project, parentOverrides(*child.value(), base), child.value()->model, sourceDirectory);
     if (!model)
         return Result<ExperimentResult>(located(where, model.errors()));
     const auto& table = model->system.parameters;
@@ -192,8 +220,10 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                 continue;
             }
             if (entry->nominal == 0.0) {
-                errors.error(location, QStringLiteral("parameter '%1' is 0; its normalised sensitivity d ln M / d ln p is not defined")
-                                           .arg(settings->parameters[j]));
+                errors.error(location,
+                    QStringLiteral(
+                        "parameter '%1' is 0; its normalised sensitivity d ln M / d ln p is not defined")
+                        .arg(settings->parameters[j]));
                 continue;
             }
             const int index = table.indexOf(settings->parameters[j]);
@@ -203,7 +233,8 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);
     if (chosen.empty())
-        return Result<ExperimentResult>::failure(where, QStringLiteral("no parameter to vary (every independent parameter is 0)"));
+        return Result<ExperimentResult>::failure(
+            where, QStringLiteral("no parameter to vary (every independent parameter is 0)"));
 
     ChildRuns runs;
     runs.project = &project;
@@ -228,17 +259,21 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
         if (settings->metrics.isEmpty() || settings->metrics.contains(m.name))
             metrics.emplace_back(m.name, m.unit);
     for (qsizetype j = 0; j < settings->metrics.size(); ++j)
-        if (std::none_of(metrics.begin(), metrics.end(), [&](const auto& m) { return m.first == settings->metrics[j]; }))
+        if (std::none_of(metrics.begin(), metrics.end(),
+                [&](const auto& m) { return m.first == settings->metrics[j]; }))
             errors.error(where + QStringLiteral(": analysis.metrics[%1]").arg(j),
-                QStringLiteral("experiment '%1' has no metric '%2'").arg(child.value()->name, settings->metrics[j]));
+                QStringLiteral("experiment '%1' has no metric '%2'")
+                    .arg(child.value()->name, settings->metrics[j]));
     if (metrics.empty() && !errors.hasErrors())
-        errors.error(where, QStringLiteral("experiment '%1' computes no metrics; give it some").arg(child.value()->name));
+        errors.error(where,
+            QStringLiteral("experiment '%1' computes no metrics; give it some").arg(child.value()->name));
     int rankColumn = -1;
     for (std::size_t m = 0; m < metrics.size(); ++m)
         if (metrics[m].first == settings->rankBy)
             rankColumn = static_cast<int>(m);
     if (!settings->rankBy.isEmpty() && rankColumn < 0)
-        errors.error(where + QStringLiteral(": analysis.rankBy"), QStringLiteral("no metric '%1' among the sensitivities").arg(settings->rankBy));
+        errors.error(where + QStringLiteral(": analysis.rankBy"),
+            QStringLiteral("no metric '%1' among the sensitivities").arg(settings->rankBy));
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);
 
@@ -263,9 +298,10 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
             names.push_back(m.first);
         ExactPlan plan = planExact(model.value(), *child.value(), indices, names);
         if (!plan.stateSwitch.isEmpty() && plan.obstacle.isEmpty()) {
-            const QString message = QStringLiteral("the equations of element '%1' switch on a model variable; the sensitivity "
-                                                   "equations do not see the jumps at state-dependent switching times")
-                                        .arg(plan.stateSwitch);
+            const QString message
+                = QStringLiteral("the equations of element '%1' switch on a model variable; the sensitivity "
+                                 "equations do not see the jumps at state-dependent switching times")
+                      .arg(plan.stateSwitch);
             if (strict)
                 notes.warning(methodLocation, message + QStringLiteral(" (compare with \"check\": true)"));
             else
@@ -279,11 +315,13 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                     continue;
                 }
                 reasons[m][j] = !plan.obstacle.isEmpty() ? plan.obstacle
-                    : !plan.metricObstacle[m].isEmpty() ? QStringLiteral("metric '%1': %2").arg(metrics[m].first, plan.metricObstacle[m])
-                                                        : QStringLiteral("parameter '%1': %2").arg(chosen[j].name, plan.parameterObstacle[j]);
+                    : !plan.metricObstacle[m].isEmpty()
+                    ? QStringLiteral("metric '%1': %2").arg(metrics[m].first, plan.metricObstacle[m])
+                    : QStringLiteral("parameter '%1': %2").arg(chosen[j].name, plan.parameterObstacle[j]);
                 if (strict)
-                    errors.error(methodLocation, QStringLiteral("CVODES cannot give the sensitivity of '%1' to '%2': %3")
-                                                     .arg(metrics[m].first, chosen[j].name, reasons[m][j]));
+                    errors.error(methodLocation,
+                        QStringLiteral("CVODES cannot give the sensitivity of '%1' to '%2': %3")
+                            .arg(metrics[m].first, chosen[j].name, reasons[m][j]));
             }
         if (errors.hasErrors())
             return Result<ExperimentResult>(errors);
@@ -292,8 +330,9 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
             if (!exact && (strict || (cancel && cancel->load())))
                 return Result<ExperimentResult>(exact.errors());
             if (!exact) {
-                notes.warning(methodLocation, QStringLiteral("CVODES with sensitivities failed, so finite differences were used: %1")
-                                                  .arg(exact.errors().items().front().message));
+                notes.warning(methodLocation,
+                    QStringLiteral("CVODES with sensitivities failed, so finite differences were used: %1")
+                        .arg(exact.errors().items().front().message));
                 for (auto& row : reasons)
                     for (auto& reason : row)
                         if (reason.isEmpty())
@@ -305,22 +344,27 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                         if (!plan.exact(m, j))
                             continue;
                         if (!d) {
-                            reasons[m][j] = QStringLiteral("metric '%1': %2").arg(metrics[m].first, exact->reasons[m][j]);
+                            reasons[m][j] = QStringLiteral("metric '%1': %2")
+                                                .arg(metrics[m].first, exact->reasons[m][j]);
                             if (strict)
-                                errors.error(methodLocation, QStringLiteral("CVODES cannot give the sensitivity of '%1' to '%2': %3")
-                                                                 .arg(metrics[m].first, chosen[j].name, reasons[m][j]));
+                                errors.error(methodLocation,
+                                    QStringLiteral("CVODES cannot give the sensitivity of '%1' to '%2': %3")
+                                        .arg(metrics[m].first, chosen[j].name, reasons[m][j]));
                             continue;
                         }
                         isExact[m][j] = true;
-                        exactS[m][j] = normalised(*d, chosen[j].nominalSi, m0[m], metrics[m].first, chosen[j].name, where, notes);
+                        exactS[m][j] = normalised(
+                            *d, chosen[j].nominalSi, m0[m], metrics[m].first, chosen[j].name, where, notes);
                     }
                 if (errors.hasErrors())
                     return Result<ExperimentResult>(errors);
                 const auto& st = exact->statistics;
-                cvodesDetails = QJsonObject { { QStringLiteral("solver"), st.method }, { QStringLiteral("linearSolver"), st.linearSolver },
+                cvodesDetails = QJsonObject { { QStringLiteral("solver"), st.method },
+                    { QStringLiteral("linearSolver"), st.linearSolver },
                     { QStringLiteral("steps"), static_cast<double>(st.steps) },
                     { QStringLiteral("rhsEvaluations"), static_cast<double>(st.rhsEvaluations) },
-                    { QStringLiteral("sensitivityRhsEvaluations"), static_cast<double>(exact->sensitivityRhsEvaluations) } };
+                    { QStringLiteral("sensitivityRhsEvaluations"),
+                        static_cast<double>(exact->sensitivityRhsEvaluations) } };
                 extraSteps = st.steps;
                 extraRhs = st.rhsEvaluations;
             }
@@ -340,29 +384,31 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     }
     // The finite differences of the pairs finished among `moved` (runs 2k and 2k+1 move
     // parameter differenced[k]); undefined ones are reported into `into`.
-    const auto differences = [&](const std::vector<int>& indices, const std::vector<PointResult>& moved, Diagnostics& into) {
-        std::vector<std::vector<double>> fd(metricCount, std::vector<double>(parameterCount, kNaN));
-        std::map<int, const PointResult*> byIndex;
-        for (std::size_t i = 0; i < indices.size() && i < moved.size(); ++i)
-            byIndex[indices[i]] = &moved[i];
-        for (std::size_t k = 0; k < differenced.size(); ++k) {
-            const auto up = byIndex.find(static_cast<int>(2 * k));
-            const auto down = byIndex.find(static_cast<int>(2 * k + 1));
-            if (up == byIndex.end() || down == byIndex.end())
-                continue;
-            const std::size_t j = differenced[k];
-            for (std::size_t m = 0; m < metricCount; ++m) {
-                const double a = metricValue(*up->second, metrics[m].first);
-                const double b = metricValue(*down->second, metrics[m].first);
-                Diagnostics quiet; // an undefined S is reported once, for the value that is used
-                fd[m][j] = normalised((a - b) / (2.0 * h * chosen[j].nominalSi), chosen[j].nominalSi, m0[m],
-                    metrics[m].first, chosen[j].name, where, isExact[m][j] ? quiet : into);
-            }
-        }
-        return fd;
-    };
+    const auto differences
+        = [&](const std::vector<int>& indices, const std::vector<PointResult>& moved, Diagnostics& into) {
+              std::vector<std::vector<double>> fd(metricCount, std::vector<double>(parameterCount, kNaN));
+              std::map<int, const PointResult*> byIndex;
+              for (std::size_t i = 0; i < indices.size() && i < moved.size(); ++i)
+                  byIndex[indices[i]] = &moved[i];
+              for (std::size_t k = 0; k < differenced.size(); ++k) {
+                  const auto up = byIndex.find(static_cast<int>(2 * k));
+                  const auto down = byIndex.find(static_cast<int>(2 * k + 1));
+                  if (up == byIndex.end() || down == byIndex.end())
+                      continue;
+                  const std::size_t j = differenced[k];
+                  for (std::size_t m = 0; m < metricCount; ++m) {
+                      const double a = metricValue(*up->second, metrics[m].first);
+                      const double b = metricValue(*down->second, metrics[m].first);
+                      Diagnostics quiet; // an undefined S is reported once, for the value that is used
+                      fd[m][j] = normalised((a - b) / (2.0 * h * chosen[j].nominalSi), chosen[j].nominalSi,
+                          m0[m], metrics[m].first, chosen[j].name, where, isExact[m][j] ? quiet : into);
+                  }
+              }
+              return fd;
+          };
     // The ranked table from the sensitivities known (a live view: the pairs finished so far).
-    const auto assemble = [&](const std::vector<std::vector<double>>& fdS, const std::vector<PointResult>& allPoints, Diagnostics notes) {
+    const auto assemble = [&](const std::vector<std::vector<double>>& fdS,
+                              const std::vector<PointResult>& allPoints, Diagnostics notes) {
         std::vector<Row> rows;
         for (std::size_t j = 0; j < parameterCount; ++j) {
             Row row { chosen[j].name, chosen[j].nominalSi, {}, {}, {}, -1.0 };
@@ -376,7 +422,9 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                     row.key = std::max(row.key, std::abs(row.s[m]));
             rows.push_back(std::move(row));
         }
-        auto byKey = [](const Row& a, const Row& b) { return a.key != b.key ? a.key > b.key : a.parameter < b.parameter; };
+        auto byKey = [](const Row& a, const Row& b) {
+            return a.key != b.key ? a.key > b.key : a.parameter < b.parameter;
+        };
         std::sort(rows.begin(), rows.end(), byKey);
 
         ExperimentResult result;
@@ -403,7 +451,8 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                     result.columns[m + 1 + metricCount].values.push_back(rows[r].fd[m]);
                 result.textColumns[m].second << (rows[r].exact[m] ? kCvodes : kFiniteDifference);
                 result.metrics.insert(QStringLiteral("S.%1.%2").arg(metrics[m].first, rows[r].parameter),
-                    QJsonObject { { QStringLiteral("value"), jsonNumber(rows[r].s[m]) }, { QStringLiteral("unit"), QStringLiteral("1") } });
+                    QJsonObject { { QStringLiteral("value"), jsonNumber(rows[r].s[m]) },
+                        { QStringLiteral("unit"), QStringLiteral("1") } });
             }
         }
 
@@ -422,15 +471,22 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
             });
             QJsonArray list;
             for (const Row* r : order)
-                list.append(QJsonObject { { QStringLiteral("parameter"), r->parameter }, { QStringLiteral("sensitivity"), jsonNumber(r->s[m]) } });
+                list.append(QJsonObject { { QStringLiteral("parameter"), r->parameter },
+                    { QStringLiteral("sensitivity"), jsonNumber(r->s[m]) } });
             rankings.insert(name, list);
-            nominalJson.insert(name, QJsonObject { { QStringLiteral("value"), jsonNumber(m0[m]) }, { QStringLiteral("unit"), metrics[m].second } });
+            nominalJson.insert(name,
+                QJsonObject { { QStringLiteral("value"), jsonNumber(m0[m]) },
+                    { QStringLiteral("unit"), metrics[m].second } });
             const auto exactHere = static_cast<int>(std::count(isExact[m].begin(), isExact[m].end(), true));
             exactCount += exactHere;
-            methods.insert(name, exactHere == static_cast<int>(parameterCount) ? kCvodes : exactHere == 0 ? kFiniteDifference : QStringLiteral("mixed"));
+            methods.insert(name,
+                exactHere == static_cast<int>(parameterCount) ? kCvodes
+                    : exactHere == 0                          ? kFiniteDifference
+                                                              : QStringLiteral("mixed"));
             for (std::size_t j = 0; j < parameterCount; ++j)
                 if (!isExact[m][j] && settings->method != SensitivityMethod::FiniteDifference)
-                    fallbacks.append(QJsonObject { { QStringLiteral("metric"), name }, { QStringLiteral("parameter"), chosen[j].name },
+                    fallbacks.append(QJsonObject { { QStringLiteral("metric"), name },
+                        { QStringLiteral("parameter"), chosen[j].name },
                         { QStringLiteral("reason"), reasons[m][j] } });
             if (!settings->check)
                 continue;
@@ -447,21 +503,27 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
             const double relative = scale > 0.0 ? diff / scale : (diff == 0.0 && exactHere > 0 ? 0.0 : kNaN);
             if (std::isfinite(relative))
                 maxRelDiff = std::max(maxRelDiff, relative);
-            checkJson.insert(name, QJsonObject { { QStringLiteral("maxRelDiff"), jsonNumber(relative) }, { QStringLiteral("finiteDifference"), fd } });
+            checkJson.insert(name,
+                QJsonObject { { QStringLiteral("maxRelDiff"), jsonNumber(relative) },
+                    { QStringLiteral("finiteDifference"), fd } });
         }
         if (settings->check) {
             const double value = maxRelDiff >= 0.0 ? maxRelDiff : kNaN;
             if (!(maxRelDiff >= 0.0))
                 notes.warning(where, QStringLiteral("check: no sensitivity was computed by both methods"));
             result.metrics.insert(QStringLiteral("check.max_rel_diff"),
-                QJsonObject { { QStringLiteral("value"), jsonNumber(value) }, { QStringLiteral("unit"), QStringLiteral("1") } });
+                QJsonObject { { QStringLiteral("value"), jsonNumber(value) },
+                    { QStringLiteral("unit"), QStringLiteral("1") } });
         }
         const int total = static_cast<int>(metricCount * parameterCount);
         result.details = QJsonObject { { QStringLiteral("child"), child.value()->name },
             { QStringLiteral("requestedMethod"), methodText(settings->method) },
-            { QStringLiteral("method"), exactCount == total ? kCvodes : exactCount == 0 ? kFiniteDifference : QStringLiteral("mixed") },
-            { QStringLiteral("methods"), methods }, { QStringLiteral("nominal"), nominalJson }, { QStringLiteral("rankings"), rankings },
-            { QStringLiteral("skipped"), skipped } };
+            { QStringLiteral("method"),
+                exactCount == total   ? kCvodes
+                    : exactCount == 0 ? kFiniteDifference
+                                      : QStringLiteral("mixed") },
+            { QStringLiteral("methods"), methods }, { QStringLiteral("nominal"), nominalJson },
+            { QStringLiteral("rankings"), rankings }, { QStringLiteral("skipped"), skipped } };
         if (!differenced.empty())
             result.details.insert(QStringLiteral("step"), h);
         if (!fallbacks.isEmpty())
@@ -475,7 +537,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
         result.statistics.rhsEvaluations += extraRhs;
         result.notes = notes;
         result.notes.append(collectNotes(allPoints));
-    return result;
+        return result;
     };
 
     std::vector<std::vector<double>> fdS(metricCount, std::vector<double>(parameterCount, kNaN));
@@ -498,7 +560,9 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
         runs.onPoint = feed.sink();
         auto moved = runChildPoints(runs, where, [&](int i) {
             const auto& c = chosen[differenced[static_cast<std::size_t>(i / 2)]];
-            return QStringLiteral("%1 * (1 %2 %3)").arg(c.name, i % 2 ? QStringLiteral("-") : QStringLiteral("+")).arg(h);
+            return QStringLiteral("%1 * (1 %2 %3)")
+                .arg(c.name, i % 2 ? QStringLiteral("-") : QStringLiteral("+"))
+                .arg(h);
         });
         feed.flush();
         if (!moved)

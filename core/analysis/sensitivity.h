@@ -39,7 +39,7 @@ enum class SensitivityMethod { Auto, Cvodes, FiniteDifference };
 struct SensitivitySettings {
     QString experiment;
     QStringList parameters; // empty: every independent, non-zero entry of the table
-    QStringList metrics;    // empty: all of the child's metrics
+    QStringList metrics; // empty: all of the child's metrics
     double step = kDefaultSensitivityStep;
     QString rankBy; // metric that orders the table; "": the largest |S| over the metrics
     SensitivityMethod method = SensitivityMethod::Auto;

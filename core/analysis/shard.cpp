@@ -77,12 +77,14 @@ namespace {
         for (const kinds::ExperimentKind& k : kinds::experimentKinds())
             if (k.shards.plan)
                 splittable << k.name;
-        return Result<const kinds::PointStudy*>::failure(QStringLiteral("experiment '%1'").arg(experiment.name),
-            QStringLiteral("a '%1' experiment cannot be split into shards (only %2)").arg(experiment.kind, splittable.join(QStringLiteral(" and "))));
+        return Result<const kinds::PointStudy*>::failure(
+            QStringLiteral("experiment '%1'").arg(experiment.name),
+            QStringLiteral("a '%1' experiment cannot be split into shards (only %2)")
+                .arg(experiment.kind, splittable.join(QStringLiteral(" and "))));
     }
 
-    Result<PointPlan> plan(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides,
-        const QString& sourceDirectory = {})
+    Result<PointPlan> plan(const Project& project, const Experiment& experiment,
+        const QMap<QString, QString>& overrides, const QString& sourceDirectory = {})
     {
         auto study = pointStudy(experiment);
         if (!study)
@@ -90,10 +92,11 @@ namespace {
         return study.value()->plan(project, experiment, overrides, sourceDirectory);
     }
 
-    ExperimentResult aggregate(const PointPlan& plan, const Experiment& experiment, const std::vector<int>& indices,
-        const std::vector<PointResult>& points)
+    ExperimentResult aggregate(const PointPlan& plan, const Experiment& experiment,
+        const std::vector<int>& indices, const std::vector<PointResult>& points)
     {
-        return kinds::findExperimentKind(experiment.kind)->shards.aggregate(plan, experiment, indices, points);
+        return kinds::findExperimentKind(experiment.kind)
+            ->shards.aggregate(plan, experiment, indices, points);
     }
 
     QJsonObject statisticsJson(const solve::SolverStatistics& s)
@@ -128,10 +131,13 @@ namespace {
             metrics.append(QJsonArray { m.name, m.unit, exactNumber(m.value) });
         QJsonArray notes;
         for (const auto& d : p.notes)
-            notes.append(QJsonObject { { QStringLiteral("severity"), d.severity == Severity::Error ? QStringLiteral("error") : QStringLiteral("warning") },
+            notes.append(QJsonObject {
+                { QStringLiteral("severity"),
+                    d.severity == Severity::Error ? QStringLiteral("error") : QStringLiteral("warning") },
                 { QStringLiteral("location"), d.location }, { QStringLiteral("message"), d.message } });
         QJsonObject o { { QStringLiteral("index"), index }, { QStringLiteral("metrics"), metrics },
-            { QStringLiteral("statistics"), statisticsJson(p.statistics) }, { QStringLiteral("notes"), notes } };
+            { QStringLiteral("statistics"), statisticsJson(p.statistics) },
+            { QStringLiteral("notes"), notes } };
         if (!p.times.empty() || !p.series.empty()) {
             o.insert(QStringLiteral("times"), numbers(p.times));
             o.insert(QStringLiteral("series"), numbers(p.series));
@@ -172,8 +178,11 @@ namespace {
         p.statistics = statisticsFrom(o.value(QStringLiteral("statistics")).toObject());
         for (const QJsonValue& n : o.value(QStringLiteral("notes")).toArray()) {
             const QJsonObject note = n.toObject();
-            p.notes.add({ note.value(QStringLiteral("severity")).toString() == QLatin1String("error") ? Severity::Error : Severity::Warning,
-                note.value(QStringLiteral("location")).toString(), note.value(QStringLiteral("message")).toString() });
+            p.notes.add({ note.value(QStringLiteral("severity")).toString() == QLatin1String("error")
+                    ? Severity::Error
+                    : Severity::Warning,
+                note.value(QStringLiteral("location")).toString(),
+                note.value(QStringLiteral("message")).toString() });
         }
         return p;
     }
@@ -241,7 +250,8 @@ Result<ShardOutput> runShard(const Project& project, const Experiment& experimen
     const QJsonObject root { { QStringLiteral("format"), kFormat }, { QStringLiteral("version"), kVersion },
         { QStringLiteral("experiment"), experiment.name }, { QStringLiteral("kind"), experiment.kind },
         { QStringLiteral("shard"), shard.index }, { QStringLiteral("shards"), shard.count },
-        { QStringLiteral("points"), planned->size() }, { QStringLiteral("fingerprint"), fingerprint(project, overrides) },
+        { QStringLiteral("points"), planned->size() },
+        { QStringLiteral("fingerprint"), fingerprint(project, overrides) },
         { QStringLiteral("overrides"), set }, { QStringLiteral("results"), results } };
     output.json = QJsonDocument(root).toJson(QJsonDocument::Compact);
     return output;
@@ -264,20 +274,24 @@ Result<ExperimentResult> mergeShards(const Project& project, const Experiment& e
         QJsonParseError parseError;
         const QJsonDocument document = QJsonDocument::fromJson(bytes, &parseError);
         const QJsonObject root = document.object();
-        if (parseError.error != QJsonParseError::NoError || root.value(QStringLiteral("format")).toString() != kFormat) {
+        if (parseError.error != QJsonParseError::NoError
+            || root.value(QStringLiteral("format")).toString() != kFormat) {
             errors.error(name, QStringLiteral("not a Paynter shard file"));
             continue;
         }
         if (root.value(QStringLiteral("version")).toInt() != kVersion) {
-            errors.error(name, QStringLiteral("shard file version %1; this Paynter reads version %2")
-                                   .arg(root.value(QStringLiteral("version")).toInt()).arg(kVersion));
+            errors.error(name,
+                QStringLiteral("shard file version %1; this Paynter reads version %2")
+                    .arg(root.value(QStringLiteral("version")).toInt())
+                    .arg(kVersion));
             continue;
         }
         if (root.value(QStringLiteral("experiment")).toString() != experiment.name
             || root.value(QStringLiteral("kind")).toString() != experiment.kind) {
-            errors.error(name, QStringLiteral("is a shard of experiment '%1' (%2), not of '%3' (%4)")
-                                   .arg(root.value(QStringLiteral("experiment")).toString(), root.value(QStringLiteral("kind")).toString(),
-                                       experiment.name, experiment.kind));
+            errors.error(name,
+                QStringLiteral("is a shard of experiment '%1' (%2), not of '%3' (%4)")
+                    .arg(root.value(QStringLiteral("experiment")).toString(),
+                        root.value(QStringLiteral("kind")).toString(), experiment.name, experiment.kind));
             continue;
         }
         const int shard = root.value(QStringLiteral("shard")).toInt();
@@ -295,8 +309,11 @@ Result<ExperimentResult> mergeShards(const Project& project, const Experiment& e
             for (auto it = o.begin(); it != o.end(); ++it)
                 set.insert(it.key(), it.value().toString());
             overrides = set;
-        } else if (count != shards || points != total || root.value(QStringLiteral("fingerprint")).toString() != print) {
-            errors.error(name, QStringLiteral("belongs to another split or another version of the project than %1").arg(files.front().first));
+        } else if (count != shards || points != total
+            || root.value(QStringLiteral("fingerprint")).toString() != print) {
+            errors.error(name,
+                QStringLiteral("belongs to another split or another version of the project than %1")
+                    .arg(files.front().first));
             continue;
         }
         if (shard < 1 || shard > shards) {
@@ -318,7 +335,10 @@ Result<ExperimentResult> mergeShards(const Project& project, const Experiment& e
             }
             auto& slot = slots[static_cast<std::size_t>(index)];
             if (slot) {
-                errors.error(name, QStringLiteral("point %1 is also in %2").arg(index + 1).arg(from[static_cast<std::size_t>(index)]));
+                errors.error(name,
+                    QStringLiteral("point %1 is also in %2")
+                        .arg(index + 1)
+                        .arg(from[static_cast<std::size_t>(index)]));
                 continue;
             }
             slot = std::move(*point);
@@ -333,21 +353,27 @@ Result<ExperimentResult> mergeShards(const Project& project, const Experiment& e
             missingShards << QString::number(k + 1);
     if (!missingShards.isEmpty())
         return Result<ExperimentResult>::failure(where,
-            QStringLiteral("missing shard(s) %1 of %2").arg(missingShards.join(QStringLiteral(", "))).arg(shards));
+            QStringLiteral("missing shard(s) %1 of %2")
+                .arg(missingShards.join(QStringLiteral(", ")))
+                .arg(shards));
     if (fingerprint(project, *overrides) != print)
         return Result<ExperimentResult>::failure(where,
-            QStringLiteral("the shards were computed from another version of the project (or other --set values); run them again"));
+            QStringLiteral("the shards were computed from another version of the project (or other --set "
+                           "values); run them again"));
     auto planned = plan(project, experiment, *overrides, sourceDirectory);
     if (!planned)
         return Result<ExperimentResult>(planned.errors());
     if (planned->size() != total)
         return Result<ExperimentResult>::failure(where,
-            QStringLiteral("the shards hold %1 points, the experiment has %2").arg(total).arg(planned->size()));
+            QStringLiteral("the shards hold %1 points, the experiment has %2")
+                .arg(total)
+                .arg(planned->size()));
     std::vector<PointResult> points;
     points.reserve(slots.size());
     for (std::size_t i = 0; i < slots.size(); ++i) {
         if (!slots[i])
-            return Result<ExperimentResult>::failure(where, QStringLiteral("point %1 is in no shard").arg(i + 1));
+            return Result<ExperimentResult>::failure(
+                where, QStringLiteral("point %1 is in no shard").arg(i + 1));
         points.push_back(std::move(*slots[i]));
     }
     return aggregate(planned.value(), experiment, planned->allIndices(), points);

@@ -32,7 +32,7 @@ bool isShardable(const QString& kind);
 
 struct ShardOutput {
     QString baseName;
-    QByteArray csv;  // the shard's rows, formatted as in the whole run's CSV
+    QByteArray csv; // the shard's rows, formatted as in the whole run's CSV
     QByteArray json; // the shard file merge reads
 };
 

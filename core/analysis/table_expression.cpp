@@ -2,7 +2,8 @@
 
 namespace paynter::analysis {
 
-Result<double> evaluateOverTable(const params::ParameterTable& table, const QString& expression, const QString& location)
+Result<double> evaluateOverTable(
+    const params::ParameterTable& table, const QString& expression, const QString& location)
 {
     const QString trimmed = expression.trimmed();
     if (trimmed.isEmpty())

@@ -7,6 +7,7 @@
 namespace paynter::analysis {
 
 // The SI value of `expression`; errors carry the given location.
-Result<double> evaluateOverTable(const params::ParameterTable& table, const QString& expression, const QString& location);
+Result<double> evaluateOverTable(
+    const params::ParameterTable& table, const QString& expression, const QString& location);
 
 } // namespace paynter::analysis

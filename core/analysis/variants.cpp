@@ -40,7 +40,8 @@ Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagno
     const QJsonObject& analysis = experiment.analysis;
     reader.checkKeys(analysis, kRoot, kinds::settingKeys(variantsSettings()));
     VariantSettings settings;
-    reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
+    reader.readString(
+        analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
     reader.readString(analysis, kRoot, QStringLiteral("output"), io::Presence::Optional, settings.output);
     qint64 threads = 0;
     reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
@@ -50,20 +51,27 @@ Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagno
             QStringLiteral("a list of variants, each { \"name\", \"description\", \"parameters\" }"))) {
         if (const auto array = reader.asArray(*value, listPath)) {
             if (array->isEmpty() || array->size() > kMaxVariants)
-                reader.error(listPath, QStringLiteral("expected 1 to %1 variants, found %2").arg(kMaxVariants).arg(array->size()));
+                reader.error(listPath,
+                    QStringLiteral("expected 1 to %1 variants, found %2")
+                        .arg(kMaxVariants)
+                        .arg(array->size()));
             for (qsizetype i = 0; i < array->size() && i < kMaxVariants; ++i) {
                 const QString path = io::itemPath(listPath, i);
                 const auto object = reader.asObject(array->at(i), path);
                 if (!object)
                     continue;
-                reader.checkKeys(*object, path, kinds::settingKeys(kinds::recordFields(variantsSettings(), QStringLiteral("variants"))));
+                reader.checkKeys(*object, path,
+                    kinds::settingKeys(kinds::recordFields(variantsSettings(), QStringLiteral("variants"))));
                 Variant variant;
-                bool ok = reader.readString(*object, path, QStringLiteral("name"), io::Presence::Required, variant.name);
-                reader.readString(*object, path, QStringLiteral("description"), io::Presence::Optional, variant.description);
+                bool ok = reader.readString(
+                    *object, path, QStringLiteral("name"), io::Presence::Required, variant.name);
+                reader.readString(*object, path, QStringLiteral("description"), io::Presence::Optional,
+                    variant.description);
                 variant.parameters = reader.readExpressionMap(*object, path, QStringLiteral("parameters"));
                 if (ok && !identifier.match(variant.name).hasMatch()) {
                     reader.error(io::memberPath(path, QStringLiteral("name")),
-                        QStringLiteral("expected a name of letters, digits, _ and - such as \"paper\" or \"cp-parallel\", found \"%1\"")
+                        QStringLiteral("expected a name of letters, digits, _ and - such as \"paper\" or "
+                                       "\"cp-parallel\", found \"%1\"")
                             .arg(variant.name));
                     ok = false;
                 }
@@ -87,8 +95,9 @@ Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagno
 namespace {
 
     // The result from the variants with the given indices (a whole run: all, in order).
-    ExperimentResult assembleVariants(const Experiment& experiment, const VariantSettings& settings, const QString& childKind,
-        const Diagnostics& notes, const std::vector<int>& indices, const std::vector<PointResult>& points)
+    ExperimentResult assembleVariants(const Experiment& experiment, const VariantSettings& settings,
+        const QString& childKind, const Diagnostics& notes, const std::vector<int>& indices,
+        const std::vector<PointResult>& points)
     {
         ExperimentResult result;
         result.experiment = experiment.name;
@@ -99,19 +108,22 @@ namespace {
             const PointResult& point = points[k];
             for (const ChildMetric& m : point.metrics)
                 result.metrics.insert(variant.name + QLatin1Char('.') + m.name,
-                    QJsonObject { { QStringLiteral("value"), jsonNumber(m.value) }, { QStringLiteral("unit"), m.unit } });
+                    QJsonObject { { QStringLiteral("value"), jsonNumber(m.value) },
+                        { QStringLiteral("unit"), m.unit } });
             QJsonObject parameters;
             for (auto it = variant.parameters.begin(); it != variant.parameters.end(); ++it)
                 parameters.insert(it.key(), it.value());
             described.append(QJsonObject { { QStringLiteral("name"), variant.name },
-                { QStringLiteral("description"), variant.description }, { QStringLiteral("parameters"), parameters } });
+                { QStringLiteral("description"), variant.description },
+                { QStringLiteral("parameters"), parameters } });
             if (!settings.output.isEmpty()) {
                 if (k == 0) {
                     result.independentName = point.timesName;
                     result.independentUnit = point.timesUnit;
                     result.independent = point.times;
                 }
-                result.columns.push_back({ QStringLiteral("%1 (%2)").arg(settings.output, variant.name), point.seriesUnit, 1.0, point.series });
+                result.columns.push_back({ QStringLiteral("%1 (%2)").arg(settings.output, variant.name),
+                    point.seriesUnit, 1.0, point.series });
             }
         }
         if (settings.output.isEmpty()) {
@@ -152,7 +164,8 @@ Result<ExperimentResult> runVariants(const Project& project, const Experiment& e
     if (!read)
         return Result<ExperimentResult>(read.errors());
     const VariantSettings& settings = read.value();
-    auto child = findChild(project, experiment, settings.experiment, where + QStringLiteral(": analysis.experiment"));
+    auto child = findChild(
+        project, experiment, settings.experiment, where + QStringLiteral(": analysis.experiment"));
     if (!child)
         return Result<ExperimentResult>(child.errors());
 
@@ -176,7 +189,8 @@ Result<ExperimentResult> runVariants(const Project& project, const Experiment& e
     const auto assemble = [&](const std::vector<int>& indices, const std::vector<PointResult>& done) {
         return assembleVariants(experiment, settings, child.value()->kind, notes, indices, done);
     };
-    LivePoints<PointResult> feed(live, assemble({}, {}), static_cast<int>(settings.variants.size()), assemble);
+    LivePoints<PointResult> feed(
+        live, assemble({}, {}), static_cast<int>(settings.variants.size()), assemble);
     runs.onPoint = feed.sink();
     auto points = runChildPoints(runs, where, [&](int i) {
         return QStringLiteral("variant '%1'").arg(settings.variants[static_cast<std::size_t>(i)].name);

@@ -16,7 +16,7 @@
 namespace paynter::analysis {
 
 struct Variant {
-    QString name;        // names its metrics (VARIANT.METRIC) and its column
+    QString name; // names its metrics (VARIANT.METRIC) and its column
     QString description;
     QMap<QString, QString> parameters; // name -> expression
 };

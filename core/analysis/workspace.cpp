@@ -54,20 +54,30 @@ Result<std::vector<WorkspaceAxis>> readWorkspaceSettings(const Experiment& exper
             QStringLiteral("a list of axes, each { \"axis\", \"experiment\", \"metric\", \"symmetric\" }"))) {
         if (const auto array = reader.asArray(*value, axesPath)) {
             if (array->isEmpty() || array->size() > kMaxAxes)
-                reader.error(axesPath, QStringLiteral("expected 1 to %1 axes, found %2").arg(kMaxAxes).arg(array->size()));
+                reader.error(axesPath,
+                    QStringLiteral("expected 1 to %1 axes, found %2").arg(kMaxAxes).arg(array->size()));
             for (qsizetype i = 0; i < array->size() && i < kMaxAxes; ++i) {
                 const QString path = io::itemPath(axesPath, i);
                 const auto object = reader.asObject(array->at(i), path);
                 if (!object)
                     continue;
-                reader.checkKeys(*object, path, kinds::settingKeys(kinds::recordFields(workspaceSettings(), QStringLiteral("axes"))));
+                reader.checkKeys(*object, path,
+                    kinds::settingKeys(kinds::recordFields(workspaceSettings(), QStringLiteral("axes"))));
                 WorkspaceAxis axis;
                 axis.metric = QStringLiteral("stroke");
-                bool ok = reader.readString(*object, path, QStringLiteral("axis"), io::Presence::Required, axis.axis);
-                ok = reader.readString(*object, path, QStringLiteral("experiment"), io::Presence::Required, axis.experiment) && ok;
-                ok = reader.readString(*object, path, QStringLiteral("metric"), io::Presence::Optional, axis.metric) && ok;
-                ok = reader.readString(*object, path, QStringLiteral("unit"), io::Presence::Optional, axis.unit) && ok;
-                if (const auto s = reader.lookup(*object, path, QStringLiteral("symmetric"), io::Presence::Optional, {})) {
+                bool ok = reader.readString(
+                    *object, path, QStringLiteral("axis"), io::Presence::Required, axis.axis);
+                ok = reader.readString(
+                         *object, path, QStringLiteral("experiment"), io::Presence::Required, axis.experiment)
+                    && ok;
+                ok = reader.readString(
+                         *object, path, QStringLiteral("metric"), io::Presence::Optional, axis.metric)
+                    && ok;
+                ok = reader.readString(
+                         *object, path, QStringLiteral("unit"), io::Presence::Optional, axis.unit)
+                    && ok;
+                if (const auto s
+                    = reader.lookup(*object, path, QStringLiteral("symmetric"), io::Presence::Optional, {})) {
                     if (s->isBool())
                         axis.symmetric = s->toBool();
                     else {
@@ -78,12 +88,15 @@ Result<std::vector<WorkspaceAxis>> readWorkspaceSettings(const Experiment& exper
                 }
                 if (ok && !identifier.match(axis.axis).hasMatch()) {
                     reader.error(io::memberPath(path, QStringLiteral("axis")),
-                        QStringLiteral("expected a name of letters, digits and _ such as \"x\" or \"rz\", found \"%1\"").arg(axis.axis));
+                        QStringLiteral(
+                            "expected a name of letters, digits and _ such as \"x\" or \"rz\", found \"%1\"")
+                            .arg(axis.axis));
                     ok = false;
                 }
                 for (const auto& earlier : axes)
                     if (ok && earlier.axis == axis.axis) {
-                        reader.error(io::memberPath(path, QStringLiteral("axis")), QStringLiteral("axis '%1' is listed twice").arg(axis.axis));
+                        reader.error(io::memberPath(path, QStringLiteral("axis")),
+                            QStringLiteral("axis '%1' is listed twice").arg(axis.axis));
                         ok = false;
                     }
                 if (ok && !axis.unit.isEmpty())
@@ -106,8 +119,9 @@ namespace {
 
     // The workspace of the axes with the given indices, from their children's results (a
     // whole run: every axis, in order; while it runs, the axes finished so far).
-    Result<ExperimentResult> assembleWorkspace(const Experiment& experiment, const std::vector<WorkspaceAxis>& axes,
-        const Diagnostics& notes, const std::vector<int>& indices, const std::vector<ExperimentResult>& results)
+    Result<ExperimentResult> assembleWorkspace(const Experiment& experiment,
+        const std::vector<WorkspaceAxis>& axes, const Diagnostics& notes, const std::vector<int>& indices,
+        const std::vector<ExperimentResult>& results)
     {
         const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
         Diagnostics errors;
@@ -130,21 +144,25 @@ namespace {
             if (!value.isDouble() || !std::isfinite(value.toDouble())) {
                 QStringList names = measured.metrics.keys();
                 errors.error(where + QStringLiteral(": analysis.axes[%1].metric").arg(i),
-                    value.isUndefined() ? QStringLiteral("experiment '%1' has no metric '%2' (has: %3)")
-                                              .arg(axis.experiment, axis.metric, names.join(QStringLiteral(", ")))
-                                        : QStringLiteral("metric '%1' of experiment '%2' has no finite value").arg(axis.metric, axis.experiment));
+                    value.isUndefined()
+                        ? QStringLiteral("experiment '%1' has no metric '%2' (has: %3)")
+                              .arg(axis.experiment, axis.metric, names.join(QStringLiteral(", ")))
+                        : QStringLiteral("metric '%1' of experiment '%2' has no finite value")
+                              .arg(axis.metric, axis.experiment));
                 continue;
             }
             const double stroke = value.toDouble();
             const QString siUnit = metric.value(QStringLiteral("unit")).toString();
             Interval interval { axis.symmetric ? -std::abs(stroke) : std::min(0.0, stroke),
-                axis.symmetric ? std::abs(stroke) : std::max(0.0, stroke), 1.0, axis.unit.isEmpty() ? siUnit : axis.unit };
+                axis.symmetric ? std::abs(stroke) : std::max(0.0, stroke), 1.0,
+                axis.unit.isEmpty() ? siUnit : axis.unit };
             if (!axis.unit.isEmpty()) {
                 const auto display = units::parse(axis.unit);
                 const auto si = units::parse(siUnit);
                 if (si && display->dimension != si->dimension) {
                     errors.error(where + QStringLiteral(": analysis.axes[%1].unit").arg(i),
-                        QStringLiteral("'%1' is not a unit of metric '%2' (%3)").arg(axis.unit, axis.metric, siUnit));
+                        QStringLiteral("'%1' is not a unit of metric '%2' (%3)")
+                            .arg(axis.unit, axis.metric, siUnit));
                     continue;
                 }
                 interval.scale = display->scale;
@@ -152,9 +170,11 @@ namespace {
             const double range = interval.high - interval.low;
             result.metrics.insert(QStringLiteral("range_") + axis.axis,
                 QJsonObject { { QStringLiteral("value"), range }, { QStringLiteral("unit"), siUnit } });
-            described.append(QJsonObject { { QStringLiteral("axis"), axis.axis }, { QStringLiteral("experiment"), axis.experiment },
-                { QStringLiteral("metric"), axis.metric }, { QStringLiteral("stroke"), stroke }, { QStringLiteral("symmetric"), axis.symmetric },
-                { QStringLiteral("low"), interval.low }, { QStringLiteral("high"), interval.high }, { QStringLiteral("unit"), siUnit } });
+            described.append(QJsonObject { { QStringLiteral("axis"), axis.axis },
+                { QStringLiteral("experiment"), axis.experiment }, { QStringLiteral("metric"), axis.metric },
+                { QStringLiteral("stroke"), stroke }, { QStringLiteral("symmetric"), axis.symmetric },
+                { QStringLiteral("low"), interval.low }, { QStringLiteral("high"), interval.high },
+                { QStringLiteral("unit"), siUnit } });
             intervals.push_back(interval);
             PointResult child;
             child.statistics = measured.statistics;
@@ -172,7 +192,8 @@ namespace {
         result.independentName = axes[static_cast<std::size_t>(indices[0])].axis;
         result.independentUnit = intervals[0].unit;
         for (std::size_t j = 1; j < n; ++j)
-            result.columns.push_back({ axes[static_cast<std::size_t>(indices[j])].axis, intervals[j].unit, 1.0, {} });
+            result.columns.push_back(
+                { axes[static_cast<std::size_t>(indices[j])].axis, intervals[j].unit, 1.0, {} });
         for (std::size_t c = 0; c < corners; ++c)
             for (std::size_t j = 0; j < n; ++j) {
                 const bool high = (c >> (n - 1 - j)) & 1u;
@@ -204,7 +225,8 @@ Result<ExperimentResult> runWorkspace(const Project& project, const Experiment& 
     Diagnostics errors;
     std::vector<const Experiment*> children;
     for (std::size_t i = 0; i < axes.size(); ++i) {
-        auto child = findChild(project, experiment, axes[i].experiment, where + QStringLiteral(": analysis.axes[%1].experiment").arg(i));
+        auto child = findChild(project, experiment, axes[i].experiment,
+            where + QStringLiteral(": analysis.axes[%1].experiment").arg(i));
         if (!child)
             errors.append(child.errors());
         else
@@ -234,16 +256,19 @@ Result<ExperimentResult> runWorkspace(const Project& project, const Experiment& 
         return empty;
     };
     LivePoints<ExperimentResult> feed(live, assemble({}, {}), static_cast<int>(axes.size()), assemble);
-    const bool complete = parallelFor(static_cast<int>(axes.size()), threads, [&](int i) {
-        const auto k = static_cast<std::size_t>(i);
-        auto r = runExperiment(project, *children[k], base, cancel, sourceDirectory);
-        if (r) {
-            results[k] = std::move(r.value());
-            feed.add(i, *results[k]);
-        } else {
-            failures[k] = r.errors();
-        }
-    }, cancel);
+    const bool complete = parallelFor(
+        static_cast<int>(axes.size()), threads,
+        [&](int i) {
+            const auto k = static_cast<std::size_t>(i);
+            auto r = runExperiment(project, *children[k], base, cancel, sourceDirectory);
+            if (r) {
+                results[k] = std::move(r.value());
+                feed.add(i, *results[k]);
+            } else {
+                failures[k] = r.errors();
+            }
+        },
+        cancel);
     feed.flush();
     for (std::size_t i = 0; i < axes.size(); ++i)
         for (const auto& d : failures[i])

@@ -16,11 +16,11 @@
 namespace paynter::analysis {
 
 struct WorkspaceAxis {
-    QString axis;       // "x", "y", "z", "rx", ...: names the metric range_<axis> and the column
+    QString axis; // "x", "y", "z", "rx", ...: names the metric range_<axis> and the column
     QString experiment; // the child that measures it
-    QString metric;     // the child's metric holding the stroke
+    QString metric; // the child's metric holding the stroke
     bool symmetric = false;
-    QString unit;       // display unit of the corners; "" = the metric's SI unit
+    QString unit; // display unit of the corners; "" = the metric's SI unit
 };
 
 // The settings a `workspace` experiment reads.

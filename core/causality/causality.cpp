@@ -19,8 +19,8 @@ namespace {
     constexpr int kOpen = -1;
 
     struct PortSlot {
-        int bond;   // dense bond index
-        int end;    // 0 = element is the bond's tail, 1 = head
+        int bond; // dense bond index
+        int end; // 0 = element is the bond's tail, 1 = head
         bool secondPort; // two-ports: true for p2
     };
 
@@ -93,7 +93,8 @@ namespace {
                     const auto& slot = m_slots[e].front();
                     const bool setsEffort = m_state[slot.bond] == slot.end;
                     const bool integral = (kind(e) == K::C) == setsEffort;
-                    (integral ? m_result.integralStorage : m_result.derivativeStorage).push_back(elementId(e));
+                    (integral ? m_result.integralStorage : m_result.derivativeStorage)
+                        .push_back(elementId(e));
                 }
             return m_result;
         }
@@ -271,8 +272,10 @@ namespace {
             const QString what = zero ? QStringLiteral("effort") : QStringLiteral("flow");
             if (setters.size() > 1)
                 m_errors.error(describeElement(*m_elements[e]),
-                    QStringLiteral("causality conflict: %1 of this %2 is imposed by more than one element (%3) on %4")
-                        .arg(what, kindInfo(kind(e)).displayName, setters.join(QStringLiteral(", ")), neighbours(e)));
+                    QStringLiteral(
+                        "causality conflict: %1 of this %2 is imposed by more than one element (%3) on %4")
+                        .arg(what, kindInfo(kind(e)).displayName, setters.join(QStringLiteral(", ")),
+                            neighbours(e)));
             else
                 m_errors.error(describeElement(*m_elements[e]),
                     QStringLiteral("causality conflict: no bond imposes the %1 of this %2 (%3)")
@@ -282,7 +285,8 @@ namespace {
         void reportConflict(int becauseOf, int bond)
         {
             const Bond& b = m_graph.bonds.at(m_bondIds[bond]);
-            const QString who = becauseOf >= 0 ? describeElement(*m_elements[becauseOf]) : describeBond(m_graph, b);
+            const QString who
+                = becauseOf >= 0 ? describeElement(*m_elements[becauseOf]) : describeBond(m_graph, b);
             m_errors.error(who, QStringLiteral("causality conflict on %1").arg(describeBond(m_graph, b)));
         }
 

@@ -17,8 +17,8 @@ namespace paynter::equations {
 
 enum class VariableKind {
     Time,
-    State,     // integrated by the solver
-    Input,     // source values and their time derivatives: functions of time and parameters only
+    State, // integrated by the solver
+    Input, // source values and their time derivatives: functions of time and parameters only
     Algebraic, // everything else
 };
 
@@ -29,17 +29,17 @@ struct Variable {
 };
 
 struct Equation {
-    int target = -1;  // the variable this equation determines
-    expr::Expr rhs;   // explicit: target = rhs; implicit: 0 = rhs, solved for target
+    int target = -1; // the variable this equation determines
+    expr::Expr rhs; // explicit: target = rhs; implicit: 0 = rhs, solved for target
     bool implicit = false;
-    int table = -1;   // >= 0: target = table[table](rhs) (piecewise-linear lookup)
-    QString origin;   // element name, for the listing and messages
+    int table = -1; // >= 0: target = table[table](rhs) (piecewise-linear lookup)
+    QString origin; // element name, for the listing and messages
 };
 
 struct State {
-    int variable = -1;   // the state variable
+    int variable = -1; // the state variable
     int derivative = -1; // variable whose value is d/dt of the state
-    expr::Expr initial;  // over parameters
+    expr::Expr initial; // over parameters
     QString origin;
 };
 
@@ -77,11 +77,11 @@ public:
     std::vector<State> states;
     std::vector<LookupTable> tables;
     params::ParameterTable parameters;
-    std::vector<Block> blocks;          // evaluation order, filled by sortEquations()
-    std::vector<double> breakpoints;    // times of known input discontinuities
+    std::vector<Block> blocks; // evaluation order, filled by sortEquations()
+    std::vector<double> breakpoints; // times of known input discontinuities
     std::vector<int> breakpointParameters; // per breakpoint: the parameter it is the value of, or -1
-    std::vector<SourceSignal> sources;  // the time-varying source blocks
-    QHash<QString, int> aliases;        // extra names of variables ("TF1.p1.e", "C1.state")
+    std::vector<SourceSignal> sources; // the time-varying source blocks
+    QHash<QString, int> aliases; // extra names of variables ("TF1.p1.e", "C1.state")
     // Variables that derivative causality differentiates -> the variable holding d/dt of each
     // (states map to their derivative variables elsewhere, in `states`).
     std::map<int, int> timeDerivatives;

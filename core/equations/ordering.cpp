@@ -26,7 +26,9 @@ Diagnostics sortEquations(EquationSystem& system)
     for (int v = 0; v < variableCount; ++v) {
         const auto kind = system.variables[v].kind;
         if (kind != VariableKind::State && kind != VariableKind::Time && definedBy[v] < 0)
-            errors.error(system.variables[v].origin.isEmpty() ? QString() : QStringLiteral("element '%1'").arg(system.variables[v].origin),
+            errors.error(system.variables[v].origin.isEmpty()
+                    ? QString()
+                    : QStringLiteral("element '%1'").arg(system.variables[v].origin),
                 QStringLiteral("no equation determines '%1'").arg(system.variables[v].name));
     }
     if (errors.hasErrors())
@@ -82,7 +84,8 @@ Diagnostics sortEquations(EquationSystem& system)
                     block.equations.push_back(member);
                 } while (member != node);
                 std::reverse(block.equations.begin(), block.equations.end());
-                block.simultaneous = block.equations.size() > 1 || selfLoop[node] || system.equations[node].implicit;
+                block.simultaneous
+                    = block.equations.size() > 1 || selfLoop[node] || system.equations[node].implicit;
                 system.blocks.push_back(std::move(block));
             }
             const int finished = node;

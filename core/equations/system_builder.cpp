@@ -41,7 +41,10 @@ namespace {
         return terms.front();
     }
 
-    Expr scaled(double sign, Expr e) { return sign > 0 ? e : neg(std::move(e)); }
+    Expr scaled(double sign, Expr e)
+    {
+        return sign > 0 ? e : neg(std::move(e));
+    }
 
     class Builder {
     public:
@@ -92,16 +95,15 @@ namespace {
             for (const auto& [id, element] : m_graph.elements) {
                 const auto& specs = kindInfo(element.kind).parameters;
                 for (auto it = element.parameters.begin(); it != element.parameters.end(); ++it) {
-                    const bool known = std::any_of(
-                        specs.begin(), specs.end(), [&](const ParameterSpec& s) { return s.name == it.key(); });
+                    const bool known = std::any_of(specs.begin(), specs.end(),
+                        [&](const ParameterSpec& s) { return s.name == it.key(); });
                     if (!known) {
                         QStringList names;
                         for (const auto& s : specs)
                             names << s.name;
                         m_errors.error(describeElement(element),
                             QStringLiteral("unknown parameter '%1' (a %2 takes: %3)")
-                                .arg(it.key(), kindInfo(element.kind).displayName,
-                                    text::listOrNone(names)));
+                                .arg(it.key(), kindInfo(element.kind).displayName, text::listOrNone(names)));
                     }
                 }
                 for (const auto& spec : specs)
@@ -109,8 +111,8 @@ namespace {
                         element.parameterExpression(spec.name), QString(), spec.description });
             }
             for (auto it = overrides.begin(); it != overrides.end(); ++it) {
-                auto found = std::find_if(
-                    table.begin(), table.end(), [&](const params::Parameter& p) { return p.name == it.key(); });
+                auto found = std::find_if(table.begin(), table.end(),
+                    [&](const params::Parameter& p) { return p.name == it.key(); });
                 if (found == table.end())
                     m_errors.error(QStringLiteral("parameter '%1'").arg(it.key()),
                         QStringLiteral("cannot set: no such parameter"));
@@ -214,13 +216,14 @@ namespace {
         // ---- constitutive laws ----------------------------------------------------
         struct Law {
             QString output; // the port variable the law gives: "e", "f", "q" or "p"
-            Expr rhs;       // in Variable leaves -1..-4 placeholders resolved by bind()
+            Expr rhs; // in Variable leaves -1..-4 placeholders resolved by bind()
             bool ok = false;
         };
 
         // Parses "e = R*f*abs(f)": symbols e, f, q, p are port variables, the rest are
         // resolved as parameters seen from the element.
-        Law parseLaw(const Element& element, const QStringList& allowedOutputs, const QStringList& portVariables)
+        Law parseLaw(
+            const Element& element, const QStringList& allowedOutputs, const QStringList& portVariables)
         {
             Law law;
             const QString text = element.law;
@@ -238,12 +241,16 @@ namespace {
             }
             const QString where = describeElement(element);
             if (eq < 0) {
-                m_errors.error(where, QStringLiteral("law '%1' must have the form '%2 = expression'").arg(text, allowedOutputs.join(QStringLiteral("|"))));
+                m_errors.error(where,
+                    QStringLiteral("law '%1' must have the form '%2 = expression'")
+                        .arg(text, allowedOutputs.join(QStringLiteral("|"))));
                 return law;
             }
             law.output = text.left(eq).trimmed();
             if (!allowedOutputs.contains(law.output)) {
-                m_errors.error(where, QStringLiteral("law '%1': the left side must be one of %2").arg(text, allowedOutputs.join(QStringLiteral(", "))));
+                m_errors.error(where,
+                    QStringLiteral("law '%1': the left side must be one of %2")
+                        .arg(text, allowedOutputs.join(QStringLiteral(", "))));
                 return law;
             }
             auto parsed = expr::parse(QStringView(text).mid(eq + 1));
@@ -257,7 +264,8 @@ namespace {
                     return nullptr;
                 const int port = static_cast<int>(portVariables.indexOf(n.symbol));
                 if (port >= 0)
-                    return std::make_shared<const Node>(Node { Op::Variable, 0.0, n.symbol, -1 - port, Func::Sin, {} });
+                    return std::make_shared<const Node>(
+                        Node { Op::Variable, 0.0, n.symbol, -1 - port, Func::Sin, {} });
                 if (n.symbol == QLatin1String("pi"))
                     return number(std::numbers::pi);
                 const int p = m_sys.parameters.resolve(n.symbol, element.name);
@@ -269,7 +277,8 @@ namespace {
                 return parameter(p);
             });
             const QString self = law.output;
-            if (leafIndices(law.rhs, Op::Variable).count(-1 - static_cast<int>(portVariables.indexOf(self)))) {
+            if (leafIndices(law.rhs, Op::Variable)
+                    .count(-1 - static_cast<int>(portVariables.indexOf(self)))) {
                 m_errors.error(where, QStringLiteral("law '%1' uses '%2' on both sides").arg(text, self));
                 fine = false;
             }
@@ -296,7 +305,9 @@ namespace {
             case K::Se:
             case K::MSe: {
                 const PortBond pb = portBond(element, QStringLiteral("p"));
-                define(Evar(pb), element.kind == K::Se ? param(element, QStringLiteral("effort")) : signalInput(element), o);
+                define(Evar(pb),
+                    element.kind == K::Se ? param(element, QStringLiteral("effort")) : signalInput(element),
+                    o);
                 if (element.kind == K::Se)
                     m_sys.variables[Evar(pb)].kind = VariableKind::Input;
                 break;
@@ -305,7 +316,8 @@ namespace {
             case K::MSf: {
                 // The source value is the flow out of the source.
                 const PortBond pb = portBond(element, QStringLiteral("p"));
-                const Expr value = element.kind == K::Sf ? param(element, QStringLiteral("flow")) : signalInput(element);
+                const Expr value
+                    = element.kind == K::Sf ? param(element, QStringLiteral("flow")) : signalInput(element);
                 define(Fvar(pb), scaled(-pb.inward(), value), o);
                 if (element.kind == K::Sf)
                     m_sys.variables[Fvar(pb)].kind = VariableKind::Input;
@@ -360,9 +372,11 @@ namespace {
             const QString varName = element.name + QLatin1Char('.') + stateName;
             if (integral) {
                 const int state = m_sys.addVariable(varName, VariableKind::State, o);
-                const int derivative = m_sys.addVariable(QStringLiteral("der(%1)").arg(varName), VariableKind::Algebraic, o);
+                const int derivative
+                    = m_sys.addVariable(QStringLiteral("der(%1)").arg(varName), VariableKind::Algebraic, o);
                 define(derivative, integrated, o);
-                m_sys.states.push_back({ state, derivative, param(element, stateName + QStringLiteral("0")), o });
+                m_sys.states.push_back(
+                    { state, derivative, param(element, stateName + QStringLiteral("0")), o });
                 m_stateOf[element.id] = state;
                 m_sys.aliases.insert(element.name + QStringLiteral(".state"), state);
                 // The element sets its conjugate variable from the state.
@@ -391,7 +405,8 @@ namespace {
                 else if (law.output == stateName)
                     define(state, bind(law.rhs, { coenergyVariable, nullptr }), o);
                 else
-                    defineImplicit(state, sub(coenergyVariable, bind(law.rhs, { nullptr, variable(state) })), o);
+                    defineImplicit(
+                        state, sub(coenergyVariable, bind(law.rhs, { nullptr, variable(state) })), o);
                 const int target = capacitor ? Fvar(pb) : Evar(pb);
                 const double sign = capacitor ? pb.inward() : 1.0;
                 define(target, scaled(sign, derivativeOf(state)), o);
@@ -435,7 +450,8 @@ namespace {
             const QString& o = element.name;
             const PortBond p1 = portBond(element, QStringLiteral("p1"));
             const PortBond p2 = portBond(element, QStringLiteral("p2"));
-            const Expr n = element.kind == ElementKind::TF ? param(element, QStringLiteral("n")) : signalInput(element);
+            const Expr n = element.kind == ElementKind::TF ? param(element, QStringLiteral("n"))
+                                                           : signalInput(element);
             const double s1 = p1.inward();
             const double s2 = -p2.inward(); // +1 when the p2 bond points away from the TF
             const Expr f1 = scaled(s1, F(p1));
@@ -455,7 +471,8 @@ namespace {
             const QString& o = element.name;
             const PortBond p1 = portBond(element, QStringLiteral("p1"));
             const PortBond p2 = portBond(element, QStringLiteral("p2"));
-            const Expr r = element.kind == ElementKind::GY ? param(element, QStringLiteral("r")) : signalInput(element);
+            const Expr r = element.kind == ElementKind::GY ? param(element, QStringLiteral("r"))
+                                                           : signalInput(element);
             const double s1 = p1.inward();
             const double s2 = -p2.inward();
             if (setsEffort(p1)) {
@@ -511,7 +528,8 @@ namespace {
                 define(out, P("value"), o);
                 break;
             case K::Step:
-                define(out, ifThenElse(binary(Op::GreaterEqual, t, P("time")), P("amplitude"), P("initial")), o);
+                define(
+                    out, ifThenElse(binary(Op::GreaterEqual, t, P("time")), P("amplitude"), P("initial")), o);
                 addBreakpoint(element, QStringLiteral("time"));
                 addSource(element, out, SourceSignal::Shape::Step, { "initial", "amplitude", "time" });
                 break;
@@ -524,15 +542,23 @@ namespace {
                 addSource(element, out, SourceSignal::Shape::Ramp, { "initial", "slope", "time" });
                 break;
             case K::Sine:
-                define(out, add(P("offset"), mul(P("amplitude"), call(Func::Sin, { add(mul(mul(twoPi, P("frequency")), t), P("phase")) }))), o);
-                addSource(element, out, SourceSignal::Shape::Sine, { "offset", "amplitude", "frequency", "phase" });
+                define(out,
+                    add(P("offset"),
+                        mul(P("amplitude"),
+                            call(Func::Sin, { add(mul(mul(twoPi, P("frequency")), t), P("phase")) }))),
+                    o);
+                addSource(
+                    element, out, SourceSignal::Shape::Sine, { "offset", "amplitude", "frequency", "phase" });
                 break;
             case K::CycloidalStep: {
                 // Eq. 19 of the flagship paper: U0*(t/tr - sin(2*pi*t/tr)/(2*pi)) up to tr.
                 const Expr tau = div(t, P("rise_time"));
-                const Expr rising = mul(P("amplitude"), sub(tau, div(call(Func::Sin, { mul(twoPi, tau) }), twoPi)));
-                define(out, ifThenElse(binary(Op::LessEqual, t, number(0.0)), number(0.0),
-                                ifThenElse(binary(Op::LessEqual, t, P("rise_time")), rising, P("amplitude"))), o);
+                const Expr rising
+                    = mul(P("amplitude"), sub(tau, div(call(Func::Sin, { mul(twoPi, tau) }), twoPi)));
+                define(out,
+                    ifThenElse(binary(Op::LessEqual, t, number(0.0)), number(0.0),
+                        ifThenElse(binary(Op::LessEqual, t, P("rise_time")), rising, P("amplitude"))),
+                    o);
                 addBreakpoint(element, QStringLiteral("rise_time"));
                 addSource(element, out, SourceSignal::Shape::CycloidalStep, { "amplitude", "rise_time" });
                 break;
@@ -545,15 +571,19 @@ namespace {
                 const Expr tc = call(Func::Min, { t, T });
                 const Expr after = sub(t, tc);
                 Expr phase;
-                if (element.settings.value(QStringLiteral("mode"), QStringLiteral("linear")) == QLatin1String("log")) {
+                if (element.settings.value(QStringLiteral("mode"), QStringLiteral("linear"))
+                    == QLatin1String("log")) {
                     const Expr lnRatio = call(Func::Log, { div(f1, f0) });
-                    phase = add(mul(div(mul(f0, T), lnRatio), sub(call(Func::Exp, { mul(div(tc, T), lnRatio) }), number(1.0))),
+                    phase = add(mul(div(mul(f0, T), lnRatio),
+                                    sub(call(Func::Exp, { mul(div(tc, T), lnRatio) }), number(1.0))),
                         mul(f1, after));
                 } else {
-                    phase = add(add(mul(f0, tc), div(mul(sub(f1, f0), mul(tc, tc)), mul(number(2.0), T))), mul(f1, after));
+                    phase = add(add(mul(f0, tc), div(mul(sub(f1, f0), mul(tc, tc)), mul(number(2.0), T))),
+                        mul(f1, after));
                 }
                 define(out, add(P("offset"), mul(P("amplitude"), call(Func::Sin, { mul(twoPi, phase) }))), o);
-                addSource(element, out, SourceSignal::Shape::Chirp, { "offset", "amplitude", "f_start", "f_stop", "duration" });
+                addSource(element, out, SourceSignal::Shape::Chirp,
+                    { "offset", "amplitude", "f_start", "f_stop", "duration" });
                 break;
             }
             case K::Table: {
@@ -568,7 +598,8 @@ namespace {
                 m_sys.tables.push_back(std::move(table));
                 m_equationOf.emplace(out, static_cast<int>(m_sys.equations.size()));
                 m_sys.equations.push_back({ out, t, false, static_cast<int>(m_sys.tables.size()) - 1, o });
-                m_sys.sources.push_back({ out, SourceSignal::Shape::Table, {}, static_cast<int>(m_sys.tables.size()) - 1 });
+                m_sys.sources.push_back(
+                    { out, SourceSignal::Shape::Table, {}, static_cast<int>(m_sys.tables.size()) - 1 });
                 break;
             }
             case K::Gain:
@@ -578,7 +609,11 @@ namespace {
                 const QString signs = element.settings.value(QStringLiteral("signs"));
                 std::vector<Expr> terms;
                 for (std::size_t i = 0; i < element.inputs.size(); ++i)
-                    terms.push_back(scaled(i < static_cast<std::size_t>(signs.size()) && signs[static_cast<int>(i)] == QLatin1Char('-') ? -1.0 : 1.0, signalInput(element, i)));
+                    terms.push_back(scaled(i < static_cast<std::size_t>(signs.size())
+                                && signs[static_cast<int>(i)] == QLatin1Char('-')
+                            ? -1.0
+                            : 1.0,
+                        signalInput(element, i)));
                 define(out, balancedSum(std::move(terms)), o);
                 break;
             }
@@ -603,7 +638,8 @@ namespace {
         void makeSignalState(const Element& element, int out, Expr derivativeValue, Expr initial)
         {
             m_sys.variables[out].kind = VariableKind::State;
-            const int derivative = m_sys.addVariable(QStringLiteral("der(%1)").arg(element.name), VariableKind::Algebraic, element.name);
+            const int derivative = m_sys.addVariable(
+                QStringLiteral("der(%1)").arg(element.name), VariableKind::Algebraic, element.name);
             define(derivative, std::move(derivativeValue), element.name);
             m_sys.states.push_back({ out, derivative, std::move(initial), element.name });
         }
@@ -616,7 +652,9 @@ namespace {
             if (quantity == QLatin1String("state")) {
                 const Element* target = m_graph.elementByName(of);
                 if (!target || !isStorage(target->kind)) {
-                    m_errors.error(where, QStringLiteral("'of' must name a C or I element for quantity 'state', got '%1'").arg(of));
+                    m_errors.error(where,
+                        QStringLiteral("'of' must name a C or I element for quantity 'state', got '%1'")
+                            .arg(of));
                     return;
                 }
                 define(out, variable(m_stateOf.at(target->id)), element.name);
@@ -625,7 +663,9 @@ namespace {
             const int effort = m_sys.findVariable(of + QStringLiteral(".e"));
             const int flow = m_sys.findVariable(of + QStringLiteral(".f"));
             if (effort < 0 || flow < 0) {
-                m_errors.error(where, QStringLiteral("'of' = '%1' is not an element, port or bond with effort and flow").arg(of));
+                m_errors.error(where,
+                    QStringLiteral("'of' = '%1' is not an element, port or bond with effort and flow")
+                        .arg(of));
                 return;
             }
             const bool measuresEffort = quantity.startsWith(QLatin1String("effort"));
@@ -636,11 +676,13 @@ namespace {
                 define(out, measured, element.name);
         }
 
-        void addSource(const Element& element, int out, SourceSignal::Shape shape, std::initializer_list<const char*> names)
+        void addSource(const Element& element, int out, SourceSignal::Shape shape,
+            std::initializer_list<const char*> names)
         {
             SourceSignal source { out, shape, {}, -1 };
             for (const char* name : names)
-                source.parameters.push_back(m_sys.parameters.indexOf(element.name + QLatin1Char('.') + QLatin1String(name)));
+                source.parameters.push_back(
+                    m_sys.parameters.indexOf(element.name + QLatin1Char('.') + QLatin1String(name)));
             m_sys.sources.push_back(std::move(source));
         }
 
@@ -668,7 +710,8 @@ namespace {
                 return variable(it->second);
             // The derivative of a source value is one too (a function of time only): the
             // linearisation takes it as an input of its own, the s*u term of H(s).
-            const VariableKind kind = v.kind == VariableKind::Input ? VariableKind::Input : VariableKind::Algebraic;
+            const VariableKind kind
+                = v.kind == VariableKind::Input ? VariableKind::Input : VariableKind::Algebraic;
             const int d = m_sys.addVariable(QStringLiteral("der(%1)").arg(v.name), kind, v.origin);
             m_derivative[var] = d;
             m_sys.timeDerivatives.emplace(var, d);
@@ -699,12 +742,15 @@ namespace {
                 const QString origin = m_sys.variables[var].origin; // a copy: derivativeOf() grows the table
                 if (!eq) {
                     m_errors.error(QStringLiteral("element '%1'").arg(origin),
-                        QStringLiteral("derivative causality needs d/dt of '%1', which has no equation").arg(m_sys.variables[var].name));
+                        QStringLiteral("derivative causality needs d/dt of '%1', which has no equation")
+                            .arg(m_sys.variables[var].name));
                     continue;
                 }
                 if (eq->table >= 0) {
                     m_errors.error(QStringLiteral("element '%1'").arg(eq->origin),
-                        QStringLiteral("derivative causality needs the time derivative of table signal '%1'; use a smooth signal or change the graph so that no storage element is in derivative causality")
+                        QStringLiteral("derivative causality needs the time derivative of table signal '%1'; "
+                                       "use a smooth signal or change the graph so that no storage element "
+                                       "is in derivative causality")
                             .arg(m_sys.variables[var].name));
                     continue;
                 }
@@ -717,7 +763,9 @@ namespace {
                     for (int w : leafIndices(copy.rhs, Op::Variable))
                         if (w >= 0 && w != var)
                             terms.push_back(mul(differentiate(copy.rhs, Op::Variable, w), derivativeOf(w)));
-                    define(d, neg(div(balancedSum(std::move(terms)), differentiate(copy.rhs, Op::Variable, var))), origin);
+                    define(d,
+                        neg(div(balancedSum(std::move(terms)), differentiate(copy.rhs, Op::Variable, var))),
+                        origin);
                 }
             }
         }

@@ -15,43 +15,103 @@ namespace {
     using expr::Op;
 
     // ---- scalar arithmetic for double and Dual --------------------------------------
-    inline double valueOf(double x) { return x; }
-    inline double valueOf(const Dual& x) { return x.v; }
-    inline Dual operator+(Dual a, Dual b) { return { a.v + b.v, a.d + b.d }; }
-    inline Dual operator-(Dual a, Dual b) { return { a.v - b.v, a.d - b.d }; }
-    inline Dual operator-(Dual a) { return { -a.v, -a.d }; }
-    inline Dual operator*(Dual a, Dual b) { return { a.v * b.v, a.d * b.v + a.v * b.d }; }
-    inline Dual operator/(Dual a, Dual b) { return { a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v) }; }
+    inline double valueOf(double x)
+    {
+        return x;
+    }
+    inline double valueOf(const Dual& x)
+    {
+        return x.v;
+    }
+    inline Dual operator+(Dual a, Dual b)
+    {
+        return { a.v + b.v, a.d + b.d };
+    }
+    inline Dual operator-(Dual a, Dual b)
+    {
+        return { a.v - b.v, a.d - b.d };
+    }
+    inline Dual operator-(Dual a)
+    {
+        return { -a.v, -a.d };
+    }
+    inline Dual operator*(Dual a, Dual b)
+    {
+        return { a.v * b.v, a.d * b.v + a.v * b.d };
+    }
+    inline Dual operator/(Dual a, Dual b)
+    {
+        return { a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v) };
+    }
 
-    inline double sgn(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
+    inline double sgn(double x)
+    {
+        return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0);
+    }
 
-    inline double apply1(Func f, double x) { return expr::applyFunction(f, x); }
+    inline double apply1(Func f, double x)
+    {
+        return expr::applyFunction(f, x);
+    }
 
     inline Dual apply1(Func f, Dual x)
     {
         const double v = expr::applyFunction(f, x.v);
         double slope = 0.0;
         switch (f) {
-        case Func::Sin: slope = std::cos(x.v); break;
-        case Func::Cos: slope = -std::sin(x.v); break;
-        case Func::Tan: slope = 1.0 + v * v; break;
-        case Func::Asin: slope = 1.0 / std::sqrt(1.0 - x.v * x.v); break;
-        case Func::Acos: slope = -1.0 / std::sqrt(1.0 - x.v * x.v); break;
-        case Func::Atan: slope = 1.0 / (1.0 + x.v * x.v); break;
-        case Func::Sinh: slope = std::cosh(x.v); break;
-        case Func::Cosh: slope = std::sinh(x.v); break;
-        case Func::Tanh: slope = 1.0 - v * v; break;
-        case Func::Exp: slope = v; break;
-        case Func::Log: slope = 1.0 / x.v; break;
-        case Func::Log10: slope = 1.0 / (x.v * std::log(10.0)); break;
-        case Func::Sqrt: slope = 0.5 / v; break;
-        case Func::Abs: slope = sgn(x.v); break;
-        default: slope = 0.0; break;
+        case Func::Sin:
+            slope = std::cos(x.v);
+            break;
+        case Func::Cos:
+            slope = -std::sin(x.v);
+            break;
+        case Func::Tan:
+            slope = 1.0 + v * v;
+            break;
+        case Func::Asin:
+            slope = 1.0 / std::sqrt(1.0 - x.v * x.v);
+            break;
+        case Func::Acos:
+            slope = -1.0 / std::sqrt(1.0 - x.v * x.v);
+            break;
+        case Func::Atan:
+            slope = 1.0 / (1.0 + x.v * x.v);
+            break;
+        case Func::Sinh:
+            slope = std::cosh(x.v);
+            break;
+        case Func::Cosh:
+            slope = std::sinh(x.v);
+            break;
+        case Func::Tanh:
+            slope = 1.0 - v * v;
+            break;
+        case Func::Exp:
+            slope = v;
+            break;
+        case Func::Log:
+            slope = 1.0 / x.v;
+            break;
+        case Func::Log10:
+            slope = 1.0 / (x.v * std::log(10.0));
+            break;
+        case Func::Sqrt:
+            slope = 0.5 / v;
+            break;
+        case Func::Abs:
+            slope = sgn(x.v);
+            break;
+        default:
+            slope = 0.0;
+            break;
         }
         return { v, x.d == 0.0 ? 0.0 : slope * x.d };
     }
 
-    inline double apply2(Func f, double a, double b) { return expr::applyFunction(f, a, b); }
+    inline double apply2(Func f, double a, double b)
+    {
+        return expr::applyFunction(f, a, b);
+    }
 
     inline Dual power(Dual a, Dual b)
     {
@@ -63,7 +123,10 @@ namespace {
             d += v * std::log(a.v) * b.d;
         return { v, d };
     }
-    inline double power(double a, double b) { return std::pow(a, b); }
+    inline double power(double a, double b)
+    {
+        return std::pow(a, b);
+    }
 
     inline Dual apply2(Func f, Dual a, Dual b)
     {
@@ -72,16 +135,29 @@ namespace {
             const double r2 = a.v * a.v + b.v * b.v;
             return { std::atan2(a.v, b.v), (b.v * a.d - a.v * b.d) / r2 };
         }
-        case Func::Pow: return power(a, b);
-        case Func::Min: return a.v <= b.v ? a : b;
-        case Func::Max: return a.v >= b.v ? a : b;
-        default: return { std::nan(""), 0.0 };
+        case Func::Pow:
+            return power(a, b);
+        case Func::Min:
+            return a.v <= b.v ? a : b;
+        case Func::Max:
+            return a.v >= b.v ? a : b;
+        default:
+            return { std::nan(""), 0.0 };
         }
     }
 
-    inline double flag(bool b) { return b ? 1.0 : 0.0; }
-    template <typename T> inline T fromFlag(bool b) { return T { flag(b) }; }
-    template <> inline Dual fromFlag<Dual>(bool b) { return { flag(b), 0.0 }; }
+    inline double flag(bool b)
+    {
+        return b ? 1.0 : 0.0;
+    }
+    template <typename T> inline T fromFlag(bool b)
+    {
+        return T { flag(b) };
+    }
+    template <> inline Dual fromFlag<Dual>(bool b)
+    {
+        return { flag(b), 0.0 };
+    }
 
     double lookup(const LookupTable& table, double x, double& slope)
     {
@@ -112,7 +188,10 @@ namespace {
         }
 
         int variableRegister(int variable) const { return variable; }
-        int parameterRegister(int parameter) const { return static_cast<int>(m_system.variables.size()) + parameter; }
+        int parameterRegister(int parameter) const
+        {
+            return static_cast<int>(m_system.variables.size()) + parameter;
+        }
 
         int newRegister(double initialValue = 0.0)
         {
@@ -135,10 +214,17 @@ namespace {
         {
             int leaf = -1;
             switch (e->op) {
-            case Op::Number: leaf = constant(e->number); break;
-            case Op::Variable: leaf = variableRegister(e->index); break;
-            case Op::Parameter: leaf = parameterRegister(e->index); break;
-            default: break;
+            case Op::Number:
+                leaf = constant(e->number);
+                break;
+            case Op::Variable:
+                leaf = variableRegister(e->index);
+                break;
+            case Op::Parameter:
+                leaf = parameterRegister(e->index);
+                break;
+            default:
+                break;
             }
             if (leaf >= 0) {
                 if (dst < 0 || dst == leaf)
@@ -150,30 +236,63 @@ namespace {
             for (const auto& a : e->args)
                 args.push_back(compile(a));
             const int out = dst >= 0 ? dst : newRegister();
-            Instruction in { OpCode::Copy, Func::Sin, out, args.empty() ? 0 : args[0], args.size() > 1 ? args[1] : 0,
-                args.size() > 2 ? args[2] : 0, 0.0 };
+            Instruction in { OpCode::Copy, Func::Sin, out, args.empty() ? 0 : args[0],
+                args.size() > 1 ? args[1] : 0, args.size() > 2 ? args[2] : 0, 0.0 };
             switch (e->op) {
-            case Op::Neg: in.op = OpCode::Neg; break;
-            case Op::Add: in.op = OpCode::Add; break;
-            case Op::Sub: in.op = OpCode::Sub; break;
-            case Op::Mul: in.op = OpCode::Mul; break;
-            case Op::Div: in.op = OpCode::Div; break;
-            case Op::Pow: in.op = OpCode::Pow; break;
-            case Op::Less: in.op = OpCode::Less; break;
-            case Op::LessEqual: in.op = OpCode::LessEqual; break;
-            case Op::Greater: in.op = OpCode::Greater; break;
-            case Op::GreaterEqual: in.op = OpCode::GreaterEqual; break;
-            case Op::Equal: in.op = OpCode::Equal; break;
-            case Op::NotEqual: in.op = OpCode::NotEqual; break;
-            case Op::And: in.op = OpCode::And; break;
-            case Op::Or: in.op = OpCode::Or; break;
-            case Op::Not: in.op = OpCode::Not; break;
-            case Op::If: in.op = OpCode::Select; break;
+            case Op::Neg:
+                in.op = OpCode::Neg;
+                break;
+            case Op::Add:
+                in.op = OpCode::Add;
+                break;
+            case Op::Sub:
+                in.op = OpCode::Sub;
+                break;
+            case Op::Mul:
+                in.op = OpCode::Mul;
+                break;
+            case Op::Div:
+                in.op = OpCode::Div;
+                break;
+            case Op::Pow:
+                in.op = OpCode::Pow;
+                break;
+            case Op::Less:
+                in.op = OpCode::Less;
+                break;
+            case Op::LessEqual:
+                in.op = OpCode::LessEqual;
+                break;
+            case Op::Greater:
+                in.op = OpCode::Greater;
+                break;
+            case Op::GreaterEqual:
+                in.op = OpCode::GreaterEqual;
+                break;
+            case Op::Equal:
+                in.op = OpCode::Equal;
+                break;
+            case Op::NotEqual:
+                in.op = OpCode::NotEqual;
+                break;
+            case Op::And:
+                in.op = OpCode::And;
+                break;
+            case Op::Or:
+                in.op = OpCode::Or;
+                break;
+            case Op::Not:
+                in.op = OpCode::Not;
+                break;
+            case Op::If:
+                in.op = OpCode::Select;
+                break;
             case Op::Call:
                 in.op = e->args.size() == 1 ? OpCode::Call1 : OpCode::Call2;
                 in.func = e->func;
                 break;
-            default: break; // Symbol: rejected before compilation
+            default:
+                break; // Symbol: rejected before compilation
             }
             emit(in);
             return out;
@@ -195,26 +314,66 @@ void Tape::run(const Instruction* begin, const Instruction* end, T* r, const std
 {
     for (const Instruction* in = begin; in != end; ++in) {
         switch (in->op) {
-        case OpCode::Copy: r[in->dst] = r[in->a]; break;
-        case OpCode::Const: r[in->dst] = T { in->constant }; break;
-        case OpCode::Neg: r[in->dst] = -r[in->a]; break;
-        case OpCode::Add: r[in->dst] = r[in->a] + r[in->b]; break;
-        case OpCode::Sub: r[in->dst] = r[in->a] - r[in->b]; break;
-        case OpCode::Mul: r[in->dst] = r[in->a] * r[in->b]; break;
-        case OpCode::Div: r[in->dst] = r[in->a] / r[in->b]; break;
-        case OpCode::Pow: r[in->dst] = power(r[in->a], r[in->b]); break;
-        case OpCode::Less: r[in->dst] = fromFlag<T>(valueOf(r[in->a]) < valueOf(r[in->b])); break;
-        case OpCode::LessEqual: r[in->dst] = fromFlag<T>(valueOf(r[in->a]) <= valueOf(r[in->b])); break;
-        case OpCode::Greater: r[in->dst] = fromFlag<T>(valueOf(r[in->a]) > valueOf(r[in->b])); break;
-        case OpCode::GreaterEqual: r[in->dst] = fromFlag<T>(valueOf(r[in->a]) >= valueOf(r[in->b])); break;
-        case OpCode::Equal: r[in->dst] = fromFlag<T>(valueOf(r[in->a]) == valueOf(r[in->b])); break;
-        case OpCode::NotEqual: r[in->dst] = fromFlag<T>(valueOf(r[in->a]) != valueOf(r[in->b])); break;
-        case OpCode::And: r[in->dst] = fromFlag<T>(valueOf(r[in->a]) != 0.0 && valueOf(r[in->b]) != 0.0); break;
-        case OpCode::Or: r[in->dst] = fromFlag<T>(valueOf(r[in->a]) != 0.0 || valueOf(r[in->b]) != 0.0); break;
-        case OpCode::Not: r[in->dst] = fromFlag<T>(valueOf(r[in->a]) == 0.0); break;
-        case OpCode::Select: r[in->dst] = valueOf(r[in->a]) != 0.0 ? r[in->b] : r[in->c]; break;
-        case OpCode::Call1: r[in->dst] = apply1(in->func, r[in->a]); break;
-        case OpCode::Call2: r[in->dst] = apply2(in->func, r[in->a], r[in->b]); break;
+        case OpCode::Copy:
+            r[in->dst] = r[in->a];
+            break;
+        case OpCode::Const:
+            r[in->dst] = T { in->constant };
+            break;
+        case OpCode::Neg:
+            r[in->dst] = -r[in->a];
+            break;
+        case OpCode::Add:
+            r[in->dst] = r[in->a] + r[in->b];
+            break;
+        case OpCode::Sub:
+            r[in->dst] = r[in->a] - r[in->b];
+            break;
+        case OpCode::Mul:
+            r[in->dst] = r[in->a] * r[in->b];
+            break;
+        case OpCode::Div:
+            r[in->dst] = r[in->a] / r[in->b];
+            break;
+        case OpCode::Pow:
+            r[in->dst] = power(r[in->a], r[in->b]);
+            break;
+        case OpCode::Less:
+            r[in->dst] = fromFlag<T>(valueOf(r[in->a]) < valueOf(r[in->b]));
+            break;
+        case OpCode::LessEqual:
+            r[in->dst] = fromFlag<T>(valueOf(r[in->a]) <= valueOf(r[in->b]));
+            break;
+        case OpCode::Greater:
+            r[in->dst] = fromFlag<T>(valueOf(r[in->a]) > valueOf(r[in->b]));
+            break;
+        case OpCode::GreaterEqual:
+            r[in->dst] = fromFlag<T>(valueOf(r[in->a]) >= valueOf(r[in->b]));
+            break;
+        case OpCode::Equal:
+            r[in->dst] = fromFlag<T>(valueOf(r[in->a]) == valueOf(r[in->b]));
+            break;
+        case OpCode::NotEqual:
+            r[in->dst] = fromFlag<T>(valueOf(r[in->a]) != valueOf(r[in->b]));
+            break;
+        case OpCode::And:
+            r[in->dst] = fromFlag<T>(valueOf(r[in->a]) != 0.0 && valueOf(r[in->b]) != 0.0);
+            break;
+        case OpCode::Or:
+            r[in->dst] = fromFlag<T>(valueOf(r[in->a]) != 0.0 || valueOf(r[in->b]) != 0.0);
+            break;
+        case OpCode::Not:
+            r[in->dst] = fromFlag<T>(valueOf(r[in->a]) == 0.0);
+            break;
+        case OpCode::Select:
+            r[in->dst] = valueOf(r[in->a]) != 0.0 ? r[in->b] : r[in->c];
+            break;
+        case OpCode::Call1:
+            r[in->dst] = apply1(in->func, r[in->a]);
+            break;
+        case OpCode::Call2:
+            r[in->dst] = apply2(in->func, r[in->a], r[in->b]);
+            break;
         case OpCode::Lookup: {
             double slope = 0.0;
             const double v = lookup(tables[static_cast<std::size_t>(in->b)], valueOf(r[in->a]), slope);
@@ -236,7 +395,8 @@ Result<Tape> Tape::compile(const EquationSystem& system)
     tape.m_parameterCount = static_cast<int>(system.parameters.size());
     tape.m_timeRegister = system.timeVariable;
     tape.m_tables = system.tables;
-    std::vector<double> initial(system.variables.size() + static_cast<std::size_t>(system.parameters.size()), 0.0);
+    std::vector<double> initial(
+        system.variables.size() + static_cast<std::size_t>(system.parameters.size()), 0.0);
     Compiler compiler(system, tape.m_code, initial);
     for (const auto& v : system.variables)
         tape.m_variableNames.push_back(v.name);
@@ -244,7 +404,8 @@ Result<Tape> Tape::compile(const EquationSystem& system)
     for (const auto& eq : system.equations)
         if (!expr::symbolNames(eq.rhs).empty())
             return Result<Tape>::failure(QStringLiteral("element '%1'").arg(eq.origin),
-                QStringLiteral("unresolved name in the equation of '%1'").arg(system.variables[eq.target].name));
+                QStringLiteral("unresolved name in the equation of '%1'")
+                    .arg(system.variables[eq.target].name));
 
     for (const auto& block : system.blocks) {
         CompiledBlock compiled;
@@ -275,7 +436,8 @@ Result<Tape> Tape::compile(const EquationSystem& system)
                 int value;
                 if (eq.table >= 0) {
                     value = compiler.newRegister();
-                    compiler.emit({ OpCode::Lookup, Func::Sin, value, compiler.compile(eq.rhs), eq.table, 0, 0.0 });
+                    compiler.emit(
+                        { OpCode::Lookup, Func::Sin, value, compiler.compile(eq.rhs), eq.table, 0, 0.0 });
                 } else {
                     value = compiler.compile(eq.rhs, compiler.newRegister());
                 }
@@ -347,7 +509,8 @@ std::vector<double> Tape::initialState(const EquationSystem& system) const
 {
     std::vector<double> x;
     for (const auto& s : system.states) {
-        const auto v = expr::evaluate(s.initial, { nullptr, [&](int p) { return m_registers[m_parameterBase + p]; } });
+        const auto v
+            = expr::evaluate(s.initial, { nullptr, [&](int p) { return m_registers[m_parameterBase + p]; } });
         x.push_back(v.value_or(std::nan("")));
     }
     return x;
@@ -357,9 +520,10 @@ bool Tape::checkFinite(const CompiledBlock& block)
 {
     for (int u : block.unknowns)
         if (!std::isfinite(m_registers[u])) {
-            m_failure = QStringLiteral("'%1' (element '%2') became %3")
-                            .arg(m_variableNames[u], m_blockOrigins[&block - m_blocks.data()],
-                                std::isnan(m_registers[u]) ? QStringLiteral("NaN") : QStringLiteral("infinite"));
+            m_failure
+                = QStringLiteral("'%1' (element '%2') became %3")
+                      .arg(m_variableNames[u], m_blockOrigins[&block - m_blocks.data()],
+                          std::isnan(m_registers[u]) ? QStringLiteral("NaN") : QStringLiteral("infinite"));
             return false;
         }
     return true;
@@ -413,8 +577,9 @@ bool Tape::solveSimultaneous(const CompiledBlock& block)
                         m_registers[u] += 1e-6 * (1.0 + std::abs(m_registers[u]));
                     continue;
                 }
-                m_failure = QStringLiteral("the algebraic loop through %1 is singular (it has no unique solution)")
-                                .arg(m_blockOrigins[&block - m_blocks.data()]);
+                m_failure
+                    = QStringLiteral("the algebraic loop through %1 is singular (it has no unique solution)")
+                          .arg(m_blockOrigins[&block - m_blocks.data()]);
                 return false;
             }
         }
@@ -429,7 +594,8 @@ bool Tape::solveSimultaneous(const CompiledBlock& block)
             return checkFinite(block);
         }
     }
-    m_failure = QStringLiteral("the algebraic loop through %1 did not converge").arg(m_blockOrigins[&block - m_blocks.data()]);
+    m_failure = QStringLiteral("the algebraic loop through %1 did not converge")
+                    .arg(m_blockOrigins[&block - m_blocks.data()]);
     return false;
 }
 
@@ -498,7 +664,10 @@ std::vector<int> Tape::blocksFor(const std::vector<int>& variables) const
     return blocks;
 }
 
-void Tape::setRecorded(const std::vector<int>& variables) { m_recordedSegments = segmentsOf(blocksFor(variables)); }
+void Tape::setRecorded(const std::vector<int>& variables)
+{
+    m_recordedSegments = segmentsOf(blocksFor(variables));
+}
 
 bool Tape::evaluateRecorded(double t, const double* state)
 {
@@ -582,8 +751,9 @@ bool Tape::derivativeJacobian(
     return true;
 }
 
-bool Tape::linearise(double t, const double* state, const std::vector<int>& inputs, const std::vector<int>& outputs,
-    Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c, Eigen::MatrixXd& d)
+bool Tape::linearise(double t, const double* state, const std::vector<int>& inputs,
+    const std::vector<int>& outputs, Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c,
+    Eigen::MatrixXd& d)
 {
     if (!evaluateAll(t, state))
         return false;
@@ -608,8 +778,9 @@ bool Tape::linearise(double t, const double* state, const std::vector<int>& inpu
     return true;
 }
 
-bool Tape::tangents(double t, const double* state, int directions, const double* const* ds, const double* const* dp,
-    double* const* derivativeTangent, const std::vector<int>& variables, double* const* variableTangent)
+bool Tape::tangents(double t, const double* state, int directions, const double* const* ds,
+    const double* const* dp, double* const* derivativeTangent, const std::vector<int>& variables,
+    double* const* variableTangent)
 {
     const bool all = !variables.empty();
     m_registers[m_timeRegister] = t;

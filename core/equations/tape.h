@@ -15,9 +15,27 @@
 namespace paynter::equations {
 
 enum class OpCode : unsigned char {
-    Copy, Const, Neg, Add, Sub, Mul, Div, Pow,
-    Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, And, Or, Not,
-    Select, Call1, Call2, Lookup,
+    Copy,
+    Const,
+    Neg,
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Pow,
+    Less,
+    LessEqual,
+    Greater,
+    GreaterEqual,
+    Equal,
+    NotEqual,
+    And,
+    Or,
+    Not,
+    Select,
+    Call1,
+    Call2,
+    Lookup,
 };
 
 struct Instruction {
@@ -34,8 +52,8 @@ struct CompiledBlock {
     int begin = 0; // instruction range
     int end = 0;
     bool simultaneous = false;
-    bool input = false;        // computes a source value only (skipped when linearising)
-    std::vector<int> unknowns;  // simultaneous: registers solved for
+    bool input = false; // computes a source value only (skipped when linearising)
+    std::vector<int> unknowns; // simultaneous: registers solved for
     std::vector<int> residuals; // simultaneous: registers holding the residuals after the range
     std::vector<bool> implicitResiduals; // true: residual of an implicit equation (no natural scale)
     std::vector<int> equations; // indices into EquationSystem::equations
@@ -71,15 +89,16 @@ public:
 
     // Jacobians at (t, state) of [state derivatives; chosen variables] with respect to
     // [states; inputs]: the A, B, C, D of the linearised (for linear graphs: exact) model.
-    bool linearise(double t, const double* state, const std::vector<int>& inputs, const std::vector<int>& outputs,
-        Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c, Eigen::MatrixXd& d);
+    bool linearise(double t, const double* state, const std::vector<int>& inputs,
+        const std::vector<int>& outputs, Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c,
+        Eigen::MatrixXd& d);
 
     // Jacobians of the state derivatives at (t, state) with respect to the states (a) and to
     // chosen variables held fixed (b): signals that depend on no state (a source, a product
     // of two), whose own equations are then not differentiated. For the exact solver of
     // linear models (core/solve/exact_linear): x' = A x + B w(t) + c.
-    bool derivativeJacobian(double t, const double* state, const std::vector<int>& held, Eigen::MatrixXd& a,
-        Eigen::MatrixXd& b);
+    bool derivativeJacobian(
+        double t, const double* state, const std::vector<int>& held, Eigen::MatrixXd& a, Eigen::MatrixXd& b);
     // The current value of a parameter (index into the parameter table), SI.
     double parameter(int index) const { return m_registers[m_parameterBase + index]; }
 
@@ -93,8 +112,8 @@ public:
     // amplitude); comparisons have derivative 0, so a parameter that moves a switching time
     // is not differentiated correctly (callers check for that). Loops: implicit function
     // theorem. Returns false when the evaluation fails (failure() says why).
-    bool tangents(double t, const double* state, int directions, const double* const* ds, const double* const* dp,
-        double* const* derivativeTangent, const std::vector<int>& variables = {},
+    bool tangents(double t, const double* state, int directions, const double* const* ds,
+        const double* const* dp, double* const* derivativeTangent, const std::vector<int>& variables = {},
         double* const* variableTangent = nullptr);
     int parameterCount() const { return m_parameterCount; }
 
@@ -105,7 +124,8 @@ public:
 
 private:
     template <typename T>
-    static void run(const Instruction* begin, const Instruction* end, T* registers, const std::vector<LookupTable>& tables);
+    static void run(const Instruction* begin, const Instruction* end, T* registers,
+        const std::vector<LookupTable>& tables);
     // A stretch of a block list: one simultaneous block, or consecutive explicit blocks
     // whose instructions are contiguous, run as one range. On flattened models the
     // per-block loop cost as much as the arithmetic (bench/, row 1).
@@ -117,7 +137,7 @@ private:
         int endCheck = 0;
     };
     struct FiniteCheck {
-        int reg = 0;   // the explicit block's unknown
+        int reg = 0; // the explicit block's unknown
         int block = 0; // for the message
     };
     std::vector<Segment> segmentsOf(const std::vector<int>& blocks);
@@ -136,7 +156,7 @@ private:
     std::vector<Segment> m_derivativeSegments;
     std::vector<Segment> m_allSegments;
     std::optional<std::vector<Segment>> m_recordedSegments;
-    std::vector<int> m_blockOf;                // per variable: the block that sets it, or -1
+    std::vector<int> m_blockOf; // per variable: the block that sets it, or -1
     std::vector<std::vector<int>> m_blockReads; // per block: the other blocks it reads
     std::vector<FiniteCheck> m_checks;
     std::vector<double> m_registers;

@@ -7,8 +7,8 @@
 
 namespace paynter {
 
-Result<CompiledModel> CompiledModel::build(const Project& unflattened, const QMap<QString, QString>& overrides,
-    const QString& modelName, const QString& sourceDirectory)
+Result<CompiledModel> CompiledModel::build(const Project& unflattened,
+    const QMap<QString, QString>& overrides, const QString& modelName, const QString& sourceDirectory)
 {
     std::optional<FlatModel> flattened;
     if (needsFlattening(unflattened, modelName)) {
@@ -35,13 +35,15 @@ Result<CompiledModel> CompiledModel::build(const Project& unflattened, const QMa
     if (!tape)
         return Result<CompiledModel>(tape.errors());
 
-    CompiledModel model { std::move(assignment.value()), std::move(system.value()), std::move(tape.value()), {} };
+    CompiledModel model { std::move(assignment.value()), std::move(system.value()), std::move(tape.value()),
+        {} };
     model.structureNotes = structure;
     model.tape.setParameters(model.system.parameters.values());
     model.dimensions = checkDimensions(project, model.system.parameters);
     for (ElementId id : model.causality.derivativeStorage)
         model.causalityNotes.warning(QStringLiteral("element '%1'").arg(project.graph.element(id)->name),
-            QStringLiteral("derivative causality; its state is not independent and is eliminated symbolically"));
+            QStringLiteral(
+                "derivative causality; its state is not independent and is eliminated symbolically"));
     for (const auto& loop : model.system.loops()) {
         QStringList names(loop.begin(), loop.end());
         model.causalityNotes.warning(QString(),
@@ -71,7 +73,8 @@ std::optional<CompiledModel> CompiledModel::withParameters(const QMap<QString, Q
         const int index = changed.system.parameters.indexOf(it.key());
         if (index < 0)
             return std::nullopt;
-        numbersOnly = numbersOnly && isNumber(changed.system.parameters.parameter(index).expression) && isNumber(it.value());
+        numbersOnly = numbersOnly && isNumber(changed.system.parameters.parameter(index).expression)
+            && isNumber(it.value());
         if (changed.system.parameters.setExpression(index, it.value()).hasErrors())
             return std::nullopt;
     }

@@ -18,8 +18,8 @@ struct CompiledModel {
     causality::Assignment causality;
     equations::EquationSystem system;
     equations::Tape tape; // parameters already set
-    Diagnostics notes;    // warnings: derivative causality, algebraic loops
-    Project flat {};      // what was compiled: the chosen model with its submodels flattened
+    Diagnostics notes; // warnings: derivative causality, algebraic loops
+    Project flat {}; // what was compiled: the chosen model with its submodels flattened
     ModelDimensions dimensions {}; // domains, SI units of quantities, dimension problems
 
     // Flattens first (core/model/flatten.h): `model` names a submodel definition of the

@@ -14,10 +14,10 @@ namespace paynter {
 
 struct OutputColumn {
     QString name;
-    QString unit;        // display unit ("" = SI)
-    double scale = 1.0;  // SI value = scale * displayed value
+    QString unit; // display unit ("" = SI)
+    double scale = 1.0; // SI value = scale * displayed value
     std::vector<double> values; // in the display unit
-    QString siUnit {};   // the quantity's SI unit from its domain ("m/s"); "" if unknown
+    QString siUnit {}; // the quantity's SI unit from its domain ("m/s"); "" if unknown
 };
 
 // A secondary table of a result (the modes of a linear analysis, the time record of a
@@ -43,7 +43,7 @@ struct ExperimentResult {
     // method per metric): header and one entry per row of `independent`.
     std::vector<std::pair<QString, QStringList>> textColumns {};
     std::vector<ResultTable> tables; // kind-specific extra tables
-    QJsonObject details;             // kind-specific extra JSON (written under "details" when not empty)
+    QJsonObject details; // kind-specific extra JSON (written under "details" when not empty)
     solve::SolverStatistics statistics;
     Diagnostics notes;
 };

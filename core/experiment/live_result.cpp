@@ -131,7 +131,8 @@ bool wasStopped(const ExperimentResult& result)
     return result.details.value(QStringLiteral("stopped")).toBool(false);
 }
 
-Result<ExperimentResult> keepStopped(Result<ExperimentResult> result, const std::atomic<bool>* cancel, const LiveResult& live)
+Result<ExperimentResult> keepStopped(
+    Result<ExperimentResult> result, const std::atomic<bool>* cancel, const LiveResult& live)
 {
     if (result || !cancel || !cancel->load())
         return result;
@@ -144,14 +145,17 @@ Result<ExperimentResult> keepStopped(Result<ExperimentResult> result, const std:
     if (live.isStudy()) {
         partial.details.insert(QStringLiteral("finished"), progress.finished);
         partial.details.insert(QStringLiteral("total"), progress.total);
-        partial.notes.warning(where, QStringLiteral("stopped after %1 of %2 points; the result holds the points finished")
-                                         .arg(progress.finished).arg(progress.total));
+        partial.notes.warning(where,
+            QStringLiteral("stopped after %1 of %2 points; the result holds the points finished")
+                .arg(progress.finished)
+                .arg(progress.total));
     } else {
-        partial.notes.warning(where, QStringLiteral("stopped at %1 = %2 %3 of %4 %3; the result holds the rows computed, no metrics")
-                                         .arg(partial.independentName)
-                                         .arg(partial.independent.back(), 0, 'g', 6)
-                                         .arg(partial.independentUnit)
-                                         .arg(progress.stop, 0, 'g', 6));
+        partial.notes.warning(where,
+            QStringLiteral("stopped at %1 = %2 %3 of %4 %3; the result holds the rows computed, no metrics")
+                .arg(partial.independentName)
+                .arg(partial.independent.back(), 0, 'g', 6)
+                .arg(partial.independentUnit)
+                .arg(progress.stop, 0, 'g', 6));
     }
     return partial;
 }

@@ -18,11 +18,11 @@ namespace paynter {
 
 struct RunProgress {
     int finished = 0; // children finished (a study); 0 for a transient
-    int total = 0;    // children of the study; 0 for a transient or a kind without children
+    int total = 0; // children of the study; 0 for a transient or a kind without children
     double simulatedTime = std::numeric_limits<double>::quiet_NaN(); // a transient: time reached
-    double start = 0.0, stop = 0.0;  // a transient: its time span
-    double fraction = 0.0;           // of the work done, 0 .. 1
-    double elapsedSeconds = 0.0;     // wall clock since the run began
+    double start = 0.0, stop = 0.0; // a transient: its time span
+    double fraction = 0.0; // of the work done, 0 .. 1
+    double elapsedSeconds = 0.0; // wall clock since the run began
     double remainingSeconds = std::numeric_limits<double>::quiet_NaN(); // estimate; NaN until known
 };
 
@@ -73,6 +73,7 @@ bool wasStopped(const ExperimentResult& result);
 // (details.stopped = true, details.finished / details.total for a study) with a note
 // saying how far it went. Returns `result` unchanged unless it failed while `cancel` was
 // set and the live view holds something.
-Result<ExperimentResult> keepStopped(Result<ExperimentResult> result, const std::atomic<bool>* cancel, const LiveResult& live);
+Result<ExperimentResult> keepStopped(
+    Result<ExperimentResult> result, const std::atomic<bool>* cancel, const LiveResult& live);
 
 } // namespace paynter

@@ -8,14 +8,14 @@ namespace paynter {
 
 namespace {
 
-// A nonlinear law may not use the linear parameter at all ("e = a*q^3").
-bool lawUses(const Element& element, const QString& parameter)
-{
-    if (element.law.trimmed().isEmpty())
-        return true;
-    const QRegularExpression word(QStringLiteral("\\b%1\\b").arg(QRegularExpression::escape(parameter)));
-    return word.match(element.law).hasMatch();
-}
+    // A nonlinear law may not use the linear parameter at all ("e = a*q^3").
+    bool lawUses(const Element& element, const QString& parameter)
+    {
+        if (element.law.trimmed().isEmpty())
+            return true;
+        const QRegularExpression word(QStringLiteral("\\b%1\\b").arg(QRegularExpression::escape(parameter)));
+        return word.match(element.law).hasMatch();
+    }
 
 } // namespace
 
@@ -41,7 +41,8 @@ Diagnostics checkParameterValues(const Graph& graph, const equations::EquationSy
                             capacitance ? QStringLiteral("a capacitance (compliance)")
                                         : QStringLiteral("an inertance (mass)")));
         } else if (element.kind == ElementKind::R) {
-            if (valueOf(element, QStringLiteral("R"), value) && value < 0.0 && lawUses(element, QStringLiteral("R")))
+            if (valueOf(element, QStringLiteral("R"), value) && value < 0.0
+                && lawUses(element, QStringLiteral("R")))
                 out.warning(describeElement(element),
                     QStringLiteral("parameter R = %1: a negative resistance supplies energy instead of "
                                    "dissipating it; the model may be unstable")

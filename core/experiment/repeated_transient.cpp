@@ -8,7 +8,8 @@ namespace paynter {
 namespace {
 
     // The experiment's own parameters, then the caller's: what runTransient compiles with.
-    QMap<QString, QString> combinedParameters(const Experiment& experiment, const QMap<QString, QString>& overrides)
+    QMap<QString, QString> combinedParameters(
+        const Experiment& experiment, const QMap<QString, QString>& overrides)
     {
         QMap<QString, QString> combined = experiment.parameters;
         for (auto it = overrides.begin(); it != overrides.end(); ++it)
@@ -18,7 +19,8 @@ namespace {
 
 } // namespace
 
-RepeatedTransient::RepeatedTransient(Project flat, Experiment experiment, QMap<QString, QString> parameters, CompiledModel model)
+RepeatedTransient::RepeatedTransient(
+    Project flat, Experiment experiment, QMap<QString, QString> parameters, CompiledModel model)
     : m_flat(std::move(flat))
     , m_experiment(std::move(experiment))
     , m_parameters(std::move(parameters))
@@ -26,8 +28,9 @@ RepeatedTransient::RepeatedTransient(Project flat, Experiment experiment, QMap<Q
 {
 }
 
-std::optional<RepeatedTransient> RepeatedTransient::prepare(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& firstOverrides, const QString& sourceDirectory)
+std::optional<RepeatedTransient> RepeatedTransient::prepare(const Project& project,
+    const Experiment& experiment, const QMap<QString, QString>& firstOverrides,
+    const QString& sourceDirectory)
 {
     if (experiment.kind != QLatin1String("transient"))
         return std::nullopt;
@@ -47,7 +50,8 @@ std::optional<RepeatedTransient> RepeatedTransient::prepare(const Project& proje
     auto model = CompiledModel::build(flat, parameters, QString(), sourceDirectory);
     if (!model)
         return std::nullopt;
-    return RepeatedTransient(std::move(flat), std::move(selected), std::move(parameters), std::move(model.value()));
+    return RepeatedTransient(
+        std::move(flat), std::move(selected), std::move(parameters), std::move(model.value()));
 }
 
 std::optional<Result<ExperimentResult>> RepeatedTransient::run(

@@ -23,14 +23,15 @@ public:
     // nullopt when the point's overrides do not fit the compiled model (other names than
     // the first point's, an expression that does not apply): run it with runExperiment.
     // `live`, when given, receives the rows as they are computed.
-    std::optional<Result<ExperimentResult>> run(
-        const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, LiveResult* live = nullptr) const;
+    std::optional<Result<ExperimentResult>> run(const QMap<QString, QString>& overrides,
+        const std::atomic<bool>* cancel, LiveResult* live = nullptr) const;
 
 private:
-    RepeatedTransient(Project flat, Experiment experiment, QMap<QString, QString> parameters, CompiledModel model);
+    RepeatedTransient(
+        Project flat, Experiment experiment, QMap<QString, QString> parameters, CompiledModel model);
 
-    Project m_flat;                     // the experiment's model, flattened
-    Experiment m_experiment;            // with its model cleared: it is m_flat's main graph
+    Project m_flat; // the experiment's model, flattened
+    Experiment m_experiment; // with its model cleared: it is m_flat's main graph
     QMap<QString, QString> m_parameters; // what m_model was compiled with
     CompiledModel m_model;
 };

@@ -55,7 +55,8 @@ namespace {
             const int variable = model.resolveQuantity(spec->quantity);
             if (variable < 0) {
                 errors.error(QStringLiteral("output '%1'").arg(spec->name),
-                    QStringLiteral("unknown quantity '%1' (use ELEMENT.e, ELEMENT.f, ELEMENT.state, TWOPORT.p1.e, BOND.e or a signal block name)")
+                    QStringLiteral("unknown quantity '%1' (use ELEMENT.e, ELEMENT.f, ELEMENT.state, "
+                                   "TWOPORT.p1.e, BOND.e or a signal block name)")
                         .arg(spec->quantity));
                 continue;
             }
@@ -82,8 +83,8 @@ namespace {
 
 } // namespace
 
-Diagnostics checkTransient(const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides,
-    const QString& sourceDirectory)
+Diagnostics checkTransient(const Project& project, const Experiment& experiment,
+    const QMap<QString, QString>& overrides, const QString& sourceDirectory)
 {
     QMap<QString, QString> combined = experiment.parameters;
     for (auto it = overrides.begin(); it != overrides.end(); ++it)
@@ -96,8 +97,8 @@ Diagnostics checkTransient(const Project& project, const Experiment& experiment,
     return prepareTransient(project, experiment, compiled.value(), result, request);
 }
 
-Result<ExperimentResult> runCompiledTransient(const Project& project, const Experiment& experiment, CompiledModel& model,
-    const std::atomic<bool>* cancel, LiveResult* live)
+Result<ExperimentResult> runCompiledTransient(const Project& project, const Experiment& experiment,
+    CompiledModel& model, const std::atomic<bool>* cancel, LiveResult* live)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     ExperimentResult result;
@@ -128,7 +129,8 @@ Result<ExperimentResult> runCompiledTransient(const Project& project, const Expe
             v /= column.scale;
     }
     result.statistics = simulated->statistics;
-    if (auto metrics = analysis::computeTransientMetrics(experiment, result, model.system.parameters); metrics.hasErrors())
+    if (auto metrics = analysis::computeTransientMetrics(experiment, result, model.system.parameters);
+        metrics.hasErrors())
         return Result<ExperimentResult>(metrics);
     return result;
 }

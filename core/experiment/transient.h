@@ -23,11 +23,10 @@ Result<ExperimentResult> runTransient(const Project& project, const Experiment& 
 Diagnostics checkTransient(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides = {}, const QString& sourceDirectory = {});
 
-
 // runTransient on a model already compiled for `project` (flat) with the experiment's and
 // the caller's parameters: studies compile once and change only values between points
 // (CompiledModel::withParameters).
-Result<ExperimentResult> runCompiledTransient(const Project& project, const Experiment& experiment, CompiledModel& model,
-    const std::atomic<bool>* cancel = nullptr, LiveResult* live = nullptr);
+Result<ExperimentResult> runCompiledTransient(const Project& project, const Experiment& experiment,
+    CompiledModel& model, const std::atomic<bool>* cancel = nullptr, LiveResult* live = nullptr);
 
 } // namespace paynter

@@ -9,24 +9,36 @@ namespace paynter::expr {
 
 namespace {
 
-    bool isZero(const Expr& e) { return isNumber(e, 0.0); }
+    bool isZero(const Expr& e)
+    {
+        return isNumber(e, 0.0);
+    }
 
     // Rebuilds a node of the same kind over new arguments through the simplifying builders,
     // so that substituted numbers fold.
     Expr rebuild(const Node& node, std::vector<Expr> args)
     {
         switch (node.op) {
-        case Op::Neg: return neg(std::move(args[0]));
-        case Op::Not: return logicalNot(std::move(args[0]));
-        case Op::If: return ifThenElse(std::move(args[0]), std::move(args[1]), std::move(args[2]));
-        case Op::Call: return call(node.func, std::move(args));
-        default: return binary(node.op, std::move(args[0]), std::move(args[1]));
+        case Op::Neg:
+            return neg(std::move(args[0]));
+        case Op::Not:
+            return logicalNot(std::move(args[0]));
+        case Op::If:
+            return ifThenElse(std::move(args[0]), std::move(args[1]), std::move(args[2]));
+        case Op::Call:
+            return call(node.func, std::move(args));
+        default:
+            return binary(node.op, std::move(args[0]), std::move(args[1]));
         }
     }
 
     class Differentiator {
     public:
-        Differentiator(Op leafOp, int leafIndex) : m_leafOp(leafOp), m_leafIndex(leafIndex) {}
+        Differentiator(Op leafOp, int leafIndex)
+            : m_leafOp(leafOp)
+            , m_leafIndex(leafIndex)
+        {
+        }
 
         Expr derivative(const Expr& e)
         {
@@ -44,12 +56,17 @@ namespace {
             const Node& n = *e;
             switch (n.op) {
             case Op::Number:
-            case Op::Symbol: return number(0.0);
+            case Op::Symbol:
+                return number(0.0);
             case Op::Variable:
-            case Op::Parameter: return number(n.op == m_leafOp && n.index == m_leafIndex ? 1.0 : 0.0);
-            case Op::Neg: return neg(derivative(n.args[0]));
-            case Op::Add: return add(derivative(n.args[0]), derivative(n.args[1]));
-            case Op::Sub: return sub(derivative(n.args[0]), derivative(n.args[1]));
+            case Op::Parameter:
+                return number(n.op == m_leafOp && n.index == m_leafIndex ? 1.0 : 0.0);
+            case Op::Neg:
+                return neg(derivative(n.args[0]));
+            case Op::Add:
+                return add(derivative(n.args[0]), derivative(n.args[1]));
+            case Op::Sub:
+                return sub(derivative(n.args[0]), derivative(n.args[1]));
             case Op::Mul: {
                 const Expr& a = n.args[0];
                 const Expr& b = n.args[1];
@@ -61,7 +78,8 @@ namespace {
                 // a'/b - a*b'/b^2 keeps the common case b' = 0 as plain a'/b.
                 return sub(div(derivative(a), b), div(mul(a, derivative(b)), pow(b, number(2.0))));
             }
-            case Op::Pow: return power(n.args[0], n.args[1]);
+            case Op::Pow:
+                return power(n.args[0], n.args[1]);
             case Op::Less:
             case Op::LessEqual:
             case Op::Greater:
@@ -70,9 +88,12 @@ namespace {
             case Op::NotEqual:
             case Op::And:
             case Op::Or:
-            case Op::Not: return number(0.0);
-            case Op::If: return ifThenElse(n.args[0], derivative(n.args[1]), derivative(n.args[2]));
-            case Op::Call: return function(n);
+            case Op::Not:
+                return number(0.0);
+            case Op::If:
+                return ifThenElse(n.args[0], derivative(n.args[1]), derivative(n.args[2]));
+            case Op::Call:
+                return function(n);
             }
             return number(0.0);
         }
@@ -98,12 +119,18 @@ namespace {
             const auto one = [] { return number(1.0); };
             const auto square = [](const Expr& x) { return pow(x, number(2.0)); };
             switch (n.func) {
-            case Func::Sin: return chain(call(Func::Cos, { a }));
-            case Func::Cos: return chain(neg(call(Func::Sin, { a })));
-            case Func::Tan: return div(da, square(call(Func::Cos, { a })));
-            case Func::Asin: return div(da, call(Func::Sqrt, { sub(one(), square(a)) }));
-            case Func::Acos: return neg(div(da, call(Func::Sqrt, { sub(one(), square(a)) })));
-            case Func::Atan: return div(da, add(one(), square(a)));
+            case Func::Sin:
+                return chain(call(Func::Cos, { a }));
+            case Func::Cos:
+                return chain(neg(call(Func::Sin, { a })));
+            case Func::Tan:
+                return div(da, square(call(Func::Cos, { a })));
+            case Func::Asin:
+                return div(da, call(Func::Sqrt, { sub(one(), square(a)) }));
+            case Func::Acos:
+                return neg(div(da, call(Func::Sqrt, { sub(one(), square(a)) })));
+            case Func::Atan:
+                return div(da, add(one(), square(a)));
             case Func::Atan2: {
                 // d atan2(y, x) = (x y' - y x') / (x^2 + y^2)
                 const Expr& y = a;
@@ -111,20 +138,32 @@ namespace {
                 const Expr dx = derivative(x);
                 return div(sub(mul(x, da), mul(y, dx)), add(square(x), square(y)));
             }
-            case Func::Sinh: return chain(call(Func::Cosh, { a }));
-            case Func::Cosh: return chain(call(Func::Sinh, { a }));
-            case Func::Tanh: return div(da, square(call(Func::Cosh, { a })));
-            case Func::Exp: return chain(call(Func::Exp, { a }));
-            case Func::Log: return div(da, a);
-            case Func::Log10: return div(da, mul(a, number(std::numbers::ln10)));
-            case Func::Sqrt: return div(da, mul(number(2.0), call(Func::Sqrt, { a })));
-            case Func::Abs: return chain(call(Func::Sign, { a }));
+            case Func::Sinh:
+                return chain(call(Func::Cosh, { a }));
+            case Func::Cosh:
+                return chain(call(Func::Sinh, { a }));
+            case Func::Tanh:
+                return div(da, square(call(Func::Cosh, { a })));
+            case Func::Exp:
+                return chain(call(Func::Exp, { a }));
+            case Func::Log:
+                return div(da, a);
+            case Func::Log10:
+                return div(da, mul(a, number(std::numbers::ln10)));
+            case Func::Sqrt:
+                return div(da, mul(number(2.0), call(Func::Sqrt, { a })));
+            case Func::Abs:
+                return chain(call(Func::Sign, { a }));
             case Func::Sign:
             case Func::Floor:
-            case Func::Ceil: return number(0.0);
-            case Func::Pow: return power(a, n.args[1]);
-            case Func::Min: return ifThenElse(binary(Op::Less, a, n.args[1]), da, derivative(n.args[1]));
-            case Func::Max: return ifThenElse(binary(Op::Greater, a, n.args[1]), da, derivative(n.args[1]));
+            case Func::Ceil:
+                return number(0.0);
+            case Func::Pow:
+                return power(a, n.args[1]);
+            case Func::Min:
+                return ifThenElse(binary(Op::Less, a, n.args[1]), da, derivative(n.args[1]));
+            case Func::Max:
+                return ifThenElse(binary(Op::Greater, a, n.args[1]), da, derivative(n.args[1]));
             }
             return number(0.0);
         }
@@ -136,7 +175,10 @@ namespace {
 
     class Substituter {
     public:
-        explicit Substituter(const std::function<Expr(const Node&)>& fn) : m_fn(fn) {}
+        explicit Substituter(const std::function<Expr(const Node&)>& fn)
+            : m_fn(fn)
+        {
+        }
 
         Expr apply(const Expr& e)
         {
@@ -170,8 +212,7 @@ namespace {
     };
 
     // Visits every distinct node once, without recursion.
-    template <typename Visit>
-    void forEachNode(const Expr& e, Visit visit)
+    template <typename Visit> void forEachNode(const Expr& e, Visit visit)
     {
         std::vector<const Node*> pending { e.get() };
         std::unordered_set<const Node*> visited;
@@ -188,13 +229,18 @@ namespace {
 
     class Evaluator {
     public:
-        explicit Evaluator(const LeafValues& values) : m_values(values) {}
+        explicit Evaluator(const LeafValues& values)
+            : m_values(values)
+        {
+        }
 
         std::optional<double> evaluate(const Node& n) const
         {
             switch (n.op) {
-            case Op::Number: return n.number;
-            case Op::Symbol: return std::nullopt;
+            case Op::Number:
+                return n.number;
+            case Op::Symbol:
+                return std::nullopt;
             case Op::Variable:
                 if (!m_values.variable)
                     return std::nullopt;
@@ -235,7 +281,8 @@ namespace {
                 }
                 return applyFunction(n.func, *first, second);
             }
-            default: break;
+            default:
+                break;
             }
             const auto first = evaluate(*n.args[0]);
             if (!first)
@@ -254,9 +301,15 @@ namespace {
 
 } // namespace
 
-Expr differentiate(const Expr& e, Op leafOp, int leafIndex) { return Differentiator(leafOp, leafIndex).derivative(e); }
+Expr differentiate(const Expr& e, Op leafOp, int leafIndex)
+{
+    return Differentiator(leafOp, leafIndex).derivative(e);
+}
 
-Expr substitute(const Expr& e, const std::function<Expr(const Node&)>& fn) { return Substituter(fn).apply(e); }
+Expr substitute(const Expr& e, const std::function<Expr(const Node&)>& fn)
+{
+    return Substituter(fn).apply(e);
+}
 
 std::set<int> leafIndices(const Expr& e, Op leafOp)
 {

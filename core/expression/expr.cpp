@@ -67,7 +67,10 @@ namespace {
         return false;
     }
 
-    bool isNegativeNumber(const Expr& e) { return e && e->op == Op::Number && e->number < 0.0; }
+    bool isNegativeNumber(const Expr& e)
+    {
+        return e && e->op == Op::Number && e->number < 0.0;
+    }
 
     // Folding must not hide a division by zero or a domain error: those stay as trees so
     // the caller's evaluation reports them (the parameter table names the expression).
@@ -78,35 +81,62 @@ namespace {
         return std::nullopt;
     }
 
-    bool truthy(double v) { return v != 0.0; }
-    double boolean(bool b) { return b ? 1.0 : 0.0; }
+    bool truthy(double v)
+    {
+        return v != 0.0;
+    }
+    double boolean(bool b)
+    {
+        return b ? 1.0 : 0.0;
+    }
 
 } // namespace
 
 double applyFunction(Func func, double first, double second)
 {
     switch (func) {
-    case Func::Sin: return std::sin(first);
-    case Func::Cos: return std::cos(first);
-    case Func::Tan: return std::tan(first);
-    case Func::Asin: return std::asin(first);
-    case Func::Acos: return std::acos(first);
-    case Func::Atan: return std::atan(first);
-    case Func::Atan2: return std::atan2(first, second);
-    case Func::Sinh: return std::sinh(first);
-    case Func::Cosh: return std::cosh(first);
-    case Func::Tanh: return std::tanh(first);
-    case Func::Exp: return std::exp(first);
-    case Func::Log: return std::log(first);
-    case Func::Log10: return std::log10(first);
-    case Func::Sqrt: return std::sqrt(first);
-    case Func::Abs: return std::abs(first);
-    case Func::Sign: return first > 0.0 ? 1.0 : (first < 0.0 ? -1.0 : (first == 0.0 ? 0.0 : first));
-    case Func::Pow: return std::pow(first, second);
-    case Func::Min: return std::fmin(first, second);
-    case Func::Max: return std::fmax(first, second);
-    case Func::Floor: return std::floor(first);
-    case Func::Ceil: return std::ceil(first);
+    case Func::Sin:
+        return std::sin(first);
+    case Func::Cos:
+        return std::cos(first);
+    case Func::Tan:
+        return std::tan(first);
+    case Func::Asin:
+        return std::asin(first);
+    case Func::Acos:
+        return std::acos(first);
+    case Func::Atan:
+        return std::atan(first);
+    case Func::Atan2:
+        return std::atan2(first, second);
+    case Func::Sinh:
+        return std::sinh(first);
+    case Func::Cosh:
+        return std::cosh(first);
+    case Func::Tanh:
+        return std::tanh(first);
+    case Func::Exp:
+        return std::exp(first);
+    case Func::Log:
+        return std::log(first);
+    case Func::Log10:
+        return std::log10(first);
+    case Func::Sqrt:
+        return std::sqrt(first);
+    case Func::Abs:
+        return std::abs(first);
+    case Func::Sign:
+        return first > 0.0 ? 1.0 : (first < 0.0 ? -1.0 : (first == 0.0 ? 0.0 : first));
+    case Func::Pow:
+        return std::pow(first, second);
+    case Func::Min:
+        return std::fmin(first, second);
+    case Func::Max:
+        return std::fmax(first, second);
+    case Func::Floor:
+        return std::floor(first);
+    case Func::Ceil:
+        return std::ceil(first);
     }
     return std::nan("");
 }
@@ -114,21 +144,36 @@ double applyFunction(Func func, double first, double second)
 double applyOperator(Op op, double first, double second)
 {
     switch (op) {
-    case Op::Neg: return -first;
-    case Op::Add: return first + second;
-    case Op::Sub: return first - second;
-    case Op::Mul: return first * second;
-    case Op::Div: return first / second;
-    case Op::Pow: return std::pow(first, second);
-    case Op::Less: return boolean(first < second);
-    case Op::LessEqual: return boolean(first <= second);
-    case Op::Greater: return boolean(first > second);
-    case Op::GreaterEqual: return boolean(first >= second);
-    case Op::Equal: return boolean(first == second);
-    case Op::NotEqual: return boolean(first != second);
-    case Op::And: return boolean(truthy(first) && truthy(second));
-    case Op::Or: return boolean(truthy(first) || truthy(second));
-    case Op::Not: return boolean(!truthy(first));
+    case Op::Neg:
+        return -first;
+    case Op::Add:
+        return first + second;
+    case Op::Sub:
+        return first - second;
+    case Op::Mul:
+        return first * second;
+    case Op::Div:
+        return first / second;
+    case Op::Pow:
+        return std::pow(first, second);
+    case Op::Less:
+        return boolean(first < second);
+    case Op::LessEqual:
+        return boolean(first <= second);
+    case Op::Greater:
+        return boolean(first > second);
+    case Op::GreaterEqual:
+        return boolean(first >= second);
+    case Op::Equal:
+        return boolean(first == second);
+    case Op::NotEqual:
+        return boolean(first != second);
+    case Op::And:
+        return boolean(truthy(first) && truthy(second));
+    case Op::Or:
+        return boolean(truthy(first) || truthy(second));
+    case Op::Not:
+        return boolean(!truthy(first));
     case Op::Number:
     case Op::Symbol:
     case Op::Variable:
@@ -285,11 +330,16 @@ Expr pow(Expr a, Expr b)
 Expr binary(Op op, Expr a, Expr b)
 {
     switch (op) {
-    case Op::Add: return add(std::move(a), std::move(b));
-    case Op::Sub: return sub(std::move(a), std::move(b));
-    case Op::Mul: return mul(std::move(a), std::move(b));
-    case Op::Div: return div(std::move(a), std::move(b));
-    case Op::Pow: return pow(std::move(a), std::move(b));
+    case Op::Add:
+        return add(std::move(a), std::move(b));
+    case Op::Sub:
+        return sub(std::move(a), std::move(b));
+    case Op::Mul:
+        return mul(std::move(a), std::move(b));
+    case Op::Div:
+        return div(std::move(a), std::move(b));
+    case Op::Pow:
+        return pow(std::move(a), std::move(b));
     case Op::Less:
     case Op::LessEqual:
     case Op::Greater:
@@ -367,7 +417,10 @@ Expr call(Func func, std::vector<Expr> args)
     return node;
 }
 
-bool isNumber(const Expr& e, double value) { return e && e->op == Op::Number && e->number == value; }
+bool isNumber(const Expr& e, double value)
+{
+    return e && e->op == Op::Number && e->number == value;
+}
 
 bool isConstant(const Expr& e)
 {
@@ -400,6 +453,9 @@ bool functionByName(const QString& name, Func& func, int& arity)
     return false;
 }
 
-QString functionName(Func func) { return QLatin1String(infoOf(func).name); }
+QString functionName(Func func)
+{
+    return QLatin1String(infoOf(func).name);
+}
 
 } // namespace paynter::expr

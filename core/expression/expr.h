@@ -11,9 +11,9 @@
 namespace paynter::expr {
 
 enum class Op : unsigned char {
-    Number,    // number
-    Symbol,    // unresolved name, as parsed: symbol
-    Variable,  // resolved model variable: index
+    Number, // number
+    Symbol, // unresolved name, as parsed: symbol
+    Variable, // resolved model variable: index
     Parameter, // resolved parameter slot: index
     Neg,
     Add,
@@ -30,13 +30,32 @@ enum class Op : unsigned char {
     And,
     Or,
     Not,
-    If,   // args: condition, then, else
+    If, // args: condition, then, else
     Call, // func applied to args
 };
 
 enum class Func : unsigned char {
-    Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Sinh, Cosh, Tanh,
-    Exp, Log, Log10, Sqrt, Abs, Sign, Pow, Min, Max, Floor, Ceil,
+    Sin,
+    Cos,
+    Tan,
+    Asin,
+    Acos,
+    Atan,
+    Atan2,
+    Sinh,
+    Cosh,
+    Tanh,
+    Exp,
+    Log,
+    Log10,
+    Sqrt,
+    Abs,
+    Sign,
+    Pow,
+    Min,
+    Max,
+    Floor,
+    Ceil,
 };
 
 struct Node;
@@ -44,9 +63,9 @@ using Expr = std::shared_ptr<const Node>;
 
 struct Node {
     Op op = Op::Number;
-    double number = 0.0;   // Op::Number
-    QString symbol;        // Op::Symbol
-    int index = -1;        // Op::Variable, Op::Parameter
+    double number = 0.0; // Op::Number
+    QString symbol; // Op::Symbol
+    int index = -1; // Op::Variable, Op::Parameter
     Func func = Func::Sin; // Op::Call
     std::vector<Expr> args;
 };

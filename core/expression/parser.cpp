@@ -11,9 +11,18 @@ namespace paynter::expr {
 
 namespace {
 
-    bool isNameStart(QChar c) { return (c >= u'a' && c <= u'z') || (c >= u'A' && c <= u'Z') || c == u'_'; }
-    bool isNameChar(QChar c) { return isNameStart(c) || (c >= u'0' && c <= u'9'); }
-    bool isDigit(QChar c) { return c >= u'0' && c <= u'9'; }
+    bool isNameStart(QChar c)
+    {
+        return (c >= u'a' && c <= u'z') || (c >= u'A' && c <= u'Z') || c == u'_';
+    }
+    bool isNameChar(QChar c)
+    {
+        return isNameStart(c) || (c >= u'0' && c <= u'9');
+    }
+    bool isDigit(QChar c)
+    {
+        return c >= u'0' && c <= u'9';
+    }
 
     // Recursive descent over the grammar in parser.h. Each parse function returns nullptr
     // after recording the first error; callers check failed() and unwind. Recursion depth is
@@ -21,7 +30,10 @@ namespace {
     // pathological input is refused long before the stack is at risk.
     class Parser {
     public:
-        explicit Parser(QStringView text) : m_text(text) {}
+        explicit Parser(QStringView text)
+            : m_text(text)
+        {
+        }
 
         Result<Expr> run()
         {
@@ -45,7 +57,8 @@ namespace {
         // RAII depth counter; the guard that pushes past kMaxDepth records the error.
         class DepthGuard {
         public:
-            explicit DepthGuard(Parser& parser) : m_parser(parser)
+            explicit DepthGuard(Parser& parser)
+                : m_parser(parser)
             {
                 m_parser.m_deepest = std::max(m_parser.m_deepest, ++m_parser.m_depth);
                 if (m_parser.m_depth > kMaxDepth && !m_parser.failed())
@@ -115,7 +128,8 @@ namespace {
                     QStringLiteral("expression ends after '%1'; expected a number, name or '('")
                         .arg(contextBefore(m_pos)));
             if (m_pos == 0)
-                return fail(m_pos, QStringLiteral("unexpected %1; expected a number, name or '('").arg(describeHere()));
+                return fail(m_pos,
+                    QStringLiteral("unexpected %1; expected a number, name or '('").arg(describeHere()));
             return fail(m_pos,
                 QStringLiteral("unexpected %1 after '%2'; expected a number, name or '('")
                     .arg(describeHere(), contextBefore(m_pos)));
@@ -318,16 +332,19 @@ namespace {
                     ++m_pos;
             }
             if (peek() == u'.' && isDigit(peek(1)))
-                return fail(m_pos, QStringLiteral("malformed number: a second '.' in '%1'")
-                                       .arg(m_text.mid(start, m_pos - start + 2)));
+                return fail(m_pos,
+                    QStringLiteral("malformed number: a second '.' in '%1'")
+                        .arg(m_text.mid(start, m_pos - start + 2)));
             // from_chars is locale independent, unlike strtod.
             const std::string digits = m_text.mid(start, m_pos - start).toLatin1().toStdString();
             double value = 0.0;
             const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
             if (error == std::errc::result_out_of_range)
-                return fail(start, QStringLiteral("number '%1' is out of range").arg(QString::fromStdString(digits)));
+                return fail(
+                    start, QStringLiteral("number '%1' is out of range").arg(QString::fromStdString(digits)));
             if (error != std::errc() || end != digits.data() + digits.size())
-                return fail(start, QStringLiteral("malformed number '%1'").arg(QString::fromStdString(digits)));
+                return fail(
+                    start, QStringLiteral("malformed number '%1'").arg(QString::fromStdString(digits)));
             return number(value);
         }
 
@@ -405,7 +422,9 @@ Result<Expr> parse(QStringView text)
 {
     if (text.size() > kMaxLength)
         return Result<Expr>::failure(QString(),
-            QStringLiteral("expression is %1 characters long; the limit is %2").arg(text.size()).arg(kMaxLength));
+            QStringLiteral("expression is %1 characters long; the limit is %2")
+                .arg(text.size())
+                .arg(kMaxLength));
     if (text.trimmed().isEmpty())
         return Result<Expr>::failure(QString(), QStringLiteral("column 1: empty expression"));
     Parser parser(text);
@@ -414,7 +433,8 @@ Result<Expr> parse(QStringView text)
         const int treeDepth = depth(*parsed);
         if (treeDepth > kMaxTreeDepth)
             return Result<Expr>::failure(QString(),
-                QStringLiteral("expression has %1 levels of operators; the limit is %2 (split it into parameters)")
+                QStringLiteral(
+                    "expression has %1 levels of operators; the limit is %2 (split it into parameters)")
                     .arg(treeDepth)
                     .arg(kMaxTreeDepth));
     }
@@ -427,9 +447,12 @@ Result<Expr> parse(QStringView text)
         const QString printed = toText(*parsed);
         if (printed.size() > kMaxLength)
             return Result<Expr>::failure(QString(),
-                QStringLiteral("expression prints to %1 characters; the limit is %2").arg(printed.size()).arg(kMaxLength));
+                QStringLiteral("expression prints to %1 characters; the limit is %2")
+                    .arg(printed.size())
+                    .arg(kMaxLength));
         if (const auto again = Parser(printed).run(); !again)
-            return Result<Expr>::failure(QString(), again.errorText() + QStringLiteral(" (as printed: %1...)").arg(printed.left(40)));
+            return Result<Expr>::failure(
+                QString(), again.errorText() + QStringLiteral(" (as printed: %1...)").arg(printed.left(40)));
     }
     return parsed;
 }

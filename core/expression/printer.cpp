@@ -34,25 +34,33 @@ namespace {
             // A negative number prints with a leading '-', so it binds like a unary minus.
             return std::signbit(node.number) && std::isfinite(node.number) ? kUnary : kAtom;
         case Op::Neg:
-        case Op::Not: return kUnary;
+        case Op::Not:
+            return kUnary;
         case Op::Add:
-        case Op::Sub: return kSum;
+        case Op::Sub:
+            return kSum;
         case Op::Mul:
-        case Op::Div: return kProduct;
-        case Op::Pow: return kPower;
-        case Op::And: return kAnd;
-        case Op::Or: return kOr;
+        case Op::Div:
+            return kProduct;
+        case Op::Pow:
+            return kPower;
+        case Op::And:
+            return kAnd;
+        case Op::Or:
+            return kOr;
         case Op::Less:
         case Op::LessEqual:
         case Op::Greater:
         case Op::GreaterEqual:
         case Op::Equal:
-        case Op::NotEqual: return kCompare;
+        case Op::NotEqual:
+            return kCompare;
         case Op::Symbol:
         case Op::Variable:
         case Op::Parameter:
         case Op::If:
-        case Op::Call: return kAtom;
+        case Op::Call:
+            return kAtom;
         }
         return kAtom;
     }
@@ -92,20 +100,34 @@ namespace {
     QString operatorText(Op op)
     {
         switch (op) {
-        case Op::Add: return QStringLiteral(" + ");
-        case Op::Sub: return QStringLiteral(" - ");
-        case Op::Mul: return QStringLiteral("*");
-        case Op::Div: return QStringLiteral("/");
-        case Op::Pow: return QStringLiteral("^");
-        case Op::Less: return QStringLiteral(" < ");
-        case Op::LessEqual: return QStringLiteral(" <= ");
-        case Op::Greater: return QStringLiteral(" > ");
-        case Op::GreaterEqual: return QStringLiteral(" >= ");
-        case Op::Equal: return QStringLiteral(" == ");
-        case Op::NotEqual: return QStringLiteral(" != ");
-        case Op::And: return QStringLiteral(" && ");
-        case Op::Or: return QStringLiteral(" || ");
-        default: return QString();
+        case Op::Add:
+            return QStringLiteral(" + ");
+        case Op::Sub:
+            return QStringLiteral(" - ");
+        case Op::Mul:
+            return QStringLiteral("*");
+        case Op::Div:
+            return QStringLiteral("/");
+        case Op::Pow:
+            return QStringLiteral("^");
+        case Op::Less:
+            return QStringLiteral(" < ");
+        case Op::LessEqual:
+            return QStringLiteral(" <= ");
+        case Op::Greater:
+            return QStringLiteral(" > ");
+        case Op::GreaterEqual:
+            return QStringLiteral(" >= ");
+        case Op::Equal:
+            return QStringLiteral(" == ");
+        case Op::NotEqual:
+            return QStringLiteral(" != ");
+        case Op::And:
+            return QStringLiteral(" && ");
+        case Op::Or:
+            return QStringLiteral(" || ");
+        default:
+            return QString();
         }
     }
 
@@ -113,21 +135,27 @@ namespace {
 
     class TextPrinter {
     public:
-        explicit TextPrinter(const LeafNames& names) : m_names(names) {}
+        explicit TextPrinter(const LeafNames& names)
+            : m_names(names)
+        {
+        }
 
         QString print(const Node& node) const
         {
             switch (node.op) {
-            case Op::Number: return numberText(node.number);
+            case Op::Number:
+                return numberText(node.number);
             case Op::Symbol:
             case Op::Variable:
-            case Op::Parameter: return leafName(node, m_names);
+            case Op::Parameter:
+                return leafName(node, m_names);
             case Op::Neg:
             case Op::Not: {
                 const Node& operand = *node.args[0];
                 // "-(-x)" rather than "--x": legal either way, clearer this way.
                 const bool wrap = levelOf(operand) <= kUnary;
-                return (node.op == Op::Neg ? QStringLiteral("-") : QStringLiteral("!")) + child(operand, wrap);
+                return (node.op == Op::Neg ? QStringLiteral("-") : QStringLiteral("!"))
+                    + child(operand, wrap);
             }
             case Op::Pow: {
                 const Node& base = *node.args[0];
@@ -144,9 +172,11 @@ namespace {
                 QStringList args;
                 for (const auto& arg : node.args)
                     args << print(*arg);
-                return functionName(node.func) + QLatin1Char('(') + args.join(QStringLiteral(", ")) + QLatin1Char(')');
+                return functionName(node.func) + QLatin1Char('(') + args.join(QStringLiteral(", "))
+                    + QLatin1Char(')');
             }
-            default: break;
+            default:
+                break;
             }
             // Left-associative binary operators; comparisons do not chain at all.
             const Level level = levelOf(node);
@@ -183,9 +213,9 @@ namespace {
     QString greekLetter(const QString& word)
     {
         static const char* const kGreek[] = { "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta",
-            "theta", "iota", "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi",
-            "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Upsilon", "Phi",
-            "Psi", "Omega" };
+            "theta", "iota", "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon",
+            "phi", "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Upsilon",
+            "Phi", "Psi", "Omega" };
         for (const char* letter : kGreek)
             if (word == QLatin1String(letter))
                 return QLatin1Char('\\') + word;
@@ -224,35 +254,55 @@ namespace {
     QString latexFunction(Func func)
     {
         switch (func) {
-        case Func::Sin: return QStringLiteral("\\sin");
-        case Func::Cos: return QStringLiteral("\\cos");
-        case Func::Tan: return QStringLiteral("\\tan");
-        case Func::Asin: return QStringLiteral("\\arcsin");
-        case Func::Acos: return QStringLiteral("\\arccos");
-        case Func::Atan: return QStringLiteral("\\arctan");
-        case Func::Sinh: return QStringLiteral("\\sinh");
-        case Func::Cosh: return QStringLiteral("\\cosh");
-        case Func::Tanh: return QStringLiteral("\\tanh");
-        case Func::Exp: return QStringLiteral("\\exp");
-        case Func::Log: return QStringLiteral("\\ln");
-        case Func::Log10: return QStringLiteral("\\log_{10}");
-        case Func::Min: return QStringLiteral("\\min");
-        case Func::Max: return QStringLiteral("\\max");
-        default: return QStringLiteral("\\operatorname{%1}").arg(functionName(func));
+        case Func::Sin:
+            return QStringLiteral("\\sin");
+        case Func::Cos:
+            return QStringLiteral("\\cos");
+        case Func::Tan:
+            return QStringLiteral("\\tan");
+        case Func::Asin:
+            return QStringLiteral("\\arcsin");
+        case Func::Acos:
+            return QStringLiteral("\\arccos");
+        case Func::Atan:
+            return QStringLiteral("\\arctan");
+        case Func::Sinh:
+            return QStringLiteral("\\sinh");
+        case Func::Cosh:
+            return QStringLiteral("\\cosh");
+        case Func::Tanh:
+            return QStringLiteral("\\tanh");
+        case Func::Exp:
+            return QStringLiteral("\\exp");
+        case Func::Log:
+            return QStringLiteral("\\ln");
+        case Func::Log10:
+            return QStringLiteral("\\log_{10}");
+        case Func::Min:
+            return QStringLiteral("\\min");
+        case Func::Max:
+            return QStringLiteral("\\max");
+        default:
+            return QStringLiteral("\\operatorname{%1}").arg(functionName(func));
         }
     }
 
     class LatexPrinter {
     public:
-        explicit LatexPrinter(const LeafNames& names) : m_names(names) {}
+        explicit LatexPrinter(const LeafNames& names)
+            : m_names(names)
+        {
+        }
 
         QString print(const Node& node) const
         {
             switch (node.op) {
-            case Op::Number: return latexNumber(node.number);
+            case Op::Number:
+                return latexNumber(node.number);
             case Op::Symbol:
             case Op::Variable:
-            case Op::Parameter: return latexName(leafName(node, m_names));
+            case Op::Parameter:
+                return latexName(leafName(node, m_names));
             case Op::Neg: {
                 const Node& operand = *node.args[0];
                 return QLatin1Char('-') + child(operand, level(operand) <= kUnary);
@@ -263,12 +313,16 @@ namespace {
             }
             case Op::Div:
                 return QStringLiteral("\\frac{%1}{%2}").arg(print(*node.args[0]), print(*node.args[1]));
-            case Op::Pow: return power(*node.args[0], *node.args[1]);
+            case Op::Pow:
+                return power(*node.args[0], *node.args[1]);
             case Op::If:
-                return QStringLiteral("\\begin{cases} %1 & \\text{if } %2 \\\\ %3 & \\text{otherwise} \\end{cases}")
+                return QStringLiteral(
+                    "\\begin{cases} %1 & \\text{if } %2 \\\\ %3 & \\text{otherwise} \\end{cases}")
                     .arg(print(*node.args[1]), print(*node.args[0]), print(*node.args[2]));
-            case Op::Call: return function(node);
-            default: break;
+            case Op::Call:
+                return function(node);
+            default:
+                break;
             }
             const Level nodeLevel = level(node);
             const Node& left = *node.args[0];
@@ -289,14 +343,22 @@ namespace {
         static QString latexOperator(Op op)
         {
             switch (op) {
-            case Op::Mul: return QStringLiteral(" \\cdot ");
-            case Op::LessEqual: return QStringLiteral(" \\le ");
-            case Op::GreaterEqual: return QStringLiteral(" \\ge ");
-            case Op::Equal: return QStringLiteral(" = ");
-            case Op::NotEqual: return QStringLiteral(" \\ne ");
-            case Op::And: return QStringLiteral(" \\land ");
-            case Op::Or: return QStringLiteral(" \\lor ");
-            default: return operatorText(op);
+            case Op::Mul:
+                return QStringLiteral(" \\cdot ");
+            case Op::LessEqual:
+                return QStringLiteral(" \\le ");
+            case Op::GreaterEqual:
+                return QStringLiteral(" \\ge ");
+            case Op::Equal:
+                return QStringLiteral(" = ");
+            case Op::NotEqual:
+                return QStringLiteral(" \\ne ");
+            case Op::And:
+                return QStringLiteral(" \\land ");
+            case Op::Or:
+                return QStringLiteral(" \\lor ");
+            default:
+                return operatorText(op);
             }
         }
 
@@ -310,12 +372,18 @@ namespace {
         QString function(const Node& node) const
         {
             switch (node.func) {
-            case Func::Sqrt: return QStringLiteral("\\sqrt{%1}").arg(print(*node.args[0]));
-            case Func::Abs: return QStringLiteral("\\left|%1\\right|").arg(print(*node.args[0]));
-            case Func::Floor: return QStringLiteral("\\left\\lfloor %1 \\right\\rfloor").arg(print(*node.args[0]));
-            case Func::Ceil: return QStringLiteral("\\left\\lceil %1 \\right\\rceil").arg(print(*node.args[0]));
-            case Func::Pow: return power(*node.args[0], *node.args[1]);
-            default: break;
+            case Func::Sqrt:
+                return QStringLiteral("\\sqrt{%1}").arg(print(*node.args[0]));
+            case Func::Abs:
+                return QStringLiteral("\\left|%1\\right|").arg(print(*node.args[0]));
+            case Func::Floor:
+                return QStringLiteral("\\left\\lfloor %1 \\right\\rfloor").arg(print(*node.args[0]));
+            case Func::Ceil:
+                return QStringLiteral("\\left\\lceil %1 \\right\\rceil").arg(print(*node.args[0]));
+            case Func::Pow:
+                return power(*node.args[0], *node.args[1]);
+            default:
+                break;
             }
             QStringList args;
             for (const auto& arg : node.args)

@@ -21,7 +21,8 @@ namespace {
     {
         QString out;
         for (const QChar c : name)
-            out += (c.unicode() < 128 && (c.isLetterOrNumber() || c == QLatin1Char('_'))) ? c : QLatin1Char('_');
+            out += (c.unicode() < 128 && (c.isLetterOrNumber() || c == QLatin1Char('_'))) ? c
+                                                                                          : QLatin1Char('_');
         while (out.contains(QStringLiteral("__")))
             out.replace(QStringLiteral("__"), QStringLiteral("_"));
         if (out.isEmpty() || out == QLatin1String("_"))
@@ -31,7 +32,10 @@ namespace {
         return out;
     }
 
-    QString real(double v) { return QString::number(v, 'g', 17); }
+    QString real(double v)
+    {
+        return QString::number(v, 'g', 17);
+    }
 
     QString causalityName(Causality c)
     {
@@ -46,8 +50,9 @@ namespace {
         return {};
     }
 
-    QByteArray modelDescription(const FmuContents& c, const QString& modelName, const QString& description, const QString& tool,
-        const Experiment& experiment, const CompiledModel& model, const std::vector<ScalarVariable>& variables)
+    QByteArray modelDescription(const FmuContents& c, const QString& modelName, const QString& description,
+        const QString& tool, const Experiment& experiment, const CompiledModel& model,
+        const std::vector<ScalarVariable>& variables)
     {
         QByteArray xml;
         QXmlStreamWriter w(&xml);
@@ -100,7 +105,8 @@ namespace {
             if (!v.description.isEmpty())
                 w.writeAttribute(QStringLiteral("description"), v.description);
             w.writeAttribute(QStringLiteral("causality"), causalityName(v.causality));
-            w.writeAttribute(QStringLiteral("variability"), v.causality == Causality::Output ? QStringLiteral("continuous") : QStringLiteral("fixed"));
+            w.writeAttribute(QStringLiteral("variability"),
+                v.causality == Causality::Output ? QStringLiteral("continuous") : QStringLiteral("fixed"));
             if (v.causality != Causality::Parameter)
                 w.writeAttribute(QStringLiteral("initial"), QStringLiteral("calculated"));
             w.writeEmptyElement(QStringLiteral("Real"));
@@ -141,16 +147,19 @@ namespace {
 
 } // namespace
 
-Result<FmuContents> fmuContents(const Project& project, const FmuOptions& options, const QString& sourceDirectory)
+Result<FmuContents> fmuContents(
+    const Project& project, const FmuOptions& options, const QString& sourceDirectory)
 {
     Experiment experiment;
     if (!options.experiment.isEmpty()) {
         const Experiment* chosen = project.experiment(options.experiment);
         if (!chosen)
-            return Result<FmuContents>::failure(QStringLiteral("experiment '%1'").arg(options.experiment), QStringLiteral("no such experiment"));
+            return Result<FmuContents>::failure(QStringLiteral("experiment '%1'").arg(options.experiment),
+                QStringLiteral("no such experiment"));
         if (chosen->kind != QLatin1String("transient"))
             return Result<FmuContents>::failure(QStringLiteral("experiment '%1'").arg(options.experiment),
-                QStringLiteral("an FMU takes a transient experiment's settings, not a %1's").arg(chosen->kind));
+                QStringLiteral("an FMU takes a transient experiment's settings, not a %1's")
+                    .arg(chosen->kind));
         experiment = *chosen;
     }
     const QString model = options.model.isEmpty() ? experiment.model : options.model;
@@ -177,59 +186,74 @@ Result<FmuContents> fmuContents(const Project& project, const FmuOptions& option
     resource.experiments = { stored };
 
     FmuContents c;
-    const QString name = model.isEmpty() ? (project.name.isEmpty() ? QStringLiteral("model") : project.name) : model;
+    const QString name
+        = model.isEmpty() ? (project.name.isEmpty() ? QStringLiteral("model") : project.name) : model;
     c.modelIdentifier = identifier(name);
     c.resourceProject = io::writeProject(resource);
     const QByteArray md5 = QCryptographicHash::hash(c.resourceProject, QCryptographicHash::Md5);
     c.guid = QUuid::fromRfc4122(md5).toString(QUuid::WithBraces);
-    c.modelDescription = modelDescription(c, name, model.isEmpty() ? project.description : QString(), options.generationTool, experiment, *compiled, *variables);
+    c.modelDescription = modelDescription(c, name, model.isEmpty() ? project.description : QString(),
+        options.generationTool, experiment, *compiled, *variables);
     return c;
 }
 
-Diagnostics writeFmu(const Project& project, const FmuOptions& options, const QString& sourceDirectory, const QString& path)
+Diagnostics writeFmu(
+    const Project& project, const FmuOptions& options, const QString& sourceDirectory, const QString& path)
 {
     Diagnostics problems;
     auto contents = fmuContents(project, options, sourceDirectory);
     if (!contents)
         return contents.errors();
     if (!QFileInfo(options.runtimeLibrary).isFile()) {
-        problems.error(path, QStringLiteral("the FMU runtime library '%1' is missing (is Paynter installed completely?)").arg(options.runtimeLibrary));
+        problems.error(path,
+            QStringLiteral("the FMU runtime library '%1' is missing (is Paynter installed completely?)")
+                .arg(options.runtimeLibrary));
         return problems;
     }
     const QString temporary = path + QStringLiteral(".part");
     QFile::remove(temporary);
     int code = 0;
-    std::unique_ptr<zip_t, ArchiveCloser> archive(zip_open(QFile::encodeName(temporary).constData(), ZIP_CREATE | ZIP_TRUNCATE, &code));
+    std::unique_ptr<zip_t, ArchiveCloser> archive(
+        zip_open(QFile::encodeName(temporary).constData(), ZIP_CREATE | ZIP_TRUNCATE, &code));
     if (!archive) {
         zip_error_t error;
         zip_error_init_with_code(&error, code);
-        problems.error(path, QStringLiteral("cannot create: %1").arg(QString::fromLocal8Bit(zip_error_strerror(&error))));
+        problems.error(path,
+            QStringLiteral("cannot create: %1").arg(QString::fromLocal8Bit(zip_error_strerror(&error))));
         zip_error_fini(&error);
         return problems;
     }
     const auto addBuffer = [&](const char* name, const QByteArray& bytes) {
         // The bytes outlive zip_close: they belong to `contents`.
-        zip_source_t* source = zip_source_buffer(archive.get(), bytes.constData(), zip_uint64_t(bytes.size()), 0);
+        zip_source_t* source
+            = zip_source_buffer(archive.get(), bytes.constData(), zip_uint64_t(bytes.size()), 0);
         if (!source || zip_file_add(archive.get(), name, source, ZIP_FL_OVERWRITE | ZIP_FL_ENC_UTF_8) < 0) {
             zip_source_free(source);
             return false;
         }
         return true;
     };
-    const QByteArray binary = QStringLiteral("binaries/linux64/%1.so").arg(contents->modelIdentifier).toUtf8();
-    zip_source_t* library = zip_source_file(archive.get(), QFile::encodeName(options.runtimeLibrary).constData(), 0, -1);
-    bool added = addBuffer("modelDescription.xml", contents->modelDescription) && addBuffer("resources/model.bgproj", contents->resourceProject);
-    if (library && (!added || zip_file_add(archive.get(), binary.constData(), library, ZIP_FL_OVERWRITE) < 0)) {
+    const QByteArray binary
+        = QStringLiteral("binaries/linux64/%1.so").arg(contents->modelIdentifier).toUtf8();
+    zip_source_t* library
+        = zip_source_file(archive.get(), QFile::encodeName(options.runtimeLibrary).constData(), 0, -1);
+    bool added = addBuffer("modelDescription.xml", contents->modelDescription)
+        && addBuffer("resources/model.bgproj", contents->resourceProject);
+    if (library
+        && (!added || zip_file_add(archive.get(), binary.constData(), library, ZIP_FL_OVERWRITE) < 0)) {
         zip_source_free(library); // not taken by the archive
         added = false;
     }
     if (!added || !library) {
-        problems.error(path, QStringLiteral("cannot add to the archive: %1").arg(QString::fromLocal8Bit(zip_strerror(archive.get()))));
+        problems.error(path,
+            QStringLiteral("cannot add to the archive: %1")
+                .arg(QString::fromLocal8Bit(zip_strerror(archive.get()))));
         QFile::remove(temporary);
         return problems;
     }
     if (zip_close(archive.get()) != 0) {
-        problems.error(path, QStringLiteral("cannot write: %1").arg(QString::fromLocal8Bit(zip_strerror(archive.get()))));
+        problems.error(path,
+            QStringLiteral("cannot write: %1").arg(QString::fromLocal8Bit(zip_strerror(archive.get()))));
         QFile::remove(temporary);
         return problems;
     }

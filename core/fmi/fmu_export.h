@@ -12,8 +12,8 @@
 namespace paynter::fmi {
 
 struct FmuOptions {
-    QString model;          // a submodel definition instead of the main graph
-    QString experiment;     // a transient experiment: its solver, times, outputs and parameters ("" = defaults)
+    QString model; // a submodel definition instead of the main graph
+    QString experiment; // a transient experiment: its solver, times, outputs and parameters ("" = defaults)
     QString runtimeLibrary; // the FMU runtime shared library to embed
     QString generationTool = QStringLiteral("Paynter");
 };
@@ -27,10 +27,12 @@ struct FmuContents {
 };
 
 // The model as the runtime will see it: flattened, the experiment's overrides applied.
-Result<FmuContents> fmuContents(const Project& project, const FmuOptions& options, const QString& sourceDirectory);
+Result<FmuContents> fmuContents(
+    const Project& project, const FmuOptions& options, const QString& sourceDirectory);
 
 // Writes the .fmu at `path` (atomically: a temporary file renamed at the end).
-Diagnostics writeFmu(const Project& project, const FmuOptions& options, const QString& sourceDirectory, const QString& path);
+Diagnostics writeFmu(
+    const Project& project, const FmuOptions& options, const QString& sourceDirectory, const QString& path);
 
 // The experiment stored in resources/model.bgproj.
 inline constexpr const char* kFmuExperiment = "fmu";

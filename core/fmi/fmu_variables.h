@@ -20,12 +20,13 @@ struct ScalarVariable {
     QString name;
     Causality causality = Causality::Parameter;
     int parameter = -1; // table index (parameters)
-    int variable = -1;  // equation-system variable (outputs)
-    QString unit;       // SI, "" if unknown or dimensionless
+    int variable = -1; // equation-system variable (outputs)
+    QString unit; // SI, "" if unknown or dimensionless
     QString description;
 };
 
 // Errors name an output whose quantity the model lacks.
-Result<std::vector<ScalarVariable>> scalarVariables(const CompiledModel& model, const Project& project, const Experiment& experiment);
+Result<std::vector<ScalarVariable>> scalarVariables(
+    const CompiledModel& model, const Project& project, const Experiment& experiment);
 
 } // namespace paynter::fmi

@@ -15,58 +15,58 @@ namespace paynter::io {
 
 namespace {
 
-const QString kSuffix = QStringLiteral(".autosave");
-const QString kOriginSuffix = QStringLiteral(".origin");
-const QString kUntitledSuffix = QStringLiteral(".untitled.autosave");
+    const QString kSuffix = QStringLiteral(".autosave");
+    const QString kOriginSuffix = QStringLiteral(".origin");
+    const QString kUntitledSuffix = QStringLiteral(".untitled.autosave");
 
-QString shown(const QString& path)
-{
-    return QLatin1Char('\'') + QDir::toNativeSeparators(path) + QLatin1Char('\'');
-}
+    QString shown(const QString& path)
+    {
+        return QLatin1Char('\'') + QDir::toNativeSeparators(path) + QLatin1Char('\'');
+    }
 
-// The hash only has to tell folders apart, not resist anyone; SHA-1 is in QtCore and,
-// unlike qHash, gives the same digits in every process and Qt version.
-QString pathDigest(const QString& absolutePath)
-{
-    return QString::fromLatin1(
-        QCryptographicHash::hash(absolutePath.toUtf8(), QCryptographicHash::Sha1).toHex().left(8));
-}
+    // The hash only has to tell folders apart, not resist anyone; SHA-1 is in QtCore and,
+    // unlike qHash, gives the same digits in every process and Qt version.
+    QString pathDigest(const QString& absolutePath)
+    {
+        return QString::fromLatin1(
+            QCryptographicHash::hash(absolutePath.toUtf8(), QCryptographicHash::Sha1).toHex().left(8));
+    }
 
-QString originPath(const QString& autosave)
-{
-    return autosave + kOriginSuffix;
-}
+    QString originPath(const QString& autosave)
+    {
+        return autosave + kOriginSuffix;
+    }
 
-Diagnostics writeSmallFile(const QString& path, const QByteArray& contents)
-{
-    Diagnostics errors;
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(contents) != contents.size() || !file.commit())
-        errors.error(path, QStringLiteral("cannot write %1: %2").arg(shown(path), file.errorString()));
-    return errors;
-}
+    Diagnostics writeSmallFile(const QString& path, const QByteArray& contents)
+    {
+        Diagnostics errors;
+        QSaveFile file(path);
+        if (!file.open(QIODevice::WriteOnly) || file.write(contents) != contents.size() || !file.commit())
+            errors.error(path, QStringLiteral("cannot write %1: %2").arg(shown(path), file.errorString()));
+        return errors;
+    }
 
-Diagnostics removeIfPresent(const QString& path)
-{
-    Diagnostics errors;
-    QFile file(path);
-    if (file.exists() && !file.remove())
-        errors.error(path, QStringLiteral("cannot remove %1: %2").arg(shown(path), file.errorString()));
-    return errors;
-}
+    Diagnostics removeIfPresent(const QString& path)
+    {
+        Diagnostics errors;
+        QFile file(path);
+        if (file.exists() && !file.remove())
+            errors.error(path, QStringLiteral("cannot remove %1: %2").arg(shown(path), file.errorString()));
+        return errors;
+    }
 
-// The project a side file belongs to: its origin file, or for a hidden side file next to a
-// project, the name without the leading '.' and the suffix.
-QString projectOf(const QFileInfo& autosave)
-{
-    QFile origin(originPath(autosave.filePath()));
-    if (origin.open(QIODevice::ReadOnly))
-        return QString::fromUtf8(origin.read(64 * 1024)).trimmed();
-    const QString name = autosave.fileName();
-    if (name.endsWith(kUntitledSuffix) || !name.startsWith(QLatin1Char('.')))
-        return {};
-    return autosave.dir().filePath(name.mid(1, name.size() - 1 - kSuffix.size()));
-}
+    // The project a side file belongs to: its origin file, or for a hidden side file next to a
+    // project, the name without the leading '.' and the suffix.
+    QString projectOf(const QFileInfo& autosave)
+    {
+        QFile origin(originPath(autosave.filePath()));
+        if (origin.open(QIODevice::ReadOnly))
+            return QString::fromUtf8(origin.read(64 * 1024)).trimmed();
+        const QString name = autosave.fileName();
+        if (name.endsWith(kUntitledSuffix) || !name.startsWith(QLatin1Char('.')))
+            return {};
+        return autosave.dir().filePath(name.mid(1, name.size() - 1 - kSuffix.size()));
+    }
 
 } // namespace
 
@@ -76,7 +76,8 @@ Result<QString> autosavePath(const AutosaveSlot& slot)
         static const QRegularExpression safeName(QStringLiteral("^[A-Za-z0-9_-]{1,64}$"));
         if (slot.autosaveFolder.isEmpty())
             return Result<QString>::failure(QStringLiteral("autosave"),
-                QStringLiteral("a document that was never saved can only be autosaved to an autosave folder"));
+                QStringLiteral(
+                    "a document that was never saved can only be autosaved to an autosave folder"));
         if (!safeName.match(slot.untitledName).hasMatch())
             return Result<QString>::failure(QStringLiteral("autosave"),
                 QStringLiteral("untitled name '%1' must be 1 to 64 letters, digits, '-' or '_'")

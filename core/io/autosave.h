@@ -27,9 +27,9 @@
 namespace paynter::io {
 
 struct AutosaveSlot {
-    QString projectPath;    // the project's file; "" for a document never saved
+    QString projectPath; // the project's file; "" for a document never saved
     QString autosaveFolder; // "" = next to the project (then projectPath is required)
-    QString untitledName;   // for a document never saved: letters, digits, '-', '_' ("untitled-1")
+    QString untitledName; // for a document never saved: letters, digits, '-', '_' ("untitled-1")
 };
 
 // The side file's path, or why the slot names none (no path and no folder, a bad name).
@@ -39,7 +39,8 @@ Result<QString> autosavePath(const AutosaveSlot& slot);
 // needed), with the same writer as a save: given the project file's text (`previous`), the
 // side file is that text with the unsaved edits, as the next save will write it. The
 // project's own file is never touched.
-Diagnostics writeAutosave(const Project& project, const AutosaveSlot& slot, const ProjectText* previous = nullptr);
+Diagnostics writeAutosave(
+    const Project& project, const AutosaveSlot& slot, const ProjectText* previous = nullptr);
 
 // Removes the slot's side file (and origin file); a slot with no autosave is fine. Called
 // after a successful save or when the user declines recovery.
@@ -47,8 +48,8 @@ Diagnostics discardAutosave(const AutosaveSlot& slot);
 
 struct RecoverableFile {
     QString autosavePath;
-    QString projectPath;       // the project it belongs to; "" for a document never saved
-    QDateTime autosaved;       // when the side file was last written
+    QString projectPath; // the project it belongs to; "" for a document never saved
+    QDateTime autosaved; // when the side file was last written
     QDateTime projectModified; // invalid if the project file does not exist
     // The autosave holds edits the project file does not: it is newer, or the project is gone.
     bool newerThanProject = false;

@@ -8,8 +8,14 @@ namespace paynter::io::bgt {
 
 namespace {
 
-    QString text(const YAML::Node& node) { return QString::fromStdString(node.Scalar()).trimmed(); }
-    int lineOf(const YAML::Node& node) { return node.Mark().line + 1; }
+    QString text(const YAML::Node& node)
+    {
+        return QString::fromStdString(node.Scalar()).trimmed();
+    }
+    int lineOf(const YAML::Node& node)
+    {
+        return node.Mark().line + 1;
+    }
 
     QStringList tokens(const QString& line)
     {
@@ -19,9 +25,15 @@ namespace {
 
     class Parser {
     public:
-        explicit Parser(const QString& sourceName) : m_source(sourceName) {}
+        explicit Parser(const QString& sourceName)
+            : m_source(sourceName)
+        {
+        }
 
-        void error(int line, const QString& message) { m_errors.error(lineLocation(m_source, line), message); }
+        void error(int line, const QString& message)
+        {
+            m_errors.error(lineLocation(m_source, line), message);
+        }
         const Diagnostics& errors() const { return m_errors; }
 
         // The scalar strings of a sequence (a missing key is an empty list).
@@ -37,7 +49,8 @@ namespace {
             }
             for (const YAML::Node& item : list) {
                 if (!item.IsScalar())
-                    error(lineOf(item), QStringLiteral("'%1': each entry must be a string").arg(QLatin1String(key)));
+                    error(lineOf(item),
+                        QStringLiteral("'%1': each entry must be a string").arg(QLatin1String(key)));
                 else
                     out.emplace_back(lineOf(item), text(item));
             }
@@ -48,7 +61,8 @@ namespace {
         {
             const QStringList t = tokens(entry);
             if (t.size() < 2) {
-                error(line, QStringLiteral("component '%1': expected 'NAME TEMPLATE [PARAMETERS]'").arg(entry));
+                error(
+                    line, QStringLiteral("component '%1': expected 'NAME TEMPLATE [PARAMETERS]'").arg(entry));
                 return;
             }
             ComponentLine c { line, t[0], t[1], {}, {} };
@@ -57,7 +71,9 @@ namespace {
                 if (eq < 0)
                     c.positional << t[i];
                 else if (eq == 0 || eq == t[i].size() - 1 || t[i].indexOf(QLatin1Char('='), eq + 1) >= 0)
-                    error(line, QStringLiteral("component '%1': parameter '%2' is not VALUE or PARAM=VALUE").arg(c.name, t[i]));
+                    error(line,
+                        QStringLiteral("component '%1': parameter '%2' is not VALUE or PARAM=VALUE")
+                            .arg(c.name, t[i]));
                 else
                     c.named.emplace_back(t[i].left(eq), t[i].mid(eq + 1));
             }
@@ -101,13 +117,17 @@ namespace {
         {
             Model m { key, lineOf(node), {}, {}, {} };
             if (!node.IsMap()) {
-                error(lineOf(node), QStringLiteral("model '%1' must be a mapping with 'components', 'netlist' and 'ports'").arg(key));
+                error(lineOf(node),
+                    QStringLiteral("model '%1' must be a mapping with 'components', 'netlist' and 'ports'")
+                        .arg(key));
                 return m;
             }
             for (const auto& entry : node) {
                 const QString k = text(entry.first);
-                if (k != QLatin1String("components") && k != QLatin1String("netlist") && k != QLatin1String("ports"))
-                    error(lineOf(entry.first), QStringLiteral("model '%1': unknown key '%2' (not supported)").arg(key, k));
+                if (k != QLatin1String("components") && k != QLatin1String("netlist")
+                    && k != QLatin1String("ports"))
+                    error(lineOf(entry.first),
+                        QStringLiteral("model '%1': unknown key '%2' (not supported)").arg(key, k));
             }
             for (const auto& [line, entry] : lines(node, "components"))
                 component(m, line, entry);
@@ -149,7 +169,8 @@ Result<File> parseFile(const QByteArray& bytes, const QString& sourceName)
     }
     const YAML::Node& root = document; // const: operator[] must not add keys
     if (!root.IsMap())
-        return Result<File>::failure(lineLocation(sourceName, 1), QStringLiteral("a BondGraphTools file is a YAML mapping with 'version', 'root' and 'models'"));
+        return Result<File>::failure(lineLocation(sourceName, 1),
+            QStringLiteral("a BondGraphTools file is a YAML mapping with 'version', 'root' and 'models'"));
     Parser parser(sourceName);
     File file;
     try {
@@ -157,7 +178,8 @@ Result<File> parseFile(const QByteArray& bytes, const QString& sourceName)
         if (!version || !version.IsScalar())
             parser.error(1, QStringLiteral("no 'version' (BondGraphTools files have version: 0.1)"));
         else if (text(version) != QLatin1String("0.1"))
-            parser.error(lineOf(version), QStringLiteral("file format version %1 is not supported (only 0.1)").arg(text(version)));
+            parser.error(lineOf(version),
+                QStringLiteral("file format version %1 is not supported (only 0.1)").arg(text(version)));
         const YAML::Node rootName = root["root"];
         if (!rootName || !rootName.IsScalar())
             parser.error(1, QStringLiteral("no 'root' naming the model"));
@@ -176,7 +198,8 @@ Result<File> parseFile(const QByteArray& bytes, const QString& sourceName)
                 parser.error(lineOf(entry.first), QStringLiteral("unknown key '%1' (not supported)").arg(k));
         }
     } catch (const YAML::Exception& e) {
-        parser.error(e.mark.line + 1, QStringLiteral("unexpected YAML structure: %1").arg(QString::fromStdString(e.msg)));
+        parser.error(e.mark.line + 1,
+            QStringLiteral("unexpected YAML structure: %1").arg(QString::fromStdString(e.msg)));
     }
     if (parser.errors().hasErrors())
         return parser.errors();

@@ -23,9 +23,9 @@ namespace paynter::io::bgt {
 struct ComponentLine {
     int line = 0;
     QString name;
-    QString templateName;                            // "base/C" or the key of a compound model
-    QStringList positional;                          // values in the template's parameter order
-    std::vector<std::pair<QString, QString>> named;  // PARAM=VALUE, in file order
+    QString templateName; // "base/C" or the key of a compound model
+    QStringList positional; // values in the template's parameter order
+    std::vector<std::pair<QString, QString>> named; // PARAM=VALUE, in file order
 };
 
 struct PortEnd {

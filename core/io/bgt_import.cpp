@@ -20,7 +20,7 @@ namespace {
     enum class Base { Se, Sf, C, I, R, TF, GY, Zero, One, SS };
 
     struct BaseParameter {
-        QString name;         // BondGraphTools' name
+        QString name; // BondGraphTools' name
         QString defaultValue; // "" = a control variable when not given
     };
 
@@ -61,7 +61,10 @@ namespace {
 
     // Which way a bond may point at one of its ends ("in" = towards this element).
     enum class EndRule { Free, PreferIn, PreferOut, MustIn, MustOut };
-    bool isMust(EndRule r) { return r == EndRule::MustIn || r == EndRule::MustOut; }
+    bool isMust(EndRule r)
+    {
+        return r == EndRule::MustIn || r == EndRule::MustOut;
+    }
 
     struct Component {
         const ComponentLine* line = nullptr;
@@ -76,7 +79,10 @@ namespace {
     };
 
     // A port label of BondGraphTools as a Paynter port name (labels may be numbers).
-    QString portName(const QString& label) { return isValidName(label) ? label : QStringLiteral("port_") + label; }
+    QString portName(const QString& label)
+    {
+        return isValidName(label) ? label : QStringLiteral("port_") + label;
+    }
 
     // A compound model's key ("/load", "load") as a definition name.
     QString definitionName(const QString& key)
@@ -85,7 +91,9 @@ namespace {
         while (name.startsWith(QLatin1Char('/')))
             name.remove(0, 1);
         name.replace(QLatin1Char('/'), QLatin1Char('_'));
-        return isValidName(name) ? name : QStringLiteral("model_") + QString(name).replace(QLatin1Char('-'), QLatin1Char('_'));
+        return isValidName(name)
+            ? name
+            : QStringLiteral("model_") + QString(name).replace(QLatin1Char('-'), QLatin1Char('_'));
     }
 
     bool isNumber(const QString& text)
@@ -105,8 +113,13 @@ namespace {
 
     class ModelConverter {
     public:
-        ModelConverter(const File& file, const Model& model, const QString& source, Diagnostics& errors, Diagnostics* notes)
-            : m_file(file), m_model(model), m_source(source), m_errors(errors), m_notes(notes)
+        ModelConverter(const File& file, const Model& model, const QString& source, Diagnostics& errors,
+            Diagnostics* notes)
+            : m_file(file)
+            , m_model(model)
+            , m_source(source)
+            , m_errors(errors)
+            , m_notes(notes)
         {
         }
 
@@ -119,7 +132,10 @@ namespace {
             for (const ComponentLine& line : m_model.components)
                 if (const auto it = m_components.find(line.name); it != m_components.end() && it->second.spec
                     && it->second.spec->base == Base::SS && !m_exposed.count(line.name))
-                    error(line.line, QStringLiteral("SS component '%1' is not one of the model's ports; only exposed SS components (a compound model's 'ports') are supported").arg(line.name));
+                    error(line.line,
+                        QStringLiteral("SS component '%1' is not one of the model's ports; only exposed SS "
+                                       "components (a compound model's 'ports') are supported")
+                            .arg(line.name));
             for (const BondLine& line : m_model.netlist)
                 addBond(line);
             checkEveryPortBonded();
@@ -130,7 +146,10 @@ namespace {
         std::vector<SubmodelPort> ports() const { return m_ports; }
 
     private:
-        void error(int line, const QString& message) { m_errors.error(lineLocation(m_source, line), message); }
+        void error(int line, const QString& message)
+        {
+            m_errors.error(lineLocation(m_source, line), message);
+        }
         void note(int line, const QString& message)
         {
             if (m_notes)
@@ -148,7 +167,10 @@ namespace {
         void addComponent(const ComponentLine& line)
         {
             if (!isValidName(line.name)) {
-                error(line.line, QStringLiteral("component name '%1' is not a valid Paynter name (a letter or '_', then letters, digits or '_')").arg(line.name));
+                error(line.line,
+                    QStringLiteral("component name '%1' is not a valid Paynter name (a letter or '_', then "
+                                   "letters, digits or '_')")
+                        .arg(line.name));
                 return;
             }
             if (m_components.count(line.name)) {
@@ -159,9 +181,12 @@ namespace {
             component.line = &line;
             Element element;
             element.name = line.name;
-            if (const Model* compound = m_file.model(line.templateName); compound && !line.templateName.startsWith(QLatin1String("base/"))) {
+            if (const Model* compound = m_file.model(line.templateName);
+                compound && !line.templateName.startsWith(QLatin1String("base/"))) {
                 if (!line.positional.isEmpty() || !line.named.empty()) {
-                    error(line.line, QStringLiteral("component '%1': compound model '%2' takes no parameters").arg(line.name, line.templateName));
+                    error(line.line,
+                        QStringLiteral("component '%1': compound model '%2' takes no parameters")
+                            .arg(line.name, line.templateName));
                     return;
                 }
                 component.compound = compound;
@@ -170,18 +195,27 @@ namespace {
             } else {
                 const qsizetype slash = line.templateName.indexOf(QLatin1Char('/'));
                 if (slash < 0) {
-                    error(line.line, QStringLiteral("component '%1': no model '%2' in this file, and not a library component (LIBRARY/NAME)").arg(line.name, line.templateName));
+                    error(line.line,
+                        QStringLiteral("component '%1': no model '%2' in this file, and not a library "
+                                       "component (LIBRARY/NAME)")
+                            .arg(line.name, line.templateName));
                     return;
                 }
                 const QString library = line.templateName.left(slash);
                 const QString name = line.templateName.mid(slash + 1);
                 if (library != QLatin1String("base")) {
-                    error(line.line, QStringLiteral("component '%1': template '%2' is from BondGraphTools' '%3' library; only 'base' components are supported").arg(line.name, line.templateName, library));
+                    error(line.line,
+                        QStringLiteral("component '%1': template '%2' is from BondGraphTools' '%3' library; "
+                                       "only 'base' components are supported")
+                            .arg(line.name, line.templateName, library));
                     return;
                 }
                 component.spec = baseSpec(name);
                 if (!component.spec) {
-                    error(line.line, QStringLiteral("component '%1': base/%2 is not supported (supported: Se, Sf, C, I, R, TF, GY, 0, 1, SS)").arg(line.name, name));
+                    error(line.line,
+                        QStringLiteral("component '%1': base/%2 is not supported (supported: Se, Sf, C, I, "
+                                       "R, TF, GY, 0, 1, SS)")
+                            .arg(line.name, name));
                     return;
                 }
                 element.kind = component.spec->kind;
@@ -197,32 +231,47 @@ namespace {
         {
             std::map<QString, QString> values;
             if (line.positional.size() > qsizetype(spec.parameters.size())) {
-                error(line.line, QStringLiteral("component '%1': %2 values given, base/%3 has %4 parameter(s)")
-                                     .arg(line.name).arg(line.positional.size()).arg(spec.name).arg(spec.parameters.size()));
+                error(line.line,
+                    QStringLiteral("component '%1': %2 values given, base/%3 has %4 parameter(s)")
+                        .arg(line.name)
+                        .arg(line.positional.size())
+                        .arg(spec.name)
+                        .arg(spec.parameters.size()));
                 return false;
             }
             for (qsizetype i = 0; i < line.positional.size(); ++i)
                 values[spec.parameters[std::size_t(i)].name] = line.positional[i];
             for (const auto& [name, value] : line.named) {
-                const bool known = std::any_of(spec.parameters.begin(), spec.parameters.end(), [&name = name](const BaseParameter& p) { return p.name == name; }); // clang 14 cannot capture a binding implicitly
+                const bool known = std::any_of(
+                    spec.parameters.begin(), spec.parameters.end(), [&name = name](const BaseParameter& p) {
+                        return p.name == name;
+                    }); // clang 14 cannot capture a binding implicitly
                 if (!known) {
                     QStringList names;
                     for (const BaseParameter& p : spec.parameters)
                         names << p.name;
-                    error(line.line, QStringLiteral("component '%1': base/%2 has no parameter '%3' (its parameters: %4)")
-                                         .arg(line.name, spec.name, name, names.isEmpty() ? QStringLiteral("none") : names.join(QStringLiteral(", "))));
+                    error(line.line,
+                        QStringLiteral("component '%1': base/%2 has no parameter '%3' (its parameters: %4)")
+                            .arg(line.name, spec.name, name,
+                                names.isEmpty() ? QStringLiteral("none") : names.join(QStringLiteral(", "))));
                     return false;
                 }
                 values[name] = value;
             }
             for (const auto& [name, value] : values)
                 if (!isNumber(value)) {
-                    error(line.line, QStringLiteral("component '%1': parameter %2 = '%3' is not a number; symbolic values are not supported").arg(line.name, name, value));
+                    error(line.line,
+                        QStringLiteral("component '%1': parameter %2 = '%3' is not a number; symbolic values "
+                                       "are not supported")
+                            .arg(line.name, name, value));
                     return false;
                 }
             if (spec.base == Base::SS) {
                 if (!values.empty()) {
-                    error(line.line, QStringLiteral("component '%1': SS values are not supported (an exposed SS is a port)").arg(line.name));
+                    error(line.line,
+                        QStringLiteral(
+                            "component '%1': SS values are not supported (an exposed SS is a port)")
+                            .arg(line.name));
                     return false;
                 }
                 return true;
@@ -238,10 +287,13 @@ namespace {
             switch (spec.base) {
             case Base::Se:
             case Base::Sf: {
-                const QString parameter = spec.base == Base::Se ? QStringLiteral("effort") : QStringLiteral("flow");
+                const QString parameter
+                    = spec.base == Base::Se ? QStringLiteral("effort") : QStringLiteral("flow");
                 if (v.isEmpty()) {
-                    note(line.line, QStringLiteral("%1 '%2' has no value: BondGraphTools makes it a control variable; imported as a source of 0 (set %2.%3, or drive an M%1 with a signal)")
-                                        .arg(spec.name, line.name, parameter));
+                    note(line.line,
+                        QStringLiteral("%1 '%2' has no value: BondGraphTools makes it a control variable; "
+                                       "imported as a source of 0 (set %2.%3, or drive an M%1 with a signal)")
+                            .arg(spec.name, line.name, parameter));
                     element.parameters.insert(parameter, QStringLiteral("0"));
                 } else {
                     element.parameters.insert(parameter, v);
@@ -258,7 +310,9 @@ namespace {
                 element.parameters.insert(QStringLiteral("R"), v);
                 return true;
             case Base::TF: // e_1 = r e_0: Paynter's e1 = n e2 with p1 = port 0, so n = 1/r
-                element.parameters.insert(QStringLiteral("n"), v.startsWith(QLatin1Char('-')) ? QStringLiteral("1/(%1)").arg(v) : QStringLiteral("1/") + v);
+                element.parameters.insert(QStringLiteral("n"),
+                    v.startsWith(QLatin1Char('-')) ? QStringLiteral("1/(%1)").arg(v)
+                                                   : QStringLiteral("1/") + v);
                 return true;
             case Base::GY: // e_0 = R f_1 with f_1 into port 1: Paynter's e1 = r f2 (f2 out of p2), so r = -R
                 element.parameters.insert(QStringLiteral("r"), negated(v));
@@ -275,11 +329,16 @@ namespace {
         {
             const auto it = m_components.find(line.component);
             if (it == m_components.end()) {
-                error(line.line, QStringLiteral("port '%1': no component '%2' in model '%3'").arg(line.label, line.component, m_model.key));
+                error(line.line,
+                    QStringLiteral("port '%1': no component '%2' in model '%3'")
+                        .arg(line.label, line.component, m_model.key));
                 return;
             }
             if (!it->second.spec || it->second.spec->base != Base::SS) {
-                error(line.line, QStringLiteral("port '%1': component '%2' is not an SS; only SS components can be exposed").arg(line.label, line.component));
+                error(line.line,
+                    QStringLiteral(
+                        "port '%1': component '%2' is not an SS; only SS components can be exposed")
+                        .arg(line.label, line.component));
                 return;
             }
             const QString name = portName(line.label);
@@ -296,7 +355,8 @@ namespace {
             port.name = name;
             port.kind = PortKind::Power;
             port.element = line.component;
-            port.description = QStringLiteral("BondGraphTools port %1 (SS %2)").arg(line.label, line.component);
+            port.description
+                = QStringLiteral("BondGraphTools port %1 (SS %2)").arg(line.label, line.component);
             m_ports.push_back(std::move(port));
         }
 
@@ -305,11 +365,13 @@ namespace {
         {
             const auto it = m_components.find(end.component);
             if (it == m_components.end()) {
-                error(line.line, QStringLiteral("bond: no component '%1' in model '%2'").arg(end.component, m_model.key));
+                error(line.line,
+                    QStringLiteral("bond: no component '%1' in model '%2'").arg(end.component, m_model.key));
                 return std::nullopt;
             }
             const Component& c = it->second;
-            const QString where = end.port.isEmpty() ? end.component : end.component + QLatin1Char('.') + end.port;
+            const QString where
+                = end.port.isEmpty() ? end.component : end.component + QLatin1Char('.') + end.port;
             const auto useOnce = [&](const QString& key) {
                 if (m_used.insert(key).second)
                     return true;
@@ -330,8 +392,13 @@ namespace {
                     QStringList labels;
                     for (const PortLine* p : ports)
                         labels << p->label;
-                    error(line.line, QStringLiteral("bond: %1: model '%2' has %3 (name one as %4.LABEL)")
-                                         .arg(where, c.compound->key, labels.isEmpty() ? QStringLiteral("no ports") : QStringLiteral("ports ") + labels.join(QStringLiteral(", ")), end.component));
+                    error(line.line,
+                        QStringLiteral("bond: %1: model '%2' has %3 (name one as %4.LABEL)")
+                            .arg(where, c.compound->key,
+                                labels.isEmpty()
+                                    ? QStringLiteral("no ports")
+                                    : QStringLiteral("ports ") + labels.join(QStringLiteral(", ")),
+                                end.component));
                     return std::nullopt;
                 }
                 if (!useOnce(end.component + QLatin1Char('.') + chosen->label))
@@ -344,12 +411,20 @@ namespace {
                     return End { { c.id, QStringLiteral("p") }, EndRule::MustIn };
                 if (end.port == QLatin1String("inverting"))
                     return End { { c.id, QStringLiteral("p") }, EndRule::MustOut };
-                error(line.line, QStringLiteral("bond: %1: a 1-junction's port must be 'inverting' or 'non_inverting'").arg(where));
+                error(line.line,
+                    QStringLiteral("bond: %1: a 1-junction's port must be 'inverting' or 'non_inverting'")
+                        .arg(where));
                 return std::nullopt;
             case Base::Zero:
             case Base::SS:
-                if (!end.port.isEmpty() && !(c.spec->base == Base::Zero && isNumber(end.port)) && !(c.spec->base == Base::SS && end.port == QLatin1String("0"))) {
-                    error(line.line, QStringLiteral("bond: %1: a %2 has no port '%3'").arg(where, c.spec->base == Base::SS ? QStringLiteral("SS") : QStringLiteral("0-junction"), end.port));
+                if (!end.port.isEmpty() && !(c.spec->base == Base::Zero && isNumber(end.port))
+                    && !(c.spec->base == Base::SS && end.port == QLatin1String("0"))) {
+                    error(line.line,
+                        QStringLiteral("bond: %1: a %2 has no port '%3'")
+                            .arg(where,
+                                c.spec->base == Base::SS ? QStringLiteral("SS")
+                                                         : QStringLiteral("0-junction"),
+                                end.port));
                     return std::nullopt;
                 }
                 if (!end.port.isEmpty() && !useOnce(where))
@@ -365,8 +440,9 @@ namespace {
                 }
                 if (!useOnce(end.component + QLatin1Char('.') + end.port))
                     return std::nullopt;
-                return end.port == QLatin1String("0") ? End { { c.id, QStringLiteral("p1") }, EndRule::PreferIn }
-                                                      : End { { c.id, QStringLiteral("p2") }, EndRule::PreferOut };
+                return end.port == QLatin1String("0")
+                    ? End { { c.id, QStringLiteral("p1") }, EndRule::PreferIn }
+                    : End { { c.id, QStringLiteral("p2") }, EndRule::PreferOut };
             case Base::Se:
             case Base::Sf:
             case Base::C:
@@ -379,7 +455,8 @@ namespace {
                 if (!useOnce(end.component))
                     return std::nullopt;
                 return End { { c.id, QStringLiteral("p") },
-                    c.spec->base == Base::Se || c.spec->base == Base::Sf ? EndRule::PreferOut : EndRule::PreferIn };
+                    c.spec->base == Base::Se || c.spec->base == Base::Sf ? EndRule::PreferOut
+                                                                         : EndRule::PreferIn };
             }
             return std::nullopt;
         }
@@ -422,10 +499,12 @@ namespace {
                     addPaynterBond(tail->ref, middle);
                     addPaynterBond(head->ref, middle);
                 }
-                note(line.line, QStringLiteral("bond %1 %2 joins two %3 ports; imported through the 0-junction '%4'")
-                                    .arg(line.tail.component, line.head.component,
-                                        tail->rule == EndRule::MustIn ? QStringLiteral("non_inverting") : QStringLiteral("inverting"),
-                                        m_graph.elements.rbegin()->second.name));
+                note(line.line,
+                    QStringLiteral("bond %1 %2 joins two %3 ports; imported through the 0-junction '%4'")
+                        .arg(line.tail.component, line.head.component,
+                            tail->rule == EndRule::MustIn ? QStringLiteral("non_inverting")
+                                                          : QStringLiteral("inverting"),
+                            m_graph.elements.rbegin()->second.name));
                 return;
             }
             bool headToTail = false;
@@ -456,11 +535,14 @@ namespace {
                     for (const char* p : { "0", "1" })
                         if (!m_used.count(line.name + QLatin1Char('.') + QLatin1String(p)))
                             missing << QLatin1String(p);
-                } else if (c.spec->base != Base::Zero && c.spec->base != Base::One && !m_used.count(line.name)) {
+                } else if (c.spec->base != Base::Zero && c.spec->base != Base::One
+                    && !m_used.count(line.name)) {
                     missing << QStringLiteral("0");
                 }
                 if (!missing.isEmpty())
-                    error(line.line, QStringLiteral("component '%1': port(s) %2 not bonded").arg(line.name, missing.join(QStringLiteral(", "))));
+                    error(line.line,
+                        QStringLiteral("component '%1': port(s) %2 not bonded")
+                            .arg(line.name, missing.join(QStringLiteral(", "))));
             }
         }
 
@@ -473,12 +555,12 @@ namespace {
         std::vector<SubmodelPort> m_ports;
         std::map<QString, Component> m_components;
         std::set<QString> m_exposed; // SS components named by `ports`
-        std::set<QString> m_used;    // ports already bonded ("C1", "TF1.0", "kcl.2", "load.A")
+        std::set<QString> m_used; // ports already bonded ("C1", "TF1.0", "kcl.2", "load.A")
     };
 
     // Compound models the root uses, each after the ones it uses; a cycle is an error.
-    void orderModels(const File& file, const Model& model, const QString& source, std::vector<const Model*>& order,
-        std::set<QString>& open, Diagnostics& errors)
+    void orderModels(const File& file, const Model& model, const QString& source,
+        std::vector<const Model*>& order, std::set<QString>& open, Diagnostics& errors)
     {
         open.insert(model.key);
         for (const ComponentLine& line : model.components) {
@@ -488,7 +570,8 @@ namespace {
             if (!child)
                 continue;
             if (open.count(child->key)) {
-                errors.error(lineLocation(source, line.line), QStringLiteral("component '%1': model '%2' contains itself").arg(line.name, child->key));
+                errors.error(lineLocation(source, line.line),
+                    QStringLiteral("component '%1': model '%2' contains itself").arg(line.name, child->key));
                 continue;
             }
             if (std::find(order.begin(), order.end(), child) == order.end())
@@ -499,14 +582,16 @@ namespace {
     }
 
     // Storage states over the hierarchy, as the flattened model names them ("load.C1").
-    void collectStorage(const File& file, const Model& model, const QString& prefix, QStringList& names, int depth)
+    void collectStorage(
+        const File& file, const Model& model, const QString& prefix, QStringList& names, int depth)
     {
         if (depth > 64)
             return;
         for (const ComponentLine& line : model.components) {
             if (line.templateName == QLatin1String("base/C") || line.templateName == QLatin1String("base/I"))
                 names << prefix + line.name;
-            else if (const Model* child = file.model(line.templateName); child && !line.templateName.startsWith(QLatin1String("base/")))
+            else if (const Model* child = file.model(line.templateName);
+                     child && !line.templateName.startsWith(QLatin1String("base/")))
                 collectStorage(file, *child, prefix + line.name + QLatin1Char('.'), names, depth + 1);
         }
     }
@@ -517,13 +602,15 @@ namespace {
         collectStorage(file, root, QString(), storage, 0);
         for (const QString& name : storage) {
             OutputSpec output;
-            output.name = QString(name).replace(QLatin1Char('.'), QLatin1Char('_')) + QStringLiteral("_state");
+            output.name
+                = QString(name).replace(QLatin1Char('.'), QLatin1Char('_')) + QStringLiteral("_state");
             output.quantity = name + QStringLiteral(".state");
             project.outputs.push_back(std::move(output));
         }
         Experiment experiment;
         experiment.name = QStringLiteral("simulate");
-        experiment.description = QStringLiteral("the storage states from rest (BondGraphTools files hold no experiments)");
+        experiment.description
+            = QStringLiteral("the storage states from rest (BondGraphTools files hold no experiments)");
         experiment.stop = 10.0;
         experiment.outputInterval = 0.01;
         project.experiments.push_back(std::move(experiment));
@@ -545,7 +632,8 @@ Result<Project> importBondGraphTools(const QByteArray& text, const QString& sour
 
     Project project;
     project.name = file.rootName;
-    project.description = QStringLiteral("Imported from the BondGraphTools model %1").arg(QFileInfo(sourceName).fileName());
+    project.description
+        = QStringLiteral("Imported from the BondGraphTools model %1").arg(QFileInfo(sourceName).fileName());
     std::set<QString> definitionNames;
     for (const Model* model : order) {
         ModelConverter converter(file, *model, sourceName, errors, notes);
@@ -558,7 +646,9 @@ Result<Project> importBondGraphTools(const QByteArray& text, const QString& sour
         SubmodelDefinition definition;
         definition.name = definitionName(model->key);
         if (!definitionNames.insert(definition.name).second)
-            errors.error(lineLocation(sourceName, model->line), QStringLiteral("model '%1': a second model named '%2' after conversion").arg(model->key, definition.name));
+            errors.error(lineLocation(sourceName, model->line),
+                QStringLiteral("model '%1': a second model named '%2' after conversion")
+                    .arg(model->key, definition.name));
         definition.description = QStringLiteral("BondGraphTools model '%1'").arg(model->key);
         definition.graph = converter.graph();
         definition.ports = converter.ports();

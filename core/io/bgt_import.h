@@ -30,7 +30,8 @@
 namespace paynter::io {
 
 // `sourceName` (the file path) prefixes every location: "model.bg:12".
-Result<Project> importBondGraphTools(const QByteArray& text, const QString& sourceName, Diagnostics* notes = nullptr);
+Result<Project> importBondGraphTools(
+    const QByteArray& text, const QString& sourceName, Diagnostics* notes = nullptr);
 Result<Project> importBondGraphToolsFile(const QString& path, Diagnostics* notes = nullptr);
 
 } // namespace paynter::io

@@ -13,7 +13,8 @@ QString installedDataDirectory()
 {
     if (!QCoreApplication::instance())
         return {};
-    const QString data = QDir::cleanPath(QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral(PAYNTER_BIN_TO_DATA)));
+    const QString data = QDir::cleanPath(
+        QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral(PAYNTER_BIN_TO_DATA)));
     return QFileInfo(data).isDir() ? data : QString();
 }
 

@@ -117,13 +117,13 @@ std::optional<double> JsonReader::asNumber(const QJsonValue& value, const QStrin
 
 namespace {
 
-QString describeIntegerRange(qint64 min, qint64 max)
-{
-    // Upper bounds of ids and counts are technical limits nobody needs to read about.
-    if (min == 1 && max >= std::numeric_limits<int>::max())
-        return QStringLiteral("a positive integer");
-    return QStringLiteral("an integer from %1 to %2").arg(min).arg(max);
-}
+    QString describeIntegerRange(qint64 min, qint64 max)
+    {
+        // Upper bounds of ids and counts are technical limits nobody needs to read about.
+        if (min == 1 && max >= std::numeric_limits<int>::max())
+            return QStringLiteral("a positive integer");
+        return QStringLiteral("an integer from %1 to %2").arg(min).arg(max);
+    }
 
 } // namespace
 
@@ -150,9 +150,10 @@ std::optional<QString> JsonReader::asExpression(const QJsonValue& value, const Q
     if (value.isString()) {
         QString text = value.toString();
         if (text.size() > limits::kMaxExpressionLength) {
-            error(path, QStringLiteral("expression is %1 characters long; the limit is %2")
-                            .arg(text.size())
-                            .arg(limits::kMaxExpressionLength));
+            error(path,
+                QStringLiteral("expression is %1 characters long; the limit is %2")
+                    .arg(text.size())
+                    .arg(limits::kMaxExpressionLength));
             return std::nullopt;
         }
         return text;
@@ -202,7 +203,8 @@ bool JsonReader::readNumber(
     return number.has_value();
 }
 
-QMap<QString, QString> JsonReader::readExpressionMap(const QJsonObject& object, const QString& path, const QString& key)
+QMap<QString, QString> JsonReader::readExpressionMap(
+    const QJsonObject& object, const QString& path, const QString& key)
 {
     QMap<QString, QString> result;
     const auto value = lookup(object, path, key, Presence::Optional, {});

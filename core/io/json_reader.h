@@ -67,7 +67,8 @@ public:
         qint64 min, qint64 max, qint64& target);
     // An optional object {name: expression} (element parameters, experiment overrides, metric
     // options); wrong entries and empty names are reported and left out.
-    QMap<QString, QString> readExpressionMap(const QJsonObject& object, const QString& path, const QString& key);
+    QMap<QString, QString> readExpressionMap(
+        const QJsonObject& object, const QString& path, const QString& key);
 
 private:
     void wrongType(const QString& path, const QString& expected, const QJsonValue& found);

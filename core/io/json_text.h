@@ -15,7 +15,7 @@ struct JsonTextMember;
 struct JsonTextNode {
     JsonTree::Type type = JsonTree::Type::Null;
     qsizetype begin = 0; // the value's first byte
-    qsizetype end = 0;   // one past its last byte
+    qsizetype end = 0; // one past its last byte
     bool boolean = false;
     double number = 0.0;
     QString string;
@@ -28,7 +28,7 @@ struct JsonTextNode {
 };
 
 struct JsonTextMember {
-    QString key;         // "" for array items
+    QString key; // "" for array items
     qsizetype begin = 0; // where the member starts: its key, or the item itself
     JsonTextNode value;
 };

@@ -122,7 +122,8 @@ QByteArray formatJsonString(const QString& value)
             break;
         default:
             if (static_cast<unsigned char>(c) < 0x20)
-                out += QByteArrayLiteral("\\u00") + QByteArray::number(static_cast<unsigned char>(c), 16).rightJustified(2, '0');
+                out += QByteArrayLiteral("\\u00")
+                    + QByteArray::number(static_cast<unsigned char>(c), 16).rightJustified(2, '0');
             else
                 out += c;
         }
@@ -133,52 +134,52 @@ QByteArray formatJsonString(const QString& value)
 
 namespace {
 
-void write(const JsonTree& value, int indent, bool compact, QByteArray& out)
-{
-    switch (value.type) {
-    case JsonTree::Type::Null:
-        out += "null";
-        return;
-    case JsonTree::Type::Bool:
-        out += value.boolean ? "true" : "false";
-        return;
-    case JsonTree::Type::Number:
-        out += formatJsonNumber(value.number);
-        return;
-    case JsonTree::Type::String:
-        out += formatJsonString(value.string);
-        return;
-    case JsonTree::Type::Array:
-    case JsonTree::Type::Object:
-        break;
-    }
-    const bool isObject = value.type == JsonTree::Type::Object;
-    const std::size_t count = isObject ? value.members.size() : value.items.size();
-    if (count == 0) {
-        out += isObject ? "{}" : "[]";
-        return;
-    }
-    const QByteArray inner(indent + 2, ' ');
-    out += isObject ? '{' : '[';
-    for (std::size_t i = 0; i < count; ++i) {
-        if (i > 0)
-            out += ',';
-        if (compact)
-            out += (isObject || i > 0) ? " " : "";
-        else
-            out += '\n' + inner;
-        if (isObject) {
-            out += formatJsonString(value.members[i].first) + ": ";
-            write(value.members[i].second, indent + 2, compact, out);
-        } else {
-            write(value.items[i], indent + 2, compact, out);
+    void write(const JsonTree& value, int indent, bool compact, QByteArray& out)
+    {
+        switch (value.type) {
+        case JsonTree::Type::Null:
+            out += "null";
+            return;
+        case JsonTree::Type::Bool:
+            out += value.boolean ? "true" : "false";
+            return;
+        case JsonTree::Type::Number:
+            out += formatJsonNumber(value.number);
+            return;
+        case JsonTree::Type::String:
+            out += formatJsonString(value.string);
+            return;
+        case JsonTree::Type::Array:
+        case JsonTree::Type::Object:
+            break;
         }
+        const bool isObject = value.type == JsonTree::Type::Object;
+        const std::size_t count = isObject ? value.members.size() : value.items.size();
+        if (count == 0) {
+            out += isObject ? "{}" : "[]";
+            return;
+        }
+        const QByteArray inner(indent + 2, ' ');
+        out += isObject ? '{' : '[';
+        for (std::size_t i = 0; i < count; ++i) {
+            if (i > 0)
+                out += ',';
+            if (compact)
+                out += (isObject || i > 0) ? " " : "";
+            else
+                out += '\n' + inner;
+            if (isObject) {
+                out += formatJsonString(value.members[i].first) + ": ";
+                write(value.members[i].second, indent + 2, compact, out);
+            } else {
+                write(value.items[i], indent + 2, compact, out);
+            }
+        }
+        if (compact)
+            out += isObject ? " }" : "]";
+        else
+            out += '\n' + QByteArray(indent, ' ') + (isObject ? '}' : ']');
     }
-    if (compact)
-        out += isObject ? " }" : "]";
-    else
-        out += '\n' + QByteArray(indent, ' ') + (isObject ? '}' : ']');
-}
 
 } // namespace
 

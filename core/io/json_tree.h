@@ -23,7 +23,7 @@ struct JsonTree {
     bool boolean = false;
     double number = 0.0;
     QString string;
-    std::vector<JsonTree> items;                       // Array
+    std::vector<JsonTree> items; // Array
     std::vector<std::pair<QString, JsonTree>> members; // Object, in writing order
 
     static JsonTree ofNumber(double value);

@@ -22,6 +22,7 @@ QStringList librarySearchPath(const QString& fromDirectory);
 Result<LibraryComponent> findLibraryComponent(const QString& name, const QString& fromDirectory);
 
 // flatten() with library components from disk, `projectDirectory` searched first.
-Result<FlatModel> flattenProject(const Project& project, const QString& model, const QString& projectDirectory);
+Result<FlatModel> flattenProject(
+    const Project& project, const QString& model, const QString& projectDirectory);
 
 } // namespace paynter::io

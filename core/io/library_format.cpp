@@ -40,17 +40,20 @@ namespace {
             if (json.readString(*object, portPath, QStringLiteral("name"), Presence::Required, port.name)) {
                 if (!isValidName(port.name))
                     json.error(memberPath(portPath, QStringLiteral("name")),
-                        QStringLiteral("invalid port name %1: expected an identifier").arg(quoted(port.name)));
+                        QStringLiteral("invalid port name %1: expected an identifier")
+                            .arg(quoted(port.name)));
                 else if (names.contains(port.name))
                     json.error(memberPath(portPath, QStringLiteral("name")),
-                        QStringLiteral("duplicate port name %1; port names must be unique").arg(quoted(port.name)));
+                        QStringLiteral("duplicate port name %1; port names must be unique")
+                            .arg(quoted(port.name)));
                 names.insert(port.name);
             }
             QString kind;
-            if (json.readString(*object, portPath, QStringLiteral("kind"), Presence::Optional, kind) && !kind.isEmpty()
-                && !portKindFromName(kind, port.kind))
+            if (json.readString(*object, portPath, QStringLiteral("kind"), Presence::Optional, kind)
+                && !kind.isEmpty() && !portKindFromName(kind, port.kind))
                 json.error(memberPath(portPath, QStringLiteral("kind")),
-                    QStringLiteral("unknown port kind %1; expected power, input or output").arg(quoted(kind)));
+                    QStringLiteral("unknown port kind %1; expected power, input or output")
+                        .arg(quoted(kind)));
             if (json.readString(*object, portPath, QStringLiteral("domain"), Presence::Optional, port.domain)
                 && !port.domain.isEmpty()) {
                 if (port.kind != PortKind::Power)
@@ -61,12 +64,14 @@ namespace {
                         QStringLiteral("unknown domain %1; expected one of: %2")
                             .arg(quoted(port.domain), domainNames().join(QStringLiteral(", "))));
             }
-            if (json.readString(*object, portPath, QStringLiteral("element"), Presence::Required, port.element)
+            if (json.readString(
+                    *object, portPath, QStringLiteral("element"), Presence::Required, port.element)
                 && !graph.elementByName(port.element))
                 json.error(memberPath(portPath, QStringLiteral("element")),
                     QStringLiteral("no element is named %1").arg(quoted(port.element)));
             json.readString(*object, portPath, QStringLiteral("port"), Presence::Optional, port.port);
-            json.readString(*object, portPath, QStringLiteral("description"), Presence::Optional, port.description);
+            json.readString(
+                *object, portPath, QStringLiteral("description"), Presence::Optional, port.description);
             ports.push_back(std::move(port));
         }
     }
@@ -81,16 +86,19 @@ namespace {
         for (const char* ignored : { "formatVersion", "outputs", "experiments", "ui" })
             if (object->contains(QLatin1String(ignored)) && notes)
                 notes->warning(memberPath(path, QLatin1String(ignored)),
-                    QStringLiteral("ignored: a submodel definition has name, description, parameters, elements, bonds "
-                                   "and ports; outputs and experiments belong to the project"));
+                    QStringLiteral(
+                        "ignored: a submodel definition has name, description, parameters, elements, bonds "
+                        "and ports; outputs and experiments belong to the project"));
         SubmodelDefinition definition;
         if (json.readString(*object, path, QStringLiteral("name"), Presence::Required, definition.name)) {
             if (!isValidName(definition.name))
                 json.error(memberPath(path, QStringLiteral("name")),
-                    QStringLiteral("invalid submodel name %1: expected an identifier").arg(quoted(definition.name)));
+                    QStringLiteral("invalid submodel name %1: expected an identifier")
+                        .arg(quoted(definition.name)));
             else if (names.contains(definition.name))
                 json.error(memberPath(path, QStringLiteral("name")),
-                    QStringLiteral("duplicate submodel name %1; names must be unique").arg(quoted(definition.name)));
+                    QStringLiteral("duplicate submodel name %1; names must be unique")
+                        .arg(quoted(definition.name)));
             names.insert(definition.name);
         }
         // The body reads like a project, with its own ids and names; locations get the

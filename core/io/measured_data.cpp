@@ -71,14 +71,21 @@ Result<MeasuredData> parseMeasuredData(const QByteArray& text, const QString& so
         const auto t = number(cell(cells[0]));
         const auto v = number(cell(cells[1]));
         if (!t)
-            fail(lineNumber, QStringLiteral("column 1 (time): '%1' is not a number").arg(QString::fromUtf8(cell(cells[0]))));
+            fail(lineNumber,
+                QStringLiteral("column 1 (time): '%1' is not a number")
+                    .arg(QString::fromUtf8(cell(cells[0]))));
         if (!v)
-            fail(lineNumber, QStringLiteral("column 2 (value): '%1' is not a number").arg(QString::fromUtf8(cell(cells[1]))));
+            fail(lineNumber,
+                QStringLiteral("column 2 (value): '%1' is not a number")
+                    .arg(QString::fromUtf8(cell(cells[1]))));
         if (!t || !v)
             continue;
         if (!data.time.empty() && !(*t > data.time.back())) {
-            fail(lineNumber, QStringLiteral("time %1 does not increase (line %2 has %3)")
-                                 .arg(*t, 0, 'g', 15).arg(data.lines.back()).arg(data.time.back(), 0, 'g', 15));
+            fail(lineNumber,
+                QStringLiteral("time %1 does not increase (line %2 has %3)")
+                    .arg(*t, 0, 'g', 15)
+                    .arg(data.lines.back())
+                    .arg(data.time.back(), 0, 'g', 15));
             continue;
         }
         data.time.push_back(*t);
@@ -90,7 +97,8 @@ Result<MeasuredData> parseMeasuredData(const QByteArray& text, const QString& so
     if (errors.hasErrors())
         return Result<MeasuredData>(errors);
     if (data.time.empty())
-        return Result<MeasuredData>::failure(sourceName, QStringLiteral("no data: expected lines of time,value"));
+        return Result<MeasuredData>::failure(
+            sourceName, QStringLiteral("no data: expected lines of time,value"));
     return data;
 }
 
@@ -101,7 +109,9 @@ Result<MeasuredData> loadMeasuredData(const QString& path)
         return Result<MeasuredData>::failure(path, QStringLiteral("cannot open: %1").arg(file.errorString()));
     if (file.size() > kMaxMeasuredDataSize)
         return Result<MeasuredData>::failure(path,
-            QStringLiteral("is %1 MiB; measured data files are limited to %2 MiB").arg(file.size() >> 20).arg(kMaxMeasuredDataSize >> 20));
+            QStringLiteral("is %1 MiB; measured data files are limited to %2 MiB")
+                .arg(file.size() >> 20)
+                .arg(kMaxMeasuredDataSize >> 20));
     const QByteArray bytes = file.read(kMaxMeasuredDataSize + 1);
     if (file.error() != QFileDevice::NoError)
         return Result<MeasuredData>::failure(path, QStringLiteral("cannot read: %1").arg(file.errorString()));

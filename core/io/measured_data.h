@@ -18,10 +18,10 @@ namespace paynter::io {
 inline constexpr qint64 kMaxMeasuredDataSize = qint64(256) * 1024 * 1024;
 
 struct MeasuredData {
-    QString header;           // the header line, if there was one
+    QString header; // the header line, if there was one
     std::vector<double> time; // s
     std::vector<double> value;
-    std::vector<int> lines;   // line number of each point, for messages
+    std::vector<int> lines; // line number of each point, for messages
 };
 
 // `sourceName` prefixes the locations ("data.csv:7").

@@ -14,7 +14,10 @@ namespace {
     using expr::Func;
     using expr::Op;
 
-    QString number(double v) { return QString::number(v, 'g', 17); }
+    QString number(double v)
+    {
+        return QString::number(v, 'g', 17);
+    }
 
     // Paynter's unit text ("kg*m/s^2", "m/(N*s)", "1") in Modelica's unit syntax
     // ("kg.m/s2", "m/(N.s)": a denominator of several factors keeps its parentheses).
@@ -27,7 +30,9 @@ namespace {
 
     QString quoteString(QString text)
     {
-        text.replace(QLatin1Char('\\'), QStringLiteral("\\\\")).replace(QLatin1Char('"'), QStringLiteral("\\\"")).replace(QLatin1Char('\n'), QLatin1Char(' '));
+        text.replace(QLatin1Char('\\'), QStringLiteral("\\\\"))
+            .replace(QLatin1Char('"'), QStringLiteral("\\\""))
+            .replace(QLatin1Char('\n'), QLatin1Char(' '));
         return QLatin1Char('"') + text + QLatin1Char('"');
     }
 
@@ -69,31 +74,51 @@ namespace {
         return 9;
     }
 
-    bool isBoolean(Op op) { return precedence(op) <= 4; }
+    bool isBoolean(Op op)
+    {
+        return precedence(op) <= 4;
+    }
 
     QString binarySymbol(Op op)
     {
         switch (op) {
-        case Op::Add: return QStringLiteral(" + ");
-        case Op::Sub: return QStringLiteral(" - ");
-        case Op::Mul: return QStringLiteral("*");
-        case Op::Div: return QStringLiteral("/");
-        case Op::Pow: return QStringLiteral("^");
-        case Op::Less: return QStringLiteral(" < ");
-        case Op::LessEqual: return QStringLiteral(" <= ");
-        case Op::Greater: return QStringLiteral(" > ");
-        case Op::GreaterEqual: return QStringLiteral(" >= ");
-        case Op::Equal: return QStringLiteral(" == ");
-        case Op::NotEqual: return QStringLiteral(" <> ");
-        case Op::And: return QStringLiteral(" and ");
-        case Op::Or: return QStringLiteral(" or ");
-        default: return QString();
+        case Op::Add:
+            return QStringLiteral(" + ");
+        case Op::Sub:
+            return QStringLiteral(" - ");
+        case Op::Mul:
+            return QStringLiteral("*");
+        case Op::Div:
+            return QStringLiteral("/");
+        case Op::Pow:
+            return QStringLiteral("^");
+        case Op::Less:
+            return QStringLiteral(" < ");
+        case Op::LessEqual:
+            return QStringLiteral(" <= ");
+        case Op::Greater:
+            return QStringLiteral(" > ");
+        case Op::GreaterEqual:
+            return QStringLiteral(" >= ");
+        case Op::Equal:
+            return QStringLiteral(" == ");
+        case Op::NotEqual:
+            return QStringLiteral(" <> ");
+        case Op::And:
+            return QStringLiteral(" and ");
+        case Op::Or:
+            return QStringLiteral(" or ");
+        default:
+            return QString();
         }
     }
 
     class Printer {
     public:
-        explicit Printer(const expr::LeafNames& names) : m_names(names) {}
+        explicit Printer(const expr::LeafNames& names)
+            : m_names(names)
+        {
+        }
 
         // Real-valued context: a comparison becomes (if c then 1 else 0), as Paynter's 1/0.
         QString real(const Expr& e, int context = 0) const
@@ -131,7 +156,8 @@ namespace {
         {
             switch (e->op) {
             case Op::Number:
-                return e->number < 0 ? QLatin1Char('(') + number(e->number) + QLatin1Char(')') : number(e->number);
+                return e->number < 0 ? QLatin1Char('(') + number(e->number) + QLatin1Char(')')
+                                     : number(e->number);
             case Op::Symbol:
                 return modelicaName(e->symbol);
             case Op::Variable:
@@ -146,11 +172,13 @@ namespace {
             case Op::Mul:
             case Op::Sub:
             case Op::Div:
-                return real(e->args[0], precedence(e->op)) + binarySymbol(e->op) + real(e->args[1], precedence(e->op) + 1);
+                return real(e->args[0], precedence(e->op)) + binarySymbol(e->op)
+                    + real(e->args[1], precedence(e->op) + 1);
             case Op::Pow: // Modelica's ^ is not associative: parenthesise both sides
                 return real(e->args[0], 8) + QStringLiteral("^") + real(e->args[1], 8);
             case Op::If:
-                return QStringLiteral("(if %1 then %2 else %3)").arg(boolean(e->args[0]), real(e->args[1]), real(e->args[2]));
+                return QStringLiteral("(if %1 then %2 else %3)")
+                    .arg(boolean(e->args[0]), real(e->args[1]), real(e->args[2]));
             case Op::Call:
                 return call(e);
             default:
@@ -166,7 +194,8 @@ namespace {
             if (e->func == Func::Pow)
                 return QStringLiteral("(%1)^(%2)").arg(args.value(0), args.value(1));
             // Paynter's sign(0) is 0 as Modelica's; floor/ceil return Reals in both.
-            return expr::functionName(e->func) + QLatin1Char('(') + args.join(QStringLiteral(", ")) + QLatin1Char(')');
+            return expr::functionName(e->func) + QLatin1Char('(') + args.join(QStringLiteral(", "))
+                + QLatin1Char(')');
         }
 
         const expr::LeafNames& m_names;
@@ -182,7 +211,8 @@ namespace {
         QString text = QStringLiteral("if %1 <= %2 then %3").arg(u, number(x.front()), number(y.front()));
         for (std::size_t i = 1; i < x.size(); ++i) {
             const double slope = (y[i] - y[i - 1]) / (x[i] - x[i - 1]);
-            text += QStringLiteral(" elseif %1 < %2 then %3 + %4*(%1 - %5)").arg(u, number(x[i]), number(y[i - 1]), number(slope), number(x[i - 1]));
+            text += QStringLiteral(" elseif %1 < %2 then %3 + %4*(%1 - %5)")
+                        .arg(u, number(x[i]), number(y[i - 1]), number(slope), number(x[i - 1]));
         }
         return text + QStringLiteral(" else ") + number(y.back());
     }
@@ -209,20 +239,26 @@ namespace {
 QString modelicaName(const QString& name)
 {
     static const QRegularExpression ident(QStringLiteral("^[A-Za-z_][A-Za-z0-9_]*$"));
-    static const QSet<QString> keywords { QStringLiteral("algorithm"), QStringLiteral("and"), QStringLiteral("annotation"),
-        QStringLiteral("block"), QStringLiteral("break"), QStringLiteral("class"), QStringLiteral("connect"), QStringLiteral("connector"),
-        QStringLiteral("constant"), QStringLiteral("constrainedby"), QStringLiteral("der"), QStringLiteral("discrete"), QStringLiteral("each"),
-        QStringLiteral("else"), QStringLiteral("elseif"), QStringLiteral("elsewhen"), QStringLiteral("encapsulated"), QStringLiteral("end"),
-        QStringLiteral("enumeration"), QStringLiteral("equation"), QStringLiteral("expandable"), QStringLiteral("extends"),
-        QStringLiteral("external"), QStringLiteral("false"), QStringLiteral("final"), QStringLiteral("flow"), QStringLiteral("for"),
-        QStringLiteral("function"), QStringLiteral("if"), QStringLiteral("import"), QStringLiteral("impure"), QStringLiteral("in"),
-        QStringLiteral("initial"), QStringLiteral("inner"), QStringLiteral("input"), QStringLiteral("loop"), QStringLiteral("model"),
-        QStringLiteral("not"), QStringLiteral("operator"), QStringLiteral("or"), QStringLiteral("outer"), QStringLiteral("output"),
-        QStringLiteral("package"), QStringLiteral("parameter"), QStringLiteral("partial"), QStringLiteral("protected"),
-        QStringLiteral("public"), QStringLiteral("pure"), QStringLiteral("record"), QStringLiteral("redeclare"),
-        QStringLiteral("replaceable"), QStringLiteral("return"), QStringLiteral("stream"), QStringLiteral("then"), QStringLiteral("time"),
-        QStringLiteral("true"), QStringLiteral("type"), QStringLiteral("when"), QStringLiteral("while"), QStringLiteral("within"),
-        QStringLiteral("Real"), QStringLiteral("Integer"), QStringLiteral("Boolean"), QStringLiteral("String") };
+    static const QSet<QString> keywords { QStringLiteral("algorithm"), QStringLiteral("and"),
+        QStringLiteral("annotation"), QStringLiteral("block"), QStringLiteral("break"),
+        QStringLiteral("class"), QStringLiteral("connect"), QStringLiteral("connector"),
+        QStringLiteral("constant"), QStringLiteral("constrainedby"), QStringLiteral("der"),
+        QStringLiteral("discrete"), QStringLiteral("each"), QStringLiteral("else"), QStringLiteral("elseif"),
+        QStringLiteral("elsewhen"), QStringLiteral("encapsulated"), QStringLiteral("end"),
+        QStringLiteral("enumeration"), QStringLiteral("equation"), QStringLiteral("expandable"),
+        QStringLiteral("extends"), QStringLiteral("external"), QStringLiteral("false"),
+        QStringLiteral("final"), QStringLiteral("flow"), QStringLiteral("for"), QStringLiteral("function"),
+        QStringLiteral("if"), QStringLiteral("import"), QStringLiteral("impure"), QStringLiteral("in"),
+        QStringLiteral("initial"), QStringLiteral("inner"), QStringLiteral("input"), QStringLiteral("loop"),
+        QStringLiteral("model"), QStringLiteral("not"), QStringLiteral("operator"), QStringLiteral("or"),
+        QStringLiteral("outer"), QStringLiteral("output"), QStringLiteral("package"),
+        QStringLiteral("parameter"), QStringLiteral("partial"), QStringLiteral("protected"),
+        QStringLiteral("public"), QStringLiteral("pure"), QStringLiteral("record"),
+        QStringLiteral("redeclare"), QStringLiteral("replaceable"), QStringLiteral("return"),
+        QStringLiteral("stream"), QStringLiteral("then"), QStringLiteral("time"), QStringLiteral("true"),
+        QStringLiteral("type"), QStringLiteral("when"), QStringLiteral("while"), QStringLiteral("within"),
+        QStringLiteral("Real"), QStringLiteral("Integer"), QStringLiteral("Boolean"),
+        QStringLiteral("String") };
     if (ident.match(name).hasMatch() && !keywords.contains(name))
         return name;
     QString quoted = name;
@@ -253,9 +289,14 @@ QString modelicaModel(const CompiledModel& model, const QString& modelName, cons
     const Printer print(names);
     const QString name = className(modelName);
     QStringList lines;
-    lines << QStringLiteral("// Exported by Paynter from the bond graph '%1'. Values are SI; each description gives").arg(modelName)
+    lines << QStringLiteral(
+        "// Exported by Paynter from the bond graph '%1'. Values are SI; each description gives")
+                 .arg(modelName)
           << QStringLiteral("// the parameter's expression and unit as entered.")
-          << QStringLiteral("model %1 %2").arg(name, quoteString(description.isEmpty() ? QStringLiteral("bond graph model %1").arg(modelName) : description));
+          << QStringLiteral("model %1 %2")
+                 .arg(name,
+                     quoteString(description.isEmpty() ? QStringLiteral("bond graph model %1").arg(modelName)
+                                                       : description));
     for (int i = 0; i < table.size(); ++i) {
         const params::Parameter& p = table.parameter(i);
         const Expr& e = table.resolvedExpression(i);
@@ -267,19 +308,23 @@ QString modelicaModel(const CompiledModel& model, const QString& modelName, cons
         else
             binding = print.real(e);
         QString modifier;
-        const auto dimension = std::size_t(i) < model.dimensions.parameters.size() ? model.dimensions.parameters[std::size_t(i)] : std::nullopt;
+        const auto dimension = std::size_t(i) < model.dimensions.parameters.size()
+            ? model.dimensions.parameters[std::size_t(i)]
+            : std::nullopt;
         if (dimension)
             modifier = QStringLiteral("(unit = \"%1\")").arg(modelicaUnit(units::format(*dimension)));
         QString note = p.expression + (p.unit.isEmpty() ? QString() : QLatin1Char(' ') + p.unit);
         if (!p.description.isEmpty())
             note += QStringLiteral(": ") + p.description;
-        lines << QStringLiteral("  parameter Real %1%2 = %3 %4;").arg(modelicaName(p.name), modifier, binding, quoteString(note));
+        lines << QStringLiteral("  parameter Real %1%2 = %3 %4;")
+                     .arg(modelicaName(p.name), modifier, binding, quoteString(note));
     }
     for (std::size_t k = 0; k < system.states.size(); ++k) {
         const auto& s = system.states[k];
         const auto& v = system.variables[std::size_t(s.variable)];
         lines << QStringLiteral("  Real %1(start = %2, fixed = true) %3;")
-                     .arg(modelicaName(v.name), print.real(s.initial), quoteString(QStringLiteral("state of %1").arg(s.origin)));
+                     .arg(modelicaName(v.name), print.real(s.initial),
+                         quoteString(QStringLiteral("state of %1").arg(s.origin)));
     }
     for (std::size_t i = 0; i < system.variables.size(); ++i) {
         if (int(i) == system.timeVariable || isState[i] || stateOfDerivative[i] >= 0)
@@ -288,8 +333,11 @@ QString modelicaModel(const CompiledModel& model, const QString& modelName, cons
         QString modifier;
         if (const auto unit = model.dimensions.quantity(v.name))
             modifier = QStringLiteral("(unit = \"%1\")").arg(modelicaUnit(units::format(unit->dimension)));
-        lines << QStringLiteral("  Real %1%2%3;").arg(modelicaName(v.name), modifier,
-            v.origin.isEmpty() ? QString() : QLatin1Char(' ') + quoteString(QStringLiteral("of %1").arg(v.origin)));
+        lines << QStringLiteral("  Real %1%2%3;")
+                     .arg(modelicaName(v.name), modifier,
+                         v.origin.isEmpty()
+                             ? QString()
+                             : QLatin1Char(' ') + quoteString(QStringLiteral("of %1").arg(v.origin)));
     }
     lines << QStringLiteral("equation");
     // In evaluation order, so the text reads like the listing.
@@ -298,7 +346,9 @@ QString modelicaModel(const CompiledModel& model, const QString& modelName, cons
         const auto& eq = system.equations[q];
         const QString target = names.variable(eq.target);
         if (eq.table >= 0)
-            lines << QStringLiteral("  %1 = %2;").arg(target, tableExpression(system.tables[std::size_t(eq.table)], print.real(eq.rhs)));
+            lines << QStringLiteral("  %1 = %2;")
+                         .arg(target,
+                             tableExpression(system.tables[std::size_t(eq.table)], print.real(eq.rhs)));
         else if (eq.implicit)
             lines << QStringLiteral("  0 = %1; // solved for %2").arg(print.real(eq.rhs), target);
         else
@@ -321,7 +371,8 @@ Result<QString> exportModelica(const Project& project, const QString& model, con
     auto compiled = CompiledModel::build(project, {}, model, sourceDirectory);
     if (!compiled)
         return compiled.errors();
-    const QString name = model.isEmpty() ? (project.name.isEmpty() ? QStringLiteral("model") : project.name) : model;
+    const QString name
+        = model.isEmpty() ? (project.name.isEmpty() ? QStringLiteral("model") : project.name) : model;
     return modelicaModel(compiled.value(), name, model.isEmpty() ? project.description : QString());
 }
 

@@ -13,8 +13,9 @@ namespace paynter::io {
 
 namespace {
 
-    const QStringList kColumns = { QStringLiteral("name"), QStringLiteral("expression"), QStringLiteral("unit"),
-        QStringLiteral("description"), QStringLiteral("tolerance"), QStringLiteral("distribution") };
+    const QStringList kColumns
+        = { QStringLiteral("name"), QStringLiteral("expression"), QStringLiteral("unit"),
+              QStringLiteral("description"), QStringLiteral("tolerance"), QStringLiteral("distribution") };
 
     std::optional<double> parseNumber(QStringView text)
     {
@@ -123,7 +124,8 @@ namespace {
             }
             if (c == QLatin1Char('"')) {
                 if (!field.trimmed().isEmpty())
-                    return Result<std::vector<CsvRecord>>::failure(QStringLiteral("%1: row %2").arg(sourceName).arg(row),
+                    return Result<std::vector<CsvRecord>>::failure(
+                        QStringLiteral("%1: row %2").arg(sourceName).arg(row),
                         QStringLiteral("a quote inside an unquoted field; quote the whole field"));
                 field.clear();
                 quoted = true;
@@ -142,7 +144,8 @@ namespace {
         }
         if (quoted)
             return Result<std::vector<CsvRecord>>::failure(
-                QStringLiteral("%1: row %2").arg(sourceName).arg(current.row), QStringLiteral("unterminated quoted field"));
+                QStringLiteral("%1: row %2").arg(sourceName).arg(current.row),
+                QStringLiteral("unterminated quoted field"));
         endRecord();
         return records;
     }
@@ -165,7 +168,8 @@ std::optional<ToleranceValue> parseTolerance(const QString& text, QString* error
     const std::optional<double> number = result.relative ? parsePercent(body) : parseNumber(body);
     if (!number || *number < 0.0) {
         if (error)
-            *error = QStringLiteral("tolerance '%1' is not a non-negative number or percentage (e.g. \"20%\" or \"0.5\")")
+            *error = QStringLiteral(
+                "tolerance '%1' is not a non-negative number or percentage (e.g. \"20%\" or \"0.5\")")
                          .arg(text);
         return std::nullopt;
     }
@@ -184,7 +188,8 @@ QString formatTolerance(const params::Parameter& parameter)
 
 QString distributionName(params::Distribution distribution)
 {
-    return distribution == params::Distribution::Normal ? QStringLiteral("normal") : QStringLiteral("uniform");
+    return distribution == params::Distribution::Normal ? QStringLiteral("normal")
+                                                        : QStringLiteral("uniform");
 }
 
 bool distributionFromName(const QString& name, params::Distribution& distribution)
@@ -203,8 +208,8 @@ QByteArray parametersToCsv(const std::vector<params::Parameter>& parameters)
     for (const auto& p : parameters) {
         const QString distribution
             = p.distribution == params::Distribution::Uniform ? QString() : distributionName(p.distribution);
-        lines << QStringList { csvField(p.name), csvField(p.expression), csvField(p.unit), csvField(p.description),
-            csvField(formatTolerance(p)), csvField(distribution) }
+        lines << QStringList { csvField(p.name), csvField(p.expression), csvField(p.unit),
+            csvField(p.description), csvField(formatTolerance(p)), csvField(distribution) }
                      .join(QLatin1Char(','));
     }
     return (lines.join(QLatin1Char('\n')) + QLatin1Char('\n')).toUtf8();
@@ -222,7 +227,8 @@ Result<std::vector<params::Parameter>> parametersFromCsv(const QByteArray& csv, 
     Diagnostics errors;
     if (records.empty())
         return Result<std::vector<params::Parameter>>::failure(sourceName,
-            QStringLiteral("empty; expected a header row with the columns %1").arg(kColumns.join(QStringLiteral(", "))));
+            QStringLiteral("empty; expected a header row with the columns %1")
+                .arg(kColumns.join(QStringLiteral(", "))));
 
     const CsvRecord& header = records.front();
     const QString headerWhere = QStringLiteral("%1: row %2").arg(sourceName).arg(header.row);
@@ -231,7 +237,8 @@ Result<std::vector<params::Parameter>> parametersFromCsv(const QByteArray& csv, 
         const QString column = header.fields[i].trimmed().toLower();
         if (!kColumns.contains(column))
             errors.error(headerWhere,
-                QStringLiteral("unknown column '%1'; expected %2").arg(header.fields[i], kColumns.join(QStringLiteral(", "))));
+                QStringLiteral("unknown column '%1'; expected %2")
+                    .arg(header.fields[i], kColumns.join(QStringLiteral(", "))));
         else if (columnOf.contains(column))
             errors.error(headerWhere, QStringLiteral("column '%1' appears twice").arg(column));
         else
@@ -250,7 +257,9 @@ Result<std::vector<params::Parameter>> parametersFromCsv(const QByteArray& csv, 
         const QString where = QStringLiteral("%1: row %2").arg(sourceName).arg(record.row);
         if (record.fields.size() != header.fields.size()) {
             errors.error(where,
-                QStringLiteral("has %1 fields; the header has %2").arg(record.fields.size()).arg(header.fields.size()));
+                QStringLiteral("has %1 fields; the header has %2")
+                    .arg(record.fields.size())
+                    .arg(header.fields.size()));
             continue;
         }
         const auto cell = [&](const char* column) {
@@ -266,7 +275,10 @@ Result<std::vector<params::Parameter>> parametersFromCsv(const QByteArray& csv, 
         if (p.name.isEmpty())
             errors.error(where, QStringLiteral("name: empty"));
         else if (rowOfName.contains(p.name))
-            errors.error(where, QStringLiteral("name: '%1' is already defined in row %2").arg(p.name).arg(rowOfName.value(p.name)));
+            errors.error(where,
+                QStringLiteral("name: '%1' is already defined in row %2")
+                    .arg(p.name)
+                    .arg(rowOfName.value(p.name)));
         if (p.expression.isEmpty())
             errors.error(where, QStringLiteral("expression: empty"));
         else if (auto parsed = expr::parse(p.expression); !parsed)
@@ -282,7 +294,8 @@ Result<std::vector<params::Parameter>> parametersFromCsv(const QByteArray& csv, 
         }
         const QString distribution = cell("distribution").trimmed();
         if (!distribution.isEmpty() && !distributionFromName(distribution, p.distribution))
-            errors.error(where, QStringLiteral("distribution: '%1' is not uniform or normal").arg(distribution));
+            errors.error(
+                where, QStringLiteral("distribution: '%1' is not uniform or normal").arg(distribution));
         if (static_cast<int>(errors.size()) == before) {
             rowOfName.insert(p.name, record.row);
             parameters.push_back(std::move(p));
@@ -297,7 +310,8 @@ std::vector<params::Parameter> mergeParameters(
     std::vector<params::Parameter> table, const std::vector<params::Parameter>& imported)
 {
     for (const auto& row : imported) {
-        auto existing = std::find_if(table.begin(), table.end(), [&](const params::Parameter& p) { return p.name == row.name; });
+        auto existing = std::find_if(
+            table.begin(), table.end(), [&](const params::Parameter& p) { return p.name == row.name; });
         if (existing != table.end())
             *existing = row;
         else

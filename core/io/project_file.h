@@ -23,7 +23,7 @@ Result<Project> loadProjectFile(const QString& path, Diagnostics* notes = nullpt
 struct OpenedProject {
     Project project;
     int fileVersion = kFormatVersion; // the format version the file was written in
-    QString backupPath;               // the copy made before migrating it; "" if none was needed
+    QString backupPath; // the copy made before migrating it; "" if none was needed
     // The file's bytes and the project read from them, for a save that changes only what was
     // edited (writeProject with a previous text). An upgraded file has none: its text is of
     // an older format, so its first save writes the current version afresh.
@@ -38,8 +38,8 @@ struct OpenedProject {
 // written the file is not opened. The file itself is never modified. `chain` and
 // `currentVersion` exist for tests of the backup before a real format version 2 exists.
 Result<OpenedProject> openProjectForEditing(const QString& path, Diagnostics* notes = nullptr);
-Result<OpenedProject> openProjectForEditing(const QString& path, Diagnostics* notes,
-    std::span<const Migration> chain, int currentVersion);
+Result<OpenedProject> openProjectForEditing(
+    const QString& path, Diagnostics* notes, std::span<const Migration> chain, int currentVersion);
 
 // The file's text and the project read from it, if it is a readable project of the current
 // format version (what a recovered autosave is saved against); nullopt otherwise.
@@ -50,7 +50,7 @@ std::optional<ProjectText> readProjectText(const QString& path);
 // text the project was opened from or last saved as), the file is written as an edit of that
 // text, so only the lines of what changed differ; `written`, if given, receives the bytes
 // written on success.
-Diagnostics saveProjectFile(const Project& project, const QString& path, const ProjectText* previous = nullptr,
-    QByteArray* written = nullptr);
+Diagnostics saveProjectFile(const Project& project, const QString& path,
+    const ProjectText* previous = nullptr, QByteArray* written = nullptr);
 
 } // namespace paynter::io

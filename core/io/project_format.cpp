@@ -39,27 +39,27 @@ bool linearSolverFromName(const QString& name, LinearSolverKind& kind)
 
 namespace {
 
-using text::quoted;
-QString displayName(const QString& sourceName)
-{
-    return sourceName.isEmpty() ? QStringLiteral("the project") : quoted(sourceName);
-}
-
-// QJsonParseError gives a byte offset; people look for lines and columns.
-QString describeOffset(const QByteArray& json, int offset)
-{
-    int line = 1;
-    int column = 1;
-    for (int i = 0; i < offset && i < json.size(); ++i) {
-        if (json[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
+    using text::quoted;
+    QString displayName(const QString& sourceName)
+    {
+        return sourceName.isEmpty() ? QStringLiteral("the project") : quoted(sourceName);
     }
-    return QStringLiteral("line %1, column %2 (byte offset %3)").arg(line).arg(column).arg(offset);
-}
+
+    // QJsonParseError gives a byte offset; people look for lines and columns.
+    QString describeOffset(const QByteArray& json, int offset)
+    {
+        int line = 1;
+        int column = 1;
+        for (int i = 0; i < offset && i < json.size(); ++i) {
+            if (json[i] == '\n') {
+                ++line;
+                column = 1;
+            } else {
+                ++column;
+            }
+        }
+        return QStringLiteral("line %1, column %2 (byte offset %3)").arg(line).arg(column).arg(offset);
+    }
 
 } // namespace
 

@@ -38,17 +38,21 @@ namespace {
     Diagnostics writeAtomically(const QString& path, const QByteArray& bytes)
     {
         Diagnostics errors;
-        const QString temporary = QStringLiteral("%1.%2.writing").arg(path, QString::number(QCoreApplication::applicationPid()));
+        const QString temporary
+            = QStringLiteral("%1.%2.writing").arg(path, QString::number(QCoreApplication::applicationPid()));
         QFile file(temporary);
-        bool ok = file.open(QIODevice::WriteOnly | QIODevice::Truncate) && file.write(bytes) == bytes.size() && file.flush();
+        bool ok = file.open(QIODevice::WriteOnly | QIODevice::Truncate) && file.write(bytes) == bytes.size()
+            && file.flush();
         const QString why = file.errorString();
         file.close();
         std::error_code renamed;
         if (ok)
-            std::filesystem::rename(QFile::encodeName(temporary).toStdString(), QFile::encodeName(path).toStdString(), renamed);
+            std::filesystem::rename(
+                QFile::encodeName(temporary).toStdString(), QFile::encodeName(path).toStdString(), renamed);
         if (!ok || renamed) {
             QFile::remove(temporary);
-            errors.error(path, QStringLiteral("cannot write: %1").arg(ok ? QString::fromStdString(renamed.message()) : why));
+            errors.error(path,
+                QStringLiteral("cannot write: %1").arg(ok ? QString::fromStdString(renamed.message()) : why));
         }
         return errors;
     }
@@ -114,7 +118,8 @@ QByteArray resultJson(const ExperimentResult& result)
     root.insert(QStringLiteral("metrics"), result.metrics);
     const auto& s = result.statistics;
     root.insert(QStringLiteral("solver"),
-        QJsonObject { { QStringLiteral("method"), s.method }, { QStringLiteral("linearSolver"), s.linearSolver },
+        QJsonObject { { QStringLiteral("method"), s.method },
+            { QStringLiteral("linearSolver"), s.linearSolver },
             { QStringLiteral("steps"), static_cast<qint64>(s.steps) },
             { QStringLiteral("rhsEvaluations"), static_cast<qint64>(s.rhsEvaluations) },
             { QStringLiteral("errorTestFailures"), static_cast<qint64>(s.errorTestFailures) },
@@ -123,7 +128,8 @@ QByteArray resultJson(const ExperimentResult& result)
             { QStringLiteral("reason"), s.reason } });
     QJsonArray outputs;
     for (const auto& column : result.columns)
-        outputs.append(QJsonObject { { QStringLiteral("name"), column.name }, { QStringLiteral("unit"), column.unit } });
+        outputs.append(
+            QJsonObject { { QStringLiteral("name"), column.name }, { QStringLiteral("unit"), column.unit } });
     root.insert(QStringLiteral("outputs"), outputs);
     if (!result.tables.empty()) {
         // The values live in NAME_<table>.csv; the JSON says which columns are there.
@@ -131,9 +137,12 @@ QByteArray resultJson(const ExperimentResult& result)
         for (const auto& table : result.tables) {
             QJsonArray columns;
             for (const auto& column : table.columns)
-                columns.append(QJsonObject { { QStringLiteral("name"), column.name }, { QStringLiteral("unit"), column.unit } });
+                columns.append(QJsonObject {
+                    { QStringLiteral("name"), column.name }, { QStringLiteral("unit"), column.unit } });
             tables.insert(table.name,
-                QJsonObject { { QStringLiteral("file"), result.experiment + QLatin1Char('_') + table.name + QStringLiteral(".csv") },
+                QJsonObject {
+                    { QStringLiteral("file"),
+                        result.experiment + QLatin1Char('_') + table.name + QStringLiteral(".csv") },
                     { QStringLiteral("columns"), columns } });
         }
         root.insert(QStringLiteral("tables"), tables);
@@ -156,12 +165,14 @@ Result<QStringList> writeResultFiles(const ExperimentResult& result, const QStri
     const auto csvPath = fileInDirectory(directory, result.experiment, QStringLiteral(".csv"), where);
     if (!csvPath)
         return csvPath.errors();
-    const QString jsonPath = fileInDirectory(directory, result.experiment, QStringLiteral(".json"), where).value();
+    const QString jsonPath
+        = fileInDirectory(directory, result.experiment, QStringLiteral(".json"), where).value();
     Diagnostics errors = writeAtomically(csvPath.value(), resultCsv(result));
     errors.append(writeAtomically(jsonPath, resultJson(result)));
     QStringList written { csvPath.value(), jsonPath };
     for (const auto& table : result.tables) {
-        const auto path = fileInDirectory(directory, result.experiment + QLatin1Char('_') + table.name, QStringLiteral(".csv"), where);
+        const auto path = fileInDirectory(
+            directory, result.experiment + QLatin1Char('_') + table.name, QStringLiteral(".csv"), where);
         if (!path)
             return path.errors();
         errors.append(writeAtomically(path.value(), tableCsv(table)));

@@ -21,46 +21,49 @@ namespace paynter {
 class LiveResult;
 
 namespace analysis {
-struct PlotSpec;
-struct PointPlan;
-struct PointResult;
+    struct PlotSpec;
+    struct PointPlan;
+    struct PointResult;
 }
 
 namespace kinds {
 
-// What every kind's run receives: the project, the caller's overrides (--set, a study's
-// point), a flag that stops it, the project file's folder (for data files and library
-// components) and a live view to feed (may be nullptr).
-struct RunContext {
-    const Project& project;
-    QMap<QString, QString> overrides {};
-    const std::atomic<bool>* cancel = nullptr;
-    QString sourceDirectory {};
-    LiveResult* live = nullptr;
-};
+    // What every kind's run receives: the project, the caller's overrides (--set, a study's
+    // point), a flag that stops it, the project file's folder (for data files and library
+    // components) and a live view to feed (may be nullptr).
+    struct RunContext {
+        const Project& project;
+        QMap<QString, QString> overrides {};
+        const std::atomic<bool>* cancel = nullptr;
+        QString sourceDirectory {};
+        LiveResult* live = nullptr;
+    };
 
-// The part of a study that splits into shards (core/analysis/shard.h): its points, and the
-// result from any subset of them.
-struct PointStudy {
-    Result<analysis::PointPlan> (*plan)(const Project& project, const Experiment& experiment,
-        const QMap<QString, QString>& overrides, const QString& sourceDirectory) = nullptr;
-    ExperimentResult (*aggregate)(const analysis::PointPlan& plan, const Experiment& experiment,
-        const std::vector<int>& indices, const std::vector<analysis::PointResult>& points) = nullptr;
-};
+    // The part of a study that splits into shards (core/analysis/shard.h): its points, and the
+    // result from any subset of them.
+    struct PointStudy {
+        Result<analysis::PointPlan> (*plan)(const Project& project, const Experiment& experiment,
+            const QMap<QString, QString>& overrides, const QString& sourceDirectory)
+            = nullptr;
+        ExperimentResult (*aggregate)(const analysis::PointPlan& plan, const Experiment& experiment,
+            const std::vector<int>& indices, const std::vector<analysis::PointResult>& points)
+            = nullptr;
+    };
 
-struct ExperimentKind {
-    QString name {};        // the file format's "kind"
-    QString title {};       // for menus: "Parameter sweep"
-    QString description {}; // one line: what it computes
-    bool hasChildren = false; // runs other experiments of the project (a study); they flatten their own models
-    std::vector<SettingField> settings {};
-    // Everything `run` would refuse before it starts computing: the settings, the children,
-    // the outputs; warnings for what it would warn about (unknown keys). Locations as run's.
-    Diagnostics (*check)(const RunContext& context, const Experiment& experiment) = nullptr;
-    Result<ExperimentResult> (*run)(const RunContext& context, const Experiment& experiment) = nullptr;
-    analysis::PlotSpec (*plot)(const ExperimentResult& result) = nullptr;
-    PointStudy shards {}; // empty for a kind that does not split
-};
+    struct ExperimentKind {
+        QString name {}; // the file format's "kind"
+        QString title {}; // for menus: "Parameter sweep"
+        QString description {}; // one line: what it computes
+        bool hasChildren
+            = false; // runs other experiments of the project (a study); they flatten their own models
+        std::vector<SettingField> settings {};
+        // Everything `run` would refuse before it starts computing: the settings, the children,
+        // the outputs; warnings for what it would warn about (unknown keys). Locations as run's.
+        Diagnostics (*check)(const RunContext& context, const Experiment& experiment) = nullptr;
+        Result<ExperimentResult> (*run)(const RunContext& context, const Experiment& experiment) = nullptr;
+        analysis::PlotSpec (*plot)(const ExperimentResult& result) = nullptr;
+        PointStudy shards {}; // empty for a kind that does not split
+    };
 
 } // namespace kinds
 } // namespace paynter

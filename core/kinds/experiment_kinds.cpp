@@ -16,7 +16,8 @@ ExperimentKind fitKind();
 const std::vector<ExperimentKind>& experimentKinds()
 {
     static const std::vector<ExperimentKind> table { transientKind(), linearKind(), sweepResponseKind(),
-        parameterSweepKind(), monteCarloKind(), workspaceKind(), sensitivityKind(), variantsKind(), fitKind() };
+        parameterSweepKind(), monteCarloKind(), workspaceKind(), sensitivityKind(), variantsKind(),
+        fitKind() };
     return table;
 }
 

@@ -16,11 +16,13 @@ namespace {
             found.append(settings.errors());
             return found;
         }
-        auto child = analysis::findChild(context.project, experiment, settings->experiment, where + QStringLiteral(": analysis.experiment"));
+        auto child = analysis::findChild(context.project, experiment, settings->experiment,
+            where + QStringLiteral(": analysis.experiment"));
         if (!child)
             found.append(child.errors());
         if (!context.project.output(settings->output))
-            found.error(where + QStringLiteral(": analysis.output"), QStringLiteral("no output '%1'").arg(settings->output));
+            found.error(where + QStringLiteral(": analysis.output"),
+                QStringLiteral("no output '%1'").arg(settings->output));
         const auto data = io::resolveProjectDataFile(context.sourceDirectory, settings->data, settings->data);
         if (!data)
             found.append(analysis::located(where + QStringLiteral(": analysis.data"), data.errors()));
@@ -38,7 +40,10 @@ ExperimentKind fitKind()
         .hasChildren = true,
         .settings = analysis::fitSettings(),
         .check = check,
-        .run = [](const RunContext& c, const Experiment& e) { return analysis::runFit(c.project, e, c.overrides, c.cancel, c.sourceDirectory); },
+        .run =
+            [](const RunContext& c, const Experiment& e) {
+                return analysis::runFit(c.project, e, c.overrides, c.cancel, c.sourceDirectory);
+            },
         .plot = analysis::fitPlot,
     };
 }

@@ -9,11 +9,14 @@ ExperimentKind linearKind()
     return {
         .name = "linear",
         .title = "Linear analysis",
-        .description = "linearises the model about an operating point: modes, natural frequencies and the frequency response (Bode)",
+        .description = "linearises the model about an operating point: modes, natural frequencies and the "
+                       "frequency response (Bode)",
         .hasChildren = false,
         .settings = analysis::linearSettings(),
-        .check = [](const RunContext& c, const Experiment& e) { return analysis::checkLinear(c.project, e, c.overrides); },
-        .run = [](const RunContext& c, const Experiment& e) { return analysis::runLinear(c.project, e, c.overrides, c.cancel); },
+        .check = [](const RunContext& c,
+                     const Experiment& e) { return analysis::checkLinear(c.project, e, c.overrides); },
+        .run = [](const RunContext& c,
+                   const Experiment& e) { return analysis::runLinear(c.project, e, c.overrides, c.cancel); },
         .plot = analysis::linearPlot,
     };
 }

@@ -14,7 +14,8 @@ namespace {
             found.append(settings.errors());
             return found;
         }
-        auto plan = analysis::planMonteCarlo(context.project, experiment, context.overrides, context.sourceDirectory);
+        auto plan = analysis::planMonteCarlo(
+            context.project, experiment, context.overrides, context.sourceDirectory);
         return plan ? plan->notes : plan.errors();
     }
 
@@ -25,13 +26,16 @@ ExperimentKind monteCarloKind()
     return {
         .name = "monte_carlo",
         .title = "Monte Carlo",
-        .description = "samples parameters within their tolerances, runs a child per sample and reports the metrics' statistics",
+        .description = "samples parameters within their tolerances, runs a child per sample and reports the "
+                       "metrics' statistics",
         .hasChildren = true,
         .settings = analysis::monteCarloSettings(),
         .check = check,
-        .run = [](const RunContext& c, const Experiment& e) {
-            return analysis::runMonteCarlo(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
-        },
+        .run =
+            [](const RunContext& c, const Experiment& e) {
+                return analysis::runMonteCarlo(
+                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+            },
         .plot = analysis::monteCarloPlot,
         .shards = { analysis::planMonteCarlo, analysis::aggregateMonteCarlo },
     };

@@ -14,7 +14,8 @@ namespace {
             found.append(settings.errors());
             return found;
         }
-        auto plan = analysis::planParameterSweep(context.project, experiment, context.overrides, context.sourceDirectory);
+        auto plan = analysis::planParameterSweep(
+            context.project, experiment, context.overrides, context.sourceDirectory);
         return plan ? plan->notes : plan.errors();
     }
 
@@ -25,13 +26,16 @@ ExperimentKind parameterSweepKind()
     return {
         .name = "parameter_sweep",
         .title = "Parameter sweep",
-        .description = "runs a child experiment over a grid of one or two parameters and tabulates its metrics (a load curve)",
+        .description = "runs a child experiment over a grid of one or two parameters and tabulates its "
+                       "metrics (a load curve)",
         .hasChildren = true,
         .settings = analysis::parameterSweepSettings(),
         .check = check,
-        .run = [](const RunContext& c, const Experiment& e) {
-            return analysis::runParameterSweep(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
-        },
+        .run =
+            [](const RunContext& c, const Experiment& e) {
+                return analysis::runParameterSweep(
+                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+            },
         .plot = analysis::parameterSweepPlot,
         .shards = { analysis::planParameterSweep, analysis::aggregateParameterSweep },
     };

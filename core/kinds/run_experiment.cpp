@@ -8,7 +8,10 @@ namespace paynter {
 
 namespace {
 
-    QString where(const Experiment& experiment) { return QStringLiteral("experiment '%1'").arg(experiment.name); }
+    QString where(const Experiment& experiment)
+    {
+        return QStringLiteral("experiment '%1'").arg(experiment.name);
+    }
 
     Result<const kinds::ExperimentKind*> kindOf(const Experiment& experiment)
     {
@@ -21,8 +24,8 @@ namespace {
 
     // The project with the experiment's model flattened into its main graph, or nullopt when
     // the kind sees the project as it is (a study; a flat main graph).
-    Result<std::optional<Project>> flattenedFor(const kinds::ExperimentKind& kind, const kinds::RunContext& context,
-        const Experiment& experiment)
+    Result<std::optional<Project>> flattenedFor(
+        const kinds::ExperimentKind& kind, const kinds::RunContext& context, const Experiment& experiment)
     {
         if (kind.hasChildren || (experiment.model.isEmpty() && isFlat(context.project.graph)))
             return std::optional<Project>();
@@ -48,7 +51,8 @@ Result<ExperimentResult> runExperiment(const kinds::RunContext& context, const E
         return kind.value()->run(context, experiment);
     Experiment selected = experiment;
     selected.model.clear();
-    const kinds::RunContext flatContext { **flat, context.overrides, context.cancel, context.sourceDirectory, context.live };
+    const kinds::RunContext flatContext { **flat, context.overrides, context.cancel, context.sourceDirectory,
+        context.live };
     return kind.value()->run(flatContext, selected);
 }
 
@@ -76,7 +80,8 @@ Diagnostics checkExperiment(const kinds::RunContext& context, const Experiment& 
     }
     Experiment selected = experiment;
     selected.model.clear();
-    const kinds::RunContext flatContext { **flat, context.overrides, context.cancel, context.sourceDirectory, context.live };
+    const kinds::RunContext flatContext { **flat, context.overrides, context.cancel, context.sourceDirectory,
+        context.live };
     found.append(kind.value()->check(flatContext, selected));
     return found;
 }

@@ -9,13 +9,18 @@ ExperimentKind sensitivityKind()
     return {
         .name = "sensitivity",
         .title = "Sensitivity",
-        .description = "normalised sensitivities d ln(metric) / d ln(parameter) of a child's metrics, ranked as a tornado chart",
+        .description = "normalised sensitivities d ln(metric) / d ln(parameter) of a child's metrics, ranked "
+                       "as a tornado chart",
         .hasChildren = true,
         .settings = analysis::sensitivitySettings(),
-        .check = [](const RunContext& c, const Experiment& e) { return checkSettingsAndChild(c, e, analysis::readSensitivitySettings); },
-        .run = [](const RunContext& c, const Experiment& e) {
-            return analysis::runSensitivity(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
-        },
+        .check
+        = [](const RunContext& c,
+              const Experiment& e) { return checkSettingsAndChild(c, e, analysis::readSensitivitySettings); },
+        .run =
+            [](const RunContext& c, const Experiment& e) {
+                return analysis::runSensitivity(
+                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+            },
         .plot = analysis::sensitivityPlot,
     };
 }

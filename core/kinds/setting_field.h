@@ -11,32 +11,33 @@
 namespace paynter::kinds {
 
 enum class SettingType {
-    Number,      // a number; with `expression` also an expression over the parameter table ("f0/10")
+    Number, // a number; with `expression` also an expression over the parameter table ("f0/10")
     Integer,
     Boolean,
-    Choice,      // one of `choices`
+    Choice, // one of `choices`
     Text,
-    TextList,    // names: an array of strings (a single string is a list of one)
-    NumberList,  // an array of numbers
-    Experiment,  // the name of another experiment of the project (a study's child)
-    Output,      // the name of an output of the project
+    TextList, // names: an array of strings (a single string is a list of one)
+    NumberList, // an array of numbers
+    Experiment, // the name of another experiment of the project (a study's child)
+    Output, // the name of an output of the project
     Assignments, // an object {parameter name: expression}, as an experiment's "parameters"
-    Records,     // an array of objects, each with the fields `items`
-    Input,       // a signal source: a name, or {"name", "unit"}
-    Inputs,      // a list of Input
+    Records, // an array of objects, each with the fields `items`
+    Input, // a signal source: a name, or {"name", "unit"}
+    Inputs, // a list of Input
 };
 
 struct SettingField {
     QString key {};
     SettingType type = SettingType::Text;
     QString help {};
-    QString defaultText {}; // what applies when the key is absent, as the user reads it ("200", "the child's")
+    QString
+        defaultText {}; // what applies when the key is absent, as the user reads it ("200", "the child's")
     bool required = false;
     bool expression = false; // Number: an expression over the parameter table is allowed
-    QString unit {};            // Number: the unit its value is in ("Hz", "s"); "" = none or stated by the help
+    QString unit {}; // Number: the unit its value is in ("Hz", "s"); "" = none or stated by the help
     double minimum = -std::numeric_limits<double>::infinity();
     double maximum = std::numeric_limits<double>::infinity();
-    QStringList choices {};              // Choice
+    QStringList choices {}; // Choice
     std::vector<SettingField> items {}; // Records: the fields of each record
 };
 

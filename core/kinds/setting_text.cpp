@@ -12,7 +12,10 @@ namespace paynter::kinds {
 
 namespace {
 
-    QString numberText(double v) { return QString::number(v, 'g', 15); }
+    QString numberText(double v)
+    {
+        return QString::number(v, 'g', 15);
+    }
 
     QStringList parts(const QString& text, QChar separator)
     {
@@ -74,7 +77,8 @@ QString settingText(const SettingField& field, const QJsonValue& value)
     case SettingType::Integer:
         return value.isDouble() ? numberText(value.toDouble()) : jsonText(value);
     case SettingType::Boolean:
-        return value.isBool() ? (value.toBool() ? QStringLiteral("true") : QStringLiteral("false")) : jsonText(value);
+        return value.isBool() ? (value.toBool() ? QStringLiteral("true") : QStringLiteral("false"))
+                              : jsonText(value);
     case SettingType::Choice:
     case SettingType::Text:
     case SettingType::Experiment:
@@ -103,7 +107,8 @@ QString settingText(const SettingField& field, const QJsonValue& value)
             QStringList assignments;
             const QJsonObject o = value.toObject();
             for (auto it = o.begin(); it != o.end(); ++it)
-                assignments << QStringLiteral("%1 = %2").arg(it.key(), it.value().isString() ? it.value().toString() : jsonText(it.value()));
+                assignments << QStringLiteral("%1 = %2").arg(
+                    it.key(), it.value().isString() ? it.value().toString() : jsonText(it.value()));
             return assignments.join(QStringLiteral("; "));
         }
         return jsonText(value);
@@ -160,7 +165,8 @@ ParsedSetting parseSetting(const SettingField& field, const QString& rawText)
     case SettingType::Choice:
         if (field.choices.contains(text))
             return { text, {} };
-        return { QJsonValue::Undefined, QStringLiteral("expected one of: %1").arg(field.choices.join(QStringLiteral(", "))) };
+        return { QJsonValue::Undefined,
+            QStringLiteral("expected one of: %1").arg(field.choices.join(QStringLiteral(", "))) };
     case SettingType::Text:
     case SettingType::Experiment:
     case SettingType::Output:
@@ -191,7 +197,8 @@ ParsedSetting parseSetting(const SettingField& field, const QString& rawText)
             const QString name = eq > 0 ? part.left(eq).trimmed() : QString();
             const QString expression = eq > 0 ? part.mid(eq + 1).trimmed() : QString();
             if (name.isEmpty() || expression.isEmpty())
-                return { QJsonValue::Undefined, QStringLiteral("expected name = expression, separated by ';' (found '%1')").arg(part) };
+                return { QJsonValue::Undefined,
+                    QStringLiteral("expected name = expression, separated by ';' (found '%1')").arg(part) };
             if (const auto parsed = expr::parse(expression); !parsed)
                 return { QJsonValue::Undefined, QStringLiteral("%1: %2").arg(name, parsed.errorText()) };
             assignments.insert(name, expression);

@@ -14,7 +14,7 @@ QString settingText(const SettingField& field, const QJsonValue& value);
 
 struct ParsedSetting {
     QJsonValue value = QJsonValue::Undefined; // Undefined: remove the key
-    QString problem;                          // not empty: the text is not a value of the field
+    QString problem; // not empty: the text is not a value of the field
     bool ok() const { return problem.isEmpty(); }
 };
 

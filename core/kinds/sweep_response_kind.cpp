@@ -29,11 +29,15 @@ ExperimentKind sweepResponseKind()
     return {
         .name = "sweep_response",
         .title = "Sine sweep response",
-        .description = "drives the model with a sine sweep and estimates its frequency response from the simulated record",
+        .description
+        = "drives the model with a sine sweep and estimates its frequency response from the simulated record",
         .hasChildren = false,
         .settings = analysis::sweepResponseSettings(),
         .check = check,
-        .run = [](const RunContext& c, const Experiment& e) { return analysis::runSweepResponse(c.project, e, c.overrides, c.cancel); },
+        .run =
+            [](const RunContext& c, const Experiment& e) {
+                return analysis::runSweepResponse(c.project, e, c.overrides, c.cancel);
+            },
         .plot = analysis::sweepResponsePlot,
     };
 }

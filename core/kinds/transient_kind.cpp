@@ -9,11 +9,17 @@ ExperimentKind transientKind()
     return {
         .name = "transient",
         .title = "Transient",
-        .description = "simulates the model over time and records its outputs (with metrics such as stroke, overshoot, settling time)",
+        .description = "simulates the model over time and records its outputs (with metrics such as stroke, "
+                       "overshoot, settling time)",
         .hasChildren = false,
         .settings = {}, // a transient is set by the experiment's time span, solver, outputs and metrics
-        .check = [](const RunContext& c, const Experiment& e) { return checkTransient(c.project, e, c.overrides, c.sourceDirectory); },
-        .run = [](const RunContext& c, const Experiment& e) { return runTransient(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live); },
+        .check
+        = [](const RunContext& c,
+              const Experiment& e) { return checkTransient(c.project, e, c.overrides, c.sourceDirectory); },
+        .run =
+            [](const RunContext& c, const Experiment& e) {
+                return runTransient(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+            },
         .plot = analysis::columnsPlot,
     };
 }

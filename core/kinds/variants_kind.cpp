@@ -12,10 +12,13 @@ ExperimentKind variantsKind()
         .description = "runs a child under named sets of parameter values and overlays one of its outputs",
         .hasChildren = true,
         .settings = analysis::variantsSettings(),
-        .check = [](const RunContext& c, const Experiment& e) { return checkSettingsAndChild(c, e, analysis::readVariantSettings); },
-        .run = [](const RunContext& c, const Experiment& e) {
-            return analysis::runVariants(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
-        },
+        .check
+        = [](const RunContext& c,
+              const Experiment& e) { return checkSettingsAndChild(c, e, analysis::readVariantSettings); },
+        .run =
+            [](const RunContext& c, const Experiment& e) {
+                return analysis::runVariants(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+            },
         .plot = analysis::variantsPlot,
     };
 }

@@ -30,13 +30,15 @@ ExperimentKind workspaceKind()
     return {
         .name = "workspace",
         .title = "Workspace",
-        .description = "combines the strokes of single-direction experiments into the reachable box and its corners",
+        .description
+        = "combines the strokes of single-direction experiments into the reachable box and its corners",
         .hasChildren = true,
         .settings = analysis::workspaceSettings(),
         .check = check,
-        .run = [](const RunContext& c, const Experiment& e) {
-            return analysis::runWorkspace(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
-        },
+        .run =
+            [](const RunContext& c, const Experiment& e) {
+                return analysis::runWorkspace(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+            },
         .plot = analysis::workspacePlot,
     };
 }

@@ -73,8 +73,9 @@ void layoutGraph(Graph& graph)
         for (std::size_t column = 0; column < layers.size(); ++column) {
             const auto& ids = layers[column];
             for (std::size_t row = 0; row < ids.size(); ++row)
-                graph.elements.at(ids[row]).position = QPointF(columnOffset + kLayoutColumnSpacing * double(column),
-                    kLayoutRowSpacing * (double(row) - double(ids.size() - 1) / 2.0));
+                graph.elements.at(ids[row]).position
+                    = QPointF(columnOffset + kLayoutColumnSpacing * double(column),
+                        kLayoutRowSpacing * (double(row) - double(ids.size() - 1) / 2.0));
         }
         columnOffset += kLayoutColumnSpacing * double(layers.size() + 1);
     }
@@ -85,7 +86,8 @@ bool lacksLayout(const Graph& graph)
     if (graph.elements.size() < 2)
         return false;
     const QPointF first = graph.elements.begin()->second.position;
-    return std::all_of(graph.elements.begin(), graph.elements.end(), [&](const auto& entry) { return entry.second.position == first; });
+    return std::all_of(graph.elements.begin(), graph.elements.end(),
+        [&](const auto& entry) { return entry.second.position == first; });
 }
 
 } // namespace paynter

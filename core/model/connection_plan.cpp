@@ -6,7 +6,10 @@ namespace paynter {
 
 namespace {
 
-    QString where(const Element& e) { return QStringLiteral("element '%1'").arg(e.name); }
+    QString where(const Element& e)
+    {
+        return QStringLiteral("element '%1'").arg(e.name);
+    }
 
     const SubmodelPort* portNamed(const SubmodelDefinition& definition, const QString& name, PortKind kind)
     {
@@ -37,20 +40,28 @@ namespace {
     }
 
     // The port the drag's `outgoing` end (its start) or incoming end takes, or why none.
-    Result<QString> choosePort(const Graph& graph, const Element& element, const QString& asked, bool outgoing,
-        const DefinitionLookup& definitions)
+    Result<QString> choosePort(const Graph& graph, const Element& element, const QString& asked,
+        bool outgoing, const DefinitionLookup& definitions)
     {
         const QStringList ports = powerPorts(element, definitions);
         if (ports.isEmpty())
             return Result<QString>::failure(where(element),
-                isSignalBlock(element.kind) ? QStringLiteral("a signal block has no power port; draw a signal connection instead")
-                                            : QStringLiteral("has no power port (is its submodel definition found?)"));
-        auto free = [&](const QString& port) { return takesMany(element, port, definitions) || !bonded(graph, element.id, port); };
+                isSignalBlock(element.kind)
+                    ? QStringLiteral("a signal block has no power port; draw a signal connection instead")
+                    : QStringLiteral("has no power port (is its submodel definition found?)"));
+        auto free = [&](const QString& port) {
+            return takesMany(element, port, definitions) || !bonded(graph, element.id, port);
+        };
         if (!asked.isEmpty()) {
             if (!ports.contains(asked))
-                return Result<QString>::failure(where(element), QStringLiteral("has no power port '%1' (ports: %2)").arg(asked, ports.join(QStringLiteral(", "))));
+                return Result<QString>::failure(where(element),
+                    QStringLiteral("has no power port '%1' (ports: %2)")
+                        .arg(asked, ports.join(QStringLiteral(", "))));
             if (!free(asked))
-                return Result<QString>::failure(where(element), QStringLiteral("port '%1' is bonded already; a port takes one bond (a junction any number)").arg(asked));
+                return Result<QString>::failure(where(element),
+                    QStringLiteral(
+                        "port '%1' is bonded already; a port takes one bond (a junction any number)")
+                        .arg(asked));
             return asked;
         }
         QStringList order = ports;
@@ -61,7 +72,8 @@ namespace {
                 return port;
         return Result<QString>::failure(where(element),
             ports.size() == 1 ? QStringLiteral("is bonded already: a one-port takes one bond")
-                              : QStringLiteral("every power port (%1) is bonded already").arg(ports.join(QStringLiteral(", "))));
+                              : QStringLiteral("every power port (%1) is bonded already")
+                                    .arg(ports.join(QStringLiteral(", "))));
     }
 
     int inputPortCount(const Element& element, const DefinitionLookup& definitions)
@@ -80,8 +92,9 @@ namespace {
         if (!isSubmodelInstance(element.kind))
             return kindInfo(element.kind).hasSignalOutput;
         const auto definition = definitions ? definitions(element) : std::nullopt;
-        return definition && std::any_of(definition->ports.begin(), definition->ports.end(),
-                                 [](const SubmodelPort& p) { return p.kind == PortKind::Output; });
+        return definition
+            && std::any_of(definition->ports.begin(), definition->ports.end(),
+                [](const SubmodelPort& p) { return p.kind == PortKind::Output; });
     }
 
 } // namespace
@@ -109,8 +122,8 @@ bool isSignalConnection(const Element& from, const Element& to)
     return isSignalBlock(from.kind) || isSignalBlock(to.kind);
 }
 
-Result<Bond> planBond(const Graph& graph, ElementId fromId, const QString& fromPort, ElementId toId, const QString& toPort,
-    const DefinitionLookup& definitions)
+Result<Bond> planBond(const Graph& graph, ElementId fromId, const QString& fromPort, ElementId toId,
+    const QString& toPort, const DefinitionLookup& definitions)
 {
     const Element* from = graph.element(fromId);
     const Element* to = graph.element(toId);
@@ -130,7 +143,8 @@ Result<Bond> planBond(const Graph& graph, ElementId fromId, const QString& fromP
     return bond;
 }
 
-Result<std::vector<ElementId>> planSignal(const Graph& graph, ElementId fromId, ElementId toId, const DefinitionLookup& definitions)
+Result<std::vector<ElementId>> planSignal(
+    const Graph& graph, ElementId fromId, ElementId toId, const DefinitionLookup& definitions)
 {
     using R = Result<std::vector<ElementId>>;
     const Element* from = graph.element(fromId);
@@ -140,14 +154,18 @@ Result<std::vector<ElementId>> planSignal(const Graph& graph, ElementId fromId, 
     if (fromId == toId)
         return R::failure(where(*from), QStringLiteral("cannot feed its own input"));
     if (!givesSignal(*from, definitions))
-        return R::failure(where(*from), QStringLiteral("a %1 gives no signal").arg(kindInfo(from->kind).displayName));
+        return R::failure(
+            where(*from), QStringLiteral("a %1 gives no signal").arg(kindInfo(from->kind).displayName));
     const int inputs = inputPortCount(*to, definitions);
     if (inputs == 0)
-        return R::failure(where(*to), QStringLiteral("a %1 takes no signal input").arg(kindInfo(to->kind).displayName));
+        return R::failure(
+            where(*to), QStringLiteral("a %1 takes no signal input").arg(kindInfo(to->kind).displayName));
     if (std::find(to->inputs.begin(), to->inputs.end(), fromId) != to->inputs.end())
         return R::failure(where(*to), QStringLiteral("reads '%1' already").arg(from->name));
     if (inputs > 0 && static_cast<int>(to->inputs.size()) >= inputs)
-        return R::failure(where(*to), QStringLiteral("every signal input is connected already (%1 of %1); delete one first").arg(inputs));
+        return R::failure(where(*to),
+            QStringLiteral("every signal input is connected already (%1 of %1); delete one first")
+                .arg(inputs));
     std::vector<ElementId> result = to->inputs;
     result.push_back(fromId);
     return result;

@@ -36,10 +36,11 @@ QStringList powerPorts(const Element& element, const DefinitionLookup& definitio
 bool isSignalConnection(const Element& from, const Element& to);
 
 // The bond a drag makes in `graph`; fromPort/toPort "" = choose.
-Result<Bond> planBond(const Graph& graph, ElementId from, const QString& fromPort, ElementId to, const QString& toPort,
-    const DefinitionLookup& definitions);
+Result<Bond> planBond(const Graph& graph, ElementId from, const QString& fromPort, ElementId to,
+    const QString& toPort, const DefinitionLookup& definitions);
 
 // The inputs of `to` after the signal of `from` is connected to it.
-Result<std::vector<ElementId>> planSignal(const Graph& graph, ElementId from, ElementId to, const DefinitionLookup& definitions);
+Result<std::vector<ElementId>> planSignal(
+    const Graph& graph, ElementId from, ElementId to, const DefinitionLookup& definitions);
 
 } // namespace paynter

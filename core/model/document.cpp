@@ -15,68 +15,68 @@ namespace paynter {
 
 namespace {
 
-bool isFinite(QPointF p)
-{
-    return std::isfinite(p.x()) && std::isfinite(p.y());
-}
-
-// The same rules the file reader applies, so an accepted edit can always be saved and opened.
-template <typename Item, typename NameOf>
-bool namesNonEmptyAndUnique(const std::vector<Item>& items, NameOf nameOf)
-{
-    QSet<QString> seen;
-    for (const Item& item : items) {
-        const QString name = nameOf(item);
-        if (name.isEmpty() || name.size() > limits::kMaxNameLength || seen.contains(name))
-            return false;
-        seen.insert(name);
+    bool isFinite(QPointF p)
+    {
+        return std::isfinite(p.x()) && std::isfinite(p.y());
     }
-    return true;
-}
 
-bool keysNonEmpty(const QMap<QString, QString>& map)
-{
-    return std::none_of(map.keyBegin(), map.keyEnd(), [](const QString& key) { return key.isEmpty(); });
-}
-
-bool parametersValid(const std::vector<params::Parameter>& parameters)
-{
-    return namesNonEmptyAndUnique(parameters, [](const params::Parameter& p) { return p.name; });
-}
-
-bool outputsValid(const std::vector<OutputSpec>& outputs)
-{
-    return namesNonEmptyAndUnique(outputs, [](const OutputSpec& o) { return o.name; })
-        && std::none_of(
-            outputs.begin(), outputs.end(), [](const OutputSpec& o) { return o.quantity.isEmpty(); });
-}
-
-bool experimentValid(const Experiment& e)
-{
-    const SolverSettings& s = e.solver;
-    constexpr long kMaxCount = 1L << 53; // counts are stored as JSON doubles
-    const auto finite = [](double v) { return std::isfinite(v); };
-    return !e.kind.isEmpty() && finite(e.start) && finite(e.stop) && finite(e.outputInterval)
-        && finite(s.relTol) && finite(s.absTol) && finite(s.maxStep) && s.maxSteps >= 1
-        && s.maxSteps <= kMaxCount && s.rk4Substeps >= 1 && keysNonEmpty(e.parameters);
-}
-
-bool experimentsValid(const std::vector<Experiment>& experiments)
-{
-    return namesNonEmptyAndUnique(experiments, [](const Experiment& e) { return e.name; })
-        && std::all_of(experiments.begin(), experiments.end(), experimentValid);
-}
-
-bool tableValid(const std::vector<std::pair<double, double>>& table)
-{
-    for (std::size_t i = 0; i < table.size(); ++i) {
-        if (!std::isfinite(table[i].first) || !std::isfinite(table[i].second))
-            return false;
-        if (i > 0 && !(table[i].first > table[i - 1].first))
-            return false;
+    // The same rules the file reader applies, so an accepted edit can always be saved and opened.
+    template <typename Item, typename NameOf>
+    bool namesNonEmptyAndUnique(const std::vector<Item>& items, NameOf nameOf)
+    {
+        QSet<QString> seen;
+        for (const Item& item : items) {
+            const QString name = nameOf(item);
+            if (name.isEmpty() || name.size() > limits::kMaxNameLength || seen.contains(name))
+                return false;
+            seen.insert(name);
+        }
+        return true;
     }
-    return true;
-}
+
+    bool keysNonEmpty(const QMap<QString, QString>& map)
+    {
+        return std::none_of(map.keyBegin(), map.keyEnd(), [](const QString& key) { return key.isEmpty(); });
+    }
+
+    bool parametersValid(const std::vector<params::Parameter>& parameters)
+    {
+        return namesNonEmptyAndUnique(parameters, [](const params::Parameter& p) { return p.name; });
+    }
+
+    bool outputsValid(const std::vector<OutputSpec>& outputs)
+    {
+        return namesNonEmptyAndUnique(outputs, [](const OutputSpec& o) { return o.name; })
+            && std::none_of(
+                outputs.begin(), outputs.end(), [](const OutputSpec& o) { return o.quantity.isEmpty(); });
+    }
+
+    bool experimentValid(const Experiment& e)
+    {
+        const SolverSettings& s = e.solver;
+        constexpr long kMaxCount = 1L << 53; // counts are stored as JSON doubles
+        const auto finite = [](double v) { return std::isfinite(v); };
+        return !e.kind.isEmpty() && finite(e.start) && finite(e.stop) && finite(e.outputInterval)
+            && finite(s.relTol) && finite(s.absTol) && finite(s.maxStep) && s.maxSteps >= 1
+            && s.maxSteps <= kMaxCount && s.rk4Substeps >= 1 && keysNonEmpty(e.parameters);
+    }
+
+    bool experimentsValid(const std::vector<Experiment>& experiments)
+    {
+        return namesNonEmptyAndUnique(experiments, [](const Experiment& e) { return e.name; })
+            && std::all_of(experiments.begin(), experiments.end(), experimentValid);
+    }
+
+    bool tableValid(const std::vector<std::pair<double, double>>& table)
+    {
+        for (std::size_t i = 0; i < table.size(); ++i) {
+            if (!std::isfinite(table[i].first) || !std::isfinite(table[i].second))
+                return false;
+            if (i > 0 && !(table[i].first > table[i - 1].first))
+                return false;
+        }
+        return true;
+    }
 
 } // namespace
 
@@ -189,9 +189,15 @@ bool Document::resolvePort(PortRef& end) const
 
 // ---- elements ----
 
-ElementId Document::nextElementId() const { return ElementId { std::max(m_nextElementId, m_project.graph.nextElementId().value) }; }
+ElementId Document::nextElementId() const
+{
+    return ElementId { std::max(m_nextElementId, m_project.graph.nextElementId().value) };
+}
 
-BondId Document::nextBondId() const { return BondId { std::max(m_nextBondId, m_project.graph.nextBondId().value) }; }
+BondId Document::nextBondId() const
+{
+    return BondId { std::max(m_nextBondId, m_project.graph.nextBondId().value) };
+}
 
 ElementId Document::addElement(Element element)
 {

@@ -12,7 +12,11 @@ namespace {
     // Bonds joined through junctions, by union-find over bond positions.
     class Clusters {
     public:
-        explicit Clusters(std::size_t count) : m_parent(count) { std::iota(m_parent.begin(), m_parent.end(), 0); }
+        explicit Clusters(std::size_t count)
+            : m_parent(count)
+        {
+            std::iota(m_parent.begin(), m_parent.end(), 0);
+        }
         std::size_t find(std::size_t i)
         {
             while (m_parent[i] != i) {
@@ -117,9 +121,12 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
         if (isSignalBlock(element.kind))
             continue;
         if (isTwoPort(element.kind)) {
-            const bool sided = element.settings.contains(QStringLiteral("domain1")) || element.settings.contains(QStringLiteral("domain2"));
-            state(element, sided ? QStringLiteral("domain1") : QStringLiteral("domain"), QStringLiteral("p1"));
-            state(element, sided ? QStringLiteral("domain2") : QStringLiteral("domain"), QStringLiteral("p2"));
+            const bool sided = element.settings.contains(QStringLiteral("domain1"))
+                || element.settings.contains(QStringLiteral("domain2"));
+            state(
+                element, sided ? QStringLiteral("domain1") : QStringLiteral("domain"), QStringLiteral("p1"));
+            state(
+                element, sided ? QStringLiteral("domain2") : QStringLiteral("domain"), QStringLiteral("p2"));
         } else {
             state(element, QStringLiteral("domain"), QString());
         }
@@ -133,9 +140,11 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
         for (const Statement& s : list)
             if (s.domain != list.front().domain) {
                 errors.error(QStringLiteral("element %1").arg(quoted(s.element)),
-                    QStringLiteral("domain %1 conflicts with domain %2 stated by element %3; they are joined through junctions")
+                    QStringLiteral("domain %1 conflicts with domain %2 stated by element %3; they are joined "
+                                   "through junctions")
                         .arg(quoted(QLatin1String(domainInfo(s.domain).name)),
-                            quoted(QLatin1String(domainInfo(list.front().domain).name)), quoted(list.front().element)));
+                            quoted(QLatin1String(domainInfo(list.front().domain).name)),
+                            quoted(list.front().element)));
                 break;
             }
         decided[root] = list.front().domain;
@@ -159,7 +168,8 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
             { ElementKind::R, "R", &DomainInfo::resistance },
         };
         std::map<std::size_t, std::vector<Statement>> implied;
-        const auto imply = [&](const Element& element, const QString& parameter, std::vector<Domain> matches, std::size_t root) {
+        const auto imply = [&](const Element& element, const QString& parameter, std::vector<Domain> matches,
+                               std::size_t root) {
             if (matches.size() != 1)
                 return;
             const auto d = parameterDimension(element, parameter);
@@ -180,16 +190,17 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
                 if (i.kind == element.kind)
                     if (const auto d = parameterDimension(element, QLatin1String(i.parameter)))
                         imply(element, QLatin1String(i.parameter), domainsWith(i.which, *d), root);
-            const auto sourceDimension = [&](const char* parameter, const units::Dimension DomainInfo::*member) {
-                const auto d = parameterDimension(element, QLatin1String(parameter));
-                if (!d)
-                    return;
-                std::vector<Domain> matches;
-                for (const auto& info : domains::kAll)
-                    if (info.*member == *d)
-                        matches.push_back(info.domain);
-                imply(element, QLatin1String(parameter), matches, root);
-            };
+            const auto sourceDimension
+                = [&](const char* parameter, const units::Dimension DomainInfo::*member) {
+                      const auto d = parameterDimension(element, QLatin1String(parameter));
+                      if (!d)
+                          return;
+                      std::vector<Domain> matches;
+                      for (const auto& info : domains::kAll)
+                          if (info.*member == *d)
+                              matches.push_back(info.domain);
+                      imply(element, QLatin1String(parameter), matches, root);
+                  };
             if (element.kind == ElementKind::Se)
                 sourceDimension("effort", &DomainInfo::effort);
             if (element.kind == ElementKind::Sf)
@@ -201,9 +212,12 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
                 if (s.domain != list.front().domain) {
                     agree = false;
                     result.problems.error(QStringLiteral("element %1").arg(quoted(s.element)),
-                        QStringLiteral("its parameters say %1 (%2) but element %3 joined to it through junctions says %4 (%5); "
-                                       "one of them has the wrong unit, or state the domain with the setting 'domain'")
-                            .arg(QLatin1String(domainInfo(s.domain).name), s.reason, quoted(list.front().element),
+                        QStringLiteral(
+                            "its parameters say %1 (%2) but element %3 joined to it through junctions says "
+                            "%4 (%5); "
+                            "one of them has the wrong unit, or state the domain with the setting 'domain'")
+                            .arg(QLatin1String(domainInfo(s.domain).name), s.reason,
+                                quoted(list.front().element),
                                 QLatin1String(domainInfo(list.front().domain).name), list.front().reason));
                     break;
                 }
@@ -216,7 +230,8 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
     for (std::size_t i = 0; i < bondIds.size(); ++i) {
         const std::size_t root = clusters.find(i);
         const auto found = decided.find(root);
-        result.bonds[bondIds[i]] = found == decided.end() ? std::nullopt : std::optional<Domain>(found->second);
+        result.bonds[bondIds[i]]
+            = found == decided.end() ? std::nullopt : std::optional<Domain>(found->second);
         if (found == decided.end()) {
             const Bond& bond = graph.bonds.at(bondIds[i]);
             for (ElementId end : { bond.from.element, bond.to.element })
@@ -230,8 +245,9 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
         if (names.size() > 4)
             shown << QStringLiteral("...");
         result.notes.warning(QStringLiteral("element %1").arg(quoted(first)),
-            QStringLiteral("the domain of the bonds joining %1 is neither stated nor implied by units; treated as "
-                           "generic and not checked (state it with the setting 'domain')")
+            QStringLiteral(
+                "the domain of the bonds joining %1 is neither stated nor implied by units; treated as "
+                "generic and not checked (state it with the setting 'domain')")
                 .arg(shown.join(QStringLiteral(", "))));
     }
     return result;

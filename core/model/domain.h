@@ -30,10 +30,10 @@ struct DomainInfo {
     const char* effortUnit;
     const char* flowUnit;
     const char* displacementUnit; // q, the time integral of the flow
-    const char* momentumUnit;     // p, the time integral of the effort
-    const char* complianceUnit;   // C = q/e
-    const char* inertanceUnit;    // I = p/f
-    const char* resistanceUnit;   // R = e/f
+    const char* momentumUnit; // p, the time integral of the effort
+    const char* complianceUnit; // C = q/e
+    const char* inertanceUnit; // I = p/f
+    const char* resistanceUnit; // R = e/f
 
     constexpr units::Dimension displacement() const { return flow * units::dim::time; }
     constexpr units::Dimension momentum() const { return effort * units::dim::time; }
@@ -53,18 +53,22 @@ namespace domains {
     // Thermal bonds are true power bonds: temperature times entropy flow is a power.
     inline constexpr DomainInfo kAll[] = {
         { Domain::Electrical, "electrical", d::voltage, d::current, "V", "A", "C", "Wb", "F", "H", "Ohm" },
-        { Domain::Translation, "translation", d::force, d::velocity, "N", "m/s", "m", "N*s", "m/N", "kg", "N*s/m" },
-        { Domain::Rotation, "rotation", kTorque, d::none / d::time, "N*m", "rad/s", "rad", "N*m*s", "rad/(N*m)",
-            "kg*m^2", "N*m*s/rad" },
+        { Domain::Translation, "translation", d::force, d::velocity, "N", "m/s", "m", "N*s", "m/N", "kg",
+            "N*s/m" },
+        { Domain::Rotation, "rotation", kTorque, d::none / d::time, "N*m", "rad/s", "rad", "N*m*s",
+            "rad/(N*m)", "kg*m^2", "N*m*s/rad" },
         { Domain::Hydraulic, "hydraulic", kPressure, kVolumeFlow, "Pa", "m^3/s", "m^3", "Pa*s", "m^3/Pa",
             "Pa*s^2/m^3", "Pa*s/m^3" },
-        { Domain::Thermal, "thermal", d::temperature, kEntropyFlow, "K", "W/K", "J/K", "K*s", "J/K^2", "K^2*s/W",
-            "K^2/W" },
+        { Domain::Thermal, "thermal", d::temperature, kEntropyFlow, "K", "W/K", "J/K", "K*s", "J/K^2",
+            "K^2*s/W", "K^2/W" },
         { Domain::Generic, "generic", d::none, d::none, "1", "1", "s", "s", "s", "s", "1" },
     };
 } // namespace domains
 
-constexpr const DomainInfo& domainInfo(Domain domain) { return domains::kAll[static_cast<int>(domain)]; }
+constexpr const DomainInfo& domainInfo(Domain domain)
+{
+    return domains::kAll[static_cast<int>(domain)];
+}
 std::optional<Domain> domainFromName(const QString& name);
 QStringList domainNames();
 
@@ -74,15 +78,16 @@ std::vector<Domain> domainsWith(units::Dimension (DomainInfo::*which)() const, c
 
 struct DomainAssignment {
     std::map<BondId, std::optional<Domain>> bonds; // nullopt: unresolved
-    Diagnostics notes;                             // unresolved clusters
-    Diagnostics problems;                          // parameters implying different domains in one cluster
+    Diagnostics notes; // unresolved clusters
+    Diagnostics problems; // parameters implying different domains in one cluster
 
     std::optional<Domain> of(BondId bond) const;
 };
 
 // The dimension an element parameter's expression has, when it tells something (nullopt
 // for constants and for unknown dimensions). Used to infer unstated domains.
-using ParameterDimension = std::function<std::optional<units::Dimension>(const Element&, const QString& parameter)>;
+using ParameterDimension
+    = std::function<std::optional<units::Dimension>(const Element&, const QString& parameter)>;
 
 // Errors: an unknown domain name, and two statements that disagree within one cluster
 // (naming both elements).

@@ -20,12 +20,14 @@ namespace {
 
     QString wrapped(const QString& unit)
     {
-        return unit.contains(QLatin1Char('/')) || unit.contains(QLatin1Char('*')) ? QLatin1Char('(') + unit + QLatin1Char(')') : unit;
+        return unit.contains(QLatin1Char('/')) || unit.contains(QLatin1Char('*'))
+            ? QLatin1Char('(') + unit + QLatin1Char(')')
+            : unit;
     }
 
     struct Required {
         Dimension dimension;
-        QString unit;    // how to write it
+        QString unit; // how to write it
         QString context; // "translation", "p1 electrical, p2 translation", ""
     };
 
@@ -61,12 +63,13 @@ namespace {
             // unstated domains are inferred.
             Diagnostics ignored;
             infer(nullptr, ignored);
-            auto domains = assignDomains(m_graph, [&](const Element& element, const QString& parameter) -> std::optional<Dimension> {
-                const int index = m_table.indexOf(element.name + QLatin1Char('.') + parameter);
-                if (index < 0 || expr::isConstant(m_table.resolvedExpression(index)))
-                    return std::nullopt;
-                return m_dimensions[index];
-            });
+            auto domains = assignDomains(
+                m_graph, [&](const Element& element, const QString& parameter) -> std::optional<Dimension> {
+                    const int index = m_table.indexOf(element.name + QLatin1Char('.') + parameter);
+                    if (index < 0 || expr::isConstant(m_table.resolvedExpression(index)))
+                        return std::nullopt;
+                    return m_dimensions[index];
+                });
             if (!domains) {
                 result.problems = domains.errors();
                 return result;
@@ -91,7 +94,8 @@ namespace {
             const int n = m_table.size();
             std::vector<int> unmet(n, 0);
             for (int i = 0; i < n; ++i)
-                unmet[i] = static_cast<int>(expr::leafIndices(m_table.resolvedExpression(i), expr::Op::Parameter).size());
+                unmet[i] = static_cast<int>(
+                    expr::leafIndices(m_table.resolvedExpression(i), expr::Op::Parameter).size());
             for (int i = 0; i < n; ++i)
                 if (unmet[i] == 0)
                     m_order.push_back(i);
@@ -110,14 +114,17 @@ namespace {
         std::optional<Required> required(const Element& element, const QString& parameter) const
         {
             using K = ElementKind;
-            const auto oneSided = [&](Dimension (DomainInfo::*which)() const, const char* DomainInfo::*unit) -> std::optional<Required> {
+            const auto oneSided = [&](Dimension (DomainInfo::*which)() const,
+                                      const char* DomainInfo::*unit) -> std::optional<Required> {
                 const auto d = domainAt(element.id, QStringLiteral("p"));
                 if (!d)
                     return std::nullopt;
                 const DomainInfo& info = domainInfo(*d);
                 return Required { (info.*which)(), QLatin1String(info.*unit), QLatin1String(info.name) };
             };
-            const auto signal = [](Dimension d, const char* unit) { return Required { d, QLatin1String(unit), QString() }; };
+            const auto signal = [](Dimension d, const char* unit) {
+                return Required { d, QLatin1String(unit), QString() };
+            };
             const bool lawful = !element.law.isEmpty();
             switch (element.kind) {
             case K::Se:
@@ -125,7 +132,8 @@ namespace {
                     const auto d = domainAt(element.id, QStringLiteral("p"));
                     if (!d)
                         return std::nullopt;
-                    return Required { domainInfo(*d).effort, QLatin1String(domainInfo(*d).effortUnit), QLatin1String(domainInfo(*d).name) };
+                    return Required { domainInfo(*d).effort, QLatin1String(domainInfo(*d).effortUnit),
+                        QLatin1String(domainInfo(*d).name) };
                 }
                 break;
             case K::Sf:
@@ -133,7 +141,8 @@ namespace {
                     const auto d = domainAt(element.id, QStringLiteral("p"));
                     if (!d)
                         return std::nullopt;
-                    return Required { domainInfo(*d).flow, QLatin1String(domainInfo(*d).flowUnit), QLatin1String(domainInfo(*d).name) };
+                    return Required { domainInfo(*d).flow, QLatin1String(domainInfo(*d).flowUnit),
+                        QLatin1String(domainInfo(*d).name) };
                 }
                 break;
             case K::C:
@@ -160,13 +169,15 @@ namespace {
                     return std::nullopt;
                 const DomainInfo& a = domainInfo(*d1);
                 const DomainInfo& b = domainInfo(*d2);
-                const QString context = QStringLiteral("p1 %1, p2 %2").arg(QLatin1String(a.name), QLatin1String(b.name));
+                const QString context
+                    = QStringLiteral("p1 %1, p2 %2").arg(QLatin1String(a.name), QLatin1String(b.name));
                 // TF: e1 = n*e2; GY: e1 = r*f2. Written as the ratio of the two sides' units,
                 // and simplified where that reads differently ("N/(N*m) = 1/m").
                 const bool tf = element.kind == K::TF;
                 const Dimension d = tf ? a.effort / b.effort : a.effort / b.flow;
                 QString unit = d.isDimensionless() ? QStringLiteral("1")
-                                                   : QLatin1String(a.effortUnit) + QLatin1Char('/') + wrapped(QLatin1String(tf ? b.effortUnit : b.flowUnit));
+                                                   : QLatin1String(a.effortUnit) + QLatin1Char('/')
+                        + wrapped(QLatin1String(tf ? b.effortUnit : b.flowUnit));
                 if (units::describe(d) != unit)
                     unit += QStringLiteral(" = ") + units::describe(d);
                 return Required { d, unit, context };
@@ -227,7 +238,9 @@ namespace {
                 const QString location = element != m_elementParameter.end()
                     ? QStringLiteral("element %1").arg(quoted(element->second.element->name))
                     : QStringLiteral("parameter %1").arg(quoted(entry.name));
-                const QString what = element != m_elementParameter.end() ? QStringLiteral("parameter %1: ").arg(element->second.parameter) : QString();
+                const QString what = element != m_elementParameter.end()
+                    ? QStringLiteral("parameter %1: ").arg(element->second.parameter)
+                    : QString();
                 if (!inferred) {
                     for (const auto& d : inferred.errors())
                         problems.error(location, what + d.message);
@@ -235,10 +248,12 @@ namespace {
                     if (inferred->known && inferred->dimension != declared->dimension)
                         problems.error(location,
                             QStringLiteral("expected %1, got %2 (expression '%3')")
-                                .arg(units::describe(declared->dimension), units::describe(inferred->dimension), entry.expression));
+                                .arg(units::describe(declared->dimension),
+                                    units::describe(inferred->dimension), entry.expression));
                     else if (std::abs(declared->scale - 1.0) > 1e-12)
                         problems.error(location,
-                            QStringLiteral("the unit '%1' would scale the formula's SI value by %2 (expression '%3'); formulas give SI "
+                            QStringLiteral("the unit '%1' would scale the formula's SI value by %2 "
+                                           "(expression '%3'); formulas give SI "
                                            "values, so write the unit as '%4' or leave it empty")
                                 .arg(entry.unit)
                                 .arg(declared->scale, 0, 'g', 6)
@@ -246,7 +261,9 @@ namespace {
                 } else if (needed && inferred->known && inferred->dimension != needed->dimension) {
                     problems.error(location,
                         QStringLiteral("%1expected %2%3, got %4 (expression '%5')")
-                            .arg(what, needed->unit, needed->context.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(needed->context),
+                            .arg(what, needed->unit,
+                                needed->context.isEmpty() ? QString()
+                                                          : QStringLiteral(" (%1)").arg(needed->context),
                                 units::describe(inferred->dimension), entry.expression));
                 }
                 if (declared)
@@ -274,13 +291,16 @@ namespace {
                 std::vector<std::pair<Dimension, QString>> dims;
                 if (element.kind == ElementKind::C) {
                     variables = { QStringLiteral("e"), QStringLiteral("q") };
-                    dims = { { info.effort, QLatin1String(info.effortUnit) }, { info.displacement(), QLatin1String(info.displacementUnit) } };
+                    dims = { { info.effort, QLatin1String(info.effortUnit) },
+                        { info.displacement(), QLatin1String(info.displacementUnit) } };
                 } else if (element.kind == ElementKind::I) {
                     variables = { QStringLiteral("f"), QStringLiteral("p") };
-                    dims = { { info.flow, QLatin1String(info.flowUnit) }, { info.momentum(), QLatin1String(info.momentumUnit) } };
+                    dims = { { info.flow, QLatin1String(info.flowUnit) },
+                        { info.momentum(), QLatin1String(info.momentumUnit) } };
                 } else if (element.kind == ElementKind::R) {
                     variables = { QStringLiteral("e"), QStringLiteral("f") };
-                    dims = { { info.effort, QLatin1String(info.effortUnit) }, { info.flow, QLatin1String(info.flowUnit) } };
+                    dims = { { info.effort, QLatin1String(info.effortUnit) },
+                        { info.flow, QLatin1String(info.flowUnit) } };
                 } else {
                     continue;
                 }
@@ -310,17 +330,22 @@ namespace {
                 if (!resolvable)
                     continue;
                 const units::LeafDimensions leaves { [&](int i) { return m_dimensions[i]; },
-                    [&](int v) -> std::optional<Dimension> { return dims[static_cast<std::size_t>(v)].first; } };
-                const expr::LeafNames names { [&](int v) { return variables[v]; }, [&](int i) { return written.value(i); } };
+                    [&](int v) -> std::optional<Dimension> {
+                        return dims[static_cast<std::size_t>(v)].first;
+                    } };
+                const expr::LeafNames names { [&](int v) { return variables[v]; },
+                    [&](int i) { return written.value(i); } };
                 const auto inferred = units::inferDimension(bound, leaves, names);
                 const QString where = QStringLiteral("element %1").arg(quoted(element.name));
                 if (!inferred) {
                     for (const auto& e : inferred.errors())
                         problems.error(where, QStringLiteral("law '%1': %2").arg(element.law, e.message));
-                } else if (inferred->known && inferred->dimension != dims[static_cast<std::size_t>(output)].first) {
+                } else if (inferred->known
+                    && inferred->dimension != dims[static_cast<std::size_t>(output)].first) {
                     problems.error(where,
                         QStringLiteral("law '%1': expected %2 for %3 (%4), got %5")
-                            .arg(element.law, dims[static_cast<std::size_t>(output)].second, variables[output], QLatin1String(info.name),
+                            .arg(element.law, dims[static_cast<std::size_t>(output)].second,
+                                variables[output], QLatin1String(info.name),
                                 units::describe(inferred->dimension)));
                 }
             }
@@ -334,8 +359,8 @@ namespace {
                     continue;
                 const QChar prev = i > 0 ? text[i - 1] : QChar();
                 const QChar next = i + 1 < text.size() ? text[i + 1] : QChar();
-                if (next == QLatin1Char('=') || prev == QLatin1Char('=') || prev == QLatin1Char('<') || prev == QLatin1Char('>')
-                    || prev == QLatin1Char('!'))
+                if (next == QLatin1Char('=') || prev == QLatin1Char('=') || prev == QLatin1Char('<')
+                    || prev == QLatin1Char('>') || prev == QLatin1Char('!'))
                     continue;
                 return i;
             }
@@ -362,7 +387,8 @@ namespace {
                     const Element* e = m_graph.element(end->element);
                     if (!e || isJunction(e->kind))
                         continue;
-                    bondQuantities(isTwoPort(e->kind) ? e->name + QLatin1Char('.') + end->port : e->name, info);
+                    bondQuantities(
+                        isTwoPort(e->kind) ? e->name + QLatin1Char('.') + end->port : e->name, info);
                     if (isStorage(e->kind)) {
                         const bool c = e->kind == ElementKind::C;
                         const QuantityUnit state { c ? info.displacement() : info.momentum(),
@@ -380,10 +406,13 @@ namespace {
                 std::optional<QuantityUnit> measured;
                 if (quantity == QLatin1String("state"))
                     measured = out.value(of + QStringLiteral(".state"));
-                else if (const auto found = out.constFind(of + (quantity.startsWith(QLatin1String("effort")) ? QStringLiteral(".e") : QStringLiteral(".f")));
+                else if (const auto found = out.constFind(of
+                             + (quantity.startsWith(QLatin1String("effort")) ? QStringLiteral(".e")
+                                                                             : QStringLiteral(".f")));
                          found != out.constEnd())
                     measured = *found;
-                if (!measured || (quantity == QLatin1String("state") && !out.contains(of + QStringLiteral(".state"))))
+                if (!measured
+                    || (quantity == QLatin1String("state") && !out.contains(of + QStringLiteral(".state"))))
                     continue;
                 if (quantity.endsWith(QLatin1String("_integral")))
                     measured = integral(*measured, quantity.startsWith(QLatin1String("effort")));
@@ -396,7 +425,8 @@ namespace {
         {
             for (const auto& info : domains::kAll)
                 if ((effort ? info.effort : info.flow) == q.dimension)
-                    return { q.dimension * dim::time, QLatin1String(effort ? info.momentumUnit : info.displacementUnit) };
+                    return { q.dimension * dim::time,
+                        QLatin1String(effort ? info.momentumUnit : info.displacementUnit) };
             return { q.dimension * dim::time, units::describe(q.dimension * dim::time) };
         }
 
@@ -411,7 +441,8 @@ namespace {
                     continue;
                 if (unit->dimension != q->dimension)
                     problems.error(QStringLiteral("output %1").arg(quoted(output.name)),
-                        QStringLiteral("unit '%1' does not fit quantity '%2', which is in %3").arg(output.unit, output.quantity, q->unit));
+                        QStringLiteral("unit '%1' does not fit quantity '%2', which is in %3")
+                            .arg(output.unit, output.quantity, q->unit));
             }
         }
 

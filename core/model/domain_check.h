@@ -30,8 +30,9 @@ struct ModelDimensions {
     DomainAssignment domains;
     std::vector<std::optional<units::Dimension>> parameters; // per table entry; nullopt = untyped
     Diagnostics problems; // dimension errors: `check` fails on them, runs report them as warnings
-    Diagnostics notes;    // unresolved domains
-    QHash<QString, QuantityUnit> quantities; // "mass.f", "TF1.p2.e", "spring.state", "B1.e", "b3.f", sensors, "t"
+    Diagnostics notes; // unresolved domains
+    QHash<QString, QuantityUnit>
+        quantities; // "mass.f", "TF1.p2.e", "spring.state", "B1.e", "b3.f", sensors, "t"
 
     std::optional<QuantityUnit> quantity(const QString& name) const;
 };

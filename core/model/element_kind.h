@@ -11,9 +11,32 @@ namespace paynter {
 
 enum class ElementKind {
     // power elements
-    Se, Sf, MSe, MSf, C, I, R, TF, MTF, GY, MGY, ZeroJunction, OneJunction,
+    Se,
+    Sf,
+    MSe,
+    MSf,
+    C,
+    I,
+    R,
+    TF,
+    MTF,
+    GY,
+    MGY,
+    ZeroJunction,
+    OneJunction,
     // signal blocks
-    Constant, Step, Ramp, Sine, CycloidalStep, Chirp, Table, Gain, Sum, Product, Integrator, Sensor,
+    Constant,
+    Step,
+    Ramp,
+    Sine,
+    CycloidalStep,
+    Chirp,
+    Table,
+    Gain,
+    Sum,
+    Product,
+    Integrator,
+    Sensor,
     // an instance of a submodel (core/model/submodel.h); flattened before causality
     Submodel,
 };
@@ -41,11 +64,26 @@ const ElementKindInfo& kindInfo(ElementKind kind);
 std::optional<ElementKind> kindFromTypeName(const QString& typeName);
 QStringList allTypeNames();
 
-inline bool isSignalBlock(ElementKind k) { return kindInfo(k).ports == PortArity::None; }
-inline bool isJunction(ElementKind k) { return k == ElementKind::ZeroJunction || k == ElementKind::OneJunction; }
-inline bool isStorage(ElementKind k) { return k == ElementKind::C || k == ElementKind::I; }
-inline bool isTwoPort(ElementKind k) { return kindInfo(k).ports == PortArity::TwoPort; }
-inline bool isSubmodelInstance(ElementKind k) { return k == ElementKind::Submodel; }
+inline bool isSignalBlock(ElementKind k)
+{
+    return kindInfo(k).ports == PortArity::None;
+}
+inline bool isJunction(ElementKind k)
+{
+    return k == ElementKind::ZeroJunction || k == ElementKind::OneJunction;
+}
+inline bool isStorage(ElementKind k)
+{
+    return k == ElementKind::C || k == ElementKind::I;
+}
+inline bool isTwoPort(ElementKind k)
+{
+    return kindInfo(k).ports == PortArity::TwoPort;
+}
+inline bool isSubmodelInstance(ElementKind k)
+{
+    return k == ElementKind::Submodel;
+}
 
 // Port names: one-ports and junctions use "p", two-ports "p1" (power in) and "p2" (power out).
 QStringList portNames(ElementKind kind);

@@ -29,10 +29,12 @@ bool methodFromName(const QString& name, SolverMethod& m)
 {
     const QString lower = name.toLower();
     const QString bare = lower.startsWith(QLatin1String("cvode-")) ? lower.mid(6) : lower;
-    for (auto candidate : { SolverMethod::Auto, SolverMethod::Exact, SolverMethod::Adams, SolverMethod::Bdf, SolverMethod::Rk4,
-             SolverMethod::ArkodeEsdirk, SolverMethod::ArkodeSdirk, SolverMethod::ArkodeKvaerno })
+    for (auto candidate :
+        { SolverMethod::Auto, SolverMethod::Exact, SolverMethod::Adams, SolverMethod::Bdf, SolverMethod::Rk4,
+            SolverMethod::ArkodeEsdirk, SolverMethod::ArkodeSdirk, SolverMethod::ArkodeKvaerno })
         if (methodName(candidate) == lower
-            || (bare != lower && (candidate == SolverMethod::Adams || candidate == SolverMethod::Bdf) && methodName(candidate) == bare)) {
+            || (bare != lower && (candidate == SolverMethod::Adams || candidate == SolverMethod::Bdf)
+                && methodName(candidate) == bare)) {
             m = candidate;
             return true;
         }

@@ -13,7 +13,7 @@ namespace paynter {
 struct OutputSpec {
     QString name;
     QString quantity; // "C1.e", "C1.f", "C1.state", "TF1.p2.f", "<bond>.e", "<signal block>"
-    QString unit;     // display unit; "" = SI
+    QString unit; // display unit; "" = SI
     bool operator==(const OutputSpec&) const = default;
 };
 
@@ -31,14 +31,14 @@ struct SolverSettings {
     double absTol = 1e-9;
     double maxStep = 0.0; // 0 = no limit
     long maxSteps = 100000; // per output interval
-    int rk4Substeps = 10;   // RK4 steps per output interval
+    int rk4Substeps = 10; // RK4 steps per output interval
     bool operator==(const SolverSettings&) const = default;
 };
 
 // A number computed from an experiment's result, e.g. the stroke of an output.
 struct MetricSpec {
-    QString name;   // key in the result JSON
-    QString kind;   // stroke, max, min, final, overshoot, settling_time, rise_time, peak_time, rms, ...
+    QString name; // key in the result JSON
+    QString kind; // stroke, max, min, final, overshoot, settling_time, rise_time, peak_time, rms, ...
     QString output; // the OutputSpec it reads (transient metrics)
     double from = -std::numeric_limits<double>::infinity(); // time window
     double to = std::numeric_limits<double>::infinity();

@@ -23,7 +23,10 @@ namespace paynter {
 namespace {
 
     using text::quoted;
-    QString elementAt(const QString& name) { return QStringLiteral("element %1").arg(quoted(name)); }
+    QString elementAt(const QString& name)
+    {
+        return QStringLiteral("element %1").arg(quoted(name));
+    }
 
     // The names in an expression; text that does not parse has none (the checker reports it).
     std::set<QString> namesIn(const QString& expression)
@@ -62,7 +65,8 @@ namespace {
 
     class Extractor {
     public:
-        Extractor(const Project& project, const std::vector<ElementId>& selection, const QString& definitionName, ElementId instanceId)
+        Extractor(const Project& project, const std::vector<ElementId>& selection,
+            const QString& definitionName, ElementId instanceId)
             : m_project(project)
             , m_selection(selection.begin(), selection.end())
             , m_definitionName(definitionName)
@@ -91,7 +95,9 @@ namespace {
 
             m_result = m_project;
             m_definition.name = m_definitionName;
-            m_definition.description = QStringLiteral("made from %1 elements of %2").arg(m_selection.size()).arg(quoted(m_project.name));
+            m_definition.description = QStringLiteral("made from %1 elements of %2")
+                                           .arg(m_selection.size())
+                                           .arg(quoted(m_project.name));
             for (const ElementId id : m_selection)
                 m_definition.graph.elements.emplace(id, graph.elements.at(id));
             for (const BondId id : m_movedBonds)
@@ -132,16 +138,22 @@ namespace {
         {
             const QString where = QStringLiteral("submodel %1").arg(quoted(m_definitionName));
             if (m_selection.empty())
-                m_errors.error(where, QStringLiteral("nothing is selected; select the elements the submodel is to hold"));
+                m_errors.error(where,
+                    QStringLiteral("nothing is selected; select the elements the submodel is to hold"));
             if (!isValidName(m_definitionName))
-                m_errors.error(where, QStringLiteral("invalid name: expected an identifier (a letter or '_' followed by letters, digits or '_')"));
+                m_errors.error(where,
+                    QStringLiteral("invalid name: expected an identifier (a letter or '_' followed by "
+                                   "letters, digits or '_')"));
             if (m_project.submodel(m_definitionName))
-                m_errors.error(where, QStringLiteral("the project has a submodel definition of that name already"));
+                m_errors.error(
+                    where, QStringLiteral("the project has a submodel definition of that name already"));
             for (const ElementId id : m_selection)
                 if (!m_project.graph.element(id))
-                    m_errors.error(QStringLiteral("element %1").arg(id.value), QStringLiteral("is not in the main graph"));
+                    m_errors.error(QStringLiteral("element %1").arg(id.value),
+                        QStringLiteral("is not in the main graph"));
             if (m_project.graph.element(m_instanceId))
-                m_errors.error(where, QStringLiteral("the id %1 for the instance is taken").arg(m_instanceId.value));
+                m_errors.error(
+                    where, QStringLiteral("the id %1 for the instance is taken").arg(m_instanceId.value));
         }
 
         // What a sensor's "of" ("C1", "TF1.p2", a bond's name, "b3") measures lies inside.
@@ -172,8 +184,10 @@ namespace {
                 const QString of = e.settings.value(QStringLiteral("of"));
                 if (measuresInside(of) == false)
                     m_errors.error(elementAt(e.name),
-                        QStringLiteral("the sensor measures %1, which stays outside the selection (a bond crossing the border stays "
-                                       "outside too); select what it measures as well, or leave the sensor out")
+                        QStringLiteral(
+                            "the sensor measures %1, which stays outside the selection (a bond crossing the "
+                            "border stays "
+                            "outside too); select what it measures as well, or leave the sensor out")
                             .arg(quoted(of)));
             }
         }
@@ -181,9 +195,11 @@ namespace {
         void checkOwnPorts()
         {
             for (const SubmodelPort& port : m_project.ports)
-                if (const Element* e = m_project.graph.elementByName(port.element); e && m_selection.contains(e->id))
+                if (const Element* e = m_project.graph.elementByName(port.element);
+                    e && m_selection.contains(e->id))
                     m_errors.error(elementAt(e->name),
-                        QStringLiteral("the project's port %1 leads to it; a port of the main graph cannot lead into a submodel instance")
+                        QStringLiteral("the project's port %1 leads to it; a port of the main graph cannot "
+                                       "lead into a submodel instance")
                             .arg(quoted(port.name)));
         }
 
@@ -221,7 +237,9 @@ namespace {
                 const PortArity arity = kindInfo(element.kind).ports;
                 if (arity == PortArity::TwoPort || arity == PortArity::Named)
                     port.port = inner.port;
-                port.name = uniqueName(port.port.isEmpty() ? element.name : element.name + QLatin1Char('_') + port.port, m_portNames);
+                port.name = uniqueName(
+                    port.port.isEmpty() ? element.name : element.name + QLatin1Char('_') + port.port,
+                    m_portNames);
                 inner = PortRef { m_instanceId, port.name };
                 m_definition.ports.push_back(std::move(port));
             }
@@ -233,7 +251,8 @@ namespace {
         {
             std::map<ElementId, ElementId> constantFor; // outer block -> its constant inside
             std::vector<Element> constants;
-            ElementId nextInner = m_project.graph.nextElementId(); // free in the definition, which holds a part of the graph
+            ElementId nextInner
+                = m_project.graph.nextElementId(); // free in the definition, which holds a part of the graph
             for (auto& [id, reader] : m_definition.graph.elements)
                 for (ElementId& input : reader.inputs) {
                     if (m_selection.contains(input))
@@ -243,8 +262,10 @@ namespace {
                         continue; // a dangling input stays dangling; the checker reports it
                     if (isSubmodelInstance(source->kind)) {
                         m_errors.error(elementAt(reader.name),
-                            QStringLiteral("it reads the output of instance %1 outside the selection; an input port cannot pass on the "
-                                           "choice of that instance's output; select %1 as well, or leave this element out")
+                            QStringLiteral("it reads the output of instance %1 outside the selection; an "
+                                           "input port cannot pass on the "
+                                           "choice of that instance's output; select %1 as well, or leave "
+                                           "this element out")
                                 .arg(quoted(source->name)));
                         continue;
                     }
@@ -258,8 +279,10 @@ namespace {
                         block.position = source->position;
                         constants.push_back(block);
                         constant = constantFor.emplace(input, block.id).first;
-                        m_definition.ports.push_back({ uniqueName(source->name, m_portNames), PortKind::Input, QString(), source->name, QString(),
-                            QStringLiteral("the signal %1 of the enclosing graph").arg(quoted(source->name)) });
+                        m_definition.ports.push_back({ uniqueName(source->name, m_portNames), PortKind::Input,
+                            QString(), source->name, QString(),
+                            QStringLiteral("the signal %1 of the enclosing graph")
+                                .arg(quoted(source->name)) });
                         m_instance.inputs.push_back(input);
                     }
                     input = constant->second;
@@ -289,15 +312,18 @@ namespace {
                     const Element& source = m_project.graph.elements.at(input);
                     if (isSubmodelInstance(source.kind)) {
                         m_errors.error(elementAt(reader.name),
-                            QStringLiteral("it reads the output of instance %1 inside the selection; an output port cannot pass on the "
-                                           "choice of that instance's output; select this element as well, or leave %1 out")
+                            QStringLiteral("it reads the output of instance %1 inside the selection; an "
+                                           "output port cannot pass on the "
+                                           "choice of that instance's output; select this element as well, "
+                                           "or leave %1 out")
                                 .arg(quoted(source.name)));
                         continue;
                     }
                     if (!portFor.contains(input)) {
                         const QString name = uniqueName(source.name, m_portNames);
                         portFor.emplace(input, name);
-                        m_definition.ports.push_back({ name, PortKind::Output, QString(), source.name, QString(), QString() });
+                        m_definition.ports.push_back(
+                            { name, PortKind::Output, QString(), source.name, QString(), QString() });
                     }
                     reader.inputs[k] = m_instanceId;
                     readings.push_back({ id, k, portFor.at(input) });
@@ -306,7 +332,8 @@ namespace {
             if (portFor.size() < 2)
                 return;
             for (const Reading& r : readings)
-                m_result.graph.elements.at(r.reader).settings.insert(QStringLiteral("input%1").arg(r.input + 1), r.port);
+                m_result.graph.elements.at(r.reader).settings.insert(
+                    QStringLiteral("input%1").arg(r.input + 1), r.port);
         }
 
         // The globals the moved elements use, directly or through other globals.
@@ -354,7 +381,8 @@ namespace {
             const auto unit = units::parse(parameter.unit);
             if (!unit) {
                 m_errors.error(QStringLiteral("parameter %1").arg(quoted(parameter.name)),
-                    QStringLiteral("its unit %1 is not known, so the submodel cannot take its value").arg(quoted(parameter.unit)));
+                    QStringLiteral("its unit %1 is not known, so the submodel cannot take its value")
+                        .arg(quoted(parameter.unit)));
                 return;
             }
             if (unit->scale == 1.0)
@@ -362,8 +390,9 @@ namespace {
             const QString scale = QString::number(unit->scale, 'g', QLocale::FloatingPointShortest);
             bool plainNumber = false;
             const double number = parameter.expression.trimmed().toDouble(&plainNumber);
-            parameter.expression = plainNumber ? QString::number(number * unit->scale, 'g', QLocale::FloatingPointShortest)
-                                               : QStringLiteral("(%1)*%2").arg(parameter.expression, scale);
+            parameter.expression = plainNumber
+                ? QString::number(number * unit->scale, 'g', QLocale::FloatingPointShortest)
+                : QStringLiteral("(%1)*%2").arg(parameter.expression, scale);
             parameter.unit = units::format(unit->dimension);
         }
 
@@ -393,7 +422,9 @@ namespace {
 
         static bool refersTo(const Project& project, const QString& name)
         {
-            const auto names = [&](const QString& quantity) { return quantity == name || quantity.startsWith(name + QLatin1Char('.')); };
+            const auto names = [&](const QString& quantity) {
+                return quantity == name || quantity.startsWith(name + QLatin1Char('.'));
+            };
             for (const OutputSpec& o : project.outputs)
                 if (names(o.quantity))
                     return true;

@@ -31,7 +31,7 @@
 namespace paynter {
 
 struct SubmodelExtraction {
-    Project project;   // with the new definition and its instance
+    Project project; // with the new definition and its instance
     ElementId instance; // the instance in project.graph
     // What the moved elements are called outside now ("C1" -> "sub.C1"), for the editor's
     // own references (its sliders in Project::ui).

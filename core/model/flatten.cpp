@@ -15,21 +15,27 @@ namespace paynter {
 namespace {
 
     using text::quoted;
-    QString joined(const QString& prefix, const QString& name) { return prefix.isEmpty() ? name : prefix + QLatin1Char('.') + name; }
-    QString elementAt(const QString& name) { return QStringLiteral("element %1").arg(quoted(name)); }
+    QString joined(const QString& prefix, const QString& name)
+    {
+        return prefix.isEmpty() ? name : prefix + QLatin1Char('.') + name;
+    }
+    QString elementAt(const QString& name)
+    {
+        return QStringLiteral("element %1").arg(quoted(name));
+    }
 
     // Where the definitions an instance names are looked up.
     struct DefinitionScope {
         const std::vector<SubmodelDefinition>* locals = nullptr;
         QString directory; // searched first for library components
-        QString file;      // identity of the file holding `locals` ("" = the project)
+        QString file; // identity of the file holding `locals` ("" = the project)
     };
 
     struct Resolved {
         SubmodelDefinition definition;
         DefinitionScope scope; // for the definition's own instances
-        QString key;           // identity, for recursion
-        QString source;        // "local" or the library file
+        QString key; // identity, for recursion
+        QString source; // "local" or the library file
     };
 
     struct PowerTarget {
@@ -88,7 +94,8 @@ namespace {
                 top = &model->graph;
                 // The model's own parameters take the place of globals of the same name.
                 for (const auto& p : model->parameters) {
-                    auto same = std::find_if(m_parameters.begin(), m_parameters.end(), [&](const auto& g) { return g.name == p.name; });
+                    auto same = std::find_if(m_parameters.begin(), m_parameters.end(),
+                        [&](const auto& g) { return g.name == p.name; });
                     if (same != m_parameters.end())
                         *same = p;
                     else
@@ -110,9 +117,12 @@ namespace {
                 return m_errors;
             // The model's own ports lead nowhere outside, but their domains hold inside: a
             // library component run on its own is checked as when it is instantiated.
-            const std::vector<SubmodelPort>& topPorts = m_options.model.isEmpty() ? m_project.ports : m_project.submodel(m_options.model)->ports;
+            const std::vector<SubmodelPort>& topPorts
+                = m_options.model.isEmpty() ? m_project.ports : m_project.submodel(m_options.model)->ports;
             if (!topPorts.empty()) {
-                const SubmodelDefinition self { m_options.model.isEmpty() ? QStringLiteral("main graph") : m_options.model, {}, {}, *top, topPorts };
+                const SubmodelDefinition self { m_options.model.isEmpty() ? QStringLiteral("main graph")
+                                                                          : m_options.model,
+                    {}, {}, *top, topPorts };
                 Interface face;
                 face.definition = self.name;
                 for (const SubmodelPort& port : topPorts)
@@ -149,7 +159,8 @@ namespace {
             if (m_out.elements.size() + graph.elements.size() > m_options.maxElements) {
                 if (!m_errors.hasErrors())
                     m_errors.error(path.isEmpty() ? QString() : elementAt(path),
-                        QStringLiteral("flattening would make more than %1 elements").arg(m_options.maxElements));
+                        QStringLiteral("flattening would make more than %1 elements")
+                            .arg(m_options.maxElements));
                 return;
             }
             for (const auto& [id, element] : graph.elements) {
@@ -185,13 +196,15 @@ namespace {
                 else if (const auto forced = forcedBondNames.find(id.value); forced != forcedBondNames.end())
                     copy.name = forced->second;
                 else if (!path.isEmpty())
-                    m_unnamedInnerBonds.emplace_back(copy.id, joined(path, QStringLiteral("b%1").arg(id.value)));
+                    m_unnamedInnerBonds.emplace_back(
+                        copy.id, joined(path, QStringLiteral("b%1").arg(id.value)));
                 m_out.bonds.emplace(copy.id, std::move(copy));
             }
         }
 
         // A sensor inside an instance measures something inside it.
-        void prefixSensor(const Graph& graph, const QString& path, Element& sensor, std::map<std::uint32_t, QString>& forcedBondNames)
+        void prefixSensor(const Graph& graph, const QString& path, Element& sensor,
+            std::map<std::uint32_t, QString>& forcedBondNames)
         {
             const auto of = sensor.settings.find(QStringLiteral("of"));
             if (of == sensor.settings.end() || of->isEmpty())
@@ -210,13 +223,16 @@ namespace {
             *of = joined(path, *of);
         }
 
-        std::optional<PortRef> bondEnd(const PortRef& end, const Graph& graph, const QString& path, const LevelMap& map, const Bond& bond)
+        std::optional<PortRef> bondEnd(const PortRef& end, const Graph& graph, const QString& path,
+            const LevelMap& map, const Bond& bond)
         {
             if (const auto plain = map.plain.find(end.element); plain != map.plain.end())
                 return PortRef { plain->second, end.port };
             const auto instance = map.instance.find(end.element);
             if (instance == map.instance.end()) {
-                m_errors.error(QStringLiteral("bond %1").arg(joined(path, bond.name.isEmpty() ? QStringLiteral("b%1").arg(bond.id.value) : bond.name)),
+                m_errors.error(
+                    QStringLiteral("bond %1").arg(joined(
+                        path, bond.name.isEmpty() ? QStringLiteral("b%1").arg(bond.id.value) : bond.name)),
                     QStringLiteral("refers to a missing element id %1").arg(end.element.value));
                 return std::nullopt;
             }
@@ -225,8 +241,10 @@ namespace {
             if (port == face.power.end()) {
                 const Element* e = graph.element(end.element);
                 m_errors.error(elementAt(face.path),
-                    QStringLiteral("submodel '%1' has no power port %2 (a bond of %3 attaches there; its power ports: %4)")
-                        .arg(face.definition, quoted(end.port), e ? quoted(path.isEmpty() ? e->name : joined(path, e->name)) : QString(),
+                    QStringLiteral("submodel '%1' has no power port %2 (a bond of %3 attaches there; its "
+                                   "power ports: %4)")
+                        .arg(face.definition, quoted(end.port),
+                            e ? quoted(path.isEmpty() ? e->name : joined(path, e->name)) : QString(),
                             text::listOrNone(face.powerNames)));
                 return std::nullopt;
             }
@@ -241,7 +259,10 @@ namespace {
                 return plain->second;
             const auto instance = map.instance.find(local);
             if (instance == map.instance.end()) {
-                m_errors.error(elementAt(consumer), QStringLiteral("signal input %1 refers to a missing element id %2").arg(k + 1).arg(local.value));
+                m_errors.error(elementAt(consumer),
+                    QStringLiteral("signal input %1 refers to a missing element id %2")
+                        .arg(k + 1)
+                        .arg(local.value));
                 return std::nullopt;
             }
             const Interface& face = m_interfaces[instance->second];
@@ -253,11 +274,13 @@ namespace {
                 port = face.outputNames.front();
             } else {
                 m_errors.error(elementAt(consumer),
-                    QStringLiteral("signal input %1 comes from submodel instance %2, which has %3; name the output with the setting '%4'")
+                    QStringLiteral("signal input %1 comes from submodel instance %2, which has %3; name the "
+                                   "output with the setting '%4'")
                         .arg(k + 1)
                         .arg(quoted(face.path),
                             face.outputNames.isEmpty() ? QStringLiteral("no outputs")
-                                                       : QStringLiteral("the outputs ") + face.outputNames.join(QStringLiteral(", ")),
+                                                       : QStringLiteral("the outputs ")
+                                    + face.outputNames.join(QStringLiteral(", ")),
                             key));
                 return std::nullopt;
             }
@@ -265,8 +288,7 @@ namespace {
             if (found == face.outputs.end()) {
                 m_errors.error(elementAt(consumer),
                     QStringLiteral("setting '%1': submodel instance %2 has no output %3 (it has: %4)")
-                        .arg(key, quoted(face.path), quoted(port),
-                            text::listOrNone(face.outputNames)));
+                        .arg(key, quoted(face.path), quoted(port), text::listOrNone(face.outputNames)));
                 return std::nullopt;
             }
             return found->second;
@@ -296,7 +318,9 @@ namespace {
                             .arg(element.inputs.size())
                             .arg(face.definition)
                             .arg(face.inputOrder.size())
-                            .arg(face.inputOrder.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(face.inputOrder.join(QStringLiteral(", ")))));
+                            .arg(face.inputOrder.isEmpty() ? QString()
+                                                           : QStringLiteral(" (%1)").arg(
+                                                               face.inputOrder.join(QStringLiteral(", ")))));
                     continue;
                 }
                 for (std::size_t k = 0; k < element.inputs.size(); ++k)
@@ -306,14 +330,17 @@ namespace {
         }
 
         // ---- one instance -----------------------------------------------------------------
-        std::optional<Resolved> resolve(const Element& instance, const QString& where, const DefinitionScope& scope)
+        std::optional<Resolved> resolve(
+            const Element& instance, const QString& where, const DefinitionScope& scope)
         {
             const QString local = instance.settings.value(kDefinitionSetting);
             const QString library = instance.settings.value(kLibrarySetting);
             if (local.isEmpty() == library.isEmpty()) {
                 m_errors.error(where,
-                    local.isEmpty() ? QStringLiteral("a submodel instance needs the setting 'definition' (a submodel of this file) or 'library' (a library component)")
-                                    : QStringLiteral("give either the setting 'definition' or 'library', not both"));
+                    local.isEmpty()
+                        ? QStringLiteral("a submodel instance needs the setting 'definition' (a submodel of "
+                                         "this file) or 'library' (a library component)")
+                        : QStringLiteral("give either the setting 'definition' or 'library', not both"));
                 return std::nullopt;
             }
             if (!local.isEmpty()) {
@@ -329,15 +356,19 @@ namespace {
                             have << d.name;
                     m_errors.error(where,
                         QStringLiteral("no submodel definition %1 in %2 (it has: %3)")
-                            .arg(quoted(local), scope.file.isEmpty() ? QStringLiteral("the project") : scope.file,
+                            .arg(quoted(local),
+                                scope.file.isEmpty() ? QStringLiteral("the project") : scope.file,
                                 text::listOrNone(have)));
                     return std::nullopt;
                 }
                 return Resolved { *found, scope, scope.file + QLatin1Char('#') + local,
-                    scope.file.isEmpty() ? QStringLiteral("local") : QStringLiteral("local in %1").arg(scope.file) };
+                    scope.file.isEmpty() ? QStringLiteral("local")
+                                         : QStringLiteral("local in %1").arg(scope.file) };
             }
             if (!m_options.library) {
-                m_errors.error(where, QStringLiteral("library component %1: no library is available here").arg(quoted(library)));
+                m_errors.error(where,
+                    QStringLiteral("library component %1: no library is available here")
+                        .arg(quoted(library)));
                 return std::nullopt;
             }
             const QString cacheKey = scope.directory + QChar(0) + library;
@@ -346,7 +377,8 @@ namespace {
                 Result<LibraryComponent> loaded = m_options.library(library, scope.directory);
                 if (!loaded) {
                     for (const auto& d : loaded.errors())
-                        m_errors.error(where, d.location.isEmpty() ? d.message : d.location + QStringLiteral(": ") + d.message);
+                        m_errors.error(where,
+                            d.location.isEmpty() ? d.message : d.location + QStringLiteral(": ") + d.message);
                     return std::nullopt;
                 }
                 cached = m_library.emplace(cacheKey, std::move(loaded.value())).first;
@@ -355,17 +387,19 @@ namespace {
             const Project& p = *component.project;
             SubmodelDefinition definition { library, p.description, p.parameters, p.graph, p.ports };
             const qsizetype slash = component.path.lastIndexOf(QLatin1Char('/'));
-            DefinitionScope inner { &p.submodels, slash < 0 ? QString() : component.path.left(slash), component.path };
+            DefinitionScope inner { &p.submodels, slash < 0 ? QString() : component.path.left(slash),
+                component.path };
             return Resolved { std::move(definition), inner, component.path, component.path };
         }
 
-        std::optional<std::size_t> expandInstance(const Element& instance, const QString& outerPath, const DefinitionScope& scope,
-            int depth, QStringList& stack, QStringList& names)
+        std::optional<std::size_t> expandInstance(const Element& instance, const QString& outerPath,
+            const DefinitionScope& scope, int depth, QStringList& stack, QStringList& names)
         {
             const QString path = joined(outerPath, instance.name);
             const QString where = elementAt(path);
             if (depth + 1 > m_options.maxDepth) {
-                m_errors.error(where, QStringLiteral("submodels nest deeper than %1 levels").arg(m_options.maxDepth));
+                m_errors.error(
+                    where, QStringLiteral("submodels nest deeper than %1 levels").arg(m_options.maxDepth));
                 return std::nullopt;
             }
             std::optional<Resolved> resolved = resolve(instance, where, scope);
@@ -376,7 +410,9 @@ namespace {
                 const qsizetype first = stack.indexOf(resolved->key);
                 QStringList cycle = names.mid(first);
                 cycle << definition.name;
-                m_errors.error(where, QStringLiteral("recursive submodel definition: %1").arg(cycle.join(QStringLiteral(" -> "))));
+                m_errors.error(where,
+                    QStringLiteral("recursive submodel definition: %1")
+                        .arg(cycle.join(QStringLiteral(" -> "))));
                 return std::nullopt;
             }
             m_instances.push_back({ path, definition.name, resolved->source, depth + 1 });
@@ -407,17 +443,22 @@ namespace {
             return m_interfaces.size() - 1;
         }
 
-        void addPort(Interface& face, const SubmodelPort& port, const SubmodelDefinition& definition, const LevelMap& inner)
+        void addPort(Interface& face, const SubmodelPort& port, const SubmodelDefinition& definition,
+            const LevelMap& inner)
         {
             const QString where = face.path.isEmpty() ? QStringLiteral("ports") : elementAt(face.path);
-            const QString what = QStringLiteral("port %1 of submodel '%2'").arg(quoted(port.name), definition.name);
+            const QString what
+                = QStringLiteral("port %1 of submodel '%2'").arg(quoted(port.name), definition.name);
             const Element* local = definition.graph.elementByName(port.element);
             if (!local) {
-                m_errors.error(where, QStringLiteral("%1 leads to element %2, which the submodel does not have").arg(what, quoted(port.element)));
+                m_errors.error(where,
+                    QStringLiteral("%1 leads to element %2, which the submodel does not have")
+                        .arg(what, quoted(port.element)));
                 return;
             }
             const auto instance = inner.instance.find(local->id);
-            const Interface* innerFace = instance == inner.instance.end() ? nullptr : &m_interfaces[instance->second];
+            const Interface* innerFace
+                = instance == inner.instance.end() ? nullptr : &m_interfaces[instance->second];
             const ElementId flatId = innerFace ? ElementId {} : inner.plain.at(local->id);
             switch (port.kind) {
             case PortKind::Power: {
@@ -425,8 +466,11 @@ namespace {
                 if (innerFace) {
                     const auto found = innerFace->power.find(port.port);
                     if (found == innerFace->power.end()) {
-                        m_errors.error(where, QStringLiteral("%1 leads to power port %2 of instance %3, which has none of that name (it has: %4)")
-                                                  .arg(what, quoted(port.port), quoted(innerFace->path), text::listOrNone(innerFace->powerNames)));
+                        m_errors.error(where,
+                            QStringLiteral("%1 leads to power port %2 of instance %3, which has none of that "
+                                           "name (it has: %4)")
+                                .arg(what, quoted(port.port), quoted(innerFace->path),
+                                    text::listOrNone(innerFace->powerNames)));
                         return;
                     }
                     target = found->second;
@@ -441,8 +485,10 @@ namespace {
             }
             case PortKind::Input:
                 if (innerFace || local->kind != ElementKind::Constant) {
-                    m_errors.error(where, QStringLiteral("%1 is an input, so it must lead to a constant block (its value is the default), not %2")
-                                              .arg(what, quoted(port.element)));
+                    m_errors.error(where,
+                        QStringLiteral("%1 is an input, so it must lead to a constant block (its value is "
+                                       "the default), not %2")
+                            .arg(what, quoted(port.element)));
                     return;
                 }
                 face.inputs[port.name] = flatId;
@@ -452,13 +498,18 @@ namespace {
                 if (innerFace) {
                     const auto found = innerFace->outputs.find(port.port);
                     if (found == innerFace->outputs.end()) {
-                        m_errors.error(where, QStringLiteral("%1 leads to output %2 of instance %3, which has none of that name (it has: %4)")
-                                                  .arg(what, quoted(port.port), quoted(innerFace->path), text::listOrNone(innerFace->outputNames)));
+                        m_errors.error(where,
+                            QStringLiteral("%1 leads to output %2 of instance %3, which has none of that "
+                                           "name (it has: %4)")
+                                .arg(what, quoted(port.port), quoted(innerFace->path),
+                                    text::listOrNone(innerFace->outputNames)));
                         return;
                     }
                     face.outputs[port.name] = found->second;
                 } else if (!isSignalBlock(local->kind)) {
-                    m_errors.error(where, QStringLiteral("%1 is an output, so it must lead to a signal block, not %2").arg(what, quoted(port.element)));
+                    m_errors.error(where,
+                        QStringLiteral("%1 is an output, so it must lead to a signal block, not %2")
+                            .arg(what, quoted(port.element)));
                     return;
                 } else {
                     face.outputs[port.name] = flatId;
@@ -468,34 +519,43 @@ namespace {
             }
         }
 
-        bool powerTarget(const QString& what, const QString& where, const Element& local, const SubmodelPort& port, const Graph& graph,
-            ElementId flatId, PowerTarget& target)
+        bool powerTarget(const QString& what, const QString& where, const Element& local,
+            const SubmodelPort& port, const Graph& graph, ElementId flatId, PowerTarget& target)
         {
             const PortArity arity = kindInfo(local.kind).ports;
             if (arity == PortArity::Junction) {
                 if (!port.port.isEmpty() && port.port != QLatin1String("p")) {
-                    m_errors.error(where, QStringLiteral("%1 leads to junction %2, which has only the port p").arg(what, quoted(port.element)));
+                    m_errors.error(where,
+                        QStringLiteral("%1 leads to junction %2, which has only the port p")
+                            .arg(what, quoted(port.element)));
                     return false;
                 }
                 target = { flatId, QStringLiteral("p") };
                 return true;
             }
             if (arity != PortArity::OnePort && arity != PortArity::TwoPort) {
-                m_errors.error(where, QStringLiteral("%1 leads to %2, which has no power ports").arg(what, quoted(port.element)));
+                m_errors.error(where,
+                    QStringLiteral("%1 leads to %2, which has no power ports")
+                        .arg(what, quoted(port.element)));
                 return false;
             }
             QString innerPort = port.port;
             if (innerPort.isEmpty() && arity == PortArity::OnePort)
                 innerPort = QStringLiteral("p");
             if (!portNames(local.kind).contains(innerPort)) {
-                m_errors.error(where, QStringLiteral("%1 leads to %2 port %3; it has the ports %4")
-                                          .arg(what, quoted(port.element), quoted(innerPort), portNames(local.kind).join(QStringLiteral(", "))));
+                m_errors.error(where,
+                    QStringLiteral("%1 leads to %2 port %3; it has the ports %4")
+                        .arg(what, quoted(port.element), quoted(innerPort),
+                            portNames(local.kind).join(QStringLiteral(", "))));
                 return false;
             }
             for (const auto& [id, bond] : graph.bonds)
-                if ((bond.from.element == local.id && bond.from.port == innerPort) || (bond.to.element == local.id && bond.to.port == innerPort)) {
-                    m_errors.error(where, QStringLiteral("%1 leads to %2 port %3, which already has a bond inside the submodel; lead the port to a junction instead")
-                                              .arg(what, quoted(port.element), innerPort));
+                if ((bond.from.element == local.id && bond.from.port == innerPort)
+                    || (bond.to.element == local.id && bond.to.port == innerPort)) {
+                    m_errors.error(where,
+                        QStringLiteral("%1 leads to %2 port %3, which already has a bond inside the "
+                                       "submodel; lead the port to a junction instead")
+                            .arg(what, quoted(port.element), innerPort));
                     return false;
                 }
             target = { flatId, innerPort };
@@ -503,13 +563,16 @@ namespace {
         }
 
         // The port's domain becomes a setting of the element it leads to.
-        bool stateDomain(const QString& where, const QString& what, const PowerTarget& target, const QString& domain)
+        bool stateDomain(
+            const QString& where, const QString& what, const PowerTarget& target, const QString& domain)
         {
             Element& element = m_out.elements.at(target.element);
             QString key = QStringLiteral("domain");
             if (isTwoPort(element.kind)) {
-                key = target.port == QLatin1String("p1") ? QStringLiteral("domain1") : QStringLiteral("domain2");
-                if (const auto both = element.settings.find(QStringLiteral("domain")); both != element.settings.end()) {
+                key = target.port == QLatin1String("p1") ? QStringLiteral("domain1")
+                                                         : QStringLiteral("domain2");
+                if (const auto both = element.settings.find(QStringLiteral("domain"));
+                    both != element.settings.end()) {
                     const QString value = both.value();
                     element.settings.erase(both);
                     element.settings.insert(QStringLiteral("domain1"), value);
@@ -518,8 +581,9 @@ namespace {
             }
             const QString stated = element.settings.value(key);
             if (!stated.isEmpty() && stated.compare(domain, Qt::CaseInsensitive) != 0) {
-                m_errors.error(where, QStringLiteral("%1 has domain %2, but element %3 it leads to states %4")
-                                          .arg(what, quoted(domain), quoted(element.name), quoted(stated)));
+                m_errors.error(where,
+                    QStringLiteral("%1 has domain %2, but element %3 it leads to states %4")
+                        .arg(what, quoted(domain), quoted(element.name), quoted(stated)));
                 return false;
             }
             element.settings.insert(key, domain);
@@ -544,7 +608,8 @@ namespace {
                     Element& e = m_out.elements.at(*element);
                     const QString parameter = target.mid(dot + 1);
                     const auto& specs = kindInfo(e.kind).parameters;
-                    if (std::any_of(specs.begin(), specs.end(), [&](const ParameterSpec& s) { return s.name == parameter; })) {
+                    if (std::any_of(specs.begin(), specs.end(),
+                            [&](const ParameterSpec& s) { return s.name == parameter; })) {
                         e.parameters.insert(parameter, it.value());
                         m_elementScope[{ e.id, parameter }] = outerPath;
                         done = true;
@@ -555,7 +620,8 @@ namespace {
                     for (const auto& p : definition.parameters)
                         have << p.name;
                     m_errors.error(elementAt(path),
-                        QStringLiteral("cannot override %1: submodel '%2' has no such parameter (its parameters: %3; an inner element's "
+                        QStringLiteral("cannot override %1: submodel '%2' has no such parameter (its "
+                                       "parameters: %3; an inner element's "
                                        "parameter is set as 'element.parameter')")
                             .arg(quoted(it.key()), definition.name, text::listOrNone(have)));
                 }
@@ -569,10 +635,13 @@ namespace {
             for (auto& [id, element] : m_out.elements)
                 for (ElementId& input : element.inputs) {
                     int hops = 0;
-                    for (auto next = m_forward.find(input); next != m_forward.end(); next = m_forward.find(input)) {
+                    for (auto next = m_forward.find(input); next != m_forward.end();
+                         next = m_forward.find(input)) {
                         input = next->second;
                         if (++hops > static_cast<int>(m_forward.size())) {
-                            m_errors.error(elementAt(element.name), QStringLiteral("its signal input loops through submodel ports back to itself"));
+                            m_errors.error(elementAt(element.name),
+                                QStringLiteral(
+                                    "its signal input loops through submodel ports back to itself"));
                             return;
                         }
                     }
@@ -610,13 +679,15 @@ namespace {
 
 bool isFlat(const Graph& graph)
 {
-    return std::none_of(graph.elements.begin(), graph.elements.end(), [](const auto& entry) { return isSubmodelInstance(entry.second.kind); });
+    return std::none_of(graph.elements.begin(), graph.elements.end(),
+        [](const auto& entry) { return isSubmodelInstance(entry.second.kind); });
 }
 
 bool needsFlattening(const Project& project, const QString& model)
 {
     return !model.isEmpty() || !isFlat(project.graph)
-        || std::any_of(project.ports.begin(), project.ports.end(), [](const SubmodelPort& p) { return !p.domain.isEmpty(); });
+        || std::any_of(project.ports.begin(), project.ports.end(),
+            [](const SubmodelPort& p) { return !p.domain.isEmpty(); });
 }
 
 Result<FlatModel> flatten(const Project& project, const FlattenOptions& options)

@@ -35,22 +35,23 @@ struct LibraryComponent {
 
 // Finds and loads the component `name`, searching `fromDirectory` (the folder of the file
 // that refers to it) first. Errors name what was searched.
-using LibraryResolver = std::function<Result<LibraryComponent>(const QString& name, const QString& fromDirectory)>;
+using LibraryResolver
+    = std::function<Result<LibraryComponent>(const QString& name, const QString& fromDirectory)>;
 
 struct FlattenOptions {
-    QString model;          // "" = the main graph; else a definition in project.submodels
-    QString directory;      // the project's folder, searched first for library components
+    QString model; // "" = the main graph; else a definition in project.submodels
+    QString directory; // the project's folder, searched first for library components
     LibraryResolver library; // empty: library references are an error
-    int maxDepth = 32;      // nesting deeper than this is refused
+    int maxDepth = 32; // nesting deeper than this is refused
     std::size_t maxElements = 1'000'000; // a flat graph larger than this is refused (fan-out multiplies)
 };
 
 // One instance of the hierarchy, for listings.
 struct InstanceInfo {
-    QString path;       // "bridgeI.armA"
+    QString path; // "bridgeI.armA"
     QString definition; // the definition's name
-    QString source;     // "local" or the library file's path
-    int depth = 1;      // 1 = in the top graph
+    QString source; // "local" or the library file's path
+    int depth = 1; // 1 = in the top graph
 };
 
 struct FlatModel {

@@ -17,7 +17,8 @@ namespace {
     }
 
     // The same lookup as ParameterTable::resolve, over a set of names.
-    QString resolve(const QSet<QString>& names, const QString& name, const QString& scope, const QString& self)
+    QString resolve(
+        const QSet<QString>& names, const QString& name, const QString& scope, const QString& self)
     {
         QString prefix = scope;
         while (!prefix.isEmpty()) {
@@ -31,8 +32,8 @@ namespace {
 
     // Returns the expression with its names qualified so that, read from the entry's own
     // scope, they mean what they meant where the override was written.
-    QString requalify(const QSet<QString>& names, const QString& expression, const QString& written, const QString& self,
-        Diagnostics& errors)
+    QString requalify(const QSet<QString>& names, const QString& expression, const QString& written,
+        const QString& self, Diagnostics& errors)
     {
         auto parsed = expr::parse(expression);
         if (!parsed)
@@ -47,7 +48,8 @@ namespace {
                 continue;
             if (resolve(names, meant, natural, self) != meant) {
                 errors.error(QStringLiteral("parameter '%1'").arg(self),
-                    QStringLiteral("the override '%1' uses '%2', meaning '%3' where it is written, but inside the instance "
+                    QStringLiteral("the override '%1' uses '%2', meaning '%3' where it is written, but "
+                                   "inside the instance "
                                    "that name is hidden by another entry; rename one of them")
                         .arg(expression, symbol, meant));
                 continue;
@@ -67,10 +69,12 @@ namespace {
 } // namespace
 
 void rewriteOverrideScopes(Graph& graph, std::vector<params::Parameter>& parameters,
-    const std::vector<std::optional<QString>>& parameterScope, const ElementScopes& elementScopes, Diagnostics& errors)
+    const std::vector<std::optional<QString>>& parameterScope, const ElementScopes& elementScopes,
+    Diagnostics& errors)
 {
     const bool any = !elementScopes.empty()
-        || std::any_of(parameterScope.begin(), parameterScope.end(), [](const auto& s) { return s.has_value(); });
+        || std::any_of(
+            parameterScope.begin(), parameterScope.end(), [](const auto& s) { return s.has_value(); });
     if (!any)
         return;
     QSet<QString> names;
@@ -81,7 +85,8 @@ void rewriteOverrideScopes(Graph& graph, std::vector<params::Parameter>& paramet
             names.insert(element.name + QLatin1Char('.') + spec.name);
     for (std::size_t i = 0; i < parameters.size(); ++i)
         if (parameterScope[i])
-            parameters[i].expression = requalify(names, parameters[i].expression, *parameterScope[i], parameters[i].name, errors);
+            parameters[i].expression
+                = requalify(names, parameters[i].expression, *parameterScope[i], parameters[i].name, errors);
     for (const auto& [key, written] : elementScopes) {
         Element& element = graph.elements.at(key.first);
         const auto value = element.parameters.find(key.second);

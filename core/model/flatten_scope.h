@@ -17,6 +17,7 @@ using ElementScopes = std::map<std::pair<ElementId, QString>, QString>;
 
 // parameterScope[i]: the scope entry i's expression was written in (nullopt: its own).
 void rewriteOverrideScopes(Graph& graph, std::vector<params::Parameter>& parameters,
-    const std::vector<std::optional<QString>>& parameterScope, const ElementScopes& elementScopes, Diagnostics& errors);
+    const std::vector<std::optional<QString>>& parameterScope, const ElementScopes& elementScopes,
+    Diagnostics& errors);
 
 } // namespace paynter

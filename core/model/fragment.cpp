@@ -48,7 +48,8 @@ Project fragmentOf(const Project& project, const std::vector<ElementId>& element
     return fragment;
 }
 
-PastePlan planPaste(const Project& target, const Project& fragment, QPointF offset, ElementId firstElement, BondId firstBond)
+PastePlan planPaste(
+    const Project& target, const Project& fragment, QPointF offset, ElementId firstElement, BondId firstBond)
 {
     PastePlan plan;
     std::set<QString> taken;

@@ -24,6 +24,7 @@ struct PastePlan {
     QStringList notes;
 };
 // `firstElement` and `firstBond` are the ids the target gives out next (Document never reuses one).
-PastePlan planPaste(const Project& target, const Project& fragment, QPointF offset, ElementId firstElement, BondId firstBond);
+PastePlan planPaste(
+    const Project& target, const Project& fragment, QPointF offset, ElementId firstElement, BondId firstBond);
 
 } // namespace paynter

@@ -25,7 +25,8 @@ Result<Project> renameElement(const Project& project, ElementId id, const QStrin
 Result<Project> renameParameter(const Project& project, const QString& from, const QString& to);
 Result<Project> renameOutput(const Project& project, const QString& from, const QString& to);
 // `definition` is a local submodel definition's name, or "" for the project's own ports.
-Result<Project> renamePort(const Project& project, const QString& definition, const QString& from, const QString& to);
+Result<Project> renamePort(
+    const Project& project, const QString& definition, const QString& from, const QString& to);
 
 // The rewriting of renameElement without its checks, for a name that may be hierarchical:
 // making a submodel moves element `C1` into instance `sub`, and what stays outside then

@@ -14,8 +14,8 @@
 namespace paynter {
 
 enum class PortKind {
-    Power,  // bonds of the outer graph attach here
-    Input,  // a signal the outer graph feeds in (the instance's `inputs`, in port order)
+    Power, // bonds of the outer graph attach here
+    Input, // a signal the outer graph feeds in (the instance's `inputs`, in port order)
     Output, // a signal the outer graph may read
 };
 
@@ -53,6 +53,6 @@ bool portKindFromName(const QString& name, PortKind& kind);
 
 // Setting keys of an instance element.
 inline constexpr QLatin1String kDefinitionSetting("definition"); // name of a local definition
-inline constexpr QLatin1String kLibrarySetting("library");       // name of a library component file
+inline constexpr QLatin1String kLibrarySetting("library"); // name of a library component file
 
 } // namespace paynter

@@ -44,7 +44,8 @@ namespace {
                 if (n == 0)
                     out.error(where, QStringLiteral("port %1 is not connected").arg(port));
                 else if (n > 1)
-                    out.error(where, QStringLiteral("port %1 has %2 bonds; it takes exactly one").arg(port).arg(n));
+                    out.error(
+                        where, QStringLiteral("port %1 has %2 bonds; it takes exactly one").arg(port).arg(n));
             }
             break;
         case PortArity::Junction:
@@ -75,19 +76,24 @@ namespace {
         for (ElementId input : element.inputs) {
             const Element* source = graph.element(input);
             if (!source)
-                out.error(where, QStringLiteral("signal input refers to missing element id %1").arg(input.value));
+                out.error(
+                    where, QStringLiteral("signal input refers to missing element id %1").arg(input.value));
             else if (!kindInfo(source->kind).hasSignalOutput)
                 out.error(where, QStringLiteral("signal input '%1' is not a signal block").arg(source->name));
         }
         if (element.kind == ElementKind::Sum) {
             const QString signs = element.settings.value(QStringLiteral("signs"));
-            if (!signs.isEmpty() && (signs.size() != n || QString(signs).remove(QLatin1Char('+')).remove(QLatin1Char('-')).size() != 0))
-                out.error(where, QStringLiteral("setting 'signs' must be one '+' or '-' per input, got '%1'").arg(signs));
+            if (!signs.isEmpty()
+                && (signs.size() != n
+                    || QString(signs).remove(QLatin1Char('+')).remove(QLatin1Char('-')).size() != 0))
+                out.error(where,
+                    QStringLiteral("setting 'signs' must be one '+' or '-' per input, got '%1'").arg(signs));
         }
         if (element.kind == ElementKind::Chirp) {
             const QString mode = element.settings.value(QStringLiteral("mode"), QStringLiteral("linear"));
             if (mode != QLatin1String("linear") && mode != QLatin1String("log"))
-                out.error(where, QStringLiteral("setting 'mode' must be 'linear' or 'log', got '%1'").arg(mode));
+                out.error(
+                    where, QStringLiteral("setting 'mode' must be 'linear' or 'log', got '%1'").arg(mode));
         }
         if (element.kind == ElementKind::Table) {
             if (element.table.empty())
@@ -105,7 +111,8 @@ namespace {
                     QStringLiteral("setting 'quantity' must be one of %1, got '%2'")
                         .arg(kSensorQuantities.join(QStringLiteral(", ")), quantity));
             if (element.settings.value(QStringLiteral("of")).isEmpty())
-                out.error(where, QStringLiteral("setting 'of' must name the element, port or bond to measure"));
+                out.error(
+                    where, QStringLiteral("setting 'of' must name the element, port or bond to measure"));
         }
     }
 
@@ -168,7 +175,8 @@ Diagnostics validateStructure(const Graph& graph)
     for (const auto& [id, element] : graph.elements) {
         if (!isValidHierarchicalName(element.name))
             out.error(QStringLiteral("element %1").arg(id.value),
-                QStringLiteral("name '%1' is not valid: use letters, digits and '_', not starting with a digit")
+                QStringLiteral(
+                    "name '%1' is not valid: use letters, digits and '_', not starting with a digit")
                     .arg(element.name));
         else if (names.contains(element.name))
             out.error(describeElement(element), QStringLiteral("name is used by another element"));
@@ -177,7 +185,8 @@ Diagnostics validateStructure(const Graph& graph)
         checkSignals(graph, element, out);
         if (!element.law.isEmpty() && element.kind != ElementKind::C && element.kind != ElementKind::I
             && element.kind != ElementKind::R)
-            out.error(describeElement(element), QStringLiteral("only C, I and R elements take a nonlinear law"));
+            out.error(
+                describeElement(element), QStringLiteral("only C, I and R elements take a nonlinear law"));
     }
     for (const auto& [id, bond] : graph.bonds) {
         if (!graph.element(bond.from.element) || !graph.element(bond.to.element))

@@ -19,7 +19,10 @@ namespace {
 
     constexpr QLatin1String kPi("pi");
 
-    QString locationOf(const QString& name) { return QStringLiteral("parameter '%1'").arg(name); }
+    QString locationOf(const QString& name)
+    {
+        return QStringLiteral("parameter '%1'").arg(name);
+    }
 
     // The scope of "a.b.x" is "a.b"; of a global "x" it is "".
     QString scopeOf(const QString& name)
@@ -44,8 +47,8 @@ namespace {
 
     // Parses an entry's expression and replaces its symbols by Parameter leaves (or pi).
     // Errors are added under the entry's location; returns nullptr if there were any.
-    expr::Expr parseAndResolve(const ParameterTable& table, const QString& entryName, const QString& text,
-        Diagnostics& errors)
+    expr::Expr parseAndResolve(
+        const ParameterTable& table, const QString& entryName, const QString& text, Diagnostics& errors)
     {
         const QString location = locationOf(entryName);
         Result<expr::Expr> parsed = expr::parse(text);
@@ -65,7 +68,8 @@ namespace {
                 unknown = true;
                 QString message = QStringLiteral("unknown name '%1'").arg(name);
                 if (!scope.isEmpty())
-                    message += QStringLiteral(" (looked for %1)").arg(candidatesFor(name, scope).join(QStringLiteral(", ")));
+                    message += QStringLiteral(" (looked for %1)")
+                                   .arg(candidatesFor(name, scope).join(QStringLiteral(", ")));
                 errors.error(location, message);
                 continue;
             }
@@ -111,7 +115,10 @@ int ParameterTable::resolve(const QString& name, const QString& scope, int exclu
     return global == exclude ? -1 : global;
 }
 
-int ParameterTable::indexOf(const QString& name) const { return m_index.value(name, -1); }
+int ParameterTable::indexOf(const QString& name) const
+{
+    return m_index.value(name, -1);
+}
 
 Result<ParameterTable> ParameterTable::build(std::vector<Parameter> parameters)
 {
@@ -195,7 +202,8 @@ Result<ParameterTable> ParameterTable::build(std::vector<Parameter> parameters)
         for (int member : cycle)
             names << table.m_parameters[member].name;
         names << table.m_parameters[cycle.front()].name;
-        errors.error(locationOf(names.front()), QStringLiteral("cycle %1").arg(names.join(QStringLiteral(" -> "))));
+        errors.error(
+            locationOf(names.front()), QStringLiteral("cycle %1").arg(names.join(QStringLiteral(" -> "))));
         return errors;
     }
 
@@ -205,7 +213,8 @@ Result<ParameterTable> ParameterTable::build(std::vector<Parameter> parameters)
     std::vector<char> failed(count, 0);
     const expr::LeafValues values { {}, [&](int index) { return table.m_values[index]; } };
     for (int i : table.m_order) {
-        if (std::any_of(dependencies[i].begin(), dependencies[i].end(), [&](int d) { return failed[d] != 0; })) {
+        if (std::any_of(
+                dependencies[i].begin(), dependencies[i].end(), [&](int d) { return failed[d] != 0; })) {
             failed[i] = 1;
             continue;
         }
@@ -213,7 +222,8 @@ Result<ParameterTable> ParameterTable::build(std::vector<Parameter> parameters)
         const double si = value ? *value * table.m_scales[i] : std::nan("");
         if (!std::isfinite(si)) {
             failed[i] = 1;
-            errors.error(locationOf(table.m_parameters[i].name), nonFiniteMessage(table.m_parameters[i].expression));
+            errors.error(
+                locationOf(table.m_parameters[i].name), nonFiniteMessage(table.m_parameters[i].expression));
             continue;
         }
         table.m_values[i] = si;

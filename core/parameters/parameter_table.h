@@ -20,13 +20,13 @@ namespace paynter::params {
 // How a parameter scatters around its nominal value (Monte Carlo, tolerance analysis).
 enum class Distribution {
     Uniform, // nominal +- tolerance, flat
-    Normal,  // tolerance is one standard deviation
+    Normal, // tolerance is one standard deviation
 };
 
 struct Parameter {
     QString name;
     QString expression; // a number or a formula over other parameters
-    QString unit;       // the expression's value is in this unit; "" means SI / dimensionless
+    QString unit; // the expression's value is in this unit; "" means SI / dimensionless
     QString description;
     // Tolerance: 0 = none. Relative tolerances are stored as a fraction of the nominal value
     // (the file's "20%" is 0.2); absolute ones are in the entry's unit (like its numbers).

@@ -40,7 +40,8 @@ std::vector<double> tableTangent(const ParameterTable& table, int base)
             const double inner = tangent[static_cast<std::size_t>(leaf)];
             if (inner == 0.0)
                 continue;
-            const auto partial = expr::evaluate(expr::differentiate(formula, expr::Op::Parameter, leaf), values);
+            const auto partial
+                = expr::evaluate(expr::differentiate(formula, expr::Op::Parameter, leaf), values);
             sum += partial.value_or(std::nan("")) * inner;
         }
         tangent[static_cast<std::size_t>(i)] = table.scale(i) * sum;

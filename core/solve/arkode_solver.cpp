@@ -30,9 +30,12 @@ namespace {
     // All L-stable and stiffly accurate (the last stage is the solution, so a stiff mode is
     // damped to zero in one step, not left ringing as by the A-stable trapezoidal rule).
     constexpr Method kMethods[] = {
-        { SolverMethod::ArkodeEsdirk, "arkode-esdirk4", ARKODE_ARK436L2SA_DIRK_6_3_4, "ARK4(3)6L[2]SA ESDIRK, order 4" },
-        { SolverMethod::ArkodeSdirk, "arkode-sdirk4", ARKODE_SDIRK_5_3_4, "SDIRK 5-stage (Hairer-Wanner), order 4" },
-        { SolverMethod::ArkodeKvaerno, "arkode-kvaerno5", ARKODE_KVAERNO_7_4_5, "Kvaerno 7-stage ESDIRK, order 5" },
+        { SolverMethod::ArkodeEsdirk, "arkode-esdirk4", ARKODE_ARK436L2SA_DIRK_6_3_4,
+            "ARK4(3)6L[2]SA ESDIRK, order 4" },
+        { SolverMethod::ArkodeSdirk, "arkode-sdirk4", ARKODE_SDIRK_5_3_4,
+            "SDIRK 5-stage (Hairer-Wanner), order 4" },
+        { SolverMethod::ArkodeKvaerno, "arkode-kvaerno5", ARKODE_KVAERNO_7_4_5,
+            "Kvaerno 7-stage ESDIRK, order 5" },
     };
 
     const Method* find(SolverMethod method)
@@ -77,16 +80,20 @@ namespace {
 
 } // namespace
 
-bool isArkodeMethod(SolverMethod method) { return find(method) != nullptr; }
+bool isArkodeMethod(SolverMethod method)
+{
+    return find(method) != nullptr;
+}
 
 QString arkodeMethodDescription(SolverMethod method)
 {
     const Method* m = find(method);
-    return m ? QStringLiteral("%1 (%2)").arg(QLatin1String(m->name), QLatin1String(m->table_name)) : QString();
+    return m ? QStringLiteral("%1 (%2)").arg(QLatin1String(m->name), QLatin1String(m->table_name))
+             : QString();
 }
 
-Result<SimulationResult> simulateArkode(
-    const EquationSystem& system, Tape& tape, const SimulationRequest& request, const std::vector<double>& times, bool linearModel)
+Result<SimulationResult> simulateArkode(const EquationSystem& system, Tape& tape,
+    const SimulationRequest& request, const std::vector<double>& times, bool linearModel)
 {
     const Method* method = find(request.settings.method);
     if (!method)
@@ -113,23 +120,27 @@ Result<SimulationResult> simulateArkode(
     const SolverSettings& settings = request.settings;
     ARKStepSStolerances(mem.get(), settings.relTol, settings.absTol);
     ARKStepSetUserData(mem.get(), &callbacks);
-    ARKStepSetErrHandlerFn(mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr);
+    ARKStepSetErrHandlerFn(
+        mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr);
     ARKStepSetMaxNumSteps(mem.get(), settings.maxSteps);
     if (settings.maxStep > 0)
         ARKStepSetMaxStep(mem.get(), settings.maxStep);
     if (ARKStepSetTableNum(mem.get(), method->table, ARKODE_ERK_NONE) != ARK_SUCCESS)
-        return failure(request.start, QStringLiteral("ARKODE refused the Butcher table %1").arg(QLatin1String(method->table_name)));
+        return failure(request.start,
+            QStringLiteral("ARKODE refused the Butcher table %1").arg(QLatin1String(method->table_name)));
     auto linear = cvode::makeLinearSystem(y.get(), rawContext, settings.linearSolver, system, callbacks);
-    if (!linear || ARKStepSetLinearSolver(mem.get(), linear->solver.get(), linear->matrix.get()) != ARKLS_SUCCESS
+    if (!linear
+        || ARKStepSetLinearSolver(mem.get(), linear->solver.get(), linear->matrix.get()) != ARKLS_SUCCESS
         || ARKStepSetJacFn(mem.get(), cvode::exactJacobian) != ARKLS_SUCCESS)
         return failure(request.start, QStringLiteral("cannot attach the linear solver"));
     if (linearModel)
         ARKStepSetLinear(mem.get(), 0); // constant Jacobian: one Newton iteration per stage
     result.statistics.method = QLatin1String(method->name);
     result.statistics.linearSolver = linear->description;
-    result.statistics.reason = QStringLiteral("requested by the experiment's solver method: %1%2")
-                                   .arg(arkodeMethodDescription(settings.method),
-                                       linearModel ? QStringLiteral(", the model declared linear to ARKODE") : QString());
+    result.statistics.reason
+        = QStringLiteral("requested by the experiment's solver method: %1%2")
+              .arg(arkodeMethodDescription(settings.method),
+                  linearModel ? QStringLiteral(", the model declared linear to ARKODE") : QString());
 
     double* state = N_VGetArrayPointer(y.get());
     if (!recordOutputs(tape, times.front(), state, request, result))

@@ -27,7 +27,8 @@ namespace {
 
 } // namespace
 
-int exactJacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix jacobian, void* user, N_Vector, N_Vector, N_Vector)
+int exactJacobian(
+    sunrealtype t, N_Vector y, N_Vector, SUNMatrix jacobian, void* user, N_Vector, N_Vector, N_Vector)
 {
     auto* state = static_cast<CallbackState*>(user);
     StateJacobian& exact = *state->jacobian;
@@ -84,7 +85,9 @@ QString CallbackState::failureDetail() const
 {
     if (lastFailure.isEmpty())
         return {};
-    return QStringLiteral("last failed evaluation at t = %1 s: %2").arg(failureTime, 0, 'g', 10).arg(lastFailure);
+    return QStringLiteral("last failed evaluation at t = %1 s: %2")
+        .arg(failureTime, 0, 'g', 10)
+        .arg(lastFailure);
 }
 
 bool allFinite(const double* values, sunindextype n)
@@ -95,8 +98,8 @@ bool allFinite(const double* values, sunindextype n)
     return true;
 }
 
-IntegratorPtr createIntegrator(SUNContext context, const SolverSettings& settings, CVRhsFn rightHandSide, double start,
-    N_Vector y, CallbackState& state)
+IntegratorPtr createIntegrator(SUNContext context, const SolverSettings& settings, CVRhsFn rightHandSide,
+    double start, N_Vector y, CallbackState& state)
 {
     IntegratorPtr mem(CVodeCreate(settings.method == SolverMethod::Adams ? CV_ADAMS : CV_BDF, context));
     if (!mem || CVodeInit(mem.get(), rightHandSide, start, y) != CV_SUCCESS)
@@ -104,7 +107,8 @@ IntegratorPtr createIntegrator(SUNContext context, const SolverSettings& setting
     CVodeSStolerances(mem.get(), settings.relTol, settings.absTol);
     CVodeSetUserData(mem.get(), &state);
     // Failures come back as Diagnostics; CVODE's own printing to stderr would only repeat them.
-    CVodeSetErrHandlerFn(mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr);
+    CVodeSetErrHandlerFn(
+        mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr);
     CVodeSetMaxNumSteps(mem.get(), settings.maxSteps);
     if (settings.maxStep > 0)
         CVodeSetMaxStep(mem.get(), settings.maxStep);
@@ -123,11 +127,14 @@ std::optional<LinearSystem> makeLinearSystem(N_Vector y, SUNContext context, Lin
     }
     const bool banded = kind == LinearSolverKind::Band;
     LinearSystem linear;
-    linear.matrix.reset(banded ? SUNBandMatrix(n, band.upper, band.lower, context) : SUNDenseMatrix(n, n, context));
+    linear.matrix.reset(
+        banded ? SUNBandMatrix(n, band.upper, band.lower, context) : SUNDenseMatrix(n, n, context));
     if (!linear.matrix)
         return std::nullopt;
-    linear.solver.reset(banded ? SUNLinSol_Band(y, linear.matrix.get(), context) : SUNLinSol_Dense(y, linear.matrix.get(), context));
-    linear.description = banded ? QStringLiteral("band(%1,%2)").arg(band.upper).arg(band.lower) : QStringLiteral("dense");
+    linear.solver.reset(banded ? SUNLinSol_Band(y, linear.matrix.get(), context)
+                               : SUNLinSol_Dense(y, linear.matrix.get(), context));
+    linear.description
+        = banded ? QStringLiteral("band(%1,%2)").arg(band.upper).arg(band.lower) : QStringLiteral("dense");
     if (!linear.solver)
         return std::nullopt;
     state.jacobian.emplace(static_cast<int>(n), banded ? std::optional(band) : std::nullopt);
@@ -138,7 +145,8 @@ std::optional<LinearSystem> attachLinearSolver(void* integrator, N_Vector y, SUN
     LinearSolverKind kind, const equations::EquationSystem& system, CallbackState& state)
 {
     auto linear = makeLinearSystem(y, context, kind, system, state);
-    if (!linear || CVodeSetLinearSolver(integrator, linear->solver.get(), linear->matrix.get()) != CVLS_SUCCESS)
+    if (!linear
+        || CVodeSetLinearSolver(integrator, linear->solver.get(), linear->matrix.get()) != CVLS_SUCCESS)
         return std::nullopt;
     CVodeSetJacFn(integrator, exactJacobian);
     return linear;

@@ -18,11 +18,21 @@
 
 namespace paynter::solve::cvode {
 
-struct ContextDeleter { void operator()(SUNContext c) const { SUNContext_Free(&c); } };
-struct VectorDeleter { void operator()(N_Vector v) const { N_VDestroy(v); } };
-struct MatrixDeleter { void operator()(SUNMatrix m) const { SUNMatDestroy(m); } };
-struct SolverDeleter { void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); } };
-struct IntegratorDeleter { void operator()(void* mem) const { CVodeFree(&mem); } };
+struct ContextDeleter {
+    void operator()(SUNContext c) const { SUNContext_Free(&c); }
+};
+struct VectorDeleter {
+    void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+    void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct SolverDeleter {
+    void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+};
+struct IntegratorDeleter {
+    void operator()(void* mem) const { CVodeFree(&mem); }
+};
 using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
 using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
 using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
@@ -52,12 +62,13 @@ bool allFinite(const double* values, sunindextype n);
 // callback types agree); user data is a CallbackState*.
 int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user);
 // The exact state Jacobian into a dense or band SUNMatrix (CVLsJacFn and ARKLsJacFn agree).
-int exactJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user, N_Vector, N_Vector, N_Vector);
+int exactJacobian(
+    sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user, N_Vector, N_Vector, N_Vector);
 
 // An integrator (Adams or BDF) at (start, y) with the settings' tolerances and step
 // limits, `state` as user data; null when CVODE refuses.
-IntegratorPtr createIntegrator(SUNContext context, const SolverSettings& settings, CVRhsFn rightHandSide, double start,
-    N_Vector y, CallbackState& state);
+IntegratorPtr createIntegrator(SUNContext context, const SolverSettings& settings, CVRhsFn rightHandSide,
+    double start, N_Vector y, CallbackState& state);
 
 struct LinearSystem {
     MatrixPtr matrix;

@@ -3,7 +3,6 @@
 #include "core/solve/matrix_balance.h"
 #include "core/solve/signal_generators.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -61,7 +60,8 @@ namespace {
 
     class ExactRun {
     public:
-        ExactRun(const EquationSystem& system, Tape& tape, const SimulationRequest& request, const LinearStructure& linear)
+        ExactRun(const EquationSystem& system, Tape& tape, const SimulationRequest& request,
+            const LinearStructure& linear)
             : m_system(system)
             , m_tape(tape)
             , m_request(request)
@@ -87,7 +87,11 @@ namespace {
     private:
         int constantRow() const { return m_n + m_generators.size(); }
         int dimension() const { return m_n + m_generators.size() + 1; }
-        QString signalName(int j) const { return m_system.variables[static_cast<std::size_t>(m_linear.signals[static_cast<std::size_t>(j)])].name; }
+        QString signalName(int j) const
+        {
+            return m_system.variables[static_cast<std::size_t>(m_linear.signals[static_cast<std::size_t>(j)])]
+                .name;
+        }
 
         // A, B and c at the start; M without the generators' dynamics.
         QString setUp()
@@ -102,7 +106,8 @@ namespace {
             Eigen::VectorXd w(static_cast<Eigen::Index>(m_linear.signals.size()));
             for (std::size_t j = 0; j < m_linear.signals.size(); ++j)
                 w[static_cast<Eigen::Index>(j)] = m_tape.value(m_linear.signals[j]);
-            Eigen::VectorXd c = Eigen::Map<const Eigen::VectorXd>(f.data(), m_n) - a * Eigen::Map<const Eigen::VectorXd>(x0.data(), m_n) - b * w;
+            Eigen::VectorXd c = Eigen::Map<const Eigen::VectorXd>(f.data(), m_n)
+                - a * Eigen::Map<const Eigen::VectorXd>(x0.data(), m_n) - b * w;
             // States at rest are held exactly (linearity.h), whatever their Jacobian rows say.
             for (int k : m_linear.atRest) {
                 a.row(k).setZero();
@@ -141,20 +146,27 @@ namespace {
             return m_transitions.back().second;
         }
 
-        bool cancelled() const { return m_request.cancel && m_request.cancel->load(std::memory_order_relaxed); }
+        bool cancelled() const
+        {
+            return m_request.cancel && m_request.cancel->load(std::memory_order_relaxed);
+        }
 
         // One step of length h from t; interpolated signals are sampled on [t, t + h].
         bool step(double t, double h, bool endsAtJump, QString& whyNot)
         {
             if (m_generators.interpolates()) {
                 double error = 0.0;
-                if (!m_generators.interpolate(m_tape, m_state.data(), t, h, endsAtJump, m_state.data() + m_n, error, m_result.statistics.rhsEvaluations)) {
-                    whyNot = QStringLiteral("evaluating the signals at t = %1 s failed: %2").arg(t).arg(m_tape.failure());
+                if (!m_generators.interpolate(m_tape, m_state.data(), t, h, endsAtJump, m_state.data() + m_n,
+                        error, m_result.statistics.rhsEvaluations)) {
+                    whyNot = QStringLiteral("evaluating the signals at t = %1 s failed: %2")
+                                 .arg(t)
+                                 .arg(m_tape.failure());
                     return false;
                 }
                 m_interpolationError = std::max(m_interpolationError, error);
                 if (error > kInterpolationTolerance) {
-                    whyNot = QStringLiteral("interpolating the signals at t = %1 s left an error of %2 (above %3)")
+                    whyNot = QStringLiteral(
+                        "interpolating the signals at t = %1 s left an error of %2 (above %3)")
                                  .arg(t)
                                  .arg(error, 0, 'g', 3)
                                  .arg(kInterpolationTolerance);
@@ -247,11 +259,14 @@ namespace {
                         return failure(t, QStringLiteral("cancelled"));
                     const bool toOutput = next < times.size() && times[next] <= end * (1 + 1e-14);
                     const double target = toOutput ? std::min(times[next], end) : end;
-                    const int pieces = std::isfinite(longest) ? std::max(1, static_cast<int>(std::ceil((target - t) / longest * (1 - 1e-12)))) : 1;
+                    const int pieces = std::isfinite(longest)
+                        ? std::max(1, static_cast<int>(std::ceil((target - t) / longest * (1 - 1e-12))))
+                        : 1;
                     const double h = (target - t) / pieces;
                     for (int k = 0; k < pieces; ++k) {
                         const double from = k == 0 ? t : t + k * h;
-                        if (!step(from, k + 1 == pieces ? target - from : h, jumpAtEnd && k + 1 == pieces && target == end, whyNot))
+                        if (!step(from, k + 1 == pieces ? target - from : h,
+                                jumpAtEnd && k + 1 == pieces && target == end, whyNot))
                             return std::nullopt;
                     }
                     t = target;
@@ -277,8 +292,9 @@ namespace {
 
         QString reason() const
         {
-            QString why = QStringLiteral("linear time-invariant model: exact discretisation x(t + h) = exp(M h) x(t) with the "
-                                         "inputs' generators in M (%1 matrix exponentials, %2 states + %3 generator states)")
+            QString why = QStringLiteral(
+                "linear time-invariant model: exact discretisation x(t + h) = exp(M h) x(t) with the "
+                "inputs' generators in M (%1 matrix exponentials, %2 states + %3 generator states)")
                               .arg(m_transitions.size())
                               .arg(m_n)
                               .arg(m_generators.size());
@@ -287,17 +303,20 @@ namespace {
                 if (g.kind == Generator::Kind::Interpolated)
                     interpolated << signalName(g.signal);
             if (!interpolated.isEmpty())
-                why += QStringLiteral("; %1 interpolated by degree-%2 polynomials on each step (largest error estimate %3)")
+                why += QStringLiteral(
+                    "; %1 interpolated by degree-%2 polynomials on each step (largest error estimate %3)")
                            .arg(interpolated.join(QStringLiteral(", ")))
                            .arg(m_generators.degree())
                            .arg(m_interpolationError, 0, 'g', 2);
             if (!m_linear.atRest.empty()) {
                 QStringList elements;
                 for (int k : m_linear.atRest)
-                    if (const QString& origin = m_system.states[static_cast<std::size_t>(k)].origin; !elements.contains(origin))
+                    if (const QString& origin = m_system.states[static_cast<std::size_t>(k)].origin;
+                        !elements.contains(origin))
                         elements << origin;
-                why += QStringLiteral("; %1 states held at rest, nonlinear but decoupled by a zero parameter and not moving "
-                                      "at the start (elements %2)")
+                why += QStringLiteral(
+                    "; %1 states held at rest, nonlinear but decoupled by a zero parameter and not moving "
+                    "at the start (elements %2)")
                            .arg(m_linear.atRest.size())
                            .arg(elements.join(QStringLiteral(", ")));
             }
@@ -310,9 +329,9 @@ namespace {
         const LinearStructure& m_linear;
         SignalGenerators m_generators;
         int m_n = 0;
-        Eigen::MatrixXd m_coupling;  // M without the generators' dynamics
-        Eigen::VectorXd m_state;     // (x, z, 1)
-        Eigen::VectorXd m_next;      // the state after a step, before it becomes m_state
+        Eigen::MatrixXd m_coupling; // M without the generators' dynamics
+        Eigen::VectorXd m_state; // (x, z, 1)
+        Eigen::VectorXd m_next; // the state after a step, before it becomes m_state
         std::vector<std::pair<double, Eigen::MatrixXd>> m_transitions; // (h, exp(M h))
         std::vector<double> m_scale; // per signal: largest |w| seen
         double m_interpolationError = 0.0;

@@ -20,7 +20,10 @@ namespace {
         std::vector<double*> out;
     };
 
-    Context& contextOf(void* user) { return static_cast<Context&>(*static_cast<cvode::CallbackState*>(user)); }
+    Context& contextOf(void* user)
+    {
+        return static_cast<Context&>(*static_cast<cvode::CallbackState*>(user));
+    }
 
     int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user)
     {
@@ -28,17 +31,19 @@ namespace {
         if (context.stopRequested())
             return -1; // unrecoverable: CVODES returns at once
         double* out = N_VGetArrayPointer(ydot);
-        if (!context.tape->derivatives(t, N_VGetArrayPointer(y), out) || !cvode::allFinite(out, N_VGetLength(ydot))) {
-            context.failed(t, context.tape->failure().isEmpty() ? QStringLiteral("a state derivative is not finite")
-                                                                : context.tape->failure());
+        if (!context.tape->derivatives(t, N_VGetArrayPointer(y), out)
+            || !cvode::allFinite(out, N_VGetLength(ydot))) {
+            context.failed(t,
+                context.tape->failure().isEmpty() ? QStringLiteral("a state derivative is not finite")
+                                                  : context.tape->failure());
             return 1; // recoverable: a smaller step may avoid it
         }
         return 0;
     }
 
     // All directions at once: one double evaluation at (t, y), then one dual pass each.
-    int sensitivityRightHandSide(int count, sunrealtype t, N_Vector y, N_Vector, N_Vector* yS, N_Vector* ySdot,
-        void* user, N_Vector, N_Vector)
+    int sensitivityRightHandSide(int count, sunrealtype t, N_Vector y, N_Vector, N_Vector* yS,
+        N_Vector* ySdot, void* user, N_Vector, N_Vector)
     {
         Context& context = contextOf(user);
         if (context.stopRequested())
@@ -47,12 +52,14 @@ namespace {
             context.ds[static_cast<std::size_t>(k)] = N_VGetArrayPointer(yS[k]);
             context.out[static_cast<std::size_t>(k)] = N_VGetArrayPointer(ySdot[k]);
         }
-        bool ok = context.tape->tangents(t, N_VGetArrayPointer(y), count, context.ds.data(), context.dp.data(), context.out.data());
+        bool ok = context.tape->tangents(
+            t, N_VGetArrayPointer(y), count, context.ds.data(), context.dp.data(), context.out.data());
         for (int k = 0; k < count && ok; ++k)
             ok = cvode::allFinite(N_VGetArrayPointer(ySdot[k]), N_VGetLength(ySdot[k]));
         if (!ok) {
-            context.failed(t, context.tape->failure().isEmpty() ? QStringLiteral("a sensitivity derivative is not finite")
-                                                                : context.tape->failure());
+            context.failed(t,
+                context.tape->failure().isEmpty() ? QStringLiteral("a sensitivity derivative is not finite")
+                                                  : context.tape->failure());
             return 1;
         }
         return 0;
@@ -60,7 +67,11 @@ namespace {
 
     class VectorArray {
     public:
-        VectorArray(int count, N_Vector like) : m_count(count), m_vectors(count > 0 ? N_VCloneVectorArray(count, like) : nullptr) {}
+        VectorArray(int count, N_Vector like)
+            : m_count(count)
+            , m_vectors(count > 0 ? N_VCloneVectorArray(count, like) : nullptr)
+        {
+        }
         ~VectorArray()
         {
             if (m_vectors)
@@ -78,15 +89,17 @@ namespace {
 
     Result<SensitivityResult> failure(double t, const QString& what, const QString& detail = {})
     {
-        QString message = QStringLiteral("solver failed at t = %1 s (with sensitivities): %2").arg(t, 0, 'g', 10).arg(what);
+        QString message = QStringLiteral("solver failed at t = %1 s (with sensitivities): %2")
+                              .arg(t, 0, 'g', 10)
+                              .arg(what);
         if (!detail.isEmpty())
             message += QStringLiteral(" (%1)").arg(detail);
         return Result<SensitivityResult>::failure(QStringLiteral("simulation"), message);
     }
 
     // Records the variables and their sensitivities at t: ds = nullptr for a model without states.
-    bool record(Tape& tape, double t, const double* state, const std::vector<const double*>& ds, Context& context,
-        const SensitivityRequest& request, SensitivityResult& result)
+    bool record(Tape& tape, double t, const double* state, const std::vector<const double*>& ds,
+        Context& context, const SensitivityRequest& request, SensitivityResult& result)
     {
         const auto& variables = request.simulation.record;
         const int directions = static_cast<int>(request.parameterTangents.size());
@@ -99,7 +112,8 @@ namespace {
             return true;
         std::vector<std::vector<double>> derivative(static_cast<std::size_t>(directions),
             std::vector<double>(static_cast<std::size_t>(tape.stateCount())));
-        std::vector<std::vector<double>> value(static_cast<std::size_t>(directions), std::vector<double>(variables.size()));
+        std::vector<std::vector<double>> value(
+            static_cast<std::size_t>(directions), std::vector<double>(variables.size()));
         std::vector<double*> derivativePointers, valuePointers;
         for (int k = 0; k < directions; ++k) {
             derivativePointers.push_back(derivative[static_cast<std::size_t>(k)].data());
@@ -118,11 +132,19 @@ namespace {
     {
         using expr::Op;
         switch (node.op) {
-        case Op::Less: case Op::LessEqual: case Op::Greater: case Op::GreaterEqual: case Op::Equal:
-        case Op::NotEqual: case Op::And: case Op::Or: case Op::Not:
+        case Op::Less:
+        case Op::LessEqual:
+        case Op::Greater:
+        case Op::GreaterEqual:
+        case Op::Equal:
+        case Op::NotEqual:
+        case Op::And:
+        case Op::Or:
+        case Op::Not:
             return true;
         case Op::Call:
-            return node.func == expr::Func::Sign || node.func == expr::Func::Floor || node.func == expr::Func::Ceil;
+            return node.func == expr::Func::Sign || node.func == expr::Func::Floor
+                || node.func == expr::Func::Ceil;
         default:
             return false;
         }
@@ -155,7 +177,8 @@ std::vector<double> initialStateTangent(const EquationSystem& system, const std:
         double sum = 0.0;
         for (int leaf : expr::leafIndices(s.initial, expr::Op::Parameter))
             if (tableTangent[static_cast<std::size_t>(leaf)] != 0.0)
-                sum += expr::evaluate(expr::differentiate(s.initial, expr::Op::Parameter, leaf), values).value_or(std::nan(""))
+                sum += expr::evaluate(expr::differentiate(s.initial, expr::Op::Parameter, leaf), values)
+                           .value_or(std::nan(""))
                     * tableTangent[static_cast<std::size_t>(leaf)];
         tangent.push_back(sum);
     }
@@ -180,30 +203,38 @@ SwitchingDependence switchingDependence(const EquationSystem& system, const std:
     return found;
 }
 
-Result<SensitivityResult> simulateSensitivities(const EquationSystem& system, Tape& tape, const SensitivityRequest& request)
+Result<SensitivityResult> simulateSensitivities(
+    const EquationSystem& system, Tape& tape, const SensitivityRequest& request)
 {
     const SimulationRequest& simulation = request.simulation;
     if (simulation.settings.method == SolverMethod::Rk4)
         return Result<SensitivityResult>::failure(QStringLiteral("experiment"),
             QStringLiteral("forward sensitivities need CVODES (method adams or bdf), not rk4"));
-    if (!(simulation.stop > simulation.start) || !(simulation.outputInterval > 0.0) || !std::isfinite(simulation.stop)
+    if (!(simulation.stop > simulation.start) || !(simulation.outputInterval > 0.0)
+        || !std::isfinite(simulation.stop)
         || (simulation.stop - simulation.start) / simulation.outputInterval > 1e7)
         return Result<SensitivityResult>::failure(QStringLiteral("experiment"),
-            QStringLiteral("need start < stop and a positive output interval giving at most 1e7 output points"));
+            QStringLiteral(
+                "need start < stop and a positive output interval giving at most 1e7 output points"));
     const int directions = static_cast<int>(request.parameterTangents.size());
     for (const auto& tangent : request.parameterTangents)
         if (static_cast<int>(tangent.size()) != tape.parameterCount())
             return Result<SensitivityResult>::failure(QStringLiteral("experiment"),
-                QStringLiteral("a parameter tangent has %1 entries for a table of %2").arg(tangent.size()).arg(tape.parameterCount()));
+                QStringLiteral("a parameter tangent has %1 entries for a table of %2")
+                    .arg(tangent.size())
+                    .arg(tape.parameterCount()));
     if (static_cast<int>(request.parameterScales.size()) != directions
-        || std::any_of(request.parameterScales.begin(), request.parameterScales.end(), [](double s) { return !(s > 0.0) || !std::isfinite(s); }))
+        || std::any_of(request.parameterScales.begin(), request.parameterScales.end(),
+            [](double s) { return !(s > 0.0) || !std::isfinite(s); }))
         return Result<SensitivityResult>::failure(QStringLiteral("experiment"),
-            QStringLiteral("every sensitivity parameter needs a positive, finite scale (its nominal magnitude)"));
+            QStringLiteral(
+                "every sensitivity parameter needs a positive, finite scale (its nominal magnitude)"));
 
     const std::vector<double> times = outputTimes(simulation);
     SensitivityResult result;
     result.nominal.columns.resize(simulation.record.size());
-    result.sensitivities.assign(static_cast<std::size_t>(directions), std::vector<std::vector<double>>(simulation.record.size()));
+    result.sensitivities.assign(
+        static_cast<std::size_t>(directions), std::vector<std::vector<double>>(simulation.record.size()));
     Context context;
     context.tape = &tape;
     context.cancel = simulation.cancel;
@@ -233,23 +264,30 @@ Result<SensitivityResult> simulateSensitivities(const EquationSystem& system, Ta
     std::copy(x0.begin(), x0.end(), N_VGetArrayPointer(y.get()));
     VectorArray yS(directions, y.get());
     for (int k = 0; k < directions; ++k) {
-        const std::vector<double> s0 = initialStateTangent(system, request.parameterTangents[static_cast<std::size_t>(k)]);
+        const std::vector<double> s0
+            = initialStateTangent(system, request.parameterTangents[static_cast<std::size_t>(k)]);
         if (!cvode::allFinite(s0.data(), n))
-            return failure(simulation.start, QStringLiteral("the derivative of an initial state is not finite"));
+            return failure(
+                simulation.start, QStringLiteral("the derivative of an initial state is not finite"));
         std::copy(s0.begin(), s0.end(), yS.data(k));
     }
 
-    result.nominal.statistics.method = simulation.settings.method == SolverMethod::Adams ? QStringLiteral("cvodes-adams") : QStringLiteral("cvodes-bdf");
-    const cvode::IntegratorPtr mem = cvode::createIntegrator(rawContext, simulation.settings, rightHandSide, simulation.start, y.get(), context);
+    result.nominal.statistics.method = simulation.settings.method == SolverMethod::Adams
+        ? QStringLiteral("cvodes-adams")
+        : QStringLiteral("cvodes-bdf");
+    const cvode::IntegratorPtr mem = cvode::createIntegrator(
+        rawContext, simulation.settings, rightHandSide, simulation.start, y.get(), context);
     if (!mem)
         return failure(simulation.start, QStringLiteral("cannot initialise CVODES"));
-    const auto linear = cvode::attachLinearSolver(mem.get(), y.get(), rawContext, simulation.settings.linearSolver, system, context);
+    const auto linear = cvode::attachLinearSolver(
+        mem.get(), y.get(), rawContext, simulation.settings.linearSolver, system, context);
     if (!linear)
         return failure(simulation.start, QStringLiteral("cannot attach the linear solver"));
     result.nominal.statistics.linearSolver = linear->description;
 
     if (directions > 0) {
-        if (CVodeSensInit(mem.get(), directions, CV_STAGGERED, sensitivityRightHandSide, yS.get()) != CV_SUCCESS)
+        if (CVodeSensInit(mem.get(), directions, CV_STAGGERED, sensitivityRightHandSide, yS.get())
+            != CV_SUCCESS)
             return failure(simulation.start, QStringLiteral("cannot initialise the sensitivities"));
         // pbar scales the sensitivities' error weights: p_j s_j has the states' magnitude.
         std::vector<double> scales = request.parameterScales;

@@ -5,10 +5,10 @@
 // integrated together with the model (staggered corrector). The sensitivities are left out
 // of the error test (CVODES' default): the steps follow the model, and BDF integrates s
 // with the same formula and Jacobian as x. With them in the test the flagship's 1 s travel
-// took 755,102 steps instead of 10,133, for sensitivities that agreed to 1e-8. The right-hand side J s_j + df/dp_j is one forward-mode pass over the model's
-// tape per direction (Tape::tangents), exact to rounding, with algebraic loops by the
-// implicit function theorem. The recorded variables' sensitivities are the tape's tangents
-// along (s_j, dp_j) at each output time. The integration is split at the same known input
+// took 755,102 steps instead of 10,133, for sensitivities that agreed to 1e-8. The right-hand side J s_j +
+// df/dp_j is one forward-mode pass over the model's tape per direction (Tape::tangents), exact to rounding,
+// with algebraic loops by the implicit function theorem. The recorded variables' sensitivities are the tape's
+// tangents along (s_j, dp_j) at each output time. The integration is split at the same known input
 // discontinuities as simulate() (CVodeReInit and CVodeSensReInit there); across them the
 // sensitivities are continuous only if the switching time does not depend on the
 // parameter, which callers check with switchingDependence().
@@ -41,7 +41,8 @@ Result<SensitivityResult> simulateSensitivities(
 
 // d(initial states) along a tangent of the parameter table: each state's initial
 // expression differentiated symbolically and evaluated at the table's values.
-std::vector<double> initialStateTangent(const equations::EquationSystem& system, const std::vector<double>& tableTangent);
+std::vector<double> initialStateTangent(
+    const equations::EquationSystem& system, const std::vector<double>& tableTangent);
 
 // Where the equations switch (comparisons, if-conditions, sign, floor, ceil) on something
 // that moves: `parameterMoves` names an element whose switching condition depends on a
@@ -52,6 +53,7 @@ struct SwitchingDependence {
     QString parameterMoves;
     QString stateMoves;
 };
-SwitchingDependence switchingDependence(const equations::EquationSystem& system, const std::vector<double>& tableTangent);
+SwitchingDependence switchingDependence(
+    const equations::EquationSystem& system, const std::vector<double>& tableTangent);
 
 } // namespace paynter::solve

@@ -36,7 +36,9 @@ namespace {
         {
             for (std::size_t b = 0; b < m_system.blocks.size(); ++b)
                 for (int e : m_system.blocks[b].equations)
-                    m_blockOf[static_cast<std::size_t>(m_system.equations[static_cast<std::size_t>(e)].target)] = static_cast<int>(b);
+                    m_blockOf[static_cast<std::size_t>(
+                        m_system.equations[static_cast<std::size_t>(e)].target)]
+                        = static_cast<int>(b);
             if (tape) {
                 const std::vector<double> x0 = tape->initialState(system);
                 m_derivativesAtStart.resize(system.states.size());
@@ -54,7 +56,8 @@ namespace {
             if (atRest.empty())
                 return out;
             for (int k : atRest)
-                m_atRest[static_cast<std::size_t>(m_system.states[static_cast<std::size_t>(k)].variable)] = true;
+                m_atRest[static_cast<std::size_t>(m_system.states[static_cast<std::size_t>(k)].variable)]
+                    = true;
             LinearStructure folded = classifyAll();
             if (!folded.linear)
                 return out;
@@ -78,8 +81,10 @@ namespace {
                     m_class[i] = {};
             }
             for (const auto& block : m_system.blocks) {
-                const bool any = std::any_of(block.equations.begin(), block.equations.end(),
-                    [&](int e) { return needed[static_cast<std::size_t>(m_system.equations[static_cast<std::size_t>(e)].target)]; });
+                const bool any = std::any_of(block.equations.begin(), block.equations.end(), [&](int e) {
+                    return needed[static_cast<std::size_t>(
+                        m_system.equations[static_cast<std::size_t>(e)].target)];
+                });
                 if (any)
                     classifyBlock(block);
             }
@@ -123,7 +128,9 @@ namespace {
             std::vector<int> stateOf(m_system.variables.size(), -1);
             for (std::size_t k = 0; k < m_system.states.size(); ++k) {
                 stateOf[static_cast<std::size_t>(m_system.states[k].variable)] = static_cast<int>(k);
-                if (m_class[static_cast<std::size_t>(m_system.states[k].derivative)].dependence == Dependence::Nonlinear && !hold(k))
+                if (m_class[static_cast<std::size_t>(m_system.states[k].derivative)].dependence
+                        == Dependence::Nonlinear
+                    && !hold(k))
                     return {};
             }
             std::vector<bool> visited(m_system.variables.size(), false);
@@ -144,7 +151,8 @@ namespace {
                     return {};
                 for (int e : m_system.blocks[static_cast<std::size_t>(block)].equations) {
                     const auto& eq = m_system.equations[static_cast<std::size_t>(e)];
-                    if (eq.table >= 0 && m_class[static_cast<std::size_t>(eq.target)].dependence == Dependence::TimeOnly)
+                    if (eq.table >= 0
+                        && m_class[static_cast<std::size_t>(eq.target)].dependence == Dependence::TimeOnly)
                         return {};
                     foldedLeaves(eq.rhs, stack);
                 }
@@ -173,8 +181,8 @@ namespace {
         {
             if (!m_tape || !constantExpr(e))
                 return false;
-            const std::optional<double> value = expr::evaluate(e,
-                { [&](int v) { return m_tape->value(v); }, [&](int p) { return m_tape->parameter(p); } });
+            const std::optional<double> value = expr::evaluate(
+                e, { [&](int v) { return m_tape->value(v); }, [&](int p) { return m_tape->parameter(p); } });
             return value && *value == 0.0;
         }
 
@@ -211,7 +219,9 @@ namespace {
                 m_target = eq.target;
                 Classified c = classify(eq.rhs);
                 if (eq.table >= 0 && c.dependence == Dependence::Affine)
-                    c = { Dependence::Nonlinear, QStringLiteral("%1 looks a table up at a state-dependent value").arg(describe(eq.target)) };
+                    c = { Dependence::Nonlinear,
+                        QStringLiteral("%1 looks a table up at a state-dependent value")
+                            .arg(describe(eq.target)) };
                 else if (eq.table >= 0)
                     c.dependence = Dependence::TimeOnly;
                 m_class[static_cast<std::size_t>(eq.target)] = c;
@@ -220,21 +230,25 @@ namespace {
             // A loop (or an implicit equation) is linear when every equation is affine in the
             // unknowns, the states and the signals.
             for (int e : block.equations)
-                m_class[static_cast<std::size_t>(m_system.equations[static_cast<std::size_t>(e)].target)] = { Dependence::Affine };
+                m_class[static_cast<std::size_t>(m_system.equations[static_cast<std::size_t>(e)].target)]
+                    = { Dependence::Affine };
             Classified worst { Dependence::Affine };
             for (int e : block.equations) {
                 const auto& eq = m_system.equations[static_cast<std::size_t>(e)];
                 m_target = eq.target;
                 Classified c = classify(eq.rhs);
                 if (eq.table >= 0)
-                    c = { Dependence::Nonlinear, QStringLiteral("%1 looks a table up inside an algebraic loop").arg(describe(eq.target)) };
+                    c = { Dependence::Nonlinear,
+                        QStringLiteral("%1 looks a table up inside an algebraic loop")
+                            .arg(describe(eq.target)) };
                 if (c.dependence == Dependence::Nonlinear) {
                     worst = c;
                     break;
                 }
             }
             for (int e : block.equations)
-                m_class[static_cast<std::size_t>(m_system.equations[static_cast<std::size_t>(e)].target)] = worst;
+                m_class[static_cast<std::size_t>(m_system.equations[static_cast<std::size_t>(e)].target)]
+                    = worst;
         }
 
         Classified nonlinear(const QString& what) const
@@ -254,7 +268,8 @@ namespace {
             if (top == Dependence::Affine)
                 for (const auto& [operand, c] : { std::pair { &a, &ca }, std::pair { &b, &cb } })
                     if (c->dependence == Dependence::TimeOnly && !affineSignalLeaves(*operand, m_frontier))
-                        return nonlinear(QStringLiteral("adds a time-varying expression written inline to a state-dependent one"));
+                        return nonlinear(QStringLiteral(
+                            "adds a time-varying expression written inline to a state-dependent one"));
             return { top };
         }
 
@@ -289,7 +304,8 @@ namespace {
                     return { Dependence::TimeOnly };
                 if (a.dependence == Dependence::Affine && b.dependence == Dependence::Affine)
                     return nonlinear(QStringLiteral("multiplies two state-dependent quantities"));
-                return nonlinear(QStringLiteral("multiplies a state-dependent quantity by a time-varying one"));
+                return nonlinear(
+                    QStringLiteral("multiplies a state-dependent quantity by a time-varying one"));
             }
             case Op::Div: {
                 const Classified a = classify(e->args[0]);
@@ -304,8 +320,9 @@ namespace {
                     return a;
                 if (a.dependence != Dependence::Affine && b.dependence != Dependence::Affine)
                     return { Dependence::TimeOnly };
-                return nonlinear(b.dependence == Dependence::Affine ? QStringLiteral("divides by a state-dependent quantity")
-                                                                    : QStringLiteral("divides a state-dependent quantity by a time-varying one"));
+                return nonlinear(b.dependence == Dependence::Affine
+                        ? QStringLiteral("divides by a state-dependent quantity")
+                        : QStringLiteral("divides a state-dependent quantity by a time-varying one"));
             }
             case Op::If: {
                 const Classified condition = classify(e->args[0]);
@@ -315,7 +332,8 @@ namespace {
                     return condition;
                 if (condition.dependence == Dependence::Constant)
                     return combine(e->args[1], a, e->args[2], b);
-                return stateFree({ condition, a, b }, QStringLiteral("switches between state-dependent quantities"));
+                return stateFree(
+                    { condition, a, b }, QStringLiteral("switches between state-dependent quantities"));
             }
             case Op::Call:
                 return callOf(e);
@@ -345,7 +363,9 @@ namespace {
             std::vector<Classified> args;
             for (const auto& arg : e->args)
                 args.push_back(classify(arg));
-            return stateFree(args, QStringLiteral("applies %1() to a state-dependent quantity").arg(expr::functionName(e->func)));
+            return stateFree(args,
+                QStringLiteral("applies %1() to a state-dependent quantity")
+                    .arg(expr::functionName(e->func)));
         }
 
         // Operations that are linear in nothing: fine while no argument depends on a state.
@@ -397,14 +417,16 @@ namespace {
                 return m_class[static_cast<std::size_t>(e->index)].dependence == Dependence::Constant;
             if (e->op == Op::Symbol)
                 return false;
-            return std::all_of(e->args.begin(), e->args.end(), [&](const Expr& a) { return constantExpr(a); });
+            return std::all_of(
+                e->args.begin(), e->args.end(), [&](const Expr& a) { return constantExpr(a); });
         }
 
         bool hasKnownShape(int v) const
         {
-            return std::any_of(m_system.sources.begin(), m_system.sources.end(), [&](const equations::SourceSignal& s) {
-                return s.variable == v && s.shape != equations::SourceSignal::Shape::Chirp;
-            });
+            return std::any_of(
+                m_system.sources.begin(), m_system.sources.end(), [&](const equations::SourceSignal& s) {
+                    return s.variable == v && s.shape != equations::SourceSignal::Shape::Chirp;
+                });
         }
 
         // Pushes the signals back through constant-coefficient blocks (a gain of a step is the
@@ -422,14 +444,17 @@ namespace {
                 std::set<int> leaves;
                 if (kind != VariableKind::Time && !hasKnownShape(v) && eq && !eq->implicit && eq->table < 0
                     && m_blockOf[static_cast<std::size_t>(v)] >= 0
-                    && !m_system.blocks[static_cast<std::size_t>(m_blockOf[static_cast<std::size_t>(v)])].simultaneous
+                    && !m_system.blocks[static_cast<std::size_t>(m_blockOf[static_cast<std::size_t>(v)])]
+                            .simultaneous
                     && affineSignalLeaves(eq->rhs, leaves)) {
                     pending.insert(leaves.begin(), leaves.end());
                     continue;
                 }
                 if (kind != VariableKind::Time && m_blockOf[static_cast<std::size_t>(v)] >= 0
-                    && m_system.blocks[static_cast<std::size_t>(m_blockOf[static_cast<std::size_t>(v)])].simultaneous)
-                    return QStringLiteral("the time-varying signal %1 is part of an algebraic loop").arg(describe(v));
+                    && m_system.blocks[static_cast<std::size_t>(m_blockOf[static_cast<std::size_t>(v)])]
+                           .simultaneous)
+                    return QStringLiteral("the time-varying signal %1 is part of an algebraic loop")
+                        .arg(describe(v));
                 done.insert(v);
             }
             signals.assign(done.begin(), done.end());
@@ -443,12 +468,15 @@ namespace {
         std::vector<int> m_blockOf;
         std::vector<bool> m_atRest; // per variable: a state held at its initial value
         std::set<int> m_frontier; // state-free variables met by state-dependent ones
-        int m_target = -1;        // the equation being classified, for messages
+        int m_target = -1; // the equation being classified, for messages
     };
 
 } // namespace
 
-LinearStructure analyseLinearity(const EquationSystem& system) { return Analysis(system, nullptr, 0.0).run(); }
+LinearStructure analyseLinearity(const EquationSystem& system)
+{
+    return Analysis(system, nullptr, 0.0).run();
+}
 
 LinearStructure analyseLinearity(const EquationSystem& system, equations::Tape& tape, double start)
 {

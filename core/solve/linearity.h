@@ -35,6 +35,7 @@ struct LinearStructure {
 // Structure only (no parameter values): products with zero and states at rest are not seen.
 LinearStructure analyseLinearity(const equations::EquationSystem& system);
 // With the parameters of `tape` (set) and its initial state at time `start`.
-LinearStructure analyseLinearity(const equations::EquationSystem& system, equations::Tape& tape, double start);
+LinearStructure analyseLinearity(
+    const equations::EquationSystem& system, equations::Tape& tape, double start);
 
 } // namespace paynter::solve

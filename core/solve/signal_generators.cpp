@@ -39,8 +39,8 @@ namespace {
 
 } // namespace
 
-SignalGenerators::SignalGenerators(
-    const equations::EquationSystem& system, const equations::Tape& tape, const std::vector<int>& signals, double timeStep)
+SignalGenerators::SignalGenerators(const equations::EquationSystem& system, const equations::Tape& tape,
+    const std::vector<int>& signals, double timeStep)
     : m_system(system)
     , m_derivative(static_cast<std::size_t>(tape.stateCount()))
 {
@@ -51,7 +51,8 @@ SignalGenerators::SignalGenerators(
         g.variable = signals[j];
         g.offset = m_size;
         g.source = sourceOf(system, signals[j]);
-        const auto p = [&](int i) { return tape.parameter(g.source->parameters[static_cast<std::size_t>(i)]); };
+        const auto p
+            = [&](int i) { return tape.parameter(g.source->parameters[static_cast<std::size_t>(i)]); };
         if (signals[j] == system.timeVariable) {
             g.kind = Generator::Kind::Line;
         } else if (g.source && g.source->shape == Shape::Chirp && p(0) == 0.0 && p(1) == 0.0) {
@@ -104,7 +105,8 @@ SignalGenerators::SignalGenerators(
     m_fixedDynamics = Eigen::MatrixXd::Zero(m_size, m_size);
     for (const Generator& g : m_generators) {
         const int o = g.offset;
-        const auto p = [&](int i) { return tape.parameter(g.source->parameters[static_cast<std::size_t>(i)]); };
+        const auto p
+            = [&](int i) { return tape.parameter(g.source->parameters[static_cast<std::size_t>(i)]); };
         switch (g.kind) {
         case Generator::Kind::Constant:
         case Generator::Kind::Interpolated:
@@ -120,7 +122,8 @@ SignalGenerators::SignalGenerators(
             m_fixedDynamics(o + 1, o + 2) = g.omega;
             m_fixedDynamics(o + 2, o + 1) = -g.omega;
             break;
-        case Generator::Kind::Cycloid: // (line value, line slope, sin, cos): U0 (t/tr - sin(2 pi t/tr) / 2 pi)
+        case Generator::Kind::Cycloid: // (line value, line slope, sin, cos): U0 (t/tr - sin(2 pi t/tr) / 2
+                                       // pi)
             m_output(g.signal, o) = 1.0;
             m_output(g.signal, o + 2) = -p(0) / kTwoPi;
             m_fixedDynamics(o, o + 1) = 1.0;
@@ -208,7 +211,8 @@ void SignalGenerators::startPiece(const equations::Tape& tape, double start, dou
             s[1] = 1.0;
             continue;
         }
-        const auto p = [&](int i) { return tape.parameter(g.source->parameters[static_cast<std::size_t>(i)]); };
+        const auto p
+            = [&](int i) { return tape.parameter(g.source->parameters[static_cast<std::size_t>(i)]); };
         switch (g.source->shape) {
         case Shape::Step: // initial, amplitude, time
             s[0] = inside >= p(2) ? p(1) : p(0);
@@ -228,7 +232,8 @@ void SignalGenerators::startPiece(const equations::Tape& tape, double start, dou
                 s[0] = y.back();
                 s[1] = 0.0;
             } else {
-                const std::size_t i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), inside) - x.begin()) - 1;
+                const std::size_t i
+                    = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), inside) - x.begin()) - 1;
                 const double slope = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
                 s[0] = y[i] + slope * (start - x[i]);
                 s[1] = slope;
@@ -257,8 +262,8 @@ void SignalGenerators::startPiece(const equations::Tape& tape, double start, dou
     }
 }
 
-bool SignalGenerators::interpolate(equations::Tape& tape, const double* state, double start, double h, bool endInside,
-    double* z, double& error, long& evaluations)
+bool SignalGenerators::interpolate(equations::Tape& tape, const double* state, double start, double h,
+    bool endInside, double* z, double& error, long& evaluations)
 {
     const int p = m_degree;
     const std::size_t count = m_generators.size();

@@ -20,9 +20,9 @@ namespace paynter::solve {
 struct Generator {
     enum class Kind { Constant, Line, Sine, Cycloid, Interpolated };
     Kind kind = Kind::Constant;
-    int signal = -1;  // index into the signals (LinearStructure::signals)
+    int signal = -1; // index into the signals (LinearStructure::signals)
     int variable = -1; // the signal's variable
-    int offset = 0;   // first row of its state in z
+    int offset = 0; // first row of its state in z
     int size = 1;
     const equations::SourceSignal* source = nullptr; // exact kinds from a source; nullptr: time
     double omega = 0.0; // Sine, Cycloid: angular frequency
@@ -32,10 +32,10 @@ class SignalGenerators {
 public:
     // `signals` are the variables w; the shapes come from system.sources. `timeStep` is the
     // longest step the solver will take (the output interval).
-    SignalGenerators(const equations::EquationSystem& system, const equations::Tape& tape, const std::vector<int>& signals,
-        double timeStep);
+    SignalGenerators(const equations::EquationSystem& system, const equations::Tape& tape,
+        const std::vector<int>& signals, double timeStep);
 
-    int size() const { return m_size; }     // rows of z
+    int size() const { return m_size; } // rows of z
     int signalCount() const { return static_cast<int>(m_generators.size()); }
     const std::vector<Generator>& generators() const { return m_generators; }
     bool interpolates() const { return m_interpolates; }
@@ -59,8 +59,8 @@ public:
     // `endInside` evaluates the last node just before start + h (an input may jump there).
     // Returns false if the tape fails; `error` receives the largest interpolation error
     // found at the check point, relative to the signal's size so far.
-    bool interpolate(equations::Tape& tape, const double* state, double start, double h, bool endInside, double* z,
-        double& error, long& evaluations);
+    bool interpolate(equations::Tape& tape, const double* state, double start, double h, bool endInside,
+        double* z, double& error, long& evaluations);
 
     // Times at which some exact generator's formula changes branch (a cycloidal step
     // starting at t = 0) besides the system's breakpoints.
@@ -78,11 +78,11 @@ private:
     bool m_interpolates = false; // some signal is interpolated (a chirp)
     double m_longestStep = 0.0;
     Eigen::MatrixXd m_nodesToState; // (p+1) x (p+1): node values -> generator state at the start
-    Eigen::RowVectorXd m_checkRow;  // node values -> interpolant at the check point
-    std::vector<double> m_nodes;    // in [0, 1]
+    Eigen::RowVectorXd m_checkRow; // node values -> interpolant at the check point
+    std::vector<double> m_nodes; // in [0, 1]
     double m_checkNode = 0.0;
-    std::vector<double> m_scale;    // per signal: largest |w| seen
-    std::vector<double> m_values;   // scratch: node values, node-major, one per interpolated signal
+    std::vector<double> m_scale; // per signal: largest |w| seen
+    std::vector<double> m_values; // scratch: node values, node-major, one per interpolated signal
     std::vector<double> m_derivative; // scratch for tape evaluations
 };
 

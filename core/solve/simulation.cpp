@@ -23,7 +23,8 @@ namespace {
 
 } // namespace
 
-bool recordOutputs(Tape& tape, double t, const double* state, const SimulationRequest& request, SimulationResult& result)
+bool recordOutputs(
+    Tape& tape, double t, const double* state, const SimulationRequest& request, SimulationResult& result)
 {
     if (!tape.evaluateRecorded(t, state))
         return false;
@@ -42,9 +43,11 @@ QString stateBlowUp(const EquationSystem& system, const double* state)
         if (std::isfinite(v) && std::abs(v) <= kBlowUpBound)
             continue;
         const auto& s = system.states[i];
-        const QString which = QStringLiteral("state '%1' of element '%2'").arg(system.variables[s.variable].name, s.origin);
+        const QString which
+            = QStringLiteral("state '%1' of element '%2'").arg(system.variables[s.variable].name, s.origin);
         if (!std::isfinite(v))
-            return QStringLiteral("%1 became %2; the model is unstable or singular").arg(which, std::isnan(v) ? QStringLiteral("NaN") : QStringLiteral("infinite"));
+            return QStringLiteral("%1 became %2; the model is unstable or singular")
+                .arg(which, std::isnan(v) ? QStringLiteral("NaN") : QStringLiteral("infinite"));
         return QStringLiteral("%1 reached %2, beyond %3; the model is unstable (a negative resistance or "
                               "positive feedback?)")
             .arg(which, QString::number(v, 'g', 6), QString::number(kBlowUpBound, 'g', 6));
@@ -69,8 +72,9 @@ QString describeCvodeFlag(int flag, const SimulationRequest& request)
 {
     switch (flag) {
     case CV_TOO_MUCH_WORK:
-        return QStringLiteral("too much work: more than %1 steps in one output interval (maxSteps); the model "
-                              "may be stiff (use the bdf method), unstable, or need a larger maxSteps")
+        return QStringLiteral(
+            "too much work: more than %1 steps in one output interval (maxSteps); the model "
+            "may be stiff (use the bdf method), unstable, or need a larger maxSteps")
             .arg(request.settings.maxSteps);
     case CV_TOO_MUCH_ACC:
         return QStringLiteral("the requested accuracy cannot be reached (relTol %1, absTol %2 are too small "
@@ -100,10 +104,13 @@ namespace {
         return Result<SimulationResult>::failure(QStringLiteral("simulation"), message);
     }
 
-    bool isCancelled(const SimulationRequest& r) { return r.cancel && r.cancel->load(std::memory_order_relaxed); }
+    bool isCancelled(const SimulationRequest& r)
+    {
+        return r.cancel && r.cancel->load(std::memory_order_relaxed);
+    }
 
-    Result<SimulationResult> simulateRk4(
-        const EquationSystem& system, Tape& tape, const SimulationRequest& request, const std::vector<double>& times)
+    Result<SimulationResult> simulateRk4(const EquationSystem& system, Tape& tape,
+        const SimulationRequest& request, const std::vector<double>& times)
     {
         SimulationResult result;
         result.columns.resize(request.record.size());
@@ -123,13 +130,14 @@ namespace {
         const auto step = [&](double a, double c, bool endsAtJump) {
             const double h = c - a;
             const double end = endsAtJump ? std::nextafter(c, a) : c;
-            const auto stage = [&](double tt, const std::vector<double>* slope, double factor, std::vector<double>& out) {
-                for (std::size_t i = 0; i < n; ++i)
-                    tmp[i] = x[i] + (slope ? factor * (*slope)[i] : 0.0);
-                return tape.derivatives(tt, tmp.data(), out.data());
-            };
-            if (!stage(a, nullptr, 0.0, k1) || !stage(a + h / 2, &k1, h / 2, k2) || !stage(a + h / 2, &k2, h / 2, k3)
-                || !stage(end, &k3, h, k4))
+            const auto stage
+                = [&](double tt, const std::vector<double>* slope, double factor, std::vector<double>& out) {
+                      for (std::size_t i = 0; i < n; ++i)
+                          tmp[i] = x[i] + (slope ? factor * (*slope)[i] : 0.0);
+                      return tape.derivatives(tt, tmp.data(), out.data());
+                  };
+            if (!stage(a, nullptr, 0.0, k1) || !stage(a + h / 2, &k1, h / 2, k2)
+                || !stage(a + h / 2, &k2, h / 2, k3) || !stage(end, &k3, h, k4))
                 return false;
             for (std::size_t i = 0; i < n; ++i)
                 x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
@@ -146,7 +154,8 @@ namespace {
                     return failure(times[k - 1] + s * h, QStringLiteral("cancelled"));
                 double t = times[k - 1] + s * h;
                 const double next = s + 1 == substeps ? times[k] : times[k - 1] + (s + 1) * h;
-                for (auto b = std::upper_bound(breaks.begin(), breaks.end(), t); b != breaks.end() && *b < next; ++b) {
+                for (auto b = std::upper_bound(breaks.begin(), breaks.end(), t);
+                     b != breaks.end() && *b < next; ++b) {
                     if (!step(t, *b, true))
                         return failure(t, tape.failure());
                     t = *b;
@@ -168,7 +177,8 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
 {
     if (!(request.stop > request.start) || !(request.outputInterval > 0.0) || !std::isfinite(request.stop))
         return Result<SimulationResult>::failure(QStringLiteral("experiment"),
-            QStringLiteral("need start < stop and a positive output interval (got start %1, stop %2, interval %3)")
+            QStringLiteral(
+                "need start < stop and a positive output interval (got start %1, stop %2, interval %3)")
                 .arg(request.start)
                 .arg(request.stop)
                 .arg(request.outputInterval));
@@ -181,13 +191,16 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
                            "larger output interval")
                 .arg(QString::number((request.stop - request.start) / request.outputInterval, 'g', 3),
                     QString::number(request.start, 'g', 10), QString::number(request.stop, 'g', 10),
-                    QString::number(request.outputInterval, 'g', 10), QString::number(kMaxOutputPoints, 'g', 3)));
+                    QString::number(request.outputInterval, 'g', 10),
+                    QString::number(kMaxOutputPoints, 'g', 3)));
     const std::vector<double> times = outputTimes(request);
     std::vector<double> x0 = tape.initialState(system);
     for (std::size_t i = 0; i < x0.size(); ++i)
         if (!std::isfinite(x0[i]))
-            return Result<SimulationResult>::failure(QStringLiteral("element '%1'").arg(system.states[i].origin),
-                QStringLiteral("initial value of '%1' is not finite").arg(system.variables[system.states[i].variable].name));
+            return Result<SimulationResult>::failure(
+                QStringLiteral("element '%1'").arg(system.states[i].origin),
+                QStringLiteral("initial value of '%1' is not finite")
+                    .arg(system.variables[system.states[i].variable].name));
 
     tape.setRecorded(request.record);
     if (request.settings.method == SolverMethod::Rk4)
@@ -228,17 +241,22 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
         }
         if (method == SolverMethod::Exact)
             return Result<SimulationResult>::failure(QStringLiteral("experiment"),
-                QStringLiteral("the exact solver (solver method \"exact\") cannot run: %1; use \"auto\" or a CVODE method").arg(reason));
+                QStringLiteral("the exact solver (solver method \"exact\") cannot run: %1; use \"auto\" or a "
+                               "CVODE method")
+                    .arg(reason));
     }
     result.statistics.reason = reason;
-    result.statistics.method = method == SolverMethod::Adams ? QStringLiteral("cvode-adams") : QStringLiteral("cvode-bdf");
+    result.statistics.method
+        = method == SolverMethod::Adams ? QStringLiteral("cvode-adams") : QStringLiteral("cvode-bdf");
     cvode::CallbackState callbacks;
     callbacks.tape = &tape;
     callbacks.cancel = request.cancel;
-    const cvode::IntegratorPtr mem = cvode::createIntegrator(rawContext, request.settings, cvode::rightHandSide, request.start, y.get(), callbacks);
+    const cvode::IntegratorPtr mem = cvode::createIntegrator(
+        rawContext, request.settings, cvode::rightHandSide, request.start, y.get(), callbacks);
     if (!mem)
         return failure(request.start, QStringLiteral("cannot initialise CVODE"));
-    const auto linear = cvode::attachLinearSolver(mem.get(), y.get(), rawContext, request.settings.linearSolver, system, callbacks);
+    const auto linear = cvode::attachLinearSolver(
+        mem.get(), y.get(), rawContext, request.settings.linearSolver, system, callbacks);
     if (!linear)
         return failure(request.start, QStringLiteral("cannot attach the linear solver"));
     result.statistics.linearSolver = linear->description;

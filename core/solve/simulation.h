@@ -1,7 +1,8 @@
 #pragma once
 // Time integration of a compiled equation system: the exact solver for linear
 // time-invariant models, SUNDIALS CVODE (Adams for non-stiff, BDF for stiff models; dense
-// or banded Newton linear solver), ARKODE's L-stable implicit Runge-Kutta methods and a fixed-step RK4 for cross-checks. Results at the requested output times, with solver statistics.
+// or banded Newton linear solver), ARKODE's L-stable implicit Runge-Kutta methods and a fixed-step RK4 for
+// cross-checks. Results at the requested output times, with solver statistics.
 #include "core/equations/equation_system.h"
 #include "core/equations/tape.h"
 #include "core/model/experiment.h"
@@ -18,7 +19,7 @@ struct SimulationRequest {
     double stop = 1.0;
     double outputInterval = 0.01;
     SolverSettings settings;
-    std::vector<int> record;                  // variables to record at each output time
+    std::vector<int> record; // variables to record at each output time
     const std::atomic<bool>* cancel = nullptr; // set from another thread to stop the run
     // Called on the solving thread after every recorded output time with the result so far
     // (a live view copies the new rows); empty = nobody watches.

@@ -18,8 +18,8 @@ class Stepper {
 public:
     // Starts at `start` from the tape's initial state (its parameters must be set); `stop`
     // is the last time it may be advanced to (the integrator never steps past it).
-    static Result<std::unique_ptr<Stepper>> start(
-        const equations::EquationSystem& system, equations::Tape& tape, const SolverSettings& settings, double start, double stop);
+    static Result<std::unique_ptr<Stepper>> start(const equations::EquationSystem& system,
+        equations::Tape& tape, const SolverSettings& settings, double start, double stop);
     ~Stepper();
     Stepper(const Stepper&) = delete;
     Stepper& operator=(const Stepper&) = delete;
@@ -35,7 +35,7 @@ private:
 
     equations::Tape& m_tape;
     std::unique_ptr<Solver> m_solver; // null for a model without states
-    std::vector<double> m_state;      // without states: empty
+    std::vector<double> m_state; // without states: empty
     std::vector<double> m_segmentEnds;
     std::size_t m_segment = 0;
     double m_time = 0.0;

@@ -69,7 +69,8 @@ namespace {
             if (!b.known)
                 return a;
             if (a.dimension != b.dimension)
-                fail(QStringLiteral("%1 mixes %2 and %3 in '%4'").arg(what, describe(a.dimension), describe(b.dimension), text(whole)));
+                fail(QStringLiteral("%1 mixes %2 and %3 in '%4'")
+                         .arg(what, describe(a.dimension), describe(b.dimension), text(whole)));
             return a;
         }
 
@@ -90,7 +91,8 @@ namespace {
             if (b.dimension.isDimensionless())
                 return dimensionless();
             if (!expr::isConstant(exponent)) {
-                fail(QStringLiteral("'^' raises %1 to the non-constant power '%2' in '%3'; a dimensioned base needs a constant exponent")
+                fail(QStringLiteral("'^' raises %1 to the non-constant power '%2' in '%3'; a dimensioned "
+                                    "base needs a constant exponent")
                          .arg(describe(b.dimension), text(exponent), text(whole)));
                 return InferredDimension::unknown();
             }
@@ -98,8 +100,10 @@ namespace {
             const std::optional<Rational> r = value ? asSmallRational(*value) : std::nullopt;
             const std::optional<Dimension> result = r ? rationalPower(b.dimension, *r) : std::nullopt;
             if (!result) {
-                fail(QStringLiteral("'^' raises %1 to the power %2 in '%3', which leaves a fractional exponent")
-                         .arg(describe(b.dimension), value ? QString::number(*value, 'g', 10) : text(exponent), text(whole)));
+                fail(QStringLiteral(
+                    "'^' raises %1 to the power %2 in '%3', which leaves a fractional exponent")
+                         .arg(describe(b.dimension),
+                             value ? QString::number(*value, 'g', 10) : text(exponent), text(whole)));
                 return InferredDimension::unknown();
             }
             return InferredDimension::of(*result);
@@ -135,7 +139,8 @@ namespace {
                     return a;
                 const std::optional<Dimension> root = rationalPower(a.dimension, { 1, 2 });
                 if (!root) {
-                    fail(QStringLiteral("sqrt() of %1 leaves a fractional exponent in '%2'").arg(describe(a.dimension), text(e)));
+                    fail(QStringLiteral("sqrt() of %1 leaves a fractional exponent in '%2'")
+                             .arg(describe(a.dimension), text(e)));
                     return InferredDimension::unknown();
                 }
                 return InferredDimension::of(*root);
@@ -187,7 +192,8 @@ namespace {
                 const InferredDimension b = infer(e->args[1]);
                 if (!a.known || !b.known)
                     return InferredDimension::unknown();
-                return InferredDimension::of(e->op == Op::Mul ? a.dimension * b.dimension : a.dimension / b.dimension);
+                return InferredDimension::of(
+                    e->op == Op::Mul ? a.dimension * b.dimension : a.dimension / b.dimension);
             }
             case Op::Pow:
                 return power(e, e->args[0], e->args[1]);
@@ -234,7 +240,8 @@ std::optional<Rational> asSmallRational(double value)
     return std::nullopt;
 }
 
-Result<InferredDimension> inferDimension(const expr::Expr& e, const LeafDimensions& dimensions, const expr::LeafNames& names)
+Result<InferredDimension> inferDimension(
+    const expr::Expr& e, const LeafDimensions& dimensions, const expr::LeafNames& names)
 {
     if (!e)
         return InferredDimension::unknown();

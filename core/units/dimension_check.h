@@ -40,8 +40,8 @@ struct LeafDimensions {
 // The dimension of an expression, or errors saying which operation mixes which
 // dimensions, e.g. "'+' adds m and s in 'l_h + t'" (location left empty; the caller names
 // the parameter).
-Result<InferredDimension> inferDimension(const expr::Expr& e, const LeafDimensions& dimensions,
-    const expr::LeafNames& names = {});
+Result<InferredDimension> inferDimension(
+    const expr::Expr& e, const LeafDimensions& dimensions, const expr::LeafNames& names = {});
 
 // p/q (q in 1..12) within rounding of `value`, or nullopt. Exposed for the tests.
 struct Rational {

@@ -45,9 +45,9 @@ namespace {
         { u"\u03a9", 1.0, kResistance, true }, // Greek capital omega
         { u"\u2126", 1.0, kResistance, true }, // ohm sign
         { u"S", 1.0, dim::none / kResistance, true },
-        { u"H", 1.0, dim::voltage * kTime / kCurrent, true },
-        { u"Wb", 1.0, dim::voltage * kTime, true },
-        { u"T", 1.0, dim::voltage * kTime / kLength.power(2), true },
+        { u"H", 1.0, dim::voltage* kTime / kCurrent, true },
+        { u"Wb", 1.0, dim::voltage* kTime, true },
+        { u"T", 1.0, dim::voltage* kTime / kLength.power(2), true },
         { u"Hz", 1.0, dim::none / kTime, true },
         { u"rad", 1.0, dim::none, true },
         { u"sr", 1.0, dim::none, true },
@@ -120,15 +120,24 @@ namespace {
         return c.isLetter() || c == u'%' || c == QChar(0x2126);
     }
 
-    Unit multiply(const Unit& a, const Unit& b) { return { a.scale * b.scale, a.dimension * b.dimension }; }
-    Unit divide(const Unit& a, const Unit& b) { return { a.scale / b.scale, a.dimension / b.dimension }; }
+    Unit multiply(const Unit& a, const Unit& b)
+    {
+        return { a.scale * b.scale, a.dimension * b.dimension };
+    }
+    Unit divide(const Unit& a, const Unit& b)
+    {
+        return { a.scale / b.scale, a.dimension / b.dimension };
+    }
 
     // product := factor (('*' | '.' | '·' | '/' | space) factor)*, left-associative, so
     // "N*s/m" is (N*s)/m and "W/m/K" is W/(m*K); factor := primary ('^' integer)?;
     // primary := word | number | '(' product ')'.
     class UnitParser {
     public:
-        explicit UnitParser(QStringView text) : m_text(text) {}
+        explicit UnitParser(QStringView text)
+            : m_text(text)
+        {
+        }
 
         Result<Unit> run()
         {
@@ -141,12 +150,14 @@ namespace {
             if (!m_error.isEmpty())
                 return Result<Unit>::failure(QString(), m_error);
             if (!std::isfinite(unit->scale) || unit->scale == 0.0)
-                return Result<Unit>::failure(QString(), QStringLiteral("unit scale out of range in '%1'").arg(m_text));
+                return Result<Unit>::failure(
+                    QString(), QStringLiteral("unit scale out of range in '%1'").arg(m_text));
             // Products can pile up exponents that no single '^' may write ("m m m ..."); a
             // unit must stay writable, so the same bound holds for the whole dimension.
             for (const int e : unit->dimension.exponents)
                 if (e > kMaxExponent || e < -kMaxExponent)
-                    return Result<Unit>::failure(QString(), QStringLiteral("exponent %1 is out of range in '%2'").arg(e).arg(m_text));
+                    return Result<Unit>::failure(
+                        QString(), QStringLiteral("exponent %1 is out of range in '%2'").arg(e).arg(m_text));
             return *unit;
         }
 
@@ -236,9 +247,9 @@ namespace {
         {
             skipSpace();
             if (atEnd())
-                return fail(m_pos == 0 ? QStringLiteral("expected a unit")
-                                       : QStringLiteral("expected a unit after '%1'")
-                                             .arg(m_text.left(m_pos).trimmed()));
+                return fail(m_pos == 0
+                        ? QStringLiteral("expected a unit")
+                        : QStringLiteral("expected a unit after '%1'").arg(m_text.left(m_pos).trimmed()));
             const QChar c = peek();
             if (c == u'(') {
                 ++m_pos;
@@ -292,7 +303,8 @@ namespace {
             if (std::optional<Unit> unit = lookUp(text))
                 return unit;
             if (text.startsWith(u"deg") && text.size() > 3)
-                return fail(QStringLiteral("offset unit '%1' is not supported (use K, and differences in K)").arg(text));
+                return fail(QStringLiteral("offset unit '%1' is not supported (use K, and differences in K)")
+                                .arg(text));
             return fail(QStringLiteral("unknown unit '%1'").arg(text));
         }
 
@@ -324,19 +336,19 @@ namespace {
         { "F", dim::charge / dim::voltage },
         { "Ohm", kResistance },
         { "S", dim::none / kResistance },
-        { "H", dim::voltage * kTime / kCurrent },
-        { "Wb", dim::voltage * kTime },
-        { "T", dim::voltage * kTime / kLength.power(2) },
+        { "H", dim::voltage* kTime / kCurrent },
+        { "Wb", dim::voltage* kTime },
+        { "T", dim::voltage* kTime / kLength.power(2) },
         { "Pa", dim::force / kLength.power(2) },
         { "rad/s", dim::none / kTime },
         { "m/s", dim::velocity },
         { "m/s^2", dim::velocity / kTime },
         { "N/m", dim::force / kLength },
         { "m/N", kLength / dim::force },
-        { "N*s/m", dim::force * kTime / kLength },
-        { "N*s", dim::force * kTime },
-        { "N*m*s", dim::energy * kTime },
-        { "kg*m^2", kMass * kLength.power(2) },
+        { "N*s/m", dim::force* kTime / kLength },
+        { "N*s", dim::force* kTime },
+        { "N*m*s", dim::energy* kTime },
+        { "kg*m^2", kMass* kLength.power(2) },
         { "m^2", kLength.power(2) },
         { "m^3", kLength.power(3) },
         { "m^3/s", kLength.power(3) / kTime },
@@ -368,7 +380,8 @@ Result<Unit> parse(QStringView text)
 QString describe(const Dimension& d)
 {
     if (d == dim::none / dim::time)
-        return QStringLiteral("1/s"); // format() says rad/s, the rotational flow; out of context a rate is clearer
+        return QStringLiteral(
+            "1/s"); // format() says rad/s, the rotational flow; out of context a rate is clearer
     for (const auto& derived : kDerivedNames)
         if (derived.dimension == d)
             return QLatin1String(derived.text);
@@ -379,7 +392,8 @@ QString describe(const Dimension& d)
     if (bases <= 2)
         return format(d);
     // Simple names first, so that the pair found reads like what a person would write.
-    constexpr const char* kSimple[] = { "N", "V", "A", "m", "s", "kg", "Pa", "W", "J", "K", "C", "m^2", "m^3" };
+    constexpr const char* kSimple[]
+        = { "N", "V", "A", "m", "s", "kg", "Pa", "W", "J", "K", "C", "m^2", "m^3" };
     const auto dimensionOf = [](const char* text) {
         for (const auto& derived : kDerivedNames)
             if (QLatin1String(derived.text) == QLatin1String(text))
@@ -388,18 +402,22 @@ QString describe(const Dimension& d)
     };
     const auto wrapped = [](const char* text) {
         const QString s = QLatin1String(text);
-        return s.contains(QLatin1Char('/')) || s.contains(QLatin1Char('*')) ? QLatin1Char('(') + s + QLatin1Char(')') : s;
+        return s.contains(QLatin1Char('/')) || s.contains(QLatin1Char('*'))
+            ? QLatin1Char('(') + s + QLatin1Char(')')
+            : s;
     };
     for (const auto& denominator : kDerivedNames)
         if (dim::none / denominator.dimension == d)
             return QStringLiteral("1/") + wrapped(denominator.text);
     for (const char* numerator : kSimple)
         for (const auto& denominator : kDerivedNames)
-            if (dimensionOf(numerator) / denominator.dimension == d && QLatin1String(denominator.text) != QLatin1String("rad/s"))
+            if (dimensionOf(numerator) / denominator.dimension == d
+                && QLatin1String(denominator.text) != QLatin1String("rad/s"))
                 return QLatin1String(numerator) + QLatin1Char('/') + wrapped(denominator.text);
     for (const char* first : kSimple)
         for (const auto& second : kDerivedNames)
-            if (dimensionOf(first) * second.dimension == d && !QLatin1String(second.text).contains(QLatin1Char('/')))
+            if (dimensionOf(first) * second.dimension == d
+                && !QLatin1String(second.text).contains(QLatin1Char('/')))
                 return QLatin1String(first) + QLatin1Char('*') + second.text;
     return format(d);
 }

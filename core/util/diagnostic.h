@@ -34,12 +34,18 @@ struct Diagnostic {
 class Diagnostics {
 public:
     void add(Diagnostic d) { m_items.push_back(std::move(d)); }
-    void error(QString location, QString message) { add(Diagnostic::error(std::move(location), std::move(message))); }
+    void error(QString location, QString message)
+    {
+        add(Diagnostic::error(std::move(location), std::move(message)));
+    }
     void warning(QString location, QString message)
     {
         add(Diagnostic::warning(std::move(location), std::move(message)));
     }
-    void append(const Diagnostics& other) { m_items.insert(m_items.end(), other.m_items.begin(), other.m_items.end()); }
+    void append(const Diagnostics& other)
+    {
+        m_items.insert(m_items.end(), other.m_items.begin(), other.m_items.end());
+    }
 
     bool hasErrors() const
     {

@@ -9,11 +9,17 @@
 
 namespace paynter {
 
-template <typename T>
-class Result {
+template <typename T> class Result {
 public:
-    Result(T value) : m_value(std::move(value)) {}
-    Result(Diagnostics errors) : m_errors(std::move(errors)) { assert(m_errors.hasErrors()); }
+    Result(T value)
+        : m_value(std::move(value))
+    {
+    }
+    Result(Diagnostics errors)
+        : m_errors(std::move(errors))
+    {
+        assert(m_errors.hasErrors());
+    }
     Result(Diagnostic error) { m_errors.add(std::move(error)); }
 
     static Result failure(QString location, QString message)

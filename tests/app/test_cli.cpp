@@ -30,7 +30,10 @@ Run cli(const QStringList& arguments)
         QString::fromUtf8(process.readAllStandardError()) };
 }
 
-QString example(const char* name) { return sourcePath(QStringLiteral("projects/examples/") + QLatin1String(name)); }
+QString example(const char* name)
+{
+    return sourcePath(QStringLiteral("projects/examples/") + QLatin1String(name));
+}
 
 } // namespace
 
@@ -48,7 +51,8 @@ private Q_SLOTS:
             const QString path = dir.filePath(file);
             const Run checked = cli({ QStringLiteral("check"), path });
             QVERIFY2(checked.exitCode == 0, qPrintable(path + QLatin1Char('\n') + checked.err));
-            const Run ran = cli({ QStringLiteral("run"), path, QStringLiteral("--all"), QStringLiteral("--out"), out.path() });
+            const Run ran = cli({ QStringLiteral("run"), path, QStringLiteral("--all"),
+                QStringLiteral("--out"), out.path() });
             QVERIFY2(ran.exitCode == 0, qPrintable(path + QLatin1Char('\n') + ran.err));
         }
     }
@@ -56,8 +60,8 @@ private Q_SLOTS:
     void runWritesCsvAndJson()
     {
         QTemporaryDir out;
-        const Run r = cli({ QStringLiteral("run"), example("rc-circuit.bgproj"), QStringLiteral("--experiment"), QStringLiteral("charge"),
-            QStringLiteral("--out"), out.path() });
+        const Run r = cli({ QStringLiteral("run"), example("rc-circuit.bgproj"),
+            QStringLiteral("--experiment"), QStringLiteral("charge"), QStringLiteral("--out"), out.path() });
         QCOMPARE(r.exitCode, 0);
         QFile csv(out.filePath(QStringLiteral("charge.csv")));
         QVERIFY(csv.open(QIODevice::ReadOnly));
@@ -75,16 +79,17 @@ private Q_SLOTS:
     void setOverridesAParameter()
     {
         QTemporaryDir out;
-        const Run r = cli({ QStringLiteral("run"), example("rc-circuit.bgproj"), QStringLiteral("--set"), QStringLiteral("V0=10"),
-            QStringLiteral("--out"), out.path() });
+        const Run r = cli({ QStringLiteral("run"), example("rc-circuit.bgproj"), QStringLiteral("--set"),
+            QStringLiteral("V0=10"), QStringLiteral("--out"), out.path() });
         QCOMPARE(r.exitCode, 0);
         QFile csv(out.filePath(QStringLiteral("charge.csv")));
         QVERIFY(csv.open(QIODevice::ReadOnly));
-        const QStringList lines = QString::fromUtf8(csv.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        const QStringList lines
+            = QString::fromUtf8(csv.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
         const double last = lines.last().split(QLatin1Char(',')).at(1).toDouble();
         QVERIFY(std::abs(last - 10 * (1 - std::exp(-5.0))) < 1e-5);
-        const Run bad = cli({ QStringLiteral("run"), example("rc-circuit.bgproj"), QStringLiteral("--set"), QStringLiteral("nosuch=1"),
-            QStringLiteral("--out"), out.path() });
+        const Run bad = cli({ QStringLiteral("run"), example("rc-circuit.bgproj"), QStringLiteral("--set"),
+            QStringLiteral("nosuch=1"), QStringLiteral("--out"), out.path() });
         QCOMPARE(bad.exitCode, 1);
         QVERIFY2(bad.err.contains(QStringLiteral("parameter 'nosuch'")), qPrintable(bad.err));
     }
@@ -95,12 +100,15 @@ private Q_SLOTS:
         QCOMPARE(text.exitCode, 0);
         QVERIFY2(text.out.contains(QStringLiteral("d/dt C1.q")), qPrintable(text.out));
         QVERIFY2(text.out.contains(QStringLiteral("C1.e = C1.q/C1.C")), qPrintable(text.out));
-        const Run latex = cli({ QStringLiteral("equations"), example("rc-circuit.bgproj"), QStringLiteral("--format"), QStringLiteral("latex") });
+        const Run latex = cli({ QStringLiteral("equations"), example("rc-circuit.bgproj"),
+            QStringLiteral("--format"), QStringLiteral("latex") });
         QCOMPARE(latex.exitCode, 0);
         QVERIFY(latex.out.contains(QStringLiteral("\\begin{align}")));
         QVERIFY(latex.out.contains(QStringLiteral("\\frac")));
         // Each name formatted once (it was wrapped twice, with its braces escaped).
-        QVERIFY2(latex.out.contains(QStringLiteral("\\mathrm{C1.e} &= \\frac{\\mathrm{C1.q}}{\\mathrm{C1.C}}")), qPrintable(latex.out));
+        QVERIFY2(
+            latex.out.contains(QStringLiteral("\\mathrm{C1.e} &= \\frac{\\mathrm{C1.q}}{\\mathrm{C1.C}}")),
+            qPrintable(latex.out));
         QVERIFY2(!latex.out.contains(QStringLiteral("\\{")), qPrintable(latex.out));
     }
 
@@ -123,8 +131,14 @@ private Q_SLOTS:
         QCOMPARE(cli({}).exitCode, 2);
         QCOMPARE(cli({ QStringLiteral("frobnicate") }).exitCode, 2);
         QCOMPARE(cli({ QStringLiteral("run") }).exitCode, 2);
-        QCOMPARE(cli({ QStringLiteral("run"), example("rc-circuit.bgproj"), QStringLiteral("--experiment"), QStringLiteral("nope") }).exitCode, 2);
-        QCOMPARE(cli({ QStringLiteral("equations"), example("rc-circuit.bgproj"), QStringLiteral("--format"), QStringLiteral("pdf") }).exitCode, 2);
+        QCOMPARE(cli({ QStringLiteral("run"), example("rc-circuit.bgproj"), QStringLiteral("--experiment"),
+                         QStringLiteral("nope") })
+                     .exitCode,
+            2);
+        QCOMPARE(cli({ QStringLiteral("equations"), example("rc-circuit.bgproj"), QStringLiteral("--format"),
+                         QStringLiteral("pdf") })
+                     .exitCode,
+            2);
         for (const char* verb : { "check", "equations", "list", "run" }) {
             const Run help = cli({ QString::fromLatin1(verb), QStringLiteral("--help") });
             QCOMPARE(help.exitCode, 0);
@@ -148,7 +162,8 @@ private Q_SLOTS:
               {"id": 3, "from": {"element": 3}, "to": {"element": 4}}]})"));
         const Run r = cli({ QStringLiteral("check"), path });
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains(path + QStringLiteral(": element 'node': causality conflict")), qPrintable(r.err));
+        QVERIFY2(
+            r.err.contains(path + QStringLiteral(": element 'node': causality conflict")), qPrintable(r.err));
         const Run missing = cli({ QStringLiteral("check"), dir.filePath(QStringLiteral("absent.bgproj")) });
         QCOMPARE(missing.exitCode, 1);
         QVERIFY(!missing.err.isEmpty());
@@ -173,8 +188,10 @@ private Q_SLOTS:
                 "parameters": [{"name": "k", "form": 50, "to": 200, "points": 4}]}}]})"));
         const Run r = cli({ QStringLiteral("check"), path });
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains(QStringLiteral("experiment 'load': analysis.parameters[0].from: missing")), qPrintable(r.err));
-        QVERIFY2(r.err.contains(QStringLiteral("experiment 'load': analysis.thread: warning: unknown field")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("experiment 'load': analysis.parameters[0].from: missing")),
+            qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("experiment 'load': analysis.thread: warning: unknown field")),
+            qPrintable(r.err));
         QVERIFY2(r.out.contains(QStringLiteral(": ok: 2 elements")), qPrintable(r.out));
     }
 };

@@ -57,9 +57,11 @@ private Q_SLOTS:
     {
         QTest::addColumn<QString>("experiment");
         QTest::addColumn<QStringList>("files");
-        QTest::newRow("parameter sweep") << QStringLiteral("load") << QStringList { QStringLiteral("load.csv"), QStringLiteral("load.json") };
-        QTest::newRow("monte carlo")
-            << QStringLiteral("mc") << QStringList { QStringLiteral("mc.csv"), QStringLiteral("mc.json"), QStringLiteral("mc_bands.csv") };
+        QTest::newRow("parameter sweep") << QStringLiteral(
+            "load") << QStringList { QStringLiteral("load.csv"), QStringLiteral("load.json") };
+        QTest::newRow("monte carlo") << QStringLiteral("mc")
+                                     << QStringList { QStringLiteral("mc.csv"), QStringLiteral("mc.json"),
+                                            QStringLiteral("mc_bands.csv") };
     }
 
     void mergeGivesTheWholeRunsFiles()
@@ -77,28 +79,37 @@ private Q_SLOTS:
         const QString parts = dir.filePath(QStringLiteral("parts"));
         const QString merged = dir.filePath(QStringLiteral("merged"));
         const QStringList set { QStringLiteral("--set"), QStringLiteral("b=0.5") };
-        Run r = cli(QStringList { QStringLiteral("run"), project, QStringLiteral("--experiment"), experiment, QStringLiteral("--out"), whole } + set,
+        Run r = cli(QStringList { QStringLiteral("run"), project, QStringLiteral("--experiment"), experiment,
+                        QStringLiteral("--out"), whole }
+                + set,
             QStringLiteral("2"));
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         for (int k = 1; k <= 3; ++k) {
-            r = cli(QStringList { QStringLiteral("run"), project, QStringLiteral("--experiment"), experiment, QStringLiteral("--shard"),
-                        QStringLiteral("%1/3").arg(k), QStringLiteral("--out"), parts } + set,
+            r = cli(
+                QStringList { QStringLiteral("run"), project, QStringLiteral("--experiment"), experiment,
+                    QStringLiteral("--shard"), QStringLiteral("%1/3").arg(k), QStringLiteral("--out"), parts }
+                    + set,
                 QStringLiteral("1"));
             QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-            QVERIFY(QFile::exists(QDir(parts).filePath(QStringLiteral("%1.shard-%2-of-3.csv").arg(experiment).arg(k))));
+            QVERIFY(QFile::exists(
+                QDir(parts).filePath(QStringLiteral("%1.shard-%2-of-3.csv").arg(experiment).arg(k))));
         }
-        r = cli({ QStringLiteral("merge"), project, QStringLiteral("--experiment"), experiment, QStringLiteral("--out"), merged, parts });
+        r = cli({ QStringLiteral("merge"), project, QStringLiteral("--experiment"), experiment,
+            QStringLiteral("--out"), merged, parts });
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         for (const QString& file : files)
-            QVERIFY2(contents(QDir(merged).filePath(file)) == contents(QDir(whole).filePath(file)), qPrintable(file));
+            QVERIFY2(contents(QDir(merged).filePath(file)) == contents(QDir(whole).filePath(file)),
+                qPrintable(file));
         // Naming the files instead of their directory gives the same.
         const QString again = dir.filePath(QStringLiteral("again"));
-        QStringList named { QStringLiteral("merge"), project, QStringLiteral("--experiment"), experiment, QStringLiteral("--out"), again };
+        QStringList named { QStringLiteral("merge"), project, QStringLiteral("--experiment"), experiment,
+            QStringLiteral("--out"), again };
         for (int k = 1; k <= 3; ++k)
             named << QDir(parts).filePath(QStringLiteral("%1.shard-%2-of-3.json").arg(experiment).arg(k));
         r = cli(named);
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        QCOMPARE(contents(QDir(again).filePath(files.front())), contents(QDir(whole).filePath(files.front())));
+        QCOMPARE(
+            contents(QDir(again).filePath(files.front())), contents(QDir(whole).filePath(files.front())));
     }
 
     void usageAndIncompleteMerges()
@@ -113,18 +124,20 @@ private Q_SLOTS:
         Run r = cli({ QStringLiteral("run"), project, QStringLiteral("--shard"), QStringLiteral("1/2") });
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains(QStringLiteral("--shard needs --experiment")));
-        r = cli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), QStringLiteral("static"), QStringLiteral("--shard"), QStringLiteral("1/2") });
+        r = cli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), QStringLiteral("static"),
+            QStringLiteral("--shard"), QStringLiteral("1/2") });
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains(QStringLiteral("only parameter_sweep and monte_carlo")));
-        r = cli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), QStringLiteral("load"), QStringLiteral("--shard"), QStringLiteral("3/2") });
+        r = cli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), QStringLiteral("load"),
+            QStringLiteral("--shard"), QStringLiteral("3/2") });
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains(QStringLiteral("1 <= K <= N")));
         const QString parts = dir.filePath(QStringLiteral("parts"));
-        r = cli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), QStringLiteral("load"), QStringLiteral("--shard"),
-            QStringLiteral("2/2"), QStringLiteral("--out"), parts });
+        r = cli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), QStringLiteral("load"),
+            QStringLiteral("--shard"), QStringLiteral("2/2"), QStringLiteral("--out"), parts });
         QCOMPARE(r.exitCode, 0);
-        r = cli({ QStringLiteral("merge"), project, QStringLiteral("--experiment"), QStringLiteral("load"), QStringLiteral("--out"),
-            dir.filePath(QStringLiteral("m")), parts });
+        r = cli({ QStringLiteral("merge"), project, QStringLiteral("--experiment"), QStringLiteral("load"),
+            QStringLiteral("--out"), dir.filePath(QStringLiteral("m")), parts });
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains(QStringLiteral("missing shard(s) 1 of 2")), qPrintable(r.err));
         r = cli({ QStringLiteral("merge"), project, parts });

@@ -4,10 +4,10 @@
 #include "support/plot_studies.h"
 #include "support/testsupport.h"
 
+#include <QDir>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QDir>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -74,19 +74,27 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         QString errors;
-        const int code = runCli({ QStringLiteral("run"), test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")),
-                                    QStringLiteral("--experiment"), QStringLiteral("bode"), QStringLiteral("--out"), dir.path(),
-                                    QStringLiteral("--plot"), QStringLiteral("png") },
-            &errors);
+        const int code
+            = runCli({ QStringLiteral("run"),
+                         test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")),
+                         QStringLiteral("--experiment"), QStringLiteral("bode"), QStringLiteral("--out"),
+                         dir.path(), QStringLiteral("--plot"), QStringLiteral("png") },
+                &errors);
         QVERIFY2(code == 0, qPrintable(errors));
         const QByteArray csv = contents(dir.filePath(QStringLiteral("bode.csv")));
-        QVERIFY(csv.startsWith("frequency [Hz],displacement |H| [mm/N],displacement dB [dB],displacement phase [deg]"));
+        QVERIFY(csv.startsWith(
+            "frequency [Hz],displacement |H| [mm/N],displacement dB [dB],displacement phase [deg]"));
         QCOMPARE(csv.count('\n'), 301); // header and 300 frequencies
-        const QJsonObject json = QJsonDocument::fromJson(contents(dir.filePath(QStringLiteral("bode.json")))).object();
-        const QJsonObject fn = json.value(QStringLiteral("metrics")).toObject().value(QStringLiteral("natural_frequency")).toObject();
+        const QJsonObject json
+            = QJsonDocument::fromJson(contents(dir.filePath(QStringLiteral("bode.json")))).object();
+        const QJsonObject fn = json.value(QStringLiteral("metrics"))
+                                   .toObject()
+                                   .value(QStringLiteral("natural_frequency"))
+                                   .toObject();
         QVERIFY(std::abs(fn.value(QStringLiteral("value")).toDouble() - 10 / (2 * std::numbers::pi)) < 1e-12);
         QCOMPARE(fn.value(QStringLiteral("unit")).toString(), QStringLiteral("Hz"));
-        QVERIFY(contents(dir.filePath(QStringLiteral("bode_modes.csv"))).startsWith("real part [1/s],imaginary part [rad/s]"));
+        QVERIFY(contents(dir.filePath(QStringLiteral("bode_modes.csv")))
+                    .startsWith("real part [1/s],imaginary part [rad/s]"));
         const QByteArray png = contents(dir.filePath(QStringLiteral("bode.png")));
         QVERIFY(png.startsWith("\x89PNG\r\n\x1a\n"));
         QCOMPARE(bigEndian(png, 16), quint32(900)); // IHDR width and height: two panels
@@ -99,16 +107,17 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString project = writeStudies(dir.path());
         // 900 wide (420 per column beyond two), 120 + 260 per row of panels high.
-        const QMap<QString, QSize> sizes { { QStringLiteral("static"), { 900, 380 } }, { QStringLiteral("sweep_k"), { 900, 380 } },
-            { QStringLiteral("sweep_kF"), { 900, 380 } }, { QStringLiteral("tolerance"), { 900, 640 } },
-            { QStringLiteral("push_y"), { 900, 380 } }, { QStringLiteral("push_z"), { 900, 380 } },
-            { QStringLiteral("reach"), { 1260, 380 } }, { QStringLiteral("reach_xy"), { 900, 380 } },
-            { QStringLiteral("tornado"), { 900, 380 } }, { QStringLiteral("identify"), { 900, 640 } } };
+        const QMap<QString, QSize> sizes { { QStringLiteral("static"), { 900, 380 } },
+            { QStringLiteral("sweep_k"), { 900, 380 } }, { QStringLiteral("sweep_kF"), { 900, 380 } },
+            { QStringLiteral("tolerance"), { 900, 640 } }, { QStringLiteral("push_y"), { 900, 380 } },
+            { QStringLiteral("push_z"), { 900, 380 } }, { QStringLiteral("reach"), { 1260, 380 } },
+            { QStringLiteral("reach_xy"), { 900, 380 } }, { QStringLiteral("tornado"), { 900, 380 } },
+            { QStringLiteral("identify"), { 900, 640 } } };
         for (const QString& format : { QStringLiteral("png"), QStringLiteral("svg") }) {
             const QString out = dir.filePath(QStringLiteral("out-") + format);
             QString errors;
-            const int code = runCli({ QStringLiteral("run"), project, QStringLiteral("--all"), QStringLiteral("--out"), out,
-                                        QStringLiteral("--plot"), format },
+            const int code = runCli({ QStringLiteral("run"), project, QStringLiteral("--all"),
+                                        QStringLiteral("--out"), out, QStringLiteral("--plot"), format },
                 &errors);
             QVERIFY2(code == 0, qPrintable(errors));
             for (auto it = sizes.begin(); it != sizes.end(); ++it) {
@@ -117,7 +126,10 @@ private Q_SLOTS:
                 if (format == QLatin1String("png"))
                     QCOMPARE(pngSize(bytes), it.value());
                 else
-                    QVERIFY2(bytes.contains(QStringLiteral("viewBox=\"0 0 %1 %2\"").arg(it.value().width()).arg(it.value().height()).toUtf8()),
+                    QVERIFY2(bytes.contains(QStringLiteral("viewBox=\"0 0 %1 %2\"")
+                                                .arg(it.value().width())
+                                                .arg(it.value().height())
+                                                .toUtf8()),
                         qPrintable(it.key()));
             }
         }
@@ -129,24 +141,30 @@ private Q_SLOTS:
         const QString project = writeStudies(dir.path());
         const QString experiment = QStringLiteral("tolerance");
         QString errors;
-        QCOMPARE(runCli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), experiment, QStringLiteral("--out"),
-                     dir.filePath(QStringLiteral("whole")), QStringLiteral("--plot"), QStringLiteral("png") }),
+        QCOMPARE(runCli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), experiment,
+                     QStringLiteral("--out"), dir.filePath(QStringLiteral("whole")), QStringLiteral("--plot"),
+                     QStringLiteral("png") }),
             0);
         for (const char* shard : { "1/2", "2/2" })
-            QCOMPARE(runCli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), experiment, QStringLiteral("--shard"),
-                         QLatin1String(shard), QStringLiteral("--out"), dir.filePath(QStringLiteral("shards")) }),
+            QCOMPARE(runCli({ QStringLiteral("run"), project, QStringLiteral("--experiment"), experiment,
+                         QStringLiteral("--shard"), QLatin1String(shard), QStringLiteral("--out"),
+                         dir.filePath(QStringLiteral("shards")) }),
                 0);
-        const int code = runCli({ QStringLiteral("merge"), project, QStringLiteral("--experiment"), experiment, dir.filePath(QStringLiteral("shards")),
-                                    QStringLiteral("--out"), dir.filePath(QStringLiteral("merged")), QStringLiteral("--plot"), QStringLiteral("png") },
+        const int code = runCli(
+            { QStringLiteral("merge"), project, QStringLiteral("--experiment"), experiment,
+                dir.filePath(QStringLiteral("shards")), QStringLiteral("--out"),
+                dir.filePath(QStringLiteral("merged")), QStringLiteral("--plot"), QStringLiteral("png") },
             &errors);
         QVERIFY2(code == 0, qPrintable(errors));
         const QByteArray merged = contents(dir.filePath(QStringLiteral("merged/tolerance.png")));
         QCOMPARE(pngSize(merged), QSize(900, 640));
         // Drawn from the same data, so the same picture.
         QVERIFY(merged == contents(dir.filePath(QStringLiteral("whole/tolerance.png"))));
-        QCOMPARE(runCli({ QStringLiteral("merge"), project, QStringLiteral("--experiment"), experiment, dir.filePath(QStringLiteral("shards")),
-                             QStringLiteral("--out"), dir.filePath(QStringLiteral("bad")), QStringLiteral("--plot"), QStringLiteral("gif") },
-                     &errors),
+        QCOMPARE(
+            runCli({ QStringLiteral("merge"), project, QStringLiteral("--experiment"), experiment,
+                       dir.filePath(QStringLiteral("shards")), QStringLiteral("--out"),
+                       dir.filePath(QStringLiteral("bad")), QStringLiteral("--plot"), QStringLiteral("gif") },
+                &errors),
             2);
         QVERIFY(errors.contains(QStringLiteral("--plot must be png, svg or pdf")));
     }
@@ -155,9 +173,10 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         QString errors;
-        QCOMPARE(runCli({ QStringLiteral("run"), test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")),
-                             QStringLiteral("--experiment"), QStringLiteral("bode"), QStringLiteral("--out"), dir.path(),
-                             QStringLiteral("--plot"), QStringLiteral("gif") },
+        QCOMPARE(runCli({ QStringLiteral("run"),
+                            test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")),
+                            QStringLiteral("--experiment"), QStringLiteral("bode"), QStringLiteral("--out"),
+                            dir.path(), QStringLiteral("--plot"), QStringLiteral("gif") },
                      &errors),
             2);
         QVERIFY(errors.contains(QStringLiteral("--plot must be png, svg or pdf")));

@@ -3,9 +3,9 @@
 // (switched off by a zero parameter, its states held at rest), and equal to CVODE BDF at
 // rtol 1e-12, the independent second method, on every output of every transient of Fig. 12,
 // Fig. 15 and Table 3 (travel-y is travel-x by the stage's symmetry). Over the first 0.1 s,
-// which hold the step (at 0.05 s) and its ringing, the whole rise of the cycloid (t_r = 0.1 s) and the start of the sine: CVODE needs 0.7 to 2.1
-// million steps at this tolerance for the whole runs (38 s here, minutes under sanitizers);
-// the exact solver is the same on any length.
+// which hold the step (at 0.05 s) and its ringing, the whole rise of the cycloid (t_r = 0.1 s) and the start
+// of the sine: CVODE needs 0.7 to 2.1 million steps at this tolerance for the whole runs (38 s here, minutes
+// under sanitizers); the exact solver is the same on any length.
 #include "support/project_support.h"
 
 #include "core/io/project_file.h"
@@ -58,7 +58,8 @@ private Q_SLOTS:
         auto exact = runExperiment(project, e, {}, nullptr, folder);
         QVERIFY2(exact.ok(), qPrintable(exact.errorText()));
         QCOMPARE(exact->statistics.method, QStringLiteral("exact"));
-        QVERIFY2(exact->statistics.reason.contains(QStringLiteral("held at rest")), qPrintable(exact->statistics.reason));
+        QVERIFY2(exact->statistics.reason.contains(QStringLiteral("held at rest")),
+            qPrintable(exact->statistics.reason));
 
         e.solver.method = SolverMethod::Bdf;
         e.solver.relTol = 1e-12;

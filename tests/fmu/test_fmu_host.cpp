@@ -185,7 +185,10 @@ struct Fmu {
     QString folder;
     Description description;
     std::unique_ptr<Binary> binary;
-    QString resources() const { return QUrl::fromLocalFile(QDir(folder).filePath(QStringLiteral("resources"))).toString(); }
+    QString resources() const
+    {
+        return QUrl::fromLocalFile(QDir(folder).filePath(QStringLiteral("resources"))).toString();
+    }
     const Variable* variable(const QString& name) const
     {
         for (const auto& v : description.variables)
@@ -198,8 +201,8 @@ struct Fmu {
 std::optional<Fmu> exportFmu(const QString& project, const QString& experiment, const QTemporaryDir& dir)
 {
     const QString file = dir.filePath(QStringLiteral("model.fmu"));
-    const Cli run = cli({ QStringLiteral("export-fmu"), test::sourcePath(project), QStringLiteral("--experiment"), experiment,
-        QStringLiteral("--out"), file });
+    const Cli run = cli({ QStringLiteral("export-fmu"), test::sourcePath(project),
+        QStringLiteral("--experiment"), experiment, QStringLiteral("--out"), file });
     if (run.exitCode != 0) {
         qWarning("export-fmu: %s", qPrintable(run.err));
         return std::nullopt;
@@ -209,17 +212,18 @@ std::optional<Fmu> exportFmu(const QString& project, const QString& experiment, 
     if (!unzip(file, fmu.folder))
         return std::nullopt;
     fmu.description = readDescription(QDir(fmu.folder).filePath(QStringLiteral("modelDescription.xml")));
-    fmu.binary = std::make_unique<Binary>(QDir(fmu.folder).filePath(QStringLiteral("binaries/linux64/%1.so").arg(fmu.description.identifier)));
+    fmu.binary = std::make_unique<Binary>(
+        QDir(fmu.folder).filePath(QStringLiteral("binaries/linux64/%1.so").arg(fmu.description.identifier)));
     return fmu;
 }
 
 // `paynter-cli run` of the experiment: time and each output in SI units.
-std::map<QString, std::vector<double>> runCli(const QString& project, const QString& experiment, const QTemporaryDir& dir,
-    const QStringList& extra = {})
+std::map<QString, std::vector<double>> runCli(const QString& project, const QString& experiment,
+    const QTemporaryDir& dir, const QStringList& extra = {})
 {
     const QString out = dir.filePath(QStringLiteral("run"));
-    const Cli run = cli(QStringList { QStringLiteral("run"), test::sourcePath(project), QStringLiteral("--experiment"), experiment,
-                            QStringLiteral("--out"), out }
+    const Cli run = cli(QStringList { QStringLiteral("run"), test::sourcePath(project),
+                            QStringLiteral("--experiment"), experiment, QStringLiteral("--out"), out }
         + extra);
     if (run.exitCode != 0)
         qFatal("run failed: %s", qPrintable(run.err));
@@ -250,7 +254,8 @@ std::map<QString, std::vector<double>> runCli(const QString& project, const QStr
 }
 
 // Steps the FMU over the run's time points and compares its outputs with the run's.
-QString compare(Fmu& fmu, const std::map<QString, std::vector<double>>& run, const std::vector<std::pair<QString, double>>& set = {})
+QString compare(Fmu& fmu, const std::map<QString, std::vector<double>>& run,
+    const std::vector<std::pair<QString, double>>& set = {})
 {
     Binary& b = *fmu.binary;
     fmi2Component c = b.instantiate("host", fmi2CoSimulation, fmu.description.guid.toUtf8().constData(),
@@ -277,7 +282,9 @@ QString compare(Fmu& fmu, const std::map<QString, std::vector<double>>& run, con
     double worst = 0.0;
     for (std::size_t k = 0; k < times.size() && problem.isEmpty(); ++k) {
         if (k > 0 && b.doStep(c, times[k - 1], times[k] - times[k - 1], fmi2True) != fmi2OK) {
-            problem = QStringLiteral("fmi2DoStep at t = %1 failed: %2").arg(times[k - 1]).arg(logged.join(QLatin1Char('\n')));
+            problem = QStringLiteral("fmi2DoStep at t = %1 failed: %2")
+                          .arg(times[k - 1])
+                          .arg(logged.join(QLatin1Char('\n')));
             break;
         }
         for (const auto& [vr, column] : outputs) {
@@ -294,7 +301,11 @@ QString compare(Fmu& fmu, const std::map<QString, std::vector<double>>& run, con
             const double error = std::abs(value - expected) / (std::abs(expected) + 1e-6 * scale + 1e-300);
             worst = std::max(worst, error);
             if (error > 1e-8) {
-                problem = QStringLiteral("output %1 at t = %2: FMU %3, run %4").arg(vr).arg(times[k]).arg(value, 0, 'g', 17).arg(expected, 0, 'g', 17);
+                problem = QStringLiteral("output %1 at t = %2: FMU %3, run %4")
+                              .arg(vr)
+                              .arg(times[k])
+                              .arg(value, 0, 'g', 17)
+                              .arg(expected, 0, 'g', 17);
                 break;
             }
         }
@@ -302,7 +313,8 @@ QString compare(Fmu& fmu, const std::map<QString, std::vector<double>>& run, con
     b.terminate(c);
     b.freeInstance(c);
     if (problem.isEmpty())
-        qInfo("%zu time points, %zu outputs, worst relative difference %.3g", times.size(), outputs.size(), worst);
+        qInfo("%zu time points, %zu outputs, worst relative difference %.3g", times.size(), outputs.size(),
+            worst);
     return problem;
 }
 
@@ -316,10 +328,14 @@ private Q_SLOTS:
     {
         QTest::addColumn<QString>("project");
         QTest::addColumn<QString>("experiment");
-        QTest::newRow("rc-circuit") << QStringLiteral("projects/examples/rc-circuit.bgproj") << QStringLiteral("charge");
-        QTest::newRow("resistive-loop") << QStringLiteral("projects/examples/resistive-loop.bgproj") << QStringLiteral("charge");
-        QTest::newRow("msd step_stiff") << QStringLiteral("projects/examples/mass-spring-damper.bgproj") << QStringLiteral("step_stiff");
-        QTest::newRow("dc-motor") << QStringLiteral("projects/examples/dc-motor.bgproj") << QStringLiteral("start-up");
+        QTest::newRow("rc-circuit") << QStringLiteral("projects/examples/rc-circuit.bgproj")
+                                    << QStringLiteral("charge");
+        QTest::newRow("resistive-loop")
+            << QStringLiteral("projects/examples/resistive-loop.bgproj") << QStringLiteral("charge");
+        QTest::newRow("msd step_stiff")
+            << QStringLiteral("projects/examples/mass-spring-damper.bgproj") << QStringLiteral("step_stiff");
+        QTest::newRow("dc-motor") << QStringLiteral("projects/examples/dc-motor.bgproj")
+                                  << QStringLiteral("start-up");
     }
 
     void runsLikePaynterCli()
@@ -355,7 +371,9 @@ private Q_SLOTS:
         QVERIFY(fmu->description.entries.contains(QStringLiteral("ModelStructure")));
 
         // R = 2.5 kOhm through the FMU and through run --set (in the parameter's unit).
-        const QString problem = compare(*fmu, runCli(project, QStringLiteral("charge"), dir, { QStringLiteral("--set"), QStringLiteral("R=2.5") }),
+        const QString problem = compare(*fmu,
+            runCli(
+                project, QStringLiteral("charge"), dir, { QStringLiteral("--set"), QStringLiteral("R=2.5") }),
             { { QStringLiteral("R"), 2500.0 } });
         QVERIFY2(problem.isEmpty(), qPrintable(problem));
     }
@@ -363,15 +381,17 @@ private Q_SLOTS:
     void refusesWhatTheStandardForbids()
     {
         QTemporaryDir dir;
-        auto fmu = exportFmu(QStringLiteral("projects/examples/rc-circuit.bgproj"), QStringLiteral("charge"), dir);
+        auto fmu
+            = exportFmu(QStringLiteral("projects/examples/rc-circuit.bgproj"), QStringLiteral("charge"), dir);
         QVERIFY(fmu);
         Binary& b = *fmu->binary;
         logged.clear();
-        QVERIFY(!b.instantiate("host", fmi2CoSimulation, "{00000000-0000-0000-0000-000000000000}", fmu->resources().toUtf8().constData(),
-            &kCallbacks, fmi2False, fmi2False));
-        QVERIFY2(logged.join(QLatin1Char(' ')).contains(QStringLiteral("GUID")), qPrintable(logged.join(QLatin1Char(' '))));
-        QVERIFY(!b.instantiate("host", fmi2ModelExchange, fmu->description.guid.toUtf8().constData(), fmu->resources().toUtf8().constData(),
-            &kCallbacks, fmi2False, fmi2False));
+        QVERIFY(!b.instantiate("host", fmi2CoSimulation, "{00000000-0000-0000-0000-000000000000}",
+            fmu->resources().toUtf8().constData(), &kCallbacks, fmi2False, fmi2False));
+        QVERIFY2(logged.join(QLatin1Char(' ')).contains(QStringLiteral("GUID")),
+            qPrintable(logged.join(QLatin1Char(' '))));
+        QVERIFY(!b.instantiate("host", fmi2ModelExchange, fmu->description.guid.toUtf8().constData(),
+            fmu->resources().toUtf8().constData(), &kCallbacks, fmi2False, fmi2False));
 
         fmi2Component c = b.instantiate("host", fmi2CoSimulation, fmu->description.guid.toUtf8().constData(),
             fmu->resources().toUtf8().constData(), &kCallbacks, fmi2False, fmi2False);
@@ -383,8 +403,8 @@ private Q_SLOTS:
         QVERIFY(logged.join(QLatin1Char(' ')).contains(QStringLiteral("tau")));
         b.freeInstance(c);
 
-        c = b.instantiate("host", fmi2CoSimulation, fmu->description.guid.toUtf8().constData(), fmu->resources().toUtf8().constData(),
-            &kCallbacks, fmi2False, fmi2False);
+        c = b.instantiate("host", fmi2CoSimulation, fmu->description.guid.toUtf8().constData(),
+            fmu->resources().toUtf8().constData(), &kCallbacks, fmi2False, fmi2False);
         QVERIFY(c);
         QCOMPARE(b.setup(c, fmi2False, 0.0, 0.0, fmi2True, 1.0), fmi2OK);
         QCOMPARE(b.enter(c), fmi2OK);

@@ -11,8 +11,9 @@ inline Project largeProject(int version, int junctions = 500)
     Project p;
     p.name = QStringLiteral("large project, version %1").arg(version);
     p.description = QStringLiteral("Saved over and over while being killed.");
-    p.parameters = { { QStringLiteral("k"), QStringLiteral("%1").arg(100 + version), QStringLiteral("N/m"), {} },
-        { QStringLiteral("m"), QStringLiteral("1e-3"), QStringLiteral("kg"), {} } };
+    p.parameters
+        = { { QStringLiteral("k"), QStringLiteral("%1").arg(100 + version), QStringLiteral("N/m"), {} },
+              { QStringLiteral("m"), QStringLiteral("1e-3"), QStringLiteral("kg"), {} } };
     std::uint32_t nextElement = 1, nextBond = 1;
     const auto add = [&](ElementKind kind, const QString& name, QMap<QString, QString> parameters) {
         Element e;
@@ -26,14 +27,21 @@ inline Project largeProject(int version, int junctions = 500)
     };
     const auto bond = [&](ElementId from, ElementId to) {
         const BondId id { nextBond++ };
-        p.graph.bonds.emplace(id, Bond { id, QString(), PortRef { from, QStringLiteral("p") }, PortRef { to, QStringLiteral("p") } });
+        p.graph.bonds.emplace(id,
+            Bond {
+                id, QString(), PortRef { from, QStringLiteral("p") }, PortRef { to, QStringLiteral("p") } });
     };
-    ElementId previous = add(ElementKind::Se, QStringLiteral("source"), { { QStringLiteral("effort"), QStringLiteral("1") } });
+    ElementId previous = add(
+        ElementKind::Se, QStringLiteral("source"), { { QStringLiteral("effort"), QStringLiteral("1") } });
     for (int j = 0; j < junctions; ++j) {
-        const ElementId junction = add(j % 2 ? ElementKind::ZeroJunction : ElementKind::OneJunction, QStringLiteral("J%1").arg(j), {});
+        const ElementId junction = add(
+            j % 2 ? ElementKind::ZeroJunction : ElementKind::OneJunction, QStringLiteral("J%1").arg(j), {});
         bond(previous, junction);
-        const ElementId storage = j % 2 ? add(ElementKind::C, QStringLiteral("C%1").arg(j), { { QStringLiteral("C"), QStringLiteral("1/k*%1").arg(j + version) } })
-                                        : add(ElementKind::I, QStringLiteral("I%1").arg(j), { { QStringLiteral("I"), QStringLiteral("m*%1").arg(j + version) } });
+        const ElementId storage = j % 2
+            ? add(ElementKind::C, QStringLiteral("C%1").arg(j),
+                { { QStringLiteral("C"), QStringLiteral("1/k*%1").arg(j + version) } })
+            : add(ElementKind::I, QStringLiteral("I%1").arg(j),
+                { { QStringLiteral("I"), QStringLiteral("m*%1").arg(j + version) } });
         bond(junction, storage);
         previous = junction;
     }

@@ -25,7 +25,8 @@ std::pair<QByteArray, QByteArray> run(const QString& experiment, const QString& 
     env.insert(QStringLiteral("PAYNTER_THREADS"), QString::number(threads));
     cli.setProcessEnvironment(env);
     cli.start(QStringLiteral(PAYNTER_CLI_PATH),
-        { QStringLiteral("run"), paynter::test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")),
+        { QStringLiteral("run"),
+            paynter::test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")),
             QStringLiteral("--experiment"), experiment, QStringLiteral("--out"), out });
     if (!cli.waitForFinished(600000) || cli.exitCode() != 0)
         qWarning("paynter-cli failed: %s", cli.readAllStandardError().constData());
@@ -55,9 +56,12 @@ private Q_SLOTS:
         QVERIFY(!first.first.isEmpty() && !first.second.isEmpty());
         QVERIFY(first.first.count('\n') > 2);
         for (const int threads : { 1, 2, 4 }) {
-            const auto again = run(experiment, dir.filePath(QStringLiteral("threads-%1").arg(threads)), threads);
-            QVERIFY2(again.first == first.first, qPrintable(QStringLiteral("CSV differs with %1 threads").arg(threads)));
-            QVERIFY2(again.second == first.second, qPrintable(QStringLiteral("JSON differs with %1 threads").arg(threads)));
+            const auto again
+                = run(experiment, dir.filePath(QStringLiteral("threads-%1").arg(threads)), threads);
+            QVERIFY2(again.first == first.first,
+                qPrintable(QStringLiteral("CSV differs with %1 threads").arg(threads)));
+            QVERIFY2(again.second == first.second,
+                qPrintable(QStringLiteral("JSON differs with %1 threads").arg(threads)));
         }
     }
 };

@@ -39,7 +39,8 @@ class TestKillDuringSave : public QObject {
 private Q_SLOTS:
     void fileIsAlwaysTheOldOrTheNewVersion()
     {
-        const QByteArray versions[2] = { io::writeProject(test::largeProject(0)), io::writeProject(test::largeProject(1)) };
+        const QByteArray versions[2]
+            = { io::writeProject(test::largeProject(0)), io::writeProject(test::largeProject(1)) };
         QVERIFY(versions[0] != versions[1]);
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("large.bgproj"));
@@ -61,7 +62,8 @@ private Q_SLOTS:
                 if (log.contains("ready\n") && !timer.isValid())
                     timer.start();
             }
-            QVERIFY2(log.contains("end 2\n"), qPrintable(QString::fromLocal8Bit(child.readAllStandardError())));
+            QVERIFY2(
+                log.contains("end 2\n"), qPrintable(QString::fromLocal8Bit(child.readAllStandardError())));
             cycleMicroseconds = std::max<qint64>(1000, timer.nsecsElapsed() / 3000);
             child.kill();
             QVERIFY(child.waitForFinished(60000));
@@ -85,7 +87,8 @@ private Q_SLOTS:
             QByteArray log;
             while (!log.contains("ready\n") && child.waitForReadyRead(60000))
                 log += child.readAllStandardOutput();
-            QVERIFY2(log.contains("ready\n"), qPrintable(QString::fromLocal8Bit(child.readAllStandardError())));
+            QVERIFY2(
+                log.contains("ready\n"), qPrintable(QString::fromLocal8Bit(child.readAllStandardError())));
             QThread::usleep(static_cast<unsigned long>(delay(rng)));
             child.kill(); // SIGKILL
             QVERIFY(child.waitForFinished(60000));
@@ -98,10 +101,12 @@ private Q_SLOTS:
             const QByteArray last = lines.back();
             const bool interrupted = last.startsWith("begin");
             insideSave += interrupted ? 1 : 0;
-            const long saves = std::count_if(lines.begin(), lines.end(), [](const QByteArray& l) { return l.startsWith("end"); });
+            const long saves = std::count_if(
+                lines.begin(), lines.end(), [](const QByteArray& l) { return l.startsWith("end"); });
             completedSaves += saves;
             const int first = 1 - current;
-            const auto versionOfSave = [&](long n) { return n < 0 ? current : static_cast<int>((first + n) % 2); };
+            const auto versionOfSave
+                = [&](long n) { return n < 0 ? current : static_cast<int>((first + n) % 2); };
             const int complete = versionOfSave(saves - 1);
 
             const QByteArray onDisk = readAll(path);
@@ -110,7 +115,9 @@ private Q_SLOTS:
                 if (onDisk == versions[v])
                     found = v;
             QVERIFY2(found >= 0,
-                qPrintable(QStringLiteral("kill %1: the file is neither version (%2 bytes)").arg(kill).arg(onDisk.size())));
+                qPrintable(QStringLiteral("kill %1: the file is neither version (%2 bytes)")
+                               .arg(kill)
+                               .arg(onDisk.size())));
             if (!interrupted)
                 QCOMPARE(found, complete);
             else
@@ -128,7 +135,8 @@ private Q_SLOTS:
                     QFile::remove(dir.filePath(name));
         }
         qInfo("%d SIGKILLs survived, %d of them inside a save (which left the old version %d times and the "
-              "new one, already renamed into place, %d times); %ld saves completed between kills; %d loads checked",
+              "new one, already renamed into place, %d times); %ld saves completed between kills; %d loads "
+              "checked",
             kKills, insideSave, keptOld, gotNew, completedSaves, loaded);
         QVERIFY2(insideSave >= kKills / 2, "too few kills landed inside a save to prove anything");
         QVERIFY(completedSaves > 0);

@@ -93,8 +93,8 @@ inline QString expressionOf(const widgets::EditorWindow& window, const QString& 
 }
 
 // Types `text` into a cell of a parameter's row: F2 opens the editor, Enter commits.
-inline bool typeIntoParameterCell(
-    widgets::EditorWindow& window, const QString& parameter, widgets::ParameterTableModel::Column column, const QString& text)
+inline bool typeIntoParameterCell(widgets::EditorWindow& window, const QString& parameter,
+    widgets::ParameterTableModel::Column column, const QString& text)
 {
     QTableView* table = parameterTable(window);
     const int row = table ? parameterRow(*window.parameterModel(), parameter) : -1;

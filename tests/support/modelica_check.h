@@ -35,8 +35,8 @@ struct Node {
 struct Declaration {
     QString name;
     bool parameter = false;
-    NodePtr binding;       // "= expr"
-    NodePtr start;         // start = expr
+    NodePtr binding; // "= expr"
+    NodePtr start; // start = expr
     bool fixed = false;
     QString unit;
 };
@@ -67,16 +67,20 @@ namespace detail {
 
     inline bool isKeyword(const QString& s)
     {
-        static const QStringList words { QStringLiteral("model"), QStringLiteral("end"), QStringLiteral("equation"),
-            QStringLiteral("parameter"), QStringLiteral("Real"), QStringLiteral("if"), QStringLiteral("then"),
-            QStringLiteral("elseif"), QStringLiteral("else"), QStringLiteral("and"), QStringLiteral("or"), QStringLiteral("not"),
-            QStringLiteral("der"), QStringLiteral("true"), QStringLiteral("false"), QStringLiteral("time") };
+        static const QStringList words { QStringLiteral("model"), QStringLiteral("end"),
+            QStringLiteral("equation"), QStringLiteral("parameter"), QStringLiteral("Real"),
+            QStringLiteral("if"), QStringLiteral("then"), QStringLiteral("elseif"), QStringLiteral("else"),
+            QStringLiteral("and"), QStringLiteral("or"), QStringLiteral("not"), QStringLiteral("der"),
+            QStringLiteral("true"), QStringLiteral("false"), QStringLiteral("time") };
         return words.contains(s);
     }
 
     class Lexer {
     public:
-        explicit Lexer(const QString& text) : m_text(text) {}
+        explicit Lexer(const QString& text)
+            : m_text(text)
+        {
+        }
 
         std::optional<std::vector<Token>> tokens(QString& error)
         {
@@ -92,7 +96,8 @@ namespace detail {
                 const QChar c = m_text[m_pos];
                 if (c.isLetter() || c == QLatin1Char('_')) {
                     const qsizetype start = m_pos;
-                    while (m_pos < m_text.size() && (m_text[m_pos].isLetterOrNumber() || m_text[m_pos] == QLatin1Char('_')))
+                    while (m_pos < m_text.size()
+                        && (m_text[m_pos].isLetterOrNumber() || m_text[m_pos] == QLatin1Char('_')))
                         ++m_pos;
                     t.kind = Token::Ident;
                     t.text = m_text.mid(start, m_pos - start);
@@ -112,9 +117,11 @@ namespace detail {
                     if (m_pos < m_text.size() && m_text[m_pos] == QLatin1Char('.'))
                         for (++m_pos; m_pos < m_text.size() && m_text[m_pos].isDigit();)
                             ++m_pos;
-                    if (m_pos < m_text.size() && (m_text[m_pos] == QLatin1Char('e') || m_text[m_pos] == QLatin1Char('E'))) {
+                    if (m_pos < m_text.size()
+                        && (m_text[m_pos] == QLatin1Char('e') || m_text[m_pos] == QLatin1Char('E'))) {
                         ++m_pos;
-                        if (m_pos < m_text.size() && (m_text[m_pos] == QLatin1Char('+') || m_text[m_pos] == QLatin1Char('-')))
+                        if (m_pos < m_text.size()
+                            && (m_text[m_pos] == QLatin1Char('+') || m_text[m_pos] == QLatin1Char('-')))
                             ++m_pos;
                         if (m_pos >= m_text.size() || !m_text[m_pos].isDigit()) {
                             error = QStringLiteral("line %1: bad number exponent").arg(m_line);
@@ -142,7 +149,8 @@ namespace detail {
                     t.kind = Token::String;
                     t.text = s;
                 } else {
-                    static const QStringList two { QStringLiteral("<="), QStringLiteral(">="), QStringLiteral("=="), QStringLiteral("<>") };
+                    static const QStringList two { QStringLiteral("<="), QStringLiteral(">="),
+                        QStringLiteral("=="), QStringLiteral("<>") };
                     const QString pair = m_text.mid(m_pos, 2);
                     t.kind = Token::Symbol;
                     if (two.contains(pair)) {
@@ -189,7 +197,10 @@ namespace detail {
 
     class Parser {
     public:
-        explicit Parser(std::vector<Token> tokens) : m_tokens(std::move(tokens)) {}
+        explicit Parser(std::vector<Token> tokens)
+            : m_tokens(std::move(tokens))
+        {
+        }
 
         Model model()
         {
@@ -223,7 +234,9 @@ namespace detail {
         Token next() { return m_tokens[m_pos < m_tokens.size() - 1 ? m_pos++ : m_pos]; }
         [[noreturn]] void fail(const QString& message) const
         {
-            throw Failure { QStringLiteral("line %1: %2 (at '%3')").arg(peek().line).arg(message, peek().text) };
+            throw Failure {
+                QStringLiteral("line %1: %2 (at '%3')").arg(peek().line).arg(message, peek().text)
+            };
         }
         bool isWord(const QString& w) const { return peek().kind == Token::Ident && peek().text == w; }
         bool isSymbol(const QString& s) const { return peek().kind == Token::Symbol && peek().text == s; }
@@ -344,8 +357,8 @@ namespace detail {
         NodePtr relation()
         {
             NodePtr left = arithmetic();
-            static const QStringList ops { QStringLiteral("<"), QStringLiteral("<="), QStringLiteral(">"), QStringLiteral(">="),
-                QStringLiteral("=="), QStringLiteral("<>") };
+            static const QStringList ops { QStringLiteral("<"), QStringLiteral("<="), QStringLiteral(">"),
+                QStringLiteral(">="), QStringLiteral("=="), QStringLiteral("<>") };
             if (peek().kind == Token::Symbol && ops.contains(peek().text)) {
                 const QString op = next().text;
                 return make(Node::Binary, op, { left, arithmetic() });
@@ -502,7 +515,9 @@ inline QStringList problems(const Model& m)
         }
         case Node::Call:
             if (builtinArity(n->text) != int(n->args.size()))
-                out << QStringLiteral("%1: %2 with %3 arguments is no Modelica function").arg(where, n->text).arg(n->args.size());
+                out << QStringLiteral("%1: %2 with %3 arguments is no Modelica function")
+                           .arg(where, n->text)
+                           .arg(n->args.size());
             break;
         default:
             break;
@@ -536,7 +551,9 @@ inline QStringList problems(const Model& m)
         if (derived.contains(d.name) && (!d.start || !d.fixed))
             out << QStringLiteral("state %1 has no fixed start value").arg(d.name);
     if (int(m.equations.size()) != unknowns)
-        out << QStringLiteral("unbalanced: %1 equations for %2 unknowns").arg(m.equations.size()).arg(unknowns);
+        out << QStringLiteral("unbalanced: %1 equations for %2 unknowns")
+                   .arg(m.equations.size())
+                   .arg(unknowns);
     return out;
 }
 
@@ -586,26 +603,46 @@ inline std::optional<double> evaluate(const NodePtr& n, const Values& v)
             a.push_back(*x);
         }
         const QString& f = n->text;
-        if (f == QLatin1String("sin")) return std::sin(a[0]);
-        if (f == QLatin1String("cos")) return std::cos(a[0]);
-        if (f == QLatin1String("tan")) return std::tan(a[0]);
-        if (f == QLatin1String("asin")) return std::asin(a[0]);
-        if (f == QLatin1String("acos")) return std::acos(a[0]);
-        if (f == QLatin1String("atan")) return std::atan(a[0]);
-        if (f == QLatin1String("atan2")) return std::atan2(a[0], a[1]);
-        if (f == QLatin1String("sinh")) return std::sinh(a[0]);
-        if (f == QLatin1String("cosh")) return std::cosh(a[0]);
-        if (f == QLatin1String("tanh")) return std::tanh(a[0]);
-        if (f == QLatin1String("exp")) return std::exp(a[0]);
-        if (f == QLatin1String("log")) return std::log(a[0]);
-        if (f == QLatin1String("log10")) return std::log10(a[0]);
-        if (f == QLatin1String("sqrt")) return std::sqrt(a[0]);
-        if (f == QLatin1String("abs")) return std::abs(a[0]);
-        if (f == QLatin1String("sign")) return double((a[0] > 0) - (a[0] < 0));
-        if (f == QLatin1String("min")) return std::min(a[0], a[1]);
-        if (f == QLatin1String("max")) return std::max(a[0], a[1]);
-        if (f == QLatin1String("floor")) return std::floor(a[0]);
-        if (f == QLatin1String("ceil")) return std::ceil(a[0]);
+        if (f == QLatin1String("sin"))
+            return std::sin(a[0]);
+        if (f == QLatin1String("cos"))
+            return std::cos(a[0]);
+        if (f == QLatin1String("tan"))
+            return std::tan(a[0]);
+        if (f == QLatin1String("asin"))
+            return std::asin(a[0]);
+        if (f == QLatin1String("acos"))
+            return std::acos(a[0]);
+        if (f == QLatin1String("atan"))
+            return std::atan(a[0]);
+        if (f == QLatin1String("atan2"))
+            return std::atan2(a[0], a[1]);
+        if (f == QLatin1String("sinh"))
+            return std::sinh(a[0]);
+        if (f == QLatin1String("cosh"))
+            return std::cosh(a[0]);
+        if (f == QLatin1String("tanh"))
+            return std::tanh(a[0]);
+        if (f == QLatin1String("exp"))
+            return std::exp(a[0]);
+        if (f == QLatin1String("log"))
+            return std::log(a[0]);
+        if (f == QLatin1String("log10"))
+            return std::log10(a[0]);
+        if (f == QLatin1String("sqrt"))
+            return std::sqrt(a[0]);
+        if (f == QLatin1String("abs"))
+            return std::abs(a[0]);
+        if (f == QLatin1String("sign"))
+            return double((a[0] > 0) - (a[0] < 0));
+        if (f == QLatin1String("min"))
+            return std::min(a[0], a[1]);
+        if (f == QLatin1String("max"))
+            return std::max(a[0], a[1]);
+        if (f == QLatin1String("floor"))
+            return std::floor(a[0]);
+        if (f == QLatin1String("ceil"))
+            return std::ceil(a[0]);
         return std::nullopt;
     }
     case Node::Binary: {
@@ -614,19 +651,32 @@ inline std::optional<double> evaluate(const NodePtr& n, const Values& v)
         if (!a || !b)
             return std::nullopt;
         const QString& op = n->text;
-        if (op == QLatin1String("+")) return *a + *b;
-        if (op == QLatin1String("-")) return *a - *b;
-        if (op == QLatin1String("*")) return *a * *b;
-        if (op == QLatin1String("/")) return *a / *b;
-        if (op == QLatin1String("^")) return std::pow(*a, *b);
-        if (op == QLatin1String("<")) return double(*a < *b);
-        if (op == QLatin1String("<=")) return double(*a <= *b);
-        if (op == QLatin1String(">")) return double(*a > *b);
-        if (op == QLatin1String(">=")) return double(*a >= *b);
-        if (op == QLatin1String("==")) return double(*a == *b);
-        if (op == QLatin1String("<>")) return double(*a != *b);
-        if (op == QLatin1String("and")) return double(*a != 0.0 && *b != 0.0);
-        if (op == QLatin1String("or")) return double(*a != 0.0 || *b != 0.0);
+        if (op == QLatin1String("+"))
+            return *a + *b;
+        if (op == QLatin1String("-"))
+            return *a - *b;
+        if (op == QLatin1String("*"))
+            return *a * *b;
+        if (op == QLatin1String("/"))
+            return *a / *b;
+        if (op == QLatin1String("^"))
+            return std::pow(*a, *b);
+        if (op == QLatin1String("<"))
+            return double(*a < *b);
+        if (op == QLatin1String("<="))
+            return double(*a <= *b);
+        if (op == QLatin1String(">"))
+            return double(*a > *b);
+        if (op == QLatin1String(">="))
+            return double(*a >= *b);
+        if (op == QLatin1String("=="))
+            return double(*a == *b);
+        if (op == QLatin1String("<>"))
+            return double(*a != *b);
+        if (op == QLatin1String("and"))
+            return double(*a != 0.0 && *b != 0.0);
+        if (op == QLatin1String("or"))
+            return double(*a != 0.0 || *b != 0.0);
         return std::nullopt;
     }
     }
@@ -694,7 +744,10 @@ inline std::optional<Values> solve(const Model& m, Values known, QString& error)
         if (!used[i])
             rest.push_back(i);
     if (rest.size() != std::size_t(unknowns.size())) {
-        error = QStringLiteral("%1 equations left for %2 unknowns (%3)").arg(rest.size()).arg(unknowns.size()).arg(unknowns.join(QStringLiteral(", ")));
+        error = QStringLiteral("%1 equations left for %2 unknowns (%3)")
+                    .arg(rest.size())
+                    .arg(unknowns.size())
+                    .arg(unknowns.join(QStringLiteral(", ")));
         return std::nullopt;
     }
     const Eigen::Index n = Eigen::Index(rest.size());

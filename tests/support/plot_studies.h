@@ -42,19 +42,24 @@ inline QString plotStudiesJson()
                     "parameters": [ { "name": "k", "initial": 80, "min": 1, "max": 1000 } ] } })");
 }
 
-inline Project plotStudiesProject() { return springProject(plotStudiesJson()); }
+inline Project plotStudiesProject()
+{
+    return springProject(plotStudiesJson());
+}
 
 // The spring's displacement at k = 125 N/m (x = 80 mm), exactly as the model computes it,
 // written as DIR/measured.csv for the fit; so the fit finds k = 125 with zero residuals.
 inline void writeMeasuredData(const Project& project, const QString& directory)
 {
-    auto run = runExperiment(project, *project.experiment(QStringLiteral("static")), { { QStringLiteral("k"), QStringLiteral("125") } });
+    auto run = runExperiment(project, *project.experiment(QStringLiteral("static")),
+        { { QStringLiteral("k"), QStringLiteral("125") } });
     if (!run)
         qFatal("%s", qPrintable(run.errorText()));
     const auto& values = column(run.value(), QStringLiteral("displacement")).values;
     QByteArray csv = "time [s],measured\n";
     for (std::size_t i = 0; i < run->independent.size(); ++i)
-        csv += QByteArray::number(run->independent[i], 'g', 17) + ',' + QByteArray::number(values[i], 'g', 17) + '\n';
+        csv += QByteArray::number(run->independent[i], 'g', 17) + ',' + QByteArray::number(values[i], 'g', 17)
+            + '\n';
     QFile file(QDir(directory).filePath(QStringLiteral("measured.csv")));
     if (!file.open(QIODevice::WriteOnly) || file.write(csv) != csv.size())
         qFatal("cannot write the measured data into %s", qPrintable(directory));

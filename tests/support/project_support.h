@@ -33,8 +33,7 @@ inline const OutputColumn& column(const ExperimentResult& result, const QString&
 }
 
 // Largest |actual - expected(t)| over the result's time points.
-template <typename Exact>
-double maxError(const ExperimentResult& result, const QString& name, Exact exact)
+template <typename Exact> double maxError(const ExperimentResult& result, const QString& name, Exact exact)
 {
     const auto& values = column(result, name).values;
     double worst = 0.0;

@@ -15,7 +15,7 @@ enum class Alignment { Left, HorizontalCentre, Right, Top, VerticalCentre, Botto
 struct PlacedSymbol {
     ElementId element;
     QPointF position; // the element's position
-    QRectF symbol;    // its symbol's rect in the scene
+    QRectF symbol; // its symbol's rect in the scene
 };
 
 // `symbols` in selection order (the first is the anchor and does not move).

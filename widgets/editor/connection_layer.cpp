@@ -105,7 +105,8 @@ BondId ConnectionLayer::bondAt(QPointF p) const
             continue;
         // Distance from p to the segment.
         const QPointF d = line->p2() - line->p1();
-        const double t = std::clamp(QPointF::dotProduct(p - line->p1(), d) / QPointF::dotProduct(d, d), 0.0, 1.0);
+        const double t
+            = std::clamp(QPointF::dotProduct(p - line->p1(), d) / QPointF::dotProduct(d, d), 0.0, 1.0);
         const double distance = QLineF(p, line->p1() + d * t).length();
         if (distance < bestDistance) {
             best = id;

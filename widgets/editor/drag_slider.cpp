@@ -28,14 +28,16 @@ DragSlider::DragSlider(QWidget* parent)
     // Keys, the wheel and a click on the track move the value without a drag.
     connect(this, &QSlider::actionTriggered, this, [this](int action) {
         if (action != SliderMove && action != SliderNoAction)
-            QMetaObject::invokeMethod(this, [this] { Q_EMIT stepped(value()); }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                this, [this] { Q_EMIT stepped(value()); }, Qt::QueuedConnection);
     });
 }
 
 bool DragSlider::event(QEvent* event)
 {
     // Escape during a drag is the slider's, not the window's shortcut (which stops a run).
-    if (event->type() == QEvent::ShortcutOverride && m_dragging && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
+    if (event->type() == QEvent::ShortcutOverride && m_dragging
+        && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
         event->accept();
         return true;
     }

@@ -32,7 +32,7 @@ private:
     void escape();
 
     bool m_dragging = false; // between the handle's press and its release
-    bool m_escaped = false;  // Escape came during this press: the mouse is ignored until release
+    bool m_escaped = false; // Escape came during this press: the mouse is ignored until release
     int m_dragStart = 0;
 };
 

@@ -12,8 +12,10 @@ MoveElementsCommand::MoveElementsCommand(Document& document, std::vector<Element
     , m_moves(std::move(moves))
 {
     std::erase_if(m_moves, [](const ElementMove& m) { return m.from == m.to; });
-    const Element* e = m_moves.size() == 1 ? document.project().graph.element(m_moves.front().element) : nullptr;
-    setText(e ? QStringLiteral("move %1").arg(e->name) : QStringLiteral("move %1 elements").arg(m_moves.size()));
+    const Element* e
+        = m_moves.size() == 1 ? document.project().graph.element(m_moves.front().element) : nullptr;
+    setText(
+        e ? QStringLiteral("move %1").arg(e->name) : QStringLiteral("move %1 elements").arg(m_moves.size()));
 }
 
 void MoveElementsCommand::redo()
@@ -55,7 +57,8 @@ void SetParameterCommand::undo()
     m_document.setParameter(m_index, m_before);
 }
 
-SetElementParameterCommand::SetElementParameterCommand(Document& document, ElementId element, QString parameter, QString expression)
+SetElementParameterCommand::SetElementParameterCommand(
+    Document& document, ElementId element, QString parameter, QString expression)
     : m_document(document)
     , m_element(element)
     , m_parameter(std::move(parameter))
@@ -94,7 +97,8 @@ void RenameElementCommand::redo()
         setObsolete(true);
         return;
     }
-    m_document.setUi(withRenamedSliders(m_uiBefore, m_before, m_after, true)); // its parameters' sliders follow
+    m_document.setUi(
+        withRenamedSliders(m_uiBefore, m_before, m_after, true)); // its parameters' sliders follow
 }
 
 void RenameElementCommand::undo()
@@ -163,7 +167,8 @@ RemoveCommand::RemoveCommand(Document& document, std::vector<ElementId> elements
             m_bonds.push_back(bond);
     for (const auto& [id, element] : graph.elements)
         if (!removed.contains(id)
-            && std::any_of(element.inputs.begin(), element.inputs.end(), [&](ElementId in) { return removed.contains(in); }))
+            && std::any_of(element.inputs.begin(), element.inputs.end(),
+                [&](ElementId in) { return removed.contains(in); }))
             m_inputsBefore.emplace_back(id, element.inputs);
     setText(m_elements.size() + m_bonds.size() == 1 && !m_elements.empty()
             ? QStringLiteral("delete %1").arg(m_elements.front().name)
@@ -251,7 +256,8 @@ MakeSubmodelCommand::MakeSubmodelCommand(Document& document, SubmodelExtraction 
     for (const auto& [from, to] : extraction.renamed)
         m_after.ui = withRenamedSliders(m_after.ui, from, to, true);
     const Element* instance = m_after.graph.element(m_instance);
-    setText(QStringLiteral("make submodel %1").arg(instance ? instance->settings.value(kDefinitionSetting) : QString()));
+    setText(QStringLiteral("make submodel %1")
+                .arg(instance ? instance->settings.value(kDefinitionSetting) : QString()));
 }
 
 void MakeSubmodelCommand::redo()
@@ -316,7 +322,8 @@ ReverseBondsCommand::ReverseBondsCommand(Document& document, std::vector<BondId>
     : m_document(document)
     , m_bonds(std::move(bonds))
 {
-    setText(m_bonds.size() == 1 ? QStringLiteral("reverse bond") : QStringLiteral("reverse %1 bonds").arg(m_bonds.size()));
+    setText(m_bonds.size() == 1 ? QStringLiteral("reverse bond")
+                                : QStringLiteral("reverse %1 bonds").arg(m_bonds.size()));
 }
 
 void ReverseBondsCommand::redo()
@@ -360,7 +367,8 @@ SetOutputsCommand::SetOutputsCommand(Document& document, std::vector<OutputSpec>
     , m_before(document.project().outputs)
     , m_after(std::move(outputs))
 {
-    setText(m_after.size() > m_before.size() ? QStringLiteral("add output %1").arg(m_after.back().name) : QStringLiteral("edit outputs"));
+    setText(m_after.size() > m_before.size() ? QStringLiteral("add output %1").arg(m_after.back().name)
+                                             : QStringLiteral("edit outputs"));
 }
 
 void SetOutputsCommand::redo()

@@ -21,9 +21,9 @@
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_panel.h"
 #include "widgets/editor/run_panel.h"
-#include "widgets/plots/interactive_plot.h"
 #include "widgets/editor/slider_panel.h"
 #include "widgets/plots/display_units.h"
+#include "widgets/plots/interactive_plot.h"
 #include "widgets/plots/plot_builder.h"
 #include "widgets/plots/qcustomplot_include.h"
 #include "widgets/report/html_report.h"
@@ -35,10 +35,10 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
-#include <QInputDialog>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QLineEdit>
 #include <QLocale>
 #include <QMenuBar>
@@ -59,7 +59,6 @@
 
 namespace paynter::widgets {
 
-
 EditorWindow::EditorWindow(QWidget* parent)
     : QMainWindow(parent)
     , m_runner(new ExperimentRunner(this))
@@ -73,7 +72,8 @@ EditorWindow::EditorWindow(QWidget* parent)
     m_recoveryPrompt = [this](const io::RecoverableFile& file) {
         return QMessageBox::question(this, tr("Recover unsaved edits?"),
                    tr("An autosave of %1 from %2 holds edits that were never saved. Recover them?")
-                       .arg(QFileInfo(file.projectPath).fileName(), QLocale().toString(file.autosaved, QLocale::ShortFormat)),
+                       .arg(QFileInfo(file.projectPath).fileName(),
+                           QLocale().toString(file.autosaved, QLocale::ShortFormat)),
                    QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes)
             == QMessageBox::Yes;
     };
@@ -84,7 +84,9 @@ EditorWindow::EditorWindow(QWidget* parent)
         return QFileDialog::getSaveFileName(this, caption, start, filter);
     };
     m_askSubmodelName = [this](const QString& suggested) {
-        return QInputDialog::getText(this, tr("Make submodel"), tr("Name of the new submodel definition:"), QLineEdit::Normal, suggested).trimmed();
+        return QInputDialog::getText(this, tr("Make submodel"), tr("Name of the new submodel definition:"),
+            QLineEdit::Normal, suggested)
+            .trimmed();
     };
     auto* splitter = new QSplitter(Qt::Vertical, this);
     // The canvas, under the breadcrumb of the submodel definitions opened from it.
@@ -133,7 +135,8 @@ EditorWindow::EditorWindow(QWidget* parent)
     addOutput->setObjectName(QStringLiteral("addOutput"));
     outputRow->addWidget(m_outputQuantity);
     outputRow->addWidget(addOutput, 1);
-    connect(addOutput, &QPushButton::clicked, this, [this] { addOutputOfSelection(m_outputQuantity->currentText()); });
+    connect(addOutput, &QPushButton::clicked, this,
+        [this] { addOutputOfSelection(m_outputQuantity->currentText()); });
     elementLayout->addWidget(m_elementName);
     elementLayout->addWidget(m_elementTable);
     elementLayout->addLayout(outputRow);
@@ -151,7 +154,9 @@ EditorWindow::EditorWindow(QWidget* parent)
             const int before = m_undoStack.count();
             m_undoStack.push(new RenameBondCommand(*m_document, bond, name)); // the stack owns it
             if (m_undoStack.count() == before) {
-                m_messages->appendPlainText(tr("Cannot name the bond '%1': names are letters, digits and _, unique among bonds").arg(name));
+                m_messages->appendPlainText(
+                    tr("Cannot name the bond '%1': names are letters, digits and _, unique among bonds")
+                        .arg(name));
                 m_elementName->setText(b->name);
             }
             return;
@@ -188,7 +193,8 @@ EditorWindow::EditorWindow(QWidget* parent)
     m_equations->setReadOnly(true);
     m_equations->setLineWrapMode(QPlainTextEdit::NoWrap);
     m_equations->setToolTip(tr("Click an equation to select its element on the canvas"));
-    connect(m_equations, &QPlainTextEdit::cursorPositionChanged, this, &EditorWindow::selectElementOfEquation);
+    connect(
+        m_equations, &QPlainTextEdit::cursorPositionChanged, this, &EditorWindow::selectElementOfEquation);
     auto* equationsDock = new QDockWidget(tr("Equations"), this);
     equationsDock->setObjectName(QStringLiteral("equations"));
     equationsDock->setWidget(m_equations);
@@ -223,10 +229,11 @@ EditorWindow::EditorWindow(QWidget* parent)
     tabifyDockWidget(parametersDock, experimentsDock);
     parametersDock->raise();
     // The panel's selection is what Run runs.
-    connect(m_experimentsPanel, &ExperimentsPanel::currentExperimentChanged, this, [this](const QString& name) {
-        if (const int index = m_experiments->findText(name); index >= 0)
-            m_experiments->setCurrentIndex(index);
-    });
+    connect(
+        m_experimentsPanel, &ExperimentsPanel::currentExperimentChanged, this, [this](const QString& name) {
+            if (const int index = m_experiments->findText(name); index >= 0)
+                m_experiments->setCurrentIndex(index);
+        });
 
     m_messages = new QPlainTextEdit(this);
     connect(m_runPanel->plotView(), &InteractivePlot::message, m_messages, &QPlainTextEdit::appendPlainText);
@@ -332,7 +339,8 @@ void EditorWindow::buildActions()
     m_experiments->setMinimumContentsLength(24);
     m_experiments->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     tools->addWidget(m_experiments);
-    m_runAction = tools->addAction(style()->standardIcon(QStyle::SP_MediaPlay), tr("Run"), this, [this] { runExperiment(); });
+    m_runAction = tools->addAction(
+        style()->standardIcon(QStyle::SP_MediaPlay), tr("Run"), this, [this] { runExperiment(); });
     m_runAction->setShortcut(Qt::Key_F5);
     QAction* runAll = tools->addAction(tr("Run all"), this, [this] { runAllExperiments(); });
     runAll->setObjectName(QStringLiteral("runAll"));
@@ -351,7 +359,8 @@ void EditorWindow::buildActions()
     simulation->addAction(m_cancelAction);
     QAction* power = simulation->addAction(tr("&Power flow of the selected transient"), this, [this] {
         if (m_document)
-            m_powerFlow->compute(m_document->project(), m_experiments->currentText(), QFileInfo(m_document->filePath()).absolutePath());
+            m_powerFlow->compute(m_document->project(), m_experiments->currentText(),
+                QFileInfo(m_document->filePath()).absolutePath());
     });
     power->setObjectName(QStringLiteral("powerFlow"));
 }
@@ -360,13 +369,15 @@ bool EditorWindow::saveAs()
 {
     if (!m_document)
         return false;
-    const QString path = m_chooseSave(tr("Save project"), tr("Bond graph projects (*.bgproj)"), m_document->filePath());
+    const QString path
+        = m_chooseSave(tr("Save project"), tr("Bond graph projects (*.bgproj)"), m_document->filePath());
     return !path.isEmpty() && saveProject(path);
 }
 
 bool EditorWindow::writeReport(const QString& path)
 {
-    const Experiment* experiment = m_document && m_lastResult ? m_document->project().experiment(m_lastResult->experiment) : nullptr;
+    const Experiment* experiment
+        = m_document && m_lastResult ? m_document->project().experiment(m_lastResult->experiment) : nullptr;
     if (!experiment) {
         m_messages->appendPlainText(tr("Run an experiment first: the report shows its result"));
         return false;
@@ -389,18 +400,18 @@ bool EditorWindow::writeReport(const QString& path)
 void EditorWindow::buildHelpMenu()
 {
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    QAction* about = help->addAction(tr("&About Paynter"), this, [this] {
-        QMessageBox::about(this, tr("About Paynter"), aboutText());
-    });
+    QAction* about = help->addAction(
+        tr("&About Paynter"), this, [this] { QMessageBox::about(this, tr("About Paynter"), aboutText()); });
     about->setObjectName(QStringLiteral("about"));
 }
 
 QString EditorWindow::aboutText()
 {
     // main() sets the application version to the program's (PAYNTER_VERSION).
-    return tr("<h3>Paynter %1</h3><p>Bond graph editor and simulator.</p><p>Project file format version %2.</p>"
-              "<p>Draw: drag a kind from the palette (or type its symbol on the canvas: C, 1, TF); drag from an "
-              "element's edge to another element to bond them; drag from a block to an input for a signal.</p>")
+    return tr(
+        "<h3>Paynter %1</h3><p>Bond graph editor and simulator.</p><p>Project file format version %2.</p>"
+        "<p>Draw: drag a kind from the palette (or type its symbol on the canvas: C, 1, TF); drag from an "
+        "element's edge to another element to bond them; drag from a block to an input for a signal.</p>")
         .arg(QCoreApplication::applicationVersion())
         .arg(io::kFormatVersion);
 }
@@ -414,9 +425,8 @@ void EditorWindow::buildInsertMenu()
         if (!kind || isSubmodelInstance(*kind))
             continue;
         QMenu* menu = isSignalBlock(*kind) ? signalMenu : insert;
-        menu->addAction(QStringLiteral("%1  (%2)").arg(type, kindInfo(*kind).displayName), this, [this, type] {
-            addElement(type, m_view->mapToScene(m_view->viewport()->rect().center()));
-        });
+        menu->addAction(QStringLiteral("%1  (%2)").arg(type, kindInfo(*kind).displayName), this,
+            [this, type] { addElement(type, m_view->mapToScene(m_view->viewport()->rect().center())); });
     }
 }
 
@@ -432,7 +442,8 @@ bool EditorWindow::bondSelected()
         return false;
     const std::vector<ElementId>& selected = m_scene->selectedElements();
     if (selected.size() != 2) {
-        m_messages->appendPlainText(tr("To bond, select two elements: power flows from the first to the second"));
+        m_messages->appendPlainText(
+            tr("To bond, select two elements: power flows from the first to the second"));
         return false;
     }
     return m_scene->connectElements(selected[0], {}, selected[1], {});
@@ -458,8 +469,9 @@ void EditorWindow::buildClipboardActions(QMenu* edit)
         const QMimeData* mime = QGuiApplication::clipboard()->mimeData();
         if (!m_scene || !mime)
             return;
-        if (m_scene->paste(mime->hasFormat(QString::fromLatin1(kFragmentMime)) ? mime->data(QString::fromLatin1(kFragmentMime))
-                                                                               : mime->text().toUtf8()))
+        if (m_scene->paste(mime->hasFormat(QString::fromLatin1(kFragmentMime))
+                    ? mime->data(QString::fromLatin1(kFragmentMime))
+                    : mime->text().toUtf8()))
             showSelection();
     };
     QAction* cut = edit->addAction(tr("Cu&t"), this, [this, copy] {
@@ -507,8 +519,8 @@ bool EditorWindow::addOutputOfSelection(const QString& quantity)
     if (!e)
         return false;
     const QString suffix = quantity == QLatin1String("effort") ? QStringLiteral("e")
-        : quantity == QLatin1String("flow")                      ? QStringLiteral("f")
-                                                                 : QStringLiteral("state");
+        : quantity == QLatin1String("flow")                    ? QStringLiteral("f")
+                                                               : QStringLiteral("state");
     std::vector<OutputSpec> outputs = m_document->project().outputs;
     QString name = QStringLiteral("%1_%2").arg(e->name, suffix);
     for (int n = 2; m_document->project().output(name); ++n)
@@ -530,7 +542,9 @@ void EditorWindow::showSelectedElement()
     if (m_makeSubmodelAction)
         m_makeSubmodelAction->setEnabled(!selected.empty() && definitionDepth() == 0);
     const Element* e = id.valid() ? m_document->project().graph.element(id) : nullptr;
-    const Bond* bond = !e && m_scene->selectedBonds().size() == 1 ? m_document->project().graph.bond(*m_scene->selectedBonds().begin()) : nullptr;
+    const Bond* bond = !e && m_scene->selectedBonds().size() == 1
+        ? m_document->project().graph.bond(*m_scene->selectedBonds().begin())
+        : nullptr;
     m_elementName->setEnabled(e || bond);
     m_elementName->setPlaceholderText(bond ? tr("bond name (optional)") : tr("select an element"));
     m_elementName->setText(e ? e->name : bond ? bond->name : QString());
@@ -569,7 +583,8 @@ void EditorWindow::layOutIfUnplaced()
     command->setText(tr("lay out the diagram"));
     m_undoStack.push(command);
     m_view->fitGraph();
-    m_messages->appendPlainText(tr("The file has no positions for its elements: laid them out (Edit > Undo restores the file's)."));
+    m_messages->appendPlainText(
+        tr("The file has no positions for its elements: laid them out (Edit > Undo restores the file's)."));
 }
 
 bool EditorWindow::importBondGraphTools(const QString& path)
@@ -633,9 +648,12 @@ void EditorWindow::showDocument()
     connect(m_scene.get(), &GraphScene::contextMenuRequested, this, &EditorWindow::showCanvasMenu);
     connect(m_document.get(), &Document::modelChanged, m_equationsTimer, qOverload<>(&QTimer::start));
     connect(m_document.get(), &Document::modelChanged, this, [this] {
-        statusBar()->showMessage(tr("%1 elements, %2 bonds").arg(m_document->project().graph.elements.size()).arg(m_document->project().graph.bonds.size()));
+        statusBar()->showMessage(tr("%1 elements, %2 bonds")
+                                     .arg(m_document->project().graph.elements.size())
+                                     .arg(m_document->project().graph.bonds.size()));
     });
-    m_palette->showLibrary(m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath());
+    m_palette->showLibrary(
+        m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath());
     m_equationsTimer->start();
     connect(m_document.get(), &Document::elementChanged, this, [this](ElementId id, ElementChange change) {
         if (change == ElementChange::Name && id == m_elementParameters->element())
@@ -649,17 +667,22 @@ void EditorWindow::showDocument()
             m_experiments->addItem(e.name);
             m_experiments->setItemData(m_experiments->count() - 1, e.description, Qt::ToolTipRole);
         }
-        const QString wanted = m_experimentsPanel->currentExperiment().isEmpty() ? shown : m_experimentsPanel->currentExperiment();
+        const QString wanted = m_experimentsPanel->currentExperiment().isEmpty()
+            ? shown
+            : m_experimentsPanel->currentExperiment();
         if (const int index = m_experiments->findText(wanted); index >= 0)
             m_experiments->setCurrentIndex(index);
     };
     m_experimentsPanel->setDocument(m_document.get(), &m_undoStack);
     m_sliders->setDefinitions(m_scene->definitions());
     // A slider's mark widens the name cell; keep the names readable.
-    connect(m_document.get(), &Document::uiChanged, m_table, [this] { m_table->resizeColumnToContents(ParameterTableModel::Name); });
-    connect(m_document.get(), &Document::uiChanged, m_elementTable, [this] { m_elementTable->resizeColumnToContents(ElementParameterModel::Parameter); });
+    connect(m_document.get(), &Document::uiChanged, m_table,
+        [this] { m_table->resizeColumnToContents(ParameterTableModel::Name); });
+    connect(m_document.get(), &Document::uiChanged, m_elementTable,
+        [this] { m_elementTable->resizeColumnToContents(ElementParameterModel::Parameter); });
     m_sliders->setDocument(m_document.get(), &m_undoStack);
-    if (auto* dock = qobject_cast<QDockWidget*>(m_sliders->parentWidget()); dock && m_sliders->sliderCount() > 0)
+    if (auto* dock = qobject_cast<QDockWidget*>(m_sliders->parentWidget());
+        dock && m_sliders->sliderCount() > 0)
         dock->raise(); // the project's sliders, where it was left
     fillExperimentChoices();
     connect(m_document.get(), &Document::experimentsChanged, this, fillExperimentChoices);
@@ -667,7 +690,8 @@ void EditorWindow::showDocument()
     // leads back to what is there.
     if (m_document->isModified())
         m_undoStack.resetClean();
-    m_cleanConnection = connect(&m_undoStack, &QUndoStack::cleanChanged, this, &EditorWindow::cleanStateChanged);
+    m_cleanConnection
+        = connect(&m_undoStack, &QUndoStack::cleanChanged, this, &EditorWindow::cleanStateChanged);
     updateTitle();
 
     // What `paynter-cli check` would say about the main graph (nothing yet about a blank one).
@@ -698,17 +722,20 @@ Result<std::unique_ptr<Document>> EditorWindow::openOrRecover(const QString& pat
         if (!file.newerThanProject || QFileInfo(file.projectPath).absoluteFilePath() != absolute)
             continue;
         if (!m_recoveryPrompt(file)) {
-            report(io::discardAutosave({ path, {}, {} }), tr("Discarded the autosave of %1").arg(QFileInfo(path).fileName()));
+            report(io::discardAutosave({ path, {}, {} }),
+                tr("Discarded the autosave of %1").arg(QFileInfo(path).fileName()));
             continue;
         }
         Diagnostics notes;
         auto recovered = io::recoverAutosave(file.autosavePath, &notes);
         if (!recovered) {
-            report(recovered.errors(), tr("The autosave %1 cannot be read; opening the file as saved").arg(file.autosavePath));
+            report(recovered.errors(),
+                tr("The autosave %1 cannot be read; opening the file as saved").arg(file.autosavePath));
             continue;
         }
-        report(notes, tr("Recovered the unsaved edits of %1 (autosaved %2); save to keep them")
-                          .arg(QFileInfo(path).fileName(), QLocale().toString(file.autosaved, QLocale::ShortFormat)));
+        report(notes,
+            tr("Recovered the unsaved edits of %1 (autosaved %2); save to keep them")
+                .arg(QFileInfo(path).fileName(), QLocale().toString(file.autosaved, QLocale::ShortFormat)));
         return Document::recovered(std::move(recovered.value()), path);
     }
     return opened;
@@ -733,7 +760,8 @@ void EditorWindow::cleanStateChanged(bool clean)
 {
     m_document->setModified(!clean);
     // Back at what the file holds (saved, or undone to it): nothing is left to recover.
-    if (const Diagnostics problems = clean ? io::discardAutosave(autosaveSlot()) : Diagnostics {}; !problems.empty())
+    if (const Diagnostics problems = clean ? io::discardAutosave(autosaveSlot()) : Diagnostics {};
+        !problems.empty())
         report(problems, tr("Cannot remove the autosave"));
     updateTitle();
 }
@@ -742,7 +770,8 @@ bool EditorWindow::autosaveNow()
 {
     if (!isModified() || m_document->filePath().isEmpty())
         return false;
-    const Diagnostics problems = io::writeAutosave(m_document->project(), autosaveSlot(), m_document->savedText());
+    const Diagnostics problems
+        = io::writeAutosave(m_document->project(), autosaveSlot(), m_document->savedText());
     if (problems.hasErrors()) {
         report(problems, tr("Autosave failed"));
         return false;
@@ -825,14 +854,22 @@ void EditorWindow::showResult(const QString& experiment, const Result<Experiment
     for (auto it = m_lastResult->metrics.begin(); it != m_lastResult->metrics.end(); ++it) {
         const QJsonObject m = it.value().toObject();
         const QJsonValue value = m.value(QStringLiteral("value"));
-        metrics << QStringLiteral("  %1 = %2").arg(it.key(),
-                       value.isDouble() ? formatQuantity(value.toDouble(), m.value(QStringLiteral("unit")).toString()) : QStringLiteral("-"));
+        metrics << QStringLiteral("  %1 = %2")
+                       .arg(it.key(),
+                           value.isDouble()
+                               ? formatQuantity(value.toDouble(), m.value(QStringLiteral("unit")).toString())
+                               : QStringLiteral("-"));
     }
-    report(m_lastResult->notes, tr("%1: %2 steps (%3)").arg(experiment).arg(m_lastResult->statistics.steps).arg(m_lastResult->statistics.method));
+    report(m_lastResult->notes,
+        tr("%1: %2 steps (%3)")
+            .arg(experiment)
+            .arg(m_lastResult->statistics.steps)
+            .arg(m_lastResult->statistics.method));
     if (!metrics.isEmpty())
         m_messages->appendPlainText(metrics.join(QLatin1Char('\n')));
     const bool stopped = wasStopped(*m_lastResult);
-    statusBar()->showMessage(stopped ? tr("%1 stopped; the plot shows what it computed").arg(experiment) : tr("%1 done").arg(experiment));
+    statusBar()->showMessage(stopped ? tr("%1 stopped; the plot shows what it computed").arg(experiment)
+                                     : tr("%1 done").arg(experiment));
     Q_EMIT runFinished(true);
     if (!stopped && !m_runAllQueue.isEmpty())
         runExperiment(m_runAllQueue.takeFirst());
@@ -878,7 +915,8 @@ void EditorWindow::closeEvent(QCloseEvent* event)
 QString EditorWindow::documentName() const
 {
     if (m_document->filePath().isEmpty()) // imported or new
-        return m_document->project().name.isEmpty() ? tr("untitled") : tr("%1 (not saved)").arg(m_document->project().name);
+        return m_document->project().name.isEmpty() ? tr("untitled")
+                                                    : tr("%1 (not saved)").arg(m_document->project().name);
     return QFileInfo(m_document->filePath()).fileName();
 }
 

@@ -102,7 +102,8 @@ public:
 
     // The file dialogs of File > Open, Import and Save As (a test answers them): the path
     // chosen for (caption, file filter, starting path), or "" for cancel.
-    using FileChooser = std::function<QString(const QString& caption, const QString& filter, const QString& start)>;
+    using FileChooser
+        = std::function<QString(const QString& caption, const QString& filter, const QString& start)>;
     void setOpenFileChooser(FileChooser chooser) { m_chooseOpen = std::move(chooser); }
     void setSaveFileChooser(FileChooser chooser) { m_chooseSave = std::move(chooser); }
     // Help > About: the program and project file format versions.
@@ -203,8 +204,8 @@ private:
     std::unique_ptr<ElementParameterModel> m_elementParameters;
     std::optional<ExperimentResult> m_lastResult;
     ExperimentRunner* m_runner = nullptr; // child QObject
-    QTimer* m_liveTimer = nullptr;        // child QObject
-    QTimer* m_autosaveTimer = nullptr;    // child QObject
+    QTimer* m_liveTimer = nullptr; // child QObject
+    QTimer* m_autosaveTimer = nullptr; // child QObject
     RecoveryPrompt m_recoveryPrompt;
     FileChooser m_chooseOpen;
     FileChooser m_chooseSave;
@@ -215,17 +216,17 @@ private:
     QTableView* m_table = nullptr;
     QTableView* m_elementTable = nullptr;
     QLineEdit* m_elementName = nullptr;
-    QCustomPlot* m_plot = nullptr;     // the run panel's
+    QCustomPlot* m_plot = nullptr; // the run panel's
     RunPanel* m_runPanel = nullptr;
     PowerFlowPanel* m_powerFlow = nullptr; // in its dock
     ExperimentsPanel* m_experimentsPanel = nullptr; // in its dock
-    SliderPanel* m_sliders = nullptr;  // in its dock
-    LiveRerun* m_liveRerun = nullptr;  // child QObject
-    QTimer* m_rerunTimer = nullptr;    // child QObject: polls a slow rerun
-    QString m_rerunExperiment;         // of the newest rerun asked for
+    SliderPanel* m_sliders = nullptr; // in its dock
+    LiveRerun* m_liveRerun = nullptr; // child QObject
+    QTimer* m_rerunTimer = nullptr; // child QObject: polls a slow rerun
+    QString m_rerunExperiment; // of the newest rerun asked for
     QMap<QString, QString> m_rerunOverrides;
     bool m_rerunProgressShown = false; // the run panel follows the newest rerun's live result
-    QStringList m_runAllQueue;         // experiments Run all has still to start
+    QStringList m_runAllQueue; // experiments Run all has still to start
     QComboBox* m_experiments = nullptr;
     QPlainTextEdit* m_messages = nullptr;
     QPlainTextEdit* m_equations = nullptr;

@@ -33,8 +33,10 @@ bool EditorWindow::openInstance(ElementId id)
         return false;
     const auto definition = from->definitions()(*instance);
     if (!definition) {
-        m_messages->appendPlainText(tr("Cannot open '%1': its definition '%2' is not found")
-                                        .arg(instance->name, instance->settings.value(kLibrarySetting, instance->settings.value(kDefinitionSetting))));
+        m_messages->appendPlainText(
+            tr("Cannot open '%1': its definition '%2' is not found")
+                .arg(instance->name,
+                    instance->settings.value(kLibrarySetting, instance->settings.value(kDefinitionSetting))));
         return false;
     }
     // The definition as a project of its own: its graph, parameters and ports, with the
@@ -57,7 +59,8 @@ bool EditorWindow::openInstance(ElementId id)
     }
     auto level = std::make_unique<DefinitionLevel>();
     level->title = QStringLiteral("%1 : %2").arg(instance->name, definition->name);
-    level->document = path.isEmpty() ? std::make_unique<Document>(std::move(project)) : Document::recovered(std::move(project), path);
+    level->document = path.isEmpty() ? std::make_unique<Document>(std::move(project))
+                                     : Document::recovered(std::move(project), path);
     level->scene = std::make_unique<GraphScene>(*level->document, m_undoStack);
     level->scene->setReadOnly(true);
     connect(level->scene.get(), &GraphScene::instanceOpened, this, &EditorWindow::openInstance);
@@ -67,7 +70,8 @@ bool EditorWindow::openInstance(ElementId id)
     m_view->setScene(m_levels.back()->scene.get());
     m_view->fitGraph();
     updateBreadcrumb();
-    statusBar()->showMessage(tr("Definition of %1 (read-only; override its parameters on the instance). Click the project's name above to go back")
+    statusBar()->showMessage(tr("Definition of %1 (read-only; override its parameters on the instance). "
+                                "Click the project's name above to go back")
                                  .arg(m_levels.back()->title));
     return true;
 }
@@ -100,7 +104,9 @@ void EditorWindow::updateBreadcrumb()
     m_breadcrumb->setVisible(!m_levels.empty());
     if (m_levels.empty() || !m_document)
         return;
-    QStringList titles { m_document->filePath().isEmpty() ? m_document->project().name : QFileInfo(m_document->filePath()).completeBaseName() };
+    QStringList titles { m_document->filePath().isEmpty()
+            ? m_document->project().name
+            : QFileInfo(m_document->filePath()).completeBaseName() };
     for (const auto& level : m_levels)
         titles << level->title;
     for (int i = 0; i < titles.size(); ++i) {

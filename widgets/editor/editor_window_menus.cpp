@@ -70,10 +70,12 @@ void EditorWindow::buildFileMenu(QMenu* file)
         if (m_recentMenu->isEmpty())
             m_recentMenu->addAction(tr("(none)"))->setEnabled(false);
     });
-    file->addAction(tr("Re&vert"), this, [this] { revertProject(); })->setObjectName(QStringLiteral("revert"));
+    file->addAction(tr("Re&vert"), this, [this] { revertProject(); })
+        ->setObjectName(QStringLiteral("revert"));
     file->addSeparator();
     QAction* import = file->addAction(tr("&Import BondGraphTools model..."), this, [this] {
-        const QString path = m_chooseOpen(tr("Import a BondGraphTools model"), tr("BondGraphTools models (*.bg)"), {});
+        const QString path
+            = m_chooseOpen(tr("Import a BondGraphTools model"), tr("BondGraphTools models (*.bg)"), {});
         if (!path.isEmpty())
             importBondGraphTools(path);
     });
@@ -88,7 +90,8 @@ void EditorWindow::buildFileMenu(QMenu* file)
     });
     file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, &EditorWindow::saveAs);
     file->addAction(tr("&Export diagram..."), this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Export diagram"), {}, tr("SVG (*.svg);;PNG (*.png);;PDF (*.pdf)"));
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export diagram"), {}, tr("SVG (*.svg);;PNG (*.png);;PDF (*.pdf)"));
         if (!path.isEmpty())
             exportDiagram(path);
     });
@@ -107,8 +110,10 @@ void EditorWindow::buildViewAndHelpMenus()
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(tr("&Fit to window"), Qt::CTRL | Qt::Key_0, this, [this] { m_view->fitGraph(); });
     view->addAction(tr("&Actual size (100 %)"), Qt::CTRL | Qt::Key_1, this, [this] { m_view->setZoom(1.0); });
-    view->addAction(tr("Zoom &in"), QKeySequence::ZoomIn, this, [this] { m_view->setZoom(m_view->zoom() * 1.25); });
-    view->addAction(tr("Zoom &out"), QKeySequence::ZoomOut, this, [this] { m_view->setZoom(m_view->zoom() / 1.25); });
+    view->addAction(
+        tr("Zoom &in"), QKeySequence::ZoomIn, this, [this] { m_view->setZoom(m_view->zoom() * 1.25); });
+    view->addAction(
+        tr("Zoom &out"), QKeySequence::ZoomOut, this, [this] { m_view->setZoom(m_view->zoom() / 1.25); });
     view->addSeparator();
     QAction* snap = view->addAction(tr("&Snap to grid"));
     snap->setObjectName(QStringLiteral("snapToGrid"));
@@ -127,17 +132,22 @@ void EditorWindow::buildViewAndHelpMenus()
     buildHelpMenu();
 }
 
-bool EditorWindow::snapsToGrid() const { return QSettings().value(QString::fromLatin1(kSnapKey), true).toBool(); }
+bool EditorWindow::snapsToGrid() const
+{
+    return QSettings().value(QString::fromLatin1(kSnapKey), true).toBool();
+}
 
 void EditorWindow::buildAlignMenu(QMenu* edit)
 {
     QMenu* align = edit->addMenu(tr("&Align"));
     align->setToolTipsVisible(true);
     const std::pair<Alignment, QString> entries[] = { { Alignment::Left, tr("&Left edges") },
-        { Alignment::HorizontalCentre, tr("&Centres, one above another") }, { Alignment::Right, tr("&Right edges") },
-        { Alignment::Top, tr("&Top edges") }, { Alignment::VerticalCentre, tr("&Middles, side by side") },
+        { Alignment::HorizontalCentre, tr("&Centres, one above another") },
+        { Alignment::Right, tr("&Right edges") }, { Alignment::Top, tr("&Top edges") },
+        { Alignment::VerticalCentre, tr("&Middles, side by side") },
         { Alignment::Bottom, tr("&Bottom edges") } };
-    const char* names[] = { "alignLeft", "alignCentre", "alignRight", "alignTop", "alignMiddle", "alignBottom" };
+    const char* names[]
+        = { "alignLeft", "alignCentre", "alignRight", "alignTop", "alignMiddle", "alignBottom" };
     for (std::size_t i = 0; i < std::size(entries); ++i) {
         const Alignment how = entries[i].first;
         QAction* action = align->addAction(entries[i].second, this, [this, how] {
@@ -151,10 +161,12 @@ void EditorWindow::buildAlignMenu(QMenu* edit)
 
 void EditorWindow::buildSubmodelAction(QMenu* edit)
 {
-    m_makeSubmodelAction = edit->addAction(tr("Make &submodel from selection"), this, [this] { makeSubmodelFromSelection(); });
+    m_makeSubmodelAction
+        = edit->addAction(tr("Make &submodel from selection"), this, [this] { makeSubmodelFromSelection(); });
     m_makeSubmodelAction->setObjectName(QStringLiteral("makeSubmodel"));
     m_makeSubmodelAction->setShortcut(Qt::CTRL | Qt::Key_G);
-    m_makeSubmodelAction->setToolTip(tr("Puts the selected elements into a new submodel; the bonds and signals across the border become its ports"));
+    m_makeSubmodelAction->setToolTip(tr("Puts the selected elements into a new submodel; the bonds and "
+                                        "signals across the border become its ports"));
     m_makeSubmodelAction->setEnabled(false); // nothing is selected yet
 }
 
@@ -184,7 +196,8 @@ bool EditorWindow::newProject()
     m_messages->clear();
     adopt(std::make_unique<Document>(blankProject()));
     m_view->setZoom(1.0);
-    statusBar()->showMessage(tr("New project: drag elements from the palette, then bonds from element to element"));
+    statusBar()->showMessage(
+        tr("New project: drag elements from the palette, then bonds from element to element"));
     return true;
 }
 
@@ -192,7 +205,8 @@ bool EditorWindow::revertProject()
 {
     if (!m_document || m_document->filePath().isEmpty() || !m_document->isModified())
         return false;
-    const auto answer = QMessageBox::question(this, tr("Revert"), tr("Discard every unsaved edit of %1?").arg(QFileInfo(m_document->filePath()).fileName()));
+    const auto answer = QMessageBox::question(this, tr("Revert"),
+        tr("Discard every unsaved edit of %1?").arg(QFileInfo(m_document->filePath()).fileName()));
     if (answer != QMessageBox::Yes)
         return false;
     const QString path = m_document->filePath();
@@ -232,7 +246,8 @@ bool EditorWindow::exportDiagram(const QString& path)
         painter.end();
         ok = image.save(path);
     } else {
-        m_messages->appendPlainText(tr("Cannot export to '%1': the name must end in .svg, .png or .pdf").arg(path));
+        m_messages->appendPlainText(
+            tr("Cannot export to '%1': the name must end in .svg, .png or .pdf").arg(path));
         return false;
     }
     if (!ok)
@@ -290,7 +305,8 @@ void EditorWindow::refreshEquations()
         m_equations->setPlainText(tr("(no elements yet)"));
         return;
     }
-    const QString directory = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
+    const QString directory
+        = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
     auto model = CompiledModel::build(m_document->project(), {}, {}, directory);
     const int scroll = m_equations->verticalScrollBar() ? m_equations->verticalScrollBar()->value() : 0;
     m_equations->setPlainText(model ? equations::listing(model->system, equations::ListingFormat::Text)

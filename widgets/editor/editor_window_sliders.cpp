@@ -55,14 +55,16 @@ void EditorWindow::buildSliders(QDockWidget* besides)
         dock->raise();
     });
 
-    connect(m_sliders, &SliderPanel::commitRefused, this, [this](const QString& parameter, const QString& why) {
-        statusBar()->showMessage(tr("The slider for %1 changes nothing: %2").arg(parameter, why));
-    });
+    connect(
+        m_sliders, &SliderPanel::commitRefused, this, [this](const QString& parameter, const QString& why) {
+            statusBar()->showMessage(tr("The slider for %1 changes nothing: %2").arg(parameter, why));
+        });
 
     m_liveRerun = new LiveRerun(this);
-    connect(m_sliders, &SliderPanel::liveValue, this, [this](const QString& parameter, const QString& valueText) {
-        rerunWith({ { parameter, valueText } });
-    });
+    connect(
+        m_sliders, &SliderPanel::liveValue, this, [this](const QString& parameter, const QString& valueText) {
+            rerunWith({ { parameter, valueText } });
+        });
     // Escape: the document's value again (the drag made no edit).
     connect(m_sliders, &SliderPanel::liveRestored, this, [this] { rerunWith({}); });
     connect(m_liveRerun, &LiveRerun::finished, this, &EditorWindow::showRerun);
@@ -89,15 +91,21 @@ void EditorWindow::buildSliders(QDockWidget* besides)
             else if (!m_sliders->numericValue(parameter, &why))
                 statusBar()->showMessage(why);
             else if (m_sliders->addSlider(parameter))
-                statusBar()->showMessage(tr("Slider for %1 added; drag it to rerun %2").arg(parameter, m_experiments->currentText()));
+                statusBar()->showMessage(tr("Slider for %1 added; drag it to rerun %2")
+                                             .arg(parameter, m_experiments->currentText()));
         });
     };
     addSliderAction(m_table, [this](int row) {
-        return m_parameters ? m_parameters->index(row, ParameterTableModel::Name).data().toString() : QString();
+        return m_parameters ? m_parameters->index(row, ParameterTableModel::Name).data().toString()
+                            : QString();
     });
     addSliderAction(m_elementTable, [this](int row) {
-        const Element* e = m_document && m_elementParameters ? m_document->project().graph.element(m_elementParameters->element()) : nullptr;
-        return e ? e->name + QLatin1Char('.') + m_elementParameters->index(row, ElementParameterModel::Parameter).data().toString() : QString();
+        const Element* e = m_document && m_elementParameters
+            ? m_document->project().graph.element(m_elementParameters->element())
+            : nullptr;
+        return e ? e->name + QLatin1Char('.')
+                + m_elementParameters->index(row, ElementParameterModel::Parameter).data().toString()
+                 : QString();
     });
 }
 
@@ -115,7 +123,8 @@ void EditorWindow::rerunWith(const QMap<QString, QString>& overrides)
     // With nothing of this experiment shown yet, the document's own run comes first, to be
     // drawn faint under the slider's.
     const bool baseline = !overrides.isEmpty() && !m_runPanel->hasRunOf(experiment);
-    m_liveRerun->request(m_document->project(), experiment, overrides, QFileInfo(m_document->filePath()).absolutePath(), baseline);
+    m_liveRerun->request(m_document->project(), experiment, overrides,
+        QFileInfo(m_document->filePath()).absolutePath(), baseline);
     m_rerunExperiment = experiment;
     m_rerunOverrides = overrides;
     m_rerunProgressShown = false;
@@ -132,7 +141,8 @@ void EditorWindow::showRerunProgress()
     if (live->version() == 0)
         return; // its baseline, or its start, is not done yet
     if (!m_rerunProgressShown) { // the panel follows this run from now on, the shown one faint under it
-        QMap<QString, QString> parameters = withSliderValues(RunPanel::runParameters(m_document->project(), m_rerunExperiment), *m_sliders);
+        QMap<QString, QString> parameters
+            = withSliderValues(RunPanel::runParameters(m_document->project(), m_rerunExperiment), *m_sliders);
         for (auto it = m_rerunOverrides.begin(); it != m_rerunOverrides.end(); ++it)
             parameters.insert(it.key(), it.value());
         m_runPanel->runStarted(m_rerunExperiment, std::move(parameters));
@@ -149,8 +159,9 @@ void EditorWindow::showRerun(const QString& experiment, const QMap<QString, QStr
     m_rerunTimer->stop();
     if (!m_document)
         return;
-    const QString what = overrides.isEmpty() ? experiment
-                                             : QStringLiteral("%1 (%2 = %3)").arg(experiment, overrides.firstKey(), overrides.first());
+    const QString what = overrides.isEmpty()
+        ? experiment
+        : QStringLiteral("%1 (%2 = %3)").arg(experiment, overrides.firstKey(), overrides.first());
     if (!*result) {
         report(result->errors(), tr("%1 failed").arg(what));
         statusBar()->showMessage(tr("%1 failed (see the messages)").arg(what));
@@ -158,9 +169,11 @@ void EditorWindow::showRerun(const QString& experiment, const QMap<QString, QStr
         return;
     }
     if (baseline && *baseline) // remembered first, so that it is the faint one
-        m_runPanel->showRerun(baseline->value(), withSliderValues(RunPanel::runParameters(m_document->project(), experiment), *m_sliders));
+        m_runPanel->showRerun(baseline->value(),
+            withSliderValues(RunPanel::runParameters(m_document->project(), experiment), *m_sliders));
     m_lastResult = result->value();
-    QMap<QString, QString> parameters = withSliderValues(RunPanel::runParameters(m_document->project(), experiment), *m_sliders);
+    QMap<QString, QString> parameters
+        = withSliderValues(RunPanel::runParameters(m_document->project(), experiment), *m_sliders);
     for (auto it = overrides.begin(); it != overrides.end(); ++it)
         parameters.insert(it.key(), it.value());
     m_runPanel->showRerun(*m_lastResult, std::move(parameters));
@@ -168,8 +181,10 @@ void EditorWindow::showRerun(const QString& experiment, const QMap<QString, QStr
     QString message = tr("%1: replotted %2 ms after the change").arg(what).arg(milliseconds, 0, 'f', 1);
     // The slider overrides the experiment's own value while dragging, but the edit it makes on
     // release is the table's, which this experiment does not use: say so.
-    if (const Experiment* e = m_document->project().experiment(experiment); e && !overrides.isEmpty() && e->parameters.contains(overrides.firstKey()))
-        message += tr("; %1 sets %2 itself, so the edit on release does not change its runs").arg(experiment, overrides.firstKey());
+    if (const Experiment* e = m_document->project().experiment(experiment);
+        e && !overrides.isEmpty() && e->parameters.contains(overrides.firstKey()))
+        message += tr("; %1 sets %2 itself, so the edit on release does not change its runs")
+                       .arg(experiment, overrides.firstKey());
     statusBar()->showMessage(message);
     Q_EMIT sliderReplotted(milliseconds);
 }

@@ -32,7 +32,8 @@ bool EditorWindow::makeSubmodelFromSelection()
     if (!m_document || !m_scene)
         return false;
     if (definitionDepth() > 0) {
-        m_messages->appendPlainText(tr("Cannot make a submodel here: a definition is read-only; go back to the project's graph"));
+        m_messages->appendPlainText(
+            tr("Cannot make a submodel here: a definition is read-only; go back to the project's graph"));
         return false;
     }
     const Project& project = m_document->project();
@@ -40,10 +41,12 @@ bool EditorWindow::makeSubmodelFromSelection()
         m_messages->appendPlainText(tr("To make a submodel, select its elements first"));
         return false;
     }
-    const QString name = m_askSubmodelName ? m_askSubmodelName(freeDefinitionName(project)) : freeDefinitionName(project);
+    const QString name
+        = m_askSubmodelName ? m_askSubmodelName(freeDefinitionName(project)) : freeDefinitionName(project);
     if (name.isEmpty())
         return false; // cancelled
-    auto extraction = extractSubmodel(project, m_scene->selectedElements(), name, m_document->nextElementId());
+    auto extraction
+        = extractSubmodel(project, m_scene->selectedElements(), name, m_document->nextElementId());
     if (!extraction) {
         report(extraction.errors(), tr("Cannot make a submodel from the selection:"));
         return false;
@@ -57,7 +60,8 @@ bool EditorWindow::makeSubmodelFromSelection()
     m_scene->clearSelection();
     if (ElementItem* item = m_scene->itemFor(instance))
         item->setSelected(true);
-    statusBar()->showMessage(tr("Made submodel %1; double-click the instance to see its definition").arg(name));
+    statusBar()->showMessage(
+        tr("Made submodel %1; double-click the instance to see its definition").arg(name));
     return true;
 }
 

@@ -11,7 +11,7 @@ namespace paynter::widgets {
 
 namespace {
 
-    constexpr double kBand = 6.0;     // the connection band around the symbol
+    constexpr double kBand = 6.0; // the connection band around the symbol
     constexpr double kPortRadius = 3.5;
 
     QFont labelFont()
@@ -47,19 +47,25 @@ void ElementItem::show(const Element& element)
     m_boxed = isSignalBlock(element.kind) || isSubmodelInstance(element.kind);
     // Bond graph notation for power elements ("C : spring"); blocks and submodels are boxes
     // named by their instance (the kind is in the tool tip).
-    m_label = isJunction(element.kind) ? type : m_boxed ? element.name : QStringLiteral("%1 : %2").arg(type, element.name);
+    m_label = isJunction(element.kind) ? type
+        : m_boxed                      ? element.name
+                                       : QStringLiteral("%1 : %2").arg(type, element.name);
     const auto& parameters = kindInfo(element.kind).parameters;
     m_detail.clear();
     if (!parameters.empty() && element.parameters.contains(parameters.front().name))
-        m_detail = QStringLiteral("%1 = %2").arg(parameters.front().name, element.parameters.value(parameters.front().name));
+        m_detail = QStringLiteral("%1 = %2").arg(
+            parameters.front().name, element.parameters.value(parameters.front().name));
     else if (isSubmodelInstance(element.kind))
-        m_detail = element.settings.value(QStringLiteral("library"), element.settings.value(QStringLiteral("definition")));
+        m_detail = element.settings.value(
+            QStringLiteral("library"), element.settings.value(QStringLiteral("definition")));
     if (m_detail.size() > 24)
         m_detail = m_detail.left(22) + QStringLiteral("...");
     m_toolTip = QStringLiteral("%1 '%2'").arg(kindInfo(element.kind).displayName, element.name);
     const QFontMetricsF metrics(labelFont());
     const QFontMetricsF small(detailFont());
-    const double width = std::max(metrics.horizontalAdvance(m_label), m_detail.isEmpty() ? 0.0 : small.horizontalAdvance(m_detail)) + 12;
+    const double width = std::max(metrics.horizontalAdvance(m_label),
+                             m_detail.isEmpty() ? 0.0 : small.horizontalAdvance(m_detail))
+        + 12;
     const double height = metrics.height() + 8 + (m_detail.isEmpty() ? 0.0 : small.height());
     m_rect = QRectF(QPointF(-width / 2, -height / 2), QSizeF(width, height));
     layoutPorts();
@@ -79,7 +85,8 @@ void ElementItem::layoutPorts()
 {
     m_marks.clear();
     // Room for the ports' names along the edges.
-    const double needed = 28.0 * std::max<qsizetype>({ 1, m_ports.power.size(), (m_ports.inputs.size() + 1) / 2 });
+    const double needed
+        = 28.0 * std::max<qsizetype>({ 1, m_ports.power.size(), (m_ports.inputs.size() + 1) / 2 });
     if (m_rect.width() < needed)
         m_rect.adjust(-(needed - m_rect.width()) / 2, 0, (needed - m_rect.width()) / 2, 0);
     auto spread = [](const QStringList& names, QPointF a, QPointF b, std::vector<PortMark>& marks) {
@@ -98,7 +105,9 @@ void ElementItem::layoutPorts()
 bool ElementItem::startsConnection(QPointF scenePosition) const
 {
     const QPointF p = mapFromScene(scenePosition);
-    return !portAt(scenePosition).isEmpty() || (m_rect.adjusted(-kBand, -kBand, kBand, kBand).contains(p) && !m_rect.adjusted(2, 2, -2, -2).contains(p));
+    return !portAt(scenePosition).isEmpty()
+        || (m_rect.adjusted(-kBand, -kBand, kBand, kBand).contains(p)
+            && !m_rect.adjusted(2, 2, -2, -2).contains(p));
 }
 
 QString ElementItem::portAt(QPointF scenePosition) const
@@ -167,7 +176,9 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         painter->drawRoundedRect(m_rect.adjusted(-kBand, -kBand, kBand, kBand), 6, 6);
     }
     if (m_boxed || selected || !m_problem.isEmpty()) {
-        const QColor pen = selected ? QColor(0, 90, 200) : !m_problem.isEmpty() ? problemColour : QColor(90, 90, 90);
+        const QColor pen = selected ? QColor(0, 90, 200)
+            : !m_problem.isEmpty()  ? problemColour
+                                    : QColor(90, 90, 90);
         painter->setPen(QPen(pen, selected || !m_problem.isEmpty() ? 1.6 : 1.0));
         painter->setBrush(m_boxed ? QBrush(QColor(245, 247, 250)) : QBrush(Qt::NoBrush));
         painter->drawRoundedRect(m_rect, 4, 4);
@@ -182,7 +193,8 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
     if (!m_detail.isEmpty()) {
         painter->setFont(detailFont());
         painter->setPen(QColor(100, 100, 100));
-        painter->drawText(QRectF(m_rect.left(), labelRect.bottom() - 3, m_rect.width(), m_rect.bottom() - labelRect.bottom() + 2),
+        painter->drawText(QRectF(m_rect.left(), labelRect.bottom() - 3, m_rect.width(),
+                              m_rect.bottom() - labelRect.bottom() + 2),
             Qt::AlignCenter, m_detail);
     }
     painter->setFont(detailFont());
@@ -197,7 +209,11 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
             : above               ? QRectF(mark.at.x() - 30, mark.at.y() - 13, 60, 10)
             : mark.at.x() < 0     ? QRectF(mark.at.x() - 64, mark.at.y() - 5, 60, 10)
                                   : QRectF(mark.at.x() + 4, mark.at.y() - 5, 60, 10);
-        painter->drawText(text, below || above ? Qt::AlignCenter : mark.at.x() < 0 ? (Qt::AlignRight | Qt::AlignVCenter) : (Qt::AlignLeft | Qt::AlignVCenter), mark.name);
+        painter->drawText(text,
+            below || above        ? Qt::AlignCenter
+                : mark.at.x() < 0 ? (Qt::AlignRight | Qt::AlignVCenter)
+                                  : (Qt::AlignLeft | Qt::AlignVCenter),
+            mark.name);
     }
 }
 

@@ -20,7 +20,8 @@ ElementParameterModel::ElementParameterModel(Document& document, QUndoStack& und
     });
     connect(&m_document, &Document::uiChanged, this, [this] { // a slider added or removed
         if (rowCount() > 0)
-            Q_EMIT dataChanged(index(0, Parameter), index(rowCount() - 1, Parameter), { Qt::DecorationRole, Qt::ToolTipRole });
+            Q_EMIT dataChanged(index(0, Parameter), index(rowCount() - 1, Parameter),
+                { Qt::DecorationRole, Qt::ToolTipRole });
     });
     connect(&m_document, &Document::elementRemoved, this, [this](ElementId id) {
         if (id == m_element)
@@ -59,7 +60,8 @@ std::vector<ParameterSpec> ElementParameterModel::rows() const
         }
     for (auto it = e->parameters.begin(); it != e->parameters.end(); ++it)
         if (!listed.contains(it.key()))
-            result.push_back({ it.key(), QString(), tr("override of a parameter the definition does not have") });
+            result.push_back(
+                { it.key(), QString(), tr("override of a parameter the definition does not have") });
     return result;
 }
 
@@ -67,7 +69,8 @@ bool ElementParameterModel::isOwn(int row) const
 {
     const Element* e = current();
     const auto all = rows();
-    return e && row >= 0 && row < static_cast<int>(all.size()) && e->parameters.contains(all[static_cast<std::size_t>(row)].name);
+    return e && row >= 0 && row < static_cast<int>(all.size())
+        && e->parameters.contains(all[static_cast<std::size_t>(row)].name);
 }
 
 int ElementParameterModel::rowCount(const QModelIndex& parent) const
@@ -85,10 +88,14 @@ QVariant ElementParameterModel::headerData(int section, Qt::Orientation orientat
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
     switch (section) {
-    case Parameter: return tr("Parameter");
-    case Expression: return tr("Expression");
-    case Description: return tr("Description");
-    default: return {};
+    case Parameter:
+        return tr("Parameter");
+    case Expression:
+        return tr("Expression");
+    case Description:
+        return tr("Description");
+    default:
+        return {};
     }
 }
 
@@ -100,7 +107,8 @@ QVariant ElementParameterModel::data(const QModelIndex& index, int role) const
     const ParameterSpec spec = rows()[static_cast<std::size_t>(index.row())];
     const bool own = e->parameters.contains(spec.name);
     // The slider's name is the one overrides use: "C1.C", "pzt_I.K_p".
-    const bool slider = index.column() == Parameter && hasSliderFor(m_document.project(), e->name + QLatin1Char('.') + spec.name);
+    const bool slider = index.column() == Parameter
+        && hasSliderFor(m_document.project(), e->name + QLatin1Char('.') + spec.name);
     if (role == Qt::DecorationRole && slider)
         return sliderMarkIcon();
     if (role == Qt::ToolTipRole && slider)
@@ -113,15 +121,21 @@ QVariant ElementParameterModel::data(const QModelIndex& index, int role) const
         return bold;
     }
     if (role == Qt::ToolTipRole && isSubmodelInstance(e->kind))
-        return own ? tr("overridden for '%1' (the definition says %2); clear the cell to remove the override").arg(e->name, spec.defaultExpression)
+        return own ? tr("overridden for '%1' (the definition says %2); clear the cell to remove the override")
+                         .arg(e->name, spec.defaultExpression)
                    : tr("the definition's value; type an expression to override it for '%1'").arg(e->name);
     if (role != Qt::DisplayRole && role != Qt::EditRole)
         return {};
     switch (index.column()) {
-    case Parameter: return spec.name;
-    case Expression: return own ? e->parameters.value(spec.name) : (role == Qt::EditRole ? QString() : spec.defaultExpression);
-    case Description: return spec.description;
-    default: return {};
+    case Parameter:
+        return spec.name;
+    case Expression:
+        return own ? e->parameters.value(spec.name)
+                   : (role == Qt::EditRole ? QString() : spec.defaultExpression);
+    case Description:
+        return spec.description;
+    default:
+        return {};
     }
 }
 
@@ -143,7 +157,8 @@ bool ElementParameterModel::setData(const QModelIndex& index, const QVariant& va
     if (e->parameters.value(name) == expression)
         return false;
     const int before = m_undoStack.count();
-    m_undoStack.push(new SetElementParameterCommand(m_document, m_element, name, expression)); // the stack owns it
+    m_undoStack.push(
+        new SetElementParameterCommand(m_document, m_element, name, expression)); // the stack owns it
     return m_undoStack.count() != before;
 }
 

@@ -4,7 +4,8 @@
 
 namespace paynter::widgets {
 
-SetExperimentsCommand::SetExperimentsCommand(Document& document, std::vector<Experiment> after, const QString& text)
+SetExperimentsCommand::SetExperimentsCommand(
+    Document& document, std::vector<Experiment> after, const QString& text)
     : m_document(document)
     , m_before(document.project().experiments)
     , m_after(std::move(after))
@@ -23,10 +24,11 @@ void SetExperimentsCommand::undo()
     m_document.setExperiments(m_before);
 }
 
-std::vector<Experiment> withExperiment(std::vector<Experiment> experiments, const QString& name,
-    const std::function<void(Experiment&)>& edit)
+std::vector<Experiment> withExperiment(
+    std::vector<Experiment> experiments, const QString& name, const std::function<void(Experiment&)>& edit)
 {
-    const auto it = std::find_if(experiments.begin(), experiments.end(), [&](const Experiment& e) { return e.name == name; });
+    const auto it = std::find_if(
+        experiments.begin(), experiments.end(), [&](const Experiment& e) { return e.name == name; });
     if (it != experiments.end())
         edit(*it);
     return experiments;
@@ -35,7 +37,8 @@ std::vector<Experiment> withExperiment(std::vector<Experiment> experiments, cons
 QString freeExperimentName(const std::vector<Experiment>& experiments, const QString& base)
 {
     const auto taken = [&](const QString& name) {
-        return std::any_of(experiments.begin(), experiments.end(), [&](const Experiment& e) { return e.name == name; });
+        return std::any_of(
+            experiments.begin(), experiments.end(), [&](const Experiment& e) { return e.name == name; });
     };
     if (!taken(base))
         return base;

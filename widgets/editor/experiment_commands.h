@@ -26,8 +26,8 @@ private:
 
 // The list with one experiment changed by `edit` (by name); `experiments` unchanged when
 // there is no such experiment.
-std::vector<Experiment> withExperiment(std::vector<Experiment> experiments, const QString& name,
-    const std::function<void(Experiment&)>& edit);
+std::vector<Experiment> withExperiment(
+    std::vector<Experiment> experiments, const QString& name, const std::function<void(Experiment&)>& edit);
 
 // A name like `base` not used by any of `experiments`: "base", "base-2", "base-3", ...
 QString freeExperimentName(const std::vector<Experiment>& experiments, const QString& base);

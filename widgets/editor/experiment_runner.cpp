@@ -28,16 +28,19 @@ bool ExperimentRunner::start(Project project, const QString& experiment, const Q
         std::shared_ptr<const Result<ExperimentResult>> result;
         if (const Experiment* e = project.experiment(experiment))
             // A stopped run keeps what it computed (marked as stopped), as the live view showed it.
-            result = std::make_shared<const Result<ExperimentResult>>(
-                keepStopped(runExperiment(project, *e, {}, &m_cancel, sourceDirectory, live.get()), &m_cancel, *live));
+            result = std::make_shared<const Result<ExperimentResult>>(keepStopped(
+                runExperiment(project, *e, {}, &m_cancel, sourceDirectory, live.get()), &m_cancel, *live));
         else
             result = std::make_shared<const Result<ExperimentResult>>(Result<ExperimentResult>::failure(
                 QStringLiteral("experiment '%1'").arg(experiment), QStringLiteral("no such experiment")));
         // Back on the runner's thread; the destructor joins before `this` goes, so it is alive.
-        QMetaObject::invokeMethod(this, [this, experiment, result] {
-            m_running = false;
-            Q_EMIT finished(experiment, result);
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this,
+            [this, experiment, result] {
+                m_running = false;
+                Q_EMIT finished(experiment, result);
+            },
+            Qt::QueuedConnection);
     });
     return true;
 }

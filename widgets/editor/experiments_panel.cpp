@@ -42,7 +42,10 @@ namespace {
         return k && k->hasChildren && kinds::findSetting(k->settings, QStringLiteral("experiment"));
     }
 
-    QString number(double v) { return QString::number(v, 'g', 12); }
+    QString number(double v)
+    {
+        return QString::number(v, 'g', 12);
+    }
 
     std::optional<double> readNumber(const QString& text)
     {
@@ -59,7 +62,10 @@ namespace {
         field->setProperty("invalid", !valid);
     }
 
-    QString listText(const Experiment& e) { return QStringLiteral("%1  (%2)").arg(e.name, e.kind); }
+    QString listText(const Experiment& e)
+    {
+        return QStringLiteral("%1  (%2)").arg(e.name, e.kind);
+    }
 
 } // namespace
 
@@ -88,13 +94,15 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     kindsMenu->setObjectName(QStringLiteral("experimentKinds"));
     for (const kinds::ExperimentKind& kind : kinds::experimentKinds()) {
         const QString name = kind.name;
-        QAction* action = kindsMenu->addAction(QStringLiteral("%1  (%2)").arg(kind.title, name), this, [this, name] { create(name); });
+        QAction* action = kindsMenu->addAction(
+            QStringLiteral("%1  (%2)").arg(kind.title, name), this, [this, name] { create(name); });
         action->setToolTip(kind.description);
         action->setStatusTip(kind.description);
     }
     kindsMenu->setToolTipsVisible(true);
     m_new->setMenu(kindsMenu);
-    m_duplicate = button(tr("Duplicate"), QStringLiteral("duplicateExperiment"), tr("Copy the selected experiment"));
+    m_duplicate
+        = button(tr("Duplicate"), QStringLiteral("duplicateExperiment"), tr("Copy the selected experiment"));
     m_delete = button(tr("Delete"), QStringLiteral("deleteExperiment"), tr("Delete the selected experiment"));
     m_up = button(tr("Up"), QStringLiteral("experimentUp"), tr("Move the selected experiment up"));
     m_down = button(tr("Down"), QStringLiteral("experimentDown"), tr("Move the selected experiment down"));
@@ -132,8 +140,9 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     form->addRow(tr("Output interval [s]"), m_interval);
     m_method = new QComboBox(m_form);
     m_method->setObjectName(QStringLiteral("experimentMethod"));
-    for (SolverMethod m : { SolverMethod::Auto, SolverMethod::Exact, SolverMethod::Bdf, SolverMethod::Adams, SolverMethod::Rk4,
-             SolverMethod::ArkodeEsdirk, SolverMethod::ArkodeSdirk, SolverMethod::ArkodeKvaerno })
+    for (SolverMethod m :
+        { SolverMethod::Auto, SolverMethod::Exact, SolverMethod::Bdf, SolverMethod::Adams, SolverMethod::Rk4,
+            SolverMethod::ArkodeEsdirk, SolverMethod::ArkodeSdirk, SolverMethod::ArkodeKvaerno })
         m_method->addItem(methodName(m));
     m_method->setToolTip(tr("auto: the exact solver for a linear model, CVODE BDF otherwise"));
     form->addRow(tr("Solver"), m_method);
@@ -195,39 +204,46 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
             if (newName.endsWith(QStringLiteral("(%1)").arg(e->kind)))
                 newName = newName.left(newName.size() - e->kind.size() - 2).trimmed();
         // Not while the list's editor commits: the rename rebuilds the list under it.
-        QMetaObject::invokeMethod(this, [this, oldName, newName] { renamed(oldName, newName); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this, oldName, newName] { renamed(oldName, newName); }, Qt::QueuedConnection);
     });
     connect(m_description, &QLineEdit::editingFinished, this, [this] {
         const QString text = m_description->text();
-        edit(tr("edit the description of %1").arg(m_current), [text](Experiment& e) { e.description = text; });
+        edit(
+            tr("edit the description of %1").arg(m_current), [text](Experiment& e) { e.description = text; });
     });
     const auto numberField = [this](QLineEdit* field, double Experiment::*member, const QString& what) {
-        connect(field, &QLineEdit::textEdited, this, [field](const QString& text) { markValid(field, readNumber(text).has_value()); });
-        connect(field, &QLineEdit::editingFinished, this, [this, field, member, what] { commitNumber(field, member, what); });
+        connect(field, &QLineEdit::textEdited, this,
+            [field](const QString& text) { markValid(field, readNumber(text).has_value()); });
+        connect(field, &QLineEdit::editingFinished, this,
+            [this, field, member, what] { commitNumber(field, member, what); });
     };
     numberField(m_start, &Experiment::start, tr("start"));
     numberField(m_stop, &Experiment::stop, tr("stop"));
     numberField(m_interval, &Experiment::outputInterval, tr("output interval"));
-    const auto toleranceField = [this](QLineEdit* field, double SolverSettings::*tolerance, const QString& what) {
-        connect(field, &QLineEdit::textEdited, this, [field](const QString& text) {
-            const auto v = readNumber(text);
-            markValid(field, v && *v > 0.0);
-        });
-        connect(field, &QLineEdit::editingFinished, this, [this, field, tolerance, what] {
-            const auto v = readNumber(field->text());
-            if (m_filling || !v || !(*v > 0.0))
-                return;
-            const double value = *v;
-            edit(tr("set the %1 of %2").arg(what, m_current), [tolerance, value](Experiment& e) { e.solver.*tolerance = value; });
-        });
-    };
+    const auto toleranceField
+        = [this](QLineEdit* field, double SolverSettings::*tolerance, const QString& what) {
+              connect(field, &QLineEdit::textEdited, this, [field](const QString& text) {
+                  const auto v = readNumber(text);
+                  markValid(field, v && *v > 0.0);
+              });
+              connect(field, &QLineEdit::editingFinished, this, [this, field, tolerance, what] {
+                  const auto v = readNumber(field->text());
+                  if (m_filling || !v || !(*v > 0.0))
+                      return;
+                  const double value = *v;
+                  edit(tr("set the %1 of %2").arg(what, m_current),
+                      [tolerance, value](Experiment& e) { e.solver.*tolerance = value; });
+              });
+          };
     toleranceField(m_relTol, &SolverSettings::relTol, tr("relative tolerance"));
     toleranceField(m_absTol, &SolverSettings::absTol, tr("absolute tolerance"));
     connect(m_method, &QComboBox::currentTextChanged, this, [this](const QString& name) {
         SolverMethod method {};
         if (m_filling || !methodFromName(name, method))
             return;
-        edit(tr("set the solver of %1").arg(m_current), [method](Experiment& e) { e.solver.method = method; });
+        edit(
+            tr("set the solver of %1").arg(m_current), [method](Experiment& e) { e.solver.method = method; });
     });
     connect(m_outputs, &QLineEdit::editingFinished, this, [this] {
         QStringList outputs;
@@ -243,10 +259,14 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     connect(m_settings, &SettingsForm::edited, this, [this](const QJsonObject& analysis, const QString& key) {
         // Not while a table cell's editor commits: the edit refills the form under it.
         const QString experiment = m_current;
-        QMetaObject::invokeMethod(this, [this, analysis, key, experiment] {
-            if (experiment == m_current)
-                edit(tr("set %1 of %2").arg(key, experiment), [analysis](Experiment& e) { e.analysis = analysis; });
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this,
+            [this, analysis, key, experiment] {
+                if (experiment == m_current)
+                    edit(tr("set %1 of %2").arg(key, experiment),
+                        [analysis](Experiment& e) { e.analysis = analysis; });
+            },
+            Qt::QueuedConnection);
     });
     connect(m_analysis, &QPlainTextEdit::textChanged, this, &ExperimentsPanel::checkAnalysis);
     connect(m_apply, &QPushButton::clicked, this, &ExperimentsPanel::applyAnalysis);
@@ -326,11 +346,13 @@ void ExperimentsPanel::showForm()
     const QScopedValueRollback filling(m_filling, true);
     const Experiment* e = current();
     m_form->setEnabled(e != nullptr);
-    for (QLineEdit* field : { m_description, m_start, m_stop, m_interval, m_relTol, m_absTol, m_outputs, m_model })
+    for (QLineEdit* field :
+        { m_description, m_start, m_stop, m_interval, m_relTol, m_absTol, m_outputs, m_model })
         markValid(field, true);
     if (!e) {
         m_kind->clear();
-        for (QLineEdit* field : { m_description, m_start, m_stop, m_interval, m_relTol, m_absTol, m_outputs, m_model })
+        for (QLineEdit* field :
+            { m_description, m_start, m_stop, m_interval, m_relTol, m_absTol, m_outputs, m_model })
             field->clear();
         m_settings->setSettings({}, {}, {});
         m_problems->clear();
@@ -366,8 +388,10 @@ void ExperimentsPanel::showForm()
 void ExperimentsPanel::showProblems(const Experiment& experiment)
 {
     // What a run would refuse, found without running: the fields it is about turn red.
-    const QString folder = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
-    const Diagnostics problems = checkExperiment(kinds::RunContext { m_document->project(), {}, nullptr, folder, nullptr }, experiment);
+    const QString folder
+        = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
+    const Diagnostics problems = checkExperiment(
+        kinds::RunContext { m_document->project(), {}, nullptr, folder, nullptr }, experiment);
     m_settings->showProblems(problems);
     QStringList lines;
     for (const Diagnostic& d : problems) {
@@ -378,7 +402,8 @@ void ExperimentsPanel::showProblems(const Experiment& experiment)
         else if (where == prefix.left(prefix.size() - 2))
             where.clear();
         const QString text = (where.isEmpty() ? QString() : where + QStringLiteral(": ")) + d.message;
-        lines << (d.severity == Severity::Error ? QStringLiteral("<span style='color:#b00000'>%1</span>") : QStringLiteral("<span style='color:#806000'>%1</span>"))
+        lines << (d.severity == Severity::Error ? QStringLiteral("<span style='color:#b00000'>%1</span>")
+                                                : QStringLiteral("<span style='color:#806000'>%1</span>"))
                      .arg(text.toHtmlEscaped());
     }
     m_problems->setText(lines.join(QStringLiteral("<br>")));
@@ -415,7 +440,8 @@ void ExperimentsPanel::create(const QString& kind)
     std::vector<Experiment> experiments = m_document->project().experiments;
     Experiment e;
     e.kind = kind;
-    e.name = freeExperimentName(experiments, kind == QLatin1String("transient") ? QStringLiteral("run") : kind);
+    e.name
+        = freeExperimentName(experiments, kind == QLatin1String("transient") ? QStringLiteral("run") : kind);
     // A study starts on the selected experiment (or the first one) as its child.
     if (hasChild(kind)) {
         QString child = m_current;
@@ -438,7 +464,8 @@ void ExperimentsPanel::duplicate()
     std::vector<Experiment> experiments = m_document->project().experiments;
     Experiment copy = *e;
     copy.name = freeExperimentName(experiments, e->name + QStringLiteral("-copy"));
-    const auto at = std::find_if(experiments.begin(), experiments.end(), [&](const Experiment& x) { return x.name == e->name; });
+    const auto at = std::find_if(
+        experiments.begin(), experiments.end(), [&](const Experiment& x) { return x.name == e->name; });
     const QString name = copy.name;
     experiments.insert(at + 1, std::move(copy));
     m_current = name;
@@ -460,7 +487,8 @@ void ExperimentsPanel::moveCurrent(int by)
     if (!current())
         return;
     std::vector<Experiment> experiments = m_document->project().experiments;
-    const auto at = std::find_if(experiments.begin(), experiments.end(), [&](const Experiment& x) { return x.name == m_current; });
+    const auto at = std::find_if(
+        experiments.begin(), experiments.end(), [&](const Experiment& x) { return x.name == m_current; });
     const auto index = at - experiments.begin();
     const auto target = index + by;
     if (target < 0 || target >= static_cast<std::ptrdiff_t>(experiments.size()))
@@ -512,7 +540,8 @@ void ExperimentsPanel::checkAnalysis()
     if (error.error != QJsonParseError::NoError) {
         // The line of the offset, for the message.
         const QString text = m_analysis->toPlainText().left(error.offset);
-        m_analysisStatus->setText(tr("line %1: %2").arg(text.count(QLatin1Char('\n')) + 1).arg(error.errorString()));
+        m_analysisStatus->setText(
+            tr("line %1: %2").arg(text.count(QLatin1Char('\n')) + 1).arg(error.errorString()));
     } else if (!parsed.isObject()) {
         m_analysisStatus->setText(tr("the settings must be a JSON object { ... }"));
     } else {

@@ -2,8 +2,8 @@
 
 #include "core/io/library.h"
 #include "core/io/project_format.h"
-#include "core/model/fragment.h"
 #include "core/model/flatten.h"
+#include "core/model/fragment.h"
 #include "core/model/validation.h"
 #include "widgets/editor/connection_layer.h"
 #include "widgets/editor/edit_commands.h"
@@ -38,7 +38,8 @@ namespace {
         return name.isEmpty() || !name.front().isLetter() ? QStringLiteral("m") + name : name;
     }
 
-    // The drawn element a flattened element belongs to: itself, or the instance it came from ("pzt.Kp" -> "pzt").
+    // The drawn element a flattened element belongs to: itself, or the instance it came from ("pzt.Kp" ->
+    // "pzt").
     const Element* drawnElement(const Graph& drawn, const QString& flatName)
     {
         if (const Element* e = drawn.elementByName(flatName))
@@ -57,7 +58,8 @@ GraphScene::GraphScene(Document& document, QUndoStack& undoStack, QObject* paren
     for (const auto& [id, element] : m_document.project().graph.elements)
         addElementItem(id);
     m_connections = new ConnectionLayer(
-        m_document, [this](ElementId id) { return itemFor(id); }, [this]() { return causalityOrNull(); }); // the scene owns it
+        m_document, [this](ElementId id) { return itemFor(id); },
+        [this]() { return causalityOrNull(); }); // the scene owns it
     addItem(m_connections);
     // A canvas larger than any drawing, so the view does not re-centre as elements are added.
     setSceneRect(itemsBoundingRect().united(QRectF(-3000, -2000, 6000, 4000)));
@@ -160,7 +162,10 @@ void GraphScene::addElementItem(ElementId id)
         if (const auto definition = definitions()(*element)) {
             InstancePorts ports;
             for (const SubmodelPort& port : definition->ports)
-                (port.kind == PortKind::Power ? ports.power : port.kind == PortKind::Input ? ports.inputs : ports.outputs) << port.name;
+                (port.kind == PortKind::Power          ? ports.power
+                        : port.kind == PortKind::Input ? ports.inputs
+                                                       : ports.outputs)
+                    << port.name;
             item->setPorts(std::move(ports));
         }
     addItem(item);
@@ -180,7 +185,9 @@ DefinitionLookup GraphScene::definitions() const
         auto cached = m_libraryCache.find(library);
         if (cached == m_libraryCache.end()) {
             std::optional<SubmodelDefinition> definition;
-            const QString directory = m_document.filePath().isEmpty() ? QString() : QFileInfo(m_document.filePath()).absolutePath();
+            const QString directory = m_document.filePath().isEmpty()
+                ? QString()
+                : QFileInfo(m_document.filePath()).absolutePath();
             if (auto component = io::findLibraryComponent(library, directory)) {
                 const Project& p = *component->project;
                 definition = SubmodelDefinition { library, p.description, p.parameters, p.graph, p.ports };
@@ -241,7 +248,10 @@ QRectF GraphScene::footprintOf(const Element& element) const
         if (const auto definition = definitions()(element)) {
             InstancePorts ports;
             for (const SubmodelPort& port : definition->ports)
-                (port.kind == PortKind::Power ? ports.power : port.kind == PortKind::Input ? ports.inputs : ports.outputs) << port.name;
+                (port.kind == PortKind::Power          ? ports.power
+                        : port.kind == PortKind::Input ? ports.inputs
+                                                       : ports.outputs)
+                    << port.name;
             probe.setPorts(std::move(ports));
         }
     return probe.symbolSceneRect();
@@ -282,12 +292,13 @@ bool GraphScene::paste(const QByteArray& fragmentJson)
         for (const Element& e : plan.elements)
             outline = outline.united(footprintOf(e));
         outline.adjust(-kGrid, -kGrid, kGrid, kGrid);
-        return std::any_of(occupied.begin(), occupied.end(), [&](const QRectF& o) { return o.intersects(outline); });
+        return std::any_of(
+            occupied.begin(), occupied.end(), [&](const QRectF& o) { return o.intersects(outline); });
     };
     PastePlan plan;
     for (int step = 1; step <= 200; ++step) {
-        plan = planPaste(m_document.project(), *fragment, QPointF(step * 2 * kGrid, step * 2 * kGrid), m_document.nextElementId(),
-            m_document.nextBondId());
+        plan = planPaste(m_document.project(), *fragment, QPointF(step * 2 * kGrid, step * 2 * kGrid),
+            m_document.nextElementId(), m_document.nextBondId());
         if (!lands(plan))
             break;
     }
@@ -314,7 +325,8 @@ bool GraphScene::paste(const QByteArray& fragmentJson)
 bool GraphScene::alignSelection(Alignment how)
 {
     if (m_readOnly || m_selectionOrder.size() < 2) {
-        Q_EMIT message(tr("To align, select two or more elements: the first one selected stays, the others line up with it"));
+        Q_EMIT message(tr("To align, select two or more elements: the first one selected stays, the others "
+                          "line up with it"));
         return false;
     }
     std::vector<PlacedSymbol> symbols;
@@ -342,7 +354,8 @@ bool GraphScene::connectElements(ElementId from, const QString& fromPort, Elemen
             Q_EMIT message(tr("No signal connection: %1").arg(inputs.errorText()));
             return false;
         }
-        m_undoStack.push(new SetInputsCommand(m_document, to, std::move(inputs.value()))); // the stack owns it
+        m_undoStack.push(
+            new SetInputsCommand(m_document, to, std::move(inputs.value()))); // the stack owns it
     } else {
         auto bond = planBond(graph, from, fromPort, to, toPort, definitions());
         if (!bond) {
@@ -362,7 +375,8 @@ bool GraphScene::deleteSelection()
 {
     if (m_selectionOrder.empty() && m_selectedBonds.empty())
         return false;
-    m_undoStack.push(new RemoveCommand(m_document, m_selectionOrder, { m_selectedBonds.begin(), m_selectedBonds.end() })); // the stack owns it
+    m_undoStack.push(new RemoveCommand(m_document, m_selectionOrder,
+        { m_selectedBonds.begin(), m_selectedBonds.end() })); // the stack owns it
     return true;
 }
 
@@ -372,7 +386,8 @@ bool GraphScene::reverseSelectedBonds()
         Q_EMIT message(tr("To reverse a bond, click it first"));
         return false;
     }
-    m_undoStack.push(new ReverseBondsCommand(m_document, { m_selectedBonds.begin(), m_selectedBonds.end() })); // the stack owns it
+    m_undoStack.push(new ReverseBondsCommand(
+        m_document, { m_selectedBonds.begin(), m_selectedBonds.end() })); // the stack owns it
     return true;
 }
 
@@ -413,10 +428,13 @@ bool GraphScene::pressTool(QGraphicsSceneMouseEvent* event)
         return true;
     }
     ElementItem* item = elementAt(p);
-    if (item && (event->button() == Qt::RightButton || (event->button() == Qt::LeftButton && (m_connectMode || item->startsConnection(p))))) {
+    if (item
+        && (event->button() == Qt::RightButton
+            || (event->button() == Qt::LeftButton && (m_connectMode || item->startsConnection(p))))) {
         m_connectFrom = item->elementId();
         m_connectPort = item->portAt(p);
-        m_rightPress = event->button() == Qt::RightButton ? std::optional<QPointF>(event->screenPos()) : std::nullopt;
+        m_rightPress
+            = event->button() == Qt::RightButton ? std::optional<QPointF>(event->screenPos()) : std::nullopt;
         const QPointF start = item->portAnchor(m_connectPort).value_or(item->symbolSceneRect().center());
         m_rubberLine = addLine(QLineF(start, p), QPen(QColor(0, 90, 200), 1.4, Qt::DashLine));
         m_rubberLine->setZValue(3);
@@ -561,7 +579,8 @@ void GraphScene::keyPressEvent(QKeyEvent* event)
         return;
     }
     const QString text = event->text();
-    if (text.size() != 1 || !text.front().isLetterOrNumber() || (event->modifiers() & (Qt::ControlModifier | Qt::AltModifier))) {
+    if (text.size() != 1 || !text.front().isLetterOrNumber()
+        || (event->modifiers() & (Qt::ControlModifier | Qt::AltModifier))) {
         QGraphicsScene::keyPressEvent(event);
         return;
     }
@@ -634,7 +653,12 @@ void GraphScene::helpEvent(QGraphicsSceneHelpEvent* event)
                        .arg(bond->name.isEmpty() ? QString() : bond->name + QLatin1Char(' '),
                            graph.element(bond->from.element)->name, graph.element(bond->to.element)->name);
     if (const auto& assignment = causality(); assignment && assignment->effortSetter.contains(id))
-        text += tr("\neffort set by '%1'").arg(graph.element(assignment->effortSetter.at(id) == causality::End::Tail ? bond->from.element : bond->to.element)->name);
+        text += tr("\neffort set by '%1'")
+                    .arg(graph
+                             .element(assignment->effortSetter.at(id) == causality::End::Tail
+                                     ? bond->from.element
+                                     : bond->to.element)
+                             ->name);
     for (const Diagnostic& d : m_causalityProblems)
         text += QStringLiteral("\n") + d.toString();
     QToolTip::showText(event->screenPos(), text, event->widget());
@@ -651,7 +675,9 @@ const std::optional<causality::Assignment>& GraphScene::causality() const
         // The flattened model's causality: top-level bonds keep their ids in it.
         std::optional<FlatModel> flat;
         if (!isFlat(project.graph)) {
-            const QString directory = m_document.filePath().isEmpty() ? QString() : QFileInfo(m_document.filePath()).absolutePath();
+            const QString directory = m_document.filePath().isEmpty()
+                ? QString()
+                : QFileInfo(m_document.filePath()).absolutePath();
             auto flattened = io::flattenProject(project, {}, directory);
             if (flattened)
                 flat = std::move(flattened.value());
@@ -686,18 +712,22 @@ const std::optional<causality::Assignment>& GraphScene::causality() const
             for (ElementId storage : m_causality->derivativeStorage)
                 if (const Element* e = graph->element(storage))
                     mark(drawnElement(project.graph, e->name),
-                        tr("derivative causality: the neighbours of %1 '%2' impose its %3, so its state is not independent (Paynter differentiates it symbolically)")
-                            .arg(kindInfo(e->kind).displayName, e->name, e->kind == ElementKind::C ? tr("effort") : tr("flow")),
+                        tr("derivative causality: the neighbours of %1 '%2' impose its %3, so its state is "
+                           "not independent (Paynter differentiates it symbolically)")
+                            .arg(kindInfo(e->kind).displayName, e->name,
+                                e->kind == ElementKind::C ? tr("effort") : tr("flow")),
                         false);
         const bool conflict = !m_causality && assignable;
         if (conflict)
             for (const Diagnostic& d : m_causalityProblems)
                 for (const auto& [id, e] : project.graph.elements)
-                    if (d.location == QStringLiteral("element '%1'").arg(e.name) || d.location.startsWith(QStringLiteral("element '%1.").arg(e.name)))
+                    if (d.location == QStringLiteral("element '%1'").arg(e.name)
+                        || d.location.startsWith(QStringLiteral("element '%1.").arg(e.name)))
                         mark(&e, d.message, true);
         for (const auto& [id, item] : m_items) {
             const auto it = problems.find(id);
-            item->setProblem(it == problems.end() ? QString() : it->second.first, it != problems.end() && it->second.second);
+            item->setProblem(it == problems.end() ? QString() : it->second.first,
+                it != problems.end() && it->second.second);
         }
         m_connections->setProblemBonds(std::move(bondProblems));
     }

@@ -40,7 +40,7 @@ public:
     GraphScene(Document& document, QUndoStack& undoStack, QObject* parent = nullptr);
 
     ElementItem* itemFor(ElementId id) const; // nullptr if there is none
-    void refreshConnections();                  // an item moves
+    void refreshConnections(); // an item moves
     void selectionOf(ElementId id, bool selected); // an item was (de)selected
     // The selected elements in the order they were selected.
     const std::vector<ElementId>& selectedElements() const { return m_selectionOrder; }
@@ -119,8 +119,8 @@ private:
 
     Document& m_document;
     QUndoStack& m_undoStack;
-    std::map<ElementId, ElementItem*> m_items;          // owned by the scene
-    ConnectionLayer* m_connections = nullptr;           // owned by the scene
+    std::map<ElementId, ElementItem*> m_items; // owned by the scene
+    ConnectionLayer* m_connections = nullptr; // owned by the scene
     mutable std::optional<causality::Assignment> m_causality; // a cache of causality()
     mutable Diagnostics m_causalityProblems;
     mutable bool m_causalityStale = true;

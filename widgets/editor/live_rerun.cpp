@@ -24,11 +24,11 @@ LiveRerun::~LiveRerun()
     m_worker.join();
 }
 
-void LiveRerun::request(Project project, const QString& experiment, QMap<QString, QString> overrides, const QString& sourceDirectory,
-    bool withBaseline)
+void LiveRerun::request(Project project, const QString& experiment, QMap<QString, QString> overrides,
+    const QString& sourceDirectory, bool withBaseline)
 {
-    Request r { ++m_newest, std::move(project), experiment, std::move(overrides), sourceDirectory, withBaseline, {},
-        std::make_shared<LiveResult>() };
+    Request r { ++m_newest, std::move(project), experiment, std::move(overrides), sourceDirectory,
+        withBaseline, {}, std::make_shared<LiveResult>() };
     r.since.start();
     m_newestLive = r.live; // a fresh one: the run it replaces may still be writing the old
     m_outstanding = true;
@@ -75,8 +75,8 @@ void LiveRerun::work()
             if (const Experiment* e = r.project.experiment(r.experiment)) {
                 // A transient is compiled once per project state and experiment; a slider's
                 // next value then changes only the parameter values (RepeatedTransient).
-                if (!(m_compiledProject == r.project) || m_compiledExperiment != r.experiment || m_compiledSource != r.sourceDirectory
-                    || m_compiledNames != overrides.keys()) {
+                if (!(m_compiledProject == r.project) || m_compiledExperiment != r.experiment
+                    || m_compiledSource != r.sourceDirectory || m_compiledNames != overrides.keys()) {
                     m_compiled = RepeatedTransient::prepare(r.project, *e, overrides, r.sourceDirectory);
                     m_compiledProject = r.project;
                     m_compiledExperiment = r.experiment;
@@ -108,13 +108,16 @@ void LiveRerun::work()
             continue; // a newer request is pending (or none is wanted)
         // Back on the GUI thread; the destructor joins this thread before `this` goes, and a
         // queued call to a destroyed receiver is discarded.
-        QMetaObject::invokeMethod(this, [this, number = r.number, experiment = r.experiment, overrides = r.overrides, result,
-                                            baseline, since = r.since] {
-            if (number != m_newest)
-                return; // superseded while it was on its way
-            m_outstanding = false;
-            Q_EMIT finished(experiment, overrides, result, baseline, since);
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this,
+            [this, number = r.number, experiment = r.experiment, overrides = r.overrides, result, baseline,
+                since = r.since] {
+                if (number != m_newest)
+                    return; // superseded while it was on its way
+                m_outstanding = false;
+                Q_EMIT finished(experiment, overrides, result, baseline, since);
+            },
+            Qt::QueuedConnection);
     }
 }
 

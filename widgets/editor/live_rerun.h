@@ -31,8 +31,8 @@ public:
     explicit LiveRerun(QObject* parent = nullptr);
     ~LiveRerun() override;
 
-    void request(Project project, const QString& experiment, QMap<QString, QString> overrides, const QString& sourceDirectory,
-        bool withBaseline = false);
+    void request(Project project, const QString& experiment, QMap<QString, QString> overrides,
+        const QString& sourceDirectory, bool withBaseline = false);
     // Forgets the newest request: nothing more is reported until the next one.
     void cancel();
     bool isBusy() const { return m_outstanding; }
@@ -44,8 +44,8 @@ public:
 Q_SIGNALS:
     // `baseline` is null unless the request asked for one.
     void finished(const QString& experiment, const QMap<QString, QString>& overrides,
-        std::shared_ptr<const Result<ExperimentResult>> result, std::shared_ptr<const Result<ExperimentResult>> baseline,
-        const QElapsedTimer& sinceRequest);
+        std::shared_ptr<const Result<ExperimentResult>> result,
+        std::shared_ptr<const Result<ExperimentResult>> baseline, const QElapsedTimer& sinceRequest);
 
 private:
     struct Request {
@@ -69,14 +69,14 @@ private:
 
     std::mutex m_mutex;
     std::condition_variable m_wake;
-    std::optional<Request> m_pending;                 // guarded by m_mutex
+    std::optional<Request> m_pending; // guarded by m_mutex
     std::shared_ptr<std::atomic<bool>> m_runningCancel; // of the run going, guarded by m_mutex
-    bool m_stopping = false;                          // guarded by m_mutex
-    quint64 m_newest = 0;                             // the number of the newest request (GUI thread)
-    std::shared_ptr<LiveResult> m_newestLive;         // of the newest request (GUI thread; its run writes it)
-    bool m_outstanding = false;                       // the newest request is not reported yet (GUI thread)
+    bool m_stopping = false; // guarded by m_mutex
+    quint64 m_newest = 0; // the number of the newest request (GUI thread)
+    std::shared_ptr<LiveResult> m_newestLive; // of the newest request (GUI thread; its run writes it)
+    bool m_outstanding = false; // the newest request is not reported yet (GUI thread)
     std::atomic<int> m_cancelledRuns { 0 };
-    int m_droppedRequests = 0;                        // GUI thread
+    int m_droppedRequests = 0; // GUI thread
     std::thread m_worker;
 };
 

@@ -51,8 +51,8 @@ namespace {
             { QObject::tr("Transformers and gyrators"), { K::TF, K::MTF, K::GY, K::MGY } },
             { QObject::tr("Junctions"), { K::ZeroJunction, K::OneJunction } },
             { QObject::tr("Signal blocks and sensors"),
-                { K::Constant, K::Step, K::Ramp, K::Sine, K::CycloidalStep, K::Chirp, K::Table, K::Gain, K::Sum, K::Product,
-                    K::Integrator, K::Sensor } },
+                { K::Constant, K::Step, K::Ramp, K::Sine, K::CycloidalStep, K::Chirp, K::Table, K::Gain,
+                    K::Sum, K::Product, K::Integrator, K::Sensor } },
         };
     }
 
@@ -78,7 +78,9 @@ Palette::Palette(QWidget* parent)
             auto* entry = new QTreeWidgetItem(heading, { info.displayName }); // the tree owns it
             entry->setIcon(0, symbolIcon(info.typeName, isSignalBlock(kind)));
             entry->setData(0, kKindRole, info.typeName);
-            entry->setToolTip(0, QStringLiteral("%1 (type '%2'; type %2 on the canvas to place one at the cursor)").arg(info.displayName, info.typeName));
+            entry->setToolTip(0,
+                QStringLiteral("%1 (type '%2'; type %2 on the canvas to place one at the cursor)")
+                    .arg(info.displayName, info.typeName));
             entry->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled);
         }
     }
@@ -101,7 +103,8 @@ void Palette::showLibrary(const QString& projectDirectory)
     qDeleteAll(m_library->takeChildren());
     QStringList seen;
     for (const QString& folder : io::librarySearchPath(projectDirectory))
-        for (const QFileInfo& file : QDir(folder).entryInfoList({ QStringLiteral("*.bgproj") }, QDir::Files, QDir::Name)) {
+        for (const QFileInfo& file :
+            QDir(folder).entryInfoList({ QStringLiteral("*.bgproj") }, QDir::Files, QDir::Name)) {
             const QString name = file.completeBaseName();
             if (seen.contains(name))
                 continue; // the first on the search path is the one instances get
@@ -115,7 +118,10 @@ void Palette::showLibrary(const QString& projectDirectory)
             auto* entry = new QTreeWidgetItem(m_library, { name }); // the tree owns it
             entry->setIcon(0, symbolIcon(QStringLiteral("sub"), true));
             entry->setData(0, kKindRole, QStringLiteral("library:") + name);
-            entry->setToolTip(0, QStringLiteral("%1\n%2\nports: %3").arg(component->project->name, file.absoluteFilePath(), ports.join(QStringLiteral(", "))));
+            entry->setToolTip(0,
+                QStringLiteral("%1\n%2\nports: %3")
+                    .arg(
+                        component->project->name, file.absoluteFilePath(), ports.join(QStringLiteral(", "))));
             entry->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled);
         }
 }
@@ -139,7 +145,8 @@ QMimeData* Palette::mimeData(const QList<QTreeWidgetItem*>& items) const
     if (items.isEmpty() || items.front()->data(0, kKindRole).toString().isEmpty())
         return nullptr;
     auto* data = new QMimeData; // the drag owns it
-    data->setData(QString::fromLatin1(kElementMimeType), items.front()->data(0, kKindRole).toString().toUtf8());
+    data->setData(
+        QString::fromLatin1(kElementMimeType), items.front()->data(0, kKindRole).toString().toUtf8());
     data->setText(items.front()->data(0, kKindRole).toString());
     return data;
 }

@@ -12,7 +12,10 @@
 namespace paynter::widgets {
 
 namespace {
-    QString number(double value) { return QString::number(value, 'g', 12); }
+    QString number(double value)
+    {
+        return QString::number(value, 'g', 12);
+    }
 }
 
 ParameterSlider::ParameterSlider(SliderSetting setting, QString unit, QWidget* parent)
@@ -36,7 +39,8 @@ ParameterSlider::ParameterSlider(SliderSetting setting, QString unit, QWidget* p
     m_slider->setRange(0, SliderSetting::kSteps);
     m_slider->setSingleStep(1);
     m_slider->setPageStep(SliderSetting::kSteps / 20);
-    m_slider->setToolTip(tr("Drag to rerun the selected experiment; release to keep the value, Escape to take it back"));
+    m_slider->setToolTip(
+        tr("Drag to rerun the selected experiment; release to keep the value, Escape to take it back"));
     m_min = new QLineEdit(this);
     m_min->setObjectName(QStringLiteral("sliderMin"));
     m_min->setToolTip(tr("The slider's lowest value"));
@@ -47,7 +51,8 @@ ParameterSlider::ParameterSlider(SliderSetting setting, QString unit, QWidget* p
     m_log->setObjectName(QStringLiteral("sliderLog"));
     m_log->setToolTip(tr("Logarithmic track, for ranges over decades (above zero)"));
     for (QLineEdit* field : { m_min, m_max })
-        field->setMaximumWidth(fontMetrics().horizontalAdvance(QStringLiteral("-0.000000000e-00"))); // numbers, not prose
+        field->setMaximumWidth(
+            fontMetrics().horizontalAdvance(QStringLiteral("-0.000000000e-00"))); // numbers, not prose
     auto* range = new QHBoxLayout;
     range->addWidget(m_min, 1);
     range->addWidget(new QLabel(QStringLiteral("..."), this));
@@ -116,7 +121,9 @@ void ParameterSlider::showValue(std::optional<double> value, const QString& unit
 
 void ParameterSlider::showLabel(double value)
 {
-    m_label->setText(QStringLiteral("<b>%1</b> = %2 %3").arg(m_setting.parameter, m_setting.text(value), m_unit).trimmed());
+    m_label->setText(QStringLiteral("<b>%1</b> = %2 %3")
+                         .arg(m_setting.parameter, m_setting.text(value), m_unit)
+                         .trimmed());
 }
 
 void ParameterSlider::placeHandle(double value)

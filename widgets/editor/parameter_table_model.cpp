@@ -34,7 +34,8 @@ ParameterTableModel::ParameterTableModel(Document& document, QUndoStack& undoSta
     // A slider added or removed marks or unmarks its row.
     connect(&m_document, &Document::uiChanged, this, [this] {
         if (m_rowsShown > 0)
-            Q_EMIT dataChanged(index(0, Name), index(m_rowsShown - 1, Name), { Qt::DecorationRole, Qt::ToolTipRole });
+            Q_EMIT dataChanged(
+                index(0, Name), index(m_rowsShown - 1, Name), { Qt::DecorationRole, Qt::ToolTipRole });
     });
 }
 
@@ -53,12 +54,18 @@ QVariant ParameterTableModel::headerData(int section, Qt::Orientation orientatio
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
     switch (section) {
-    case Name: return tr("Name");
-    case Expression: return tr("Expression");
-    case Unit: return tr("Unit");
-    case Value: return tr("Value (SI)");
-    case Description: return tr("Description");
-    default: return {};
+    case Name:
+        return tr("Name");
+    case Expression:
+        return tr("Expression");
+    case Unit:
+        return tr("Unit");
+    case Value:
+        return tr("Value (SI)");
+    case Description:
+        return tr("Description");
+    default:
+        return {};
     }
 }
 
@@ -80,10 +87,14 @@ QVariant ParameterTableModel::data(const QModelIndex& index, int role) const
     if (role != Qt::DisplayRole && role != Qt::EditRole)
         return {};
     switch (index.column()) {
-    case Name: return p.name;
-    case Expression: return p.expression;
-    case Unit: return p.unit;
-    case Description: return p.description;
+    case Name:
+        return p.name;
+    case Expression:
+        return p.expression;
+    case Unit:
+        return p.unit;
+    case Description:
+        return p.description;
     case Value: {
         if (role == Qt::EditRole)
             return {};
@@ -92,14 +103,16 @@ QVariant ParameterTableModel::data(const QModelIndex& index, int role) const
         const auto value = m_values.find(p.name);
         return value == m_values.end() ? QVariant() : QVariant(QString::number(value->second, 'g', 10));
     }
-    default: return {};
+    default:
+        return {};
     }
 }
 
 Qt::ItemFlags ParameterTableModel::flags(const QModelIndex& index) const
 {
     Qt::ItemFlags f = QAbstractTableModel::flags(index);
-    if (index.column() == Name || index.column() == Expression || index.column() == Unit || index.column() == Description)
+    if (index.column() == Name || index.column() == Expression || index.column() == Unit
+        || index.column() == Description)
         f |= Qt::ItemIsEditable;
     return f;
 }
@@ -113,23 +126,33 @@ bool ParameterTableModel::setData(const QModelIndex& index, const QVariant& valu
     if (index.column() == Name) { // a rename, with every reference to the parameter
         if (text.trimmed() == edited.name)
             return false;
-        if (const auto refused = paynter::renameParameter(m_document.project(), edited.name, text.trimmed()); !refused) {
+        if (const auto refused = paynter::renameParameter(m_document.project(), edited.name, text.trimmed());
+            !refused) {
             Q_EMIT renameRefused(edited.name, text.trimmed(), refused.errors());
             return false;
         }
-        m_undoStack.push(new RenameParameterCommand(m_document, edited.name, text.trimmed())); // the stack owns it
+        m_undoStack.push(
+            new RenameParameterCommand(m_document, edited.name, text.trimmed())); // the stack owns it
         return true;
     }
     switch (index.column()) {
-    case Expression: edited.expression = text.trimmed(); break;
-    case Unit: edited.unit = text.trimmed(); break;
-    case Description: edited.description = text; break;
-    default: return false;
+    case Expression:
+        edited.expression = text.trimmed();
+        break;
+    case Unit:
+        edited.unit = text.trimmed();
+        break;
+    case Description:
+        edited.description = text;
+        break;
+    default:
+        return false;
     }
     if (edited == m_document.project().parameters[static_cast<std::size_t>(index.row())])
         return false;
     const int before = m_undoStack.count();
-    m_undoStack.push(new SetParameterCommand(m_document, index.row(), std::move(edited))); // the stack owns it
+    m_undoStack.push(
+        new SetParameterCommand(m_document, index.row(), std::move(edited))); // the stack owns it
     return m_undoStack.count() != before;
 }
 

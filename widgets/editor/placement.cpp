@@ -11,13 +11,15 @@ QPointF snapToGrid(QPointF point, double grid)
     return { std::round(point.x() / grid) * grid, std::round(point.y() / grid) * grid };
 }
 
-QPointF freeSpotNear(QPointF wanted, QSizeF size, const std::vector<QRectF>& occupied, double gap, double grid)
+QPointF freeSpotNear(
+    QPointF wanted, QSizeF size, const std::vector<QRectF>& occupied, double gap, double grid)
 {
     const QPointF origin = snapToGrid(wanted, grid);
     auto isFree = [&](QPointF centre) {
         const QRectF rect(centre - QPointF(size.width() / 2 + gap, size.height() / 2 + gap),
             QSizeF(size.width() + 2 * gap, size.height() + 2 * gap));
-        return std::none_of(occupied.begin(), occupied.end(), [&](const QRectF& r) { return r.intersects(rect); });
+        return std::none_of(
+            occupied.begin(), occupied.end(), [&](const QRectF& r) { return r.intersects(rect); });
     };
     // Square rings of grid points around the wanted point, nearest candidate of the first
     // ring that has one (a ring's points are all about as far as each other).

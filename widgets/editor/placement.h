@@ -15,6 +15,7 @@ QPointF snapToGrid(QPointF point, double grid = kGrid);
 
 // The grid point nearest `wanted` at which a rectangle of `size` centred there keeps a margin
 // of `gap` from every rectangle of `occupied`.
-QPointF freeSpotNear(QPointF wanted, QSizeF size, const std::vector<QRectF>& occupied, double gap = 8.0, double grid = kGrid);
+QPointF freeSpotNear(
+    QPointF wanted, QSizeF size, const std::vector<QRectF>& occupied, double gap = 8.0, double grid = kGrid);
 
 } // namespace paynter::widgets

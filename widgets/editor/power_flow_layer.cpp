@@ -22,7 +22,8 @@ namespace {
     QColor powerColour(double share)
     {
         share = std::clamp(share, 0.0, 1.0);
-        return QColor::fromHsvF(static_cast<float>(0.16 * (1.0 - share)), 0.9f, static_cast<float>(1.0 - 0.35 * share), 0.85f);
+        return QColor::fromHsvF(
+            static_cast<float>(0.16 * (1.0 - share)), 0.9f, static_cast<float>(1.0 - 0.35 * share), 0.85f);
     }
 
 } // namespace
@@ -111,8 +112,9 @@ void PowerFlowLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem*, Q
         if (r.isNull() || !(largest > 0.0) || !std::isfinite(e))
             continue;
         const double share = std::clamp(std::abs(e) / largest, 0.0, 1.0);
-        const QColor fill = element.role == analysis::EnergyRole::Storage ? QColor(40, 110, 220, static_cast<int>(30 + 170 * share))
-                                                                          : QColor(220, 60, 40, static_cast<int>(30 + 170 * share));
+        const QColor fill = element.role == analysis::EnergyRole::Storage
+            ? QColor(40, 110, 220, static_cast<int>(30 + 170 * share))
+            : QColor(220, 60, 40, static_cast<int>(30 + 170 * share));
         painter->setPen(Qt::NoPen);
         painter->setBrush(fill);
         painter->drawRoundedRect(r.adjusted(-4, -4, 4, 4), 5, 5);

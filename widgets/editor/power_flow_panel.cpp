@@ -18,7 +18,10 @@ namespace paynter::widgets {
 
 namespace {
 
-    QString joules(double value) { return std::isfinite(value) ? formatQuantity(value, QStringLiteral("J")) : QStringLiteral("-"); }
+    QString joules(double value)
+    {
+        return std::isfinite(value) ? formatQuantity(value, QStringLiteral("J")) : QStringLiteral("-");
+    }
 
     QString roleText(analysis::EnergyRole role)
     {
@@ -54,7 +57,8 @@ PowerFlowPanel::PowerFlowPanel(QWidget* parent)
     layout->addWidget(m_time);
     m_table = new QTableWidget(0, 6, this);
     m_table->setObjectName(QStringLiteral("energyTable"));
-    m_table->setHorizontalHeaderLabels({ tr("Element"), tr("Role"), tr("Supplied"), tr("Dissipated"), tr("Stored at start"), tr("Stored at end") });
+    m_table->setHorizontalHeaderLabels({ tr("Element"), tr("Role"), tr("Supplied"), tr("Dissipated"),
+        tr("Stored at start"), tr("Stored at end") });
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -94,19 +98,23 @@ bool PowerFlowPanel::compute(Project project, const QString& experiment, const Q
             result = std::make_shared<const Result<analysis::EnergyBalance>>(
                 analysis::computeEnergyBalance(project, *e, {}, &m_cancel, sourceDirectory));
         else
-            result = std::make_shared<const Result<analysis::EnergyBalance>>(Result<analysis::EnergyBalance>::failure(
-                QStringLiteral("experiment '%1'").arg(experiment), QStringLiteral("no such experiment")));
+            result = std::make_shared<const Result<analysis::EnergyBalance>>(
+                Result<analysis::EnergyBalance>::failure(
+                    QStringLiteral("experiment '%1'").arg(experiment), QStringLiteral("no such experiment")));
         // The destructor joins before `this` goes.
-        QMetaObject::invokeMethod(this, [this, result, experiment] {
-            m_running = false;
-            if (!*result) {
-                m_summary->setText(tr("No power flow for %1: %2").arg(experiment, result->errorText()));
-                Q_EMIT computed(false, result->errorText());
-                return;
-            }
-            show(std::make_shared<const analysis::EnergyBalance>(result->value()), experiment);
-            Q_EMIT computed(true, m_summary->text());
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this,
+            [this, result, experiment] {
+                m_running = false;
+                if (!*result) {
+                    m_summary->setText(tr("No power flow for %1: %2").arg(experiment, result->errorText()));
+                    Q_EMIT computed(false, result->errorText());
+                    return;
+                }
+                show(std::make_shared<const analysis::EnergyBalance>(result->value()), experiment);
+                Q_EMIT computed(true, m_summary->text());
+            },
+            Qt::QueuedConnection);
     });
     return true;
 }
@@ -138,16 +146,18 @@ void PowerFlowPanel::show(std::shared_ptr<const analysis::EnergyBalance> balance
 {
     m_balance = std::move(balance);
     const auto& b = *m_balance;
-    m_summary->setText(tr("%1: supplied %2, dissipated %3, stored change %4; balance residual %5 (%6 of the largest energy)")
-                           .arg(experiment, joules(b.supplied), joules(b.dissipated), joules(b.storedChange), joules(b.residual))
-                           .arg(b.relativeResidual, 0, 'g', 3));
+    m_summary->setText(
+        tr("%1: supplied %2, dissipated %3, stored change %4; balance residual %5 (%6 of the largest energy)")
+            .arg(experiment, joules(b.supplied), joules(b.dissipated), joules(b.storedChange),
+                joules(b.residual))
+            .arg(b.relativeResidual, 0, 'g', 3));
     m_table->setRowCount(0);
     for (const auto& e : b.elements) {
         const int row = m_table->rowCount();
         m_table->insertRow(row);
         const bool storage = e.role == analysis::EnergyRole::Storage;
-        const QStringList cells { e.element + QStringLiteral(" (") + e.type + QLatin1Char(')'), roleText(e.role),
-            e.role == analysis::EnergyRole::Source ? joules(e.supplied) : QString(),
+        const QStringList cells { e.element + QStringLiteral(" (") + e.type + QLatin1Char(')'),
+            roleText(e.role), e.role == analysis::EnergyRole::Source ? joules(e.supplied) : QString(),
             e.role == analysis::EnergyRole::Dissipator ? joules(e.dissipated) : QString(),
             storage ? joules(e.storedStart) : QString(), storage ? joules(e.storedEnd) : QString() };
         for (int c = 0; c < cells.size(); ++c) {

@@ -193,8 +193,9 @@ void RunPanel::showResult(const ExperimentResult& result)
     if (wasStopped(result)) {
         const int finished = result.details.value(QStringLiteral("finished")).toInt(-1);
         const int total = result.details.value(QStringLiteral("total")).toInt(-1);
-        m_progressText->setText(finished >= 0 ? tr("%1 stopped: kept %2 of %3 points").arg(result.experiment).arg(finished).arg(total)
-                                              : tr("%1 stopped: kept %2 rows").arg(result.experiment).arg(result.independent.size()));
+        m_progressText->setText(finished >= 0
+                ? tr("%1 stopped: kept %2 of %3 points").arg(result.experiment).arg(finished).arg(total)
+                : tr("%1 stopped: kept %2 rows").arg(result.experiment).arg(result.independent.size()));
     } else {
         m_progress->setValue(m_progress->maximum());
         m_progressText->setText(tr("%1 done").arg(result.experiment));
@@ -259,8 +260,11 @@ void RunPanel::showMetrics(const ExperimentResult& result)
         const int row = m_metrics->rowCount();
         m_metrics->insertRow(row);
         m_metrics->setItem(row, 0, new QTableWidgetItem(it.key())); // the table owns its items
-        auto* cell = new QTableWidgetItem(value.isDouble() ? formatQuantity(value.toDouble(), unit) : QStringLiteral("-"));
-        cell->setToolTip(value.isDouble() ? QStringLiteral("%1 %2").arg(QString::number(value.toDouble(), 'g', 12), unit) : QString());
+        auto* cell = new QTableWidgetItem(
+            value.isDouble() ? formatQuantity(value.toDouble(), unit) : QStringLiteral("-"));
+        cell->setToolTip(value.isDouble()
+                ? QStringLiteral("%1 %2").arg(QString::number(value.toDouble(), 'g', 12), unit)
+                : QString());
         cell->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         m_metrics->setItem(row, 1, cell);
     }
@@ -297,9 +301,11 @@ void RunPanel::showComparison()
         const Run& run = runs[i];
         const QString label = tr("run %1").arg(run.number);
         overlays.push_back({ run.result, label });
-        auto* item = new QListWidgetItem(QStringLiteral("%1%2: %3").arg(label, wasStopped(run.result) ? tr(" (stopped)") : QString(),
-                                             differences(run.parameters, m_parameters)),
-            m_runs); // the list owns it
+        auto* item
+            = new QListWidgetItem(QStringLiteral("%1%2: %3")
+                                      .arg(label, wasStopped(run.result) ? tr(" (stopped)") : QString(),
+                                          differences(run.parameters, m_parameters)),
+                m_runs); // the list owns it
         item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
         item->setCheckState(run.pinned ? Qt::Checked : Qt::Unchecked);
         item->setData(Qt::UserRole, run.number);

@@ -47,7 +47,8 @@ namespace {
             tip += QStringLiteral("\nDefault: %1.").arg(field.defaultText);
         if (field.type == SettingType::Number && field.expression)
             tip += QStringLiteral("\nA number or an expression over the parameter table.");
-        if (field.type == SettingType::TextList || field.type == SettingType::NumberList || field.type == SettingType::Inputs)
+        if (field.type == SettingType::TextList || field.type == SettingType::NumberList
+            || field.type == SettingType::Inputs)
             tip += QStringLiteral("\nSeparate the entries by commas.");
         if (field.type == SettingType::Assignments)
             tip += QStringLiteral("\nname = expression, separated by ';'.");
@@ -80,7 +81,8 @@ namespace {
 
     std::optional<Subject> subjectOf(const QString& location)
     {
-        static const QRegularExpression pattern(QStringLiteral(R"(analysis\.([A-Za-z0-9_]+)(?:\[(\d+)\](?:\.([A-Za-z0-9_]+))?)?)"));
+        static const QRegularExpression pattern(
+            QStringLiteral(R"(analysis\.([A-Za-z0-9_]+)(?:\[(\d+)\](?:\.([A-Za-z0-9_]+))?)?)"));
         const auto match = pattern.match(location);
         if (!match.hasMatch())
             return std::nullopt;
@@ -108,7 +110,8 @@ QWidget* SettingsForm::editor(const QString& key) const
     return it == m_editors.end() ? nullptr : it->second;
 }
 
-void SettingsForm::setSettings(const std::vector<kinds::SettingField>& fields, const QJsonObject& analysis, const Names& names)
+void SettingsForm::setSettings(
+    const std::vector<kinds::SettingField>& fields, const QJsonObject& analysis, const Names& names)
 {
     const QScopedValueRollback filling(m_filling, true);
     m_analysis = analysis;
@@ -130,9 +133,11 @@ void SettingsForm::setSettings(const std::vector<kinds::SettingField>& fields, c
             auto* caption = new QLabel(label(field), this);
             caption->setToolTip(m_helpTips[field.key]);
             m_layout->addRow(caption, editor);
-        } else if (auto* box = qobject_cast<QComboBox*>(editor); box && (field.type == SettingType::Experiment || field.type == SettingType::Output)) {
+        } else if (auto* box = qobject_cast<QComboBox*>(editor);
+                   box && (field.type == SettingType::Experiment || field.type == SettingType::Output)) {
             // The names offered follow the project.
-            const QStringList& offered = field.type == SettingType::Experiment ? names.experiments : names.outputs;
+            const QStringList& offered
+                = field.type == SettingType::Experiment ? names.experiments : names.outputs;
             while (box->count() > 1)
                 box->removeItem(1);
             for (const QString& name : offered)
@@ -149,7 +154,9 @@ QWidget* SettingsForm::makeEditor(const SettingField& field, const Names& names)
         return makeRecordsEditor(field);
     if (isChoiceBox(field.type)) {
         auto* box = new QComboBox(this);
-        const QString absent = field.defaultText.isEmpty() ? QStringLiteral("(none)") : QStringLiteral("(default: %1)").arg(field.defaultText);
+        const QString absent = field.defaultText.isEmpty()
+            ? QStringLiteral("(none)")
+            : QStringLiteral("(default: %1)").arg(field.defaultText);
         box->addItem(field.required ? QStringLiteral("(choose)") : absent, QString());
         QStringList values = field.choices;
         if (field.type == SettingType::Boolean)
@@ -260,7 +267,8 @@ void SettingsForm::fill(const SettingField& field, QWidget* editor)
     for (int r = 0; r < static_cast<int>(records.size()); ++r)
         for (int c = 0; c < static_cast<int>(field.items.size()); ++c) {
             const SettingField& item = field.items[static_cast<std::size_t>(c)];
-            auto* cell = new QTableWidgetItem(kinds::settingText(item, records[r].toObject().value(item.key))); // the table owns it
+            auto* cell = new QTableWidgetItem(
+                kinds::settingText(item, records[r].toObject().value(item.key))); // the table owns it
             cell->setToolTip(helpTip(item));
             table->setItem(r, c, cell);
         }
@@ -283,7 +291,8 @@ void SettingsForm::commitRecords(const SettingField& field)
                 QTableWidgetItem* cell = table->item(r, c);
                 const QString text = cell ? cell->text() : QString();
                 empty = empty && text.trimmed().isEmpty();
-                kinds::SettingField optional = item; // a record's required item is checked by the kind's reader
+                kinds::SettingField optional
+                    = item; // a record's required item is checked by the kind's reader
                 optional.required = false;
                 const auto parsed = kinds::parseSetting(optional, text);
                 if (cell) {
@@ -301,7 +310,9 @@ void SettingsForm::commitRecords(const SettingField& field)
         }
     }
     if (valid)
-        commit(field.key, records.isEmpty() && !m_analysis.contains(field.key) ? QJsonValue(QJsonValue::Undefined) : QJsonValue(records));
+        commit(field.key,
+            records.isEmpty() && !m_analysis.contains(field.key) ? QJsonValue(QJsonValue::Undefined)
+                                                                 : QJsonValue(records));
 }
 
 void SettingsForm::commit(const QString& key, const QJsonValue& value)
@@ -335,13 +346,16 @@ void SettingsForm::showProblems(const Diagnostics& problems)
         QWidget* editor = m_editors.at(field.key);
         const auto found = byKey.find(field.key);
         const QString problem = found == byKey.end() ? QString() : found->second.join(QLatin1Char('\n'));
-        auto* table = field.type == SettingType::Records ? editor->findChild<QTableWidget*>(QStringLiteral("records")) : nullptr;
+        auto* table = field.type == SettingType::Records
+            ? editor->findChild<QTableWidget*>(QStringLiteral("records"))
+            : nullptr;
         if (!table) {
             mark(editor, problem, m_helpTips[field.key]);
             continue;
         }
         // A table is framed, and the cells the problems name are coloured below.
-        table->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("QTableWidget { border: 1px solid #c00000; }"));
+        table->setStyleSheet(
+            problem.isEmpty() ? QString() : QStringLiteral("QTableWidget { border: 1px solid #c00000; }"));
         editor->setProperty("invalid", !problem.isEmpty());
         table->setToolTip(problem);
         const QScopedValueRollback filling(m_filling, true); // colouring a cell is no edit

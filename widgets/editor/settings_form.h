@@ -32,7 +32,8 @@ public:
 
     // Rebuilds the fields for `fields` (when they differ from the ones shown) and fills them
     // from `analysis`.
-    void setSettings(const std::vector<kinds::SettingField>& fields, const QJsonObject& analysis, const Names& names);
+    void setSettings(
+        const std::vector<kinds::SettingField>& fields, const QJsonObject& analysis, const Names& names);
     // Marks the fields that `problems` are about ("...: analysis.KEY..."), with the messages
     // as their tooltips; a field not named is unmarked.
     void showProblems(const Diagnostics& problems);

@@ -12,7 +12,8 @@ namespace paynter::widgets {
 bool hasSliderFor(const Project& project, const QString& parameter)
 {
     const std::vector<SliderSetting> sliders = slidersOf(project.ui);
-    return std::any_of(sliders.begin(), sliders.end(), [&](const SliderSetting& s) { return s.parameter == parameter; });
+    return std::any_of(
+        sliders.begin(), sliders.end(), [&](const SliderSetting& s) { return s.parameter == parameter; });
 }
 
 QIcon sliderMarkIcon()

@@ -22,7 +22,8 @@ SliderPanel::SliderPanel(QWidget* parent)
     auto* content = new QWidget(scroll);
     m_rows = new QVBoxLayout(content);
     m_rows->setContentsMargins(2, 2, 2, 2);
-    m_hint = new QLabel(tr("Right-click a parameter whose expression is a number and choose \"Add slider\"."), content);
+    m_hint = new QLabel(
+        tr("Right-click a parameter whose expression is a number and choose \"Add slider\"."), content);
     m_hint->setWordWrap(true);
     m_hint->setObjectName(QStringLiteral("slidersHint"));
     m_rows->addWidget(m_hint);
@@ -40,8 +41,10 @@ void SliderPanel::setDocument(Document* document, QUndoStack* undoStack)
     m_undoStack = undoStack;
     if (m_document) {
         m_uiConnection = connect(m_document, &Document::uiChanged, this, &SliderPanel::rebuild);
-        m_parametersConnection = connect(m_document, &Document::parametersChanged, this, &SliderPanel::refreshValues);
-        m_elementsConnection = connect(m_document, &Document::elementChanged, this, &SliderPanel::refreshValues);
+        m_parametersConnection
+            = connect(m_document, &Document::parametersChanged, this, &SliderPanel::refreshValues);
+        m_elementsConnection
+            = connect(m_document, &Document::elementChanged, this, &SliderPanel::refreshValues);
     }
     rebuild();
 }
@@ -67,7 +70,8 @@ std::optional<double> SliderPanel::numericValue(const QString& parameter, QStrin
 
 QString SliderPanel::unitOf(const QString& parameter) const
 {
-    const auto target = m_document ? sliderTarget(m_document->project(), parameter, m_definitions) : std::nullopt;
+    const auto target
+        = m_document ? sliderTarget(m_document->project(), parameter, m_definitions) : std::nullopt;
     return target ? target->unit : QString();
 }
 
@@ -75,7 +79,9 @@ QMap<QString, QString> SliderPanel::documentExpressions() const
 {
     QMap<QString, QString> expressions;
     for (const ParameterSlider* row : m_sliders)
-        if (const auto target = m_document ? sliderTarget(m_document->project(), row->setting().parameter, m_definitions) : std::nullopt)
+        if (const auto target = m_document
+                ? sliderTarget(m_document->project(), row->setting().parameter, m_definitions)
+                : std::nullopt)
             expressions.insert(row->setting().parameter, target->expression);
     return expressions;
 }
@@ -114,12 +120,14 @@ bool SliderPanel::addSlider(const QString& parameter)
 
 void SliderPanel::setSliders(std::vector<SliderSetting> sliders, const QString& text)
 {
-    m_undoStack->push(new SetUiCommand(*m_document, withSliders(m_document->project().ui, sliders), text)); // the stack owns it
+    m_undoStack->push(new SetUiCommand(
+        *m_document, withSliders(m_document->project().ui, sliders), text)); // the stack owns it
 }
 
 void SliderPanel::rebuild()
 {
-    const std::vector<SliderSetting> wanted = m_document ? slidersOf(m_document->project().ui) : std::vector<SliderSetting> {};
+    const std::vector<SliderSetting> wanted
+        = m_document ? slidersOf(m_document->project().ui) : std::vector<SliderSetting> {};
     // A row whose slider stays keeps its widget (a range edit must not pull the field from
     // under the cursor); the others go, and new ones come in the ui section's order.
     std::vector<ParameterSlider*> rows;
@@ -131,10 +139,11 @@ void SliderPanel::rebuild()
             row = new ParameterSlider(s, unitOf(s.parameter), this); // the panel owns it
             connect(row, &ParameterSlider::valueDragged, this, &SliderPanel::liveValue);
             connect(row, &ParameterSlider::valueReleased, this, &SliderPanel::commit);
-            connect(row, &ParameterSlider::valueStepped, this, [this](const QString& parameter, const QString& text) {
-                Q_EMIT liveValue(parameter, text);
-                commit(parameter, text);
-            });
+            connect(row, &ParameterSlider::valueStepped, this,
+                [this](const QString& parameter, const QString& text) {
+                    Q_EMIT liveValue(parameter, text);
+                    commit(parameter, text);
+                });
             connect(row, &ParameterSlider::dragEscaped, this, &SliderPanel::liveRestored);
             connect(row, &ParameterSlider::settingEdited, this, [this](const SliderSetting& edited) {
                 std::vector<SliderSetting> sliders = slidersOf(m_document->project().ui);
@@ -194,11 +203,13 @@ void SliderPanel::commit(const QString& parameter, const QString& valueText)
     if (target->kind == SliderTarget::Kind::Global) {
         params::Parameter edited = project.parameters[static_cast<std::size_t>(target->parameterIndex)];
         edited.expression = valueText;
-        m_undoStack->push(new SetParameterCommand(*m_document, target->parameterIndex, std::move(edited))); // the stack owns it
+        m_undoStack->push(new SetParameterCommand(
+            *m_document, target->parameterIndex, std::move(edited))); // the stack owns it
         return;
     }
     // An element's own parameter, or the instance's override (as the Element panel sets it).
-    m_undoStack->push(new SetElementParameterCommand(*m_document, target->element, target->key, valueText)); // the stack owns it
+    m_undoStack->push(new SetElementParameterCommand(
+        *m_document, target->element, target->key, valueText)); // the stack owns it
 }
 
 } // namespace paynter::widgets

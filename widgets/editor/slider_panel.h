@@ -7,8 +7,8 @@
 // step by key) is one undoable edit of the parameter's expression. While the handle moves
 // it asks for reruns with the parameter overridden (liveValue); Escape takes the drag back
 // and asks for the rerun without the override (liveRestored).
-#include "core/model/document.h"
 #include "core/model/connection_plan.h"
+#include "core/model/document.h"
 #include "widgets/editor/slider_settings.h"
 
 #include <QUndoStack>
@@ -55,7 +55,7 @@ Q_SIGNALS:
     void commitRefused(const QString& parameter, const QString& why);
 
 private:
-    void rebuild();       // the rows, from the ui section
+    void rebuild(); // the rows, from the ui section
     void refreshValues(); // the values, from the parameters
     void setSliders(std::vector<SliderSetting> sliders, const QString& text);
     void commit(const QString& parameter, const QString& valueText);

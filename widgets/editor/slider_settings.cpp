@@ -27,7 +27,8 @@ SliderSetting SliderSetting::around(const QString& parameter, double value)
 
 bool SliderSetting::isValid() const
 {
-    return std::isfinite(minimum) && std::isfinite(maximum) && minimum < maximum && (!logScale || minimum > 0.0);
+    return std::isfinite(minimum) && std::isfinite(maximum) && minimum < maximum
+        && (!logScale || minimum > 0.0);
 }
 
 double SliderSetting::valueAt(int position) const
@@ -57,7 +58,8 @@ QString SliderSetting::text(double value) const
     if (value == 0.0)
         return QStringLiteral("0");
     // One step of the track near `value`, and enough significant digits to resolve it.
-    const double step = logScale ? std::abs(value) * std::log(maximum / minimum) / kSteps : (maximum - minimum) / kSteps;
+    const double step
+        = logScale ? std::abs(value) * std::log(maximum / minimum) / kSteps : (maximum - minimum) / kSteps;
     const int digits = static_cast<int>(std::ceil(std::log10(std::abs(value) / step))) + 1;
     return QString::number(value, 'g', std::clamp(digits, 3, 15));
 }
@@ -76,8 +78,9 @@ std::vector<SliderSetting> slidersOf(const QJsonObject& ui)
     std::vector<SliderSetting> sliders;
     for (const QJsonValue& entry : ui.value(kSliders).toArray()) {
         const QJsonObject o = entry.toObject();
-        SliderSetting s { o.value(QStringLiteral("parameter")).toString(), o.value(QStringLiteral("min")).toDouble(),
-            o.value(QStringLiteral("max")).toDouble(), o.value(QStringLiteral("log")).toBool() };
+        SliderSetting s { o.value(QStringLiteral("parameter")).toString(),
+            o.value(QStringLiteral("min")).toDouble(), o.value(QStringLiteral("max")).toDouble(),
+            o.value(QStringLiteral("log")).toBool() };
         // An entry edited by hand into nonsense is left out rather than shown broken.
         if (!s.parameter.isEmpty() && s.isValid())
             sliders.push_back(std::move(s));
@@ -93,8 +96,9 @@ QJsonObject withSliders(QJsonObject ui, const std::vector<SliderSetting>& slider
     }
     QJsonArray entries;
     for (const SliderSetting& s : sliders)
-        entries.append(QJsonObject { { QStringLiteral("parameter"), s.parameter }, { QStringLiteral("min"), s.minimum },
-            { QStringLiteral("max"), s.maximum }, { QStringLiteral("log"), s.logScale } });
+        entries.append(
+            QJsonObject { { QStringLiteral("parameter"), s.parameter }, { QStringLiteral("min"), s.minimum },
+                { QStringLiteral("max"), s.maximum }, { QStringLiteral("log"), s.logScale } });
     ui.insert(kSliders, entries);
     return ui;
 }

@@ -8,12 +8,16 @@ namespace paynter::widgets {
 
 namespace {
 
-    QString tr(const char* text) { return QCoreApplication::translate("SliderTarget", text); }
+    QString tr(const char* text)
+    {
+        return QCoreApplication::translate("SliderTarget", text);
+    }
 
     bool hasKindParameter(const Element& element, const QString& parameter)
     {
         const auto& specs = kindInfo(element.kind).parameters;
-        return std::any_of(specs.begin(), specs.end(), [&](const ParameterSpec& s) { return s.name == parameter; });
+        return std::any_of(
+            specs.begin(), specs.end(), [&](const ParameterSpec& s) { return s.name == parameter; });
     }
 
     struct Expression {
@@ -36,10 +40,13 @@ namespace {
         const QString rest = key.mid(dot + 1);
         if (!isSubmodelInstance(inner->kind))
             return !rest.contains(QLatin1Char('.')) && hasKindParameter(*inner, rest)
-                ? std::optional<Expression>(Expression { inner->parameterExpression(rest), QString() }) // an element's parameters are in SI
+                ? std::optional<Expression>(Expression {
+                    inner->parameterExpression(rest), QString() }) // an element's parameters are in SI
                 : std::nullopt;
-        const auto nested = definitions && depth < 32 ? definitions(*inner) : std::nullopt; // 32: the flattener's depth limit
-        std::optional<Expression> found = nested ? definitionDefault(*nested, rest, definitions, depth + 1) : std::nullopt;
+        const auto nested = definitions && depth < 32 ? definitions(*inner)
+                                                      : std::nullopt; // 32: the flattener's depth limit
+        std::optional<Expression> found
+            = nested ? definitionDefault(*nested, rest, definitions, depth + 1) : std::nullopt;
         if (inner->parameters.contains(rest)) // the nested instance's own override wins over its definition
             return Expression { inner->parameters.value(rest), found ? found->unit : QString() };
         return found;
@@ -47,8 +54,8 @@ namespace {
 
 } // namespace
 
-std::optional<SliderTarget> sliderTarget(const Project& project, const QString& parameter,
-    const DefinitionLookup& definitions, QString* why)
+std::optional<SliderTarget> sliderTarget(
+    const Project& project, const QString& parameter, const DefinitionLookup& definitions, QString* why)
 {
     const auto refuse = [&](const QString& reason) -> std::optional<SliderTarget> {
         if (why)
@@ -57,8 +64,12 @@ std::optional<SliderTarget> sliderTarget(const Project& project, const QString& 
     };
     for (std::size_t i = 0; i < project.parameters.size(); ++i)
         if (project.parameters[i].name == parameter)
-            return SliderTarget { .kind = SliderTarget::Kind::Global, .parameterIndex = static_cast<int>(i), .element = {},
-                .key = parameter, .expression = project.parameters[i].expression, .unit = project.parameters[i].unit };
+            return SliderTarget { .kind = SliderTarget::Kind::Global,
+                .parameterIndex = static_cast<int>(i),
+                .element = {},
+                .key = parameter,
+                .expression = project.parameters[i].expression,
+                .unit = project.parameters[i].unit };
     const qsizetype dot = parameter.indexOf(QLatin1Char('.'));
     const Element* e = dot > 0 ? project.graph.elementByName(parameter.left(dot)) : nullptr;
     if (!e)
@@ -67,21 +78,36 @@ std::optional<SliderTarget> sliderTarget(const Project& project, const QString& 
     if (!isSubmodelInstance(e->kind)) {
         if (key.contains(QLatin1Char('.')) || !hasKindParameter(*e, key))
             return refuse(tr("element '%1' has no parameter '%2'").arg(e->name, key));
-        return SliderTarget { .kind = SliderTarget::Kind::ElementOwn, .parameterIndex = -1, .element = e->id,
-            .key = key, .expression = e->parameterExpression(key), .unit = QString() };
+        return SliderTarget { .kind = SliderTarget::Kind::ElementOwn,
+            .parameterIndex = -1,
+            .element = e->id,
+            .key = key,
+            .expression = e->parameterExpression(key),
+            .unit = QString() };
     }
     // An instance: the slider sets its override, which the run reads as "instance.key" too.
     const auto definition = definitions ? definitions(*e) : std::nullopt;
-    const auto fromDefinition = definition ? definitionDefault(*definition, key, definitions, 0) : std::nullopt;
+    const auto fromDefinition
+        = definition ? definitionDefault(*definition, key, definitions, 0) : std::nullopt;
     if (e->parameters.contains(key))
-        return SliderTarget { .kind = SliderTarget::Kind::InstanceOverride, .parameterIndex = -1, .element = e->id,
-            .key = key, .expression = e->parameters.value(key), .unit = fromDefinition ? fromDefinition->unit : QString() };
+        return SliderTarget { .kind = SliderTarget::Kind::InstanceOverride,
+            .parameterIndex = -1,
+            .element = e->id,
+            .key = key,
+            .expression = e->parameters.value(key),
+            .unit = fromDefinition ? fromDefinition->unit : QString() };
     if (!definition)
-        return refuse(tr("the definition of submodel '%1' is not found, so %2 has no value to start from").arg(e->name, parameter));
+        return refuse(tr("the definition of submodel '%1' is not found, so %2 has no value to start from")
+                          .arg(e->name, parameter));
     if (!fromDefinition)
-        return refuse(tr("submodel '%1' (%2) has no parameter and no inner element's parameter '%3'").arg(e->name, definition->name, key));
-    return SliderTarget { .kind = SliderTarget::Kind::InstanceOverride, .parameterIndex = -1, .element = e->id,
-        .key = key, .expression = fromDefinition->text, .unit = fromDefinition->unit };
+        return refuse(tr("submodel '%1' (%2) has no parameter and no inner element's parameter '%3'")
+                          .arg(e->name, definition->name, key));
+    return SliderTarget { .kind = SliderTarget::Kind::InstanceOverride,
+        .parameterIndex = -1,
+        .element = e->id,
+        .key = key,
+        .expression = fromDefinition->text,
+        .unit = fromDefinition->unit };
 }
 
 } // namespace paynter::widgets

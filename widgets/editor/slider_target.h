@@ -18,10 +18,10 @@ struct SliderTarget {
     enum class Kind { Global, ElementOwn, InstanceOverride };
     Kind kind = Kind::Global;
     int parameterIndex = -1; // Global: into project.parameters
-    ElementId element;       // ElementOwn, InstanceOverride: the element that gets the edit
-    QString key;             // its parameter, or the instance's override key
-    QString expression;      // what the document says now (the definition's default when not overridden)
-    QString unit;            // the expression's unit; empty for SI
+    ElementId element; // ElementOwn, InstanceOverride: the element that gets the edit
+    QString key; // its parameter, or the instance's override key
+    QString expression; // what the document says now (the definition's default when not overridden)
+    QString unit; // the expression's unit; empty for SI
 };
 
 // The target of `parameter`, or why there is none (`why`, for the status bar).

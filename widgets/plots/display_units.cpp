@@ -11,12 +11,13 @@ namespace paynter::widgets {
 namespace {
 
     // The prefixes offered, largest first; the base unit's own prefix is replaced.
-    const QStringList kPrefixes { QStringLiteral("G"), QStringLiteral("M"), QStringLiteral("k"), QString(), QStringLiteral("m"),
-        QStringLiteral("u"), QStringLiteral("n"), QStringLiteral("p") };
+    const QStringList kPrefixes { QStringLiteral("G"), QStringLiteral("M"), QStringLiteral("k"), QString(),
+        QStringLiteral("m"), QStringLiteral("u"), QStringLiteral("n"), QStringLiteral("p") };
     // Base units a prefix makes sense on (not kg, dB, deg, %, compound units).
-    const QStringList kBases { QStringLiteral("m"), QStringLiteral("rad"), QStringLiteral("Hz"), QStringLiteral("s"),
-        QStringLiteral("N"), QStringLiteral("V"), QStringLiteral("A"), QStringLiteral("W"), QStringLiteral("J"),
-        QStringLiteral("Pa"), QStringLiteral("F"), QStringLiteral("C"), QStringLiteral("Ohm"), QStringLiteral("g") };
+    const QStringList kBases { QStringLiteral("m"), QStringLiteral("rad"), QStringLiteral("Hz"),
+        QStringLiteral("s"), QStringLiteral("N"), QStringLiteral("V"), QStringLiteral("A"),
+        QStringLiteral("W"), QStringLiteral("J"), QStringLiteral("Pa"), QStringLiteral("F"),
+        QStringLiteral("C"), QStringLiteral("Ohm"), QStringLiteral("g") };
 
     // The base of `unit` ("um" -> "m"), or "" when it is not a prefixed base unit.
     QString baseOf(const QString& unit)

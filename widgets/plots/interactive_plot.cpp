@@ -46,11 +46,15 @@ namespace {
 
     bool readable(const analysis::PlotSeries& series)
     {
-        return series.style == analysis::SeriesStyle::Line || series.style == analysis::SeriesStyle::LineMarkers
+        return series.style == analysis::SeriesStyle::Line
+            || series.style == analysis::SeriesStyle::LineMarkers
             || series.style == analysis::SeriesStyle::Markers;
     }
 
-    QString number(double v) { return std::isfinite(v) ? QString::number(v, 'g', 5) : QStringLiteral("-"); }
+    QString number(double v)
+    {
+        return std::isfinite(v) ? QString::number(v, 'g', 5) : QStringLiteral("-");
+    }
 
     QString withUnit(double v, const QString& unit)
     {
@@ -75,24 +79,33 @@ InteractivePlot::InteractivePlot(QWidget* parent)
         tools->addWidget(b);
         return b;
     };
-    QToolButton* fitButton = button(tr("Fit"), QStringLiteral("fit"), tr("Rescale every panel to its data (or double-click the plot)"));
-    m_cursorButton = button(tr("Cursors"), QStringLiteral("cursors"), tr("Click: cursor A, Shift+click: cursor B"));
+    QToolButton* fitButton = button(
+        tr("Fit"), QStringLiteral("fit"), tr("Rescale every panel to its data (or double-click the plot)"));
+    m_cursorButton
+        = button(tr("Cursors"), QStringLiteral("cursors"), tr("Click: cursor A, Shift+click: cursor B"));
     m_cursorButton->setCheckable(true);
-    QToolButton* exportButton = button(tr("Export..."), QStringLiteral("export"), tr("Save the plot as PNG, SVG or PDF, or its data as CSV"));
-    QToolButton* copyButton = button(tr("Copy"), QStringLiteral("copy"), tr("Copy the picture and the data (CSV) to the clipboard"));
+    QToolButton* exportButton = button(tr("Export..."), QStringLiteral("export"),
+        tr("Save the plot as PNG, SVG or PDF, or its data as CSV"));
+    QToolButton* copyButton = button(
+        tr("Copy"), QStringLiteral("copy"), tr("Copy the picture and the data (CSV) to the clipboard"));
     QToolButton* measuredButton = button(tr("Measured"), QStringLiteral("measured"),
         tr("Draw measured data (a CSV of time and value) over the plot, to compare"));
     measuredButton->setPopupMode(QToolButton::InstantPopup);
     auto* measuredMenu = new QMenu(measuredButton); // the button owns it
     measuredMenu->setObjectName(QStringLiteral("measuredMenu"));
-    measuredMenu->addAction(tr("Add measured data..."), this, [this] {
-        const QString path = m_measuredPrompt
-            ? m_measuredPrompt()
-            : QFileDialog::getOpenFileName(this, tr("Measured data"), QString(), tr("CSV files (*.csv *.txt);;All files (*)"));
-        if (!path.isEmpty())
-            addMeasured(path);
-    })->setObjectName(QStringLiteral("addMeasured"));
-    measuredMenu->addAction(tr("Remove measured data"), this, &InteractivePlot::removeMeasured)->setObjectName(QStringLiteral("removeMeasured"));
+    measuredMenu
+        ->addAction(tr("Add measured data..."), this,
+            [this] {
+                const QString path = m_measuredPrompt
+                    ? m_measuredPrompt()
+                    : QFileDialog::getOpenFileName(
+                        this, tr("Measured data"), QString(), tr("CSV files (*.csv *.txt);;All files (*)"));
+                if (!path.isEmpty())
+                    addMeasured(path);
+            })
+        ->setObjectName(QStringLiteral("addMeasured"));
+    measuredMenu->addAction(tr("Remove measured data"), this, &InteractivePlot::removeMeasured)
+        ->setObjectName(QStringLiteral("removeMeasured"));
     measuredButton->setMenu(measuredMenu);
     tools->addStretch(1);
     layout->addLayout(tools);
@@ -118,29 +131,32 @@ InteractivePlot::InteractivePlot(QWidget* parent)
     connect(copyButton, &QToolButton::clicked, this, &InteractivePlot::copyToClipboard);
     // Rebuilding the plot inside its own mouse handler would pull the panels from under
     // it: the fit and a unit change wait for the event loop.
-    connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { QTimer::singleShot(0, this, &InteractivePlot::fit); });
+    connect(m_plot, &QCustomPlot::mouseDoubleClick, this,
+        [this](QMouseEvent*) { QTimer::singleShot(0, this, &InteractivePlot::fit); });
     connect(m_plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { m_userView = true; });
     connect(m_plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* event) {
         if (event->buttons() & Qt::LeftButton && !m_cursorButton->isChecked())
             m_userView = true;
     });
     connect(m_plot, &QCustomPlot::mousePress, this, &InteractivePlot::pressed);
-    connect(m_plot, &QCustomPlot::legendClick, this, [this](QCPLegend*, QCPAbstractLegendItem* item, QMouseEvent*) {
-        auto* entry = qobject_cast<QCPPlottableLegendItem*>(item);
-        if (!entry)
-            return;
-        QCPAbstractPlottable* curve = entry->plottable();
-        curve->setVisible(!curve->visible());
-        entry->setTextColor(curve->visible() ? Qt::black : Qt::gray);
-        // A band is two graphs: the lower edge follows the upper one it fills to.
-        if (auto* graph = qobject_cast<QCPGraph*>(curve); graph && graph->channelFillGraph())
-            graph->channelFillGraph()->setVisible(curve->visible());
-        m_plot->replot();
-    });
-    connect(m_plot, &QCustomPlot::axisClick, this, [this](QCPAxis* axis, QCPAxis::SelectablePart, QMouseEvent* event) {
-        if (event->button() == Qt::RightButton)
-            axisMenu(axis, event->globalPosition().toPoint());
-    });
+    connect(m_plot, &QCustomPlot::legendClick, this,
+        [this](QCPLegend*, QCPAbstractLegendItem* item, QMouseEvent*) {
+            auto* entry = qobject_cast<QCPPlottableLegendItem*>(item);
+            if (!entry)
+                return;
+            QCPAbstractPlottable* curve = entry->plottable();
+            curve->setVisible(!curve->visible());
+            entry->setTextColor(curve->visible() ? Qt::black : Qt::gray);
+            // A band is two graphs: the lower edge follows the upper one it fills to.
+            if (auto* graph = qobject_cast<QCPGraph*>(curve); graph && graph->channelFillGraph())
+                graph->channelFillGraph()->setVisible(curve->visible());
+            m_plot->replot();
+        });
+    connect(m_plot, &QCustomPlot::axisClick, this,
+        [this](QCPAxis* axis, QCPAxis::SelectablePart, QMouseEvent* event) {
+            if (event->button() == Qt::RightButton)
+                axisMenu(axis, event->globalPosition().toPoint());
+        });
     connect(m_plot, &QCustomPlot::beforeReplot, this, &InteractivePlot::spaceTicks);
 }
 
@@ -163,7 +179,8 @@ void InteractivePlot::setOverlays(std::vector<PlotOverlay> overlays)
 bool InteractivePlot::addMeasured(const QString& path)
 {
     // Without a unit in the header the values are taken in the unit the first output is shown in.
-    const QString fallback = m_result && !m_result->columns.empty() ? m_result->columns.front().unit : QString();
+    const QString fallback
+        = m_result && !m_result->columns.empty() ? m_result->columns.front().unit : QString();
     auto loaded = loadMeasuredOverlay(path, fallback);
     if (!loaded) {
         Q_EMIT message(tr("Cannot overlay %1:\n%2").arg(path, loaded.errorText()));
@@ -174,8 +191,10 @@ bool InteractivePlot::addMeasured(const QString& path)
         render();
     const MeasuredOverlay& added = m_measured.back();
     const bool shown = !m_unplacedMeasured.contains(added.label);
-    Q_EMIT message(shown && m_result ? tr("Overlaid %1 points of %2 [%3]").arg(added.time.size()).arg(added.label, added.valueUnit)
-                                     : tr("%1 [%2] is kept; no panel of this plot shows time against that unit").arg(added.label, added.valueUnit));
+    Q_EMIT message(shown && m_result
+            ? tr("Overlaid %1 points of %2 [%3]").arg(added.time.size()).arg(added.label, added.valueUnit)
+            : tr("%1 [%2] is kept; no panel of this plot shows time against that unit")
+                  .arg(added.label, added.valueUnit));
     return true;
 }
 
@@ -244,7 +263,8 @@ void InteractivePlot::drawOverlays()
             continue; // another shape (the experiment was changed): nothing to compare
         for (int k = 0; k < static_cast<int>(faint.panels.size()); ++k) {
             const auto& shown = m_shown.panels[static_cast<std::size_t>(k)];
-            if (!convertAxis(faint, { k, false }, shown.x.unit) || !convertAxis(faint, { k, true }, shown.y.unit))
+            if (!convertAxis(faint, { k, false }, shown.x.unit)
+                || !convertAxis(faint, { k, true }, shown.y.unit))
                 continue;
             QCPAxisRect* rect = rects.value(k);
             if (!rect)
@@ -252,10 +272,12 @@ void InteractivePlot::drawOverlays()
             for (const auto& series : faint.panels[static_cast<std::size_t>(k)].series) {
                 if (!readable(series) && series.style != analysis::SeriesStyle::Path)
                     continue;
-                QCPGraph* graph = m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                QCPGraph* graph
+                    = m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
                 graph->setName(m_overlays[o].label);
                 graph->setPen(QPen(QColor(120, 120, 120, 110), 1.2, Qt::DashLine));
-                graph->setData(QVector<double>(series.x.begin(), series.x.end()), QVector<double>(series.y.begin(), series.y.end()), true);
+                graph->setData(QVector<double>(series.x.begin(), series.x.end()),
+                    QVector<double>(series.y.begin(), series.y.end()), true);
                 graph->setLayer(QStringLiteral("background"));
                 graph->setProperty("overlay", true);
                 if (!m_userView)
@@ -431,7 +453,8 @@ void InteractivePlot::drawCursors()
 QString InteractivePlot::readout() const
 {
     if (!m_cursors[0] && !m_cursors[1])
-        return m_cursorButton->isChecked() ? tr("Click a panel for cursor A, Shift+click for cursor B") : QString();
+        return m_cursorButton->isChecked() ? tr("Click a panel for cursor A, Shift+click for cursor B")
+                                           : QString();
     QStringList lines;
     struct Reading {
         QString name, unit;
@@ -442,8 +465,9 @@ QString InteractivePlot::readout() const
         if (!m_cursors[c])
             continue;
         const auto& home = m_shown.panels[static_cast<std::size_t>(m_cursors[c]->panel)];
-        QStringList parts { QStringLiteral("%1  %2 = %3").arg(c == 0 ? QStringLiteral("A") : QStringLiteral("B"), home.x.quantity,
-            withUnit(m_cursors[c]->x, home.x.unit)) };
+        QStringList parts { QStringLiteral("%1  %2 = %3")
+                                .arg(c == 0 ? QStringLiteral("A") : QStringLiteral("B"), home.x.quantity,
+                                    withUnit(m_cursors[c]->x, home.x.unit)) };
         for (const auto& panel : m_shown.panels) {
             if (panel.x.label() != home.x.label())
                 continue;
@@ -459,9 +483,13 @@ QString InteractivePlot::readout() const
     }
     if (m_cursors[0] && m_cursors[1] && readings[0].size() == readings[1].size()) {
         const auto& home = m_shown.panels[static_cast<std::size_t>(m_cursors[0]->panel)];
-        QStringList parts { QStringLiteral("B-A  d%1 = %2").arg(home.x.quantity, withUnit(m_cursors[1]->x - m_cursors[0]->x, home.x.unit)) };
+        QStringList parts { QStringLiteral("B-A  d%1 = %2")
+                                .arg(home.x.quantity,
+                                    withUnit(m_cursors[1]->x - m_cursors[0]->x, home.x.unit)) };
         for (std::size_t i = 0; i < readings[0].size(); ++i)
-            parts << QStringLiteral("d%1 = %2").arg(readings[0][i].name, withUnit(readings[1][i].value - readings[0][i].value, readings[0][i].unit));
+            parts << QStringLiteral("d%1 = %2")
+                         .arg(readings[0][i].name,
+                             withUnit(readings[1][i].value - readings[0][i].value, readings[0][i].unit));
         lines << parts.join(QStringLiteral("   "));
     }
     return lines.join(QLatin1Char('\n'));
@@ -489,7 +517,8 @@ Diagnostics InteractivePlot::exportTo(const QString& path) const
     }
     if (suffix == QLatin1String("csv")) {
         QFile file(path);
-        if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(io::resultCsv(*m_result)) < 0)
+        if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)
+            || file.write(io::resultCsv(*m_result)) < 0)
             errors.error(path, QStringLiteral("cannot write the file: %1").arg(file.errorString()));
         return errors;
     }
@@ -530,8 +559,9 @@ void InteractivePlot::chooseExport()
 {
     if (!m_result)
         return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), m_result->experiment + QStringLiteral(".png"),
-        tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf);;Data as CSV (*.csv)"));
+    const QString path
+        = QFileDialog::getSaveFileName(this, tr("Export plot"), m_result->experiment + QStringLiteral(".png"),
+            tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf);;Data as CSV (*.csv)"));
     if (path.isEmpty())
         return;
     const Diagnostics problems = exportTo(path);

@@ -94,7 +94,7 @@ private:
     QLabel* m_readout = nullptr;
     QToolButton* m_cursorButton = nullptr;
     std::optional<ExperimentResult> m_result;
-    analysis::PlotSpec m_spec;  // as standardPlot() made it
+    analysis::PlotSpec m_spec; // as standardPlot() made it
     analysis::PlotSpec m_shown; // in the display units
     std::map<AxisRef, QString> m_units; // the user's choices
     std::vector<PlotOverlay> m_overlays;

@@ -13,15 +13,21 @@ namespace {
     {
         if (!std::isfinite(v) || (axis.log && v <= 0))
             return std::nan("");
-        double f = axis.log ? (std::log(v) - std::log(axis.lower)) / (std::log(axis.upper) - std::log(axis.lower))
-                            : (v - axis.lower) / (axis.upper - axis.lower);
+        double f = axis.log
+            ? (std::log(v) - std::log(axis.lower)) / (std::log(axis.upper) - std::log(axis.lower))
+            : (v - axis.lower) / (axis.upper - axis.lower);
         return axis.reversed ? 1.0 - f : f;
     }
 
     class Counter {
     public:
         Counter(const AxisView& x, const AxisView& y, double width, double height)
-            : x_(x), y_(y), width_(width), height_(height) { }
+            : x_(x)
+            , y_(y)
+            , width_(width)
+            , height_(height)
+        {
+        }
 
         // A point in data coordinates.
         void add(double x, double y) { addFraction(fraction(x, x_), fraction(y, y_)); }
@@ -29,7 +35,8 @@ namespace {
         // A segment, sampled finely enough that a line crossing a corner is seen there.
         void addSegment(double x0, double y0, double x1, double y1)
         {
-            const double u0 = fraction(x0, x_), v0 = fraction(y0, y_), u1 = fraction(x1, x_), v1 = fraction(y1, y_);
+            const double u0 = fraction(x0, x_), v0 = fraction(y0, y_), u1 = fraction(x1, x_),
+                         v1 = fraction(y1, y_);
             constexpr int kSteps = 16;
             for (int i = 0; i <= kSteps; ++i) {
                 const double t = static_cast<double>(i) / kSteps;
@@ -44,7 +51,8 @@ namespace {
         {
             if (!(u >= 0 && u <= 1 && v >= 0 && v <= 1))
                 return;
-            const bool right = u >= 1 - width_, left = u <= width_, top = v >= 1 - height_, bottom = v <= height_;
+            const bool right = u >= 1 - width_, left = u <= width_, top = v >= 1 - height_,
+                       bottom = v <= height_;
             counts_[0] += right && top;
             counts_[1] += left && top;
             counts_[2] += right && bottom;
@@ -92,9 +100,13 @@ namespace {
 
 } // namespace
 
-double legendHeight(int entries) { return std::min(0.7, 0.1 + 0.1 * entries); }
+double legendHeight(int entries)
+{
+    return std::min(0.7, 0.1 + 0.1 * entries);
+}
 
-Qt::Alignment emptiestCorner(const analysis::PlotPanel& panel, const AxisView& x, const AxisView& y, double height)
+Qt::Alignment emptiestCorner(
+    const analysis::PlotPanel& panel, const AxisView& x, const AxisView& y, double height)
 {
     Counter counter(x, y, 0.4, height);
     for (const analysis::PlotSeries& s : panel.series)

@@ -20,6 +20,7 @@ double legendHeight(int entries);
 
 // Top right unless another corner is emptier, for a legend 0.4 of the width and `height`
 // (a fraction) of the height.
-Qt::Alignment emptiestCorner(const analysis::PlotPanel& panel, const AxisView& x, const AxisView& y, double height);
+Qt::Alignment emptiestCorner(
+    const analysis::PlotPanel& panel, const AxisView& x, const AxisView& y, double height);
 
 } // namespace paynter::widgets

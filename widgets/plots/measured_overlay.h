@@ -14,8 +14,8 @@ class QCustomPlot;
 namespace paynter::widgets {
 
 struct MeasuredOverlay {
-    QString label;     // "measured (step.csv)"
-    QString timeUnit;  // of `time` ("s", "ms")
+    QString label; // "measured (step.csv)"
+    QString timeUnit; // of `time` ("s", "ms")
     QString valueUnit; // of `value` ("" = SI)
     std::vector<double> time;
     std::vector<double> value;
@@ -28,6 +28,7 @@ Result<MeasuredOverlay> loadMeasuredOverlay(const QString& path, const QString& 
 // Draws each overlay into the first panel of `shown` (in display units, as drawn on `plot`)
 // that has time on x and a y unit of the data's dimension; returns the labels of those no
 // panel could take.
-QStringList drawMeasured(QCustomPlot& plot, const analysis::PlotSpec& shown, const std::vector<MeasuredOverlay>& measured);
+QStringList drawMeasured(
+    QCustomPlot& plot, const analysis::PlotSpec& shown, const std::vector<MeasuredOverlay>& measured);
 
 } // namespace paynter::widgets

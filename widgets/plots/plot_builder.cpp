@@ -14,9 +14,10 @@ namespace paynter::widgets {
 namespace {
 
     // The first eight are matplotlib's "tab10" order; the ninth, a dark grey, is for data.
-    const std::array<QColor, 9> kPalette { QColor(0x1f, 0x77, 0xb4), QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),
-        QColor(0xff, 0x7f, 0x0e), QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b), QColor(0xe3, 0x77, 0xc2),
-        QColor(0x17, 0xbe, 0xcf), QColor(0x40, 0x40, 0x40) };
+    const std::array<QColor, 9> kPalette { QColor(0x1f, 0x77, 0xb4), QColor(0xd6, 0x27, 0x28),
+        QColor(0x2c, 0xa0, 0x2c), QColor(0xff, 0x7f, 0x0e), QColor(0x94, 0x67, 0xbd),
+        QColor(0x8c, 0x56, 0x4b), QColor(0xe3, 0x77, 0xc2), QColor(0x17, 0xbe, 0xcf),
+        QColor(0x40, 0x40, 0x40) };
 
     QColor colourOf(const analysis::PlotSeries& series, std::size_t position)
     {
@@ -43,9 +44,15 @@ namespace {
         axis->setRangeReversed(spec.reversed);
     }
 
-    double barWidth(const analysis::PlotSeries& series) { return series.width > 0 ? series.width : 0.8; }
+    double barWidth(const analysis::PlotSeries& series)
+    {
+        return series.width > 0 ? series.width : 0.8;
+    }
 
-    bool usable(double v, bool log) { return std::isfinite(v) && (!log || v > 0); }
+    bool usable(double v, bool log)
+    {
+        return std::isfinite(v) && (!log || v > 0);
+    }
 
     // Finite points only (and positive ones on a log axis), so that one bad value cannot
     // blank a panel's range. `upper` is kept in step when the series has one.
@@ -81,8 +88,8 @@ namespace {
     }
 
     // Draws one series; returns what represents it in a legend. The plot owns every plottable.
-    QCPAbstractPlottable* addSeries(QCustomPlot& plot, QCPAxis* xAxis, QCPAxis* yAxis, const analysis::PlotPanel& panel,
-        const analysis::PlotSeries& series, const QColor& colour)
+    QCPAbstractPlottable* addSeries(QCustomPlot& plot, QCPAxis* xAxis, QCPAxis* yAxis,
+        const analysis::PlotPanel& panel, const analysis::PlotSeries& series, const QColor& colour)
     {
         using Style = analysis::SeriesStyle;
         const QPen pen(colour, 1.5);
@@ -95,7 +102,8 @@ namespace {
         case Style::Markers: {
             const Points p = usablePoints(series, panel.x.log, panel.y.log);
             QCPGraph* graph = lineGraph(plot, xAxis, yAxis, series.name, pen, p.x, p.y);
-            graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, colour, series.style == Style::Markers ? colour : Qt::white, 5));
+            graph->setScatterStyle(QCPScatterStyle(
+                QCPScatterStyle::ssCircle, colour, series.style == Style::Markers ? colour : Qt::white, 5));
             if (series.style == Style::Markers)
                 graph->setLineStyle(QCPGraph::lsNone);
             return graph;
@@ -148,7 +156,8 @@ namespace {
             if (axis->scaleType() == QCPAxis::stLogarithmic)
                 axis->setRange(c / 2, c * 2);
             else
-                axis->setRange(c - (c != 0 ? 0.1 * std::abs(c) : 1.0), c + (c != 0 ? 0.1 * std::abs(c) : 1.0));
+                axis->setRange(
+                    c - (c != 0 ? 0.1 * std::abs(c) : 1.0), c + (c != 0 ? 0.1 * std::abs(c) : 1.0));
         } else if (factor != 1.0) {
             axis->scaleRange(factor, range.center());
         }
@@ -193,7 +202,8 @@ void buildPlot(QCustomPlot& plot, const analysis::PlotSpec& spec)
     int row = 0;
     if (!spec.title.isEmpty()) {
         // The layout owns its elements.
-        plot.plotLayout()->addElement(row++, 0, new QCPTextElement(&plot, spec.title, QFont(QStringLiteral("sans"), 11, QFont::Bold)));
+        plot.plotLayout()->addElement(
+            row++, 0, new QCPTextElement(&plot, spec.title, QFont(QStringLiteral("sans"), 11, QFont::Bold)));
     }
     auto* grid = new QCPLayoutGrid; // owned by the plot's layout from the next line on
     plot.plotLayout()->addElement(row, 0, grid);
@@ -206,7 +216,8 @@ void buildPlot(QCustomPlot& plot, const analysis::PlotSpec& spec)
         const int gridRow = 2 * (static_cast<int>(k) / columns);
         const int gridColumn = static_cast<int>(k) % columns;
         // Always a title element (maybe empty), so that every title row has a text's height.
-        grid->addElement(gridRow, gridColumn, new QCPTextElement(&plot, panel.title, QFont(QStringLiteral("sans"), 9)));
+        grid->addElement(
+            gridRow, gridColumn, new QCPTextElement(&plot, panel.title, QFont(QStringLiteral("sans"), 9)));
         grid->setRowStretchFactor(gridRow, 0.01);
         auto* rect = new QCPAxisRect(&plot); // owned by the layout from the next line on
         grid->addElement(gridRow + 1, gridColumn, rect);
@@ -220,8 +231,11 @@ void buildPlot(QCustomPlot& plot, const analysis::PlotSpec& spec)
         std::vector<QCPAbstractPlottable*> drawn;
         for (std::size_t i = 0; i < panel.series.size(); ++i) {
             const analysis::PlotSeries& series = panel.series[i];
-            onlyLines = onlyLines && (series.style == analysis::SeriesStyle::Line || series.style == analysis::SeriesStyle::Band);
-            verticalBars = verticalBars || (series.style == analysis::SeriesStyle::Bars && !series.horizontal);
+            onlyLines = onlyLines
+                && (series.style == analysis::SeriesStyle::Line
+                    || series.style == analysis::SeriesStyle::Band);
+            verticalBars
+                = verticalBars || (series.style == analysis::SeriesStyle::Bars && !series.horizontal);
             drawn.push_back(addSeries(plot, xAxis, yAxis, panel, series, colourOf(series, i)));
             named += !series.name.isEmpty();
         }

@@ -49,7 +49,8 @@ QSize defaultPlotSize(const analysis::PlotSpec& spec)
 Result<QByteArray> plotSvg(const analysis::PlotSpec& spec, QSize size)
 {
     if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
-        return Result<QByteArray>::failure(QStringLiteral("plot"), QStringLiteral("cannot draw a plot: the program has no QApplication"));
+        return Result<QByteArray>::failure(
+            QStringLiteral("plot"), QStringLiteral("cannot draw a plot: the program has no QApplication"));
     if (spec.panels.empty())
         return Result<QByteArray>::failure(QStringLiteral("plot"), QStringLiteral("nothing to plot"));
     if (!size.isValid())
@@ -105,7 +106,8 @@ Diagnostics exportPlot(const analysis::PlotSpec& spec, const QString& path, Plot
         ok = plot.savePng(path, size.width(), size.height(), 1.0, -1, 96);
         break;
     case PlotFormat::Pdf:
-        ok = plot.savePdf(path, size.width(), size.height(), QCP::epNoCosmetic, QStringLiteral("Paynter"), spec.title);
+        ok = plot.savePdf(
+            path, size.width(), size.height(), QCP::epNoCosmetic, QStringLiteral("Paynter"), spec.title);
         break;
     case PlotFormat::Svg: {
         // QCustomPlot has no SVG export of its own; draw it onto an SVG generator.

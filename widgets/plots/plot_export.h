@@ -17,7 +17,7 @@ namespace paynter::widgets {
 enum class PlotFormat { Png, Svg, Pdf };
 
 std::optional<PlotFormat> plotFormatFromName(const QString& name); // "png", "svg", "pdf"
-QString plotFormatSuffix(PlotFormat format);                      // "png", ...
+QString plotFormatSuffix(PlotFormat format); // "png", ...
 
 // 900 px wide (420 px per column beyond two), 120 px plus 260 px per row of panels high.
 QSize defaultPlotSize(const analysis::PlotSpec& spec);
@@ -26,6 +26,7 @@ QSize defaultPlotSize(const analysis::PlotSpec& spec);
 Result<QByteArray> plotSvg(const analysis::PlotSpec& spec, QSize size = {});
 
 // The panels share the size; the default is defaultPlotSize(spec).
-Diagnostics exportPlot(const analysis::PlotSpec& spec, const QString& path, PlotFormat format, QSize size = {});
+Diagnostics exportPlot(
+    const analysis::PlotSpec& spec, const QString& path, PlotFormat format, QSize size = {});
 
 } // namespace paynter::widgets

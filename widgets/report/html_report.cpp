@@ -18,9 +18,15 @@ namespace paynter::widgets {
 
 namespace {
 
-    QString escaped(const QString& text) { return text.toHtmlEscaped(); }
+    QString escaped(const QString& text)
+    {
+        return text.toHtmlEscaped();
+    }
 
-    QString number(double v) { return QString::number(v, 'g', 10); }
+    QString number(double v)
+    {
+        return QString::number(v, 'g', 10);
+    }
 
     // An SVG document as an element to embed: without the XML declaration before <svg.
     QString inlineSvg(const QByteArray& svg)
@@ -51,15 +57,21 @@ namespace {
         for (const params::Parameter& p : input.project.parameters) {
             const int i = t.indexOf(p.name);
             const QString override = input.experiment.parameters.value(p.name);
-            const auto si = i >= 0 && std::size_t(i) < model.dimensions.parameters.size() && model.dimensions.parameters[std::size_t(i)]
+            const auto si = i >= 0 && std::size_t(i) < model.dimensions.parameters.size()
+                    && model.dimensions.parameters[std::size_t(i)]
                 ? units::format(*model.dimensions.parameters[std::size_t(i)])
                 : QString();
-            rows.push_back({ p.name, override.isEmpty() ? p.expression : QStringLiteral("%1 (experiment; file: %2)").arg(override, p.expression),
-                p.unit, i >= 0 ? number(t.value(i)) + (si.isEmpty() || si == QLatin1String("1") ? QString() : QLatin1Char(' ') + si) : QString(),
+            rows.push_back({ p.name,
+                override.isEmpty() ? p.expression
+                                   : QStringLiteral("%1 (experiment; file: %2)").arg(override, p.expression),
+                p.unit,
+                i >= 0 ? number(t.value(i))
+                        + (si.isEmpty() || si == QLatin1String("1") ? QString() : QLatin1Char(' ') + si)
+                       : QString(),
                 p.description });
         }
-        return table({ QStringLiteral("Parameter"), QStringLiteral("Expression"), QStringLiteral("Unit"), QStringLiteral("SI value"),
-                         QStringLiteral("Description") },
+        return table({ QStringLiteral("Parameter"), QStringLiteral("Expression"), QStringLiteral("Unit"),
+                         QStringLiteral("SI value"), QStringLiteral("Description") },
             rows);
     }
 
@@ -68,10 +80,12 @@ namespace {
         std::vector<QStringList> rows;
         for (auto it = result.metrics.begin(); it != result.metrics.end(); ++it) {
             const QJsonObject m = it.value().toObject();
-            rows.push_back({ it.key(), number(m.value(QStringLiteral("value")).toDouble()), m.value(QStringLiteral("unit")).toString() });
+            rows.push_back({ it.key(), number(m.value(QStringLiteral("value")).toDouble()),
+                m.value(QStringLiteral("unit")).toString() });
         }
-        return rows.empty() ? QStringLiteral("<p>No metrics.</p>\n")
-                            : table({ QStringLiteral("Metric"), QStringLiteral("Value"), QStringLiteral("Unit (SI)") }, rows);
+        return rows.empty()
+            ? QStringLiteral("<p>No metrics.</p>\n")
+            : table({ QStringLiteral("Metric"), QStringLiteral("Value"), QStringLiteral("Unit (SI)") }, rows);
     }
 
     QString solverTable(const Experiment& e, const ExperimentResult& r)
@@ -80,22 +94,32 @@ namespace {
         const auto& st = r.statistics;
         std::vector<QStringList> rows {
             { QStringLiteral("kind"), e.kind },
-            { QStringLiteral("start, stop, output interval"), QStringLiteral("%1 s, %2 s, %3 s").arg(number(e.start), number(e.stop), number(e.outputInterval)) },
+            { QStringLiteral("start, stop, output interval"),
+                QStringLiteral("%1 s, %2 s, %3 s")
+                    .arg(number(e.start), number(e.stop), number(e.outputInterval)) },
             { QStringLiteral("method"), methodName(s.method) },
-            { QStringLiteral("relTol, absTol"), QStringLiteral("%1, %2").arg(number(s.relTol), number(s.absTol)) },
-            { QStringLiteral("maxStep"), s.maxStep > 0 ? number(s.maxStep) + QStringLiteral(" s") : QStringLiteral("no limit") },
+            { QStringLiteral("relTol, absTol"),
+                QStringLiteral("%1, %2").arg(number(s.relTol), number(s.absTol)) },
+            { QStringLiteral("maxStep"),
+                s.maxStep > 0 ? number(s.maxStep) + QStringLiteral(" s") : QStringLiteral("no limit") },
         };
         if (!st.method.isEmpty())
-            rows.push_back({ QStringLiteral("integrator, linear solver"), QStringLiteral("%1, %2").arg(st.method, st.linearSolver) });
+            rows.push_back({ QStringLiteral("integrator, linear solver"),
+                QStringLiteral("%1, %2").arg(st.method, st.linearSolver) });
         if (st.steps > 0)
             rows.push_back({ QStringLiteral("steps, right-hand sides, Jacobians"),
-                QStringLiteral("%1, %2, %3").arg(st.steps).arg(st.rhsEvaluations).arg(st.jacobianEvaluations) });
+                QStringLiteral("%1, %2, %3")
+                    .arg(st.steps)
+                    .arg(st.rhsEvaluations)
+                    .arg(st.jacobianEvaluations) });
         return table({ QStringLiteral("Setting"), QStringLiteral("Value") }, rows);
     }
 
-    const char* kStyle = "body{font-family:sans-serif;max-width:1000px;margin:2em auto;color:#222}"
-                         "table{border-collapse:collapse;margin:0.5em 0}th,td{border:1px solid #bbb;padding:2px 8px;text-align:left}"
-                         "th{background:#eee}svg{max-width:100%;height:auto}.warning{color:#8a5a00}.error{color:#a00}";
+    const char* kStyle
+        = "body{font-family:sans-serif;max-width:1000px;margin:2em auto;color:#222}"
+          "table{border-collapse:collapse;margin:0.5em 0}th,td{border:1px solid #bbb;padding:2px "
+          "8px;text-align:left}"
+          "th{background:#eee}svg{max-width:100%;height:auto}.warning{color:#8a5a00}.error{color:#a00}";
 
 } // namespace
 
@@ -125,7 +149,8 @@ QByteArray diagramSvg(const Project& project)
 Result<QByteArray> htmlReport(const ReportInput& input)
 {
     const QString directory = QFileInfo(input.projectPath).absolutePath();
-    auto model = CompiledModel::build(input.project, input.experiment.parameters, input.experiment.model, directory);
+    auto model
+        = CompiledModel::build(input.project, input.experiment.parameters, input.experiment.model, directory);
     if (!model)
         return model.errors();
 
@@ -143,20 +168,29 @@ Result<QByteArray> htmlReport(const ReportInput& input)
     messages.append(input.result.notes);
 
     QString html;
-    html += QStringLiteral("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\">\n<head>\n");
-    html += QStringLiteral("<meta charset=\"UTF-8\"/>\n<meta name=\"generator\" content=\"%1\"/>\n").arg(escaped(input.generator));
-    html += QStringLiteral("<title>%1: %2</title>\n").arg(escaped(input.project.name), escaped(input.experiment.name));
+    html += QStringLiteral("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!DOCTYPE html>\n<html "
+                           "xmlns=\"http://www.w3.org/1999/xhtml\">\n<head>\n");
+    html += QStringLiteral("<meta charset=\"UTF-8\"/>\n<meta name=\"generator\" content=\"%1\"/>\n")
+                .arg(escaped(input.generator));
+    html += QStringLiteral("<title>%1: %2</title>\n")
+                .arg(escaped(input.project.name), escaped(input.experiment.name));
     html += QStringLiteral("<style>%1</style>\n</head>\n<body>\n").arg(QString::fromLatin1(kStyle));
-    html += QStringLiteral("<h1>%1</h1>\n").arg(escaped(input.project.name.isEmpty() ? QFileInfo(input.projectPath).fileName() : input.project.name));
+    html += QStringLiteral("<h1>%1</h1>\n")
+                .arg(escaped(input.project.name.isEmpty() ? QFileInfo(input.projectPath).fileName()
+                                                          : input.project.name));
     if (!input.project.description.isEmpty())
         html += QStringLiteral("<p>%1</p>\n").arg(escaped(input.project.description));
     html += QStringLiteral("<p>Project <code>%1</code>; experiment <b>%2</b>%3. Made by %4.</p>\n")
                 .arg(escaped(input.projectPath), escaped(input.experiment.name),
-                    input.experiment.description.isEmpty() ? QString() : QStringLiteral(": ") + escaped(input.experiment.description),
+                    input.experiment.description.isEmpty()
+                        ? QString()
+                        : QStringLiteral(": ") + escaped(input.experiment.description),
                     escaped(input.generator));
-    html += QStringLiteral("<h2>Bond graph</h2>\n<div class=\"diagram\">\n%1\n</div>\n").arg(inlineSvg(diagramSvg(input.project)));
+    html += QStringLiteral("<h2>Bond graph</h2>\n<div class=\"diagram\">\n%1\n</div>\n")
+                .arg(inlineSvg(diagramSvg(input.project)));
     html += QStringLiteral("<h2>Results</h2>\n");
-    html += plot.isEmpty() ? QStringLiteral("<p>This experiment has no plot.</p>\n") : QStringLiteral("<div class=\"plot\">\n%1\n</div>\n").arg(plot);
+    html += plot.isEmpty() ? QStringLiteral("<p>This experiment has no plot.</p>\n")
+                           : QStringLiteral("<div class=\"plot\">\n%1\n</div>\n").arg(plot);
     html += QStringLiteral("<h2>Metrics</h2>\n") + metricTable(input.result);
     html += QStringLiteral("<h2>Parameters</h2>\n") + parameterTable(*model, input);
     html += QStringLiteral("<h2>Solver</h2>\n") + solverTable(input.experiment, input.result);
@@ -166,7 +200,10 @@ Result<QByteArray> htmlReport(const ReportInput& input)
     } else {
         html += QStringLiteral("<ul>\n");
         for (const Diagnostic& d : messages)
-            html += QStringLiteral("<li class=\"%1\">%2</li>\n").arg(d.severity == Severity::Error ? QStringLiteral("error") : QStringLiteral("warning"), escaped(d.toString()));
+            html += QStringLiteral("<li class=\"%1\">%2</li>\n")
+                        .arg(d.severity == Severity::Error ? QStringLiteral("error")
+                                                           : QStringLiteral("warning"),
+                            escaped(d.toString()));
         html += QStringLiteral("</ul>\n");
     }
     html += QStringLiteral("</body>\n</html>\n");

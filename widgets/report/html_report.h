@@ -13,7 +13,7 @@ namespace paynter::widgets {
 
 struct ReportInput {
     const Project& project;
-    QString projectPath;           // shown in the header; its folder resolves library components
+    QString projectPath; // shown in the header; its folder resolves library components
     const Experiment& experiment;
     const ExperimentResult& result;
     QString generator = QStringLiteral("Paynter");

@@ -27,7 +27,8 @@ namespace {
         if (!p50)
             return std::nullopt;
         const QString output = p50->name.chopped(4);
-        auto column = [&](const char* suffix) { return plots::findColumn(rest, output + QLatin1String(suffix)); };
+        auto column
+            = [&](const char* suffix) { return plots::findColumn(rest, output + QLatin1String(suffix)); };
         PlotPanel panel;
         panel.title = QStringLiteral("%1: percentiles over the samples").arg(output);
         panel.x = { time.name, time.unit, false };
@@ -71,7 +72,8 @@ namespace {
             return panel;
         const auto [lowest, highest] = std::minmax_element(values.begin(), values.end());
         const double low = *lowest;
-        const int bins = std::clamp(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(values.size())))), 5, 40);
+        const int bins
+            = std::clamp(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(values.size())))), 5, 40);
         double width = (*highest - low) / bins;
         int used = bins;
         if (!(width > 0.0)) {
@@ -79,7 +81,8 @@ namespace {
             width = low != 0.0 ? 0.02 * std::abs(low) : 1.0;
             used = 1;
         }
-        std::vector<double> centres(static_cast<std::size_t>(used)), counts(static_cast<std::size_t>(used), 0.0);
+        std::vector<double> centres(static_cast<std::size_t>(used)),
+            counts(static_cast<std::size_t>(used), 0.0);
         for (int b = 0; b < used; ++b)
             centres[static_cast<std::size_t>(b)] = used == 1 ? low : low + (b + 0.5) * width;
         for (double v : values) {
@@ -91,7 +94,8 @@ namespace {
         PlotSeries bars = plots::seriesOf(SeriesStyle::Bars, QString(), centres, counts, kBandColour);
         bars.width = width;
         panel.series.push_back(std::move(bars));
-        const std::pair<const char*, const char*> marks[] = { { ".p5", "p5, p95" }, { ".p50", "median" }, { ".p95", "" } };
+        const std::pair<const char*, const char*> marks[]
+            = { { ".p5", "p5, p95" }, { ".p50", "median" }, { ".p95", "" } };
         for (const auto& [suffix, name] : marks)
             if (const auto value = plots::metricSi(result, column.name + QLatin1String(suffix)))
                 panel.series.push_back(plots::seriesOf(SeriesStyle::Path, QLatin1String(name),

@@ -9,7 +9,10 @@
 
 namespace paynter::analysis::plots {
 
-QString plotTitle(const ExperimentResult& result) { return QStringLiteral("%1 (%2)").arg(result.experiment, result.kind); }
+QString plotTitle(const ExperimentResult& result)
+{
+    return QStringLiteral("%1 (%2)").arg(result.experiment, result.kind);
+}
 
 const OutputColumn* findColumn(const std::vector<OutputColumn>& columns, const QString& name)
 {
@@ -35,7 +38,10 @@ std::optional<double> metricSi(const ExperimentResult& result, const QString& na
     return value.toDouble();
 }
 
-int gridColumns(std::size_t panels) { return panels > 3 ? 2 : 1; }
+int gridColumns(std::size_t panels)
+{
+    return panels > 3 ? 2 : 1;
+}
 
 DisplayScale displayScale(const std::vector<double>& values, const QString& siUnit)
 {
@@ -43,21 +49,23 @@ DisplayScale displayScale(const std::vector<double>& values, const QString& siUn
     for (double v : values)
         if (std::isfinite(v))
             largest = std::max(largest, std::abs(v));
-    const bool symbol = !siUnit.isEmpty() && std::all_of(siUnit.begin(), siUnit.end(), [](QChar c) { return c.isLetter(); });
+    const bool symbol = !siUnit.isEmpty()
+        && std::all_of(siUnit.begin(), siUnit.end(), [](QChar c) { return c.isLetter(); });
     if (!symbol || largest == 0.0 || (largest >= 1.0 && largest < 1000.0))
         return { siUnit, 1.0 };
     const auto base = units::parse(siUnit);
     if (!base || base->scale != 1.0)
         return { siUnit, 1.0 };
-    const std::pair<const char*, double> prefixes[] = { { "G", 1e9 }, { "M", 1e6 }, { "k", 1e3 }, { "", 1.0 }, { "m", 1e-3 },
-        { "u", 1e-6 }, { "n", 1e-9 }, { "p", 1e-12 } };
+    const std::pair<const char*, double> prefixes[] = { { "G", 1e9 }, { "M", 1e6 }, { "k", 1e3 }, { "", 1.0 },
+        { "m", 1e-3 }, { "u", 1e-6 }, { "n", 1e-9 }, { "p", 1e-12 } };
     for (const auto& [prefix, factor] : prefixes) {
         if (factor > largest && factor > 1e-12)
             continue; // too large a prefix (pico is the last resort)
         const QString name = QLatin1String(prefix) + siUnit;
         const auto unit = units::parse(name);
         // Only a prefix the unit parser reads back as that factor ("mkg" is no unit).
-        if (factor != 1.0 && unit && unit->dimension == base->dimension && std::abs(unit->scale - factor) <= 1e-9 * factor)
+        if (factor != 1.0 && unit && unit->dimension == base->dimension
+            && std::abs(unit->scale - factor) <= 1e-9 * factor)
             return { name, factor };
         break;
     }
@@ -71,7 +79,8 @@ std::vector<double> scaled(std::vector<double> values, double factor)
     return values;
 }
 
-PlotSeries seriesOf(SeriesStyle style, const QString& name, std::vector<double> x, std::vector<double> y, int colour)
+PlotSeries seriesOf(
+    SeriesStyle style, const QString& name, std::vector<double> x, std::vector<double> y, int colour)
 {
     PlotSeries s;
     s.name = name;

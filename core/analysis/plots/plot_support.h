@@ -29,6 +29,7 @@ struct DisplayScale {
 DisplayScale displayScale(const std::vector<double>& values, const QString& siUnit);
 std::vector<double> scaled(std::vector<double> values, double factor);
 
-PlotSeries seriesOf(SeriesStyle style, const QString& name, std::vector<double> x, std::vector<double> y, int colour = -1);
+PlotSeries seriesOf(
+    SeriesStyle style, const QString& name, std::vector<double> x, std::vector<double> y, int colour = -1);
 
 } // namespace paynter::analysis::plots

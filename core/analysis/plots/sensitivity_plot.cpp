@@ -45,10 +45,12 @@ namespace {
             if (!column.name.startsWith(prefix))
                 continue;
             std::vector<Ranked> list;
-            for (std::size_t i = 0; i < column.values.size() && i < static_cast<std::size_t>(result.labels.size()); ++i)
+            for (std::size_t i = 0;
+                 i < column.values.size() && i < static_cast<std::size_t>(result.labels.size()); ++i)
                 list.push_back({ result.labels[static_cast<qsizetype>(i)], column.values[i] });
             auto key = [](const Ranked& r) { return std::isfinite(r.s) ? std::abs(r.s) : -1.0; };
-            std::stable_sort(list.begin(), list.end(), [&](const Ranked& a, const Ranked& b) { return key(a) > key(b); });
+            std::stable_sort(
+                list.begin(), list.end(), [&](const Ranked& a, const Ranked& b) { return key(a) > key(b); });
             metrics.emplace_back(column.name.mid(prefix.size()), std::move(list));
         }
         return metrics;
@@ -63,16 +65,19 @@ PlotSpec sensitivityPlot(const ExperimentResult& result)
     for (const auto& ranked : rankings(result)) {
         const QString& metric = ranked.first;
         const std::vector<Ranked>& all = ranked.second;
-        const std::vector<Ranked> list(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(std::min(all.size(), kMostBars)));
+        const std::vector<Ranked> list(
+            all.begin(), all.begin() + static_cast<std::ptrdiff_t>(std::min(all.size(), kMostBars)));
         PlotPanel panel;
-        panel.title = list.size() < all.size()
-            ? QStringLiteral("%1: the %2 largest of %3 parameters").arg(metric).arg(list.size()).arg(all.size())
-            : metric;
+        panel.title = list.size() < all.size() ? QStringLiteral("%1: the %2 largest of %3 parameters")
+                                                     .arg(metric)
+                                                     .arg(list.size())
+                                                     .arg(all.size())
+                                               : metric;
         panel.x = { QStringLiteral("S = d ln(%1) / d ln(p)").arg(metric), QStringLiteral("1"), false };
         panel.y.quantity = QStringLiteral("parameter");
         panel.y.reversed = true; // the largest at the top
         // Unnamed: the colours by sign need no legend, which would cover the longest bars.
-        PlotSeries raises = plots::seriesOf(SeriesStyle::Bars, QString(), {}, {}, 0);  // S > 0
+        PlotSeries raises = plots::seriesOf(SeriesStyle::Bars, QString(), {}, {}, 0); // S > 0
         PlotSeries lowers = plots::seriesOf(SeriesStyle::Bars, QString(), {}, {}, 1); // S < 0
         for (std::size_t r = 0; r < list.size(); ++r) {
             const double rank = static_cast<double>(r + 1);

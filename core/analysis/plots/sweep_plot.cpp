@@ -23,8 +23,9 @@ namespace {
         std::vector<Swept> swept;
         for (const QJsonValue& value : result.details.value(QStringLiteral("parameters")).toArray()) {
             const QJsonObject p = value.toObject();
-            swept.push_back({ p.value(QStringLiteral("name")).toString(), p.value(QStringLiteral("unit")).toString(),
-                p.value(QStringLiteral("spacing")).toString() == QLatin1String("log") });
+            swept.push_back(
+                { p.value(QStringLiteral("name")).toString(), p.value(QStringLiteral("unit")).toString(),
+                    p.value(QStringLiteral("spacing")).toString() == QLatin1String("log") });
         }
         // Without the description (a hand-made result) the independent variable is the one parameter.
         if (swept.empty() || swept.front().name != result.independentName)
@@ -34,8 +35,9 @@ namespace {
 
     QString valueText(const Swept& parameter, double value)
     {
-        return QStringLiteral("%1 = %2%3").arg(parameter.name, QString::number(value, 'g', 6),
-            parameter.unit.isEmpty() ? QString() : QLatin1Char(' ') + parameter.unit);
+        return QStringLiteral("%1 = %2%3")
+            .arg(parameter.name, QString::number(value, 'g', 6),
+                parameter.unit.isEmpty() ? QString() : QLatin1Char(' ') + parameter.unit);
     }
 
 } // namespace
@@ -45,7 +47,8 @@ PlotSpec parameterSweepPlot(const ExperimentResult& result)
     PlotSpec spec;
     spec.title = plots::plotTitle(result);
     const std::vector<Swept> swept = sweptParameters(result);
-    const OutputColumn* second = swept.size() > 1 ? plots::findColumn(result.columns, swept[1].name) : nullptr;
+    const OutputColumn* second
+        = swept.size() > 1 ? plots::findColumn(result.columns, swept[1].name) : nullptr;
     // The second parameter's values in the order of the grid (it varies fastest).
     std::vector<double> levels;
     if (second)
@@ -68,12 +71,14 @@ PlotSpec parameterSweepPlot(const ExperimentResult& result)
         } else {
             for (double level : levels) {
                 std::vector<double> x, y;
-                for (std::size_t i = 0; i < second->values.size() && i < values.size() && i < result.independent.size(); ++i)
+                for (std::size_t i = 0;
+                     i < second->values.size() && i < values.size() && i < result.independent.size(); ++i)
                     if (second->values[i] == level) {
                         x.push_back(result.independent[i]);
                         y.push_back(values[i]);
                     }
-                panel.series.push_back(plots::seriesOf(SeriesStyle::LineMarkers, valueText(swept[1], level), x, y));
+                panel.series.push_back(
+                    plots::seriesOf(SeriesStyle::LineMarkers, valueText(swept[1], level), x, y));
             }
         }
         spec.panels.push_back(std::move(panel));

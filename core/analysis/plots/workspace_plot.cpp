@@ -48,7 +48,8 @@ namespace {
         std::vector<std::pair<double, double>> corners;
         for (std::size_t i = 0; i < a.values->size() && i < b.values->size(); ++i) {
             const std::pair<double, double> p { (*a.values)[i], (*b.values)[i] };
-            if (std::isfinite(p.first) && std::isfinite(p.second) && std::find(corners.begin(), corners.end(), p) == corners.end())
+            if (std::isfinite(p.first) && std::isfinite(p.second)
+                && std::find(corners.begin(), corners.end(), p) == corners.end())
                 corners.push_back(p);
         }
         PlotSeries marks = plots::seriesOf(SeriesStyle::Markers, QString(), {}, {}, 1);
@@ -74,8 +75,10 @@ PlotSpec workspacePlot(const ExperimentResult& result)
         panel.title = QStringLiteral("reach along %1").arg(a.name);
         panel.x = { a.name, a.unit, false };
         panel.y = { QStringLiteral("axis"), QString(), false, { { 0.0, a.name } } };
-        panel.series.push_back(plots::seriesOf(SeriesStyle::Path, QStringLiteral("reach"), { a.low, a.high }, { 0.0, 0.0 }, 0));
-        panel.series.push_back(plots::seriesOf(SeriesStyle::Markers, QString(), { a.low, a.high }, { 0.0, 0.0 }, 1));
+        panel.series.push_back(
+            plots::seriesOf(SeriesStyle::Path, QStringLiteral("reach"), { a.low, a.high }, { 0.0, 0.0 }, 0));
+        panel.series.push_back(
+            plots::seriesOf(SeriesStyle::Markers, QString(), { a.low, a.high }, { 0.0, 0.0 }, 1));
         spec.panels.push_back(std::move(panel));
     }
     // Up to three axes every pair; beyond (translations and rotations), the pairs of a unit,

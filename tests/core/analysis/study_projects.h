@@ -85,7 +85,8 @@ inline Project massSpringDamperProject(const QString& experiments = QString())
       "solver": { "method": "adams", "relTol": 1e-10, "absTol": 1e-13 } }%1
   ]
 })");
-    auto project = io::readProject(json.arg(experiments.isEmpty() ? QString() : QStringLiteral(",\n") + experiments).toUtf8(),
+    auto project = io::readProject(
+        json.arg(experiments.isEmpty() ? QString() : QStringLiteral(",\n") + experiments).toUtf8(),
         QStringLiteral("msd.bgproj"));
     if (!project)
         qFatal("mass-spring-damper project: %s", qPrintable(project.errorText()));

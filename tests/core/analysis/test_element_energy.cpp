@@ -64,7 +64,8 @@ private Q_SLOTS:
         const double x = plain->columns[0].values.back() * 1e-3; // mm -> m
         const double F0 = 10.0, k = 100.0;
         QVERIFY(test::closeRelative(entry(*balance, QStringLiteral("F")).supplied, F0 * x, 1e-8));
-        QVERIFY(test::closeRelative(entry(*balance, QStringLiteral("spring")).storedEnd, 0.5 * k * x * x, 1e-8));
+        QVERIFY(
+            test::closeRelative(entry(*balance, QStringLiteral("spring")).storedEnd, 0.5 * k * x * x, 1e-8));
         QCOMPARE(entry(*balance, QStringLiteral("spring")).storedStart, 0.0);
         QVERIFY(entry(*balance, QStringLiteral("damper")).dissipated > 0.0);
         QVERIFY(entry(*balance, QStringLiteral("mass")).fromState);
@@ -76,20 +77,28 @@ private Q_SLOTS:
 
         const ExperimentResult table = energyTable(*balance, QStringLiteral("fine"));
         QCOMPARE(table.labels.size(), static_cast<qsizetype>(balance->elements.size()));
-        QCOMPARE(table.metrics.value(QStringLiteral("residual")).toObject().value(QStringLiteral("value")).toDouble(), balance->residual);
+        QCOMPARE(table.metrics.value(QStringLiteral("residual"))
+                     .toObject()
+                     .value(QStringLiteral("value"))
+                     .toDouble(),
+            balance->residual);
     }
 
     void flagshipTravelXBalances()
     {
-        auto project = io::loadProjectFile(test::sourcePath(QStringLiteral("projects/piezo-platform.bgproj")));
+        auto project
+            = io::loadProjectFile(test::sourcePath(QStringLiteral("projects/piezo-platform.bgproj")));
         QVERIFY2(project.ok(), qPrintable(project.errorText()));
-        auto balance = computeEnergyBalance(*project, *project->experiment(QStringLiteral("travel-x")), {}, nullptr,
-            test::sourcePath(QStringLiteral("projects")));
+        auto balance = computeEnergyBalance(*project, *project->experiment(QStringLiteral("travel-x")), {},
+            nullptr, test::sourcePath(QStringLiteral("projects")));
         QVERIFY2(balance.ok(), qPrintable(balance.errorText()));
         QVERIFY(balance->supplied > 0.0);
-        qInfo("travel-x: supplied %.10g J, dissipated %.10g J, stored change %.10g J, residual %.3g J (%.3g of the largest)",
-            balance->supplied, balance->dissipated, balance->storedChange, balance->residual, balance->relativeResidual);
-        QVERIFY2(std::abs(balance->residual) < 1e-6 * balance->supplied, qPrintable(QString::number(balance->residual / balance->supplied)));
+        qInfo("travel-x: supplied %.10g J, dissipated %.10g J, stored change %.10g J, residual %.3g J (%.3g "
+              "of the largest)",
+            balance->supplied, balance->dissipated, balance->storedChange, balance->residual,
+            balance->relativeResidual);
+        QVERIFY2(std::abs(balance->residual) < 1e-6 * balance->supplied,
+            qPrintable(QString::number(balance->residual / balance->supplied)));
     }
 
     void onlyTransients()

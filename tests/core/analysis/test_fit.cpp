@@ -24,7 +24,10 @@ namespace {
 // Standard normal draws by Box-Muller on a fixed engine: the same numbers everywhere.
 class Noise {
 public:
-    explicit Noise(std::uint64_t seed) : m_engine(seed) {}
+    explicit Noise(std::uint64_t seed)
+        : m_engine(seed)
+    {
+    }
     double next()
     {
         const double u1 = static_cast<double>(m_engine() >> 11) * 0x1.0p-53;
@@ -53,7 +56,8 @@ std::vector<double> writeData(const Project& p, const QString& child, const QStr
         const double y = column->values[i] + sigma * noise.next();
         if (noisy)
             noisy->push_back(y);
-        csv += QByteArray::number(clean->independent[i], 'g', 17) + ',' + QByteArray::number(y, 'g', 17) + '\n';
+        csv += QByteArray::number(clean->independent[i], 'g', 17) + ',' + QByteArray::number(y, 'g', 17)
+            + '\n';
     }
     QFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(csv) != csv.size())
@@ -82,7 +86,8 @@ private Q_SLOTS:
               "parameters": [ { "name": "k", "initial": 80, "min": 1, "max": 1000 },
                               { "name": "b", "initial": 3, "min": 0.01, "max": 100 } ] } })"));
         const double sigma = 0.5; // mm, against a 100 mm final displacement
-        writeData(p, QStringLiteral("step"), QStringLiteral("displacement"), sigma, QDir(dir.path()).filePath(QStringLiteral("measured.csv")));
+        writeData(p, QStringLiteral("step"), QStringLiteral("displacement"), sigma,
+            QDir(dir.path()).filePath(QStringLiteral("measured.csv")));
         auto r = runExperiment(p, *p.experiment(QStringLiteral("identify")), {}, nullptr, dir.path());
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         const double k = metric(*r, QStringLiteral("k")), seK = metric(*r, QStringLiteral("k.stderr"));
@@ -94,17 +99,22 @@ private Q_SLOTS:
         QVERIFY2(std::abs(b - 2.0) < 3 * seB, qPrintable(report));
         // The errors are small enough for the test to mean something.
         QVERIFY2(seK < 0.5 && seB < 0.05, qPrintable(report));
-        QCOMPARE(r->metrics.value(QStringLiteral("k")).toObject().value(QStringLiteral("unit")).toString(), QStringLiteral("N/m"));
+        QCOMPARE(r->metrics.value(QStringLiteral("k")).toObject().value(QStringLiteral("unit")).toString(),
+            QStringLiteral("N/m"));
         // RMS of 301 residuals estimates sigma to about 1/sqrt(2*301) = 4 %.
         const double rms = metric(*r, QStringLiteral("residual_rms"));
         QVERIFY2(std::abs(rms - sigma * 1e-3) < 0.12 * sigma * 1e-3, qPrintable(QString::number(rms)));
         QVERIFY(r->details.value(QStringLiteral("converged")).toBool());
         // CSV: time, measured, fitted, residual, initial model.
         const QByteArray csv = io::resultCsv(r.value());
-        QVERIFY2(csv.startsWith("time [s],measured [mm],displacement fitted [mm],residual [mm],displacement initial [mm]\n"), csv.left(200).constData());
+        QVERIFY2(
+            csv.startsWith(
+                "time [s],measured [mm],displacement fitted [mm],residual [mm],displacement initial [mm]\n"),
+            csv.left(200).constData());
         QCOMPARE(r->independent.size(), std::size_t(301));
         for (std::size_t i = 0; i < 301; ++i)
-            QVERIFY(std::abs(r->columns[1].values[i] - r->columns[0].values[i] - r->columns[2].values[i]) < 1e-9);
+            QVERIFY(
+                std::abs(r->columns[1].values[i] - r->columns[0].values[i] - r->columns[2].values[i]) < 1e-9);
     }
 
     void linearParameterMatchesClosedFormLeastSquares()
@@ -133,11 +143,16 @@ private Q_SLOTS:
         const double se = std::sqrt(ssr / static_cast<double>(y.size() - 1)) / std::sqrt(gg);
         auto r = runExperiment(p, *p.experiment(QStringLiteral("force")), {}, nullptr, dir.path());
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
-        qInfo("F0 = %.10g +- %.6g (closed form %.10g +- %.6g)", metric(*r, QStringLiteral("F0")), metric(*r, QStringLiteral("F0.stderr")), F, se);
+        qInfo("F0 = %.10g +- %.6g (closed form %.10g +- %.6g)", metric(*r, QStringLiteral("F0")),
+            metric(*r, QStringLiteral("F0.stderr")), F, se);
         QVERIFY2(test::closeRelative(metric(*r, QStringLiteral("F0")), F, 1e-6),
-            qPrintable(QStringLiteral("%1 vs %2").arg(metric(*r, QStringLiteral("F0")), 0, 'g', 12).arg(F, 0, 'g', 12)));
+            qPrintable(QStringLiteral("%1 vs %2")
+                           .arg(metric(*r, QStringLiteral("F0")), 0, 'g', 12)
+                           .arg(F, 0, 'g', 12)));
         QVERIFY2(test::closeRelative(metric(*r, QStringLiteral("F0.stderr")), se, 1e-4),
-            qPrintable(QStringLiteral("%1 vs %2").arg(metric(*r, QStringLiteral("F0.stderr")), 0, 'g', 12).arg(se, 0, 'g', 12)));
+            qPrintable(QStringLiteral("%1 vs %2")
+                           .arg(metric(*r, QStringLiteral("F0.stderr")), 0, 'g', 12)
+                           .arg(se, 0, 'g', 12)));
         QCOMPARE(r->columns[0].unit, QStringLiteral("m"));
     }
 
@@ -154,7 +169,8 @@ private Q_SLOTS:
             { "name": "outside", "kind": "fit",
               "analysis": { "experiment": "step", "output": "displacement", "data": "measured.csv",
                 "parameters": [ { "name": "k", "initial": 200, "min": 1, "max": 150 } ] } })"));
-        writeData(p, QStringLiteral("step"), QStringLiteral("displacement"), 0.5, QDir(dir.path()).filePath(QStringLiteral("measured.csv")));
+        writeData(p, QStringLiteral("step"), QStringLiteral("displacement"), 0.5,
+            QDir(dir.path()).filePath(QStringLiteral("measured.csv")));
         auto r = runExperiment(p, *p.experiment(QStringLiteral("bounded")), {}, nullptr, dir.path());
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         QCOMPARE(metric(*r, QStringLiteral("k")), 90.0); // the true 100 is beyond the bound
@@ -162,7 +178,8 @@ private Q_SLOTS:
 
         auto nodata = runExperiment(p, *p.experiment(QStringLiteral("nodata")), {}, nullptr, dir.path());
         QVERIFY(!nodata.ok());
-        QVERIFY2(nodata.errors().items().front().location.startsWith(QStringLiteral("experiment 'nodata': analysis.data: ")),
+        QVERIFY2(nodata.errors().items().front().location.startsWith(
+                     QStringLiteral("experiment 'nodata': analysis.data: ")),
             qPrintable(nodata.errorText()));
         QFile bad(QDir(dir.path()).filePath(QStringLiteral("bad.csv")));
         QVERIFY(bad.open(QIODevice::WriteOnly));
@@ -170,10 +187,13 @@ private Q_SLOTS:
         bad.close();
         auto badfile = runExperiment(p, *p.experiment(QStringLiteral("badfile")), {}, nullptr, dir.path());
         QVERIFY(!badfile.ok());
-        QVERIFY2(badfile.errorText().contains(QStringLiteral("bad.csv:3: column 2 (value): 'x' is not a number")), qPrintable(badfile.errorText()));
+        QVERIFY2(
+            badfile.errorText().contains(QStringLiteral("bad.csv:3: column 2 (value): 'x' is not a number")),
+            qPrintable(badfile.errorText()));
         auto outside = runExperiment(p, *p.experiment(QStringLiteral("outside")), {}, nullptr, dir.path());
         QVERIFY(!outside.ok());
-        QCOMPARE(outside.errors().items().front().location, QStringLiteral("experiment 'outside': analysis.parameters[0].initial"));
+        QCOMPARE(outside.errors().items().front().location,
+            QStringLiteral("experiment 'outside': analysis.parameters[0].initial"));
     }
 };
 

@@ -39,8 +39,7 @@ double metric(const ExperimentResult& r, const char* name)
 }
 
 // Largest deviation of a column from an exact function of frequency.
-template <typename F>
-double worst(const ExperimentResult& r, const QString& column, F exact)
+template <typename F> double worst(const ExperimentResult& r, const QString& column, F exact)
 {
     const auto& values = test::column(r, column).values;
     double w = 0.0;
@@ -60,8 +59,11 @@ private Q_SLOTS:
         // m = 1 kg, k = 100 N/m, b = 2 N s/m: omega0 = 10 rad/s, zeta = 0.1.
         const Project p = test::loadExample(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
         const Experiment e = linearExperiment(QStringLiteral("lin"),
-            QJsonObject { { QStringLiteral("inputs"), QJsonArray { QJsonObject { { QStringLiteral("name"), QStringLiteral("force") }, { QStringLiteral("unit"), QStringLiteral("N") } } } },
-                { QStringLiteral("fmin"), 0.1 }, { QStringLiteral("fmax"), 10.0 }, { QStringLiteral("points"), 101 } },
+            QJsonObject { { QStringLiteral("inputs"),
+                              QJsonArray { QJsonObject { { QStringLiteral("name"), QStringLiteral("force") },
+                                  { QStringLiteral("unit"), QStringLiteral("N") } } } },
+                { QStringLiteral("fmin"), 0.1 }, { QStringLiteral("fmax"), 10.0 },
+                { QStringLiteral("points"), 101 } },
             { QStringLiteral("displacement") });
         auto r = runExperiment(p, e);
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
@@ -69,9 +71,16 @@ private Q_SLOTS:
         QVERIFY(std::abs(metric(r.value(), "natural_frequency") - w0 / (2 * kPi)) < 1e-12);
         QVERIFY(std::abs(metric(r.value(), "damping_ratio") - zeta) < 1e-12);
         // The peak of the receptance x/F lies at omega0 sqrt(1 - 2 zeta^2).
-        QVERIFY(std::abs(metric(r.value(), "frf_peak_frequency") - w0 * std::sqrt(1 - 2 * zeta * zeta) / (2 * kPi)) < 1e-7);
-        QVERIFY(std::abs(metric(r.value(), "frf_peak_magnitude") - 1 / (b * w0 * std::sqrt(1 - zeta * zeta))) < 1e-9);
-        QCOMPARE(r->metrics.value(QStringLiteral("frf_peak_magnitude")).toObject().value(QStringLiteral("unit")).toString(), QStringLiteral("m/N"));
+        QVERIFY(std::abs(
+                    metric(r.value(), "frf_peak_frequency") - w0 * std::sqrt(1 - 2 * zeta * zeta) / (2 * kPi))
+            < 1e-7);
+        QVERIFY(std::abs(metric(r.value(), "frf_peak_magnitude") - 1 / (b * w0 * std::sqrt(1 - zeta * zeta)))
+            < 1e-9);
+        QCOMPARE(r->metrics.value(QStringLiteral("frf_peak_magnitude"))
+                     .toObject()
+                     .value(QStringLiteral("unit"))
+                     .toString(),
+            QStringLiteral("m/N"));
 
         const auto h = [&](double f) {
             const double w = 2 * kPi * f;
@@ -79,9 +88,15 @@ private Q_SLOTS:
         };
         QCOMPARE(r->independentUnit, QStringLiteral("Hz"));
         QCOMPARE(test::column(r.value(), QStringLiteral("displacement |H|")).unit, QStringLiteral("mm/N"));
-        QVERIFY(worst(r.value(), QStringLiteral("displacement |H|"), [&](double f) { return 1000 * std::abs(h(f)); }) < 1e-12);
-        QVERIFY(worst(r.value(), QStringLiteral("displacement dB"), [&](double f) { return 20 * std::log10(1000 * std::abs(h(f))); }) < 1e-9);
-        QVERIFY(worst(r.value(), QStringLiteral("displacement phase"), [&](double f) { return std::arg(h(f)) * 180 / kPi; }) < 1e-9);
+        QVERIFY(worst(r.value(), QStringLiteral("displacement |H|"), [&](double f) {
+            return 1000 * std::abs(h(f));
+        }) < 1e-12);
+        QVERIFY(worst(r.value(), QStringLiteral("displacement dB"), [&](double f) {
+            return 20 * std::log10(1000 * std::abs(h(f)));
+        }) < 1e-9);
+        QVERIFY(worst(r.value(), QStringLiteral("displacement phase"), [&](double f) {
+            return std::arg(h(f)) * 180 / kPi;
+        }) < 1e-9);
 
         // The modes table: the oscillator's pair and the sensor's integrator (zero eigenvalue).
         const ResultTable& modes = r->tables.front();
@@ -96,8 +111,10 @@ private Q_SLOTS:
     {
         const Project p = test::loadExample(QStringLiteral("projects/examples/series-rlc.bgproj"));
         const Experiment e = linearExperiment(QStringLiteral("bode"),
-            QJsonObject { { QStringLiteral("inputs"), QJsonArray { QStringLiteral("u") } }, { QStringLiteral("outputs"), QJsonArray { QStringLiteral("v_C") } },
-                { QStringLiteral("fmin"), 10.0 }, { QStringLiteral("fmax"), 1000.0 }, { QStringLiteral("points"), 201 } });
+            QJsonObject { { QStringLiteral("inputs"), QJsonArray { QStringLiteral("u") } },
+                { QStringLiteral("outputs"), QJsonArray { QStringLiteral("v_C") } },
+                { QStringLiteral("fmin"), 10.0 }, { QStringLiteral("fmax"), 1000.0 },
+                { QStringLiteral("points"), 201 } });
         auto r = runExperiment(p, e);
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         const double R = 10, L = 0.1, C = 100e-6;
@@ -108,15 +125,21 @@ private Q_SLOTS:
         // Chosen frequencies on the grid: 10 Hz, 50.12 Hz (near resonance, 50.33 Hz), 100 Hz, 1 kHz.
         for (int i : { 0, 70, 100, 200 }) {
             const double f = r->independent[static_cast<std::size_t>(i)];
-            const double magnitude = test::column(r.value(), QStringLiteral("v_C |H|")).values[static_cast<std::size_t>(i)];
-            const double decibel = test::column(r.value(), QStringLiteral("v_C dB")).values[static_cast<std::size_t>(i)];
-            const double phase = test::column(r.value(), QStringLiteral("v_C phase")).values[static_cast<std::size_t>(i)];
+            const double magnitude
+                = test::column(r.value(), QStringLiteral("v_C |H|")).values[static_cast<std::size_t>(i)];
+            const double decibel
+                = test::column(r.value(), QStringLiteral("v_C dB")).values[static_cast<std::size_t>(i)];
+            const double phase
+                = test::column(r.value(), QStringLiteral("v_C phase")).values[static_cast<std::size_t>(i)];
             // The phase of a second-order low pass runs from 0 to -180 degrees: atan2 gives it
             // directly, so unwrapping must not add a turn.
-            const double exactPhase = -std::atan2(R * C * 2 * kPi * f, 1 - L * C * std::pow(2 * kPi * f, 2)) * 180 / kPi;
-            QVERIFY2(test::closeRelative(magnitude, std::abs(h(f)), 1e-12), qPrintable(QStringLiteral("%1 Hz").arg(f)));
+            const double exactPhase
+                = -std::atan2(R * C * 2 * kPi * f, 1 - L * C * std::pow(2 * kPi * f, 2)) * 180 / kPi;
+            QVERIFY2(test::closeRelative(magnitude, std::abs(h(f)), 1e-12),
+                qPrintable(QStringLiteral("%1 Hz").arg(f)));
             QVERIFY(std::abs(decibel - 20 * std::log10(std::abs(h(f)))) < 1e-10);
-            QVERIFY2(std::abs(phase - exactPhase) < 1e-9, qPrintable(QStringLiteral("%1 Hz: %2 vs %3").arg(f).arg(phase).arg(exactPhase)));
+            QVERIFY2(std::abs(phase - exactPhase) < 1e-9,
+                qPrintable(QStringLiteral("%1 Hz: %2 vs %3").arg(f).arg(phase).arg(exactPhase)));
         }
         QVERIFY(test::column(r.value(), QStringLiteral("v_C phase")).values.back() < -170);
         QVERIFY(std::abs(metric(r.value(), "natural_frequency") - 1 / (2 * kPi * std::sqrt(L * C))) < 1e-9);
@@ -148,8 +171,10 @@ private Q_SLOTS:
         // det(K - w^2 M) = 0: w^4 - a w^2 + c = 0.
         const double m1 = 1, m2 = 0.5, k1 = 100, k2 = 50;
         const double a = (k1 + k2) / m1 + k2 / m2, c = k1 * k2 / (m1 * m2);
-        const double w1 = std::sqrt(a / 2 - std::sqrt(a * a / 4 - c)), w2 = std::sqrt(a / 2 + std::sqrt(a * a / 4 - c));
-        QVERIFY2(std::abs(metric(r.value(), "f1") - w1 / (2 * kPi)) < 1e-10, qPrintable(QString::number(metric(r.value(), "f1"))));
+        const double w1 = std::sqrt(a / 2 - std::sqrt(a * a / 4 - c)),
+                     w2 = std::sqrt(a / 2 + std::sqrt(a * a / 4 - c));
+        QVERIFY2(std::abs(metric(r.value(), "f1") - w1 / (2 * kPi)) < 1e-10,
+            qPrintable(QString::number(metric(r.value(), "f1"))));
         QVERIFY(std::abs(metric(r.value(), "f2") - w2 / (2 * kPi)) < 1e-10);
         QVERIFY(std::abs(metric(r.value(), "zeta2")) < 1e-12);
         QVERIFY(std::abs(metric(r.value(), "natural_frequency") - w1 / (2 * kPi)) < 1e-10);
@@ -159,7 +184,8 @@ private Q_SLOTS:
             const double det = (k1 + k2 - m1 * w * w) * (k2 - m2 * w * w) - k2 * k2;
             return (k2 - m2 * w * w) / det;
         };
-        QVERIFY(worst(r.value(), QStringLiteral("x1 |H|"), [&](double f) { return 1000 * std::abs(h(f)); }) < 1e-6);
+        QVERIFY(worst(r.value(), QStringLiteral("x1 |H|"), [&](double f) { return 1000 * std::abs(h(f)); })
+            < 1e-6);
     }
 
     void hardeningSpringAtItsSteadyState()
@@ -172,7 +198,8 @@ private Q_SLOTS:
             if (element.name == QLatin1String("spring"))
                 element.law = QStringLiteral("e = q/C + a*q^3");
         const Experiment e = linearExperiment(QStringLiteral("lin"),
-            QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") }, { QStringLiteral("operatingPoint"), QStringLiteral("steady") },
+            QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") },
+                { QStringLiteral("operatingPoint"), QStringLiteral("steady") },
                 { QStringLiteral("fmin"), 0.1 }, { QStringLiteral("fmax"), 10.0 } },
             { QStringLiteral("displacement") });
         auto r = runExperiment(p, e);
@@ -183,11 +210,16 @@ private Q_SLOTS:
             (100 * q + 1e4 * q * q * q > 10 ? hi : lo) = q;
         }
         const double q = 0.5 * (lo + hi);
-        const QJsonObject states = r->details.value(QStringLiteral("operatingPoint")).toObject().value(QStringLiteral("states")).toObject();
-        QVERIFY2(std::abs(states.value(QStringLiteral("spring.q")).toDouble() - q) < 1e-12, qPrintable(QJsonDocument(states).toJson()));
+        const QJsonObject states = r->details.value(QStringLiteral("operatingPoint"))
+                                       .toObject()
+                                       .value(QStringLiteral("states"))
+                                       .toObject();
+        QVERIFY2(std::abs(states.value(QStringLiteral("spring.q")).toDouble() - q) < 1e-12,
+            qPrintable(QJsonDocument(states).toJson()));
         QVERIFY(states.contains(QStringLiteral("x")));
         QCOMPARE(states.value(QStringLiteral("x")).toDouble(), 0.0);
-        QVERIFY(std::abs(metric(r.value(), "natural_frequency") - std::sqrt(100 + 3e4 * q * q) / (2 * kPi)) < 1e-9);
+        QVERIFY(std::abs(metric(r.value(), "natural_frequency") - std::sqrt(100 + 3e4 * q * q) / (2 * kPi))
+            < 1e-9);
     }
 
     void steadyStateThatDoesNotExist()
@@ -200,45 +232,59 @@ private Q_SLOTS:
         p.graph.bonds.erase(BondId { 4 });
         p.outputs = { { QStringLiteral("velocity"), QStringLiteral("mass.f"), QStringLiteral("m/s") } };
         const Experiment e = linearExperiment(QStringLiteral("free"),
-            QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") }, { QStringLiteral("operatingPoint"), QStringLiteral("steady") } });
+            QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") },
+                { QStringLiteral("operatingPoint"), QStringLiteral("steady") } });
         auto r = runExperiment(p, e);
         QVERIFY(!r.ok());
-        QVERIFY2(r.errorText().contains(QStringLiteral("experiment 'free': no steady state")), qPrintable(r.errorText()));
+        QVERIFY2(r.errorText().contains(QStringLiteral("experiment 'free': no steady state")),
+            qPrintable(r.errorText()));
         QVERIFY(r.errorText().contains(QStringLiteral("mass.p")));
     }
 
     void settingsErrorsAreLocated()
     {
         const Project p = test::loadExample(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
-        auto notSource = runExperiment(p, linearExperiment(QStringLiteral("e1"), QJsonObject { { QStringLiteral("inputs"), QJsonArray { QStringLiteral("F.e") } } }));
+        auto notSource = runExperiment(p,
+            linearExperiment(QStringLiteral("e1"),
+                QJsonObject { { QStringLiteral("inputs"), QJsonArray { QStringLiteral("F.e") } } }));
         QVERIFY(!notSource.ok());
-        QCOMPARE(notSource.errors().items()[0].location, QStringLiteral("experiment 'e1': analysis.inputs[0]"));
+        QCOMPARE(
+            notSource.errors().items()[0].location, QStringLiteral("experiment 'e1': analysis.inputs[0]"));
         QVERIFY(notSource.errorText().contains(QStringLiteral("not a source value")));
 
         auto missing = runExperiment(p, linearExperiment(QStringLiteral("e2"), QJsonObject {}));
         QVERIFY(!missing.ok());
         QCOMPARE(missing.errors().items()[0].location, QStringLiteral("experiment 'e2': analysis.inputs"));
 
-        auto badPoint = runExperiment(p, linearExperiment(QStringLiteral("e3"),
-            QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") }, { QStringLiteral("operatingPoint"), QStringLiteral("hot") },
-                { QStringLiteral("points"), 1 } }));
+        auto badPoint = runExperiment(p,
+            linearExperiment(QStringLiteral("e3"),
+                QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") },
+                    { QStringLiteral("operatingPoint"), QStringLiteral("hot") },
+                    { QStringLiteral("points"), 1 } }));
         QVERIFY(!badPoint.ok());
-        QCOMPARE(badPoint.errors().items()[0].location, QStringLiteral("experiment 'e3': analysis.operatingPoint"));
+        QCOMPARE(badPoint.errors().items()[0].location,
+            QStringLiteral("experiment 'e3': analysis.operatingPoint"));
         QCOMPARE(badPoint.errors().items()[1].location, QStringLiteral("experiment 'e3': analysis.points"));
 
-        auto badGrid = runExperiment(p, linearExperiment(QStringLiteral("e4"),
-            QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") }, { QStringLiteral("fmin"), 10.0 }, { QStringLiteral("fmax"), 1.0 } }));
+        auto badGrid = runExperiment(p,
+            linearExperiment(QStringLiteral("e4"),
+                QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") },
+                    { QStringLiteral("fmin"), 10.0 }, { QStringLiteral("fmax"), 1.0 } }));
         QVERIFY(!badGrid.ok());
         QVERIFY(badGrid.errorText().contains(QStringLiteral("not below fmax")));
 
-        Experiment badMetric = linearExperiment(QStringLiteral("e5"), QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") } });
-        badMetric.metrics.push_back({ QStringLiteral("third"), QStringLiteral("natural_frequency"), QString(), -INFINITY, INFINITY, { { QStringLiteral("mode"), QStringLiteral("3") } } });
+        Experiment badMetric = linearExperiment(
+            QStringLiteral("e5"), QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") } });
+        badMetric.metrics.push_back({ QStringLiteral("third"), QStringLiteral("natural_frequency"), QString(),
+            -INFINITY, INFINITY, { { QStringLiteral("mode"), QStringLiteral("3") } } });
         auto noMode = runExperiment(p, badMetric);
         QVERIFY(!noMode.ok());
         QCOMPARE(noMode.errors().items()[0].location, QStringLiteral("experiment 'e5': metric 'third'"));
 
         Diagnostics notes;
-        const Experiment typo = linearExperiment(QStringLiteral("e6"), QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") }, { QStringLiteral("fmni"), 1.0 } });
+        const Experiment typo = linearExperiment(QStringLiteral("e6"),
+            QJsonObject {
+                { QStringLiteral("inputs"), QStringLiteral("force") }, { QStringLiteral("fmni"), 1.0 } });
         QVERIFY(readLinearSettings(typo, notes).ok());
         QCOMPARE(notes.items()[0].location, QStringLiteral("experiment 'e6': analysis.fmni"));
     }

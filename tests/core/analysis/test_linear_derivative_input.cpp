@@ -91,8 +91,7 @@ Project projectFrom(const char* text, const QTemporaryDir& dir)
 }
 
 // Largest relative error of |H| and largest phase error (degrees) against z(w) on the grid.
-template <typename Impedance>
-std::pair<double, double> deviation(const ExperimentResult& r, Impedance z)
+template <typename Impedance> std::pair<double, double> deviation(const ExperimentResult& r, Impedance z)
 {
     const auto& magnitude = test::column(r, QStringLiteral("v |H|")).values;
     const auto& phase = test::column(r, QStringLiteral("v phase")).values;
@@ -118,7 +117,8 @@ private Q_SLOTS:
         auto r = runExperiment(p, *p.experiment(QStringLiteral("z")));
         QVERIFY2(r, qPrintable(r.errorText()));
         const double R = 8, L = 0.5e-3;
-        const auto [magnitude, phase] = deviation(*r, [&](double w) { return std::complex<double>(R, w * L); });
+        const auto [magnitude, phase]
+            = deviation(*r, [&](double w) { return std::complex<double>(R, w * L); });
         QVERIFY2(magnitude < kRelativeTolerance, qPrintable(QString::number(magnitude)));
         QVERIFY2(phase < kPhaseToleranceDegrees, qPrintable(QString::number(phase)));
         // At 1 kHz the s*L term is 7 % of |Z|: dropping it (the old D = R) would fail above.
@@ -130,7 +130,8 @@ private Q_SLOTS:
         const QJsonArray terms = model.value(QStringLiteral("inputDerivatives")).toArray();
         QCOMPARE(terms.size(), 1);
         QCOMPARE(terms[0].toObject().value(QStringLiteral("order")).toInt(), 1);
-        QVERIFY(test::closeRelative(terms[0].toObject().value(QStringLiteral("D")).toArray()[0].toArray()[0].toDouble(), L, 1e-15));
+        QVERIFY(test::closeRelative(
+            terms[0].toObject().value(QStringLiteral("D")).toArray()[0].toArray()[0].toDouble(), L, 1e-15));
     }
 
     void currentDrivenLoudspeaker()
@@ -165,7 +166,9 @@ private Q_SLOTS:
             { QStringLiteral("outputs"), QJsonArray { QStringLiteral("v_C") } } };
         auto r = runExperiment(p, e);
         QVERIFY2(r, qPrintable(r.errorText()));
-        QVERIFY(!r->details.value(QStringLiteral("linearModel")).toObject().contains(QStringLiteral("inputDerivatives")));
+        QVERIFY(!r->details.value(QStringLiteral("linearModel"))
+                     .toObject()
+                     .contains(QStringLiteral("inputDerivatives")));
     }
 };
 

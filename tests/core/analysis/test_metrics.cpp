@@ -82,8 +82,10 @@ private Q_SLOTS:
         const auto overshoot = overshootPercent(trace);
         QVERIFY(overshoot.ok());
         // Sampling at 1e-4 s misses the true peak by y'' dt^2 / 8 = 1e-8 of the step.
-        QVERIFY2(std::abs(overshoot.value() - 100 * std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta))) < 1e-5,
-            qPrintable(QString::number(overshoot.value() - 100 * std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)))));
+        QVERIFY2(
+            std::abs(overshoot.value() - 100 * std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta))) < 1e-5,
+            qPrintable(QString::number(
+                overshoot.value() - 100 * std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)))));
         const auto peak = peakTime(trace);
         QVERIFY(peak.ok());
         QVERIFY(std::abs(peak.value() - kPi / wd) < 1e-4); // the sample grid
@@ -92,13 +94,15 @@ private Q_SLOTS:
         const double t90 = bisect([&](double t) { return f(t) - 0.9; }, 0, kPi / wd);
         const auto rise = riseTime(trace);
         QVERIFY(rise.ok());
-        QVERIFY2(std::abs(rise.value() - (t90 - t10)) < 1e-7, qPrintable(QString::number(rise.value() - (t90 - t10))));
+        QVERIFY2(std::abs(rise.value() - (t90 - t10)) < 1e-7,
+            qPrintable(QString::number(rise.value() - (t90 - t10))));
 
         for (double band : { 0.02, 0.05 }) {
             const auto settling = settlingTime(trace, band);
             QVERIFY(settling.ok());
             const double exact = exactSettling(f, band, 12);
-            QVERIFY2(std::abs(settling.value() - exact) < 1e-6, qPrintable(QStringLiteral("band %1: %2 vs %3").arg(band).arg(settling.value()).arg(exact)));
+            QVERIFY2(std::abs(settling.value() - exact) < 1e-6,
+                qPrintable(QStringLiteral("band %1: %2 vs %3").arg(band).arg(settling.value()).arg(exact)));
             // And within the envelope estimate: the last band crossing lies within half a
             // damped period before the envelope enters the band.
             const double envelope = -std::log(band * std::sqrt(1 - zeta * zeta)) / (zeta * w0);
@@ -133,8 +137,11 @@ private Q_SLOTS:
         const Trace trace = cutWindow(t, y, 1.0, 6.0);
         QCOMPARE(trace.start, 1.0);
         const double wd = w0 * std::sqrt(1 - zeta * zeta);
-        QVERIFY2(std::abs(overshootPercent(trace).value() - 100 * std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta))) < 1e-5,
-            qPrintable(QString::number(overshootPercent(trace).value() - 100 * std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)))));
+        QVERIFY2(std::abs(overshootPercent(trace).value()
+                     - 100 * std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)))
+                < 1e-5,
+            qPrintable(QString::number(
+                overshootPercent(trace).value() - 100 * std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)))));
         QVERIFY(std::abs(peakTime(trace).value() - kPi / wd) < 1e-4);
         const double exact = exactSettling([&](double s) { return secondOrder(s, w0, zeta); }, 0.02, 5);
         QVERIFY(std::abs(settlingTime(trace, 0.02).value() - exact) < 1e-6);
@@ -186,8 +193,9 @@ private Q_SLOTS:
             x.values.push_back(2.0 * secondOrder(i * 1e-4, w0, zeta)); // 2 mm step
         }
         result.columns.push_back(x);
-        auto table = params::ParameterTable::build({ { QStringLiteral("k"), QStringLiteral("100"), QStringLiteral("N/m"), {} },
-            { QStringLiteral("m"), QStringLiteral("1000"), QStringLiteral("g"), {} } });
+        auto table = params::ParameterTable::build(
+            { { QStringLiteral("k"), QStringLiteral("100"), QStringLiteral("N/m"), {} },
+                { QStringLiteral("m"), QStringLiteral("1000"), QStringLiteral("g"), {} } });
         QVERIFY(table.ok());
         Experiment e;
         e.name = QStringLiteral("e");
@@ -199,15 +207,30 @@ private Q_SLOTS:
             m.options = std::move(options);
             return m;
         };
-        e.metrics = { metric("fin", "final"), metric("os", "overshoot"), metric("ts5", "settling_time", { { QStringLiteral("band"), QStringLiteral("5%") } }),
-            metric("xi", "damping_from_overshoot", { { QStringLiteral("stiffness"), QStringLiteral("k") }, { QStringLiteral("mass"), QStringLiteral("m") } }),
-            metric("xi2", "damping_from_overshoot", { { QStringLiteral("stiffness"), QStringLiteral("4*k") }, { QStringLiteral("mass"), QStringLiteral("m") } }) };
+        e.metrics = { metric("fin", "final"), metric("os", "overshoot"),
+            metric("ts5", "settling_time", { { QStringLiteral("band"), QStringLiteral("5%") } }),
+            metric("xi", "damping_from_overshoot",
+                { { QStringLiteral("stiffness"), QStringLiteral("k") },
+                    { QStringLiteral("mass"), QStringLiteral("m") } }),
+            metric("xi2", "damping_from_overshoot",
+                { { QStringLiteral("stiffness"), QStringLiteral("4*k") },
+                    { QStringLiteral("mass"), QStringLiteral("m") } }) };
         e.metrics[0].from = 1.0; // a window
         QVERIFY(!checkTransientMetrics(e, result, table.value()).hasErrors());
         const Diagnostics d = computeTransientMetrics(e, result, table.value());
         QVERIFY2(!d.hasErrors(), qPrintable(d.toString()));
-        const auto value = [&](const char* name) { return result.metrics.value(QLatin1String(name)).toObject().value(QStringLiteral("value")).toDouble(); };
-        const auto unit = [&](const char* name) { return result.metrics.value(QLatin1String(name)).toObject().value(QStringLiteral("unit")).toString(); };
+        const auto value = [&](const char* name) {
+            return result.metrics.value(QLatin1String(name))
+                .toObject()
+                .value(QStringLiteral("value"))
+                .toDouble();
+        };
+        const auto unit = [&](const char* name) {
+            return result.metrics.value(QLatin1String(name))
+                .toObject()
+                .value(QStringLiteral("unit"))
+                .toString();
+        };
         QVERIFY(std::abs(value("fin") - 2e-3) < 1e-9); // e^{-15} of the step is left at 15 s
         QCOMPARE(unit("fin"), units::format(units::dim::length));
         QCOMPARE(unit("os"), QStringLiteral("%"));
@@ -230,12 +253,16 @@ private Q_SLOTS:
         auto table = params::ParameterTable::build({});
         Experiment e;
         e.name = QStringLiteral("step");
-        MetricSpec unknownOutput { QStringLiteral("os"), QStringLiteral("overshoot"), QStringLiteral("nope"), -INFINITY, INFINITY, {} };
-        MetricSpec emptyWindow { QStringLiteral("late"), QStringLiteral("max"), QStringLiteral("x"), 5.0, 6.0, {} };
-        MetricSpec badKind { QStringLiteral("w"), QStringLiteral("wobble"), QStringLiteral("x"), -INFINITY, INFINITY, {} };
-        MetricSpec badBand { QStringLiteral("ts"), QStringLiteral("settling_time"), QStringLiteral("x"), -INFINITY, INFINITY,
-            { { QStringLiteral("band"), QStringLiteral("2") } } };
-        MetricSpec halfDamping { QStringLiteral("xi"), QStringLiteral("damping_from_overshoot"), QStringLiteral("x"), -INFINITY, INFINITY,
+        MetricSpec unknownOutput { QStringLiteral("os"), QStringLiteral("overshoot"), QStringLiteral("nope"),
+            -INFINITY, INFINITY, {} };
+        MetricSpec emptyWindow { QStringLiteral("late"), QStringLiteral("max"), QStringLiteral("x"), 5.0, 6.0,
+            {} };
+        MetricSpec badKind { QStringLiteral("w"), QStringLiteral("wobble"), QStringLiteral("x"), -INFINITY,
+            INFINITY, {} };
+        MetricSpec badBand { QStringLiteral("ts"), QStringLiteral("settling_time"), QStringLiteral("x"),
+            -INFINITY, INFINITY, { { QStringLiteral("band"), QStringLiteral("2") } } };
+        MetricSpec halfDamping { QStringLiteral("xi"), QStringLiteral("damping_from_overshoot"),
+            QStringLiteral("x"), -INFINITY, INFINITY,
             { { QStringLiteral("stiffness"), QStringLiteral("k") } } };
         e.metrics = { unknownOutput, badKind, badBand, halfDamping };
         const Diagnostics checked = checkTransientMetrics(e, result, table.value());
@@ -268,15 +295,21 @@ private Q_SLOTS:
         };
         const double zeta = 0.1, w0 = 10, wd = w0 * std::sqrt(1 - zeta * zeta);
         const double overshoot = 100 * std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)); // 72.92 %
-        QVERIFY2(std::abs(value("overshoot") - overshoot) < 0.05, qPrintable(QString::number(value("overshoot"))));
-        QCOMPARE(m.value(QStringLiteral("overshoot")).toObject().value(QStringLiteral("unit")).toString(), QStringLiteral("%"));
+        QVERIFY2(
+            std::abs(value("overshoot") - overshoot) < 0.05, qPrintable(QString::number(value("overshoot"))));
+        QCOMPARE(m.value(QStringLiteral("overshoot")).toObject().value(QStringLiteral("unit")).toString(),
+            QStringLiteral("%"));
         QVERIFY(std::abs(value("final_displacement") - 0.1) < 1e-5); // F0/k in m (SI)
-        QCOMPARE(m.value(QStringLiteral("final_displacement")).toObject().value(QStringLiteral("unit")).toString(), QStringLiteral("m"));
+        QCOMPARE(
+            m.value(QStringLiteral("final_displacement")).toObject().value(QStringLiteral("unit")).toString(),
+            QStringLiteral("m"));
         const double envelope = -std::log(0.02 * std::sqrt(1 - zeta * zeta)) / (zeta * w0); // 3.92 s
         const double settling = value("settling_time");
-        QVERIFY2(settling <= envelope && settling >= envelope - kPi / wd, qPrintable(QString::number(settling)));
+        QVERIFY2(
+            settling <= envelope && settling >= envelope - kPi / wd, qPrintable(QString::number(settling)));
         const double exact = exactSettling([&](double t) { return secondOrder(t, w0, zeta); }, 0.02, 12);
-        QVERIFY2(std::abs(settling - exact) < 1e-3, qPrintable(QStringLiteral("%1 vs %2").arg(settling).arg(exact)));
+        QVERIFY2(std::abs(settling - exact) < 1e-3,
+            qPrintable(QStringLiteral("%1 vs %2").arg(settling).arg(exact)));
         QVERIFY(std::abs(value("peak_time") - kPi / wd) < 0.005); // the output interval
         QVERIFY(std::abs(value("damping") - zeta) < 1e-4);
         QVERIFY(std::abs(value("damping_b") - 2.0) < 2e-3); // eq. 18 recovers b
@@ -292,7 +325,11 @@ private Q_SLOTS:
         e.stop = 1;
         auto unitless = runExperiment(bare, e);
         QVERIFY2(unitless.ok(), qPrintable(unitless.errorText()));
-        QCOMPARE(unitless->metrics.value(QStringLiteral("stroke")).toObject().value(QStringLiteral("unit")).toString(), QStringLiteral("m"));
+        QCOMPARE(unitless->metrics.value(QStringLiteral("stroke"))
+                     .toObject()
+                     .value(QStringLiteral("unit"))
+                     .toString(),
+            QStringLiteral("m"));
     }
 };
 

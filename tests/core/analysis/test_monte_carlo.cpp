@@ -69,9 +69,15 @@ private Q_SLOTS:
         const double meanTolerance = 4 * sigma / std::sqrt(n);
         const double stdTolerance = 4 * sigma * std::sqrt((3.5 - 1) / (4.0 * n));
         QVERIFY2(std::abs(metric(*r, QStringLiteral("deflection.mean")) - mean) < meanTolerance,
-            qPrintable(QStringLiteral("mean %1, expected %2 +- %3").arg(metric(*r, QStringLiteral("deflection.mean"))).arg(mean).arg(meanTolerance)));
+            qPrintable(QStringLiteral("mean %1, expected %2 +- %3")
+                           .arg(metric(*r, QStringLiteral("deflection.mean")))
+                           .arg(mean)
+                           .arg(meanTolerance)));
         QVERIFY2(std::abs(metric(*r, QStringLiteral("deflection.std")) - sigma) < stdTolerance,
-            qPrintable(QStringLiteral("std %1, expected %2 +- %3").arg(metric(*r, QStringLiteral("deflection.std"))).arg(sigma).arg(stdTolerance)));
+            qPrintable(QStringLiteral("std %1, expected %2 +- %3")
+                           .arg(metric(*r, QStringLiteral("deflection.std")))
+                           .arg(sigma)
+                           .arg(stdTolerance)));
         // Every sample's deflection is its own F*C: the child really ran with the sampled values.
         QCOMPARE(r->independentName, QStringLiteral("sample"));
         QCOMPARE(r->columns[0].name, QStringLiteral("F"));
@@ -95,15 +101,18 @@ private Q_SLOTS:
         QCOMPARE(bands.name, QStringLiteral("bands"));
         QCOMPARE(bands.columns[2].name, QStringLiteral("displacement p50"));
         QCOMPARE(bands.columns[2].unit, QStringLiteral("mm"));
-        QVERIFY(test::closeRelative(bands.columns[2].values.back(), 1000 * metric(*r, QStringLiteral("deflection.p50")), 1e-12));
-        QVERIFY(test::closeRelative(bands.columns[4].values.back(), 1000 * metric(*r, QStringLiteral("deflection.mean")), 1e-12));
+        QVERIFY(test::closeRelative(
+            bands.columns[2].values.back(), 1000 * metric(*r, QStringLiteral("deflection.p50")), 1e-12));
+        QVERIFY(test::closeRelative(
+            bands.columns[4].values.back(), 1000 * metric(*r, QStringLiteral("deflection.mean")), 1e-12));
         QCOMPARE(bands.columns[1].values.front(), 0.0); // everything starts at rest
     }
 
     void seededRunsAreIdentical()
     {
         const Project p = test::springProject(study(QStringLiteral("a"), 40, 1) + QStringLiteral(",\n")
-            + study(QStringLiteral("b"), 40, 2) + QStringLiteral(",\n") + study(QStringLiteral("other"), 40, 2, 8));
+            + study(QStringLiteral("b"), 40, 2) + QStringLiteral(",\n")
+            + study(QStringLiteral("other"), 40, 2, 8));
         auto a = run(p, QStringLiteral("a"));
         auto again = run(p, QStringLiteral("a"));
         auto b = run(p, QStringLiteral("b"));
@@ -118,7 +127,8 @@ private Q_SLOTS:
     void samplesAreIndependentOfEachOther()
     {
         // Sample i depends only on the seed and i: the first 10 of 40 are the 10 of a run of 10.
-        const std::vector<analysis::VariedParameter> varied { { QStringLiteral("x"), 0.2, true, params::Distribution::Uniform },
+        const std::vector<analysis::VariedParameter> varied { { QStringLiteral("x"), 0.2, true,
+                                                                  params::Distribution::Uniform },
             { QStringLiteral("y"), 1.0, false, params::Distribution::Normal } };
         const auto first = analysis::drawSample(7, 3, varied, { 10.0, 0.0 });
         const auto repeat = analysis::drawSample(7, 3, varied, { 10.0, 0.0 });
@@ -130,7 +140,8 @@ private Q_SLOTS:
     void drawsFollowTheirDistributions()
     {
         // Independent check of the samplers without any simulation: moments of 200000 draws.
-        const std::vector<analysis::VariedParameter> varied { { QStringLiteral("u"), 1.0, false, params::Distribution::Uniform },
+        const std::vector<analysis::VariedParameter> varied { { QStringLiteral("u"), 1.0, false,
+                                                                  params::Distribution::Uniform },
             { QStringLiteral("z"), 2.0, false, params::Distribution::Normal } };
         constexpr int n = 200000;
         double su = 0, suu = 0, sz = 0, szz = 0, szzzz = 0;
@@ -168,7 +179,8 @@ private Q_SLOTS:
             "analysis": { "experiment": "static", "samples": 50 } })"));
         auto none = run(p, QStringLiteral("mc"));
         QVERIFY(!none.ok());
-        QVERIFY2(none.errorText().contains(QStringLiteral("no parameter of the table has a tolerance")), qPrintable(none.errorText()));
+        QVERIFY2(none.errorText().contains(QStringLiteral("no parameter of the table has a tolerance")),
+            qPrintable(none.errorText()));
         for (auto& parameter : p.parameters)
             if (parameter.name == QLatin1String("k")) {
                 parameter.tolerance = 0.2;
@@ -194,8 +206,10 @@ private Q_SLOTS:
         QVERIFY(!r.ok());
         const QString text = r.errorText();
         QVERIFY2(text.contains(QStringLiteral("experiment 'bad': analysis.samples")), qPrintable(text));
-        QVERIFY2(text.contains(QStringLiteral("experiment 'bad': analysis.parameters[0].tolerance")), qPrintable(text));
-        QVERIFY2(text.contains(QStringLiteral("experiment 'bad': analysis.parameters[1].distribution")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("experiment 'bad': analysis.parameters[0].tolerance")),
+            qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("experiment 'bad': analysis.parameters[1].distribution")),
+            qPrintable(text));
     }
 };
 

@@ -71,7 +71,8 @@ private Q_SLOTS:
         QCOMPARE(spec.panels[1].y.label(), QStringLiteral("phase [deg]"));
         QCOMPARE(spec.panels[0].series.size(), std::size_t(2)); // displacement, velocity
         QCOMPARE(spec.panels[0].series[0].name, QStringLiteral("displacement"));
-        QCOMPARE(spec.panels[1].series[1].y, test::column(r.value(), QStringLiteral("velocity phase")).values);
+        QCOMPARE(
+            spec.panels[1].series[1].y, test::column(r.value(), QStringLiteral("velocity phase")).values);
     }
 
     void sweepOfOneParameterOnALogAxis()
@@ -84,7 +85,8 @@ private Q_SLOTS:
         const PlotPanel& panel = spec.panels[0];
         QCOMPARE(panel.x.label(), QStringLiteral("k [N/m]"));
         QVERIFY(panel.x.log);
-        QCOMPARE(panel.y.label(), QStringLiteral("deflection [mm]")); // SI metrics get a prefix: 200 mm, not 0.2 m
+        QCOMPARE(
+            panel.y.label(), QStringLiteral("deflection [mm]")); // SI metrics get a prefix: 200 mm, not 0.2 m
         QCOMPARE(panel.series.size(), std::size_t(1));
         QCOMPARE(panel.series[0].style, SeriesStyle::LineMarkers);
         QCOMPARE(panel.series[0].x, (std::vector<double> { 50, 100, 200 }));
@@ -137,8 +139,10 @@ private Q_SLOTS:
             QVERIFY(median->y[i] <= inner->upper[i] && inner->upper[i] <= outer->upper[i]);
         }
         // At the end the output is the metric: the bands end at its percentiles (mm vs m).
-        QVERIFY(test::closeRelative(median->y.back(), 1000 * metric(r, QStringLiteral("deflection.p50")), 1e-9));
-        QVERIFY(test::closeRelative(outer->upper.back(), 1000 * metric(r, QStringLiteral("deflection.p95")), 1e-9));
+        QVERIFY(
+            test::closeRelative(median->y.back(), 1000 * metric(r, QStringLiteral("deflection.p50")), 1e-9));
+        QVERIFY(test::closeRelative(
+            outer->upper.back(), 1000 * metric(r, QStringLiteral("deflection.p95")), 1e-9));
         // k within 20 % of 100 N/m: x = F/k between 10/120 and 10/80 m.
         QVERIFY(outer->y.back() > 1000 * 10.0 / 120 && outer->upper.back() < 1000 * 10.0 / 80);
 
@@ -150,7 +154,8 @@ private Q_SLOTS:
         QCOMPARE(std::accumulate(bars.y.begin(), bars.y.end(), 0.0), 40.0);
         QCOMPARE(bars.x.size(), std::size_t(7)); // ceil(sqrt(40)) bins
         // The bins tile [min, max] of the samples (metrics in m, the axis in mm).
-        const double low = 1000 * metric(r, QStringLiteral("deflection.min")), high = 1000 * metric(r, QStringLiteral("deflection.max"));
+        const double low = 1000 * metric(r, QStringLiteral("deflection.min")),
+                     high = 1000 * metric(r, QStringLiteral("deflection.max"));
         QVERIFY(test::closeRelative(bars.x.front() - bars.width / 2, low, 1e-12));
         QVERIFY(test::closeRelative(bars.x.back() + bars.width / 2, high, 1e-12));
         // Counted independently from the sample table.
@@ -186,7 +191,8 @@ private Q_SLOTS:
         QVERIFY(!spec.panels[0].equalScale); // mm against um
         // Ranges in SI, the axes in mm, um and m; x and z symmetric, y from 0.
         const double scale[] = { 1e-3, 1e-6, 1.0 };
-        const double range[] = { metric(r, QStringLiteral("range_x")), metric(r, QStringLiteral("range_y")), metric(r, QStringLiteral("range_z")) };
+        const double range[] = { metric(r, QStringLiteral("range_x")), metric(r, QStringLiteral("range_y")),
+            metric(r, QStringLiteral("range_z")) };
         const double low[] = { -range[0] / 2 / scale[0], 0.0, -range[2] / 2 };
         QVERIFY(test::closeRelative(range[0], 0.2, 1e-8)); // 2 F/k
         QVERIFY(test::closeRelative(range[1], 0.08, 1e-8));
@@ -229,12 +235,16 @@ private Q_SLOTS:
         QCOMPARE(panel.y.label(), QStringLiteral("parameter"));
         QVERIFY(panel.y.reversed);
         // The ranking of details.rankings, from the top; x = F/k: S_F = 1, S_k = -1, S_b = 0.
-        const QJsonArray ranking = r.details.value(QStringLiteral("rankings")).toObject().value(QStringLiteral("deflection")).toArray();
+        const QJsonArray ranking = r.details.value(QStringLiteral("rankings"))
+                                       .toObject()
+                                       .value(QStringLiteral("deflection"))
+                                       .toArray();
         QCOMPARE(panel.y.ticks.size(), std::size_t(ranking.size()));
         QCOMPARE(panel.y.ticks.size(), std::size_t(3));
         for (std::size_t i = 0; i < 3; ++i) {
             QCOMPARE(panel.y.ticks[i].first, static_cast<double>(i + 1));
-            QCOMPARE(panel.y.ticks[i].second, ranking[static_cast<qsizetype>(i)].toObject().value(QStringLiteral("parameter")).toString());
+            QCOMPARE(panel.y.ticks[i].second,
+                ranking[static_cast<qsizetype>(i)].toObject().value(QStringLiteral("parameter")).toString());
         }
         QCOMPARE(panel.y.ticks[2].second, QStringLiteral("b"));
         std::map<QString, double> bars;
@@ -320,7 +330,8 @@ private Q_SLOTS:
         r.columns.push_back({ QStringLiteral("stroke"), QStringLiteral("m"), 1.0, { 2.9e-4, 2.5e-4, 2e-4 } });
         r.columns.push_back({ QStringLiteral("force"), QStringLiteral("N"), 1.0, { 1500, 2500, 900 } });
         r.columns.push_back({ QStringLiteral("mass"), QStringLiteral("kg"), 1.0, { 1e-3, 2e-3, 3e-3 } });
-        r.columns.push_back({ QStringLiteral("damping_b"), QStringLiteral("N*s/m"), 1.0, { 1e-3, 2e-3, 3e-3 } });
+        r.columns.push_back(
+            { QStringLiteral("damping_b"), QStringLiteral("N*s/m"), 1.0, { 1e-3, 2e-3, 3e-3 } });
         r.columns.push_back({ QStringLiteral("time"), QStringLiteral("s"), 1.0, { 0.5, 2, 3 } });
         const PlotSpec spec = standardPlot(r);
         QCOMPARE(spec.panels.size(), std::size_t(5));

@@ -147,7 +147,8 @@ private Q_SLOTS:
         QTest::addColumn<QString>("experiment");
         QTest::addColumn<QString>("method");
         QTest::newRow("auto (cvodes)") << QStringLiteral("tornado") << QStringLiteral("cvodes");
-        QTest::newRow("finite differences") << QStringLiteral("tornado_fd") << QStringLiteral("finite-difference");
+        QTest::newRow("finite differences")
+            << QStringLiteral("tornado_fd") << QStringLiteral("finite-difference");
     }
 
     void powerLawsGiveTheirExponents()
@@ -158,13 +159,17 @@ private Q_SLOTS:
         auto r = runExperiment(p, *p.experiment(experiment));
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         const QString deflection = QStringLiteral("deflection"), rise = QStringLiteral("rise");
-        QVERIFY2(std::abs(s(*r, deflection, QStringLiteral("F")) - 1.0) < 1e-5, qPrintable(QString::number(s(*r, deflection, QStringLiteral("F")), 'g', 12)));
-        QVERIFY2(std::abs(s(*r, deflection, QStringLiteral("k")) + 1.0) < 1e-5, qPrintable(QString::number(s(*r, deflection, QStringLiteral("k")), 'g', 12)));
+        QVERIFY2(std::abs(s(*r, deflection, QStringLiteral("F")) - 1.0) < 1e-5,
+            qPrintable(QString::number(s(*r, deflection, QStringLiteral("F")), 'g', 12)));
+        QVERIFY2(std::abs(s(*r, deflection, QStringLiteral("k")) + 1.0) < 1e-5,
+            qPrintable(QString::number(s(*r, deflection, QStringLiteral("k")), 'g', 12)));
         QVERIFY(std::abs(s(*r, deflection, QStringLiteral("b"))) < 1e-4);
         // The rise time is read off samples dt = 20 us apart by linear interpolation; the
         // interpolated crossing's derivative is off by up to about dt / tau = 2e-3.
-        QVERIFY2(std::abs(s(*r, rise, QStringLiteral("b")) - 1.0) < 2e-3, qPrintable(QString::number(s(*r, rise, QStringLiteral("b")), 'g', 12)));
-        QVERIFY2(std::abs(s(*r, rise, QStringLiteral("k")) + 1.0) < 2e-3, qPrintable(QString::number(s(*r, rise, QStringLiteral("k")), 'g', 12)));
+        QVERIFY2(std::abs(s(*r, rise, QStringLiteral("b")) - 1.0) < 2e-3,
+            qPrintable(QString::number(s(*r, rise, QStringLiteral("b")), 'g', 12)));
+        QVERIFY2(std::abs(s(*r, rise, QStringLiteral("k")) + 1.0) < 2e-3,
+            qPrintable(QString::number(s(*r, rise, QStringLiteral("k")), 'g', 12)));
         QVERIFY(std::abs(s(*r, rise, QStringLiteral("F"))) < 2e-3);
         QCOMPARE(methodOf(*r, deflection), method);
         QCOMPARE(methodOf(*r, rise), method);
@@ -175,12 +180,18 @@ private Q_SLOTS:
         QCOMPARE(r->labels.back(), QStringLiteral("F")); // ranked by the rise time
         QVERIFY(r->labels.contains(QStringLiteral("b")) && r->labels.contains(QStringLiteral("k")));
         QVERIFY(r->details.value(QStringLiteral("skipped")).toArray().contains(QStringLiteral("spring.q0")));
-        const QJsonArray byDeflection = r->details.value(QStringLiteral("rankings")).toObject().value(deflection).toArray();
-        QCOMPARE(byDeflection.last().toObject().value(QStringLiteral("parameter")).toString(), QStringLiteral("b"));
+        const QJsonArray byDeflection
+            = r->details.value(QStringLiteral("rankings")).toObject().value(deflection).toArray();
+        QCOMPARE(byDeflection.last().toObject().value(QStringLiteral("parameter")).toString(),
+            QStringLiteral("b"));
         const QByteArray csv = io::resultCsv(r.value());
-        QVERIFY2(csv.startsWith("parameter,rank [SI],nominal [SI],S_deflection [SI],S_rise [SI],method_deflection,method_rise\n"), csv.constData());
-        QVERIFY(csv.trimmed().endsWith(QByteArray("F,3,10,") + QByteArray::number(s(*r, deflection, QStringLiteral("F")), 'g', 15) + ','
-            + QByteArray::number(s(*r, rise, QStringLiteral("F")), 'g', 15) + ',' + method.toUtf8() + ',' + method.toUtf8()));
+        QVERIFY2(csv.startsWith("parameter,rank [SI],nominal [SI],S_deflection [SI],S_rise "
+                                "[SI],method_deflection,method_rise\n"),
+            csv.constData());
+        QVERIFY(csv.trimmed().endsWith(QByteArray("F,3,10,")
+            + QByteArray::number(s(*r, deflection, QStringLiteral("F")), 'g', 15) + ','
+            + QByteArray::number(s(*r, rise, QStringLiteral("F")), 'g', 15) + ',' + method.toUtf8() + ','
+            + method.toUtf8()));
     }
 
     void exactMatchesTheFirstOrderClosedForm()
@@ -205,10 +216,14 @@ private Q_SLOTS:
         const QString final = QStringLiteral("final");
         // The solver's relative error is about relTol = 1e-11; the tolerance leaves room for
         // its growth over the run.
-        QVERIFY2(test::closeRelative(s(*r, final, QStringLiteral("F")), dF * F / x, 1e-7), qPrintable(QString::number(s(*r, final, QStringLiteral("F")), 'g', 12)));
-        QVERIFY2(test::closeRelative(s(*r, final, QStringLiteral("k")), dk * k / x, 1e-7), qPrintable(QString::number(s(*r, final, QStringLiteral("k")), 'g', 12)));
-        QVERIFY2(test::closeRelative(s(*r, final, QStringLiteral("b")), db * b / x, 1e-7), qPrintable(QString::number(s(*r, final, QStringLiteral("b")), 'g', 12)));
-        QVERIFY2(test::closeRelative(s(*r, final, QStringLiteral("x0")), dx0 * x0 / x, 1e-7), qPrintable(QString::number(s(*r, final, QStringLiteral("x0")), 'g', 12)));
+        QVERIFY2(test::closeRelative(s(*r, final, QStringLiteral("F")), dF * F / x, 1e-7),
+            qPrintable(QString::number(s(*r, final, QStringLiteral("F")), 'g', 12)));
+        QVERIFY2(test::closeRelative(s(*r, final, QStringLiteral("k")), dk * k / x, 1e-7),
+            qPrintable(QString::number(s(*r, final, QStringLiteral("k")), 'g', 12)));
+        QVERIFY2(test::closeRelative(s(*r, final, QStringLiteral("b")), db * b / x, 1e-7),
+            qPrintable(QString::number(s(*r, final, QStringLiteral("b")), 'g', 12)));
+        QVERIFY2(test::closeRelative(s(*r, final, QStringLiteral("x0")), dx0 * x0 / x, 1e-7),
+            qPrintable(QString::number(s(*r, final, QStringLiteral("x0")), 'g', 12)));
         // The maximum is the initial sample x0: S = 1 for x0 and exactly 0 for the rest.
         QVERIFY(std::abs(s(*r, QStringLiteral("max"), QStringLiteral("x0")) - 1.0) < 1e-12);
         QCOMPARE(s(*r, QStringLiteral("max"), QStringLiteral("k")), 0.0);
@@ -220,7 +235,8 @@ private Q_SLOTS:
         QVERIFY2(diff < 1e-6, qPrintable(QString::number(diff, 'g', 6)));
         QVERIFY(r->details.value(QStringLiteral("check")).toObject().contains(QStringLiteral("rms")));
         const QByteArray csv = io::resultCsv(r.value());
-        QVERIFY2(csv.startsWith("parameter,rank [SI],nominal [SI],S_final [SI],S_max [SI],S_rms [SI],fd_final [SI],fd_max [SI],"
+        QVERIFY2(csv.startsWith("parameter,rank [SI],nominal [SI],S_final [SI],S_max [SI],S_rms "
+                                "[SI],fd_final [SI],fd_max [SI],"
                                 "fd_rms [SI],method_final,method_max,method_rms\n"),
             csv.constData());
     }
@@ -245,17 +261,20 @@ private Q_SLOTS:
         QVERIFY2(std::abs(s(*r, overshoot, QStringLiteral("zeta")) - expected) < 5e-3 * std::abs(expected),
             qPrintable(QString::number(s(*r, overshoot, QStringLiteral("zeta")), 'g', 12)));
         for (const QString& name : { QStringLiteral("k"), QStringLiteral("m"), QStringLiteral("F0") })
-            QVERIFY2(std::abs(s(*r, overshoot, name)) < 5e-3, qPrintable(name + QStringLiteral(": ") + QString::number(s(*r, overshoot, name), 'g', 12)));
+            QVERIFY2(std::abs(s(*r, overshoot, name)) < 5e-3,
+                qPrintable(name + QStringLiteral(": ") + QString::number(s(*r, overshoot, name), 'g', 12)));
         // final = F0/k after 12 s (the transient is e^-12 of the step).
         QVERIFY(std::abs(s(*r, QStringLiteral("final"), QStringLiteral("k")) + 1.0) < 1e-3);
         QVERIFY(std::abs(s(*r, QStringLiteral("final"), QStringLiteral("F0")) - 1.0) < 1e-6);
         QCOMPARE(methodOf(*r, overshoot), QStringLiteral("cvodes"));
         QCOMPARE(methodOf(*r, QStringLiteral("settling")), QStringLiteral("finite-difference"));
-        QCOMPARE(methodCell(*r, QStringLiteral("settling"), QStringLiteral("k")), QStringLiteral("finite-difference"));
+        QCOMPARE(methodCell(*r, QStringLiteral("settling"), QStringLiteral("k")),
+            QStringLiteral("finite-difference"));
         QCOMPARE(r->details.value(QStringLiteral("method")).toString(), QStringLiteral("mixed"));
         bool settlingFallback = false;
         for (const QJsonValue& f : r->details.value(QStringLiteral("fallbacks")).toArray())
-            settlingFallback = settlingFallback || f.toObject().value(QStringLiteral("metric")).toString() == QLatin1String("settling");
+            settlingFallback = settlingFallback
+                || f.toObject().value(QStringLiteral("metric")).toString() == QLatin1String("settling");
         QVERIFY(settlingFallback);
         // Both methods differentiate the same sampled metric: they agree far below the
         // sampling error above.
@@ -277,13 +296,16 @@ private Q_SLOTS:
         withT0.parameters.push_back({ QStringLiteral("t0"), QStringLiteral("0.5"), QStringLiteral("s"), {} });
         auto r = runExperiment(withT0, *withT0.experiment(QStringLiteral("auto")));
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
-        QCOMPARE(methodCell(*r, QStringLiteral("x_end"), QStringLiteral("t0")), QStringLiteral("finite-difference"));
+        QCOMPARE(methodCell(*r, QStringLiteral("x_end"), QStringLiteral("t0")),
+            QStringLiteral("finite-difference"));
         QCOMPARE(methodCell(*r, QStringLiteral("x_end"), QStringLiteral("k")), QStringLiteral("cvodes"));
         QCOMPARE(methodOf(*r, QStringLiteral("x_end")), QStringLiteral("mixed"));
         auto strict = runExperiment(withT0, *withT0.experiment(QStringLiteral("strict")));
         QVERIFY(!strict.ok());
-        QCOMPARE(strict.errors().items().front().location, QStringLiteral("experiment 'strict': analysis.method"));
-        QVERIFY2(strict.errorText().contains(QStringLiteral("switching condition of element 'force'")), qPrintable(strict.errorText()));
+        QCOMPARE(
+            strict.errors().items().front().location, QStringLiteral("experiment 'strict': analysis.method"));
+        QVERIFY2(strict.errorText().contains(QStringLiteral("switching condition of element 'force'")),
+            qPrintable(strict.errorText()));
     }
 
     void rk4ChildFallsBackOrIsRefused()
@@ -293,10 +315,17 @@ private Q_SLOTS:
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         QCOMPARE(methodOf(*r, QStringLiteral("deflection")), QStringLiteral("finite-difference"));
         QVERIFY(std::abs(s(*r, QStringLiteral("deflection"), QStringLiteral("k")) + 1.0) < 1e-5);
-        QVERIFY(r->details.value(QStringLiteral("fallbacks")).toArray().first().toObject().value(QStringLiteral("reason")).toString().contains(QStringLiteral("rk4")));
+        QVERIFY(r->details.value(QStringLiteral("fallbacks"))
+                    .toArray()
+                    .first()
+                    .toObject()
+                    .value(QStringLiteral("reason"))
+                    .toString()
+                    .contains(QStringLiteral("rk4")));
         auto strict = runExperiment(p, *p.experiment(QStringLiteral("on_rk4_strict")));
         QVERIFY(!strict.ok());
-        QCOMPARE(strict.errors().items().front().location, QStringLiteral("experiment 'on_rk4_strict': analysis.method"));
+        QCOMPARE(strict.errors().items().front().location,
+            QStringLiteral("experiment 'on_rk4_strict': analysis.method"));
     }
 
     void listedParametersAndErrors()
@@ -308,15 +337,19 @@ private Q_SLOTS:
         QVERIFY(std::abs(s(*listed, QStringLiteral("deflection"), QStringLiteral("k")) + 1.0) < 1e-5);
         auto zero = runExperiment(p, *p.experiment(QStringLiteral("zero")));
         QVERIFY(!zero.ok());
-        QCOMPARE(zero.errors().items().front().location, QStringLiteral("experiment 'zero': analysis.parameters[0]"));
+        QCOMPARE(zero.errors().items().front().location,
+            QStringLiteral("experiment 'zero': analysis.parameters[0]"));
         QVERIFY(zero.errorText().contains(QStringLiteral("not defined")));
         auto nometric = runExperiment(p, *p.experiment(QStringLiteral("nometric")));
         QVERIFY(!nometric.ok());
-        QCOMPARE(nometric.errors().items().front().location, QStringLiteral("experiment 'nometric': analysis.metrics[0]"));
+        QCOMPARE(nometric.errors().items().front().location,
+            QStringLiteral("experiment 'nometric': analysis.metrics[0]"));
         auto bad = runExperiment(p, *p.experiment(QStringLiteral("badmethod")));
         QVERIFY(!bad.ok());
-        QVERIFY2(bad.errorText().contains(QStringLiteral("experiment 'badmethod': analysis.method")), qPrintable(bad.errorText()));
-        QVERIFY2(bad.errorText().contains(QStringLiteral("experiment 'badmethod': analysis.check")), qPrintable(bad.errorText()));
+        QVERIFY2(bad.errorText().contains(QStringLiteral("experiment 'badmethod': analysis.method")),
+            qPrintable(bad.errorText()));
+        QVERIFY2(bad.errorText().contains(QStringLiteral("experiment 'badmethod': analysis.check")),
+            qPrintable(bad.errorText()));
     }
 
     void flagshipCvodesAgreesWithFiniteDifferences()
@@ -333,11 +366,15 @@ private Q_SLOTS:
         tornado.name = QStringLiteral("tornado");
         tornado.kind = QStringLiteral("sensitivity");
         tornado.analysis = QJsonObject { { QStringLiteral("experiment"), step.name },
-            { QStringLiteral("parameters"), QJsonArray { QStringLiteral("E"), QStringLiteral("t_h"), QStringLiteral("Mp"), QStringLiteral("k_amp") } },
-            { QStringLiteral("metrics"), QJsonArray { QStringLiteral("overshoot"), QStringLiteral("final") } },
+            { QStringLiteral("parameters"),
+                QJsonArray { QStringLiteral("E"), QStringLiteral("t_h"), QStringLiteral("Mp"),
+                    QStringLiteral("k_amp") } },
+            { QStringLiteral("metrics"),
+                QJsonArray { QStringLiteral("overshoot"), QStringLiteral("final") } },
             { QStringLiteral("check"), true } };
         p.experiments.push_back(tornado);
-        auto r = runExperiment(p, p.experiments.back(), {}, nullptr, test::sourcePath(QStringLiteral("projects")));
+        auto r = runExperiment(
+            p, p.experiments.back(), {}, nullptr, test::sourcePath(QStringLiteral("projects")));
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         QCOMPARE(r->details.value(QStringLiteral("method")).toString(), QStringLiteral("cvodes"));
         // relTol 1e-8 enters the differences divided by h = 1e-4, so up to about 1e-4 of the

@@ -20,12 +20,13 @@ const QString kStudies = QStringLiteral(R"({ "name": "load", "kind": "parameter_
       "analysis": { "experiment": "static", "samples": 23, "seed": 3, "output": "displacement",
         "parameters": [ { "name": "k", "tolerance": "20%" }, { "name": "b", "tolerance": 0.1, "distribution": "normal" } ] } })");
 
-std::vector<std::pair<QString, QByteArray>> shards(const Project& p, const QString& name, int count,
-    const QMap<QString, QString>& overrides = {})
+std::vector<std::pair<QString, QByteArray>> shards(
+    const Project& p, const QString& name, int count, const QMap<QString, QString>& overrides = {})
 {
     std::vector<std::pair<QString, QByteArray>> files;
     for (int k = count; k >= 1; --k) { // merge must not depend on the order of the files
-        auto part = analysis::runShard(p, *p.experiment(name), overrides, ShardSpec { k, count }, nullptr, QString());
+        auto part = analysis::runShard(
+            p, *p.experiment(name), overrides, ShardSpec { k, count }, nullptr, QString());
         if (!part)
             qFatal("%s", qPrintable(part.errorText()));
         files.emplace_back(part->baseName + QStringLiteral(".json"), part->json);
@@ -98,7 +99,8 @@ private Q_SLOTS:
     void shardCsvHoldsItsRows()
     {
         const Project p = test::springProject(kStudies);
-        auto part = analysis::runShard(p, *p.experiment(QStringLiteral("load")), {}, { 2, 4 }, nullptr, QString());
+        auto part
+            = analysis::runShard(p, *p.experiment(QStringLiteral("load")), {}, { 2, 4 }, nullptr, QString());
         QVERIFY2(part.ok(), qPrintable(part.errorText()));
         // 20 points in 4 shards: shard 2 holds points 6-10, i.e. F = 2, 3, 4 at k = 50 and 100.
         const QList<QByteArray> lines = part->csv.trimmed().split('\n');
@@ -118,7 +120,8 @@ private Q_SLOTS:
         missing.pop_back();
         auto r = analysis::mergeShards(p, mc, missing);
         QVERIFY(!r.ok());
-        QVERIFY2(r.errorText().contains(QStringLiteral("missing shard(s) 1 of 3")), qPrintable(r.errorText()));
+        QVERIFY2(
+            r.errorText().contains(QStringLiteral("missing shard(s) 1 of 3")), qPrintable(r.errorText()));
 
         auto twice = files;
         twice.push_back(files.front());
@@ -136,7 +139,8 @@ private Q_SLOTS:
         edited.parameters[1].expression = QStringLiteral("101");
         r = analysis::mergeShards(edited, *edited.experiment(QStringLiteral("mc")), files);
         QVERIFY(!r.ok());
-        QVERIFY2(r.errorText().contains(QStringLiteral("another version of the project")), qPrintable(r.errorText()));
+        QVERIFY2(r.errorText().contains(QStringLiteral("another version of the project")),
+            qPrintable(r.errorText()));
 
         r = analysis::mergeShards(p, *p.experiment(QStringLiteral("load")), files);
         QVERIFY(!r.ok());
@@ -146,7 +150,8 @@ private Q_SLOTS:
         QVERIFY(!r.ok());
         QCOMPARE(r.errors().items().front().location, QStringLiteral("junk.json"));
 
-        auto transient = analysis::runShard(p, *p.experiment(QStringLiteral("static")), {}, { 1, 2 }, nullptr, QString());
+        auto transient = analysis::runShard(
+            p, *p.experiment(QStringLiteral("static")), {}, { 1, 2 }, nullptr, QString());
         QVERIFY(!transient.ok());
         QVERIFY(transient.errorText().contains(QStringLiteral("cannot be split")));
     }

@@ -13,7 +13,8 @@ using namespace paynter;
 
 namespace {
 
-Result<ExperimentResult> run(const Project& project, const QString& name, const QMap<QString, QString>& overrides = {})
+Result<ExperimentResult> run(
+    const Project& project, const QString& name, const QMap<QString, QString>& overrides = {})
 {
     const Experiment* e = project.experiment(name);
     if (!e)
@@ -57,11 +58,24 @@ private Q_SLOTS:
             QVERIFY2(test::closeRelative(r->columns[0].values[i], F / k, 1e-8, 1e-15),
                 qPrintable(QStringLiteral("F = %1: %2").arg(F).arg(r->columns[0].values[i], 0, 'g', 17)));
         }
-        QVERIFY(test::closeRelative(r->metrics.value(QStringLiteral("deflection.max")).toObject().value(QStringLiteral("value")).toDouble(), 0.5, 1e-8));
-        QCOMPARE(r->metrics.value(QStringLiteral("deflection.min")).toObject().value(QStringLiteral("unit")).toString(), QStringLiteral("m"));
+        QVERIFY(test::closeRelative(r->metrics.value(QStringLiteral("deflection.max"))
+                                        .toObject()
+                                        .value(QStringLiteral("value"))
+                                        .toDouble(),
+            0.5, 1e-8));
+        QCOMPARE(r->metrics.value(QStringLiteral("deflection.min"))
+                     .toObject()
+                     .value(QStringLiteral("unit"))
+                     .toString(),
+            QStringLiteral("m"));
         const QJsonObject table = r->details.value(QStringLiteral("table")).toObject();
         QCOMPARE(table.value(QStringLiteral("rows")).toArray().size(), 11);
-        QCOMPARE(table.value(QStringLiteral("columns")).toArray().at(1).toObject().value(QStringLiteral("name")).toString(),
+        QCOMPARE(table.value(QStringLiteral("columns"))
+                     .toArray()
+                     .at(1)
+                     .toObject()
+                     .value(QStringLiteral("name"))
+                     .toString(),
             QStringLiteral("deflection"));
         QVERIFY(r->statistics.steps > 0);
     }
@@ -98,7 +112,8 @@ private Q_SLOTS:
         auto r = run(p, QStringLiteral("soft"));
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         QVERIFY(test::closeRelative(r->columns[0].values[0], 2.0 / 50.0, 1e-8));
-        auto set = run(p, QStringLiteral("soft"), { { QStringLiteral("k"), QStringLiteral("80") }, { QStringLiteral("F"), QStringLiteral("99") } });
+        auto set = run(p, QStringLiteral("soft"),
+            { { QStringLiteral("k"), QStringLiteral("80") }, { QStringLiteral("F"), QStringLiteral("99") } });
         QVERIFY2(set.ok(), qPrintable(set.errorText()));
         QVERIFY(test::closeRelative(set->columns[0].values[0], 2.0 / 80.0, 1e-8));
     }
@@ -106,21 +121,29 @@ private Q_SLOTS:
     void settingsErrorsAreLocated()
     {
         const Project p = test::springProject(
-            sweep(QStringLiteral("bad"), QStringLiteral(R"([ { "name": "F", "values": [1, "x"] } ])")) + QStringLiteral(",\n")
-            + sweep(QStringLiteral("both"), QStringLiteral(R"([ { "name": "F", "values": [1], "from": 0 } ])")) + QStringLiteral(",\n")
-            + sweep(QStringLiteral("unknown"), QStringLiteral(R"([ { "name": "kk", "values": [1] } ])")) + QStringLiteral(",\n")
-            + sweep(QStringLiteral("log"), QStringLiteral(R"([ { "name": "F", "from": 0, "to": 1, "points": 3, "spacing": "log" } ])"))
+            sweep(QStringLiteral("bad"), QStringLiteral(R"([ { "name": "F", "values": [1, "x"] } ])"))
+            + QStringLiteral(",\n")
+            + sweep(
+                QStringLiteral("both"), QStringLiteral(R"([ { "name": "F", "values": [1], "from": 0 } ])"))
+            + QStringLiteral(",\n")
+            + sweep(QStringLiteral("unknown"), QStringLiteral(R"([ { "name": "kk", "values": [1] } ])"))
+            + QStringLiteral(",\n")
+            + sweep(QStringLiteral("log"),
+                QStringLiteral(R"([ { "name": "F", "from": 0, "to": 1, "points": 3, "spacing": "log" } ])"))
             + QStringLiteral(R"(,
             { "name": "self", "kind": "parameter_sweep", "analysis": { "experiment": "self", "parameters": [ { "name": "F", "values": [1] } ] } })"));
         auto bad = run(p, QStringLiteral("bad"));
         QVERIFY(!bad.ok());
-        QCOMPARE(bad.errors().items().front().location, QStringLiteral("experiment 'bad': analysis.parameters[0].values[1]"));
+        QCOMPARE(bad.errors().items().front().location,
+            QStringLiteral("experiment 'bad': analysis.parameters[0].values[1]"));
         auto both = run(p, QStringLiteral("both"));
         QVERIFY(!both.ok());
-        QCOMPARE(both.errors().items().front().location, QStringLiteral("experiment 'both': analysis.parameters[0]"));
+        QCOMPARE(both.errors().items().front().location,
+            QStringLiteral("experiment 'both': analysis.parameters[0]"));
         auto unknown = run(p, QStringLiteral("unknown"));
         QVERIFY(!unknown.ok());
-        QCOMPARE(unknown.errors().items().front().location, QStringLiteral("experiment 'unknown': analysis.parameters[0].name"));
+        QCOMPARE(unknown.errors().items().front().location,
+            QStringLiteral("experiment 'unknown': analysis.parameters[0].name"));
         QVERIFY(unknown.errorText().contains(QStringLiteral("no parameter 'kk'")));
         auto log = run(p, QStringLiteral("log"));
         QVERIFY(!log.ok());
@@ -133,7 +156,8 @@ private Q_SLOTS:
     void aFailingPointNamesItsValues()
     {
         // k = 0 makes the compliance 1/k infinite: the point fails, and the message says which.
-        const Project p = test::springProject(sweep(QStringLiteral("zero"), QStringLiteral(R"([ { "name": "k", "values": [100, 0] } ])")));
+        const Project p = test::springProject(
+            sweep(QStringLiteral("zero"), QStringLiteral(R"([ { "name": "k", "values": [100, 0] } ])")));
         auto r = run(p, QStringLiteral("zero"));
         QVERIFY(!r.ok());
         QVERIFY2(r.errorText().contains(QStringLiteral("point 2 (k = 0 N/m)")), qPrintable(r.errorText()));

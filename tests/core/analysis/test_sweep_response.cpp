@@ -37,7 +37,7 @@ std::complex<double> receptance(double f)
 
 struct Deviation {
     double magnitude = 0; // relative
-    double phase = 0;     // degrees
+    double phase = 0; // degrees
 };
 
 // Worst deviation of the estimate from `reference` over the band [lo, hi] Hz.
@@ -77,7 +77,9 @@ private Q_SLOTS:
             // The trapezoidal rule's error: h^2 / 12 (g'(T) - g'(0)) = h^2 |1 + j w|^2 / 12 relative.
             const double bound = 1.1 * 1e-6 * std::norm(Complex(1.0, 2 * kPi * f)) / 12;
             QVERIFY2(std::abs(fourierIntegral(t, x, f) / exact - 1.0) < bound,
-                qPrintable(QStringLiteral("%1 Hz: %2").arg(f).arg(std::abs(fourierIntegral(t, x, f) / exact - 1.0))));
+                qPrintable(QStringLiteral("%1 Hz: %2")
+                               .arg(f)
+                               .arg(std::abs(fourierIntegral(t, x, f) / exact - 1.0))));
         }
     }
 
@@ -89,7 +91,8 @@ private Q_SLOTS:
         for (bool logMode : { false, true }) {
             const double f0 = 0.5, f1 = 5, T = 20;
             const double tGate = gateTime(f0, f1, T, logMode);
-            const auto frequency = [&](double t) { return logMode ? f0 * std::pow(f1 / f0, t / T) : f0 + (f1 - f0) * t / T; };
+            const auto frequency
+                = [&](double t) { return logMode ? f0 * std::pow(f1 / f0, t / T) : f0 + (f1 - f0) * t / T; };
             const int n = 20000;
             double cycles = 0;
             for (int i = 0; i < n; ++i) {
@@ -97,7 +100,8 @@ private Q_SLOTS:
                 cycles += (b - a) / 6 * (frequency(a) + 4 * frequency(0.5 * (a + b)) + frequency(b));
             }
             cycles += f1 * (tGate - T);
-            QVERIFY2(std::abs(2 * cycles - std::round(2 * cycles)) < 1e-9, qPrintable(QString::number(cycles, 'g', 15)));
+            QVERIFY2(std::abs(2 * cycles - std::round(2 * cycles)) < 1e-9,
+                qPrintable(QString::number(cycles, 'g', 15)));
             QVERIFY(tGate >= T && tGate < T + 0.5 / f1);
         }
         QCOMPARE(gateTime(0.5, 5, 30, false), 30.0); // 15 + 67.5 = 82.5 cycles: already a zero
@@ -123,23 +127,34 @@ private Q_SLOTS:
         // (measured: 2e-5 and 0.001 degrees).
         const auto& bodeMag = test::column(bode.value(), QStringLiteral("displacement |H|")).values;
         const auto& bodePhase = test::column(bode.value(), QStringLiteral("displacement phase")).values;
-        const Deviation vsLinear = compare(sweep.value(), QStringLiteral("displacement"), 1.2, 2.0,
-            [&](std::size_t i, double) { return std::pair { bodeMag[i], bodePhase[i] }; });
-        qInfo("linear chirp vs linear FRF, 1.2-2 Hz: |H| %.2g relative, phase %.2g deg; 0.5-5 Hz vs exact: computed below", vsLinear.magnitude, vsLinear.phase);
+        const Deviation vsLinear
+            = compare(sweep.value(), QStringLiteral("displacement"), 1.2, 2.0, [&](std::size_t i, double) {
+                  return std::pair { bodeMag[i], bodePhase[i] };
+              });
+        qInfo("linear chirp vs linear FRF, 1.2-2 Hz: |H| %.2g relative, phase %.2g deg; 0.5-5 Hz vs exact: "
+              "computed below",
+            vsLinear.magnitude, vsLinear.phase);
         QVERIFY2(vsLinear.magnitude < 1e-3 && vsLinear.phase < 0.1,
             qPrintable(QStringLiteral("%1 %2").arg(vsLinear.magnitude).arg(vsLinear.phase)));
         // Over the whole sweep band: 1 % and 1 degree.
-        const Deviation wide = compare(sweep.value(), QStringLiteral("displacement"), 0.5, 5.0,
-            [&](std::size_t, double f) { return std::pair { std::abs(receptance(f)), std::arg(receptance(f)) * 180 / kPi }; });
-        qInfo("linear chirp vs exact, 0.5-5 Hz: |H| %.2g relative, phase %.2g deg", wide.magnitude, wide.phase);
-        QVERIFY2(wide.magnitude < 1e-2 && wide.phase < 1.0, qPrintable(QStringLiteral("%1 %2").arg(wide.magnitude).arg(wide.phase)));
+        const Deviation wide
+            = compare(sweep.value(), QStringLiteral("displacement"), 0.5, 5.0, [&](std::size_t, double f) {
+                  return std::pair { std::abs(receptance(f)), std::arg(receptance(f)) * 180 / kPi };
+              });
+        qInfo(
+            "linear chirp vs exact, 0.5-5 Hz: |H| %.2g relative, phase %.2g deg", wide.magnitude, wide.phase);
+        QVERIFY2(wide.magnitude < 1e-2 && wide.phase < 1.0,
+            qPrintable(QStringLiteral("%1 %2").arg(wide.magnitude).arg(wide.phase)));
 
         // The resonance peak both find: omega0 sqrt(1 - 2 zeta^2) = 1.57555 Hz.
         const double exactPeak = 10 * std::sqrt(1 - 2 * 0.01) / (2 * kPi);
         QVERIFY(std::abs(metric(bode.value(), "frf_peak_frequency") - exactPeak) < 1e-7);
         QVERIFY2(std::abs(metric(sweep.value(), "frf_peak_frequency") / exactPeak - 1) < 1e-4,
             qPrintable(QString::number(metric(sweep.value(), "frf_peak_frequency"), 'g', 10)));
-        QVERIFY(std::abs(metric(sweep.value(), "frf_peak_magnitude") / metric(bode.value(), "frf_peak_magnitude") - 1) < 1e-3);
+        QVERIFY(
+            std::abs(
+                metric(sweep.value(), "frf_peak_magnitude") / metric(bode.value(), "frf_peak_magnitude") - 1)
+            < 1e-3);
 
         // The time record is kept: time, the gated chirp (0 after 30 s) and the output.
         const ResultTable& signals = sweep->tables.front();
@@ -159,8 +174,10 @@ private Q_SLOTS:
         for (auto& [id, element] : p.graph.elements)
             if (element.name == QLatin1String("force")) {
                 element.kind = ElementKind::Chirp;
-                element.parameters = { { QStringLiteral("amplitude"), QStringLiteral("2") }, { QStringLiteral("f_start"), QStringLiteral("0.5") },
-                    { QStringLiteral("f_stop"), QStringLiteral("5") }, { QStringLiteral("duration"), QStringLiteral("20") } };
+                element.parameters = { { QStringLiteral("amplitude"), QStringLiteral("2") },
+                    { QStringLiteral("f_start"), QStringLiteral("0.5") },
+                    { QStringLiteral("f_stop"), QStringLiteral("5") },
+                    { QStringLiteral("duration"), QStringLiteral("20") } };
                 element.settings = { { QStringLiteral("mode"), QStringLiteral("log") } };
             }
         Experiment e;
@@ -171,19 +188,24 @@ private Q_SLOTS:
         e.solver.method = SolverMethod::Adams;
         e.solver.relTol = 1e-9;
         e.solver.absTol = 1e-12;
-        e.analysis = QJsonObject { { QStringLiteral("input"), QStringLiteral("force") }, { QStringLiteral("outputs"), QJsonArray { QStringLiteral("displacement") } } };
+        e.analysis = QJsonObject { { QStringLiteral("input"), QStringLiteral("force") },
+            { QStringLiteral("outputs"), QJsonArray { QStringLiteral("displacement") } } };
         auto r = runExperiment(p, e);
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         QCOMPARE(r->independent.front(), 0.5); // the default grid spans the chirp
         QCOMPARE(r->independent.back(), 5.0);
         // The input has no unit: |H| is in mm per SI unit of the input.
-        const Deviation d = compare(r.value(), QStringLiteral("displacement"), 1.2, 2.0,
-            [&](std::size_t, double f) { return std::pair { std::abs(receptance(f)), std::arg(receptance(f)) * 180 / kPi }; });
+        const Deviation d
+            = compare(r.value(), QStringLiteral("displacement"), 1.2, 2.0, [&](std::size_t, double f) {
+                  return std::pair { std::abs(receptance(f)), std::arg(receptance(f)) * 180 / kPi };
+              });
         qInfo("log chirp vs exact, 1.2-2 Hz: |H| %.2g relative, phase %.2g deg", d.magnitude, d.phase);
         // Measured: 3e-5 and 0.002 degrees (the gate falls on a zero of the sine, so the
         // record has no jump).
-        QVERIFY2(d.magnitude < 5e-4 && d.phase < 0.02, qPrintable(QStringLiteral("%1 %2").arg(d.magnitude).arg(d.phase)));
-        QVERIFY(std::abs(metric(r.value(), "frf_peak_frequency") / (10 * std::sqrt(0.98) / (2 * kPi)) - 1) < 1e-3);
+        QVERIFY2(d.magnitude < 5e-4 && d.phase < 0.02,
+            qPrintable(QStringLiteral("%1 %2").arg(d.magnitude).arg(d.phase)));
+        QVERIFY(std::abs(metric(r.value(), "frf_peak_frequency") / (10 * std::sqrt(0.98) / (2 * kPi)) - 1)
+            < 1e-3);
     }
 
     void settingsErrors()
@@ -200,14 +222,16 @@ private Q_SLOTS:
         QVERIFY(!notSource.ok());
         QCOMPARE(notSource.errors().items()[0].location, QStringLiteral("experiment 's': analysis.input"));
 
-        e.analysis = QJsonObject { { QStringLiteral("input"), QStringLiteral("force") }, { QStringLiteral("f_stop"), 5 } };
+        e.analysis = QJsonObject { { QStringLiteral("input"), QStringLiteral("force") },
+            { QStringLiteral("f_stop"), 5 } };
         auto missing = runExperiment(p, e);
         QVERIFY(!missing.ok());
         QCOMPARE(missing.errors().items()[0].location, QStringLiteral("experiment 's': analysis.f_start"));
         QCOMPARE(missing.errors().items()[1].location, QStringLiteral("experiment 's': analysis.duration"));
 
-        e.analysis = QJsonObject { { QStringLiteral("input"), QStringLiteral("force") }, { QStringLiteral("f_start"), 1 },
-            { QStringLiteral("f_stop"), 80 }, { QStringLiteral("duration"), 20 } };
+        e.analysis = QJsonObject { { QStringLiteral("input"), QStringLiteral("force") },
+            { QStringLiteral("f_start"), 1 }, { QStringLiteral("f_stop"), 80 },
+            { QStringLiteral("duration"), 20 } };
         auto tooShort = runExperiment(p, e);
         QVERIFY(!tooShort.ok());
         QVERIFY(tooShort.errorText().contains(QStringLiteral("Nyquist")));

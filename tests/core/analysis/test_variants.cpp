@@ -29,7 +29,6 @@ const QString kExperiments = QStringLiteral(R"(
     { "name": "badly_named", "kind": "variants",
       "analysis": { "experiment": "statik", "variants": [ { "name": "a b" }, { "name": "c" }, { "name": "c" } ] } })");
 
-
 } // namespace
 
 class TestVariants : public QObject {
@@ -42,10 +41,17 @@ private Q_SLOTS:
         auto r = runExperiment(p, *p.experiment(QStringLiteral("compare")));
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         // The study's F = 20 N holds for every variant; "light-load" overrides it.
-        QVERIFY(test::closeRelative(test::metricValue(*r, QStringLiteral("nominal.deflection")), 20.0 / 100, 1e-8));
-        QVERIFY(test::closeRelative(test::metricValue(*r, QStringLiteral("soft.deflection")), 20.0 / 50, 1e-8));
-        QVERIFY(test::closeRelative(test::metricValue(*r, QStringLiteral("light-load.deflection")), 5.0 / 100, 1e-8));
-        QCOMPARE(r->metrics.value(QStringLiteral("soft.deflection")).toObject().value(QStringLiteral("unit")).toString(), QStringLiteral("m"));
+        QVERIFY(test::closeRelative(
+            test::metricValue(*r, QStringLiteral("nominal.deflection")), 20.0 / 100, 1e-8));
+        QVERIFY(
+            test::closeRelative(test::metricValue(*r, QStringLiteral("soft.deflection")), 20.0 / 50, 1e-8));
+        QVERIFY(test::closeRelative(
+            test::metricValue(*r, QStringLiteral("light-load.deflection")), 5.0 / 100, 1e-8));
+        QCOMPARE(r->metrics.value(QStringLiteral("soft.deflection"))
+                     .toObject()
+                     .value(QStringLiteral("unit"))
+                     .toString(),
+            QStringLiteral("m"));
 
         QCOMPARE(r->independentName, QStringLiteral("time"));
         QCOMPARE(r->independentUnit, QStringLiteral("s"));
@@ -79,11 +85,13 @@ private Q_SLOTS:
         const Project p = test::springProject(kExperiments);
         auto typo = runExperiment(p, *p.experiment(QStringLiteral("typo")));
         QVERIFY(!typo.ok());
-        QVERIFY2(typo.errorText().contains(QStringLiteral("variant 'a'")) && typo.errorText().contains(QStringLiteral("kk")),
+        QVERIFY2(typo.errorText().contains(QStringLiteral("variant 'a'"))
+                && typo.errorText().contains(QStringLiteral("kk")),
             qPrintable(typo.errorText()));
         auto output = runExperiment(p, *p.experiment(QStringLiteral("no_output")));
         QVERIFY(!output.ok());
-        QVERIFY2(output.errorText().contains(QStringLiteral("records no output 'velocity'")), qPrintable(output.errorText()));
+        QVERIFY2(output.errorText().contains(QStringLiteral("records no output 'velocity'")),
+            qPrintable(output.errorText()));
         auto named = runExperiment(p, *p.experiment(QStringLiteral("badly_named")));
         QVERIFY(!named.ok());
         const QString text = named.errorText();

@@ -47,12 +47,17 @@ private Q_SLOTS:
         auto r = runExperiment(p, *p.experiment(QStringLiteral("reach")));
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         auto range = [&](const char* axis) {
-            return r->metrics.value(QStringLiteral("range_") + QLatin1String(axis)).toObject().value(QStringLiteral("value")).toDouble();
+            return r->metrics.value(QStringLiteral("range_") + QLatin1String(axis))
+                .toObject()
+                .value(QStringLiteral("value"))
+                .toDouble();
         };
         QVERIFY(test::closeRelative(range("x"), 0.2, 1e-8));
         QVERIFY(test::closeRelative(range("y"), 0.08, 1e-8));
         QVERIFY(test::closeRelative(range("z"), 2e-3, 1e-8));
-        QCOMPARE(r->metrics.value(QStringLiteral("range_x")).toObject().value(QStringLiteral("unit")).toString(), QStringLiteral("m"));
+        QCOMPARE(
+            r->metrics.value(QStringLiteral("range_x")).toObject().value(QStringLiteral("unit")).toString(),
+            QStringLiteral("m"));
         QCOMPARE(r->independentName, QStringLiteral("x"));
         QCOMPARE(r->independentUnit, QStringLiteral("mm"));
         QCOMPARE(r->columns.size(), std::size_t(2));
@@ -78,14 +83,17 @@ private Q_SLOTS:
         const Project p = test::springProject(kExperiments);
         auto typo = runExperiment(p, *p.experiment(QStringLiteral("typo")));
         QVERIFY(!typo.ok());
-        QCOMPARE(typo.errors().items().front().location, QStringLiteral("experiment 'typo': analysis.axes[0].metric"));
+        QCOMPARE(typo.errors().items().front().location,
+            QStringLiteral("experiment 'typo': analysis.axes[0].metric"));
         QVERIFY2(typo.errorText().contains(QStringLiteral("has: deflection")), qPrintable(typo.errorText()));
         auto unit = runExperiment(p, *p.experiment(QStringLiteral("wrong_unit")));
         QVERIFY(!unit.ok());
-        QCOMPARE(unit.errors().items().front().location, QStringLiteral("experiment 'wrong_unit': analysis.axes[0].unit"));
+        QCOMPARE(unit.errors().items().front().location,
+            QStringLiteral("experiment 'wrong_unit': analysis.axes[0].unit"));
         auto twice = runExperiment(p, *p.experiment(QStringLiteral("twice")));
         QVERIFY(!twice.ok());
-        QVERIFY2(twice.errorText().contains(QStringLiteral("analysis.axes[1].symmetric")), qPrintable(twice.errorText()));
+        QVERIFY2(twice.errorText().contains(QStringLiteral("analysis.axes[1].symmetric")),
+            qPrintable(twice.errorText()));
     }
 };
 

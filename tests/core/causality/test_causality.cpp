@@ -18,13 +18,17 @@ Element makeElement(std::uint32_t id, ElementKind kind, const QString& name)
     return e;
 }
 
-void addBond(Graph& g, std::uint32_t id, std::uint32_t from, std::uint32_t to, const QString& fromPort = QStringLiteral("p"),
-    const QString& toPort = QStringLiteral("p"))
+void addBond(Graph& g, std::uint32_t id, std::uint32_t from, std::uint32_t to,
+    const QString& fromPort = QStringLiteral("p"), const QString& toPort = QStringLiteral("p"))
 {
-    g.bonds[BondId { id }] = Bond { BondId { id }, QString(), PortRef { ElementId { from }, fromPort }, PortRef { ElementId { to }, toPort } };
+    g.bonds[BondId { id }] = Bond { BondId { id }, QString(), PortRef { ElementId { from }, fromPort },
+        PortRef { ElementId { to }, toPort } };
 }
 
-void add(Graph& g, Element e) { g.elements[e.id] = std::move(e); }
+void add(Graph& g, Element e)
+{
+    g.elements[e.id] = std::move(e);
+}
 
 } // namespace
 
@@ -64,7 +68,8 @@ private Q_SLOTS:
         QCOMPARE(a->integralStorage.size(), std::size_t(2));
         QVERIFY(a->derivativeStorage.empty());
         // Gyrator: either both ports set effort or neither.
-        QCOMPARE(a->setsEffort(BondId { 4 }, causality::End::Head), a->setsEffort(BondId { 5 }, causality::End::Tail));
+        QCOMPARE(a->setsEffort(BondId { 4 }, causality::End::Head),
+            a->setsEffort(BondId { 5 }, causality::End::Tail));
     }
 
     void twoEffortSourcesOnZeroJunctionConflict()
@@ -82,7 +87,8 @@ private Q_SLOTS:
         QVERIFY(!a.ok());
         const QString text = a.errorText();
         QVERIFY2(text.contains(QStringLiteral("element 'node'")), qPrintable(text));
-        QVERIFY2(text.contains(QStringLiteral("'Va'")) && text.contains(QStringLiteral("'Vb'")), qPrintable(text));
+        QVERIFY2(
+            text.contains(QStringLiteral("'Va'")) && text.contains(QStringLiteral("'Vb'")), qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("causality conflict")), qPrintable(text));
     }
 
@@ -132,7 +138,8 @@ private Q_SLOTS:
         addBond(g, 1, 1, 2, QStringLiteral("p"), QStringLiteral("p1"));
         const auto d = validateStructure(g);
         QVERIFY(d.hasErrors());
-        QVERIFY2(d.toString().contains(QStringLiteral("element 'T': port p2 is not connected")), qPrintable(d.toString()));
+        QVERIFY2(d.toString().contains(QStringLiteral("element 'T': port p2 is not connected")),
+            qPrintable(d.toString()));
     }
 };
 

@@ -53,7 +53,8 @@ private Q_SLOTS:
         // 1-junction's efforts, so the resistor gets effort and gives flow).
         const auto plain = run(test::loadExample(QStringLiteral("projects/examples/rc-circuit.bgproj")));
         const auto withLaw = run(rcWith(QStringLiteral("f = e/R")));
-        QCOMPARE(test::column(withLaw, QStringLiteral("v_C")).values, test::column(plain, QStringLiteral("v_C")).values);
+        QCOMPARE(test::column(withLaw, QStringLiteral("v_C")).values,
+            test::column(plain, QStringLiteral("v_C")).values);
     }
 
     void lawIsInvertedWhenCausalityNeedsIt()
@@ -86,7 +87,8 @@ private Q_SLOTS:
                 worst = std::max(worst, std::abs(values[row] - v));
                 ++row;
             }
-            const double k1 = slope(v), k2 = slope(v + h / 2 * k1), k3 = slope(v + h / 2 * k2), k4 = slope(v + h * k3);
+            const double k1 = slope(v), k2 = slope(v + h / 2 * k1), k3 = slope(v + h / 2 * k2),
+                         k4 = slope(v + h * k3);
             v += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
             t += h;
         }
@@ -107,7 +109,8 @@ private Q_SLOTS:
         QVERIFY(failure(rcWith(QStringLiteral("e R*f"))).contains(QStringLiteral("element 'R1': law")));
         QVERIFY(failure(rcWith(QStringLiteral("q = R*f"))).contains(QStringLiteral("left side")));
         const QString unknown = failure(rcWith(QStringLiteral("e = Rx*f")));
-        QVERIFY2(unknown.contains(QStringLiteral("element 'R1'")) && unknown.contains(QStringLiteral("'Rx'")), qPrintable(unknown));
+        QVERIFY2(unknown.contains(QStringLiteral("element 'R1'")) && unknown.contains(QStringLiteral("'Rx'")),
+            qPrintable(unknown));
     }
 
     void divisionByZeroInAParameterNamesIt()
@@ -116,7 +119,8 @@ private Q_SLOTS:
         p.parameters.push_back({ QStringLiteral("zero"), QStringLiteral("R - R"), QString(), QString() });
         p.graph.elements[ElementId { 4 }].parameters[QStringLiteral("C")] = QStringLiteral("1/zero");
         const QString text = failure(p);
-        QVERIFY2(text.contains(QStringLiteral("C1.C")) && text.contains(QStringLiteral("division by zero")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("C1.C")) && text.contains(QStringLiteral("division by zero")),
+            qPrintable(text));
     }
 
     void parameterCycleNamesTheCycle()
@@ -124,7 +128,8 @@ private Q_SLOTS:
         Project p = test::loadExample(QStringLiteral("projects/examples/rc-circuit.bgproj"));
         p.parameters[1].expression = QStringLiteral("tau/C"); // R = tau/C while tau = R*C
         const QString text = failure(p);
-        QVERIFY2(text.contains(QStringLiteral("cycle")) && text.contains(QStringLiteral("tau")), qPrintable(text));
+        QVERIFY2(
+            text.contains(QStringLiteral("cycle")) && text.contains(QStringLiteral("tau")), qPrintable(text));
     }
 
     void unknownElementParameterIsReported()
@@ -150,7 +155,8 @@ private Q_SLOTS:
         Project p = test::loadExample(QStringLiteral("projects/examples/rc-circuit.bgproj"));
         p.outputs.push_back({ QStringLiteral("nonsense"), QStringLiteral("C9.e"), QString() });
         const QString text = failure(p);
-        QVERIFY2(text.contains(QStringLiteral("output 'nonsense': unknown quantity 'C9.e'")), qPrintable(text));
+        QVERIFY2(
+            text.contains(QStringLiteral("output 'nonsense': unknown quantity 'C9.e'")), qPrintable(text));
     }
 };
 

@@ -56,10 +56,14 @@ private Q_SLOTS:
     void cycloidalStepIsEquation19()
     {
         SignalProject s;
-        s.add(ElementKind::CycloidalStep, QStringLiteral("U"), { { QStringLiteral("amplitude"), QStringLiteral("50") }, { QStringLiteral("rise_time"), QStringLiteral("0.1") } });
+        s.add(ElementKind::CycloidalStep, QStringLiteral("U"),
+            { { QStringLiteral("amplitude"), QStringLiteral("50") },
+                { QStringLiteral("rise_time"), QStringLiteral("0.1") } });
         const auto r = s.run(0.3, 0.001);
         const double pi = std::numbers::pi;
-        const auto eq19 = [&](double t) { return t <= 0.1 ? 50 * (t / 0.1 - std::sin(2 * pi * t / 0.1) / (2 * pi)) : 50.0; };
+        const auto eq19 = [&](double t) {
+            return t <= 0.1 ? 50 * (t / 0.1 - std::sin(2 * pi * t / 0.1) / (2 * pi)) : 50.0;
+        };
         QVERIFY(test::maxError(r, QStringLiteral("U"), eq19) < 1e-9);
         const auto& u = test::column(r, QStringLiteral("U")).values;
         QCOMPARE(u[0], 0.0);
@@ -71,30 +75,59 @@ private Q_SLOTS:
     {
         SignalProject s;
         const double pi = std::numbers::pi;
-        s.add(ElementKind::Sine, QStringLiteral("nonnegative"), { { QStringLiteral("amplitude"), QStringLiteral("60") }, { QStringLiteral("offset"), QStringLiteral("60") }, { QStringLiteral("frequency"), QStringLiteral("1") }, { QStringLiteral("phase"), QStringLiteral("-pi/2") } });
-        s.add(ElementKind::Step, QStringLiteral("step"), { { QStringLiteral("amplitude"), QStringLiteral("2") }, { QStringLiteral("time"), QStringLiteral("0.5") } });
-        s.add(ElementKind::Ramp, QStringLiteral("ramp"), { { QStringLiteral("slope"), QStringLiteral("3") }, { QStringLiteral("time"), QStringLiteral("0.25") } });
-        s.add(ElementKind::Chirp, QStringLiteral("sweep"), { { QStringLiteral("f_start"), QStringLiteral("1") }, { QStringLiteral("f_stop"), QStringLiteral("5") }, { QStringLiteral("duration"), QStringLiteral("1") } });
-        s.add(ElementKind::Chirp, QStringLiteral("logsweep"), { { QStringLiteral("f_start"), QStringLiteral("1") }, { QStringLiteral("f_stop"), QStringLiteral("100") }, { QStringLiteral("duration"), QStringLiteral("1") } }, {}, { { QStringLiteral("mode"), QStringLiteral("log") } });
+        s.add(ElementKind::Sine, QStringLiteral("nonnegative"),
+            { { QStringLiteral("amplitude"), QStringLiteral("60") },
+                { QStringLiteral("offset"), QStringLiteral("60") },
+                { QStringLiteral("frequency"), QStringLiteral("1") },
+                { QStringLiteral("phase"), QStringLiteral("-pi/2") } });
+        s.add(ElementKind::Step, QStringLiteral("step"),
+            { { QStringLiteral("amplitude"), QStringLiteral("2") },
+                { QStringLiteral("time"), QStringLiteral("0.5") } });
+        s.add(ElementKind::Ramp, QStringLiteral("ramp"),
+            { { QStringLiteral("slope"), QStringLiteral("3") },
+                { QStringLiteral("time"), QStringLiteral("0.25") } });
+        s.add(ElementKind::Chirp, QStringLiteral("sweep"),
+            { { QStringLiteral("f_start"), QStringLiteral("1") },
+                { QStringLiteral("f_stop"), QStringLiteral("5") },
+                { QStringLiteral("duration"), QStringLiteral("1") } });
+        s.add(ElementKind::Chirp, QStringLiteral("logsweep"),
+            { { QStringLiteral("f_start"), QStringLiteral("1") },
+                { QStringLiteral("f_stop"), QStringLiteral("100") },
+                { QStringLiteral("duration"), QStringLiteral("1") } },
+            {}, { { QStringLiteral("mode"), QStringLiteral("log") } });
         const auto r = s.run(1.0, 0.01);
-        QVERIFY(test::maxError(r, QStringLiteral("nonnegative"), [&](double t) { return 60 + 60 * std::sin(2 * pi * t - pi / 2); }) < 1e-9);
+        QVERIFY(test::maxError(r, QStringLiteral("nonnegative"), [&](double t) {
+            return 60 + 60 * std::sin(2 * pi * t - pi / 2);
+        }) < 1e-9);
         QCOMPARE(test::column(r, QStringLiteral("nonnegative")).values.front(), 0.0); // starts at 0 V
-        QVERIFY(test::maxError(r, QStringLiteral("step"), [](double t) { return t >= 0.5 ? 2.0 : 0.0; }) < 1e-12);
-        QVERIFY(test::maxError(r, QStringLiteral("ramp"), [](double t) { return t >= 0.25 ? 3 * (t - 0.25) : 0.0; }) < 1e-12);
-        QVERIFY(test::maxError(r, QStringLiteral("sweep"), [&](double t) { return std::sin(2 * pi * (t + 2 * t * t)); }) < 1e-9);
+        QVERIFY(
+            test::maxError(r, QStringLiteral("step"), [](double t) { return t >= 0.5 ? 2.0 : 0.0; }) < 1e-12);
+        QVERIFY(test::maxError(r, QStringLiteral("ramp"), [](double t) {
+            return t >= 0.25 ? 3 * (t - 0.25) : 0.0;
+        }) < 1e-12);
+        QVERIFY(test::maxError(r, QStringLiteral("sweep"), [&](double t) {
+            return std::sin(2 * pi * (t + 2 * t * t));
+        }) < 1e-9);
         const double k = std::log(100.0);
-        QVERIFY(test::maxError(r, QStringLiteral("logsweep"), [&](double t) { return std::sin(2 * pi / k * (std::exp(k * t) - 1)); }) < 1e-8);
+        QVERIFY(test::maxError(r, QStringLiteral("logsweep"), [&](double t) {
+            return std::sin(2 * pi / k * (std::exp(k * t) - 1));
+        }) < 1e-8);
     }
 
     void blocksCombineSignals()
     {
         SignalProject s;
-        const auto a = s.add(ElementKind::Constant, QStringLiteral("a"), { { QStringLiteral("value"), QStringLiteral("3") } });
-        const auto ramp = s.add(ElementKind::Ramp, QStringLiteral("r"), { { QStringLiteral("slope"), QStringLiteral("2") } });
-        s.add(ElementKind::Gain, QStringLiteral("g"), { { QStringLiteral("k"), QStringLiteral("-4") } }, { ramp });
-        s.add(ElementKind::Sum, QStringLiteral("difference"), {}, { a, ramp }, { { QStringLiteral("signs"), QStringLiteral("+-") } });
+        const auto a = s.add(
+            ElementKind::Constant, QStringLiteral("a"), { { QStringLiteral("value"), QStringLiteral("3") } });
+        const auto ramp = s.add(
+            ElementKind::Ramp, QStringLiteral("r"), { { QStringLiteral("slope"), QStringLiteral("2") } });
+        s.add(ElementKind::Gain, QStringLiteral("g"), { { QStringLiteral("k"), QStringLiteral("-4") } },
+            { ramp });
+        s.add(ElementKind::Sum, QStringLiteral("difference"), {}, { a, ramp },
+            { { QStringLiteral("signs"), QStringLiteral("+-") } });
         s.add(ElementKind::Product, QStringLiteral("prod"), {}, { a, ramp });
-        s.add(ElementKind::Integrator, QStringLiteral("area"), { { QStringLiteral("initial"), QStringLiteral("1") } }, { ramp });
+        s.add(ElementKind::Integrator, QStringLiteral("area"),
+            { { QStringLiteral("initial"), QStringLiteral("1") } }, { ramp });
         const auto r = s.run(2.0, 0.1);
         QVERIFY(test::maxError(r, QStringLiteral("g"), [](double t) { return -8 * t; }) < 1e-12);
         QVERIFY(test::maxError(r, QStringLiteral("difference"), [](double t) { return 3 - 2 * t; }) < 1e-12);
@@ -109,9 +142,12 @@ private Q_SLOTS:
         s.project.graph.elements[id].table = { { 0.0, 0.0 }, { 1.0, 10.0 }, { 2.0, 10.0 }, { 3.0, -5.0 } };
         const auto r = s.run(4.0, 0.05);
         QVERIFY(test::maxError(r, QStringLiteral("profile"), [](double t) {
-            if (t <= 1) return 10 * t;
-            if (t <= 2) return 10.0;
-            if (t <= 3) return 10 - 15 * (t - 2);
+            if (t <= 1)
+                return 10 * t;
+            if (t <= 2)
+                return 10.0;
+            if (t <= 3)
+                return 10 - 15 * (t - 2);
             return -5.0;
         }) < 1e-12);
     }

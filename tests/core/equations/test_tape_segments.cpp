@@ -37,16 +37,23 @@ Project chain(int n)
         b.to = { to, QStringLiteral("p") };
         p.graph.bonds[b.id] = b;
     };
-    ElementId previous = add(ElementKind::Se, QStringLiteral("F"), { { QStringLiteral("effort"), QString::number(kForce) } });
+    ElementId previous = add(
+        ElementKind::Se, QStringLiteral("F"), { { QStringLiteral("effort"), QString::number(kForce) } });
     for (int i = 1; i <= n; ++i) {
         const QString s = QString::number(i);
         const ElementId v = add(ElementKind::OneJunction, QStringLiteral("v") + s);
         bond(previous, v);
-        bond(v, add(ElementKind::I, QStringLiteral("m") + s, { { QStringLiteral("I"), QString::number(kMass) } }));
-        bond(v, add(ElementKind::R, QStringLiteral("b") + s, { { QStringLiteral("R"), QString::number(kDamping) } }));
+        bond(v,
+            add(ElementKind::I, QStringLiteral("m") + s,
+                { { QStringLiteral("I"), QString::number(kMass) } }));
+        bond(v,
+            add(ElementKind::R, QStringLiteral("b") + s,
+                { { QStringLiteral("R"), QString::number(kDamping) } }));
         const ElementId zero = add(ElementKind::ZeroJunction, QStringLiteral("s") + s);
         bond(v, zero);
-        bond(zero, add(ElementKind::C, QStringLiteral("k") + s, { { QStringLiteral("C"), QString::number(1.0 / kStiffness, 'g', 17) } }));
+        bond(zero,
+            add(ElementKind::C, QStringLiteral("k") + s,
+                { { QStringLiteral("C"), QString::number(1.0 / kStiffness, 'g', 17) } }));
         previous = zero;
     }
     return p;
@@ -68,7 +75,8 @@ private Q_SLOTS:
         for (std::size_t s = 0; s < model->system.states.size(); ++s) {
             const QString origin = model->system.states[s].origin;
             const int index = origin.mid(1).toInt() - 1;
-            (origin.startsWith(QLatin1Char('m')) ? momentum : spring)[static_cast<std::size_t>(index)] = static_cast<int>(s);
+            (origin.startsWith(QLatin1Char('m')) ? momentum : spring)[static_cast<std::size_t>(index)]
+                = static_cast<int>(s);
         }
         std::mt19937 random(3);
         std::uniform_real_distribution<double> value(-1.0, 1.0);
@@ -76,7 +84,9 @@ private Q_SLOTS:
         for (double& v : x)
             v = value(random);
         QVERIFY(model->tape.derivatives(0.5, x.data(), dx.data()));
-        const auto at = [&](const std::vector<int>& which, int i) { return x[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])]; };
+        const auto at = [&](const std::vector<int>& which, int i) {
+            return x[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])];
+        };
         for (int i = 0; i < n; ++i) {
             // p_i' = (force from the left) - b v_i - k q_i;  q_i' = v_i - v_{i+1}
             const double velocity = at(momentum, i) / kMass;
@@ -84,9 +94,11 @@ private Q_SLOTS:
             const double next = i + 1 < n ? at(momentum, i + 1) / kMass : 0.0;
             const double dp = left - kDamping * velocity - kStiffness * at(spring, i);
             const double dq = velocity - next;
-            QVERIFY2(test::closeRelative(dx[static_cast<std::size_t>(momentum[static_cast<std::size_t>(i)])], dp, 1e-12, 1e-12),
+            QVERIFY2(test::closeRelative(dx[static_cast<std::size_t>(momentum[static_cast<std::size_t>(i)])],
+                         dp, 1e-12, 1e-12),
                 qPrintable(QStringLiteral("p%1").arg(i + 1)));
-            QVERIFY2(test::closeRelative(dx[static_cast<std::size_t>(spring[static_cast<std::size_t>(i)])], dq, 1e-12, 1e-12),
+            QVERIFY2(test::closeRelative(
+                         dx[static_cast<std::size_t>(spring[static_cast<std::size_t>(i)])], dq, 1e-12, 1e-12),
                 qPrintable(QStringLiteral("q%1").arg(i + 1)));
         }
         // evaluateAll runs every block in the same fused ranges: the spring forces agree.
@@ -112,7 +124,9 @@ private Q_SLOTS:
         q = 3e-3;
         QVERIFY(!model->tape.derivatives(0.0, &q, &dq));
         const QString failure = model->tape.failure();
-        QVERIFY2(failure.contains(QStringLiteral("element 'C1'")) && failure.contains(QStringLiteral("became NaN")), qPrintable(failure));
+        QVERIFY2(failure.contains(QStringLiteral("element 'C1'"))
+                && failure.contains(QStringLiteral("became NaN")),
+            qPrintable(failure));
         QVERIFY2(!failure.contains(QStringLiteral("R1")), qPrintable(failure));
     }
 };

@@ -15,7 +15,8 @@ class TestLiveResult : public QObject {
 private Q_SLOTS:
     void followsTheRunRowForRow()
     {
-        auto project = io::loadProjectFile(test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")));
+        auto project = io::loadProjectFile(
+            test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")));
         QVERIFY2(project.ok(), qPrintable(project.errorText()));
         const Experiment* step = project->experiment(QStringLiteral("step"));
         QVERIFY(step);
@@ -31,17 +32,20 @@ private Q_SLOTS:
             QCOMPARE(seen.columns[c].values, result->columns[c].values); // the same display-unit division
         }
 
-        auto again = runExperiment(*project, *step, { { QStringLiteral("k"), QStringLiteral("400") } }, nullptr, {}, &live);
+        auto again = runExperiment(
+            *project, *step, { { QStringLiteral("k"), QStringLiteral("400") } }, nullptr, {}, &live);
         QVERIFY(again.ok());
         QCOMPARE(live.rows(), again->independent.size());
     }
 
     void otherKindsLeaveItEmpty()
     {
-        auto project = io::loadProjectFile(test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")));
+        auto project = io::loadProjectFile(
+            test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")));
         QVERIFY(project.ok());
         LiveResult live;
-        auto bode = runExperiment(*project, *project->experiment(QStringLiteral("bode")), {}, nullptr, {}, &live);
+        auto bode
+            = runExperiment(*project, *project->experiment(QStringLiteral("bode")), {}, nullptr, {}, &live);
         QVERIFY2(bode.ok(), qPrintable(bode.errorText()));
         QCOMPARE(live.rows(), std::size_t(0));
     }

@@ -58,7 +58,8 @@ Result<ExperimentResult> runWatched(const Project& project, const QString& name,
 
 bool sameBytes(const ExperimentResult& a, const ExperimentResult& b)
 {
-    if (io::resultCsv(a) != io::resultCsv(b) || io::resultJson(a) != io::resultJson(b) || a.tables.size() != b.tables.size())
+    if (io::resultCsv(a) != io::resultCsv(b) || io::resultJson(a) != io::resultJson(b)
+        || a.tables.size() != b.tables.size())
         return false;
     for (std::size_t t = 0; t < a.tables.size(); ++t)
         if (io::tableCsv(a.tables[t]) != io::tableCsv(b.tables[t]))
@@ -126,7 +127,8 @@ private Q_SLOTS:
             QCOMPARE(partial.independent.size(), i + 1);
             QCOMPARE(partial.columns.size(), result->columns.size());
             for (std::size_t r = 0; r < partial.independent.size(); ++r) {
-                const auto at = std::find(result->independent.begin(), result->independent.end(), partial.independent[r]);
+                const auto at = std::find(
+                    result->independent.begin(), result->independent.end(), partial.independent[r]);
                 QVERIFY(at != result->independent.end());
                 const auto row = static_cast<std::size_t>(at - result->independent.begin());
                 for (std::size_t c = 0; c < partial.columns.size(); ++c)
@@ -151,7 +153,8 @@ private Q_SLOTS:
             if (progress.finished == 3)
                 cancel = true;
         });
-        auto stopped = runExperiment(p, *p.experiment(QStringLiteral("sweep_one_thread")), {}, &cancel, {}, &live);
+        auto stopped
+            = runExperiment(p, *p.experiment(QStringLiteral("sweep_one_thread")), {}, &cancel, {}, &live);
         QVERIFY(!stopped.ok());
         QVERIFY(stopped.errorText().contains(QStringLiteral("cancelled")));
         auto kept = keepStopped(stopped, &cancel, live);
@@ -160,9 +163,11 @@ private Q_SLOTS:
         QCOMPARE(kept->details.value(QStringLiteral("finished")).toInt(), 3);
         QCOMPARE(kept->details.value(QStringLiteral("total")).toInt(), 8);
         QVERIFY(kept->notes.toString().contains(QStringLiteral("stopped after 3 of 8 points")));
-        QCOMPARE(kept->independent, std::vector<double>(full->independent.begin(), full->independent.begin() + 3));
+        QCOMPARE(
+            kept->independent, std::vector<double>(full->independent.begin(), full->independent.begin() + 3));
         for (std::size_t c = 0; c < kept->columns.size(); ++c)
-            QCOMPARE(kept->columns[c].values, std::vector<double>(full->columns[c].values.begin(), full->columns[c].values.begin() + 3));
+            QCOMPARE(kept->columns[c].values,
+                std::vector<double>(full->columns[c].values.begin(), full->columns[c].values.begin() + 3));
         // Not stopped by the user: a failure stays a failure.
         std::atomic<bool> notSet { false };
         QVERIFY(!keepStopped(stopped, &notSet, live).ok());
@@ -198,7 +203,8 @@ private Q_SLOTS:
         QVERIFY2(reference.ok(), qPrintable(reference.errorText()));
         QCOMPARE(reference->independent.size(), rows);
         for (std::size_t r = 0; r < rows; r += rows / 10)
-            QVERIFY(test::closeRelative(kept->columns[0].values[r], reference->columns[0].values[r], 1e-6, 1e-9));
+            QVERIFY(
+                test::closeRelative(kept->columns[0].values[r], reference->columns[0].values[r], 1e-6, 1e-9));
     }
 };
 

@@ -25,8 +25,8 @@ Project load(const QString& relative)
 }
 
 // The reused run and the compiled-from-scratch run, as the files a user gets.
-void compareWithScratch(const Project& project, const RepeatedTransient& repeated, const Experiment& experiment,
-    const QMap<QString, QString>& overrides, const QString& folder)
+void compareWithScratch(const Project& project, const RepeatedTransient& repeated,
+    const Experiment& experiment, const QMap<QString, QString>& overrides, const QString& folder)
 {
     const auto reused = repeated.run(overrides, nullptr);
     QVERIFY(reused.has_value());
@@ -60,7 +60,11 @@ private Q_SLOTS:
         // The run follows the value (0.8 mm: 289.8 um; 0.6 mm: 229.2 um, from scratch).
         const auto stroke = [&](const char* thickness) {
             const auto r = repeated->run(point(thickness, "0"), nullptr);
-            return r && r->ok() ? r->value().metrics.value(QStringLiteral("stroke")).toObject().value(QStringLiteral("value")).toDouble()
+            return r && r->ok() ? r->value()
+                                      .metrics.value(QStringLiteral("stroke"))
+                                      .toObject()
+                                      .value(QStringLiteral("value"))
+                                      .toDouble()
                                 : 0.0;
         };
         QVERIFY(test::closeRelative(stroke("0.8"), 289.82985e-6, 1e-6));
@@ -72,7 +76,9 @@ private Q_SLOTS:
         const Project project = load(QStringLiteral("projects/piezo-platform.bgproj"));
         const QString folder = test::sourcePath(QStringLiteral("projects"));
         const Experiment& step = *project.experiment(QStringLiteral("step-x"));
-        const auto at = [](const char* time) { return QMap<QString, QString> { { QStringLiteral("t_step"), QString::fromLatin1(time) } }; };
+        const auto at = [](const char* time) {
+            return QMap<QString, QString> { { QStringLiteral("t_step"), QString::fromLatin1(time) } };
+        };
         const auto repeated = RepeatedTransient::prepare(project, step, at("0.05"), folder);
         QVERIFY(repeated.has_value());
         // 0.05011 is off the output grid: the exact solver splits its interval there, which
@@ -85,11 +91,14 @@ private Q_SLOTS:
     {
         const Project project = load(QStringLiteral("projects/examples/rc-circuit.bgproj"));
         const Experiment& charge = project.experiments.front();
-        const auto resistance = [](const char* r) { return QMap<QString, QString> { { QStringLiteral("R"), QString::fromLatin1(r) } }; };
+        const auto resistance = [](const char* r) {
+            return QMap<QString, QString> { { QStringLiteral("R"), QString::fromLatin1(r) } };
+        };
         const auto repeated = RepeatedTransient::prepare(project, charge, resistance("1"), {});
         QVERIFY(repeated.has_value());
         compareWithScratch(project, *repeated, charge, resistance("2.5"), {});
-        compareWithScratch(project, *repeated, charge, resistance("V0/10"), {}); // an expression over the table
+        compareWithScratch(
+            project, *repeated, charge, resistance("V0/10"), {}); // an expression over the table
     }
 
     void overridesThatDoNotFitAreLeftToTheCaller()
@@ -97,7 +106,8 @@ private Q_SLOTS:
         const Project project = load(QStringLiteral("projects/examples/rc-circuit.bgproj"));
         const Experiment& charge = project.experiments.front();
         const auto point = [](const char* r, const char* c) {
-            return QMap<QString, QString> { { QStringLiteral("R"), QString::fromLatin1(r) }, { QStringLiteral("C"), QString::fromLatin1(c) } };
+            return QMap<QString, QString> { { QStringLiteral("R"), QString::fromLatin1(r) },
+                { QStringLiteral("C"), QString::fromLatin1(c) } };
         };
         const auto repeated = RepeatedTransient::prepare(project, charge, point("1", "1"), {});
         QVERIFY(repeated.has_value());

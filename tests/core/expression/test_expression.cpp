@@ -38,7 +38,8 @@ bool sameTree(const Expr& a, const Expr& b)
         if (a->func != b->func)
             return false;
         break;
-    default: break;
+    default:
+        break;
     }
     for (std::size_t i = 0; i < a->args.size(); ++i)
         if (!sameTree(a->args[i], b->args[i]))
@@ -145,8 +146,8 @@ private Q_SLOTS:
             "atan2(y, x) + min(a, b)*max(c, d)", "bridgeI.armA.k_lh*C1.q", "1.5e-300*x", "0.1 + 0.2*x",
             "123456789.123456789*x", "2.5E+3 + .5*x", "3 - (2 - x)", "sqrt(abs(x))/log10(y)", "1/(1/0)",
             "x^0.5", "1e21*x", "-0.000123*x", "pow(x, y)", "exp(-x^2/(2*s^2))", "floor(x) + ceil(y)*sign(z)",
-            "-(a + b)", "-(-a)^2", "a - (-b)*c", "(a + b)/(c - d)^2", "sinh(x) + cosh(x) - tanh(x)",
-            "-x/y", "x/-y", "6*E*I_h/(l_h*(l_h^2 + 3*(l_h + l_l)^2))" };
+            "-(a + b)", "-(-a)^2", "a - (-b)*c", "(a + b)/(c - d)^2", "sinh(x) + cosh(x) - tanh(x)", "-x/y",
+            "x/-y", "6*E*I_h/(l_h*(l_h^2 + 3*(l_h + l_l)^2))" };
         for (const char* text : cases)
             QTest::newRow(text) << QString::fromLatin1(text);
     }
@@ -158,7 +159,8 @@ private Q_SLOTS:
         const QString printed = toText(*first);
         const Result<Expr> second = parse(printed);
         QVERIFY2(second, qPrintable(printed + QStringLiteral(": ") + second.errorText()));
-        QVERIFY2(sameTree(*first, *second), qPrintable(QStringLiteral("%1 printed as %2").arg(text, printed)));
+        QVERIFY2(
+            sameTree(*first, *second), qPrintable(QStringLiteral("%1 printed as %2").arg(text, printed)));
         QCOMPARE(toText(*second), printed);
     }
 
@@ -166,27 +168,48 @@ private Q_SLOTS:
     {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("expected");
-        QTest::newRow("sum of product") << "a+b*c" << "a + b*c";
-        QTest::newRow("product of sum") << "(a+b)*c" << "(a + b)*c";
-        QTest::newRow("redundant left") << "((a-b))+c" << "a - b + c";
-        QTest::newRow("needed right") << "a-(b+c)" << "a - (b + c)";
-        QTest::newRow("right power") << "a^(b^c)" << "a^b^c";
-        QTest::newRow("left power") << "(a^b)^c" << "(a^b)^c";
-        QTest::newRow("minus power") << "-(a^2)" << "-a^2";
-        QTest::newRow("power of negative") << "(-a)^2" << "(-a)^2";
-        QTest::newRow("negative factor") << "x*(-2)" << "x*(-2)";
-        QTest::newRow("divide by product") << "a/(b*c)" << "a/(b*c)";
-        QTest::newRow("product of quotient") << "(a/b)*c" << "a/b*c";
-        QTest::newRow("negative exponent") << "a^-b" << "a^(-b)";
-        QTest::newRow("comparison in and") << "(a<b)&&c" << "a < b && c";
-        QTest::newRow("and in or") << "a || (b && c)" << "a || b && c";
-        QTest::newRow("or in and") << "(a || b) && c" << "(a || b) && c";
-        QTest::newRow("call") << "sin( x )*atan2(y,x)" << "sin(x)*atan2(y, x)";
-        QTest::newRow("if") << "if(x<1,x,1)" << "if(x < 1, x, 1)";
-        QTest::newRow("dotted name") << "C1.q/C1.C" << "C1.q/C1.C";
-        QTest::newRow("shortest round-trip digits") << "0.1+0.2" << "0.30000000000000004";
-        QTest::newRow("small number") << "1e-6*x" << "1e-06*x";
-        QTest::newRow("minus of difference is reversed") << "-(a-b)" << "b - a";
+        QTest::newRow("sum of product") << "a+b*c"
+                                        << "a + b*c";
+        QTest::newRow("product of sum") << "(a+b)*c"
+                                        << "(a + b)*c";
+        QTest::newRow("redundant left") << "((a-b))+c"
+                                        << "a - b + c";
+        QTest::newRow("needed right") << "a-(b+c)"
+                                      << "a - (b + c)";
+        QTest::newRow("right power") << "a^(b^c)"
+                                     << "a^b^c";
+        QTest::newRow("left power") << "(a^b)^c"
+                                    << "(a^b)^c";
+        QTest::newRow("minus power") << "-(a^2)"
+                                     << "-a^2";
+        QTest::newRow("power of negative") << "(-a)^2"
+                                           << "(-a)^2";
+        QTest::newRow("negative factor") << "x*(-2)"
+                                         << "x*(-2)";
+        QTest::newRow("divide by product") << "a/(b*c)"
+                                           << "a/(b*c)";
+        QTest::newRow("product of quotient") << "(a/b)*c"
+                                             << "a/b*c";
+        QTest::newRow("negative exponent") << "a^-b"
+                                           << "a^(-b)";
+        QTest::newRow("comparison in and") << "(a<b)&&c"
+                                           << "a < b && c";
+        QTest::newRow("and in or") << "a || (b && c)"
+                                   << "a || b && c";
+        QTest::newRow("or in and") << "(a || b) && c"
+                                   << "(a || b) && c";
+        QTest::newRow("call") << "sin( x )*atan2(y,x)"
+                              << "sin(x)*atan2(y, x)";
+        QTest::newRow("if") << "if(x<1,x,1)"
+                            << "if(x < 1, x, 1)";
+        QTest::newRow("dotted name") << "C1.q/C1.C"
+                                     << "C1.q/C1.C";
+        QTest::newRow("shortest round-trip digits") << "0.1+0.2"
+                                                    << "0.30000000000000004";
+        QTest::newRow("small number") << "1e-6*x"
+                                      << "1e-06*x";
+        QTest::newRow("minus of difference is reversed") << "-(a-b)"
+                                                         << "b - a";
     }
     void printsFewestParentheses()
     {
@@ -201,28 +224,50 @@ private Q_SLOTS:
     {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("expected");
-        QTest::newRow("x+0") << "x+0" << "x";
-        QTest::newRow("0+x") << "0+x" << "x";
-        QTest::newRow("x-0") << "x-0" << "x";
-        QTest::newRow("0-x") << "0-x" << "-x";
-        QTest::newRow("x*1") << "x*1" << "x";
-        QTest::newRow("1*x") << "1*x" << "x";
-        QTest::newRow("x*0") << "x*0" << "0";
-        QTest::newRow("0*x") << "0*sin(x)" << "0";
-        QTest::newRow("x/1") << "x/1" << "x";
-        QTest::newRow("0/x") << "0/x" << "0";
-        QTest::newRow("double negation") << "-(-x)" << "x";
-        QTest::newRow("negative number") << "-(3)" << "-3";
-        QTest::newRow("pow 1") << "x^1" << "x";
-        QTest::newRow("pow 0") << "x^0" << "1";
-        QTest::newRow("numbers") << "2*3+4" << "10";
-        QTest::newRow("call of numbers") << "sqrt(16) + x" << "4 + x";
-        QTest::newRow("comparison of numbers") << "(1 < 2) + x" << "1 + x";
-        QTest::newRow("if with constant condition") << "if(2 > 1, x, y)" << "x";
-        QTest::newRow("not of number") << "!0 + x" << "1 + x";
-        QTest::newRow("plus negative") << "x + -y" << "x - y";
-        QTest::newRow("division by zero stays visible") << "1/0" << "1/0";
-        QTest::newRow("domain error stays visible") << "sqrt(-1)" << "sqrt(-1)";
+        QTest::newRow("x+0") << "x+0"
+                             << "x";
+        QTest::newRow("0+x") << "0+x"
+                             << "x";
+        QTest::newRow("x-0") << "x-0"
+                             << "x";
+        QTest::newRow("0-x") << "0-x"
+                             << "-x";
+        QTest::newRow("x*1") << "x*1"
+                             << "x";
+        QTest::newRow("1*x") << "1*x"
+                             << "x";
+        QTest::newRow("x*0") << "x*0"
+                             << "0";
+        QTest::newRow("0*x") << "0*sin(x)"
+                             << "0";
+        QTest::newRow("x/1") << "x/1"
+                             << "x";
+        QTest::newRow("0/x") << "0/x"
+                             << "0";
+        QTest::newRow("double negation") << "-(-x)"
+                                         << "x";
+        QTest::newRow("negative number") << "-(3)"
+                                         << "-3";
+        QTest::newRow("pow 1") << "x^1"
+                               << "x";
+        QTest::newRow("pow 0") << "x^0"
+                               << "1";
+        QTest::newRow("numbers") << "2*3+4"
+                                 << "10";
+        QTest::newRow("call of numbers") << "sqrt(16) + x"
+                                         << "4 + x";
+        QTest::newRow("comparison of numbers") << "(1 < 2) + x"
+                                               << "1 + x";
+        QTest::newRow("if with constant condition") << "if(2 > 1, x, y)"
+                                                    << "x";
+        QTest::newRow("not of number") << "!0 + x"
+                                       << "1 + x";
+        QTest::newRow("plus negative") << "x + -y"
+                                       << "x - y";
+        QTest::newRow("division by zero stays visible") << "1/0"
+                                                        << "1/0";
+        QTest::newRow("domain error stays visible") << "sqrt(-1)"
+                                                    << "sqrt(-1)";
     }
     void foldsConstantsAndIdentities()
     {
@@ -251,8 +296,8 @@ private Q_SLOTS:
             int arity = 0;
             QVERIFY(functionByName(functionName(func), found, arity));
             QVERIFY(found == func);
-            const bool binaryFunction = func == Func::Atan2 || func == Func::Pow || func == Func::Min
-                || func == Func::Max;
+            const bool binaryFunction
+                = func == Func::Atan2 || func == Func::Pow || func == Func::Min || func == Func::Max;
             QCOMPARE(arity, binaryFunction ? 2 : 1);
         }
         Func unused;
@@ -277,9 +322,11 @@ private Q_SLOTS:
         QTest::addColumn<QStringList>("fragments");
         QTest::newRow("missing close") << "(1+2" << QStringList { "column 5", "expected ')' after '(1+2'" };
         QTest::newRow("missing operand") << "1 + * 2" << QStringList { "column 5", "unexpected '*'" };
-        QTest::newRow("unknown function") << "2*foo(1)" << QStringList { "column 3", "unknown function 'foo'" };
+        QTest::newRow("unknown function")
+            << "2*foo(1)" << QStringList { "column 3", "unknown function 'foo'" };
         QTest::newRow("too many arguments") << "sin(1, 2)" << QStringList { "'sin' takes 1 argument, not 2" };
-        QTest::newRow("too few arguments") << "atan2(1)" << QStringList { "'atan2' takes 2 arguments, not 1" };
+        QTest::newRow("too few arguments")
+            << "atan2(1)" << QStringList { "'atan2' takes 2 arguments, not 1" };
         QTest::newRow("if arity") << "if(1, 2)" << QStringList { "'if' takes 3 arguments" };
         QTest::newRow("missing operator") << "1 2" << QStringList { "column 3", "missing operator" };
         QTest::newRow("empty") << "" << QStringList { "empty expression" };
@@ -293,7 +340,8 @@ private Q_SLOTS:
         QTest::newRow("ends early") << "1 +" << QStringList { "column 4", "ends after '1 +'" };
         QTest::newRow("two dots") << "1.2.3" << QStringList { "second '.'" };
         QTest::newRow("double star") << "x ** 2" << QStringList { "'^'" };
-        QTest::newRow("call without parentheses") << "sin x" << QStringList { "column 5", "missing operator" };
+        QTest::newRow("call without parentheses")
+            << "sin x" << QStringList { "column 5", "missing operator" };
         QTest::newRow("stray close") << ")" << QStringList { "column 1", "unexpected ')'" };
         QTest::newRow("bad argument list") << "max(1 2)" << QStringList { "column 7", "arguments of 'max'" };
         QTest::newRow("out of range") << "1e999" << QStringList { "out of range" };
@@ -310,17 +358,21 @@ private Q_SLOTS:
 
     void refusesDeepNestingWithoutCrashing()
     {
-        const QString parens = QString(10000, QLatin1Char('(')) + QStringLiteral("1") + QString(10000, QLatin1Char(')'));
+        const QString parens
+            = QString(10000, QLatin1Char('(')) + QStringLiteral("1") + QString(10000, QLatin1Char(')'));
         QVERIFY(parseErrorOf(parens).contains(QStringLiteral("nested deeper than 200")));
-        QVERIFY(parseErrorOf(QString(10000, QLatin1Char('-')) + QStringLiteral("1")).contains(QStringLiteral("nested")));
+        QVERIFY(parseErrorOf(QString(10000, QLatin1Char('-')) + QStringLiteral("1"))
+                    .contains(QStringLiteral("nested")));
         QString powers = QStringLiteral("2");
         for (int i = 0; i < 10000; ++i)
             powers += QStringLiteral("^2");
         QVERIFY(parseErrorOf(powers).contains(QStringLiteral("nested")));
-        QVERIFY(parseErrorOf(QStringLiteral("sin(") .repeated(5000) + QStringLiteral("x") + QString(5000, QLatin1Char(')')))
+        QVERIFY(parseErrorOf(
+            QStringLiteral("sin(").repeated(5000) + QStringLiteral("x") + QString(5000, QLatin1Char(')')))
                     .contains(QStringLiteral("nested")));
         // Reasonable nesting is fine.
-        const QString fine = QString(150, QLatin1Char('(')) + QStringLiteral("1") + QString(150, QLatin1Char(')'));
+        const QString fine
+            = QString(150, QLatin1Char('(')) + QStringLiteral("1") + QString(150, QLatin1Char(')'));
         QVERIFY2(parseErrorOf(fine).isEmpty(), qPrintable(parseErrorOf(fine)));
     }
 
@@ -330,7 +382,9 @@ private Q_SLOTS:
         // ("2^(-2^(-x))"): 99 powers fit the limit as typed but not as printed, so parse
         // refuses them (fuzz_expression found the printed text failing to parse).
         const QString error = parseErrorOf(QStringLiteral("2^-").repeated(99) + QStringLiteral("x"));
-        QVERIFY2(error.contains(QStringLiteral("nested deeper than 200")) && error.contains(QStringLiteral("as printed")), qPrintable(error));
+        QVERIFY2(error.contains(QStringLiteral("nested deeper than 200"))
+                && error.contains(QStringLiteral("as printed")),
+            qPrintable(error));
         // 60 powers, deeper than half the limit so the printed text is checked, round-trip.
         const Result<Expr> deep = parse(QStringLiteral("2^-").repeated(60) + QStringLiteral("x"));
         QVERIFY2(deep, qPrintable(deep.errorText()));
@@ -413,17 +467,18 @@ private Q_SLOTS:
             QVERIFY(symbolic.has_value());
             QVERIFY2(test::closeRelative(*symbolic, numeric, 1e-6, 1e-7),
                 qPrintable(QStringLiteral("d/dx %1 = %2 at x=%3: %4 vs finite difference %5")
-                        .arg(text, toText(df, kXY))
-                        .arg(x)
-                        .arg(*symbolic, 0, 'g', 12)
-                        .arg(numeric, 0, 'g', 12)));
+                               .arg(text, toText(df, kXY))
+                               .arg(x)
+                               .arg(*symbolic, 0, 'g', 12)
+                               .arg(numeric, 0, 'g', 12)));
         }
     }
 
     void derivativesStayReadable()
     {
         const auto derivativeText = [](const char* text) {
-            return toText(differentiate(withVariables(parse(QString::fromLatin1(text)).value()), Op::Variable, 0), kXY);
+            return toText(
+                differentiate(withVariables(parse(QString::fromLatin1(text)).value()), Op::Variable, 0), kXY);
         };
         QCOMPARE(derivativeText("x^3"), QStringLiteral("3*x^2"));
         QCOMPARE(derivativeText("sin(x)"), QStringLiteral("cos(x)"));
@@ -450,7 +505,8 @@ private Q_SLOTS:
         QCOMPARE(evaluate(add(variable(2), parameter(1)), values).value(), 21.5);
         QVERIFY(std::isinf(evaluate(parse(u"1/0").value(), {}).value()));
         // Only the chosen branch of an if is evaluated.
-        QCOMPARE(evaluate(ifThenElse(binary(Op::Greater, variable(1), number(0)), number(1), symbol(QStringLiteral("u"))),
+        QCOMPARE(evaluate(ifThenElse(binary(Op::Greater, variable(1), number(0)), number(1),
+                              symbol(QStringLiteral("u"))),
                      values)
                      .value(),
             1.0);
@@ -476,9 +532,8 @@ private Q_SLOTS:
         // Nothing to replace: the very same tree comes back.
         QCOMPARE(substitute(e, [](const Node&) -> Expr { return nullptr; }).get(), e.get());
         // Substitution folds: with a = b = 1 the sum becomes a number.
-        const Expr folded = substitute(parse(u"a + b*2").value(), [](const Node& node) -> Expr {
-            return node.op == Op::Symbol ? number(1) : nullptr;
-        });
+        const Expr folded = substitute(parse(u"a + b*2").value(),
+            [](const Node& node) -> Expr { return node.op == Op::Symbol ? number(1) : nullptr; });
         QVERIFY(isNumber(folded, 3.0));
     }
 
@@ -500,25 +555,43 @@ private Q_SLOTS:
     {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("expected");
-        QTest::newRow("fraction") << "a/b" << "\\frac{a}{b}";
-        QTest::newRow("subscript and power") << "k_lh*x^2" << "k_{lh} \\cdot x^{2}";
-        QTest::newRow("function") << "sin(x)" << "\\sin\\left(x\\right)";
-        QTest::newRow("dotted name") << "C1.q" << "\\mathrm{C1.q}";
-        QTest::newRow("dotted name with subscript") << "arm.k_lh" << "\\mathrm{arm.k}_{lh}";
-        QTest::newRow("dotted greek") << "arm.omega_0" << "\\mathrm{arm.}\\omega_{0}";
-        QTest::newRow("greek") << "omega_0*t" << "\\omega_{0} \\cdot t";
-        QTest::newRow("bracketed base") << "(a+b)^2" << "\\left(a + b\\right)^{2}";
-        QTest::newRow("fraction as base") << "(a/b)^2" << "\\left(\\frac{a}{b}\\right)^{2}";
-        QTest::newRow("sqrt") << "sqrt(x)" << "\\sqrt{x}";
-        QTest::newRow("abs") << "abs(x)" << "\\left|x\\right|";
-        QTest::newRow("scientific") << "1e-6*x" << "10^{-6} \\cdot x";
-        QTest::newRow("mantissa") << "2.5e-7*x" << "2.5 \\cdot 10^{-7} \\cdot x";
-        QTest::newRow("long name") << "mass + 1" << "\\mathrm{mass} + 1";
-        QTest::newRow("difference") << "a - (b + c)" << "a - \\left(b + c\\right)";
-        QTest::newRow("associative sum") << "a + (b + c)" << "a + b + c";
-        QTest::newRow("comparison") << "x <= 1" << "x \\le 1";
-        QTest::newRow("cases") << "if(x > 0, x, 0 - x)"
-                               << "\\begin{cases} x & \\text{if } x > 0 \\\\ -x & \\text{otherwise} \\end{cases}";
+        QTest::newRow("fraction") << "a/b"
+                                  << "\\frac{a}{b}";
+        QTest::newRow("subscript and power") << "k_lh*x^2"
+                                             << "k_{lh} \\cdot x^{2}";
+        QTest::newRow("function") << "sin(x)"
+                                  << "\\sin\\left(x\\right)";
+        QTest::newRow("dotted name") << "C1.q"
+                                     << "\\mathrm{C1.q}";
+        QTest::newRow("dotted name with subscript") << "arm.k_lh"
+                                                    << "\\mathrm{arm.k}_{lh}";
+        QTest::newRow("dotted greek") << "arm.omega_0"
+                                      << "\\mathrm{arm.}\\omega_{0}";
+        QTest::newRow("greek") << "omega_0*t"
+                               << "\\omega_{0} \\cdot t";
+        QTest::newRow("bracketed base") << "(a+b)^2"
+                                        << "\\left(a + b\\right)^{2}";
+        QTest::newRow("fraction as base") << "(a/b)^2"
+                                          << "\\left(\\frac{a}{b}\\right)^{2}";
+        QTest::newRow("sqrt") << "sqrt(x)"
+                              << "\\sqrt{x}";
+        QTest::newRow("abs") << "abs(x)"
+                             << "\\left|x\\right|";
+        QTest::newRow("scientific") << "1e-6*x"
+                                    << "10^{-6} \\cdot x";
+        QTest::newRow("mantissa") << "2.5e-7*x"
+                                  << "2.5 \\cdot 10^{-7} \\cdot x";
+        QTest::newRow("long name") << "mass + 1"
+                                   << "\\mathrm{mass} + 1";
+        QTest::newRow("difference") << "a - (b + c)"
+                                    << "a - \\left(b + c\\right)";
+        QTest::newRow("associative sum") << "a + (b + c)"
+                                         << "a + b + c";
+        QTest::newRow("comparison") << "x <= 1"
+                                    << "x \\le 1";
+        QTest::newRow("cases")
+            << "if(x > 0, x, 0 - x)"
+            << "\\begin{cases} x & \\text{if } x > 0 \\\\ -x & \\text{otherwise} \\end{cases}";
     }
     void printsLatex()
     {

@@ -207,7 +207,8 @@ private Q_SLOTS:
                 : attempt == 1               ? io::loadProjectFile(path).errors()
                                              : Document::open(path).errors();
             QVERIFY(opened.hasErrors());
-            QVERIFY2(opened.toString().contains(QStringLiteral("version 99 is newer")), qPrintable(opened.toString()));
+            QVERIFY2(opened.toString().contains(QStringLiteral("version 99 is newer")),
+                qPrintable(opened.toString()));
         }
         QVERIFY(snapshot(dir.path()) == before); // no backup, no change
         QCOMPARE(QFileInfo(path).lastModified(), modified);
@@ -289,7 +290,8 @@ private Q_SLOTS:
             errors = doc.save(path);
         }
         QVERIFY(errors.hasErrors());
-        QVERIFY2(errors.toString().contains(QStringLiteral("cannot save '%1': ").arg(path)), qPrintable(errors.toString()));
+        QVERIFY2(errors.toString().contains(QStringLiteral("cannot save '%1': ").arg(path)),
+            qPrintable(errors.toString()));
         QVERIFY(doc.isModified());
         QCOMPARE(doc.filePath(), path);
         QVERIFY(doc.project() == edited);
@@ -321,7 +323,8 @@ private Q_SLOTS:
         QVERIFY(errors.hasErrors());
         const QString message = errors.toString();
         QVERIFY2(message.contains(QStringLiteral("cannot save '%1': ").arg(path)), qPrintable(message));
-        QVERIFY2(message.size() > QStringLiteral("%1: cannot save '%1': ").arg(path).size(), "the OS reason is missing");
+        QVERIFY2(message.size() > QStringLiteral("%1: cannot save '%1': ").arg(path).size(),
+            "the OS reason is missing");
         qInfo("full-disk message: %s", qPrintable(message));
         QVERIFY(doc.isModified());
         QVERIFY(doc.filePath().isEmpty());

@@ -21,7 +21,8 @@ namespace {
 
 Project imported(const QString& name, Diagnostics* notes = nullptr)
 {
-    auto project = io::importBondGraphToolsFile(test::sourcePath(QStringLiteral("tests/data/bgt/") + name), notes);
+    auto project
+        = io::importBondGraphToolsFile(test::sourcePath(QStringLiteral("tests/data/bgt/") + name), notes);
     if (!project)
         qFatal("import of %s failed: %s", qPrintable(name), qPrintable(project.errorText()));
     return project.value();
@@ -45,7 +46,8 @@ StateSpace linearised(const Project& project, const QStringList& states, const Q
             qFatal("no input %s", qPrintable(q));
         in.push_back(v);
     }
-    auto linear = analysis::linearise(*model, analysis::OperatingPoint::Initial, 0.0, in, {}, QStringLiteral("test"));
+    auto linear
+        = analysis::linearise(*model, analysis::OperatingPoint::Initial, 0.0, in, {}, QStringLiteral("test"));
     if (!linear)
         qFatal("linearise failed: %s", qPrintable(linear.errorText()));
     const auto& system = model->system;
@@ -61,7 +63,8 @@ StateSpace linearised(const Project& project, const QStringList& states, const Q
             qFatal("no state %s", qPrintable(s));
         order.push_back(found);
     }
-    StateSpace out { Eigen::MatrixXd(states.size(), states.size()), Eigen::MatrixXd(states.size(), inputs.size()) };
+    StateSpace out { Eigen::MatrixXd(states.size(), states.size()),
+        Eigen::MatrixXd(states.size(), inputs.size()) };
     for (Eigen::Index i = 0; i < states.size(); ++i) {
         for (Eigen::Index j = 0; j < states.size(); ++j)
             out.a(i, j) = linear->a(order[std::size_t(i)], order[std::size_t(j)]);
@@ -92,7 +95,7 @@ QByteArray show(const Eigen::MatrixXd& m)
     return text;
 }
 
-#define COMPARE_MATRIX(actual, expected) \
+#define COMPARE_MATRIX(actual, expected)                                                                     \
     QVERIFY2(near((actual), (expected)), ("got " + show(actual) + " expected " + show(expected)).constData())
 
 QString importError(const QByteArray& yaml)
@@ -114,14 +117,17 @@ private Q_SLOTS:
         Diagnostics notes;
         const Project p = imported(QStringLiteral("parallel_rlc.bg"), &notes);
         const double r = 4, C = 0.5, L = 2;
-        const StateSpace s = linearised(p, { QStringLiteral("C1.q"), QStringLiteral("L1.p") }, { QStringLiteral("Sf.f") });
+        const StateSpace s
+            = linearised(p, { QStringLiteral("C1.q"), QStringLiteral("L1.p") }, { QStringLiteral("Sf.f") });
         Eigen::MatrixXd a(2, 2), b(2, 1);
         a << -1 / (r * C), -1 / L, 1 / C, 0;
         b << 1, 0;
         COMPARE_MATRIX(s.a, a);
         COMPARE_MATRIX(s.b, b);
         // The valueless Sf is a control variable in BondGraphTools: a note names its line.
-        QVERIFY2(notes.toString().contains(QStringLiteral("parallel_rlc.bg:13: warning: Sf 'Sf' has no value")), qPrintable(notes.toString()));
+        QVERIFY2(
+            notes.toString().contains(QStringLiteral("parallel_rlc.bg:13: warning: Sf 'Sf' has no value")),
+            qPrintable(notes.toString()));
     }
 
     void seriesRlcOnOneJunctionAndItsSimulation()
@@ -130,7 +136,8 @@ private Q_SLOTS:
         // dq = p/L, dp = u - R p/L - q/C. R = 2 (positional), C = 0.5, L = 4, u = 3 (named).
         const Project p = imported(QStringLiteral("series_rlc.bg"));
         const double R = 2, C = 0.5, L = 4, u = 3;
-        const StateSpace s = linearised(p, { QStringLiteral("C1.q"), QStringLiteral("L1.p") }, { QStringLiteral("Se.e") });
+        const StateSpace s
+            = linearised(p, { QStringLiteral("C1.q"), QStringLiteral("L1.p") }, { QStringLiteral("Se.e") });
         Eigen::MatrixXd a(2, 2), b(2, 1);
         a << 0, 1 / L, -1 / C, -R / L;
         b << 0, 1;
@@ -145,7 +152,8 @@ private Q_SLOTS:
         e.solver.absTol = 1e-12;
         auto result = runExperiment(p, e);
         QVERIFY2(result, qPrintable(result.errorText()));
-        QVERIFY(std::abs(test::column(result.value(), QStringLiteral("C1_state")).values.back() - C * u) < 1e-7);
+        QVERIFY(
+            std::abs(test::column(result.value(), QStringLiteral("C1_state")).values.back() - C * u) < 1e-7);
         QVERIFY(std::abs(test::column(result.value(), QStringLiteral("L1_state")).values.back()) < 1e-7);
     }
 
@@ -157,7 +165,9 @@ private Q_SLOTS:
         //   dp1 = u - R p1/L1 - q2/(n C2), dq2 = p1/(n L1) + q4/(g C4), dq4 = -q2/(g C2).
         const Project p = imported(QStringLiteral("two_ports.bg"));
         const double R = 2, L1 = 0.5, n = 3, C2 = 0.25, g = 5, C4 = 4;
-        const StateSpace s = linearised(p, { QStringLiteral("I1.p"), QStringLiteral("C2.q"), QStringLiteral("C4.q") }, { QStringLiteral("Se.e") });
+        const StateSpace s
+            = linearised(p, { QStringLiteral("I1.p"), QStringLiteral("C2.q"), QStringLiteral("C4.q") },
+                { QStringLiteral("Se.e") });
         Eigen::MatrixXd a(3, 3), b(3, 1);
         a << -R / L1, -1 / (n * C2), 0, //
             1 / (n * L1), 0, 1 / (g * C4), //
@@ -179,13 +189,16 @@ private Q_SLOTS:
         Diagnostics notes;
         const Project p = imported(QStringLiteral("junction_link.bg"), &notes);
         const double L1 = 2, C2 = 0.5, R3 = 3;
-        const StateSpace s = linearised(p, { QStringLiteral("I1.p"), QStringLiteral("C2.q") }, { QStringLiteral("Se.e") });
+        const StateSpace s
+            = linearised(p, { QStringLiteral("I1.p"), QStringLiteral("C2.q") }, { QStringLiteral("Se.e") });
         Eigen::MatrixXd a(2, 2), b(2, 1);
         a << -R3 / L1, 1 / C2, -1 / L1, 0;
         b << 1, 0;
         COMPARE_MATRIX(s.a, a);
         COMPARE_MATRIX(s.b, b);
-        QVERIFY2(notes.toString().contains(QStringLiteral("junction_link.bg:17: warning: bond j1 j2 joins two non_inverting ports; imported through the 0-junction 'j1_j2_link'")),
+        QVERIFY2(notes.toString().contains(
+                     QStringLiteral("junction_link.bg:17: warning: bond j1 j2 joins two non_inverting ports; "
+                                    "imported through the 0-junction 'j1_j2_link'")),
             qPrintable(notes.toString()));
     }
 
@@ -201,7 +214,8 @@ private Q_SLOTS:
         QCOMPARE(load->ports.front().name, QStringLiteral("A"));
         QCOMPARE(load->ports.front().element, QStringLiteral("pin"));
         const double R = 2, L = 3, C = 0.5;
-        const StateSpace s = linearised(p, { QStringLiteral("Z.C1.q"), QStringLiteral("Z.L1.p") }, { QStringLiteral("Vs.Sf.f") });
+        const StateSpace s = linearised(
+            p, { QStringLiteral("Z.C1.q"), QStringLiteral("Z.L1.p") }, { QStringLiteral("Vs.Sf.f") });
         Eigen::MatrixXd a(2, 2), b(2, 1);
         a << -1 / (R * C), -1 / L, 1 / C, 0;
         b << 1, 0;
@@ -217,7 +231,8 @@ private Q_SLOTS:
         // dq = p/L, dp = u - R p/L - q/C with R = 1, C = 0.25, L = 0.5.
         const Project p = imported(QStringLiteral("compound_series.bg"));
         const double R = 1, C = 0.25, L = 0.5;
-        const StateSpace s = linearised(p, { QStringLiteral("Z.C1.q"), QStringLiteral("Z.L1.p") }, { QStringLiteral("Se.e") });
+        const StateSpace s = linearised(
+            p, { QStringLiteral("Z.C1.q"), QStringLiteral("Z.L1.p") }, { QStringLiteral("Se.e") });
         Eigen::MatrixXd a(2, 2), b(2, 1);
         a << 0, 1 / L, -1 / C, -R / L;
         b << 0, 1;
@@ -228,7 +243,8 @@ private Q_SLOTS:
     void importedProjectsSaveLoadAndAreLaidOut()
     {
         QTemporaryDir dir;
-        for (const char* name : { "parallel_rlc.bg", "series_rlc.bg", "two_ports.bg", "junction_link.bg", "compound.bg", "compound_series.bg" }) {
+        for (const char* name : { "parallel_rlc.bg", "series_rlc.bg", "two_ports.bg", "junction_link.bg",
+                 "compound.bg", "compound_series.bg" }) {
             const Project p = imported(QLatin1String(name));
             const QString path = dir.filePath(QLatin1String(name) + QStringLiteral("proj"));
             QVERIFY(!io::saveProjectFile(p, path).hasErrors());
@@ -257,32 +273,57 @@ private Q_SLOTS:
         };
         const std::vector<Case> cases {
             { "      - X base/PH\n", QStringLiteral("test.bg:6: component 'X': base/PH is not supported") },
-            { "      - D elec/Di\n", QStringLiteral("test.bg:6: component 'D': template 'elec/Di' is from BondGraphTools' 'elec' library") },
-            { "      - C1 base/C c=10\n", QStringLiteral("test.bg:6: component 'C1': base/C has no parameter 'c' (its parameters: C)") },
-            { "      - C1 base/C 1 2\n", QStringLiteral("test.bg:6: component 'C1': 2 values given, base/C has 1 parameter(s)") },
-            { "      - R1 base/R r=R_load\n", QStringLiteral("test.bg:6: component 'R1': parameter r = 'R_load' is not a number") },
-            { "      - M nowhere\n", QStringLiteral("test.bg:6: component 'M': no model 'nowhere' in this file") },
-            { "      - C1 base/C\n      - j base/1\n    netlist:\n      - C1 j\n", QStringLiteral("test.bg:9: bond: j: a 1-junction's port must be 'inverting' or 'non_inverting'") },
-            { "      - C1 base/C\n      - j base/0\n    netlist:\n      - C1 k\n", QStringLiteral("test.bg:9: bond: no component 'k' in model '/'") },
-            { "      - C1 base/C\n      - j base/0\n    netlist:\n      - C1 j\n      - j C1\n", QStringLiteral("test.bg:10: bond: port C1 is already bonded") },
-            { "      - C1 base/C\n      - T base/TF\n    netlist:\n      - C1 T\n", QStringLiteral("test.bg:9: bond: T: a two-port's port must be 0 or 1") },
-            { "      - C1 base/C\n      - j base/0\n", QStringLiteral("test.bg:6: component 'C1': port(s) 0 not bonded") },
-            { "      - s base/SS\n", QStringLiteral("test.bg:6: SS component 's' is not one of the model's ports") },
-            { "      - C1 base/C\n      - C1 base/I\n", QStringLiteral("test.bg:7: a second component named 'C1'") },
-            { "      - C1 base/C\n    netlist:\n      - C1\n", QStringLiteral("test.bg:8: bond 'C1': expected 'TAIL HEAD'") },
-            { "      - C1 base/C\n    colour: red\n", QStringLiteral("test.bg:7: model '/': unknown key 'colour' (not supported)") },
+            { "      - D elec/Di\n",
+                QStringLiteral(
+                    "test.bg:6: component 'D': template 'elec/Di' is from BondGraphTools' 'elec' library") },
+            { "      - C1 base/C c=10\n",
+                QStringLiteral(
+                    "test.bg:6: component 'C1': base/C has no parameter 'c' (its parameters: C)") },
+            { "      - C1 base/C 1 2\n",
+                QStringLiteral("test.bg:6: component 'C1': 2 values given, base/C has 1 parameter(s)") },
+            { "      - R1 base/R r=R_load\n",
+                QStringLiteral("test.bg:6: component 'R1': parameter r = 'R_load' is not a number") },
+            { "      - M nowhere\n",
+                QStringLiteral("test.bg:6: component 'M': no model 'nowhere' in this file") },
+            { "      - C1 base/C\n      - j base/1\n    netlist:\n      - C1 j\n",
+                QStringLiteral(
+                    "test.bg:9: bond: j: a 1-junction's port must be 'inverting' or 'non_inverting'") },
+            { "      - C1 base/C\n      - j base/0\n    netlist:\n      - C1 k\n",
+                QStringLiteral("test.bg:9: bond: no component 'k' in model '/'") },
+            { "      - C1 base/C\n      - j base/0\n    netlist:\n      - C1 j\n      - j C1\n",
+                QStringLiteral("test.bg:10: bond: port C1 is already bonded") },
+            { "      - C1 base/C\n      - T base/TF\n    netlist:\n      - C1 T\n",
+                QStringLiteral("test.bg:9: bond: T: a two-port's port must be 0 or 1") },
+            { "      - C1 base/C\n      - j base/0\n",
+                QStringLiteral("test.bg:6: component 'C1': port(s) 0 not bonded") },
+            { "      - s base/SS\n",
+                QStringLiteral("test.bg:6: SS component 's' is not one of the model's ports") },
+            { "      - C1 base/C\n      - C1 base/I\n",
+                QStringLiteral("test.bg:7: a second component named 'C1'") },
+            { "      - C1 base/C\n    netlist:\n      - C1\n",
+                QStringLiteral("test.bg:8: bond 'C1': expected 'TAIL HEAD'") },
+            { "      - C1 base/C\n    colour: red\n",
+                QStringLiteral("test.bg:7: model '/': unknown key 'colour' (not supported)") },
         };
         for (const Case& c : cases) {
             const QString text = importError(head + c.body);
-            QVERIFY2(text.contains(c.expected), qPrintable(QStringLiteral("expected '%1', got '%2'").arg(c.expected, text)));
+            QVERIFY2(text.contains(c.expected),
+                qPrintable(QStringLiteral("expected '%1', got '%2'").arg(c.expected, text)));
         }
-        QVERIFY(importError("version: 0.2\nroot: m\nmodels:\n  m:\n    components: []\n").contains(QStringLiteral("test.bg:1: file format version 0.2 is not supported (only 0.1)")));
-        QVERIFY(importError("version: 0.1\nroot: m\nmodels:\n  x:\n    components: []\n").contains(QStringLiteral("the root model is neither models['/'] nor models['m']")));
-        QVERIFY(importError("version: 0.1\nroot: m\nmodels:\n  m: [a, b\n").contains(QStringLiteral("not valid YAML")));
-        QVERIFY(importError("- just\n- a list\n").contains(QStringLiteral("test.bg:1: a BondGraphTools file is a YAML mapping")));
-        QVERIFY(importError("version: 0.1\nroot: m\nmodels:\n  /:\n    components:\n      - Z m2\n  m2:\n    components:\n      - Y m2\n")
+        QVERIFY(
+            importError("version: 0.2\nroot: m\nmodels:\n  m:\n    components: []\n")
+                .contains(QStringLiteral("test.bg:1: file format version 0.2 is not supported (only 0.1)")));
+        QVERIFY(importError("version: 0.1\nroot: m\nmodels:\n  x:\n    components: []\n")
+                    .contains(QStringLiteral("the root model is neither models['/'] nor models['m']")));
+        QVERIFY(importError("version: 0.1\nroot: m\nmodels:\n  m: [a, b\n")
+                    .contains(QStringLiteral("not valid YAML")));
+        QVERIFY(importError("- just\n- a list\n")
+                    .contains(QStringLiteral("test.bg:1: a BondGraphTools file is a YAML mapping")));
+        QVERIFY(importError("version: 0.1\nroot: m\nmodels:\n  /:\n    components:\n      - Z m2\n  m2:\n    "
+                            "components:\n      - Y m2\n")
                     .contains(QStringLiteral("test.bg:9: component 'Y': model 'm2' contains itself")));
-        QVERIFY(importError("version: 0.1\nroot: m\nmodels:\n  /:\n    components:\n      - Z m2\n  m2:\n    components:\n      - C1 base/C\n    ports:\n      - C1 A\n")
+        QVERIFY(importError("version: 0.1\nroot: m\nmodels:\n  /:\n    components:\n      - Z m2\n  m2:\n    "
+                            "components:\n      - C1 base/C\n    ports:\n      - C1 A\n")
                     .contains(QStringLiteral("test.bg:11: port 'A': component 'C1' is not an SS")));
     }
 };

@@ -312,9 +312,11 @@ private Q_SLOTS:
     void autosaveUsesTheSameWriter()
     {
         QTemporaryDir dir;
-        OpenedCopy copy = openCopy(test::sourcePath(QStringLiteral("projects/examples/rc-circuit.bgproj")), dir);
+        OpenedCopy copy
+            = openCopy(test::sourcePath(QStringLiteral("projects/examples/rc-circuit.bgproj")), dir);
         QVERIFY(copy.document);
-        QVERIFY(copy.document->setElementParameter(ElementId { 4 }, QStringLiteral("C"), QStringLiteral("2*C")));
+        QVERIFY(
+            copy.document->setElementParameter(ElementId { 4 }, QStringLiteral("C"), QStringLiteral("2*C")));
         const io::AutosaveSlot slot { copy.path, {}, {} };
         QVERIFY(io::writeAutosave(copy.document->project(), slot, copy.document->savedText()).empty());
         const QByteArray autosaved = readAll(io::autosavePath(slot).value());

@@ -38,7 +38,8 @@ Run cli(const QStringList& arguments)
     process.start(QStringLiteral(PAYNTER_CLI_PATH), arguments);
     if (!process.waitForFinished(120000))
         qFatal("paynter-cli did not finish");
-    return { process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError()) };
+    return { process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
+        QString::fromUtf8(process.readAllStandardError()) };
 }
 
 void writeFile(const QString& path, const QByteArray& bytes)
@@ -82,7 +83,10 @@ const std::vector<double>& column(const ExperimentResult& r, const char* name)
     qFatal("no column %s", name);
 }
 
-QString library(const char* file) { return sourcePath(QStringLiteral("resources/library/") + QLatin1String(file)); }
+QString library(const char* file)
+{
+    return sourcePath(QStringLiteral("resources/library/") + QLatin1String(file));
+}
 
 // Two library mass-spring-dampers under one force, the second one stiffer and its spring
 // preloaded, and a DC motor driving a friction load.
@@ -117,7 +121,8 @@ private Q_SLOTS:
         const QStringList path = io::librarySearchPath(QStringLiteral("/some/project"));
         QCOMPARE(path.front(), QStringLiteral("/some/project"));
         QCOMPARE(path.back(), QDir::cleanPath(sourcePath(QStringLiteral("resources/library"))));
-        const auto found = io::findLibraryComponent(QStringLiteral("mass-spring-damper"), QStringLiteral("/nonexistent"));
+        const auto found
+            = io::findLibraryComponent(QStringLiteral("mass-spring-damper"), QStringLiteral("/nonexistent"));
         QVERIFY2(found, qPrintable(found.errorText()));
         QCOMPARE(found->path, QFileInfo(library("mass-spring-damper.bgproj")).absoluteFilePath());
         QCOMPARE(found->project->ports.size(), std::size_t(2));
@@ -130,26 +135,33 @@ private Q_SLOTS:
         auto flat = io::flattenProject(p, {}, QStringLiteral("/tmp/paynter-none"));
         QVERIFY(!flat);
         const QString message = flat.errorText();
-        QVERIFY2(message.startsWith(QStringLiteral("element 'pzt': library component 'no-such-part' not found; looked for "
-                                                   "/tmp/paynter-none/no-such-part.bgproj, ")),
+        QVERIFY2(message.startsWith(
+                     QStringLiteral("element 'pzt': library component 'no-such-part' not found; looked for "
+                                    "/tmp/paynter-none/no-such-part.bgproj, ")),
             qPrintable(message));
-        QVERIFY2(message.endsWith(QDir::cleanPath(sourcePath(QStringLiteral("resources/library/no-such-part.bgproj")))), qPrintable(message));
+        QVERIFY2(message.endsWith(
+                     QDir::cleanPath(sourcePath(QStringLiteral("resources/library/no-such-part.bgproj")))),
+            qPrintable(message));
         QCOMPARE(io::findLibraryComponent(QStringLiteral("../etc/passwd"), {}).errorText(),
-            QStringLiteral("library component '../etc/passwd': not a valid name (letters, digits, '_', '-', '.', no folders)"));
+            QStringLiteral("library component '../etc/passwd': not a valid name (letters, digits, '_', '-', "
+                           "'.', no folders)"));
         // A component that does not read is reported with its path.
         QTemporaryDir dir;
-        writeFile(dir.filePath(QStringLiteral("broken.bgproj")), R"j({"formatVersion": 1, "elements": [ { "id": 1 } ]})j");
+        writeFile(dir.filePath(QStringLiteral("broken.bgproj")),
+            R"j({"formatVersion": 1, "elements": [ { "id": 1 } ]})j");
         const auto broken = io::findLibraryComponent(QStringLiteral("broken"), dir.path());
         QVERIFY(!broken);
-        QVERIFY2(broken.errorText().startsWith(QStringLiteral("library component 'broken' (%1): elements[0].type:")
-                                                   .arg(dir.filePath(QStringLiteral("broken.bgproj")))),
+        QVERIFY2(
+            broken.errorText().startsWith(QStringLiteral("library component 'broken' (%1): elements[0].type:")
+                                              .arg(dir.filePath(QStringLiteral("broken.bgproj")))),
             qPrintable(broken.errorText()));
     }
 
     void theProjectsFolderComesFirst()
     {
         QTemporaryDir dir;
-        QByteArray own = io::writeProject(*io::findLibraryComponent(QStringLiteral("mass-spring-damper"), {})->project);
+        QByteArray own
+            = io::writeProject(*io::findLibraryComponent(QStringLiteral("mass-spring-damper"), {})->project);
         own.replace(R"j("expression": "100")j", R"j("expression": "1000")j");
         writeFile(dir.filePath(QStringLiteral("mass-spring-damper.bgproj")), own);
         const Project p = read(kAssembly);
@@ -158,7 +170,8 @@ private Q_SLOTS:
         const auto k = std::find_if(flat->project.parameters.begin(), flat->project.parameters.end(),
             [](const auto& e) { return e.name == QLatin1String("soft.k"); });
         QCOMPARE(k->expression, QStringLiteral("1000"));
-        QCOMPARE(flat->instances[0].source, QFileInfo(dir.filePath(QStringLiteral("mass-spring-damper.bgproj"))).absoluteFilePath());
+        QCOMPARE(flat->instances[0].source,
+            QFileInfo(dir.filePath(QStringLiteral("mass-spring-damper.bgproj"))).absoluteFilePath());
     }
 
     void massSpringDamperRingsDownAsTheClosedForm()
@@ -171,7 +184,8 @@ private Q_SLOTS:
         double worst = 0.0;
         for (std::size_t i = 0; i < r.independent.size(); ++i) {
             const double t = r.independent[i];
-            const double exact = 10.0 * std::exp(-zeta * w0 * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
+            const double exact = 10.0 * std::exp(-zeta * w0 * t)
+                * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
             worst = std::max(worst, std::abs(x[i] - exact));
         }
         QVERIFY2(worst < 1e-6, qPrintable(QString::number(worst))); // mm
@@ -198,8 +212,8 @@ private Q_SLOTS:
         const Project p = read(kAssembly);
         const ExperimentResult r = run(p, QStringLiteral("settle"), QStringLiteral("/nonexistent"));
         // Static deflections under 10 N (their oscillations have died away after 20 s).
-        QVERIFY(std::abs(column(r, "x_soft").back() - 100.0) < 1e-4);   // mm: 10 N / 100 N/m
-        QVERIFY(std::abs(column(r, "x_stiff").back() - 25.0) < 1e-4);   // mm: 10 N / 400 N/m
+        QVERIFY(std::abs(column(r, "x_soft").back() - 100.0) < 1e-4); // mm: 10 N / 100 N/m
+        QVERIFY(std::abs(column(r, "x_stiff").back() - 25.0) < 1e-4); // mm: 10 N / 400 N/m
         // The motor at 6 V against its own and the load's friction: w = K U / (R_a (b + b_load) + K^2).
         const double K = 0.05, U = 6, Ra = 1, b = 1e-5 + 2e-5;
         const double w = K * U / (Ra * b + K * K);
@@ -214,12 +228,15 @@ private Q_SLOTS:
     void submodelSectionsRoundTrip()
     {
         Project p = read(kAssembly);
-        p.ports = { { QStringLiteral("drive"), PortKind::Power, QStringLiteral("translation"), QStringLiteral("j"), QString(), QStringLiteral("d") },
-            { QStringLiteral("x"), PortKind::Output, QString(), QStringLiteral("x_soft_mm"), QString(), QString() } };
+        p.ports = { { QStringLiteral("drive"), PortKind::Power, QStringLiteral("translation"),
+                        QStringLiteral("j"), QString(), QStringLiteral("d") },
+            { QStringLiteral("x"), PortKind::Output, QString(), QStringLiteral("x_soft_mm"), QString(),
+                QString() } };
         SubmodelDefinition local;
         local.name = QStringLiteral("spring");
         local.description = QStringLiteral("a spring");
-        local.parameters = { { QStringLiteral("k"), QStringLiteral("10"), QStringLiteral("N/m"), QString() } };
+        local.parameters
+            = { { QStringLiteral("k"), QStringLiteral("10"), QStringLiteral("N/m"), QString() } };
         local.parameters.front().tolerance = 0.1;
         Element junction;
         junction.id = ElementId { 1 };
@@ -231,44 +248,63 @@ private Q_SLOTS:
         c.name = QStringLiteral("c");
         c.parameters.insert(QStringLiteral("C"), QStringLiteral("1/k"));
         local.graph.elements = { { junction.id, junction }, { c.id, c } };
-        local.graph.bonds.emplace(BondId { 1 }, Bond { BondId { 1 }, QString(), { junction.id, QStringLiteral("p") }, { c.id, QStringLiteral("p") } });
-        local.ports = { { QStringLiteral("p"), PortKind::Power, QStringLiteral("translation"), QStringLiteral("j"), QString(), QString() } };
+        local.graph.bonds.emplace(BondId { 1 },
+            Bond { BondId { 1 }, QString(), { junction.id, QStringLiteral("p") },
+                { c.id, QStringLiteral("p") } });
+        local.ports = { { QStringLiteral("p"), PortKind::Power, QStringLiteral("translation"),
+            QStringLiteral("j"), QString(), QString() } };
         p.submodels = { local };
         const QByteArray bytes = io::writeProject(p);
         const Project back = read(bytes);
         QVERIFY(back == p);
         QCOMPARE(io::writeProject(back), bytes);
         // A project without them writes neither key.
-        const QJsonObject plain = QJsonDocument::fromJson(io::writeProject(read(R"j({"formatVersion": 1})j"))).object();
+        const QJsonObject plain
+            = QJsonDocument::fromJson(io::writeProject(read(R"j({"formatVersion": 1})j"))).object();
         QVERIFY(!plain.contains(QStringLiteral("ports")) && !plain.contains(QStringLiteral("submodels")));
     }
 
     void submodelSectionsReportErrorsWithPaths()
     {
         const auto withPorts = [](const char* ports) {
-            return readError(QByteArray(R"j({"formatVersion": 1, "elements": [ { "id": 1, "type": "0", "name": "j" } ], "ports": )j") + ports + "}");
+            return readError(
+                QByteArray(
+                    R"j({"formatVersion": 1, "elements": [ { "id": 1, "type": "0", "name": "j" } ], "ports": )j")
+                + ports + "}");
         };
-        QCOMPARE(withPorts(R"j([ { "name": "p", "kind": "power", "element": "nope" } ])j"), QStringLiteral("ports[0].element: no element is named 'nope'"));
+        QCOMPARE(withPorts(R"j([ { "name": "p", "kind": "power", "element": "nope" } ])j"),
+            QStringLiteral("ports[0].element: no element is named 'nope'"));
         QCOMPARE(withPorts(R"j([ { "name": "p", "kind": "wire", "element": "j" } ])j"),
             QStringLiteral("ports[0].kind: unknown port kind 'wire'; expected power, input or output"));
         QCOMPARE(withPorts(R"j([ { "name": "p", "domain": "mechanical", "element": "j" } ])j"),
-            QStringLiteral("ports[0].domain: unknown domain 'mechanical'; expected one of: electrical, translation, rotation, hydraulic, "
+            QStringLiteral("ports[0].domain: unknown domain 'mechanical'; expected one of: electrical, "
+                           "translation, rotation, hydraulic, "
                            "thermal, generic"));
-        QCOMPARE(withPorts(R"j([ { "name": "p", "kind": "input", "domain": "electrical", "element": "j" } ])j"),
+        QCOMPARE(
+            withPorts(R"j([ { "name": "p", "kind": "input", "domain": "electrical", "element": "j" } ])j"),
             QStringLiteral("ports[0].domain: only power ports have a domain"));
         QCOMPARE(withPorts(R"j([ { "name": "p", "element": "j" }, { "name": "p", "element": "j" } ])j"),
             QStringLiteral("ports[1].name: duplicate port name 'p'; port names must be unique"));
-        QCOMPARE(withPorts(R"j([ { "name": "1p", "element": "j" } ])j"), QStringLiteral("ports[0].name: invalid port name '1p': expected an identifier"));
-        QCOMPARE(readError(R"j({"formatVersion": 1, "submodels": [ { "name": "a", "elements": [ { "id": 1, "type": "Q", "name": "x" } ] },
+        QCOMPARE(withPorts(R"j([ { "name": "1p", "element": "j" } ])j"),
+            QStringLiteral("ports[0].name: invalid port name '1p': expected an identifier"));
+        QCOMPARE(
+            readError(
+                R"j({"formatVersion": 1, "submodels": [ { "name": "a", "elements": [ { "id": 1, "type": "Q", "name": "x" } ] },
                                                                  { "name": "a" }, { "name": "b", "submodels": [ { "name": "c" } ] } ] })j"),
-            QStringLiteral("submodels[0].elements[0].type: unknown element type 'Q'; expected one of: Se, Sf, MSe, MSf, C, I, R, TF, MTF, "
-                           "GY, MGY, 0, 1, constant, step, ramp, sine, cycloidal, chirp, table, gain, sum, product, integrator, sensor, "
-                           "submodel\nsubmodels[1].name: duplicate submodel name 'a'; names must be unique\nsubmodels[2].submodels: "
+            QStringLiteral("submodels[0].elements[0].type: unknown element type 'Q'; expected one of: Se, "
+                           "Sf, MSe, MSf, C, I, R, TF, MTF, "
+                           "GY, MGY, 0, 1, constant, step, ramp, sine, cycloidal, chirp, table, gain, sum, "
+                           "product, integrator, sensor, "
+                           "submodel\nsubmodels[1].name: duplicate submodel name 'a'; names must be "
+                           "unique\nsubmodels[2].submodels: "
                            "submodel definitions do not nest; put 'c' in the project's \"submodels\""));
-        QCOMPARE(readError(R"j({"formatVersion": 1, "elements": [ { "id": 1, "type": "submodel", "name": "s", "settings": { "definition": "a" } },
+        QCOMPARE(
+            readError(
+                R"j({"formatVersion": 1, "elements": [ { "id": 1, "type": "submodel", "name": "s", "settings": { "definition": "a" } },
                                                                { "id": 2, "type": "Se", "name": "S" } ],
                                "bonds": [ { "id": 1, "from": { "element": 2 }, "to": { "element": 1 } } ] })j"),
-            QStringLiteral("bonds[0].to.port: missing; element 's' (submodel) is a submodel instance, so the port must be named"));
+            QStringLiteral("bonds[0].to.port: missing; element 's' (submodel) is a submodel instance, so the "
+                           "port must be named"));
     }
 
     void cliChecksListsAndSetsHierarchies()
@@ -282,19 +318,27 @@ private Q_SLOTS:
 
         const Run listed = cli({ QStringLiteral("list"), path });
         QCOMPARE(listed.exitCode, 0);
-        QVERIFY2(listed.out.contains(QStringLiteral("instances:\n  soft: mass-spring-damper (library ")), qPrintable(listed.out));
-        QVERIFY2(listed.out.contains(QStringLiteral("  stiff.k = 400 [N/m]  -> 400 N/m\n")), qPrintable(listed.out));
-        QVERIFY2(listed.out.contains(QStringLiteral("  motor.La.I = L_a  -> 0.0005 H\n")), qPrintable(listed.out));
+        QVERIFY2(listed.out.contains(QStringLiteral("instances:\n  soft: mass-spring-damper (library ")),
+            qPrintable(listed.out));
+        QVERIFY2(listed.out.contains(QStringLiteral("  stiff.k = 400 [N/m]  -> 400 N/m\n")),
+            qPrintable(listed.out));
+        QVERIFY2(
+            listed.out.contains(QStringLiteral("  motor.La.I = L_a  -> 0.0005 H\n")), qPrintable(listed.out));
         const Run json = cli({ QStringLiteral("list"), path, QStringLiteral("--json") });
         const QJsonObject root = QJsonDocument::fromJson(json.out.toUtf8()).object();
         QCOMPARE(root.value(QStringLiteral("instances")).toArray().size(), 3);
 
-        const Run set = cli({ QStringLiteral("run"), path, QStringLiteral("--set"), QStringLiteral("stiff.k=200"), QStringLiteral("--out"), dir.path() });
+        const Run set = cli({ QStringLiteral("run"), path, QStringLiteral("--set"),
+            QStringLiteral("stiff.k=200"), QStringLiteral("--out"), dir.path() });
         QVERIFY2(set.exitCode == 0, qPrintable(set.err));
         QFile csv(dir.filePath(QStringLiteral("settle.csv")));
         QVERIFY(csv.open(QIODevice::ReadOnly));
-        QCOMPARE(QString::fromUtf8(csv.readLine()).trimmed(), QStringLiteral("time [s],x_soft [SI],x_stiff [mm],speed [rad/s],torque [N*m]"));
-        const QStringList last = QString::fromUtf8(csv.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts).last().split(QLatin1Char(','));
+        QCOMPARE(QString::fromUtf8(csv.readLine()).trimmed(),
+            QStringLiteral("time [s],x_soft [SI],x_stiff [mm],speed [rad/s],torque [N*m]"));
+        const QStringList last = QString::fromUtf8(csv.readAll())
+                                     .split(QLatin1Char('\n'), Qt::SkipEmptyParts)
+                                     .last()
+                                     .split(QLatin1Char(','));
         QVERIFY(std::abs(last.at(2).toDouble() - 50.0) < 1e-4); // 10 N / 200 N/m
 
         // A unit error fails `check` and names the parameter, its expression and both dimensions.
@@ -303,8 +347,10 @@ private Q_SLOTS:
         writeFile(path, wrong);
         const Run bad = cli({ QStringLiteral("check"), path });
         QCOMPARE(bad.exitCode, 1);
-        QVERIFY2(bad.err.contains(path + QStringLiteral(": element 'stiff.spring': parameter C: expected m/N (translation), got N "
-                                                        "(expression '400*F0')")),
+        QVERIFY2(
+            bad.err.contains(path
+                + QStringLiteral(": element 'stiff.spring': parameter C: expected m/N (translation), got N "
+                                 "(expression '400*F0')")),
             qPrintable(bad.err));
     }
 
@@ -315,7 +361,8 @@ private Q_SLOTS:
         QFile::copy(library("mass-spring-damper.bgproj"), path);
         const Run exported = cli({ QStringLiteral("parameters"), QStringLiteral("export"), path });
         QCOMPARE(exported.exitCode, 0);
-        QVERIFY2(exported.out.startsWith(QStringLiteral("name,expression,unit,description,tolerance,distribution\nm,1,kg,mass,,\n")),
+        QVERIFY2(exported.out.startsWith(QStringLiteral(
+                     "name,expression,unit,description,tolerance,distribution\nm,1,kg,mass,,\n")),
             qPrintable(exported.out));
         const QString csv = dir.filePath(QStringLiteral("p.csv"));
         writeFile(csv, "name,expression,unit,tolerance\nk,250,N/m,5%\nextra,2*k,N/m,\n");

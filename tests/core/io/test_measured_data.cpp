@@ -12,7 +12,8 @@ class TestMeasuredData : public QObject {
 private Q_SLOTS:
     void readsHeaderCommentsAndNumbers()
     {
-        const QByteArray text = "# bench test 3\r\n\"time [s]\", \"x [mm]\"\r\n0,0\r\n\r\n0.5, +1.5e-3\r\n 1 , -2 \r\n";
+        const QByteArray text
+            = "# bench test 3\r\n\"time [s]\", \"x [mm]\"\r\n0,0\r\n\r\n0.5, +1.5e-3\r\n 1 , -2 \r\n";
         auto data = io::parseMeasuredData(text, QStringLiteral("bench.csv"));
         QVERIFY2(data.ok(), qPrintable(data.errorText()));
         QCOMPARE(data->header, QStringLiteral("\"time [s]\", \"x [mm]\""));
@@ -31,8 +32,10 @@ private Q_SLOTS:
         const auto& items = data.errors().items();
         QCOMPARE(items.size(), std::size_t(6));
         QCOMPARE(items[0].toString(), QStringLiteral("step.csv:3: column 2 (value): 'abc' is not a number"));
-        QCOMPARE(items[1].toString(), QStringLiteral("step.csv:4: expected 2 columns (time, value), found 3"));
-        QCOMPARE(items[2].toString(), QStringLiteral("step.csv:5: expected 2 columns (time, value), found 1"));
+        QCOMPARE(
+            items[1].toString(), QStringLiteral("step.csv:4: expected 2 columns (time, value), found 3"));
+        QCOMPARE(
+            items[2].toString(), QStringLiteral("step.csv:5: expected 2 columns (time, value), found 1"));
         QCOMPARE(items[3].toString(), QStringLiteral("step.csv:6: time 0 does not increase (line 2 has 0)"));
         QCOMPARE(items[4].toString(), QStringLiteral("step.csv:7: column 1 (time): 'x1' is not a number"));
         QCOMPARE(items[5].toString(), QStringLiteral("step.csv:8: column 2 (value): 'nan' is not a number"));
@@ -42,7 +45,8 @@ private Q_SLOTS:
     {
         auto repeated = io::parseMeasuredData("0,1\n0.1,2\n0.1,3\n", QStringLiteral("r.csv"));
         QVERIFY(!repeated.ok());
-        QCOMPARE(repeated.errorText(), QStringLiteral("r.csv:3: time 0.1 does not increase (line 2 has 0.1)"));
+        QCOMPARE(
+            repeated.errorText(), QStringLiteral("r.csv:3: time 0.1 does not increase (line 2 has 0.1)"));
         auto empty = io::parseMeasuredData("# nothing\n\n", QStringLiteral("e.csv"));
         QVERIFY(!empty.ok());
         QVERIFY(empty.errorText().contains(QStringLiteral("no data")));

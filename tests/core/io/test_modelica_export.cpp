@@ -48,7 +48,10 @@ std::optional<Exported> exportAndParse(const QString& relative, const QString& m
     return Exported { std::move(compiled.value()), *text, std::move(*parsed.model) };
 }
 
-QString modelicaNameOf(const QString& name) { return io::modelicaName(name); }
+QString modelicaNameOf(const QString& name)
+{
+    return io::modelicaName(name);
+}
 
 // Compares the reader's solution with the tape at time t and states x0 + offset.
 bool agreesWithTape(Exported& e, double t, QString& why)
@@ -68,10 +71,15 @@ bool agreesWithTape(Exported& e, double t, QString& why)
     mo::solveParameters(e.model, parameters);
     for (std::size_t k = 0; k < initial.size(); ++k) {
         const QString name = modelicaNameOf(system.variables[std::size_t(system.states[k].variable)].name);
-        const auto d = std::find_if(e.model.declarations.begin(), e.model.declarations.end(), [&](const mo::Declaration& d) { return d.name == name; });
-        const auto start = d == e.model.declarations.end() || !d->start ? std::nullopt : mo::evaluate(d->start, parameters);
+        const auto d = std::find_if(e.model.declarations.begin(), e.model.declarations.end(),
+            [&](const mo::Declaration& d) { return d.name == name; });
+        const auto start = d == e.model.declarations.end() || !d->start ? std::nullopt
+                                                                        : mo::evaluate(d->start, parameters);
         if (!start || !test::closeRelative(*start, initial[k], 1e-12, 1e-300)) {
-            why = QStringLiteral("start value of %1: %2, tape %3").arg(name).arg(start.value_or(NAN)).arg(initial[k]);
+            why = QStringLiteral("start value of %1: %2, tape %3")
+                      .arg(name)
+                      .arg(start.value_or(NAN))
+                      .arg(initial[k]);
             return false;
         }
     }
@@ -98,7 +106,8 @@ bool agreesWithTape(Exported& e, double t, QString& why)
         QString key = modelicaNameOf(name);
         for (const auto& s : system.states)
             if (s.derivative == int(i))
-                key = QStringLiteral("der(%1)").arg(modelicaNameOf(system.variables[std::size_t(s.variable)].name));
+                key = QStringLiteral("der(%1)").arg(
+                    modelicaNameOf(system.variables[std::size_t(s.variable)].name));
         if (!values->contains(key)) {
             why = QStringLiteral("no value for %1").arg(key);
             return false;
@@ -106,7 +115,10 @@ bool agreesWithTape(Exported& e, double t, QString& why)
         const double expected = tape.value(int(i));
         const double actual = values->value(key);
         if (!test::closeRelative(actual, expected, 1e-9, 1e-13 * scale)) {
-            why = QStringLiteral("%1 = %2 in Modelica, %3 in Paynter").arg(key).arg(actual, 0, 'g', 17).arg(expected, 0, 'g', 17);
+            why = QStringLiteral("%1 = %2 in Modelica, %3 in Paynter")
+                      .arg(key)
+                      .arg(actual, 0, 'g', 17)
+                      .arg(expected, 0, 'g', 17);
             return false;
         }
         ++compared;
@@ -132,28 +144,33 @@ private Q_SLOTS:
     void theReaderIsStrict()
     {
         const auto wrap = [](const char* equation) {
-            return QStringLiteral("model M\n  parameter Real a = 2;\n  Real x(start = 1, fixed = true);\nequation\n  %1\nend M;\n")
+            return QStringLiteral("model M\n  parameter Real a = 2;\n  Real x(start = 1, fixed = "
+                                  "true);\nequation\n  %1\nend M;\n")
                 .arg(QLatin1String(equation));
         };
         auto ok = mo::parse(wrap("der(x) = -a*x;"));
         QVERIFY2(ok.model, qPrintable(ok.error));
         QVERIFY(mo::problems(*ok.model).isEmpty());
-        QVERIFY(!mo::parse(wrap("der(x) = a*-x;")).model);        // unary minus inside a product
-        QVERIFY(!mo::parse(wrap("der(x) = a^2^x;")).model);       // chained power
-        QVERIFY(!mo::parse(wrap("der(x) = -a*x")).model);         // no ';'
-        QVERIFY(!mo::parse(wrap("der(x) = C1.q;")).model);        // unquoted dotted name is no identifier here
+        QVERIFY(!mo::parse(wrap("der(x) = a*-x;")).model); // unary minus inside a product
+        QVERIFY(!mo::parse(wrap("der(x) = a^2^x;")).model); // chained power
+        QVERIFY(!mo::parse(wrap("der(x) = -a*x")).model); // no ';'
+        QVERIFY(!mo::parse(wrap("der(x) = C1.q;")).model); // unquoted dotted name is no identifier here
         QVERIFY(!mo::parse(QStringLiteral("model M\nequation\nend N;\n")).model); // end names another class
         auto undeclared = mo::parse(wrap("der(x) = -b*x;"));
         QVERIFY(undeclared.model);
-        QVERIFY(mo::problems(*undeclared.model).join(QLatin1Char(' ')).contains(QStringLiteral("b is not declared")));
+        QVERIFY(mo::problems(*undeclared.model)
+                    .join(QLatin1Char(' '))
+                    .contains(QStringLiteral("b is not declared")));
         auto unbalanced = mo::parse(wrap("der(x) = -a*x;\n  der(x) = 0;"));
         QVERIFY(unbalanced.model);
-        QVERIFY(mo::problems(*unbalanced.model).join(QLatin1Char(' ')).contains(QStringLiteral("unbalanced")));
+        QVERIFY(
+            mo::problems(*unbalanced.model).join(QLatin1Char(' ')).contains(QStringLiteral("unbalanced")));
         QVERIFY(mo::isModelicaUnit(QStringLiteral("kg.m/s2")));
         QVERIFY(mo::isModelicaUnit(QStringLiteral("m/(N.s)")));
         QVERIFY(mo::isModelicaUnit(QStringLiteral("1/s")));
-        QVERIFY(!mo::isModelicaUnit(QStringLiteral("m/N.s")));  // a denominator of two factors needs parentheses
-        QVERIFY(!mo::isModelicaUnit(QStringLiteral("kg*m")));   // Paynter's syntax, not Modelica's
+        QVERIFY(
+            !mo::isModelicaUnit(QStringLiteral("m/N.s"))); // a denominator of two factors needs parentheses
+        QVERIFY(!mo::isModelicaUnit(QStringLiteral("kg*m"))); // Paynter's syntax, not Modelica's
         QVERIFY(!mo::isModelicaUnit(QStringLiteral("s^2")));
         auto function = mo::parse(wrap("der(x) = frobnicate(x);"));
         QVERIFY(function.model);
@@ -168,8 +185,10 @@ private Q_SLOTS:
         for (const QString& file : dir.entryList({ QStringLiteral("*.bgproj") }))
             QTest::newRow(qPrintable(file)) << QStringLiteral("projects/examples/") + file << QString();
         QTest::newRow("flagship") << QStringLiteral("projects/piezo-platform.bgproj") << QString();
-        QTest::newRow("library pzt-actuator") << QStringLiteral("resources/library/pzt-actuator.bgproj") << QString();
-        QTest::newRow("bridge as printed") << QStringLiteral("tests/data/bridge-tf-as-printed.bgproj") << QString();
+        QTest::newRow("library pzt-actuator")
+            << QStringLiteral("resources/library/pzt-actuator.bgproj") << QString();
+        QTest::newRow("bridge as printed")
+            << QStringLiteral("tests/data/bridge-tf-as-printed.bgproj") << QString();
     }
 
     void everyExampleIsABalancedModelWithPaynterNumbers()
@@ -179,7 +198,8 @@ private Q_SLOTS:
         auto exported = exportAndParse(project, model);
         QVERIFY(exported);
         const QStringList problems = mo::problems(exported->model);
-        QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n')) + QLatin1Char('\n') + exported->text));
+        QVERIFY2(problems.isEmpty(),
+            qPrintable(problems.join(QLatin1Char('\n')) + QLatin1Char('\n') + exported->text));
         QString why;
         QVERIFY2(agreesWithTape(*exported, 0.37, why), qPrintable(why + QLatin1Char('\n') + exported->text));
     }
@@ -194,8 +214,8 @@ private Q_SLOTS:
         int withUnit = 0;
         for (int i = 0; i < table.size(); ++i) {
             const QString name = io::modelicaName(table.parameter(i).name);
-            const auto d = std::find_if(exported->model.declarations.begin(), exported->model.declarations.end(),
-                [&](const mo::Declaration& d) { return d.name == name; });
+            const auto d = std::find_if(exported->model.declarations.begin(),
+                exported->model.declarations.end(), [&](const mo::Declaration& d) { return d.name == name; });
             QVERIFY2(d != exported->model.declarations.end() && d->parameter, qPrintable(name));
             withUnit += d->unit.isEmpty() ? 0 : 1;
         }
@@ -210,7 +230,8 @@ private Q_SLOTS:
         const QString out = dir.filePath(QStringLiteral("rc.mo"));
         const QString project = test::sourcePath(QStringLiteral("projects/examples/rc-circuit.bgproj"));
         QProcess cli;
-        cli.start(QStringLiteral(PAYNTER_CLI_PATH), { QStringLiteral("export-modelica"), project, QStringLiteral("--out"), out });
+        cli.start(QStringLiteral(PAYNTER_CLI_PATH),
+            { QStringLiteral("export-modelica"), project, QStringLiteral("--out"), out });
         QVERIFY(cli.waitForFinished(60000));
         QCOMPARE(cli.exitCode(), 0);
         QFile file(out);
@@ -224,10 +245,12 @@ private Q_SLOTS:
         // An unknown submodel is an error naming it; no file is written.
         const QString missing = dir.filePath(QStringLiteral("none.mo"));
         cli.start(QStringLiteral(PAYNTER_CLI_PATH),
-            { QStringLiteral("export-modelica"), project, QStringLiteral("--model"), QStringLiteral("nosuch"), QStringLiteral("--out"), missing });
+            { QStringLiteral("export-modelica"), project, QStringLiteral("--model"), QStringLiteral("nosuch"),
+                QStringLiteral("--out"), missing });
         QVERIFY(cli.waitForFinished(60000));
         QVERIFY(cli.exitCode() != 0);
-        QVERIFY2(QString::fromUtf8(cli.readAllStandardError()).contains(QStringLiteral("nosuch")), "the error names the model");
+        QVERIFY2(QString::fromUtf8(cli.readAllStandardError()).contains(QStringLiteral("nosuch")),
+            "the error names the model");
         QVERIFY(!QFileInfo::exists(missing));
     }
 };

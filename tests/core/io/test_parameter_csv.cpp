@@ -105,9 +105,12 @@ private Q_SLOTS:
         QVERIFY(read->parameters == project.parameters);
         QCOMPARE(io::writeProject(*read), bytes);
 
-        const QJsonArray written = QJsonDocument::fromJson(bytes).object().value(QStringLiteral("parameters")).toArray();
-        QCOMPARE(written.at(0).toObject().value(QStringLiteral("tolerance")).toString(), QStringLiteral("20%"));
-        QCOMPARE(written.at(0).toObject().value(QStringLiteral("distribution")).toString(), QStringLiteral("normal"));
+        const QJsonArray written
+            = QJsonDocument::fromJson(bytes).object().value(QStringLiteral("parameters")).toArray();
+        QCOMPARE(
+            written.at(0).toObject().value(QStringLiteral("tolerance")).toString(), QStringLiteral("20%"));
+        QCOMPARE(written.at(0).toObject().value(QStringLiteral("distribution")).toString(),
+            QStringLiteral("normal"));
         QCOMPARE(written.at(1).toObject().value(QStringLiteral("tolerance")).toDouble(), 0.5e-3);
         // Defaults are not written, so files without tolerances keep their bytes.
         QVERIFY(!written.at(2).toObject().contains(QStringLiteral("tolerance")));
@@ -122,13 +125,17 @@ private Q_SLOTS:
             return result ? QString() : result.errorText();
         };
         QCOMPARE(read(R"({"name": "a", "expression": "1", "tolerance": "much"})"),
-            QStringLiteral("parameters[0].tolerance: tolerance 'much' is not a non-negative number or percentage "
-                           "(e.g. \"20%\" or \"0.5\")"));
+            QStringLiteral(
+                "parameters[0].tolerance: tolerance 'much' is not a non-negative number or percentage "
+                "(e.g. \"20%\" or \"0.5\")"));
         QCOMPARE(read(R"({"name": "a", "expression": "1", "tolerance": true})"),
-            QStringLiteral("parameters[0].tolerance: expected a tolerance such as \"20%\" or 0.5, found true"));
+            QStringLiteral(
+                "parameters[0].tolerance: expected a tolerance such as \"20%\" or 0.5, found true"));
         QCOMPARE(read(R"({"name": "a", "expression": "1", "tolerance": "5%", "distribution": "gauss"})"),
-            QStringLiteral("parameters[0].distribution: unknown distribution 'gauss'; expected uniform or normal"));
-        QCOMPARE(read(R"({"name": "a", "expression": "1", "tolerance": 0.5, "distribution": "Normal"})"), QString());
+            QStringLiteral(
+                "parameters[0].distribution: unknown distribution 'gauss'; expected uniform or normal"));
+        QCOMPARE(read(R"({"name": "a", "expression": "1", "tolerance": 0.5, "distribution": "Normal"})"),
+            QString());
     }
 
     void csvRoundTrips()
@@ -162,7 +169,8 @@ private Q_SLOTS:
     {
         // Columns in any order and case, CRLF line ends, a byte order mark, optional columns
         // left out, blank lines.
-        const QByteArray csv = "\xef\xbb\xbfUnit,Name,Expression,Tolerance\r\nN/m,k,100,10%\r\n\r\nkg,m,2,\r\n";
+        const QByteArray csv
+            = "\xef\xbb\xbfUnit,Name,Expression,Tolerance\r\nN/m,k,100,10%\r\n\r\nkg,m,2,\r\n";
         const auto read = io::parametersFromCsv(csv, QStringLiteral("t.csv"));
         QVERIFY2(read, qPrintable(read.errorText()));
         QCOMPARE(read->size(), std::size_t(2));
@@ -189,21 +197,26 @@ private Q_SLOTS:
         QCOMPARE(lines.size(), 7);
         QCOMPARE(lines[0], QStringLiteral("t.csv: row 3: name: empty"));
         QCOMPARE(lines[1], QStringLiteral("t.csv: row 4: name: 'k' is already defined in row 2"));
-        QVERIFY2(lines[2].startsWith(QStringLiteral("t.csv: row 5: expression '(1+': ")), qPrintable(lines[2]));
+        QVERIFY2(
+            lines[2].startsWith(QStringLiteral("t.csv: row 5: expression '(1+': ")), qPrintable(lines[2]));
         QCOMPARE(lines[3], QStringLiteral("t.csv: row 6: unit: unknown unit 'xyz' in 'N/xyz'"));
-        QVERIFY2(lines[4].startsWith(QStringLiteral("t.csv: row 7: tolerance: tolerance '-2'")), qPrintable(lines[4]));
+        QVERIFY2(lines[4].startsWith(QStringLiteral("t.csv: row 7: tolerance: tolerance '-2'")),
+            qPrintable(lines[4]));
         QCOMPARE(lines[5], QStringLiteral("t.csv: row 8: distribution: 'gauss' is not uniform or normal"));
         QCOMPARE(lines[6], QStringLiteral("t.csv: row 9: has 2 fields; the header has 5"));
     }
 
     void csvImportChecksTheHeaderAndQuotes()
     {
-        QCOMPARE(csvError(""), QStringLiteral("t.csv: empty; expected a header row with the columns name, expression, "
-                                              "unit, description, tolerance, distribution"));
+        QCOMPARE(csvError(""),
+            QStringLiteral("t.csv: empty; expected a header row with the columns name, expression, "
+                           "unit, description, tolerance, distribution"));
         QCOMPARE(csvError("name,value\nk,1\n"),
-            QStringLiteral("t.csv: row 1: unknown column 'value'; expected name, expression, unit, description, "
-                           "tolerance, distribution\nt.csv: row 1: missing the column 'expression'"));
-        QCOMPARE(csvError("name,expression\nk,\"1\n"), QStringLiteral("t.csv: row 2: unterminated quoted field"));
+            QStringLiteral(
+                "t.csv: row 1: unknown column 'value'; expected name, expression, unit, description, "
+                "tolerance, distribution\nt.csv: row 1: missing the column 'expression'"));
+        QCOMPARE(
+            csvError("name,expression\nk,\"1\n"), QStringLiteral("t.csv: row 2: unterminated quoted field"));
         QCOMPARE(csvError("name,expression\nk,1\"2\"\n"),
             QStringLiteral("t.csv: row 2: a quote inside an unquoted field; quote the whole field"));
     }

@@ -101,12 +101,14 @@ Project everyFieldProject()
     run.parameters
         = { { QStringLiteral("m"), QStringLiteral("3") }, { QStringLiteral("E5.C"), QStringLiteral("k/2") } };
     run.model = QStringLiteral("variant");
-    MetricSpec stroke { QStringLiteral("stroke_x"), QStringLiteral("stroke"), QStringLiteral("velocity"), 0.5, 2.0, {} };
+    MetricSpec stroke { QStringLiteral("stroke_x"), QStringLiteral("stroke"), QStringLiteral("velocity"), 0.5,
+        2.0, {} };
     MetricSpec settling { QStringLiteral("t_s"), QStringLiteral("settling_time"), QStringLiteral("velocity"),
         -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
         { { QStringLiteral("band"), QStringLiteral("0.05") } } };
     run.metrics = { stroke, settling };
-    run.analysis = QJsonObject { { QStringLiteral("input"), QStringLiteral("u") }, { QStringLiteral("points"), 100 } };
+    run.analysis
+        = QJsonObject { { QStringLiteral("input"), QStringLiteral("u") }, { QStringLiteral("points"), 100 } };
     Experiment defaults;
     defaults.name = QStringLiteral("defaults");
     defaults.solver.method = SolverMethod::Rk4;
@@ -347,7 +349,9 @@ private Q_SLOTS:
         row("unknown solver method",
             patched("\"elements\"",
                 "\"experiments\": [{\"name\": \"x\", \"solver\": {\"method\": \"euler\"}}], \"elements\""),
-            "experiments[0].solver.method", "unknown method 'euler'; expected one of: auto, exact, adams, bdf, rk4 (cvode-adams, cvode-bdf), arkode-esdirk4, arkode-sdirk4, arkode-kvaerno5");
+            "experiments[0].solver.method",
+            "unknown method 'euler'; expected one of: auto, exact, adams, bdf, rk4 (cvode-adams, cvode-bdf), "
+            "arkode-esdirk4, arkode-sdirk4, arkode-kvaerno5");
         row("zero max steps",
             patched("\"elements\"",
                 "\"experiments\": [{\"name\": \"x\", \"solver\": {\"maxSteps\": 0}}], \"elements\""),

@@ -59,7 +59,8 @@ private Q_SLOTS:
             QVERIFY2(!readOnly.how().isEmpty(), "could not make the folder read-only");
             const auto written = io::writeResultFiles(resultWith(3.0), dir.path());
             QVERIFY(!written.ok());
-            QVERIFY2(written.errorText().contains(dir.filePath(QStringLiteral("run.csv"))), qPrintable(written.errorText()));
+            QVERIFY2(written.errorText().contains(dir.filePath(QStringLiteral("run.csv"))),
+                qPrintable(written.errorText()));
         }
         QCOMPARE(contents(dir.filePath(QStringLiteral("run.csv"))), before);
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden),

@@ -20,7 +20,10 @@ Project withExperiment(const QString& json)
     return test::massSpringDamperProject(json);
 }
 
-const Experiment& last(const Project& project) { return project.experiments.back(); }
+const Experiment& last(const Project& project)
+{
+    return project.experiments.back();
+}
 
 QStringList errorTexts(const Diagnostics& diagnostics)
 {
@@ -43,12 +46,16 @@ const QMap<QString, QString>& validSettings()
         { "transient", "{}" },
         { "linear", R"({ "inputs": ["force"] })" },
         { "sweep_response", R"({ "input": "force", "f_start": 0.5, "f_stop": 5, "duration": 2 })" },
-        { "parameter_sweep", R"({ "experiment": "step", "parameters": [ { "name": "k", "values": [100, 200] } ] })" },
-        { "monte_carlo", R"({ "experiment": "step", "samples": 2, "parameters": [ { "name": "k", "tolerance": "10%" } ] })" },
+        { "parameter_sweep",
+            R"({ "experiment": "step", "parameters": [ { "name": "k", "values": [100, 200] } ] })" },
+        { "monte_carlo",
+            R"({ "experiment": "step", "samples": 2, "parameters": [ { "name": "k", "tolerance": "10%" } ] })" },
         { "workspace", R"({ "axes": [ { "axis": "x", "experiment": "step", "metric": "peak" } ] })" },
         { "sensitivity", R"({ "experiment": "step" })" },
-        { "variants", R"({ "experiment": "step", "variants": [ { "name": "stiff", "parameters": { "k": "200" } } ] })" },
-        { "fit", R"({ "experiment": "step", "output": "displacement", "data": "measured.csv", "parameters": [ { "name": "k" } ] })" },
+        { "variants",
+            R"({ "experiment": "step", "variants": [ { "name": "stiff", "parameters": { "k": "200" } } ] })" },
+        { "fit",
+            R"({ "experiment": "step", "output": "displacement", "data": "measured.csv", "parameters": [ { "name": "k" } ] })" },
     };
     return settings;
 }
@@ -76,10 +83,12 @@ private Q_SLOTS:
                 QCOMPARE(field.type == kinds::SettingType::Records, !field.items.empty());
                 QCOMPARE(field.type == kinds::SettingType::Choice, !field.choices.isEmpty());
             }
-            QVERIFY2(validSettings().contains(kind.name), qPrintable(kind.name + QStringLiteral(" has no test settings")));
+            QVERIFY2(validSettings().contains(kind.name),
+                qPrintable(kind.name + QStringLiteral(" has no test settings")));
         }
         QCOMPARE(kinds::findExperimentKind(QStringLiteral("nonsense")), nullptr);
-        QCOMPARE(kinds::experimentKindNames().size(), static_cast<qsizetype>(kinds::experimentKinds().size()));
+        QCOMPARE(
+            kinds::experimentKindNames().size(), static_cast<qsizetype>(kinds::experimentKinds().size()));
     }
 
     // The readers warn about exactly the keys the table does not list: a key of the table is
@@ -89,9 +98,11 @@ private Q_SLOTS:
         for (const kinds::ExperimentKind& kind : kinds::experimentKinds()) {
             if (kind.settings.empty())
                 continue;
-            QJsonObject analysis = QJsonDocument::fromJson(validSettings().value(kind.name).toUtf8()).object();
+            QJsonObject analysis
+                = QJsonDocument::fromJson(validSettings().value(kind.name).toUtf8()).object();
             analysis.insert(QStringLiteral("bogus_key"), 1);
-            const Project project = withExperiment(QStringLiteral(R"({ "name": "probe", "kind": "%1" })").arg(kind.name));
+            const Project project
+                = withExperiment(QStringLiteral(R"({ "name": "probe", "kind": "%1" })").arg(kind.name));
             Experiment probe = last(project);
             probe.analysis = analysis;
             bool warned = false;
@@ -99,7 +110,8 @@ private Q_SLOTS:
                 if (d.location.endsWith(QLatin1String("analysis.bogus_key")))
                     warned = d.severity == Severity::Warning;
                 for (const kinds::SettingField& field : kind.settings)
-                    QVERIFY2(!d.location.endsWith(QStringLiteral("analysis.") + field.key) || !d.message.contains(QLatin1String("unknown")),
+                    QVERIFY2(!d.location.endsWith(QStringLiteral("analysis.") + field.key)
+                            || !d.message.contains(QLatin1String("unknown")),
                         qPrintable(d.toString()));
             }
             QVERIFY2(warned, qPrintable(kind.name));
@@ -111,8 +123,9 @@ private Q_SLOTS:
         for (auto it = validSettings().begin(); it != validSettings().end(); ++it) {
             if (it.key() == QLatin1String("fit"))
                 continue; // needs its data file, below
-            const Project project = withExperiment(
-                QStringLiteral(R"({ "name": "probe", "kind": "%1", "stop": 3, "outputInterval": 0.01, "analysis": %2 })").arg(it.key(), it.value()));
+            const Project project = withExperiment(QStringLiteral(
+                R"({ "name": "probe", "kind": "%1", "stop": 3, "outputInterval": 0.01, "analysis": %2 })")
+                                                       .arg(it.key(), it.value()));
             const Diagnostics found = check(project, last(project));
             QVERIFY2(!found.hasErrors(), qPrintable(it.key() + QStringLiteral(": ") + found.toString()));
         }
@@ -123,32 +136,44 @@ private Q_SLOTS:
     {
         QTest::addColumn<QString>("experiment");
         QTest::addColumn<QString>("expected"); // a part of the first error
-        QTest::newRow("sweep range typo") << R"({ "name": "load", "kind": "parameter_sweep", "analysis": { "experiment": "step",
+        QTest::newRow("sweep range typo")
+            << R"({ "name": "load", "kind": "parameter_sweep", "analysis": { "experiment": "step",
             "parameters": [ { "name": "k", "form": 50, "to": 200, "points": 4 } ] } })"
-                                          << "analysis.parameters[0].from";
-        QTest::newRow("linear points of 1") << R"({ "name": "bode", "kind": "linear", "analysis": { "inputs": ["force"], "points": 1 } })"
-                                            << "analysis.points";
-        QTest::newRow("missing child") << R"({ "name": "load", "kind": "parameter_sweep", "analysis": { "experiment": "stpe",
+            << "analysis.parameters[0].from";
+        QTest::newRow("linear points of 1")
+            << R"({ "name": "bode", "kind": "linear", "analysis": { "inputs": ["force"], "points": 1 } })"
+            << "analysis.points";
+        QTest::newRow("missing child")
+            << R"({ "name": "load", "kind": "parameter_sweep", "analysis": { "experiment": "stpe",
             "parameters": [ { "name": "k", "values": [1, 2] } ] } })"
-                                       << "analysis.experiment";
-        QTest::newRow("unknown parameter") << R"({ "name": "load", "kind": "parameter_sweep", "analysis": { "experiment": "step",
+            << "analysis.experiment";
+        QTest::newRow("unknown parameter")
+            << R"({ "name": "load", "kind": "parameter_sweep", "analysis": { "experiment": "step",
             "parameters": [ { "name": "kk", "values": [1, 2] } ] } })"
-                                           << "analysis.parameters[0].name";
-        QTest::newRow("unknown kind") << R"({ "name": "x", "kind": "transeint" })" << "unknown experiment kind 'transeint'";
-        QTest::newRow("unknown output") << R"({ "name": "x", "kind": "transient", "outputs": ["displacment"] })"
-                                        << "unknown output 'displacment'";
-        QTest::newRow("bad metric") << R"({ "name": "x", "kind": "transient", "metrics": [ { "name": "s", "kind": "strok", "output": "displacement" } ] })"
-                                    << "metric 's'";
-        QTest::newRow("workspace child") << R"({ "name": "reach", "kind": "workspace", "analysis": { "axes": [ { "axis": "x", "experiment": "none" } ] } })"
-                                         << "analysis.axes[0].experiment";
-        QTest::newRow("variants child") << R"({ "name": "cmp", "kind": "variants", "analysis": { "experiment": "none", "variants": [ { "name": "a" } ] } })"
-                                        << "analysis.experiment";
-        QTest::newRow("monte carlo samples") << R"({ "name": "mc", "kind": "monte_carlo", "analysis": { "experiment": "step", "samples": 0 } })"
-                                             << "analysis.samples";
-        QTest::newRow("sweep_response input") << R"({ "name": "sw", "kind": "sweep_response", "analysis": { "input": "nothing" } })"
-                                              << "analysis.input";
-        QTest::newRow("frequencies not increasing") << R"({ "name": "bode", "kind": "linear", "analysis": { "inputs": ["force"], "frequencies": [10, 5] } })"
-                                                    << "analysis.frequencies[1]";
+            << "analysis.parameters[0].name";
+        QTest::newRow("unknown kind") << R"({ "name": "x", "kind": "transeint" })"
+                                      << "unknown experiment kind 'transeint'";
+        QTest::newRow("unknown output")
+            << R"({ "name": "x", "kind": "transient", "outputs": ["displacment"] })"
+            << "unknown output 'displacment'";
+        QTest::newRow("bad metric")
+            << R"({ "name": "x", "kind": "transient", "metrics": [ { "name": "s", "kind": "strok", "output": "displacement" } ] })"
+            << "metric 's'";
+        QTest::newRow("workspace child")
+            << R"({ "name": "reach", "kind": "workspace", "analysis": { "axes": [ { "axis": "x", "experiment": "none" } ] } })"
+            << "analysis.axes[0].experiment";
+        QTest::newRow("variants child")
+            << R"({ "name": "cmp", "kind": "variants", "analysis": { "experiment": "none", "variants": [ { "name": "a" } ] } })"
+            << "analysis.experiment";
+        QTest::newRow("monte carlo samples")
+            << R"({ "name": "mc", "kind": "monte_carlo", "analysis": { "experiment": "step", "samples": 0 } })"
+            << "analysis.samples";
+        QTest::newRow("sweep_response input")
+            << R"({ "name": "sw", "kind": "sweep_response", "analysis": { "input": "nothing" } })"
+            << "analysis.input";
+        QTest::newRow("frequencies not increasing")
+            << R"({ "name": "bode", "kind": "linear", "analysis": { "inputs": ["force"], "frequencies": [10, 5] } })"
+            << "analysis.frequencies[1]";
     }
 
     void checkReportsWhatRunRefuses()
@@ -158,7 +183,8 @@ private Q_SLOTS:
         const Project project = withExperiment(experiment);
         const QStringList checked = errorTexts(check(project, last(project)));
         QVERIFY2(!checked.isEmpty(), "check found nothing");
-        QVERIFY2(checked.join(QLatin1Char('\n')).contains(expected), qPrintable(checked.join(QLatin1Char('\n'))));
+        QVERIFY2(
+            checked.join(QLatin1Char('\n')).contains(expected), qPrintable(checked.join(QLatin1Char('\n'))));
         const auto ran = runExperiment(project, last(project));
         QVERIFY(!ran);
         QCOMPARE(checked, errorTexts(ran.errors()));
@@ -180,7 +206,8 @@ private Q_SLOTS:
             const double w = 2 * M_PI * expected[i];
             const double exact = 1e3 / std::abs(std::complex<double>(100.0 - w * w, 2.0 * w));
             QVERIFY2(std::abs(magnitude.values[i] - exact) <= 1e-9 * exact,
-                qPrintable(QStringLiteral("%1 Hz: %2 vs %3").arg(expected[i]).arg(magnitude.values[i]).arg(exact)));
+                qPrintable(
+                    QStringLiteral("%1 Hz: %2 vs %3").arg(expected[i]).arg(magnitude.values[i]).arg(exact)));
         }
     }
 
@@ -200,7 +227,8 @@ private Q_SLOTS:
         const Project broken = withExperiment(QStringLiteral(
             R"({ "name": "bode", "kind": "linear", "analysis": { "inputs": ["force"], "fmin": "k/", "fmax": "-k" } })"));
         const QStringList checked = errorTexts(check(broken, last(broken)));
-        QVERIFY2(checked.size() == 2 && checked[0].contains(QLatin1String("analysis.fmin")) && checked[1].contains(QLatin1String("analysis.fmax")),
+        QVERIFY2(checked.size() == 2 && checked[0].contains(QLatin1String("analysis.fmin"))
+                && checked[1].contains(QLatin1String("analysis.fmax")),
             qPrintable(checked.join(QLatin1Char('\n'))));
         QCOMPARE(checked, errorTexts(runExperiment(broken, last(broken)).errors()));
     }

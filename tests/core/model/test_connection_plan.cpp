@@ -19,7 +19,10 @@ Element make(std::uint32_t id, ElementKind kind, const QString& name)
     return e;
 }
 
-void add(Graph& graph, Element e) { graph.elements.emplace(e.id, std::move(e)); }
+void add(Graph& graph, Element e)
+{
+    graph.elements.emplace(e.id, std::move(e));
+}
 
 void addBond(Graph& graph, std::uint32_t id, PortRef from, PortRef to)
 {
@@ -71,10 +74,13 @@ private Q_SLOTS:
         // A port asked for by name is not swapped: p1 is taken.
         auto asked = planBond(g, ElementId { 3 }, {}, ElementId { 2 }, QStringLiteral("p1"), {});
         QVERIFY(!asked.ok());
-        QCOMPARE(asked.errorText(), QStringLiteral("element 'T': port 'p1' is bonded already; a port takes one bond (a junction any number)"));
+        QCOMPARE(asked.errorText(),
+            QStringLiteral(
+                "element 'T': port 'p1' is bonded already; a port takes one bond (a junction any number)"));
         addBond(g, 2, { ElementId { 2 }, QStringLiteral("p2") }, { ElementId { 3 }, QStringLiteral("p") });
         auto full = planBond(g, ElementId { 1 }, {}, ElementId { 2 }, {}, {});
-        QCOMPARE(full.errorText(), QStringLiteral("element 'T': every power port (p1, p2) is bonded already"));
+        QCOMPARE(
+            full.errorText(), QStringLiteral("element 'T': every power port (p1, p2) is bonded already"));
     }
 
     void oneTakesOneBondAJunctionMany()
@@ -88,9 +94,11 @@ private Q_SLOTS:
         QCOMPARE(planBond(g, ElementId { 1 }, {}, ElementId { 3 }, {}, {}).errorText(),
             QStringLiteral("element 'E': is bonded already: a one-port takes one bond"));
         QVERIFY(planBond(g, ElementId { 2 }, {}, ElementId { 3 }, {}, {}).ok());
-        QCOMPARE(planBond(g, ElementId { 2 }, {}, ElementId { 2 }, {}, {}).errorText(), QStringLiteral("element 'i': cannot be bonded to itself"));
+        QCOMPARE(planBond(g, ElementId { 2 }, {}, ElementId { 2 }, {}, {}).errorText(),
+            QStringLiteral("element 'i': cannot be bonded to itself"));
         QCOMPARE(planBond(g, ElementId { 4 }, {}, ElementId { 2 }, {}, {}).errorText(),
-            QStringLiteral("element 's': a signal block has no power port; draw a signal connection instead"));
+            QStringLiteral(
+                "element 's': a signal block has no power port; draw a signal connection instead"));
         QVERIFY(isSignalConnection(*g.element(ElementId { 4 }), *g.element(ElementId { 2 })));
         QVERIFY(!isSignalConnection(*g.element(ElementId { 1 }), *g.element(ElementId { 2 })));
     }
@@ -106,7 +114,8 @@ private Q_SLOTS:
         add(p.graph, make(3, ElementKind::OneJunction, QStringLiteral("b")));
         add(p.graph, make(4, ElementKind::Step, QStringLiteral("s")));
         const DefinitionLookup lookup = [&](const Element& e) { return localDefinition(p, e); };
-        QCOMPARE(powerPorts(*p.graph.element(ElementId { 1 }), lookup), (QStringList { QStringLiteral("shaft"), QStringLiteral("wall") }));
+        QCOMPARE(powerPorts(*p.graph.element(ElementId { 1 }), lookup),
+            (QStringList { QStringLiteral("shaft"), QStringLiteral("wall") }));
         auto first = planBond(p.graph, ElementId { 1 }, {}, ElementId { 2 }, {}, lookup);
         QVERIFY(first.ok());
         QCOMPARE(first->from.port, QStringLiteral("shaft"));
@@ -114,13 +123,19 @@ private Q_SLOTS:
         Document document(p);
         QVERIFY(document.addBond(*first).valid());
         // "shaft" leads to a junction inside: it takes a second bond; "wall" (a C) only one.
-        auto again = planBond(document.project().graph, ElementId { 1 }, QStringLiteral("shaft"), ElementId { 3 }, {}, lookup);
+        auto again = planBond(
+            document.project().graph, ElementId { 1 }, QStringLiteral("shaft"), ElementId { 3 }, {}, lookup);
         QVERIFY2(again.ok(), qPrintable(again.errorText()));
-        auto wall = planBond(document.project().graph, ElementId { 3 }, {}, ElementId { 1 }, QStringLiteral("wall"), lookup);
+        auto wall = planBond(
+            document.project().graph, ElementId { 3 }, {}, ElementId { 1 }, QStringLiteral("wall"), lookup);
         QVERIFY(wall.ok());
         QVERIFY(document.addBond(*wall).valid());
-        QVERIFY(!planBond(document.project().graph, ElementId { 2 }, {}, ElementId { 1 }, QStringLiteral("wall"), lookup).ok());
-        QCOMPARE(planBond(document.project().graph, ElementId { 2 }, {}, ElementId { 1 }, QStringLiteral("nope"), lookup).errorText(),
+        QVERIFY(!planBond(
+            document.project().graph, ElementId { 2 }, {}, ElementId { 1 }, QStringLiteral("wall"), lookup)
+                     .ok());
+        QCOMPARE(planBond(document.project().graph, ElementId { 2 }, {}, ElementId { 1 },
+                     QStringLiteral("nope"), lookup)
+                     .errorText(),
             QStringLiteral("element 'm': has no power port 'nope' (ports: shaft, wall)"));
         // Its input port takes a signal.
         auto signal = planSignal(document.project().graph, ElementId { 4 }, ElementId { 1 }, lookup);
@@ -142,10 +157,14 @@ private Q_SLOTS:
         QVERIFY(feed.ok());
         g.elements[ElementId { 2 }].inputs = *feed;
         QCOMPARE(planSignal(g, ElementId { 3 }, ElementId { 2 }, {}).errorText(),
-            QStringLiteral("element 'drive': every signal input is connected already (1 of 1); delete one first"));
-        QCOMPARE(planSignal(g, ElementId { 1 }, ElementId { 2 }, {}).errorText(), QStringLiteral("element 'drive': reads 's' already"));
-        QCOMPARE(planSignal(g, ElementId { 1 }, ElementId { 5 }, {}).errorText(), QStringLiteral("element 'C1': a Capacitance takes no signal input"));
-        QCOMPARE(planSignal(g, ElementId { 5 }, ElementId { 4 }, {}).errorText(), QStringLiteral("element 'C1': a Capacitance gives no signal"));
+            QStringLiteral(
+                "element 'drive': every signal input is connected already (1 of 1); delete one first"));
+        QCOMPARE(planSignal(g, ElementId { 1 }, ElementId { 2 }, {}).errorText(),
+            QStringLiteral("element 'drive': reads 's' already"));
+        QCOMPARE(planSignal(g, ElementId { 1 }, ElementId { 5 }, {}).errorText(),
+            QStringLiteral("element 'C1': a Capacitance takes no signal input"));
+        QCOMPARE(planSignal(g, ElementId { 5 }, ElementId { 4 }, {}).errorText(),
+            QStringLiteral("element 'C1': a Capacitance gives no signal"));
         // A sum takes any number.
         g.elements[ElementId { 4 }].inputs = { ElementId { 1 } };
         auto more = planSignal(g, ElementId { 3 }, ElementId { 4 }, {});

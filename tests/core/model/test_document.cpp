@@ -214,8 +214,9 @@ private Q_SLOTS:
         next.graph.elements.at(kGain).name = QStringLiteral("G2");
         next.outputs.front().quantity = QStringLiteral("R1.e");
         QVERIFY(doc.replaceProject(next));
-        QCOMPARE(log.take(), (QStringList { "bondRemoved(2)", "elementRemoved(3)", "elementAdded(8)", "bondAdded(4)",
-                                 "elementChanged(5,Name)", "outputsChanged", "modified", "modelChanged" }));
+        QCOMPARE(log.take(),
+            (QStringList { "bondRemoved(2)", "elementRemoved(3)", "elementAdded(8)", "bondAdded(4)",
+                "elementChanged(5,Name)", "outputsChanged", "modified", "modelChanged" }));
         QVERIFY(doc.project() == next);
         QVERIFY(!doc.replaceProject(next)); // the same project: nothing to do, nothing emitted
         QVERIFY(log.take().isEmpty());

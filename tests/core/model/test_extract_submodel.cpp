@@ -2,9 +2,9 @@
 // project checks clean, saves and reads back unchanged, and simulates to the same outputs
 // as the original; what cannot be extracted is refused with a message naming the element.
 #include "core/experiment/transient.h"
-#include "core/kinds/run_experiment.h"
 #include "core/io/project_file.h"
 #include "core/io/project_format.h"
+#include "core/kinds/run_experiment.h"
 #include "core/model/extract_submodel.h"
 #include "core/model/flatten.h"
 #include "core/model/validation.h"
@@ -46,7 +46,8 @@ std::vector<ElementId> idsOf(const Project& project, const QStringList& names)
     return ids;
 }
 
-Project extracted(const Project& project, const QStringList& names, const QString& definition = QStringLiteral("Sub"))
+Project extracted(
+    const Project& project, const QStringList& names, const QString& definition = QStringLiteral("Sub"))
 {
     auto result = extractSubmodel(project, idsOf(project, names), definition);
     if (!result)
@@ -54,7 +55,8 @@ Project extracted(const Project& project, const QStringList& names, const QStrin
     return result->project;
 }
 
-QString refusal(const Project& project, const std::vector<ElementId>& selection, const QString& definition = QStringLiteral("Sub"))
+QString refusal(const Project& project, const std::vector<ElementId>& selection,
+    const QString& definition = QStringLiteral("Sub"))
 {
     const auto result = extractSubmodel(project, selection, definition);
     return result ? QString() : result.errorText();
@@ -113,7 +115,11 @@ class TestExtractSubmodel : public QObject {
                 largest = std::max(largest, std::abs(v));
             for (std::size_t i = 0; i < b.size(); ++i)
                 QVERIFY2(test::closeRelative(a[i], b[i], 1e-9, 1e-12 * largest),
-                    qPrintable(QStringLiteral("%1 at row %2: %3 vs %4").arg(before.columns[c].name).arg(i).arg(a[i], 0, 'g', 17).arg(b[i], 0, 'g', 17)));
+                    qPrintable(QStringLiteral("%1 at row %2: %3 vs %4")
+                                   .arg(before.columns[c].name)
+                                   .arg(i)
+                                   .arg(a[i], 0, 'g', 17)
+                                   .arg(b[i], 0, 'g', 17)));
         }
     }
 
@@ -123,7 +129,8 @@ private Q_SLOTS:
     void seriesRlcLoop()
     {
         const Project original = example(QStringLiteral("series-rlc.bgproj"));
-        const auto result = extractSubmodel(original, idsOf(original, { "loop", "R1", "L1", "C1" }), QStringLiteral("RLC"));
+        const auto result
+            = extractSubmodel(original, idsOf(original, { "loop", "R1", "L1", "C1" }), QStringLiteral("RLC"));
         QVERIFY2(result, qPrintable(result.errorText()));
         const Project& p = result->project;
         QCOMPARE(p.submodels.size(), std::size_t(1));
@@ -147,7 +154,8 @@ private Q_SLOTS:
         // The copies' defaults are the globals' values, in SI units where the global's is
         // scaled (an override's names give SI values, whatever the entry's unit).
         const auto copy = [&](const char* name) {
-            return *std::find_if(d.parameters.begin(), d.parameters.end(), [&](const auto& p) { return p.name == QLatin1String(name); });
+            return *std::find_if(d.parameters.begin(), d.parameters.end(),
+                [&](const auto& p) { return p.name == QLatin1String(name); });
         };
         QCOMPARE(copy("L").expression, QStringLiteral("0.1"));
         QCOMPARE(copy("L").unit, QStringLiteral("H"));
@@ -183,7 +191,8 @@ private Q_SLOTS:
         QCOMPARE(gyrator.submodels.front().ports[1].name, QStringLiteral("motor_p2"));
         QCOMPARE(gyrator.output(QStringLiteral("torque"))->quantity, QStringLiteral("Sub.motor.p2.e"));
         expectSameModel(original, gyrator, SolverMethod::Exact);
-        expectSameModel(original, extracted(original, { "supply", "armature", "Ra", "La", "motor" }), SolverMethod::Exact);
+        expectSameModel(original, extracted(original, { "supply", "armature", "Ra", "La", "motor" }),
+            SolverMethod::Exact);
     }
 
     // The step source's signal crosses into the submodel: an input port and a constant.
@@ -212,7 +221,8 @@ private Q_SLOTS:
         QCOMPARE(d.ports.size(), std::size_t(1));
         QCOMPARE(d.ports.front().kind, PortKind::Output);
         const Element* instance = p.graph.elementByName(QStringLiteral("Sub"));
-        QCOMPARE(p.graph.elementByName(QStringLiteral("Vs"))->inputs, std::vector<ElementId> { instance->id });
+        QCOMPARE(
+            p.graph.elementByName(QStringLiteral("Vs"))->inputs, std::vector<ElementId> { instance->id });
         expectSameModel(original, p, SolverMethod::Exact);
     }
 
@@ -239,8 +249,10 @@ private Q_SLOTS:
             "experiments": [ { "name": "run", "stop": 1, "outputInterval": 0.01 } ] })j");
         const Project p = extracted(original, { "a", "s" });
         QCOMPARE(p.submodels.front().ports.size(), std::size_t(2));
-        QCOMPARE(p.graph.elementByName(QStringLiteral("E"))->settings.value(QStringLiteral("input1")), QStringLiteral("a"));
-        QCOMPARE(p.graph.elementByName(QStringLiteral("F"))->settings.value(QStringLiteral("input1")), QStringLiteral("s"));
+        QCOMPARE(p.graph.elementByName(QStringLiteral("E"))->settings.value(QStringLiteral("input1")),
+            QStringLiteral("a"));
+        QCOMPARE(p.graph.elementByName(QStringLiteral("F"))->settings.value(QStringLiteral("input1")),
+            QStringLiteral("s"));
         expectSameModel(original, p, SolverMethod::Exact);
         // The unnamed bond b3 between the junctions, read by an output, keeps being found.
         const Project junctions = extracted(original, { "J", "K", "R1" });
@@ -253,10 +265,12 @@ private Q_SLOTS:
     {
         const Project original = example(QStringLiteral("mass-spring-damper.bgproj"));
         const Project p = extracted(original, { "v_mass", "mass", "spring", "damper" });
-        QCOMPARE(p.graph.elementByName(QStringLiteral("x"))->settings.value(QStringLiteral("of")), QStringLiteral("Sub.mass"));
+        QCOMPARE(p.graph.elementByName(QStringLiteral("x"))->settings.value(QStringLiteral("of")),
+            QStringLiteral("Sub.mass"));
         expectSameModel(original, p, SolverMethod::Exact);
         // With the sensor inside too, it measures inside.
-        expectSameModel(original, extracted(original, { "v_mass", "mass", "spring", "damper", "x" }), SolverMethod::Exact);
+        expectSameModel(original, extracted(original, { "v_mass", "mass", "spring", "damper", "x" }),
+            SolverMethod::Exact);
     }
 
     // A nonlinear law and a parameter used through another: both globals go in.
@@ -281,7 +295,8 @@ private Q_SLOTS:
             names << parameter.name;
         QCOMPARE(names, (QStringList { "k", "k0", "a" }));
         // The damper outside still reads the spring's parameter, now inside the instance.
-        QCOMPARE(p.graph.elementByName(QStringLiteral("damp"))->parameters.value(QStringLiteral("R")), QStringLiteral("Sub.spring.C*0 + 4"));
+        QCOMPARE(p.graph.elementByName(QStringLiteral("damp"))->parameters.value(QStringLiteral("R")),
+            QStringLiteral("Sub.spring.C*0 + 4"));
         expectSameModel(original, p, SolverMethod::Rk4);
         expectSameModel(original, withDefaults(p, QStringLiteral("Sub")), SolverMethod::Rk4);
     }
@@ -321,7 +336,8 @@ private Q_SLOTS:
         const Project p = extracted(original, { "amp", "E", "J" }, QStringLiteral("Drive"));
         const SubmodelDefinition& d = *p.submodel(QStringLiteral("Drive"));
         QVERIFY(d.port(QStringLiteral("u")) && d.port(QStringLiteral("u"))->kind == PortKind::Input);
-        QCOMPARE(d.graph.elementByName(QStringLiteral("amp"))->inputs, std::vector<ElementId> { d.graph.elementByName(QStringLiteral("u"))->id });
+        QCOMPARE(d.graph.elementByName(QStringLiteral("amp"))->inputs,
+            std::vector<ElementId> { d.graph.elementByName(QStringLiteral("u"))->id });
         QCOMPARE(p.output(QStringLiteral("drive"))->quantity, QStringLiteral("Drive.amp.k"));
         expectSameModel(original, p, SolverMethod::Exact);
     }
@@ -345,7 +361,13 @@ private Q_SLOTS:
         for (Experiment& e : original.experiments)
             e.solver.method = SolverMethod::Exact; // linear: the same numbers whatever the state order
         const Project moved = extracted(original, { "force", "v_mass", "mass", "spring", "damper" });
-        QCOMPARE(moved.experiment(QStringLiteral("bode"))->analysis.value(QStringLiteral("inputs")).toArray().first().toObject().value(QStringLiteral("name")).toString(),
+        QCOMPARE(moved.experiment(QStringLiteral("bode"))
+                     ->analysis.value(QStringLiteral("inputs"))
+                     .toArray()
+                     .first()
+                     .toObject()
+                     .value(QStringLiteral("name"))
+                     .toString(),
             QStringLiteral("Sub.force"));
         for (const char* name : { "bode", "step_stiff", "load_curve", "tolerance" }) {
             Experiment experiment = *original.experiment(QString::fromLatin1(name));
@@ -355,21 +377,26 @@ private Q_SLOTS:
                 experiment.analysis = analysis;
             }
             auto before = runExperiment(original, experiment);
-            auto after = runExperiment(moved, experiment.kind == QLatin1String("linear") ? *moved.experiment(experiment.name) : experiment);
+            auto after = runExperiment(moved,
+                experiment.kind == QLatin1String("linear") ? *moved.experiment(experiment.name) : experiment);
             QVERIFY2(before, qPrintable(before.errorText()));
             QVERIFY2(after, qPrintable(QStringLiteral("%1: %2").arg(name, after.errorText())));
             QCOMPARE(after->columns.size(), before->columns.size());
             QVERIFY(!before->columns.empty() && !before->independent.empty());
             for (std::size_t c = 0; c < before->columns.size(); ++c)
                 for (std::size_t i = 0; i < before->columns[c].values.size(); ++i)
-                    QVERIFY2(test::closeRelative(after->columns[c].values[i], before->columns[c].values[i], 1e-9, 1e-12),
+                    QVERIFY2(test::closeRelative(
+                                 after->columns[c].values[i], before->columns[c].values[i], 1e-9, 1e-12),
                         qPrintable(QStringLiteral("%1 %2 row %3").arg(name, before->columns[c].name).arg(i)));
             const QStringList keys = before->metrics.keys();
             QCOMPARE(after->metrics.keys(), keys);
             for (const QString& key : keys) {
-                const double a = after->metrics.value(key).toObject().value(QStringLiteral("value")).toDouble();
-                const double b = before->metrics.value(key).toObject().value(QStringLiteral("value")).toDouble();
-                QVERIFY2(test::closeRelative(a, b, 1e-9, 1e-12), qPrintable(QStringLiteral("%1 metric %2: %3 vs %4").arg(name, key).arg(a).arg(b)));
+                const double a
+                    = after->metrics.value(key).toObject().value(QStringLiteral("value")).toDouble();
+                const double b
+                    = before->metrics.value(key).toObject().value(QStringLiteral("value")).toDouble();
+                QVERIFY2(test::closeRelative(a, b, 1e-9, 1e-12),
+                    qPrintable(QStringLiteral("%1 metric %2: %3 vs %4").arg(name, key).arg(a).arg(b)));
             }
         }
     }
@@ -378,25 +405,37 @@ private Q_SLOTS:
     {
         const Project rlc = example(QStringLiteral("series-rlc.bgproj"));
         QVERIFY(refusal(rlc, {}).contains(QStringLiteral("nothing is selected")));
-        QVERIFY(refusal(rlc, idsOf(rlc, { "R1" }), QStringLiteral("2x")).contains(QStringLiteral("invalid name")));
+        QVERIFY(refusal(rlc, idsOf(rlc, { "R1" }), QStringLiteral("2x"))
+                    .contains(QStringLiteral("invalid name")));
         const Project once = extracted(rlc, { "R1" }, QStringLiteral("Part"));
-        QVERIFY(refusal(once, idsOf(once, { "L1" }), QStringLiteral("Part")).contains(QStringLiteral("submodel 'Part': the project has a submodel definition of that name already")));
-        QVERIFY(refusal(rlc, { ElementId { 99 } }).contains(QStringLiteral("element 99: is not in the main graph")));
+        QVERIFY(refusal(once, idsOf(once, { "L1" }), QStringLiteral("Part"))
+                    .contains(QStringLiteral(
+                        "submodel 'Part': the project has a submodel definition of that name already")));
+        QVERIFY(refusal(rlc, { ElementId { 99 } })
+                    .contains(QStringLiteral("element 99: is not in the main graph")));
 
         const Project msd = example(QStringLiteral("mass-spring-damper.bgproj"));
         const QString sensor = refusal(msd, idsOf(msd, { "x" }));
-        QVERIFY2(sensor.contains(QStringLiteral("element 'x': the sensor measures 'mass', which stays outside the selection")), qPrintable(sensor));
+        QVERIFY2(sensor.contains(QStringLiteral(
+                     "element 'x': the sensor measures 'mass', which stays outside the selection")),
+            qPrintable(sensor));
 
         // An instance's output read across the border cannot say which output it is.
         const Project source = extracted(rlc, { "u" }, QStringLiteral("Source"));
         const QString reads = refusal(source, idsOf(source, { "Vs", "loop" }));
-        QVERIFY2(reads.contains(QStringLiteral("element 'Vs': it reads the output of instance 'Source' outside the selection")), qPrintable(reads));
+        QVERIFY2(reads.contains(QStringLiteral(
+                     "element 'Vs': it reads the output of instance 'Source' outside the selection")),
+            qPrintable(reads));
         const QString read = refusal(source, idsOf(source, { "Source" }), QStringLiteral("Wrap"));
-        QVERIFY2(read.contains(QStringLiteral("element 'Vs': it reads the output of instance 'Source' inside the selection")), qPrintable(read));
+        QVERIFY2(read.contains(QStringLiteral(
+                     "element 'Vs': it reads the output of instance 'Source' inside the selection")),
+            qPrintable(read));
 
         Project withPort = rlc;
-        withPort.ports.push_back({ QStringLiteral("out"), PortKind::Power, QString(), QStringLiteral("C1"), QString(), QString() });
-        QVERIFY(refusal(withPort, idsOf(withPort, { "C1" })).contains(QStringLiteral("element 'C1': the project's port 'out' leads to it")));
+        withPort.ports.push_back({ QStringLiteral("out"), PortKind::Power, QString(), QStringLiteral("C1"),
+            QString(), QString() });
+        QVERIFY(refusal(withPort, idsOf(withPort, { "C1" }))
+                    .contains(QStringLiteral("element 'C1': the project's port 'out' leads to it")));
     }
 };
 

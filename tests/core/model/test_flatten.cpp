@@ -45,8 +45,9 @@ Project read(const QByteArray& json)
 Project withDefinitions(const QByteArray& parameters, const QByteArray& elements, const QByteArray& bonds,
     const QByteArray& moreDefinitions = {}, const QByteArray& outputs = "[]")
 {
-    return read(QByteArray(R"j({"formatVersion": 1, "name": "t", "parameters": )j") + parameters + R"j(, "elements": )j" + elements
-        + R"j(, "bonds": )j" + bonds + R"j(, "outputs": )j" + outputs + R"j(, "submodels": [)j" + kOscillator
+    return read(QByteArray(R"j({"formatVersion": 1, "name": "t", "parameters": )j") + parameters
+        + R"j(, "elements": )j" + elements + R"j(, "bonds": )j" + bonds + R"j(, "outputs": )j" + outputs
+        + R"j(, "submodels": [)j" + kOscillator
         + (moreDefinitions.isEmpty() ? QByteArray() : ", " + moreDefinitions) + "]}");
 }
 
@@ -148,7 +149,8 @@ const QByteArray kDrawnFlat = R"j({"formatVersion": 1, "name": "t",
     "outputs": [ { "name": "xa", "quantity": "a_spring.state" }, { "name": "xb", "quantity": "b_spring.state" },
                  { "name": "vb", "quantity": "b_mass.f" } ] })j";
 
-const QByteArray kGlobals = R"j([ { "name": "F0", "expression": "10", "unit": "N" }, { "name": "k_b", "expression": "400", "unit": "N/m" } ])j";
+const QByteArray kGlobals
+    = R"j([ { "name": "F0", "expression": "10", "unit": "N" }, { "name": "k_b", "expression": "400", "unit": "N/m" } ])j";
 
 } // namespace
 
@@ -166,7 +168,8 @@ private Q_SLOTS:
         const CompiledModel fromDrawing = compiled(drawn);
 
         QString listing = equations::listing(fromInstances.system, equations::ListingFormat::Text);
-        listing.replace(QStringLiteral("a."), QStringLiteral("a_")).replace(QStringLiteral("b."), QStringLiteral("b_"));
+        listing.replace(QStringLiteral("a."), QStringLiteral("a_"))
+            .replace(QStringLiteral("b."), QStringLiteral("b_"));
         QCOMPARE(listing, equations::listing(fromDrawing.system, equations::ListingFormat::Text));
         QVERIFY(listing.contains(QStringLiteral("a_spring.e = a_spring.q/a_spring.C")));
 
@@ -175,13 +178,18 @@ private Q_SLOTS:
         QCOMPARE(a.independent, b.independent);
         QCOMPARE(a.columns.size(), std::size_t(3));
         for (std::size_t c = 0; c < a.columns.size(); ++c)
-            QCOMPARE(a.columns[c].values, b.columns[c].values); // the same equations in the same order: bit for bit
+            QCOMPARE(a.columns[c].values,
+                b.columns[c].values); // the same equations in the same order: bit for bit
         // And both are right: each oscillator alone under F0 (the 0-junction gives each the force).
         const double w0a = 10.0, w0b = 20.0;
         for (std::size_t i = 0; i < a.independent.size(); ++i) {
             const double t = a.independent[i];
-            QVERIFY(std::abs(a.columns[0].values[i] - 0.1 * secondOrderStep(t, w0a, 2.0 / (2 * std::sqrt(100.0)))) < 1e-7);
-            QVERIFY(std::abs(a.columns[1].values[i] - 0.025 * secondOrderStep(t, w0b, 2.0 / (2 * std::sqrt(400.0)))) < 1e-7);
+            QVERIFY(
+                std::abs(a.columns[0].values[i] - 0.1 * secondOrderStep(t, w0a, 2.0 / (2 * std::sqrt(100.0))))
+                < 1e-7);
+            QVERIFY(std::abs(a.columns[1].values[i]
+                        - 0.025 * secondOrderStep(t, w0b, 2.0 / (2 * std::sqrt(400.0))))
+                < 1e-7);
         }
         // The CSV header can name the SI unit of a column with no display unit.
         QCOMPARE(a.columns[2].siUnit, QStringLiteral("m/s"));
@@ -196,7 +204,8 @@ private Q_SLOTS:
         QVERIFY(isFlat(g));
         QCOMPARE(g.element(ElementId { 7 })->name, QStringLiteral("a.mass"));
         QCOMPARE(g.element(ElementId { 12 })->name, QStringLiteral("b.spring"));
-        QCOMPARE(g.element(ElementId { 6 })->settings.value(QStringLiteral("domain")), QStringLiteral("translation"));
+        QCOMPARE(g.element(ElementId { 6 })->settings.value(QStringLiteral("domain")),
+            QStringLiteral("translation"));
         QCOMPARE(g.bond(BondId { 2 })->to.element, ElementId { 6 }); // the port bond now ends at a.v
         QStringList names;
         for (const auto& p : f.project.parameters)
@@ -238,24 +247,28 @@ private Q_SLOTS:
               "elements": [ { "id": 1, "type": "submodel", "name": "o", "settings": { "definition": "osc" },
                               "parameters": { "k": "m*100/kg_per_unit" } } ],
               "bonds": [] })j";
-        const Project p = withDefinitions(R"j([ { "name": "kg_per_unit", "expression": "1", "unit": "kg*m/N" } ])j", R"j([
+        const Project p
+            = withDefinitions(R"j([ { "name": "kg_per_unit", "expression": "1", "unit": "kg*m/N" } ])j", R"j([
             { "id": 1, "type": "Se", "name": "F", "parameters": { "effort": "1" } },
             { "id": 2, "type": "submodel", "name": "top", "settings": { "definition": "pair" } } ])j",
-            R"j([ { "id": 1, "from": { "element": 1 }, "to": { "element": 2, "port": "p" } } ])j", pair);
+                R"j([ { "id": 1, "from": { "element": 1 }, "to": { "element": 2, "port": "p" } } ])j", pair);
         const FlatModel f = flat(p);
-        const auto k = std::find_if(f.project.parameters.begin(), f.project.parameters.end(), [](const auto& e) { return e.name == QLatin1String("top.o.k"); });
+        const auto k = std::find_if(f.project.parameters.begin(), f.project.parameters.end(),
+            [](const auto& e) { return e.name == QLatin1String("top.o.k"); });
         QCOMPARE(k->expression, QStringLiteral("top.m*100/kg_per_unit"));
         const CompiledModel model = compiled(p);
         QCOMPARE(parameterValue(model, QStringLiteral("top.o.k")), 300.0);
         QCOMPARE(parameterValue(model, QStringLiteral("top.o.m")), 1.0);
 
         // At the top, a global hidden by the instance's own name cannot be meant.
-        const Project hidden = withDefinitions(R"j([ { "name": "m", "expression": "5", "unit": "kg" } ])j", R"j([
+        const Project hidden
+            = withDefinitions(R"j([ { "name": "m", "expression": "5", "unit": "kg" } ])j", R"j([
             { "id": 1, "type": "Se", "name": "F", "parameters": { "effort": "1" } },
             { "id": 2, "type": "submodel", "name": "a", "settings": { "definition": "osc" }, "parameters": { "k": "m*100" } } ])j",
-            R"j([ { "id": 1, "from": { "element": 1 }, "to": { "element": 2, "port": "p" } } ])j");
+                R"j([ { "id": 1, "from": { "element": 1 }, "to": { "element": 2, "port": "p" } } ])j");
         QCOMPARE(flattenError(hidden),
-            QStringLiteral("parameter 'a.k': the override 'm*100' uses 'm', meaning 'm' where it is written, but inside the "
+            QStringLiteral("parameter 'a.k': the override 'm*100' uses 'm', meaning 'm' where it is written, "
+                           "but inside the "
                            "instance that name is hidden by another entry; rename one of them"));
     }
 
@@ -291,13 +304,15 @@ private Q_SLOTS:
         const ExperimentResult r = simulate(p);
         const double zeta = 2.0 / (2 * std::sqrt(400.0));
         for (std::size_t i = 0; i < r.independent.size(); ++i)
-            QVERIFY(std::abs(r.columns[0].values[i] - 25.0 * secondOrderStep(r.independent[i], 20.0, zeta)) < 1e-5);
+            QVERIFY(std::abs(r.columns[0].values[i] - 25.0 * secondOrderStep(r.independent[i], 20.0, zeta))
+                < 1e-5);
 
         // The old name of a renamed port is not a port of the outer definition.
         Project wrong = p;
         wrong.graph.bonds.begin()->second.to.port = QStringLiteral("drive");
         QCOMPARE(flattenError(wrong),
-            QStringLiteral("element 'outer': submodel 'level1' has no power port 'drive' (a bond of 'outer' attaches there; its power ports: input)"));
+            QStringLiteral("element 'outer': submodel 'level1' has no power port 'drive' (a bond of 'outer' "
+                           "attaches there; its power ports: input)"));
     }
 
     void signalPortsFeedAndReadInstances()
@@ -320,7 +335,8 @@ private Q_SLOTS:
             { "id": 2, "type": "submodel", "name": "d", "settings": { "definition": "driven" }, "inputs": [1] },
             { "id": 3, "type": "gain", "name": "twice", "parameters": { "k": "2" }, "inputs": [2] },
             { "id": 4, "type": "submodel", "name": "idle", "settings": { "definition": "driven" } },
-            { "id": 5, "type": "gain", "name": "idle_x", "parameters": { "k": "1" }, "inputs": [4] } ])j", "[]", drivenWithoutV,
+            { "id": 5, "type": "gain", "name": "idle_x", "parameters": { "k": "1" }, "inputs": [4] } ])j",
+            "[]", drivenWithoutV,
             R"j([ { "name": "twice", "quantity": "twice" }, { "name": "idle", "quantity": "idle_x" } ])j");
         const FlatModel f = flat(p);
         QVERIFY(!f.project.graph.elementByName(QStringLiteral("d.u"))); // replaced by the outer signal
@@ -332,9 +348,11 @@ private Q_SLOTS:
 
         // An output port must lead to a signal block or an instance's output.
         const Project badOutput = withDefinitions(kGlobals, R"j([
-            { "id": 2, "type": "submodel", "name": "d", "settings": { "definition": "driven" } } ])j", "[]", driven);
+            { "id": 2, "type": "submodel", "name": "d", "settings": { "definition": "driven" } } ])j",
+            "[]", driven);
         QCOMPARE(flattenError(badOutput),
-            QStringLiteral("element 'd': port 'v' of submodel 'driven' leads to output 'p_out' of instance 'd.o', which has none of "
+            QStringLiteral("element 'd': port 'v' of submodel 'driven' leads to output 'p_out' of instance "
+                           "'d.o', which has none of "
                            "that name (it has: none)"));
     }
 
@@ -345,15 +363,20 @@ private Q_SLOTS:
               "elements": [ { "id": 1, "type": "constant", "name": "ca", "parameters": { "value": "1" } },
                             { "id": 2, "type": "constant", "name": "cb", "parameters": { "value": "2" } } ], "bonds": [] })j";
         const auto project = [&](const char* settings) {
-            return withDefinitions("[]", QByteArray(R"j([
+            return withDefinitions("[]",
+                QByteArray(R"j([
                 { "id": 1, "type": "submodel", "name": "s", "settings": { "definition": "two" } },
-                { "id": 2, "type": "gain", "name": "g", "inputs": [1], "settings": )j") + settings + R"j( } ])j", "[]", twoOutputs);
+                { "id": 2, "type": "gain", "name": "g", "inputs": [1], "settings": )j")
+                    + settings + R"j( } ])j",
+                "[]", twoOutputs);
         };
         QCOMPARE(flattenError(project("{}")),
-            QStringLiteral("element 'g': signal input 1 comes from submodel instance 's', which has the outputs a, b; name the "
+            QStringLiteral("element 'g': signal input 1 comes from submodel instance 's', which has the "
+                           "outputs a, b; name the "
                            "output with the setting 'input1'"));
         QCOMPARE(flattenError(project(R"j({ "input1": "c" })j")),
-            QStringLiteral("element 'g': setting 'input1': submodel instance 's' has no output 'c' (it has: a, b)"));
+            QStringLiteral(
+                "element 'g': setting 'input1': submodel instance 's' has no output 'c' (it has: a, b)"));
         const FlatModel f = flat(project(R"j({ "input1": "b" })j"));
         const Element* g = f.project.graph.elementByName(QStringLiteral("g"));
         QCOMPARE(f.project.graph.element(g->inputs.front())->name, QStringLiteral("s.cb"));
@@ -369,7 +392,8 @@ private Q_SLOTS:
                 { "id": 1, "type": "Se", "name": "F", "parameters": { "effort": "F0" } },
                 { "id": 2, "type": "submodel", "name": "a", "settings": { "definition": "osc" } } ],
               "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2, "port": "p" } } ] })j";
-        Project p = withDefinitions(kGlobals, "[]", "[]", assembly, R"j([ { "name": "x", "quantity": "a.spring.state" } ])j");
+        Project p = withDefinitions(
+            kGlobals, "[]", "[]", assembly, R"j([ { "name": "x", "quantity": "a.spring.state" } ])j");
         const CompiledModel model = compiled(p, QStringLiteral("assembly"));
         QCOMPARE(parameterValue(model, QStringLiteral("F0")), 20.0); // the model's own F0 replaces the global
         QCOMPARE(parameterValue(model, QStringLiteral("k_b")), 400.0);
@@ -382,11 +406,17 @@ private Q_SLOTS:
         auto r = runExperiment(p, e);
         QVERIFY2(r, qPrintable(r.errorText()));
         QVERIFY(std::abs(r->columns[0].values.back() - 0.2) < 1e-6);
-        QCOMPARE(flattenError([&] { Project q = p; q.experiments.clear(); return q; }()), QString());
+        QCOMPARE(flattenError([&] {
+            Project q = p;
+            q.experiments.clear();
+            return q;
+        }()),
+            QString());
         FlattenOptions missing;
         missing.model = QStringLiteral("nothing");
         QCOMPARE(flatten(p, missing).errorText(),
-            QStringLiteral("model 'nothing': the project has no submodel definition of that name (it has: osc, assembly)"));
+            QStringLiteral("model 'nothing': the project has no submodel definition of that name (it has: "
+                           "osc, assembly)"));
     }
 
     void aComponentRunOnItsOwnKeepsItsPortDomains()
@@ -398,19 +428,27 @@ private Q_SLOTS:
             "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2 } } ] })j");
         const CompiledModel model = compiled(component);
         QCOMPARE(model.dimensions.quantity(QStringLiteral("mass.f"))->unit, QStringLiteral("rad/s"));
-        QCOMPARE(model.flat.graph.elementByName(QStringLiteral("v"))->settings.value(QStringLiteral("domain")), QStringLiteral("rotation"));
+        QCOMPARE(
+            model.flat.graph.elementByName(QStringLiteral("v"))->settings.value(QStringLiteral("domain")),
+            QStringLiteral("rotation"));
     }
 
     void recursiveAndTooDeepDefinitionsAreRefused()
     {
         const QByteArray selfish = R"j(
             { "name": "self", "elements": [ { "id": 1, "type": "submodel", "name": "again", "settings": { "definition": "self" } } ], "bonds": [] })j";
-        QCOMPARE(flattenError(withDefinitions("[]", R"j([ { "id": 1, "type": "submodel", "name": "s", "settings": { "definition": "self" } } ])j", "[]", selfish)),
+        QCOMPARE(
+            flattenError(withDefinitions("[]",
+                R"j([ { "id": 1, "type": "submodel", "name": "s", "settings": { "definition": "self" } } ])j",
+                "[]", selfish)),
             QStringLiteral("element 's.again': recursive submodel definition: self -> self"));
         const QByteArray pingPong = R"j(
             { "name": "ping", "elements": [ { "id": 1, "type": "submodel", "name": "x", "settings": { "definition": "pong" } } ], "bonds": [] },
             { "name": "pong", "elements": [ { "id": 1, "type": "submodel", "name": "y", "settings": { "definition": "ping" } } ], "bonds": [] })j";
-        QCOMPARE(flattenError(withDefinitions("[]", R"j([ { "id": 1, "type": "submodel", "name": "s", "settings": { "definition": "ping" } } ])j", "[]", pingPong)),
+        QCOMPARE(
+            flattenError(withDefinitions("[]",
+                R"j([ { "id": 1, "type": "submodel", "name": "s", "settings": { "definition": "ping" } } ])j",
+                "[]", pingPong)),
             QStringLiteral("element 's.x.y': recursive submodel definition: ping -> pong -> ping"));
         // A model that is simulated by name may not contain itself either.
         FlattenOptions asModel;
@@ -421,9 +459,12 @@ private Q_SLOTS:
         const QByteArray chain = R"j(
             { "name": "c1", "elements": [ { "id": 1, "type": "submodel", "name": "n", "settings": { "definition": "c2" } } ], "bonds": [] },
             { "name": "c2", "elements": [ { "id": 1, "type": "submodel", "name": "n", "settings": { "definition": "osc" } } ], "bonds": [] })j";
-        const Project deep = withDefinitions("[]", R"j([ { "id": 1, "type": "submodel", "name": "top", "settings": { "definition": "c1" } } ])j", "[]", chain);
+        const Project deep = withDefinitions("[]",
+            R"j([ { "id": 1, "type": "submodel", "name": "top", "settings": { "definition": "c1" } } ])j",
+            "[]", chain);
         QCOMPARE(flattenError(deep, 3), QString());
-        QCOMPARE(flattenError(deep, 2), QStringLiteral("element 'top.n.n': submodels nest deeper than 2 levels"));
+        QCOMPARE(
+            flattenError(deep, 2), QStringLiteral("element 'top.n.n': submodels nest deeper than 2 levels"));
     }
 
     void exponentialHierarchiesAreRefusedNotBuilt()
@@ -434,29 +475,39 @@ private Q_SLOTS:
         for (int level = 1; level <= 7; ++level) {
             QByteArray elements;
             for (int i = 1; i <= 10; ++i)
-                elements += (i > 1 ? ", " : "") + QStringLiteral(R"j({ "id": %1, "type": "submodel", "name": "n%1", "settings": { "definition": "%2" } })j")
-                                                      .arg(i)
-                                                      .arg(level == 7 ? QStringLiteral("osc") : QStringLiteral("f%1").arg(level + 1))
-                                                      .toUtf8();
-            definitions += (level > 1 ? ", " : "") + QStringLiteral(R"j({ "name": "f%1", "elements": [ )j").arg(level).toUtf8() + elements + R"j( ], "bonds": [] })j";
+                elements += (i > 1 ? ", " : "")
+                    + QStringLiteral(
+                        R"j({ "id": %1, "type": "submodel", "name": "n%1", "settings": { "definition": "%2" } })j")
+                          .arg(i)
+                          .arg(level == 7 ? QStringLiteral("osc") : QStringLiteral("f%1").arg(level + 1))
+                          .toUtf8();
+            definitions += (level > 1 ? ", " : "")
+                + QStringLiteral(R"j({ "name": "f%1", "elements": [ )j").arg(level).toUtf8() + elements
+                + R"j( ], "bonds": [] })j";
         }
-        const Project p = withDefinitions("[]", R"j([ { "id": 1, "type": "submodel", "name": "top", "settings": { "definition": "f1" } } ])j", "[]", definitions);
+        const Project p = withDefinitions("[]",
+            R"j([ { "id": 1, "type": "submodel", "name": "top", "settings": { "definition": "f1" } } ])j",
+            "[]", definitions);
         FlattenOptions options;
         options.maxElements = 1000;
         const auto flat = flatten(p, options);
         QVERIFY(!flat);
-        QVERIFY2(flat.errorText().endsWith(QStringLiteral("flattening would make more than 1000 elements")), qPrintable(flat.errorText()));
+        QVERIFY2(flat.errorText().endsWith(QStringLiteral("flattening would make more than 1000 elements")),
+            qPrintable(flat.errorText()));
     }
 
     void instanceErrorsNameTheInstance()
     {
-        const auto instance = [&](const char* settings, const char* parameters = "{}", const QByteArray& more = {}) {
-            return withDefinitions("[]", QByteArray(R"j([ { "id": 1, "type": "submodel", "name": "s", "settings": )j") + settings
-                    + R"j(, "parameters": )j" + parameters + " } ]",
-                "[]", more);
-        };
+        const auto instance
+            = [&](const char* settings, const char* parameters = "{}", const QByteArray& more = {}) {
+                  return withDefinitions("[]",
+                      QByteArray(R"j([ { "id": 1, "type": "submodel", "name": "s", "settings": )j") + settings
+                          + R"j(, "parameters": )j" + parameters + " } ]",
+                      "[]", more);
+              };
         QCOMPARE(flattenError(instance("{}")),
-            QStringLiteral("element 's': a submodel instance needs the setting 'definition' (a submodel of this file) or "
+            QStringLiteral("element 's': a submodel instance needs the setting 'definition' (a submodel of "
+                           "this file) or "
                            "'library' (a library component)"));
         QCOMPARE(flattenError(instance(R"j({ "definition": "osc", "library": "x" })j")),
             QStringLiteral("element 's': give either the setting 'definition' or 'library', not both"));
@@ -465,10 +516,12 @@ private Q_SLOTS:
         QCOMPARE(flattenError(instance(R"j({ "library": "nope" })j")),
             QStringLiteral("element 's': library component 'nope': no library is available here"));
         QCOMPARE(flattenError(instance(R"j({ "definition": "osc" })j", R"j({ "q": "1" })j")),
-            QStringLiteral("element 's': cannot override 'q': submodel 'osc' has no such parameter (its parameters: m, k, b; an "
+            QStringLiteral("element 's': cannot override 'q': submodel 'osc' has no such parameter (its "
+                           "parameters: m, k, b; an "
                            "inner element's parameter is set as 'element.parameter')"));
         QCOMPARE(flattenError(instance(R"j({ "definition": "osc" })j", R"j({ "mass.R": "1" })j")),
-            QStringLiteral("element 's': cannot override 'mass.R': submodel 'osc' has no such parameter (its parameters: m, k, b; "
+            QStringLiteral("element 's': cannot override 'mass.R': submodel 'osc' has no such parameter (its "
+                           "parameters: m, k, b; "
                            "an inner element's parameter is set as 'element.parameter')"));
 
         const QByteArray bondedPort = R"j(
@@ -476,24 +529,29 @@ private Q_SLOTS:
               "elements": [ { "id": 1, "type": "1", "name": "v" }, { "id": 2, "type": "I", "name": "mass" } ],
               "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2 } } ] })j";
         QCOMPARE(flattenError(instance(R"j({ "definition": "bonded" })j", "{}", bondedPort)),
-            QStringLiteral("element 's': port 'p' of submodel 'bonded' leads to 'mass' port p, which already has a bond inside the "
+            QStringLiteral("element 's': port 'p' of submodel 'bonded' leads to 'mass' port p, which already "
+                           "has a bond inside the "
                            "submodel; lead the port to a junction instead"));
         const QByteArray badInput = R"j(
             { "name": "badin", "ports": [ { "name": "u", "kind": "input", "element": "g" } ],
               "elements": [ { "id": 1, "type": "sine", "name": "g" } ], "bonds": [] })j";
         QCOMPARE(flattenError(instance(R"j({ "definition": "badin" })j", "{}", badInput)),
-            QStringLiteral("element 's': port 'u' of submodel 'badin' is an input, so it must lead to a constant block (its value "
+            QStringLiteral("element 's': port 'u' of submodel 'badin' is an input, so it must lead to a "
+                           "constant block (its value "
                            "is the default), not 'g'"));
         const QByteArray conflicting = R"j(
             { "name": "rot", "ports": [ { "name": "p", "domain": "translation", "element": "v" } ],
               "elements": [ { "id": 1, "type": "1", "name": "v", "settings": { "domain": "rotation" } } ], "bonds": [] })j";
         QCOMPARE(flattenError(instance(R"j({ "definition": "rot" })j", "{}", conflicting)),
-            QStringLiteral("element 's': port 'p' of submodel 'rot' has domain 'translation', but element 's.v' it leads to states 'rotation'"));
+            QStringLiteral("element 's': port 'p' of submodel 'rot' has domain 'translation', but element "
+                           "'s.v' it leads to states 'rotation'"));
 
         const Project tooManyInputs = withDefinitions("[]", R"j([
             { "id": 1, "type": "constant", "name": "c" },
-            { "id": 2, "type": "submodel", "name": "s", "settings": { "definition": "osc" }, "inputs": [1] } ])j", "[]");
-        QCOMPARE(flattenError(tooManyInputs), QStringLiteral("element 's': has 1 signal inputs but submodel 'osc' has 0 input ports"));
+            { "id": 2, "type": "submodel", "name": "s", "settings": { "definition": "osc" }, "inputs": [1] } ])j",
+            "[]");
+        QCOMPARE(flattenError(tooManyInputs),
+            QStringLiteral("element 's': has 1 signal inputs but submodel 'osc' has 0 input ports"));
     }
 
     void unnamedBondsBetweenJunctionsGetHierarchicalNames()
@@ -505,13 +563,15 @@ private Q_SLOTS:
                               "settings": { "of": "b2", "quantity": "flow" } } ],
               "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2 } },
                          { "id": 2, "from": { "element": 2 }, "to": { "element": 3 } } ] })j";
-        const Project p = withDefinitions("[]", R"j([ { "id": 1, "type": "Sf", "name": "S", "parameters": { "flow": "1" } },
+        const Project p = withDefinitions("[]",
+            R"j([ { "id": 1, "type": "Sf", "name": "S", "parameters": { "flow": "1" } },
             { "id": 2, "type": "submodel", "name": "x", "settings": { "definition": "chain" } } ])j",
             R"j([ { "id": 1, "from": { "element": 1 }, "to": { "element": 2, "port": "p" } } ])j", chain);
         const FlatModel f = flat(p);
         QVERIFY(f.project.graph.bondByName(QStringLiteral("x.b1"))); // junction to junction
         QVERIFY(f.project.graph.bondByName(QStringLiteral("x.b2"))); // a sensor names it
-        QCOMPARE(f.project.graph.elementByName(QStringLiteral("x.s"))->settings.value(QStringLiteral("of")), QStringLiteral("x.b2"));
+        QCOMPARE(f.project.graph.elementByName(QStringLiteral("x.s"))->settings.value(QStringLiteral("of")),
+            QStringLiteral("x.b2"));
         const CompiledModel model = compiled(p);
         QVERIFY(model.system.findVariable(QStringLiteral("x.b1.e")) >= 0);
         QVERIFY(model.system.findVariable(QStringLiteral("x.c.e")) >= 0);

@@ -84,7 +84,8 @@ private Q_SLOTS:
         Project withCopy = p;
         for (const Element& e : plan.elements)
             withCopy.graph.elements.emplace(e.id, e);
-        const PastePlan again = planPaste(withCopy, fragment, QPointF(40, 80), ElementId { first.value + 3 }, BondId { firstBond.value + 3 });
+        const PastePlan again = planPaste(withCopy, fragment, QPointF(40, 80), ElementId { first.value + 3 },
+            BondId { firstBond.value + 3 });
         QVERIFY(pastedNamed(again, "mass_3"));
     }
 
@@ -101,7 +102,8 @@ private Q_SLOTS:
         QVERIFY2(loaded.ok(), qPrintable(loaded.errorText()));
         const Project& p = loaded.value();
         // The gain without its step: its input is dropped. The sensor with its C: "of" follows.
-        const PastePlan plan = planPaste(p, fragmentOf(p, { ElementId { 2 }, ElementId { 3 }, ElementId { 4 }, ElementId { 5 } }),
+        const PastePlan plan = planPaste(p,
+            fragmentOf(p, { ElementId { 2 }, ElementId { 3 }, ElementId { 4 }, ElementId { 5 } }),
             QPointF(0, 100), ElementId { 10 }, BondId { 10 });
         const Element* gain = pastedNamed(plan, "k2");
         const Element* source = pastedNamed(plan, "Vs_2");
@@ -130,8 +132,10 @@ private Q_SLOTS:
         const PastePlan intoOther = planPaste(Project {}, fragment, {}, ElementId { 1 }, BondId { 1 });
         QVERIFY(intoOther.elements.empty());
         QCOMPARE(intoOther.notes.size(), 1);
-        QVERIFY2(intoOther.notes.front().contains(QStringLiteral("cell")), qPrintable(intoOther.notes.front()));
-        QCOMPARE(planPaste(source, fragment, {}, ElementId { 2 }, BondId { 1 }).elements.size(), std::size_t(1));
+        QVERIFY2(
+            intoOther.notes.front().contains(QStringLiteral("cell")), qPrintable(intoOther.notes.front()));
+        QCOMPARE(
+            planPaste(source, fragment, {}, ElementId { 2 }, BondId { 1 }).elements.size(), std::size_t(1));
     }
 };
 

@@ -29,7 +29,8 @@ QByteArray readAll(const QString& path)
 // The RC example with a study and an override that name the capacitor `--set` style.
 Project rcWithStudies()
 {
-    Project p = io::loadProjectFile(test::sourcePath(QStringLiteral("projects/examples/rc-circuit.bgproj"))).value();
+    Project p = io::loadProjectFile(test::sourcePath(QStringLiteral("projects/examples/rc-circuit.bgproj")))
+                    .value();
     Experiment doubled = *p.experiment(QStringLiteral("charge"));
     doubled.name = QStringLiteral("charge-2C");
     doubled.parameters.insert(QStringLiteral("C1.C"), QStringLiteral("2*C"));
@@ -66,7 +67,9 @@ std::vector<double> parameterValues(const Project& p)
 
 bool mentionsToken(const QString& text, const QString& name)
 {
-    return QRegularExpression(QStringLiteral("(^|[^A-Za-z0-9_.])%1($|[^A-Za-z0-9_.])").arg(name)).match(text).hasMatch();
+    return QRegularExpression(QStringLiteral("(^|[^A-Za-z0-9_.])%1($|[^A-Za-z0-9_.])").arg(name))
+        .match(text)
+        .hasMatch();
 }
 
 // Every .bgproj shipped in projects/.
@@ -106,7 +109,8 @@ Result<Project> renameEverything(Project project)
     return project;
 }
 
-void compareRuns(const Result<ExperimentResult>& old, const Result<ExperimentResult>& renamed, const QString& what)
+void compareRuns(
+    const Result<ExperimentResult>& old, const Result<ExperimentResult>& renamed, const QString& what)
 {
     QVERIFY2(old, qPrintable(what + QStringLiteral(": ") + old.errorText()));
     QVERIFY2(renamed, qPrintable(what + QStringLiteral(" renamed: ") + renamed.errorText()));
@@ -138,8 +142,11 @@ private Q_SLOTS:
         const Project& after = document.project();
         QCOMPARE(after.graph.element(c1)->name, QStringLiteral("cap"));
         QCOMPARE(after.outputs[0].quantity, QStringLiteral("cap.e"));
-        QCOMPARE(after.experiment(QStringLiteral("charge-2C"))->parameters.value(QStringLiteral("cap.C")), QStringLiteral("2*C"));
-        QCOMPARE(after.experiment(QStringLiteral("sweep-C"))->analysis[QStringLiteral("parameters")][0][QStringLiteral("name")].toString(),
+        QCOMPARE(after.experiment(QStringLiteral("charge-2C"))->parameters.value(QStringLiteral("cap.C")),
+            QStringLiteral("2*C"));
+        QCOMPARE(after.experiment(QStringLiteral("sweep-C"))
+                     ->analysis[QStringLiteral("parameters")][0][QStringLiteral("name")]
+                     .toString(),
             QStringLiteral("cap.C"));
 
         // Every experiment runs and gives the same numbers to the last bit.
@@ -156,9 +163,11 @@ private Q_SLOTS:
         }
         // And the numbers are right: v_C(5 s) = V0 (1 - exp(-t/RC)), RC = 1 s (relTol 1e-8).
         const auto charge = runExperiment(after, *after.experiment(QStringLiteral("charge")));
-        QVERIFY(test::closeRelative(column(*charge, QStringLiteral("v_C")).back(), 5.0 * (1.0 - std::exp(-5.0)), 1e-6));
+        QVERIFY(test::closeRelative(
+            column(*charge, QStringLiteral("v_C")).back(), 5.0 * (1.0 - std::exp(-5.0)), 1e-6));
         const auto doubled = runExperiment(after, *after.experiment(QStringLiteral("charge-2C")));
-        QVERIFY(test::closeRelative(column(*doubled, QStringLiteral("v_C")).back(), 5.0 * (1.0 - std::exp(-2.5)), 1e-6));
+        QVERIFY(test::closeRelative(
+            column(*doubled, QStringLiteral("v_C")).back(), 5.0 * (1.0 - std::exp(-2.5)), 1e-6));
 
         // Renaming back is the exact inverse.
         QVERIFY(document.renameElement(c1, QStringLiteral("C1")).empty());
@@ -183,7 +192,8 @@ private Q_SLOTS:
                 QVERIFY2(!mentionsToken(p.expression, old), qPrintable(p.expression));
         const Experiment* sweep = after.experiment(QStringLiteral("load-z"));
         QVERIFY(sweep);
-        QCOMPARE(sweep->analysis[QStringLiteral("parameters")][0][QStringLiteral("name")].toString(), QStringLiteral("m_payload"));
+        QCOMPARE(sweep->analysis[QStringLiteral("parameters")][0][QStringLiteral("name")].toString(),
+            QStringLiteral("m_payload"));
         const Experiment* variants = after.experiment(QStringLiteral("readings-x"));
         bool keyRenamed = false;
         for (const QJsonValue& v : variants->analysis[QStringLiteral("variants")].toArray()) {
@@ -192,13 +202,15 @@ private Q_SLOTS:
             keyRenamed = keyRenamed || overrides.contains(QStringLiteral("k_bridge_out"));
             // An instance's own k_out is another parameter: untouched.
             if (!overrides.isEmpty())
-                QVERIFY(overrides.contains(QStringLiteral("bridge_I.k_out")) || overrides.contains(QStringLiteral("bridge_Z.k_out"))
+                QVERIFY(overrides.contains(QStringLiteral("bridge_I.k_out"))
+                    || overrides.contains(QStringLiteral("bridge_Z.k_out"))
                     || overrides.contains(QStringLiteral("pzt_I.C_p")));
         }
         QVERIFY(keyRenamed);
         // The model builds and evaluates as before: the z-axis load point's static deflection.
         const Experiment& point = *after.experiment(QStringLiteral("load-z-point"));
-        auto old = runExperiment(before, *before.experiment(point.name), {}, nullptr, test::sourcePath(QStringLiteral("projects")));
+        auto old = runExperiment(before, *before.experiment(point.name), {}, nullptr,
+            test::sourcePath(QStringLiteral("projects")));
         auto renamed = runExperiment(after, point, {}, nullptr, test::sourcePath(QStringLiteral("projects")));
         QVERIFY2(renamed, qPrintable(renamed.errorText()));
         QCOMPARE(renamed->metrics, old->metrics);
@@ -220,7 +232,8 @@ private Q_SLOTS:
             const QString directory = QFileInfo(path).absolutePath();
             const bool flagship = path.endsWith(QStringLiteral("piezo-platform.bgproj"));
             for (const Experiment& e : before.experiments) {
-                const QString what = QStringLiteral("%1: experiment '%2'").arg(QFileInfo(path).fileName(), e.name);
+                const QString what
+                    = QStringLiteral("%1: experiment '%2'").arg(QFileInfo(path).fileName(), e.name);
                 const Experiment& renamed = *after->experiment(e.name);
                 auto oldModel = CompiledModel::build(before, e.parameters, e.model, directory);
                 auto newModel = CompiledModel::build(*after, renamed.parameters, renamed.model, directory);
@@ -233,7 +246,8 @@ private Q_SLOTS:
                 QCOMPARE(newModel->system.parameters.values(), oldModel->system.parameters.values());
                 if (flagship && e.kind != QLatin1String("linear"))
                     continue;
-                compareRuns(runExperiment(before, e, {}, nullptr, directory), runExperiment(*after, renamed, {}, nullptr, directory), what);
+                compareRuns(runExperiment(before, e, {}, nullptr, directory),
+                    runExperiment(*after, renamed, {}, nullptr, directory), what);
             }
         }
     }
@@ -249,10 +263,15 @@ private Q_SLOTS:
         QVERIFY2(refused.items().front().message.contains(QStringLiteral("another element is called 'R1'")),
             qPrintable(refused.items().front().message));
         QCOMPARE(refused.items().front().location, QStringLiteral("element 'C1'"));
-        QVERIFY(document.renameElement(c1, QStringLiteral("1cap")).items().front().message.contains(QStringLiteral("invalid name")));
+        QVERIFY(document.renameElement(c1, QStringLiteral("1cap"))
+                    .items()
+                    .front()
+                    .message.contains(QStringLiteral("invalid name")));
         QVERIFY(document.renameElement(c1, QString()).hasErrors());
-        QVERIFY(document.renameParameter(QStringLiteral("R"), QStringLiteral("C")).items().front().message.contains(
-            QStringLiteral("another parameter is called 'C'")));
+        QVERIFY(document.renameParameter(QStringLiteral("R"), QStringLiteral("C"))
+                    .items()
+                    .front()
+                    .message.contains(QStringLiteral("another parameter is called 'C'")));
         QVERIFY(document.renameParameter(QStringLiteral("nope"), QStringLiteral("x")).hasErrors());
         QVERIFY(document.renameOutput(QStringLiteral("v_C"), QStringLiteral("i")).hasErrors());
         // A name something already refers to (here a dangling reference) would merge them.
@@ -269,8 +288,10 @@ private Q_SLOTS:
     {
         Document document(rcWithStudies());
         QVERIFY(document.renameOutput(QStringLiteral("v_C"), QStringLiteral("voltage")).empty());
-        QCOMPARE(document.project().experiment(QStringLiteral("charge-2C"))->outputs, QStringList { QStringLiteral("voltage") });
-        auto run = runExperiment(document.project(), *document.project().experiment(QStringLiteral("charge-2C")));
+        QCOMPARE(document.project().experiment(QStringLiteral("charge-2C"))->outputs,
+            QStringList { QStringLiteral("voltage") });
+        auto run
+            = runExperiment(document.project(), *document.project().experiment(QStringLiteral("charge-2C")));
         QVERIFY2(run, qPrintable(run.errorText()));
         QVERIFY(!column(*run, QStringLiteral("voltage")).empty());
 
@@ -304,7 +325,9 @@ private Q_SLOTS:
         QCOMPARE(renamed->graph.bonds.at(bond.id).from.port, QStringLiteral("p")); // the spring's own port
         QVERIFY(!renamePort(p, QStringLiteral("cell"), QStringLiteral("a"), QStringLiteral("c")));
         QVERIFY(!renamePort(p, QStringLiteral("none"), QStringLiteral("a"), QStringLiteral("b")));
-        QCOMPARE(renamePort(*renamed, QStringLiteral("cell"), QStringLiteral("b"), QStringLiteral("a")).value(), p);
+        QCOMPARE(
+            renamePort(*renamed, QStringLiteral("cell"), QStringLiteral("b"), QStringLiteral("a")).value(),
+            p);
     }
 
     void undoRestoresTheSavedBytes()

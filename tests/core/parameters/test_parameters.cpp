@@ -88,7 +88,8 @@ private Q_SLOTS:
 
     void reportsCycles()
     {
-        QCOMPARE(buildError({ entry("a", "b + 1"), entry("b", "2*a") }), QStringLiteral("parameter 'a': cycle a -> b -> a"));
+        QCOMPARE(buildError({ entry("a", "b + 1"), entry("b", "2*a") }),
+            QStringLiteral("parameter 'a': cycle a -> b -> a"));
         QCOMPARE(buildError({ entry("z", "1"), entry("c", "a"), entry("a", "b"), entry("b", "c*z") }),
             QStringLiteral("parameter 'c': cycle c -> a -> b -> c"));
         // An entry never refers to itself: the name looks further out and finds nothing.
@@ -103,7 +104,8 @@ private Q_SLOTS:
         QCOMPARE(buildError({ entry("k_l", "1"), entry("k_lb", "2*k_lh") }),
             QStringLiteral("parameter 'k_lb': unknown name 'k_lh'"));
         const QString scoped = buildError({ entry("arm.k", "stiff") });
-        QVERIFY2(scoped.startsWith(QStringLiteral("parameter 'arm.k': unknown name 'stiff'")), qPrintable(scoped));
+        QVERIFY2(
+            scoped.startsWith(QStringLiteral("parameter 'arm.k': unknown name 'stiff'")), qPrintable(scoped));
         QVERIFY2(scoped.contains(QStringLiteral("'arm.stiff'")), qPrintable(scoped));
     }
 
@@ -121,12 +123,16 @@ private Q_SLOTS:
     void reportsParseUnitAndNameErrors()
     {
         const QString parseError = buildError({ entry("p", "(1 + 2") });
-        QVERIFY2(parseError.startsWith(QStringLiteral("parameter 'p': column 7: expected ')'")), qPrintable(parseError));
-        QCOMPARE(buildError({ entry("k", "1", "N/xyz") }), QStringLiteral("parameter 'k': unknown unit 'xyz' in 'N/xyz'"));
-        QCOMPARE(buildError({ entry("a", "1"), entry("a", "2") }), QStringLiteral("parameter 'a': defined more than once"));
+        QVERIFY2(parseError.startsWith(QStringLiteral("parameter 'p': column 7: expected ')'")),
+            qPrintable(parseError));
+        QCOMPARE(buildError({ entry("k", "1", "N/xyz") }),
+            QStringLiteral("parameter 'k': unknown unit 'xyz' in 'N/xyz'"));
+        QCOMPARE(buildError({ entry("a", "1"), entry("a", "2") }),
+            QStringLiteral("parameter 'a': defined more than once"));
         QVERIFY(buildError({ entry("pi", "3") }).contains(QStringLiteral("reserved")));
         // All such errors are collected in one pass.
-        const Result<ParameterTable> many = ParameterTable::build({ entry("a", "("), entry("b", "c"), entry("d", "1", "q") });
+        const Result<ParameterTable> many
+            = ParameterTable::build({ entry("a", "("), entry("b", "c"), entry("d", "1", "q") });
         QVERIFY(!many);
         QCOMPARE(many.errors().size(), std::size_t(3));
         QCOMPARE(many.errors().items()[0].location, QStringLiteral("parameter 'a'"));
@@ -135,7 +141,8 @@ private Q_SLOTS:
     void elementParameterSeesTheOuterName()
     {
         // "R1.R = R": the element's own parameter named like a global one reads the global.
-        auto table = ParameterTable::build({ entry("R", "10"), entry("R1.R", "R"), entry("R1.Rtwice", "2*R") });
+        auto table
+            = ParameterTable::build({ entry("R", "10"), entry("R1.R", "R"), entry("R1.Rtwice", "2*R") });
         QVERIFY2(table.ok(), qPrintable(table.errorText()));
         QCOMPARE(table->value(table->indexOf(QStringLiteral("R1.R"))), 10.0);
         // Other entries of the element's scope still see its own entries first.
@@ -181,8 +188,8 @@ private Q_SLOTS:
         });
         QVERIFY2(built, qPrintable(built.errorText()));
         ParameterTable& table = *built;
-        const int a = table.indexOf("a"), b = table.indexOf("b"), c = table.indexOf("c"), d = table.indexOf("d"),
-                  m = table.indexOf("m");
+        const int a = table.indexOf("a"), b = table.indexOf("b"), c = table.indexOf("c"),
+                  d = table.indexOf("d"), m = table.indexOf("m");
         QVERIFY((table.dependents(a) == std::vector<int> { b, c, table.indexOf("e") }));
 
         QVERIFY(table.setExpression(a, "3").empty());
@@ -233,7 +240,8 @@ private Q_SLOTS:
             if (table.values() != valuesBefore)
                 return false;
             for (int i = 0; i < table.size(); ++i)
-                if (table.dependents(i) != dependentsBefore[i] || table.parameter(i).expression != expressionsBefore[i])
+                if (table.dependents(i) != dependentsBefore[i]
+                    || table.parameter(i).expression != expressionsBefore[i])
                     return false;
             return true;
         };
@@ -252,11 +260,13 @@ private Q_SLOTS:
 
         // A value that breaks a dependent: the dependent is named and nothing changes.
         errors = table.setExpression(a, "0");
-        QCOMPARE(errors.toString(), QStringLiteral("parameter 'e': division by zero or non-finite value in '1/a'"));
+        QCOMPARE(errors.toString(),
+            QStringLiteral("parameter 'e': division by zero or non-finite value in '1/a'"));
         QVERIFY(unchanged());
 
         errors = table.setExpression(a, "1/(d - 5)");
-        QCOMPARE(errors.toString(), QStringLiteral("parameter 'a': division by zero or non-finite value in '1/(d - 5)'"));
+        QCOMPARE(errors.toString(),
+            QStringLiteral("parameter 'a': division by zero or non-finite value in '1/(d - 5)'"));
         QVERIFY(unchanged());
 
         errors = table.setExpression(a, "nowhere*2");
@@ -264,7 +274,8 @@ private Q_SLOTS:
         QVERIFY(unchanged());
 
         errors = table.setExpression(a, "2 +");
-        QVERIFY2(errors.toString().startsWith(QStringLiteral("parameter 'a': column 4")), qPrintable(errors.toString()));
+        QVERIFY2(errors.toString().startsWith(QStringLiteral("parameter 'a': column 4")),
+            qPrintable(errors.toString()));
         QVERIFY(unchanged());
 
         QVERIFY(table.setExpression(99, "1").hasErrors());
@@ -279,7 +290,8 @@ private Q_SLOTS:
         std::vector<Parameter> parameters;
         parameters.reserve(kCount);
         for (int i = kCount - 1; i >= 1; --i)
-            parameters.push_back(entry(QStringLiteral("chain.p%1").arg(i), QStringLiteral("p%1 + 1").arg(i - 1)));
+            parameters.push_back(
+                entry(QStringLiteral("chain.p%1").arg(i), QStringLiteral("p%1 + 1").arg(i - 1)));
         parameters.push_back(entry(QStringLiteral("chain.p0"), QStringLiteral("1")));
         Result<ParameterTable> built = ParameterTable::build(std::move(parameters));
         QVERIFY2(built, qPrintable(built.errorText().left(500)));
@@ -292,7 +304,8 @@ private Q_SLOTS:
         // Closing the loop is refused without touching anything.
         const Diagnostics errors = table.setExpression(table.indexOf("chain.p0"), last);
         QVERIFY(errors.hasErrors());
-        QVERIFY(errors.toString().startsWith(QStringLiteral("parameter 'chain.p0': cycle chain.p0 -> ") + last));
+        QVERIFY(
+            errors.toString().startsWith(QStringLiteral("parameter 'chain.p0': cycle chain.p0 -> ") + last));
         QCOMPARE(valueOf(table, last), double(kCount + 1));
     }
 };

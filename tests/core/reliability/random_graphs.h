@@ -36,7 +36,10 @@ public:
         project.graph.bonds[id] = Bond { id, QString(), PortRef { from, fromPort }, PortRef { to, toPort } };
         return id;
     }
-    BondId bond(ElementId from, ElementId to) { return bond(from, QStringLiteral("p"), to, QStringLiteral("p")); }
+    BondId bond(ElementId from, ElementId to)
+    {
+        return bond(from, QStringLiteral("p"), to, QStringLiteral("p"));
+    }
 
     std::uint32_t nextElement() const { return m_nextElement; }
 
@@ -72,20 +75,28 @@ inline const QStringList& lawPool()
     static const QStringList pool = { QString(), QString(), QStringLiteral("e = q/C"),
         QStringLiteral("e = q/C + q^3"), QStringLiteral("f = e/R"), QStringLiteral("e = R*f*abs(f)"),
         QStringLiteral("f = p/I"), QStringLiteral("q = e"), QStringLiteral("garbage"), QStringLiteral("e ="),
-        QStringLiteral("e = x"), QStringLiteral("f = sin(p)"), QStringLiteral("e = 1/0"), QStringLiteral("e = e"),
-        QStringLiteral("f = exp(e)"), QStringLiteral("e = q/C; f = 1") };
+        QStringLiteral("e = x"), QStringLiteral("f = sin(p)"), QStringLiteral("e = 1/0"),
+        QStringLiteral("e = e"), QStringLiteral("f = exp(e)"), QStringLiteral("e = q/C; f = 1") };
     return pool;
 }
 
 class RandomGraphs {
 public:
-    explicit RandomGraphs(std::uint32_t seed) : m_rng(seed) {}
+    explicit RandomGraphs(std::uint32_t seed)
+        : m_rng(seed)
+    {
+    }
 
     int uniform(int low, int high) { return std::uniform_int_distribution<int>(low, high)(m_rng); }
     bool chance(double p) { return std::bernoulli_distribution(p)(m_rng); }
-    template <typename List>
-    const auto& pick(const List& list) { return list[uniform(0, static_cast<int>(list.size()) - 1)]; }
-    QString number() { return QString::number(std::uniform_real_distribution<double>(0.2, 5.0)(m_rng), 'g', 17); }
+    template <typename List> const auto& pick(const List& list)
+    {
+        return list[uniform(0, static_cast<int>(list.size()) - 1)];
+    }
+    QString number()
+    {
+        return QString::number(std::uniform_real_distribution<double>(0.2, 5.0)(m_rng), 'g', 17);
+    }
 
     // Any kinds, any connections: almost all invalid.
     Project wild()
@@ -98,8 +109,8 @@ public:
             const ElementKind kind = pick(kinds);
             QString name = QStringLiteral("E%1").arg(i);
             if (chance(0.05))
-                name = pick(QStringList { QStringLiteral("E0"), QStringLiteral("1x"), QString(), QStringLiteral("a b"),
-                    QStringLiteral("t"), QStringLiteral("k") });
+                name = pick(QStringList { QStringLiteral("E0"), QStringLiteral("1x"), QString(),
+                    QStringLiteral("a b"), QStringLiteral("t"), QStringLiteral("k") });
             QMap<QString, QString> parameters;
             for (const auto& spec : kindInfo(kind).parameters)
                 if (chance(0.7))
@@ -120,14 +131,16 @@ public:
         const int bonds = uniform(0, 16);
         for (int b = 0; b < bonds; ++b) {
             const auto end = [&] {
-                const std::uint32_t id = chance(0.05) ? 999u : static_cast<std::uint32_t>(uniform(1, std::max(1, count)));
+                const std::uint32_t id
+                    = chance(0.05) ? 999u : static_cast<std::uint32_t>(uniform(1, std::max(1, count)));
                 const Element* e = g.project.graph.element(ElementId { id });
                 QString port = QStringLiteral("p");
                 if (e && chance(0.9)) {
                     const QStringList ports = portNames(e->kind);
                     port = ports.isEmpty() ? QStringLiteral("p") : pick(ports);
                 } else if (chance(0.5)) {
-                    port = pick(QStringList { QStringLiteral("p1"), QStringLiteral("p2"), QStringLiteral("x"), QString() });
+                    port = pick(QStringList {
+                        QStringLiteral("p1"), QStringLiteral("p2"), QStringLiteral("x"), QString() });
                 }
                 return PortRef { ElementId { id }, port };
             };
@@ -148,14 +161,16 @@ public:
         std::vector<ElementId> junctions;
         const int count = uniform(1, 6);
         for (int j = 0; j < count; ++j) {
-            junctions.push_back(g.add(chance(0.5) ? ElementKind::ZeroJunction : ElementKind::OneJunction, QStringLiteral("J%1").arg(j)));
+            junctions.push_back(g.add(chance(0.5) ? ElementKind::ZeroJunction : ElementKind::OneJunction,
+                QStringLiteral("J%1").arg(j)));
             if (j == 0)
                 continue;
             const ElementId parent = junctions[uniform(0, j - 1)];
             if (chance(0.3)) {
                 const bool gyrator = chance(0.5);
-                const ElementId two = g.add(gyrator ? ElementKind::GY : ElementKind::TF, QStringLiteral("T%1").arg(j),
-                    { { gyrator ? QStringLiteral("r") : QStringLiteral("n"), number() } });
+                const ElementId two
+                    = g.add(gyrator ? ElementKind::GY : ElementKind::TF, QStringLiteral("T%1").arg(j),
+                        { { gyrator ? QStringLiteral("r") : QStringLiteral("n"), number() } });
                 g.bond(parent, QStringLiteral("p"), two, QStringLiteral("p1"));
                 g.bond(two, QStringLiteral("p2"), junctions.back(), QStringLiteral("p"));
             } else {
@@ -168,7 +183,8 @@ public:
             ElementId source;
             if (chance(0.3)) {
                 const ElementId signal = g.add(ElementKind::Sine, name + QStringLiteral("_u"),
-                    { { QStringLiteral("amplitude"), number() }, { QStringLiteral("frequency"), QStringLiteral("2") } });
+                    { { QStringLiteral("amplitude"), number() },
+                        { QStringLiteral("frequency"), QStringLiteral("2") } });
                 source = g.add(chance(0.5) ? ElementKind::MSe : ElementKind::MSf, name, {}, { signal });
             } else {
                 const bool effort = chance(0.5);
@@ -182,9 +198,11 @@ public:
             for (int c = uniform(1, 3); c > 0; --c) {
                 const QString name = QStringLiteral("E%1").arg(leaves++);
                 const int kind = uniform(0, 2);
-                const ElementId e = kind == 0 ? g.add(ElementKind::C, name, { { QStringLiteral("C"), number() } })
-                    : kind == 1               ? g.add(ElementKind::I, name, { { QStringLiteral("I"), number() } })
-                                              : g.add(ElementKind::R, name, { { QStringLiteral("R"), QStringLiteral("k*") + number() } });
+                const ElementId e = kind == 0
+                    ? g.add(ElementKind::C, name, { { QStringLiteral("C"), number() } })
+                    : kind == 1 ? g.add(ElementKind::I, name, { { QStringLiteral("I"), number() } })
+                                : g.add(ElementKind::R, name,
+                                    { { QStringLiteral("R"), QStringLiteral("k*") + number() } });
                 chance(0.5) ? g.bond(j, e) : g.bond(e, j);
             }
         for (const auto& [id, e] : g.project.graph.elements)
@@ -198,8 +216,12 @@ public:
     {
         auto& elements = p.graph.elements;
         auto& bonds = p.graph.bonds;
-        const auto anyElement = [&]() -> Element& { return std::next(elements.begin(), uniform(0, static_cast<int>(elements.size()) - 1))->second; };
-        const auto anyBond = [&]() -> Bond& { return std::next(bonds.begin(), uniform(0, static_cast<int>(bonds.size()) - 1))->second; };
+        const auto anyElement = [&]() -> Element& {
+            return std::next(elements.begin(), uniform(0, static_cast<int>(elements.size()) - 1))->second;
+        };
+        const auto anyBond = [&]() -> Bond& {
+            return std::next(bonds.begin(), uniform(0, static_cast<int>(bonds.size()) - 1))->second;
+        };
         const BondId newBond = p.graph.nextBondId();
         switch (uniform(0, 11)) {
         case 0:
@@ -210,7 +232,8 @@ public:
         case 1: {
             Element& e = anyElement();
             const ElementId other = anyElement().id;
-            bonds[newBond] = Bond { newBond, QString(), PortRef { e.id, QStringLiteral("p") }, PortRef { other, QStringLiteral("p") } };
+            bonds[newBond] = Bond { newBond, QString(), PortRef { e.id, QStringLiteral("p") },
+                PortRef { other, QStringLiteral("p") } };
             return QStringLiteral("extra bond (wrong arity or self bond)");
         }
         case 2:
@@ -226,7 +249,8 @@ public:
             s.name = QStringLiteral("Sx");
             const ElementId target = bonds.empty() ? anyElement().id : anyBond().to.element;
             elements[s.id] = s;
-            bonds[newBond] = Bond { newBond, QString(), PortRef { s.id, QStringLiteral("p") }, PortRef { target, QStringLiteral("p") } };
+            bonds[newBond] = Bond { newBond, QString(), PortRef { s.id, QStringLiteral("p") },
+                PortRef { target, QStringLiteral("p") } };
             return QStringLiteral("conflicting source");
         }
         case 4: {
@@ -243,7 +267,8 @@ public:
         case 6:
             if (bonds.empty())
                 break;
-            anyBond().from.port = pick(QStringList { QStringLiteral("p1"), QStringLiteral("p2"), QStringLiteral("x"), QString() });
+            anyBond().from.port = pick(
+                QStringList { QStringLiteral("p1"), QStringLiteral("p2"), QStringLiteral("x"), QString() });
             return QStringLiteral("wrong port");
         case 7: {
             static const std::vector<ElementKind> kinds = allKinds();
@@ -281,29 +306,39 @@ private:
     void randomGlobals(GraphBuilder& g)
     {
         if (chance(0.7))
-            g.project.parameters.push_back({ QStringLiteral("k"), randomExpression(), chance(0.2) ? QStringLiteral("N/m") : QString(), QString() });
+            g.project.parameters.push_back({ QStringLiteral("k"), randomExpression(),
+                chance(0.2) ? QStringLiteral("N/m") : QString(), QString() });
         if (chance(0.2)) {
-            g.project.parameters.push_back({ QStringLiteral("a"), QStringLiteral("b"), QString(), QString() });
-            g.project.parameters.push_back({ QStringLiteral("b"), chance(0.5) ? QStringLiteral("a") : QStringLiteral("1"), QString(), QString() });
+            g.project.parameters.push_back(
+                { QStringLiteral("a"), QStringLiteral("b"), QString(), QString() });
+            g.project.parameters.push_back({ QStringLiteral("b"),
+                chance(0.5) ? QStringLiteral("a") : QStringLiteral("1"), QString(), QString() });
         }
         if (chance(0.1))
-            g.project.parameters.push_back({ QStringLiteral("u"), QStringLiteral("1"), QStringLiteral("furlong"), QString() });
+            g.project.parameters.push_back(
+                { QStringLiteral("u"), QStringLiteral("1"), QStringLiteral("furlong"), QString() });
     }
 
     QMap<QString, QString> randomSettings(ElementKind kind, int count)
     {
         QMap<QString, QString> settings;
         if (kind == ElementKind::Sensor) {
-            settings.insert(QStringLiteral("of"), chance(0.8) ? QStringLiteral("E%1").arg(uniform(0, std::max(0, count))) : QStringLiteral("b1"));
+            settings.insert(QStringLiteral("of"),
+                chance(0.8) ? QStringLiteral("E%1").arg(uniform(0, std::max(0, count)))
+                            : QStringLiteral("b1"));
             settings.insert(QStringLiteral("quantity"),
                 pick(QStringList { QStringLiteral("effort"), QStringLiteral("flow"), QStringLiteral("state"),
                     QStringLiteral("flow_integral"), QStringLiteral("garbage"), QString() }));
         } else if (kind == ElementKind::Sum) {
-            settings.insert(QStringLiteral("signs"), pick(QStringList { QStringLiteral("+-"), QStringLiteral("++"), QStringLiteral("x"), QString() }));
+            settings.insert(QStringLiteral("signs"),
+                pick(QStringList {
+                    QStringLiteral("+-"), QStringLiteral("++"), QStringLiteral("x"), QString() }));
         } else if (kind == ElementKind::Chirp) {
-            settings.insert(QStringLiteral("mode"), pick(QStringList { QStringLiteral("linear"), QStringLiteral("log"), QStringLiteral("zzz") }));
+            settings.insert(QStringLiteral("mode"),
+                pick(QStringList { QStringLiteral("linear"), QStringLiteral("log"), QStringLiteral("zzz") }));
         } else if (isSubmodelInstance(kind)) {
-            settings.insert(QStringLiteral("definition"), pick(QStringList { QStringLiteral("nothing"), QString() }));
+            settings.insert(
+                QStringLiteral("definition"), pick(QStringList { QStringLiteral("nothing"), QString() }));
         }
         return settings;
     }

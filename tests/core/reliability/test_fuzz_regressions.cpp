@@ -49,15 +49,18 @@ private Q_SLOTS:
         int inputs = 0;
         for (const QString& folder : root.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
             const auto harness = harnesses().find(folder);
-            QVERIFY2(harness != harnesses().end(), qPrintable(QStringLiteral("no harness for folder '%1'").arg(folder)));
+            QVERIFY2(harness != harnesses().end(),
+                qPrintable(QStringLiteral("no harness for folder '%1'").arg(folder)));
             const QDir dir(root.filePath(folder));
             for (const QString& name : dir.entryList(QDir::Files)) {
                 QFile file(dir.filePath(name));
                 QVERIFY(file.open(QIODevice::ReadOnly));
                 const QByteArray data = file.readAll();
                 // Printed first: if the harness aborts, the log names the input.
-                qInfo("%s/%s (%lld bytes)", qPrintable(folder), qPrintable(name), static_cast<long long>(data.size()));
-                harness->second(reinterpret_cast<const std::uint8_t*>(data.constData()), static_cast<std::size_t>(data.size()));
+                qInfo("%s/%s (%lld bytes)", qPrintable(folder), qPrintable(name),
+                    static_cast<long long>(data.size()));
+                harness->second(reinterpret_cast<const std::uint8_t*>(data.constData()),
+                    static_cast<std::size_t>(data.size()));
                 ++inputs;
             }
         }

@@ -17,7 +17,8 @@ namespace {
 
 Result<Project> read(const QJsonObject& root)
 {
-    return io::readProject(QJsonDocument(root).toJson(QJsonDocument::Compact), QStringLiteral("limits.bgproj"));
+    return io::readProject(
+        QJsonDocument(root).toJson(QJsonDocument::Compact), QStringLiteral("limits.bgproj"));
 }
 
 bool hasError(const Result<Project>& r, const QString& location, const QString& text)
@@ -42,18 +43,23 @@ private Q_SLOTS:
         const QString ok(limits::kMaxNameLength, QLatin1Char('n'));
         const QString tooLong(limits::kMaxNameLength + 1, QLatin1Char('n'));
         const auto element = [](const QString& name) {
-            return QJsonObject { { QStringLiteral("id"), 1 }, { QStringLiteral("type"), QStringLiteral("C") }, { QStringLiteral("name"), name } };
+            return QJsonObject { { QStringLiteral("id"), 1 }, { QStringLiteral("type"), QStringLiteral("C") },
+                { QStringLiteral("name"), name } };
         };
         QVERIFY(read(withElement(element(ok))).ok());
         const auto refused = read(withElement(element(tooLong)));
         QVERIFY(!refused.ok());
-        QVERIFY2(hasError(refused, QStringLiteral("elements[0].name"), QStringLiteral("element name is 257 characters long; the limit is 256")),
+        QVERIFY2(hasError(refused, QStringLiteral("elements[0].name"),
+                     QStringLiteral("element name is 257 characters long; the limit is 256")),
             qPrintable(refused.errorText()));
         QCOMPARE(refused.errors().size(), std::size_t(1)); // no second complaint quoting the name
 
         const QJsonObject parameters { { QStringLiteral("formatVersion"), 1 },
-            { QStringLiteral("parameters"), QJsonArray { QJsonObject { { QStringLiteral("name"), tooLong }, { QStringLiteral("expression"), QStringLiteral("1") } } } } };
-        QVERIFY(hasError(read(parameters), QStringLiteral("parameters[0].name"), QStringLiteral("parameter name is 257 characters long")));
+            { QStringLiteral("parameters"),
+                QJsonArray { QJsonObject { { QStringLiteral("name"), tooLong },
+                    { QStringLiteral("expression"), QStringLiteral("1") } } } } };
+        QVERIFY(hasError(read(parameters), QStringLiteral("parameters[0].name"),
+            QStringLiteral("parameter name is 257 characters long")));
 
         // The editor refuses what the reader would refuse, so a document always saves loadable.
         Document document;
@@ -70,13 +76,19 @@ private Q_SLOTS:
     {
         const QString tooLong = QStringLiteral("1") + QString(limits::kMaxExpressionLength, QLatin1Char('0'));
         const QJsonObject root { { QStringLiteral("formatVersion"), 1 },
-            { QStringLiteral("parameters"), QJsonArray { QJsonObject { { QStringLiteral("name"), QStringLiteral("k") }, { QStringLiteral("expression"), tooLong } } } } };
+            { QStringLiteral("parameters"),
+                QJsonArray { QJsonObject { { QStringLiteral("name"), QStringLiteral("k") },
+                    { QStringLiteral("expression"), tooLong } } } } };
         const auto refused = read(root);
-        QVERIFY2(hasError(refused, QStringLiteral("parameters[0].expression"), QStringLiteral("expression is 100001 characters long; the limit is 100000")),
+        QVERIFY2(hasError(refused, QStringLiteral("parameters[0].expression"),
+                     QStringLiteral("expression is 100001 characters long; the limit is 100000")),
             qPrintable(refused.errorText()));
-        const auto law = read(withElement({ { QStringLiteral("id"), 1 }, { QStringLiteral("type"), QStringLiteral("C") },
-            { QStringLiteral("name"), QStringLiteral("c") }, { QStringLiteral("law"), QStringLiteral("e = ") + tooLong } }));
-        QVERIFY2(hasError(law, QStringLiteral("elements[0].law"), QStringLiteral("law is 100005 characters long")), qPrintable(law.errorText()));
+        const auto law = read(withElement({ { QStringLiteral("id"), 1 },
+            { QStringLiteral("type"), QStringLiteral("C") }, { QStringLiteral("name"), QStringLiteral("c") },
+            { QStringLiteral("law"), QStringLiteral("e = ") + tooLong } }));
+        QVERIFY2(
+            hasError(law, QStringLiteral("elements[0].law"), QStringLiteral("law is 100005 characters long")),
+            qPrintable(law.errorText()));
         QVERIFY(expr::parse(tooLong).errorText().contains(QStringLiteral("the limit is 100000")));
     }
 
@@ -90,29 +102,38 @@ private Q_SLOTS:
         json += "]}";
         const auto refused = io::readProject(json, QStringLiteral("many.bgproj"));
         QVERIFY(!refused.ok());
-        QVERIFY2(hasError(refused, QStringLiteral("elements"), QStringLiteral("1000001 entries; at most 1000000 are supported")),
+        QVERIFY2(hasError(refused, QStringLiteral("elements"),
+                     QStringLiteral("1000001 entries; at most 1000000 are supported")),
             qPrintable(refused.errorText().left(500)));
         QCOMPARE(refused.errors().size(), std::size_t(1));
     }
 
     void deepNestingIsRefusedNotOverflowed()
     {
-        const QByteArray deepJson = "{\"formatVersion\": 1, \"ui\": " + QByteArray(100000, '[') + QByteArray(100000, ']') + "}";
+        const QByteArray deepJson
+            = "{\"formatVersion\": 1, \"ui\": " + QByteArray(100000, '[') + QByteArray(100000, ']') + "}";
         const auto json = io::readProject(deepJson, QStringLiteral("deep.bgproj"));
         QVERIFY(!json.ok());
-        QVERIFY2(json.errorText().contains(QStringLiteral("is not valid JSON")), qPrintable(json.errorText()));
+        QVERIFY2(
+            json.errorText().contains(QStringLiteral("is not valid JSON")), qPrintable(json.errorText()));
 
-        const auto parens = expr::parse(QString(5000, QLatin1Char('(')) + QStringLiteral("1") + QString(5000, QLatin1Char(')')));
-        QVERIFY2(parens.errorText().contains(QStringLiteral("nested deeper than %1 levels").arg(expr::kMaxDepth)), qPrintable(parens.errorText()));
+        const auto parens = expr::parse(
+            QString(5000, QLatin1Char('(')) + QStringLiteral("1") + QString(5000, QLatin1Char(')')));
+        QVERIFY2(
+            parens.errorText().contains(QStringLiteral("nested deeper than %1 levels").arg(expr::kMaxDepth)),
+            qPrintable(parens.errorText()));
         const auto chain = expr::parse(QStringLiteral("a") + QStringLiteral("+a").repeated(30000));
-        QVERIFY2(!chain.ok() && chain.errorText().contains(QString::number(expr::kMaxTreeDepth)), qPrintable(chain.errorText()));
+        QVERIFY2(!chain.ok() && chain.errorText().contains(QString::number(expr::kMaxTreeDepth)),
+            qPrintable(chain.errorText()));
         QVERIFY(expr::parse(QStringLiteral("a") + QStringLiteral("+a").repeated(1000)).ok());
 
-        const auto unit = units::parse(QString(10000, QLatin1Char('(')) + QStringLiteral("m") + QString(10000, QLatin1Char(')')));
+        const auto unit = units::parse(
+            QString(10000, QLatin1Char('(')) + QStringLiteral("m") + QString(10000, QLatin1Char(')')));
         QVERIFY(!unit.ok());
         QVERIFY(!unit.errorText().isEmpty());
         const auto exponent = units::parse(QStringLiteral("kg^-2147483648"));
-        QVERIFY2(exponent.errorText().contains(QStringLiteral("out of range")), qPrintable(exponent.errorText()));
+        QVERIFY2(
+            exponent.errorText().contains(QStringLiteral("out of range")), qPrintable(exponent.errorText()));
     }
 };
 

@@ -39,7 +39,8 @@ void writeAll(const QString& path, const QByteArray& bytes)
 std::map<QString, std::pair<qint64, QDateTime>> snapshot(const QString& folder)
 {
     std::map<QString, std::pair<qint64, QDateTime>> files;
-    QDirIterator it(folder, QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot, QDirIterator::Subdirectories);
+    QDirIterator it(folder, QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot,
+        QDirIterator::Subdirectories);
     while (it.hasNext()) {
         const QFileInfo info(it.next());
         files[info.filePath()] = { info.size(), info.lastModified() };
@@ -64,12 +65,17 @@ private Q_SLOTS:
         const QString project = root.filePath(QStringLiteral("project"));
         writeAll(project + QStringLiteral("/data/ok.csv"), "0,1\n");
         writeAll(root.filePath(QStringLiteral("secret.csv")), "0,42\n");
-        QVERIFY(QFile::link(root.filePath(QStringLiteral("secret.csv")), project + QStringLiteral("/link.csv")));
-        QVERIFY(QFile::link(project + QStringLiteral("/data/ok.csv"), project + QStringLiteral("/inner-link.csv")));
+        QVERIFY(
+            QFile::link(root.filePath(QStringLiteral("secret.csv")), project + QStringLiteral("/link.csv")));
+        QVERIFY(QFile::link(
+            project + QStringLiteral("/data/ok.csv"), project + QStringLiteral("/inner-link.csv")));
 
-        const auto resolve = [&](const QString& reference) { return io::resolveProjectDataFile(project, reference, QStringLiteral("here")); };
+        const auto resolve = [&](const QString& reference) {
+            return io::resolveProjectDataFile(project, reference, QStringLiteral("here"));
+        };
         QCOMPARE(resolve(QStringLiteral("data/ok.csv")).value(), project + QStringLiteral("/data/ok.csv"));
-        QCOMPARE(resolve(QStringLiteral("data/../data/./ok.csv")).value(), project + QStringLiteral("/data/ok.csv"));
+        QCOMPARE(resolve(QStringLiteral("data/../data/./ok.csv")).value(),
+            project + QStringLiteral("/data/ok.csv"));
         QVERIFY(resolve(QStringLiteral("inner-link.csv")).ok()); // a link that stays inside is fine
         const struct {
             QString reference;
@@ -82,7 +88,8 @@ private Q_SLOTS:
             { root.filePath(QStringLiteral("secret.csv")), QStringLiteral("is an absolute path") },
             { QStringLiteral("~/secret.csv"), QStringLiteral("is an absolute path") },
             { QStringLiteral("link.csv"), QStringLiteral("is a link that leads out") },
-            { QStringLiteral("missing.csv"), QStringLiteral("not found (looked for %1/missing.csv)").arg(project) },
+            { QStringLiteral("missing.csv"),
+                QStringLiteral("not found (looked for %1/missing.csv)").arg(project) },
             { QStringLiteral("data"), QStringLiteral("is not a file") },
             { QString(), QStringLiteral("expected the path of a file") },
         };
@@ -98,15 +105,19 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         Project p = test::loadExample(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
-        const auto fit = std::find_if(p.experiments.begin(), p.experiments.end(), [](const Experiment& e) { return e.kind == QStringLiteral("fit"); });
+        const auto fit = std::find_if(p.experiments.begin(), p.experiments.end(),
+            [](const Experiment& e) { return e.kind == QStringLiteral("fit"); });
         QVERIFY(fit != p.experiments.end());
-        for (const QString& data : { QStringLiteral("../../../../../../etc/passwd"), QStringLiteral("/etc/passwd") }) {
+        for (const QString& data :
+            { QStringLiteral("../../../../../../etc/passwd"), QStringLiteral("/etc/passwd") }) {
             fit->analysis.insert(QStringLiteral("data"), data);
             const auto result = runExperiment(p, *fit, {}, nullptr, dir.path());
             QVERIFY(!result.ok());
             const Diagnostic& d = result.errors().items().front();
-            QVERIFY2(d.location.startsWith(QStringLiteral("experiment '%1': analysis.data").arg(fit->name)), qPrintable(d.toString()));
-            QVERIFY2(d.message.contains(QStringLiteral("may only refer to files in its own folder")), qPrintable(d.toString()));
+            QVERIFY2(d.location.startsWith(QStringLiteral("experiment '%1': analysis.data").arg(fit->name)),
+                qPrintable(d.toString()));
+            QVERIFY2(d.message.contains(QStringLiteral("may only refer to files in its own folder")),
+                qPrintable(d.toString()));
             QVERIFY(!d.message.contains(QStringLiteral("root:"))); // nothing of the file was read
         }
     }
@@ -114,11 +125,12 @@ private Q_SLOTS:
     void libraryComponentsAreNamesNotPaths()
     {
         QTemporaryDir dir;
-        for (const QString& name : { QStringLiteral("../../etc/passwd"), QStringLiteral("/etc/passwd"), QStringLiteral("sub/x"),
-                 QStringLiteral(".."), QStringLiteral("..hidden"), QString() }) {
+        for (const QString& name : { QStringLiteral("../../etc/passwd"), QStringLiteral("/etc/passwd"),
+                 QStringLiteral("sub/x"), QStringLiteral(".."), QStringLiteral("..hidden"), QString() }) {
             const auto found = io::findLibraryComponent(name, dir.path());
             QVERIFY2(!found.ok(), qPrintable(name));
-            QVERIFY2(found.errorText().contains(QStringLiteral("not a valid name")), qPrintable(found.errorText()));
+            QVERIFY2(found.errorText().contains(QStringLiteral("not a valid name")),
+                qPrintable(found.errorText()));
         }
         // Through a project: the instance is named in the error.
         Project p;
@@ -130,12 +142,14 @@ private Q_SLOTS:
         p.graph.elements.emplace(instance.id, instance);
         const auto built = CompiledModel::build(p, {}, {}, dir.path());
         QVERIFY(!built.ok());
-        QVERIFY2(built.errorText().contains(QStringLiteral("evil")) && built.errorText().contains(QStringLiteral("not a valid name")),
+        QVERIFY2(built.errorText().contains(QStringLiteral("evil"))
+                && built.errorText().contains(QStringLiteral("not a valid name")),
             qPrintable(built.errorText()));
         // A missing component lists where it was looked for, the project's folder first.
         const auto missing = io::findLibraryComponent(QStringLiteral("no-such-component"), dir.path());
         QVERIFY(!missing.ok());
-        QVERIFY2(missing.errorText().contains(QDir(dir.path()).filePath(QStringLiteral("no-such-component.bgproj"))),
+        QVERIFY2(missing.errorText().contains(
+                     QDir(dir.path()).filePath(QStringLiteral("no-such-component.bgproj"))),
             qPrintable(missing.errorText()));
     }
 
@@ -163,14 +177,17 @@ private Q_SLOTS:
         p.graph.elements.emplace(top.id, top);
         const auto deep = CompiledModel::build(p);
         QVERIFY(!deep.ok());
-        QVERIFY2(deep.errorText().contains(QStringLiteral("submodels nest deeper than 32 levels")), qPrintable(deep.errorText()));
+        QVERIFY2(deep.errorText().contains(QStringLiteral("submodels nest deeper than 32 levels")),
+            qPrintable(deep.errorText()));
 
         // A definition that contains itself is a cycle, named as such, not a stack overflow.
         p.submodels.resize(1);
-        p.submodels[0].graph.elements.begin()->second.settings.insert(QStringLiteral("definition"), QStringLiteral("d0"));
+        p.submodels[0].graph.elements.begin()->second.settings.insert(
+            QStringLiteral("definition"), QStringLiteral("d0"));
         const auto cycle = CompiledModel::build(p);
         QVERIFY(!cycle.ok());
-        QVERIFY2(cycle.errorText().contains(QStringLiteral("recursive submodel definition: d0 -> d0")), qPrintable(cycle.errorText()));
+        QVERIFY2(cycle.errorText().contains(QStringLiteral("recursive submodel definition: d0 -> d0")),
+            qPrintable(cycle.errorText()));
     }
 
     void resultFilesStayInTheOutputFolder()
@@ -179,11 +196,13 @@ private Q_SLOTS:
         const QString out = root.filePath(QStringLiteral("out"));
         ExperimentResult result;
         result.independent = { 0.0, 1.0 };
-        for (const QString& name : { QStringLiteral("../escaped"), QStringLiteral("a/b"), QStringLiteral(".."), QStringLiteral("x\\y") }) {
+        for (const QString& name : { QStringLiteral("../escaped"), QStringLiteral("a/b"),
+                 QStringLiteral(".."), QStringLiteral("x\\y") }) {
             result.experiment = name;
             const auto written = io::writeResultFiles(result, out);
             QVERIFY2(!written.ok(), qPrintable(name));
-            QVERIFY2(written.errorText().contains(QStringLiteral("cannot be used as a file name")), qPrintable(written.errorText()));
+            QVERIFY2(written.errorText().contains(QStringLiteral("cannot be used as a file name")),
+                qPrintable(written.errorText()));
         }
         QVERIFY(!QFileInfo::exists(root.filePath(QStringLiteral("escaped.csv"))));
         result.experiment = QStringLiteral("fine");
@@ -199,7 +218,8 @@ private Q_SLOTS:
         const QString tree = root.filePath(QStringLiteral("copy"));
         int projects = 0;
         for (const QString& folder : { QStringLiteral("projects"), QStringLiteral("resources") }) {
-            QDirIterator it(test::sourcePath(folder), { QStringLiteral("*.bgproj"), QStringLiteral("*.csv") }, QDir::Files, QDirIterator::Subdirectories);
+            QDirIterator it(test::sourcePath(folder), { QStringLiteral("*.bgproj"), QStringLiteral("*.csv") },
+                QDir::Files, QDirIterator::Subdirectories);
             while (it.hasNext()) {
                 const QString source = it.next();
                 const QString target = tree + source.mid(test::sourcePath(QString()).size() - 1);
@@ -213,7 +233,8 @@ private Q_SLOTS:
             const QString path = it.next();
             auto document = Document::open(path);
             QVERIFY2(document.ok(), qPrintable(document.errorText()));
-            const auto compiled = CompiledModel::build(document.value()->project(), {}, {}, QFileInfo(path).absolutePath());
+            const auto compiled
+                = CompiledModel::build(document.value()->project(), {}, {}, QFileInfo(path).absolutePath());
             if (!compiled) // components with open ports do not compile alone; they must say so
                 QVERIFY(!firstError(compiled.errors()).isEmpty());
             ++projects;
@@ -255,20 +276,22 @@ private Q_SLOTS:
     {
         // The core links QtCore only and runs no other program; a call that starts one
         // anywhere in core/ would make "a project is data" a matter of luck.
-        const QStringList forbidden = { QStringLiteral("\\bQProcess\\b"), QStringLiteral("(?<![\\w.>])system\\s*\\("),
-            QStringLiteral("\\bpopen\\s*\\("), QStringLiteral("\\bexec[lv]p?e?\\s*\\("), QStringLiteral("\\bv?fork\\s*\\("),
-            QStringLiteral("\\bposix_spawn"), QStringLiteral("\\bdlopen\\b"), QStringLiteral("\\bQLibrary\\b"),
-            QStringLiteral("\\bQPluginLoader\\b") };
+        const QStringList forbidden = { QStringLiteral("\\bQProcess\\b"),
+            QStringLiteral("(?<![\\w.>])system\\s*\\("), QStringLiteral("\\bpopen\\s*\\("),
+            QStringLiteral("\\bexec[lv]p?e?\\s*\\("), QStringLiteral("\\bv?fork\\s*\\("),
+            QStringLiteral("\\bposix_spawn"), QStringLiteral("\\bdlopen\\b"),
+            QStringLiteral("\\bQLibrary\\b"), QStringLiteral("\\bQPluginLoader\\b") };
         int files = 0;
-        QDirIterator it(test::sourcePath(QStringLiteral("core")), { QStringLiteral("*.cpp"), QStringLiteral("*.h") }, QDir::Files,
-            QDirIterator::Subdirectories);
+        QDirIterator it(test::sourcePath(QStringLiteral("core")),
+            { QStringLiteral("*.cpp"), QStringLiteral("*.h") }, QDir::Files, QDirIterator::Subdirectories);
         while (it.hasNext()) {
             QFile file(it.next());
             QVERIFY(file.open(QIODevice::ReadOnly));
             const QString text = QString::fromUtf8(file.readAll());
             for (const QString& pattern : forbidden) {
                 const auto match = QRegularExpression(pattern).match(text);
-                QVERIFY2(!match.hasMatch(), qPrintable(QStringLiteral("%1 uses '%2'").arg(file.fileName(), match.captured())));
+                QVERIFY2(!match.hasMatch(),
+                    qPrintable(QStringLiteral("%1 uses '%2'").arg(file.fileName(), match.captured())));
             }
             ++files;
         }

@@ -15,8 +15,8 @@
 #include "core/experiment/parameter_sanity.h"
 #include "core/io/project_format.h"
 #include "core/model/validation.h"
-#include "core/solve/simulation.h"
 #include "core/reliability/random_graphs.h"
+#include "core/solve/simulation.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -30,7 +30,8 @@ using namespace paynter;
 namespace {
 
 enum Stage { Structure, Causality, Equations, Values, Tape, Compiled, StageCount };
-const char* const kStageNames[] = { "structure", "causality", "equations", "parameter values", "tape", "compiled" };
+const char* const kStageNames[]
+    = { "structure", "causality", "equations", "parameter values", "tape", "compiled" };
 
 struct Tally {
     std::array<int, StageCount> stoppedAt {};
@@ -47,7 +48,8 @@ QString unexplained(const Diagnostics& diagnostics)
     for (const Diagnostic& d : diagnostics)
         if (d.severity == Severity::Error && (d.location.isEmpty() || d.message.isEmpty()))
             return QStringLiteral("error without %1: '%2'")
-                .arg(d.location.isEmpty() ? QStringLiteral("a location") : QStringLiteral("a message"), d.toString());
+                .arg(d.location.isEmpty() ? QStringLiteral("a location") : QStringLiteral("a message"),
+                    d.toString());
     return {};
 }
 
@@ -135,8 +137,8 @@ void report(const char* what, const Tally& t)
 {
     qInfo("%s: %d graphs; stopped at structure %d, causality %d, equations %d, parameter values %d, tape %d; "
           "compiled %d; %d simulations, %d ended in an explained solver error",
-        what, t.total, t.stoppedAt[Structure], t.stoppedAt[Causality], t.stoppedAt[Equations], t.stoppedAt[Values], t.stoppedAt[Tape],
-        t.stoppedAt[Compiled], t.simulated, t.simulationErrors);
+        what, t.total, t.stoppedAt[Structure], t.stoppedAt[Causality], t.stoppedAt[Equations],
+        t.stoppedAt[Values], t.stoppedAt[Tape], t.stoppedAt[Compiled], t.simulated, t.simulationErrors);
 }
 
 } // namespace
@@ -190,7 +192,8 @@ private Q_SLOTS:
         report("mutated trees", tally);
         for (auto it = mutations.constBegin(); it != mutations.constEnd(); ++it)
             qInfo("  mutation '%s': %d", qPrintable(it.key()), it.value());
-        QVERIFY(tally.stoppedAt[Structure] > 0 && tally.stoppedAt[Causality] > 0 && tally.stoppedAt[Equations] > 0);
+        QVERIFY(tally.stoppedAt[Structure] > 0 && tally.stoppedAt[Causality] > 0
+            && tally.stoppedAt[Equations] > 0);
     }
 
     void unknownTypesInFilesAreRefusedAtTheirPath()
@@ -204,11 +207,13 @@ private Q_SLOTS:
             QJsonArray elements = root.value(QStringLiteral("elements")).toArray();
             const int victim = random.uniform(0, static_cast<int>(elements.size()) - 1);
             QJsonObject element = elements.at(victim).toObject();
-            element.insert(QStringLiteral("type"), random.pick(QStringList { QStringLiteral("Q"), QString(),
-                QStringLiteral("se"), QStringLiteral("junction"), QStringLiteral("0 ") }));
+            element.insert(QStringLiteral("type"),
+                random.pick(QStringList { QStringLiteral("Q"), QString(), QStringLiteral("se"),
+                    QStringLiteral("junction"), QStringLiteral("0 ") }));
             elements.replace(victim, element);
             root.insert(QStringLiteral("elements"), elements);
-            const auto result = io::readProject(QJsonDocument(root).toJson(), QStringLiteral("mutated.bgproj"));
+            const auto result
+                = io::readProject(QJsonDocument(root).toJson(), QStringLiteral("mutated.bgproj"));
             QVERIFY(!result.ok());
             QVERIFY(unexplained(result.errors()).isEmpty());
             const QString where = QStringLiteral("elements[%1].type").arg(victim);

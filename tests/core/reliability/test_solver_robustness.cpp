@@ -6,8 +6,8 @@
 #include "core/experiment/transient.h"
 #include "core/io/project_format.h"
 #include "core/kinds/run_experiment.h"
-#include "core/solve/simulation.h"
 #include "core/reliability/random_graphs.h"
+#include "core/solve/simulation.h"
 #include "support/project_support.h"
 
 #include <QRegularExpression>
@@ -32,15 +32,19 @@ Project rcCircuit(const QString& r, const QString& c, double stepTime = -1.0)
     g.project = p;
     ElementId source;
     if (stepTime < 0) {
-        source = g.add(ElementKind::Se, QStringLiteral("Vs"), { { QStringLiteral("effort"), QStringLiteral("V0") } });
+        source = g.add(
+            ElementKind::Se, QStringLiteral("Vs"), { { QStringLiteral("effort"), QStringLiteral("V0") } });
     } else {
         const ElementId step = g.add(ElementKind::Step, QStringLiteral("u"),
-            { { QStringLiteral("amplitude"), QStringLiteral("V0") }, { QStringLiteral("time"), QString::number(stepTime, 'g', 17) } });
+            { { QStringLiteral("amplitude"), QStringLiteral("V0") },
+                { QStringLiteral("time"), QString::number(stepTime, 'g', 17) } });
         source = g.add(ElementKind::MSe, QStringLiteral("Vs"), {}, { step });
     }
     const ElementId loop = g.add(ElementKind::OneJunction, QStringLiteral("loop"));
-    const ElementId resistor = g.add(ElementKind::R, QStringLiteral("R1"), { { QStringLiteral("R"), QStringLiteral("R") } });
-    const ElementId capacitor = g.add(ElementKind::C, QStringLiteral("C1"), { { QStringLiteral("C"), QStringLiteral("C") } });
+    const ElementId resistor
+        = g.add(ElementKind::R, QStringLiteral("R1"), { { QStringLiteral("R"), QStringLiteral("R") } });
+    const ElementId capacitor
+        = g.add(ElementKind::C, QStringLiteral("C1"), { { QStringLiteral("C"), QStringLiteral("C") } });
     g.bond(source, loop);
     g.bond(loop, resistor);
     g.bond(loop, capacitor);
@@ -81,14 +85,20 @@ private Q_SLOTS:
         // (its order-1 and 2 formulas are A-stable) -- both must give the right curve.
         test::GraphBuilder g;
         g.project.parameters = { { QStringLiteral("V0"), QStringLiteral("5"), QString(), {} } };
-        const ElementId source = g.add(ElementKind::Se, QStringLiteral("Vs"), { { QStringLiteral("effort"), QStringLiteral("V0") } });
+        const ElementId source = g.add(
+            ElementKind::Se, QStringLiteral("Vs"), { { QStringLiteral("effort"), QStringLiteral("V0") } });
         const ElementId node = g.add(ElementKind::ZeroJunction, QStringLiteral("node"));
         g.bond(source, node);
-        for (const auto& [name, tau] : { std::pair { QStringLiteral("fast"), 1e-6 }, std::pair { QStringLiteral("slow"), 1.0 } }) {
+        for (const auto& [name, tau] :
+            { std::pair { QStringLiteral("fast"), 1e-6 }, std::pair { QStringLiteral("slow"), 1.0 } }) {
             const ElementId loop = g.add(ElementKind::OneJunction, name);
             g.bond(node, loop);
-            g.bond(loop, g.add(ElementKind::R, QStringLiteral("R_") + name, { { QStringLiteral("R"), QStringLiteral("1") } }));
-            g.bond(loop, g.add(ElementKind::C, QStringLiteral("C_") + name, { { QStringLiteral("C"), QString::number(tau, 'g', 17) } }));
+            g.bond(loop,
+                g.add(ElementKind::R, QStringLiteral("R_") + name,
+                    { { QStringLiteral("R"), QStringLiteral("1") } }));
+            g.bond(loop,
+                g.add(ElementKind::C, QStringLiteral("C_") + name,
+                    { { QStringLiteral("C"), QString::number(tau, 'g', 17) } }));
         }
         g.project.outputs = { { QStringLiteral("slow"), QStringLiteral("C_slow.e"), QString() },
             { QStringLiteral("fast"), QStringLiteral("C_fast.e"), QString() } };
@@ -97,11 +107,15 @@ private Q_SLOTS:
             e.solver.maxSteps = 2000;
             const auto stiff = runExperiment(g.project, e);
             QVERIFY2(stiff.ok(), qPrintable(stiff.errorText()));
-            const double error = test::maxError(stiff.value(), QStringLiteral("slow"), [](double t) { return 5.0 * (1.0 - std::exp(-t)); });
+            const double error = test::maxError(
+                stiff.value(), QStringLiteral("slow"), [](double t) { return 5.0 * (1.0 - std::exp(-t)); });
             QVERIFY2(error < 1e-6, qPrintable(QString::number(error)));
-            const double fast = test::maxError(stiff.value(), QStringLiteral("fast"), [](double t) { return t > 0 ? 5.0 : 0.0; });
-            QVERIFY2(fast < 1e-5, qPrintable(QString::number(fast))); // 2e-6 relative: large steps over the decayed fast mode
-            qInfo("stiff model, %s: %ld steps, max error %.2g V", qPrintable(methodName(method)), stiff->statistics.steps, error);
+            const double fast = test::maxError(
+                stiff.value(), QStringLiteral("fast"), [](double t) { return t > 0 ? 5.0 : 0.0; });
+            QVERIFY2(fast < 1e-5,
+                qPrintable(QString::number(fast))); // 2e-6 relative: large steps over the decayed fast mode
+            qInfo("stiff model, %s: %ld steps, max error %.2g V", qPrintable(methodName(method)),
+                stiff->statistics.steps, error);
         }
     }
 
@@ -109,11 +123,14 @@ private Q_SLOTS:
     {
         // An LC oscillator at 159 kHz needs thousands of steps per 0.1 s output interval.
         test::GraphBuilder g;
-        const ElementId source = g.add(ElementKind::Se, QStringLiteral("Vs"), { { QStringLiteral("effort"), QStringLiteral("1") } });
+        const ElementId source = g.add(
+            ElementKind::Se, QStringLiteral("Vs"), { { QStringLiteral("effort"), QStringLiteral("1") } });
         const ElementId loop = g.add(ElementKind::OneJunction, QStringLiteral("loop"));
         g.bond(source, loop);
-        g.bond(loop, g.add(ElementKind::I, QStringLiteral("L1"), { { QStringLiteral("I"), QStringLiteral("1e-6") } }));
-        g.bond(loop, g.add(ElementKind::C, QStringLiteral("C1"), { { QStringLiteral("C"), QStringLiteral("1e-6") } }));
+        g.bond(loop,
+            g.add(ElementKind::I, QStringLiteral("L1"), { { QStringLiteral("I"), QStringLiteral("1e-6") } }));
+        g.bond(loop,
+            g.add(ElementKind::C, QStringLiteral("C1"), { { QStringLiteral("C"), QStringLiteral("1e-6") } }));
         g.project.outputs = { { QStringLiteral("v"), QStringLiteral("C1.e"), QString() } };
         for (const SolverMethod method : { SolverMethod::Adams, SolverMethod::Bdf }) {
             Experiment e = transient(1.0, 0.1, method);
@@ -121,7 +138,9 @@ private Q_SLOTS:
             const auto failed = runExperiment(g.project, e);
             QVERIFY(!failed.ok());
             const QString message = failed.errorText();
-            QVERIFY2(message.contains(QStringLiteral("too much work: more than 200 steps in one output interval")), qPrintable(message));
+            QVERIFY2(
+                message.contains(QStringLiteral("too much work: more than 200 steps in one output interval")),
+                qPrintable(message));
             const double reached = timeReached(message);
             QVERIFY2(reached > 0.0 && reached < 0.1, qPrintable(message));
             qInfo("%s: %s", qPrintable(methodName(method)), qPrintable(message));
@@ -134,7 +153,8 @@ private Q_SLOTS:
         const Project p = rcCircuit(QStringLiteral("-1000"), QStringLiteral("1e-3"));
         const auto compiled = CompiledModel::build(p);
         QVERIFY(compiled.ok());
-        QVERIFY2(compiled->notes.toString().contains(QStringLiteral("element 'R1': warning: parameter R = -1000: a negative resistance")),
+        QVERIFY2(compiled->notes.toString().contains(
+                     QStringLiteral("element 'R1': warning: parameter R = -1000: a negative resistance")),
             qPrintable(compiled->notes.toString()));
 
         for (const SolverMethod method : { SolverMethod::Bdf, SolverMethod::Adams, SolverMethod::Rk4 }) {
@@ -143,7 +163,9 @@ private Q_SLOTS:
             const auto result = runExperiment(p, e);
             QVERIFY(!result.ok());
             const QString message = result.errorText();
-            QVERIFY2(message.contains(QStringLiteral("of element 'C1'")) && message.contains(QStringLiteral("unstable")), qPrintable(message));
+            QVERIFY2(message.contains(QStringLiteral("of element 'C1'"))
+                    && message.contains(QStringLiteral("unstable")),
+                qPrintable(message));
             const double expected = std::log(1e100 / (1e-3 * 5.0) + 1.0);
             const double reached = timeReached(message);
             QVERIFY2(reached >= expected - 1e-9 && reached <= expected + 0.5 + 1e-9,
@@ -160,16 +182,23 @@ private Q_SLOTS:
             QMap<QString, QString> overrides;
             QString expected;
         } cases[] = {
-            { { { QStringLiteral("m"), QStringLiteral("0") } }, QStringLiteral("element 'mass': parameter I = 0: an inertance (mass) must be positive") },
-            { { { QStringLiteral("mass.I"), QStringLiteral("-2") } }, QStringLiteral("element 'mass': parameter I = -2: an inertance (mass) must be positive") },
-            { { { QStringLiteral("spring.C"), QStringLiteral("0") } }, QStringLiteral("element 'spring': parameter C = 0: a capacitance (compliance) must be positive") },
-            { { { QStringLiteral("k"), QStringLiteral("-100") } }, QStringLiteral("element 'spring': parameter C = -0.01: a capacitance (compliance) must be positive") },
+            { { { QStringLiteral("m"), QStringLiteral("0") } },
+                QStringLiteral("element 'mass': parameter I = 0: an inertance (mass) must be positive") },
+            { { { QStringLiteral("mass.I"), QStringLiteral("-2") } },
+                QStringLiteral("element 'mass': parameter I = -2: an inertance (mass) must be positive") },
+            { { { QStringLiteral("spring.C"), QStringLiteral("0") } },
+                QStringLiteral(
+                    "element 'spring': parameter C = 0: a capacitance (compliance) must be positive") },
+            { { { QStringLiteral("k"), QStringLiteral("-100") } },
+                QStringLiteral(
+                    "element 'spring': parameter C = -0.01: a capacitance (compliance) must be positive") },
         };
         for (const auto& c : cases) {
             const auto result = runExperiment(msd, e, c.overrides);
             QVERIFY(!result.ok());
             QVERIFY2(result.errorText().contains(c.expected), qPrintable(result.errorText()));
-            QVERIFY(!result.errorText().contains(QStringLiteral("solver failed"))); // refused before simulating
+            QVERIFY(
+                !result.errorText().contains(QStringLiteral("solver failed"))); // refused before simulating
         }
         QVERIFY(runExperiment(msd, e).ok());
     }
@@ -178,14 +207,17 @@ private Q_SLOTS:
     {
         const Project msd = test::loadExample(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
         const Experiment e = msd.experiments.front();
-        for (const QString& formula : { QStringLiteral("1/0"), QStringLiteral("sqrt(-1)"), QStringLiteral("1e308*10"),
-                 QStringLiteral("log(0)"), QStringLiteral("0/0") }) {
+        for (const QString& formula : { QStringLiteral("1/0"), QStringLiteral("sqrt(-1)"),
+                 QStringLiteral("1e308*10"), QStringLiteral("log(0)"), QStringLiteral("0/0") }) {
             const auto result = runExperiment(msd, e, { { QStringLiteral("b"), formula } });
             QVERIFY2(!result.ok(), qPrintable(formula));
-            QVERIFY2(result.errorText().contains(QStringLiteral("parameter 'b'")), qPrintable(result.errorText()));
+            QVERIFY2(
+                result.errorText().contains(QStringLiteral("parameter 'b'")), qPrintable(result.errorText()));
             // Through a dependent parameter, the error still names where it started.
-            const auto dependent = runExperiment(msd, e, { { QStringLiteral("damper.R"), QStringLiteral("b*") + formula } });
-            QVERIFY2(!dependent.ok() && dependent.errorText().contains(QStringLiteral("parameter 'damper.R'")),
+            const auto dependent
+                = runExperiment(msd, e, { { QStringLiteral("damper.R"), QStringLiteral("b*") + formula } });
+            QVERIFY2(
+                !dependent.ok() && dependent.errorText().contains(QStringLiteral("parameter 'damper.R'")),
                 qPrintable(dependent.errorText()));
         }
     }
@@ -219,7 +251,8 @@ private Q_SLOTS:
         const Project p = rcCircuit(QStringLiteral("1"), QStringLiteral("1"));
         const auto result = runExperiment(p, transient(1e6, 1e-6));
         QVERIFY(!result.ok());
-        QVERIFY2(result.errorText().contains(QStringLiteral("1e+12 output points")), qPrintable(result.errorText()));
+        QVERIFY2(result.errorText().contains(QStringLiteral("1e+12 output points")),
+            qPrintable(result.errorText()));
     }
 
     void transientRunsCanBeCancelledFromAnotherThread()
@@ -245,7 +278,8 @@ private Q_SLOTS:
             cancel = true;
             worker.join();
             QVERIFY(!result.ok());
-            QVERIFY2(result.errorText().contains(QStringLiteral("cancelled")), qPrintable(result.errorText()));
+            QVERIFY2(
+                result.errorText().contains(QStringLiteral("cancelled")), qPrintable(result.errorText()));
             QVERIFY(timeReached(result.errorText()) < 1e6);
         }
     }

@@ -17,7 +17,7 @@ using namespace paynter;
 namespace {
 
 struct Accounting {
-    QStringList delivered;  // integrators of source power
+    QStringList delivered; // integrators of source power
     QStringList dissipated; // integrators of resistor power
 };
 
@@ -28,8 +28,8 @@ Accounting addPowerIntegrators(Project& p)
     Accounting a;
     std::vector<std::pair<ElementId, Element>> originals(p.graph.elements.begin(), p.graph.elements.end());
     std::uint32_t next = p.graph.nextElementId().value;
-    const auto add = [&](ElementKind kind, const QString& name, QMap<QString, QString> parameters, std::vector<ElementId> inputs,
-                         QMap<QString, QString> settings) {
+    const auto add = [&](ElementKind kind, const QString& name, QMap<QString, QString> parameters,
+                         std::vector<ElementId> inputs, QMap<QString, QString> settings) {
         Element e;
         e.id = ElementId { next++ };
         e.kind = kind;
@@ -41,8 +41,8 @@ Accounting addPowerIntegrators(Project& p)
         return e.id;
     };
     for (const auto& [id, element] : originals) {
-        const bool source = element.kind == ElementKind::Se || element.kind == ElementKind::Sf || element.kind == ElementKind::MSe
-            || element.kind == ElementKind::MSf;
+        const bool source = element.kind == ElementKind::Se || element.kind == ElementKind::Sf
+            || element.kind == ElementKind::MSe || element.kind == ElementKind::MSf;
         if (!source && element.kind != ElementKind::R)
             continue;
         const auto bonds = p.graph.bondsOf(id);
@@ -52,11 +52,14 @@ Accounting addPowerIntegrators(Project& p)
         const double sign = source ? (outward ? 1.0 : -1.0) : (outward ? -1.0 : 1.0);
         const QString name = QStringLiteral("W_") + element.name;
         const ElementId e = add(ElementKind::Sensor, name + QStringLiteral("_e"), {}, {},
-            { { QStringLiteral("of"), element.name }, { QStringLiteral("quantity"), QStringLiteral("effort") } });
+            { { QStringLiteral("of"), element.name },
+                { QStringLiteral("quantity"), QStringLiteral("effort") } });
         const ElementId f = add(ElementKind::Sensor, name + QStringLiteral("_f"), {}, {},
-            { { QStringLiteral("of"), element.name }, { QStringLiteral("quantity"), QStringLiteral("flow") } });
+            { { QStringLiteral("of"), element.name },
+                { QStringLiteral("quantity"), QStringLiteral("flow") } });
         const ElementId product = add(ElementKind::Product, name + QStringLiteral("_p"), {}, { e, f }, {});
-        const ElementId gain = add(ElementKind::Gain, name + QStringLiteral("_s"), { { QStringLiteral("k"), QString::number(sign) } }, { product }, {});
+        const ElementId gain = add(ElementKind::Gain, name + QStringLiteral("_s"),
+            { { QStringLiteral("k"), QString::number(sign) } }, { product }, {});
         add(ElementKind::Integrator, name, {}, { gain }, {});
         p.outputs.push_back({ name, name, QString() });
         (source ? a.delivered : a.dissipated) << name;
@@ -71,7 +74,8 @@ double storedEnergy(const Project& p, const ExperimentResult& r, const CompiledM
         if (!isStorage(e.kind))
             continue;
         const double state = test::column(r, e.name).values[row];
-        const QString parameter = e.name + (e.kind == ElementKind::C ? QStringLiteral(".C") : QStringLiteral(".I"));
+        const QString parameter
+            = e.name + (e.kind == ElementKind::C ? QStringLiteral(".C") : QStringLiteral(".I"));
         const double value = model.system.parameters.value(model.system.parameters.indexOf(parameter));
         energy += state * state / (2.0 * value);
     }
@@ -116,7 +120,8 @@ private Q_SLOTS:
             withTwoSources += accounting.delivered.size() > 1 ? 1 : 0;
 
             const std::size_t last = r->independent.size() - 1;
-            const double stored = storedEnergy(p, r.value(), compiled.value(), last) - storedEnergy(p, r.value(), compiled.value(), 0);
+            const double stored = storedEnergy(p, r.value(), compiled.value(), last)
+                - storedEnergy(p, r.value(), compiled.value(), 0);
             double delivered = 0.0, lost = 0.0;
             for (const QString& w : accounting.delivered)
                 delivered += test::column(r.value(), w).values.back();
@@ -130,9 +135,14 @@ private Q_SLOTS:
                 scale = std::max(scale, storedEnergy(p, r.value(), compiled.value(), row));
             QVERIFY2(lost >= -1e-9, "resistors must not generate energy");
             QVERIFY2(std::abs(stored - (delivered - lost)) <= 1e-6 * scale,
-                qPrintable(QStringLiteral("trial %1: stored %2, delivered %3, dissipated %4").arg(trial).arg(stored).arg(delivered).arg(lost)));
+                qPrintable(QStringLiteral("trial %1: stored %2, delivered %3, dissipated %4")
+                               .arg(trial)
+                               .arg(stored)
+                               .arg(delivered)
+                               .arg(lost)));
         }
-        qInfo("two-port energy balance: %d graphs simulated (%d with TF/GY, %d with a modulated source, %d with two "
+        qInfo("two-port energy balance: %d graphs simulated (%d with TF/GY, %d with a modulated source, %d "
+              "with two "
               "sources), %d refused with a message",
             simulated, withTwoPorts, withModulated, withTwoSources, refused);
         QVERIFY(simulated >= 150);

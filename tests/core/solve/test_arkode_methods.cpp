@@ -15,7 +15,8 @@ using test::column;
 
 namespace {
 
-const SolverMethod kArkodeMethods[] = { SolverMethod::ArkodeEsdirk, SolverMethod::ArkodeSdirk, SolverMethod::ArkodeKvaerno };
+const SolverMethod kArkodeMethods[]
+    = { SolverMethod::ArkodeEsdirk, SolverMethod::ArkodeSdirk, SolverMethod::ArkodeKvaerno };
 
 ExperimentResult run(const Project& p, const Experiment& e)
 {
@@ -91,11 +92,13 @@ private Q_SLOTS:
             e.solver.absTol = 1e-14;
             const auto r = run(p, e);
             QCOMPARE(r.statistics.method, methodName(m));
-            QVERIFY2(r.statistics.reason.contains(QStringLiteral("declared linear")), qPrintable(r.statistics.reason));
+            QVERIFY2(r.statistics.reason.contains(QStringLiteral("declared linear")),
+                qPrintable(r.statistics.reason));
             QVERIFY(r.statistics.steps > 0);
-            const double error = test::maxError(r, QStringLiteral("v_C"), [&](double t) { return secondOrderStep(t - t0, w0, zeta); });
-            qInfo("%s: %ld steps, %ld Jacobians, max error %.2g V", qPrintable(methodName(m)), r.statistics.steps,
-                r.statistics.jacobianEvaluations, error);
+            const double error = test::maxError(
+                r, QStringLiteral("v_C"), [&](double t) { return secondOrderStep(t - t0, w0, zeta); });
+            qInfo("%s: %ld steps, %ld Jacobians, max error %.2g V", qPrintable(methodName(m)),
+                r.statistics.steps, r.statistics.jacobianEvaluations, error);
             QVERIFY2(error < 1e-7, qPrintable(QString::number(error)));
         }
     }
@@ -111,9 +114,12 @@ private Q_SLOTS:
             e.solver.relTol = 1e-10;
             const auto r = run(p, e);
             QCOMPARE(r.statistics.method, methodName(m));
-            QVERIFY2(!r.statistics.reason.contains(QStringLiteral("declared linear")), qPrintable(r.statistics.reason));
-            const double difference = relativeDifference(column(r, QStringLiteral("v_C")).values, column(cvode, QStringLiteral("v_C")).values);
-            qInfo("%s: %ld steps, vs CVODE BDF rtol 1e-12: %.2g", qPrintable(methodName(m)), r.statistics.steps, difference);
+            QVERIFY2(!r.statistics.reason.contains(QStringLiteral("declared linear")),
+                qPrintable(r.statistics.reason));
+            const double difference = relativeDifference(
+                column(r, QStringLiteral("v_C")).values, column(cvode, QStringLiteral("v_C")).values);
+            qInfo("%s: %ld steps, vs CVODE BDF rtol 1e-12: %.2g", qPrintable(methodName(m)),
+                r.statistics.steps, difference);
             QVERIFY(difference < 1e-7);
         }
     }

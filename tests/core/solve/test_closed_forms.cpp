@@ -1,8 +1,8 @@
 // Every example project simulated and compared with its closed-form (or independently
 // derived) solution. Tolerances are stated per test; they are far above the solver
 // tolerances set in the projects, and far below any modelling error.
-#include "support/project_support.h"
 #include "core/kinds/run_experiment.h"
+#include "support/project_support.h"
 
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -15,7 +15,8 @@ using test::maxError;
 
 namespace {
 
-ExperimentResult runExample(const QString& file, const QString& experiment, const QMap<QString, QString>& overrides = {})
+ExperimentResult runExample(
+    const QString& file, const QString& experiment, const QMap<QString, QString>& overrides = {})
 {
     const Project p = test::loadExample(QStringLiteral("projects/examples/") + file);
     const Experiment* e = p.experiment(experiment);
@@ -57,7 +58,9 @@ private Q_SLOTS:
         const double R = 10, L = 0.1, C = 100e-6, t0 = 0.01;
         const double w0 = 1 / std::sqrt(L * C), zeta = R / 2 * std::sqrt(C / L);
         const double wd = w0 * std::sqrt(1 - zeta * zeta);
-        QVERIFY(maxError(r, QStringLiteral("v_C"), [&](double t) { return secondOrderStep(t - t0, w0, zeta); }) < 1e-6);
+        QVERIFY(maxError(r, QStringLiteral("v_C"), [&](double t) {
+            return secondOrderStep(t - t0, w0, zeta);
+        }) < 1e-6);
         QVERIFY(maxError(r, QStringLiteral("i"), [&](double t) {
             const double tau = t - t0;
             return tau < 0 ? 0.0 : C * std::exp(-zeta * w0 * tau) * w0 * w0 / wd * std::sin(wd * tau);
@@ -88,12 +91,15 @@ private Q_SLOTS:
         };
         // Relative to the peaks (about 240 rad/s and 12 A): 1e-6; the global error of
         // CVODE at rtol = 1e-8 over 1000 time constants measured 1e-7.
-        const double speedError = maxError(r, QStringLiteral("speed"), [&](double t) { return state(t)[1] / J; });
-        const double currentError = maxError(r, QStringLiteral("current"), [&](double t) { return state(t)[0] / La; });
+        const double speedError
+            = maxError(r, QStringLiteral("speed"), [&](double t) { return state(t)[1] / J; });
+        const double currentError
+            = maxError(r, QStringLiteral("current"), [&](double t) { return state(t)[0] / La; });
         QVERIFY2(speedError < 240 * 1e-6, qPrintable(QString::number(speedError)));
         QVERIFY2(currentError < 12 * 1e-6, qPrintable(QString::number(currentError)));
         // Steady speed K U / (Ra b + K^2) = 239.04 rad/s.
-        QVERIFY(test::closeRelative(test::column(r, QStringLiteral("speed")).values.back(), K * U / (Ra * b + K * K), 1e-7));
+        QVERIFY(test::closeRelative(
+            test::column(r, QStringLiteral("speed")).values.back(), K * U / (Ra * b + K * K), 1e-7));
     }
 
     void derivativeCausalityEqualsOneMass()
@@ -101,8 +107,12 @@ private Q_SLOTS:
         const auto r = runExample(QStringLiteral("coupled-masses.bgproj"), QStringLiteral("push"));
         const double F = 20, b = 10, m1 = 2, m2 = 3, M = m1 + m2;
         // Hand-reduced model: one mass M, v = F/b (1 - exp(-b t / M)); mass 2 feels m2 dv/dt.
-        QVERIFY(maxError(r, QStringLiteral("velocity"), [&](double t) { return F / b * (1 - std::exp(-b * t / M)); }) < 1e-7);
-        QVERIFY(maxError(r, QStringLiteral("force_on_mass2"), [&](double t) { return m2 * F / M * std::exp(-b * t / M); }) < 1e-6);
+        QVERIFY(maxError(r, QStringLiteral("velocity"), [&](double t) {
+            return F / b * (1 - std::exp(-b * t / M));
+        }) < 1e-7);
+        QVERIFY(maxError(r, QStringLiteral("force_on_mass2"), [&](double t) {
+            return m2 * F / M * std::exp(-b * t / M);
+        }) < 1e-6);
     }
 
     void algebraicLoopEqualsReducedModel()
@@ -113,7 +123,8 @@ private Q_SLOTS:
         const double a = (1 / (R3 * G) - 1) / (R3 * C), c = Vs / (R1 * G) / (R3 * C);
         const auto vC = [&](double t) { return c / -a * (1 - std::exp(a * t)); };
         QVERIFY(maxError(r, QStringLiteral("v_C"), vC) < 1e-7);
-        QVERIFY(maxError(r, QStringLiteral("v_node"), [&](double t) { return (Vs / R1 + vC(t) / R3) / G; }) < 1e-7);
+        QVERIFY(maxError(r, QStringLiteral("v_node"), [&](double t) { return (Vs / R1 + vC(t) / R3) / G; })
+            < 1e-7);
     }
 
     void adamsBdfAndRk4Agree()
@@ -136,9 +147,12 @@ private Q_SLOTS:
     void setOverrideChangesTheRun()
     {
         // --set k=400 doubles omega0 and quarters the static deflection.
-        const auto r = runExample(QStringLiteral("mass-spring-damper.bgproj"), QStringLiteral("step"), { { QStringLiteral("k"), QStringLiteral("400") } });
+        const auto r = runExample(QStringLiteral("mass-spring-damper.bgproj"), QStringLiteral("step"),
+            { { QStringLiteral("k"), QStringLiteral("400") } });
         const double zeta = 2 / (2 * std::sqrt(400.0));
-        QVERIFY(maxError(r, QStringLiteral("displacement"), [&](double t) { return 1000 * 10.0 / 400 * secondOrderStep(t, 20, zeta); }) < 1e-5);
+        QVERIFY(maxError(r, QStringLiteral("displacement"), [&](double t) {
+            return 1000 * 10.0 / 400 * secondOrderStep(t, 20, zeta);
+        }) < 1e-5);
     }
 };
 

@@ -7,8 +7,8 @@
 #include "core/io/project_format.h"
 #include "core/kinds/run_experiment.h"
 
-#include <QFile>
 #include "support/project_support.h"
+#include <QFile>
 
 #include <QTest>
 
@@ -23,11 +23,11 @@ struct RandomGraph {
     std::uint32_t nextElement = 1;
     std::uint32_t nextBond = 1;
     QStringList storageC, storageI; // element names
-    QStringList powerIntegrals;      // integrator names: energy delivered (+) or dissipated (-)
+    QStringList powerIntegrals; // integrator names: energy delivered (+) or dissipated (-)
     QStringList dissipated;
 
-    ElementId add(ElementKind kind, const QString& name, QMap<QString, QString> parameters = {}, std::vector<ElementId> inputs = {},
-        QMap<QString, QString> settings = {})
+    ElementId add(ElementKind kind, const QString& name, QMap<QString, QString> parameters = {},
+        std::vector<ElementId> inputs = {}, QMap<QString, QString> settings = {})
     {
         Element e;
         e.id = ElementId { nextElement++ };
@@ -43,16 +43,20 @@ struct RandomGraph {
     void bond(ElementId from, ElementId to)
     {
         const BondId id { nextBond++ };
-        project.graph.bonds[id] = Bond { id, QString(), PortRef { from, QStringLiteral("p") }, PortRef { to, QStringLiteral("p") } };
+        project.graph.bonds[id] = Bond { id, QString(), PortRef { from, QStringLiteral("p") },
+            PortRef { to, QStringLiteral("p") } };
     }
 
     // Adds sensors and an integrator of e*f*sign for the element's bond.
     void integratePower(const QString& element, double sign, const QString& name)
     {
-        const auto e = add(ElementKind::Sensor, name + QStringLiteral("_e"), {}, {}, { { QStringLiteral("of"), element }, { QStringLiteral("quantity"), QStringLiteral("effort") } });
-        const auto f = add(ElementKind::Sensor, name + QStringLiteral("_f"), {}, {}, { { QStringLiteral("of"), element }, { QStringLiteral("quantity"), QStringLiteral("flow") } });
+        const auto e = add(ElementKind::Sensor, name + QStringLiteral("_e"), {}, {},
+            { { QStringLiteral("of"), element }, { QStringLiteral("quantity"), QStringLiteral("effort") } });
+        const auto f = add(ElementKind::Sensor, name + QStringLiteral("_f"), {}, {},
+            { { QStringLiteral("of"), element }, { QStringLiteral("quantity"), QStringLiteral("flow") } });
         const auto p = add(ElementKind::Product, name + QStringLiteral("_p"), {}, { e, f });
-        const auto s = add(ElementKind::Gain, name + QStringLiteral("_s"), { { QStringLiteral("k"), QString::number(sign) } }, { p });
+        const auto s = add(ElementKind::Gain, name + QStringLiteral("_s"),
+            { { QStringLiteral("k"), QString::number(sign) } }, { p });
         add(ElementKind::Integrator, name, {}, { s });
         project.outputs.push_back({ name, name, QString() });
     }
@@ -67,7 +71,8 @@ RandomGraph generate(std::mt19937& rng)
     const int junctions = std::uniform_int_distribution<int>(1, 5)(rng);
     std::vector<ElementId> js;
     for (int j = 0; j < junctions; ++j) {
-        js.push_back(g.add(coin(rng) ? ElementKind::ZeroJunction : ElementKind::OneJunction, QStringLiteral("J%1").arg(j)));
+        js.push_back(g.add(
+            coin(rng) ? ElementKind::ZeroJunction : ElementKind::OneJunction, QStringLiteral("J%1").arg(j)));
         if (j > 0) {
             const ElementId parent = js[std::uniform_int_distribution<int>(0, j - 1)(rng)];
             coin(rng) ? g.bond(parent, js.back()) : g.bond(js.back(), parent);
@@ -137,17 +142,26 @@ private Q_SLOTS:
             auto r = runExperiment(g.project, e);
             QVERIFY2(r.ok(), qPrintable(r.errorText()));
             ++simulated;
-            const auto final = [&](const QString& name) { return test::column(r.value(), name).values.back(); };
+            const auto final
+                = [&](const QString& name) { return test::column(r.value(), name).values.back(); };
             // Storage in derivative causality starts with the energy its constraint imposes.
             const auto storedAt = [&](std::size_t row) {
                 double energy = 0.0;
                 for (const QString& c : g.storageC) {
                     const double q = test::column(r.value(), c).values[row];
-                    energy += q * q / (2 * g.project.graph.elementByName(c)->parameters.value(QStringLiteral("C")).toDouble());
+                    energy += q * q
+                        / (2
+                            * g.project.graph.elementByName(c)
+                                  ->parameters.value(QStringLiteral("C"))
+                                  .toDouble());
                 }
                 for (const QString& i : g.storageI) {
                     const double p = test::column(r.value(), i).values[row];
-                    energy += p * p / (2 * g.project.graph.elementByName(i)->parameters.value(QStringLiteral("I")).toDouble());
+                    energy += p * p
+                        / (2
+                            * g.project.graph.elementByName(i)
+                                  ->parameters.value(QStringLiteral("I"))
+                                  .toDouble());
                 }
                 return energy;
             };
@@ -157,15 +171,21 @@ private Q_SLOTS:
                 lost += final(w);
             const double delivered = final(QStringLiteral("W_in"));
             QVERIFY2(lost >= -1e-9, "resistors must not generate energy");
-            if (std::abs(stored - (delivered - lost)) > 1e-6 * std::max(1.0, std::abs(delivered)) && qEnvironmentVariableIsSet("PAYNTER_DUMP")) {
+            if (std::abs(stored - (delivered - lost)) > 1e-6 * std::max(1.0, std::abs(delivered))
+                && qEnvironmentVariableIsSet("PAYNTER_DUMP")) {
                 QFile dump(QStringLiteral("/tmp/energy-trial.bgproj"));
                 if (dump.open(QIODevice::WriteOnly))
                     dump.write(io::writeProject(g.project));
             }
             QVERIFY2(std::abs(stored - (delivered - lost)) <= 1e-6 * std::max(1.0, std::abs(delivered)),
-                qPrintable(QStringLiteral("trial %1: stored %2, delivered %3, dissipated %4").arg(trial).arg(stored).arg(delivered).arg(lost)));
+                qPrintable(QStringLiteral("trial %1: stored %2, delivered %3, dissipated %4")
+                               .arg(trial)
+                               .arg(stored)
+                               .arg(delivered)
+                               .arg(lost)));
         }
-        qInfo("energy balance: %d graphs simulated, %d refused with a message, %d with derivative causality", simulated, refused, withDerivative);
+        qInfo("energy balance: %d graphs simulated, %d refused with a message, %d with derivative causality",
+            simulated, refused, withDerivative);
         QVERIFY(simulated >= 100);
         QVERIFY(withDerivative >= 5);
     }

@@ -29,7 +29,8 @@ ExperimentResult run(const Project& p, const Experiment& e, const QMap<QString, 
     return r.value();
 }
 
-ExperimentResult runExample(const QString& file, const QString& experiment, SolverMethod method = SolverMethod::Exact)
+ExperimentResult runExample(
+    const QString& file, const QString& experiment, SolverMethod method = SolverMethod::Exact)
 {
     const Project p = test::loadExample(QStringLiteral("projects/examples/") + file);
     Experiment e = *p.experiment(experiment);
@@ -38,8 +39,7 @@ ExperimentResult runExample(const QString& file, const QString& experiment, Solv
 }
 
 // Largest |actual - expected(t)| over the run, relative to the largest |expected|.
-template <typename Exact>
-double relativeError(const ExperimentResult& r, const QString& name, Exact exact)
+template <typename Exact> double relativeError(const ExperimentResult& r, const QString& name, Exact exact)
 {
     const auto& values = column(r, name).values;
     double worst = 0.0, size = 0.0;
@@ -72,7 +72,8 @@ double secondOrderStep(double t, double omega0, double zeta)
 Project rcProject(const QString& source, const QString& solver = QStringLiteral("\"method\": \"auto\""),
     const QString& resistorLaw = {}, double stop = 1.0)
 {
-    const QString law = resistorLaw.isEmpty() ? QString() : QStringLiteral(", \"law\": \"%1\"").arg(resistorLaw);
+    const QString law
+        = resistorLaw.isEmpty() ? QString() : QStringLiteral(", \"law\": \"%1\"").arg(resistorLaw);
     const QString json = QStringLiteral(R"({ "formatVersion": 1, "name": "rc",
   "elements": [ %1,
     { "id": 2, "type": "MSe", "name": "Vs", "position": [0, 0], "inputs": [1] },
@@ -94,7 +95,8 @@ Project rcProject(const QString& source, const QString& solver = QStringLiteral(
 
 QString signalBlock(const QString& type, const QString& parameters, const QString& extra = {})
 {
-    return QStringLiteral(R"({ "id": 1, "type": "%1", "name": "u", "position": [-100, 0], "parameters": { %2 }%3 })")
+    return QStringLiteral(
+        R"({ "id": 1, "type": "%1", "name": "u", "position": [-100, 0], "parameters": { %2 }%3 })")
         .arg(type, parameters, extra);
 }
 
@@ -111,20 +113,33 @@ double rampResponse(double t, double t0)
 Project ladderProject(int sections)
 {
     QStringList elements, bonds;
-    elements << QStringLiteral(R"({ "id": 1, "type": "Se", "name": "U", "position": [0, 0], "parameters": { "effort": "1" } })");
+    elements << QStringLiteral(
+        R"({ "id": 1, "type": "Se", "name": "U", "position": [0, 0], "parameters": { "effort": "1" } })");
     int id = 2, bond = 1, previous = 1;
     for (int k = 0; k < sections; ++k) {
         const double capacitance = std::pow(10.0, -8.0 * k / (sections - 1));
         const int one = id++, r = id++, zero = id++, c = id++;
-        elements << QStringLiteral(R"({ "id": %1, "type": "1", "name": "s%2", "position": [0, 0] })").arg(one).arg(k)
-                 << QStringLiteral(R"({ "id": %1, "type": "R", "name": "R%2", "position": [0, 0], "parameters": { "R": "1" } })").arg(r).arg(k)
-                 << QStringLiteral(R"({ "id": %1, "type": "0", "name": "n%2", "position": [0, 0] })").arg(zero).arg(k)
-                 << QStringLiteral(R"({ "id": %1, "type": "C", "name": "C%2", "position": [0, 0], "parameters": { "C": "%3" } })")
-                        .arg(c)
-                        .arg(k)
-                        .arg(capacitance, 0, 'g', 17);
+        elements
+            << QStringLiteral(R"({ "id": %1, "type": "1", "name": "s%2", "position": [0, 0] })")
+                   .arg(one)
+                   .arg(k)
+            << QStringLiteral(
+                   R"({ "id": %1, "type": "R", "name": "R%2", "position": [0, 0], "parameters": { "R": "1" } })")
+                   .arg(r)
+                   .arg(k)
+            << QStringLiteral(R"({ "id": %1, "type": "0", "name": "n%2", "position": [0, 0] })")
+                   .arg(zero)
+                   .arg(k)
+            << QStringLiteral(
+                   R"({ "id": %1, "type": "C", "name": "C%2", "position": [0, 0], "parameters": { "C": "%3" } })")
+                   .arg(c)
+                   .arg(k)
+                   .arg(capacitance, 0, 'g', 17);
         const auto link = [&](int from, int to) {
-            bonds << QStringLiteral(R"({ "id": %1, "from": { "element": %2 }, "to": { "element": %3 } })").arg(bond++).arg(from).arg(to);
+            bonds << QStringLiteral(R"({ "id": %1, "from": { "element": %2 }, "to": { "element": %3 } })")
+                         .arg(bond++)
+                         .arg(from)
+                         .arg(to);
         };
         link(previous, one);
         link(one, r);
@@ -135,9 +150,11 @@ Project ladderProject(int sections)
     QStringList outputs;
     for (int k = 0; k < sections; ++k)
         outputs << QStringLiteral(R"({ "name": "v%1", "quantity": "C%1.e" })").arg(k);
-    const QString json = QStringLiteral(R"({ "formatVersion": 1, "name": "ladder", "elements": [ %1 ], "bonds": [ %2 ],
+    const QString json
+        = QStringLiteral(R"({ "formatVersion": 1, "name": "ladder", "elements": [ %1 ], "bonds": [ %2 ],
   "outputs": [ %3 ], "experiments": [ { "name": "charge", "stop": 2, "outputInterval": 0.01 } ] })")
-                             .arg(elements.join(QStringLiteral(",\n")), bonds.join(QStringLiteral(",\n")), outputs.join(QStringLiteral(",\n")));
+              .arg(elements.join(QStringLiteral(",\n")), bonds.join(QStringLiteral(",\n")),
+                  outputs.join(QStringLiteral(",\n")));
     auto p = io::readProject(json.toUtf8(), QStringLiteral("ladder"));
     if (!p)
         qFatal("%s", qPrintable(p.errorText()));
@@ -191,7 +208,8 @@ private Q_SLOTS:
     {
         const auto r = runExample(QStringLiteral("rc-circuit.bgproj"), QStringLiteral("charge"));
         QCOMPARE(r.statistics.method, QStringLiteral("exact"));
-        QVERIFY(relativeError(r, QStringLiteral("v_C"), [](double t) { return 5 * (1 - std::exp(-t)); }) < 1e-10);
+        QVERIFY(
+            relativeError(r, QStringLiteral("v_C"), [](double t) { return 5 * (1 - std::exp(-t)); }) < 1e-10);
         QVERIFY(relativeError(r, QStringLiteral("i"), [](double t) { return 5 * std::exp(-t); }) < 1e-10);
     }
 
@@ -210,7 +228,8 @@ private Q_SLOTS:
             const auto r = run(p, e);
             QCOMPARE(r.statistics.method, QStringLiteral("exact"));
             QVERIFY(r.statistics.reason.contains(QStringLiteral("linear time-invariant")));
-            const double ev = relativeError(r, QStringLiteral("v_C"), [&](double t) { return secondOrderStep(t - t0, w0, zeta); });
+            const double ev = relativeError(
+                r, QStringLiteral("v_C"), [&](double t) { return secondOrderStep(t - t0, w0, zeta); });
             const double ei = relativeError(r, QStringLiteral("i"), [&](double t) {
                 const double tau = t - t0;
                 return tau < 0 ? 0.0 : C * std::exp(-zeta * w0 * tau) * w0 * w0 / wd * std::sin(wd * tau);
@@ -237,22 +256,32 @@ private Q_SLOTS:
             Eigen::Matrix2d A;
             A << -Ra / La, -K / J, K / La, -b / J;
             const Eigen::Vector2d B(U, 0);
-            const auto state = [&](double t) -> Eigen::Vector2d { return A.inverse() * ((A * t).exp() - Eigen::Matrix2d::Identity()) * B; };
-            QVERIFY(relativeError(r, QStringLiteral("speed"), [&](double t) { return state(t)[1] / J; }) < 1e-10);
-            QVERIFY(relativeError(r, QStringLiteral("current"), [&](double t) { return state(t)[0] / La; }) < 1e-10);
+            const auto state = [&](double t) -> Eigen::Vector2d {
+                return A.inverse() * ((A * t).exp() - Eigen::Matrix2d::Identity()) * B;
+            };
+            QVERIFY(
+                relativeError(r, QStringLiteral("speed"), [&](double t) { return state(t)[1] / J; }) < 1e-10);
+            QVERIFY(relativeError(r, QStringLiteral("current"), [&](double t) { return state(t)[0] / La; })
+                < 1e-10);
         }
         {
             const auto r = runExample(QStringLiteral("coupled-masses.bgproj"), QStringLiteral("push"));
             const double F = 20, b = 10, m2 = 3, M = 5;
-            QVERIFY(relativeError(r, QStringLiteral("velocity"), [&](double t) { return F / b * (1 - std::exp(-b * t / M)); }) < 1e-10);
-            QVERIFY(relativeError(r, QStringLiteral("force_on_mass2"), [&](double t) { return m2 * F / M * std::exp(-b * t / M); }) < 1e-10);
+            QVERIFY(relativeError(r, QStringLiteral("velocity"), [&](double t) {
+                return F / b * (1 - std::exp(-b * t / M));
+            }) < 1e-10);
+            QVERIFY(relativeError(r, QStringLiteral("force_on_mass2"), [&](double t) {
+                return m2 * F / M * std::exp(-b * t / M);
+            }) < 1e-10);
         }
         {
             const auto r = runExample(QStringLiteral("resistive-loop.bgproj"), QStringLiteral("charge"));
             const double Vs = 10, R1 = 1000, R2 = 2000, R3 = 500, C = 100e-6;
             const double G = 1 / R1 + 1 / R2 + 1 / R3;
             const double a = (1 / (R3 * G) - 1) / (R3 * C), c = Vs / (R1 * G) / (R3 * C);
-            QVERIFY(relativeError(r, QStringLiteral("v_C"), [&](double t) { return c / -a * (1 - std::exp(a * t)); }) < 1e-10);
+            QVERIFY(relativeError(r, QStringLiteral("v_C"), [&](double t) {
+                return c / -a * (1 - std::exp(a * t));
+            }) < 1e-10);
         }
     }
 
@@ -272,7 +301,9 @@ private Q_SLOTS:
             return (std::sin(omega * t) - x * std::cos(omega * t) + x * std::exp(-t / kTau)) / (1 + x * x);
         };
         const auto cycloid = [&](double t) {
-            const auto rising = [&](double s) { return 2.0 * (rampResponse(s, 0.0) / tr - sineResponse(s, wc) / (2 * std::numbers::pi)); };
+            const auto rising = [&](double s) {
+                return 2.0 * (rampResponse(s, 0.0) / tr - sineResponse(s, wc) / (2 * std::numbers::pi));
+            };
             if (t <= tr)
                 return rising(t);
             const double v = rising(tr);
@@ -280,27 +311,39 @@ private Q_SLOTS:
         };
         // Table (0, 0), (0.2, 1), (0.5, 1), (0.6, -0.5), then -0.5: ramps superposed.
         const auto table = [](double t) {
-            return 5 * rampResponse(t, 0) - 5 * rampResponse(t, 0.2) - 15 * rampResponse(t, 0.5) + 15 * rampResponse(t, 0.6);
+            return 5 * rampResponse(t, 0) - 5 * rampResponse(t, 0.2) - 15 * rampResponse(t, 0.5)
+                + 15 * rampResponse(t, 0.6);
         };
         const std::vector<Case> cases = {
-            { signalBlock(QStringLiteral("step"), QStringLiteral(R"("amplitude": "2", "time": "0.3333", "initial": "-1")")),
-                [](double t) { return -(1 - std::exp(-t / kTau)) + (t < 0.3333 ? 0.0 : 3 * (1 - std::exp(-(t - 0.3333) / kTau))); } },
+            { signalBlock(QStringLiteral("step"),
+                  QStringLiteral(R"("amplitude": "2", "time": "0.3333", "initial": "-1")")),
+                [](double t) {
+                    return -(1 - std::exp(-t / kTau))
+                        + (t < 0.3333 ? 0.0 : 3 * (1 - std::exp(-(t - 0.3333) / kTau)));
+                } },
             { signalBlock(QStringLiteral("ramp"), QStringLiteral(R"("slope": "4", "time": "0.1234")")),
                 [](double t) { return 4 * rampResponse(t, 0.1234); } },
-            { signalBlock(QStringLiteral("sine"), QStringLiteral(R"("amplitude": "2", "frequency": "3", "offset": "0.5")")),
+            { signalBlock(QStringLiteral("sine"),
+                  QStringLiteral(R"("amplitude": "2", "frequency": "3", "offset": "0.5")")),
                 [&](double t) { return 0.5 * (1 - std::exp(-t / kTau)) + 2 * sineResponse(t, w); } },
-            { signalBlock(QStringLiteral("cycloidal"), QStringLiteral(R"("amplitude": "2", "rise_time": "0.25")")), cycloid },
-            { signalBlock(QStringLiteral("table"), QString(), QStringLiteral(R"(, "table": [[0, 0], [0.2, 1], [0.5, 1], [0.6, -0.5]])")), table },
+            { signalBlock(
+                  QStringLiteral("cycloidal"), QStringLiteral(R"("amplitude": "2", "rise_time": "0.25")")),
+                cycloid },
+            { signalBlock(QStringLiteral("table"), QString(),
+                  QStringLiteral(R"(, "table": [[0, 0], [0.2, 1], [0.5, 1], [0.6, -0.5]])")),
+                table },
         };
         for (std::size_t i = 0; i < cases.size(); ++i) {
             const Case& c = cases[i];
             const Project p = rcProject(c.block);
             const auto r = run(p, p.experiments.front());
             QCOMPARE(r.statistics.method, QStringLiteral("exact"));
-            QVERIFY2(!r.statistics.reason.contains(QStringLiteral("interpolated")), qPrintable(r.statistics.reason));
+            QVERIFY2(!r.statistics.reason.contains(QStringLiteral("interpolated")),
+                qPrintable(r.statistics.reason));
             // Nothing interpolated, so the tape runs once per smooth piece of the input, not
             // at interpolation nodes in every step (it did, 10 times per step, for a sine).
-            QVERIFY2(r.statistics.rhsEvaluations < 10, qPrintable(QString::number(r.statistics.rhsEvaluations)));
+            QVERIFY2(
+                r.statistics.rhsEvaluations < 10, qPrintable(QString::number(r.statistics.rhsEvaluations)));
             const double error = relativeError(r, QStringLiteral("v_C"), c.exact);
             qInfo("source %zu: %.2g", i, error);
             QVERIFY2(error < 1e-10, qPrintable(c.block));
@@ -311,17 +354,20 @@ private Q_SLOTS:
     {
         // No generator reproduces a chirp: it is interpolated on every step, with the degree
         // stated in the reason; CVODE at rtol 1e-12 is the reference.
-        const QString chirp = signalBlock(QStringLiteral("chirp"), QStringLiteral(R"("amplitude": "1", "f_start": "1", "f_stop": "40", "duration": "0.8")"));
+        const QString chirp = signalBlock(QStringLiteral("chirp"),
+            QStringLiteral(R"("amplitude": "1", "f_start": "1", "f_stop": "40", "duration": "0.8")"));
         const Project p = rcProject(chirp);
         const auto exact = run(p, p.experiments.front());
         QCOMPARE(exact.statistics.method, QStringLiteral("exact"));
-        QVERIFY2(exact.statistics.reason.contains(QStringLiteral("interpolated by degree-")), qPrintable(exact.statistics.reason));
+        QVERIFY2(exact.statistics.reason.contains(QStringLiteral("interpolated by degree-")),
+            qPrintable(exact.statistics.reason));
         qInfo("%s", qPrintable(exact.statistics.reason));
         Experiment e = p.experiments.front();
         e.solver.method = SolverMethod::Bdf;
         const auto cvode = run(p, e);
         QCOMPARE(cvode.statistics.method, QStringLiteral("cvode-bdf"));
-        const double difference = relativeDifference(column(exact, QStringLiteral("v_C")).values, column(cvode, QStringLiteral("v_C")).values);
+        const double difference = relativeDifference(
+            column(exact, QStringLiteral("v_C")).values, column(cvode, QStringLiteral("v_C")).values);
         qInfo("chirp: exact vs CVODE rtol 1e-12: %.2g", difference);
         QVERIFY(difference < 1e-9);
     }
@@ -359,7 +405,8 @@ private Q_SLOTS:
         const Vector modal = v.transpose() * (-s);
         for (int k = 0; k < sections; ++k) {
             const double error = relativeError(r, QStringLiteral("v%1").arg(k), [&](double t) {
-                const Vector y = v * (lambda.array() * static_cast<long double>(t)).exp().matrix().cwiseProduct(modal);
+                const Vector y
+                    = v * (lambda.array() * static_cast<long double>(t)).exp().matrix().cwiseProduct(modal);
                 return static_cast<double>(1.0L + y[k] / s[k]);
             });
             qInfo("v%d: %.2g", k, error);
@@ -370,10 +417,12 @@ private Q_SLOTS:
     void nonlinearModelGoesToCvodeWithTheReason()
     {
         const QString step = signalBlock(QStringLiteral("step"), QStringLiteral(R"("amplitude": "1")"));
-        const Project p = rcProject(step, QStringLiteral("\"method\": \"auto\""), QStringLiteral("e = R*f*abs(f)"));
+        const Project p
+            = rcProject(step, QStringLiteral("\"method\": \"auto\""), QStringLiteral("e = R*f*abs(f)"));
         const auto r = run(p, p.experiments.front());
         QCOMPARE(r.statistics.method, QStringLiteral("cvode-bdf"));
-        QVERIFY2(r.statistics.reason.contains(QStringLiteral("not linear")) && r.statistics.reason.contains(QStringLiteral("R1")),
+        QVERIFY2(r.statistics.reason.contains(QStringLiteral("not linear"))
+                && r.statistics.reason.contains(QStringLiteral("R1")),
             qPrintable(r.statistics.reason));
         const auto structure = solve::analyseLinearity(CompiledModel::build(p).value().system);
         QVERIFY(!structure.linear);
@@ -401,12 +450,15 @@ private Q_SLOTS:
         const auto folded = structure(off);
         QVERIFY2(folded.linear, qPrintable(folded.reason));
         QCOMPARE(folded.atRest.size(), std::size_t(1));
-        QVERIFY(!solve::analyseLinearity(CompiledModel::build(off).value().system).linear); // structure alone cannot tell
+        QVERIFY(!solve::analyseLinearity(CompiledModel::build(off).value().system)
+                     .linear); // structure alone cannot tell
         const auto r = run(off, off.experiments.front());
         QCOMPARE(r.statistics.method, QStringLiteral("exact"));
-        QVERIFY2(r.statistics.reason.contains(QStringLiteral("held at rest")) && r.statistics.reason.contains(QStringLiteral("Ch")),
+        QVERIFY2(r.statistics.reason.contains(QStringLiteral("held at rest"))
+                && r.statistics.reason.contains(QStringLiteral("Ch")),
             qPrintable(r.statistics.reason));
-        QVERIFY(relativeError(r, QStringLiteral("v_C"), [](double t) { return rampResponse(t, 0.0); }) < 1e-10);
+        QVERIFY(
+            relativeError(r, QStringLiteral("v_C"), [](double t) { return rampResponse(t, 0.0); }) < 1e-10);
         for (double q : column(r, QStringLiteral("q_h")).values)
             QCOMPARE(q, 0.0);
 
@@ -415,7 +467,8 @@ private Q_SLOTS:
         QVERIFY(!structure(on).linear);
         const auto cvode = run(on, on.experiments.front());
         QCOMPARE(cvode.statistics.method, QStringLiteral("cvode-bdf"));
-        QVERIFY2(cvode.statistics.reason.contains(QStringLiteral("min()")), qPrintable(cvode.statistics.reason));
+        QVERIFY2(
+            cvode.statistics.reason.contains(QStringLiteral("min()")), qPrintable(cvode.statistics.reason));
 
         // Off but charged past breakaway (0.02 C on 0.01 F = 2 V > 0.5 V): the slider slips,
         // the branch moves, nothing can be held.
@@ -447,23 +500,29 @@ private Q_SLOTS:
         QVERIFY2(p.ok(), qPrintable(p.errorText()));
         const auto r = run(p.value(), p->experiments.front());
         QCOMPARE(r.statistics.method, QStringLiteral("cvode-bdf"));
-        QVERIFY2(r.statistics.reason.contains(QStringLiteral("time-varying")), qPrintable(r.statistics.reason));
+        QVERIFY2(
+            r.statistics.reason.contains(QStringLiteral("time-varying")), qPrintable(r.statistics.reason));
     }
 
     void forcedMethodsAreHonoured()
     {
-        const QString step = signalBlock(QStringLiteral("step"), QStringLiteral(R"("amplitude": "1", "time": "0.1")"));
-        for (const auto& [name, method] : { std::pair { "cvode-bdf", "cvode-bdf" }, std::pair { "bdf", "cvode-bdf" },
-                 std::pair { "cvode-adams", "cvode-adams" }, std::pair { "rk4", "rk4" }, std::pair { "exact", "exact" },
-                 std::pair { "auto", "exact" } }) {
+        const QString step
+            = signalBlock(QStringLiteral("step"), QStringLiteral(R"("amplitude": "1", "time": "0.1")"));
+        for (const auto& [name, method] :
+            { std::pair { "cvode-bdf", "cvode-bdf" }, std::pair { "bdf", "cvode-bdf" },
+                std::pair { "cvode-adams", "cvode-adams" }, std::pair { "rk4", "rk4" },
+                std::pair { "exact", "exact" }, std::pair { "auto", "exact" } }) {
             const Project p = rcProject(step, QStringLiteral("\"method\": \"%1\"").arg(QLatin1String(name)));
             const auto r = run(p, p.experiments.front());
             QCOMPARE(r.statistics.method, QLatin1String(method));
             if (QLatin1String(method) != QLatin1String("exact"))
-                QVERIFY2(r.statistics.reason.contains(QStringLiteral("requested")), qPrintable(r.statistics.reason));
+                QVERIFY2(r.statistics.reason.contains(QStringLiteral("requested")),
+                    qPrintable(r.statistics.reason));
             // Every method gets the same curve (rk4 with 10 substeps of 0.1 ms: 1e-7).
-            const double error = relativeError(r, QStringLiteral("v_C"), [](double t) { return t < 0.1 ? 0.0 : 1 - std::exp(-(t - 0.1) / kTau); });
-            QVERIFY2(error < (QLatin1String(method) == QLatin1String("exact") ? 1e-10 : 1e-6), qPrintable(QString::number(error)));
+            const double error = relativeError(r, QStringLiteral("v_C"),
+                [](double t) { return t < 0.1 ? 0.0 : 1 - std::exp(-(t - 0.1) / kTau); });
+            QVERIFY2(error < (QLatin1String(method) == QLatin1String("exact") ? 1e-10 : 1e-6),
+                qPrintable(QString::number(error)));
         }
     }
 
@@ -473,7 +532,8 @@ private Q_SLOTS:
         const Project p = rcProject(step, QStringLiteral("\"method\": \"auto\""), {}, 0.12345);
         const auto r = run(p, p.experiments.front());
         QCOMPARE(r.independent.back(), 0.12345);
-        QVERIFY(test::closeRelative(column(r, QStringLiteral("v_C")).values.back(), 1 - std::exp(-0.12345 / kTau), 1e-12));
+        QVERIFY(test::closeRelative(
+            column(r, QStringLiteral("v_C")).values.back(), 1 - std::exp(-0.12345 / kTau), 1e-12));
     }
 
     void sweepChildrenUseTheExactSolver()
@@ -485,7 +545,8 @@ private Q_SLOTS:
         sweep.kind = QStringLiteral("parameter_sweep");
         sweep.analysis = QJsonObject { { QStringLiteral("experiment"), QStringLiteral("run") },
             { QStringLiteral("parameters"),
-                QJsonArray { QJsonObject { { QStringLiteral("name"), QStringLiteral("R1.R") }, { QStringLiteral("values"), QJsonArray { 1, 2 } } } } } };
+                QJsonArray { QJsonObject { { QStringLiteral("name"), QStringLiteral("R1.R") },
+                    { QStringLiteral("values"), QJsonArray { 1, 2 } } } } } };
         const auto r = run(p, sweep);
         QCOMPARE(r.statistics.method, QStringLiteral("exact"));
         QVERIFY(r.statistics.reason.contains(QStringLiteral("linear time-invariant")));

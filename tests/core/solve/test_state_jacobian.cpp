@@ -92,7 +92,8 @@ private Q_SLOTS:
         QCOMPARE(r->statistics.linearSolver, QStringLiteral("band(1,1)"));
         QVERIFY(r->statistics.jacobianEvaluations > 0);
         QCOMPARE(r->statistics.convergenceFailures, 0L);
-        QVERIFY2(std::abs(r->columns[0].back() - 0.01) < 1e-7, qPrintable(QString::number(r->columns[0].back(), 'g', 12)));
+        QVERIFY2(std::abs(r->columns[0].back() - 0.01) < 1e-7,
+            qPrintable(QString::number(r->columns[0].back(), 'g', 12)));
     }
 };
 

@@ -19,7 +19,8 @@ constexpr Dimension kPressure = dim::force / dim::length.power(2);
 
 // The algebra the checker relies on, at compile time.
 static_assert(rationalPower(dim::length.power(2), { 1, 2 }) == dim::length);
-static_assert(rationalPower(dim::length.power(6) / dim::time.power(3), { 2, 3 }) == dim::length.power(4) / dim::time.power(2));
+static_assert(rationalPower(dim::length.power(6) / dim::time.power(3), { 2, 3 })
+    == dim::length.power(4) / dim::time.power(2));
 static_assert(!rationalPower(dim::length, { 1, 2 }).has_value());
 static_assert(rationalPower(dim::force, { -1, 1 }) == dim::none / dim::force);
 static_assert(InferredDimension::of(dim::force).known && !InferredDimension::unknown().known);
@@ -35,10 +36,10 @@ static_assert(kTranslation.inertance() == dim::mass);
 static_assert(kTranslation.resistance() == dim::force * dim::time / dim::length);
 static_assert(kRotation.inertance() == dim::mass * dim::length.power(2));
 static_assert(kRotation.compliance() == dim::none / kTorque); // rad/(N*m), rad dimensionless
-static_assert(kRotation.displacement() == dim::none);          // an angle
+static_assert(kRotation.displacement() == dim::none); // an angle
 static_assert(kElectrical.compliance() == dim::charge / dim::voltage);
 static_assert(kElectrical.inertance() == dim::voltage * dim::time / dim::current); // H
-static_assert(kElectrical.momentum() == dim::voltage * dim::time);                 // Wb
+static_assert(kElectrical.momentum() == dim::voltage * dim::time); // Wb
 static_assert(kHydraulic.compliance() == dim::length.power(3) / kPressure);
 static_assert(kThermal.effort * kThermal.flow == dim::power);
 static_assert(kTranslation.effort * kTranslation.flow == dim::power);
@@ -83,7 +84,8 @@ Result<InferredDimension> dimensionOf(const QString& text, const QHash<QString, 
     });
     const LeafDimensions leaves { [&](int i) -> std::optional<Dimension> {
                                      const auto found = symbols.constFind(names[i]);
-                                     return found == symbols.constEnd() ? std::nullopt : std::optional<Dimension>(*found);
+                                     return found == symbols.constEnd() ? std::nullopt
+                                                                        : std::optional<Dimension>(*found);
                                  },
         {} };
     return inferDimension(resolved, leaves, { {}, [&](int i) { return names[i]; } });
@@ -147,7 +149,8 @@ private Q_SLOTS:
         QCOMPARE(errorOf("l + 1"), QStringLiteral("'+' mixes m and 1 in 'l + 1'"));
         QCOMPARE(errorOf("if(l > t, l, l)"), QStringLiteral("'>' mixes m and s in 'l > t'"));
         QCOMPARE(errorOf("if(l > 0, l, t)"), QStringLiteral("'>' mixes m and 1 in 'l > 0'"));
-        QCOMPARE(errorOf("if(theta > 0, l, t)"), QStringLiteral("if() mixes m and s in 'if(theta > 0, l, t)'"));
+        QCOMPARE(
+            errorOf("if(theta > 0, l, t)"), QStringLiteral("if() mixes m and s in 'if(theta > 0, l, t)'"));
         QCOMPARE(errorOf("max(l, m)"), QStringLiteral("max() mixes m and kg in 'max(l, m)'"));
         QCOMPARE(known("atan2(l, 2*l)"), dim::none);
         QCOMPARE(errorOf("atan2(l, t)"), QStringLiteral("atan2() mixes m and s in 'atan2(l, t)'"));
@@ -165,18 +168,24 @@ private Q_SLOTS:
     void powersNeedConstantExponentsThatLeaveWholeExponents()
     {
         QCOMPARE(errorOf("sqrt(l)"), QStringLiteral("sqrt() of m leaves a fractional exponent in 'sqrt(l)'"));
-        QCOMPARE(errorOf("l^0.5"), QStringLiteral("'^' raises m to the power 0.5 in 'l^0.5', which leaves a fractional exponent"));
+        QCOMPARE(errorOf("l^0.5"),
+            QStringLiteral("'^' raises m to the power 0.5 in 'l^0.5', which leaves a fractional exponent"));
         QCOMPARE(errorOf("l^theta"),
-            QStringLiteral("'^' raises m to the non-constant power 'theta' in 'l^theta'; a dimensioned base needs a constant exponent"));
-        QCOMPARE(errorOf("theta^l"), QStringLiteral("the exponent of '^' needs a dimensionless argument, got m in 'l'"));
+            QStringLiteral("'^' raises m to the non-constant power 'theta' in 'l^theta'; a dimensioned base "
+                           "needs a constant exponent"));
+        QCOMPARE(errorOf("theta^l"),
+            QStringLiteral("the exponent of '^' needs a dimensionless argument, got m in 'l'"));
         QCOMPARE(known("theta^(t/t)"), dim::none); // a dimensionless base takes any dimensionless power
-        QCOMPARE(errorOf("l^0.3"), QStringLiteral("'^' raises m to the power 0.3 in 'l^0.3', which leaves a fractional exponent"));
+        QCOMPARE(errorOf("l^0.3"),
+            QStringLiteral("'^' raises m to the power 0.3 in 'l^0.3', which leaves a fractional exponent"));
     }
 
     void smallRationals()
     {
-        QVERIFY((asSmallRational(0.5).value().numerator == 1 && asSmallRational(0.5).value().denominator == 2));
-        QVERIFY((asSmallRational(-1.5).value().numerator == -3 && asSmallRational(-1.5).value().denominator == 2));
+        QVERIFY(
+            (asSmallRational(0.5).value().numerator == 1 && asSmallRational(0.5).value().denominator == 2));
+        QVERIFY((
+            asSmallRational(-1.5).value().numerator == -3 && asSmallRational(-1.5).value().denominator == 2));
         QVERIFY((asSmallRational(1.0 / 3.0).value().denominator == 3));
         QVERIFY(!asSmallRational(0.3001).has_value());
         QVERIFY(!asSmallRational(std::nan("")).has_value());
@@ -195,8 +204,9 @@ private Q_SLOTS:
         QCOMPARE(describe(dim::length.power(4)), QStringLiteral("m^4"));
         QCOMPARE(describe(dim::none), QStringLiteral("1"));
         // Whatever describe() writes parses back to the same dimension.
-        for (const Dimension& d : { dim::voltage / dim::force, kTorque / dim::current, dim::force * dim::time / dim::length,
-                 dim::power / dim::temperature.power(2), kPressure * dim::time.power(2) / dim::length.power(3) }) {
+        for (const Dimension& d : { dim::voltage / dim::force, kTorque / dim::current,
+                 dim::force * dim::time / dim::length, dim::power / dim::temperature.power(2),
+                 kPressure * dim::time.power(2) / dim::length.power(3) }) {
             auto back = parse(describe(d));
             QVERIFY2(back && back->dimension == d, qPrintable(describe(d)));
         }
@@ -206,13 +216,17 @@ private Q_SLOTS:
     {
         QCOMPARE(domainFromName(QStringLiteral("Translation")), std::optional<Domain>(Domain::Translation));
         QCOMPARE(domainFromName(QStringLiteral("mechanical")), std::optional<Domain>());
-        QCOMPARE(paynter::domainNames().join(QLatin1Char(',')), QStringLiteral("electrical,translation,rotation,hydraulic,thermal,generic"));
+        QCOMPARE(paynter::domainNames().join(QLatin1Char(',')),
+            QStringLiteral("electrical,translation,rotation,hydraulic,thermal,generic"));
         for (const auto& info : domains::kAll) {
             // The unit texts say what the dimensions are.
-            for (const auto& [text, dimension] : { std::pair { info.effortUnit, info.effort }, std::pair { info.flowUnit, info.flow },
-                     std::pair { info.complianceUnit, info.compliance() }, std::pair { info.inertanceUnit, info.inertance() },
-                     std::pair { info.resistanceUnit, info.resistance() }, std::pair { info.displacementUnit, info.displacement() },
-                     std::pair { info.momentumUnit, info.momentum() } }) {
+            for (const auto& [text, dimension] :
+                { std::pair { info.effortUnit, info.effort }, std::pair { info.flowUnit, info.flow },
+                    std::pair { info.complianceUnit, info.compliance() },
+                    std::pair { info.inertanceUnit, info.inertance() },
+                    std::pair { info.resistanceUnit, info.resistance() },
+                    std::pair { info.displacementUnit, info.displacement() },
+                    std::pair { info.momentumUnit, info.momentum() } }) {
                 auto unit = parse(QString::fromLatin1(text));
                 QVERIFY2(unit && unit->dimension == dimension && unit->scale == 1.0, text);
             }

@@ -115,19 +115,30 @@ private Q_SLOTS:
     {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("fragment");
-        QTest::newRow("unknown") << "N/xyz" << "unknown unit 'xyz' in 'N/xyz'";
-        QTest::newRow("digits glued on") << "m2" << "unknown unit 'm2'";
-        QTest::newRow("prefix on non-prefixable") << "kmin" << "unknown unit 'kmin'";
-        QTest::newRow("symbolic exponent") << "m^x" << "integer";
-        QTest::newRow("fractional exponent") << "m^0.5" << "integer";
-        QTest::newRow("missing operand") << "N/" << "expected a unit after 'N/'";
-        QTest::newRow("unbalanced") << "(m" << "expected ')'";
-        QTest::newRow("offset unit") << "degC" << "offset unit 'degC'";
-        QTest::newRow("stray character") << "m#" << "unexpected '#'";
-        QTest::newRow("overflow") << "Ym^99*Ym^99" << "out of range";
+        QTest::newRow("unknown") << "N/xyz"
+                                 << "unknown unit 'xyz' in 'N/xyz'";
+        QTest::newRow("digits glued on") << "m2"
+                                         << "unknown unit 'm2'";
+        QTest::newRow("prefix on non-prefixable") << "kmin"
+                                                  << "unknown unit 'kmin'";
+        QTest::newRow("symbolic exponent") << "m^x"
+                                           << "integer";
+        QTest::newRow("fractional exponent") << "m^0.5"
+                                             << "integer";
+        QTest::newRow("missing operand") << "N/"
+                                         << "expected a unit after 'N/'";
+        QTest::newRow("unbalanced") << "(m"
+                                    << "expected ')'";
+        QTest::newRow("offset unit") << "degC"
+                                     << "offset unit 'degC'";
+        QTest::newRow("stray character") << "m#"
+                                         << "unexpected '#'";
+        QTest::newRow("overflow") << "Ym^99*Ym^99"
+                                  << "out of range";
         // Found by fuzz_units: juxtaposed factors summed to m^161, which format() then wrote
         // as a name that parse() refused.
-        QTest::newRow("exponents piled up by products") << "m^60 m^60" << "exponent 120 is out of range";
+        QTest::newRow("exponents piled up by products") << "m^60 m^60"
+                                                        << "exponent 120 is out of range";
     }
     void reportsErrors()
     {
@@ -172,9 +183,10 @@ private Q_SLOTS:
 
     void formattedTextParsesBack()
     {
-        const Dimension dimensions[] = { dim::force, dim::voltage, kResistance * dim::length,
-            dim::time.power(-2), dim::mass / dim::time, dim::length.power(4), dim::force * dim::time / dim::length,
-            dim::temperature / dim::power, Dimension::of(Base::Amount) / dim::length.power(3) };
+        const Dimension dimensions[]
+            = { dim::force, dim::voltage, kResistance * dim::length, dim::time.power(-2),
+                  dim::mass / dim::time, dim::length.power(4), dim::force * dim::time / dim::length,
+                  dim::temperature / dim::power, Dimension::of(Base::Amount) / dim::length.power(3) };
         for (const Dimension& d : dimensions) {
             const QString text = format(d);
             const Result<Unit> unit = parse(text);

@@ -80,7 +80,8 @@ public:
     }
 
     // A mouse drag from one scene point to another (pressed, moved in steps, released).
-    void drag(QPointF from, QPointF to, Qt::KeyboardModifiers modifiers = {}, Qt::MouseButton button = Qt::LeftButton)
+    void drag(QPointF from, QPointF to, Qt::KeyboardModifiers modifiers = {},
+        Qt::MouseButton button = Qt::LeftButton)
     {
         ++m_actions;
         const QPoint a = toView(from), b = toView(to);

@@ -2,6 +2,7 @@
 // What the slider tests share: where a slider's handle is, the curves the run panel plots,
 // the curves runExperiment gives for the same overrides, and comparing them at a tolerance.
 #include "core/kinds/run_experiment.h"
+#include "support/testsupport.h"
 #include "widgets/editor/drag_slider.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/parameter_slider.h"
@@ -32,7 +33,9 @@ inline QPoint handleCentre(DragSlider* slider)
     option.singleStep = slider->singleStep();
     option.pageStep = slider->pageStep();
     option.subControls = QStyle::SC_SliderGroove | QStyle::SC_SliderHandle;
-    return slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, slider).center();
+    return slider->style()
+        ->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, slider)
+        .center();
 }
 
 // The curves the window's plot draws for its current result (the faint overlays left out).
@@ -53,7 +56,8 @@ inline std::vector<std::vector<double>> plottedCurves(QCustomPlot* plot)
     return curves;
 }
 
-inline bool sameCurves(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b, double relTol)
+inline bool sameCurves(
+    const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b, double relTol)
 {
     if (a.size() != b.size() || a.empty())
         return false;
@@ -76,7 +80,8 @@ inline std::vector<std::vector<double>> expectedCurves(EditorWindow& window, con
     const Experiment* e = project.experiment(experiment);
     if (!e)
         return {};
-    auto run = runExperiment(project, *e, overrides, nullptr, QFileInfo(window.document()->filePath()).absolutePath());
+    auto run = runExperiment(
+        project, *e, overrides, nullptr, QFileInfo(window.document()->filePath()).absolutePath());
     if (!run)
         return {};
     if (result)
@@ -89,7 +94,8 @@ inline std::vector<std::vector<double>> expectedCurves(EditorWindow& window, con
 
 inline bool sameColumns(const ExperimentResult& a, const ExperimentResult& b, double relTol)
 {
-    if (a.independent.size() != b.independent.size() || a.columns.size() != b.columns.size() || a.independent.empty())
+    if (a.independent.size() != b.independent.size() || a.columns.size() != b.columns.size()
+        || a.independent.empty())
         return false;
     for (std::size_t c = 0; c < a.columns.size(); ++c)
         for (std::size_t i = 0; i < a.independent.size(); ++i)

@@ -22,9 +22,15 @@ ElementId named(const Document& document, const char* name)
     return e ? e->id : ElementId {};
 }
 
-QAction* action(EditorWindow& window, const char* name) { return window.findChild<QAction*>(QString::fromLatin1(name)); }
+QAction* action(EditorWindow& window, const char* name)
+{
+    return window.findChild<QAction*>(QString::fromLatin1(name));
+}
 
-bool onGrid(QPointF p) { return std::fmod(p.x(), 10.0) == 0.0 && std::fmod(p.y(), 10.0) == 0.0; }
+bool onGrid(QPointF p)
+{
+    return std::fmod(p.x(), 10.0) == 0.0 && std::fmod(p.y(), 10.0) == 0.0;
+}
 
 } // namespace
 
@@ -44,12 +50,14 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         EditorWindow window;
-        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
+        QVERIFY(window.openProject(
+            test::copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         test::Canvas canvas(window);
         const Document& document = *window.document();
-        const ElementId mass = named(document, "mass"), spring = named(document, "spring"), damper = named(document, "damper");
+        const ElementId mass = named(document, "mass"), spring = named(document, "spring"),
+                        damper = named(document, "damper");
         // Click the spring, then Ctrl+click the mass and the damper: the spring is the anchor.
         canvas.click(canvas.centre(spring));
         canvas.click(canvas.centre(mass), Qt::ControlModifier);
@@ -83,7 +91,8 @@ private Q_SLOTS:
         action(window, "alignTop")->trigger();
         QCOMPARE(window.undoStack().index(), 0);
         QCOMPARE(window.undoStack().count(), 2); // the two undone alignments, still there to redo
-        QVERIFY2(window.messages().contains(QStringLiteral("select two or more")), qPrintable(window.messages()));
+        QVERIFY2(
+            window.messages().contains(QStringLiteral("select two or more")), qPrintable(window.messages()));
     }
 
     void snapToGridIsAChoiceKeptForTheNextWindow()

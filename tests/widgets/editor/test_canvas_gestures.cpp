@@ -49,15 +49,20 @@ private Q_SLOTS:
     void rubberBandDragMovesEverySelectedElementInOneStep()
     {
         EditorWindow window;
-        QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), *m_dir)));
+        QVERIFY(window.openProject(
+            copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), *m_dir)));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         test::Canvas canvas(window);
         const Document& document = *window.document();
-        const ElementId mass = test::named(document, QStringLiteral("mass")), spring = test::named(document, QStringLiteral("spring")),
+        const ElementId mass = test::named(document, QStringLiteral("mass")),
+                        spring = test::named(document, QStringLiteral("spring")),
                         node = test::named(document, QStringLiteral("v_mass"));
         // A rubber band around the mass, the junction and the spring only.
-        QRectF band = canvas.item(mass)->symbolSceneRect().united(canvas.item(spring)->symbolSceneRect()).united(canvas.item(node)->symbolSceneRect());
+        QRectF band = canvas.item(mass)
+                          ->symbolSceneRect()
+                          .united(canvas.item(spring)->symbolSceneRect())
+                          .united(canvas.item(node)->symbolSceneRect());
         band.adjust(-12, -12, 12, 12);
         canvas.drag(band.topLeft(), band.bottomRight());
         QCOMPARE(window.scene()->selectedElements().size(), std::size_t(3));
@@ -71,7 +76,8 @@ private Q_SLOTS:
         QCOMPARE(window.undoStack().count(), 1);
         for (ElementId id : { mass, spring, node })
             QCOMPARE(position(window, id), before[id] + QPointF(40, 20));
-        QCOMPARE(position(window, test::named(document, QStringLiteral("F"))), before[test::named(document, QStringLiteral("F"))]);
+        QCOMPARE(position(window, test::named(document, QStringLiteral("F"))),
+            before[test::named(document, QStringLiteral("F"))]);
         // A second drag is a second step; undo takes back one drag at a time.
         canvas.drag(canvas.centre(node), canvas.centre(node) + QPointF(-20, 0));
         QCOMPARE(window.undoStack().count(), 2);
@@ -108,13 +114,15 @@ private Q_SLOTS:
         // A library component, with its ports drawn.
         const ElementId pzt = canvas.drop(QStringLiteral("library:pzt-actuator"), { 300, 0 });
         QVERIFY(pzt.valid());
-        QCOMPARE(window.document()->project().graph.element(pzt)->settings.value(QStringLiteral("library")), QStringLiteral("pzt-actuator"));
+        QCOMPARE(window.document()->project().graph.element(pzt)->settings.value(QStringLiteral("library")),
+            QStringLiteral("pzt-actuator"));
         QVERIFY(canvas.item(pzt)->portAnchor(QStringLiteral("out")).has_value());
         QVERIFY(canvas.item(pzt)->portAnchor(QStringLiteral("u_in")).has_value());
 
         // Click a kind in the palette, then the canvas.
         QTreeWidgetItem* entry = window.palette()->entry(QStringLiteral("R"));
-        QTest::mouseClick(window.palette()->viewport(), Qt::LeftButton, {}, window.palette()->visualItemRect(entry).center());
+        QTest::mouseClick(window.palette()->viewport(), Qt::LeftButton, {},
+            window.palette()->visualItemRect(entry).center());
         QCOMPARE(window.scene()->placing(), QStringLiteral("R"));
         canvas.click({ -100, 100 });
         const Element* r = window.document()->project().graph.elementByName(QStringLiteral("R1"));
@@ -170,7 +178,8 @@ private Q_SLOTS:
         // A taken one-port is refused with a message naming it.
         canvas.connect(tf, source);
         QCOMPARE(graph.bonds.size(), std::size_t(3));
-        QVERIFY2(window.messages().contains(QStringLiteral("element 'MSe1': is bonded already")), qPrintable(window.messages()));
+        QVERIFY2(window.messages().contains(QStringLiteral("element 'MSe1': is bonded already")),
+            qPrintable(window.messages()));
         // A signal from the step to the modulated source.
         canvas.connect(step, source);
         QCOMPARE(graph.element(source)->inputs, std::vector<ElementId> { step });
@@ -227,7 +236,8 @@ private Q_SLOTS:
         canvas.connect(e1, node);
         canvas.connect(e2, node);
         QVERIFY(!window.scene()->causality().has_value()); // as the next paint asks
-        QVERIFY(window.scene()->causalityProblems().toString().contains(QStringLiteral("causality conflict")));
+        QVERIFY(
+            window.scene()->causalityProblems().toString().contains(QStringLiteral("causality conflict")));
         QVERIFY2(canvas.item(node)->toolTip().contains(QStringLiteral("causality conflict"))
                 || canvas.item(e1)->toolTip().contains(QStringLiteral("causality conflict")),
             qPrintable(canvas.item(node)->toolTip()));

@@ -49,7 +49,8 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         EditorWindow window;
-        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
+        QVERIFY(window.openProject(
+            test::copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         test::Canvas canvas(window);
@@ -134,7 +135,8 @@ private Q_SLOTS:
         QTest::keyClick(canvas.viewport(), Qt::Key_V, Qt::ControlModifier);
         QCOMPARE(window.document()->project().graph.elements.size(), elements);
         QCOMPARE(window.undoStack().count(), 0);
-        QVERIFY2(window.messages().contains(QStringLiteral("no elements to paste")), qPrintable(window.messages()));
+        QVERIFY2(window.messages().contains(QStringLiteral("no elements to paste")),
+            qPrintable(window.messages()));
     }
 };
 

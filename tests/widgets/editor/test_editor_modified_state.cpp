@@ -3,9 +3,9 @@
 // the saved state, the window is unmodified, the side file is gone, closing asks nothing and
 // the next open offers no recovery. Driven with real key events, as a user would.
 #include "core/io/autosave.h"
+#include "support/editor_support.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/parameter_table_model.h"
-#include "support/editor_support.h"
 
 #include <QApplication>
 #include <QDateTime>
@@ -17,12 +17,12 @@
 #include <QTest>
 
 using namespace paynter;
-using widgets::EditorWindow;
-using widgets::ParameterTableModel;
 using test::copyOf;
 using test::expressionOf;
 using test::press;
 using test::showAndActivate;
+using widgets::EditorWindow;
+using widgets::ParameterTableModel;
 
 namespace {
 
@@ -76,7 +76,7 @@ private Q_SLOTS:
             QVERIFY(!window.document()->isModified());
             QVERIFY(!window.isWindowModified());
             QVERIFY(!QFileInfo::exists(sideFile)); // removed at once, not only on close
-            QVERIFY(!window.autosaveNow());        // and nothing to autosave
+            QVERIFY(!window.autosaveNow()); // and nothing to autosave
 
             press(window, QKeySequence::Redo);
             QCOMPARE(expressionOf(window, QStringLiteral("k")), QStringLiteral("250"));
@@ -91,7 +91,10 @@ private Q_SLOTS:
 
         int asked = 0;
         EditorWindow next;
-        next.setRecoveryPrompt([&](const io::RecoverableFile&) { ++asked; return true; });
+        next.setRecoveryPrompt([&](const io::RecoverableFile&) {
+            ++asked;
+            return true;
+        });
         QVERIFY(next.openProject(path));
         QCOMPARE(asked, 0);
         QVERIFY(!next.isModified());

@@ -35,10 +35,12 @@ private Q_SLOTS:
         const Project before = window.document()->project();
         const int steps = window.undoStack().count();
 
-        QVERIFY(test::typeIntoParameterCell(window, QStringLiteral("k"), ParameterTableModel::Name, QStringLiteral("stiffness")));
+        QVERIFY(test::typeIntoParameterCell(
+            window, QStringLiteral("k"), ParameterTableModel::Name, QStringLiteral("stiffness")));
         QCOMPARE(window.undoStack().count(), steps + 1);
         QCOMPARE(test::expressionOf(window, QStringLiteral("stiffness")), QStringLiteral("100"));
-        QCOMPARE(elementNamed(window, QStringLiteral("spring")).parameters.value(QStringLiteral("C")), QStringLiteral("1/stiffness"));
+        QCOMPARE(elementNamed(window, QStringLiteral("spring")).parameters.value(QStringLiteral("C")),
+            QStringLiteral("1/stiffness"));
         QVERIFY(window.isModified());
         // The renamed model runs and gives the same numbers.
         const Experiment& step = window.document()->project().experiments.front();
@@ -51,7 +53,8 @@ private Q_SLOTS:
         QCOMPARE(window.document()->project(), before);
         QVERIFY(!window.isModified());
         test::press(window, QKeySequence::Redo);
-        QCOMPARE(elementNamed(window, QStringLiteral("spring")).parameters.value(QStringLiteral("C")), QStringLiteral("1/stiffness"));
+        QCOMPARE(elementNamed(window, QStringLiteral("spring")).parameters.value(QStringLiteral("C")),
+            QStringLiteral("1/stiffness"));
     }
 
     void takenNameIsRefusedWithTheReason()
@@ -63,11 +66,14 @@ private Q_SLOTS:
         QVERIFY(test::showAndActivate(window));
         const Project before = window.document()->project();
         const int steps = window.undoStack().count();
-        QVERIFY(test::typeIntoParameterCell(window, QStringLiteral("k"), ParameterTableModel::Name, QStringLiteral("b")));
+        QVERIFY(test::typeIntoParameterCell(
+            window, QStringLiteral("k"), ParameterTableModel::Name, QStringLiteral("b")));
         QCOMPARE(window.undoStack().count(), steps);
         QCOMPARE(window.document()->project(), before);
-        QVERIFY2(window.messages().contains(QStringLiteral("Cannot rename parameter 'k' to 'b'")), qPrintable(window.messages()));
-        QVERIFY2(window.messages().contains(QStringLiteral("another parameter is called 'b'")), qPrintable(window.messages()));
+        QVERIFY2(window.messages().contains(QStringLiteral("Cannot rename parameter 'k' to 'b'")),
+            qPrintable(window.messages()));
+        QVERIFY2(window.messages().contains(QStringLiteral("another parameter is called 'b'")),
+            qPrintable(window.messages()));
         QVERIFY(!window.isModified());
     }
 };

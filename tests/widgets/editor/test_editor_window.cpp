@@ -7,14 +7,14 @@
 #include "core/io/project_file.h"
 #include "core/io/project_format.h"
 #include "core/kinds/run_experiment.h"
+#include "support/project_support.h"
 #include "widgets/editor/editor_window.h"
-#include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/element_item.h"
+#include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/plots/qcustomplot_include.h"
-#include "support/project_support.h"
 
 #include <QAction>
 #include <QDateTime>
@@ -91,13 +91,17 @@ private Q_SLOTS:
             test::sourcePath(QStringLiteral("projects")));
         QVERIFY2(direct.ok(), qPrintable(direct.errorText()));
         // The same path as paynter-cli: the same number to the last bit.
-        QCOMPARE(test::metricValue(*window.lastResult(), QStringLiteral("stroke")), test::metricValue(*direct, QStringLiteral("stroke")));
+        QCOMPARE(test::metricValue(*window.lastResult(), QStringLiteral("stroke")),
+            test::metricValue(*direct, QStringLiteral("stroke")));
         QVERIFY(window.plot()->graphCount() >= 1);
         // In the unit a reader expects, as in the metrics table, not in SI (0.00028982985 m).
-        QVERIFY2(window.messages().contains(QStringLiteral("stroke = 289.8 um")), qPrintable(window.messages()));
+        QVERIFY2(
+            window.messages().contains(QStringLiteral("stroke = 289.8 um")), qPrintable(window.messages()));
 
         if (const QByteArray shot = qgetenv("PAYNTER_SCREENSHOT"); !shot.isEmpty()) {
-            window.scene()->itemFor(elementNamed(*window.document(), QStringLiteral("nondriven_spring_I")))->setSelected(true);
+            window.scene()
+                ->itemFor(elementNamed(*window.document(), QStringLiteral("nondriven_spring_I")))
+                ->setSelected(true);
             window.show();
             QVERIFY(window.grab().save(QString::fromLocal8Bit(shot)));
         }
@@ -135,7 +139,8 @@ private Q_SLOTS:
         QVERIFY(finished.first().first().toBool());
         QVERIFY(window.lastResult() && wasStopped(*window.lastResult()));
         QVERIFY(!window.lastResult()->independent.empty());
-        QVERIFY2(window.messages().contains(QStringLiteral("stopped at time")), qPrintable(window.messages()));
+        QVERIFY2(
+            window.messages().contains(QStringLiteral("stopped at time")), qPrintable(window.messages()));
         QVERIFY(!window.messages().contains(QStringLiteral("failed")));
     }
 
@@ -150,7 +155,8 @@ private Q_SLOTS:
         QVERIFY(k >= 0);
         const QModelIndex expression = model.index(k, ParameterTableModel::Expression);
         QVERIFY(model.setData(expression, QStringLiteral("2*m*200")));
-        QCOMPARE(window.document()->project().parameters[std::size_t(k)].expression, QStringLiteral("2*m*200"));
+        QCOMPARE(
+            window.document()->project().parameters[std::size_t(k)].expression, QStringLiteral("2*m*200"));
         QCOMPARE(model.index(k, ParameterTableModel::Value).data().toString(), QStringLiteral("400"));
         QVERIFY(window.document()->isModified());
         QVERIFY(!model.setData(expression, QStringLiteral("2*m*200"))); // unchanged: no step
@@ -164,9 +170,13 @@ private Q_SLOTS:
 
         // A table that does not evaluate names the parameter; the document keeps the text.
         const int b = rowOf(model, QStringLiteral("b"));
-        QVERIFY(model.setData(model.index(b, ParameterTableModel::Expression), QStringLiteral("2*damping_typo")));
+        QVERIFY(
+            model.setData(model.index(b, ParameterTableModel::Expression), QStringLiteral("2*damping_typo")));
         QVERIFY2(model.problem().contains(QStringLiteral("damping_typo")), qPrintable(model.problem()));
-        QVERIFY2(model.index(b, ParameterTableModel::Value).data().toString().contains(QStringLiteral("damping_typo")),
+        QVERIFY2(model.index(b, ParameterTableModel::Value)
+                     .data()
+                     .toString()
+                     .contains(QStringLiteral("damping_typo")),
             qPrintable(model.index(b, ParameterTableModel::Value).data().toString()));
         QVERIFY(!runAndWait(window, QStringLiteral("step")));
         QVERIFY2(window.messages().contains(QStringLiteral("damping_typo")), qPrintable(window.messages()));
@@ -193,14 +203,19 @@ private Q_SLOTS:
             QVERIFY(crashed.openProject(path));
             QVERIFY(!crashed.autosaveNow()); // nothing unsaved
             ParameterTableModel& model = *crashed.parameterModel();
-            QVERIFY(model.setData(model.index(rowOf(model, QStringLiteral("k")), ParameterTableModel::Expression), QStringLiteral("250")));
+            QVERIFY(
+                model.setData(model.index(rowOf(model, QStringLiteral("k")), ParameterTableModel::Expression),
+                    QStringLiteral("250")));
             QVERIFY(crashed.autosaveNow());
             QVERIFY(QFileInfo::exists(sideFile));
         } // gone without saving, as in a crash
 
         int asked = 0;
         EditorWindow declined;
-        declined.setRecoveryPrompt([&](const io::RecoverableFile&) { ++asked; return false; });
+        declined.setRecoveryPrompt([&](const io::RecoverableFile&) {
+            ++asked;
+            return false;
+        });
         {
             EditorWindow recovering;
             recovering.setRecoveryPrompt([&](const io::RecoverableFile& file) {
@@ -210,7 +225,8 @@ private Q_SLOTS:
             QVERIFY(recovering.openProject(path));
             QCOMPARE(asked, 1);
             const int k = rowOf(*recovering.parameterModel(), QStringLiteral("k"));
-            QCOMPARE(recovering.document()->project().parameters[std::size_t(k)].expression, QStringLiteral("250"));
+            QCOMPARE(recovering.document()->project().parameters[std::size_t(k)].expression,
+                QStringLiteral("250"));
             QVERIFY(recovering.document()->isModified());
             QCOMPARE(recovering.document()->filePath(), path);
             QVERIFY(recovering.messages().contains(QStringLiteral("Recovered")));
@@ -240,7 +256,8 @@ private Q_SLOTS:
         widgets::ElementItem* item = window.scene()->itemFor(spring);
         QVERIFY(item);
         QCOMPARE(item->label(), QStringLiteral("C : spring"));
-        // A drag of the item with the mouse is one step (tests/widgets/editor/test_canvas_gestures.cpp has more).
+        // A drag of the item with the mouse is one step (tests/widgets/editor/test_canvas_gestures.cpp has
+        // more).
         window.show();
         QWidget* viewport = window.view()->viewport();
         const QPoint grab = window.view()->mapFromScene(item->symbolSceneRect().center());
@@ -255,7 +272,8 @@ private Q_SLOTS:
         QCOMPARE(item->pos(), before);
         // A flat graph shows its causality: every bond has a stroke.
         QVERIFY(window.scene()->causality().has_value());
-        QCOMPARE(window.scene()->causality()->effortSetter.size(), window.document()->project().graph.bonds.size());
+        QCOMPARE(window.scene()->causality()->effortSetter.size(),
+            window.document()->project().graph.bonds.size());
     }
 
     void drawsAnRcCircuitAndSimulatesIt()
@@ -302,7 +320,8 @@ private Q_SLOTS:
                 return false;
             for (int row = 0; row < model.rowCount(); ++row)
                 if (model.index(row, widgets::ElementParameterModel::Parameter).data().toString() == name)
-                    return model.setData(model.index(row, widgets::ElementParameterModel::Expression), expression);
+                    return model.setData(
+                        model.index(row, widgets::ElementParameterModel::Expression), expression);
             return false;
         };
         QVERIFY(setParameter(source, QStringLiteral("effort"), QStringLiteral("5")));
@@ -315,7 +334,8 @@ private Q_SLOTS:
         // q(20 s) = C E (1 - exp(-t/RC)), RC = 1 s.
         QVERIFY2(runAndWait(window, QStringLiteral("charge")), qPrintable(window.messages()));
         const double expected = 1e-3 * 5 * (1 - std::exp(-20.0));
-        QVERIFY(test::closeRelative(test::metricValue(*window.lastResult(), QStringLiteral("q_end")), expected, 1e-6));
+        QVERIFY(test::closeRelative(
+            test::metricValue(*window.lastResult(), QStringLiteral("q_end")), expected, 1e-6));
 
         // Deleting the node takes its three bonds; undo brings all back with their ids.
         const auto bondsBefore = window.document()->project().graph.bonds;
@@ -335,7 +355,8 @@ private Q_SLOTS:
         for (int i = 0; i < steps; ++i)
             window.undoStack().redo();
         QVERIFY2(runAndWait(window, QStringLiteral("charge")), qPrintable(window.messages()));
-        QVERIFY(test::closeRelative(test::metricValue(*window.lastResult(), QStringLiteral("q_end")), expected, 1e-6));
+        QVERIFY(test::closeRelative(
+            test::metricValue(*window.lastResult(), QStringLiteral("q_end")), expected, 1e-6));
         QVERIFY(window.saveProject(path));
         auto reloaded = io::loadProjectFile(path);
         QVERIFY2(reloaded.ok(), qPrintable(reloaded.errorText()));
@@ -368,7 +389,8 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString broken = dir.filePath(QStringLiteral("broken.bgproj"));
-        QVERIFY(test::writeFile(broken, R"({ "formatVersion": 1, "name": "x", "elements": [ { "id": 1, "type": "Q", "name": "a" } ] })"));
+        QVERIFY(test::writeFile(broken,
+            R"({ "formatVersion": 1, "name": "x", "elements": [ { "id": 1, "type": "Q", "name": "a" } ] })"));
         EditorWindow window;
         QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/rc-circuit.bgproj"), dir)));
         QVERIFY(!window.openProject(broken));
@@ -420,7 +442,8 @@ private Q_SLOTS:
 
         // A broken file: the message names the line; the open project stays.
         const QString broken = dir.filePath(QStringLiteral("broken.bg"));
-        QVERIFY(test::writeFile(broken, "version: 0.1\nroot: x\nmodels:\n  /:\n    components:\n      - a base/Q\n"));
+        QVERIFY(test::writeFile(
+            broken, "version: 0.1\nroot: x\nmodels:\n  /:\n    components:\n      - a base/Q\n"));
         QVERIFY(!window.importBondGraphTools(broken));
         QVERIFY2(window.messages().contains(QStringLiteral("broken.bg:6")), qPrintable(window.messages()));
         QCOMPARE(window.document()->filePath(), saved);
@@ -431,7 +454,8 @@ private Q_SLOTS:
         QCoreApplication::setApplicationVersion(QStringLiteral("3.2.1"));
         const QString text = EditorWindow::aboutText();
         QVERIFY2(text.contains(QStringLiteral("Paynter 3.2.1")), qPrintable(text));
-        QVERIFY2(text.contains(QStringLiteral("Project file format version %1").arg(io::kFormatVersion)), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("Project file format version %1").arg(io::kFormatVersion)),
+            qPrintable(text));
         EditorWindow window;
         QVERIFY(window.findChild<QAction*>(QStringLiteral("about")));
     }

@@ -15,7 +15,10 @@ using widgets::EditorWindow;
 
 namespace {
 
-QPlainTextEdit* listing(EditorWindow& window) { return window.findChild<QPlainTextEdit*>(QStringLiteral("equationsListing")); }
+QPlainTextEdit* listing(EditorWindow& window)
+{
+    return window.findChild<QPlainTextEdit*>(QStringLiteral("equationsListing"));
+}
 
 // Clicks the first line that starts with `start` in the listing, as a user does.
 bool clickLine(EditorWindow& window, const QString& start)

@@ -4,12 +4,12 @@
 // reorders and deletes, a parameter sweep made on it gets its settings typed as JSON
 // (refused while the JSON does not read), every step undoes and redoes, and the file saved
 // holds what the window shows.
-#include "core/io/project_file.h"
 #include "core/analysis/study_projects.h"
-#include "widgets/editor/editor_window.h"
-#include "widgets/editor/experiments_panel.h"
+#include "core/io/project_file.h"
 #include "support/editor_support.h"
 #include "support/project_support.h"
+#include "widgets/editor/editor_window.h"
+#include "widgets/editor/experiments_panel.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -100,7 +100,8 @@ private Q_SLOTS:
         QCOMPARE(panel->list()->count(), 1);
         QVERIFY(panel->list()->item(0)->text().contains(QStringLiteral("(transient)")));
         QCOMPARE(panel->currentExperiment(), QStringLiteral("run"));
-        QCOMPARE(panel->findChild<QLabel*>(QStringLiteral("experimentKind"))->text(), QStringLiteral("transient"));
+        QCOMPARE(
+            panel->findChild<QLabel*>(QStringLiteral("experimentKind"))->text(), QStringLiteral("transient"));
 
         // The stop time from the form; a value that does not read is marked and not applied.
         auto* stop = panel->findChild<QLineEdit*>(QStringLiteral("experimentStop"));
@@ -148,7 +149,11 @@ private Q_SLOTS:
         const auto& x = test::column(result, QStringLiteral("displacement")).values;
         for (std::size_t i = 0; i < x.size(); ++i) {
             const double exact = 100.0 * (1.0 - std::exp(-100.0 * result.independent[i]));
-            QVERIFY2(std::abs(x[i] - exact) <= 1e-6 * 100.0, qPrintable(QStringLiteral("t = %1: %2 mm, exact %3").arg(result.independent[i]).arg(x[i]).arg(exact)));
+            QVERIFY2(std::abs(x[i] - exact) <= 1e-6 * 100.0,
+                qPrintable(QStringLiteral("t = %1: %2 mm, exact %3")
+                               .arg(result.independent[i])
+                               .arg(x[i])
+                               .arg(exact)));
         }
 
         // Rename in place (F2), duplicate, move, delete.
@@ -161,8 +166,10 @@ private Q_SLOTS:
         QTest::keyClicks(editor, QStringLiteral("push"));
         QTest::keyClick(editor, Qt::Key_Return);
         QTRY_COMPARE(names(document), QStringList { QStringLiteral("push") });
-        QCOMPARE(window.findChild<QComboBox*>(QStringLiteral("experimentChoice"))->currentText(), QStringLiteral("push"));
-        QTest::mouseClick(panel->findChild<QToolButton*>(QStringLiteral("duplicateExperiment")), Qt::LeftButton);
+        QCOMPARE(window.findChild<QComboBox*>(QStringLiteral("experimentChoice"))->currentText(),
+            QStringLiteral("push"));
+        QTest::mouseClick(
+            panel->findChild<QToolButton*>(QStringLiteral("duplicateExperiment")), Qt::LeftButton);
         QCOMPARE(names(document), (QStringList { QStringLiteral("push"), QStringLiteral("push-copy") }));
         QCOMPARE(panel->currentExperiment(), QStringLiteral("push-copy"));
         QCOMPARE(document.project().experiment(QStringLiteral("push-copy"))->stop, 0.5);
@@ -184,17 +191,22 @@ private Q_SLOTS:
         const Experiment* sweep = document.project().experiment(QStringLiteral("parameter_sweep"));
         QVERIFY(sweep);
         QCOMPARE(sweep->analysis.value(QStringLiteral("experiment")).toString(), QStringLiteral("push"));
-        QCOMPARE(panel->findChild<QComboBox*>(QStringLiteral("setting_experiment"))->currentText(), QStringLiteral("push"));
+        QCOMPARE(panel->findChild<QComboBox*>(QStringLiteral("setting_experiment"))->currentText(),
+            QStringLiteral("push"));
         auto* json = panel->findChild<QPlainTextEdit*>(QStringLiteral("experimentAnalysis"));
         auto* apply = panel->findChild<QPushButton*>(QStringLiteral("applyAnalysis"));
         auto* status = panel->findChild<QLabel*>(QStringLiteral("analysisStatus"));
         json->setFocus();
         QTest::keyClick(json, Qt::Key_A, Qt::ControlModifier);
-        typeJson(json, QStringLiteral("{ \"experiment\": \"push\",\n \"parameters\": [ { \"name\": \"k\" \"values\": [50, 100, 200] } ] }"));
+        typeJson(json,
+            QStringLiteral("{ \"experiment\": \"push\",\n \"parameters\": [ { \"name\": \"k\" \"values\": "
+                           "[50, 100, 200] } ] }"));
         QVERIFY2(status->text().startsWith(QStringLiteral("line 2")), qPrintable(status->text()));
         QVERIFY(!apply->isEnabled());
         QTest::keyClick(json, Qt::Key_A, Qt::ControlModifier);
-        typeJson(json, QStringLiteral("{ \"experiment\": \"push\",\n \"parameters\": [ { \"name\": \"k\", \"values\": [50, 100, 200] } ] }"));
+        typeJson(json,
+            QStringLiteral("{ \"experiment\": \"push\",\n \"parameters\": [ { \"name\": \"k\", \"values\": "
+                           "[50, 100, 200] } ] }"));
         QVERIFY(apply->isEnabled());
         QTest::mouseClick(apply, Qt::LeftButton);
         sweep = document.project().experiment(QStringLiteral("parameter_sweep"));
@@ -212,7 +224,8 @@ private Q_SLOTS:
         QVERIFY2(saved.ok(), qPrintable(saved.errorText()));
         QCOMPARE(saved->experiments, document.project().experiments);
         QCOMPARE(saved->experiment(QStringLiteral("push"))->stop, 0.5);
-        QCOMPARE(saved->experiment(QStringLiteral("parameter_sweep"))->kind, QStringLiteral("parameter_sweep"));
+        QCOMPARE(
+            saved->experiment(QStringLiteral("parameter_sweep"))->kind, QStringLiteral("parameter_sweep"));
     }
 };
 

@@ -32,7 +32,8 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         EditorWindow window;
-        QVERIFY(window.openProject(test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj"))));
+        QVERIFY(window.openProject(
+            test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj"))));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         QTest::keyClick(&window, Qt::Key_N, Qt::ControlModifier); // File > New
@@ -84,7 +85,8 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         EditorWindow window;
-        QVERIFY(window.openProject(test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj"))));
+        QVERIFY(window.openProject(
+            test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj"))));
         window.show();
         const QString svg = dir.filePath(QStringLiteral("d.svg"));
         QVERIFY(window.exportDiagram(svg));

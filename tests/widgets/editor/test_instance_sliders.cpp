@@ -7,7 +7,11 @@
 // sets the instance's "R1.R" override. Rows with a slider carry a mark and a tooltip in the
 // parameter table and in the Element panel, gone with the slider.
 // Set PAYNTER_SCREENSHOT_DIR=DIR to keep pictures of the window.
+#include "canvas_support.h"
 #include "core/kinds/run_experiment.h"
+#include "slider_support.h"
+#include "support/editor_support.h"
+#include "support/project_support.h"
 #include "widgets/editor/drag_slider.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/element_parameter_model.h"
@@ -18,10 +22,6 @@
 #include "widgets/editor/slider_panel.h"
 #include "widgets/plots/interactive_plot.h"
 #include "widgets/plots/qcustomplot_include.h"
-#include "support/editor_support.h"
-#include "canvas_support.h"
-#include "slider_support.h"
-#include "support/project_support.h"
 
 #include <QFile>
 #include <QLabel>
@@ -42,13 +42,15 @@ namespace {
 
 // An RC load as a local definition "rc" (its capacitance "Cap" a definition parameter, its
 // resistor's R a plain number inside), one instance "Sub" charged from a source.
-QString writeInstanceProject(const QTemporaryDir& dir, const QByteArray& ui = "{}", const QByteArray& overrides = "{}")
+QString writeInstanceProject(
+    const QTemporaryDir& dir, const QByteArray& ui = "{}", const QByteArray& overrides = "{}")
 {
     const QByteArray json = R"j({ "formatVersion": 1, "name": "RC load",
   "parameters": [ { "name": "V0", "expression": "5", "unit": "V", "description": "source voltage" } ],
   "elements": [
     { "id": 1, "type": "Se", "name": "Vs", "position": [0, 0], "parameters": { "effort": "V0" } },
-    { "id": 2, "type": "submodel", "name": "Sub", "position": [160, 0], "settings": { "definition": "rc" }, "parameters": )j" + overrides + R"j( } ],
+    { "id": 2, "type": "submodel", "name": "Sub", "position": [160, 0], "settings": { "definition": "rc" }, "parameters": )j"
+        + overrides + R"j( } ],
   "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2, "port": "p" } } ],
   "submodels": [ { "name": "rc", "description": "R and C in series",
     "parameters": [ { "name": "Cap", "expression": "1000", "unit": "uF", "description": "capacitance" } ],
@@ -62,7 +64,8 @@ QString writeInstanceProject(const QTemporaryDir& dir, const QByteArray& ui = "{
   "outputs": [ { "name": "v_C", "quantity": "Sub.C1.e", "unit": "V" } ],
   "experiments": [ { "name": "charge", "kind": "transient", "start": 0, "stop": 5, "outputInterval": 0.01,
       "solver": { "method": "bdf", "relTol": 1e-8, "absTol": 1e-10 } } ],
-  "ui": )j" + ui + "}\n";
+  "ui": )j"
+        + ui + "}\n";
     const QString path = dir.filePath(QStringLiteral("rc-load.bgproj"));
     QFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size())
@@ -82,7 +85,8 @@ QModelIndex clickElementRow(EditorWindow& window, const QString& element, const 
         return {};
     auto* inspector = window.findChild<QTableView*>(QStringLiteral("elementParameters"));
     for (int r = 0; inspector && r < window.elementParameterModel()->rowCount(); ++r) {
-        const QModelIndex index = window.elementParameterModel()->index(r, widgets::ElementParameterModel::Parameter);
+        const QModelIndex index
+            = window.elementParameterModel()->index(r, widgets::ElementParameterModel::Parameter);
         if (index.data().toString() != parameter)
             continue;
         inspector->scrollTo(index);
@@ -92,7 +96,10 @@ QModelIndex clickElementRow(EditorWindow& window, const QString& element, const 
     return {};
 }
 
-QTableView* elementTable(EditorWindow& window) { return window.findChild<QTableView*>(QStringLiteral("elementParameters")); }
+QTableView* elementTable(EditorWindow& window)
+{
+    return window.findChild<QTableView*>(QStringLiteral("elementParameters"));
+}
 
 QString overrideOf(EditorWindow& window, const QString& instance, const QString& key)
 {
@@ -108,7 +115,8 @@ bool hasOverride(EditorWindow& window, const QString& instance, const QString& k
 
 bool marked(const QModelIndex& index)
 {
-    return !index.data(Qt::DecorationRole).isNull() && index.data(Qt::ToolTipRole).toString() == QLatin1String("has a slider in the Sliders dock");
+    return !index.data(Qt::DecorationRole).isNull()
+        && index.data(Qt::ToolTipRole).toString() == QLatin1String("has a slider in the Sliders dock");
 }
 
 } // namespace
@@ -141,7 +149,8 @@ private Q_SLOTS:
         QCOMPARE(window.undoStack().count(), beforeAdd + 1);
         QCOMPARE(slider->setting().minimum, 500.0);
         QCOMPARE(slider->setting().maximum, 1500.0);
-        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("1000 uF")), qPrintable(slider->valueLabel()->text()));
+        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("1000 uF")),
+            qPrintable(slider->valueLabel()->text()));
         QVERIFY(slider->slider()->isEnabled());
         QVERIFY(marked(capRow)); // the Element panel's row shows it has a slider
         test::screenshot(*elementTable(window), QStringLiteral("element-panel-slider-mark"));
@@ -158,7 +167,8 @@ private Q_SLOTS:
         QVERIFY(replotted.wait(30000));
         QTRY_VERIFY_WITH_TIMEOUT(!window.liveRerun()->isBusy(), 30000);
         ExperimentResult expected;
-        const auto curves = expectedCurves(window, QStringLiteral("charge"), { { QStringLiteral("Sub.Cap"), dragged } }, &expected);
+        const auto curves = expectedCurves(
+            window, QStringLiteral("charge"), { { QStringLiteral("Sub.Cap"), dragged } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
         QVERIFY(!sameCurves(curves, nominal, 1e-6)); // the override does reach the model
@@ -171,13 +181,18 @@ private Q_SLOTS:
         QCOMPARE(window.undoStack().index(), beforeRelease + 1);
         QCOMPARE(overrideOf(window, QStringLiteral("Sub"), QStringLiteral("Cap")), dragged);
         QCOMPARE(capRow.data(Qt::DisplayRole).toString(), QStringLiteral("Cap"));
-        QCOMPARE(window.elementParameterModel()->index(capRow.row(), widgets::ElementParameterModel::Expression).data().toString(), dragged);
+        QCOMPARE(window.elementParameterModel()
+                     ->index(capRow.row(), widgets::ElementParameterModel::Expression)
+                     .data()
+                     .toString(),
+            dragged);
         test::press(window, QKeySequence::Undo);
         QVERIFY(!hasOverride(window, QStringLiteral("Sub"), QStringLiteral("Cap")));
         QCOMPARE(track->value(), 500); // back at the definition's value
         test::press(window, QKeySequence::Redo);
         QCOMPARE(overrideOf(window, QStringLiteral("Sub"), QStringLiteral("Cap")), dragged);
-        QCOMPARE(track->value(), slider->setting().positionOf(dragged.toDouble())); // the override is where it starts now
+        QCOMPARE(track->value(),
+            slider->setting().positionOf(dragged.toDouble())); // the override is where it starts now
         test::press(window, QKeySequence::Undo);
 
         // Escape during a drag: no edit, and the plot is the document's again.
@@ -199,7 +214,8 @@ private Q_SLOTS:
         QVERIFY(remove);
         QTest::mouseClick(remove, Qt::LeftButton);
         QTRY_COMPARE(window.sliderPanel()->sliderCount(), 0);
-        QVERIFY(!marked(window.elementParameterModel()->index(capRow.row(), widgets::ElementParameterModel::Parameter)));
+        QVERIFY(!marked(
+            window.elementParameterModel()->index(capRow.row(), widgets::ElementParameterModel::Parameter)));
     }
 
     void elementMovedIntoTheInstanceSetsItsOverride()
@@ -207,7 +223,8 @@ private Q_SLOTS:
         // A slider kept from before R1 went into the submodel: "Sub.R1.R" (the flattener
         // takes the instance's override "R1.R" for it).
         QTemporaryDir dir;
-        const QString path = writeInstanceProject(dir, R"j({ "sliders": [ { "parameter": "Sub.R1.R", "min": 500, "max": 1500, "log": false } ] })j");
+        const QString path = writeInstanceProject(dir,
+            R"j({ "sliders": [ { "parameter": "Sub.R1.R", "min": 500, "max": 1500, "log": false } ] })j");
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
         QVERIFY(window.openProject(path));
@@ -226,7 +243,8 @@ private Q_SLOTS:
         const QString dragged = textAt(slider);
         QVERIFY(replotted.wait(30000));
         QTRY_VERIFY_WITH_TIMEOUT(!window.liveRerun()->isBusy(), 30000);
-        const auto curves = expectedCurves(window, QStringLiteral("charge"), { { QStringLiteral("Sub.R1.R"), dragged } });
+        const auto curves
+            = expectedCurves(window, QStringLiteral("charge"), { { QStringLiteral("Sub.R1.R"), dragged } });
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(!sameCurves(curves, expectedCurves(window, QStringLiteral("charge"), {}), 1e-6));
 
@@ -245,7 +263,8 @@ private Q_SLOTS:
     {
         // A slider whose instance has no such inner parameter cannot be dragged into a silent no-op.
         QTemporaryDir dir;
-        const QString path = writeInstanceProject(dir, R"j({ "sliders": [ { "parameter": "Sub.R9.R", "min": 0, "max": 1, "log": false } ] })j");
+        const QString path = writeInstanceProject(
+            dir, R"j({ "sliders": [ { "parameter": "Sub.R9.R", "min": 0, "max": 1, "log": false } ] })j");
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
         QVERIFY(window.openProject(path));
@@ -253,7 +272,8 @@ private Q_SLOTS:
         QVERIFY(slider);
         QVERIFY(!slider->slider()->isEnabled()); // no value to start from
         QVERIFY(slider->valueLabel()->text().contains(QStringLiteral("no such parameter")));
-        QVERIFY2(slider->toolTip().contains(QStringLiteral("submodel 'Sub' (rc) has no parameter and no inner element's parameter 'R9.R'")),
+        QVERIFY2(slider->toolTip().contains(QStringLiteral(
+                     "submodel 'Sub' (rc) has no parameter and no inner element's parameter 'R9.R'")),
             qPrintable(slider->toolTip()));
     }
 
@@ -269,7 +289,8 @@ private Q_SLOTS:
         QTest::keyClick(elementTable(window), Qt::Key_L, Qt::ControlModifier);
         QCOMPARE(window.sliderPanel()->sliderCount(), 0);
         QCOMPARE(window.undoStack().count(), before);
-        QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("Sub.Cap is not a plain number (V0*200)")),
+        QVERIFY2(window.statusBar()->currentMessage().contains(
+                     QStringLiteral("Sub.Cap is not a plain number (V0*200)")),
             qPrintable(window.statusBar()->currentMessage()));
     }
 
@@ -288,7 +309,8 @@ private Q_SLOTS:
         QVERIFY(window.sliderPanel()->sliderFor(QStringLiteral("V0")));
         QVERIFY(marked(name));
         QCOMPARE(name.data().toString(), QStringLiteral("V0")); // the name itself stays as typed
-        QVERIFY(table->columnWidth(widgets::ParameterTableModel::Name) > 16 + table->fontMetrics().horizontalAdvance(QStringLiteral("V0"))); // mark and name, not elided
+        QVERIFY(table->columnWidth(widgets::ParameterTableModel::Name)
+            > 16 + table->fontMetrics().horizontalAdvance(QStringLiteral("V0"))); // mark and name, not elided
         QTRY_VERIFY(window.sliderPanel()->sliderFor(QStringLiteral("V0"))->isVisible());
         test::screenshot(window, QStringLiteral("parameter-table-slider-mark"));
         test::press(window, QKeySequence::Undo); // the slider goes, and its mark
@@ -312,7 +334,8 @@ private Q_SLOTS:
         QVERIFY(slider);
         QCOMPARE(slider->setting().minimum, 30.0);
         QCOMPARE(slider->setting().maximum, 90.0);
-        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("60 N/um")), qPrintable(slider->valueLabel()->text()));
+        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("60 N/um")),
+            qPrintable(slider->valueLabel()->text()));
         QVERIFY(marked(row));
         QTRY_VERIFY(slider->isVisible());
 
@@ -325,13 +348,16 @@ private Q_SLOTS:
         QVERIFY(replotted.wait(60000));
         QTRY_VERIFY_WITH_TIMEOUT(!window.liveRerun()->isBusy(), 60000);
         ExperimentResult expected;
-        const auto curves = expectedCurves(window, QStringLiteral("travel-x"), { { QStringLiteral("pzt_I.K_p"), dragged } }, &expected);
+        const auto curves = expectedCurves(
+            window, QStringLiteral("travel-x"), { { QStringLiteral("pzt_I.K_p"), dragged } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
         // The run before is listed with the definition's value it had.
         QListWidget* runs = window.runPanel()->runsList();
         QVERIFY(runs->count() >= 1);
-        QVERIFY2(runs->item(runs->count() - 1)->text().contains(QStringLiteral("pzt_I.K_p = 60 (now %1)").arg(dragged)),
+        QVERIFY2(runs->item(runs->count() - 1)
+                     ->text()
+                     .contains(QStringLiteral("pzt_I.K_p = 60 (now %1)").arg(dragged)),
             qPrintable(runs->item(runs->count() - 1)->text()));
         test::screenshot(window, QStringLiteral("flagship-pzt-slider"));
 

@@ -33,8 +33,8 @@ void bandAround(EditorWindow& window, test::Canvas& canvas, const QStringList& n
 ExperimentResult runShown(EditorWindow& window)
 {
     QSignalSpy finished(&window, &EditorWindow::runFinished);
-    if (!window.runExperiment(QStringLiteral("step")) || !finished.wait(60000) || !finished.first().first().toBool()
-        || !window.lastResult())
+    if (!window.runExperiment(QStringLiteral("step")) || !finished.wait(60000)
+        || !finished.first().first().toBool() || !window.lastResult())
         qFatal("the run failed: %s", qPrintable(window.messages()));
     return *window.lastResult();
 }
@@ -99,7 +99,8 @@ private Q_SLOTS:
             QCOMPARE(after.columns[c].name, before.columns[c].name);
             QCOMPARE(after.columns[c].values.size(), before.columns[c].values.size());
             for (std::size_t i = 0; i < before.columns[c].values.size(); ++i)
-                QVERIFY(test::closeRelative(after.columns[c].values[i], before.columns[c].values[i], 1e-9, 1e-15));
+                QVERIFY(test::closeRelative(
+                    after.columns[c].values[i], before.columns[c].values[i], 1e-9, 1e-15));
         }
 
         // Double-click: the definition, with the four elements moved into it.
@@ -145,7 +146,8 @@ private Q_SLOTS:
         const ElementId instance = test::named(document, QStringLiteral("Submodel1"));
         QVERIFY2(instance.valid(), qPrintable(window.messages()));
         const Graph& graph = document.project().graph;
-        QCOMPARE(graph.bonds.size(), std::size_t(4)); // supply's, the shaft's and the two of the shaft junction
+        QCOMPARE(
+            graph.bonds.size(), std::size_t(4)); // supply's, the shaft's and the two of the shaft junction
         QCOMPARE(graph.bonds.at(BondId { 1 }).to, (PortRef { instance, QStringLiteral("armature") }));
         QCOMPARE(graph.bonds.at(BondId { 5 }).from, (PortRef { instance, QStringLiteral("motor_p2") }));
         const auto& causality = window.scene()->causality();
@@ -166,7 +168,8 @@ private Q_SLOTS:
         const Document& document = *window.document();
         bandAround(window, canvas, { "R1", "L1" });
         QCOMPARE(window.scene()->selectedElements().size(), std::size_t(2));
-        QTest::mouseClick(canvas.viewport(), Qt::RightButton, {}, canvas.toView(canvas.centre(test::named(document, QStringLiteral("L1")))));
+        QTest::mouseClick(canvas.viewport(), Qt::RightButton, {},
+            canvas.toView(canvas.centre(test::named(document, QStringLiteral("L1")))));
         QCOMPARE(window.scene()->selectedElements().size(), std::size_t(2)); // the selection stays
         QVERIFY(!window.messages().contains(QStringLiteral("Drop the bond"))); // a click is no connection
         auto* menu = window.findChild<QMenu*>(QStringLiteral("canvasMenu"));
@@ -178,12 +181,14 @@ private Q_SLOTS:
         QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(action).center());
         QCOMPARE(document.project().submodels.size(), std::size_t(1));
         QCOMPARE(document.project().submodels.front().ports.size(), std::size_t(2));
-        QCOMPARE(window.scene()->selectedElements(), std::vector<ElementId> { test::named(document, QStringLiteral("Submodel1")) });
+        QCOMPARE(window.scene()->selectedElements(),
+            std::vector<ElementId> { test::named(document, QStringLiteral("Submodel1")) });
         QTRY_VERIFY(!window.findChild<QMenu*>(QStringLiteral("canvasMenu")));
         // A right drag is still a connection being drawn, not a menu: dropped on nothing, it says so.
         const QPointF c1 = canvas.centre(test::named(document, QStringLiteral("C1")));
         canvas.drag(c1, c1 + QPointF(0, 90), {}, Qt::RightButton);
-        QVERIFY2(window.messages().contains(QStringLiteral("Drop the bond on the element it goes to")), qPrintable(window.messages()));
+        QVERIFY2(window.messages().contains(QStringLiteral("Drop the bond on the element it goes to")),
+            qPrintable(window.messages()));
         QVERIFY(!window.findChild<QMenu*>(QStringLiteral("canvasMenu")));
     }
 
@@ -213,7 +218,8 @@ private Q_SLOTS:
         QCOMPARE(suggested, QStringList { "Submodel1" });
         QCOMPARE(window.undoStack().count(), 0);
         makeIt(QStringLiteral("2x"));
-        QVERIFY2(window.messages().contains(QStringLiteral("submodel '2x': invalid name")), qPrintable(window.messages()));
+        QVERIFY2(window.messages().contains(QStringLiteral("submodel '2x': invalid name")),
+            qPrintable(window.messages()));
         QCOMPARE(window.undoStack().count(), 0);
         makeIt(QStringLiteral("Losses"));
         QCOMPARE(window.undoStack().count(), 1);
@@ -224,7 +230,8 @@ private Q_SLOTS:
         bandAround(window, canvas, { "C1" });
         makeIt(QStringLiteral("Losses"));
         QCOMPARE(suggested.last(), QStringLiteral("Submodel1"));
-        QVERIFY2(window.messages().contains(QStringLiteral("submodel 'Losses': the project has a submodel definition of that name already")),
+        QVERIFY2(window.messages().contains(QStringLiteral(
+                     "submodel 'Losses': the project has a submodel definition of that name already")),
             qPrintable(window.messages()));
         QCOMPARE(window.undoStack().count(), 1);
     }
@@ -234,18 +241,21 @@ private Q_SLOTS:
         QTemporaryDir dir;
         EditorWindow window;
         window.setSubmodelNamePrompt([](const QString& suggested) { return suggested; });
-        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
+        QVERIFY(window.openProject(
+            test::copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         test::Canvas canvas(window);
         const Project original = window.document()->project();
         // The displacement sensor alone: what it measures would stay outside.
-        QTest::mouseClick(canvas.viewport(), Qt::LeftButton, {}, canvas.toView(canvas.centre(test::named(*window.document(), QStringLiteral("x")))));
+        QTest::mouseClick(canvas.viewport(), Qt::LeftButton, {},
+            canvas.toView(canvas.centre(test::named(*window.document(), QStringLiteral("x")))));
         QCOMPARE(window.scene()->selectedElements().size(), std::size_t(1));
         window.findChild<QAction*>(QStringLiteral("makeSubmodel"))->trigger();
         QCOMPARE(window.undoStack().count(), 0);
         QVERIFY(window.document()->project() == original);
-        QVERIFY2(window.messages().contains(QStringLiteral("element 'x': the sensor measures 'mass', which stays outside the selection")),
+        QVERIFY2(window.messages().contains(QStringLiteral(
+                     "element 'x': the sensor measures 'mass', which stays outside the selection")),
             qPrintable(window.messages()));
     }
 };

@@ -2,8 +2,8 @@
 // undoable edit: the elements no longer sit on each other, the document is modified (the
 // file is unchanged until saved), and Ctrl+Z gives back the file's positions.
 #include "core/analysis/study_projects.h"
-#include "widgets/editor/editor_window.h"
 #include "support/editor_support.h"
+#include "widgets/editor/editor_window.h"
 
 #include <QTemporaryDir>
 #include <QTest>

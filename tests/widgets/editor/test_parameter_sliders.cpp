@@ -9,8 +9,13 @@
 // back on reopen, and a project with sliders saves byte for byte as opened. The time from
 // a value change to the replot is logged.
 // Set PAYNTER_SCREENSHOT_DIR=DIR to keep pictures of the window.
+#include "canvas_support.h"
 #include "core/io/project_file.h"
 #include "core/kinds/run_experiment.h"
+#include "slider_support.h"
+#include "support/editor_support.h"
+#include "support/project_support.h"
+#include "support/slow_load_curve.h"
 #include "widgets/editor/drag_slider.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/element_parameter_model.h"
@@ -21,11 +26,6 @@
 #include "widgets/editor/slider_panel.h"
 #include "widgets/plots/interactive_plot.h"
 #include "widgets/plots/qcustomplot_include.h"
-#include "support/editor_support.h"
-#include "canvas_support.h"
-#include "slider_support.h"
-#include "support/project_support.h"
-#include "support/slow_load_curve.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -34,10 +34,10 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLabel>
-#include <QListWidget>
-#include <QProgressBar>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QMenu>
+#include <QProgressBar>
 #include <QSignalSpy>
 #include <QStyleOptionSlider>
 #include <QTemporaryDir>
@@ -97,7 +97,12 @@ QJsonArray savedSliders(const QString& path)
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return {};
-    return QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("ui")).toObject().value(QStringLiteral("sliders")).toArray();
+    return QJsonDocument::fromJson(file.readAll())
+        .object()
+        .value(QStringLiteral("ui"))
+        .toObject()
+        .value(QStringLiteral("sliders"))
+        .toArray();
 }
 
 } // namespace
@@ -133,7 +138,8 @@ private Q_SLOTS:
         QCOMPARE(slider->setting().minimum, 500.0);
         QCOMPARE(slider->setting().maximum, 1500.0);
         QVERIFY(!slider->setting().logScale);
-        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("1000 uF")), qPrintable(slider->valueLabel()->text()));
+        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("1000 uF")),
+            qPrintable(slider->valueLabel()->text()));
         QTRY_VERIFY(slider->isVisible()); // the dock came to the front with it
         QCOMPARE(slider->slider()->value(), 500);
 
@@ -145,18 +151,25 @@ private Q_SLOTS:
         QTest::mouseMove(track, start + QPoint(track->width() / 4, 0));
         QVERIFY(track->value() > 500);
         const QString dragged = textAt(slider);
-        QVERIFY2(slider->valueLabel()->text().contains(dragged + QStringLiteral(" uF")), qPrintable(slider->valueLabel()->text()));
+        QVERIFY2(slider->valueLabel()->text().contains(dragged + QStringLiteral(" uF")),
+            qPrintable(slider->valueLabel()->text()));
         QVERIFY(replotted.wait(30000));
         qInfo("RC charge: value change to replot %.1f ms", replotted.last().first().toDouble());
         QVERIFY(replotted.last().first().toDouble() < 5000.0);
         ExperimentResult expected;
-        const auto curves = expectedCurves(window, QStringLiteral("charge"), { { QStringLiteral("C"), dragged } }, &expected);
+        const auto curves = expectedCurves(
+            window, QStringLiteral("charge"), { { QStringLiteral("C"), dragged } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
         QVERIFY(!sameCurves(plottedCurves(window.plot()), nominal, 1e-6)); // it did change
         QVERIFY(window.runPanel()->runsList()->count() >= 1); // the run before, faint
-        QVERIFY(window.runPanel()->runsList()->item(window.runPanel()->runsList()->count() - 1)->text().contains(QStringLiteral("C = 1000 (now %1)").arg(dragged)));
-        QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1000")); // no edit while dragging
+        QVERIFY(window.runPanel()
+                    ->runsList()
+                    ->item(window.runPanel()->runsList()->count() - 1)
+                    ->text()
+                    .contains(QStringLiteral("C = 1000 (now %1)").arg(dragged)));
+        QCOMPARE(test::expressionOf(window, QStringLiteral("C")),
+            QStringLiteral("1000")); // no edit while dragging
         test::screenshot(window, QStringLiteral("rc-slider-dragged"));
 
         // Release: one undoable edit of the expression.
@@ -182,13 +195,16 @@ private Q_SLOTS:
         QVERIFY(!sameCurves(plottedCurves(window.plot()), nominal, 1e-6));
         QTest::keyClick(track, Qt::Key_Escape);
         QCOMPARE(track->value(), 500);
-        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("1000 uF")), qPrintable(slider->valueLabel()->text()));
+        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("1000 uF")),
+            qPrintable(slider->valueLabel()->text()));
         QTest::mouseMove(track, again + QPoint(track->width() / 5, 0)); // ignored until the release
         QCOMPARE(track->value(), 500);
         QTest::mouseRelease(track, Qt::LeftButton, {}, again + QPoint(track->width() / 5, 0));
         QCOMPARE(window.undoStack().index(), beforeEscape);
         QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1000"));
-        QTRY_VERIFY_WITH_TIMEOUT(sameCurves(plottedCurves(window.plot()), expectedCurves(window, QStringLiteral("charge"), {}), 1e-12), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(sameCurves(plottedCurves(window.plot()),
+                                     expectedCurves(window, QStringLiteral("charge"), {}), 1e-12),
+            30000);
 
         // A key step (no drag to take back) is one edit, and reruns.
         const int beforeKey = window.undoStack().index();
@@ -199,7 +215,9 @@ private Q_SLOTS:
         QTRY_COMPARE(window.undoStack().index(), beforeKey + 1);
         QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1001"));
         QTRY_VERIFY_WITH_TIMEOUT(replotted.size() > replotsBeforeKey, 30000);
-        QTRY_VERIFY_WITH_TIMEOUT(sameCurves(plottedCurves(window.plot()), expectedCurves(window, QStringLiteral("charge"), {}), 1e-12), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(sameCurves(plottedCurves(window.plot()),
+                                     expectedCurves(window, QStringLiteral("charge"), {}), 1e-12),
+            30000);
         test::press(window, QKeySequence::Undo);
         QCOMPARE(test::expressionOf(window, QStringLiteral("C")), QStringLiteral("1000"));
 
@@ -211,7 +229,8 @@ private Q_SLOTS:
 
         // Renaming the parameter takes its slider along, in the same undo step.
         const int beforeRename = window.undoStack().index();
-        QVERIFY(test::typeIntoParameterCell(window, QStringLiteral("C"), widgets::ParameterTableModel::Name, QStringLiteral("C_1")));
+        QVERIFY(test::typeIntoParameterCell(
+            window, QStringLiteral("C"), widgets::ParameterTableModel::Name, QStringLiteral("C_1")));
         QCOMPARE(window.undoStack().index(), beforeRename + 1);
         QVERIFY(!window.sliderPanel()->sliderFor(QStringLiteral("C")));
         ParameterSlider* renamed = window.sliderPanel()->sliderFor(QStringLiteral("C_1"));
@@ -242,10 +261,15 @@ private Q_SLOTS:
         QVERIFY(inspector);
         int row = -1;
         for (int r = 0; r < window.elementParameterModel()->rowCount(); ++r)
-            if (window.elementParameterModel()->index(r, widgets::ElementParameterModel::Parameter).data().toString() == QLatin1String("time"))
+            if (window.elementParameterModel()
+                    ->index(r, widgets::ElementParameterModel::Parameter)
+                    .data()
+                    .toString()
+                == QLatin1String("time"))
                 row = r;
         QVERIFY(row >= 0);
-        const QModelIndex index = window.elementParameterModel()->index(row, widgets::ElementParameterModel::Parameter);
+        const QModelIndex index
+            = window.elementParameterModel()->index(row, widgets::ElementParameterModel::Parameter);
         QTest::mouseClick(inspector->viewport(), Qt::LeftButton, {}, inspector->visualRect(index).center());
         QTest::keyClick(inspector, Qt::Key_L, Qt::ControlModifier);
         ParameterSlider* slider = window.sliderPanel()->sliderFor(QStringLiteral("force.time"));
@@ -263,7 +287,8 @@ private Q_SLOTS:
         QVERIFY(replotted.wait(30000));
         QTRY_VERIFY_WITH_TIMEOUT(!window.liveRerun()->isBusy(), 30000);
         ExperimentResult expected;
-        const auto curves = expectedCurves(window, QStringLiteral("step"), { { QStringLiteral("force.time"), dragged } }, &expected);
+        const auto curves = expectedCurves(
+            window, QStringLiteral("step"), { { QStringLiteral("force.time"), dragged } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
         // Before the delayed step nothing moves.
@@ -272,9 +297,11 @@ private Q_SLOTS:
         const int before = window.undoStack().index();
         QTest::mouseRelease(track, Qt::LeftButton, {}, start + QPoint(track->width() / 3, 0));
         QCOMPARE(window.undoStack().index(), before + 1);
-        QCOMPARE(window.document()->project().graph.element(id)->parameters.value(QStringLiteral("time")), dragged);
+        QCOMPARE(window.document()->project().graph.element(id)->parameters.value(QStringLiteral("time")),
+            dragged);
         test::press(window, QKeySequence::Undo);
-        QCOMPARE(window.document()->project().graph.element(id)->parameters.value(QStringLiteral("time")), QStringLiteral("0"));
+        QCOMPARE(window.document()->project().graph.element(id)->parameters.value(QStringLiteral("time")),
+            QStringLiteral("0"));
         QCOMPARE(track->value(), 0);
     }
 
@@ -293,21 +320,29 @@ private Q_SLOTS:
         ParameterSlider* slider = window.sliderPanel()->sliderFor(QStringLiteral("t_h"));
         QVERIFY(slider);
         std::vector<int> plotted; // after every live update
-        connect(&window, &EditorWindow::livePlotUpdated, this, [&] { plotted.push_back(window.runPanel()->plottedPoints()); });
+        connect(&window, &EditorWindow::livePlotUpdated, this,
+            [&] { plotted.push_back(window.runPanel()->plottedPoints()); });
         QSignalSpy replotted(&window, &EditorWindow::sliderReplotted);
         DragSlider* track = slider->slider();
         const QPoint start = handleCentre(track);
         QTest::mousePress(track, Qt::LeftButton, {}, start);
         QTest::mouseMove(track, start + QPoint(track->width() / 6, 0));
         const QString dragged = textAt(slider);
-        QTRY_VERIFY_WITH_TIMEOUT(window.runPanel()->progressLabel()->text().contains(QStringLiteral("of 4 points")), 120000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window.runPanel()->progressLabel()->text().contains(QStringLiteral("of 4 points")), 120000);
         QVERIFY(replotted.wait(120000));
-        qInfo("load-z (4 points): value change to replot %.1f ms; plotted points while it ran: %s", replotted.last().first().toDouble(),
-            qPrintable([&] { QStringList s; for (int n : plotted) s << QString::number(n); return s.join(QLatin1Char(' ')); }()));
+        qInfo("load-z (4 points): value change to replot %.1f ms; plotted points while it ran: %s",
+            replotted.last().first().toDouble(), qPrintable([&] {
+                QStringList s;
+                for (int n : plotted)
+                    s << QString::number(n);
+                return s.join(QLatin1Char(' '));
+            }()));
         QVERIFY(std::count_if(plotted.begin(), plotted.end(), [](int n) { return n > 0 && n < 4; }) >= 1);
         QCOMPARE(window.runPanel()->plottedPoints(), 4);
         ExperimentResult expected;
-        const auto curves = expectedCurves(window, QStringLiteral("load-z"), { { QStringLiteral("t_h"), dragged } }, &expected);
+        const auto curves = expectedCurves(
+            window, QStringLiteral("load-z"), { { QStringLiteral("t_h"), dragged } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
         test::screenshot(window, QStringLiteral("flagship-load-z-slider"));
@@ -341,10 +376,12 @@ private Q_SLOTS:
         QVERIFY(replotted.wait(60000));
         const QString second = textAt(slider);
         QVERIFY(second != dragged);
-        qInfo("load-z (7 points, exact): value change to replot %.1f ms", replotted.last().first().toDouble());
+        qInfo(
+            "load-z (7 points, exact): value change to replot %.1f ms", replotted.last().first().toDouble());
         QCOMPARE(window.runPanel()->plottedPoints(), 7);
         ExperimentResult expected;
-        const auto curves = expectedCurves(window, QStringLiteral("load-z"), { { QStringLiteral("t_h"), second } }, &expected);
+        const auto curves = expectedCurves(
+            window, QStringLiteral("load-z"), { { QStringLiteral("t_h"), second } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
         test::screenshot(window, QStringLiteral("flagship-load-z-exact-slider"));
@@ -366,7 +403,8 @@ private Q_SLOTS:
         QVERIFY(slider);
         QCOMPARE(slider->setting().minimum, 0.4);
         QCOMPARE(slider->setting().maximum, 1.2); // not 1.2000000000000002, 1.5 * 0.8 in doubles
-        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("0.8 mm")), qPrintable(slider->valueLabel()->text()));
+        QVERIFY2(slider->valueLabel()->text().contains(QStringLiteral("0.8 mm")),
+            qPrintable(slider->valueLabel()->text()));
 
         // A fast drag: several values while runs go; the stale ones are cancelled, and the
         // plot ends with the newest value's curve.
@@ -381,18 +419,21 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(!replotted.isEmpty() && !window.liveRerun()->isBusy(), 60000);
         QTest::qWait(50); // nothing stale arrives after the newest
         QCOMPARE(window.liveRerun()->isBusy(), false);
-        qInfo("travel-x: %lld replots for 6 values (%d runs cancelled, %d requests dropped); value change to replot %.1f ms",
-            static_cast<long long>(replotted.size()), window.liveRerun()->cancelledRuns(), window.liveRerun()->droppedRequests(),
-            replotted.last().first().toDouble());
+        qInfo("travel-x: %lld replots for 6 values (%d runs cancelled, %d requests dropped); value change to "
+              "replot %.1f ms",
+            static_cast<long long>(replotted.size()), window.liveRerun()->cancelledRuns(),
+            window.liveRerun()->droppedRequests(), replotted.last().first().toDouble());
         QVERIFY(replotted.last().first().toDouble() < 5000.0);
         QVERIFY(replotted.size() < 6);
         ExperimentResult expected;
-        const auto curves = expectedCurves(window, QStringLiteral("travel-x"), { { QStringLiteral("t_h"), dragged } }, &expected);
+        const auto curves = expectedCurves(
+            window, QStringLiteral("travel-x"), { { QStringLiteral("t_h"), dragged } }, &expected);
         QVERIFY(sameCurves(plottedCurves(window.plot()), curves, 1e-12));
         QVERIFY(sameColumns(*window.lastResult(), expected, 1e-12));
         // Nothing had run before: the document's own run came first and is the faint one.
         QVERIFY(window.runPanel()->runsList()->count() >= 1);
-        QVERIFY2(window.runPanel()->runsList()->item(0)->text().contains(QStringLiteral("t_h = 0.8 (now %1)").arg(dragged)),
+        QVERIFY2(window.runPanel()->runsList()->item(0)->text().contains(
+                     QStringLiteral("t_h = 0.8 (now %1)").arg(dragged)),
             qPrintable(window.runPanel()->runsList()->item(0)->text()));
         // The faint curves are in view, not cut at the frame of a panel fitted to the new one.
         int overlays = 0;
@@ -406,19 +447,25 @@ private Q_SLOTS:
             QVERIFY(found);
             const QCPRange shown = graph->valueAxis()->range();
             QVERIFY2(values.lower >= shown.lower && values.upper <= shown.upper,
-                qPrintable(QStringLiteral("%1 .. %2 outside %3 .. %4").arg(values.lower).arg(values.upper).arg(shown.lower).arg(shown.upper)));
+                qPrintable(QStringLiteral("%1 .. %2 outside %3 .. %4")
+                               .arg(values.lower)
+                               .arg(values.upper)
+                               .arg(shown.lower)
+                               .arg(shown.upper)));
         }
         QVERIFY(overlays >= 2); // x and V_pzt_x of the run before
         // The hinge thickness moves the travel.
         ExperimentResult nominal;
         expectedCurves(window, QStringLiteral("travel-x"), {}, &nominal);
         const double stroke = test::metricValue(*window.lastResult(), QStringLiteral("stroke"));
-        qInfo("travel-x stroke: %.6g m at t_h = 0.8 mm, %.6g m at t_h = %s mm", test::metricValue(nominal, QStringLiteral("stroke")), stroke,
-            qPrintable(dragged));
+        qInfo("travel-x stroke: %.6g m at t_h = 0.8 mm, %.6g m at t_h = %s mm",
+            test::metricValue(nominal, QStringLiteral("stroke")), stroke, qPrintable(dragged));
         QVERIFY(!test::closeRelative(stroke, test::metricValue(nominal, QStringLiteral("stroke")), 1e-3));
         // The metrics table follows the newest run.
         const QString strokeShown = window.runPanel()->metricsTable()->item(0, 1)->toolTip();
-        QVERIFY2(strokeShown.startsWith(QString::number(test::metricValue(expected, QStringLiteral("stroke")), 'g', 12)), qPrintable(strokeShown));
+        QVERIFY2(strokeShown.startsWith(
+                     QString::number(test::metricValue(expected, QStringLiteral("stroke")), 'g', 12)),
+            qPrintable(strokeShown));
         test::screenshot(window, QStringLiteral("flagship-t_h-dragged"));
 
         // One more value after the last replot: its latency alone.

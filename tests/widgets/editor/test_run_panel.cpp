@@ -8,6 +8,10 @@
 // Set PAYNTER_SCREENSHOT_DIR=DIR to keep pictures of the window.
 #include "core/io/project_file.h"
 #include "core/io/result_files.h"
+#include "support/editor_support.h"
+#include "support/plot_studies.h"
+#include "support/project_support.h"
+#include "support/slow_load_curve.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_layer.h"
@@ -15,11 +19,9 @@
 #include "widgets/editor/run_panel.h"
 #include "widgets/plots/interactive_plot.h"
 #include "widgets/plots/qcustomplot_include.h"
-#include "support/plot_studies.h"
-#include "support/editor_support.h"
-#include "support/project_support.h"
-#include "support/slow_load_curve.h"
 
+#include "widgets/editor/element_item.h"
+#include "widgets/editor/graph_scene.h"
 #include <QAction>
 #include <QApplication>
 #include <QClipboard>
@@ -33,14 +35,12 @@
 #include <QMimeData>
 #include <QProcess>
 #include <QProgressBar>
-#include <QSlider>
 #include <QRegularExpression>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
-#include "widgets/editor/element_item.h"
-#include "widgets/editor/graph_scene.h"
 #include <QTimer>
 #include <QToolButton>
 
@@ -65,9 +65,8 @@ public:
     {
         m_clock.start();
         m_timer.setInterval(5);
-        QObject::connect(&m_timer, &QTimer::timeout, [this] {
-            m_worst = std::max(m_worst, m_clock.restart());
-        });
+        QObject::connect(
+            &m_timer, &QTimer::timeout, [this] { m_worst = std::max(m_worst, m_clock.restart()); });
         m_timer.start();
     }
     qint64 worstMs() const { return m_worst; }
@@ -102,7 +101,8 @@ private Q_SLOTS:
         test::selectExperiment(window, QStringLiteral("load-z"));
         RunPanel* panel = window.runPanel();
         std::vector<int> plotted; // after every live update
-        connect(&window, &EditorWindow::livePlotUpdated, this, [&] { plotted.push_back(panel->plottedPoints()); });
+        connect(&window, &EditorWindow::livePlotUpdated, this,
+            [&] { plotted.push_back(panel->plottedPoints()); });
         QSignalSpy finished(&window, &EditorWindow::runFinished);
         GapMeter gaps;
         QTest::keyClick(&window, Qt::Key_F5);
@@ -113,14 +113,20 @@ private Q_SLOTS:
         QVERIFY(finished.wait(120000));
         QVERIFY2(finished.first().first().toBool(), qPrintable(window.messages()));
         qInfo("load-z: plotted points after each live update: %s; worst event-loop gap %lld ms",
-            qPrintable([&] { QStringList s; for (int n : plotted) s << QString::number(n); return s.join(QLatin1Char(' ')); }()),
+            qPrintable([&] {
+                QStringList s;
+                for (int n : plotted)
+                    s << QString::number(n);
+                return s.join(QLatin1Char(' '));
+            }()),
             gaps.worstMs());
         QVERIFY(gaps.worstMs() < 1000);
         // The curve grew: at least two partial curves before the whole one, each longer.
         QVERIFY(plotted.size() >= 3);
         QVERIFY(std::is_sorted(plotted.begin(), plotted.end()));
         QVERIFY(plotted.front() < 4);
-        QCOMPARE(std::count_if(plotted.begin(), plotted.end(), [](int n) { return n > 0 && n < 4; }) >= 2, true);
+        QCOMPARE(
+            std::count_if(plotted.begin(), plotted.end(), [](int n) { return n > 0 && n < 4; }) >= 2, true);
         QCOMPARE(panel->plottedPoints(), 4);
         test::screenshot(window, QStringLiteral("load-z-done"));
 
@@ -128,7 +134,8 @@ private Q_SLOTS:
         QVERIFY(window.lastResult().has_value());
         QProcess cli;
         cli.start(QStringLiteral(PAYNTER_CLI_PATH),
-            { QStringLiteral("run"), path, QStringLiteral("--experiment"), QStringLiteral("load-z"), QStringLiteral("--out"), dir.filePath(QStringLiteral("cli")) });
+            { QStringLiteral("run"), path, QStringLiteral("--experiment"), QStringLiteral("load-z"),
+                QStringLiteral("--out"), dir.filePath(QStringLiteral("cli")) });
         QVERIFY(cli.waitForFinished(120000));
         QCOMPARE(cli.exitCode(), 0);
         QFile csv(dir.filePath(QStringLiteral("cli/load-z.csv")));
@@ -139,7 +146,8 @@ private Q_SLOTS:
         QVERIFY(metrics->rowCount() > 0);
         for (int row = 0; row < metrics->rowCount(); ++row)
             if (metrics->item(row, 0)->text().startsWith(QStringLiteral("stroke_up")))
-                QVERIFY2(metrics->item(row, 1)->text().endsWith(QStringLiteral(" um")), qPrintable(metrics->item(row, 1)->text()));
+                QVERIFY2(metrics->item(row, 1)->text().endsWith(QStringLiteral(" um")),
+                    qPrintable(metrics->item(row, 1)->text()));
         // The plot's value axis is in micrometres too.
         QCOMPARE(panel->plotView()->axisUnit({ 0, true }), QStringLiteral("um"));
     }
@@ -159,7 +167,9 @@ private Q_SLOTS:
         QVERIFY2(project.ok(), qPrintable(project.errorText()));
         test::writeMeasuredData(project.value(), dir.path());
         QProcess cli;
-        cli.start(QStringLiteral(PAYNTER_CLI_PATH), { QStringLiteral("run"), path, QStringLiteral("--all"), QStringLiteral("--out"), dir.filePath(QStringLiteral("cli")) });
+        cli.start(QStringLiteral(PAYNTER_CLI_PATH),
+            { QStringLiteral("run"), path, QStringLiteral("--all"), QStringLiteral("--out"),
+                dir.filePath(QStringLiteral("cli")) });
         QVERIFY(cli.waitForFinished(120000));
         QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
 
@@ -186,7 +196,8 @@ private Q_SLOTS:
             test::screenshot(window, QStringLiteral("kind-") + e.name);
         }
         kinds.sort();
-        QCOMPARE(kinds.join(QLatin1Char(' ')), QStringLiteral("fit monte_carlo parameter_sweep sensitivity transient variants workspace"));
+        QCOMPARE(kinds.join(QLatin1Char(' ')),
+            QStringLiteral("fit monte_carlo parameter_sweep sensitivity transient variants workspace"));
         // Run all: every experiment once, one after the other, the last one shown.
         finished.clear();
         window.findChild<QAction*>(QStringLiteral("runAll"))->trigger();
@@ -222,7 +233,9 @@ private Q_SLOTS:
         QVERIFY(panel->progressLabel()->text().contains(QStringLiteral("stopped")));
         // The points kept are the sweep's first ones, as a whole run computes them.
         const std::vector<double> loads { 0.0, 0.1, 0.2, 0.3 };
-        QCOMPARE(kept.independent, std::vector<double>(loads.begin(), loads.begin() + static_cast<std::ptrdiff_t>(kept.independent.size())));
+        QCOMPARE(kept.independent,
+            std::vector<double>(
+                loads.begin(), loads.begin() + static_cast<std::ptrdiff_t>(kept.independent.size())));
         test::screenshot(window, QStringLiteral("load-z-stopped"));
     }
 
@@ -233,7 +246,8 @@ private Q_SLOTS:
         window.resize(1400, 1000);
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
-        QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
+        QVERIFY(
+            window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
         test::selectExperiment(window, QStringLiteral("step"));
         QSignalSpy finished(&window, &EditorWindow::runFinished);
         QTest::keyClick(&window, Qt::Key_F5);
@@ -247,36 +261,41 @@ private Q_SLOTS:
 
         // Wheel zooms the panel under the mouse.
         const QPoint centre = centreOf(plot, 0);
-        QWheelEvent wheel(centre, plot->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
-            Qt::NoScrollPhase, false);
+        QWheelEvent wheel(centre, plot->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton,
+            Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(plot, &wheel);
         QVERIFY(x->range().size() < 0.95 * fitted.size());
         // Drag pans it.
         const QCPRange zoomed = x->range();
         QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, centre);
-        QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(80, 0)), plot->mapToGlobal(QPointF(centre + QPoint(80, 0))),
-            Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(80, 0)),
+            plot->mapToGlobal(QPointF(centre + QPoint(80, 0))), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(plot, &move);
         QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, centre + QPoint(80, 0));
         QVERIFY(x->range().lower < zoomed.lower);
         // Double-click fits again.
         QTest::mouseDClick(plot, Qt::LeftButton, Qt::NoModifier, centre);
-        QTRY_VERIFY(std::abs(plot->axisRects().at(0)->axis(QCPAxis::atBottom)->range().lower - fitted.lower) < 1e-9
-            && std::abs(plot->axisRects().at(0)->axis(QCPAxis::atBottom)->range().upper - fitted.upper) < 1e-9);
+        QTRY_VERIFY(
+            std::abs(plot->axisRects().at(0)->axis(QCPAxis::atBottom)->range().lower - fitted.lower) < 1e-9
+            && std::abs(plot->axisRects().at(0)->axis(QCPAxis::atBottom)->range().upper - fitted.upper)
+                < 1e-9);
 
         // Cursors: A by a click, B by Shift+click; values and differences.
         window.findChild<QToolButton*>(QStringLiteral("cursors"))->click();
         QCPAxisRect* rect = plot->axisRects().at(0);
         const int y0 = rect->rect().center().y();
-        QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, QPoint(static_cast<int>(rect->axis(QCPAxis::atBottom)->coordToPixel(0.5)), y0));
-        QTest::mouseClick(plot, Qt::LeftButton, Qt::ShiftModifier, QPoint(static_cast<int>(rect->axis(QCPAxis::atBottom)->coordToPixel(1.5)), y0));
+        QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier,
+            QPoint(static_cast<int>(rect->axis(QCPAxis::atBottom)->coordToPixel(0.5)), y0));
+        QTest::mouseClick(plot, Qt::LeftButton, Qt::ShiftModifier,
+            QPoint(static_cast<int>(rect->axis(QCPAxis::atBottom)->coordToPixel(1.5)), y0));
         const QString readout = view->readout();
         QVERIFY2(readout.contains(QStringLiteral("B-A  dtime = ")), qPrintable(readout));
         QVERIFY(window.findChild<QLabel*>(QStringLiteral("cursorReadout"))->isVisible());
         test::screenshot(window, QStringLiteral("cursors"));
         // A sits where the click was (within a pixel of t = 0.5 s) and reads the result
         // there, interpolated between the rows recorded every 10 ms.
-        const QRegularExpression a(QStringLiteral("A  time = ([0-9.e+-]+) s   displacement = ([0-9.e+-]+) mm"));
+        const QRegularExpression a(
+            QStringLiteral("A  time = ([0-9.e+-]+) s   displacement = ([0-9.e+-]+) mm"));
         const auto match = a.match(readout);
         QVERIFY2(match.hasMatch(), qPrintable(readout));
         const double tA = match.captured(1).toDouble();
@@ -286,7 +305,8 @@ private Q_SLOTS:
         const auto& xs = test::column(*window.lastResult(), QStringLiteral("displacement")).values;
         const auto i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), tA) - t.begin());
         const double expected = xs[i - 1] + (tA - t[i - 1]) / (t[i] - t[i - 1]) * (xs[i] - xs[i - 1]);
-        QVERIFY2(std::abs(match.captured(2).toDouble() - expected) <= 1e-4 * std::abs(expected) + 1e-9, qPrintable(readout));
+        QVERIFY2(std::abs(match.captured(2).toDouble() - expected) <= 1e-4 * std::abs(expected) + 1e-9,
+            qPrintable(readout));
         window.findChild<QToolButton*>(QStringLiteral("cursors"))->click();
 
         // A display unit per axis: displacement in um.
@@ -317,7 +337,8 @@ private Q_SLOTS:
         for (int row = 0; row < metrics->rowCount(); ++row)
             if (metrics->item(row, 0)->text() == QLatin1String("peak_time")) {
                 sawTime = true;
-                QVERIFY2(metrics->item(row, 1)->text().endsWith(QStringLiteral(" ms")) || metrics->item(row, 1)->text().endsWith(QStringLiteral(" s")),
+                QVERIFY2(metrics->item(row, 1)->text().endsWith(QStringLiteral(" ms"))
+                        || metrics->item(row, 1)->text().endsWith(QStringLiteral(" s")),
                     qPrintable(metrics->item(row, 1)->text()));
             }
         QVERIFY(sawTime);
@@ -330,7 +351,8 @@ private Q_SLOTS:
         window.resize(1400, 1000);
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
-        QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
+        QVERIFY(
+            window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
         QSignalSpy finished(&window, &EditorWindow::runFinished);
         test::selectExperiment(window, QStringLiteral("step"));
         QTest::keyClick(&window, Qt::Key_F5);
@@ -361,7 +383,8 @@ private Q_SLOTS:
         window.resize(1400, 1000);
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
-        QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
+        QVERIFY(
+            window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
         test::selectExperiment(window, QStringLiteral("step"));
         widgets::PowerFlowPanel* panel = window.powerFlowPanel();
         QSignalSpy computed(panel, &widgets::PowerFlowPanel::computed);
@@ -369,7 +392,8 @@ private Q_SLOTS:
         QVERIFY(computed.wait(60000));
         QVERIFY2(computed.first().first().toBool(), qPrintable(computed.first().at(1).toString()));
         QVERIFY(panel->table()->rowCount() >= 5);
-        QVERIFY2(panel->summary()->text().contains(QStringLiteral("residual")), qPrintable(panel->summary()->text()));
+        QVERIFY2(panel->summary()->text().contains(QStringLiteral("residual")),
+            qPrintable(panel->summary()->text()));
         QVERIFY(panel->balance()->relativeResidual < 1e-5);
 
         QSignalSpy finished(&window, &EditorWindow::runFinished);
@@ -393,13 +417,17 @@ private Q_SLOTS:
         // The bond from the source: its power is F0 v (F0 = 10 N), drawn away from the mass.
         const QString source = QStringLiteral("F");
         const auto& bonds = panel->balance()->bonds;
-        const auto it = std::find_if(bonds.begin(), bonds.end(), [&](const analysis::BondPower& b) { return b.from == source; });
+        const auto it = std::find_if(
+            bonds.begin(), bonds.end(), [&](const analysis::BondPower& b) { return b.from == source; });
         QVERIFY(it != bonds.end());
         QVERIFY(test::closeRelative(it->power[back], 10.0 * v[back], 1e-6, 1e-12));
-        const QRectF sourceRect = window.scene()->itemFor(window.document()->project().graph.elementByName(source)->id)->sceneBoundingRect();
+        const QRectF sourceRect = window.scene()
+                                      ->itemFor(window.document()->project().graph.elementByName(source)->id)
+                                      ->sceneBoundingRect();
         bool drawnBack = false;
         for (const auto& drawn : panel->layer()->drawnBonds())
-            if (std::abs(drawn.power - it->power[back]) < 1e-15 && sourceRect.adjusted(-2, -2, 2, 2).contains(drawn.line.p2()))
+            if (std::abs(drawn.power - it->power[back]) < 1e-15
+                && sourceRect.adjusted(-2, -2, 2, 2).contains(drawn.line.p2()))
                 drawnBack = true;
         QVERIFY(drawnBack); // the half-arrow points at the source: it takes power back
         test::screenshot(window, QStringLiteral("power-flow"));
@@ -411,7 +439,8 @@ private Q_SLOTS:
         EditorWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
-        QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
+        QVERIFY(
+            window.openProject(copyOf(QStringLiteral("projects/examples/mass-spring-damper.bgproj"), dir)));
         test::selectExperiment(window, QStringLiteral("step"));
         QSignalSpy finished(&window, &EditorWindow::runFinished);
         auto run = [&] {
@@ -437,10 +466,12 @@ private Q_SLOTS:
                 k = row;
         QVERIFY(k >= 0);
         const QString before = model->index(k, widgets::ParameterTableModel::Expression).data().toString();
-        QVERIFY(model->setData(model->index(k, widgets::ParameterTableModel::Expression), QStringLiteral("400")));
+        QVERIFY(
+            model->setData(model->index(k, widgets::ParameterTableModel::Expression), QStringLiteral("400")));
         QVERIFY(run());
         QCOMPARE(runs->count(), 1);
-        QVERIFY2(runs->item(0)->text().contains(QStringLiteral("k = %1 (now 400)").arg(before)), qPrintable(runs->item(0)->text()));
+        QVERIFY2(runs->item(0)->text().contains(QStringLiteral("k = %1 (now 400)").arg(before)),
+            qPrintable(runs->item(0)->text()));
         QVERIFY(overlays() > 0);
         test::screenshot(window, QStringLiteral("compare"));
         // Pin the first run; four more runs push the other unpinned ones out, not it.

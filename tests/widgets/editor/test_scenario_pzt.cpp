@@ -7,8 +7,8 @@
 // steady state; save, reopen, undo everything back to the blank project. Counts the user's
 // actions (a drop, a drag, a click, one cell edit) and prints `actions: N`.
 #include "canvas_support.h"
-#include "support/project_support.h"
 #include "core/kinds/run_experiment.h"
+#include "support/project_support.h"
 
 #include <QAction>
 #include <QLineEdit>
@@ -28,7 +28,8 @@ using widgets::EditorWindow;
 namespace {
 
 // Table 2 of the paper (resources/library/pzt-actuator.bgproj has the same values).
-constexpr double kAmp = 15, kRe = 280, kCp = 2.5e-6, kT = 19.167, kMass = 0.04, kKp = 60e6, kBp = 150, kUin = 8;
+constexpr double kAmp = 15, kRe = 280, kCp = 2.5e-6, kT = 19.167, kMass = 0.04, kKp = 60e6, kBp = 150,
+                 kUin = 8;
 
 bool runAndWait(EditorWindow& window, test::Canvas& canvas)
 {
@@ -62,7 +63,8 @@ private Q_SLOTS:
         window.findChild<QAction*>(QStringLiteral("new"))->trigger(); // File > New
         const Project blank = window.document()->project();
         canvas.countAction();
-        QTest::keyClick(canvas.viewport(), Qt::Key_Minus, Qt::ControlModifier); // View > Zoom out: room for the drawing
+        QTest::keyClick(
+            canvas.viewport(), Qt::Key_Minus, Qt::ControlModifier); // View > Zoom out: room for the drawing
         QVERIFY(blank.graph.elements.empty());
 
         auto* table = window.findChild<QTableView*>(QStringLiteral("elementParameters"));
@@ -108,17 +110,21 @@ private Q_SLOTS:
         const ElementId mass = place(QStringLiteral("I"), { 3 * dx, -90 }, QString::number(kMass));
         const ElementId stiffness = place(QStringLiteral("C"), { 4 * dx, -90 }, QStringLiteral("1/60e6"));
         canvas.countAction();
-        QTest::mouseClick(window.findChild<QPushButton*>(QStringLiteral("addOutput")), Qt::LeftButton); // x = C2.state
+        QTest::mouseClick(
+            window.findChild<QPushButton*>(QStringLiteral("addOutput")), Qt::LeftButton); // x = C2.state
         const ElementId damper = place(QStringLiteral("R"), { 3 * dx, 90 }, QString::number(kBp));
-        for (ElementId id : { input, amplifier, driver, current, re, voltage, cp, transducer, velocity, mass, stiffness, damper })
+        for (ElementId id : { input, amplifier, driver, current, re, voltage, cp, transducer, velocity, mass,
+                 stiffness, damper })
             QVERIFY2(id.valid(), qPrintable(QString::number(id.value) + window.messages()));
-        QCOMPARE(window.document()->project().graph.element(stiffness)->parameters.value(QStringLiteral("C")), QStringLiteral("1/60e6"));
+        QCOMPARE(window.document()->project().graph.element(stiffness)->parameters.value(QStringLiteral("C")),
+            QStringLiteral("1/60e6"));
 
         canvas.connect(input, amplifier); // signals
         canvas.connect(amplifier, driver);
-        for (const auto& [from, to] : std::vector<std::pair<ElementId, ElementId>> { { driver, current }, { current, re },
-                 { current, voltage }, { voltage, cp }, { voltage, transducer }, { transducer, velocity }, { velocity, mass },
-                 { velocity, stiffness }, { velocity, damper } })
+        for (const auto& [from, to] :
+            std::vector<std::pair<ElementId, ElementId>> { { driver, current }, { current, re },
+                { current, voltage }, { voltage, cp }, { voltage, transducer }, { transducer, velocity },
+                { velocity, mass }, { velocity, stiffness }, { velocity, damper } })
             canvas.connect(from, to);
         const Project& drawn = window.document()->project();
         QCOMPARE(drawn.graph.bonds.size(), std::size_t(9));
@@ -126,7 +132,8 @@ private Q_SLOTS:
         QCOMPARE(drawn.outputs.size(), std::size_t(1));
         const QString output = drawn.outputs.front().name;
         QCOMPARE(drawn.outputs.front().quantity, QStringLiteral("C2.state"));
-        QVERIFY2(window.scene()->causality().has_value(), qPrintable(window.scene()->causalityProblems().toString()));
+        QVERIFY2(window.scene()->causality().has_value(),
+            qPrintable(window.scene()->causalityProblems().toString()));
         QVERIFY(window.scene()->causality()->derivativeStorage.empty());
 
         QVERIFY2(runAndWait(window, canvas), qPrintable(window.messages()));
@@ -153,7 +160,8 @@ private Q_SLOTS:
             top.outputs = { { QStringLiteral("x"), QStringLiteral("pzt.stiffness.state"), {} } };
             top.experiments = blank.experiments;
         }
-        auto expected = runExperiment(reference, reference.experiments.front(), {}, nullptr, test::sourcePath(QStringLiteral("resources/library")));
+        auto expected = runExperiment(reference, reference.experiments.front(), {}, nullptr,
+            test::sourcePath(QStringLiteral("resources/library")));
         QVERIFY2(expected.ok(), qPrintable(expected.errorText()));
         const auto& x = test::column(mine, output).values;
         const auto& xRef = test::column(*expected, QStringLiteral("x")).values;
@@ -167,7 +175,8 @@ private Q_SLOTS:
         QVERIFY2(worst < 1e-4 * peak, qPrintable(QStringLiteral("worst %1 of %2").arg(worst).arg(peak)));
         // Closed form at rest: the stack voltage k_amp*u_in, force T*V on the spring K_p.
         const double stroke = kT * kAmp * kUin / kKp;
-        QVERIFY2(std::abs(x.back() - stroke) < 1e-4 * stroke, qPrintable(QStringLiteral("%1 vs %2").arg(x.back()).arg(stroke)));
+        QVERIFY2(std::abs(x.back() - stroke) < 1e-4 * stroke,
+            qPrintable(QStringLiteral("%1 vs %2").arg(x.back()).arg(stroke)));
         Q_UNUSED(kRe);
         Q_UNUSED(kCp);
         Q_UNUSED(kMass);
@@ -188,7 +197,8 @@ private Q_SLOTS:
         auto* history = window.findChild<QUndoView*>(QStringLiteral("history"));
         QVERIFY(history);
         canvas.countAction();
-        QTest::mouseClick(history->viewport(), Qt::LeftButton, {}, history->visualRect(history->model()->index(0, 0)).center());
+        QTest::mouseClick(history->viewport(), Qt::LeftButton, {},
+            history->visualRect(history->model()->index(0, 0)).center());
         QCOMPARE(window.document()->project(), blank);
 
         QCOMPARE(canvas.offCanvas(), 0);

@@ -6,9 +6,9 @@
 #include "core/analysis/study_projects.h"
 #include "core/kinds/experiment_kinds.h"
 #include "core/kinds/run_experiment.h"
+#include "support/editor_support.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/experiments_panel.h"
-#include "support/editor_support.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -98,13 +98,17 @@ private Q_SLOTS:
 
         test::chooseNewKind(panel, QStringLiteral("parameter_sweep"));
         QCOMPARE(panel->currentExperiment(), QStringLiteral("parameter_sweep"));
-        QCOMPARE(analysisOf(document, QStringLiteral("parameter_sweep")).value(QStringLiteral("experiment")).toString(), QStringLiteral("static"));
+        QCOMPARE(analysisOf(document, QStringLiteral("parameter_sweep"))
+                     .value(QStringLiteral("experiment"))
+                     .toString(),
+            QStringLiteral("static"));
         auto* child = panel->findChild<QComboBox*>(QStringLiteral("setting_experiment"));
         QVERIFY(child);
         QCOMPARE(child->currentText(), QStringLiteral("static"));
         // The required parameters are missing: the check says so under the form.
         auto* problems = panel->findChild<QLabel*>(QStringLiteral("experimentProblems"));
-        QVERIFY2(problems->text().contains(QStringLiteral("analysis.parameters: missing")), qPrintable(problems->text()));
+        QVERIFY2(problems->text().contains(QStringLiteral("analysis.parameters: missing")),
+            qPrintable(problems->text()));
 
         // One record: k over three values, typed into the table.
         QWidget* records = panel->findChild<QWidget*>(QStringLiteral("setting_parameters"));
@@ -114,17 +118,24 @@ private Q_SLOTS:
         QTest::mouseClick(records->findChild<QToolButton*>(QStringLiteral("addRecord")), Qt::LeftButton);
         QCOMPARE(table->rowCount(), 1);
         typeIntoCell(table, 0, 0, QStringLiteral("kk"));
-        QCOMPARE(analysisOf(document, QStringLiteral("parameter_sweep")).value(QStringLiteral("parameters")).toArray().size(), 1);
+        QCOMPARE(analysisOf(document, QStringLiteral("parameter_sweep"))
+                     .value(QStringLiteral("parameters"))
+                     .toArray()
+                     .size(),
+            1);
         typeIntoCell(table, 0, 1, QStringLiteral("50, 100, 200"));
         // "kk" is no parameter: the check names it, and its cell is marked.
-        QVERIFY2(problems->text().contains(QStringLiteral("parameters[0].name")), qPrintable(problems->text()));
-        table = panel->findChild<QWidget*>(QStringLiteral("setting_parameters"))->findChild<QTableWidget*>(QStringLiteral("records"));
+        QVERIFY2(
+            problems->text().contains(QStringLiteral("parameters[0].name")), qPrintable(problems->text()));
+        table = panel->findChild<QWidget*>(QStringLiteral("setting_parameters"))
+                    ->findChild<QTableWidget*>(QStringLiteral("records"));
         QCOMPARE(table->item(0, 0)->background().color(), QColor(0xf8, 0xd0, 0xd0));
         typeIntoCell(table, 0, 0, QStringLiteral("k"));
         QVERIFY2(!problems->isVisible() || problems->text().isEmpty(), qPrintable(problems->text()));
         const QJsonObject swept = analysisOf(document, QStringLiteral("parameter_sweep"));
         QCOMPARE(swept.value(QStringLiteral("parameters")).toArray().first().toObject(),
-            (QJsonObject { { QStringLiteral("name"), QStringLiteral("k") }, { QStringLiteral("values"), QJsonArray { 50, 100, 200 } } }));
+            (QJsonObject { { QStringLiteral("name"), QStringLiteral("k") },
+                { QStringLiteral("values"), QJsonArray { 50, 100, 200 } } }));
 
         // A value that does not read: red, not applied; a good one is; empty removes the key.
         auto* threads = panel->findChild<QLineEdit*>(QStringLiteral("setting_threads"));
@@ -134,7 +145,9 @@ private Q_SLOTS:
         QVERIFY(threads->property("invalid").toBool());
         QVERIFY(!analysisOf(document, QStringLiteral("parameter_sweep")).contains(QStringLiteral("threads")));
         typeInto(threads, QStringLiteral("2"));
-        QCOMPARE(analysisOf(document, QStringLiteral("parameter_sweep")).value(QStringLiteral("threads")).toInt(), 2);
+        QCOMPARE(
+            analysisOf(document, QStringLiteral("parameter_sweep")).value(QStringLiteral("threads")).toInt(),
+            2);
         threads = panel->findChild<QLineEdit*>(QStringLiteral("setting_threads"));
         typeInto(threads, QString());
         QVERIFY(!analysisOf(document, QStringLiteral("parameter_sweep")).contains(QStringLiteral("threads")));
@@ -145,7 +158,8 @@ private Q_SLOTS:
         QTest::keyClick(&window, Qt::Key_F5);
         QVERIFY(finished.wait(60000));
         QVERIFY2(finished.first().first().toBool(), qPrintable(window.messages()));
-        auto direct = runExperiment(document.project(), *document.project().experiment(QStringLiteral("parameter_sweep")));
+        auto direct = runExperiment(
+            document.project(), *document.project().experiment(QStringLiteral("parameter_sweep")));
         QVERIFY2(direct, qPrintable(direct.errorText()));
         QCOMPARE(window.lastResult()->independent, (std::vector<double> { 50, 100, 200 }));
         QCOMPARE(window.lastResult()->columns.size(), direct->columns.size());
@@ -155,8 +169,12 @@ private Q_SLOTS:
         // Each committed field was one undo step: back to the sweep as created.
         for (int i = 0; i < 5; ++i)
             QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
-        QVERIFY(!analysisOf(document, QStringLiteral("parameter_sweep")).contains(QStringLiteral("parameters")));
-        QCOMPARE(analysisOf(document, QStringLiteral("parameter_sweep")).value(QStringLiteral("experiment")).toString(), QStringLiteral("static"));
+        QVERIFY(
+            !analysisOf(document, QStringLiteral("parameter_sweep")).contains(QStringLiteral("parameters")));
+        QCOMPARE(analysisOf(document, QStringLiteral("parameter_sweep"))
+                     .value(QStringLiteral("experiment"))
+                     .toString(),
+            QStringLiteral("static"));
     }
 
     // Every kind's form is built from its description: one editor per setting.

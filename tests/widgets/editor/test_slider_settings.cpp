@@ -71,7 +71,8 @@ private Q_SLOTS:
     void uiSection()
     {
         const QJsonObject ui { { QStringLiteral("zoom"), 1.5 } };
-        const std::vector<SliderSetting> sliders { { QStringLiteral("t_h"), 0.4, 1.2, false }, { QStringLiteral("E"), 10.0, 100.0, true } };
+        const std::vector<SliderSetting> sliders { { QStringLiteral("t_h"), 0.4, 1.2, false },
+            { QStringLiteral("E"), 10.0, 100.0, true } };
         const QJsonObject with = paynter::widgets::withSliders(ui, sliders);
         QCOMPARE(with.value(QStringLiteral("zoom")).toDouble(), 1.5);
         QCOMPARE(with.value(QStringLiteral("sliders")).toArray().size(), 2);
@@ -79,26 +80,31 @@ private Q_SLOTS:
         QCOMPARE(paynter::widgets::withSliders(with, {}), ui); // none: the key goes
         // Entries edited by hand into nonsense are left out.
         QJsonObject broken = with;
-        broken.insert(QStringLiteral("sliders"), QJsonArray { QJsonObject { { QStringLiteral("parameter"), QStringLiteral("x") },
-                                                      { QStringLiteral("min"), 5 }, { QStringLiteral("max"), 1 } },
-                                                      QJsonObject { { QStringLiteral("min"), 0 }, { QStringLiteral("max"), 1 } } });
+        broken.insert(QStringLiteral("sliders"),
+            QJsonArray { QJsonObject { { QStringLiteral("parameter"), QStringLiteral("x") },
+                             { QStringLiteral("min"), 5 }, { QStringLiteral("max"), 1 } },
+                QJsonObject { { QStringLiteral("min"), 0 }, { QStringLiteral("max"), 1 } } });
         QVERIFY(paynter::widgets::slidersOf(broken).empty());
     }
 
     void renames()
     {
-        const std::vector<SliderSetting> sliders { { QStringLiteral("C"), 1, 2, false }, { QStringLiteral("C1.C"), 1, 2, false },
-            { QStringLiteral("C1x.C"), 1, 2, false } };
+        const std::vector<SliderSetting> sliders { { QStringLiteral("C"), 1, 2, false },
+            { QStringLiteral("C1.C"), 1, 2, false }, { QStringLiteral("C1x.C"), 1, 2, false } };
         const QJsonObject ui = paynter::widgets::withSliders({}, sliders);
-        const auto parameter = paynter::widgets::slidersOf(paynter::widgets::withRenamedSliders(ui, QStringLiteral("C"), QStringLiteral("Cap"), false));
+        const auto parameter = paynter::widgets::slidersOf(
+            paynter::widgets::withRenamedSliders(ui, QStringLiteral("C"), QStringLiteral("Cap"), false));
         QCOMPARE(parameter[0].parameter, QStringLiteral("Cap"));
-        QCOMPARE(parameter[1].parameter, QStringLiteral("C1.C")); // an element's parameter is not the global C
-        const auto element = paynter::widgets::slidersOf(paynter::widgets::withRenamedSliders(ui, QStringLiteral("C1"), QStringLiteral("cap"), true));
+        QCOMPARE(
+            parameter[1].parameter, QStringLiteral("C1.C")); // an element's parameter is not the global C
+        const auto element = paynter::widgets::slidersOf(
+            paynter::widgets::withRenamedSliders(ui, QStringLiteral("C1"), QStringLiteral("cap"), true));
         QCOMPARE(element[0].parameter, QStringLiteral("C"));
         QCOMPARE(element[1].parameter, QStringLiteral("cap.C"));
         QCOMPARE(element[2].parameter, QStringLiteral("C1x.C")); // another element whose name starts alike
         const QJsonObject none { { QStringLiteral("zoom"), 2 } };
-        QCOMPARE(paynter::widgets::withRenamedSliders(none, QStringLiteral("C"), QStringLiteral("D"), false), none);
+        QCOMPARE(paynter::widgets::withRenamedSliders(none, QStringLiteral("C"), QStringLiteral("D"), false),
+            none);
     }
 };
 

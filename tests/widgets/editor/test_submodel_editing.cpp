@@ -30,7 +30,8 @@ int rowNamed(const QAbstractItemModel& model, const QString& name)
 // Enter; the delegate commits after the editor has seen the key (a queued call).
 bool editCell(QTableView& table, int row, const QString& text)
 {
-    const QRect cell = table.visualRect(table.model()->index(row, widgets::ElementParameterModel::Expression));
+    const QRect cell
+        = table.visualRect(table.model()->index(row, widgets::ElementParameterModel::Expression));
     QTest::mouseClick(table.viewport(), Qt::LeftButton, {}, cell.center());
     QTest::keyClick(table.viewport(), Qt::Key_F2);
     QLineEdit* editor = nullptr; // the open one (a closed editor is deleted later)
@@ -80,7 +81,8 @@ private Q_SLOTS:
         auto* back = window.findChild<QToolButton*>(QStringLiteral("crumb0"));
         QVERIFY(back && back->isVisible());
         QCOMPARE(back->text(), QStringLiteral("piezo-platform"));
-        QCOMPARE(window.findChild<QToolButton*>(QStringLiteral("crumb1"))->text(), QStringLiteral("pzt_I : pzt-actuator"));
+        QCOMPARE(window.findChild<QToolButton*>(QStringLiteral("crumb1"))->text(),
+            QStringLiteral("pzt_I : pzt-actuator"));
         // Read-only: a typed kind places nothing, a drag moves nothing.
         QTest::keyClicks(canvas.viewport(), QStringLiteral("C"));
         QTest::qWait(900); // past the typed-kind pause
@@ -110,16 +112,25 @@ private Q_SLOTS:
         QVERIFY(row >= 0);
         QVERIFY(rowNamed(*table->model(), QStringLiteral("R_e")) >= 0);
         QVERIFY(!window.elementParameterModel()->isOwn(row));
-        const QString before = window.document()->project().graph.element(pzt)->parameters.value(QStringLiteral("K_p"));
+        const QString before
+            = window.document()->project().graph.element(pzt)->parameters.value(QStringLiteral("K_p"));
         QVERIFY(before.isEmpty());
 
         QVERIFY(editCell(*table, row, QStringLiteral("70e6")));
-        QCOMPARE(window.document()->project().graph.element(pzt)->parameters.value(QStringLiteral("K_p")), QStringLiteral("70e6"));
+        QCOMPARE(window.document()->project().graph.element(pzt)->parameters.value(QStringLiteral("K_p")),
+            QStringLiteral("70e6"));
         QVERIFY(window.elementParameterModel()->isOwn(row));
-        QVERIFY(table->model()->index(row, widgets::ElementParameterModel::Expression).data(Qt::FontRole).value<QFont>().bold());
+        QVERIFY(table->model()
+                    ->index(row, widgets::ElementParameterModel::Expression)
+                    .data(Qt::FontRole)
+                    .value<QFont>()
+                    .bold());
         QCOMPARE(window.undoStack().count(), 1);
         // The other instance keeps the definition's value.
-        QVERIFY(!window.document()->project().graph.elementByName(QStringLiteral("pzt_II"))->parameters.contains(QStringLiteral("K_p")));
+        QVERIFY(!window.document()
+                     ->project()
+                     .graph.elementByName(QStringLiteral("pzt_II"))
+                     ->parameters.contains(QStringLiteral("K_p")));
 
         // Cleared: the override goes, the definition's value shows again.
         QVERIFY(editCell(*table, row, QString()));
@@ -144,12 +155,14 @@ private Q_SLOTS:
         canvas.connect(source, node);
         canvas.connect(node, mass);
         QCOMPARE(window.document()->project().graph.bonds.size(), std::size_t(2));
-        QTRY_VERIFY2(window.equations()->toPlainText().contains(QStringLiteral("I1")), qPrintable(window.equations()->toPlainText()));
+        QTRY_VERIFY2(window.equations()->toPlainText().contains(QStringLiteral("I1")),
+            qPrintable(window.equations()->toPlainText()));
         QVERIFY(!window.equations()->toPlainText().contains(QStringLiteral("R1")));
         // A damper added: its equation appears after the edit.
         const ElementId damper = canvas.drop(QStringLiteral("R"), { 0, 80 });
         canvas.connect(node, damper);
-        QTRY_VERIFY2(window.equations()->toPlainText().contains(QStringLiteral("R1")), qPrintable(window.equations()->toPlainText()));
+        QTRY_VERIFY2(window.equations()->toPlainText().contains(QStringLiteral("R1")),
+            qPrintable(window.equations()->toPlainText()));
         QCOMPARE(canvas.offCanvas(), 0);
     }
 };

@@ -4,11 +4,11 @@
 // panel's; a file that does not read is reported with its line; Remove takes them away, and
 // they stay over the next run until then.
 #include "core/analysis/study_projects.h"
+#include "support/editor_support.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/run_panel.h"
 #include "widgets/plots/interactive_plot.h"
 #include "widgets/plots/qcustomplot_include.h"
-#include "support/editor_support.h"
 
 #include <QApplication>
 #include <QMenu>

@@ -47,7 +47,8 @@ int pixelsNear(const QImage& image, const QColor& colour, int tolerance)
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x) {
             const QRgb c = image.pixel(x, y);
-            if (std::abs(qRed(c) - colour.red()) <= tolerance && std::abs(qGreen(c) - colour.green()) <= tolerance
+            if (std::abs(qRed(c) - colour.red()) <= tolerance
+                && std::abs(qGreen(c) - colour.green()) <= tolerance
                 && std::abs(qBlue(c) - colour.blue()) <= tolerance)
                 ++n;
         }
@@ -66,7 +67,8 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("bode.png"));
-        const Diagnostics d = widgets::exportPlot(bodeSpec(), path, widgets::PlotFormat::Png, QSize(800, 600));
+        const Diagnostics d
+            = widgets::exportPlot(bodeSpec(), path, widgets::PlotFormat::Png, QSize(800, 600));
         QVERIFY2(!d.hasErrors(), qPrintable(d.toString()));
         const QImage image(path);
         QVERIFY(!image.isNull());
@@ -111,17 +113,27 @@ private Q_SLOTS:
     void everyKindDrawsItsPlot_data()
     {
         QTest::addColumn<QString>("study");
-        QTest::addColumn<QString>("label");  // an axis label the SVG must show
-        QTest::addColumn<QColor>("colour");  // a colour the PNG must show ...
-        QTest::addColumn<int>("tolerance");  // ... give or take this much per channel (antialiased lines need more) ...
-        QTest::addColumn<int>("pixels");     // ... on at least this many pixels
-        QTest::newRow("sweep") << QStringLiteral("sweep_kF") << QStringLiteral("k [N/m]") << kRed << 40 << 300;
-        QTest::newRow("monte carlo bands") << QStringLiteral("tolerance") << QStringLiteral("displacement [mm]") << overWhite(kBlue, 60 / 255.0) << 6 << 3000;
-        QTest::newRow("monte carlo bars") << QStringLiteral("tolerance") << QStringLiteral("samples [1]") << overWhite(kBlue, 170 / 255.0) << 6 << 3000;
-        QTest::newRow("workspace") << QStringLiteral("reach") << QStringLiteral("z [m]") << kBlue << 40 << 600;
-        QTest::newRow("tornado raises") << QStringLiteral("tornado") << QStringLiteral("parameter") << overWhite(kBlue, 170 / 255.0) << 6 << 3000;
-        QTest::newRow("tornado lowers") << QStringLiteral("tornado") << QStringLiteral("S = d ln(deflection) / d ln(p) [1]") << overWhite(kRed, 170 / 255.0) << 6 << 3000;
-        QTest::newRow("fit") << QStringLiteral("identify") << QStringLiteral("residual [mm]") << kRed << 40 << 300;
+        QTest::addColumn<QString>("label"); // an axis label the SVG must show
+        QTest::addColumn<QColor>("colour"); // a colour the PNG must show ...
+        QTest::addColumn<int>(
+            "tolerance"); // ... give or take this much per channel (antialiased lines need more) ...
+        QTest::addColumn<int>("pixels"); // ... on at least this many pixels
+        QTest::newRow("sweep") << QStringLiteral("sweep_kF") << QStringLiteral("k [N/m]") << kRed << 40
+                               << 300;
+        QTest::newRow("monte carlo bands")
+            << QStringLiteral("tolerance") << QStringLiteral("displacement [mm]")
+            << overWhite(kBlue, 60 / 255.0) << 6 << 3000;
+        QTest::newRow("monte carlo bars") << QStringLiteral("tolerance") << QStringLiteral("samples [1]")
+                                          << overWhite(kBlue, 170 / 255.0) << 6 << 3000;
+        QTest::newRow("workspace") << QStringLiteral("reach") << QStringLiteral("z [m]") << kBlue << 40
+                                   << 600;
+        QTest::newRow("tornado raises") << QStringLiteral("tornado") << QStringLiteral("parameter")
+                                        << overWhite(kBlue, 170 / 255.0) << 6 << 3000;
+        QTest::newRow("tornado lowers")
+            << QStringLiteral("tornado") << QStringLiteral("S = d ln(deflection) / d ln(p) [1]")
+            << overWhite(kRed, 170 / 255.0) << 6 << 3000;
+        QTest::newRow("fit") << QStringLiteral("identify") << QStringLiteral("residual [mm]") << kRed << 40
+                             << 300;
     }
 
     void everyKindDrawsItsPlot()
@@ -147,7 +159,8 @@ private Q_SLOTS:
         const QString svg = dir.filePath(study + QStringLiteral(".svg"));
         QVERIFY(!widgets::exportPlot(spec, svg, widgets::PlotFormat::Svg).hasErrors());
         const QByteArray svgText = contents(svg);
-        QVERIFY(svgText.contains(QStringLiteral("viewBox=\"0 0 %1 %2\"").arg(size.width()).arg(size.height()).toUtf8()));
+        QVERIFY(svgText.contains(
+            QStringLiteral("viewBox=\"0 0 %1 %2\"").arg(size.width()).arg(size.height()).toUtf8()));
         QVERIFY2(svgText.contains(label.toUtf8()), qPrintable(label));
         QVERIFY(svgText.contains(spec.title.toUtf8()));
     }
@@ -172,7 +185,8 @@ private Q_SLOTS:
         QVERIFY(blocker.open(QIODevice::WriteOnly));
         blocker.close();
         // A directory that cannot exist: its parent is a file.
-        const Diagnostics d = widgets::exportPlot(bodeSpec(), dir.filePath(QStringLiteral("file/plot.png")), widgets::PlotFormat::Png);
+        const Diagnostics d = widgets::exportPlot(
+            bodeSpec(), dir.filePath(QStringLiteral("file/plot.png")), widgets::PlotFormat::Png);
         QVERIFY(d.hasErrors());
         QVERIFY(d.items()[0].location.endsWith(QStringLiteral("file/plot.png")));
         QCOMPARE(widgets::plotFormatFromName(QStringLiteral("SVG")), std::optional(widgets::PlotFormat::Svg));

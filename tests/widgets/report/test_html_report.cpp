@@ -22,9 +22,9 @@ namespace {
 struct Parsed {
     QString error;
     int svgs = 0;
-    QStringList cells;       // text of every <td>
-    QStringList references;  // src= and href= attributes
-    QStringList svgText;     // text drawn in the SVGs
+    QStringList cells; // text of every <td>
+    QStringList references; // src= and href= attributes
+    QStringList svgText; // text drawn in the SVGs
     bool script = false;
 };
 
@@ -60,7 +60,10 @@ Parsed parse(const QByteArray& html)
     return p;
 }
 
-QString number(double v) { return QString::number(v, 'g', 10); }
+QString number(double v)
+{
+    return QString::number(v, 'g', 10);
+}
 
 } // namespace
 
@@ -72,12 +75,14 @@ private Q_SLOTS:
     {
         // The step response has metrics (overshoot, settling time, ...).
         const QString path = test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
-        const Project project = test::loadExample(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
+        const Project project
+            = test::loadExample(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
         const Experiment& experiment = *project.experiment(QStringLiteral("step"));
         auto result = runExperiment(project, experiment, {}, nullptr, QFileInfo(path).absolutePath());
         QVERIFY2(result.ok(), qPrintable(result.errorText()));
         QVERIFY(!result->metrics.isEmpty());
-        auto html = widgets::htmlReport({ project, path, experiment, *result, QStringLiteral("Paynter test") });
+        auto html
+            = widgets::htmlReport({ project, path, experiment, *result, QStringLiteral("Paynter test") });
         QVERIFY2(html.ok(), qPrintable(html.errorText()));
         const Parsed p = parse(*html);
         QVERIFY2(p.error.isEmpty(), qPrintable(p.error));
@@ -85,20 +90,26 @@ private Q_SLOTS:
         QVERIFY(!p.script);
         QVERIFY2(p.references.isEmpty(), qPrintable(p.references.join(QLatin1Char(' '))));
         // The diagram names the elements, as the editor draws them.
-        QVERIFY2(p.svgText.join(QLatin1Char(' ')).contains(QStringLiteral("spring")), qPrintable(p.svgText.join(QLatin1Char(' '))));
+        QVERIFY2(p.svgText.join(QLatin1Char(' ')).contains(QStringLiteral("spring")),
+            qPrintable(p.svgText.join(QLatin1Char(' '))));
         auto model = CompiledModel::build(project);
         QVERIFY(model.ok());
         for (const params::Parameter& parameter : project.parameters) {
             QVERIFY2(p.cells.contains(parameter.name), qPrintable(parameter.name));
-            const double si = model->system.parameters.value(model->system.parameters.indexOf(parameter.name));
-            QVERIFY2(std::any_of(p.cells.begin(), p.cells.end(), [&](const QString& c) { return c.startsWith(number(si)); }),
+            const double si
+                = model->system.parameters.value(model->system.parameters.indexOf(parameter.name));
+            QVERIFY2(std::any_of(p.cells.begin(), p.cells.end(),
+                         [&](const QString& c) { return c.startsWith(number(si)); }),
                 qPrintable(QStringLiteral("%1 = %2").arg(parameter.name, number(si))));
         }
         for (auto it = result->metrics.begin(); it != result->metrics.end(); ++it) {
             QVERIFY2(p.cells.contains(it.key()), qPrintable(it.key()));
-            QVERIFY2(p.cells.contains(number(it.value().toObject().value(QStringLiteral("value")).toDouble())), qPrintable(it.key()));
+            QVERIFY2(
+                p.cells.contains(number(it.value().toObject().value(QStringLiteral("value")).toDouble())),
+                qPrintable(it.key()));
         }
-        QVERIFY(p.cells.contains(QStringLiteral("%1, %2").arg(number(experiment.solver.relTol), number(experiment.solver.absTol))));
+        QVERIFY(p.cells.contains(QStringLiteral("%1, %2").arg(
+            number(experiment.solver.relTol), number(experiment.solver.absTol))));
         QVERIFY(p.cells.contains(methodName(experiment.solver.method)));
     }
 
@@ -107,8 +118,10 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString out = dir.filePath(QStringLiteral("report.html"));
         QProcess cli;
-        cli.start(QStringLiteral(PAYNTER_CLI_PATH), { QStringLiteral("report"), test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")),
-                                                         QStringLiteral("--experiment"), QStringLiteral("step"), QStringLiteral("--out"), out });
+        cli.start(QStringLiteral(PAYNTER_CLI_PATH),
+            { QStringLiteral("report"),
+                test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")),
+                QStringLiteral("--experiment"), QStringLiteral("step"), QStringLiteral("--out"), out });
         QVERIFY(cli.waitForFinished(120000));
         QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
         QFile file(out);
@@ -117,8 +130,10 @@ private Q_SLOTS:
         QVERIFY2(p.error.isEmpty(), qPrintable(p.error));
         QCOMPARE(p.svgs, 2);
 
-        cli.start(QStringLiteral(PAYNTER_CLI_PATH), { QStringLiteral("report"), test::sourcePath(QStringLiteral("projects/examples/rc-circuit.bgproj")),
-                                                         QStringLiteral("--experiment"), QStringLiteral("nosuch"), QStringLiteral("--out"), out });
+        cli.start(QStringLiteral(PAYNTER_CLI_PATH),
+            { QStringLiteral("report"),
+                test::sourcePath(QStringLiteral("projects/examples/rc-circuit.bgproj")),
+                QStringLiteral("--experiment"), QStringLiteral("nosuch"), QStringLiteral("--out"), out });
         QVERIFY(cli.waitForFinished(60000));
         QVERIFY(cli.exitCode() != 0);
         QVERIFY(QString::fromUtf8(cli.readAllStandardError()).contains(QStringLiteral("nosuch")));
@@ -128,7 +143,8 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString project = dir.filePath(QStringLiteral("rc.bgproj"));
-        QVERIFY(QFile::copy(test::sourcePath(QStringLiteral("projects/examples/rc-circuit.bgproj")), project));
+        QVERIFY(
+            QFile::copy(test::sourcePath(QStringLiteral("projects/examples/rc-circuit.bgproj")), project));
         QFile::setPermissions(project, QFile::ReadOwner | QFile::WriteOwner);
         widgets::EditorWindow window;
         QVERIFY(window.openProject(project));
