@@ -12,14 +12,14 @@ SettingsReader::SettingsReader(const Experiment& experiment)
 {
 }
 
-QString SettingsReader::experimentLocation() const
+Subject SettingsReader::experimentSubject() const
 {
-    return QStringLiteral("experiment '%1'").arg(m_experiment.name);
+    return Subject::experiment(m_experiment.name);
 }
 
-QString SettingsReader::location(const QString& key) const
+Subject SettingsReader::subject(const QString& key) const
 {
-    return QStringLiteral("experiment '%1': analysis.%2").arg(m_experiment.name, key);
+    return Subject::experiment(m_experiment.name, QStringLiteral("analysis.%1").arg(key));
 }
 
 QString SettingsReader::describe(const QJsonValue& v) const
@@ -144,7 +144,7 @@ QStringList SettingsReader::stringList(const QString& key)
     const QJsonArray array = v.toArray();
     for (int i = 0; i < array.size(); ++i) {
         if (!array[i].isString())
-            m_errors.error(location(key) + QStringLiteral("[%1]").arg(i),
+            m_errors.error(subject(key + QStringLiteral("[%1]").arg(i)),
                 QStringLiteral("expected a name, found %1").arg(describe(array[i])));
         else
             names << array[i].toString();
@@ -156,7 +156,7 @@ void SettingsReader::warnUnknownKeys(const QStringList& known, Diagnostics& note
 {
     for (auto it = m_object.begin(); it != m_object.end(); ++it)
         if (!known.contains(it.key()))
-            notes.warning(location(it.key()),
+            notes.warning(subject(it.key()),
                 QStringLiteral("not a setting of a %1 experiment (known: %2)")
                     .arg(m_experiment.kind, known.join(QStringLiteral(", "))));
 }

@@ -16,8 +16,12 @@ class SettingsReader {
 public:
     explicit SettingsReader(const Experiment& experiment);
 
-    QString location(const QString& key) const; // "experiment 'E': analysis.KEY"
-    QString experimentLocation() const; // "experiment 'E'"
+    Subject subject(const QString& key) const; // experiment E, part "analysis.KEY"
+    QString location(const QString& key) const
+    {
+        return subject(key).text();
+    } // "experiment 'E': analysis.KEY"
+    Subject experimentSubject() const;
     bool has(const QString& key) const { return m_object.contains(key); }
     QJsonValue value(const QString& key) const { return m_object.value(key); }
 
@@ -37,7 +41,7 @@ public:
     // A warning for every key not in `known` (probably misspelt).
     void warnUnknownKeys(const QStringList& known, Diagnostics& notes) const;
 
-    void error(const QString& key, const QString& message) { m_errors.error(location(key), message); }
+    void error(const QString& key, const QString& message) { m_errors.error(subject(key), message); }
     const Diagnostics& errors() const { return m_errors; }
 
 private:

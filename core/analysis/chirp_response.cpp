@@ -220,14 +220,14 @@ Result<Project> chirpProject(const Project& project, const SweepResponseSettings
 Result<ExperimentResult> runSweepResponse(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     Diagnostics notes;
     auto settings = readSweepResponseSettings(experiment, notes);
     if (!settings)
         return Result<ExperimentResult>(settings.errors());
     QString recorded, gate;
-    auto driven
-        = chirpProject(project, settings.value(), where + QStringLiteral(": analysis"), recorded, gate);
+    auto driven = chirpProject(
+        project, settings.value(), where.at(QStringLiteral("analysis")).text(), recorded, gate);
     if (!driven)
         return Result<ExperimentResult>(driven.errors());
     QMap<QString, QString> combined = experiment.parameters;
@@ -238,9 +238,9 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
         return Result<ExperimentResult>(compiled.errors());
 
     const QString& chirp = settings->input.name;
-    Diagnostics errors = evaluateGridBounds(settings->grid, compiled->system.parameters, where);
+    Diagnostics errors = evaluateGridBounds(settings->grid, compiled->system.parameters, where.text());
     const auto number = [&](const char* key) {
-        auto v = tableValue(compiled.value(), chirp + QLatin1Char('.') + QLatin1String(key), where);
+        auto v = tableValue(compiled.value(), chirp + QLatin1Char('.') + QLatin1String(key), where.text());
         if (!v)
             errors.append(v.errors());
         return v ? v.value() : 0.0;
@@ -288,7 +288,7 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
                 .arg(experiment.stop)
                 .arg(duration));
     auto outputs = resolveOutputs(driven.value(), model, settings->outputs, experiment.outputs,
-        where + QStringLiteral(": analysis.outputs"));
+        where.at(QStringLiteral("analysis.outputs")).text());
     if (!outputs)
         errors.append(outputs.errors());
     const int inputVariable = model.resolveQuantity(recorded);
@@ -297,10 +297,10 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
             where, QStringLiteral("the chirp signal '%1' has no variable in the model").arg(recorded));
     for (const MetricSpec& spec : experiment.metrics)
         if (!sweepResponseMetricKinds().contains(spec.kind))
-            errors.error(QStringLiteral("%1: metric '%2'").arg(where, spec.name),
+            errors.error(QStringLiteral("%1: metric '%2'").arg(where.text(), spec.name),
                 QStringLiteral("unknown metric kind '%1' (a sweep_response experiment computes: %2)")
                     .arg(spec.kind, sweepResponseMetricKinds().join(QStringLiteral(", "))));
-    auto grid = frequencyPoints(settings->grid, fmin, fmax, where + QStringLiteral(": analysis.fmin"));
+    auto grid = frequencyPoints(settings->grid, fmin, fmax, where.at(QStringLiteral("analysis.fmin")).text());
     if (!grid)
         errors.append(grid.errors());
     if (errors.hasErrors())
@@ -409,7 +409,7 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
                     chosen = &e;
         }
         if (!chosen) {
-            errors.error(QStringLiteral("%1: metric '%2'").arg(where, spec.name),
+            errors.error(QStringLiteral("%1: metric '%2'").arg(where.text(), spec.name),
                 QStringLiteral("output '%1' is not among the analysis's outputs").arg(spec.output));
             continue;
         }

@@ -96,7 +96,7 @@ double integrate(const std::vector<double>& times, const std::vector<double>& va
 Result<EnergyBalance> computeEnergyBalance(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     if (experiment.kind != QLatin1String("transient"))
         return Result<EnergyBalance>::failure(where,
             QStringLiteral("an energy balance needs a transient experiment, not '%1'").arg(experiment.kind));

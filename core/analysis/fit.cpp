@@ -64,7 +64,7 @@ namespace {
         int threads = 1;
         const std::atomic<bool>* cancel = nullptr;
         QString sourceDirectory;
-        QString where;
+        Subject where {};
         std::vector<PointResult> runs; // statistics and notes of every run, in order
 
         struct Evaluation {
@@ -89,13 +89,13 @@ namespace {
                 if (c.name == output)
                     column = &c;
             if (!column) {
-                e.errors.error(QStringLiteral("experiment '%1'").arg(child->name),
-                    QStringLiteral("records no output '%1'").arg(output));
+                e.errors.error(
+                    Subject::experiment(child->name), QStringLiteral("records no output '%1'").arg(output));
                 return e;
             }
             const auto& times = r->independent;
             if (times.empty() || t.front() < times.front() || t.back() > times.back()) {
-                e.errors.error(QStringLiteral("experiment '%1'").arg(child->name),
+                e.errors.error(Subject::experiment(child->name),
                     QStringLiteral("runs from %1 s to %2 s; the measured data span %3 s to %4 s")
                         .arg(times.empty() ? kNaN : times.front())
                         .arg(times.empty() ? kNaN : times.back())
@@ -175,7 +175,7 @@ std::vector<kinds::SettingField> fitSettings()
 
 Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& notes)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
@@ -226,13 +226,13 @@ Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& n
 Result<ExperimentResult> runFit(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     Diagnostics notes;
     auto settings = readFitSettings(experiment, notes);
     if (!settings)
         return Result<ExperimentResult>(settings.errors());
     auto child = findChild(
-        project, experiment, settings->experiment, where + QStringLiteral(": analysis.experiment"));
+        project, experiment, settings->experiment, where.at(QStringLiteral("analysis.experiment")));
     if (!child)
         return Result<ExperimentResult>(child.errors());
 
@@ -251,17 +251,17 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
 
     const OutputSpec* output = project.output(settings->output);
     if (!output)
-        return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.output"),
+        return Result<ExperimentResult>::failure(where.at(QStringLiteral("analysis.output")),
             QStringLiteral("no output '%1'").arg(settings->output));
     QString dataUnit = output->unit;
     if (!settings->unit.isEmpty()) {
         const auto data = units::parse(settings->unit);
         if (!data)
             return Result<ExperimentResult>::failure(
-                where + QStringLiteral(": analysis.unit"), data.errorText());
+                where.at(QStringLiteral("analysis.unit")), data.errorText());
         const auto shown = units::parse(output->unit);
         if (!output->unit.isEmpty() && shown && data->dimension != shown->dimension)
-            return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.unit"),
+            return Result<ExperimentResult>::failure(where.at(QStringLiteral("analysis.unit")),
                 QStringLiteral("'%1' is not a unit of output '%2' (shown in %3)")
                     .arg(settings->unit, output->name, output->unit));
         model.dataScale = data->scale;
@@ -270,12 +270,13 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
 
     const auto resolved = io::resolveProjectDataFile(sourceDirectory, settings->data, settings->data);
     if (!resolved)
-        return Result<ExperimentResult>(
-            located(where + QStringLiteral(": analysis.data"), resolved.errors()));
+        return Result<ExperimentResult>(located(
+            Subject::experiment(experiment.name, QStringLiteral("analysis.data")), resolved.errors()));
     const QString path = resolved.value();
     auto data = io::loadMeasuredData(path);
     if (!data)
-        return Result<ExperimentResult>(located(where + QStringLiteral(": analysis.data"), data.errors()));
+        return Result<ExperimentResult>(
+            located(Subject::experiment(experiment.name, QStringLiteral("analysis.data")), data.errors()));
     model.t = data->time;
     model.y = data->value;
 
@@ -291,7 +292,7 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
     for (Eigen::Index j = 0; j < n; ++j) {
         const auto& p = settings->parameters[static_cast<std::size_t>(j)];
         auto entry
-            = lookupParameter(table, p.name, where + QStringLiteral(": analysis.parameters[%1].name").arg(j));
+            = lookupParameter(table, p.name, where.at(QStringLiteral("analysis.parameters[%1].name").arg(j)));
         if (!entry) {
             errors.append(entry.errors());
             continue;
@@ -301,7 +302,7 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         low[j] = p.min;
         high[j] = p.max;
         if (!(theta[j] >= low[j] && theta[j] <= high[j]))
-            errors.error(where + QStringLiteral(": analysis.parameters[%1]").arg(j),
+            errors.error(where.at(QStringLiteral("analysis.parameters[%1]").arg(j)),
                 QStringLiteral("the initial value %1 (the table's) is outside [%2, %3]; give \"initial\"")
                     .arg(theta[j])
                     .arg(low[j])
@@ -314,7 +315,7 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);
     if (m <= n)
-        return Result<ExperimentResult>::failure(where + QStringLiteral(": analysis.data"),
+        return Result<ExperimentResult>::failure(where.at(QStringLiteral("analysis.data")),
             QStringLiteral("%1 points cannot determine %2 parameters").arg(m).arg(n));
 
     // Residuals and Jacobian at theta: run 0 at theta, then two runs per parameter.

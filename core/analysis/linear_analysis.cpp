@@ -97,8 +97,8 @@ namespace {
         const std::vector<LinearInput>& inputs, ExperimentResult& result, Diagnostics& errors)
     {
         for (const MetricSpec& spec : experiment.metrics) {
-            const QString where
-                = QStringLiteral("experiment '%1': metric '%2'").arg(experiment.name, spec.name);
+            const Subject where
+                = Subject::experiment(experiment.name, QStringLiteral("metric '%1'").arg(spec.name));
             if (!linearMetricKinds().contains(spec.kind)) {
                 errors.error(where,
                     QStringLiteral("unknown metric kind '%1' (a linear experiment computes: %2)")
@@ -296,7 +296,7 @@ namespace {
     Result<PreparedLinear> prepareLinear(
         const Project& project, const Experiment& experiment, const QMap<QString, QString>& overrides)
     {
-        const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+        const Subject where = Subject::experiment(experiment.name);
         Diagnostics notes;
         auto settings = readLinearSettings(experiment, notes);
         if (!settings)
@@ -310,11 +310,11 @@ namespace {
         CompiledModel& model = compiled.value();
         notes.append(model.notes);
 
-        Diagnostics errors = evaluateGridBounds(settings->grid, model.system.parameters, where);
+        Diagnostics errors = evaluateGridBounds(settings->grid, model.system.parameters, where.text());
         std::vector<int> inputVariables;
         for (std::size_t i = 0; i < settings->inputs.size(); ++i) {
-            auto v = resolveInputVariable(
-                model, settings->inputs[i].name, where + QStringLiteral(": analysis.inputs[%1]").arg(i));
+            auto v = resolveInputVariable(model, settings->inputs[i].name,
+                where.at(QStringLiteral("analysis.inputs[%1]").arg(i)).text());
             if (v)
                 inputVariables.push_back(v.value());
             else
@@ -327,7 +327,7 @@ namespace {
             }
         }
         auto outputs = resolveOutputs(project, model, settings->outputs, experiment.outputs,
-            where + QStringLiteral(": analysis.outputs"));
+            where.at(QStringLiteral("analysis.outputs")).text());
         if (!outputs)
             errors.append(outputs.errors());
         if (errors.hasErrors())
@@ -351,7 +351,7 @@ Diagnostics checkLinear(
 Result<ExperimentResult> runLinear(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     auto prepared = prepareLinear(project, experiment, overrides);
     if (!prepared)
         return Result<ExperimentResult>(prepared.errors());
@@ -361,14 +361,15 @@ Result<ExperimentResult> runLinear(const Project& project, const Experiment& exp
     const std::vector<int>& inputVariables = prepared->inputVariables;
     const std::vector<int>& outputVariables = prepared->outputVariables;
 
-    auto linear
-        = linearise(model, settings->operatingPoint, settings->time, inputVariables, outputVariables, where);
+    auto linear = linearise(
+        model, settings->operatingPoint, settings->time, inputVariables, outputVariables, where.text());
     if (!linear)
         return Result<ExperimentResult>(linear.errors());
     const std::vector<Mode> modes = modesOf(linear->a);
 
     const auto [bandLow, bandHigh] = defaultBand(modes);
-    auto grid = frequencyPoints(settings->grid, bandLow, bandHigh, where + QStringLiteral(": analysis.fmin"));
+    auto grid = frequencyPoints(
+        settings->grid, bandLow, bandHigh, where.at(QStringLiteral("analysis.fmin")).text());
     if (!grid)
         return Result<ExperimentResult>(grid.errors());
 

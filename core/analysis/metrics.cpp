@@ -138,7 +138,7 @@ namespace {
     }
 
     Result<Prepared> prepare(const MetricSpec& spec, const ExperimentResult& result,
-        const params::ParameterTable& table, const QString& where, Diagnostics& warnings)
+        const params::ParameterTable& table, const Subject& where, Diagnostics& warnings)
     {
         Diagnostics errors;
         Prepared prepared;
@@ -185,8 +185,8 @@ namespace {
             if (hasK && hasM) {
                 const QString k = spec.options.value(QStringLiteral("stiffness"));
                 const QString m = spec.options.value(QStringLiteral("mass"));
-                auto kv = evaluateOverTable(table, k, where + QStringLiteral(": option 'stiffness'"));
-                auto mv = evaluateOverTable(table, m, where + QStringLiteral(": option 'mass'"));
+                auto kv = evaluateOverTable(table, k, where.at(QStringLiteral("option 'stiffness'")).text());
+                auto mv = evaluateOverTable(table, m, where.at(QStringLiteral("option 'mass'")).text());
                 if (!kv)
                     errors.append(kv.errors());
                 else if (!(kv.value() > 0.0))
@@ -207,8 +207,8 @@ namespace {
             // over the table whose SI value is the overshoot as a fraction.
             if (spec.options.contains(QStringLiteral("measured_overshoot"))) {
                 const QString text = spec.options.value(QStringLiteral("measured_overshoot"));
-                auto mp
-                    = evaluateOverTable(table, text, where + QStringLiteral(": option 'measured_overshoot'"));
+                auto mp = evaluateOverTable(
+                    table, text, where.at(QStringLiteral("option 'measured_overshoot'")).text());
                 if (!mp)
                     errors.append(mp.errors());
                 else if (!(mp.value() > 0.0 && mp.value() <= 1.0))
@@ -347,7 +347,8 @@ Diagnostics checkTransientMetrics(
 {
     Diagnostics diagnostics;
     for (const MetricSpec& spec : experiment.metrics) {
-        const QString where = QStringLiteral("experiment '%1': metric '%2'").arg(experiment.name, spec.name);
+        const Subject where
+            = Subject::experiment(experiment.name, QStringLiteral("metric '%1'").arg(spec.name));
         if (auto prepared = prepare(spec, result, parameters, where, diagnostics); !prepared)
             diagnostics.append(prepared.errors());
     }
@@ -359,7 +360,8 @@ Diagnostics computeTransientMetrics(
 {
     Diagnostics diagnostics;
     for (const MetricSpec& spec : experiment.metrics) {
-        const QString where = QStringLiteral("experiment '%1': metric '%2'").arg(experiment.name, spec.name);
+        const Subject where
+            = Subject::experiment(experiment.name, QStringLiteral("metric '%1'").arg(spec.name));
         Diagnostics optionWarnings; // reported by checkTransientMetrics
         auto prepared = prepare(spec, result, parameters, where, optionWarnings);
         if (!prepared) {

@@ -94,7 +94,7 @@ namespace {
     Result<MonteCarloSettings> readSettings(
         const Experiment& experiment, Diagnostics& notes, const params::ParameterTable* table)
     {
-        const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+        const Subject where = Subject::experiment(experiment.name);
         Diagnostics errors, warnings;
         io::JsonReader reader(errors, &warnings);
         const QJsonObject& analysis = experiment.analysis;
@@ -253,14 +253,14 @@ Result<PointPlan> planMonteCarlo(const Project& project, const Experiment& exper
     const QMap<QString, QString>& overrides, const QString& sourceDirectory)
 {
     PointPlan plan;
-    plan.where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    plan.where = Subject::experiment(experiment.name);
     // The child's experiment name is needed before the table it sees can be built.
     Diagnostics ignored;
     auto early = readSettings(experiment, ignored, nullptr);
     if (!early)
         return Result<PointPlan>(early.errors());
     auto child = findChild(
-        project, experiment, early->experiment, plan.where + QStringLiteral(": analysis.experiment"));
+        project, experiment, early->experiment, plan.where.at(QStringLiteral("analysis.experiment")));
     if (!child)
         return Result<PointPlan>(child.errors());
     plan.child = child.value();
@@ -280,7 +280,7 @@ Result<PointPlan> planMonteCarlo(const Project& project, const Experiment& exper
                 varied.push_back({ table.parameter(i).name, table.parameter(i).tolerance,
                     table.parameter(i).toleranceIsRelative, table.parameter(i).distribution });
         if (varied.empty())
-            return Result<PointPlan>::failure(plan.where + QStringLiteral(": analysis.parameters"),
+            return Result<PointPlan>::failure(plan.where.at(QStringLiteral("analysis.parameters")),
                 QStringLiteral("no parameter of the table has a tolerance; list the parameters to vary with "
                                "their tolerances"));
     }
@@ -289,7 +289,7 @@ Result<PointPlan> planMonteCarlo(const Project& project, const Experiment& exper
     QJsonArray described;
     for (std::size_t j = 0; j < varied.size(); ++j) {
         auto entry = lookupParameter(
-            table, varied[j].name, plan.where + QStringLiteral(": analysis.parameters[%1].name").arg(j));
+            table, varied[j].name, plan.where.at(QStringLiteral("analysis.parameters[%1].name").arg(j)));
         if (!entry) {
             errors.append(entry.errors());
             continue;
@@ -305,11 +305,11 @@ Result<PointPlan> planMonteCarlo(const Project& project, const Experiment& exper
     plan.details.insert(QStringLiteral("seed"), static_cast<qint64>(settings->seed));
     plan.details.insert(QStringLiteral("parameters"), described);
     if (!settings->output.isEmpty() && !project.output(settings->output))
-        errors.error(plan.where + QStringLiteral(": analysis.output"),
+        errors.error(plan.where.at(QStringLiteral("analysis.output")),
             QStringLiteral("no output '%1'").arg(settings->output));
     else if (!settings->output.isEmpty() && !plan.child->outputs.isEmpty()
         && !plan.child->outputs.contains(settings->output))
-        errors.error(plan.where + QStringLiteral(": analysis.output"),
+        errors.error(plan.where.at(QStringLiteral("analysis.output")),
             QStringLiteral("experiment '%1' does not record output '%2'")
                 .arg(plan.child->name, settings->output));
     if (errors.hasErrors())

@@ -66,7 +66,7 @@ namespace {
 } // namespace
 
 Result<const Experiment*> findChild(
-    const Project& project, const Experiment& parent, const QString& name, const QString& location)
+    const Project& project, const Experiment& parent, const QString& name, const Subject& location)
 {
     const Experiment* child = project.experiment(name);
     if (!child) {
@@ -154,7 +154,7 @@ Result<std::vector<PointResult>> runChildPoints(
                 if (result->columns[c].name == runs.seriesOutput)
                     column = static_cast<int>(c);
             if (column < 0) {
-                failures[index].error(QStringLiteral("experiment '%1'").arg(runs.child->name),
+                failures[index].error(Subject::experiment(runs.child->name),
                     QStringLiteral("records no output '%1'").arg(runs.seriesOutput));
                 return;
             }
@@ -240,11 +240,12 @@ Result<std::vector<PointResult>> PointPlan::run(const Project& project, const st
     runs.cancel = cancel;
     runs.sourceDirectory = sourceDirectory;
     runs.onPoint = onPoint;
-    return runChildPoints(runs, where, [&](int k) { return describe(chosen[static_cast<std::size_t>(k)]); });
+    return runChildPoints(
+        runs, where.text(), [&](int k) { return describe(chosen[static_cast<std::size_t>(k)]); });
 }
 
 Result<TableEntry> lookupParameter(
-    const params::ParameterTable& table, const QString& name, const QString& location)
+    const params::ParameterTable& table, const QString& name, const Subject& location)
 {
     const int index = table.indexOf(name);
     if (index < 0) {
@@ -363,12 +364,16 @@ double metricValue(const PointResult& point, const QString& name)
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-Diagnostics located(const QString& where, const Diagnostics& diagnostics)
+Diagnostics located(const Subject& where, const Diagnostics& diagnostics)
 {
     Diagnostics out;
-    for (const auto& d : diagnostics)
-        out.add({ d.severity, d.location.isEmpty() ? where : where + QStringLiteral(": ") + d.location,
-            d.message });
+    for (const auto& d : diagnostics) {
+        Diagnostic placed = d;
+        placed.location = d.location.isEmpty() ? where.text() : where.at(d.location).text();
+        if (d.subject.kind == Subject::Kind::None) // a path in the experiment's settings
+            placed.subject = d.location.isEmpty() ? where : where.at(d.location);
+        out.add(std::move(placed));
+    }
     return out;
 }
 

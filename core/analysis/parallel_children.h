@@ -45,7 +45,7 @@ QStringList childExperimentNames(const Experiment& experiment);
 // The experiment `name` as a child of `parent`. Errors (at `location`) when it does not
 // exist or when following children from it leads back to `parent` ("a -> b -> a").
 Result<const Experiment*> findChild(
-    const Project& project, const Experiment& parent, const QString& name, const QString& location);
+    const Project& project, const Experiment& parent, const QString& name, const Subject& location);
 
 // Overrides a child runs with: the parent experiment's own parameters, then the caller's.
 QMap<QString, QString> parentOverrides(const Experiment& parent, const QMap<QString, QString>& overrides);
@@ -74,7 +74,7 @@ Result<std::vector<PointResult>> runChildPoints(
 // A study that runs one child experiment at many points, each a set of parameter values
 // (a parameter sweep, a Monte Carlo run). A shard of it runs a subset of the points.
 struct PointPlan {
-    QString where; // "experiment 'NAME'"
+    Subject where {}; // the study experiment
     const Experiment* child = nullptr;
     QMap<QString, QString> base; // parentOverrides() of the study
     std::vector<std::pair<QString, QString>> parameters; // varied parameters: name, unit of their numbers
@@ -103,7 +103,7 @@ struct TableEntry {
     params::Parameter parameter;
 };
 Result<TableEntry> lookupParameter(
-    const params::ParameterTable& table, const QString& name, const QString& location);
+    const params::ParameterTable& table, const QString& name, const Subject& location);
 
 // Fills result.independent and result.columns with one row per point: the point number
 // (from 1, named `indexName`) when `indexName` is not empty, else the first varied
@@ -132,6 +132,6 @@ std::vector<std::pair<QString, QString>> metricNames(const std::vector<PointResu
 double metricValue(const PointResult& point, const QString& name);
 
 // Rewrites every location of `diagnostics` as "<where>: <location>".
-Diagnostics located(const QString& where, const Diagnostics& diagnostics);
+Diagnostics located(const Subject& where, const Diagnostics& diagnostics);
 
 } // namespace paynter::analysis

@@ -121,7 +121,7 @@ std::vector<kinds::SettingField> parameterSweepSettings()
 
 Result<SweepSettings> readSweepSettings(const Experiment& experiment, Diagnostics& notes)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
@@ -161,12 +161,12 @@ Result<PointPlan> planParameterSweep(const Project& project, const Experiment& e
     const QMap<QString, QString>& overrides, const QString& sourceDirectory)
 {
     PointPlan plan;
-    plan.where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    plan.where = Subject::experiment(experiment.name);
     auto settings = readSweepSettings(experiment, plan.notes);
     if (!settings)
         return Result<PointPlan>(settings.errors());
     auto child = findChild(
-        project, experiment, settings->experiment, plan.where + QStringLiteral(": analysis.experiment"));
+        project, experiment, settings->experiment, plan.where.at(QStringLiteral("analysis.experiment")));
     if (!child)
         return Result<PointPlan>(child.errors());
     plan.child = child.value();
@@ -180,7 +180,7 @@ Result<PointPlan> planParameterSweep(const Project& project, const Experiment& e
     for (std::size_t j = 0; j < settings->axes.size(); ++j) {
         const auto& axis = settings->axes[j];
         auto entry = lookupParameter(model->system.parameters, axis.name,
-            plan.where + QStringLiteral(": analysis.parameters[%1].name").arg(j));
+            plan.where.at(QStringLiteral("analysis.parameters[%1].name").arg(j)));
         if (!entry) {
             errors.append(entry.errors());
             continue;

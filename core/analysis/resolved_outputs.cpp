@@ -31,7 +31,7 @@ Result<std::vector<ResolvedOutput>> resolveOutputs(const Project& project, const
         out.unit = spec->unit;
         out.variable = model.resolveQuantity(spec->quantity);
         if (out.variable < 0) {
-            errors.error(QStringLiteral("output '%1'").arg(spec->name),
+            errors.error(Subject::output(spec->name),
                 QStringLiteral("unknown quantity '%1' (use ELEMENT.e, ELEMENT.f, ELEMENT.state, "
                                "TWOPORT.p1.e, BOND.e or a signal block name)")
                     .arg(spec->quantity));
@@ -40,7 +40,7 @@ Result<std::vector<ResolvedOutput>> resolveOutputs(const Project& project, const
         if (!spec->unit.isEmpty()) {
             auto unit = units::parse(spec->unit);
             if (!unit) {
-                errors.error(QStringLiteral("output '%1'").arg(spec->name), unit.errorText());
+                errors.error(Subject::output(spec->name), unit.errorText());
                 continue;
             }
             out.scale = unit->scale;

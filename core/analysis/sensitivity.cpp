@@ -131,7 +131,7 @@ std::vector<kinds::SettingField> sensitivitySettings()
 
 Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment, Diagnostics& notes)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
@@ -181,13 +181,13 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
     LiveResult* live)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     Diagnostics notes;
     auto settings = readSensitivitySettings(experiment, notes);
     if (!settings)
         return Result<ExperimentResult>(settings.errors());
     auto child = findChild(
-        project, experiment, settings->experiment, where + QStringLiteral(": analysis.experiment"));
+        project, experiment, settings->experiment, where.at(QStringLiteral("analysis.experiment")));
     if (!child)
         return Result<ExperimentResult>(child.errors());
     const QMap<QString, QString> base = parentOverrides(experiment, overrides);
@@ -213,7 +213,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
         }
     } else {
         for (qsizetype j = 0; j < settings->parameters.size(); ++j) {
-            const QString location = where + QStringLiteral(": analysis.parameters[%1]").arg(j);
+            const Subject location = where.at(QStringLiteral("analysis.parameters[%1]").arg(j));
             auto entry = lookupParameter(table, settings->parameters[j], location);
             if (!entry) {
                 errors.append(entry.errors());
@@ -248,7 +248,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
 
     // The nominal run first: its metrics say what there is to differentiate.
     runs.overrides = { base };
-    auto nominalRun = runChildPoints(runs, where, [](int) { return QStringLiteral("nominal run"); });
+    auto nominalRun = runChildPoints(runs, where.text(), [](int) { return QStringLiteral("nominal run"); });
     if (!nominalRun)
         return Result<ExperimentResult>(nominalRun.errors());
     std::vector<PointResult> points = std::move(nominalRun.value());
@@ -261,7 +261,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     for (qsizetype j = 0; j < settings->metrics.size(); ++j)
         if (std::none_of(metrics.begin(), metrics.end(),
                 [&](const auto& m) { return m.first == settings->metrics[j]; }))
-            errors.error(where + QStringLiteral(": analysis.metrics[%1]").arg(j),
+            errors.error(where.at(QStringLiteral("analysis.metrics[%1]").arg(j)),
                 QStringLiteral("experiment '%1' has no metric '%2'")
                     .arg(child.value()->name, settings->metrics[j]));
     if (metrics.empty() && !errors.hasErrors())
@@ -272,7 +272,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
         if (metrics[m].first == settings->rankBy)
             rankColumn = static_cast<int>(m);
     if (!settings->rankBy.isEmpty() && rankColumn < 0)
-        errors.error(where + QStringLiteral(": analysis.rankBy"),
+        errors.error(where.at(QStringLiteral("analysis.rankBy")),
             QStringLiteral("no metric '%1' among the sensitivities").arg(settings->rankBy));
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);
@@ -284,7 +284,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     std::vector<double> m0(metricCount);
     for (std::size_t m = 0; m < metricCount; ++m)
         m0[m] = metricValue(nominal, metrics[m].first);
-    const QString methodLocation = where + QStringLiteral(": analysis.method");
+    const Subject methodLocation = where.at(QStringLiteral("analysis.method"));
     const bool strict = settings->method == SensitivityMethod::Cvodes;
     QJsonObject cvodesDetails;
     long extraSteps = 0, extraRhs = 0;
@@ -326,7 +326,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
         if (errors.hasErrors())
             return Result<ExperimentResult>(errors);
         if (anyExact) {
-            auto exact = runExact(model.value(), *child.value(), plan, cancel, where);
+            auto exact = runExact(model.value(), *child.value(), plan, cancel, where.text());
             if (!exact && (strict || (cancel && cancel->load())))
                 return Result<ExperimentResult>(exact.errors());
             if (!exact) {
@@ -353,8 +353,8 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                             continue;
                         }
                         isExact[m][j] = true;
-                        exactS[m][j] = normalised(
-                            *d, chosen[j].nominalSi, m0[m], metrics[m].first, chosen[j].name, where, notes);
+                        exactS[m][j] = normalised(*d, chosen[j].nominalSi, m0[m], metrics[m].first,
+                            chosen[j].name, where.text(), notes);
                     }
                 if (errors.hasErrors())
                     return Result<ExperimentResult>(errors);
@@ -384,28 +384,28 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     }
     // The finite differences of the pairs finished among `moved` (runs 2k and 2k+1 move
     // parameter differenced[k]); undefined ones are reported into `into`.
-    const auto differences
-        = [&](const std::vector<int>& indices, const std::vector<PointResult>& moved, Diagnostics& into) {
-              std::vector<std::vector<double>> fd(metricCount, std::vector<double>(parameterCount, kNaN));
-              std::map<int, const PointResult*> byIndex;
-              for (std::size_t i = 0; i < indices.size() && i < moved.size(); ++i)
-                  byIndex[indices[i]] = &moved[i];
-              for (std::size_t k = 0; k < differenced.size(); ++k) {
-                  const auto up = byIndex.find(static_cast<int>(2 * k));
-                  const auto down = byIndex.find(static_cast<int>(2 * k + 1));
-                  if (up == byIndex.end() || down == byIndex.end())
-                      continue;
-                  const std::size_t j = differenced[k];
-                  for (std::size_t m = 0; m < metricCount; ++m) {
-                      const double a = metricValue(*up->second, metrics[m].first);
-                      const double b = metricValue(*down->second, metrics[m].first);
-                      Diagnostics quiet; // an undefined S is reported once, for the value that is used
-                      fd[m][j] = normalised((a - b) / (2.0 * h * chosen[j].nominalSi), chosen[j].nominalSi,
-                          m0[m], metrics[m].first, chosen[j].name, where, isExact[m][j] ? quiet : into);
-                  }
-              }
-              return fd;
-          };
+    const auto differences = [&](const std::vector<int>& indices, const std::vector<PointResult>& moved,
+                                 Diagnostics& into) {
+        std::vector<std::vector<double>> fd(metricCount, std::vector<double>(parameterCount, kNaN));
+        std::map<int, const PointResult*> byIndex;
+        for (std::size_t i = 0; i < indices.size() && i < moved.size(); ++i)
+            byIndex[indices[i]] = &moved[i];
+        for (std::size_t k = 0; k < differenced.size(); ++k) {
+            const auto up = byIndex.find(static_cast<int>(2 * k));
+            const auto down = byIndex.find(static_cast<int>(2 * k + 1));
+            if (up == byIndex.end() || down == byIndex.end())
+                continue;
+            const std::size_t j = differenced[k];
+            for (std::size_t m = 0; m < metricCount; ++m) {
+                const double a = metricValue(*up->second, metrics[m].first);
+                const double b = metricValue(*down->second, metrics[m].first);
+                Diagnostics quiet; // an undefined S is reported once, for the value that is used
+                fd[m][j] = normalised((a - b) / (2.0 * h * chosen[j].nominalSi), chosen[j].nominalSi, m0[m],
+                    metrics[m].first, chosen[j].name, where.text(), isExact[m][j] ? quiet : into);
+            }
+        }
+        return fd;
+    };
     // The ranked table from the sensitivities known (a live view: the pairs finished so far).
     const auto assemble = [&](const std::vector<std::vector<double>>& fdS,
                               const std::vector<PointResult>& allPoints, Diagnostics notes) {
@@ -558,7 +558,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
         };
         LivePoints<PointResult> feed(live, partial({}, {}), static_cast<int>(runs.overrides.size()), partial);
         runs.onPoint = feed.sink();
-        auto moved = runChildPoints(runs, where, [&](int i) {
+        auto moved = runChildPoints(runs, where.text(), [&](int i) {
             const auto& c = chosen[differenced[static_cast<std::size_t>(i / 2)]];
             return QStringLiteral("%1 * (1 %2 %3)")
                 .arg(c.name, i % 2 ? QStringLiteral("-") : QStringLiteral("+"))

@@ -77,8 +77,7 @@ namespace {
         for (const kinds::ExperimentKind& k : kinds::experimentKinds())
             if (k.shards.plan)
                 splittable << k.name;
-        return Result<const kinds::PointStudy*>::failure(
-            QStringLiteral("experiment '%1'").arg(experiment.name),
+        return Result<const kinds::PointStudy*>::failure(Subject::experiment(experiment.name),
             QStringLiteral("a '%1' experiment cannot be split into shards (only %2)")
                 .arg(experiment.kind, splittable.join(QStringLiteral(" and "))));
     }
@@ -260,7 +259,7 @@ Result<ShardOutput> runShard(const Project& project, const Experiment& experimen
 Result<ExperimentResult> mergeShards(const Project& project, const Experiment& experiment,
     const std::vector<std::pair<QString, QByteArray>>& files, const QString& sourceDirectory)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     if (files.empty())
         return Result<ExperimentResult>::failure(where, QStringLiteral("no shard files to merge"));
     Diagnostics errors;

@@ -34,7 +34,7 @@ std::vector<kinds::SettingField> variantsSettings()
 
 Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagnostics& notes)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
@@ -158,14 +158,14 @@ Result<ExperimentResult> runVariants(const Project& project, const Experiment& e
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
     LiveResult* live)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     Diagnostics notes;
     auto read = readVariantSettings(experiment, notes);
     if (!read)
         return Result<ExperimentResult>(read.errors());
     const VariantSettings& settings = read.value();
     auto child = findChild(
-        project, experiment, settings.experiment, where + QStringLiteral(": analysis.experiment"));
+        project, experiment, settings.experiment, where.at(QStringLiteral("analysis.experiment")));
     if (!child)
         return Result<ExperimentResult>(child.errors());
 
@@ -192,7 +192,7 @@ Result<ExperimentResult> runVariants(const Project& project, const Experiment& e
     LivePoints<PointResult> feed(
         live, assemble({}, {}), static_cast<int>(settings.variants.size()), assemble);
     runs.onPoint = feed.sink();
-    auto points = runChildPoints(runs, where, [&](int i) {
+    auto points = runChildPoints(runs, where.text(), [&](int i) {
         return QStringLiteral("variant '%1'").arg(settings.variants[static_cast<std::size_t>(i)].name);
     });
     feed.flush();

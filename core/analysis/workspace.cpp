@@ -40,7 +40,7 @@ std::vector<kinds::SettingField> workspaceSettings()
 
 Result<std::vector<WorkspaceAxis>> readWorkspaceSettings(const Experiment& experiment, Diagnostics& notes)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
@@ -123,7 +123,7 @@ namespace {
         const std::vector<WorkspaceAxis>& axes, const Diagnostics& notes, const std::vector<int>& indices,
         const std::vector<ExperimentResult>& results)
     {
-        const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+        const Subject where = Subject::experiment(experiment.name);
         Diagnostics errors;
         ExperimentResult result;
         result.experiment = experiment.name;
@@ -143,7 +143,7 @@ namespace {
             const QJsonValue value = metric.value(QStringLiteral("value"));
             if (!value.isDouble() || !std::isfinite(value.toDouble())) {
                 QStringList names = measured.metrics.keys();
-                errors.error(where + QStringLiteral(": analysis.axes[%1].metric").arg(i),
+                errors.error(where.at(QStringLiteral("analysis.axes[%1].metric").arg(i)),
                     value.isUndefined()
                         ? QStringLiteral("experiment '%1' has no metric '%2' (has: %3)")
                               .arg(axis.experiment, axis.metric, names.join(QStringLiteral(", ")))
@@ -160,7 +160,7 @@ namespace {
                 const auto display = units::parse(axis.unit);
                 const auto si = units::parse(siUnit);
                 if (si && display->dimension != si->dimension) {
-                    errors.error(where + QStringLiteral(": analysis.axes[%1].unit").arg(i),
+                    errors.error(where.at(QStringLiteral("analysis.axes[%1].unit").arg(i)),
                         QStringLiteral("'%1' is not a unit of metric '%2' (%3)")
                             .arg(axis.unit, axis.metric, siUnit));
                     continue;
@@ -216,7 +216,7 @@ Result<ExperimentResult> runWorkspace(const Project& project, const Experiment& 
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
     LiveResult* live)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     Diagnostics notes;
     auto settings = readWorkspaceSettings(experiment, notes);
     if (!settings)
@@ -226,7 +226,7 @@ Result<ExperimentResult> runWorkspace(const Project& project, const Experiment& 
     std::vector<const Experiment*> children;
     for (std::size_t i = 0; i < axes.size(); ++i) {
         auto child = findChild(project, experiment, axes[i].experiment,
-            where + QStringLiteral(": analysis.axes[%1].experiment").arg(i));
+            where.at(QStringLiteral("analysis.axes[%1].experiment").arg(i)));
         if (!child)
             errors.append(child.errors());
         else

@@ -285,8 +285,8 @@ namespace {
         void reportConflict(int becauseOf, int bond)
         {
             const Bond& b = m_graph.bonds.at(m_bondIds[bond]);
-            const QString who
-                = becauseOf >= 0 ? describeElement(*m_elements[becauseOf]) : describeBond(m_graph, b);
+            const Subject who
+                = becauseOf >= 0 ? describeElement(*m_elements[becauseOf]) : bondSubject(m_graph, b);
             m_errors.error(who, QStringLiteral("causality conflict on %1").arg(describeBond(m_graph, b)));
         }
 

@@ -15,7 +15,7 @@ Diagnostics sortEquations(EquationSystem& system)
     for (int i = 0; i < equationCount; ++i) {
         const int target = system.equations[i].target;
         if (definedBy[target] >= 0) {
-            errors.error(QStringLiteral("element '%1'").arg(system.equations[i].origin),
+            errors.error(Subject::element(system.equations[i].origin),
                 QStringLiteral("'%1' is determined twice (by '%2' and '%3'); the causality is inconsistent")
                     .arg(system.variables[target].name, system.equations[definedBy[target]].origin,
                         system.equations[i].origin));
@@ -26,9 +26,8 @@ Diagnostics sortEquations(EquationSystem& system)
     for (int v = 0; v < variableCount; ++v) {
         const auto kind = system.variables[v].kind;
         if (kind != VariableKind::State && kind != VariableKind::Time && definedBy[v] < 0)
-            errors.error(system.variables[v].origin.isEmpty()
-                    ? QString()
-                    : QStringLiteral("element '%1'").arg(system.variables[v].origin),
+            errors.error(system.variables[v].origin.isEmpty() ? Subject {}
+                                                              : Subject::element(system.variables[v].origin),
                 QStringLiteral("no equation determines '%1'").arg(system.variables[v].name));
     }
     if (errors.hasErrors())

@@ -114,8 +114,8 @@ namespace {
                 auto found = std::find_if(table.begin(), table.end(),
                     [&](const params::Parameter& p) { return p.name == it.key(); });
                 if (found == table.end())
-                    m_errors.error(QStringLiteral("parameter '%1'").arg(it.key()),
-                        QStringLiteral("cannot set: no such parameter"));
+                    m_errors.error(
+                        Subject::parameter(it.key()), QStringLiteral("cannot set: no such parameter"));
                 else
                     found->expression = it.value();
             }
@@ -239,7 +239,7 @@ namespace {
                 eq = i;
                 break;
             }
-            const QString where = describeElement(element);
+            const Subject where = describeElement(element);
             if (eq < 0) {
                 m_errors.error(where,
                     QStringLiteral("law '%1' must have the form '%2 = expression'")
@@ -646,7 +646,7 @@ namespace {
 
         void buildSensor(const Element& element, int out)
         {
-            const QString where = describeElement(element);
+            const Subject where = describeElement(element);
             const QString of = element.settings.value(QStringLiteral("of"));
             const QString quantity = element.settings.value(QStringLiteral("quantity"));
             if (quantity == QLatin1String("state")) {
@@ -741,13 +741,13 @@ namespace {
                 const Equation* eq = found == m_equationOf.end() ? nullptr : &m_sys.equations[found->second];
                 const QString origin = m_sys.variables[var].origin; // a copy: derivativeOf() grows the table
                 if (!eq) {
-                    m_errors.error(QStringLiteral("element '%1'").arg(origin),
+                    m_errors.error(Subject::element(origin),
                         QStringLiteral("derivative causality needs d/dt of '%1', which has no equation")
                             .arg(m_sys.variables[var].name));
                     continue;
                 }
                 if (eq->table >= 0) {
-                    m_errors.error(QStringLiteral("element '%1'").arg(eq->origin),
+                    m_errors.error(Subject::element(eq->origin),
                         QStringLiteral("derivative causality needs the time derivative of table signal '%1'; "
                                        "use a smooth signal or change the graph so that no storage element "
                                        "is in derivative causality")

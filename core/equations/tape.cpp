@@ -403,7 +403,7 @@ Result<Tape> Tape::compile(const EquationSystem& system)
 
     for (const auto& eq : system.equations)
         if (!expr::symbolNames(eq.rhs).empty())
-            return Result<Tape>::failure(QStringLiteral("element '%1'").arg(eq.origin),
+            return Result<Tape>::failure(Subject::element(eq.origin),
                 QStringLiteral("unresolved name in the equation of '%1'")
                     .arg(system.variables[eq.target].name));
 

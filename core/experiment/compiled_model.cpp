@@ -41,7 +41,7 @@ Result<CompiledModel> CompiledModel::build(const Project& unflattened,
     model.tape.setParameters(model.system.parameters.values());
     model.dimensions = checkDimensions(project, model.system.parameters);
     for (ElementId id : model.causality.derivativeStorage)
-        model.causalityNotes.warning(QStringLiteral("element '%1'").arg(project.graph.element(id)->name),
+        model.causalityNotes.warning(Subject::element(project.graph.element(id)->name),
             QStringLiteral(
                 "derivative causality; its state is not independent and is eliminated symbolically"));
     for (const auto& loop : model.system.loops()) {

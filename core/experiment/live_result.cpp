@@ -140,7 +140,7 @@ Result<ExperimentResult> keepStopped(
     ExperimentResult partial = live.snapshot();
     if (partial.experiment.isEmpty() || (partial.independent.empty() && progress.finished == 0))
         return result;
-    const QString where = QStringLiteral("experiment '%1'").arg(partial.experiment);
+    const Subject where = Subject::experiment(partial.experiment);
     partial.details.insert(QStringLiteral("stopped"), true);
     if (live.isStudy()) {
         partial.details.insert(QStringLiteral("finished"), progress.finished);

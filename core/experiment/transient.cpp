@@ -26,12 +26,14 @@ namespace {
     Diagnostics prepareTransient(const Project& project, const Experiment& experiment, CompiledModel& model,
         ExperimentResult& result, solve::SimulationRequest& request)
     {
-        const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+        const Subject where = Subject::experiment(experiment.name);
         result.experiment = experiment.name;
         result.kind = experiment.kind;
         result.notes = model.notes;
-        for (const auto& problem : model.dimensions.problems) // deliberately inconsistent variants still run
-            result.notes.warning(problem.location, problem.message);
+        for (Diagnostic problem : model.dimensions.problems) { // deliberately inconsistent variants still run
+            problem.severity = Severity::Warning;
+            result.notes.add(std::move(problem));
+        }
         request.start = experiment.start;
         request.stop = experiment.stop;
         request.outputInterval = experiment.outputInterval;
@@ -54,7 +56,7 @@ namespace {
         for (const OutputSpec* spec : outputs) {
             const int variable = model.resolveQuantity(spec->quantity);
             if (variable < 0) {
-                errors.error(QStringLiteral("output '%1'").arg(spec->name),
+                errors.error(Subject::output(spec->name),
                     QStringLiteral("unknown quantity '%1' (use ELEMENT.e, ELEMENT.f, ELEMENT.state, "
                                    "TWOPORT.p1.e, BOND.e or a signal block name)")
                         .arg(spec->quantity));
@@ -68,7 +70,7 @@ namespace {
             if (!spec->unit.isEmpty()) {
                 auto unit = units::parse(spec->unit);
                 if (!unit) {
-                    errors.error(QStringLiteral("output '%1'").arg(spec->name), unit.errorText());
+                    errors.error(Subject::output(spec->name), unit.errorText());
                     continue;
                 }
                 column.scale = unit->scale;
@@ -100,7 +102,7 @@ Diagnostics checkTransient(const Project& project, const Experiment& experiment,
 Result<ExperimentResult> runCompiledTransient(const Project& project, const Experiment& experiment,
     CompiledModel& model, const std::atomic<bool>* cancel, LiveResult* live)
 {
-    const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+    const Subject where = Subject::experiment(experiment.name);
     ExperimentResult result;
     solve::SimulationRequest request;
     const Diagnostics errors = prepareTransient(project, experiment, model, result, request);

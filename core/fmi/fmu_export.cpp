@@ -154,10 +154,10 @@ Result<FmuContents> fmuContents(
     if (!options.experiment.isEmpty()) {
         const Experiment* chosen = project.experiment(options.experiment);
         if (!chosen)
-            return Result<FmuContents>::failure(QStringLiteral("experiment '%1'").arg(options.experiment),
-                QStringLiteral("no such experiment"));
+            return Result<FmuContents>::failure(
+                Subject::experiment(options.experiment), QStringLiteral("no such experiment"));
         if (chosen->kind != QLatin1String("transient"))
-            return Result<FmuContents>::failure(QStringLiteral("experiment '%1'").arg(options.experiment),
+            return Result<FmuContents>::failure(Subject::experiment(options.experiment),
                 QStringLiteral("an FMU takes a transient experiment's settings, not a %1's")
                     .arg(chosen->kind));
         experiment = *chosen;

@@ -37,7 +37,7 @@ Result<std::vector<ScalarVariable>> scalarVariables(
         const OutputSpec* spec = project.output(name);
         const int variable = spec ? model.resolveQuantity(spec->quantity) : -1;
         if (variable < 0) {
-            errors.error(QStringLiteral("output '%1'").arg(name),
+            errors.error(Subject::output(name),
                 spec ? QStringLiteral("unknown quantity '%1'").arg(spec->quantity)
                      : QStringLiteral("no such output"));
             continue;

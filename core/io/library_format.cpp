@@ -110,10 +110,10 @@ namespace {
             body.remove(QLatin1String(ignored));
         Project read = readProjectObject(body, bodyErrors, notes ? &bodyNotes : nullptr);
         for (const Diagnostic& d : bodyErrors)
-            errors.add({ d.severity, prefixed(path, d.location), d.message });
+            errors.add({ d.severity, prefixed(path, d.location), d.message, d.subject });
         if (notes)
             for (const Diagnostic& d : bodyNotes)
-                notes->add({ d.severity, prefixed(path, d.location), d.message });
+                notes->add({ d.severity, prefixed(path, d.location), d.message, d.subject });
         if (!read.submodels.empty())
             json.error(memberPath(path, QStringLiteral("submodels")),
                 QStringLiteral("submodel definitions do not nest; put %1 in the project's \"submodels\"")

@@ -161,18 +161,18 @@ Result<QStringList> writeResultFiles(const ExperimentResult& result, const QStri
     if (!QDir().mkpath(directory))
         return Result<QStringList>::failure(directory, QStringLiteral("cannot create the output directory"));
     // The names come from the project, so they must not lead out of the directory.
-    const QString where = QStringLiteral("experiment '%1'").arg(result.experiment);
-    const auto csvPath = fileInDirectory(directory, result.experiment, QStringLiteral(".csv"), where);
+    const Subject where = Subject::experiment(result.experiment);
+    const auto csvPath = fileInDirectory(directory, result.experiment, QStringLiteral(".csv"), where.text());
     if (!csvPath)
         return csvPath.errors();
     const QString jsonPath
-        = fileInDirectory(directory, result.experiment, QStringLiteral(".json"), where).value();
+        = fileInDirectory(directory, result.experiment, QStringLiteral(".json"), where.text()).value();
     Diagnostics errors = writeAtomically(csvPath.value(), resultCsv(result));
     errors.append(writeAtomically(jsonPath, resultJson(result)));
     QStringList written { csvPath.value(), jsonPath };
     for (const auto& table : result.tables) {
-        const auto path = fileInDirectory(
-            directory, result.experiment + QLatin1Char('_') + table.name, QStringLiteral(".csv"), where);
+        const auto path = fileInDirectory(directory, result.experiment + QLatin1Char('_') + table.name,
+            QStringLiteral(".csv"), where.text());
         if (!path)
             return path.errors();
         errors.append(writeAtomically(path.value(), tableCsv(table)));

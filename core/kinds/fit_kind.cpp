@@ -9,7 +9,7 @@ namespace {
 
     Diagnostics check(const RunContext& context, const Experiment& experiment)
     {
-        const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
+        const Subject where = Subject::experiment(experiment.name);
         Diagnostics found;
         auto settings = analysis::readFitSettings(experiment, found);
         if (!settings) {
@@ -17,15 +17,16 @@ namespace {
             return found;
         }
         auto child = analysis::findChild(context.project, experiment, settings->experiment,
-            where + QStringLiteral(": analysis.experiment"));
+            where.at(QStringLiteral("analysis.experiment")));
         if (!child)
             found.append(child.errors());
         if (!context.project.output(settings->output))
-            found.error(where + QStringLiteral(": analysis.output"),
+            found.error(Subject::experiment(experiment.name, QStringLiteral("analysis.output")),
                 QStringLiteral("no output '%1'").arg(settings->output));
         const auto data = io::resolveProjectDataFile(context.sourceDirectory, settings->data, settings->data);
         if (!data)
-            found.append(analysis::located(where + QStringLiteral(": analysis.data"), data.errors()));
+            found.append(analysis::located(
+                Subject::experiment(experiment.name, QStringLiteral("analysis.data")), data.errors()));
         return found;
     }
 

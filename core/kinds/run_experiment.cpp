@@ -8,9 +8,9 @@ namespace paynter {
 
 namespace {
 
-    QString where(const Experiment& experiment)
+    Subject where(const Experiment& experiment)
     {
-        return QStringLiteral("experiment '%1'").arg(experiment.name);
+        return Subject::experiment(experiment.name);
     }
 
     Result<const kinds::ExperimentKind*> kindOf(const Experiment& experiment)

@@ -17,7 +17,7 @@ Diagnostics checkSettingsAndChild(const RunContext& context, const Experiment& e
         return found;
     }
     auto child = analysis::findChild(context.project, experiment, settings->experiment,
-        QStringLiteral("experiment '%1': analysis.experiment").arg(experiment.name));
+        Subject::experiment(experiment.name, QStringLiteral("analysis.experiment")));
     if (!child)
         found.append(child.errors());
     return found;

@@ -16,7 +16,7 @@ namespace {
         }
         for (std::size_t i = 0; i < axes->size(); ++i) {
             auto child = analysis::findChild(context.project, experiment, axes.value()[i].experiment,
-                QStringLiteral("experiment '%1': analysis.axes[%2].experiment").arg(experiment.name).arg(i));
+                Subject::experiment(experiment.name, QStringLiteral("analysis.axes[%1].experiment").arg(i)));
             if (!child)
                 found.append(child.errors());
         }

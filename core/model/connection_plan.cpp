@@ -6,9 +6,9 @@ namespace paynter {
 
 namespace {
 
-    QString where(const Element& e)
+    Subject where(const Element& e)
     {
-        return QStringLiteral("element '%1'").arg(e.name);
+        return Subject::element(e.name);
     }
 
     const SubmodelPort* portNamed(const SubmodelDefinition& definition, const QString& name, PortKind kind)
@@ -128,7 +128,7 @@ Result<Bond> planBond(const Graph& graph, ElementId fromId, const QString& fromP
     const Element* from = graph.element(fromId);
     const Element* to = graph.element(toId);
     if (!from || !to)
-        return Result<Bond>::failure({}, QStringLiteral("a bond needs an element at each end"));
+        return Result<Bond>::failure(Subject {}, QStringLiteral("a bond needs an element at each end"));
     if (fromId == toId)
         return Result<Bond>::failure(where(*from), QStringLiteral("cannot be bonded to itself"));
     auto start = choosePort(graph, *from, fromPort, true, definitions);
@@ -150,7 +150,7 @@ Result<std::vector<ElementId>> planSignal(
     const Element* from = graph.element(fromId);
     const Element* to = graph.element(toId);
     if (!from || !to)
-        return R::failure({}, QStringLiteral("a signal connection needs an element at each end"));
+        return R::failure(Subject {}, QStringLiteral("a signal connection needs an element at each end"));
     if (fromId == toId)
         return R::failure(where(*from), QStringLiteral("cannot feed its own input"));
     if (!givesSignal(*from, definitions))

@@ -47,7 +47,7 @@ namespace {
             if (meant.isEmpty() || resolve(names, symbol, natural, self) == meant)
                 continue;
             if (resolve(names, meant, natural, self) != meant) {
-                errors.error(QStringLiteral("parameter '%1'").arg(self),
+                errors.error(Subject::parameter(self),
                     QStringLiteral("the override '%1' uses '%2', meaning '%3' where it is written, but "
                                    "inside the instance "
                                    "that name is hidden by another entry; rename one of them")

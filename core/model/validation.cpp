@@ -153,18 +153,24 @@ bool isValidHierarchicalName(const QString& name)
     return true;
 }
 
-QString describeElement(const Element& element)
+Subject describeElement(const Element& element)
 {
-    return QStringLiteral("element '%1'").arg(element.name);
+    return Subject::element(element.name);
 }
 
-QString describeBond(const Graph& graph, const Bond& bond)
+Subject bondSubject(const Graph& graph, const Bond& bond)
 {
     const Element* from = graph.element(bond.from.element);
     const Element* to = graph.element(bond.to.element);
     const QString label = bond.name.isEmpty() ? QString::number(bond.id.value) : bond.name;
-    return QStringLiteral("bond %1 (%2 -> %3)")
-        .arg(label, from ? from->name : QStringLiteral("?"), to ? to->name : QStringLiteral("?"));
+    return Subject::bond(label,
+        QStringLiteral("%1 -> %2")
+            .arg(from ? from->name : QStringLiteral("?"), to ? to->name : QStringLiteral("?")));
+}
+
+QString describeBond(const Graph& graph, const Bond& bond)
+{
+    return bondSubject(graph, bond).text();
 }
 
 Diagnostics validateStructure(const Graph& graph)
@@ -190,9 +196,10 @@ Diagnostics validateStructure(const Graph& graph)
     }
     for (const auto& [id, bond] : graph.bonds) {
         if (!graph.element(bond.from.element) || !graph.element(bond.to.element))
-            out.error(QStringLiteral("bond %1").arg(id.value), QStringLiteral("refers to a missing element"));
+            out.error(
+                Subject::bond(QString::number(id.value)), QStringLiteral("refers to a missing element"));
         else if (bond.from.element == bond.to.element)
-            out.error(describeBond(graph, bond), QStringLiteral("connects an element to itself"));
+            out.error(bondSubject(graph, bond), QStringLiteral("connects an element to itself"));
     }
     if (graph.bonds.empty() && !graph.elements.empty()) {
         bool anyPower = false;

@@ -9,8 +9,9 @@ namespace paynter {
 Diagnostics validateStructure(const Graph& graph);
 
 // Human-readable reference to a bond for messages: "bond 3 (Se1 -> J1)".
-QString describeBond(const Graph& graph, const Bond& bond);
-QString describeElement(const Element& element);
+QString describeBond(const Graph& graph, const Bond& bond); // bondSubject(...).text()
+Subject bondSubject(const Graph& graph, const Bond& bond);
+Subject describeElement(const Element& element);
 
 bool isValidName(const QString& name);
 // Dot-separated valid names ("pzt.Kp"), as flattening produces.

@@ -19,9 +19,9 @@ namespace {
 
     constexpr QLatin1String kPi("pi");
 
-    QString locationOf(const QString& name)
+    Subject locationOf(const QString& name)
     {
-        return QStringLiteral("parameter '%1'").arg(name);
+        return Subject::parameter(name);
     }
 
     // The scope of "a.b.x" is "a.b"; of a global "x" it is "".
@@ -50,7 +50,7 @@ namespace {
     expr::Expr parseAndResolve(
         const ParameterTable& table, const QString& entryName, const QString& text, Diagnostics& errors)
     {
-        const QString location = locationOf(entryName);
+        const Subject location = locationOf(entryName);
         Result<expr::Expr> parsed = expr::parse(text);
         if (!parsed) {
             for (const Diagnostic& error : parsed.errors())

@@ -197,8 +197,7 @@ Result<SimulationResult> simulate(const EquationSystem& system, Tape& tape, cons
     std::vector<double> x0 = tape.initialState(system);
     for (std::size_t i = 0; i < x0.size(); ++i)
         if (!std::isfinite(x0[i]))
-            return Result<SimulationResult>::failure(
-                QStringLiteral("element '%1'").arg(system.states[i].origin),
+            return Result<SimulationResult>::failure(Subject::element(system.states[i].origin),
                 QStringLiteral("initial value of '%1' is not finite")
                     .arg(system.variables[system.states[i].variable].name));
 

@@ -52,7 +52,7 @@ Result<std::unique_ptr<Stepper>> Stepper::start(const equations::EquationSystem&
     stepper->m_state = tape.initialState(system);
     for (std::size_t i = 0; i < stepper->m_state.size(); ++i)
         if (!std::isfinite(stepper->m_state[i]))
-            return R::failure(QStringLiteral("element '%1'").arg(system.states[i].origin),
+            return R::failure(Subject::element(system.states[i].origin),
                 QStringLiteral("initial value of '%1' is not finite")
                     .arg(system.variables[std::size_t(system.states[i].variable)].name));
     if (!stepper->m_state.empty()) {

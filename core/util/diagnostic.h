@@ -1,7 +1,10 @@
 #pragma once
 // Errors and warnings cross the core boundary as values. Each names where it happened
 // (a JSON path, an element, a parameter, a solver time) so the GUI can point at it and
-// the CLI can print it.
+// the CLI can print it: `location` is the text, `subject` the same as data where the
+// place is a thing of the project (core/util/subject.h).
+#include "core/util/subject.h"
+
 #include <QString>
 #include <QStringList>
 #include <vector>
@@ -12,16 +15,27 @@ enum class Severity { Warning, Error };
 
 struct Diagnostic {
     Severity severity = Severity::Error;
-    QString location; // e.g. "elements[3].parameters.C", "element 'C1'", "parameter 'k_lb'"
-    QString message;
+    QString location {}; // e.g. "elements[3].parameters.C", "element 'C1'", "parameter 'k_lb'"
+    QString message {};
+    Subject subject {}; // Kind::None where the location is only text (a path in a file, a line)
 
     static Diagnostic error(QString location, QString message)
     {
-        return { Severity::Error, std::move(location), std::move(message) };
+        return { Severity::Error, std::move(location), std::move(message), {} };
     }
     static Diagnostic warning(QString location, QString message)
     {
-        return { Severity::Warning, std::move(location), std::move(message) };
+        return { Severity::Warning, std::move(location), std::move(message), {} };
+    }
+    static Diagnostic error(Subject subject, QString message)
+    {
+        QString location = subject.text();
+        return { Severity::Error, std::move(location), std::move(message), std::move(subject) };
+    }
+    static Diagnostic warning(Subject subject, QString message)
+    {
+        QString location = subject.text();
+        return { Severity::Warning, std::move(location), std::move(message), std::move(subject) };
     }
 
     QString toString() const
@@ -41,6 +55,14 @@ public:
     void warning(QString location, QString message)
     {
         add(Diagnostic::warning(std::move(location), std::move(message)));
+    }
+    void error(Subject subject, QString message)
+    {
+        add(Diagnostic::error(std::move(subject), std::move(message)));
+    }
+    void warning(Subject subject, QString message)
+    {
+        add(Diagnostic::warning(std::move(subject), std::move(message)));
     }
     void append(const Diagnostics& other)
     {

@@ -26,6 +26,10 @@ public:
     {
         return Result(Diagnostic::error(std::move(location), std::move(message)));
     }
+    static Result failure(Subject subject, QString message)
+    {
+        return Result(Diagnostic::error(std::move(subject), std::move(message)));
+    }
 
     bool ok() const { return m_value.has_value(); }
     explicit operator bool() const { return ok(); }

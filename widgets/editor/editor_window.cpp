@@ -17,6 +17,7 @@
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
 #include "widgets/editor/live_rerun.h"
+#include "widgets/editor/messages_pane.h"
 #include "widgets/editor/palette.h"
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_panel.h"
@@ -235,9 +236,10 @@ EditorWindow::EditorWindow(QWidget* parent)
                 m_experiments->setCurrentIndex(index);
         });
 
-    m_messages = new QPlainTextEdit(this);
+    m_messages = new MessagesPane(this);
+    m_messages->setObjectName(QStringLiteral("messagesPane"));
     connect(m_runPanel->plotView(), &InteractivePlot::message, m_messages, &QPlainTextEdit::appendPlainText);
-    m_messages->setReadOnly(true);
+    connect(m_messages, &MessagesPane::subjectActivated, this, &EditorWindow::showSubject);
     auto* messagesDock = new QDockWidget(tr("Messages"), this);
     messagesDock->setObjectName(QStringLiteral("messages"));
     messagesDock->setWidget(m_messages);
@@ -879,7 +881,7 @@ void EditorWindow::report(const Diagnostics& diagnostics, const QString& heading
 {
     m_messages->appendPlainText(heading);
     for (const Diagnostic& d : diagnostics)
-        m_messages->appendPlainText(QStringLiteral("  ") + d.toString());
+        m_messages->appendDiagnostic(d);
 }
 
 QString EditorWindow::messages() const

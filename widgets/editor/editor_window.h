@@ -32,6 +32,7 @@ namespace paynter::widgets {
 class ElementParameterModel;
 class ExperimentRunner;
 class LiveRerun;
+class MessagesPane;
 class SliderPanel;
 class GraphScene;
 class GraphView;
@@ -152,6 +153,11 @@ private:
     // not): the Edit menu's actions on the selection.
     void showCanvasMenu(ElementId element, QPoint screenPosition);
     void selectElementOfEquation(); // the line the user clicked in the Equations dock
+    // A message double-clicked in the Messages dock: selects its element or bond on the canvas,
+    // its parameter's row, or its experiment (whose form marks the setting).
+    void showSubject(const Subject& subject);
+    // Selects and centres the drawn element a flattened name ("R1.e", "pzt.C_p") belongs to.
+    bool selectDrawnElement(const QString& flattenedName);
     bool snapsToGrid() const; // the user's choice (QSettings), on by default
     void showSelection(); // scrolls the canvas to the selected elements (a paste)
     void buildViewAndHelpMenus();
@@ -228,7 +234,7 @@ private:
     bool m_rerunProgressShown = false; // the run panel follows the newest rerun's live result
     QStringList m_runAllQueue; // experiments Run all has still to start
     QComboBox* m_experiments = nullptr;
-    QPlainTextEdit* m_messages = nullptr;
+    MessagesPane* m_messages = nullptr;
     QPlainTextEdit* m_equations = nullptr;
     QTimer* m_equationsTimer = nullptr; // child QObject
     Palette* m_palette = nullptr;

@@ -3,6 +3,7 @@
 // never rewritten from here, and a local definition is edited nowhere else yet either; the
 // instance's parameters are overridden in the element panel of the level above.
 #include "widgets/editor/editor_window.h"
+#include "widgets/editor/messages_pane.h"
 
 #include "core/io/library.h"
 #include "widgets/editor/graph_scene.h"

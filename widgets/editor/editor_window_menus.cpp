@@ -3,11 +3,13 @@
 // Align submenu and Make submodel action; the canvas's context menu.
 #include "core/io/project_format.h"
 #include "widgets/editor/editor_window.h"
+#include "widgets/editor/messages_pane.h"
 #include "widgets/editor/placement.h"
 
 #include "core/equations/listing.h"
 #include "core/experiment/compiled_model.h"
 #include "widgets/editor/element_item.h"
+#include "widgets/editor/experiments_panel.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
 
@@ -25,6 +27,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QSvgGenerator>
+#include <QTableView>
 #include <QTextBlock>
 
 #include <algorithm>
@@ -283,9 +286,14 @@ void EditorWindow::selectElementOfEquation()
         target = target.mid(5);
     if (target.startsWith(QStringLiteral("der(")) && target.endsWith(QLatin1Char(')')))
         target = target.mid(4, target.size() - 5);
+    selectDrawnElement(target);
+}
+
+bool EditorWindow::selectDrawnElement(const QString& flattenedName)
+{
     // "R1.e" is R1's; "pzt_I.h_slider_1.f" is inside the instance pzt_I, which the canvas shows.
-    const QStringList parts = target.split(QLatin1Char('.'));
-    for (qsizetype n = parts.size() - 1; n >= 1; --n) {
+    const QStringList parts = flattenedName.split(QLatin1Char('.'));
+    for (qsizetype n = parts.size(); n >= 1; --n) {
         const Element* e = m_document->project().graph.elementByName(parts.mid(0, n).join(QLatin1Char('.')));
         ElementItem* item = e ? m_scene->itemFor(e->id) : nullptr;
         if (!item)
@@ -293,8 +301,60 @@ void EditorWindow::selectElementOfEquation()
         m_scene->clearSelection();
         item->setSelected(true);
         m_view->centerOn(item);
-        return;
+        return true;
     }
+    return false;
+}
+
+void EditorWindow::showSubject(const Subject& subject)
+{
+    if (!m_document || !m_scene)
+        return;
+    const auto raiseDockOf = [](QWidget* widget) {
+        if (auto* dock = qobject_cast<QDockWidget*>(widget->parentWidget()))
+            dock->raise();
+    };
+    bool shown = false;
+    switch (subject.kind) {
+    case Subject::Kind::None:
+        return;
+    case Subject::Kind::Element:
+        shown = selectDrawnElement(subject.name);
+        break;
+    case Subject::Kind::Bond:
+        for (const auto& [id, bond] : m_document->project().graph.bonds)
+            if (bond.name == subject.name
+                || (bond.name.isEmpty() && QString::number(id.value) == subject.name)) {
+                m_scene->selectBond(id);
+                shown = true;
+            }
+        break;
+    case Subject::Kind::Parameter:
+        if (QAbstractItemModel* model = m_table->model()) {
+            const auto found = model->match(
+                model->index(0, 0), Qt::DisplayRole, subject.name, 1, Qt::MatchExactly | Qt::MatchWrap);
+            if (!found.isEmpty()) {
+                raiseDockOf(m_table);
+                m_table->setCurrentIndex(found.first());
+                m_table->scrollTo(found.first());
+                shown = true;
+            }
+        }
+        break;
+    case Subject::Kind::Output:
+        if (const OutputSpec* output = m_document->project().output(subject.name))
+            shown = selectDrawnElement(output->quantity);
+        break;
+    case Subject::Kind::Experiment:
+        if (m_document->project().experiment(subject.name)) {
+            raiseDockOf(m_experimentsPanel);
+            m_experimentsPanel->selectExperiment(subject.name);
+            shown = true;
+        }
+        break;
+    }
+    if (!shown)
+        statusBar()->showMessage(tr("%1 is not on this canvas").arg(subject.text()), 5000);
 }
 
 void EditorWindow::refreshEquations()

@@ -1,6 +1,7 @@
 // Edit > Make submodel from selection: the selected elements become a new local definition
 // and one instance of it, as one undo step (core/model/extract_submodel.h does the work).
 #include "widgets/editor/editor_window.h"
+#include "widgets/editor/messages_pane.h"
 
 #include "core/model/extract_submodel.h"
 #include "widgets/editor/edit_commands.h"

@@ -395,12 +395,8 @@ void ExperimentsPanel::showProblems(const Experiment& experiment)
     m_settings->showProblems(problems);
     QStringList lines;
     for (const Diagnostic& d : problems) {
-        QString where = d.location;
-        const QString prefix = QStringLiteral("experiment '%1': ").arg(experiment.name);
-        if (where.startsWith(prefix))
-            where = where.mid(prefix.size());
-        else if (where == prefix.left(prefix.size() - 2))
-            where.clear();
+        const bool here = d.subject.kind == Subject::Kind::Experiment && d.subject.name == experiment.name;
+        const QString where = here ? d.subject.part : d.location;
         const QString text = (where.isEmpty() ? QString() : where + QStringLiteral(": ")) + d.message;
         lines << (d.severity == Severity::Error ? QStringLiteral("<span style='color:#b00000'>%1</span>")
                                                 : QStringLiteral("<span style='color:#806000'>%1</span>"))

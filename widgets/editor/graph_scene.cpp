@@ -720,10 +720,9 @@ const std::optional<causality::Assignment>& GraphScene::causality() const
         const bool conflict = !m_causality && assignable;
         if (conflict)
             for (const Diagnostic& d : m_causalityProblems)
-                for (const auto& [id, e] : project.graph.elements)
-                    if (d.location == QStringLiteral("element '%1'").arg(e.name)
-                        || d.location.startsWith(QStringLiteral("element '%1.").arg(e.name)))
-                        mark(&e, d.message, true);
+                if (d.subject.kind == Subject::Kind::Element)
+                    if (const Element* e = project.graph.elementByName(d.subject.topLevelName()))
+                        mark(e, d.message, true);
         for (const auto& [id, item] : m_items) {
             const auto it = problems.find(id);
             item->setProblem(it == problems.end() ? QString() : it->second.first,

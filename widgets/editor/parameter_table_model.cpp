@@ -6,7 +6,6 @@
 #include "widgets/editor/slider_mark.h"
 
 #include <QBrush>
-#include <QRegularExpression>
 
 namespace paynter::widgets {
 
@@ -164,12 +163,9 @@ void ParameterTableModel::reevaluate()
     auto table = params::ParameterTable::build(m_document.project().parameters);
     if (!table) {
         m_problem = table.errorText();
-        static const QRegularExpression named(QStringLiteral("parameter '([^']+)'"));
-        for (const Diagnostic& d : table.errors()) {
-            const auto match = named.match(d.location);
-            if (match.hasMatch())
-                m_problems.emplace(match.captured(1), d.message);
-        }
+        for (const Diagnostic& d : table.errors())
+            if (d.subject.kind == Subject::Kind::Parameter)
+                m_problems.emplace(d.subject.name, d.message);
         return;
     }
     for (int i = 0; i < table->size(); ++i)

@@ -71,22 +71,26 @@ namespace {
         editor->setToolTip(problem.isEmpty() ? help : problem + QStringLiteral("\n\n") + help);
     }
 
-    // The setting a location is about: "experiment 'E': analysis.parameters[0].from" gives
+    // The setting a path in an experiment is about: "analysis.parameters[0].from" gives
     // key "parameters", row 0 and item "from".
-    struct Subject {
+    struct SettingPlace {
         QString key;
         int row = -1;
         QString item;
     };
 
-    std::optional<Subject> subjectOf(const QString& location)
+    // The setting a problem of the shown experiment is about, from its path in the experiment.
+    std::optional<SettingPlace> placeOf(const Subject& about)
     {
+        if (about.kind != Subject::Kind::Experiment)
+            return std::nullopt;
+        const QString& location = about.part;
         static const QRegularExpression pattern(
             QStringLiteral(R"(analysis\.([A-Za-z0-9_]+)(?:\[(\d+)\](?:\.([A-Za-z0-9_]+))?)?)"));
         const auto match = pattern.match(location);
         if (!match.hasMatch())
             return std::nullopt;
-        Subject subject;
+        SettingPlace subject;
         subject.key = match.captured(1);
         if (match.hasCaptured(2))
             subject.row = match.captured(2).toInt();
@@ -333,9 +337,9 @@ void SettingsForm::commit(const QString& key, const QJsonValue& value)
 void SettingsForm::showProblems(const Diagnostics& problems)
 {
     std::map<QString, QStringList> byKey;
-    std::map<QString, std::vector<std::pair<Subject, QString>>> cells;
+    std::map<QString, std::vector<std::pair<SettingPlace, QString>>> cells;
     for (const Diagnostic& d : problems) {
-        const auto subject = subjectOf(d.location);
+        const auto subject = placeOf(d.subject);
         if (!subject || !m_editors.count(subject->key))
             continue;
         byKey[subject->key] << d.message;
