@@ -1,6 +1,7 @@
 #include "core/analysis/chirp_response.h"
 
 #include "core/analysis/frf_estimate.h"
+#include "core/analysis/live_frf.h"
 #include "core/analysis/resolved_outputs.h"
 #include "core/solve/simulation.h"
 #include "core/units/unit.h"
@@ -218,7 +219,7 @@ Result<Project> chirpProject(const Project& project, const SweepResponseSettings
 }
 
 Result<ExperimentResult> runSweepResponse(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel)
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, LiveResult* live)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     Diagnostics notes;
@@ -257,11 +258,11 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
                 .arg(fStop)
                 .arg(duration));
     double switchOff = duration;
+    const Element* block = driven->graph.elementByName(chirp);
+    const bool logMode = block && block->settings.value(QStringLiteral("mode")) == QLatin1String("log");
     if (!gate.isEmpty()) {
         // Switch off at a zero of the sine: the gated signal then has no jump. The gate's time is
         // a number only known now, so the model is built once more with it.
-        const Element* block = driven->graph.elementByName(chirp);
-        const bool logMode = block && block->settings.value(QStringLiteral("mode")) == QLatin1String("log");
         switchOff = gateTime(fStart, fStop, duration, logMode);
         combined.insert(gate + QStringLiteral(".time"), QString::number(switchOff, 'g', 17));
         compiled = CompiledModel::build(driven.value(), combined);
@@ -325,6 +326,40 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     request.record.push_back(inputVariable);
     for (const auto& o : outputs.value())
         request.record.push_back(o.variable);
+    const LinearInput& in = settings->input;
+    // The response of one output to the input, without values yet.
+    const auto responseOf = [&in](const ResolvedOutput& out) {
+        FrequencyResponse response;
+        response.output = out.name;
+        response.input = in.name;
+        response.magnitudeUnit = ratioUnit(out.unit, in.unit);
+        response.displayScale = in.scale / out.scale;
+        response.siUnit = out.dimensionKnown && in.dimensionKnown
+            ? units::format(out.dimension / in.dimension)
+            : QString();
+        return response;
+    };
+    std::optional<LiveFrf> liveFrf;
+    if (live) {
+        ExperimentResult shape;
+        shape.experiment = experiment.name;
+        shape.kind = experiment.kind;
+        shape.independentName = QStringLiteral("frequency");
+        shape.independentUnit = QStringLiteral("Hz");
+        std::vector<FrequencyResponse> responses;
+        ResultTable record;
+        record.name = QStringLiteral("signals");
+        record.columns.push_back({ QStringLiteral("time"), QStringLiteral("s"), 1.0, {} });
+        record.columns.push_back({ in.name, in.unit, in.scale, {} });
+        for (const ResolvedOutput& out : outputs.value()) {
+            responses.push_back(responseOf(out));
+            record.columns.push_back({ out.name, out.unit, out.scale, {} });
+        }
+        liveFrf.emplace(*live, shape, experiment.start, experiment.stop,
+            ChirpSweep { fStart, fStop, duration, logMode }, grid.value(), std::move(responses),
+            std::move(record));
+        request.onRecord = [&liveFrf](const solve::SimulationResult& soFar) { liveFrf->record(soFar); };
+    }
     auto simulated = solve::simulate(model.system, model.tape, request);
     if (!simulated) {
         Diagnostics failure;
@@ -342,7 +377,6 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     result.independentUnit = QStringLiteral("Hz");
     result.independent = grid.value();
     result.statistics = simulated->statistics;
-    const LinearInput& in = settings->input;
     std::vector<Estimated> estimates;
     QJsonArray peaks;
     ResultTable signals;
@@ -358,13 +392,7 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
         const ResolvedOutput& out = outputs.value()[o];
         const std::vector<double>& y = simulated->columns[o + 1];
         Estimated e;
-        e.response.output = out.name;
-        e.response.input = in.name;
-        e.response.magnitudeUnit = ratioUnit(out.unit, in.unit);
-        e.response.displayScale = in.scale / out.scale;
-        e.response.siUnit = out.dimensionKnown && in.dimensionKnown
-            ? units::format(out.dimension / in.dimension)
-            : QString();
+        e.response = responseOf(out);
         for (double f : grid.value())
             e.response.h.push_back(transferEstimate(t, x, y, f));
         e.peak = findPeak(grid.value(), e.response.h, settings->grid.log,
@@ -421,6 +449,8 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);
     result.notes = notes;
+    if (live)
+        live->publishFinal(result);
     return result;
 }
 

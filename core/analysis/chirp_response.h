@@ -44,7 +44,12 @@ double gateTime(double fStart, double fStop, double duration, bool logMode);
 
 QStringList sweepResponseMetricKinds();
 
+// `live` (may be null) is handed, while the chirp is simulated (at most every
+// publishInterval), the FRF estimated from the record so far at the frequencies the chirp
+// has passed (core/analysis/live_frf.h); its progress is the time simulated; at the end,
+// the result itself.
 Result<ExperimentResult> runSweepResponse(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr);
+    const QMap<QString, QString>& overrides = {}, const std::atomic<bool>* cancel = nullptr,
+    LiveResult* live = nullptr);
 
 } // namespace paynter::analysis

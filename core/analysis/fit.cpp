@@ -1,6 +1,7 @@
 #include "core/analysis/fit.h"
 
 #include "core/analysis/parallel_for.h"
+#include "core/experiment/live_result.h"
 #include "core/io/json_reader.h"
 #include "core/io/measured_data.h"
 #include "core/io/project_paths.h"
@@ -147,6 +148,34 @@ namespace {
         return parts.join(QStringLiteral(", "));
     }
 
+    // The residual RMS and the estimates after every iteration so far (0 = the initial
+    // values), for the live view: the table "iterations" of a partial result.
+    class IterationHistory {
+    public:
+        IterationHistory(
+            const QStringList& names, const std::vector<TableEntry>& entries, const QString& dataUnit)
+        {
+            m_table.name = QStringLiteral("iterations");
+            m_table.columns.push_back({ QStringLiteral("iteration"), QStringLiteral("1"), 1.0, {} });
+            m_table.columns.push_back({ QStringLiteral("residual rms"), dataUnit, 1.0, {} });
+            for (qsizetype j = 0; j < names.size(); ++j)
+                m_table.columns.push_back({ names[j], entries[static_cast<std::size_t>(j)].unit, 1.0, {} });
+        }
+
+        void add(int iteration, double residualRms, const Eigen::VectorXd& theta)
+        {
+            m_table.columns[0].values.push_back(iteration);
+            m_table.columns[1].values.push_back(residualRms);
+            for (Eigen::Index j = 0; j < theta.size(); ++j)
+                m_table.columns[static_cast<std::size_t>(2 + j)].values.push_back(theta[j]);
+        }
+
+        const ResultTable& table() const { return m_table; }
+
+    private:
+        ResultTable m_table;
+    };
+
 } // namespace
 
 std::vector<kinds::SettingField> fitSettings()
@@ -224,7 +253,8 @@ Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& n
 }
 
 Result<ExperimentResult> runFit(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory)
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
+    LiveResult* live)
 {
     const QString where = QStringLiteral("experiment '%1'").arg(experiment.name);
     Diagnostics notes;
@@ -278,6 +308,12 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         return Result<ExperimentResult>(located(where + QStringLiteral(": analysis.data"), data.errors()));
     model.t = data->time;
     model.y = data->value;
+    if (live) {
+        ExperimentResult shape;
+        shape.experiment = experiment.name;
+        shape.kind = experiment.kind;
+        live->beginStudy(shape, settings->maxIterations, QStringLiteral("iterations"));
+    }
 
     auto compiled = CompiledModel::build(project, parentOverrides(*model.child, model.base));
     if (!compiled)
@@ -361,9 +397,129 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
     int iterations = 0, rejected = 0;
     QString reason = QStringLiteral("reached maxIterations");
     bool converged = false;
+
+    // The result at the current estimate (the final one once the search ends); `sofar` are
+    // the notes up to now, to which it adds its own.
+    const auto assemble = [&](Diagnostics sofar) {
+        // Standard errors from s^2 (J^T J)^-1, computed in scaled parameters for conditioning.
+        const double dof = static_cast<double>(m - n);
+        const double s2 = cost / dof;
+        const Eigen::MatrixXd Js = J * scale.asDiagonal();
+        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Js);
+        qr.setThreshold(1e-10);
+        Eigen::MatrixXd covariance = Eigen::MatrixXd::Constant(n, n, kNaN);
+        if (qr.rank() == n) {
+            const Eigen::MatrixXd inverse = (Js.transpose() * Js).inverse();
+            covariance = s2 * scale.asDiagonal() * inverse * scale.asDiagonal();
+        } else {
+            sofar.warning(where,
+                QStringLiteral(
+                    "the data do not determine all parameters (the Jacobian has rank %1 of %2); no "
+                    "standard errors")
+                    .arg(qr.rank())
+                    .arg(n));
+        }
+
+        ExperimentResult result;
+        result.experiment = experiment.name;
+        result.kind = experiment.kind;
+        result.independent = model.t;
+        const Eigen::VectorXd fitted = r + Eigen::Map<const Eigen::VectorXd>(model.y.data(), m);
+        OutputColumn measured { QStringLiteral("measured"), dataUnit, 1.0, model.y };
+        OutputColumn curve { output->name + QStringLiteral(" fitted"), dataUnit, 1.0, {} };
+        OutputColumn residual { QStringLiteral("residual"), dataUnit, 1.0, {} };
+        OutputColumn initial { output->name + QStringLiteral(" initial"), dataUnit, 1.0, {} };
+        for (Eigen::Index i = 0; i < m; ++i) {
+            curve.values.push_back(fitted[i]);
+            residual.values.push_back(r[i]);
+            initial.values.push_back(initialFitted[i]);
+        }
+        result.columns = { measured, curve, residual, initial };
+
+        const double rms = std::sqrt(cost / static_cast<double>(m));
+        double dataToSi = 1.0;
+        QString siUnit;
+        if (const auto u = units::parse(dataUnit)) {
+            dataToSi = u->scale;
+            siUnit = dataUnit.isEmpty() ? QString() : units::format(u->dimension);
+        }
+        result.metrics.insert(QStringLiteral("residual_rms"),
+            QJsonObject { { QStringLiteral("value"), rms * dataToSi }, { QStringLiteral("unit"), siUnit } });
+        result.metrics.insert(QStringLiteral("iterations"),
+            QJsonObject {
+                { QStringLiteral("value"), iterations }, { QStringLiteral("unit"), QStringLiteral("1") } });
+        QJsonArray estimates;
+        QJsonArray correlation;
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const auto& p = entries[static_cast<std::size_t>(j)];
+            const int index = table.indexOf(model.names[j]);
+            const double toSi = table.scale(index);
+            QString unitSi;
+            if (const auto u = units::parse(p.unit); u && !p.unit.isEmpty())
+                unitSi = units::format(u->dimension);
+            const double se = std::sqrt(covariance(j, j));
+            const bool atBound = theta[j] == low[j] || theta[j] == high[j];
+            if (atBound)
+                sofar.warning(where,
+                    QStringLiteral(
+                        "the estimate of '%1' is at its bound %2; its standard error treats it as free")
+                        .arg(model.names[j])
+                        .arg(theta[j]));
+            result.metrics.insert(model.names[j],
+                QJsonObject {
+                    { QStringLiteral("value"), theta[j] * toSi }, { QStringLiteral("unit"), unitSi } });
+            result.metrics.insert(model.names[j] + QStringLiteral(".stderr"),
+                QJsonObject {
+                    { QStringLiteral("value"), jsonNumber(se * toSi) }, { QStringLiteral("unit"), unitSi } });
+            estimates.append(QJsonObject { { QStringLiteral("name"), model.names[j] },
+                { QStringLiteral("unit"), p.unit }, { QStringLiteral("initial"), initialTheta[j] },
+                { QStringLiteral("estimate"), theta[j] }, { QStringLiteral("stderr"), jsonNumber(se) },
+                { QStringLiteral("min"), jsonNumber(low[j]) }, { QStringLiteral("max"), jsonNumber(high[j]) },
+                { QStringLiteral("atBound"), atBound } });
+            QJsonArray row;
+            for (Eigen::Index k = 0; k < n; ++k)
+                row.append(jsonNumber(covariance(j, k) / std::sqrt(covariance(j, j) * covariance(k, k))));
+            correlation.append(row);
+        }
+        result.details = QJsonObject { { QStringLiteral("child"), model.child->name },
+            { QStringLiteral("data"), path }, { QStringLiteral("points"), static_cast<qint64>(m) },
+            { QStringLiteral("estimates"), estimates }, { QStringLiteral("correlation"), correlation },
+            { QStringLiteral("residualRms"), rms }, { QStringLiteral("unit"), dataUnit },
+            { QStringLiteral("iterations"), iterations }, { QStringLiteral("rejectedSteps"), rejected },
+            { QStringLiteral("converged"), converged }, { QStringLiteral("reason"), reason },
+            { QStringLiteral("method"),
+                QStringLiteral("bounded Levenberg-Marquardt, central finite-difference Jacobian") } };
+        result.statistics = sumStatistics(model.runs);
+        result.notes = sofar;
+        result.notes.append(collectNotes(model.runs));
+        return result;
+    };
+
+    // The live view: after each iteration (paced) the result at the estimate so far, with
+    // the residual RMS and the estimates of every iteration in the table "iterations".
+    LiveThrottle throttle(live);
+    IterationHistory history(model.names, entries, dataUnit);
+    history.add(0, std::sqrt(cost / static_cast<double>(m)), theta);
+    bool heldBack = false;
+    const auto showIteration = [&](bool now) {
+        if (!live)
+            return;
+        if (!now && !throttle.due()) {
+            heldBack = true;
+            return;
+        }
+        ExperimentResult partial = assemble(notes);
+        partial.tables.push_back(history.table());
+        live->publish(std::move(partial), iterations);
+        heldBack = false;
+    };
+    showIteration(false);
     while (iterations < settings->maxIterations) {
-        if (cancel && cancel->load())
+        if (cancel && cancel->load()) {
+            if (heldBack) // a stopped fit keeps the last estimate it reached
+                showIteration(true);
             return Result<ExperimentResult>::failure(where, QStringLiteral("cancelled"));
+        }
         ++iterations;
         const Eigen::MatrixXd Js = J * scale.asDiagonal();
         const Eigen::MatrixXd A = Js.transpose() * Js;
@@ -427,6 +583,8 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
                 }
             }
         }
+        history.add(iterations, std::sqrt(cost / static_cast<double>(m)), theta);
+        showIteration(false);
         if (converged)
             break;
     }
@@ -435,95 +593,9 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
             QStringLiteral("did not converge in %1 iterations; the estimates are the best found")
                 .arg(settings->maxIterations));
 
-    // Standard errors from s^2 (J^T J)^-1, computed in scaled parameters for conditioning.
-    const double dof = static_cast<double>(m - n);
-    const double s2 = cost / dof;
-    const Eigen::MatrixXd Js = J * scale.asDiagonal();
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Js);
-    qr.setThreshold(1e-10);
-    Eigen::MatrixXd covariance = Eigen::MatrixXd::Constant(n, n, kNaN);
-    if (qr.rank() == n) {
-        const Eigen::MatrixXd inverse = (Js.transpose() * Js).inverse();
-        covariance = s2 * scale.asDiagonal() * inverse * scale.asDiagonal();
-    } else {
-        notes.warning(where,
-            QStringLiteral("the data do not determine all parameters (the Jacobian has rank %1 of %2); no "
-                           "standard errors")
-                .arg(qr.rank())
-                .arg(n));
-    }
-
-    ExperimentResult result;
-    result.experiment = experiment.name;
-    result.kind = experiment.kind;
-    result.independent = model.t;
-    const Eigen::VectorXd fitted = r + Eigen::Map<const Eigen::VectorXd>(model.y.data(), m);
-    OutputColumn measured { QStringLiteral("measured"), dataUnit, 1.0, model.y };
-    OutputColumn curve { output->name + QStringLiteral(" fitted"), dataUnit, 1.0, {} };
-    OutputColumn residual { QStringLiteral("residual"), dataUnit, 1.0, {} };
-    OutputColumn initial { output->name + QStringLiteral(" initial"), dataUnit, 1.0, {} };
-    for (Eigen::Index i = 0; i < m; ++i) {
-        curve.values.push_back(fitted[i]);
-        residual.values.push_back(r[i]);
-        initial.values.push_back(initialFitted[i]);
-    }
-    result.columns = { measured, curve, residual, initial };
-
-    const double rms = std::sqrt(cost / static_cast<double>(m));
-    double dataToSi = 1.0;
-    QString siUnit;
-    if (const auto u = units::parse(dataUnit)) {
-        dataToSi = u->scale;
-        siUnit = dataUnit.isEmpty() ? QString() : units::format(u->dimension);
-    }
-    result.metrics.insert(QStringLiteral("residual_rms"),
-        QJsonObject { { QStringLiteral("value"), rms * dataToSi }, { QStringLiteral("unit"), siUnit } });
-    result.metrics.insert(QStringLiteral("iterations"),
-        QJsonObject {
-            { QStringLiteral("value"), iterations }, { QStringLiteral("unit"), QStringLiteral("1") } });
-    QJsonArray estimates;
-    QJsonArray correlation;
-    for (Eigen::Index j = 0; j < n; ++j) {
-        const auto& p = entries[static_cast<std::size_t>(j)];
-        const int index = table.indexOf(model.names[j]);
-        const double toSi = table.scale(index);
-        QString unitSi;
-        if (const auto u = units::parse(p.unit); u && !p.unit.isEmpty())
-            unitSi = units::format(u->dimension);
-        const double se = std::sqrt(covariance(j, j));
-        const bool atBound = theta[j] == low[j] || theta[j] == high[j];
-        if (atBound)
-            notes.warning(where,
-                QStringLiteral(
-                    "the estimate of '%1' is at its bound %2; its standard error treats it as free")
-                    .arg(model.names[j])
-                    .arg(theta[j]));
-        result.metrics.insert(model.names[j],
-            QJsonObject { { QStringLiteral("value"), theta[j] * toSi }, { QStringLiteral("unit"), unitSi } });
-        result.metrics.insert(model.names[j] + QStringLiteral(".stderr"),
-            QJsonObject {
-                { QStringLiteral("value"), jsonNumber(se * toSi) }, { QStringLiteral("unit"), unitSi } });
-        estimates.append(
-            QJsonObject { { QStringLiteral("name"), model.names[j] }, { QStringLiteral("unit"), p.unit },
-                { QStringLiteral("initial"), initialTheta[j] }, { QStringLiteral("estimate"), theta[j] },
-                { QStringLiteral("stderr"), jsonNumber(se) }, { QStringLiteral("min"), jsonNumber(low[j]) },
-                { QStringLiteral("max"), jsonNumber(high[j]) }, { QStringLiteral("atBound"), atBound } });
-        QJsonArray row;
-        for (Eigen::Index k = 0; k < n; ++k)
-            row.append(jsonNumber(covariance(j, k) / std::sqrt(covariance(j, j) * covariance(k, k))));
-        correlation.append(row);
-    }
-    result.details = QJsonObject { { QStringLiteral("child"), model.child->name },
-        { QStringLiteral("data"), path }, { QStringLiteral("points"), static_cast<qint64>(m) },
-        { QStringLiteral("estimates"), estimates }, { QStringLiteral("correlation"), correlation },
-        { QStringLiteral("residualRms"), rms }, { QStringLiteral("unit"), dataUnit },
-        { QStringLiteral("iterations"), iterations }, { QStringLiteral("rejectedSteps"), rejected },
-        { QStringLiteral("converged"), converged }, { QStringLiteral("reason"), reason },
-        { QStringLiteral("method"),
-            QStringLiteral("bounded Levenberg-Marquardt, central finite-difference Jacobian") } };
-    result.statistics = sumStatistics(model.runs);
-    result.notes = notes;
-    result.notes.append(collectNotes(model.runs));
+    ExperimentResult result = assemble(notes);
+    if (live)
+        live->publishFinal(result);
     return result;
 }
 

@@ -51,7 +51,12 @@ Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& n
 // CSV: time, measured, fitted, residual (= fitted - measured) and the initial model, in
 // the data's unit. Metrics: each parameter's estimate and NAME.stderr (SI), residual_rms
 // (SI), iterations.
+// `live` (may be null) is handed, after each iteration (at most every publishInterval),
+// the result at the estimate so far, with a table "iterations" (iteration, residual rms in
+// the data's unit, each estimate in its unit, from iteration 0 = the initial values); its
+// progress counts iterations of maxIterations; at the end, the result itself.
 Result<ExperimentResult> runFit(const Project& project, const Experiment& experiment,
-    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory);
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
+    LiveResult* live = nullptr);
 
 } // namespace paynter::analysis

@@ -21,4 +21,28 @@ Complex fourierIntegral(const std::vector<double>& t, const std::vector<double>&
 Complex transferEstimate(const std::vector<double>& t, const std::vector<double>& x,
     const std::vector<double>& y, double frequency);
 
+// The integrals of fourierIntegral() at fixed frequencies over records that grow sample by
+// sample (a sine sweep being simulated): a sample costs one term per frequency and signal,
+// so a live view shows the estimate from the record so far without integrating it again.
+// value() is the trapezoidal rule over the samples appended, the last one as the record's
+// end (half an interval); it equals fourierIntegral() of those samples up to rounding.
+class GrowingFourierIntegrals {
+public:
+    GrowingFourierIntegrals(std::vector<double> frequencies, std::size_t signals);
+    // One sample: time `t` (after the last one) and the value of every signal.
+    void append(double t, const std::vector<double>& values);
+    std::size_t samples() const { return m_samples; }
+    // The integral of signal `signal` at frequency number `frequency`.
+    Complex value(std::size_t signal, std::size_t frequency) const;
+
+private:
+    std::vector<double> m_omega; // 2 pi f
+    std::size_t m_signals;
+    std::vector<Complex> m_sums; // signal-major: every sample but the last, whole weights
+    std::vector<Complex> m_lastPhasors; // e^{-j w t} of the last sample, per frequency
+    std::vector<double> m_lastValues; // the last sample, per signal
+    double m_lastTime = 0.0, m_lastHalfStep = 0.0; // half the interval before the last sample
+    std::size_t m_samples = 0;
+};
+
 } // namespace paynter::analysis

@@ -47,12 +47,13 @@ void LiveResult::update(const solve::SimulationResult& soFar)
     ++m_version;
 }
 
-void LiveResult::beginStudy(const ExperimentResult& shape, int total)
+void LiveResult::beginStudy(const ExperimentResult& shape, int total, const QString& counted)
 {
     const std::lock_guard lock(m_mutex);
     m_result = shape;
     m_progress = RunProgress {};
     m_progress.total = total;
+    m_progress.counted = counted;
     m_study = true;
     m_began = std::chrono::steady_clock::now();
     ++m_version;
@@ -65,6 +66,32 @@ void LiveResult::publish(ExperimentResult partial, int finished)
     m_progress.finished = finished;
     if (m_progress.total > 0)
         m_progress.fraction = std::clamp(static_cast<double>(finished) / m_progress.total, 0.0, 1.0);
+    notifyLocked();
+}
+
+void LiveResult::publishAt(ExperimentResult partial, double simulatedTime)
+{
+    const std::lock_guard lock(m_mutex);
+    m_result = std::move(partial);
+    m_progress.simulatedTime = simulatedTime;
+    const double span = m_progress.stop - m_progress.start;
+    if (span > 0.0)
+        m_progress.fraction = std::clamp((simulatedTime - m_progress.start) / span, 0.0, 1.0);
+    notifyLocked();
+}
+
+void LiveResult::publishFinal(ExperimentResult result)
+{
+    const std::lock_guard lock(m_mutex);
+    m_result = std::move(result);
+    if (!m_study && m_progress.stop > m_progress.start)
+        m_progress.simulatedTime = m_progress.stop;
+    m_progress.fraction = 1.0;
+    notifyLocked();
+}
+
+void LiveResult::notifyLocked()
+{
     ++m_version;
     if (m_observer) {
         RunProgress p = m_progress;
@@ -126,6 +153,25 @@ bool LiveResult::isStudy() const
     return m_study;
 }
 
+LiveThrottle::LiveThrottle(const LiveResult* live)
+    : m_live(live)
+{
+    if (m_live)
+        m_interval = m_live->publishInterval();
+}
+
+bool LiveThrottle::due()
+{
+    if (!m_live)
+        return false;
+    const auto now = std::chrono::steady_clock::now();
+    if (m_published && now - m_last < m_interval)
+        return false;
+    m_last = now;
+    m_published = true;
+    return true;
+}
+
 bool wasStopped(const ExperimentResult& result)
 {
     return result.details.value(QStringLiteral("stopped")).toBool(false);
@@ -146,9 +192,21 @@ Result<ExperimentResult> keepStopped(
         partial.details.insert(QStringLiteral("finished"), progress.finished);
         partial.details.insert(QStringLiteral("total"), progress.total);
         partial.notes.warning(where,
-            QStringLiteral("stopped after %1 of %2 points; the result holds the points finished")
-                .arg(progress.finished)
-                .arg(progress.total));
+            progress.counted == QLatin1String("points")
+                ? QStringLiteral("stopped after %1 of %2 points; the result holds the points finished")
+                      .arg(progress.finished)
+                      .arg(progress.total)
+                : QStringLiteral("stopped after %1 of at most %2 %3; the result holds the estimate so far")
+                      .arg(progress.finished)
+                      .arg(progress.total)
+                      .arg(progress.counted));
+    } else if (partial.independentName != QLatin1String("time")) {
+        // An estimate from the record so far (a sine sweep's FRF over the frequencies passed).
+        partial.notes.warning(where,
+            QStringLiteral("stopped at time = %1 s of %2 s; the result holds the estimate from the record "
+                           "so far, no metrics")
+                .arg(progress.simulatedTime, 0, 'g', 6)
+                .arg(progress.stop, 0, 'g', 6));
     } else {
         partial.notes.warning(where,
             QStringLiteral("stopped at %1 = %2 %3 of %4 %3; the result holds the rows computed, no metrics")

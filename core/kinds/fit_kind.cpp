@@ -42,7 +42,7 @@ ExperimentKind fitKind()
         .check = check,
         .run =
             [](const RunContext& c, const Experiment& e) {
-                return analysis::runFit(c.project, e, c.overrides, c.cancel, c.sourceDirectory);
+                return analysis::runFit(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
             },
         .plot = analysis::fitPlot,
     };

@@ -36,7 +36,7 @@ ExperimentKind sweepResponseKind()
         .check = check,
         .run =
             [](const RunContext& c, const Experiment& e) {
-                return analysis::runSweepResponse(c.project, e, c.overrides, c.cancel);
+                return analysis::runSweepResponse(c.project, e, c.overrides, c.cancel, c.live);
             },
         .plot = analysis::sweepResponsePlot,
     };

@@ -1,9 +1,38 @@
 // fit: the measured data (markers) against the fitted curve and the initial model, and the
 // residuals (fitted - measured) over the same independent variable. Columns: measured,
-// "<output> fitted", residual, "<output> initial", all in the data's unit.
+// "<output> fitted", residual, "<output> initial", all in the data's unit. A fit still
+// running carries the table "iterations": its residual RMS falls iteration by iteration in
+// a third panel (log scale while every value is above zero).
 #include "core/analysis/plots/plot_support.h"
 
+#include <algorithm>
+
 namespace paynter::analysis {
+
+namespace {
+
+    std::optional<PlotPanel> iterationsPanel(const ExperimentResult& result)
+    {
+        const ResultTable* history = nullptr;
+        for (const ResultTable& table : result.tables)
+            if (table.name == QLatin1String("iterations") && table.columns.size() >= 2)
+                history = &table;
+        if (!history)
+            return std::nullopt;
+        const OutputColumn& iteration = history->columns[0];
+        const OutputColumn& rms = history->columns[1];
+        PlotPanel panel;
+        panel.title = QStringLiteral("residual RMS per iteration");
+        panel.x = { QStringLiteral("iteration"), iteration.unit, false };
+        const bool positive = !rms.values.empty()
+            && std::all_of(rms.values.begin(), rms.values.end(), [](double v) { return v > 0.0; });
+        panel.y = { QStringLiteral("residual RMS"), rms.unit, positive };
+        panel.series.push_back(plots::seriesOf(
+            SeriesStyle::LineMarkers, QStringLiteral("residual RMS"), iteration.values, rms.values, 0));
+        return panel;
+    }
+
+} // namespace
 
 PlotSpec fitPlot(const ExperimentResult& result)
 {
@@ -44,6 +73,8 @@ PlotSpec fitPlot(const ExperimentResult& result)
                     { result.independent.front(), result.independent.back() }, { 0.0, 0.0 }, 5));
         spec.panels.push_back(std::move(panel));
     }
+    if (auto history = iterationsPanel(result))
+        spec.panels.push_back(std::move(*history));
     return spec;
 }
 
