@@ -170,7 +170,7 @@ void RunPanel::showProgress(const RunProgress& p, bool study)
     m_progress->setValue(static_cast<int>(std::round(1000.0 * p.fraction)));
     QString what;
     if (study && p.total > 0)
-        what = tr("%1 of %2 points").arg(p.finished).arg(p.total);
+        what = tr("%1 of %2 %3").arg(p.finished).arg(p.total).arg(p.counted); // points, iterations
     else if (std::isfinite(p.simulatedTime))
         what = tr("t = %1 of %2 s").arg(p.simulatedTime, 0, 'g', 4).arg(p.stop, 0, 'g', 4);
     else

@@ -83,6 +83,31 @@ private Q_SLOTS:
         }
     }
 
+    void growingIntegralsFollowTheRecord()
+    {
+        // Samples at uneven times, appended one by one: after each, the running integrals of
+        // both signals equal the trapezoidal integrals of the record so far (to rounding).
+        std::vector<double> t, x, y;
+        const std::vector<double> frequencies { 0.3, 1.0, 2.5 };
+        GrowingFourierIntegrals growing(frequencies, 2);
+        for (int i = 0; i < 400; ++i) {
+            t.push_back(i * 0.01 + 0.004 * std::sin(i));
+            x.push_back(std::cos(3.0 * t.back()));
+            y.push_back(std::exp(-t.back()) * std::sin(7.0 * t.back()));
+            growing.append(t.back(), { x.back(), y.back() });
+            QCOMPARE(growing.samples(), t.size());
+            if (i % 37 != 1)
+                continue;
+            for (std::size_t k = 0; k < frequencies.size(); ++k) {
+                const Complex wholeX = fourierIntegral(t, x, frequencies[k]);
+                const Complex wholeY = fourierIntegral(t, y, frequencies[k]);
+                QVERIFY(std::abs(growing.value(0, k) - wholeX) <= 1e-13 * (1.0 + std::abs(wholeX)));
+                QVERIFY(std::abs(growing.value(1, k) - wholeY) <= 1e-13 * (1.0 + std::abs(wholeY)));
+            }
+        }
+        QCOMPARE(GrowingFourierIntegrals(frequencies, 1).value(0, 0), Complex(0.0));
+    }
+
     void gateFallsOnAWholeCycle()
     {
         // The phase, integrated independently from the instantaneous frequency (Simpson),

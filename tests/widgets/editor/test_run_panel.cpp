@@ -82,6 +82,93 @@ QPoint centreOf(QCustomPlot* plot, int panel)
     return plot->axisRects().at(panel)->rect().center();
 }
 
+// Data points drawn in panel `panel` of the plot (overlays left out); -1 without that panel.
+int panelPoints(QCustomPlot* plot, int panel)
+{
+    if (panel >= plot->axisRectCount())
+        return -1;
+    const QCPAxisRect* rect = plot->axisRect(panel);
+    int points = 0;
+    for (int i = 0; i < plot->plottableCount(); ++i) {
+        QCPAbstractPlottable* p = plot->plottable(i);
+        if (p->property("overlay").toBool() || p->keyAxis()->axisRect() != rect)
+            continue;
+        if (auto* graph = qobject_cast<QCPGraph*>(p))
+            points = std::max(points, graph->dataCount());
+        else if (auto* curve = qobject_cast<QCPCurve*>(p))
+            points = std::max(points, curve->dataCount());
+    }
+    return points;
+}
+
+// The mass-spring-damper example with its measured step in `dir`, its transients limited to
+// steps of `maxStep` seconds: the fit (`identify`) and the sine sweep (`sweep`) then take a
+// few seconds, long enough to watch them grow.
+QString slowMassSpringDamper(const QTemporaryDir& dir, double maxStep)
+{
+    QFile in(test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")));
+    if (!in.open(QIODevice::ReadOnly))
+        qFatal("cannot read the example");
+    QJsonObject project = QJsonDocument::fromJson(in.readAll()).object();
+    QJsonArray experiments = project.value(QStringLiteral("experiments")).toArray();
+    for (qsizetype i = 0; i < experiments.size(); ++i) {
+        QJsonObject e = experiments[i].toObject();
+        if (e.contains(QStringLiteral("solver"))) {
+            QJsonObject solver = e.value(QStringLiteral("solver")).toObject();
+            solver.insert(QStringLiteral("maxStep"), maxStep);
+            e.insert(QStringLiteral("solver"), solver);
+        }
+        experiments[i] = e;
+    }
+    project.insert(QStringLiteral("experiments"), experiments);
+    const QString path = dir.filePath(QStringLiteral("mass-spring-damper.bgproj"));
+    if (!test::writeFile(path, QJsonDocument(project).toJson()))
+        qFatal("cannot write %s", qPrintable(path));
+    QFile::copy(test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper-step.csv")),
+        dir.filePath(QStringLiteral("mass-spring-damper-step.csv")));
+    return path;
+}
+
+// Runs `experiment` of `path` with F5 and records panelPoints(panel) after every live
+// update; once two updates drew in that panel, a screenshot `name` is taken and the
+// progress text kept in `progress`.
+std::vector<int> watchPanel(EditorWindow& window, const QString& path, const QString& experiment, int panel,
+    const QString& name, QString& progress)
+{
+    std::vector<int> seen;
+    if (!window.openProject(path))
+        return seen;
+    test::selectExperiment(window, experiment);
+    RunPanel* runs = window.runPanel();
+    QMetaObject::Connection watching = QObject::connect(&window, &EditorWindow::livePlotUpdated, &window,
+        [&] { seen.push_back(panelPoints(runs->plot(), panel)); });
+    QSignalSpy finished(&window, &EditorWindow::runFinished);
+    QTest::keyClick(&window, Qt::Key_F5);
+    bool shot = false;
+    QElapsedTimer clock;
+    clock.start();
+    while (finished.isEmpty() && clock.elapsed() < 120000) {
+        QTest::qWait(20);
+        if (!shot && std::count_if(seen.begin(), seen.end(), [](int n) { return n > 0; }) >= 2) {
+            test::screenshot(window, name);
+            progress = runs->progressLabel()->text();
+            shot = true;
+        }
+    }
+    QObject::disconnect(watching);
+    if (finished.isEmpty() || !finished.first().first().toBool())
+        qWarning("%s did not finish: %s", qPrintable(experiment), qPrintable(window.messages()));
+    return seen;
+}
+
+QString listed(const std::vector<int>& values)
+{
+    QStringList s;
+    for (int n : values)
+        s << QString::number(n);
+    return s.join(QLatin1Char(' '));
+}
+
 } // namespace
 
 class TestRunPanel : public QObject {
@@ -205,6 +292,62 @@ private Q_SLOTS:
         for (const auto& call : finished)
             QVERIFY(call.first().toBool());
         QCOMPARE(window.lastResult()->experiment, project->experiments.back().name);
+    }
+
+    void aFitShowsItsResidualFallingWhileItRuns()
+    {
+        // While the fit iterates, a third panel plots the residual RMS of every iteration so
+        // far: it gains a point per iteration; the progress counts iterations. The result
+        // (its standard plot: data and fit, residuals) replaces it at the end.
+        QTemporaryDir dir;
+        const QString path = slowMassSpringDamper(dir, 0.002);
+        EditorWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QString progress;
+        const std::vector<int> iterations = watchPanel(
+            window, path, QStringLiteral("identify"), 2, QStringLiteral("fit-running"), progress);
+        qInfo("identify: residual RMS points after each live update: %s; mid-run: %s",
+            qPrintable(listed(iterations)), qPrintable(progress));
+        QVERIFY2(progress.contains(QStringLiteral(" of 100 iterations")), qPrintable(progress));
+        std::vector<int> drawn;
+        std::copy_if(
+            iterations.begin(), iterations.end(), std::back_inserter(drawn), [](int n) { return n > 0; });
+        QVERIFY2(drawn.size() >= 2, qPrintable(listed(iterations)));
+        QVERIFY(std::is_sorted(drawn.begin(), drawn.end()));
+        QVERIFY2(drawn.front() < drawn.back(), qPrintable(listed(iterations)));
+        QVERIFY(window.lastResult().has_value());
+        QVERIFY(!wasStopped(*window.lastResult()));
+        QCOMPARE(window.runPanel()->plot()->axisRectCount(), 2);
+        QVERIFY(window.runPanel()->progressLabel()->text().contains(QStringLiteral("done")));
+        test::screenshot(window, QStringLiteral("fit-done"));
+    }
+
+    void aSineSweepsFrfBuildsUpWhileItRuns()
+    {
+        // The Bode magnitude panel holds the frequencies the chirp has passed: more with every
+        // live update, all 200 at the end.
+        QTemporaryDir dir;
+        const QString path = slowMassSpringDamper(dir, 0.0005);
+        EditorWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QString progress;
+        const std::vector<int> frequencies
+            = watchPanel(window, path, QStringLiteral("sweep"), 0, QStringLiteral("sweep-running"), progress);
+        qInfo("sweep: frequencies drawn after each live update: %s; mid-run: %s",
+            qPrintable(listed(frequencies)), qPrintable(progress));
+        QVERIFY2(progress.contains(QStringLiteral(" of 40 s")), qPrintable(progress));
+        std::vector<int> drawn;
+        std::copy_if(
+            frequencies.begin(), frequencies.end(), std::back_inserter(drawn), [](int n) { return n > 0; });
+        QVERIFY2(drawn.size() >= 3, qPrintable(listed(frequencies)));
+        QVERIFY(std::is_sorted(drawn.begin(), drawn.end()));
+        QVERIFY2(std::count_if(drawn.begin(), drawn.end(), [](int n) { return n < 200; }) >= 2,
+            qPrintable(listed(frequencies)));
+        QVERIFY(window.lastResult().has_value());
+        QCOMPARE(panelPoints(window.runPanel()->plot(), 0), 200);
+        test::screenshot(window, QStringLiteral("sweep-done"));
     }
 
     void escapeStopsAndKeepsTheFinishedPoints()
