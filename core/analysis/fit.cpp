@@ -312,7 +312,7 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         ExperimentResult shape;
         shape.experiment = experiment.name;
         shape.kind = experiment.kind;
-        live->beginStudy(shape, settings->maxIterations, QStringLiteral("iterations"));
+        live->beginStudy(shape, settings->maxIterations, QStringLiteral("iterations"), true);
     }
 
     auto compiled = CompiledModel::build(project, parentOverrides(*model.child, model.base));

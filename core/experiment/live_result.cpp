@@ -47,13 +47,15 @@ void LiveResult::update(const solve::SimulationResult& soFar)
     ++m_version;
 }
 
-void LiveResult::beginStudy(const ExperimentResult& shape, int total, const QString& counted)
+void LiveResult::beginStudy(
+    const ExperimentResult& shape, int total, const QString& counted, bool totalIsLimit)
 {
     const std::lock_guard lock(m_mutex);
     m_result = shape;
     m_progress = RunProgress {};
     m_progress.total = total;
     m_progress.counted = counted;
+    m_progress.totalIsLimit = totalIsLimit;
     m_study = true;
     m_began = std::chrono::steady_clock::now();
     ++m_version;
@@ -141,8 +143,9 @@ RunProgress LiveResult::progress() const
     const std::lock_guard lock(m_mutex);
     RunProgress p = m_progress;
     p.elapsedSeconds = secondsSince(m_began);
-    // Work so far took elapsed; the rest at the same pace takes elapsed (1 - f) / f.
-    if (p.fraction > 0.0)
+    // Work so far took elapsed; the rest at the same pace takes elapsed (1 - f) / f. A run
+    // that may end before its limit has no such estimate until it ends.
+    if (p.fraction > 0.0 && (!p.totalIsLimit || p.fraction >= 1.0))
         p.remainingSeconds = p.elapsedSeconds * (1.0 - p.fraction) / p.fraction;
     return p;
 }
@@ -192,11 +195,12 @@ Result<ExperimentResult> keepStopped(
         partial.details.insert(QStringLiteral("finished"), progress.finished);
         partial.details.insert(QStringLiteral("total"), progress.total);
         partial.notes.warning(where,
-            progress.counted == QLatin1String("points")
-                ? QStringLiteral("stopped after %1 of %2 points; the result holds the points finished")
+            progress.totalIsLimit
+                ? QStringLiteral("stopped after %1 of at most %2 %3; the result holds the estimate so far")
                       .arg(progress.finished)
                       .arg(progress.total)
-                : QStringLiteral("stopped after %1 of at most %2 %3; the result holds the estimate so far")
+                      .arg(progress.counted)
+                : QStringLiteral("stopped after %1 of %2 %3; the result holds the %3 finished")
                       .arg(progress.finished)
                       .arg(progress.total)
                       .arg(progress.counted));

@@ -21,6 +21,7 @@ struct RunProgress {
     int finished = 0; // children finished (a study); 0 for a transient
     int total = 0; // children of the study; 0 for a transient or a kind without children
     QString counted = QStringLiteral("points"); // what a study counts: "points", "iterations"
+    bool totalIsLimit = false; // total is an upper bound (a fit's maxIterations): no time-left estimate
     double simulatedTime = std::numeric_limits<double>::quiet_NaN(); // a transient: time reached
     double start = 0.0, stop = 0.0; // a transient: its time span
     double fraction = 0.0; // of the work done, 0 .. 1
@@ -37,9 +38,9 @@ public:
     void update(const solve::SimulationResult& soFar);
 
     // A study of `total` children (or a fit of at most `total` iterations: `counted` names
-    // them) starts; clears everything earlier.
-    void beginStudy(
-        const ExperimentResult& shape, int total, const QString& counted = QStringLiteral("points"));
+    // them, `totalIsLimit` says it may end sooner) starts; clears everything earlier.
+    void beginStudy(const ExperimentResult& shape, int total,
+        const QString& counted = QStringLiteral("points"), bool totalIsLimit = false);
     // The partial result of a study once `finished` of its children are done.
     void publish(ExperimentResult partial, int finished);
     // After begin(): the partial result of a run that estimates from its growing record (a

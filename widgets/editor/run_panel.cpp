@@ -169,14 +169,23 @@ void RunPanel::showProgress(const RunProgress& p, bool study)
 {
     m_progress->setValue(static_cast<int>(std::round(1000.0 * p.fraction)));
     QString what;
-    if (study && p.total > 0)
-        what = tr("%1 of %2 %3").arg(p.finished).arg(p.total).arg(p.counted); // points, iterations
+    if (study && p.total > 0 && p.totalIsLimit) // a fit: it may stop long before its limit
+        what = tr("%1 of at most %2 %3").arg(p.finished).arg(p.total).arg(p.counted);
+    else if (study && p.total > 0)
+        what = tr("%1 of %2 %3, %4 %")
+                   .arg(p.finished)
+                   .arg(p.total)
+                   .arg(p.counted)
+                   .arg(std::round(100.0 * p.fraction));
     else if (std::isfinite(p.simulatedTime))
-        what = tr("t = %1 of %2 s").arg(p.simulatedTime, 0, 'g', 4).arg(p.stop, 0, 'g', 4);
+        what = tr("t = %1 of %2 s, %3 %")
+                   .arg(p.simulatedTime, 0, 'g', 4)
+                   .arg(p.stop, 0, 'g', 4)
+                   .arg(std::round(100.0 * p.fraction));
     else
-        what = tr("running");
-    QString text = QStringLiteral("%1: %2, %3 %").arg(m_experiment, what).arg(std::round(100.0 * p.fraction));
-    if (p.fraction > 0.0 && p.fraction < 1.0)
+        what = tr("running, %1 %").arg(std::round(100.0 * p.fraction));
+    QString text = QStringLiteral("%1: %2").arg(m_experiment, what);
+    if (p.fraction > 0.0 && p.fraction < 1.0 && std::isfinite(p.remainingSeconds))
         text += tr(", %1 left").arg(duration(p.remainingSeconds));
     text += tr(" (%1 elapsed)").arg(duration(p.elapsedSeconds));
     m_progressText->setText(text);

@@ -108,6 +108,7 @@ private Q_SLOTS:
             QCOMPARE(progress.finished, static_cast<int>(i));
             QCOMPARE(progress.total, 50);
             QCOMPARE(progress.counted, QStringLiteral("iterations"));
+            QVERIFY(progress.totalIsLimit);
             QVERIFY(std::abs(progress.fraction - i / 50.0) < 1e-12);
             // Shaped like the result: the measured data, the fitted curve at the estimate so
             // far, the residuals and the initial model; metrics at the estimate so far.

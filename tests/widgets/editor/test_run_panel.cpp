@@ -101,10 +101,10 @@ int panelPoints(QCustomPlot* plot, int panel)
     return points;
 }
 
-// The mass-spring-damper example with its measured step in `dir`, its transients limited to
-// steps of `maxStep` seconds: the fit (`identify`) and the sine sweep (`sweep`) then take a
-// few seconds, long enough to watch them grow.
-QString slowMassSpringDamper(const QTemporaryDir& dir, double maxStep)
+// The mass-spring-damper example with its measured step in `dir`, the transient
+// `experiment` limited to steps of `maxStep` seconds: the fit (`identify`, of the child
+// `step`) or the sine sweep (`sweep`) then takes a few seconds, long enough to watch it grow.
+QString slowMassSpringDamper(const QTemporaryDir& dir, const QString& experiment, double maxStep)
 {
     QFile in(test::sourcePath(QStringLiteral("projects/examples/mass-spring-damper.bgproj")));
     if (!in.open(QIODevice::ReadOnly))
@@ -113,7 +113,7 @@ QString slowMassSpringDamper(const QTemporaryDir& dir, double maxStep)
     QJsonArray experiments = project.value(QStringLiteral("experiments")).toArray();
     for (qsizetype i = 0; i < experiments.size(); ++i) {
         QJsonObject e = experiments[i].toObject();
-        if (e.contains(QStringLiteral("solver"))) {
+        if (e.value(QStringLiteral("name")).toString() == experiment) {
             QJsonObject solver = e.value(QStringLiteral("solver")).toObject();
             solver.insert(QStringLiteral("maxStep"), maxStep);
             e.insert(QStringLiteral("solver"), solver);
@@ -151,6 +151,7 @@ std::vector<int> watchPanel(EditorWindow& window, const QString& path, const QSt
         QTest::qWait(20);
         if (!shot && std::count_if(seen.begin(), seen.end(), [](int n) { return n > 0; }) >= 2) {
             test::screenshot(window, name);
+            test::screenshot(*runs->plot(), name + QStringLiteral("-plot")); // every panel, unscrolled
             progress = runs->progressLabel()->text();
             shot = true;
         }
@@ -300,7 +301,7 @@ private Q_SLOTS:
         // far: it gains a point per iteration; the progress counts iterations. The result
         // (its standard plot: data and fit, residuals) replaces it at the end.
         QTemporaryDir dir;
-        const QString path = slowMassSpringDamper(dir, 0.002);
+        const QString path = slowMassSpringDamper(dir, QStringLiteral("step"), 0.00015); // about 4 s
         EditorWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
@@ -309,7 +310,9 @@ private Q_SLOTS:
             window, path, QStringLiteral("identify"), 2, QStringLiteral("fit-running"), progress);
         qInfo("identify: residual RMS points after each live update: %s; mid-run: %s",
             qPrintable(listed(iterations)), qPrintable(progress));
-        QVERIFY2(progress.contains(QStringLiteral(" of 100 iterations")), qPrintable(progress));
+        QVERIFY2(progress.contains(QStringLiteral(" of at most 100 iterations")), qPrintable(progress));
+        QVERIFY2(
+            !progress.contains(QStringLiteral("left")), qPrintable(progress)); // no estimate from a limit
         std::vector<int> drawn;
         std::copy_if(
             iterations.begin(), iterations.end(), std::back_inserter(drawn), [](int n) { return n > 0; });
@@ -328,7 +331,7 @@ private Q_SLOTS:
         // The Bode magnitude panel holds the frequencies the chirp has passed: more with every
         // live update, all 200 at the end.
         QTemporaryDir dir;
-        const QString path = slowMassSpringDamper(dir, 0.0005);
+        const QString path = slowMassSpringDamper(dir, QStringLiteral("sweep"), 0.00001); // about 4 s
         EditorWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
