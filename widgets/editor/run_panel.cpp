@@ -141,6 +141,7 @@ void RunPanel::runStarted(const QString& experiment, QMap<QString, QString> para
     m_experiment = experiment;
     m_parameters = std::move(parameters);
     m_seenVersion = 0;
+    m_lastProgress = RunProgress {};
     m_running = true;
     m_progress->setValue(0);
     m_progressText->setText(tr("%1: starting...").arg(experiment));
@@ -167,6 +168,7 @@ int RunPanel::showLive(const LiveResult& live)
 
 void RunPanel::showProgress(const RunProgress& p, bool study)
 {
+    m_lastProgress = p;
     m_progress->setValue(static_cast<int>(std::round(1000.0 * p.fraction)));
     QString what;
     if (study && p.total > 0 && p.totalIsLimit) // a fit: it may stop long before its limit
@@ -202,9 +204,15 @@ void RunPanel::showResult(const ExperimentResult& result)
     if (wasStopped(result)) {
         const int finished = result.details.value(QStringLiteral("finished")).toInt(-1);
         const int total = result.details.value(QStringLiteral("total")).toInt(-1);
-        m_progressText->setText(finished >= 0
-                ? tr("%1 stopped: kept %2 of %3 points").arg(result.experiment).arg(finished).arg(total)
-                : tr("%1 stopped: kept %2 rows").arg(result.experiment).arg(result.independent.size()));
+        if (finished >= 0 && m_lastProgress.totalIsLimit) // a fit: the estimate it reached
+            m_progressText->setText(tr("%1 stopped after %2 %3: kept the estimate so far")
+                                        .arg(result.experiment)
+                                        .arg(finished)
+                                        .arg(m_lastProgress.counted));
+        else
+            m_progressText->setText(finished >= 0
+                    ? tr("%1 stopped: kept %2 of %3 points").arg(result.experiment).arg(finished).arg(total)
+                    : tr("%1 stopped: kept %2 rows").arg(result.experiment).arg(result.independent.size()));
     } else {
         m_progress->setValue(m_progress->maximum());
         m_progressText->setText(tr("%1 done").arg(result.experiment));

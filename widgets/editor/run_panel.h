@@ -75,6 +75,7 @@ private:
     QString m_experiment;
     QMap<QString, QString> m_parameters; // of the run going or shown last
     std::uint64_t m_seenVersion = 0;
+    RunProgress m_lastProgress; // of the run going (or the last one): what it counts
     std::map<QString, std::deque<Run>> m_history; // per experiment, oldest first
     int m_runCount = 0;
     bool m_running = false;

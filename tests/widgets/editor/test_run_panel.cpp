@@ -326,6 +326,36 @@ private Q_SLOTS:
         test::screenshot(window, QStringLiteral("fit-done"));
     }
 
+    void escapeStopsAFitAtItsEstimateSoFar()
+    {
+        QTemporaryDir dir;
+        const QString path = slowMassSpringDamper(dir, QStringLiteral("step"), 0.00015);
+        EditorWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QVERIFY(window.openProject(path));
+        test::selectExperiment(window, QStringLiteral("identify"));
+        RunPanel* panel = window.runPanel();
+        QSignalSpy finished(&window, &EditorWindow::runFinished);
+        QTest::keyClick(&window, Qt::Key_F5);
+        QTRY_VERIFY_WITH_TIMEOUT(panelPoints(panel->plot(), 2) >= 2, 60000);
+        QTest::keyClick(&window, Qt::Key_Escape);
+        QVERIFY(finished.wait(60000));
+        QVERIFY2(finished.first().first().toBool(), qPrintable(window.messages()));
+        const ExperimentResult& kept = *window.lastResult();
+        QVERIFY(wasStopped(kept));
+        const int iterations = kept.details.value(QStringLiteral("finished")).toInt();
+        QVERIFY(iterations >= 1);
+        // The estimate of the last iteration shown, with its history: the residual panel stays.
+        QCOMPARE(panelPoints(panel->plot(), 2), iterations + 1);
+        QVERIFY2(panel->progressLabel()->text().contains(
+                     QStringLiteral("stopped after %1 iterations").arg(iterations)),
+            qPrintable(panel->progressLabel()->text()));
+        QVERIFY2(window.messages().contains(QStringLiteral("of at most 100 iterations")),
+            qPrintable(window.messages()));
+        test::screenshot(window, QStringLiteral("fit-stopped"));
+    }
+
     void aSineSweepsFrfBuildsUpWhileItRuns()
     {
         // The Bode magnitude panel holds the frequencies the chirp has passed: more with every
