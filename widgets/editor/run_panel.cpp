@@ -205,9 +205,10 @@ void RunPanel::showResult(const ExperimentResult& result)
         const int finished = result.details.value(QStringLiteral("finished")).toInt(-1);
         const int total = result.details.value(QStringLiteral("total")).toInt(-1);
         if (finished >= 0 && m_lastProgress.totalIsLimit) // a fit: the estimate it reached
-            m_progressText->setText(tr("%1 stopped after %2 %3: kept the estimate so far")
+            m_progressText->setText(tr("%1 stopped after %2 of at most %3 %4: kept the estimate so far")
                                         .arg(result.experiment)
                                         .arg(finished)
+                                        .arg(total)
                                         .arg(m_lastProgress.counted));
         else
             m_progressText->setText(finished >= 0

@@ -349,7 +349,7 @@ private Q_SLOTS:
         // The estimate of the last iteration shown, with its history: the residual panel stays.
         QCOMPARE(panelPoints(panel->plot(), 2), iterations + 1);
         QVERIFY2(panel->progressLabel()->text().contains(
-                     QStringLiteral("stopped after %1 iterations").arg(iterations)),
+                     QStringLiteral("stopped after %1 of at most 100 iterations").arg(iterations)),
             qPrintable(panel->progressLabel()->text()));
         QVERIFY2(window.messages().contains(QStringLiteral("of at most 100 iterations")),
             qPrintable(window.messages()));
