@@ -2,6 +2,7 @@
 // series hold the result's data (checked against the spring's closed form x = F/k where
 // the data are the model's).
 #include "core/analysis/plot_spec.h"
+#include "core/experiment/live_result.h"
 #include "core/kinds/run_experiment.h"
 #include "support/plot_studies.h"
 #include "support/project_support.h"
@@ -317,6 +318,46 @@ private Q_SLOTS:
         QVERIFY(residual);
         for (std::size_t i = 0; i < residual->y.size(); ++i)
             QVERIFY(std::abs(residual->y[i] - (fitted->y[i] - measured->y[i])) < 1e-9);
+    }
+
+    void aRunningFitPlotsItsResidualPerIteration()
+    {
+        // The partial results of a fit carry the table "iterations": a third panel shows the
+        // residual RMS of each iteration, on a log axis while it stays above zero. The
+        // result itself has no such table and keeps its two panels (above).
+        QTemporaryDir dir;
+        const Project p = test::plotStudiesProject();
+        test::writeMeasuredData(p, dir.path());
+        std::vector<ExperimentResult> partials;
+        LiveResult live;
+        live.setPublishInterval(std::chrono::milliseconds(0));
+        live.setObserver([&partials](const ExperimentResult& partial, const RunProgress&) {
+            partials.push_back(partial);
+        });
+        auto r = runExperiment(p, *p.experiment(QStringLiteral("identify")), {}, nullptr, dir.path(), &live);
+        QVERIFY2(r.ok(), qPrintable(r.errorText()));
+        QVERIFY(partials.size() >= 3);
+        const ExperimentResult& running = partials[partials.size() - 2];
+        const PlotSpec spec = standardPlot(running);
+        QCOMPARE(spec.panels.size(), std::size_t(3));
+        const PlotPanel& history = spec.panels[2];
+        QCOMPARE(history.x.label(), QStringLiteral("iteration [1]"));
+        QCOMPARE(history.y.label(), QStringLiteral("residual RMS [mm]"));
+        const PlotSeries* rms = seriesNamed(history, QStringLiteral("residual RMS"));
+        QVERIFY(rms);
+        QCOMPARE(rms->style, SeriesStyle::LineMarkers);
+        QCOMPARE(rms->x.size(),
+            static_cast<std::size_t>(running.metrics.value(QStringLiteral("iterations"))
+                                         .toObject()
+                                         .value(QStringLiteral("value"))
+                                         .toInt()
+                + 1));
+        QCOMPARE(rms->x.front(), 0.0);
+        QCOMPARE(history.y.log, std::all_of(rms->y.begin(), rms->y.end(), [](double v) { return v > 0.0; }));
+        // The data are exact: the residual falls from the initial k = 80 to next to nothing.
+        QVERIFY2(rms->y.back() < 1e-3 * rms->y.front(),
+            qPrintable(QStringLiteral("%1 -> %2").arg(rms->y.front()).arg(rms->y.back())));
+        QCOMPARE(standardPlot(partials.back()).panels.size(), std::size_t(2));
     }
 
     void siMetricsGetAPrefix()
