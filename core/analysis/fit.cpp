@@ -122,7 +122,10 @@ namespace {
 
         std::vector<Evaluation> evaluate(const std::vector<Eigen::VectorXd>& thetas)
         {
+            // A run that a stop keeps from starting fails as cancelled, so none is read unset.
             std::vector<Evaluation> out(thetas.size());
+            for (Evaluation& e : out)
+                e.errors.error(where, QStringLiteral("cancelled"));
             parallelFor(
                 static_cast<int>(thetas.size()), threads,
                 [&](int i) {

@@ -174,6 +174,25 @@ private Q_SLOTS:
         QCOMPARE(metric(kept.value(), QStringLiteral("iterations")), 2.0);
     }
 
+    void aFitStoppedBeforeItsRunsStartFailsAsCancelled()
+    {
+        // Stopped before any run of an iteration starts (Esc between two runs): the runs that
+        // never started count as cancelled, none is read unset.
+        QTemporaryDir dir;
+        const Project p = test::massSpringDamperProject(QStringLiteral(R"({ "name": "identify", "kind": "fit",
+            "analysis": { "experiment": "step", "output": "displacement", "data": "measured.csv",
+              "parameters": [ { "name": "k", "initial": 80, "min": 1, "max": 1000 } ] } })"));
+        writeNoisyStep(p, dir.path());
+        const std::atomic<bool> cancel { true };
+        LiveResult live;
+        auto stopped
+            = runExperiment(p, *p.experiment(QStringLiteral("identify")), {}, &cancel, dir.path(), &live);
+        QVERIFY(!stopped.ok());
+        QVERIFY2(stopped.errorText().contains(QStringLiteral("cancelled")), qPrintable(stopped.errorText()));
+        // Nothing was computed, so there is nothing to keep.
+        QVERIFY(!keepStopped(stopped, &cancel, live).ok());
+    }
+
     void aSineSweepsFrfBuildsUp()
     {
         const Project p = test::loadExample(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
