@@ -517,12 +517,17 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         heldBack = false;
     };
     showIteration(false);
+    // A stop ends the search where it is (a trial that failed for it is no step rejected).
+    // Between iterations the last estimate reached is shown if it was held back; within
+    // one, the view keeps the last iteration shown.
+    const auto stop = [&](bool betweenIterations) {
+        if (betweenIterations && heldBack)
+            showIteration(true);
+        return Result<ExperimentResult>::failure(where, QStringLiteral("cancelled"));
+    };
     while (iterations < settings->maxIterations) {
-        if (cancel && cancel->load()) {
-            if (heldBack) // a stopped fit keeps the last estimate it reached
-                showIteration(true);
-            return Result<ExperimentResult>::failure(where, QStringLiteral("cancelled"));
-        }
+        if (cancel && cancel->load())
+            return stop(true);
         ++iterations;
         const Eigen::MatrixXd Js = J * scale.asDiagonal();
         const Eigen::MatrixXd A = Js.transpose() * Js;
@@ -550,6 +555,8 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
                 break;
             }
             auto evaluated = model.evaluate({ trial });
+            if (cancel && cancel->load())
+                return stop(false);
             double trialCost = std::numeric_limits<double>::infinity();
             if (evaluated[0].errors.hasErrors()) {
                 notes.warning(where,

@@ -17,6 +17,7 @@
 #include <QTest>
 
 #include <random>
+#include <thread>
 
 using namespace paynter;
 
@@ -191,6 +192,54 @@ private Q_SLOTS:
         QVERIFY2(stopped.errorText().contains(QStringLiteral("cancelled")), qPrintable(stopped.errorText()));
         // Nothing was computed, so there is nothing to keep.
         QVERIFY(!keepStopped(stopped, &cancel, live).ok());
+    }
+
+    void aFitStoppedWithinAnIterationEndsStopped()
+    {
+        // Stopped from another thread (as Esc does) while an iteration's runs go, on a child
+        // slowed to about 50 ms a run: whichever run the stop cuts, the fit ends stopped
+        // (a trial cut short once counted as a rejected step, and the rejections ran on to
+        // "converged"), and what is kept is an iteration published, consistent in itself.
+        QTemporaryDir dir;
+        const Project p = test::massSpringDamperProject(QStringLiteral(R"(
+            { "name": "slow_step", "kind": "transient", "start": 0, "stop": 3, "outputInterval": 0.01,
+              "solver": { "method": "adams", "relTol": 1e-10, "absTol": 1e-13, "maxStep": 0.0001 } },
+            { "name": "identify", "kind": "fit",
+              "analysis": { "experiment": "slow_step", "output": "displacement", "data": "measured.csv",
+                "parameters": [ { "name": "k", "initial": 80, "min": 1, "max": 1000 },
+                                { "name": "b", "initial": 3, "min": 0.01, "max": 100 } ] } })"));
+        writeNoisyStep(p, dir.path());
+        for (const int stopAfter : { 1, 2 }) {
+            std::atomic<bool> cancel { false };
+            LiveResult live;
+            std::optional<Result<ExperimentResult>> stopped;
+            std::atomic<bool> done { false };
+            std::thread worker([&] {
+                stopped = runExperiment(
+                    p, *p.experiment(QStringLiteral("identify")), {}, &cancel, dir.path(), &live);
+                done = true;
+            });
+            while (!done && live.progress().finished < stopAfter)
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            std::this_thread::sleep_for(
+                std::chrono::milliseconds(20 * stopAfter)); // into the iteration's runs
+            cancel = true;
+            worker.join();
+            QVERIFY(stopped);
+            QVERIFY2(!stopped->ok(), "a stopped fit reported a result of its own");
+            auto kept = keepStopped(*stopped, &cancel, live);
+            QVERIFY2(kept.ok(), qPrintable(kept.errorText()));
+            QVERIFY(wasStopped(kept.value()));
+            const int finished = kept->details.value(QStringLiteral("finished")).toInt();
+            QVERIFY(finished >= stopAfter);
+            QCOMPARE(metric(kept.value(), QStringLiteral("iterations")), static_cast<double>(finished));
+            const auto& measured = kept->columns[0].values;
+            const auto& fitted = kept->columns[1].values;
+            const auto& residual = kept->columns[2].values;
+            QCOMPARE(fitted.size(), measured.size());
+            for (std::size_t i = 0; i < fitted.size(); ++i)
+                QVERIFY(std::abs(residual[i] - (fitted[i] - measured[i])) < 1e-9);
+        }
     }
 
     void aSineSweepsFrfBuildsUp()
