@@ -141,6 +141,7 @@ void RunPanel::runStarted(const QString& experiment, QMap<QString, QString> para
     m_experiment = experiment;
     m_parameters = std::move(parameters);
     m_seenVersion = 0;
+    m_lastProgress = RunProgress {};
     m_running = true;
     m_progress->setValue(0);
     m_progressText->setText(tr("%1: starting...").arg(experiment));
@@ -167,16 +168,26 @@ int RunPanel::showLive(const LiveResult& live)
 
 void RunPanel::showProgress(const RunProgress& p, bool study)
 {
+    m_lastProgress = p;
     m_progress->setValue(static_cast<int>(std::round(1000.0 * p.fraction)));
     QString what;
-    if (study && p.total > 0)
-        what = tr("%1 of %2 points").arg(p.finished).arg(p.total);
+    if (study && p.total > 0 && p.totalIsLimit) // a fit: it may stop long before its limit
+        what = tr("%1 of at most %2 %3").arg(p.finished).arg(p.total).arg(p.counted);
+    else if (study && p.total > 0)
+        what = tr("%1 of %2 %3, %4 %")
+                   .arg(p.finished)
+                   .arg(p.total)
+                   .arg(p.counted)
+                   .arg(std::round(100.0 * p.fraction));
     else if (std::isfinite(p.simulatedTime))
-        what = tr("t = %1 of %2 s").arg(p.simulatedTime, 0, 'g', 4).arg(p.stop, 0, 'g', 4);
+        what = tr("t = %1 of %2 s, %3 %")
+                   .arg(p.simulatedTime, 0, 'g', 4)
+                   .arg(p.stop, 0, 'g', 4)
+                   .arg(std::round(100.0 * p.fraction));
     else
-        what = tr("running");
-    QString text = QStringLiteral("%1: %2, %3 %").arg(m_experiment, what).arg(std::round(100.0 * p.fraction));
-    if (p.fraction > 0.0 && p.fraction < 1.0)
+        what = tr("running, %1 %").arg(std::round(100.0 * p.fraction));
+    QString text = QStringLiteral("%1: %2").arg(m_experiment, what);
+    if (p.fraction > 0.0 && p.fraction < 1.0 && std::isfinite(p.remainingSeconds))
         text += tr(", %1 left").arg(duration(p.remainingSeconds));
     text += tr(" (%1 elapsed)").arg(duration(p.elapsedSeconds));
     m_progressText->setText(text);
@@ -193,9 +204,16 @@ void RunPanel::showResult(const ExperimentResult& result)
     if (wasStopped(result)) {
         const int finished = result.details.value(QStringLiteral("finished")).toInt(-1);
         const int total = result.details.value(QStringLiteral("total")).toInt(-1);
-        m_progressText->setText(finished >= 0
-                ? tr("%1 stopped: kept %2 of %3 points").arg(result.experiment).arg(finished).arg(total)
-                : tr("%1 stopped: kept %2 rows").arg(result.experiment).arg(result.independent.size()));
+        if (finished >= 0 && m_lastProgress.totalIsLimit) // a fit: the estimate it reached
+            m_progressText->setText(tr("%1 stopped after %2 of at most %3 %4: kept the estimate so far")
+                                        .arg(result.experiment)
+                                        .arg(finished)
+                                        .arg(total)
+                                        .arg(m_lastProgress.counted));
+        else
+            m_progressText->setText(finished >= 0
+                    ? tr("%1 stopped: kept %2 of %3 points").arg(result.experiment).arg(finished).arg(total)
+                    : tr("%1 stopped: kept %2 rows").arg(result.experiment).arg(result.independent.size()));
     } else {
         m_progress->setValue(m_progress->maximum());
         m_progressText->setText(tr("%1 done").arg(result.experiment));
