@@ -20,6 +20,12 @@ option(PAYNTER_GUI "Build the paynter GUI program (its window is in the widgets 
 add_library(paynter_common INTERFACE)
 add_library(Paynter::Common ALIAS paynter_common)
 target_compile_options(paynter_common INTERFACE -Wall -Wextra -Wpedantic)
+# A switch over every value of an enum has no default: so that -Wswitch names the switch a new
+# value (an element or experiment kind) must be added to. GCC has no such warning; the clang
+# tree of scripts/test checks it.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(paynter_common INTERFACE -Wcovered-switch-default)
+endif()
 if(PAYNTER_WERROR)
   target_compile_options(paynter_common INTERFACE -Werror)
 endif()

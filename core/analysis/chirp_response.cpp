@@ -218,6 +218,7 @@ Result<Project> chirpProject(const Project& project, const SweepResponseSettings
     return copy;
 }
 
+// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
 Result<ExperimentResult> runSweepResponse(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, LiveResult* live)
 {

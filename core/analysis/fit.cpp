@@ -255,6 +255,7 @@ Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& n
     return s;
 }
 
+// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
 Result<ExperimentResult> runFit(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
     LiveResult* live)

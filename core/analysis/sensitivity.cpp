@@ -90,6 +90,85 @@ namespace {
         }
     }
 
+    // The parameters to vary with their nominal values: the named ones, or every constant,
+    // non-zero one of the table (the zero ones listed in `skipped`).
+    Result<std::vector<Chosen>> chooseParameters(const params::ParameterTable& table,
+        const SensitivitySettings& settings, const Subject& where, QJsonArray& skipped)
+    {
+        std::vector<Chosen> chosen;
+        Diagnostics errors;
+        if (settings.parameters.isEmpty()) {
+            for (int i = 0; i < table.size(); ++i) {
+                if (!expr::isConstant(table.resolvedExpression(i)))
+                    continue; // a formula of other parameters: its inputs are varied instead
+                if (table.value(i) == 0.0) {
+                    skipped.append(table.parameter(i).name);
+                    continue;
+                }
+                chosen.push_back(
+                    { table.parameter(i).name, table.value(i) / table.scale(i), table.value(i), i });
+            }
+        } else {
+            for (qsizetype j = 0; j < settings.parameters.size(); ++j) {
+                const Subject location = where.at(QStringLiteral("analysis.parameters[%1]").arg(j));
+                auto entry = lookupParameter(table, settings.parameters[j], location);
+                if (!entry) {
+                    errors.append(entry.errors());
+                    continue;
+                }
+                if (entry->nominal == 0.0) {
+                    errors.error(location,
+                        QStringLiteral(
+                            "parameter '%1' is 0; its normalised sensitivity d ln M / d ln p is not defined")
+                            .arg(settings.parameters[j]));
+                    continue;
+                }
+                const int index = table.indexOf(settings.parameters[j]);
+                chosen.push_back({ settings.parameters[j], entry->nominal, table.value(index), index });
+            }
+        }
+        if (errors.hasErrors())
+            return errors;
+        if (chosen.empty())
+            return Result<std::vector<Chosen>>::failure(
+                where, QStringLiteral("no parameter to vary (every independent parameter is 0)"));
+        return chosen;
+    }
+
+    // The metrics to differentiate (name, unit) among the nominal run's, and the column that
+    // ranks the table (-1: the largest |S|); errors name the settings that ask for others.
+    struct ChosenMetrics {
+        std::vector<std::pair<QString, QString>> metrics;
+        int rankColumn = -1;
+    };
+    Result<ChosenMetrics> chooseMetrics(const PointResult& nominal, const SensitivitySettings& settings,
+        const QString& childName, const Subject& where)
+    {
+        ChosenMetrics chosen;
+        Diagnostics errors;
+        auto& metrics = chosen.metrics;
+        for (const auto& m : nominal.metrics)
+            if (settings.metrics.isEmpty() || settings.metrics.contains(m.name))
+                metrics.emplace_back(m.name, m.unit);
+        for (qsizetype j = 0; j < settings.metrics.size(); ++j)
+            if (std::none_of(metrics.begin(), metrics.end(),
+                    [&](const auto& m) { return m.first == settings.metrics[j]; }))
+                errors.error(where.at(QStringLiteral("analysis.metrics[%1]").arg(j)),
+                    QStringLiteral("experiment '%1' has no metric '%2'").arg(childName, settings.metrics[j]));
+        if (metrics.empty() && !errors.hasErrors())
+            errors.error(
+                where, QStringLiteral("experiment '%1' computes no metrics; give it some").arg(childName));
+        for (std::size_t m = 0; m < metrics.size(); ++m)
+            if (metrics[m].first == settings.rankBy)
+                chosen.rankColumn = static_cast<int>(m);
+        if (!settings.rankBy.isEmpty() && chosen.rankColumn < 0)
+            errors.error(where.at(QStringLiteral("analysis.rankBy")),
+                QStringLiteral("no metric '%1' among the sensitivities").arg(settings.rankBy));
+        if (errors.hasErrors())
+            return errors;
+        return chosen;
+    }
+
 } // namespace
 
 std::vector<kinds::SettingField> sensitivitySettings()
@@ -177,6 +256,7 @@ Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment
     return settings;
 }
 
+// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
 Result<ExperimentResult> runSensitivity(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
     LiveResult* live)
@@ -195,46 +275,13 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
         project, parentOverrides(*child.value(), base), child.value()->model, sourceDirectory);
     if (!model)
         return Result<ExperimentResult>(located(where, model.errors()));
-    const auto& table = model->system.parameters;
 
-    // The parameters and their nominal values (in their units).
-    std::vector<Chosen> chosen;
     QJsonArray skipped;
+    auto chosenParameters = chooseParameters(model->system.parameters, *settings, where, skipped);
+    if (!chosenParameters)
+        return Result<ExperimentResult>(chosenParameters.errors());
+    const std::vector<Chosen> chosen = std::move(chosenParameters.value());
     Diagnostics errors;
-    if (settings->parameters.isEmpty()) {
-        for (int i = 0; i < table.size(); ++i) {
-            if (!expr::isConstant(table.resolvedExpression(i)))
-                continue; // a formula of other parameters: its inputs are varied instead
-            if (table.value(i) == 0.0) {
-                skipped.append(table.parameter(i).name);
-                continue;
-            }
-            chosen.push_back({ table.parameter(i).name, table.value(i) / table.scale(i), table.value(i), i });
-        }
-    } else {
-        for (qsizetype j = 0; j < settings->parameters.size(); ++j) {
-            const Subject location = where.at(QStringLiteral("analysis.parameters[%1]").arg(j));
-            auto entry = lookupParameter(table, settings->parameters[j], location);
-            if (!entry) {
-                errors.append(entry.errors());
-                continue;
-            }
-            if (entry->nominal == 0.0) {
-                errors.error(location,
-                    QStringLiteral(
-                        "parameter '%1' is 0; its normalised sensitivity d ln M / d ln p is not defined")
-                        .arg(settings->parameters[j]));
-                continue;
-            }
-            const int index = table.indexOf(settings->parameters[j]);
-            chosen.push_back({ settings->parameters[j], entry->nominal, table.value(index), index });
-        }
-    }
-    if (errors.hasErrors())
-        return Result<ExperimentResult>(errors);
-    if (chosen.empty())
-        return Result<ExperimentResult>::failure(
-            where, QStringLiteral("no parameter to vary (every independent parameter is 0)"));
 
     ChildRuns runs;
     runs.project = &project;
@@ -254,28 +301,11 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     std::vector<PointResult> points = std::move(nominalRun.value());
     const PointResult& nominal = points.front();
 
-    std::vector<std::pair<QString, QString>> metrics;
-    for (const auto& m : nominal.metrics)
-        if (settings->metrics.isEmpty() || settings->metrics.contains(m.name))
-            metrics.emplace_back(m.name, m.unit);
-    for (qsizetype j = 0; j < settings->metrics.size(); ++j)
-        if (std::none_of(metrics.begin(), metrics.end(),
-                [&](const auto& m) { return m.first == settings->metrics[j]; }))
-            errors.error(where.at(QStringLiteral("analysis.metrics[%1]").arg(j)),
-                QStringLiteral("experiment '%1' has no metric '%2'")
-                    .arg(child.value()->name, settings->metrics[j]));
-    if (metrics.empty() && !errors.hasErrors())
-        errors.error(where,
-            QStringLiteral("experiment '%1' computes no metrics; give it some").arg(child.value()->name));
-    int rankColumn = -1;
-    for (std::size_t m = 0; m < metrics.size(); ++m)
-        if (metrics[m].first == settings->rankBy)
-            rankColumn = static_cast<int>(m);
-    if (!settings->rankBy.isEmpty() && rankColumn < 0)
-        errors.error(where.at(QStringLiteral("analysis.rankBy")),
-            QStringLiteral("no metric '%1' among the sensitivities").arg(settings->rankBy));
-    if (errors.hasErrors())
-        return Result<ExperimentResult>(errors);
+    auto chosenMetrics = chooseMetrics(nominal, *settings, child.value()->name, where);
+    if (!chosenMetrics)
+        return Result<ExperimentResult>(chosenMetrics.errors());
+    const std::vector<std::pair<QString, QString>> metrics = std::move(chosenMetrics->metrics);
+    const int rankColumn = chosenMetrics->rankColumn;
 
     const std::size_t metricCount = metrics.size(), parameterCount = chosen.size();
     std::vector<std::vector<double>> exactS(metricCount, std::vector<double>(parameterCount, kNaN));

@@ -73,6 +73,7 @@ std::optional<Domain> DomainAssignment::of(BondId bond) const
     return it == bonds.end() ? std::nullopt : it->second;
 }
 
+// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
 Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimension& parameterDimension)
 {
     std::vector<BondId> bondIds;

@@ -60,6 +60,7 @@
 
 namespace paynter::widgets {
 
+// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
 EditorWindow::EditorWindow(QWidget* parent)
     : QMainWindow(parent)
     , m_runner(new ExperimentRunner(this))

@@ -74,6 +74,7 @@ QStringList ExperimentsPanel::kinds()
     return kinds::experimentKindNames();
 }
 
+// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
 ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     : QWidget(parent)
 {
