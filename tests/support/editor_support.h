@@ -3,6 +3,7 @@
 #include "support/testsupport.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/experiments_panel.h"
+#include "widgets/editor/graph_scene.h"
 #include "widgets/editor/parameter_table_model.h"
 
 #include <QApplication>
@@ -119,6 +120,15 @@ inline void press(widgets::EditorWindow& window, QKeySequence::StandardKey key)
     const QKeyCombination combination = QKeySequence(key)[0];
     QWidget* target = QApplication::focusWidget() ? QApplication::focusWidget() : &window;
     QTest::keyClick(target, combination.key(), combination.keyboardModifiers());
+}
+
+// The name of the one element selected on the canvas, or "N selected".
+inline QString selectedElementName(widgets::EditorWindow& window)
+{
+    const auto& selected = window.scene()->selectedElements();
+    if (selected.size() != 1)
+        return QStringLiteral("%1 selected").arg(selected.size());
+    return window.document()->project().graph.element(selected.front())->name;
 }
 
 inline bool showAndActivate(widgets::EditorWindow& window)

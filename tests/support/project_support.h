@@ -2,6 +2,7 @@
 // Helpers for tests that load projects and run experiments.
 #include "core/experiment/transient.h"
 #include "core/io/project_file.h"
+#include "core/io/result_files.h"
 #include "support/testsupport.h"
 
 #include <QTest>
@@ -16,6 +17,18 @@ inline Project loadExample(const QString& relative)
     if (!project)
         qFatal("cannot load %s: %s", qPrintable(relative), qPrintable(project.errorText()));
     return project.value();
+}
+
+// True when the two results write the same files, byte for byte (CSV, JSON and tables).
+inline bool sameResultFiles(const ExperimentResult& a, const ExperimentResult& b)
+{
+    if (io::resultCsv(a) != io::resultCsv(b) || io::resultJson(a) != io::resultJson(b)
+        || a.tables.size() != b.tables.size())
+        return false;
+    for (std::size_t t = 0; t < a.tables.size(); ++t)
+        if (io::tableCsv(a.tables[t]) != io::tableCsv(b.tables[t]))
+            return false;
+    return true;
 }
 
 // A metric's SI value in a result; NaN when it has none.

@@ -23,17 +23,6 @@ using namespace paynter;
 
 namespace {
 
-bool sameBytes(const ExperimentResult& a, const ExperimentResult& b)
-{
-    if (io::resultCsv(a) != io::resultCsv(b) || io::resultJson(a) != io::resultJson(b)
-        || a.tables.size() != b.tables.size())
-        return false;
-    for (std::size_t t = 0; t < a.tables.size(); ++t)
-        if (io::tableCsv(a.tables[t]) != io::tableCsv(b.tables[t]))
-            return false;
-    return true;
-}
-
 const ResultTable* tableNamed(const ExperimentResult& result, const QString& name)
 {
     for (const ResultTable& table : result.tables)
@@ -139,13 +128,13 @@ private Q_SLOTS:
             qPrintable(QStringLiteral("%1 -> %2").arg(rms.front()).arg(rms.back())));
 
         // The last one is the result, which has no history table and is the same without a view.
-        QVERIFY(sameBytes(seen.partials.back(), result.value()));
-        QVERIFY(sameBytes(live.snapshot(), result.value()));
+        QVERIFY(test::sameResultFiles(seen.partials.back(), result.value()));
+        QVERIFY(test::sameResultFiles(live.snapshot(), result.value()));
         QVERIFY(result->tables.empty());
         QCOMPARE(live.progress().fraction, 1.0);
         auto unwatched = runExperiment(p, fit, {}, nullptr, dir.path());
         QVERIFY2(unwatched.ok(), qPrintable(unwatched.errorText()));
-        QVERIFY(sameBytes(unwatched.value(), result.value()));
+        QVERIFY(test::sameResultFiles(unwatched.value(), result.value()));
     }
 
     void aStoppedFitKeepsItsEstimateSoFar()
@@ -288,11 +277,11 @@ private Q_SLOTS:
         QCOMPARE(lastPartial->tables[0].columns.size(), result->tables[0].columns.size());
         QVERIFY(lastPartial->metrics.isEmpty());
         // The last is the result, the same as without a view.
-        QVERIFY(sameBytes(*last, result.value()));
-        QVERIFY(sameBytes(live.snapshot(), result.value()));
+        QVERIFY(test::sameResultFiles(*last, result.value()));
+        QVERIFY(test::sameResultFiles(live.snapshot(), result.value()));
         auto unwatched = runExperiment(p, sweep);
         QVERIFY2(unwatched.ok(), qPrintable(unwatched.errorText()));
-        QVERIFY(sameBytes(unwatched.value(), result.value()));
+        QVERIFY(test::sameResultFiles(unwatched.value(), result.value()));
         // From the whole record, the running integrals give the result's estimate up to rounding.
         if (lastPartial->tables[0].columns[0].values.size() == result->tables[0].columns[0].values.size()) {
             const auto& shown = test::column(*lastPartial, QStringLiteral("displacement |H|")).values;

@@ -6,6 +6,7 @@
 #include "core/experiment/live_result.h"
 #include "core/io/result_files.h"
 #include "core/kinds/run_experiment.h"
+#include "support/project_support.h"
 #include "support/testsupport.h"
 
 #include <QTest>
@@ -56,17 +57,6 @@ Result<ExperimentResult> runWatched(const Project& project, const QString& name,
     return runExperiment(project, *project.experiment(name), {}, cancel, {}, &live);
 }
 
-bool sameBytes(const ExperimentResult& a, const ExperimentResult& b)
-{
-    if (io::resultCsv(a) != io::resultCsv(b) || io::resultJson(a) != io::resultJson(b)
-        || a.tables.size() != b.tables.size())
-        return false;
-    for (std::size_t t = 0; t < a.tables.size(); ++t)
-        if (io::tableCsv(a.tables[t]) != io::tableCsv(b.tables[t]))
-            return false;
-    return true;
-}
-
 } // namespace
 
 class TestLiveStudy : public QObject {
@@ -104,8 +94,8 @@ private Q_SLOTS:
             QCOMPARE(seen.partials[k].experiment, experiment);
             QCOMPARE(seen.partials[k].kind, result->kind);
         }
-        QVERIFY(sameBytes(seen.partials.back(), result.value()));
-        QVERIFY(sameBytes(live.snapshot(), result.value()));
+        QVERIFY(test::sameResultFiles(seen.partials.back(), result.value()));
+        QVERIFY(test::sameResultFiles(live.snapshot(), result.value()));
         QVERIFY(!wasStopped(live.snapshot()));
         const RunProgress end = live.progress();
         QCOMPARE(end.finished, children);

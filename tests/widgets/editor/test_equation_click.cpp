@@ -34,14 +34,6 @@ bool clickLine(EditorWindow& window, const QString& start)
     return false;
 }
 
-QString selectedName(EditorWindow& window)
-{
-    const auto& selected = window.scene()->selectedElements();
-    if (selected.size() != 1)
-        return QStringLiteral("%1 selected").arg(selected.size());
-    return window.document()->project().graph.element(selected.front())->name;
-}
-
 } // namespace
 
 class TestEquationClick : public QObject {
@@ -62,9 +54,9 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(text->toPlainText().contains(QStringLiteral("C1.e = ")), 5000);
         QVERIFY(window.scene()->selectedElements().empty()); // the listing's own refresh selects nothing
         QVERIFY(clickLine(window, QStringLiteral("C1.e = ")));
-        QCOMPARE(selectedName(window), QStringLiteral("C1"));
+        QCOMPARE(test::selectedElementName(window), QStringLiteral("C1"));
         QVERIFY(clickLine(window, QStringLiteral("R1.")));
-        QCOMPARE(selectedName(window), QStringLiteral("R1"));
+        QCOMPARE(test::selectedElementName(window), QStringLiteral("R1"));
         QCOMPARE(window.undoStack().count(), 0); // selecting edits nothing
     }
 
@@ -80,7 +72,7 @@ private Q_SLOTS:
         text->parentWidget()->raise();
         QTRY_VERIFY_WITH_TIMEOUT(text->toPlainText().contains(QStringLiteral("pzt_I.")), 10000);
         QVERIFY(clickLine(window, QStringLiteral("pzt_I.")));
-        QCOMPARE(selectedName(window), QStringLiteral("pzt_I"));
+        QCOMPARE(test::selectedElementName(window), QStringLiteral("pzt_I"));
         test::screenshot(window, QStringLiteral("equation-click-flagship"));
     }
 };

@@ -66,14 +66,6 @@ bool doubleClickLine(MessagesPane* pane, const QString& text)
     return false;
 }
 
-QString selectedName(EditorWindow& window)
-{
-    const auto& selected = window.scene()->selectedElements();
-    if (selected.size() != 1)
-        return QStringLiteral("%1 selected").arg(selected.size());
-    return window.document()->project().graph.element(selected.front())->name;
-}
-
 } // namespace
 
 class TestMessagesPane : public QObject {
@@ -96,7 +88,7 @@ private Q_SLOTS:
             pane->toPlainText().contains(QStringLiteral("element 'C1'")), qPrintable(pane->toPlainText()));
         QVERIFY(window.scene()->selectedElements().empty());
         QVERIFY(doubleClickLine(pane, QStringLiteral("element 'C1'")));
-        QCOMPARE(selectedName(window), QStringLiteral("C1"));
+        QCOMPARE(test::selectedElementName(window), QStringLiteral("C1"));
         test::screenshot(window, QStringLiteral("messages-element"));
 
         // Below the last line there is no message: nothing changes.
