@@ -299,7 +299,7 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
             where, QStringLiteral("the chirp signal '%1' has no variable in the model").arg(recorded));
     for (const MetricSpec& spec : experiment.metrics)
         if (!sweepResponseMetricKinds().contains(spec.kind))
-            errors.error(QStringLiteral("%1: metric '%2'").arg(where.text(), spec.name),
+            errors.error(where.at(QStringLiteral("metric '%1'").arg(spec.name)),
                 QStringLiteral("unknown metric kind '%1' (a sweep_response experiment computes: %2)")
                     .arg(spec.kind, sweepResponseMetricKinds().join(QStringLiteral(", "))));
     auto grid = frequencyPoints(settings->grid, fmin, fmax, where.at(QStringLiteral("analysis.fmin")).text());
@@ -438,7 +438,7 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
                     chosen = &e;
         }
         if (!chosen) {
-            errors.error(QStringLiteral("%1: metric '%2'").arg(where.text(), spec.name),
+            errors.error(where.at(QStringLiteral("metric '%1'").arg(spec.name)),
                 QStringLiteral("output '%1' is not among the analysis's outputs").arg(spec.output));
             continue;
         }
