@@ -16,6 +16,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <random>
 #include <thread>
 
@@ -256,8 +257,12 @@ private Q_SLOTS:
             frequencies.front(), frequencies[frequencies.size() / 2], frequencies.back());
         QVERIFY(frequencies.size() >= 4);
         QVERIFY(std::is_sorted(frequencies.begin(), frequencies.end()));
-        QVERIFY(frequencies.front() < frequencies[frequencies.size() / 2]);
-        QVERIFY(frequencies[frequencies.size() / 2] < frequencies.back());
+        // It grows: some partial shows more than the first and fewer than the final (not the
+        // median one: a slow machine, as under the sanitizers, publishes many partials after
+        // the chirp has passed every frequency).
+        QVERIFY(frequencies.front() < frequencies.back());
+        QVERIFY(std::any_of(frequencies.begin(), frequencies.end(),
+            [&](std::size_t n) { return n > frequencies.front() && n < frequencies.back(); }));
         QCOMPARE(frequencies.back(), result->independent.size());
         // Progress is the time simulated of 0..40 s.
         for (std::size_t i = 0; i + 1 < progress.size(); ++i) {
