@@ -16,12 +16,27 @@ target_precompile_headers(paynter_test_pch PRIVATE
   <Eigen/Dense> <algorithm> <cmath> <functional> <map> <memory> <optional> <vector>
   [["core/experiment/transient.h"]] [["core/io/project_file.h"]])
 
+# The same for the widget tests: Qt Widgets, Qt Test's widget events and QCustomPlot.
+add_library(paynter_widget_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/support/precompiled.cpp)
+target_link_libraries(paynter_widget_test_pch PRIVATE Paynter::Core Paynter::Widgets Qt6::Test paynter_common)
+target_include_directories(paynter_widget_test_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(paynter_widget_test_pch PRIVATE
+  PAYNTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PAYNTER_CLI_PATH="$<TARGET_FILE:paynter-cli>")
+target_precompile_headers(paynter_widget_test_pch PRIVATE
+  <QTest> <QSignalSpy> <QTemporaryDir> <QApplication> <QAction> <QLineEdit> <QToolButton> <QMenu>
+  <QGraphicsView> <QTableView> <QMainWindow> <QUndoStack> <QJsonObject> <QJsonArray> <Eigen/Dense>
+  <cmath> <functional> <map> <memory> <optional> <vector>
+  [["core/experiment/transient.h"]] [["core/io/project_file.h"]] [["widgets/plots/qcustomplot_include.h"]]
+  [["widgets/editor/editor_window.h"]])
+
 foreach(test_source ${PAYNTER_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source} ${CMAKE_CURRENT_SOURCE_DIR}/support/testsupport.h)
   target_link_libraries(${test_name} PRIVATE Paynter::Core Qt6::Test paynter_common)
   if(test_source MATCHES "/tests/widgets/") # drawing tests (QTEST_MAIN, offscreen)
     target_link_libraries(${test_name} PRIVATE Paynter::Widgets)
+    target_precompile_headers(${test_name} REUSE_FROM paynter_widget_test_pch)
   elseif(NOT test_name MATCHES "^(test_kill_during_save|test_state_jacobian)$")
     target_precompile_headers(${test_name} REUSE_FROM paynter_test_pch)
   endif()
@@ -30,6 +45,10 @@ foreach(test_source ${PAYNTER_TEST_SOURCES})
     PAYNTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PAYNTER_CLI_PATH="$<TARGET_FILE:paynter-cli>")
   add_dependencies(${test_name} paynter-cli)
+  # Each test includes its own moc file, so AUTOMOC's mocs_compilation.cpp is empty: without the
+  # precompiled header it compiles in no time (with it, a second each, 80 s of a build).
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${test_name}_autogen/mocs_compilation.cpp
+    TARGET_DIRECTORY ${test_name} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   add_test(NAME ${test_name} COMMAND ${test_name})
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C" TIMEOUT 300)
 endforeach()
