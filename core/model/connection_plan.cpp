@@ -1,5 +1,7 @@
 #include "core/model/connection_plan.h"
 
+#include "core/util/text.h"
+
 #include <algorithm>
 
 namespace paynter {
@@ -76,25 +78,48 @@ namespace {
                                     .arg(ports.join(QStringLiteral(", "))));
     }
 
+    QStringList instancePorts(const Element& element, const DefinitionLookup& definitions, PortKind kind)
+    {
+        QStringList names;
+        if (const auto definition = definitions ? definitions(element) : std::nullopt)
+            for (const SubmodelPort& port : definition->ports)
+                if (port.kind == kind)
+                    names << port.name;
+        return names;
+    }
+
     int inputPortCount(const Element& element, const DefinitionLookup& definitions)
     {
         if (!isSubmodelInstance(element.kind))
             return kindInfo(element.kind).signalInputs;
-        const auto definition = definitions ? definitions(element) : std::nullopt;
-        if (!definition)
-            return 0;
-        return static_cast<int>(std::count_if(definition->ports.begin(), definition->ports.end(),
-            [](const SubmodelPort& p) { return p.kind == PortKind::Input; }));
+        return static_cast<int>(instancePorts(element, definitions, PortKind::Input).size());
     }
 
     bool givesSignal(const Element& element, const DefinitionLookup& definitions)
     {
         if (!isSubmodelInstance(element.kind))
             return kindInfo(element.kind).hasSignalOutput;
-        const auto definition = definitions ? definitions(element) : std::nullopt;
-        return definition
-            && std::any_of(definition->ports.begin(), definition->ports.end(),
-                [](const SubmodelPort& p) { return p.kind == PortKind::Output; });
+        return !instancePorts(element, definitions, PortKind::Output).isEmpty();
+    }
+
+    // The instance output a signal from `from` reads: the one asked for, or its only one.
+    Result<QString> chooseSourcePort(
+        const Element& from, const QString& asked, const DefinitionLookup& definitions)
+    {
+        if (!isSubmodelInstance(from.kind))
+            return QString();
+        const QStringList outputs = instancePorts(from, definitions, PortKind::Output);
+        if (asked.isEmpty()) {
+            if (outputs.size() == 1)
+                return outputs.front();
+            return Result<QString>::failure(where(from),
+                QStringLiteral("has the outputs %1: start the signal at one of them")
+                    .arg(outputs.join(QStringLiteral(", "))));
+        }
+        if (!outputs.contains(asked))
+            return Result<QString>::failure(where(from),
+                QStringLiteral("has no output '%1' (outputs: %2)").arg(asked, text::listOrNone(outputs)));
+        return asked;
     }
 
 } // namespace
@@ -117,9 +142,20 @@ QStringList powerPorts(const Element& element, const DefinitionLookup& definitio
     return ports;
 }
 
-bool isSignalConnection(const Element& from, const Element& to)
+bool isSignalConnection(const Element& from, const QString& fromPort, const Element& to,
+    const QString& toPort, const DefinitionLookup& definitions)
 {
-    return isSignalBlock(from.kind) || isSignalBlock(to.kind);
+    if (isSignalBlock(from.kind) || isSignalBlock(to.kind))
+        return true;
+    // An instance's signal port, or an instance with signal ports only.
+    auto signalOnly = [&](const Element& e, const QString& port, PortKind kind) {
+        if (!isSubmodelInstance(e.kind))
+            return false;
+        if (!port.isEmpty())
+            return instancePorts(e, definitions, kind).contains(port);
+        return powerPorts(e, definitions).isEmpty() && !instancePorts(e, definitions, kind).isEmpty();
+    };
+    return signalOnly(from, fromPort, PortKind::Output) || signalOnly(to, toPort, PortKind::Input);
 }
 
 Result<Bond> planBond(const Graph& graph, ElementId fromId, const QString& fromPort, ElementId toId,
@@ -143,10 +179,10 @@ Result<Bond> planBond(const Graph& graph, ElementId fromId, const QString& fromP
     return bond;
 }
 
-Result<std::vector<ElementId>> planSignal(
-    const Graph& graph, ElementId fromId, ElementId toId, const DefinitionLookup& definitions)
+Result<SignalPlan> planSignal(const Graph& graph, ElementId fromId, const QString& fromPort, ElementId toId,
+    const QString& toPort, const DefinitionLookup& definitions)
 {
-    using R = Result<std::vector<ElementId>>;
+    using R = Result<SignalPlan>;
     const Element* from = graph.element(fromId);
     const Element* to = graph.element(toId);
     if (!from || !to)
@@ -160,15 +196,63 @@ Result<std::vector<ElementId>> planSignal(
     if (inputs == 0)
         return R::failure(
             where(*to), QStringLiteral("a %1 takes no signal input").arg(kindInfo(to->kind).displayName));
-    if (std::find(to->inputs.begin(), to->inputs.end(), fromId) != to->inputs.end())
-        return R::failure(where(*to), QStringLiteral("reads '%1' already").arg(from->name));
+    auto sourcePort = chooseSourcePort(*from, fromPort, definitions);
+    if (!sourcePort)
+        return sourcePort.errors();
+    std::vector<QString> ports = to->inputSourcePorts();
+    for (std::size_t k = 0; k < to->inputs.size(); ++k)
+        if (to->inputs[k] == fromId && ports[k] == sourcePort.value())
+            return R::failure(where(*to),
+                sourcePort->isEmpty() ? QStringLiteral("reads '%1' already").arg(from->name)
+                                      : QStringLiteral("reads '%1.%2' already").arg(from->name, *sourcePort));
     if (inputs > 0 && static_cast<int>(to->inputs.size()) >= inputs)
         return R::failure(where(*to),
             QStringLiteral("every signal input is connected already (%1 of %1); delete one first")
                 .arg(inputs));
-    std::vector<ElementId> result = to->inputs;
-    result.push_back(fromId);
-    return result;
+    if (isSubmodelInstance(to->kind) && !toPort.isEmpty()) {
+        // An instance's inputs are read in the order of its ports, so the next one is fed.
+        const QStringList names = instancePorts(*to, definitions, PortKind::Input);
+        if (!names.contains(toPort))
+            return R::failure(where(*to),
+                QStringLiteral("has no input '%1' (inputs: %2)")
+                    .arg(toPort, names.join(QStringLiteral(", "))));
+        const QString next = names[static_cast<qsizetype>(to->inputs.size())];
+        if (toPort != next)
+            return R::failure(where(*to),
+                QStringLiteral("input '%1' is %2; its inputs are connected in order, and the next is '%3'")
+                    .arg(toPort,
+                        names.indexOf(toPort) < static_cast<qsizetype>(to->inputs.size())
+                            ? QStringLiteral("connected already")
+                            : QStringLiteral("not next"),
+                        next));
+    }
+    SignalPlan plan;
+    plan.inputs = to->inputs;
+    plan.inputs.push_back(fromId);
+    ports.push_back(sourcePort.value());
+    plan.sourcePorts = std::move(ports);
+    return plan;
+}
+
+SignalEnds signalEnds(
+    const Graph& graph, const Element& consumer, std::size_t k, const DefinitionLookup& definitions)
+{
+    SignalEnds ends;
+    if (k >= consumer.inputs.size())
+        return ends;
+    if (const Element* source = graph.element(consumer.inputs[k]);
+        source && isSubmodelInstance(source->kind)) {
+        ends.sourcePort = consumer.settings.value(inputSourcePortKey(k));
+        if (ends.sourcePort.isEmpty())
+            if (const QStringList outputs = instancePorts(*source, definitions, PortKind::Output);
+                outputs.size() == 1)
+                ends.sourcePort = outputs.front();
+    }
+    if (isSubmodelInstance(consumer.kind))
+        if (const QStringList inputs = instancePorts(consumer, definitions, PortKind::Input);
+            static_cast<qsizetype>(k) < inputs.size())
+            ends.inputPort = inputs[static_cast<qsizetype>(k)];
+    return ends;
 }
 
 } // namespace paynter

@@ -13,7 +13,9 @@
 //
 // Signals: the drag's start must give a signal (a block with an output, a sensor, an instance
 // with an output port) and its end take one (a modulated source or two-port, a block with
-// inputs, an instance with an input port); a full input list is refused.
+// inputs, an instance with an input port); a full input list is refused. A signal from an
+// instance reads the output port the drag starts at (kept in the reader's "inputK" setting,
+// as the file format has it), which may be left out when the instance has one output.
 #include "core/model/project.h"
 #include "core/util/result.h"
 
@@ -32,15 +34,35 @@ std::optional<SubmodelDefinition> localDefinition(const Project& project, const 
 // The power ports of an element: "p"; "p1", "p2"; or an instance's power ports.
 QStringList powerPorts(const Element& element, const DefinitionLookup& definitions);
 
-// True if a drag from `from` to `to` draws a signal connection rather than a bond.
-bool isSignalConnection(const Element& from, const Element& to);
+// True if a drag from `from` (at `fromPort`, "" = its outline) to `to` draws a signal
+// connection rather than a bond: one end is a signal block, or an instance's signal port, or an
+// instance with signal ports only.
+bool isSignalConnection(const Element& from, const QString& fromPort, const Element& to,
+    const QString& toPort, const DefinitionLookup& definitions);
 
 // The bond a drag makes in `graph`; fromPort/toPort "" = choose.
 Result<Bond> planBond(const Graph& graph, ElementId from, const QString& fromPort, ElementId to,
     const QString& toPort, const DefinitionLookup& definitions);
 
-// The inputs of `to` after the signal of `from` is connected to it.
-Result<std::vector<ElementId>> planSignal(
-    const Graph& graph, ElementId from, ElementId to, const DefinitionLookup& definitions);
+// The signal inputs of `to` after the drawn signal is connected: its inputs with the new one
+// last, and the instance output each reads (Element::setInputs).
+struct SignalPlan {
+    std::vector<ElementId> inputs;
+    std::vector<QString> sourcePorts;
+};
+
+// fromPort: the output of an instance `from` ("" = its only one); toPort: the input of an
+// instance `to` ("" = the next free one; its inputs are fed in the order of its ports).
+Result<SignalPlan> planSignal(const Graph& graph, ElementId from, const QString& fromPort, ElementId to,
+    const QString& toPort, const DefinitionLookup& definitions);
+
+// Where signal input k of `consumer` is drawn: the output port of its source when that is an
+// instance, and the consumer's input port when it is one ("" for plain elements).
+struct SignalEnds {
+    QString sourcePort;
+    QString inputPort;
+};
+SignalEnds signalEnds(
+    const Graph& graph, const Element& consumer, std::size_t k, const DefinitionLookup& definitions);
 
 } // namespace paynter

@@ -227,9 +227,19 @@ bool Document::removeElement(ElementId id)
     for (auto& [otherId, other] : m_project.graph.elements) {
         if (otherId == id)
             continue;
-        const auto removed = std::erase(other.inputs, id);
-        if (removed > 0)
-            Q_EMIT elementChanged(otherId, ElementChange::Inputs);
+        if (std::find(other.inputs.begin(), other.inputs.end(), id) == other.inputs.end())
+            continue;
+        // The instance output each remaining input reads moves with it.
+        std::vector<ElementId> sources;
+        std::vector<QString> ports;
+        const std::vector<QString> before = other.inputSourcePorts();
+        for (std::size_t k = 0; k < other.inputs.size(); ++k)
+            if (other.inputs[k] != id) {
+                sources.push_back(other.inputs[k]);
+                ports.push_back(before[k]);
+            }
+        other.setInputs(std::move(sources), ports);
+        Q_EMIT elementChanged(otherId, ElementChange::Inputs);
     }
     m_project.graph.elements.erase(id);
     Q_EMIT elementRemoved(id);
@@ -400,12 +410,15 @@ bool Document::setElementLaw(ElementId id, const QString& law)
     return true;
 }
 
-bool Document::setElementInputs(ElementId id, std::vector<ElementId> inputs)
+bool Document::setElementInputs(ElementId id, std::vector<ElementId> inputs, std::vector<QString> sourcePorts)
 {
     Element* element = findElement(id);
-    if (!element || element->inputs == inputs || !inputsExist(inputs))
+    if (!element || !inputsExist(inputs))
         return false;
-    element->inputs = std::move(inputs);
+    sourcePorts.resize(inputs.size());
+    if (element->inputs == inputs && element->inputSourcePorts() == sourcePorts)
+        return false;
+    element->setInputs(std::move(inputs), sourcePorts);
     elementChangedInModel(id, ElementChange::Inputs);
     return true;
 }

@@ -82,7 +82,9 @@ public:
     // An empty expression removes the entry, so the kind's default applies again.
     bool setElementParameter(ElementId id, const QString& name, const QString& expression);
     bool setElementLaw(ElementId id, const QString& law);
-    bool setElementInputs(ElementId id, std::vector<ElementId> inputs); // refuses missing elements
+    // Refuses missing elements. `sourcePorts` names the output each input reads from a submodel
+    // instance (Element::setInputs), "" or none for the instance's only one.
+    bool setElementInputs(ElementId id, std::vector<ElementId> inputs, std::vector<QString> sourcePorts = {});
     // An empty value removes the setting.
     bool setElementSetting(ElementId id, const QString& key, const QString& value);
 

@@ -33,6 +33,16 @@ struct Element {
 
     // The expression of a parameter, or the kind's default if the element does not set it.
     QString parameterExpression(const QString& parameterName) const;
+
+    // The output port each signal input reads when its source is a submodel instance, aligned
+    // with `inputs`: the settings "input1", "input2", ... ("" = the instance's only output).
+    std::vector<QString> inputSourcePorts() const;
+    // Sets the inputs and their source ports together, so that removing or adding an input
+    // keeps every "inputK" setting on the input it names.
+    void setInputs(std::vector<ElementId> sources, const std::vector<QString>& sourcePorts);
 };
+
+// The settings key naming the instance output that signal input k (0-based) reads.
+QString inputSourcePortKey(std::size_t k);
 
 } // namespace paynter

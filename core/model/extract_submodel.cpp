@@ -332,8 +332,7 @@ namespace {
             if (portFor.size() < 2)
                 return;
             for (const Reading& r : readings)
-                m_result.graph.elements.at(r.reader).settings.insert(
-                    QStringLiteral("input%1").arg(r.input + 1), r.port);
+                m_result.graph.elements.at(r.reader).settings.insert(inputSourcePortKey(r.input), r.port);
         }
 
         // The globals the moved elements use, directly or through other globals.

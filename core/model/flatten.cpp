@@ -266,7 +266,7 @@ namespace {
                 return std::nullopt;
             }
             const Interface& face = m_interfaces[instance->second];
-            const QString key = QStringLiteral("input%1").arg(k + 1);
+            const QString key = inputSourcePortKey(k);
             QString port;
             if (settings.contains(key)) {
                 port = settings.take(key);

@@ -33,10 +33,12 @@ namespace {
 
 } // namespace
 
-ConnectionLayer::ConnectionLayer(const Document& document, ItemLookup items, CausalityLookup causality)
+ConnectionLayer::ConnectionLayer(
+    const Document& document, ItemLookup items, CausalityLookup causality, DefinitionLookup definitions)
     : m_document(document)
     , m_items(std::move(items))
     , m_causality(std::move(causality))
+    , m_definitions(std::move(definitions))
 {
     setZValue(0);
     setAcceptedMouseButtons(Qt::NoButton);
@@ -148,8 +150,9 @@ void ConnectionLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem*, 
     painter->setPen(QPen(QColor(60, 60, 160), 1.0, Qt::DashLine));
     painter->setBrush(QColor(60, 60, 160));
     for (const auto& [elementId, e] : graph.elements)
-        for (ElementId input : e.inputs) {
-            const auto line = between({ input, {} }, { e.id, {} });
+        for (std::size_t k = 0; k < e.inputs.size(); ++k) {
+            const SignalEnds ends = signalEnds(graph, e, k, m_definitions);
+            const auto line = between({ e.inputs[k], ends.sourcePort }, { e.id, ends.inputPort });
             if (!line || line->length() < 1)
                 continue;
             painter->drawLine(*line);

@@ -3,9 +3,10 @@
 // places, so lines follow an element while it is dragged. Bonds: a line with the power's
 // half-arrow at its `to` end and, when causality is known, the causal stroke at the end
 // whose element receives the effort; a bond to an instance starts at the port's mark.
-// Signals: dashed, with a full arrow head. Selected bonds are blue, bonds with a causality
-// problem red (conflict) or orange (derivative causality).
+// Signals: dashed, with a full arrow head, from and to instances' signal ports. Selected bonds are blue,
+// bonds with a causality problem red (conflict) or orange (derivative causality).
 #include "core/causality/causality.h"
+#include "core/model/connection_plan.h"
 #include "core/model/document.h"
 
 #include <QGraphicsItem>
@@ -23,7 +24,8 @@ public:
     using ItemLookup = std::function<ElementItem*(ElementId)>;
     using CausalityLookup = std::function<const causality::Assignment*()>;
 
-    ConnectionLayer(const Document& document, ItemLookup items, CausalityLookup causality);
+    ConnectionLayer(
+        const Document& document, ItemLookup items, CausalityLookup causality, DefinitionLookup definitions);
 
     void refresh(); // geometry or content changed
     void setSelectedBonds(std::set<BondId> bonds);
@@ -43,6 +45,7 @@ private:
     const Document& m_document;
     ItemLookup m_items;
     CausalityLookup m_causality;
+    DefinitionLookup m_definitions;
     QRectF m_bounds;
     std::set<BondId> m_selected;
     std::map<BondId, bool> m_problems;

@@ -169,7 +169,7 @@ RemoveCommand::RemoveCommand(Document& document, std::vector<ElementId> elements
         if (!removed.contains(id)
             && std::any_of(element.inputs.begin(), element.inputs.end(),
                 [&](ElementId in) { return removed.contains(in); }))
-            m_inputsBefore.emplace_back(id, element.inputs);
+            m_inputsBefore.push_back({ id, element.inputs, element.inputSourcePorts() });
     setText(m_elements.size() + m_bonds.size() == 1 && !m_elements.empty()
             ? QStringLiteral("delete %1").arg(m_elements.front().name)
             : QStringLiteral("delete %1 elements, %2 bonds").arg(m_elements.size()).arg(m_bonds.size()));
@@ -193,8 +193,8 @@ void RemoveCommand::undo()
         m_document.addElement(element);
     for (const Bond& bond : m_bonds)
         m_document.addBond(bond);
-    for (const auto& [id, inputs] : m_inputsBefore)
-        m_document.setElementInputs(id, inputs);
+    for (const Inputs& before : m_inputsBefore)
+        m_document.setElementInputs(before.element, before.sources, before.sourcePorts);
 }
 
 PasteCommand::PasteCommand(Document& document, PastePlan plan)
@@ -220,7 +220,8 @@ void PasteCommand::redo()
         added.push_back(id);
     }
     for (const Element& e : m_plan.elements)
-        if (!refused && !e.inputs.empty() && !m_document.setElementInputs(e.id, e.inputs))
+        if (!refused && !e.inputs.empty()
+            && !m_document.setElementInputs(e.id, e.inputs, e.inputSourcePorts()))
             refused = true;
     for (const Bond& b : m_plan.bonds)
         if (!refused && !m_document.addBond(b).valid())
@@ -296,26 +297,30 @@ void AddBondCommand::undo()
     m_document.removeBond(m_bond.id);
 }
 
-SetInputsCommand::SetInputsCommand(Document& document, ElementId element, std::vector<ElementId> inputs)
+SetInputsCommand::SetInputsCommand(
+    Document& document, ElementId element, std::vector<ElementId> inputs, std::vector<QString> sourcePorts)
     : m_document(document)
     , m_element(element)
     , m_after(std::move(inputs))
+    , m_portsAfter(std::move(sourcePorts))
 {
     const Element* e = document.project().graph.element(element);
-    if (e)
+    if (e) {
         m_before = e->inputs;
+        m_portsBefore = e->inputSourcePorts();
+    }
     setText(QStringLiteral("connect signals of %1").arg(e ? e->name : QString()));
 }
 
 void SetInputsCommand::redo()
 {
-    if (!m_document.setElementInputs(m_element, m_after))
+    if (!m_document.setElementInputs(m_element, m_after, m_portsAfter))
         setObsolete(true);
 }
 
 void SetInputsCommand::undo()
 {
-    m_document.setElementInputs(m_element, m_before);
+    m_document.setElementInputs(m_element, m_before, m_portsBefore);
 }
 
 ReverseBondsCommand::ReverseBondsCommand(Document& document, std::vector<BondId> bonds)

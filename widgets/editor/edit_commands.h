@@ -108,7 +108,12 @@ private:
     Document& m_document;
     std::vector<Element> m_elements;
     std::vector<Bond> m_bonds;
-    std::vector<std::pair<ElementId, std::vector<ElementId>>> m_inputsBefore; // of elements that stay
+    struct Inputs {
+        ElementId element;
+        std::vector<ElementId> sources;
+        std::vector<QString> sourcePorts;
+    };
+    std::vector<Inputs> m_inputsBefore; // of elements that stay
 };
 
 // Pasting a fragment (core/model/fragment.h): its elements, then its signal inputs and
@@ -158,7 +163,8 @@ private:
 // Setting the signal inputs of an element (a drawn signal connection, or one removed).
 class SetInputsCommand : public QUndoCommand {
 public:
-    SetInputsCommand(Document& document, ElementId element, std::vector<ElementId> inputs);
+    SetInputsCommand(Document& document, ElementId element, std::vector<ElementId> inputs,
+        std::vector<QString> sourcePorts);
     void redo() override;
     void undo() override;
 
@@ -166,6 +172,7 @@ private:
     Document& m_document;
     ElementId m_element;
     std::vector<ElementId> m_before, m_after;
+    std::vector<QString> m_portsBefore, m_portsAfter;
 };
 
 // Reversing bonds: the assumed power direction (the half-arrow) goes to the other end.

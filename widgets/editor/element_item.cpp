@@ -7,6 +7,9 @@
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 
+#include <array>
+#include <cmath>
+
 namespace paynter::widgets {
 
 namespace {
@@ -67,7 +70,7 @@ void ElementItem::show(const Element& element)
                              m_detail.isEmpty() ? 0.0 : small.horizontalAdvance(m_detail))
         + 12;
     const double height = metrics.height() + 8 + (m_detail.isEmpty() ? 0.0 : small.height());
-    m_rect = QRectF(QPointF(-width / 2, -height / 2), QSizeF(width, height));
+    m_symbolRect = QRectF(QPointF(-width / 2, -height / 2), QSizeF(width, height));
     layoutPorts();
     setToolTip(m_problem.isEmpty() ? m_toolTip : m_toolTip + QStringLiteral("\n") + m_problem);
     update();
@@ -81,25 +84,63 @@ void ElementItem::setPorts(InstancePorts ports)
     update();
 }
 
+void ElementItem::setPortPartners(std::map<QString, QPointF> partners)
+{
+    if (partners == m_portPartners)
+        return;
+    prepareGeometryChange();
+    m_portPartners = std::move(partners);
+    layoutPorts();
+    update();
+}
+
 void ElementItem::layoutPorts()
 {
     m_marks.clear();
-    // Room for the ports' names along the edges.
-    const double needed
-        = 28.0 * std::max<qsizetype>({ 1, m_ports.power.size(), (m_ports.inputs.size() + 1) / 2 });
-    if (m_rect.width() < needed)
-        m_rect.adjust(-(needed - m_rect.width()) / 2, 0, (needed - m_rect.width()) / 2, 0);
-    auto spread = [](const QStringList& names, QPointF a, QPointF b, std::vector<PortMark>& marks) {
-        for (qsizetype i = 0; i < names.size(); ++i)
-            marks.push_back({ names[i], a + (b - a) * (double(i + 1) / double(names.size() + 1)) });
+    m_rect = m_symbolRect;
+    enum Side { Bottom, Top, Left, Right };
+    struct Placed {
+        QString name;
+        double along; // where its partner is along the side; free ports after the others
     };
-    QStringList top, bottom;
+    std::array<std::vector<Placed>, 4> sides;
+    auto place = [&](const QString& name, Side byDefault) {
+        const auto partner = m_portPartners.find(name);
+        if (partner == m_portPartners.end()) {
+            sides[byDefault].push_back({ name, INFINITY });
+            return;
+        }
+        const QPointF d = partner->second - pos();
+        // The side the partner is on, split at 45 degrees (as bonds are drawn: level, upright or
+        // diagonal).
+        const bool horizontal = std::abs(d.x()) >= std::abs(d.y());
+        const Side side = horizontal ? (d.x() < 0 ? Left : Right) : (d.y() < 0 ? Top : Bottom);
+        sides[side].push_back({ name, horizontal ? d.y() : d.x() });
+    };
     for (qsizetype i = 0; i < m_ports.power.size(); ++i)
-        (i % 2 == 0 ? bottom : top) << m_ports.power[i];
-    spread(bottom, m_rect.bottomLeft(), m_rect.bottomRight(), m_marks);
-    spread(top, m_rect.topLeft(), m_rect.topRight(), m_marks);
-    spread(m_ports.inputs, m_rect.topLeft(), m_rect.bottomLeft(), m_marks);
-    spread(m_ports.outputs, m_rect.topRight(), m_rect.bottomRight(), m_marks);
+        place(m_ports.power[i], i % 2 == 0 ? Bottom : Top);
+    for (const QString& name : m_ports.inputs)
+        place(name, Left);
+    for (const QString& name : m_ports.outputs)
+        place(name, Right);
+    for (auto& side : sides)
+        std::stable_sort(
+            side.begin(), side.end(), [](const Placed& a, const Placed& b) { return a.along < b.along; });
+    // Room for the ports' names along the edges.
+    const double width = 28.0 * double(std::max<std::size_t>({ 1, sides[Bottom].size(), sides[Top].size() }));
+    if (m_rect.width() < width)
+        m_rect.adjust(-(width - m_rect.width()) / 2, 0, (width - m_rect.width()) / 2, 0);
+    const double height = 16.0 * double(std::max(sides[Left].size(), sides[Right].size()) + 1);
+    if (m_rect.height() < height)
+        m_rect.adjust(0, -(height - m_rect.height()) / 2, 0, (height - m_rect.height()) / 2);
+    auto spread = [this](const std::vector<Placed>& ports, QPointF a, QPointF b) {
+        for (std::size_t i = 0; i < ports.size(); ++i)
+            m_marks.push_back({ ports[i].name, a + (b - a) * (double(i + 1) / double(ports.size() + 1)) });
+    };
+    spread(sides[Bottom], m_rect.bottomLeft(), m_rect.bottomRight());
+    spread(sides[Top], m_rect.topLeft(), m_rect.topRight());
+    spread(sides[Left], m_rect.topLeft(), m_rect.bottomLeft());
+    spread(sides[Right], m_rect.topRight(), m_rect.bottomRight());
 }
 
 bool ElementItem::startsConnection(QPointF scenePosition) const
@@ -205,14 +246,16 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         painter->setPen(QColor(60, 60, 60));
         const bool below = mark.at.y() >= m_rect.bottom() - 0.5;
         const bool above = mark.at.y() <= m_rect.top() + 0.5;
-        const QRectF text = below ? QRectF(mark.at.x() - 30, mark.at.y() + 3, 60, 10)
-            : above               ? QRectF(mark.at.x() - 30, mark.at.y() - 13, 60, 10)
-            : mark.at.x() < 0     ? QRectF(mark.at.x() - 64, mark.at.y() - 5, 60, 10)
-                                  : QRectF(mark.at.x() + 4, mark.at.y() - 5, 60, 10);
+        // Beside the mark, off the line that leaves it.
+        const QRectF text = below ? QRectF(mark.at.x() + 4, mark.at.y() + 1, 60, 10)
+            : above               ? QRectF(mark.at.x() + 4, mark.at.y() - 11, 60, 10)
+            : mark.at.x() < 0     ? QRectF(mark.at.x() - 64, mark.at.y() - 13, 60, 10)
+                                  : QRectF(mark.at.x() + 4, mark.at.y() - 13, 60, 10);
         painter->drawText(text,
-            below || above        ? Qt::AlignCenter
-                : mark.at.x() < 0 ? (Qt::AlignRight | Qt::AlignVCenter)
-                                  : (Qt::AlignLeft | Qt::AlignVCenter),
+            below                 ? (Qt::AlignLeft | Qt::AlignTop)
+                : above           ? (Qt::AlignLeft | Qt::AlignBottom)
+                : mark.at.x() < 0 ? (Qt::AlignRight | Qt::AlignBottom)
+                                  : (Qt::AlignLeft | Qt::AlignBottom),
             mark.name);
     }
 }

@@ -1,8 +1,11 @@
 #pragma once
 // One element of the bond graph on the canvas, drawn as a bond graph is: its symbol and name
 // ("C : spring"), under it the main parameter ("C = 1/K_p"); junctions as "0" and "1";
-// submodels and signal blocks in a box, an instance with its ports on the box's edge (inputs
-// left, outputs right, power ports at the top and bottom). Movable and selectable; a band
+// submodels and signal blocks in a box, an instance with its ports on the box's edge: a
+// connected port on the side that faces what it is connected to, in the order of those
+// elements along the side so that lines do not cross; a free one where its kind goes by
+// default (inputs left, outputs right, power ports at the bottom and top). Movable and
+// selectable; a band
 // around the symbol (and each port) is where a drag draws a bond or signal instead of moving
 // the element. The scene records drags as undoable edits (GraphScene).
 #include "core/model/element.h"
@@ -10,6 +13,7 @@
 #include <QGraphicsItem>
 #include <QStringList>
 
+#include <map>
 #include <optional>
 
 namespace paynter::widgets {
@@ -27,6 +31,8 @@ public:
     ElementId elementId() const { return m_id; }
     void show(const Element& element); // name, kind or parameters changed
     void setPorts(InstancePorts ports);
+    // Where the elements connected to each port are (scene coordinates, their mean for several).
+    void setPortPartners(std::map<QString, QPointF> partners);
     const QString& label() const { return m_label; }
     QRectF symbolSceneRect() const { return mapRectToScene(m_rect); } // without the band and port names
 
@@ -64,7 +70,9 @@ private:
     bool m_conflict = false;
     QString m_problem;
     QRectF m_rect;
+    QRectF m_symbolRect; // m_rect before it is widened for the ports
     InstancePorts m_ports;
+    std::map<QString, QPointF> m_portPartners;
     std::vector<PortMark> m_marks;
 };
 

@@ -58,9 +58,10 @@ GraphScene::GraphScene(Document& document, QUndoStack& undoStack, QObject* paren
     for (const auto& [id, element] : m_document.project().graph.elements)
         addElementItem(id);
     m_connections = new ConnectionLayer(
-        m_document, [this](ElementId id) { return itemFor(id); },
-        [this]() { return causalityOrNull(); }); // the scene owns it
+        m_document, [this](ElementId id) { return itemFor(id); }, [this]() { return causalityOrNull(); },
+        definitions()); // the scene owns it
     addItem(m_connections);
+    refreshConnections();
     // A canvas larger than any drawing, so the view does not re-centre as elements are added.
     setSceneRect(itemsBoundingRect().united(QRectF(-3000, -2000, 6000, 4000)));
     m_typedTimer.setSingleShot(true);
@@ -77,7 +78,7 @@ GraphScene::GraphScene(Document& document, QUndoStack& undoStack, QObject* paren
     // re-adds many); bonds are drawn by the connection layer and need no items.
     connect(&m_document, &Document::elementAdded, this, [this](ElementId id) {
         addElementItem(id);
-        m_connections->refresh();
+        refreshConnections();
     });
     connect(&m_document, &Document::elementRemoved, this, [this](ElementId id) {
         const auto it = m_items.find(id);
@@ -91,7 +92,7 @@ GraphScene::GraphScene(Document& document, QUndoStack& undoStack, QObject* paren
         removeItem(item.get());
         if (std::erase(m_selectionOrder, id) > 0)
             Q_EMIT elementSelectionChanged();
-        m_connections->refresh();
+        refreshConnections();
     });
     connect(&m_document, &Document::elementChanged, this, [this](ElementId id, ElementChange change) {
         ElementItem* item = itemFor(id);
@@ -102,7 +103,7 @@ GraphScene::GraphScene(Document& document, QUndoStack& undoStack, QObject* paren
             item->setPos(element->position);
         else
             item->show(*element);
-        m_connections->refresh();
+        refreshConnections();
     });
     connect(&m_document, &Document::bondRemoved, this, [this](BondId id) {
         if (m_selectedBonds.erase(id) > 0) {
@@ -117,7 +118,7 @@ GraphScene::GraphScene(Document& document, QUndoStack& undoStack, QObject* paren
     connect(&m_causalityTimer, &QTimer::timeout, this, [this] { causality(); });
     connect(&m_document, &Document::modelChanged, this, [this] {
         m_causalityStale = true;
-        m_connections->refresh();
+        refreshConnections();
         m_causalityTimer.start();
     });
 }
@@ -130,8 +131,45 @@ ElementItem* GraphScene::itemFor(ElementId id) const
 
 void GraphScene::refreshConnections()
 {
-    if (m_connections)
-        m_connections->refresh();
+    if (!m_connections)
+        return;
+    placeInstancePorts();
+    m_connections->refresh();
+}
+
+void GraphScene::placeInstancePorts()
+{
+    const Graph& graph = m_document.project().graph;
+    std::map<ElementId, std::map<QString, std::pair<QPointF, int>>> sums; // instance -> port -> partners
+    auto partner = [&](ElementId instance, const QString& port, ElementId other) {
+        const Element* e = graph.element(instance);
+        const ElementItem* item = itemFor(other);
+        if (port.isEmpty() || !e || !isSubmodelInstance(e->kind) || !item)
+            return;
+        auto& [sum, count] = sums[instance][port];
+        sum += item->pos();
+        ++count;
+    };
+    for (const auto& [id, bond] : graph.bonds) {
+        partner(bond.from.element, bond.from.port, bond.to.element);
+        partner(bond.to.element, bond.to.port, bond.from.element);
+    }
+    const DefinitionLookup lookup = definitions();
+    for (const auto& [id, e] : graph.elements)
+        for (std::size_t k = 0; k < e.inputs.size(); ++k) {
+            const SignalEnds ends = signalEnds(graph, e, k, lookup);
+            partner(e.inputs[k], ends.sourcePort, e.id);
+            partner(e.id, ends.inputPort, e.inputs[k]);
+        }
+    for (const auto& [id, item] : m_items) {
+        const Element* e = graph.element(id);
+        if (!e || !isSubmodelInstance(e->kind))
+            continue;
+        std::map<QString, QPointF> partners;
+        for (const auto& [port, sum] : sums[id])
+            partners.emplace(port, sum.first / sum.second);
+        item->setPortPartners(std::move(partners));
+    }
 }
 
 void GraphScene::selectionOf(ElementId id, bool selected)
@@ -348,14 +386,14 @@ bool GraphScene::connectElements(ElementId from, const QString& fromPort, Elemen
     if (!a || !b)
         return false;
     const int before = m_undoStack.count();
-    if (isSignalConnection(*a, *b)) {
-        auto inputs = planSignal(graph, from, to, definitions());
-        if (!inputs) {
-            Q_EMIT message(tr("No signal connection: %1").arg(inputs.errorText()));
+    if (isSignalConnection(*a, fromPort, *b, toPort, definitions())) {
+        auto plan = planSignal(graph, from, fromPort, to, toPort, definitions());
+        if (!plan) {
+            Q_EMIT message(tr("No signal connection: %1").arg(plan.errorText()));
             return false;
         }
-        m_undoStack.push(
-            new SetInputsCommand(m_document, to, std::move(inputs.value()))); // the stack owns it
+        m_undoStack.push(new SetInputsCommand(m_document, to, std::move(plan->inputs),
+            std::move(plan->sourcePorts))); // the stack owns it
     } else {
         auto bond = planBond(graph, from, fromPort, to, toPort, definitions());
         if (!bond) {

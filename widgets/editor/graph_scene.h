@@ -40,7 +40,7 @@ public:
     GraphScene(Document& document, QUndoStack& undoStack, QObject* parent = nullptr);
 
     ElementItem* itemFor(ElementId id) const; // nullptr if there is none
-    void refreshConnections(); // an item moves
+    void refreshConnections(); // an item moved or a connection changed
     void selectionOf(ElementId id, bool selected); // an item was (de)selected
     // The selected elements in the order they were selected.
     const std::vector<ElementId>& selectedElements() const { return m_selectionOrder; }
@@ -108,6 +108,8 @@ private:
     QRectF footprintOf(const Element& element) const; // the symbol's rect at its position
     std::vector<QRectF> occupiedRects() const;
     void addElementItem(ElementId id);
+    // Each instance port goes on the side of its item that faces what it is connected to.
+    void placeInstancePorts();
     ElementItem* elementAt(QPointF scenePosition, ElementId except = {}) const;
     bool pressTool(QGraphicsSceneMouseEvent* event); // placing, connecting, bond selection; false = none
     void rememberDragStart();

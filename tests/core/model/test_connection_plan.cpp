@@ -47,6 +47,24 @@ SubmodelDefinition motorDefinition()
     return d;
 }
 
+// A sensor pack: a power port on a junction, two signal outputs and two inputs.
+SubmodelDefinition sensorDefinition()
+{
+    SubmodelDefinition d;
+    d.name = QStringLiteral("sensors");
+    add(d.graph, make(1, ElementKind::OneJunction, QStringLiteral("w")));
+    add(d.graph, make(2, ElementKind::Gain, QStringLiteral("speed")));
+    add(d.graph, make(3, ElementKind::Gain, QStringLiteral("force")));
+    add(d.graph, make(4, ElementKind::Constant, QStringLiteral("a")));
+    add(d.graph, make(5, ElementKind::Constant, QStringLiteral("b")));
+    d.ports = { { QStringLiteral("shaft"), PortKind::Power, {}, QStringLiteral("w"), {}, {} },
+        { QStringLiteral("v"), PortKind::Output, {}, QStringLiteral("speed"), {}, {} },
+        { QStringLiteral("F"), PortKind::Output, {}, QStringLiteral("force"), {}, {} },
+        { QStringLiteral("a"), PortKind::Input, {}, QStringLiteral("a"), {}, {} },
+        { QStringLiteral("b"), PortKind::Input, {}, QStringLiteral("b"), {}, {} } };
+    return d;
+}
+
 } // namespace
 
 class TestConnectionPlan : public QObject {
@@ -99,8 +117,8 @@ private Q_SLOTS:
         QCOMPARE(planBond(g, ElementId { 4 }, {}, ElementId { 2 }, {}, {}).errorText(),
             QStringLiteral(
                 "element 's': a signal block has no power port; draw a signal connection instead"));
-        QVERIFY(isSignalConnection(*g.element(ElementId { 4 }), *g.element(ElementId { 2 })));
-        QVERIFY(!isSignalConnection(*g.element(ElementId { 1 }), *g.element(ElementId { 2 })));
+        QVERIFY(isSignalConnection(*g.element(ElementId { 4 }), {}, *g.element(ElementId { 2 }), {}, {}));
+        QVERIFY(!isSignalConnection(*g.element(ElementId { 1 }), {}, *g.element(ElementId { 2 }), {}, {}));
     }
 
     void instancesOfferTheirDefinitionsPorts()
@@ -138,9 +156,10 @@ private Q_SLOTS:
                      .errorText(),
             QStringLiteral("element 'm': has no power port 'nope' (ports: shaft, wall)"));
         // Its input port takes a signal.
-        auto signal = planSignal(document.project().graph, ElementId { 4 }, ElementId { 1 }, lookup);
+        auto signal = planSignal(document.project().graph, ElementId { 4 }, {}, ElementId { 1 }, {}, lookup);
         QVERIFY(signal.ok());
-        QCOMPARE(*signal, std::vector<ElementId> { ElementId { 4 } });
+        QCOMPARE(signal->inputs, std::vector<ElementId> { ElementId { 4 } });
+        QCOMPARE(signal->sourcePorts, std::vector<QString> { QString() });
         // Without its definition an instance has no ports, and says so.
         QVERIFY(!planBond(p.graph, ElementId { 1 }, {}, ElementId { 2 }, {}, {}).ok());
     }
@@ -153,23 +172,99 @@ private Q_SLOTS:
         add(g, make(3, ElementKind::Sine, QStringLiteral("w")));
         add(g, make(4, ElementKind::Sum, QStringLiteral("add")));
         add(g, make(5, ElementKind::C, QStringLiteral("C1")));
-        auto feed = planSignal(g, ElementId { 1 }, ElementId { 2 }, {});
+        auto feed = planSignal(g, ElementId { 1 }, {}, ElementId { 2 }, {}, {});
         QVERIFY(feed.ok());
-        g.elements[ElementId { 2 }].inputs = *feed;
-        QCOMPARE(planSignal(g, ElementId { 3 }, ElementId { 2 }, {}).errorText(),
+        g.elements[ElementId { 2 }].inputs = feed->inputs;
+        QCOMPARE(planSignal(g, ElementId { 3 }, {}, ElementId { 2 }, {}, {}).errorText(),
             QStringLiteral(
                 "element 'drive': every signal input is connected already (1 of 1); delete one first"));
-        QCOMPARE(planSignal(g, ElementId { 1 }, ElementId { 2 }, {}).errorText(),
+        QCOMPARE(planSignal(g, ElementId { 1 }, {}, ElementId { 2 }, {}, {}).errorText(),
             QStringLiteral("element 'drive': reads 's' already"));
-        QCOMPARE(planSignal(g, ElementId { 1 }, ElementId { 5 }, {}).errorText(),
+        QCOMPARE(planSignal(g, ElementId { 1 }, {}, ElementId { 5 }, {}, {}).errorText(),
             QStringLiteral("element 'C1': a Capacitance takes no signal input"));
-        QCOMPARE(planSignal(g, ElementId { 5 }, ElementId { 4 }, {}).errorText(),
+        QCOMPARE(planSignal(g, ElementId { 5 }, {}, ElementId { 4 }, {}, {}).errorText(),
             QStringLiteral("element 'C1': a Capacitance gives no signal"));
         // A sum takes any number.
         g.elements[ElementId { 4 }].inputs = { ElementId { 1 } };
-        auto more = planSignal(g, ElementId { 3 }, ElementId { 4 }, {});
+        auto more = planSignal(g, ElementId { 3 }, {}, ElementId { 4 }, {}, {});
         QVERIFY(more.ok());
-        QCOMPARE(more->size(), std::size_t(2));
+        QCOMPARE(more->inputs.size(), std::size_t(2));
+    }
+
+    // A signal out of an instance reads the output port the drag starts at; the reader keeps it
+    // in its "inputK" setting, and the setting follows its input when an earlier one goes.
+    void signalsFromAnInstanceNameTheOutputTheyRead()
+    {
+        Project p;
+        p.submodels.push_back(sensorDefinition());
+        Element m = make(1, ElementKind::Submodel, QStringLiteral("m"));
+        m.settings.insert(QString(kDefinitionSetting), QStringLiteral("sensors"));
+        add(p.graph, m);
+        add(p.graph, make(2, ElementKind::Sum, QStringLiteral("add")));
+        add(p.graph, make(3, ElementKind::MSe, QStringLiteral("drive")));
+        add(p.graph, make(4, ElementKind::Step, QStringLiteral("s")));
+        const DefinitionLookup lookup = [&](const Element& e) { return localDefinition(p, e); };
+        const Element& instance = *p.graph.element(ElementId { 1 });
+        const Element& drive = *p.graph.element(ElementId { 3 });
+        // From an output port: a signal; from the outline of an instance with a power port: a bond.
+        QVERIFY(isSignalConnection(instance, QStringLiteral("F"), drive, {}, lookup));
+        QVERIFY(!isSignalConnection(instance, {}, drive, {}, lookup));
+        QVERIFY(!isSignalConnection(instance, QStringLiteral("shaft"), drive, {}, lookup));
+        QCOMPARE(planSignal(p.graph, ElementId { 1 }, {}, ElementId { 2 }, {}, lookup).errorText(),
+            QStringLiteral("element 'm': has the outputs v, F: start the signal at one of them"));
+        QCOMPARE(planSignal(p.graph, ElementId { 1 }, QStringLiteral("x"), ElementId { 2 }, {}, lookup)
+                     .errorText(),
+            QStringLiteral("element 'm': has no output 'x' (outputs: v, F)"));
+
+        Document document(p);
+        const Graph& graph = document.project().graph;
+        for (const auto& [source, port] : { std::pair { 4u, QString() },
+                 std::pair { 1u, QStringLiteral("F") }, std::pair { 1u, QStringLiteral("v") } }) {
+            auto plan = planSignal(graph, ElementId { source }, port, ElementId { 2 }, {}, lookup);
+            QVERIFY2(plan.ok(), qPrintable(plan.errorText()));
+            QVERIFY(document.setElementInputs(ElementId { 2 }, plan->inputs, plan->sourcePorts));
+        }
+        QCOMPARE(
+            planSignal(graph, ElementId { 1 }, QStringLiteral("F"), ElementId { 2 }, {}, lookup).errorText(),
+            QStringLiteral("element 'add': reads 'm.F' already"));
+        const Element& sum = *graph.element(ElementId { 2 });
+        QCOMPARE(sum.settings.value(QStringLiteral("input2")), QStringLiteral("F"));
+        QCOMPARE(sum.settings.value(QStringLiteral("input3")), QStringLiteral("v"));
+        QCOMPARE(signalEnds(graph, sum, 1, lookup).sourcePort, QStringLiteral("F"));
+        QCOMPARE(signalEnds(graph, sum, 0, lookup).sourcePort, QString());
+        // The step goes: the instance's inputs move up, and the outputs they read with them.
+        QVERIFY(document.removeElement(ElementId { 4 }));
+        QCOMPARE(sum.inputs, (std::vector<ElementId> { ElementId { 1 }, ElementId { 1 } }));
+        QCOMPARE(sum.settings.value(QStringLiteral("input1")), QStringLiteral("F"));
+        QCOMPARE(sum.settings.value(QStringLiteral("input2")), QStringLiteral("v"));
+        QVERIFY(!sum.settings.contains(QStringLiteral("input3")));
+    }
+
+    // An instance's inputs are read in the order of its ports, so a drag to one of them must
+    // feed the next free one; the drawn line ends at that port.
+    void anInstancesInputsAreFedInOrder()
+    {
+        Project p;
+        p.submodels.push_back(sensorDefinition());
+        Element m = make(1, ElementKind::Submodel, QStringLiteral("m"));
+        m.settings.insert(QString(kDefinitionSetting), QStringLiteral("sensors"));
+        add(p.graph, m);
+        add(p.graph, make(2, ElementKind::Step, QStringLiteral("s")));
+        const DefinitionLookup lookup = [&](const Element& e) { return localDefinition(p, e); };
+        QVERIFY(isSignalConnection(*p.graph.element(ElementId { 2 }), {}, *p.graph.element(ElementId { 1 }),
+            QStringLiteral("b"), lookup));
+        QCOMPARE(planSignal(p.graph, ElementId { 2 }, {}, ElementId { 1 }, QStringLiteral("b"), lookup)
+                     .errorText(),
+            QStringLiteral("element 'm': input 'b' is not next; its inputs are connected in order, and the "
+                           "next is 'a'"));
+        auto plan = planSignal(p.graph, ElementId { 2 }, {}, ElementId { 1 }, QStringLiteral("a"), lookup);
+        QVERIFY2(plan.ok(), qPrintable(plan.errorText()));
+        p.graph.elements[ElementId { 1 }].setInputs(plan->inputs, plan->sourcePorts);
+        const Element& instance = *p.graph.element(ElementId { 1 });
+        QCOMPARE(signalEnds(p.graph, instance, 0, lookup).inputPort, QStringLiteral("a"));
+        QCOMPARE(planSignal(p.graph, ElementId { 2 }, {}, ElementId { 1 }, QStringLiteral("a"), lookup)
+                     .errorText(),
+            QStringLiteral("element 'm': reads 's' already"));
     }
 };
 
