@@ -15,6 +15,7 @@ option(PAYNTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(PAYNTER_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
 option(PAYNTER_BENCH "Build the benchmarks in bench/ (bench/run turns this on in its own build)" OFF)
 option(PAYNTER_GUI "Build the paynter GUI program (its window is in the widgets library and tested there)" ON)
+option(PAYNTER_UNITY "Compile the libraries in batches of files (unity build): faster clean builds, as CI makes" OFF)
 
 # One INTERFACE target carries warnings and sanitizer flags for every Paynter target.
 add_library(paynter_common INTERFACE)

@@ -26,3 +26,6 @@ target_precompile_headers(paynter_core PRIVATE
 file(RELATIVE_PATH PAYNTER_BIN_TO_DATA "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_DATADIR}/paynter")
 set_source_files_properties(io/install_paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "PAYNTER_BIN_TO_DATA=\"${PAYNTER_BIN_TO_DATA}\";PAYNTER_SOURCE_LIBRARY_DIR=\"${PROJECT_SOURCE_DIR}/resources/library\";PAYNTER_SOURCE_PROJECTS_DIR=\"${PROJECT_SOURCE_DIR}/projects\"")
+if(PAYNTER_UNITY)
+  set_target_properties(paynter_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()

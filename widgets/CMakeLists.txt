@@ -13,3 +13,6 @@ target_link_libraries(paynter_widgets
 target_precompile_headers(paynter_widgets PRIVATE
   <QGraphicsItem> <QGraphicsScene> <QGraphicsView> <QMainWindow> <QAbstractTableModel> <QUndoStack>
   <QPainter> <QWidget> [["widgets/plots/qcustomplot_include.h"]])
+if(PAYNTER_UNITY)
+  set_target_properties(paynter_widgets PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()

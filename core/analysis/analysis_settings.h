@@ -12,6 +12,9 @@
 
 namespace paynter::analysis {
 
+// The key of an experiment's kind-specific settings object.
+inline const QString kAnalysisKey = QStringLiteral("analysis");
+
 class SettingsReader {
 public:
     explicit SettingsReader(const Experiment& experiment);

@@ -1,4 +1,5 @@
 #include "core/analysis/energy_balance.h"
+#include "core/util/numbers.h"
 
 #include "core/analysis/parallel_children.h"
 #include "core/model/element_kind.h"
@@ -11,8 +12,6 @@
 namespace paynter::analysis {
 
 namespace {
-
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
     EnergyRole roleOf(ElementKind kind)
     {
@@ -194,9 +193,9 @@ Result<EnergyBalance> computeEnergyBalance(const Project& project, const Experim
             energy.fromState
                 = element.law.trimmed().isEmpty() && bonds.size() == 1 && column != stateColumn.end();
             if (!energy.fromState) {
-                energy.storedStart = kNaN;
-                energy.storedEnd = kNaN;
-                overTime.assign(rows, kNaN);
+                energy.storedStart = kNotANumber;
+                energy.storedEnd = kNotANumber;
+                overTime.assign(rows, kNotANumber);
                 break;
             }
             // e q / 2 (C) or f p / 2 (I) from the bond's effort or flow and the state.

@@ -1,4 +1,6 @@
 #include "core/analysis/fit.h"
+#include "core/analysis/analysis_settings.h"
+#include "core/util/numbers.h"
 
 #include "core/analysis/parallel_for.h"
 #include "core/experiment/live_result.h"
@@ -19,9 +21,6 @@
 namespace paynter::analysis {
 
 namespace {
-
-    const QString kRoot = QStringLiteral("analysis");
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
     std::optional<FitParameter> readParameter(
         io::JsonReader& reader, const QJsonValue& value, const QString& path)
@@ -98,8 +97,8 @@ namespace {
             if (times.empty() || t.front() < times.front() || t.back() > times.back()) {
                 e.errors.error(Subject::experiment(child->name),
                     QStringLiteral("runs from %1 s to %2 s; the measured data span %3 s to %4 s")
-                        .arg(times.empty() ? kNaN : times.front())
-                        .arg(times.empty() ? kNaN : times.back())
+                        .arg(times.empty() ? kNotANumber : times.front())
+                        .arg(times.empty() ? kNotANumber : times.back())
                         .arg(t.front())
                         .arg(t.back()));
                 return e;
@@ -211,30 +210,33 @@ Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& n
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot, kinds::settingKeys(fitSettings()));
+    reader.checkKeys(analysis, kAnalysisKey, kinds::settingKeys(fitSettings()));
     FitSettings s;
-    reader.readString(analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, s.experiment);
-    reader.readString(analysis, kRoot, QStringLiteral("output"), io::Presence::Required, s.output);
-    reader.readString(analysis, kRoot, QStringLiteral("data"), io::Presence::Required, s.data);
-    if (reader.readString(analysis, kRoot, QStringLiteral("unit"), io::Presence::Optional, s.unit)
+    reader.readString(
+        analysis, kAnalysisKey, QStringLiteral("experiment"), io::Presence::Required, s.experiment);
+    reader.readString(analysis, kAnalysisKey, QStringLiteral("output"), io::Presence::Required, s.output);
+    reader.readString(analysis, kAnalysisKey, QStringLiteral("data"), io::Presence::Required, s.data);
+    if (reader.readString(analysis, kAnalysisKey, QStringLiteral("unit"), io::Presence::Optional, s.unit)
         && !s.unit.isEmpty())
         if (auto unit = units::parse(s.unit); !unit)
-            reader.error(io::memberPath(kRoot, QStringLiteral("unit")), unit.errorText());
+            reader.error(io::memberPath(kAnalysisKey, QStringLiteral("unit")), unit.errorText());
     qint64 iterations = s.maxIterations, threads = 0;
-    if (reader.readInteger(
-            analysis, kRoot, QStringLiteral("maxIterations"), io::Presence::Optional, 1, 100000, iterations))
+    if (reader.readInteger(analysis, kAnalysisKey, QStringLiteral("maxIterations"), io::Presence::Optional, 1,
+            100000, iterations))
         s.maxIterations = static_cast<int>(iterations);
-    reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
-    if (reader.readNumber(analysis, kRoot, QStringLiteral("tolerance"), io::Presence::Optional, s.tolerance)
+    reader.readInteger(
+        analysis, kAnalysisKey, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+    if (reader.readNumber(
+            analysis, kAnalysisKey, QStringLiteral("tolerance"), io::Presence::Optional, s.tolerance)
         && !(s.tolerance > 0.0 && s.tolerance < 1.0))
-        reader.error(io::memberPath(kRoot, QStringLiteral("tolerance")),
+        reader.error(io::memberPath(kAnalysisKey, QStringLiteral("tolerance")),
             QStringLiteral("expected a number between 0 and 1"));
-    if (reader.readNumber(analysis, kRoot, QStringLiteral("step"), io::Presence::Optional, s.step)
+    if (reader.readNumber(analysis, kAnalysisKey, QStringLiteral("step"), io::Presence::Optional, s.step)
         && !(s.step > 0.0 && s.step <= 0.1))
-        reader.error(io::memberPath(kRoot, QStringLiteral("step")),
+        reader.error(io::memberPath(kAnalysisKey, QStringLiteral("step")),
             QStringLiteral("expected a relative step above 0 and at most 0.1"));
-    const QString parametersPath = io::memberPath(kRoot, QStringLiteral("parameters"));
-    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("parameters"),
+    const QString parametersPath = io::memberPath(kAnalysisKey, QStringLiteral("parameters"));
+    if (const auto value = reader.lookup(analysis, kAnalysisKey, QStringLiteral("parameters"),
             io::Presence::Required, QStringLiteral("a list of parameters to estimate"))) {
         if (const auto array = reader.asArray(*value, parametersPath)) {
             if (array->isEmpty())
@@ -412,7 +414,7 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         const Eigen::MatrixXd Js = J * scale.asDiagonal();
         Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Js);
         qr.setThreshold(1e-10);
-        Eigen::MatrixXd covariance = Eigen::MatrixXd::Constant(n, n, kNaN);
+        Eigen::MatrixXd covariance = Eigen::MatrixXd::Constant(n, n, kNotANumber);
         if (qr.rank() == n) {
             const Eigen::MatrixXd inverse = (Js.transpose() * Js).inverse();
             covariance = s2 * scale.asDiagonal() * inverse * scale.asDiagonal();

@@ -1,6 +1,7 @@
 #include "core/analysis/linear_analysis.h"
 
 #include "core/analysis/hessenberg_response.h"
+#include "core/analysis/parallel_children.h"
 #include "core/analysis/resolved_outputs.h"
 #include "core/units/unit.h"
 
@@ -12,11 +13,6 @@
 namespace paynter::analysis {
 
 namespace {
-
-    QJsonValue jsonNumber(double x)
-    {
-        return std::isfinite(x) ? QJsonValue(x) : QJsonValue(QJsonValue::Null);
-    }
 
     QJsonArray matrixJson(const Eigen::MatrixXd& m)
     {

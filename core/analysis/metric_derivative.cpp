@@ -20,25 +20,6 @@ namespace {
         return static_cast<std::size_t>(it - y.begin());
     }
 
-    // The extreme sample in the direction of the step (as metrics.cpp's peakIndex).
-    std::size_t peakIndex(const Trace& trace)
-    {
-        const bool rising = trace.y.back() - trace.y.front() > 0.0;
-        return indexOf(trace.y,
-            rising ? std::max_element(trace.y.begin(), trace.y.end())
-                   : std::min_element(trace.y.begin(), trace.y.end()));
-    }
-
-    // The first index from `from` at which y has reached `level` in the step direction.
-    std::optional<std::size_t> firstReaching(const Trace& trace, double level, std::size_t from)
-    {
-        const double sign = trace.y.back() - trace.y.front() > 0.0 ? 1.0 : -1.0;
-        for (std::size_t i = from; i < trace.y.size(); ++i)
-            if (sign * (trace.y[i] - level) >= 0.0)
-                return i;
-        return std::nullopt;
-    }
-
     // d/dp of the crossing time of metrics.cpp: t[i-1] + clamp((L - y0)/(y1 - y0), 0, 1) dt.
     double crossingDerivative(const Trace& trace, const Trace& d, std::size_t i, double level, double dLevel)
     {

@@ -37,15 +37,6 @@ namespace {
         return errors;
     }
 
-    // Index of the extreme sample in the direction of the step.
-    std::size_t peakIndex(const Trace& trace)
-    {
-        const bool rising = stepOf(trace) > 0.0;
-        const auto it = rising ? std::max_element(trace.y.begin(), trace.y.end())
-                               : std::min_element(trace.y.begin(), trace.y.end());
-        return static_cast<std::size_t>(it - trace.y.begin());
-    }
-
     // Linear interpolation of the time at which the segment [i-1, i] reaches `level`.
     double crossing(const Trace& trace, std::size_t i, double level)
     {
@@ -55,16 +46,6 @@ namespace {
         const double y1 = trace.y[i];
         const double fraction = y1 == y0 ? 1.0 : (level - y0) / (y1 - y0);
         return trace.t[i - 1] + std::clamp(fraction, 0.0, 1.0) * (trace.t[i] - trace.t[i - 1]);
-    }
-
-    // First index from `from` at which the signal has reached `level` in the step direction.
-    std::optional<std::size_t> firstReaching(const Trace& trace, double level, std::size_t from)
-    {
-        const double sign = stepOf(trace) > 0.0 ? 1.0 : -1.0;
-        for (std::size_t i = from; i < trace.y.size(); ++i)
-            if (sign * (trace.y[i] - level) >= 0.0)
-                return i;
-        return std::nullopt;
     }
 
     // The SI unit text of an output column: its display unit's dimension, else the unit its
@@ -231,6 +212,23 @@ namespace {
     }
 
 } // namespace
+
+std::size_t peakIndex(const Trace& trace)
+{
+    const bool rising = stepOf(trace) > 0.0;
+    const auto it = rising ? std::max_element(trace.y.begin(), trace.y.end())
+                           : std::min_element(trace.y.begin(), trace.y.end());
+    return static_cast<std::size_t>(it - trace.y.begin());
+}
+
+std::optional<std::size_t> firstReaching(const Trace& trace, double level, std::size_t from)
+{
+    const double sign = stepOf(trace) > 0.0 ? 1.0 : -1.0;
+    for (std::size_t i = from; i < trace.y.size(); ++i)
+        if (sign * (trace.y[i] - level) >= 0.0)
+            return i;
+    return std::nullopt;
+}
 
 Trace cutWindow(const std::vector<double>& t, const std::vector<double>& y, double from, double to)
 {

@@ -11,6 +11,7 @@
 
 #include <QJsonObject>
 
+#include <optional>
 #include <vector>
 
 namespace paynter::analysis {
@@ -30,6 +31,11 @@ double minimum(const Trace& trace);
 double finalValue(const Trace& trace);
 // Root mean square over the window's duration (trapezoidal rule on y^2; |y| for one sample).
 double rms(const Trace& trace);
+
+// The index of the extreme sample in the direction of the step (y's last minus first value).
+std::size_t peakIndex(const Trace& trace);
+// The first index from `from` at which y has reached `level` in the step direction.
+std::optional<std::size_t> firstReaching(const Trace& trace, double level, std::size_t from);
 
 // 100 * (peak - final) / (final - initial), the peak taken in the direction of the step.
 Result<double> overshootPercent(const Trace& trace);

@@ -1,4 +1,5 @@
 #include "core/analysis/monte_carlo.h"
+#include "core/analysis/analysis_settings.h"
 
 #include "core/analysis/live_points.h"
 #include "core/analysis/parallel_for.h"
@@ -18,7 +19,6 @@ namespace {
 
     constexpr qint64 kMaxSamples = 10000000;
     constexpr qint64 kMaxSeed = qint64(1) << 53; // JSON numbers are exact up to here
-    const QString kRoot = QStringLiteral("analysis");
 
     std::uint64_t splitmix64(std::uint64_t x)
     {
@@ -98,23 +98,24 @@ namespace {
         Diagnostics errors, warnings;
         io::JsonReader reader(errors, &warnings);
         const QJsonObject& analysis = experiment.analysis;
-        reader.checkKeys(analysis, kRoot, kinds::settingKeys(monteCarloSettings()));
+        reader.checkKeys(analysis, kAnalysisKey, kinds::settingKeys(monteCarloSettings()));
         MonteCarloSettings settings;
-        reader.readString(
-            analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
+        reader.readString(analysis, kAnalysisKey, QStringLiteral("experiment"), io::Presence::Required,
+            settings.experiment);
         qint64 samples = settings.samples, seed = static_cast<qint64>(settings.seed), threads = 0;
-        if (reader.readInteger(
-                analysis, kRoot, QStringLiteral("samples"), io::Presence::Optional, 1, kMaxSamples, samples))
+        if (reader.readInteger(analysis, kAnalysisKey, QStringLiteral("samples"), io::Presence::Optional, 1,
+                kMaxSamples, samples))
             settings.samples = static_cast<int>(samples);
         if (reader.readInteger(
-                analysis, kRoot, QStringLiteral("seed"), io::Presence::Optional, 0, kMaxSeed, seed))
+                analysis, kAnalysisKey, QStringLiteral("seed"), io::Presence::Optional, 0, kMaxSeed, seed))
             settings.seed = static_cast<std::uint64_t>(seed);
         reader.readInteger(
-            analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
-        reader.readString(analysis, kRoot, QStringLiteral("output"), io::Presence::Optional, settings.output);
-        const QString parametersPath = io::memberPath(kRoot, QStringLiteral("parameters"));
-        if (const auto value
-            = reader.lookup(analysis, kRoot, QStringLiteral("parameters"), io::Presence::Optional, {})) {
+            analysis, kAnalysisKey, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+        reader.readString(
+            analysis, kAnalysisKey, QStringLiteral("output"), io::Presence::Optional, settings.output);
+        const QString parametersPath = io::memberPath(kAnalysisKey, QStringLiteral("parameters"));
+        if (const auto value = reader.lookup(
+                analysis, kAnalysisKey, QStringLiteral("parameters"), io::Presence::Optional, {})) {
             if (const auto array = reader.asArray(*value, parametersPath)) {
                 if (array->isEmpty())
                     reader.error(parametersPath,

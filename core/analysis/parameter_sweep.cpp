@@ -1,4 +1,5 @@
 #include "core/analysis/parameter_sweep.h"
+#include "core/analysis/analysis_settings.h"
 
 #include "core/analysis/live_points.h"
 #include "core/analysis/parallel_for.h"
@@ -15,8 +16,6 @@ namespace {
 
     constexpr qint64 kMaxPointsPerAxis = 100000;
     constexpr std::size_t kMaxPoints = 1000000; // a grid beyond this is a typo, not a study
-
-    const QString kRoot = QStringLiteral("analysis");
 
     std::optional<SweepAxis> readAxis(io::JsonReader& reader, const QJsonValue& value, const QString& path)
     {
@@ -125,14 +124,15 @@ Result<SweepSettings> readSweepSettings(const Experiment& experiment, Diagnostic
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot, kinds::settingKeys(parameterSweepSettings()));
+    reader.checkKeys(analysis, kAnalysisKey, kinds::settingKeys(parameterSweepSettings()));
     SweepSettings settings;
     reader.readString(
-        analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
+        analysis, kAnalysisKey, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
     qint64 threads = 0;
-    reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
-    const QString parametersPath = io::memberPath(kRoot, QStringLiteral("parameters"));
-    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("parameters"),
+    reader.readInteger(
+        analysis, kAnalysisKey, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+    const QString parametersPath = io::memberPath(kAnalysisKey, QStringLiteral("parameters"));
+    if (const auto value = reader.lookup(analysis, kAnalysisKey, QStringLiteral("parameters"),
             io::Presence::Required, QStringLiteral("a list of one or two parameters to vary"))) {
         if (const auto array = reader.asArray(*value, parametersPath)) {
             if (array->isEmpty() || array->size() > 2)

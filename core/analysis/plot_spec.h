@@ -21,6 +21,7 @@ struct PlotAxis {
     // counts categories and has no unit.
     std::vector<std::pair<double, QString>> ticks {};
     bool reversed = false; // values grow downwards / leftwards (rank 1 at the top)
+    bool whole = false; // a count (iterations): ticks on whole numbers only
     QString label() const; // "time [s]"; a labelled-tick axis: just the quantity
 };
 

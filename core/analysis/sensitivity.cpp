@@ -1,4 +1,6 @@
 #include "core/analysis/sensitivity.h"
+#include "core/analysis/analysis_settings.h"
+#include "core/util/numbers.h"
 
 #include "core/analysis/exact_sensitivity.h"
 #include "core/analysis/live_points.h"
@@ -16,16 +18,14 @@ namespace paynter::analysis {
 
 namespace {
 
-    const QString kRoot = QStringLiteral("analysis");
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     const QString kCvodes = QStringLiteral("cvodes");
     const QString kFiniteDifference = QStringLiteral("finite-difference");
 
     std::optional<QStringList> readNames(
         io::JsonReader& reader, const QJsonObject& object, const QString& key)
     {
-        const QString path = io::memberPath(kRoot, key);
-        const auto value = reader.lookup(object, kRoot, key, io::Presence::Optional, {});
+        const QString path = io::memberPath(kAnalysisKey, key);
+        const auto value = reader.lookup(object, kAnalysisKey, key, io::Presence::Optional, {});
         if (!value)
             return QStringList();
         const auto array = reader.asArray(*value, path);
@@ -75,7 +75,7 @@ namespace {
             QStringLiteral("the sensitivity of '%1' to '%2' is not defined (metric %3 at the nominal point)")
                 .arg(metric, parameter)
                 .arg(m0));
-        return kNaN;
+        return kNotANumber;
     }
 
     QString methodText(SensitivityMethod method)
@@ -214,19 +214,22 @@ Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot, kinds::settingKeys(sensitivitySettings()));
+    reader.checkKeys(analysis, kAnalysisKey, kinds::settingKeys(sensitivitySettings()));
     SensitivitySettings settings;
     reader.readString(
-        analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
-    if (reader.readNumber(analysis, kRoot, QStringLiteral("step"), io::Presence::Optional, settings.step)
+        analysis, kAnalysisKey, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
+    if (reader.readNumber(
+            analysis, kAnalysisKey, QStringLiteral("step"), io::Presence::Optional, settings.step)
         && !(settings.step > 0.0 && settings.step <= 0.1))
-        reader.error(io::memberPath(kRoot, QStringLiteral("step")),
+        reader.error(io::memberPath(kAnalysisKey, QStringLiteral("step")),
             QStringLiteral("expected a relative step above 0 and at most 0.1, found %1").arg(settings.step));
-    reader.readString(analysis, kRoot, QStringLiteral("rankBy"), io::Presence::Optional, settings.rankBy);
+    reader.readString(
+        analysis, kAnalysisKey, QStringLiteral("rankBy"), io::Presence::Optional, settings.rankBy);
     qint64 threads = 0;
-    reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+    reader.readInteger(
+        analysis, kAnalysisKey, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
     QString method = QStringLiteral("auto");
-    if (reader.readString(analysis, kRoot, QStringLiteral("method"), io::Presence::Optional, method)) {
+    if (reader.readString(analysis, kAnalysisKey, QStringLiteral("method"), io::Presence::Optional, method)) {
         if (method == QLatin1String("auto"))
             settings.method = SensitivityMethod::Auto;
         else if (method == kCvodes)
@@ -234,17 +237,17 @@ Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment
         else if (method == kFiniteDifference)
             settings.method = SensitivityMethod::FiniteDifference;
         else
-            reader.error(io::memberPath(kRoot, QStringLiteral("method")),
+            reader.error(io::memberPath(kAnalysisKey, QStringLiteral("method")),
                 QStringLiteral("expected \"auto\", \"cvodes\" or \"finite-difference\", found \"%1\"")
                     .arg(method));
     }
     if (const auto check
-        = reader.lookup(analysis, kRoot, QStringLiteral("check"), io::Presence::Optional, {})) {
+        = reader.lookup(analysis, kAnalysisKey, QStringLiteral("check"), io::Presence::Optional, {})) {
         if (check->isBool())
             settings.check = check->toBool();
         else
-            reader.error(
-                io::memberPath(kRoot, QStringLiteral("check")), QStringLiteral("expected true or false"));
+            reader.error(io::memberPath(kAnalysisKey, QStringLiteral("check")),
+                QStringLiteral("expected true or false"));
     }
     if (auto names = readNames(reader, analysis, QStringLiteral("parameters")))
         settings.parameters = *names;
@@ -308,7 +311,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     const int rankColumn = chosenMetrics->rankColumn;
 
     const std::size_t metricCount = metrics.size(), parameterCount = chosen.size();
-    std::vector<std::vector<double>> exactS(metricCount, std::vector<double>(parameterCount, kNaN));
+    std::vector<std::vector<double>> exactS(metricCount, std::vector<double>(parameterCount, kNotANumber));
     std::vector<std::vector<bool>> isExact(metricCount, std::vector<bool>(parameterCount, false));
     std::vector<std::vector<QString>> reasons(metricCount, std::vector<QString>(parameterCount));
     std::vector<double> m0(metricCount);
@@ -416,7 +419,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     // parameter differenced[k]); undefined ones are reported into `into`.
     const auto differences = [&](const std::vector<int>& indices, const std::vector<PointResult>& moved,
                                  Diagnostics& into) {
-        std::vector<std::vector<double>> fd(metricCount, std::vector<double>(parameterCount, kNaN));
+        std::vector<std::vector<double>> fd(metricCount, std::vector<double>(parameterCount, kNotANumber));
         std::map<int, const PointResult*> byIndex;
         for (std::size_t i = 0; i < indices.size() && i < moved.size(); ++i)
             byIndex[indices[i]] = &moved[i];
@@ -530,7 +533,8 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                 scale = std::max({ scale, std::abs(exactS[m][j]), std::abs(fdS[m][j]) });
                 diff = std::max(diff, std::abs(exactS[m][j] - fdS[m][j]));
             }
-            const double relative = scale > 0.0 ? diff / scale : (diff == 0.0 && exactHere > 0 ? 0.0 : kNaN);
+            const double relative
+                = scale > 0.0 ? diff / scale : (diff == 0.0 && exactHere > 0 ? 0.0 : kNotANumber);
             if (std::isfinite(relative))
                 maxRelDiff = std::max(maxRelDiff, relative);
             checkJson.insert(name,
@@ -538,7 +542,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                     { QStringLiteral("finiteDifference"), fd } });
         }
         if (settings->check) {
-            const double value = maxRelDiff >= 0.0 ? maxRelDiff : kNaN;
+            const double value = maxRelDiff >= 0.0 ? maxRelDiff : kNotANumber;
             if (!(maxRelDiff >= 0.0))
                 notes.warning(where, QStringLiteral("check: no sensitivity was computed by both methods"));
             result.metrics.insert(QStringLiteral("check.max_rel_diff"),
@@ -570,7 +574,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
         return result;
     };
 
-    std::vector<std::vector<double>> fdS(metricCount, std::vector<double>(parameterCount, kNaN));
+    std::vector<std::vector<double>> fdS(metricCount, std::vector<double>(parameterCount, kNotANumber));
     if (!differenced.empty()) {
         runs.overrides.clear();
         for (std::size_t j : differenced)

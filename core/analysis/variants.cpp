@@ -1,4 +1,5 @@
 #include "core/analysis/variants.h"
+#include "core/analysis/analysis_settings.h"
 
 #include "core/analysis/live_points.h"
 #include "core/analysis/parallel_for.h"
@@ -12,7 +13,6 @@ namespace paynter::analysis {
 namespace {
 
     constexpr qsizetype kMaxVariants = 100;
-    const QString kRoot = QStringLiteral("analysis");
 
 } // namespace
 
@@ -38,16 +38,19 @@ Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagno
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot, kinds::settingKeys(variantsSettings()));
+    reader.checkKeys(analysis, kAnalysisKey, kinds::settingKeys(variantsSettings()));
     VariantSettings settings;
     reader.readString(
-        analysis, kRoot, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
-    reader.readString(analysis, kRoot, QStringLiteral("output"), io::Presence::Optional, settings.output);
+        analysis, kAnalysisKey, QStringLiteral("experiment"), io::Presence::Required, settings.experiment);
+    reader.readString(
+        analysis, kAnalysisKey, QStringLiteral("output"), io::Presence::Optional, settings.output);
     qint64 threads = 0;
-    reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
-    const QString listPath = io::memberPath(kRoot, QStringLiteral("variants"));
+    reader.readInteger(
+        analysis, kAnalysisKey, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+    const QString listPath = io::memberPath(kAnalysisKey, QStringLiteral("variants"));
     static const QRegularExpression identifier(QStringLiteral("^[A-Za-z_][A-Za-z0-9_-]*$"));
-    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("variants"), io::Presence::Required,
+    if (const auto value
+        = reader.lookup(analysis, kAnalysisKey, QStringLiteral("variants"), io::Presence::Required,
             QStringLiteral("a list of variants, each { \"name\", \"description\", \"parameters\" }"))) {
         if (const auto array = reader.asArray(*value, listPath)) {
             if (array->isEmpty() || array->size() > kMaxVariants)

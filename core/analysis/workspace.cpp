@@ -1,4 +1,5 @@
 #include "core/analysis/workspace.h"
+#include "core/analysis/analysis_settings.h"
 
 #include "core/analysis/live_points.h"
 #include "core/analysis/parallel_for.h"
@@ -16,7 +17,6 @@ namespace paynter::analysis {
 namespace {
 
     constexpr qsizetype kMaxAxes = 10; // 1024 corners
-    const QString kRoot = QStringLiteral("analysis");
 
 } // namespace
 
@@ -44,13 +44,15 @@ Result<std::vector<WorkspaceAxis>> readWorkspaceSettings(const Experiment& exper
     Diagnostics errors, warnings;
     io::JsonReader reader(errors, &warnings);
     const QJsonObject& analysis = experiment.analysis;
-    reader.checkKeys(analysis, kRoot, kinds::settingKeys(workspaceSettings()));
+    reader.checkKeys(analysis, kAnalysisKey, kinds::settingKeys(workspaceSettings()));
     qint64 threads = 0;
-    reader.readInteger(analysis, kRoot, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
+    reader.readInteger(
+        analysis, kAnalysisKey, QStringLiteral("threads"), io::Presence::Optional, 0, 4096, threads);
     std::vector<WorkspaceAxis> axes;
-    const QString axesPath = io::memberPath(kRoot, QStringLiteral("axes"));
+    const QString axesPath = io::memberPath(kAnalysisKey, QStringLiteral("axes"));
     static const QRegularExpression identifier(QStringLiteral("^[A-Za-z_][A-Za-z0-9_]*$"));
-    if (const auto value = reader.lookup(analysis, kRoot, QStringLiteral("axes"), io::Presence::Required,
+    if (const auto value
+        = reader.lookup(analysis, kAnalysisKey, QStringLiteral("axes"), io::Presence::Required,
             QStringLiteral("a list of axes, each { \"axis\", \"experiment\", \"metric\", \"symmetric\" }"))) {
         if (const auto array = reader.asArray(*value, axesPath)) {
             if (array->isEmpty() || array->size() > kMaxAxes)

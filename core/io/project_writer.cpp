@@ -14,7 +14,7 @@ namespace {
         return JsonTree::ofString(text);
     }
 
-    JsonTree number(double value)
+    JsonTree treeNumber(double value)
     {
         return JsonTree::ofNumber(value);
     }
@@ -34,7 +34,7 @@ namespace {
     void insertIfNot(JsonTree& object, const QString& key, double value, double defaultValue)
     {
         if (value != defaultValue)
-            object.insert(key, number(value));
+            object.insert(key, treeNumber(value));
     }
 
     // Free-form maps (element parameters and settings, overrides, metric options) in QMap's
@@ -56,7 +56,7 @@ namespace {
         insertIfNotEmpty(object, QStringLiteral("description"), p.description);
         if (p.tolerance != 0.0 || !p.toleranceIsRelative)
             object.insert(QStringLiteral("tolerance"),
-                p.toleranceIsRelative ? string(formatTolerance(p)) : number(p.tolerance));
+                p.toleranceIsRelative ? string(formatTolerance(p)) : treeNumber(p.tolerance));
         if (p.distribution != params::Distribution::Uniform)
             object.insert(QStringLiteral("distribution"), string(distributionName(p.distribution)));
         return object;
@@ -73,27 +73,27 @@ namespace {
     JsonTree elementTree(const Element& element)
     {
         JsonTree object = JsonTree::object();
-        object.insert(QStringLiteral("id"), number(element.id.value));
+        object.insert(QStringLiteral("id"), treeNumber(element.id.value));
         object.insert(QStringLiteral("type"), string(kindInfo(element.kind).typeName));
         object.insert(QStringLiteral("name"), string(element.name));
         if (element.position != QPointF()) {
             JsonTree position = JsonTree::array();
-            position.append(number(element.position.x()));
-            position.append(number(element.position.y()));
+            position.append(treeNumber(element.position.x()));
+            position.append(treeNumber(element.position.y()));
             object.insert(QStringLiteral("position"), std::move(position));
         }
         insertIfNotEmpty(object, QStringLiteral("parameters"), stringMap(element.parameters));
         insertIfNotEmpty(object, QStringLiteral("law"), element.law);
         JsonTree inputs = JsonTree::array();
         for (const ElementId input : element.inputs)
-            inputs.append(number(input.value));
+            inputs.append(treeNumber(input.value));
         insertIfNotEmpty(object, QStringLiteral("inputs"), std::move(inputs));
         insertIfNotEmpty(object, QStringLiteral("settings"), stringMap(element.settings));
         JsonTree table = JsonTree::array();
         for (const auto& [time, value] : element.table) {
             JsonTree row = JsonTree::array();
-            row.append(number(time));
-            row.append(number(value));
+            row.append(treeNumber(time));
+            row.append(treeNumber(value));
             table.append(std::move(row));
         }
         insertIfNotEmpty(object, QStringLiteral("table"), std::move(table));
@@ -103,7 +103,7 @@ namespace {
     JsonTree portRefTree(const PortRef& ref)
     {
         JsonTree object = JsonTree::object();
-        object.insert(QStringLiteral("element"), number(ref.element.value));
+        object.insert(QStringLiteral("element"), treeNumber(ref.element.value));
         insertIfNotEmpty(object, QStringLiteral("port"), ref.port);
         return object;
     }
@@ -111,7 +111,7 @@ namespace {
     JsonTree bondTree(const Bond& bond)
     {
         JsonTree object = JsonTree::object();
-        object.insert(QStringLiteral("id"), number(bond.id.value));
+        object.insert(QStringLiteral("id"), treeNumber(bond.id.value));
         insertIfNotEmpty(object, QStringLiteral("name"), bond.name);
         object.insert(QStringLiteral("from"), portRefTree(bond.from));
         object.insert(QStringLiteral("to"), portRefTree(bond.to));
@@ -185,9 +185,9 @@ namespace {
         object.insert(QStringLiteral("kind"), string(m.kind));
         insertIfNotEmpty(object, QStringLiteral("output"), m.output);
         if (std::isfinite(m.from))
-            object.insert(QStringLiteral("from"), number(m.from));
+            object.insert(QStringLiteral("from"), treeNumber(m.from));
         if (std::isfinite(m.to))
-            object.insert(QStringLiteral("to"), number(m.to));
+            object.insert(QStringLiteral("to"), treeNumber(m.to));
         insertIfNotEmpty(object, QStringLiteral("options"), stringMap(m.options));
         return object;
     }
@@ -222,7 +222,7 @@ namespace {
 JsonTree projectTree(const Project& project)
 {
     JsonTree root = JsonTree::object();
-    root.insert(QStringLiteral("formatVersion"), number(kFormatVersion));
+    root.insert(QStringLiteral("formatVersion"), treeNumber(kFormatVersion));
     insertIfNotEmpty(root, QStringLiteral("name"), project.name);
     insertIfNotEmpty(root, QStringLiteral("description"), project.description);
     insertIfNotEmpty(root, QStringLiteral("parameters"), parametersTree(project.parameters));

@@ -7,7 +7,7 @@ namespace paynter::kinds {
 
 namespace {
 
-    Diagnostics check(const RunContext& context, const Experiment& experiment)
+    Diagnostics checkFit(const RunContext& context, const Experiment& experiment)
     {
         const Subject where = Subject::experiment(experiment.name);
         Diagnostics found;
@@ -40,7 +40,7 @@ ExperimentKind fitKind()
         .description = "estimates parameters so that a child's output matches measured data (least squares)",
         .hasChildren = true,
         .settings = analysis::fitSettings(),
-        .check = check,
+        .check = checkFit,
         .run =
             [](const RunContext& c, const Experiment& e) {
                 return analysis::runFit(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);

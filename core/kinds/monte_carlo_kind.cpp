@@ -7,7 +7,7 @@ namespace paynter::kinds {
 namespace {
 
     // The plan's checks (child, parameters), with the settings' warnings also when it fails.
-    Diagnostics check(const RunContext& context, const Experiment& experiment)
+    Diagnostics checkMonteCarlo(const RunContext& context, const Experiment& experiment)
     {
         Diagnostics found;
         if (auto settings = analysis::readMonteCarloSettings(experiment, found); !settings) {
@@ -30,7 +30,7 @@ ExperimentKind monteCarloKind()
                        "metrics' statistics",
         .hasChildren = true,
         .settings = analysis::monteCarloSettings(),
-        .check = check,
+        .check = checkMonteCarlo,
         .run =
             [](const RunContext& c, const Experiment& e) {
                 return analysis::runMonteCarlo(

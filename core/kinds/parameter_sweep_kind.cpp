@@ -7,7 +7,7 @@ namespace paynter::kinds {
 namespace {
 
     // The plan's checks (child, parameters), with the settings' warnings also when it fails.
-    Diagnostics check(const RunContext& context, const Experiment& experiment)
+    Diagnostics checkParameterSweep(const RunContext& context, const Experiment& experiment)
     {
         Diagnostics found;
         if (auto settings = analysis::readSweepSettings(experiment, found); !settings) {
@@ -30,7 +30,7 @@ ExperimentKind parameterSweepKind()
                        "metrics (a load curve)",
         .hasChildren = true,
         .settings = analysis::parameterSweepSettings(),
-        .check = check,
+        .check = checkParameterSweep,
         .run =
             [](const RunContext& c, const Experiment& e) {
                 return analysis::runParameterSweep(

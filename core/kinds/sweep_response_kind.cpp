@@ -6,7 +6,7 @@ namespace paynter::kinds {
 
 namespace {
 
-    Diagnostics check(const RunContext& context, const Experiment& experiment)
+    Diagnostics checkSweepResponse(const RunContext& context, const Experiment& experiment)
     {
         Diagnostics notes;
         auto settings = analysis::readSweepResponseSettings(experiment, notes);
@@ -33,7 +33,7 @@ ExperimentKind sweepResponseKind()
         = "drives the model with a sine sweep and estimates its frequency response from the simulated record",
         .hasChildren = false,
         .settings = analysis::sweepResponseSettings(),
-        .check = check,
+        .check = checkSweepResponse,
         .run =
             [](const RunContext& c, const Experiment& e) {
                 return analysis::runSweepResponse(c.project, e, c.overrides, c.cancel, c.live);

@@ -6,7 +6,7 @@ namespace paynter::kinds {
 
 namespace {
 
-    Diagnostics check(const RunContext& context, const Experiment& experiment)
+    Diagnostics checkWorkspace(const RunContext& context, const Experiment& experiment)
     {
         Diagnostics found;
         auto axes = analysis::readWorkspaceSettings(experiment, found);
@@ -34,7 +34,7 @@ ExperimentKind workspaceKind()
         = "combines the strokes of single-direction experiments into the reachable box and its corners",
         .hasChildren = true,
         .settings = analysis::workspaceSettings(),
-        .check = check,
+        .check = checkWorkspace,
         .run =
             [](const RunContext& c, const Experiment& e) {
                 return analysis::runWorkspace(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);

@@ -19,7 +19,7 @@ namespace {
     {
         return prefix.isEmpty() ? name : prefix + QLatin1Char('.') + name;
     }
-    QString elementAt(const QString& name)
+    QString flatElementAt(const QString& name)
     {
         return QStringLiteral("element %1").arg(quoted(name));
     }
@@ -158,7 +158,7 @@ namespace {
             // build a graph no machine holds.
             if (m_out.elements.size() + graph.elements.size() > m_options.maxElements) {
                 if (!m_errors.hasErrors())
-                    m_errors.error(path.isEmpty() ? QString() : elementAt(path),
+                    m_errors.error(path.isEmpty() ? QString() : flatElementAt(path),
                         QStringLiteral("flattening would make more than %1 elements")
                             .arg(m_options.maxElements));
                 return;
@@ -240,7 +240,7 @@ namespace {
             const auto port = face.power.find(end.port);
             if (port == face.power.end()) {
                 const Element* e = graph.element(end.element);
-                m_errors.error(elementAt(face.path),
+                m_errors.error(flatElementAt(face.path),
                     QStringLiteral("submodel '%1' has no power port %2 (a bond of %3 attaches there; its "
                                    "power ports: %4)")
                         .arg(face.definition, quoted(end.port),
@@ -259,7 +259,7 @@ namespace {
                 return plain->second;
             const auto instance = map.instance.find(local);
             if (instance == map.instance.end()) {
-                m_errors.error(elementAt(consumer),
+                m_errors.error(flatElementAt(consumer),
                     QStringLiteral("signal input %1 refers to a missing element id %2")
                         .arg(k + 1)
                         .arg(local.value));
@@ -273,7 +273,7 @@ namespace {
             } else if (face.outputNames.size() == 1) {
                 port = face.outputNames.front();
             } else {
-                m_errors.error(elementAt(consumer),
+                m_errors.error(flatElementAt(consumer),
                     QStringLiteral("signal input %1 comes from submodel instance %2, which has %3; name the "
                                    "output with the setting '%4'")
                         .arg(k + 1)
@@ -286,7 +286,7 @@ namespace {
             }
             const auto found = face.outputs.find(port);
             if (found == face.outputs.end()) {
-                m_errors.error(elementAt(consumer),
+                m_errors.error(flatElementAt(consumer),
                     QStringLiteral("setting '%1': submodel instance %2 has no output %3 (it has: %4)")
                         .arg(key, quoted(face.path), quoted(port), text::listOrNone(face.outputNames)));
                 return std::nullopt;
@@ -313,7 +313,7 @@ namespace {
                 const Interface& face = m_interfaces[instance->second];
                 QMap<QString, QString> settings = element.settings;
                 if (element.inputs.size() > static_cast<std::size_t>(face.inputOrder.size())) {
-                    m_errors.error(elementAt(name),
+                    m_errors.error(flatElementAt(name),
                         QStringLiteral("has %1 signal inputs but submodel '%2' has %3 input ports%4")
                             .arg(element.inputs.size())
                             .arg(face.definition)
@@ -396,7 +396,7 @@ namespace {
             const DefinitionScope& scope, int depth, QStringList& stack, QStringList& names)
         {
             const QString path = joined(outerPath, instance.name);
-            const QString where = elementAt(path);
+            const QString where = flatElementAt(path);
             if (depth + 1 > m_options.maxDepth) {
                 m_errors.error(
                     where, QStringLiteral("submodels nest deeper than %1 levels").arg(m_options.maxDepth));
@@ -446,7 +446,7 @@ namespace {
         void addPort(Interface& face, const SubmodelPort& port, const SubmodelDefinition& definition,
             const LevelMap& inner)
         {
-            const QString where = face.path.isEmpty() ? QStringLiteral("ports") : elementAt(face.path);
+            const QString where = face.path.isEmpty() ? QStringLiteral("ports") : flatElementAt(face.path);
             const QString what
                 = QStringLiteral("port %1 of submodel '%2'").arg(quoted(port.name), definition.name);
             const Element* local = definition.graph.elementByName(port.element);
@@ -619,7 +619,7 @@ namespace {
                     QStringList have;
                     for (const auto& p : definition.parameters)
                         have << p.name;
-                    m_errors.error(elementAt(path),
+                    m_errors.error(flatElementAt(path),
                         QStringLiteral("cannot override %1: submodel '%2' has no such parameter (its "
                                        "parameters: %3; an inner element's "
                                        "parameter is set as 'element.parameter')")
@@ -639,7 +639,7 @@ namespace {
                          next = m_forward.find(input)) {
                         input = next->second;
                         if (++hops > static_cast<int>(m_forward.size())) {
-                            m_errors.error(elementAt(element.name),
+                            m_errors.error(flatElementAt(element.name),
                                 QStringLiteral(
                                     "its signal input loops through submodel ports back to itself"));
                             return;

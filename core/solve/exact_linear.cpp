@@ -23,7 +23,7 @@ namespace {
     // start + k * interval differ from k equal steps by rounding only.
     constexpr double kSameStep = 1e-12;
 
-    Result<SimulationResult> failure(double t, const QString& what)
+    Result<SimulationResult> exactSolverFailure(double t, const QString& what)
     {
         return Result<SimulationResult>::failure(QStringLiteral("simulation"),
             QStringLiteral("solver failed at t = %1 s: %2").arg(t, 0, 'g', 10).arg(what));
@@ -245,18 +245,18 @@ namespace {
                 // The generators' start against the tape (at t the inputs take their new values).
                 std::vector<double> f(static_cast<std::size_t>(m_n));
                 if (!m_tape.derivatives(t, m_state.data(), f.data()))
-                    return failure(t, m_tape.failure());
+                    return exactSolverFailure(t, m_tape.failure());
                 ++m_result.statistics.rhsEvaluations;
                 if (!signalsAgree(t, whyNot))
                     return std::nullopt;
                 if (first) {
                     if (!record(t))
-                        return failure(t, m_tape.failure());
+                        return exactSolverFailure(t, m_tape.failure());
                     first = false;
                 }
                 while (t < end) {
                     if (cancelled())
-                        return failure(t, QStringLiteral("cancelled"));
+                        return exactSolverFailure(t, QStringLiteral("cancelled"));
                     const bool toOutput = next < times.size() && times[next] <= end * (1 + 1e-14);
                     const double target = toOutput ? std::min(times[next], end) : end;
                     const int pieces = std::isfinite(longest)
@@ -271,10 +271,10 @@ namespace {
                     }
                     t = target;
                     if (const QString problem = stateBlowUp(m_system, m_state.data()); !problem.isEmpty())
-                        return failure(t, problem);
+                        return exactSolverFailure(t, problem);
                     if (toOutput) {
                         if (!record(times[next]))
-                            return failure(t, m_tape.failure());
+                            return exactSolverFailure(t, m_tape.failure());
                         // At a piece's end the tape already sees the next piece's inputs.
                         if (!(jumpAtEnd && target == end) && !signalsAgree(t, whyNot))
                             return std::nullopt;

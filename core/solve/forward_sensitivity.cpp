@@ -87,7 +87,7 @@ namespace {
         N_Vector* m_vectors;
     };
 
-    Result<SensitivityResult> failure(double t, const QString& what, const QString& detail = {})
+    Result<SensitivityResult> sensitivityFailure(double t, const QString& what, const QString& detail = {})
     {
         QString message = QStringLiteral("solver failed at t = %1 s (with sensitivities): %2")
                               .arg(t, 0, 'g', 10)
@@ -250,15 +250,15 @@ Result<SensitivityResult> simulateSensitivities(
         result.nominal.statistics.method = QStringLiteral("algebraic");
         for (double t : times)
             if (!record(tape, t, nullptr, {}, context, request, result))
-                return failure(t, tape.failure());
+                return sensitivityFailure(t, tape.failure());
         return result;
     }
     if (!cvode::allFinite(x0.data(), n))
-        return failure(simulation.start, QStringLiteral("an initial state is not finite"));
+        return sensitivityFailure(simulation.start, QStringLiteral("an initial state is not finite"));
 
     SUNContext rawContext = nullptr;
     if (SUNContext_Create(nullptr, &rawContext) != 0)
-        return failure(simulation.start, QStringLiteral("cannot create the SUNDIALS context"));
+        return sensitivityFailure(simulation.start, QStringLiteral("cannot create the SUNDIALS context"));
     cvode::ContextPtr sundials(rawContext);
     cvode::VectorPtr y(N_VNew_Serial(n, rawContext));
     std::copy(x0.begin(), x0.end(), N_VGetArrayPointer(y.get()));
@@ -267,7 +267,7 @@ Result<SensitivityResult> simulateSensitivities(
         const std::vector<double> s0
             = initialStateTangent(system, request.parameterTangents[static_cast<std::size_t>(k)]);
         if (!cvode::allFinite(s0.data(), n))
-            return failure(
+            return sensitivityFailure(
                 simulation.start, QStringLiteral("the derivative of an initial state is not finite"));
         std::copy(s0.begin(), s0.end(), yS.data(k));
     }
@@ -278,17 +278,18 @@ Result<SensitivityResult> simulateSensitivities(
     const cvode::IntegratorPtr mem = cvode::createIntegrator(
         rawContext, simulation.settings, rightHandSide, simulation.start, y.get(), context);
     if (!mem)
-        return failure(simulation.start, QStringLiteral("cannot initialise CVODES"));
+        return sensitivityFailure(simulation.start, QStringLiteral("cannot initialise CVODES"));
     const auto linear = cvode::attachLinearSolver(
         mem.get(), y.get(), rawContext, simulation.settings.linearSolver, system, context);
     if (!linear)
-        return failure(simulation.start, QStringLiteral("cannot attach the linear solver"));
+        return sensitivityFailure(simulation.start, QStringLiteral("cannot attach the linear solver"));
     result.nominal.statistics.linearSolver = linear->description;
 
     if (directions > 0) {
         if (CVodeSensInit(mem.get(), directions, CV_STAGGERED, sensitivityRightHandSide, yS.get())
             != CV_SUCCESS)
-            return failure(simulation.start, QStringLiteral("cannot initialise the sensitivities"));
+            return sensitivityFailure(
+                simulation.start, QStringLiteral("cannot initialise the sensitivities"));
         // pbar scales the sensitivities' error weights: p_j s_j has the states' magnitude.
         std::vector<double> scales = request.parameterScales;
         CVodeSetSensParams(mem.get(), nullptr, scales.data(), nullptr);
@@ -305,16 +306,16 @@ Result<SensitivityResult> simulateSensitivities(
             result.sensitivityRhsEvaluations += value;
         }
     };
-    // Integrates to `target` and reads the sensitivities there: nullopt, or the failure to return.
+    // Integrates to `target` and reads the sensitivities there: nullopt, or the sensitivityFailure to return.
     double t = simulation.start;
     const auto advance = [&](double target) -> std::optional<Result<SensitivityResult>> {
         const int flag = CVode(mem.get(), target, y.get(), &t, CV_NORMAL);
         if (context.cancelled)
-            return failure(t, QStringLiteral("cancelled"));
+            return sensitivityFailure(t, QStringLiteral("cancelled"));
         if (flag < 0)
-            return failure(t, describeCvodeFlag(flag, simulation), context.failureDetail());
+            return sensitivityFailure(t, describeCvodeFlag(flag, simulation), context.failureDetail());
         if (directions > 0 && CVodeGetSens(mem.get(), &t, yS.get()) != CV_SUCCESS)
-            return failure(t, QStringLiteral("cannot read the sensitivities"));
+            return sensitivityFailure(t, QStringLiteral("cannot read the sensitivities"));
         return std::nullopt;
     };
 
@@ -323,17 +324,17 @@ Result<SensitivityResult> simulateSensitivities(
     for (int k = 0; k < directions; ++k)
         ds.push_back(yS.data(k));
     if (!record(tape, times.front(), state, ds, context, request, result))
-        return failure(times.front(), tape.failure());
+        return sensitivityFailure(times.front(), tape.failure());
     std::size_t nextOutput = 1;
     for (double segmentEnd : cvode::segmentEnds(system, simulation.start, simulation.stop)) {
         CVodeSetStopTime(mem.get(), segmentEnd);
         while (nextOutput < times.size() && times[nextOutput] <= segmentEnd * (1 + 1e-14)) {
             if (context.stopRequested())
-                return failure(t, QStringLiteral("cancelled"));
+                return sensitivityFailure(t, QStringLiteral("cancelled"));
             if (auto failed = advance(std::min(times[nextOutput], segmentEnd)))
                 return std::move(*failed);
             if (!record(tape, times[nextOutput], state, ds, context, request, result))
-                return failure(t, tape.failure());
+                return sensitivityFailure(t, tape.failure());
             ++nextOutput;
         }
         if (segmentEnd < simulation.stop) {

@@ -19,7 +19,7 @@ struct Stepper::Solver {
 
 namespace {
 
-    Diagnostics failure(double t, const QString& what)
+    Diagnostics solverFailure(double t, const QString& what)
     {
         Diagnostics d;
         d.error(QStringLiteral("simulation"),
@@ -89,14 +89,14 @@ Result<std::unique_ptr<Stepper>> Stepper::start(const equations::EquationSystem&
 Diagnostics Stepper::advanceTo(double target)
 {
     if (target < m_time || target > m_stop * (1 + 1e-14) + 1e-300)
-        return failure(m_time,
+        return solverFailure(m_time,
             QStringLiteral("cannot advance to t = %1 s (now %2 s, stop %3 s)")
                 .arg(target, 0, 'g', 17)
                 .arg(m_time, 0, 'g', 17)
                 .arg(m_stop, 0, 'g', 17));
     if (!m_solver) {
         m_time = target;
-        return m_tape.evaluateAll(target, nullptr) ? Diagnostics {} : failure(target, m_tape.failure());
+        return m_tape.evaluateAll(target, nullptr) ? Diagnostics {} : solverFailure(target, m_tape.failure());
     }
     Solver& s = *m_solver;
     void* mem = s.integrator.get();
@@ -108,7 +108,7 @@ Diagnostics Stepper::advanceTo(double target)
         if (t < end) {
             const int flag = CVode(mem, end, s.y.get(), &t, CV_NORMAL);
             if (flag < 0)
-                return failure(t,
+                return solverFailure(t,
                     describeCvodeFlag(flag, { 0.0, m_stop, 1.0, s.settings, {}, nullptr, {} })
                         + QLatin1Char(' ') + s.callbacks.failureDetail());
         }
@@ -121,13 +121,13 @@ Diagnostics Stepper::advanceTo(double target)
     if (goal > t) {
         const int flag = CVode(mem, goal, s.y.get(), &t, CV_NORMAL);
         if (flag < 0)
-            return failure(t,
+            return solverFailure(t,
                 describeCvodeFlag(flag, { 0.0, m_stop, 1.0, s.settings, {}, nullptr, {} }) + QLatin1Char(' ')
                     + s.callbacks.failureDetail());
     }
     m_time = target;
     if (!m_tape.evaluateAll(target, N_VGetArrayPointer(s.y.get())))
-        return failure(target, m_tape.failure());
+        return solverFailure(target, m_tape.failure());
     return {};
 }
 

@@ -41,6 +41,13 @@ namespace {
             ticker->setSubTickCount(0);
             axis->setTicker(ticker);
         }
+        if (spec.whole && !spec.log && spec.ticks.empty()) {
+            // Steps of 1, or of a whole multiple of 1 on a long axis: never a tick at 0.5.
+            auto ticker = QSharedPointer<QCPAxisTickerFixed>::create();
+            ticker->setTickStep(1.0);
+            ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+            axis->setTicker(ticker);
+        }
         axis->setRangeReversed(spec.reversed);
     }
 

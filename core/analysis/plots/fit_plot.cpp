@@ -24,6 +24,7 @@ namespace {
         PlotPanel panel;
         panel.title = QStringLiteral("residual RMS per iteration");
         panel.x = { QStringLiteral("iteration"), iteration.unit, false };
+        panel.x.whole = true;
         const bool positive = !rms.values.empty()
             && std::all_of(rms.values.begin(), rms.values.end(), [](double v) { return v > 0.0; });
         panel.y = { QStringLiteral("residual RMS"), rms.unit, positive };

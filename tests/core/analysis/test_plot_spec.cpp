@@ -342,6 +342,7 @@ private Q_SLOTS:
         QCOMPARE(spec.panels.size(), std::size_t(3));
         const PlotPanel& history = spec.panels[2];
         QCOMPARE(history.x.label(), QStringLiteral("iteration [1]"));
+        QVERIFY(history.x.whole);
         QCOMPARE(history.y.label(), QStringLiteral("residual RMS [mm]"));
         const PlotSeries* rms = seriesNamed(history, QStringLiteral("residual RMS"));
         QVERIFY(rms);

@@ -5,7 +5,9 @@
 #include "core/kinds/run_experiment.h"
 #include "support/plot_studies.h"
 #include "support/project_support.h"
+#include "widgets/plots/plot_builder.h"
 #include "widgets/plots/plot_export.h"
+#include "widgets/plots/qcustomplot_include.h"
 
 #include <QFile>
 #include <QImage>
@@ -175,6 +177,35 @@ private Q_SLOTS:
         spec.panels.resize(5);
         spec.columns = 2;
         QCOMPARE(widgets::defaultPlotSize(spec), QSize(900, 120 + 3 * 260));
+    }
+
+    // A count on the x axis (a fit's iterations, 0 to 3) has ticks on whole numbers only, where
+    // QCustomPlot's default ticker puts them at every 0.5.
+    void aCountAxisTicksWholeNumbers()
+    {
+        analysis::PlotSpec spec;
+        analysis::PlotPanel panel;
+        panel.x = { QStringLiteral("iteration"), QStringLiteral("1"), false };
+        panel.x.whole = true;
+        panel.y = { QStringLiteral("residual RMS"), QStringLiteral("m"), false };
+        analysis::PlotSeries rms;
+        rms.x = { 0, 1, 2, 3 };
+        rms.y = { 4, 1, 0.5, 0.4 };
+        panel.series.push_back(rms);
+        spec.panels.push_back(panel);
+        for (const bool whole : { false, true }) {
+            spec.panels[0].x.whole = whole;
+            QCustomPlot plot;
+            plot.resize(600, 400);
+            widgets::buildPlot(plot, spec);
+            plot.replot();
+            const QCPAxis* x = plot.axisRect(0)->axis(QCPAxis::atBottom);
+            const QVector<double> ticks = x->tickVector();
+            QVERIFY(ticks.size() >= 2);
+            const bool allWhole
+                = std::all_of(ticks.begin(), ticks.end(), [](double t) { return t == std::round(t); });
+            QCOMPARE(allWhole, whole); // the default ticker does put one between
+        }
     }
 
     void errorsAreReported()
