@@ -5,6 +5,7 @@
 
 #include "core/analysis/parallel_for.h"
 #include "core/experiment/transient.h"
+#include "core/io/metric_json.h"
 #include "core/io/result_files.h"
 #include "core/kinds/run_experiment.h"
 
@@ -38,7 +39,7 @@ namespace {
     QByteArray resultBytes(const ExperimentResult& r)
     {
         return io::resultCsv(r) + QJsonDocument(r.details).toJson(QJsonDocument::Compact)
-            + QJsonDocument(r.metrics).toJson(QJsonDocument::Compact);
+            + QJsonDocument(io::resultMetricsJson(r.metrics)).toJson(QJsonDocument::Compact);
     }
 
     QString status(bool met)

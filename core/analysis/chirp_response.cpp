@@ -336,7 +336,7 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
         response.magnitudeUnit = ratioUnit(out.unit, in.unit);
         response.displayScale = in.scale / out.scale;
         response.siUnit = out.dimensionKnown && in.dimensionKnown
-            ? units::format(out.dimension / in.dimension)
+            ? units::resultText(out.dimension / in.dimension)
             : QString();
         return response;
     };
@@ -425,10 +425,11 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
                 { QStringLiteral("f_start"), fStart }, { QStringLiteral("f_stop"), fStop },
                 { QStringLiteral("duration"), duration }, { QStringLiteral("gated"), settings->gate },
                 { QStringLiteral("switchOff"), switchOff } } } };
-    result.metrics.insert(QStringLiteral("frf_peak_frequency"),
-        metricEntry(estimates.front().peak.frequency, QStringLiteral("Hz")));
-    result.metrics.insert(QStringLiteral("frf_peak_magnitude"),
-        metricEntry(estimates.front().peak.magnitude, estimates.front().response.siUnit));
+    result.metrics.set(Metric { .name = QStringLiteral("frf_peak_frequency"),
+        .value = estimates.front().peak.frequency,
+        .unit = QStringLiteral("Hz") });
+    result.metrics.set(magnitudeMetric(
+        QStringLiteral("frf_peak_magnitude"), estimates.front().peak.magnitude, estimates.front().response));
     for (const MetricSpec& spec : experiment.metrics) {
         const Estimated* chosen = &estimates.front();
         if (!spec.output.isEmpty()) {
@@ -442,10 +443,9 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
                 QStringLiteral("output '%1' is not among the analysis's outputs").arg(spec.output));
             continue;
         }
-        result.metrics.insert(spec.name,
-            spec.kind == QLatin1String("frf_peak_frequency")
-                ? metricEntry(chosen->peak.frequency, QStringLiteral("Hz"))
-                : metricEntry(chosen->peak.magnitude, chosen->response.siUnit));
+        result.metrics.set(spec.kind == QLatin1String("frf_peak_frequency")
+                ? Metric { .name = spec.name, .value = chosen->peak.frequency, .unit = QStringLiteral("Hz") }
+                : magnitudeMetric(spec.name, chosen->peak.magnitude, chosen->response));
     }
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);

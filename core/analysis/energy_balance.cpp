@@ -60,11 +60,9 @@ namespace {
         return sum;
     }
 
-    QJsonObject joule(double value)
+    Metric joule(const QString& name, double value)
     {
-        return { { QStringLiteral("value"),
-                     std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null) },
-            { QStringLiteral("unit"), QStringLiteral("J") } };
+        return { .name = name, .value = value, .unit = QStringLiteral("J") };
     }
 
 } // namespace
@@ -253,13 +251,13 @@ ExperimentResult energyTable(const EnergyBalance& balance, const QString& experi
     }
     result.columns = { supplied, dissipated, start, end, net };
     result.textColumns.emplace_back(QStringLiteral("type"), types);
-    result.metrics.insert(QStringLiteral("supplied"), joule(balance.supplied));
-    result.metrics.insert(QStringLiteral("dissipated"), joule(balance.dissipated));
-    result.metrics.insert(QStringLiteral("stored_change"), joule(balance.storedChange));
-    result.metrics.insert(QStringLiteral("residual"), joule(balance.residual));
-    result.metrics.insert(QStringLiteral("relative_residual"),
-        QJsonObject { { QStringLiteral("value"), balance.relativeResidual },
-            { QStringLiteral("unit"), QStringLiteral("1") } });
+    result.metrics.set(joule(QStringLiteral("supplied"), balance.supplied));
+    result.metrics.set(joule(QStringLiteral("dissipated"), balance.dissipated));
+    result.metrics.set(joule(QStringLiteral("stored_change"), balance.storedChange));
+    result.metrics.set(joule(QStringLiteral("residual"), balance.residual));
+    result.metrics.set({ .name = QStringLiteral("relative_residual"),
+        .value = balance.relativeResidual,
+        .unit = QStringLiteral("1") });
     return result;
 }
 

@@ -446,13 +446,15 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
         QString siUnit;
         if (const auto u = units::parse(dataUnit)) {
             dataToSi = u->scale;
-            siUnit = dataUnit.isEmpty() ? QString() : units::format(u->dimension);
+            siUnit = dataUnit.isEmpty() ? QString() : units::resultText(u->dimension);
         }
-        result.metrics.insert(QStringLiteral("residual_rms"),
-            QJsonObject { { QStringLiteral("value"), rms * dataToSi }, { QStringLiteral("unit"), siUnit } });
-        result.metrics.insert(QStringLiteral("iterations"),
-            QJsonObject {
-                { QStringLiteral("value"), iterations }, { QStringLiteral("unit"), QStringLiteral("1") } });
+        result.metrics.set({ .name = QStringLiteral("residual_rms"),
+            .value = rms * dataToSi,
+            .unit = siUnit,
+            .displayUnit = dataUnit });
+        result.metrics.set({ .name = QStringLiteral("iterations"),
+            .value = static_cast<double>(iterations),
+            .unit = QStringLiteral("1") });
         QJsonArray estimates;
         QJsonArray correlation;
         for (Eigen::Index j = 0; j < n; ++j) {
@@ -461,7 +463,7 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
             const double toSi = table.scale(index);
             QString unitSi;
             if (const auto u = units::parse(p.unit); u && !p.unit.isEmpty())
-                unitSi = units::format(u->dimension);
+                unitSi = units::resultText(u->dimension);
             const double se = std::sqrt(covariance(j, j));
             const bool atBound = theta[j] == low[j] || theta[j] == high[j];
             if (atBound)
@@ -470,12 +472,13 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
                         "the estimate of '%1' is at its bound %2; its standard error treats it as free")
                         .arg(model.names[j])
                         .arg(theta[j]));
-            result.metrics.insert(model.names[j],
-                QJsonObject {
-                    { QStringLiteral("value"), theta[j] * toSi }, { QStringLiteral("unit"), unitSi } });
-            result.metrics.insert(model.names[j] + QStringLiteral(".stderr"),
-                QJsonObject {
-                    { QStringLiteral("value"), jsonNumber(se * toSi) }, { QStringLiteral("unit"), unitSi } });
+            // An estimate reads in its parameter's unit.
+            result.metrics.set(
+                { .name = model.names[j], .value = theta[j] * toSi, .unit = unitSi, .displayUnit = p.unit });
+            result.metrics.set({ .name = model.names[j] + QStringLiteral(".stderr"),
+                .value = se * toSi,
+                .unit = unitSi,
+                .displayUnit = p.unit });
             estimates.append(QJsonObject { { QStringLiteral("name"), model.names[j] },
                 { QStringLiteral("unit"), p.unit }, { QStringLiteral("initial"), initialTheta[j] },
                 { QStringLiteral("estimate"), theta[j] }, { QStringLiteral("stderr"), jsonNumber(se) },

@@ -222,9 +222,11 @@ void appendResponseColumns(ExperimentResult& result, const FrequencyResponse& re
     result.columns.push_back(std::move(phase));
 }
 
-QJsonObject metricEntry(double value, const QString& unit)
+Metric magnitudeMetric(const QString& name, double magnitude, const FrequencyResponse& response)
 {
-    return QJsonObject { { QStringLiteral("value"), value }, { QStringLiteral("unit"), unit } };
+    return {
+        .name = name, .value = magnitude, .unit = response.siUnit, .displayUnit = response.magnitudeUnit
+    };
 }
 
 } // namespace paynter::analysis

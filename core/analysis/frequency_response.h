@@ -72,7 +72,7 @@ struct FrequencyResponse {
 // is the output, or "output/input" when there are several inputs.
 void appendResponseColumns(ExperimentResult& result, const FrequencyResponse& response, bool severalInputs);
 
-// The metric entry {"value", "unit"}.
-QJsonObject metricEntry(double value, const QString& unit);
+// A metric of |H| (a peak's magnitude, SI), shown in |H|'s display unit.
+Metric magnitudeMetric(const QString& name, double magnitude, const FrequencyResponse& response);
 
 } // namespace paynter::analysis

@@ -88,7 +88,7 @@ namespace {
     {
         if (!out.dimensionKnown || !in.dimensionKnown)
             return QString();
-        return units::format(out.dimension / in.dimension);
+        return units::resultText(out.dimension / in.dimension);
     }
 
     // The metrics the experiment lists; natural_frequency/damping_ratio take option "mode".
@@ -121,10 +121,13 @@ namespace {
                             .arg(n));
                     continue;
                 }
-                result.metrics.insert(spec.name,
-                    spec.kind == QLatin1String("damping_ratio")
-                        ? metricEntry(mode->dampingRatio, QStringLiteral("1"))
-                        : metricEntry(mode->naturalFrequency, QStringLiteral("Hz")));
+                result.metrics.set(spec.kind == QLatin1String("damping_ratio")
+                        ? Metric { .name = spec.name,
+                            .value = mode->dampingRatio,
+                            .unit = QStringLiteral("1") }
+                        : Metric { .name = spec.name,
+                            .value = mode->naturalFrequency,
+                            .unit = QStringLiteral("Hz") });
                 continue;
             }
             int o = 0, i = 0;
@@ -149,10 +152,11 @@ namespace {
             }
             const Channel& channel
                 = channels[static_cast<std::size_t>(o) * inputs.size() + static_cast<std::size_t>(i)];
-            result.metrics.insert(spec.name,
-                spec.kind == QLatin1String("frf_peak_frequency")
-                    ? metricEntry(channel.peak.frequency, QStringLiteral("Hz"))
-                    : metricEntry(channel.peak.magnitude, channel.response.siUnit));
+            result.metrics.set(spec.kind == QLatin1String("frf_peak_frequency")
+                    ? Metric { .name = spec.name,
+                        .value = channel.peak.frequency,
+                        .unit = QStringLiteral("Hz") }
+                    : magnitudeMetric(spec.name, channel.peak.magnitude, channel.response));
         }
     }
 
@@ -455,19 +459,22 @@ Result<ExperimentResult> runLinear(const Project& project, const Experiment& exp
         result.details.insert(QStringLiteral("linearModel"), model);
     }
     if (const auto mode = lightlyDampedMode(modes)) {
-        result.metrics.insert(
-            QStringLiteral("natural_frequency"), metricEntry(mode->naturalFrequency, QStringLiteral("Hz")));
-        result.metrics.insert(
-            QStringLiteral("damping_ratio"), metricEntry(mode->dampingRatio, QStringLiteral("1")));
+        result.metrics.set(Metric { .name = QStringLiteral("natural_frequency"),
+            .value = mode->naturalFrequency,
+            .unit = QStringLiteral("Hz") });
+        result.metrics.set(Metric { .name = QStringLiteral("damping_ratio"),
+            .value = mode->dampingRatio,
+            .unit = QStringLiteral("1") });
     } else {
         notes.warning(where,
             QStringLiteral("no lightly damped mode (damping ratio < 0.7), so no natural_frequency metric"));
     }
     const Channel& first = channels.front();
-    result.metrics.insert(
-        QStringLiteral("frf_peak_frequency"), metricEntry(first.peak.frequency, QStringLiteral("Hz")));
-    result.metrics.insert(
-        QStringLiteral("frf_peak_magnitude"), metricEntry(first.peak.magnitude, first.response.siUnit));
+    result.metrics.set(Metric { .name = QStringLiteral("frf_peak_frequency"),
+        .value = first.peak.frequency,
+        .unit = QStringLiteral("Hz") });
+    result.metrics.set(
+        magnitudeMetric(QStringLiteral("frf_peak_magnitude"), first.peak.magnitude, first.response));
     for (const auto& channel : channels)
         if (!channel.peak.interior)
             notes.warning(where,

@@ -3,8 +3,6 @@
 #include "core/analysis/table_expression.h"
 #include "core/units/unit.h"
 
-#include <QJsonObject>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -74,7 +72,7 @@ namespace {
         if (column.unit.isEmpty())
             return column.siUnit;
         auto unit = units::parse(column.unit);
-        return unit ? units::format(unit->dimension) : column.siUnit;
+        return unit ? units::resultText(unit->dimension) : column.siUnit;
     }
 
     Result<double> parseBand(const QString& text)
@@ -134,7 +132,7 @@ namespace {
                 return QString();
             root.exponents[i] = product.exponents[i] / 2;
         }
-        return units::format(root);
+        return units::resultText(root);
     }
 
     Result<Prepared> prepare(const MetricSpec& spec, const ExperimentResult& result,
@@ -223,11 +221,6 @@ namespace {
         if (errors.hasErrors())
             return Result<Prepared>(errors);
         return prepared;
-    }
-
-    QJsonObject entry(double value, const QString& unit)
-    {
-        return QJsonObject { { QStringLiteral("value"), value }, { QStringLiteral("unit"), unit } };
     }
 
 } // namespace
@@ -386,6 +379,7 @@ Diagnostics computeTransientMetrics(
         const QString& kind = spec.kind;
         Result<double> value = 0.0;
         QString valueUnit = unit;
+        QString displayUnit = column.unit; // a value of the output itself reads in the output's unit
         if (kind == QLatin1String("stroke"))
             value = stroke(trace);
         else if (kind == QLatin1String("max"))
@@ -399,32 +393,38 @@ Diagnostics computeTransientMetrics(
         else if (kind == QLatin1String("overshoot")) {
             value = overshootPercent(trace);
             valueUnit = QStringLiteral("%");
+            displayUnit.clear();
         } else if (kind == QLatin1String("settling_time")) {
             value = settlingTime(trace, prepared->band);
             valueUnit = QStringLiteral("s");
+            displayUnit.clear();
         } else if (kind == QLatin1String("rise_time")) {
             value = riseTime(trace);
             valueUnit = QStringLiteral("s");
+            displayUnit.clear();
         } else if (kind == QLatin1String("peak_time")) {
             value = peakTime(trace);
             valueUnit = QStringLiteral("s");
+            displayUnit.clear();
         } else if (kind == QLatin1String("damping_from_overshoot")) {
             auto overshoot = prepared->measuredOvershoot
                 ? Result<double>(100.0 * *prepared->measuredOvershoot)
                 : overshootPercent(trace);
             value = overshoot ? dampingFromOvershoot(overshoot.value()) : overshoot;
             valueUnit = QStringLiteral("1");
+            displayUnit.clear();
         }
         if (!value) {
             for (const auto& d : value.errors())
                 diagnostics.error(where, QStringLiteral("output '%1': %2").arg(spec.output, d.message));
             continue;
         }
-        result.metrics.insert(spec.name, entry(value.value(), valueUnit));
+        result.metrics.set(
+            { .name = spec.name, .value = value.value(), .unit = valueUnit, .displayUnit = displayUnit });
         if (kind == QLatin1String("damping_from_overshoot") && prepared->stiffness && prepared->mass)
-            result.metrics.insert(spec.name + QStringLiteral("_b"),
-                entry(2.0 * value.value() * std::sqrt(*prepared->stiffness * *prepared->mass),
-                    prepared->bUnit));
+            result.metrics.set({ .name = spec.name + QStringLiteral("_b"),
+                .value = 2.0 * value.value() * std::sqrt(*prepared->stiffness * *prepared->mass),
+                .unit = prepared->bUnit });
     }
     return diagnostics;
 }

@@ -9,8 +9,6 @@
 #include "core/model/experiment.h"
 #include "core/parameters/parameter_table.h"
 
-#include <QJsonObject>
-
 #include <vector>
 
 namespace paynter::analysis {
@@ -53,8 +51,9 @@ QStringList transientMetricKinds();
 Diagnostics checkTransientMetrics(
     const Experiment& experiment, const ExperimentResult& result, const params::ParameterTable& parameters);
 
-// Computes the experiment's metrics on its result and stores them in result.metrics as
-// NAME -> {"value": SI, "unit": SI unit text}. `parameters` evaluates options that name
+// Computes the experiment's metrics on its result and stores them in result.metrics in SI;
+// a metric in the output's own quantity (stroke, max, min, final, rms) has the output's
+// display unit. `parameters` evaluates options that name
 // parameters (damping_from_overshoot's "stiffness" and "mass"). Errors name the
 // experiment and the metric. Option warnings come from checkTransientMetrics only.
 Diagnostics computeTransientMetrics(

@@ -137,9 +137,13 @@ namespace {
         return settings;
     }
 
-    QJsonObject metric(double value, const QString& unit)
+    // A statistic of a child's metric: in its unit, shown in its display unit.
+    Metric statistic(const Metric& of, const char* suffix, double value)
     {
-        return { { QStringLiteral("value"), jsonNumber(value) }, { QStringLiteral("unit"), unit } };
+        return { .name = of.name + QLatin1String(suffix),
+            .value = value,
+            .unit = of.unit,
+            .displayUnit = of.displayUnit };
     }
 
     struct Summary {
@@ -333,19 +337,20 @@ ExperimentResult aggregateMonteCarlo(const PointPlan& plan, const Experiment& ex
     result.kind = experiment.kind;
     fillPointTable(plan, indices, points, QStringLiteral("sample"), result);
     QJsonObject counts;
-    for (const auto& [name, unit] : metricNames(points)) {
+    for (const Metric& child : metricsOfAnyPoint(points)) {
+        const QString& name = child.name;
         std::vector<double> values;
         values.reserve(points.size());
         for (const auto& p : points)
             values.push_back(metricValue(p, name));
         const Summary s = summarise(std::move(values));
-        result.metrics.insert(name + QStringLiteral(".mean"), metric(s.mean, unit));
-        result.metrics.insert(name + QStringLiteral(".std"), metric(s.std, unit));
-        result.metrics.insert(name + QStringLiteral(".min"), metric(s.min, unit));
-        result.metrics.insert(name + QStringLiteral(".max"), metric(s.max, unit));
-        result.metrics.insert(name + QStringLiteral(".p5"), metric(s.p5, unit));
-        result.metrics.insert(name + QStringLiteral(".p50"), metric(s.p50, unit));
-        result.metrics.insert(name + QStringLiteral(".p95"), metric(s.p95, unit));
+        result.metrics.set(statistic(child, ".mean", s.mean));
+        result.metrics.set(statistic(child, ".std", s.std));
+        result.metrics.set(statistic(child, ".min", s.min));
+        result.metrics.set(statistic(child, ".max", s.max));
+        result.metrics.set(statistic(child, ".p5", s.p5));
+        result.metrics.set(statistic(child, ".p50", s.p50));
+        result.metrics.set(statistic(child, ".p95", s.p95));
         counts.insert(name, static_cast<qint64>(s.count));
         if (s.count < points.size())
             result.notes.warning(plan.where,

@@ -105,12 +105,7 @@ namespace {
     PointResult keep(const ExperimentResult& result, int seriesColumn)
     {
         PointResult point;
-        for (auto it = result.metrics.begin(); it != result.metrics.end(); ++it) {
-            const QJsonObject metric = it.value().toObject();
-            const QJsonValue value = metric.value(QStringLiteral("value"));
-            point.metrics.push_back({ it.key(), metric.value(QStringLiteral("unit")).toString(),
-                value.isDouble() ? value.toDouble() : std::numeric_limits<double>::quiet_NaN() });
-        }
+        point.metrics = result.metrics;
         if (seriesColumn >= 0) {
             point.times = result.independent;
             point.timesName = result.independentName;
@@ -285,12 +280,12 @@ void fillPointTable(const PointPlan& plan, const std::vector<int>& indices,
             column.values.push_back(plan.values[static_cast<std::size_t>(i)][j]);
         result.columns.push_back(std::move(column));
     }
-    for (const auto& [name, unit] : metricNames(points)) {
+    for (const Metric& metric : metricsOfAnyPoint(points)) {
         OutputColumn column;
-        column.name = name;
-        column.unit = unit;
+        column.name = metric.name;
+        column.unit = metric.unit;
         for (const auto& p : points)
-            column.values.push_back(metricValue(p, name));
+            column.values.push_back(metricValue(p, metric.name));
         result.columns.push_back(std::move(column));
     }
 }
@@ -347,21 +342,19 @@ Diagnostics collectNotes(const std::vector<PointResult>& points)
     return notes;
 }
 
-std::vector<std::pair<QString, QString>> metricNames(const std::vector<PointResult>& points)
+std::vector<Metric> metricsOfAnyPoint(const std::vector<PointResult>& points)
 {
-    std::map<QString, QString> units;
+    Metrics seen;
     for (const auto& p : points)
-        for (const auto& m : p.metrics)
-            units.emplace(m.name, m.unit);
-    return { units.begin(), units.end() };
+        for (const Metric& m : p.metrics)
+            if (!seen.contains(m.name))
+                seen.set(m);
+    return { seen.begin(), seen.end() };
 }
 
 double metricValue(const PointResult& point, const QString& name)
 {
-    for (const auto& m : point.metrics)
-        if (m.name == name)
-            return m.value;
-    return std::numeric_limits<double>::quiet_NaN();
+    return point.metrics.value(name).value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
 Diagnostics located(const Subject& where, const Diagnostics& diagnostics)

@@ -17,15 +17,9 @@
 
 namespace paynter::analysis {
 
-struct ChildMetric {
-    QString name;
-    QString unit; // SI unit text, as the child reports it
-    double value = 0.0; // SI; NaN when the child reported no number
-};
-
 // What an analysis keeps of one child run.
 struct PointResult {
-    std::vector<ChildMetric> metrics; // in the order of the child's metrics object (by name)
+    Metrics metrics; // the child's
     std::vector<double> times; // time base of the requested output, when one was requested
     QString timesName, timesUnit; // what the time base is ("time", "s"; "frequency", "Hz" for a linear child)
     std::vector<double> series; // the requested output, in its display unit
@@ -125,8 +119,9 @@ solve::SolverStatistics sumStatistics(const std::vector<PointResult>& points);
 // The distinct notes of all points, in point order, as warnings of the analysis.
 Diagnostics collectNotes(const std::vector<PointResult>& points);
 
-// Metric names over all points, sorted, with the unit first reported for each.
-std::vector<std::pair<QString, QString>> metricNames(const std::vector<PointResult>& points);
+// The metrics over all points, by name, each as the first point with it reports it (its
+// unit and display unit say what it is; its value is that point's).
+std::vector<Metric> metricsOfAnyPoint(const std::vector<PointResult>& points);
 
 // The value of metric `name` at a point; NaN when the point lacks it.
 double metricValue(const PointResult& point, const QString& name);

@@ -215,7 +215,8 @@ ExperimentResult aggregateParameterSweep(const PointPlan& plan, const Experiment
     result.experiment = experiment.name;
     result.kind = experiment.kind;
     fillPointTable(plan, indices, points, QString(), result);
-    for (const auto& [name, unit] : metricNames(points)) {
+    for (const Metric& child : metricsOfAnyPoint(points)) {
+        const QString& name = child.name;
         double low = std::numeric_limits<double>::infinity(), high = -low;
         for (const auto& p : points) {
             const double v = metricValue(p, name);
@@ -224,10 +225,15 @@ ExperimentResult aggregateParameterSweep(const PointPlan& plan, const Experiment
                 high = std::max(high, v);
             }
         }
-        result.metrics.insert(name + QStringLiteral(".min"),
-            QJsonObject { { QStringLiteral("value"), jsonNumber(low) }, { QStringLiteral("unit"), unit } });
-        result.metrics.insert(name + QStringLiteral(".max"),
-            QJsonObject { { QStringLiteral("value"), jsonNumber(high) }, { QStringLiteral("unit"), unit } });
+        // Over no finite value the bounds stay infinite, which result files write as null.
+        result.metrics.set({ .name = name + QStringLiteral(".min"),
+            .value = low,
+            .unit = child.unit,
+            .displayUnit = child.displayUnit });
+        result.metrics.set({ .name = name + QStringLiteral(".max"),
+            .value = high,
+            .unit = child.unit,
+            .displayUnit = child.displayUnit });
     }
     result.details = plan.details;
     result.details.insert(QStringLiteral("child"), plan.child->name);

@@ -480,9 +480,10 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
                 if (settings->check)
                     result.columns[m + 1 + metricCount].values.push_back(rows[r].fd[m]);
                 result.textColumns[m].second << (rows[r].exact[m] ? kCvodes : kFiniteDifference);
-                result.metrics.insert(QStringLiteral("S.%1.%2").arg(metrics[m].first, rows[r].parameter),
-                    QJsonObject { { QStringLiteral("value"), jsonNumber(rows[r].s[m]) },
-                        { QStringLiteral("unit"), QStringLiteral("1") } });
+                result.metrics.set(
+                    { .name = QStringLiteral("S.%1.%2").arg(metrics[m].first, rows[r].parameter),
+                        .value = rows[r].s[m],
+                        .unit = QStringLiteral("1") });
             }
         }
 
@@ -541,9 +542,9 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
             const double value = maxRelDiff >= 0.0 ? maxRelDiff : kNaN;
             if (!(maxRelDiff >= 0.0))
                 notes.warning(where, QStringLiteral("check: no sensitivity was computed by both methods"));
-            result.metrics.insert(QStringLiteral("check.max_rel_diff"),
-                QJsonObject { { QStringLiteral("value"), jsonNumber(value) },
-                    { QStringLiteral("unit"), QStringLiteral("1") } });
+            result.metrics.set({ .name = QStringLiteral("check.max_rel_diff"),
+                .value = value,
+                .unit = QStringLiteral("1") });
         }
         const int total = static_cast<int>(metricCount * parameterCount);
         result.details = QJsonObject { { QStringLiteral("child"), child.value()->name },

@@ -1,6 +1,8 @@
 #include "core/analysis/shard.h"
 
 #include "core/analysis/parallel_children.h"
+#include "core/io/exact_number.h"
+#include "core/io/metric_json.h"
 #include "core/io/project_format.h"
 #include "core/io/result_files.h"
 #include "core/kinds/experiment_kinds.h"
@@ -10,9 +12,6 @@
 #include <QJsonDocument>
 #include <QRegularExpression>
 
-#include <cmath>
-#include <limits>
-
 namespace paynter::analysis {
 
 namespace {
@@ -20,36 +19,11 @@ namespace {
     const QString kFormat = QStringLiteral("paynter-shard");
     constexpr int kVersion = 1;
 
-    // Finite numbers as JSON numbers (written in their shortest exact form), the others
-    // as text, so every double comes back bit for bit.
-    QJsonValue exactNumber(double value)
-    {
-        if (std::isfinite(value))
-            return value;
-        if (std::isnan(value))
-            return QStringLiteral("nan");
-        return value > 0 ? QStringLiteral("inf") : QStringLiteral("-inf");
-    }
-
-    std::optional<double> readExactNumber(const QJsonValue& value)
-    {
-        if (value.isDouble())
-            return value.toDouble();
-        const QString text = value.toString();
-        if (text == QLatin1String("nan"))
-            return std::numeric_limits<double>::quiet_NaN();
-        if (text == QLatin1String("inf"))
-            return std::numeric_limits<double>::infinity();
-        if (text == QLatin1String("-inf"))
-            return -std::numeric_limits<double>::infinity();
-        return std::nullopt;
-    }
-
     QJsonArray numbers(const std::vector<double>& values)
     {
         QJsonArray array;
         for (double v : values)
-            array.append(exactNumber(v));
+            array.append(io::exactNumber(v));
         return array;
     }
 
@@ -126,8 +100,8 @@ namespace {
     QJsonObject pointJson(int index, const PointResult& p)
     {
         QJsonArray metrics;
-        for (const auto& m : p.metrics)
-            metrics.append(QJsonArray { m.name, m.unit, exactNumber(m.value) });
+        for (const Metric& m : p.metrics)
+            metrics.append(io::shardMetricJson(m));
         QJsonArray notes;
         for (const auto& d : p.notes)
             notes.append(QJsonObject {
@@ -149,7 +123,7 @@ namespace {
     {
         std::vector<double> out;
         for (const QJsonValue& v : value.toArray()) {
-            const auto number = readExactNumber(v);
+            const auto number = io::readExactNumber(v);
             if (!number)
                 return std::nullopt;
             out.push_back(*number);
@@ -161,11 +135,10 @@ namespace {
     {
         PointResult p;
         for (const QJsonValue& m : o.value(QStringLiteral("metrics")).toArray()) {
-            const QJsonArray triple = m.toArray();
-            const auto value = readExactNumber(triple.at(2));
-            if (triple.size() != 3 || !triple.at(0).isString() || !value)
+            auto metric = io::shardMetricFrom(m);
+            if (!metric)
                 return std::nullopt;
-            p.metrics.push_back({ triple.at(0).toString(), triple.at(1).toString(), *value });
+            p.metrics.set(std::move(*metric));
         }
         auto times = numbersFrom(o.value(QStringLiteral("times")));
         auto series = numbersFrom(o.value(QStringLiteral("series")));

@@ -106,10 +106,10 @@ namespace {
         for (std::size_t k = 0; k < indices.size(); ++k) {
             const Variant& variant = settings.variants[static_cast<std::size_t>(indices[k])];
             const PointResult& point = points[k];
-            for (const ChildMetric& m : point.metrics)
-                result.metrics.insert(variant.name + QLatin1Char('.') + m.name,
-                    QJsonObject { { QStringLiteral("value"), jsonNumber(m.value) },
-                        { QStringLiteral("unit"), m.unit } });
+            for (Metric m : point.metrics) {
+                m.name = variant.name + QLatin1Char('.') + m.name;
+                result.metrics.set(std::move(m));
+            }
             QJsonObject parameters;
             for (auto it = variant.parameters.begin(); it != variant.parameters.end(); ++it)
                 parameters.insert(it.key(), it.value());
@@ -135,10 +135,10 @@ namespace {
                 result.independent.push_back(static_cast<double>(i + 1));
                 result.labels << settings.variants[static_cast<std::size_t>(i)].name;
             }
-            for (const auto& [name, unit] : metricNames(points)) {
-                OutputColumn column { name, unit, 1.0, {} };
+            for (const Metric& metric : metricsOfAnyPoint(points)) {
+                OutputColumn column { metric.name, metric.unit, 1.0, {} };
                 for (const PointResult& p : points)
-                    column.values.push_back(metricValue(p, name));
+                    column.values.push_back(metricValue(p, metric.name));
                 result.columns.push_back(std::move(column));
             }
         }

@@ -139,20 +139,18 @@ namespace {
             const auto i = static_cast<std::size_t>(indices[k]);
             const auto& axis = axes[i];
             const ExperimentResult& measured = results[k];
-            const QJsonObject metric = measured.metrics.value(axis.metric).toObject();
-            const QJsonValue value = metric.value(QStringLiteral("value"));
-            if (!value.isDouble() || !std::isfinite(value.toDouble())) {
-                QStringList names = measured.metrics.keys();
+            const Metric* metric = measured.metrics.find(axis.metric);
+            if (!metric || !std::isfinite(metric->value)) {
+                QStringList names = measured.metrics.names();
                 errors.error(where.at(QStringLiteral("analysis.axes[%1].metric").arg(i)),
-                    value.isUndefined()
-                        ? QStringLiteral("experiment '%1' has no metric '%2' (has: %3)")
-                              .arg(axis.experiment, axis.metric, names.join(QStringLiteral(", ")))
-                        : QStringLiteral("metric '%1' of experiment '%2' has no finite value")
-                              .arg(axis.metric, axis.experiment));
+                    !metric ? QStringLiteral("experiment '%1' has no metric '%2' (has: %3)")
+                                  .arg(axis.experiment, axis.metric, names.join(QStringLiteral(", ")))
+                            : QStringLiteral("metric '%1' of experiment '%2' has no finite value")
+                                  .arg(axis.metric, axis.experiment));
                 continue;
             }
-            const double stroke = value.toDouble();
-            const QString siUnit = metric.value(QStringLiteral("unit")).toString();
+            const double stroke = metric->value;
+            const QString siUnit = metric->unit;
             Interval interval { axis.symmetric ? -std::abs(stroke) : std::min(0.0, stroke),
                 axis.symmetric ? std::abs(stroke) : std::max(0.0, stroke), 1.0,
                 axis.unit.isEmpty() ? siUnit : axis.unit };
@@ -168,8 +166,10 @@ namespace {
                 interval.scale = display->scale;
             }
             const double range = interval.high - interval.low;
-            result.metrics.insert(QStringLiteral("range_") + axis.axis,
-                QJsonObject { { QStringLiteral("value"), range }, { QStringLiteral("unit"), siUnit } });
+            result.metrics.set({ .name = QStringLiteral("range_") + axis.axis,
+                .value = range,
+                .unit = siUnit,
+                .displayUnit = axis.unit.isEmpty() ? metric->displayUnit : axis.unit });
             described.append(QJsonObject { { QStringLiteral("axis"), axis.axis },
                 { QStringLiteral("experiment"), axis.experiment }, { QStringLiteral("metric"), axis.metric },
                 { QStringLiteral("stroke"), stroke }, { QStringLiteral("symmetric"), axis.symmetric },

@@ -1,6 +1,7 @@
 #pragma once
 // What any experiment kind produces: an independent variable with columns, typed metrics,
 // secondary tables and kind-specific details, as results files and plots need them.
+#include "core/experiment/metric.h"
 #include "core/solve/simulation.h"
 #include "core/util/diagnostic.h"
 
@@ -34,7 +35,7 @@ struct ExperimentResult {
     QString independentUnit = QStringLiteral("s");
     std::vector<double> independent;
     std::vector<OutputColumn> columns;
-    QJsonObject metrics; // NAME -> {"value": SI number, "unit": SI unit}
+    Metrics metrics; // SI values; written by core/io/metric_json
     // Optional text column written first in NAME.csv, one label per row of `independent`
     // (a sensitivity ranking's parameter names); its header is `labelName`, without a unit.
     QString labelName;

@@ -1,5 +1,6 @@
 #include "core/io/result_files.h"
 
+#include "core/io/metric_json.h"
 #include "core/io/project_paths.h"
 
 #include <QCoreApplication>
@@ -115,7 +116,7 @@ QByteArray resultJson(const ExperimentResult& result)
     QJsonObject root;
     root.insert(QStringLiteral("experiment"), result.experiment);
     root.insert(QStringLiteral("kind"), result.kind);
-    root.insert(QStringLiteral("metrics"), result.metrics);
+    root.insert(QStringLiteral("metrics"), resultMetricsJson(result.metrics));
     const auto& s = result.statistics;
     root.insert(QStringLiteral("solver"),
         QJsonObject { { QStringLiteral("method"), s.method },

@@ -422,6 +422,12 @@ QString describe(const Dimension& d)
     return format(d);
 }
 
+QString resultText(const Dimension& d)
+{
+    // describe() writes a rate as 1/s; results keep format()'s name for it, the rotational flow.
+    return d == dim::none / dim::time ? format(d) : describe(d);
+}
+
 // Base-unit form puts positive exponents over negative ones: "kg*m^2/(s^3*A)", "1/s^2".
 // The result parses back with parse() to the same dimension.
 QString format(const Dimension& d)

@@ -85,4 +85,9 @@ QString format(const Dimension& d);
 // product of two named ones where one fits ("V/N" rather than "m/(s*A)"), for messages.
 QString describe(const Dimension& d);
 
+// The SI unit text a result carries (a metric's, an output's SI unit): a name where the
+// dimension has one ("N", "rad/s", "1"), else a ratio or product of two named ones
+// ("m/V", not "s^3*A/(kg*m)"), else base units. Parses back to the same dimension.
+QString resultText(const Dimension& d);
+
 } // namespace paynter::units

@@ -38,7 +38,7 @@ double metric(const QString& experiment, const QString& name, const QMap<QString
     auto r = runExperiment(project, *e, overrides, nullptr, test::sourcePath(QStringLiteral("projects")));
     if (!r)
         qFatal("%s", qPrintable(r.errorText()));
-    return r->metrics.value(name).toObject().value(QStringLiteral("value")).toDouble(std::nan(""));
+    return r->metrics.value(name).value_or(std::nan(""));
 }
 
 // Tables 1-2 and eqs. 10-15 in SI.

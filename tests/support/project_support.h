@@ -34,7 +34,7 @@ inline bool sameResultFiles(const ExperimentResult& a, const ExperimentResult& b
 // A metric's SI value in a result; NaN when it has none.
 inline double metricValue(const ExperimentResult& result, const QString& name)
 {
-    return result.metrics.value(name).toObject().value(QStringLiteral("value")).toDouble(std::nan(""));
+    return result.metrics.value(name).value_or(std::nan(""));
 }
 
 inline const OutputColumn& column(const ExperimentResult& result, const QString& name)

@@ -854,15 +854,8 @@ void EditorWindow::showResult(const QString& experiment, const Result<Experiment
     m_lastResult = result.value();
     m_runPanel->showResult(*m_lastResult);
     QStringList metrics;
-    for (auto it = m_lastResult->metrics.begin(); it != m_lastResult->metrics.end(); ++it) {
-        const QJsonObject m = it.value().toObject();
-        const QJsonValue value = m.value(QStringLiteral("value"));
-        metrics << QStringLiteral("  %1 = %2")
-                       .arg(it.key(),
-                           value.isDouble()
-                               ? formatQuantity(value.toDouble(), m.value(QStringLiteral("unit")).toString())
-                               : QStringLiteral("-"));
-    }
+    for (const Metric& metric : m_lastResult->metrics)
+        metrics << QStringLiteral("  %1 = %2").arg(metric.name, formatMetric(metric));
     report(m_lastResult->notes,
         tr("%1: %2 steps (%3)")
             .arg(experiment)

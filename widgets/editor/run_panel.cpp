@@ -271,17 +271,14 @@ int RunPanel::plottedPoints() const
 void RunPanel::showMetrics(const ExperimentResult& result)
 {
     m_metrics->setRowCount(0);
-    for (auto it = result.metrics.begin(); it != result.metrics.end(); ++it) {
-        const QJsonObject m = it.value().toObject();
-        const QJsonValue value = m.value(QStringLiteral("value"));
-        const QString unit = m.value(QStringLiteral("unit")).toString();
+    for (const Metric& metric : result.metrics) {
         const int row = m_metrics->rowCount();
         m_metrics->insertRow(row);
-        m_metrics->setItem(row, 0, new QTableWidgetItem(it.key())); // the table owns its items
-        auto* cell = new QTableWidgetItem(
-            value.isDouble() ? formatQuantity(value.toDouble(), unit) : QStringLiteral("-"));
-        cell->setToolTip(value.isDouble()
-                ? QStringLiteral("%1 %2").arg(QString::number(value.toDouble(), 'g', 12), unit)
+        m_metrics->setItem(row, 0, new QTableWidgetItem(metric.name)); // the table owns its items
+        auto* cell = new QTableWidgetItem(formatMetric(metric));
+        // The tooltip holds the SI value result files write.
+        cell->setToolTip(std::isfinite(metric.value)
+                ? QStringLiteral("%1 %2").arg(QString::number(metric.value, 'g', 12), metric.unit)
                 : QString());
         cell->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         m_metrics->setItem(row, 1, cell);

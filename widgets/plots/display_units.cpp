@@ -98,6 +98,17 @@ QString formatQuantity(double value, const QString& unit, int digits)
     return number + QLatin1Char(' ') + shown;
 }
 
+QString formatMetric(const Metric& metric, int digits)
+{
+    const QString unit = metric.shownUnit();
+    if (unit == metric.unit)
+        return formatQuantity(metric.value, metric.unit, digits);
+    const double value = metric.shownValue();
+    if (!std::isfinite(value))
+        return QStringLiteral("-");
+    return QString::number(value, 'g', digits) + QLatin1Char(' ') + unit;
+}
+
 bool convertAxis(analysis::PlotSpec& spec, const AxisRef& axis, const QString& unit)
 {
     if (axis.panel < 0 || axis.panel >= static_cast<int>(spec.panels.size()))

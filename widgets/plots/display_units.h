@@ -5,6 +5,7 @@
 // plot definition's axes to chosen units. Units that units::parse cannot read, dB, deg
 // and dimensionless axes stay as they are.
 #include "core/analysis/plot_spec.h"
+#include "core/experiment/metric.h"
 
 #include <QString>
 #include <QStringList>
@@ -26,6 +27,10 @@ QString readableUnit(const QString& unit, double magnitude);
 
 // "289.8 um": a value in `unit` in its readable unit with `digits` significant digits.
 QString formatQuantity(double value, const QString& unit, int digits = 4);
+
+// A metric as a person reads it: in its display unit when it has one ("289.8 um" for a
+// stroke of an output in um, "12.5 um/V"), else as formatQuantity() of its SI value.
+QString formatMetric(const Metric& metric, int digits = 4);
 
 // Which axis of which panel.
 struct AxisRef {

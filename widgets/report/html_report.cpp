@@ -78,11 +78,8 @@ namespace {
     QString metricTable(const ExperimentResult& result)
     {
         std::vector<QStringList> rows;
-        for (auto it = result.metrics.begin(); it != result.metrics.end(); ++it) {
-            const QJsonObject m = it.value().toObject();
-            rows.push_back({ it.key(), number(m.value(QStringLiteral("value")).toDouble()),
-                m.value(QStringLiteral("unit")).toString() });
-        }
+        for (const Metric& m : result.metrics)
+            rows.push_back({ m.name, number(m.value), m.unit });
         return rows.empty()
             ? QStringLiteral("<p>No metrics.</p>\n")
             : table({ QStringLiteral("Metric"), QStringLiteral("Value"), QStringLiteral("Unit (SI)") }, rows);

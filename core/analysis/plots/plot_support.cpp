@@ -32,10 +32,10 @@ const OutputColumn* findColumnEndingWith(const std::vector<OutputColumn>& column
 
 std::optional<double> metricSi(const ExperimentResult& result, const QString& name)
 {
-    const QJsonValue value = result.metrics.value(name).toObject().value(QStringLiteral("value"));
-    if (!value.isDouble())
+    const auto value = result.metrics.value(name);
+    if (!value || std::isnan(*value))
         return std::nullopt;
-    return value.toDouble();
+    return value;
 }
 
 int gridColumns(std::size_t panels)

@@ -67,7 +67,7 @@ std::vector<double> writeData(const Project& p, const QString& child, const QStr
 
 double metric(const ExperimentResult& r, const QString& name)
 {
-    return r.metrics.value(name).toObject().value(QStringLiteral("value")).toDouble();
+    return r.metrics.value(name).value_or(0.0);
 }
 
 } // namespace
@@ -99,8 +99,7 @@ private Q_SLOTS:
         QVERIFY2(std::abs(b - 2.0) < 3 * seB, qPrintable(report));
         // The errors are small enough for the test to mean something.
         QVERIFY2(seK < 0.5 && seB < 0.05, qPrintable(report));
-        QCOMPARE(r->metrics.value(QStringLiteral("k")).toObject().value(QStringLiteral("unit")).toString(),
-            QStringLiteral("N/m"));
+        QCOMPARE(r->metrics.find(QStringLiteral("k"))->unit, QStringLiteral("N/m"));
         // RMS of 301 residuals estimates sigma to about 1/sqrt(2*301) = 4 %.
         const double rms = metric(*r, QStringLiteral("residual_rms"));
         QVERIFY2(std::abs(rms - sigma * 1e-3) < 0.12 * sigma * 1e-3, qPrintable(QString::number(rms)));

@@ -32,10 +32,10 @@ Experiment linearExperiment(const QString& name, QJsonObject analysis, QStringLi
 
 double metric(const ExperimentResult& r, const char* name)
 {
-    const QJsonObject o = r.metrics.value(QLatin1String(name)).toObject();
-    if (o.isEmpty())
+    const auto value = r.metrics.value(QLatin1String(name));
+    if (!value)
         qFatal("metric %s missing", name);
-    return o.value(QStringLiteral("value")).toDouble();
+    return *value;
 }
 
 // Largest deviation of a column from an exact function of frequency.
@@ -76,11 +76,7 @@ private Q_SLOTS:
             < 1e-7);
         QVERIFY(std::abs(metric(r.value(), "frf_peak_magnitude") - 1 / (b * w0 * std::sqrt(1 - zeta * zeta)))
             < 1e-9);
-        QCOMPARE(r->metrics.value(QStringLiteral("frf_peak_magnitude"))
-                     .toObject()
-                     .value(QStringLiteral("unit"))
-                     .toString(),
-            QStringLiteral("m/N"));
+        QCOMPARE(r->metrics.find(QStringLiteral("frf_peak_magnitude"))->unit, QStringLiteral("m/N"));
 
         const auto h = [&](double f) {
             const double w = 2 * kPi * f;

@@ -219,17 +219,11 @@ private Q_SLOTS:
         QVERIFY(!checkTransientMetrics(e, result, table.value()).hasErrors());
         const Diagnostics d = computeTransientMetrics(e, result, table.value());
         QVERIFY2(!d.hasErrors(), qPrintable(d.toString()));
-        const auto value = [&](const char* name) {
-            return result.metrics.value(QLatin1String(name))
-                .toObject()
-                .value(QStringLiteral("value"))
-                .toDouble();
-        };
+        const auto value
+            = [&](const char* name) { return result.metrics.value(QLatin1String(name)).value_or(0.0); };
         const auto unit = [&](const char* name) {
-            return result.metrics.value(QLatin1String(name))
-                .toObject()
-                .value(QStringLiteral("unit"))
-                .toString();
+            const Metric* metric = result.metrics.find(QLatin1String(name));
+            return metric ? metric->unit : QString();
         };
         QVERIFY(std::abs(value("fin") - 2e-3) < 1e-9); // e^{-15} of the step is left at 15 s
         QCOMPARE(unit("fin"), units::format(units::dim::length));
@@ -286,23 +280,26 @@ private Q_SLOTS:
         const Project p = test::loadExample(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
         auto r = runExperiment(p, *p.experiment(QStringLiteral("step")));
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
-        const QJsonObject& m = r->metrics;
+        const Metrics& m = r->metrics;
         const auto value = [&](const char* name) {
-            const QJsonObject o = m.value(QLatin1String(name)).toObject();
-            if (o.isEmpty())
+            const auto v = m.value(QLatin1String(name));
+            if (!v)
                 qFatal("metric %s missing", name);
-            return o.value(QStringLiteral("value")).toDouble();
+            return *v;
         };
         const double zeta = 0.1, w0 = 10, wd = w0 * std::sqrt(1 - zeta * zeta);
         const double overshoot = 100 * std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)); // 72.92 %
         QVERIFY2(
             std::abs(value("overshoot") - overshoot) < 0.05, qPrintable(QString::number(value("overshoot"))));
-        QCOMPARE(m.value(QStringLiteral("overshoot")).toObject().value(QStringLiteral("unit")).toString(),
-            QStringLiteral("%"));
+        QCOMPARE(m.find(QStringLiteral("overshoot"))->unit, QStringLiteral("%"));
         QVERIFY(std::abs(value("final_displacement") - 0.1) < 1e-5); // F0/k in m (SI)
-        QCOMPARE(
-            m.value(QStringLiteral("final_displacement")).toObject().value(QStringLiteral("unit")).toString(),
-            QStringLiteral("m"));
+        QCOMPARE(m.find(QStringLiteral("final_displacement"))->unit, QStringLiteral("m"));
+        // A value of the output reads in the output's unit (mm); a percentage or a time in its own.
+        QCOMPARE(m.find(QStringLiteral("final_displacement"))->displayUnit, QStringLiteral("mm"));
+        QCOMPARE(m.find(QStringLiteral("stroke"))->displayUnit, QStringLiteral("mm"));
+        QCOMPARE(m.find(QStringLiteral("overshoot"))->displayUnit, QString());
+        QCOMPARE(m.find(QStringLiteral("settling_time"))->displayUnit, QString());
+        QCOMPARE(m.find(QStringLiteral("damping"))->displayUnit, QString());
         const double envelope = -std::log(0.02 * std::sqrt(1 - zeta * zeta)) / (zeta * w0); // 3.92 s
         const double settling = value("settling_time");
         QVERIFY2(
@@ -325,11 +322,7 @@ private Q_SLOTS:
         e.stop = 1;
         auto unitless = runExperiment(bare, e);
         QVERIFY2(unitless.ok(), qPrintable(unitless.errorText()));
-        QCOMPARE(unitless->metrics.value(QStringLiteral("stroke"))
-                     .toObject()
-                     .value(QStringLiteral("unit"))
-                     .toString(),
-            QStringLiteral("m"));
+        QCOMPARE(unitless->metrics.find(QStringLiteral("stroke"))->unit, QStringLiteral("m"));
     }
 };
 

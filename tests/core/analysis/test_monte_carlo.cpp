@@ -26,7 +26,7 @@ double metric(const ExperimentResult& r, const QString& name)
 {
     if (!r.metrics.contains(name))
         qFatal("no metric %s", qPrintable(name));
-    return r.metrics.value(name).toObject().value(QStringLiteral("value")).toDouble();
+    return *r.metrics.value(name);
 }
 
 // The deflection F*C with F uniform +-20 % around 10 N and the compliance C = spring.C

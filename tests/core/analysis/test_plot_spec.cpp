@@ -23,7 +23,7 @@ namespace {
 
 double metric(const ExperimentResult& r, const QString& name)
 {
-    return r.metrics.value(name).toObject().value(QStringLiteral("value")).toDouble();
+    return r.metrics.value(name).value_or(0.0);
 }
 
 const PlotSeries* seriesNamed(const PlotPanel& panel, const QString& name)
@@ -347,11 +347,7 @@ private Q_SLOTS:
         QVERIFY(rms);
         QCOMPARE(rms->style, SeriesStyle::LineMarkers);
         QCOMPARE(rms->x.size(),
-            static_cast<std::size_t>(running.metrics.value(QStringLiteral("iterations"))
-                                         .toObject()
-                                         .value(QStringLiteral("value"))
-                                         .toInt()
-                + 1));
+            static_cast<std::size_t>(running.metrics.value(QStringLiteral("iterations")).value_or(0.0) + 1));
         QCOMPARE(rms->x.front(), 0.0);
         QCOMPARE(history.y.log, std::all_of(rms->y.begin(), rms->y.end(), [](double v) { return v > 0.0; }));
         // The data are exact: the residual falls from the initial k = 80 to next to nothing.

@@ -46,12 +46,12 @@ double s(const ExperimentResult& r, const QString& metric, const QString& parame
     const QString key = QStringLiteral("S.%1.%2").arg(metric, parameter);
     if (!r.metrics.contains(key))
         qFatal("no %s", qPrintable(key));
-    return r.metrics.value(key).toObject().value(QStringLiteral("value")).toDouble();
+    return *r.metrics.value(key);
 }
 
 double metric(const ExperimentResult& r, const QString& name)
 {
-    return r.metrics.value(name).toObject().value(QStringLiteral("value")).toDouble(std::nan(""));
+    return r.metrics.value(name).value_or(std::nan(""));
 }
 
 QString methodOf(const ExperimentResult& r, const QString& metricName)

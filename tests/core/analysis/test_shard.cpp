@@ -94,6 +94,12 @@ private Q_SLOTS:
         QCOMPARE(merged->tables.size(), whole->tables.size());
         for (std::size_t t = 0; t < whole->tables.size(); ++t)
             QCOMPARE(io::tableCsv(merged->tables[t]), io::tableCsv(whole->tables[t]));
+        // Result files keep SI only; the display units (the deflection's mm) come through the
+        // shards too, so the merged run reads as the whole one in the run panel.
+        QCOMPARE(merged->metrics.names(), whole->metrics.names());
+        for (const Metric& m : whole->metrics)
+            QCOMPARE(merged->metrics.find(m.name)->displayUnit, m.displayUnit);
+        QCOMPARE(whole->metrics.find(QStringLiteral("deflection.max"))->displayUnit, QStringLiteral("mm"));
     }
 
     void shardCsvHoldsItsRows()

@@ -58,16 +58,9 @@ private Q_SLOTS:
             QVERIFY2(test::closeRelative(r->columns[0].values[i], F / k, 1e-8, 1e-15),
                 qPrintable(QStringLiteral("F = %1: %2").arg(F).arg(r->columns[0].values[i], 0, 'g', 17)));
         }
-        QVERIFY(test::closeRelative(r->metrics.value(QStringLiteral("deflection.max"))
-                                        .toObject()
-                                        .value(QStringLiteral("value"))
-                                        .toDouble(),
-            0.5, 1e-8));
-        QCOMPARE(r->metrics.value(QStringLiteral("deflection.min"))
-                     .toObject()
-                     .value(QStringLiteral("unit"))
-                     .toString(),
-            QStringLiteral("m"));
+        QVERIFY(
+            test::closeRelative(r->metrics.value(QStringLiteral("deflection.max")).value_or(0.0), 0.5, 1e-8));
+        QCOMPARE(r->metrics.find(QStringLiteral("deflection.min"))->unit, QStringLiteral("m"));
         const QJsonObject table = r->details.value(QStringLiteral("table")).toObject();
         QCOMPARE(table.value(QStringLiteral("rows")).toArray().size(), 11);
         QCOMPARE(table.value(QStringLiteral("columns"))

@@ -22,10 +22,10 @@ constexpr double kPi = std::numbers::pi;
 
 double metric(const ExperimentResult& r, const char* name)
 {
-    const QJsonObject o = r.metrics.value(QLatin1String(name)).toObject();
-    if (o.isEmpty())
+    const auto value = r.metrics.value(QLatin1String(name));
+    if (!value)
         qFatal("metric %s missing", name);
-    return o.value(QStringLiteral("value")).toDouble();
+    return *value;
 }
 
 // Receptance of m = 1 kg, k = 100 N/m, b = 2 N s/m in mm/N.

@@ -47,17 +47,12 @@ private Q_SLOTS:
         auto r = runExperiment(p, *p.experiment(QStringLiteral("reach")));
         QVERIFY2(r.ok(), qPrintable(r.errorText()));
         auto range = [&](const char* axis) {
-            return r->metrics.value(QStringLiteral("range_") + QLatin1String(axis))
-                .toObject()
-                .value(QStringLiteral("value"))
-                .toDouble();
+            return r->metrics.value(QStringLiteral("range_") + QLatin1String(axis)).value_or(0.0);
         };
         QVERIFY(test::closeRelative(range("x"), 0.2, 1e-8));
         QVERIFY(test::closeRelative(range("y"), 0.08, 1e-8));
         QVERIFY(test::closeRelative(range("z"), 2e-3, 1e-8));
-        QCOMPARE(
-            r->metrics.value(QStringLiteral("range_x")).toObject().value(QStringLiteral("unit")).toString(),
-            QStringLiteral("m"));
+        QCOMPARE(r->metrics.find(QStringLiteral("range_x"))->unit, QStringLiteral("m"));
         QCOMPARE(r->independentName, QStringLiteral("x"));
         QCOMPARE(r->independentUnit, QStringLiteral("mm"));
         QCOMPARE(r->columns.size(), std::size_t(2));

@@ -34,7 +34,7 @@ const ResultTable* tableNamed(const ExperimentResult& result, const QString& nam
 
 double metric(const ExperimentResult& r, const QString& name)
 {
-    return r.metrics.value(name).toObject().value(QStringLiteral("value")).toDouble();
+    return r.metrics.value(name).value_or(0.0);
 }
 
 // The mass-spring-damper's step response with seeded noise (0.5 mm), as DIR/measured.csv.

@@ -60,12 +60,7 @@ private Q_SLOTS:
         // The run follows the value (0.8 mm: 289.8 um; 0.6 mm: 229.2 um, from scratch).
         const auto stroke = [&](const char* thickness) {
             const auto r = repeated->run(point(thickness, "0"), nullptr);
-            return r && r->ok() ? r->value()
-                                      .metrics.value(QStringLiteral("stroke"))
-                                      .toObject()
-                                      .value(QStringLiteral("value"))
-                                      .toDouble()
-                                : 0.0;
+            return r && r->ok() ? r->value().metrics.value(QStringLiteral("stroke")).value_or(0.0) : 0.0;
         };
         QVERIFY(test::closeRelative(stroke("0.8"), 289.82985e-6, 1e-6));
         QVERIFY(test::closeRelative(stroke("0.6"), 229.24586e-6, 1e-6));

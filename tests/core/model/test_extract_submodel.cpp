@@ -388,13 +388,11 @@ private Q_SLOTS:
                     QVERIFY2(test::closeRelative(
                                  after->columns[c].values[i], before->columns[c].values[i], 1e-9, 1e-12),
                         qPrintable(QStringLiteral("%1 %2 row %3").arg(name, before->columns[c].name).arg(i)));
-            const QStringList keys = before->metrics.keys();
-            QCOMPARE(after->metrics.keys(), keys);
+            const QStringList keys = before->metrics.names();
+            QCOMPARE(after->metrics.names(), keys);
             for (const QString& key : keys) {
-                const double a
-                    = after->metrics.value(key).toObject().value(QStringLiteral("value")).toDouble();
-                const double b
-                    = before->metrics.value(key).toObject().value(QStringLiteral("value")).toDouble();
+                const double a = *after->metrics.value(key);
+                const double b = *before->metrics.value(key);
                 QVERIFY2(test::closeRelative(a, b, 1e-9, 1e-12),
                     qPrintable(QStringLiteral("%1 metric %2: %3 vs %4").arg(name, key).arg(a).arg(b)));
             }

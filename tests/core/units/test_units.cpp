@@ -181,6 +181,25 @@ private Q_SLOTS:
         QCOMPARE(format(dim::length.power(4)), QStringLiteral("m^4"));
     }
 
+    void resultTextNamesRatiosOfNamedUnits()
+    {
+        // A piezo's FRF (displacement per voltage) is m/V, not its base-unit form.
+        QCOMPARE(format(dim::length / dim::voltage), QStringLiteral("s^3*A/(kg*m)"));
+        QCOMPARE(resultText(dim::length / dim::voltage), QStringLiteral("m/V"));
+        QCOMPARE(resultText(dim::force / dim::voltage), QStringLiteral("N/V"));
+        // Named dimensions keep their names, the rate its rotational one, as format() writes them.
+        QCOMPARE(resultText(dim::force), QStringLiteral("N"));
+        QCOMPARE(resultText(dim::length / dim::force), QStringLiteral("m/N"));
+        QCOMPARE(resultText(dim::none / dim::time), QStringLiteral("rad/s"));
+        QCOMPARE(resultText(dim::none), QStringLiteral("1"));
+        QCOMPARE(resultText(dim::length.power(4)), QStringLiteral("m^4"));
+        for (const Dimension& d : { dim::length / dim::voltage, dim::velocity / dim::voltage,
+                 kResistance * dim::length, dim::force / dim::current }) {
+            const Result<Unit> unit = parse(resultText(d));
+            QVERIFY2(unit && unit->dimension == d, qPrintable(resultText(d)));
+        }
+    }
+
     void formattedTextParsesBack()
     {
         const Dimension dimensions[]

@@ -520,6 +520,54 @@ private Q_SLOTS:
         QVERIFY(sawTime);
     }
 
+    void metricsReadInTheirOutputsDisplayUnits()
+    {
+        // The flagship's X stroke reads in the output's um, and its FRF peak in um/V rather
+        // than as 2.9e-06 s^3*A/(kg*m); the tooltip and the result file keep SI, in m/V.
+        QTemporaryDir dir;
+        EditorWindow window;
+        window.resize(1400, 1000);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QVERIFY(window.openProject(copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        const auto runAndFind = [&](const QString& experiment, const QString& metric) -> QTableWidgetItem* {
+            test::selectExperiment(window, experiment);
+            QSignalSpy finished(&window, &EditorWindow::runFinished);
+            QTest::keyClick(&window, Qt::Key_F5);
+            if (!finished.wait(120000) || !finished.first().first().toBool())
+                return nullptr;
+            QTableWidget* metrics = window.runPanel()->metricsTable();
+            for (int row = 0; row < metrics->rowCount(); ++row)
+                if (metrics->item(row, 0)->text() == metric)
+                    return metrics->item(row, 1);
+            return nullptr;
+        };
+
+        const QTableWidgetItem* stroke = runAndFind(QStringLiteral("travel-x"), QStringLiteral("stroke"));
+        QVERIFY2(stroke, qPrintable(window.messages()));
+        const Metric* strokeSi = window.lastResult()->metrics.find(QStringLiteral("stroke"));
+        QCOMPARE(strokeSi->unit, QStringLiteral("m"));
+        QCOMPARE(stroke->text(), QString::number(strokeSi->value * 1e6, 'g', 4) + QStringLiteral(" um"));
+        QVERIFY2(stroke->text().startsWith(QStringLiteral("289.8 ")), qPrintable(stroke->text()));
+
+        const QTableWidgetItem* peak
+            = runAndFind(QStringLiteral("frequency-x"), QStringLiteral("frf_peak_magnitude"));
+        QVERIFY2(peak, qPrintable(window.messages()));
+        test::screenshot(window, QStringLiteral("metrics-in-display-units"));
+        const Metric* peakSi = window.lastResult()->metrics.find(QStringLiteral("frf_peak_magnitude"));
+        QCOMPARE(peakSi->unit, QStringLiteral("m/V"));
+        QCOMPARE(peak->text(), QString::number(peakSi->value * 1e6, 'g', 4) + QStringLiteral(" um/V"));
+        QCOMPARE(peak->toolTip(), QString::number(peakSi->value, 'g', 12) + QStringLiteral(" m/V"));
+        const QJsonObject written = QJsonDocument::fromJson(io::resultJson(*window.lastResult()))
+                                        .object()
+                                        .value(QStringLiteral("metrics"))
+                                        .toObject()
+                                        .value(QStringLiteral("frf_peak_magnitude"))
+                                        .toObject();
+        QCOMPARE(written.value(QStringLiteral("unit")).toString(), QStringLiteral("m/V"));
+        QCOMPARE(written.value(QStringLiteral("value")).toDouble(), peakSi->value);
+    }
+
     void theLegendTogglesCurves()
     {
         QTemporaryDir dir;

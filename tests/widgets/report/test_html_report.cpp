@@ -102,11 +102,9 @@ private Q_SLOTS:
                          [&](const QString& c) { return c.startsWith(number(si)); }),
                 qPrintable(QStringLiteral("%1 = %2").arg(parameter.name, number(si))));
         }
-        for (auto it = result->metrics.begin(); it != result->metrics.end(); ++it) {
-            QVERIFY2(p.cells.contains(it.key()), qPrintable(it.key()));
-            QVERIFY2(
-                p.cells.contains(number(it.value().toObject().value(QStringLiteral("value")).toDouble())),
-                qPrintable(it.key()));
+        for (const Metric& metric : result->metrics) {
+            QVERIFY2(p.cells.contains(metric.name), qPrintable(metric.name));
+            QVERIFY2(p.cells.contains(number(metric.value)), qPrintable(metric.name));
         }
         QVERIFY(p.cells.contains(QStringLiteral("%1, %2").arg(
             number(experiment.solver.relTol), number(experiment.solver.absTol))));
