@@ -43,14 +43,14 @@ void Metrics::set(Metric metric)
         m_metrics.insert(at, std::move(metric));
 }
 
-const Metric* Metrics::find(QStringView name) const
+const Metric* Metrics::find(const QString& name) const
 {
     const auto at = std::lower_bound(m_metrics.begin(), m_metrics.end(), name,
-        [](const Metric& m, QStringView n) { return QStringView(m.name) < n; });
+        [](const Metric& m, const QString& n) { return m.name < n; });
     return at != m_metrics.end() && at->name == name ? &*at : nullptr;
 }
 
-std::optional<double> Metrics::value(QStringView name) const
+std::optional<double> Metrics::value(const QString& name) const
 {
     const Metric* metric = find(name);
     return metric ? std::optional<double>(metric->value) : std::nullopt;

@@ -6,7 +6,6 @@
 // files and shards list them in.
 #include <QString>
 #include <QStringList>
-#include <QStringView>
 
 #include <optional>
 #include <vector>
@@ -31,9 +30,9 @@ class Metrics {
 public:
     // Adds the metric, or replaces the one of the same name.
     void set(Metric metric);
-    const Metric* find(QStringView name) const;
-    bool contains(QStringView name) const { return find(name) != nullptr; }
-    std::optional<double> value(QStringView name) const; // SI; nullopt when there is none
+    const Metric* find(const QString& name) const;
+    bool contains(const QString& name) const { return find(name) != nullptr; }
+    std::optional<double> value(const QString& name) const; // SI; nullopt when there is none
     QStringList names() const;
 
     bool isEmpty() const { return m_metrics.empty(); }

@@ -77,11 +77,8 @@ private Q_SLOTS:
 
         const ExperimentResult table = energyTable(*balance, QStringLiteral("fine"));
         QCOMPARE(table.labels.size(), static_cast<qsizetype>(balance->elements.size()));
-        QCOMPARE(table.metrics.value(QStringLiteral("residual"))
-                     .toObject()
-                     .value(QStringLiteral("value"))
-                     .toDouble(),
-            balance->residual);
+        QCOMPARE(table.metrics.value(QStringLiteral("residual")).value_or(0.0), balance->residual);
+        QCOMPARE(table.metrics.find(QStringLiteral("residual"))->unit, QStringLiteral("J"));
     }
 
     void flagshipTravelXBalances()

@@ -47,11 +47,9 @@ private Q_SLOTS:
             test::closeRelative(test::metricValue(*r, QStringLiteral("soft.deflection")), 20.0 / 50, 1e-8));
         QVERIFY(test::closeRelative(
             test::metricValue(*r, QStringLiteral("light-load.deflection")), 5.0 / 100, 1e-8));
-        QCOMPARE(r->metrics.value(QStringLiteral("soft.deflection"))
-                     .toObject()
-                     .value(QStringLiteral("unit"))
-                     .toString(),
-            QStringLiteral("m"));
+        QCOMPARE(r->metrics.find(QStringLiteral("soft.deflection"))->unit, QStringLiteral("m"));
+        // The variant's metric reads in the child's output unit, as the child's own does.
+        QCOMPARE(r->metrics.find(QStringLiteral("soft.deflection"))->displayUnit, QStringLiteral("mm"));
 
         QCOMPARE(r->independentName, QStringLiteral("time"));
         QCOMPARE(r->independentUnit, QStringLiteral("s"));

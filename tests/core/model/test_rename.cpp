@@ -118,8 +118,11 @@ void compareRuns(
     // Metrics of studies are named after parameters (`k.stderr`, `S.damping.k`): the same
     // values under the renamed names, in the same order (the suffix keeps it).
     QCOMPARE(renamed->metrics.size(), old->metrics.size());
-    for (auto o = old->metrics.begin(), r = renamed->metrics.begin(); o != old->metrics.end(); ++o, ++r)
-        QCOMPARE(r.value(), o.value());
+    for (auto o = old->metrics.begin(), r = renamed->metrics.begin(); o != old->metrics.end(); ++o, ++r) {
+        QVERIFY2(r->value == o->value || (std::isnan(r->value) && std::isnan(o->value)), qPrintable(o->name));
+        QCOMPARE(r->unit, o->unit);
+        QCOMPARE(r->displayUnit, o->displayUnit);
+    }
     QCOMPARE(renamed->columns.size(), old->columns.size());
     for (std::size_t i = 0; i < old->columns.size(); ++i)
         QCOMPARE(renamed->columns[i].values, old->columns[i].values);
