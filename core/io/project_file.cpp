@@ -81,6 +81,11 @@ namespace {
 
 } // namespace
 
+Result<QByteArray> readProjectFileBytes(const QString& path)
+{
+    return readProjectBytes(path);
+}
+
 Result<Project> loadProjectFile(const QString& path, Diagnostics* notes)
 {
     const auto contents = readProjectBytes(path);

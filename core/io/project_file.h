@@ -19,6 +19,10 @@ inline constexpr qint64 kMaxProjectFileSize = qint64(64) * 1024 * 1024;
 // file's path; format problems at their JSON path (see readProject). Warnings go to `notes`.
 Result<Project> loadProjectFile(const QString& path, Diagnostics* notes = nullptr);
 
+// The file's bytes, with every check loadProjectFile makes before parsing them (a folder,
+// a missing file, the size limit), and its errors.
+Result<QByteArray> readProjectFileBytes(const QString& path);
+
 // A project opened for editing, and what opening it did.
 struct OpenedProject {
     Project project;

@@ -174,6 +174,39 @@ private Q_SLOTS:
             QFileInfo(dir.filePath(QStringLiteral("mass-spring-damper.bgproj"))).absoluteFilePath());
     }
 
+    // Components are parsed once and kept while their file holds the same bytes: an
+    // unchanged file gives the same parsed project, an edited one (even to the same size, at
+    // once) is read afresh, and a file that no longer reads is an error again.
+    void anEditedComponentIsReadAfresh()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("mass-spring-damper.bgproj"));
+        QByteArray own
+            = io::writeProject(*io::findLibraryComponent(QStringLiteral("mass-spring-damper"), {})->project);
+        own.replace(R"j("expression": "100")j", R"j("expression": "200")j");
+        writeFile(path, own);
+        const auto first = io::findLibraryComponent(QStringLiteral("mass-spring-damper"), dir.path());
+        const auto again = io::findLibraryComponent(QStringLiteral("mass-spring-damper"), dir.path());
+        QVERIFY(first && again);
+        QCOMPARE(again->project.get(), first->project.get());
+        const auto stiffness = [&](const QString& directory) {
+            auto flat = io::flattenProject(read(kAssembly), {}, directory);
+            if (!flat)
+                qFatal("%s", qPrintable(flat.errorText()));
+            const auto k = std::find_if(flat->project.parameters.begin(), flat->project.parameters.end(),
+                [](const auto& e) { return e.name == QLatin1String("soft.k"); });
+            return k->expression;
+        };
+        QCOMPARE(stiffness(dir.path()), QStringLiteral("200"));
+        own.replace(R"j("expression": "200")j", R"j("expression": "300")j");
+        writeFile(path, own);
+        QCOMPARE(stiffness(dir.path()), QStringLiteral("300"));
+        QVERIFY(io::findLibraryComponent(QStringLiteral("mass-spring-damper"), dir.path())->project
+            != first->project);
+        writeFile(path, R"j({"formatVersion": 1, "elements": [ { "id": 1 } ]})j");
+        QVERIFY(!io::findLibraryComponent(QStringLiteral("mass-spring-damper"), dir.path()));
+    }
+
     void massSpringDamperRingsDownAsTheClosedForm()
     {
         const Project p = test::loadExample(QStringLiteral("resources/library/mass-spring-damper.bgproj"));
