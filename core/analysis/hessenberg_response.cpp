@@ -2,6 +2,7 @@
 
 #include "core/solve/matrix_balance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -12,49 +13,103 @@ namespace {
 
     using Complex = std::complex<double>;
 
+    // a / b without libgcc's __divdc3 (a third of the factorisation's time), scaled so that
+    // |b|^2 neither overflows nor underflows.
+    Complex divide(Complex a, Complex b)
+    {
+        const double scale = 1.0 / std::max(std::abs(b.real()), std::abs(b.imag()));
+        const double br = b.real() * scale, bi = b.imag() * scale;
+        const double inverse = scale / (br * br + bi * bi);
+        return { (a.real() * br + a.imag() * bi) * inverse, (a.imag() * br - a.real() * bi) * inverse };
+    }
+
     // j w I - T = P L U for an upper Hessenberg T: Gaussian elimination of the one
-    // subdiagonal, choosing the larger of the two candidate pivots at each column.
+    // subdiagonal, choosing the larger of the two candidate pivots at each column. U is kept
+    // by rows with its real and imaginary parts apart, so the row operations and the dot
+    // products of the back substitution run over contiguous doubles.
     class HessenbergLu {
     public:
-        HessenbergLu(const HessenbergResponse::RowMajorMatrix& t, Complex jw)
-            : m_u(-t.cast<Complex>())
-            , m_swapped(static_cast<std::size_t>(t.rows()), false)
-            , m_factor(static_cast<std::size_t>(t.rows()), Complex(0.0))
+        HessenbergLu(const HessenbergResponse::RowMajorMatrix& t, double w)
+            : m_n(t.rows())
+            , m_re(t.data(), t.data() + t.size())
+            , m_im(static_cast<std::size_t>(t.size()), 0.0)
+            , m_swapped(static_cast<std::size_t>(m_n), false)
+            , m_factor(static_cast<std::size_t>(m_n), Complex(0.0))
+            , m_inverseDiagonal(static_cast<std::size_t>(m_n))
         {
-            const Eigen::Index n = m_u.rows();
-            m_u.diagonal().array() += jw;
-            for (Eigen::Index k = 0; k + 1 < n; ++k) {
-                const auto at = static_cast<std::size_t>(k);
-                if (std::abs(m_u(k + 1, k)) > std::abs(m_u(k, k))) {
-                    m_u.row(k).tail(n - k).swap(m_u.row(k + 1).tail(n - k));
-                    m_swapped[at] = true;
-                }
-                if (m_u(k + 1, k) == Complex(0.0))
-                    continue;
-                m_factor[at] = m_u(k + 1, k) / m_u(k, k);
-                m_u.row(k + 1).tail(n - k - 1) -= m_factor[at] * m_u.row(k).tail(n - k - 1);
-                m_u(k + 1, k) = 0.0;
-            }
+            for (double& v : m_re)
+                v = -v;
+            for (Eigen::Index k = 0; k < m_n; ++k)
+                m_im[index(k, k)] = w;
+            for (Eigen::Index k = 0; k + 1 < m_n; ++k)
+                eliminate(k);
+            for (Eigen::Index k = 0; k < m_n; ++k)
+                m_inverseDiagonal[static_cast<std::size_t>(k)] = divide(1.0, at(k, k));
         }
 
-        // (j w I - T)^-1 x, in place.
-        void solve(Eigen::MatrixXcd& x) const
+        // (j w I - T)^-1 (re + j im), in place; n values each.
+        void solve(double* re, double* im) const
         {
-            const Eigen::Index n = m_u.rows();
-            for (Eigen::Index k = 0; k + 1 < n; ++k) {
-                const auto at = static_cast<std::size_t>(k);
-                if (m_swapped[at])
-                    x.row(k).swap(x.row(k + 1));
-                if (m_factor[at] != Complex(0.0))
-                    x.row(k + 1) -= m_factor[at] * x.row(k);
+            for (Eigen::Index k = 0; k + 1 < m_n; ++k) {
+                const auto i = static_cast<std::size_t>(k);
+                if (m_swapped[i]) {
+                    std::swap(re[k], re[k + 1]);
+                    std::swap(im[k], im[k + 1]);
+                }
+                const Complex f = m_factor[i];
+                const double r = re[k], m = im[k];
+                re[k + 1] -= f.real() * r - f.imag() * m;
+                im[k + 1] -= f.real() * m + f.imag() * r;
             }
-            m_u.triangularView<Eigen::Upper>().solveInPlace(x);
+            for (Eigen::Index k = m_n - 1; k >= 0; --k) {
+                const double* ur = &m_re[index(k, 0)];
+                const double* ui = &m_im[index(k, 0)];
+                double sr = re[k], si = im[k];
+                for (Eigen::Index j = k + 1; j < m_n; ++j) {
+                    sr -= ur[j] * re[j] - ui[j] * im[j];
+                    si -= ur[j] * im[j] + ui[j] * re[j];
+                }
+                const Complex x = Complex(sr, si) * m_inverseDiagonal[static_cast<std::size_t>(k)];
+                re[k] = x.real();
+                im[k] = x.imag();
+            }
         }
 
     private:
-        Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m_u;
+        std::size_t index(Eigen::Index i, Eigen::Index j) const
+        {
+            return static_cast<std::size_t>(i * m_n + j);
+        }
+        Complex at(Eigen::Index i, Eigen::Index j) const { return { m_re[index(i, j)], m_im[index(i, j)] }; }
+
+        void eliminate(Eigen::Index k)
+        {
+            const auto i = static_cast<std::size_t>(k);
+            if (std::norm(at(k + 1, k)) > std::norm(at(k, k))) {
+                std::swap_ranges(&m_re[index(k, k)], &m_re[index(k, m_n)], &m_re[index(k + 1, k)]);
+                std::swap_ranges(&m_im[index(k, k)], &m_im[index(k, m_n)], &m_im[index(k + 1, k)]);
+                m_swapped[i] = true;
+            }
+            if (at(k + 1, k) == Complex(0.0))
+                return;
+            const Complex f = divide(at(k + 1, k), at(k, k));
+            m_factor[i] = f;
+            double* lr = &m_re[index(k + 1, 0)];
+            double* li = &m_im[index(k + 1, 0)];
+            const double* pr = &m_re[index(k, 0)];
+            const double* pi = &m_im[index(k, 0)];
+            for (Eigen::Index j = k + 1; j < m_n; ++j) {
+                lr[j] -= f.real() * pr[j] - f.imag() * pi[j];
+                li[j] -= f.real() * pi[j] + f.imag() * pr[j];
+            }
+            lr[k] = li[k] = 0.0;
+        }
+
+        Eigen::Index m_n;
+        std::vector<double> m_re, m_im; // U by rows
         std::vector<bool> m_swapped;
         std::vector<Complex> m_factor;
+        std::vector<Complex> m_inverseDiagonal;
     };
 
 } // namespace
@@ -69,6 +124,7 @@ HessenbergResponse::HessenbergResponse(const LinearModel& model)
         m_b.resize(0, model.b.cols());
         m_qtb.resize(0, model.b.cols());
         m_c.resize(model.c.rows(), 0);
+        m_cq.resize(model.c.rows(), 0);
         return;
     }
     // Balanced first: the flagship's A in SI units is graded, and the reduction's rounding,
@@ -95,38 +151,59 @@ HessenbergResponse::HessenbergResponse(const LinearModel& model)
         term.qtb = m_q.transpose() * term.b;
     }
     m_c = model.c * d.asDiagonal();
+    m_cq = m_c * m_q;
 }
 
 Eigen::MatrixXcd HessenbergResponse::at(double frequency) const
 {
     const Eigen::Index n = m_t.rows();
-    const Complex jw(0.0, 2.0 * std::numbers::pi * frequency);
+    const double w = 2.0 * std::numbers::pi * frequency;
+    const Complex jw(0.0, w);
     Eigen::MatrixXcd h = m_d.cast<Complex>();
     Eigen::MatrixXcd b = m_b.cast<Complex>();
-    Eigen::MatrixXcd y = m_qtb.cast<Complex>();
+    Eigen::MatrixXcd qtb = m_qtb.cast<Complex>();
     for (const DerivativeTerm& term : m_terms) {
         const Complex power = std::pow(jw, term.order);
         h += power * term.d.cast<Complex>();
         if (n > 0) {
             b += power * term.b.cast<Complex>();
-            y += power * term.qtb.cast<Complex>();
+            qtb += power * term.qtb.cast<Complex>();
         }
     }
     if (n == 0)
         return h;
-    const HessenbergLu lu(m_t, jw);
-    lu.solve(y);
-    Eigen::MatrixXcd x = m_q * y;
+    const HessenbergLu lu(m_t, w);
+    // Real and imaginary parts of each input's column side by side, so that the products
+    // with Q are real ones.
+    const Eigen::Index inputs = b.cols();
+    Eigen::MatrixXd y(n, 2 * inputs);
+    for (Eigen::Index c = 0; c < inputs; ++c) {
+        y.col(2 * c) = qtb.col(c).real();
+        y.col(2 * c + 1) = qtb.col(c).imag();
+        lu.solve(y.col(2 * c).data(), y.col(2 * c + 1).data());
+    }
+    const Eigen::MatrixXd x = m_q * y;
     // One step of refinement: the residual from A' itself (its zeros exact), solved with the
-    // same factors. x is kept as a vector of states; C' Q y would cancel in the small ones.
-    Eigen::MatrixXcd r = b - jw * x;
-    for (Eigen::Index i = 0; i < n; ++i)
-        for (const Entry& e : m_rows[static_cast<std::size_t>(i)])
-            r.row(i) += e.value * x.row(e.column);
-    Eigen::MatrixXcd correction = m_q.transpose() * r;
-    lu.solve(correction);
-    x += m_q * correction;
-    h += m_c * x;
+    // same factors. The states x are kept; C' Q y would cancel in the small ones, and the
+    // correction is small enough for C' Q to take it.
+    Eigen::MatrixXd r(n, 2 * inputs);
+    for (Eigen::Index c = 0; c < inputs; ++c)
+        for (Eigen::Index i = 0; i < n; ++i) {
+            double re = b(i, c).real() + w * x(i, 2 * c + 1), im = b(i, c).imag() - w * x(i, 2 * c);
+            for (const Entry& e : m_rows[static_cast<std::size_t>(i)]) {
+                re += e.value * x(e.column, 2 * c);
+                im += e.value * x(e.column, 2 * c + 1);
+            }
+            r(i, 2 * c) = re;
+            r(i, 2 * c + 1) = im;
+        }
+    Eigen::MatrixXd correction = m_q.transpose() * r;
+    for (Eigen::Index c = 0; c < inputs; ++c)
+        lu.solve(correction.col(2 * c).data(), correction.col(2 * c + 1).data());
+    const Eigen::MatrixXd hx = m_c * x + m_cq * correction;
+    for (Eigen::Index c = 0; c < inputs; ++c)
+        for (Eigen::Index o = 0; o < h.rows(); ++o)
+            h(o, c) += Complex(hx(o, 2 * c), hx(o, 2 * c + 1));
     return h;
 }
 

@@ -39,6 +39,7 @@ private:
     Eigen::MatrixXd m_b; // B'
     Eigen::MatrixXd m_qtb; // Q^T B'
     Eigen::MatrixXd m_c; // C'
+    Eigen::MatrixXd m_cq; // C' Q
     Eigen::MatrixXd m_d;
     // Derivative causality at an input (LinearModel::inputDerivatives): (j w)^order times
     // these add to B' (and Q^T B') and to D.
