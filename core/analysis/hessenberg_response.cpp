@@ -27,6 +27,20 @@ namespace {
     // subdiagonal, choosing the larger of the two candidate pivots at each column. U is kept
     // by rows with its real and imaginary parts apart, so the row operations and the dot
     // products of the back substitution run over contiguous doubles.
+    // out = m in for a square column-major m, as sums of its columns (contiguous, so they
+    // vectorise; Eigen's general product packs its operands first, most of the time here).
+    void multiply(const Eigen::MatrixXd& m, const double* in, double* out)
+    {
+        const Eigen::Index n = m.rows();
+        std::fill(out, out + n, 0.0);
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const double v = in[j];
+            const double* column = m.data() + j * n;
+            for (Eigen::Index i = 0; i < n; ++i)
+                out[i] += column[i] * v;
+        }
+    }
+
     class HessenbergLu {
     public:
         HessenbergLu(const HessenbergResponse::RowMajorMatrix& t, double w)
@@ -139,6 +153,7 @@ HessenbergResponse::HessenbergResponse(const LinearModel& model)
                 m_rows[static_cast<std::size_t>(i)].push_back({ j, a(i, j) });
     const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hessenberg(a);
     m_q = hessenberg.matrixQ();
+    m_qt = m_q.transpose();
     m_t = hessenberg.matrixH();
     // Eigen leaves round-off below the subdiagonal; the solve assumes exact zeros.
     for (Eigen::Index j = 0; j < n; ++j)
@@ -182,7 +197,9 @@ Eigen::MatrixXcd HessenbergResponse::at(double frequency) const
         y.col(2 * c + 1) = qtb.col(c).imag();
         lu.solve(y.col(2 * c).data(), y.col(2 * c + 1).data());
     }
-    const Eigen::MatrixXd x = m_q * y;
+    Eigen::MatrixXd x(n, 2 * inputs);
+    for (Eigen::Index k = 0; k < 2 * inputs; ++k)
+        multiply(m_q, y.col(k).data(), x.col(k).data());
     // One step of refinement: the residual from A' itself (its zeros exact), solved with the
     // same factors. The states x are kept; C' Q y would cancel in the small ones, and the
     // correction is small enough for C' Q to take it.
@@ -197,10 +214,12 @@ Eigen::MatrixXcd HessenbergResponse::at(double frequency) const
             r(i, 2 * c) = re;
             r(i, 2 * c + 1) = im;
         }
-    Eigen::MatrixXd correction = m_q.transpose() * r;
+    Eigen::MatrixXd correction(n, 2 * inputs);
+    for (Eigen::Index k = 0; k < 2 * inputs; ++k)
+        multiply(m_qt, r.col(k).data(), correction.col(k).data());
     for (Eigen::Index c = 0; c < inputs; ++c)
         lu.solve(correction.col(2 * c).data(), correction.col(2 * c + 1).data());
-    const Eigen::MatrixXd hx = m_c * x + m_cq * correction;
+    const Eigen::MatrixXd hx = m_c.lazyProduct(x) + m_cq.lazyProduct(correction);
     for (Eigen::Index c = 0; c < inputs; ++c)
         for (Eigen::Index o = 0; o < h.rows(); ++o)
             h(o, c) += Complex(hx(o, 2 * c), hx(o, 2 * c + 1));

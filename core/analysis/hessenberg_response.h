@@ -29,7 +29,7 @@ public:
 private:
     // All in balanced coordinates (A' = D^-1 A D, B' = D^-1 B, C' = C D), which leave H as it is.
     RowMajorMatrix m_t; // Q^T A' Q, upper Hessenberg
-    Eigen::MatrixXd m_q;
+    Eigen::MatrixXd m_q, m_qt; // Q and Q^T, both by columns
     // A' by rows, its non-zeros only, for the residual.
     struct Entry {
         Eigen::Index column;
