@@ -23,7 +23,7 @@ namespace {
         return QStringLiteral("%1 [%2]").arg(name, unit.isEmpty() ? QStringLiteral("SI") : unit);
     }
 
-    QString quoted(const QString& field)
+    QString csvField(const QString& field)
     {
         if (!field.contains(QLatin1Char(',')) && !field.contains(QLatin1Char('"')))
             return field;
@@ -66,23 +66,23 @@ QByteArray resultCsv(const ExperimentResult& result)
     const bool labelled = !result.labels.isEmpty();
     QStringList fields;
     if (labelled)
-        fields << quoted(result.labelName);
-    fields << quoted(header(result.independentName, result.independentUnit));
+        fields << csvField(result.labelName);
+    fields << csvField(header(result.independentName, result.independentUnit));
     for (const auto& column : result.columns)
-        fields << quoted(header(column.name, column.unit.isEmpty() ? column.siUnit : column.unit));
+        fields << csvField(header(column.name, column.unit.isEmpty() ? column.siUnit : column.unit));
     for (const auto& text : result.textColumns)
-        fields << quoted(text.first);
+        fields << csvField(text.first);
     out += fields.join(QLatin1Char(',')).toUtf8() + '\n';
     for (std::size_t row = 0; row < result.independent.size(); ++row) {
         if (labelled)
-            out += quoted(result.labels.value(static_cast<qsizetype>(row))).toUtf8() + ',';
+            out += csvField(result.labels.value(static_cast<qsizetype>(row))).toUtf8() + ',';
         out += QByteArray::number(result.independent[row], 'g', 15);
         for (const auto& column : result.columns) {
             out += ',';
             out += QByteArray::number(column.values[row], 'g', 15);
         }
         for (const auto& text : result.textColumns)
-            out += ',' + quoted(text.second.value(static_cast<qsizetype>(row))).toUtf8();
+            out += ',' + csvField(text.second.value(static_cast<qsizetype>(row))).toUtf8();
         out += '\n';
     }
     return out;
@@ -94,7 +94,7 @@ QByteArray tableCsv(const ResultTable& table)
     QStringList fields;
     std::size_t rows = 0;
     for (const auto& column : table.columns) {
-        fields << quoted(header(column.name, column.unit.isEmpty() ? column.siUnit : column.unit));
+        fields << csvField(header(column.name, column.unit.isEmpty() ? column.siUnit : column.unit));
         rows = std::max(rows, column.values.size());
     }
     out += fields.join(QLatin1Char(',')).toUtf8() + '\n';
