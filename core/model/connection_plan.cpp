@@ -81,7 +81,7 @@ namespace {
     QStringList instancePorts(const Element& element, const DefinitionLookup& definitions, PortKind kind)
     {
         QStringList names;
-        if (const auto definition = definitions ? definitions(element) : std::nullopt)
+        if (const auto definition = definitions ? definitions(element) : nullptr)
             for (const SubmodelPort& port : definition->ports)
                 if (port.kind == kind)
                     names << port.name;
@@ -124,22 +124,16 @@ namespace {
 
 } // namespace
 
-std::optional<SubmodelDefinition> localDefinition(const Project& project, const Element& instance)
+const SubmodelDefinition* localDefinition(const Project& project, const Element& instance)
 {
-    const SubmodelDefinition* definition = project.submodel(instance.settings.value(kDefinitionSetting));
-    return definition ? std::optional(*definition) : std::nullopt;
+    return project.submodel(instance.settings.value(kDefinitionSetting));
 }
 
 QStringList powerPorts(const Element& element, const DefinitionLookup& definitions)
 {
     if (!isSubmodelInstance(element.kind))
         return portNames(element.kind);
-    QStringList ports;
-    if (const auto definition = definitions ? definitions(element) : std::nullopt)
-        for (const SubmodelPort& port : definition->ports)
-            if (port.kind == PortKind::Power)
-                ports << port.name;
-    return ports;
+    return instancePorts(element, definitions, PortKind::Power);
 }
 
 bool isSignalConnection(const Element& from, const QString& fromPort, const Element& to,

@@ -24,12 +24,15 @@
 
 namespace paynter {
 
-// The definition an instance element uses (local or from the library), or nullopt when it
-// cannot be found; the editor resolves library components, the core does no file access.
-using DefinitionLookup = std::function<std::optional<SubmodelDefinition>(const Element& instance)>;
+// The definition an instance element uses (local or from the library), or nullptr when it
+// cannot be found; the editor resolves library components, the core does no file access. The
+// definition is the lookup's own (the project's, or a cache's), not a copy: lookups run for
+// every signal end at every repaint, and a definition holds a whole graph. It stays valid
+// while the project and the lookup's cache are unchanged.
+using DefinitionLookup = std::function<const SubmodelDefinition*(const Element& instance)>;
 
-// A local definition, or nullopt (a library reference or an unknown name).
-std::optional<SubmodelDefinition> localDefinition(const Project& project, const Element& instance);
+// A local definition, or nullptr (a library reference or an unknown name).
+const SubmodelDefinition* localDefinition(const Project& project, const Element& instance);
 
 // The power ports of an element: "p"; "p1", "p2"; or an instance's power ports.
 QStringList powerPorts(const Element& element, const DefinitionLookup& definitions);

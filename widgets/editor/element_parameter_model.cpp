@@ -52,7 +52,7 @@ std::vector<ParameterSpec> ElementParameterModel::rows() const
     // definition does not have (a definition that changed, or is not found), so none is hidden.
     std::vector<ParameterSpec> result;
     QStringList listed;
-    if (const auto definition = m_definitions ? m_definitions(*e) : std::nullopt)
+    if (const auto definition = m_definitions ? m_definitions(*e) : nullptr)
         for (const params::Parameter& p : definition->parameters) {
             const QString unit = p.unit.isEmpty() ? QString() : QStringLiteral(" [%1]").arg(p.unit);
             result.push_back({ p.name, p.expression + unit, p.description });

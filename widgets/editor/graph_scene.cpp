@@ -214,12 +214,12 @@ void GraphScene::addElementItem(ElementId id)
 
 DefinitionLookup GraphScene::definitions() const
 {
-    return [this](const Element& instance) -> std::optional<SubmodelDefinition> {
-        if (auto local = localDefinition(m_document.project(), instance))
+    return [this](const Element& instance) -> const SubmodelDefinition* {
+        if (const SubmodelDefinition* local = localDefinition(m_document.project(), instance))
             return local;
         const QString library = instance.settings.value(kLibrarySetting);
         if (library.isEmpty())
-            return std::nullopt;
+            return nullptr;
         auto cached = m_libraryCache.find(library);
         if (cached == m_libraryCache.end()) {
             std::optional<SubmodelDefinition> definition;
@@ -232,7 +232,7 @@ DefinitionLookup GraphScene::definitions() const
             }
             cached = m_libraryCache.emplace(library, std::move(definition)).first;
         }
-        return cached->second;
+        return cached->second ? &*cached->second : nullptr; // a map's nodes stay where they are
     };
 }
 

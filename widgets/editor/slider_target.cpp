@@ -43,8 +43,8 @@ namespace {
                 ? std::optional<Expression>(Expression {
                     inner->parameterExpression(rest), QString() }) // an element's parameters are in SI
                 : std::nullopt;
-        const auto nested = definitions && depth < 32 ? definitions(*inner)
-                                                      : std::nullopt; // 32: the flattener's depth limit
+        const SubmodelDefinition* nested
+            = definitions && depth < 32 ? definitions(*inner) : nullptr; // 32: the flattener's depth limit
         std::optional<Expression> found
             = nested ? definitionDefault(*nested, rest, definitions, depth + 1) : std::nullopt;
         if (inner->parameters.contains(rest)) // the nested instance's own override wins over its definition
@@ -86,7 +86,7 @@ std::optional<SliderTarget> sliderTarget(
             .unit = QString() };
     }
     // An instance: the slider sets its override, which the run reads as "instance.key" too.
-    const auto definition = definitions ? definitions(*e) : std::nullopt;
+    const SubmodelDefinition* definition = definitions ? definitions(*e) : nullptr;
     const auto fromDefinition
         = definition ? definitionDefault(*definition, key, definitions, 0) : std::nullopt;
     if (e->parameters.contains(key))
