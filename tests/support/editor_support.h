@@ -2,6 +2,7 @@
 // Helpers for tests that drive the editor window with real key events.
 #include "support/testsupport.h"
 #include "widgets/editor/editor_window.h"
+#include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/experiments_panel.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/parameter_table_model.h"
@@ -111,6 +112,29 @@ inline bool typeIntoParameterCell(widgets::EditorWindow& window, const QString& 
     QTest::keyClicks(editor, text);
     QTest::keyClick(editor, Qt::Key_Return);
     QCoreApplication::processEvents(); // the delegate commits and closes the editor queued
+    return true;
+}
+
+// Clicks the expression cell of `row` of the Element panel's table, opens its editor (F2),
+// replaces its text and presses Enter; the delegate commits after the editor has seen the
+// key (a queued call).
+inline bool typeIntoElementParameterCell(QTableView& table, int row, const QString& text)
+{
+    const QRect cell
+        = table.visualRect(table.model()->index(row, widgets::ElementParameterModel::Expression));
+    QTest::mouseClick(table.viewport(), Qt::LeftButton, {}, cell.center());
+    QTest::keyClick(table.viewport(), Qt::Key_F2);
+    QLineEdit* editor = nullptr; // the open one (a closed editor is deleted later)
+    for (auto* candidate : table.viewport()->findChildren<QLineEdit*>())
+        if (candidate->isVisible())
+            editor = candidate;
+    if (!editor)
+        return false;
+    editor->selectAll();
+    QTest::keyClick(editor, Qt::Key_Backspace);
+    QTest::keyClicks(editor, text);
+    QTest::keyClick(editor, Qt::Key_Return);
+    QCoreApplication::processEvents();
     return true;
 }
 

@@ -406,4 +406,32 @@ void SetUiCommand::undo()
     m_document.setUi(m_before);
 }
 
+EditDefinitionCommand::EditDefinitionCommand(
+    Document& document, SubmodelDefinition before, SubmodelDefinition after, const QString& text)
+    : m_document(document)
+    , m_before(std::move(before))
+    , m_after(std::move(after))
+{
+    setText(text);
+}
+
+void EditDefinitionCommand::apply(const SubmodelDefinition& definition)
+{
+    Project project = m_document.project();
+    for (SubmodelDefinition& d : project.submodels)
+        if (d.name == definition.name)
+            d = definition;
+    m_document.replaceProject(std::move(project));
+}
+
+void EditDefinitionCommand::redo()
+{
+    apply(m_after);
+}
+
+void EditDefinitionCommand::undo()
+{
+    apply(m_before);
+}
+
 } // namespace paynter::widgets

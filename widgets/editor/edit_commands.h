@@ -224,4 +224,21 @@ private:
     QJsonObject m_before, m_after;
 };
 
+// An edit made inside a local submodel definition opened from an instance: the definition
+// before and after, swapped whole into the project (every instance of it changes), since the
+// canvas of the definition edits a document of its own (EditorWindow::DefinitionLevel).
+class EditDefinitionCommand : public QUndoCommand {
+public:
+    EditDefinitionCommand(
+        Document& document, SubmodelDefinition before, SubmodelDefinition after, const QString& text);
+    void redo() override;
+    void undo() override;
+
+private:
+    void apply(const SubmodelDefinition& definition);
+
+    Document& m_document;
+    SubmodelDefinition m_before, m_after;
+};
+
 } // namespace paynter::widgets

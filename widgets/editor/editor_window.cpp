@@ -185,8 +185,8 @@ EditorWindow::EditorWindow(QWidget* parent)
     paletteDock->setWidget(m_palette);
     addDockWidget(Qt::LeftDockWidgetArea, paletteDock);
     connect(m_palette, &Palette::kindChosen, this, [this](const QString& kind) {
-        if (m_scene)
-            m_scene->setPlacing(kind);
+        if (GraphScene* scene = shownScene())
+            scene->setPlacing(kind);
         statusBar()->showMessage(tr("Click the canvas to place %1 (Esc cancels)").arg(kind));
     });
 
@@ -313,14 +313,14 @@ void EditorWindow::buildActions()
     buildAlignMenu(edit);
     buildSubmodelAction(edit);
     QAction* reverse = edit->addAction(tr("&Reverse the selected bond"), this, [this] {
-        if (m_scene)
-            m_scene->reverseSelectedBonds();
+        if (GraphScene* scene = shownScene())
+            scene->reverseSelectedBonds();
     });
     reverse->setShortcut(Qt::CTRL | Qt::Key_R);
     reverse->setObjectName(QStringLiteral("reverseBond"));
     QAction* selectAll = edit->addAction(tr("Select &all"), this, [this] {
-        if (m_scene)
-            for (QGraphicsItem* item : m_scene->items())
+        if (GraphScene* scene = shownScene())
+            for (QGraphicsItem* item : scene->items())
                 if (item->flags() & QGraphicsItem::ItemIsSelectable)
                     item->setSelected(true);
     });
@@ -435,21 +435,25 @@ void EditorWindow::buildInsertMenu()
 
 ElementId EditorWindow::addElement(const QString& typeName, QPointF position)
 {
-    showLevel(0); // elements go into the project's graph, which is shown for it
-    return m_scene ? m_scene->addElement(typeName, position) : ElementId {};
+    // Into the graph shown, or, when that is a read-only definition, the project's own graph.
+    if (!m_levels.empty() && m_levels.back()->definition.isEmpty())
+        showLevel(0);
+    GraphScene* scene = shownScene();
+    return scene ? scene->addElement(typeName, position) : ElementId {};
 }
 
 bool EditorWindow::bondSelected()
 {
-    if (!m_scene)
+    GraphScene* scene = shownScene();
+    if (!scene)
         return false;
-    const std::vector<ElementId>& selected = m_scene->selectedElements();
+    const std::vector<ElementId>& selected = scene->selectedElements();
     if (selected.size() != 2) {
         m_messages->appendPlainText(
             tr("To bond, select two elements: power flows from the first to the second"));
         return false;
     }
-    return m_scene->connectElements(selected[0], {}, selected[1], {});
+    return scene->connectElements(selected[0], {}, selected[1], {});
 }
 
 void EditorWindow::buildClipboardActions(QMenu* edit)
@@ -457,7 +461,7 @@ void EditorWindow::buildClipboardActions(QMenu* edit)
     // The clipboard carries project JSON: another window pastes it, a text editor shows it.
     static constexpr char kFragmentMime[] = "application/x-paynter-project";
     const auto copy = [this] {
-        const QByteArray json = m_scene ? m_scene->copySelection() : QByteArray();
+        const QByteArray json = shownScene() ? shownScene()->copySelection() : QByteArray();
         if (json.isEmpty()) {
             statusBar()->showMessage(tr("Select the elements to copy first"), 4000);
             return false;
@@ -470,9 +474,10 @@ void EditorWindow::buildClipboardActions(QMenu* edit)
     };
     const auto paste = [this] {
         const QMimeData* mime = QGuiApplication::clipboard()->mimeData();
-        if (!m_scene || !mime)
+        GraphScene* scene = shownScene();
+        if (!scene || !mime)
             return;
-        if (m_scene->paste(mime->hasFormat(QString::fromLatin1(kFragmentMime))
+        if (scene->paste(mime->hasFormat(QString::fromLatin1(kFragmentMime))
                     ? mime->data(QString::fromLatin1(kFragmentMime))
                     : mime->text().toUtf8()))
             showSelection();
@@ -490,7 +495,8 @@ void EditorWindow::buildClipboardActions(QMenu* edit)
     pasteAction->setShortcut(QKeySequence::Paste);
     pasteAction->setObjectName(QStringLiteral("paste"));
     QAction* duplicate = edit->addAction(tr("D&uplicate"), this, [this] {
-        if (m_scene && !m_scene->selectedElements().empty() && m_scene->paste(m_scene->copySelection()))
+        GraphScene* scene = shownScene();
+        if (scene && !scene->selectedElements().empty() && scene->paste(scene->copySelection()))
             showSelection();
     });
     duplicate->setShortcut(Qt::CTRL | Qt::Key_D);
@@ -500,8 +506,9 @@ void EditorWindow::buildClipboardActions(QMenu* edit)
 void EditorWindow::showSelection()
 {
     QRectF shown;
-    for (ElementId id : m_scene->selectedElements())
-        if (const ElementItem* item = m_scene->itemFor(id))
+    const GraphScene* scene = shownScene();
+    for (ElementId id : scene->selectedElements())
+        if (const ElementItem* item = scene->itemFor(id))
             shown = shown.united(item->sceneBoundingRect());
     if (!shown.isEmpty())
         m_view->ensureVisible(shown);
@@ -509,7 +516,8 @@ void EditorWindow::showSelection()
 
 bool EditorWindow::deleteSelection()
 {
-    return m_scene && m_scene->deleteSelection();
+    GraphScene* scene = shownScene();
+    return scene && scene->deleteSelection();
 }
 
 bool EditorWindow::addOutputOfSelection(const QString& quantity)
@@ -539,16 +547,26 @@ bool EditorWindow::addOutputOfSelection(const QString& quantity)
 
 void EditorWindow::showSelectedElement()
 {
-    const std::vector<ElementId>& selected = m_scene->selectedElements();
+    // Of the graph shown: the project's, or a definition opened from an instance.
+    const GraphScene* scene = shownScene();
+    const Graph& graph = shownDocument()->project().graph;
+    auto* model = static_cast<ElementParameterModel*>(m_elementTable->model());
+    const std::vector<ElementId>& selected = scene->selectedElements();
     const ElementId id = selected.empty() ? ElementId {} : selected.back();
-    m_elementParameters->showElement(id);
+    if (model)
+        model->showElement(id);
     if (m_makeSubmodelAction)
         m_makeSubmodelAction->setEnabled(!selected.empty() && definitionDepth() == 0);
-    const Element* e = id.valid() ? m_document->project().graph.element(id) : nullptr;
-    const Bond* bond = !e && m_scene->selectedBonds().size() == 1
-        ? m_document->project().graph.bond(*m_scene->selectedBonds().begin())
-        : nullptr;
-    m_elementName->setEnabled(e || bond);
+    const Element* e = id.valid() ? graph.element(id) : nullptr;
+    const Bond* bond
+        = !e && scene->selectedBonds().size() == 1 ? graph.bond(*scene->selectedBonds().begin()) : nullptr;
+    // Names inside a definition stay as they are: its instances' outputs and overrides, in the
+    // project, refer to them ("Sub.C1.e"), and a rename here would not reach those.
+    const bool nameable = definitionDepth() == 0;
+    m_elementName->setEnabled((e || bond) && nameable);
+    m_elementName->setToolTip(nameable ? QString()
+                                       : tr("Inside a definition names are kept: the project's outputs "
+                                            "and its instances' overrides refer to them"));
     m_elementName->setPlaceholderText(bond ? tr("bond name (optional)") : tr("select an element"));
     m_elementName->setText(e ? e->name : bond ? bond->name : QString());
     m_elementTable->resizeColumnsToContents();
@@ -650,6 +668,7 @@ void EditorWindow::showDocument()
     connect(m_scene.get(), &GraphScene::instanceOpened, this, &EditorWindow::openInstance);
     connect(m_scene.get(), &GraphScene::contextMenuRequested, this, &EditorWindow::showCanvasMenu);
     connect(m_document.get(), &Document::modelChanged, m_equationsTimer, qOverload<>(&QTimer::start));
+    connect(m_document.get(), &Document::modelChanged, this, &EditorWindow::followDefinitions);
     connect(m_document.get(), &Document::modelChanged, this, [this] {
         statusBar()->showMessage(tr("%1 elements, %2 bonds")
                                      .arg(m_document->project().graph.elements.size())

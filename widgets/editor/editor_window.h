@@ -68,10 +68,12 @@ public:
     // Runs every experiment of the project, one after the other (Stop ends the series).
     bool runAllExperiments();
 
-    // Drawing, each one undoable step (the canvas does the same from the mouse and keys).
+    // Drawing on the graph shown (the project's, or a local definition opened from an
+    // instance), each one undoable step (the canvas does the same from the mouse and keys).
     // addElement names the element after its kind ("C1"), places it at the free spot nearest
-    // `position` and selects it; bondSelected joins the first two selected elements, power
-    // from the first; deleteSelection removes the selected elements and bonds.
+    // `position` and selects it (in the project's graph when a library component is shown);
+    // bondSelected joins the first two selected elements, power from the first;
+    // deleteSelection removes the selected elements and bonds.
     ElementId addElement(const QString& typeName, QPointF position);
     bool bondSelected();
     bool deleteSelection();
@@ -87,12 +89,15 @@ public:
     void setSubmodelNamePrompt(NamePrompt prompt) { m_askSubmodelName = std::move(prompt); }
 
     // Submodels (editor_window_definitions.cpp): the definition of an instance of the graph
-    // shown on the canvas (double-click), read-only with its causal strokes, a breadcrumb
-    // above it back up; false with a message when the definition is not found.
+    // shown on the canvas (double-click), with its causal strokes and a breadcrumb above it
+    // back up; false with a message when the definition is not found. A local definition of
+    // the project is edited in place (every instance of it changes; one undo step per
+    // gesture); a library component's is read-only.
     bool openInstance(ElementId id);
     void showLevel(int depth); // 0 = the project's own graph
     int definitionDepth() const { return static_cast<int>(m_levels.size()); }
     GraphScene* shownScene() const; // the scene on the canvas (the project's, or a definition's)
+    const Document* shownDocument() const; // the document of shownScene()
 
     // Crash safety: every interval (30 s by default) unsaved edits go to a side file next to
     // the project (io/autosave); opening a project whose side file is newer asks the prompt
@@ -184,14 +189,27 @@ private:
     QString documentName() const; // the file name, or the project's name before its first save
     void cleanStateChanged(bool clean);
 
-    // A submodel definition opened from an instance: its own document and scene, read-only.
+    // A submodel definition opened from an instance: its own document and scene. A local
+    // definition of the project is edited there: each gesture on its canvas lands on the
+    // level's own stack, and is then made one step of the window's stack that replaces the
+    // definition in the project (EditDefinitionCommand); the level's document follows the
+    // project back (undo). A library component's definition is read-only.
     struct DefinitionLevel {
         QString title; // "pzt_I : pzt-actuator"
+        QString definition; // the local definition edited here; "" = read-only
         std::unique_ptr<Document> document;
+        std::unique_ptr<QUndoStack> gestures; // the canvas's commands on `document`, never undone
+        std::unique_ptr<ElementParameterModel> elementParameters; // of the element selected there
         std::unique_ptr<GraphScene> scene;
         ~DefinitionLevel();
     };
     void updateBreadcrumb();
+    void showElementPanelOfLevel(); // the Element panel follows the level shown
+    // The level's document changed by a gesture: the project's definition takes it, one undo step.
+    void commitDefinitionEdit(DefinitionLevel& level);
+    // The project changed: each open local definition shows the project's version of it (an undo
+    // of an edit inside it), and a level whose definition is gone is closed.
+    void followDefinitions();
 
     // Parameter sliders (editor_window_sliders.cpp): the dock, tabbed with `besides`.
     void buildSliders(QDockWidget* besides);

@@ -1,11 +1,13 @@
-// Opening a submodel instance's definition from the canvas (double-click) and the breadcrumb
-// back up. A definition is shown as its own read-only document: a library component's file is
-// never rewritten from here, and a local definition is edited nowhere else yet either; the
-// instance's parameters are overridden in the element panel of the level above.
+// Opening a submodel instance's definition from the canvas (double-click), editing it there
+// when it is a local definition of the project, and the breadcrumb back up. A library
+// component's definition is read-only (its file is never rewritten from here); an instance's
+// parameters are overridden in the element panel of the level above.
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/messages_pane.h"
 
 #include "core/io/library.h"
+#include "widgets/editor/edit_commands.h"
+#include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
 
@@ -23,6 +25,18 @@ EditorWindow::DefinitionLevel::~DefinitionLevel() = default;
 GraphScene* EditorWindow::shownScene() const
 {
     return m_levels.empty() ? m_scene.get() : m_levels.back()->scene.get();
+}
+
+const Document* EditorWindow::shownDocument() const
+{
+    return m_levels.empty() ? m_document.get() : m_levels.back()->document.get();
+}
+
+void EditorWindow::showElementPanelOfLevel()
+{
+    m_elementTable->setModel(
+        m_levels.empty() ? m_elementParameters.get() : m_levels.back()->elementParameters.get());
+    showSelectedElement();
 }
 
 bool EditorWindow::openInstance(ElementId id)
@@ -50,6 +64,9 @@ bool EditorWindow::openInstance(ElementId id)
     project.ports = definition->ports;
     project.submodels = parent.project().submodels;
     const QString library = instance->settings.value(kLibrarySetting);
+    // Editable when the definition is the project's own: a local one, opened from the
+    // project's graph or from another editable level (not from inside a library component).
+    const bool editable = library.isEmpty() && (m_levels.empty() || !m_levels.back()->definition.isEmpty());
     QString path = parent.filePath();
     if (!library.isEmpty()) {
         const QString directory = path.isEmpty() ? QString() : QFileInfo(path).absolutePath();
@@ -60,10 +77,20 @@ bool EditorWindow::openInstance(ElementId id)
     }
     auto level = std::make_unique<DefinitionLevel>();
     level->title = QStringLiteral("%1 : %2").arg(instance->name, definition->name);
+    level->definition = editable ? definition->name : QString();
     level->document = path.isEmpty() ? std::make_unique<Document>(std::move(project))
                                      : Document::recovered(std::move(project), path);
-    level->scene = std::make_unique<GraphScene>(*level->document, m_undoStack);
-    level->scene->setReadOnly(true);
+    level->gestures = std::make_unique<QUndoStack>();
+    level->scene = std::make_unique<GraphScene>(*level->document, *level->gestures);
+    level->scene->setReadOnly(!editable);
+    level->scene->setSnapToGrid(snapsToGrid());
+    level->elementParameters = std::make_unique<ElementParameterModel>(*level->document, *level->gestures);
+    level->elementParameters->setDefinitions(level->scene->definitions());
+    level->elementParameters->setReadOnly(!editable);
+    connect(
+        level->scene.get(), &GraphScene::elementSelectionChanged, this, &EditorWindow::showSelectedElement);
+    connect(level->gestures.get(), &QUndoStack::indexChanged, this,
+        [this, shown = level.get()] { commitDefinitionEdit(*shown); });
     connect(level->scene.get(), &GraphScene::instanceOpened, this, &EditorWindow::openInstance);
     connect(level->scene.get(), &GraphScene::message, m_messages, &QPlainTextEdit::appendPlainText);
     from->clearSelection(); // the menus' Delete must not act on an element out of sight
@@ -71,16 +98,61 @@ bool EditorWindow::openInstance(ElementId id)
     m_view->setScene(m_levels.back()->scene.get());
     m_view->fitGraph();
     updateBreadcrumb();
-    statusBar()->showMessage(tr("Definition of %1 (read-only; override its parameters on the instance). "
-                                "Click the project's name above to go back")
-                                 .arg(m_levels.back()->title));
+    showElementPanelOfLevel();
+    statusBar()->showMessage(editable
+            ? tr("Definition of %1: edits here change every instance of %2. "
+                 "Click the project's name above to go back")
+                  .arg(m_levels.back()->title, definition->name)
+            : tr("Definition of %1 (a library component, read-only; override its parameters on the "
+                 "instance). Click the project's name above to go back")
+                  .arg(m_levels.back()->title));
     return true;
+}
+
+void EditorWindow::commitDefinitionEdit(DefinitionLevel& level)
+{
+    const SubmodelDefinition* current
+        = level.definition.isEmpty() ? nullptr : m_document->project().submodel(level.definition);
+    if (!current)
+        return;
+    const Project& edited = level.document->project();
+    SubmodelDefinition after = *current;
+    after.parameters = edited.parameters;
+    after.graph = edited.graph;
+    after.ports = edited.ports;
+    if (after == *current) // a refused gesture
+        return;
+    const QString gesture = level.gestures->undoText();
+    m_undoStack.push(new EditDefinitionCommand(*m_document, *current, std::move(after),
+        tr("%1 in %2").arg(gesture.isEmpty() ? tr("edit") : gesture, level.definition))); // the stack owns it
+}
+
+void EditorWindow::followDefinitions()
+{
+    const Project& project = m_document->project();
+    for (int depth = 0; depth < definitionDepth(); ++depth) {
+        DefinitionLevel& level = *m_levels[static_cast<std::size_t>(depth)];
+        if (level.definition.isEmpty())
+            return; // a library component, and whatever was opened from inside it
+        const SubmodelDefinition* definition = project.submodel(level.definition);
+        if (!definition) { // an undo took the definition away
+            showLevel(depth);
+            return;
+        }
+        Project shown = level.document->project();
+        shown.parameters = definition->parameters;
+        shown.graph = definition->graph;
+        shown.ports = definition->ports;
+        shown.submodels = project.submodels; // nested instances see the project's definitions
+        level.document->replaceProject(std::move(shown)); // nothing when it shows them already
+    }
 }
 
 void EditorWindow::showLevel(int depth)
 {
     if (depth < 0 || depth >= definitionDepth()) // shown already, or no such level
         return;
+    m_elementTable->setModel(m_elementParameters.get()); // before any level's model goes
     while (definitionDepth() > depth) {
         m_view->setScene(nullptr);
         m_levels.pop_back();
@@ -88,6 +160,7 @@ void EditorWindow::showLevel(int depth)
     m_view->setScene(shownScene());
     m_view->fitGraph();
     updateBreadcrumb();
+    showElementPanelOfLevel();
 }
 
 void EditorWindow::updateBreadcrumb()

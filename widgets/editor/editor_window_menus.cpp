@@ -127,6 +127,8 @@ void EditorWindow::buildViewAndHelpMenus()
         QSettings().setValue(QString::fromLatin1(kSnapKey), on);
         if (m_scene)
             m_scene->setSnapToGrid(on);
+        for (const auto& level : m_levels)
+            level->scene->setSnapToGrid(on);
     });
     view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
@@ -154,8 +156,8 @@ void EditorWindow::buildAlignMenu(QMenu* edit)
     for (std::size_t i = 0; i < std::size(entries); ++i) {
         const Alignment how = entries[i].first;
         QAction* action = align->addAction(entries[i].second, this, [this, how] {
-            if (m_scene)
-                m_scene->alignSelection(how);
+            if (GraphScene* scene = shownScene())
+                scene->alignSelection(how);
         });
         action->setObjectName(QString::fromLatin1(names[i]));
         action->setToolTip(tr("Lines the selection up with the element selected first"));

@@ -34,7 +34,7 @@ bool EditorWindow::makeSubmodelFromSelection()
         return false;
     if (definitionDepth() > 0) {
         m_messages->appendPlainText(
-            tr("Cannot make a submodel here: a definition is read-only; go back to the project's graph"));
+            tr("Cannot make a submodel inside a definition: go back to the project's graph"));
         return false;
     }
     const Project& project = m_document->project();

@@ -142,7 +142,7 @@ QVariant ElementParameterModel::data(const QModelIndex& index, int role) const
 Qt::ItemFlags ElementParameterModel::flags(const QModelIndex& index) const
 {
     Qt::ItemFlags f = QAbstractTableModel::flags(index);
-    if (index.column() == Expression)
+    if (index.column() == Expression && !m_readOnly)
         f |= Qt::ItemIsEditable;
     return f;
 }

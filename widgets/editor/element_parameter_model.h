@@ -24,6 +24,8 @@ public:
     void showElement(ElementId id); // an invalid id shows nothing
     // Where an instance's definition is found (the scene resolves library components).
     void setDefinitions(DefinitionLookup definitions) { m_definitions = std::move(definitions); }
+    // Read-only: shown, not edited (an element of a library component's definition).
+    void setReadOnly(bool readOnly) { m_readOnly = readOnly; }
     // Whether the row's expression is the element's own (an override, for an instance).
     bool isOwn(int row) const;
     ElementId element() const { return m_element; }
@@ -43,6 +45,7 @@ private:
     QUndoStack& m_undoStack;
     ElementId m_element;
     DefinitionLookup m_definitions;
+    bool m_readOnly = false;
 };
 
 } // namespace paynter::widgets

@@ -47,7 +47,8 @@ public:
         return p;
     }
 
-    widgets::ElementItem* item(ElementId id) const { return m_window.scene()->itemFor(id); }
+    // On the graph shown: the project's, or the definition opened from an instance.
+    widgets::ElementItem* item(ElementId id) const { return m_window.shownScene()->itemFor(id); }
     QPointF centre(ElementId id) const { return item(id)->symbolSceneRect().center(); }
     // A point in the band around the symbol where a drag draws a connection (its right edge).
     QPointF band(ElementId id) const

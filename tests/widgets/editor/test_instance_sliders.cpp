@@ -12,6 +12,7 @@
 #include "slider_support.h"
 #include "support/editor_support.h"
 #include "support/project_support.h"
+#include "support/rc_instance_project.h"
 #include "widgets/editor/drag_slider.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/element_parameter_model.h"
@@ -39,39 +40,6 @@ using widgets::EditorWindow;
 using widgets::ParameterSlider;
 
 namespace {
-
-// An RC load as a local definition "rc" (its capacitance "Cap" a definition parameter, its
-// resistor's R a plain number inside), one instance "Sub" charged from a source.
-QString writeInstanceProject(
-    const QTemporaryDir& dir, const QByteArray& ui = "{}", const QByteArray& overrides = "{}")
-{
-    const QByteArray json = R"j({ "formatVersion": 1, "name": "RC load",
-  "parameters": [ { "name": "V0", "expression": "5", "unit": "V", "description": "source voltage" } ],
-  "elements": [
-    { "id": 1, "type": "Se", "name": "Vs", "position": [0, 0], "parameters": { "effort": "V0" } },
-    { "id": 2, "type": "submodel", "name": "Sub", "position": [160, 0], "settings": { "definition": "rc" }, "parameters": )j"
-        + overrides + R"j( } ],
-  "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2, "port": "p" } } ],
-  "submodels": [ { "name": "rc", "description": "R and C in series",
-    "parameters": [ { "name": "Cap", "expression": "1000", "unit": "uF", "description": "capacitance" } ],
-    "ports": [ { "name": "p", "kind": "power", "domain": "electrical", "element": "loop" } ],
-    "elements": [
-      { "id": 1, "type": "1", "name": "loop", "position": [0, 0] },
-      { "id": 2, "type": "R", "name": "R1", "position": [0, -80], "parameters": { "R": "1000" } },
-      { "id": 3, "type": "C", "name": "C1", "position": [100, 0], "parameters": { "C": "Cap" } } ],
-    "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2 } },
-               { "id": 2, "from": { "element": 1 }, "to": { "element": 3 } } ] } ],
-  "outputs": [ { "name": "v_C", "quantity": "Sub.C1.e", "unit": "V" } ],
-  "experiments": [ { "name": "charge", "kind": "transient", "start": 0, "stop": 5, "outputInterval": 0.01,
-      "solver": { "method": "bdf", "relTol": 1e-8, "absTol": 1e-10 } } ],
-  "ui": )j"
-        + ui + "}\n";
-    const QString path = dir.filePath(QStringLiteral("rc-load.bgproj"));
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size())
-        return {};
-    return path;
-}
 
 // Clicks the element on the canvas and then its parameter's row in the Element panel.
 QModelIndex clickElementRow(EditorWindow& window, const QString& element, const QString& parameter)
@@ -130,7 +98,7 @@ private Q_SLOTS:
     void instanceParameterFromTheElementPanel()
     {
         QTemporaryDir dir;
-        const QString path = writeInstanceProject(dir);
+        const QString path = writeRcInstanceProject(dir);
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
         QVERIFY(window.openProject(path));
@@ -223,7 +191,7 @@ private Q_SLOTS:
         // A slider kept from before R1 went into the submodel: "Sub.R1.R" (the flattener
         // takes the instance's override "R1.R" for it).
         QTemporaryDir dir;
-        const QString path = writeInstanceProject(dir,
+        const QString path = writeRcInstanceProject(dir,
             R"j({ "sliders": [ { "parameter": "Sub.R1.R", "min": 500, "max": 1500, "log": false } ] })j");
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
@@ -263,7 +231,7 @@ private Q_SLOTS:
     {
         // A slider whose instance has no such inner parameter cannot be dragged into a silent no-op.
         QTemporaryDir dir;
-        const QString path = writeInstanceProject(
+        const QString path = writeRcInstanceProject(
             dir, R"j({ "sliders": [ { "parameter": "Sub.R9.R", "min": 0, "max": 1, "log": false } ] })j");
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
@@ -283,7 +251,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
-        QVERIFY(window.openProject(writeInstanceProject(dir, "{}", R"j({ "Cap": "V0*200" })j")));
+        QVERIFY(window.openProject(writeRcInstanceProject(dir, "{}", R"j({ "Cap": "V0*200" })j")));
         QVERIFY(clickElementRow(window, QStringLiteral("Sub"), QStringLiteral("Cap")).isValid());
         const int before = window.undoStack().count();
         QTest::keyClick(elementTable(window), Qt::Key_L, Qt::ControlModifier);
@@ -299,7 +267,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         EditorWindow window;
         QVERIFY(test::showAndActivate(window));
-        QVERIFY(window.openProject(writeInstanceProject(dir)));
+        QVERIFY(window.openProject(writeRcInstanceProject(dir)));
         QTableView* table = test::parameterTable(window);
         const int row = test::parameterRow(*window.parameterModel(), QStringLiteral("V0"));
         const QModelIndex name = window.parameterModel()->index(row, widgets::ParameterTableModel::Name);

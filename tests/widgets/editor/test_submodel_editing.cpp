@@ -5,6 +5,7 @@
 // undo step each; the equations dock lists the drawn model's equations in the user's names
 // and follows an edit.
 #include "canvas_support.h"
+#include "support/editor_support.h"
 #include "support/project_support.h"
 #include "widgets/editor/element_parameter_model.h"
 
@@ -24,28 +25,6 @@ int rowNamed(const QAbstractItemModel& model, const QString& name)
         if (model.index(row, widgets::ElementParameterModel::Parameter).data().toString() == name)
             return row;
     return -1;
-}
-
-// Clicks the expression cell of `row`, opens its editor (F2), replaces its text and presses
-// Enter; the delegate commits after the editor has seen the key (a queued call).
-bool editCell(QTableView& table, int row, const QString& text)
-{
-    const QRect cell
-        = table.visualRect(table.model()->index(row, widgets::ElementParameterModel::Expression));
-    QTest::mouseClick(table.viewport(), Qt::LeftButton, {}, cell.center());
-    QTest::keyClick(table.viewport(), Qt::Key_F2);
-    QLineEdit* editor = nullptr; // the open one (a closed editor is deleted later)
-    for (auto* candidate : table.viewport()->findChildren<QLineEdit*>())
-        if (candidate->isVisible())
-            editor = candidate;
-    if (!editor)
-        return false;
-    editor->selectAll();
-    QTest::keyClick(editor, Qt::Key_Backspace);
-    QTest::keyClicks(editor, text);
-    QTest::keyClick(editor, Qt::Key_Return);
-    QCoreApplication::processEvents();
-    return true;
 }
 
 } // namespace
@@ -116,7 +95,7 @@ private Q_SLOTS:
             = window.document()->project().graph.element(pzt)->parameters.value(QStringLiteral("K_p"));
         QVERIFY(before.isEmpty());
 
-        QVERIFY(editCell(*table, row, QStringLiteral("70e6")));
+        QVERIFY(test::typeIntoElementParameterCell(*table, row, QStringLiteral("70e6")));
         QCOMPARE(window.document()->project().graph.element(pzt)->parameters.value(QStringLiteral("K_p")),
             QStringLiteral("70e6"));
         QVERIFY(window.elementParameterModel()->isOwn(row));
@@ -133,7 +112,7 @@ private Q_SLOTS:
                      ->parameters.contains(QStringLiteral("K_p")));
 
         // Cleared: the override goes, the definition's value shows again.
-        QVERIFY(editCell(*table, row, QString()));
+        QVERIFY(test::typeIntoElementParameterCell(*table, row, QString()));
         QVERIFY(!window.document()->project().graph.element(pzt)->parameters.contains(QStringLiteral("K_p")));
         QVERIFY(!window.elementParameterModel()->isOwn(row));
         QCOMPARE(window.undoStack().count(), 2);
