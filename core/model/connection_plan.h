@@ -59,6 +59,14 @@ struct SignalPlan {
 Result<SignalPlan> planSignal(const Graph& graph, ElementId from, const QString& fromPort, ElementId to,
     const QString& toPort, const DefinitionLookup& definitions);
 
+// A signal connection: input `input` (0-based) of element `consumer`, read from
+// consumer.inputs[input].
+struct SignalRef {
+    ElementId consumer;
+    int input = 0;
+    auto operator<=>(const SignalRef&) const = default;
+};
+
 // Where signal input k of `consumer` is drawn: the output port of its source when that is an
 // instance, and the consumer's input port when it is one ("" for plain elements).
 struct SignalEnds {

@@ -31,6 +31,16 @@ namespace {
         return length > 0 ? (line.p2() - line.p1()) / length : QPointF(1, 0);
     }
 
+    double distanceToSegment(QPointF p, const QLineF& line)
+    {
+        const QPointF d = line.p2() - line.p1();
+        const double t
+            = std::clamp(QPointF::dotProduct(p - line.p1(), d) / QPointF::dotProduct(d, d), 0.0, 1.0);
+        return QLineF(p, line.p1() + d * t).length();
+    }
+
+    constexpr double kPickDistance = 5.0; // how near a click must be to a line to pick it
+
 } // namespace
 
 ConnectionLayer::ConnectionLayer(
@@ -69,6 +79,14 @@ void ConnectionLayer::setSelectedBonds(std::set<BondId> bonds)
     }
 }
 
+void ConnectionLayer::setSelectedSignals(std::set<SignalRef> signalConnections)
+{
+    if (signalConnections != m_selectedSignals) {
+        m_selectedSignals = std::move(signalConnections);
+        update();
+    }
+}
+
 void ConnectionLayer::setProblemBonds(std::map<BondId, bool> problems)
 {
     if (problems != m_problems) {
@@ -97,20 +115,38 @@ std::optional<QLineF> ConnectionLayer::bondLine(BondId id) const
     return bond ? between(bond->from, bond->to) : std::nullopt;
 }
 
+std::optional<QLineF> ConnectionLayer::signalLine(const Element& consumer, std::size_t k) const
+{
+    const SignalEnds ends = signalEnds(m_document.project().graph, consumer, k, m_definitions);
+    return between({ consumer.inputs[k], ends.sourcePort }, { consumer.id, ends.inputPort });
+}
+
+std::optional<SignalRef> ConnectionLayer::signalAt(QPointF p) const
+{
+    std::optional<SignalRef> best;
+    double bestDistance = kPickDistance;
+    for (const auto& [id, e] : m_document.project().graph.elements)
+        for (std::size_t k = 0; k < e.inputs.size(); ++k) {
+            const auto line = signalLine(e, k);
+            if (!line || line->length() < 1)
+                continue;
+            if (const double distance = distanceToSegment(p, *line); distance < bestDistance) {
+                best = SignalRef { e.id, static_cast<int>(k) };
+                bestDistance = distance;
+            }
+        }
+    return best;
+}
+
 BondId ConnectionLayer::bondAt(QPointF p) const
 {
     BondId best;
-    double bestDistance = 5.0;
+    double bestDistance = kPickDistance;
     for (const auto& [id, bond] : m_document.project().graph.bonds) {
         const auto line = between(bond.from, bond.to);
         if (!line || line->length() < 1)
             continue;
-        // Distance from p to the segment.
-        const QPointF d = line->p2() - line->p1();
-        const double t
-            = std::clamp(QPointF::dotProduct(p - line->p1(), d) / QPointF::dotProduct(d, d), 0.0, 1.0);
-        const double distance = QLineF(p, line->p1() + d * t).length();
-        if (distance < bestDistance) {
+        if (const double distance = distanceToSegment(p, *line); distance < bestDistance) {
             best = id;
             bestDistance = distance;
         }
@@ -147,22 +183,22 @@ void ConnectionLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem*, 
             painter->drawText(line->center() + normal * 10 - QPointF(10, -3), bond.name);
         }
     }
-    painter->setPen(QPen(QColor(60, 60, 160), 1.0, Qt::DashLine));
-    painter->setBrush(QColor(60, 60, 160));
     for (const auto& [elementId, e] : graph.elements)
         for (std::size_t k = 0; k < e.inputs.size(); ++k) {
-            const SignalEnds ends = signalEnds(graph, e, k, m_definitions);
-            const auto line = between({ e.inputs[k], ends.sourcePort }, { e.id, ends.inputPort });
+            const auto line = signalLine(e, k);
             if (!line || line->length() < 1)
                 continue;
+            const bool selected = m_selectedSignals.contains(SignalRef { e.id, static_cast<int>(k) });
+            const QColor colour = selected ? QColor(0, 90, 200) : QColor(60, 60, 160);
+            painter->setPen(QPen(colour, selected ? 2.2 : 1.0, Qt::DashLine));
             painter->drawLine(*line);
             const QPointF u = unit(*line);
             const QPointF normal(-u.y(), u.x());
             const QPointF tip = line->p2();
             const QPointF head[3] = { tip, tip - u * 8 + normal * 3.5, tip - u * 8 - normal * 3.5 };
             painter->setPen(Qt::NoPen);
+            painter->setBrush(colour);
             painter->drawPolygon(head, 3);
-            painter->setPen(QPen(QColor(60, 60, 160), 1.0, Qt::DashLine));
         }
 }
 

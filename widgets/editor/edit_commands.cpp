@@ -153,34 +153,64 @@ void AddElementCommand::undo()
     m_document.removeElement(m_element.id);
 }
 
-RemoveCommand::RemoveCommand(Document& document, std::vector<ElementId> elements, std::vector<BondId> bonds)
+RemoveCommand::RemoveCommand(Document& document, std::vector<ElementId> elements, std::vector<BondId> bonds,
+    const std::vector<SignalRef>& signalConnections)
     : m_document(document)
 {
     const Graph& graph = document.project().graph;
     std::set<ElementId> removed(elements.begin(), elements.end());
     std::set<BondId> bondIds(bonds.begin(), bonds.end());
+    const std::set<SignalRef> dropped(signalConnections.begin(), signalConnections.end());
     for (ElementId id : elements)
         if (const Element* e = graph.element(id))
             m_elements.push_back(*e);
     for (const auto& [id, bond] : graph.bonds)
         if (bondIds.contains(id) || removed.contains(bond.from.element) || removed.contains(bond.to.element))
             m_bonds.push_back(bond);
-    for (const auto& [id, element] : graph.elements)
-        if (!removed.contains(id)
-            && std::any_of(element.inputs.begin(), element.inputs.end(),
-                [&](ElementId in) { return removed.contains(in); }))
-            m_inputsBefore.push_back({ id, element.inputs, element.inputSourcePorts() });
-    setText(m_elements.size() + m_bonds.size() == 1 && !m_elements.empty()
+    int signalCount = 0;
+    QString firstSignal; // "source -> consumer"
+    for (const auto& [id, element] : graph.elements) {
+        if (removed.contains(id))
+            continue;
+        const std::vector<QString> ports = element.inputSourcePorts();
+        Inputs kept { id, {}, {} };
+        for (std::size_t k = 0; k < element.inputs.size(); ++k)
+            if (!dropped.contains(SignalRef { id, static_cast<int>(k) })) {
+                kept.sources.push_back(element.inputs[k]);
+                kept.sourcePorts.push_back(k < ports.size() ? ports[k] : QString());
+            } else if (const Element* source = graph.element(element.inputs[k]);
+                       source && firstSignal.isEmpty()) {
+                firstSignal = QStringLiteral("%1 -> %2").arg(source->name, element.name);
+            }
+        const bool losesSelected = kept.sources.size() != element.inputs.size();
+        signalCount += static_cast<int>(element.inputs.size() - kept.sources.size());
+        if (losesSelected)
+            m_inputsAfter.push_back(std::move(kept));
+        if (losesSelected || std::any_of(element.inputs.begin(), element.inputs.end(), [&](ElementId in) {
+                return removed.contains(in);
+            }))
+            m_inputsBefore.push_back({ id, element.inputs, ports });
+    }
+    setText(m_elements.size() + m_bonds.size() == 1 && !m_elements.empty() && signalCount == 0
             ? QStringLiteral("delete %1").arg(m_elements.front().name)
+            : m_elements.empty() && m_bonds.empty() && signalCount == 1
+            ? QStringLiteral("delete signal %1").arg(firstSignal)
+            : signalCount > 0
+            ? QStringLiteral("delete %1 elements, %2 bonds, %3 signals")
+                  .arg(m_elements.size())
+                  .arg(m_bonds.size())
+                  .arg(signalCount)
             : QStringLiteral("delete %1 elements, %2 bonds").arg(m_elements.size()).arg(m_bonds.size()));
 }
 
 void RemoveCommand::redo()
 {
-    if (m_elements.empty() && m_bonds.empty()) {
+    if (m_elements.empty() && m_bonds.empty() && m_inputsAfter.empty()) {
         setObsolete(true);
         return;
     }
+    for (const Inputs& after : m_inputsAfter)
+        m_document.setElementInputs(after.element, after.sources, after.sourcePorts);
     for (const Bond& bond : m_bonds)
         m_document.removeBond(bond.id);
     for (const Element& element : m_elements)

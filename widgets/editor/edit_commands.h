@@ -2,6 +2,7 @@
 // The editor's edits of a Document, one QUndoCommand each, so that every change made in the
 // window can be undone and redone. A command whose first redo() the document refuses (an
 // unchanged value, an invalid name) marks itself obsolete and leaves the stack untouched.
+#include "core/model/connection_plan.h"
 #include "core/model/document.h"
 #include "core/model/extract_submodel.h"
 #include "core/model/fragment.h"
@@ -100,7 +101,9 @@ private:
 // went with them, and the signal inputs that referred to them.
 class RemoveCommand : public QUndoCommand {
 public:
-    RemoveCommand(Document& document, std::vector<ElementId> elements, std::vector<BondId> bonds);
+    // `signalConnections`: inputs dropped from elements that stay.
+    RemoveCommand(Document& document, std::vector<ElementId> elements, std::vector<BondId> bonds,
+        const std::vector<SignalRef>& signalConnections = {});
     void redo() override;
     void undo() override;
 
@@ -114,6 +117,7 @@ private:
         std::vector<QString> sourcePorts;
     };
     std::vector<Inputs> m_inputsBefore; // of elements that stay
+    std::vector<Inputs> m_inputsAfter; // of elements that stay and lose a selected signal input
 };
 
 // Pasting a fragment (core/model/fragment.h): its elements, then its signal inputs and

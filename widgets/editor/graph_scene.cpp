@@ -90,7 +90,11 @@ GraphScene::GraphScene(Document& document, QUndoStack& undoStack, QObject* paren
         m_items.erase(it);
         m_dragStart.erase(id);
         removeItem(item.get());
-        if (std::erase(m_selectionOrder, id) > 0)
+        const bool readSignal
+            = std::erase_if(m_selectedSignals, [id](const SignalRef& s) { return s.consumer == id; }) > 0;
+        if (readSignal)
+            m_connections->setSelectedSignals(m_selectedSignals);
+        if (std::erase(m_selectionOrder, id) > 0 || readSignal)
             Q_EMIT elementSelectionChanged();
         refreshConnections();
     });
@@ -103,6 +107,11 @@ GraphScene::GraphScene(Document& document, QUndoStack& undoStack, QObject* paren
             item->setPos(element->position);
         else
             item->show(*element);
+        if (change == ElementChange::Inputs && !m_selectedSignals.empty()) { // their indices may have moved
+            m_selectedSignals.clear();
+            m_connections->setSelectedSignals({});
+            Q_EMIT elementSelectionChanged();
+        }
         refreshConnections();
     });
     connect(&m_document, &Document::bondRemoved, this, [this](BondId id) {
@@ -183,11 +192,31 @@ void GraphScene::selectionOf(ElementId id, bool selected)
 void GraphScene::selectBond(BondId id)
 {
     clearSelection();
-    m_selectedBonds.clear();
+    clearConnectionSelection();
     if (m_document.project().graph.bond(id))
         m_selectedBonds.insert(id);
     m_connections->setSelectedBonds(m_selectedBonds);
     Q_EMIT elementSelectionChanged();
+}
+
+void GraphScene::selectSignal(SignalRef signalConnection)
+{
+    clearSelection();
+    clearConnectionSelection();
+    const Element* consumer = m_document.project().graph.element(signalConnection.consumer);
+    if (consumer && signalConnection.input >= 0
+        && signalConnection.input < static_cast<int>(consumer->inputs.size()))
+        m_selectedSignals.insert(signalConnection);
+    m_connections->setSelectedSignals(m_selectedSignals);
+    Q_EMIT elementSelectionChanged();
+}
+
+void GraphScene::clearConnectionSelection()
+{
+    m_selectedBonds.clear();
+    m_selectedSignals.clear();
+    m_connections->setSelectedBonds({});
+    m_connections->setSelectedSignals({});
 }
 
 void GraphScene::addElementItem(ElementId id)
@@ -272,8 +301,7 @@ ElementId GraphScene::addElement(const QString& kind, QPointF at)
     const ElementId id = command->elementId();
     if (ElementItem* item = itemFor(id)) {
         clearSelection();
-        m_selectedBonds.clear();
-        m_connections->setSelectedBonds({});
+        clearConnectionSelection();
         item->setSelected(true);
     }
     return id;
@@ -352,8 +380,7 @@ bool GraphScene::paste(const QByteArray& fragmentJson)
         return false;
     }
     clearSelection();
-    m_selectedBonds.clear();
-    m_connections->setSelectedBonds({});
+    clearConnectionSelection();
     for (ElementId id : command->elements())
         if (ElementItem* item = itemFor(id))
             item->setSelected(true);
@@ -411,10 +438,11 @@ bool GraphScene::connectElements(ElementId from, const QString& fromPort, Elemen
 
 bool GraphScene::deleteSelection()
 {
-    if (m_selectionOrder.empty() && m_selectedBonds.empty())
+    if (m_selectionOrder.empty() && m_selectedBonds.empty() && m_selectedSignals.empty())
         return false;
-    m_undoStack.push(new RemoveCommand(m_document, m_selectionOrder,
-        { m_selectedBonds.begin(), m_selectedBonds.end() })); // the stack owns it
+    m_undoStack.push(
+        new RemoveCommand(m_document, m_selectionOrder, { m_selectedBonds.begin(), m_selectedBonds.end() },
+            { m_selectedSignals.begin(), m_selectedSignals.end() })); // the stack owns it
     return true;
 }
 
@@ -478,14 +506,19 @@ bool GraphScene::pressTool(QGraphicsSceneMouseEvent* event)
         m_rubberLine->setZValue(3);
         return true;
     }
-    if (!item && event->button() == Qt::LeftButton)
+    if (!item && event->button() == Qt::LeftButton) {
         if (const BondId bond = m_connections->bondAt(p); bond.valid()) {
             selectBond(bond);
             return true;
         }
-    if (!m_selectedBonds.empty() && !(event->modifiers() & Qt::ControlModifier)) {
-        m_selectedBonds.clear();
-        m_connections->setSelectedBonds({});
+        if (const auto signalConnection = m_connections->signalAt(p)) {
+            selectSignal(*signalConnection);
+            return true;
+        }
+    }
+    if ((!m_selectedBonds.empty() || !m_selectedSignals.empty())
+        && !(event->modifiers() & Qt::ControlModifier)) {
+        clearConnectionSelection();
         Q_EMIT elementSelectionChanged();
     }
     return false;
@@ -683,7 +716,13 @@ void GraphScene::helpEvent(QGraphicsSceneHelpEvent* event)
     const BondId id = m_connections->bondAt(event->scenePos());
     const Bond* bond = m_document.project().graph.bond(id);
     if (!bond) {
-        QToolTip::hideText();
+        const auto signalConnection = m_connections->signalAt(event->scenePos());
+        if (!signalConnection) {
+            QToolTip::hideText();
+            return;
+        }
+        QToolTip::showText(event->screenPos(), signalText(*signalConnection), event->widget());
+        event->accept();
         return;
     }
     const Graph& graph = m_document.project().graph;
@@ -701,6 +740,24 @@ void GraphScene::helpEvent(QGraphicsSceneHelpEvent* event)
         text += QStringLiteral("\n") + d.toString();
     QToolTip::showText(event->screenPos(), text, event->widget());
     event->accept();
+}
+
+QString GraphScene::signalText(SignalRef signalConnection) const
+{
+    const Graph& graph = m_document.project().graph;
+    const Element* consumer = graph.element(signalConnection.consumer);
+    const auto k = static_cast<std::size_t>(signalConnection.input);
+    const Element* source
+        = consumer && k < consumer->inputs.size() ? graph.element(consumer->inputs[k]) : nullptr;
+    if (!source)
+        return {};
+    const SignalEnds ends = signalEnds(graph, *consumer, k, definitions());
+    return tr("signal from '%1'%2 to '%3'%4 (click to select, Delete removes it)")
+        .arg(source->name,
+            ends.sourcePort.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(ends.sourcePort),
+            consumer->name,
+            ends.inputPort.isEmpty() ? tr(", input %1").arg(k + 1)
+                                     : QStringLiteral(" (%1)").arg(ends.inputPort));
 }
 
 const std::optional<causality::Assignment>& GraphScene::causality() const

@@ -7,7 +7,7 @@
 //   to another element: a bond or signal connection (ports chosen by core/model/connection_plan);
 // - a click with a kind chosen (placing), a drop of a palette entry, or a kind typed on the
 //   canvas ("C", "1", "TF"): a new element at the nearest free spot;
-// - a click on a bond selects it (delete, reverse, name).
+// - a click on a bond selects it (delete, reverse, name), one on a signal connection too (delete).
 // Causality is that of the flattened model, so graphs with submodel instances show strokes
 // too; conflicts and derivative causality are coloured with the reason as tool tip.
 #include "core/causality/causality.h"
@@ -45,9 +45,12 @@ public:
     // The selected elements in the order they were selected.
     const std::vector<ElementId>& selectedElements() const { return m_selectionOrder; }
     const std::set<BondId>& selectedBonds() const { return m_selectedBonds; }
+    const std::set<SignalRef>& selectedSignals() const { return m_selectedSignals; }
     void selectBond(BondId id); // and nothing else
+    void selectSignal(SignalRef signalConnection); // and nothing else
 
-    // Editing, each one undoable step; refusals are reported by message().
+    // Editing, each one undoable step; refusals are reported by message(). Deleting takes the
+    // selected elements, bonds and signal connections.
     // `kind` is a type name or "library:NAME"; the element lands at the free spot nearest `at`.
     ElementId addElement(const QString& kind, QPointF at);
     bool connectElements(ElementId from, const QString& fromPort, ElementId to, const QString& toPort);
@@ -116,6 +119,8 @@ private:
     void finishMove();
     void finishConnection(std::optional<QPointF> at); // nullopt: give the drag up
     void placeTyped();
+    void clearConnectionSelection(); // bonds and signals; the layer stops showing them selected
+    QString signalText(SignalRef signalConnection) const; // its tool tip: from what, to what
     const causality::Assignment* causalityOrNull() const;
     QString uniqueName(const QString& base) const;
 
@@ -129,6 +134,7 @@ private:
     mutable std::map<QString, std::optional<SubmodelDefinition>> m_libraryCache;
     std::vector<ElementId> m_selectionOrder;
     std::set<BondId> m_selectedBonds;
+    std::set<SignalRef> m_selectedSignals; // cleared whenever any element's inputs change
     std::map<ElementId, QPointF> m_dragStart; // the selection's places when the button went down
     // A connection being dragged.
     ElementId m_connectFrom;
