@@ -60,7 +60,6 @@
 
 namespace paynter::widgets {
 
-// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
 EditorWindow::EditorWindow(QWidget* parent)
     : QMainWindow(parent)
     , m_runner(new ExperimentRunner(this))
@@ -71,182 +70,16 @@ EditorWindow::EditorWindow(QWidget* parent)
     m_autosaveTimer = new QTimer(this);
     connect(m_autosaveTimer, &QTimer::timeout, this, &EditorWindow::autosaveNow);
     setAutosaveInterval(30000);
-    m_recoveryPrompt = [this](const io::RecoverableFile& file) {
-        return QMessageBox::question(this, tr("Recover unsaved edits?"),
-                   tr("An autosave of %1 from %2 holds edits that were never saved. Recover them?")
-                       .arg(QFileInfo(file.projectPath).fileName(),
-                           QLocale().toString(file.autosaved, QLocale::ShortFormat)),
-                   QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes)
-            == QMessageBox::Yes;
-    };
-    m_chooseOpen = [this](const QString& caption, const QString& filter, const QString& start) {
-        return QFileDialog::getOpenFileName(this, caption, start, filter);
-    };
-    m_chooseSave = [this](const QString& caption, const QString& filter, const QString& start) {
-        return QFileDialog::getSaveFileName(this, caption, start, filter);
-    };
-    m_askSubmodelName = [this](const QString& suggested) {
-        return QInputDialog::getText(this, tr("Make submodel"), tr("Name of the new submodel definition:"),
-            QLineEdit::Normal, suggested)
-            .trimmed();
-    };
-    auto* splitter = new QSplitter(Qt::Vertical, this);
-    // The canvas, under the breadcrumb of the submodel definitions opened from it.
-    auto* canvas = new QWidget(splitter);
-    auto* canvasLayout = new QVBoxLayout(canvas);
-    canvasLayout->setContentsMargins(0, 0, 0, 0);
-    canvasLayout->setSpacing(0);
-    m_breadcrumb = new QWidget(canvas);
-    m_breadcrumb->setObjectName(QStringLiteral("breadcrumb"));
-    (new QHBoxLayout(m_breadcrumb))->setContentsMargins(4, 0, 4, 0);
-    m_breadcrumb->hide();
-    m_view = new GraphView(canvas);
-    canvasLayout->addWidget(m_breadcrumb);
-    canvasLayout->addWidget(m_view, 1);
-    m_runPanel = new RunPanel(splitter);
-    m_plot = m_runPanel->plot();
-    splitter->addWidget(canvas);
-    splitter->addWidget(m_runPanel);
-    splitter->setSizes({ 420, 380 });
-    setCentralWidget(splitter);
-
-    m_table = new QTableView(this);
-    m_table->horizontalHeader()->setStretchLastSection(true);
-    m_table->verticalHeader()->hide();
-    auto* parametersDock = new QDockWidget(tr("Parameters"), this);
-    parametersDock->setObjectName(QStringLiteral("parameters"));
-    parametersDock->setWidget(m_table);
-    addDockWidget(Qt::RightDockWidgetArea, parametersDock);
-
-    auto* elementPanel = new QWidget(this);
-    auto* elementLayout = new QVBoxLayout(elementPanel);
-    elementLayout->setContentsMargins(2, 2, 2, 2);
-    m_elementName = new QLineEdit(elementPanel);
-    m_elementName->setObjectName(QStringLiteral("elementName"));
-    m_elementName->setPlaceholderText(tr("select an element"));
-    m_elementName->setEnabled(false);
-    m_elementTable = new QTableView(elementPanel);
-    m_elementTable->setObjectName(QStringLiteral("elementParameters"));
-    m_elementTable->horizontalHeader()->setStretchLastSection(true);
-    m_elementTable->verticalHeader()->hide();
-    auto* outputRow = new QHBoxLayout;
-    m_outputQuantity = new QComboBox(elementPanel);
-    m_outputQuantity->addItems({ QStringLiteral("state"), QStringLiteral("effort"), QStringLiteral("flow") });
-    m_outputQuantity->setToolTip(tr("state: charge or displacement of a C, momentum of an I"));
-    auto* addOutput = new QPushButton(tr("Add output"), elementPanel);
-    addOutput->setObjectName(QStringLiteral("addOutput"));
-    outputRow->addWidget(m_outputQuantity);
-    outputRow->addWidget(addOutput, 1);
-    connect(addOutput, &QPushButton::clicked, this,
-        [this] { addOutputOfSelection(m_outputQuantity->currentText()); });
-    elementLayout->addWidget(m_elementName);
-    elementLayout->addWidget(m_elementTable);
-    elementLayout->addLayout(outputRow);
-    auto* elementDock = new QDockWidget(tr("Element"), this);
-    elementDock->setObjectName(QStringLiteral("element"));
-    elementDock->setWidget(elementPanel);
-    addDockWidget(Qt::RightDockWidgetArea, elementDock);
-    connect(m_elementName, &QLineEdit::editingFinished, this, [this] {
-        if (m_scene && m_scene->selectedElements().empty() && m_scene->selectedBonds().size() == 1) {
-            const BondId bond = *m_scene->selectedBonds().begin();
-            const Bond* b = m_document->project().graph.bond(bond);
-            const QString name = m_elementName->text().trimmed();
-            if (!b || name == b->name)
-                return;
-            const int before = m_undoStack.count();
-            m_undoStack.push(new RenameBondCommand(*m_document, bond, name)); // the stack owns it
-            if (m_undoStack.count() == before) {
-                m_messages->appendPlainText(
-                    tr("Cannot name the bond '%1': names are letters, digits and _, unique among bonds")
-                        .arg(name));
-                m_elementName->setText(b->name);
-            }
-            return;
-        }
-        if (!m_elementParameters || !m_elementParameters->element().valid())
-            return;
-        const ElementId id = m_elementParameters->element();
-        const Element* e = m_document->project().graph.element(id);
-        const QString name = m_elementName->text().trimmed();
-        if (!e || name == e->name)
-            return;
-        // The core says why a name is refused (taken, invalid, already referred to).
-        if (const auto refused = paynter::renameElement(m_document->project(), id, name); !refused) {
-            report(refused.errors(), tr("Cannot rename '%1' to '%2'").arg(e->name, name));
-            m_elementName->setText(e->name);
-            return;
-        }
-        m_undoStack.push(new RenameElementCommand(*m_document, id, name)); // the stack owns it
-    });
-
-    m_palette = new Palette(this);
-    auto* paletteDock = new QDockWidget(tr("Palette"), this);
-    paletteDock->setObjectName(QStringLiteral("palette"));
-    paletteDock->setWidget(m_palette);
-    addDockWidget(Qt::LeftDockWidgetArea, paletteDock);
-    connect(m_palette, &Palette::kindChosen, this, [this](const QString& kind) {
-        if (GraphScene* scene = shownScene())
-            scene->setPlacing(kind);
-        statusBar()->showMessage(tr("Click the canvas to place %1 (Esc cancels)").arg(kind));
-    });
-
-    m_equations = new QPlainTextEdit(this);
-    m_equations->setObjectName(QStringLiteral("equationsListing"));
-    m_equations->setReadOnly(true);
-    m_equations->setLineWrapMode(QPlainTextEdit::NoWrap);
-    m_equations->setToolTip(tr("Click an equation to select its element on the canvas"));
-    connect(
-        m_equations, &QPlainTextEdit::cursorPositionChanged, this, &EditorWindow::selectElementOfEquation);
-    auto* equationsDock = new QDockWidget(tr("Equations"), this);
-    equationsDock->setObjectName(QStringLiteral("equations"));
-    equationsDock->setWidget(m_equations);
-    addDockWidget(Qt::BottomDockWidgetArea, equationsDock);
-    m_equationsTimer = new QTimer(this);
-    m_equationsTimer->setSingleShot(true);
-    m_equationsTimer->setInterval(250); // a burst of edits lists once
-    connect(m_equationsTimer, &QTimer::timeout, this, &EditorWindow::refreshEquations);
-
-    auto* history = new QUndoView(&m_undoStack, this);
-    history->setEmptyLabel(tr("<opened>"));
-    history->setObjectName(QStringLiteral("history"));
-    auto* historyDock = new QDockWidget(tr("Undo history"), this);
-    historyDock->setObjectName(QStringLiteral("historyDock"));
-    historyDock->setWidget(history);
-    addDockWidget(Qt::LeftDockWidgetArea, historyDock);
-
-    m_powerFlow = new PowerFlowPanel(this);
-    auto* powerDock = new QDockWidget(tr("Power flow"), this);
-    powerDock->setObjectName(QStringLiteral("powerFlow"));
-    powerDock->setWidget(m_powerFlow);
-    addDockWidget(Qt::RightDockWidgetArea, powerDock);
-    tabifyDockWidget(elementDock, powerDock);
-    buildSliders(powerDock);
-    elementDock->raise();
-
-    m_experimentsPanel = new ExperimentsPanel(this);
-    auto* experimentsDock = new QDockWidget(tr("Experiments"), this);
-    experimentsDock->setObjectName(QStringLiteral("experiments"));
-    experimentsDock->setWidget(m_experimentsPanel);
-    addDockWidget(Qt::RightDockWidgetArea, experimentsDock);
-    tabifyDockWidget(parametersDock, experimentsDock);
-    parametersDock->raise();
-    // The panel's selection is what Run runs.
-    connect(
-        m_experimentsPanel, &ExperimentsPanel::currentExperimentChanged, this, [this](const QString& name) {
-            if (const int index = m_experiments->findText(name); index >= 0)
-                m_experiments->setCurrentIndex(index);
-        });
-
-    m_messages = new MessagesPane(this);
-    m_messages->setObjectName(QStringLiteral("messagesPane"));
-    connect(m_runPanel->plotView(), &InteractivePlot::message, m_messages, &QPlainTextEdit::appendPlainText);
-    connect(m_messages, &MessagesPane::subjectActivated, this, &EditorWindow::showSubject);
-    auto* messagesDock = new QDockWidget(tr("Messages"), this);
-    messagesDock->setObjectName(QStringLiteral("messages"));
-    messagesDock->setWidget(m_messages);
-    addDockWidget(Qt::BottomDockWidgetArea, messagesDock);
-    tabifyDockWidget(messagesDock, equationsDock);
-    messagesDock->raise();
+    installDefaultPrompts();
+    buildCanvasAndRunPanel();
+    QDockWidget* parametersDock = buildParametersDock();
+    QDockWidget* elementDock = buildElementDock();
+    QDockWidget* paletteDock = buildPaletteDock();
+    QDockWidget* equationsDock = buildEquationsDock();
+    buildHistoryDock();
+    buildPowerFlowDock(elementDock);
+    buildExperimentsDock(parametersDock);
+    QDockWidget* messagesDock = buildMessagesDock(equationsDock);
     resizeDocks({ parametersDock, paletteDock }, { 480, 190 }, Qt::Horizontal);
     resizeDocks({ messagesDock }, { 140 }, Qt::Vertical);
 

@@ -149,6 +149,18 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    // The constructor's steps (editor_window_docks.cpp): each builds a part of the window.
+    void installDefaultPrompts(); // the dialogs a user answers (recover, open, save, name)
+    void buildCanvasAndRunPanel(); // the central splitter: breadcrumb and canvas over the run panel
+    QDockWidget* buildParametersDock();
+    QDockWidget* buildElementDock(); // name, parameters and "Add output" of the selection
+    void renameFromElementPanel(); // the name field's edit: a bond or element rename, one step
+    QDockWidget* buildPaletteDock();
+    QDockWidget* buildEquationsDock();
+    void buildHistoryDock();
+    void buildPowerFlowDock(QDockWidget* besides); // with the sliders, tabbed with `besides`
+    void buildExperimentsDock(QDockWidget* besides);
+    QDockWidget* buildMessagesDock(QDockWidget* besides);
     void buildActions();
     void buildFileMenu(QMenu* file);
     void buildClipboardActions(QMenu* edit); // cut, copy, paste, duplicate

@@ -74,12 +74,24 @@ QStringList ExperimentsPanel::kinds()
     return kinds::experimentKindNames();
 }
 
-// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
 ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     : QWidget(parent)
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
+    layout->addLayout(buildToolButtons());
+    m_list = new QListWidget(this);
+    m_list->setObjectName(QStringLiteral("experimentList"));
+    m_list->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+    layout->addWidget(m_list, 2);
+    layout->addWidget(buildForm(), 3);
+    connectListAndButtons();
+    connectFormEdits();
+    setDocument(nullptr, nullptr);
+}
+
+QHBoxLayout* ExperimentsPanel::buildToolButtons()
+{
     auto* tools = new QHBoxLayout;
     auto button = [this, tools](const QString& text, const QString& name, const QString& tip) {
         auto* b = new QToolButton(this);
@@ -108,13 +120,11 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     m_up = button(tr("Up"), QStringLiteral("experimentUp"), tr("Move the selected experiment up"));
     m_down = button(tr("Down"), QStringLiteral("experimentDown"), tr("Move the selected experiment down"));
     tools->addStretch(1);
-    layout->addLayout(tools);
+    return tools;
+}
 
-    m_list = new QListWidget(this);
-    m_list->setObjectName(QStringLiteral("experimentList"));
-    m_list->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
-    layout->addWidget(m_list, 2);
-
+QWidget* ExperimentsPanel::buildForm()
+{
     // The form scrolls: a study's settings are longer than a dock is high.
     auto* scroll = new QScrollArea(this);
     scroll->setObjectName(QStringLiteral("experimentFormScroll"));
@@ -182,8 +192,11 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     applyRow->addWidget(m_apply);
     form->addRow(QString(), applyRow);
     scroll->setWidget(m_form);
-    layout->addWidget(scroll, 3);
+    return scroll;
+}
 
+void ExperimentsPanel::connectListAndButtons()
+{
     connect(m_duplicate, &QToolButton::clicked, this, &ExperimentsPanel::duplicate);
     connect(m_delete, &QToolButton::clicked, this, &ExperimentsPanel::remove);
     connect(m_up, &QToolButton::clicked, this, [this] { moveCurrent(-1); });
@@ -208,6 +221,10 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
         QMetaObject::invokeMethod(
             this, [this, oldName, newName] { renamed(oldName, newName); }, Qt::QueuedConnection);
     });
+}
+
+void ExperimentsPanel::connectFormEdits()
+{
     connect(m_description, &QLineEdit::editingFinished, this, [this] {
         const QString text = m_description->text();
         edit(
@@ -271,7 +288,6 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent)
     });
     connect(m_analysis, &QPlainTextEdit::textChanged, this, &ExperimentsPanel::checkAnalysis);
     connect(m_apply, &QPushButton::clicked, this, &ExperimentsPanel::applyAnalysis);
-    setDocument(nullptr, nullptr);
 }
 
 void ExperimentsPanel::setDocument(Document* document, QUndoStack* undoStack)

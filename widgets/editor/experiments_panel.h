@@ -17,6 +17,7 @@
 #include <vector>
 
 class QComboBox;
+class QHBoxLayout;
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -54,6 +55,12 @@ Q_SIGNALS:
     void currentExperimentChanged(const QString& name);
 
 private:
+    // The constructor's steps.
+    QHBoxLayout* buildToolButtons(); // New (with its menu of kinds), Duplicate, Delete, Up, Down
+    QWidget* buildForm(); // the selected experiment's fields and its kind's settings, scrolling
+    void connectListAndButtons();
+    void connectFormEdits(); // each field's edit becomes one undoable step
+
     void rebuildList();
     void showForm();
     void push(std::vector<Experiment> after, const QString& text);
