@@ -1,5 +1,6 @@
 #include "widgets/editor/run_panel.h"
 
+#include "widgets/editor/metrics_table.h"
 #include "widgets/plots/display_units.h"
 #include "widgets/plots/interactive_plot.h"
 #include "widgets/plots/qcustomplot_include.h"
@@ -74,12 +75,8 @@ RunPanel::RunPanel(QWidget* parent)
     auto* side = new QWidget(split);
     auto* sideLayout = new QVBoxLayout(side);
     sideLayout->setContentsMargins(2, 0, 2, 0);
-    m_metrics = new QTableWidget(0, 2, side);
+    m_metrics = new MetricsTable(side);
     m_metrics->setObjectName(QStringLiteral("metrics"));
-    m_metrics->setHorizontalHeaderLabels({ tr("Metric"), tr("Value") });
-    m_metrics->horizontalHeader()->setStretchLastSection(true);
-    m_metrics->verticalHeader()->hide();
-    m_metrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
     sideLayout->addWidget(m_metrics, 3);
     auto* compareRow = new QHBoxLayout;
     compareRow->addWidget(new QLabel(tr("Earlier runs (check to pin)"), side), 1);
@@ -268,6 +265,11 @@ int RunPanel::plottedPoints() const
     return points;
 }
 
+QTableWidget* RunPanel::metricsTable() const
+{
+    return m_metrics;
+}
+
 void RunPanel::showMetrics(const ExperimentResult& result)
 {
     m_metrics->setRowCount(0);
@@ -283,7 +285,7 @@ void RunPanel::showMetrics(const ExperimentResult& result)
         cell->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         m_metrics->setItem(row, 1, cell);
     }
-    m_metrics->resizeColumnToContents(0);
+    m_metrics->fitColumns();
 }
 
 void RunPanel::remember(const ExperimentResult& result)

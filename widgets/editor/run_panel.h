@@ -21,6 +21,8 @@ class QToolButton;
 
 namespace paynter::widgets {
 
+class MetricsTable;
+
 class InteractivePlot;
 
 class RunPanel : public QWidget {
@@ -50,7 +52,7 @@ public:
     QCustomPlot* plot() const;
     QProgressBar* progressBar() const { return m_progress; }
     QLabel* progressLabel() const { return m_progressText; }
-    QTableWidget* metricsTable() const { return m_metrics; }
+    QTableWidget* metricsTable() const;
     QListWidget* runsList() const { return m_runs; }
     // Data points of the current result drawn in the plot (overlays left out).
     int plottedPoints() const;
@@ -70,7 +72,7 @@ private:
     InteractivePlot* m_plot = nullptr;
     QProgressBar* m_progress = nullptr;
     QLabel* m_progressText = nullptr;
-    QTableWidget* m_metrics = nullptr;
+    MetricsTable* m_metrics = nullptr;
     QListWidget* m_runs = nullptr;
     QString m_experiment;
     QMap<QString, QString> m_parameters; // of the run going or shown last

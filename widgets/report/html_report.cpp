@@ -5,6 +5,7 @@
 #include "core/model/document.h"
 #include "core/units/unit.h"
 #include "widgets/editor/graph_scene.h"
+#include "widgets/plots/display_units.h"
 #include "widgets/plots/plot_export.h"
 
 #include <QBuffer>
@@ -13,6 +14,8 @@
 #include <QPainter>
 #include <QSvgGenerator>
 #include <QUndoStack>
+
+#include <cmath>
 
 namespace paynter::widgets {
 
@@ -75,14 +78,18 @@ namespace {
             rows);
     }
 
+    // Each metric as the run panel shows it (in its output's display unit), and in SI as the
+    // result files keep it; "-" where it has no number.
     QString metricTable(const ExperimentResult& result)
     {
         std::vector<QStringList> rows;
         for (const Metric& m : result.metrics)
-            rows.push_back({ m.name, number(m.value), m.unit });
+            rows.push_back({ m.name, formatMetric(m, 6),
+                std::isfinite(m.value) ? QStringLiteral("%1 %2").arg(number(m.value), m.unit).trimmed()
+                                       : QStringLiteral("-") });
         return rows.empty()
             ? QStringLiteral("<p>No metrics.</p>\n")
-            : table({ QStringLiteral("Metric"), QStringLiteral("Value"), QStringLiteral("Unit (SI)") }, rows);
+            : table({ QStringLiteral("Metric"), QStringLiteral("Value"), QStringLiteral("SI value") }, rows);
     }
 
     QString solverTable(const Experiment& e, const ExperimentResult& r)

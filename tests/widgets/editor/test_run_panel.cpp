@@ -38,6 +38,7 @@
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QSplitter>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -518,6 +519,55 @@ private Q_SLOTS:
                     qPrintable(metrics->item(row, 1)->text()));
             }
         QVERIFY(sawTime);
+    }
+
+    void aMetricsValueIsNeverCutByItsName()
+    {
+        // The flagship's readings of X: four variants with long names ("compliance-matrix.stroke")
+        // beside a narrow table. Every value and unit shows whole; the names give way, each
+        // with its whole name as tool tip, and show whole again when the table widens.
+        QTemporaryDir dir;
+        EditorWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QVERIFY(window.openProject(copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        test::selectExperiment(window, QStringLiteral("readings-x"));
+        QSignalSpy finished(&window, &EditorWindow::runFinished);
+        QTest::keyClick(&window, Qt::Key_F5);
+        QVERIFY(finished.wait(120000));
+        QVERIFY2(finished.first().first().toBool(), qPrintable(window.messages()));
+        QTableWidget* metrics = window.runPanel()->metricsTable();
+        const auto valuesShowWhole = [&] {
+            QCoreApplication::processEvents();
+            const QFontMetrics font(metrics->font());
+            if (metrics->rowCount() < 2
+                || metrics->columnWidth(0) + metrics->columnWidth(1) > metrics->viewport()->width())
+                return false;
+            for (int row = 0; row < metrics->rowCount(); ++row) {
+                const QTableWidgetItem* value = metrics->item(row, 1);
+                const QTableWidgetItem* name = metrics->item(row, 0);
+                if (font.horizontalAdvance(value->text()) > metrics->columnWidth(1)
+                    || name->toolTip() != name->text())
+                    return false;
+            }
+            return true;
+        };
+        QVERIFY(valuesShowWhole());
+        test::screenshot(window, QStringLiteral("metrics-long-names"));
+        // The splitter beside the plot moved to give the table 120 pixels more: now the
+        // names show whole too (the panel cannot get narrower than its buttons).
+        const QFontMetrics font(metrics->font());
+        QVERIFY(font.horizontalAdvance(QStringLiteral("compliance-matrix.stroke")) > metrics->columnWidth(0));
+        auto* split = qobject_cast<QSplitter*>(metrics->parentWidget()->parentWidget());
+        QVERIFY(split);
+        const int before = metrics->viewport()->width();
+        QList<int> sizes = split->sizes();
+        sizes[0] -= 120;
+        sizes[1] += 120;
+        split->setSizes(sizes);
+        QTRY_VERIFY(metrics->viewport()->width() > before + 100);
+        QVERIFY(valuesShowWhole());
+        QVERIFY(font.horizontalAdvance(QStringLiteral("compliance-matrix.stroke")) < metrics->columnWidth(0));
     }
 
     void metricsReadInTheirOutputsDisplayUnits()

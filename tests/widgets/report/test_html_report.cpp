@@ -15,6 +15,8 @@
 #include <QTest>
 #include <QXmlStreamReader>
 
+#include <cmath>
+
 using namespace paynter;
 
 namespace {
@@ -104,11 +106,37 @@ private Q_SLOTS:
         }
         for (const Metric& metric : result->metrics) {
             QVERIFY2(p.cells.contains(metric.name), qPrintable(metric.name));
-            QVERIFY2(p.cells.contains(number(metric.value)), qPrintable(metric.name));
+            QVERIFY2(p.cells.contains(std::isfinite(metric.value)
+                             ? QStringLiteral("%1 %2").arg(number(metric.value), metric.unit).trimmed()
+                             : QStringLiteral("-")),
+                qPrintable(metric.name));
         }
+        QVERIFY(!p.cells.contains(QStringLiteral("nan")));
         QVERIFY(p.cells.contains(QStringLiteral("%1, %2").arg(
             number(experiment.solver.relTol), number(experiment.solver.absTol))));
         QVERIFY(p.cells.contains(methodName(experiment.solver.method)));
+    }
+
+    void metricsReadInTheirDisplayUnitsBesideSi()
+    {
+        // The flagship's stroke as the run panel shows it, 289.8 um, and in SI beside it.
+        const QString path = test::sourcePath(QStringLiteral("projects/piezo-platform.bgproj"));
+        const Project project = test::loadExample(QStringLiteral("projects/piezo-platform.bgproj"));
+        const Experiment& experiment = *project.experiment(QStringLiteral("travel-x"));
+        auto result = runExperiment(project, experiment, {}, nullptr, QFileInfo(path).absolutePath());
+        QVERIFY2(result.ok(), qPrintable(result.errorText()));
+        auto html
+            = widgets::htmlReport({ project, path, experiment, *result, QStringLiteral("Paynter test") });
+        QVERIFY2(html.ok(), qPrintable(html.errorText()));
+        const Parsed p = parse(*html);
+        const Metric* stroke = result->metrics.find(QStringLiteral("stroke"));
+        QVERIFY(stroke);
+        const int row = static_cast<int>(p.cells.indexOf(QStringLiteral("stroke")));
+        QVERIFY(row >= 0 && row + 2 < p.cells.size());
+        QVERIFY2(p.cells[row + 1].startsWith(QStringLiteral("289.8"))
+                && p.cells[row + 1].endsWith(QStringLiteral(" um")),
+            qPrintable(p.cells[row + 1]));
+        QCOMPARE(p.cells[row + 2], QStringLiteral("%1 m").arg(number(stroke->value)));
     }
 
     void theCliWritesAReport()
