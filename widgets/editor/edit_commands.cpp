@@ -57,6 +57,26 @@ void SetParameterCommand::undo()
     m_document.setParameter(m_index, m_before);
 }
 
+SetParameterListCommand::SetParameterListCommand(
+    Document& document, std::vector<params::Parameter> after, const QString& text)
+    : m_document(document)
+    , m_before(document.project().parameters)
+    , m_after(std::move(after))
+{
+    setText(text);
+}
+
+void SetParameterListCommand::redo()
+{
+    if (!m_document.setParameters(m_after))
+        setObsolete(true);
+}
+
+void SetParameterListCommand::undo()
+{
+    m_document.setParameters(m_before);
+}
+
 SetElementParameterCommand::SetElementParameterCommand(
     Document& document, ElementId element, QString parameter, QString expression)
     : m_document(document)

@@ -42,6 +42,18 @@ private:
     params::Parameter m_before, m_after;
 };
 
+// Replacing the global parameter table (a parameter added or removed).
+class SetParameterListCommand : public QUndoCommand {
+public:
+    SetParameterListCommand(Document& document, std::vector<params::Parameter> after, const QString& text);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document& m_document;
+    std::vector<params::Parameter> m_before, m_after;
+};
+
 // Setting one parameter expression of an element ("" = back to the kind's default).
 class SetElementParameterCommand : public QUndoCommand {
 public:

@@ -42,6 +42,9 @@ class ExperimentsPanel;
 class PowerFlowPanel;
 class RunPanel;
 
+// Raises the dock that holds `widget` (a tab behind another comes to the front).
+void raiseDockOf(QWidget* widget);
+
 class EditorWindow : public QMainWindow {
     Q_OBJECT
 
@@ -152,7 +155,9 @@ private:
     // The constructor's steps (editor_window_docks.cpp): each builds a part of the window.
     void installDefaultPrompts(); // the dialogs a user answers (recover, open, save, name)
     void buildCanvasAndRunPanel(); // the central splitter: breadcrumb and canvas over the run panel
-    QDockWidget* buildParametersDock();
+    QDockWidget* buildParametersDock(); // the table, with Add and Remove above it
+    void addParameter(); // "p<n>" = 0 at the end, its name opened for typing; one step
+    void removeSelectedParameter(); // one step
     QDockWidget* buildElementDock(); // name, parameters and "Add output" of the selection
     void renameFromElementPanel(); // the name field's edit: a bond or element rename, one step
     QDockWidget* buildPaletteDock();

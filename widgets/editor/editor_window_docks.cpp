@@ -2,6 +2,7 @@
 // run panel, and the docks around them.
 #include "widgets/editor/editor_window.h"
 
+#include "core/experiment/compiled_model.h"
 #include "core/model/rename.h"
 #include "widgets/editor/edit_commands.h"
 #include "widgets/editor/element_parameter_model.h"
@@ -10,6 +11,7 @@
 #include "widgets/editor/graph_view.h"
 #include "widgets/editor/messages_pane.h"
 #include "widgets/editor/palette.h"
+#include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_panel.h"
 #include "widgets/editor/run_panel.h"
 #include "widgets/plots/interactive_plot.h"
@@ -30,6 +32,7 @@
 #include <QStatusBar>
 #include <QTableView>
 #include <QTimer>
+#include <QToolButton>
 #include <QUndoView>
 #include <QVBoxLayout>
 
@@ -84,14 +87,81 @@ void EditorWindow::buildCanvasAndRunPanel()
 
 QDockWidget* EditorWindow::buildParametersDock()
 {
-    m_table = new QTableView(this);
+    auto* panel = new QWidget(this);
+    auto* layout = new QVBoxLayout(panel);
+    layout->setContentsMargins(2, 2, 2, 2);
+    auto* buttons = new QHBoxLayout;
+    const auto button = [panel, buttons](const QString& text, const QString& name, const QString& tip) {
+        auto* b = new QToolButton(panel);
+        b->setText(text);
+        b->setObjectName(name);
+        b->setToolTip(tip);
+        buttons->addWidget(b);
+        return b;
+    };
+    connect(button(tr("Add"), QStringLiteral("addParameter"), tr("A new parameter at the end of the table")),
+        &QToolButton::clicked, this, &EditorWindow::addParameter);
+    connect(button(tr("Remove"), QStringLiteral("removeParameter"), tr("Remove the selected parameter")),
+        &QToolButton::clicked, this, &EditorWindow::removeSelectedParameter);
+    buttons->addStretch(1);
+    layout->addLayout(buttons);
+    m_table = new QTableView(panel);
+    m_table->setObjectName(QStringLiteral("parameterTable"));
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->verticalHeader()->hide();
+    layout->addWidget(m_table, 1);
     auto* dock = new QDockWidget(tr("Parameters"), this);
     dock->setObjectName(QStringLiteral("parameters"));
-    dock->setWidget(m_table);
+    dock->setWidget(panel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
     return dock;
+}
+
+void EditorWindow::addParameter()
+{
+    if (!m_document)
+        return;
+    std::vector<params::Parameter> parameters = m_document->project().parameters;
+    QString name;
+    for (int n = 1; name.isEmpty(); ++n) // "p1", "p2", ...: the first name nothing has
+        if (const QString candidate = QStringLiteral("p%1").arg(n);
+            std::none_of(parameters.begin(), parameters.end(),
+                [&](const params::Parameter& p) { return p.name == candidate; })
+            && !m_document->project().graph.elementByName(candidate))
+            name = candidate;
+    params::Parameter added;
+    added.name = name;
+    added.expression = QStringLiteral("0");
+    parameters.push_back(std::move(added));
+    m_undoStack.push(new SetParameterListCommand(
+        *m_document, std::move(parameters), tr("add parameter %1").arg(name))); // the stack owns it
+    // Its name ready to be typed over.
+    const QModelIndex row = m_parameters->index(m_parameters->rowCount() - 1, ParameterTableModel::Name);
+    raiseDockOf(m_table);
+    m_table->setFocus();
+    m_table->setCurrentIndex(row);
+    m_table->edit(row);
+}
+
+void EditorWindow::removeSelectedParameter()
+{
+    const int row = m_document && m_table->currentIndex().isValid() ? m_table->currentIndex().row() : -1;
+    std::vector<params::Parameter> parameters
+        = m_document ? m_document->project().parameters : std::vector<params::Parameter> {};
+    if (row < 0 || row >= static_cast<int>(parameters.size())) {
+        statusBar()->showMessage(tr("Click the parameter to remove first"), 4000);
+        return;
+    }
+    const QString name = parameters[static_cast<std::size_t>(row)].name;
+    parameters.erase(parameters.begin() + row);
+    m_undoStack.push(new SetParameterListCommand(
+        *m_document, std::move(parameters), tr("remove parameter %1").arg(name))); // the stack owns it
+    // What still names it is said at once, with where; undo brings it back.
+    const QString directory
+        = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
+    if (auto model = CompiledModel::build(m_document->project(), {}, {}, directory); !model)
+        report(model.errors(),
+            tr("Removed parameter %1, which the model still needs (Undo brings it back):").arg(name));
 }
 
 QDockWidget* EditorWindow::buildElementDock()

@@ -34,6 +34,15 @@
 
 namespace paynter::widgets {
 
+void raiseDockOf(QWidget* widget)
+{
+    for (QWidget* w = widget; w; w = w->parentWidget())
+        if (auto* dock = qobject_cast<QDockWidget*>(w)) {
+            dock->raise();
+            return;
+        }
+}
+
 namespace {
 
     constexpr int kMaxRecentFiles = 8;
@@ -312,10 +321,6 @@ void EditorWindow::showSubject(const Subject& subject)
 {
     if (!m_document || !m_scene)
         return;
-    const auto raiseDockOf = [](QWidget* widget) {
-        if (auto* dock = qobject_cast<QDockWidget*>(widget->parentWidget()))
-            dock->raise();
-    };
     bool shown = false;
     switch (subject.kind) {
     case Subject::Kind::None:
