@@ -417,13 +417,33 @@ void RenameBondCommand::undo()
     m_document.setBondName(m_bond, m_before);
 }
 
-SetOutputsCommand::SetOutputsCommand(Document& document, std::vector<OutputSpec> outputs)
+SetOutputsCommand::SetOutputsCommand(Document& document, std::vector<OutputSpec> outputs, const QString& text)
     : m_document(document)
     , m_before(document.project().outputs)
     , m_after(std::move(outputs))
 {
-    setText(m_after.size() > m_before.size() ? QStringLiteral("add output %1").arg(m_after.back().name)
-                                             : QStringLiteral("edit outputs"));
+    setText(!text.isEmpty()                    ? text
+            : m_after.size() > m_before.size() ? QStringLiteral("add output %1").arg(m_after.back().name)
+                                               : QStringLiteral("edit outputs"));
+}
+
+RenameOutputCommand::RenameOutputCommand(Document& document, QString from, QString to)
+    : m_document(document)
+    , m_from(std::move(from))
+    , m_to(std::move(to))
+{
+    setText(QStringLiteral("rename output %1 to %2").arg(m_from, m_to));
+}
+
+void RenameOutputCommand::redo()
+{
+    if (m_document.renameOutput(m_from, m_to).hasErrors())
+        setObsolete(true);
+}
+
+void RenameOutputCommand::undo()
+{
+    m_document.renameOutput(m_to, m_from);
 }
 
 void SetOutputsCommand::redo()

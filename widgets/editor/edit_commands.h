@@ -216,10 +216,23 @@ private:
     QString m_before, m_after;
 };
 
+// Renaming an output with every reference to it (Document::renameOutput).
+class RenameOutputCommand : public QUndoCommand {
+public:
+    RenameOutputCommand(Document& document, QString from, QString to);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document& m_document;
+    QString m_from, m_to;
+};
+
 // Replacing the output list (an output added, renamed or removed).
 class SetOutputsCommand : public QUndoCommand {
 public:
-    SetOutputsCommand(Document& document, std::vector<OutputSpec> outputs);
+    // `text` "" names the edit by what it does ("add output x", "edit outputs").
+    SetOutputsCommand(Document& document, std::vector<OutputSpec> outputs, const QString& text = {});
     void redo() override;
     void undo() override;
 

@@ -18,6 +18,7 @@
 #include "widgets/editor/graph_view.h"
 #include "widgets/editor/live_rerun.h"
 #include "widgets/editor/messages_pane.h"
+#include "widgets/editor/output_table_model.h"
 #include "widgets/editor/palette.h"
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_panel.h"
@@ -79,6 +80,7 @@ EditorWindow::EditorWindow(QWidget* parent)
     buildHistoryDock();
     buildPowerFlowDock(elementDock);
     buildExperimentsDock(parametersDock);
+    buildOutputsDock(parametersDock);
     QDockWidget* messagesDock = buildMessagesDock(equationsDock);
     resizeDocks({ parametersDock, paletteDock }, { 480, 190 }, Qt::Horizontal);
     resizeDocks({ messagesDock }, { 140 }, Qt::Vertical);
@@ -119,6 +121,8 @@ void EditorWindow::closeDocument()
     m_levels.clear(); // the definitions opened from this project
     updateBreadcrumb();
     m_table->setModel(nullptr);
+    m_outputTable->setModel(nullptr);
+    m_outputs.reset();
     m_elementTable->setModel(nullptr);
     m_elementParameters.reset();
     m_parameters.reset();
@@ -492,6 +496,10 @@ void EditorWindow::showDocument()
             report(reason, tr("Cannot rename parameter '%1' to '%2'").arg(from, to));
         });
     m_table->setModel(m_parameters.get());
+    m_outputs = std::make_unique<OutputTableModel>(*m_document, m_undoStack);
+    connect(m_outputs.get(), &OutputTableModel::editRefused, m_messages, &QPlainTextEdit::appendPlainText);
+    m_outputTable->setModel(m_outputs.get());
+    m_outputTable->resizeColumnsToContents();
     m_table->resizeColumnsToContents();
     m_elementParameters = std::make_unique<ElementParameterModel>(*m_document, m_undoStack);
     m_elementParameters->setDefinitions(m_scene->definitions());

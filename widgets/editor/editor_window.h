@@ -37,6 +37,7 @@ class SliderPanel;
 class GraphScene;
 class GraphView;
 class Palette;
+class OutputTableModel;
 class ParameterTableModel;
 class ExperimentsPanel;
 class PowerFlowPanel;
@@ -165,6 +166,7 @@ private:
     void buildHistoryDock();
     void buildPowerFlowDock(QDockWidget* besides); // with the sliders, tabbed with `besides`
     void buildExperimentsDock(QDockWidget* besides);
+    void buildOutputsDock(QDockWidget* besides); // the outputs table, with Remove
     QDockWidget* buildMessagesDock(QDockWidget* besides);
     void buildActions();
     void buildFileMenu(QMenu* file);
@@ -242,6 +244,7 @@ private:
     QWidget* m_breadcrumb = nullptr;
     std::unique_ptr<GraphScene> m_scene;
     std::unique_ptr<ParameterTableModel> m_parameters;
+    std::unique_ptr<OutputTableModel> m_outputs;
     std::unique_ptr<ElementParameterModel> m_elementParameters;
     std::optional<ExperimentResult> m_lastResult;
     ExperimentRunner* m_runner = nullptr; // child QObject
@@ -255,6 +258,7 @@ private:
     std::size_t m_liveRowsShown = 0;
     GraphView* m_view = nullptr;
     QTableView* m_table = nullptr;
+    QTableView* m_outputTable = nullptr;
     QTableView* m_elementTable = nullptr;
     QLineEdit* m_elementName = nullptr;
     QCustomPlot* m_plot = nullptr; // the run panel's

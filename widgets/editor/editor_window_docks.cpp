@@ -10,6 +10,7 @@
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
 #include "widgets/editor/messages_pane.h"
+#include "widgets/editor/output_table_model.h"
 #include "widgets/editor/palette.h"
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_panel.h"
@@ -306,6 +307,37 @@ void EditorWindow::buildExperimentsDock(QDockWidget* besides)
             if (const int index = m_experiments->findText(name); index >= 0)
                 m_experiments->setCurrentIndex(index);
         });
+}
+
+void EditorWindow::buildOutputsDock(QDockWidget* besides)
+{
+    auto* panel = new QWidget(this);
+    auto* layout = new QVBoxLayout(panel);
+    layout->setContentsMargins(2, 2, 2, 2);
+    auto* buttons = new QHBoxLayout;
+    auto* remove = new QToolButton(panel);
+    remove->setText(tr("Remove"));
+    remove->setObjectName(QStringLiteral("removeOutput"));
+    remove->setToolTip(tr("Remove the selected output (add outputs from an element's context menu)"));
+    buttons->addWidget(remove);
+    buttons->addStretch(1);
+    layout->addLayout(buttons);
+    m_outputTable = new QTableView(panel);
+    m_outputTable->setObjectName(QStringLiteral("outputTable"));
+    m_outputTable->horizontalHeader()->setStretchLastSection(true);
+    m_outputTable->verticalHeader()->hide();
+    layout->addWidget(m_outputTable, 1);
+    connect(remove, &QToolButton::clicked, this, [this] {
+        if (!m_outputs || !m_outputTable->currentIndex().isValid()
+            || !m_outputs->removeOutput(m_outputTable->currentIndex().row()))
+            statusBar()->showMessage(tr("Click the output to remove first"), 4000);
+    });
+    auto* dock = new QDockWidget(tr("Outputs"), this);
+    dock->setObjectName(QStringLiteral("outputs"));
+    dock->setWidget(panel);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    tabifyDockWidget(besides, dock);
+    besides->raise();
 }
 
 QDockWidget* EditorWindow::buildMessagesDock(QDockWidget* besides)

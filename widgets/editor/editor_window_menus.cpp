@@ -200,6 +200,11 @@ void EditorWindow::showCanvasMenu(ElementId element, QPoint screenPosition)
     for (const char* name : { "cut", "copy", "duplicate", "makeSubmodel" })
         if (QAction* action = findChild<QAction*>(QString::fromLatin1(name)))
             menu->addAction(action);
+    QMenu* outputs = menu->addMenu(tr("Add &output"));
+    outputs->setObjectName(QStringLiteral("addOutputMenu"));
+    for (const QString& quantity :
+        { QStringLiteral("state"), QStringLiteral("effort"), QStringLiteral("flow") })
+        outputs->addAction(quantity, this, [this, quantity] { addOutputOfSelection(quantity); });
     menu->popup(screenPosition); // not exec(): the window goes on while it is open
 }
 
