@@ -218,7 +218,234 @@ Result<Project> chirpProject(const Project& project, const SweepResponseSettings
     return copy;
 }
 
-// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
+namespace {
+
+    // The chirp's f_start, f_stop and duration as the compiled model has them (all above 0);
+    // its mode from the driven project. Evaluates the grid's bounds into `settings.grid`
+    // (errors with the chirp's).
+    Result<ChirpSweep> chirpSweepOf(const CompiledModel& model, const Project& driven,
+        SweepResponseSettings& settings, const Subject& where)
+    {
+        const QString& chirp = settings.input.name;
+        Diagnostics errors = evaluateGridBounds(settings.grid, model.system.parameters, where.text());
+        const auto number = [&](const char* key) {
+            auto v = tableValue(model, chirp + QLatin1Char('.') + QLatin1String(key), where.text());
+            if (!v)
+                errors.append(v.errors());
+            return v ? v.value() : 0.0;
+        };
+        ChirpSweep sweep;
+        sweep.fStart = number("f_start");
+        sweep.fStop = number("f_stop");
+        sweep.duration = number("duration");
+        if (errors.hasErrors())
+            return Result<ChirpSweep>(errors);
+        if (!(sweep.fStart > 0.0 && sweep.fStop > 0.0 && sweep.duration > 0.0))
+            return Result<ChirpSweep>::failure(where,
+                QStringLiteral("the chirp needs f_start, f_stop and duration above 0, got %1 Hz, %2 Hz, %3 s")
+                    .arg(sweep.fStart)
+                    .arg(sweep.fStop)
+                    .arg(sweep.duration));
+        const Element* block = driven.graph.elementByName(chirp);
+        sweep.logMode = block && block->settings.value(QStringLiteral("mode")) == QLatin1String("log");
+        return sweep;
+    }
+
+    // What the chirp run records and estimates at, once checked against the experiment.
+    struct ChirpRecord {
+        double fmax = 0.0;
+        std::vector<ResolvedOutput> outputs;
+        int inputVariable = -1;
+        std::vector<double> grid;
+    };
+
+    // The record's checks: the grid below the Nyquist frequency, a record as long as the chirp,
+    // the outputs and the chirp signal in the model, the metrics' kinds, the frequency grid.
+    Result<ChirpRecord> checkChirpRecord(const Project& driven, const CompiledModel& model,
+        const Experiment& experiment, const SweepResponseSettings& settings, const ChirpSweep& sweep,
+        const QString& recorded, const Subject& where)
+    {
+        Diagnostics errors;
+        ChirpRecord record;
+        const double fmin = settings.grid.fmin.value_or(std::min(sweep.fStart, sweep.fStop));
+        record.fmax = settings.grid.frequencies.empty()
+            ? settings.grid.fmax.value_or(std::max(sweep.fStart, sweep.fStop))
+            : settings.grid.frequencies.back();
+        const double nyquist = 0.5 / experiment.outputInterval;
+        if (record.fmax >= nyquist)
+            errors.error(where,
+                QStringLiteral(
+                    "fmax = %1 Hz is not below the Nyquist frequency %2 Hz of the output interval; "
+                    "record at least twice per period (better ten times)")
+                    .arg(record.fmax)
+                    .arg(nyquist));
+        if (experiment.stop - experiment.start < sweep.duration)
+            errors.error(where,
+                QStringLiteral("the experiment (%1 s to %2 s) ends before the chirp's duration %3 s")
+                    .arg(experiment.start)
+                    .arg(experiment.stop)
+                    .arg(sweep.duration));
+        auto outputs = resolveOutputs(driven, model, settings.outputs, experiment.outputs,
+            where.at(QStringLiteral("analysis.outputs")).text());
+        if (!outputs)
+            errors.append(outputs.errors());
+        record.inputVariable = model.resolveQuantity(recorded);
+        if (record.inputVariable < 0)
+            errors.error(
+                where, QStringLiteral("the chirp signal '%1' has no variable in the model").arg(recorded));
+        for (const MetricSpec& spec : experiment.metrics)
+            if (!sweepResponseMetricKinds().contains(spec.kind))
+                errors.error(where.at(QStringLiteral("metric '%1'").arg(spec.name)),
+                    QStringLiteral("unknown metric kind '%1' (a sweep_response experiment computes: %2)")
+                        .arg(spec.kind, sweepResponseMetricKinds().join(QStringLiteral(", "))));
+        auto grid = frequencyPoints(
+            settings.grid, fmin, record.fmax, where.at(QStringLiteral("analysis.fmin")).text());
+        if (!grid)
+            errors.append(grid.errors());
+        if (errors.hasErrors())
+            return Result<ChirpRecord>(errors);
+        record.outputs = std::move(outputs.value());
+        record.grid = std::move(grid.value());
+        return record;
+    }
+
+    // Warnings about a record that the estimate is less accurate from.
+    void warnAboutChirpRecord(const Experiment& experiment, const SweepResponseSettings& settings,
+        double fmax, double switchOff, const Subject& where, Diagnostics& notes)
+    {
+        if (experiment.outputInterval * fmax > 0.1)
+            notes.warning(where,
+                QStringLiteral(
+                    "fewer than ten samples per period at fmax = %1 Hz; the estimate loses accuracy there")
+                    .arg(fmax));
+        if (settings.gate && experiment.stop <= switchOff + experiment.outputInterval)
+            notes.warning(where,
+                QStringLiteral(
+                    "the record ends with the chirp: the free decay after it is cut off, which biases "
+                    "the estimate at lightly damped resonances; simulate beyond the chirp's duration"));
+    }
+
+    // The response of one output to the input, without values yet.
+    FrequencyResponse chirpResponseOf(const LinearInput& in, const ResolvedOutput& out)
+    {
+        FrequencyResponse response;
+        response.output = out.name;
+        response.input = in.name;
+        response.magnitudeUnit = ratioUnit(out.unit, in.unit);
+        response.displayScale = in.scale / out.scale;
+        response.siUnit = out.dimensionKnown && in.dimensionKnown
+            ? units::resultText(out.dimension / in.dimension)
+            : QString();
+        return response;
+    }
+
+    // Starts the live estimate (`liveFrf`) that follows the simulation as it records.
+    void followChirpLive(std::optional<LiveFrf>& liveFrf, LiveResult& live, const Experiment& experiment,
+        const LinearInput& in, const ChirpSweep& sweep, const ChirpRecord& record,
+        solve::SimulationRequest& request)
+    {
+        ExperimentResult shape;
+        shape.experiment = experiment.name;
+        shape.kind = experiment.kind;
+        shape.independentName = QStringLiteral("frequency");
+        shape.independentUnit = QStringLiteral("Hz");
+        std::vector<FrequencyResponse> responses;
+        ResultTable signals;
+        signals.name = QStringLiteral("signals");
+        signals.columns.push_back({ QStringLiteral("time"), QStringLiteral("s"), 1.0, {} });
+        signals.columns.push_back({ in.name, in.unit, in.scale, {} });
+        for (const ResolvedOutput& out : record.outputs) {
+            responses.push_back(chirpResponseOf(in, out));
+            signals.columns.push_back({ out.name, out.unit, out.scale, {} });
+        }
+        liveFrf.emplace(live, shape, experiment.start, experiment.stop, sweep, record.grid,
+            std::move(responses), std::move(signals));
+        request.onRecord = [&liveFrf](const solve::SimulationResult& soFar) { liveFrf->record(soFar); };
+    }
+
+    // Each output's estimated response and peak into `result` (its columns, the table of the
+    // recorded signals), the peaks for the details; nullopt-like failure when cancelled.
+    Result<std::vector<Estimated>> estimateChirpResponses(const solve::SimulationResult& simulated,
+        const LinearInput& in, const ChirpRecord& record, const SweepResponseSettings& settings,
+        const std::atomic<bool>* cancel, const Subject& where, ExperimentResult& result, QJsonArray& peaks,
+        Diagnostics& notes)
+    {
+        const std::vector<double>& t = simulated.times;
+        const std::vector<double>& x = simulated.columns[0];
+        std::vector<Estimated> estimates;
+        ResultTable signals;
+        signals.name = QStringLiteral("signals");
+        signals.columns.push_back({ QStringLiteral("time"), QStringLiteral("s"), 1.0, t });
+        OutputColumn inputColumn { in.name, in.unit, in.scale, x };
+        for (double& v : inputColumn.values)
+            v /= in.scale;
+        signals.columns.push_back(std::move(inputColumn));
+        for (std::size_t o = 0; o < record.outputs.size(); ++o) {
+            if (cancel && cancel->load())
+                return Result<std::vector<Estimated>>::failure(where, QStringLiteral("cancelled"));
+            const ResolvedOutput& out = record.outputs[o];
+            const std::vector<double>& y = simulated.columns[o + 1];
+            Estimated e;
+            e.response = chirpResponseOf(in, out);
+            for (double f : record.grid)
+                e.response.h.push_back(transferEstimate(t, x, y, f));
+            e.peak = findPeak(record.grid, e.response.h, settings.grid.log,
+                [&](double f) { return transferEstimate(t, x, y, f); });
+            appendResponseColumns(result, e.response, false);
+            peaks.append(QJsonObject { { QStringLiteral("output"), out.name },
+                { QStringLiteral("input"), in.name }, { QStringLiteral("frequency"), e.peak.frequency },
+                { QStringLiteral("magnitude"), e.peak.magnitude },
+                { QStringLiteral("unit"), e.response.siUnit },
+                { QStringLiteral("interior"), e.peak.interior } });
+            if (!e.peak.interior)
+                notes.warning(where,
+                    QStringLiteral("the largest |H| of %1 is at the end of the frequency grid (%2 Hz): no "
+                                   "resonance peak inside it")
+                        .arg(out.name)
+                        .arg(e.peak.frequency));
+            OutputColumn column { out.name, out.unit, out.scale, y };
+            for (double& v : column.values)
+                v /= out.scale;
+            signals.columns.push_back(std::move(column));
+            estimates.push_back(std::move(e));
+        }
+        result.tables.push_back(std::move(signals));
+        return estimates;
+    }
+
+    // The standard metrics (of the first output) and the experiment's own, each of the output it
+    // names; a metric of an output the analysis does not estimate is an error.
+    void setChirpMetrics(const Experiment& experiment, const std::vector<Estimated>& estimates,
+        const Subject& where, ExperimentResult& result, Diagnostics& errors)
+    {
+        result.metrics.set(Metric { .name = QStringLiteral("frf_peak_frequency"),
+            .value = estimates.front().peak.frequency,
+            .unit = QStringLiteral("Hz") });
+        result.metrics.set(magnitudeMetric(QStringLiteral("frf_peak_magnitude"),
+            estimates.front().peak.magnitude, estimates.front().response));
+        for (const MetricSpec& spec : experiment.metrics) {
+            const Estimated* chosen = &estimates.front();
+            if (!spec.output.isEmpty()) {
+                chosen = nullptr;
+                for (const auto& e : estimates)
+                    if (e.response.output == spec.output)
+                        chosen = &e;
+            }
+            if (!chosen) {
+                errors.error(where.at(QStringLiteral("metric '%1'").arg(spec.name)),
+                    QStringLiteral("output '%1' is not among the analysis's outputs").arg(spec.output));
+                continue;
+            }
+            result.metrics.set(spec.kind == QLatin1String("frf_peak_frequency")
+                    ? Metric { .name = spec.name,
+                        .value = chosen->peak.frequency,
+                        .unit = QStringLiteral("Hz") }
+                    : magnitudeMetric(spec.name, chosen->peak.magnitude, chosen->response));
+        }
+    }
+
+} // namespace
+
 Result<ExperimentResult> runSweepResponse(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, LiveResult* live)
 {
@@ -239,32 +466,14 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     if (!compiled)
         return Result<ExperimentResult>(compiled.errors());
 
-    const QString& chirp = settings->input.name;
-    Diagnostics errors = evaluateGridBounds(settings->grid, compiled->system.parameters, where.text());
-    const auto number = [&](const char* key) {
-        auto v = tableValue(compiled.value(), chirp + QLatin1Char('.') + QLatin1String(key), where.text());
-        if (!v)
-            errors.append(v.errors());
-        return v ? v.value() : 0.0;
-    };
-    const double fStart = number("f_start");
-    const double fStop = number("f_stop");
-    const double duration = number("duration");
-    if (errors.hasErrors())
-        return Result<ExperimentResult>(errors);
-    if (!(fStart > 0.0 && fStop > 0.0 && duration > 0.0))
-        return Result<ExperimentResult>::failure(where,
-            QStringLiteral("the chirp needs f_start, f_stop and duration above 0, got %1 Hz, %2 Hz, %3 s")
-                .arg(fStart)
-                .arg(fStop)
-                .arg(duration));
-    double switchOff = duration;
-    const Element* block = driven->graph.elementByName(chirp);
-    const bool logMode = block && block->settings.value(QStringLiteral("mode")) == QLatin1String("log");
+    auto sweep = chirpSweepOf(compiled.value(), driven.value(), settings.value(), where);
+    if (!sweep)
+        return Result<ExperimentResult>(sweep.errors());
+    double switchOff = sweep->duration;
     if (!gate.isEmpty()) {
         // Switch off at a zero of the sine: the gated signal then has no jump. The gate's time is
         // a number only known now, so the model is built once more with it.
-        switchOff = gateTime(fStart, fStop, duration, logMode);
+        switchOff = gateTime(sweep->fStart, sweep->fStop, sweep->duration, sweep->logMode);
         combined.insert(gate + QStringLiteral(".time"), QString::number(switchOff, 'g', 17));
         compiled = CompiledModel::build(driven.value(), combined);
         if (!compiled)
@@ -272,51 +481,11 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     }
     CompiledModel& model = compiled.value();
     notes.append(model.notes);
-    const double fmin = settings->grid.fmin.value_or(std::min(fStart, fStop));
-    const double fmax = settings->grid.frequencies.empty()
-        ? settings->grid.fmax.value_or(std::max(fStart, fStop))
-        : settings->grid.frequencies.back();
-    const double nyquist = 0.5 / experiment.outputInterval;
-    if (fmax >= nyquist)
-        errors.error(where,
-            QStringLiteral("fmax = %1 Hz is not below the Nyquist frequency %2 Hz of the output interval; "
-                           "record at least twice per period (better ten times)")
-                .arg(fmax)
-                .arg(nyquist));
-    if (experiment.stop - experiment.start < duration)
-        errors.error(where,
-            QStringLiteral("the experiment (%1 s to %2 s) ends before the chirp's duration %3 s")
-                .arg(experiment.start)
-                .arg(experiment.stop)
-                .arg(duration));
-    auto outputs = resolveOutputs(driven.value(), model, settings->outputs, experiment.outputs,
-        where.at(QStringLiteral("analysis.outputs")).text());
-    if (!outputs)
-        errors.append(outputs.errors());
-    const int inputVariable = model.resolveQuantity(recorded);
-    if (inputVariable < 0)
-        errors.error(
-            where, QStringLiteral("the chirp signal '%1' has no variable in the model").arg(recorded));
-    for (const MetricSpec& spec : experiment.metrics)
-        if (!sweepResponseMetricKinds().contains(spec.kind))
-            errors.error(where.at(QStringLiteral("metric '%1'").arg(spec.name)),
-                QStringLiteral("unknown metric kind '%1' (a sweep_response experiment computes: %2)")
-                    .arg(spec.kind, sweepResponseMetricKinds().join(QStringLiteral(", "))));
-    auto grid = frequencyPoints(settings->grid, fmin, fmax, where.at(QStringLiteral("analysis.fmin")).text());
-    if (!grid)
-        errors.append(grid.errors());
-    if (errors.hasErrors())
-        return Result<ExperimentResult>(errors);
-    if (experiment.outputInterval * fmax > 0.1)
-        notes.warning(where,
-            QStringLiteral(
-                "fewer than ten samples per period at fmax = %1 Hz; the estimate loses accuracy there")
-                .arg(fmax));
-    if (settings->gate && experiment.stop <= switchOff + experiment.outputInterval)
-        notes.warning(where,
-            QStringLiteral(
-                "the record ends with the chirp: the free decay after it is cut off, which biases "
-                "the estimate at lightly damped resonances; simulate beyond the chirp's duration"));
+    auto record = checkChirpRecord(
+        driven.value(), model, experiment, settings.value(), sweep.value(), recorded, where);
+    if (!record)
+        return Result<ExperimentResult>(record.errors());
+    warnAboutChirpRecord(experiment, settings.value(), record->fmax, switchOff, where, notes);
 
     solve::SimulationRequest request;
     request.start = experiment.start;
@@ -324,43 +493,13 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     request.outputInterval = experiment.outputInterval;
     request.settings = experiment.solver;
     request.cancel = cancel;
-    request.record.push_back(inputVariable);
-    for (const auto& o : outputs.value())
+    request.record.push_back(record->inputVariable);
+    for (const auto& o : record->outputs)
         request.record.push_back(o.variable);
     const LinearInput& in = settings->input;
-    // The response of one output to the input, without values yet.
-    const auto responseOf = [&in](const ResolvedOutput& out) {
-        FrequencyResponse response;
-        response.output = out.name;
-        response.input = in.name;
-        response.magnitudeUnit = ratioUnit(out.unit, in.unit);
-        response.displayScale = in.scale / out.scale;
-        response.siUnit = out.dimensionKnown && in.dimensionKnown
-            ? units::resultText(out.dimension / in.dimension)
-            : QString();
-        return response;
-    };
     std::optional<LiveFrf> liveFrf;
-    if (live) {
-        ExperimentResult shape;
-        shape.experiment = experiment.name;
-        shape.kind = experiment.kind;
-        shape.independentName = QStringLiteral("frequency");
-        shape.independentUnit = QStringLiteral("Hz");
-        std::vector<FrequencyResponse> responses;
-        ResultTable record;
-        record.name = QStringLiteral("signals");
-        record.columns.push_back({ QStringLiteral("time"), QStringLiteral("s"), 1.0, {} });
-        record.columns.push_back({ in.name, in.unit, in.scale, {} });
-        for (const ResolvedOutput& out : outputs.value()) {
-            responses.push_back(responseOf(out));
-            record.columns.push_back({ out.name, out.unit, out.scale, {} });
-        }
-        liveFrf.emplace(*live, shape, experiment.start, experiment.stop,
-            ChirpSweep { fStart, fStop, duration, logMode }, grid.value(), std::move(responses),
-            std::move(record));
-        request.onRecord = [&liveFrf](const solve::SimulationResult& soFar) { liveFrf->record(soFar); };
-    }
+    if (live)
+        followChirpLive(liveFrf, *live, experiment, in, sweep.value(), record.value(), request);
     auto simulated = solve::simulate(model.system, model.tape, request);
     if (!simulated) {
         Diagnostics failure;
@@ -368,85 +507,30 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
             failure.error(where, d.message);
         return Result<ExperimentResult>(failure);
     }
-    const std::vector<double>& t = simulated->times;
-    const std::vector<double>& x = simulated->columns[0];
 
     ExperimentResult result;
     result.experiment = experiment.name;
     result.kind = experiment.kind;
     result.independentName = QStringLiteral("frequency");
     result.independentUnit = QStringLiteral("Hz");
-    result.independent = grid.value();
+    result.independent = record->grid;
     result.statistics = simulated->statistics;
-    std::vector<Estimated> estimates;
     QJsonArray peaks;
-    ResultTable signals;
-    signals.name = QStringLiteral("signals");
-    signals.columns.push_back({ QStringLiteral("time"), QStringLiteral("s"), 1.0, t });
-    OutputColumn inputColumn { in.name, in.unit, in.scale, x };
-    for (double& v : inputColumn.values)
-        v /= in.scale;
-    signals.columns.push_back(std::move(inputColumn));
-    for (std::size_t o = 0; o < outputs->size(); ++o) {
-        if (cancel && cancel->load())
-            return Result<ExperimentResult>::failure(where, QStringLiteral("cancelled"));
-        const ResolvedOutput& out = outputs.value()[o];
-        const std::vector<double>& y = simulated->columns[o + 1];
-        Estimated e;
-        e.response = responseOf(out);
-        for (double f : grid.value())
-            e.response.h.push_back(transferEstimate(t, x, y, f));
-        e.peak = findPeak(grid.value(), e.response.h, settings->grid.log,
-            [&](double f) { return transferEstimate(t, x, y, f); });
-        appendResponseColumns(result, e.response, false);
-        peaks.append(QJsonObject { { QStringLiteral("output"), out.name },
-            { QStringLiteral("input"), in.name }, { QStringLiteral("frequency"), e.peak.frequency },
-            { QStringLiteral("magnitude"), e.peak.magnitude }, { QStringLiteral("unit"), e.response.siUnit },
-            { QStringLiteral("interior"), e.peak.interior } });
-        if (!e.peak.interior)
-            notes.warning(where,
-                QStringLiteral("the largest |H| of %1 is at the end of the frequency grid (%2 Hz): no "
-                               "resonance peak inside it")
-                    .arg(out.name)
-                    .arg(e.peak.frequency));
-        OutputColumn column { out.name, out.unit, out.scale, y };
-        for (double& v : column.values)
-            v /= out.scale;
-        signals.columns.push_back(std::move(column));
-        estimates.push_back(std::move(e));
-    }
-    result.tables.push_back(std::move(signals));
+    auto estimates = estimateChirpResponses(
+        simulated.value(), in, record.value(), settings.value(), cancel, where, result, peaks, notes);
+    if (!estimates)
+        return Result<ExperimentResult>(estimates.errors());
     result.details = QJsonObject { { QStringLiteral("peaks"), peaks },
         { QStringLiteral("estimator"),
             QStringLiteral("H1 = Sxy/Sxx over the whole record (Y/X by trapezoidal Fourier integrals at each "
                            "grid frequency)") },
         { QStringLiteral("chirp"),
-            QJsonObject { { QStringLiteral("block"), chirp }, { QStringLiteral("recorded"), recorded },
-                { QStringLiteral("f_start"), fStart }, { QStringLiteral("f_stop"), fStop },
-                { QStringLiteral("duration"), duration }, { QStringLiteral("gated"), settings->gate },
-                { QStringLiteral("switchOff"), switchOff } } } };
-    result.metrics.set(Metric { .name = QStringLiteral("frf_peak_frequency"),
-        .value = estimates.front().peak.frequency,
-        .unit = QStringLiteral("Hz") });
-    result.metrics.set(magnitudeMetric(
-        QStringLiteral("frf_peak_magnitude"), estimates.front().peak.magnitude, estimates.front().response));
-    for (const MetricSpec& spec : experiment.metrics) {
-        const Estimated* chosen = &estimates.front();
-        if (!spec.output.isEmpty()) {
-            chosen = nullptr;
-            for (const auto& e : estimates)
-                if (e.response.output == spec.output)
-                    chosen = &e;
-        }
-        if (!chosen) {
-            errors.error(where.at(QStringLiteral("metric '%1'").arg(spec.name)),
-                QStringLiteral("output '%1' is not among the analysis's outputs").arg(spec.output));
-            continue;
-        }
-        result.metrics.set(spec.kind == QLatin1String("frf_peak_frequency")
-                ? Metric { .name = spec.name, .value = chosen->peak.frequency, .unit = QStringLiteral("Hz") }
-                : magnitudeMetric(spec.name, chosen->peak.magnitude, chosen->response));
-    }
+            QJsonObject { { QStringLiteral("block"), settings->input.name },
+                { QStringLiteral("recorded"), recorded }, { QStringLiteral("f_start"), sweep->fStart },
+                { QStringLiteral("f_stop"), sweep->fStop }, { QStringLiteral("duration"), sweep->duration },
+                { QStringLiteral("gated"), settings->gate }, { QStringLiteral("switchOff"), switchOff } } } };
+    Diagnostics errors;
+    setChirpMetrics(experiment, estimates.value(), where, result, errors);
     if (errors.hasErrors())
         return Result<ExperimentResult>(errors);
     result.notes = notes;

@@ -62,6 +62,7 @@ namespace {
         std::vector<double> t, y;
         double dataScale = 0.0; // SI per data unit; 0 = the output's display unit
         int threads = 1;
+        WorkerPool* pool = nullptr; // the run's, or the fit's own of `threads` threads
         const std::atomic<bool>* cancel = nullptr;
         QString sourceDirectory;
         Subject where {};
@@ -79,7 +80,12 @@ namespace {
             QMap<QString, QString> o = base;
             for (qsizetype j = 0; j < names.size(); ++j)
                 o.insert(names[j], exactText(theta[j]));
-            auto r = runExperiment(*project, *child, o, cancel, sourceDirectory);
+            auto r = runExperiment(kinds::RunContext { .project = *project,
+                                       .overrides = o,
+                                       .cancel = cancel,
+                                       .sourceDirectory = sourceDirectory,
+                                       .pool = pool },
+                *child);
             if (!r) {
                 e.errors = r.errors();
                 return e;
@@ -125,8 +131,8 @@ namespace {
             std::vector<Evaluation> out(thetas.size());
             for (Evaluation& e : out)
                 e.errors.error(where, QStringLiteral("cancelled"));
-            parallelFor(
-                static_cast<int>(thetas.size()), threads,
+            pool->parallelFor(
+                static_cast<int>(thetas.size()),
                 [&](int i) {
                     out[static_cast<std::size_t>(i)] = evaluateOne(thetas[static_cast<std::size_t>(i)]);
                 },
@@ -257,10 +263,342 @@ Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& n
     return s;
 }
 
-// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
+namespace {
+
+    // The search's state: the parameters' bounds and scales, the estimate with its residuals
+    // and Jacobian, and how the search went so far.
+    struct FitSearch {
+        Eigen::Index n = 0; // parameters
+        Eigen::Index m = 0; // data points
+        Eigen::VectorXd theta, low, high, scale;
+        std::vector<TableEntry> entries; // of the parameters, in order
+        Eigen::VectorXd r; // residuals at theta
+        Eigen::MatrixXd J; // their Jacobian
+        double cost = 0.0; // r's sum of squares
+        double lambda = -1.0, nu = 2.0; // the damping and its growth
+        int iterations = 0, rejected = 0;
+        QString reason = QStringLiteral("reached maxIterations");
+        bool converged = false;
+        Eigen::VectorXd initialFitted, initialTheta;
+    };
+
+    // What the fit's result reports besides the search.
+    struct FitReport {
+        const Experiment& experiment;
+        const QString& outputName;
+        const QString& dataUnit;
+        const QString& path; // the data file
+        const params::ParameterTable& table;
+        const Subject& where;
+    };
+
+    // The unit the data are in: the setting `unit` (of the output's dimension) or the output's
+    // display unit; sets the model's data scale for the former.
+    Result<QString> fitDataUnit(
+        const FitSettings& settings, const OutputSpec& output, const Subject& where, Model& model)
+    {
+        if (settings.unit.isEmpty())
+            return output.unit;
+        const auto data = units::parse(settings.unit);
+        if (!data)
+            return Result<QString>::failure(where.at(QStringLiteral("analysis.unit")), data.errorText());
+        const auto shown = units::parse(output.unit);
+        if (!output.unit.isEmpty() && shown && data->dimension != shown->dimension)
+            return Result<QString>::failure(where.at(QStringLiteral("analysis.unit")),
+                QStringLiteral("'%1' is not a unit of output '%2' (shown in %3)")
+                    .arg(settings.unit, output.name, output.unit));
+        model.dataScale = data->scale;
+        return settings.unit;
+    }
+
+    // Reads the measured data into the model; the data file's path.
+    Result<QString> loadFitData(const Experiment& experiment, const FitSettings& settings,
+        const QString& sourceDirectory, Model& model)
+    {
+        const Subject dataSetting = Subject::experiment(experiment.name, QStringLiteral("analysis.data"));
+        const auto resolved = io::resolveProjectDataFile(sourceDirectory, settings.data, settings.data);
+        if (!resolved)
+            return Result<QString>(located(dataSetting, resolved.errors()));
+        auto data = io::loadMeasuredData(resolved.value());
+        if (!data)
+            return Result<QString>(located(dataSetting, data.errors()));
+        model.t = data->time;
+        model.y = data->value;
+        return resolved.value();
+    }
+
+    // The starting point: each parameter's table entry, initial value, bounds and scale (the
+    // model learns their names); errors for an unknown parameter or an initial value outside
+    // its bounds.
+    Diagnostics startFitSearch(const params::ParameterTable& table, const FitSettings& settings,
+        const Subject& where, Model& model, FitSearch& search)
+    {
+        const Eigen::Index n = search.n;
+        search.theta.resize(n);
+        search.low.resize(n);
+        search.high.resize(n);
+        search.scale.resize(n);
+        Diagnostics errors;
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const auto& p = settings.parameters[static_cast<std::size_t>(j)];
+            auto entry = lookupParameter(
+                table, p.name, where.at(QStringLiteral("analysis.parameters[%1].name").arg(j)));
+            if (!entry) {
+                errors.append(entry.errors());
+                continue;
+            }
+            model.names << p.name;
+            search.theta[j] = p.initial.value_or(entry->nominal);
+            search.low[j] = p.min;
+            search.high[j] = p.max;
+            if (!(search.theta[j] >= search.low[j] && search.theta[j] <= search.high[j]))
+                errors.error(where.at(QStringLiteral("analysis.parameters[%1]").arg(j)),
+                    QStringLiteral("the initial value %1 (the table's) is outside [%2, %3]; give \"initial\"")
+                        .arg(search.theta[j])
+                        .arg(search.low[j])
+                        .arg(search.high[j]));
+            // Scale each parameter by its initial magnitude so that the damping acts alike on all.
+            search.scale[j] = search.theta[j] != 0.0
+                ? std::abs(search.theta[j])
+                : (std::isfinite(search.high[j] - search.low[j]) ? search.high[j] - search.low[j] : 1.0);
+            search.entries.push_back(entry.value());
+        }
+        return errors;
+    }
+
+    // Residuals and Jacobian at `at`: run 0 at `at`, then two runs per parameter.
+    void lineariseFit(Model& model, const FitSettings& settings, const FitSearch& search,
+        const Eigen::VectorXd& at, Eigen::VectorXd& r, Eigen::MatrixXd& J, Diagnostics& failure,
+        const Subject& where)
+    {
+        const Eigen::Index n = search.n;
+        std::vector<Eigen::VectorXd> thetas { at };
+        std::vector<double> a(static_cast<std::size_t>(n)), b(static_cast<std::size_t>(n));
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const double h = settings.step * std::max(std::abs(at[j]), search.scale[j]);
+            a[static_cast<std::size_t>(j)] = std::max(at[j] - h, search.low[j]);
+            b[static_cast<std::size_t>(j)] = std::min(at[j] + h, search.high[j]);
+            Eigen::VectorXd down = at, up = at;
+            down[j] = a[static_cast<std::size_t>(j)];
+            up[j] = b[static_cast<std::size_t>(j)];
+            thetas.push_back(down);
+            thetas.push_back(up);
+        }
+        auto results = model.evaluate(thetas);
+        for (std::size_t k = 0; k < results.size(); ++k)
+            for (const auto& d : results[k].errors)
+                failure.error(
+                    where, QStringLiteral("at %1: %2").arg(describe(model.names, thetas[k]), d.toString()));
+        if (failure.hasErrors())
+            return;
+        r = model.residual(results[0].fitted);
+        J.resize(search.m, n);
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const auto k = static_cast<std::size_t>(1 + 2 * j);
+            J.col(j) = (results[k + 1].fitted - results[k].fitted)
+                / (b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
+        }
+    }
+
+    // Each estimate and its standard error as metrics and details; the correlation matrix.
+    void reportFitEstimates(const FitReport& report, const Model& model, const FitSearch& search,
+        const Eigen::MatrixXd& covariance, ExperimentResult& result, QJsonArray& estimates,
+        QJsonArray& correlation, Diagnostics& sofar)
+    {
+        const Eigen::Index n = search.n;
+        const Eigen::VectorXd& theta = search.theta;
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const auto& p = search.entries[static_cast<std::size_t>(j)];
+            const int index = report.table.indexOf(model.names[j]);
+            const double toSi = report.table.scale(index);
+            QString unitSi;
+            if (const auto u = units::parse(p.unit); u && !p.unit.isEmpty())
+                unitSi = units::resultText(u->dimension);
+            const double se = std::sqrt(covariance(j, j));
+            const bool atBound = theta[j] == search.low[j] || theta[j] == search.high[j];
+            if (atBound)
+                sofar.warning(report.where,
+                    QStringLiteral(
+                        "the estimate of '%1' is at its bound %2; its standard error treats it as free")
+                        .arg(model.names[j])
+                        .arg(theta[j]));
+            // An estimate reads in its parameter's unit.
+            result.metrics.set(
+                { .name = model.names[j], .value = theta[j] * toSi, .unit = unitSi, .displayUnit = p.unit });
+            result.metrics.set({ .name = model.names[j] + QStringLiteral(".stderr"),
+                .value = se * toSi,
+                .unit = unitSi,
+                .displayUnit = p.unit });
+            estimates.append(QJsonObject { { QStringLiteral("name"), model.names[j] },
+                { QStringLiteral("unit"), p.unit }, { QStringLiteral("initial"), search.initialTheta[j] },
+                { QStringLiteral("estimate"), theta[j] }, { QStringLiteral("stderr"), jsonNumber(se) },
+                { QStringLiteral("min"), jsonNumber(search.low[j]) },
+                { QStringLiteral("max"), jsonNumber(search.high[j]) },
+                { QStringLiteral("atBound"), atBound } });
+            QJsonArray row;
+            for (Eigen::Index k = 0; k < n; ++k)
+                row.append(jsonNumber(covariance(j, k) / std::sqrt(covariance(j, j) * covariance(k, k))));
+            correlation.append(row);
+        }
+    }
+
+    // The result at the current estimate (the final one once the search ends); `sofar` are
+    // the notes up to now, to which it adds its own.
+    ExperimentResult assembleFitResult(
+        const FitReport& report, const Model& model, const FitSearch& search, Diagnostics sofar)
+    {
+        const Eigen::Index n = search.n, m = search.m;
+        const QString& dataUnit = report.dataUnit;
+        // Standard errors from s^2 (J^T J)^-1, computed in scaled parameters for conditioning.
+        const double dof = static_cast<double>(m - n);
+        const double s2 = search.cost / dof;
+        const Eigen::MatrixXd Js = search.J * search.scale.asDiagonal();
+        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Js);
+        qr.setThreshold(1e-10);
+        Eigen::MatrixXd covariance = Eigen::MatrixXd::Constant(n, n, kNotANumber);
+        if (qr.rank() == n) {
+            const Eigen::MatrixXd inverse = (Js.transpose() * Js).inverse();
+            covariance = s2 * search.scale.asDiagonal() * inverse * search.scale.asDiagonal();
+        } else {
+            sofar.warning(report.where,
+                QStringLiteral(
+                    "the data do not determine all parameters (the Jacobian has rank %1 of %2); no "
+                    "standard errors")
+                    .arg(qr.rank())
+                    .arg(n));
+        }
+
+        ExperimentResult result;
+        result.experiment = report.experiment.name;
+        result.kind = report.experiment.kind;
+        result.independent = model.t;
+        const Eigen::VectorXd fitted = search.r + Eigen::Map<const Eigen::VectorXd>(model.y.data(), m);
+        OutputColumn measured { QStringLiteral("measured"), dataUnit, 1.0, model.y };
+        OutputColumn curve { report.outputName + QStringLiteral(" fitted"), dataUnit, 1.0, {} };
+        OutputColumn residual { QStringLiteral("residual"), dataUnit, 1.0, {} };
+        OutputColumn initial { report.outputName + QStringLiteral(" initial"), dataUnit, 1.0, {} };
+        for (Eigen::Index i = 0; i < m; ++i) {
+            curve.values.push_back(fitted[i]);
+            residual.values.push_back(search.r[i]);
+            initial.values.push_back(search.initialFitted[i]);
+        }
+        result.columns = { measured, curve, residual, initial };
+
+        const double rms = std::sqrt(search.cost / static_cast<double>(m));
+        double dataToSi = 1.0;
+        QString siUnit;
+        if (const auto u = units::parse(dataUnit)) {
+            dataToSi = u->scale;
+            siUnit = dataUnit.isEmpty() ? QString() : units::resultText(u->dimension);
+        }
+        result.metrics.set({ .name = QStringLiteral("residual_rms"),
+            .value = rms * dataToSi,
+            .unit = siUnit,
+            .displayUnit = dataUnit });
+        result.metrics.set({ .name = QStringLiteral("iterations"),
+            .value = static_cast<double>(search.iterations),
+            .unit = QStringLiteral("1") });
+        QJsonArray estimates;
+        QJsonArray correlation;
+        reportFitEstimates(report, model, search, covariance, result, estimates, correlation, sofar);
+        result.details = QJsonObject { { QStringLiteral("child"), model.child->name },
+            { QStringLiteral("data"), report.path }, { QStringLiteral("points"), static_cast<qint64>(m) },
+            { QStringLiteral("estimates"), estimates }, { QStringLiteral("correlation"), correlation },
+            { QStringLiteral("residualRms"), rms }, { QStringLiteral("unit"), dataUnit },
+            { QStringLiteral("iterations"), search.iterations },
+            { QStringLiteral("rejectedSteps"), search.rejected },
+            { QStringLiteral("converged"), search.converged }, { QStringLiteral("reason"), search.reason },
+            { QStringLiteral("method"),
+                QStringLiteral("bounded Levenberg-Marquardt, central finite-difference Jacobian") } };
+        result.statistics = sumStatistics(model.runs);
+        result.notes = sofar;
+        result.notes.append(collectNotes(model.runs));
+        return result;
+    }
+
+    enum class FitIterationOutcome {
+        Stepped, // a step was accepted, or the search converged while looking for one
+        GradientVanished, // converged before looking for a step
+        Cancelled,
+        Failed, // the new estimate's linearisation failed (in `failure`)
+    };
+
+    // One Levenberg-Marquardt iteration: damped steps, more damped after each rejected one,
+    // until one lowers the sum of squares or the search converges.
+    FitIterationOutcome fitIteration(Model& model, const FitSettings& settings, FitSearch& search,
+        const std::atomic<bool>* cancel, const Subject& where, Diagnostics& notes, Diagnostics& failure)
+    {
+        const Eigen::MatrixXd Js = search.J * search.scale.asDiagonal();
+        const Eigen::MatrixXd A = Js.transpose() * Js;
+        const Eigen::VectorXd g = Js.transpose() * search.r;
+        if (g.lpNorm<Eigen::Infinity>() <= 1e-14 * std::max(search.cost, 1e-300)) {
+            search.converged = true;
+            search.reason = QStringLiteral("gradient vanished");
+            return FitIterationOutcome::GradientVanished;
+        }
+        const double largest = std::max(A.diagonal().maxCoeff(), 1e-300);
+        if (search.lambda < 0.0)
+            search.lambda = 1e-3;
+        Eigen::VectorXd diag = A.diagonal().cwiseMax(1e-12 * largest);
+        bool accepted = false;
+        while (!accepted) {
+            const Eigen::MatrixXd damped = A + search.lambda * Eigen::MatrixXd(diag.asDiagonal());
+            const Eigen::VectorXd dx = damped.ldlt().solve(-g);
+            Eigen::VectorXd trial = search.theta + search.scale.cwiseProduct(dx);
+            trial = trial.cwiseMax(search.low).cwiseMin(search.high);
+            const Eigen::VectorXd step = (trial - search.theta).cwiseQuotient(search.scale);
+            if (step.norm() <= settings.tolerance
+                    * (search.theta.cwiseQuotient(search.scale).norm() + settings.tolerance)) {
+                search.converged = true;
+                search.reason = QStringLiteral("step below tolerance");
+                break;
+            }
+            auto evaluated = model.evaluate({ trial });
+            if (cancel && cancel->load())
+                return FitIterationOutcome::Cancelled;
+            double trialCost = std::numeric_limits<double>::infinity();
+            if (evaluated[0].errors.hasErrors()) {
+                notes.warning(where,
+                    QStringLiteral("a trial step failed (%1) and was rejected: %2")
+                        .arg(describe(model.names, trial), evaluated[0].errors.items().front().message));
+            } else {
+                trialCost = model.residual(evaluated[0].fitted).squaredNorm();
+            }
+            const double predicted = -(2.0 * g.dot(step) + step.dot(A * step));
+            if (trialCost < search.cost) {
+                const double rho = predicted > 0.0 ? (search.cost - trialCost) / predicted : 1.0;
+                search.lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+                search.nu = 2.0;
+                const double decrease = search.cost - trialCost;
+                search.theta = trial;
+                lineariseFit(model, settings, search, search.theta, search.r, search.J, failure, where);
+                if (failure.hasErrors())
+                    return FitIterationOutcome::Failed;
+                search.cost = search.r.squaredNorm();
+                accepted = true;
+                if (decrease <= settings.tolerance * search.cost) {
+                    search.converged = true;
+                    search.reason = QStringLiteral("sum of squares settled");
+                }
+            } else {
+                ++search.rejected;
+                search.lambda *= search.nu;
+                search.nu *= 2.0;
+                if (search.lambda > 1e16) {
+                    search.converged = true;
+                    search.reason = QStringLiteral("no step reduces the sum of squares further");
+                    break;
+                }
+            }
+        }
+        return FitIterationOutcome::Stepped;
+    }
+
+} // namespace
+
 Result<ExperimentResult> runFit(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live)
+    LiveResult* live, WorkerPool* pool)
 {
     const Subject where = Subject::experiment(experiment.name);
     Diagnostics notes;
@@ -284,37 +622,19 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
     model.threads = workerCount(experiment.analysis, &threadNote);
     if (!threadNote.isEmpty())
         notes.warning(where, threadNote);
+    std::optional<WorkerPool> ownPool; // when the fit is the outermost study of the run
+    model.pool = pool ? pool : &ownPool.emplace(model.threads);
 
     const OutputSpec* output = project.output(settings->output);
     if (!output)
         return Result<ExperimentResult>::failure(where.at(QStringLiteral("analysis.output")),
             QStringLiteral("no output '%1'").arg(settings->output));
-    QString dataUnit = output->unit;
-    if (!settings->unit.isEmpty()) {
-        const auto data = units::parse(settings->unit);
-        if (!data)
-            return Result<ExperimentResult>::failure(
-                where.at(QStringLiteral("analysis.unit")), data.errorText());
-        const auto shown = units::parse(output->unit);
-        if (!output->unit.isEmpty() && shown && data->dimension != shown->dimension)
-            return Result<ExperimentResult>::failure(where.at(QStringLiteral("analysis.unit")),
-                QStringLiteral("'%1' is not a unit of output '%2' (shown in %3)")
-                    .arg(settings->unit, output->name, output->unit));
-        model.dataScale = data->scale;
-        dataUnit = settings->unit;
-    }
-
-    const auto resolved = io::resolveProjectDataFile(sourceDirectory, settings->data, settings->data);
-    if (!resolved)
-        return Result<ExperimentResult>(located(
-            Subject::experiment(experiment.name, QStringLiteral("analysis.data")), resolved.errors()));
-    const QString path = resolved.value();
-    auto data = io::loadMeasuredData(path);
-    if (!data)
-        return Result<ExperimentResult>(
-            located(Subject::experiment(experiment.name, QStringLiteral("analysis.data")), data.errors()));
-    model.t = data->time;
-    model.y = data->value;
+    const auto dataUnit = fitDataUnit(settings.value(), *output, where, model);
+    if (!dataUnit)
+        return Result<ExperimentResult>(dataUnit.errors());
+    const auto path = loadFitData(experiment, settings.value(), sourceDirectory, model);
+    if (!path)
+        return Result<ExperimentResult>(path.errors());
     if (live) {
         ExperimentResult shape;
         shape.experiment = experiment.name;
@@ -326,190 +646,30 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
     if (!compiled)
         return Result<ExperimentResult>(located(where, compiled.errors()));
     const auto& table = compiled->system.parameters;
-    const auto n = static_cast<Eigen::Index>(settings->parameters.size());
-    const auto m = static_cast<Eigen::Index>(model.t.size());
-    Eigen::VectorXd theta(n), low(n), high(n), scale(n);
-    std::vector<TableEntry> entries;
-    Diagnostics errors;
-    for (Eigen::Index j = 0; j < n; ++j) {
-        const auto& p = settings->parameters[static_cast<std::size_t>(j)];
-        auto entry
-            = lookupParameter(table, p.name, where.at(QStringLiteral("analysis.parameters[%1].name").arg(j)));
-        if (!entry) {
-            errors.append(entry.errors());
-            continue;
-        }
-        model.names << p.name;
-        theta[j] = p.initial.value_or(entry->nominal);
-        low[j] = p.min;
-        high[j] = p.max;
-        if (!(theta[j] >= low[j] && theta[j] <= high[j]))
-            errors.error(where.at(QStringLiteral("analysis.parameters[%1]").arg(j)),
-                QStringLiteral("the initial value %1 (the table's) is outside [%2, %3]; give \"initial\"")
-                    .arg(theta[j])
-                    .arg(low[j])
-                    .arg(high[j]));
-        // Scale each parameter by its initial magnitude so that the damping acts alike on all.
-        scale[j] = theta[j] != 0.0 ? std::abs(theta[j])
-                                   : (std::isfinite(high[j] - low[j]) ? high[j] - low[j] : 1.0);
-        entries.push_back(entry.value());
-    }
-    if (errors.hasErrors())
+    FitSearch search;
+    search.n = static_cast<Eigen::Index>(settings->parameters.size());
+    search.m = static_cast<Eigen::Index>(model.t.size());
+    if (Diagnostics errors = startFitSearch(table, settings.value(), where, model, search);
+        errors.hasErrors())
         return Result<ExperimentResult>(errors);
-    if (m <= n)
+    if (search.m <= search.n)
         return Result<ExperimentResult>::failure(where.at(QStringLiteral("analysis.data")),
-            QStringLiteral("%1 points cannot determine %2 parameters").arg(m).arg(n));
+            QStringLiteral("%1 points cannot determine %2 parameters").arg(search.m).arg(search.n));
 
-    // Residuals and Jacobian at theta: run 0 at theta, then two runs per parameter.
-    auto linearise
-        = [&](const Eigen::VectorXd& at, Eigen::VectorXd& r, Eigen::MatrixXd& J, Diagnostics& failure) {
-              std::vector<Eigen::VectorXd> thetas { at };
-              std::vector<double> a(static_cast<std::size_t>(n)), b(static_cast<std::size_t>(n));
-              for (Eigen::Index j = 0; j < n; ++j) {
-                  const double h = settings->step * std::max(std::abs(at[j]), scale[j]);
-                  a[static_cast<std::size_t>(j)] = std::max(at[j] - h, low[j]);
-                  b[static_cast<std::size_t>(j)] = std::min(at[j] + h, high[j]);
-                  Eigen::VectorXd down = at, up = at;
-                  down[j] = a[static_cast<std::size_t>(j)];
-                  up[j] = b[static_cast<std::size_t>(j)];
-                  thetas.push_back(down);
-                  thetas.push_back(up);
-              }
-              auto results = model.evaluate(thetas);
-              for (std::size_t k = 0; k < results.size(); ++k)
-                  for (const auto& d : results[k].errors)
-                      failure.error(where,
-                          QStringLiteral("at %1: %2").arg(describe(model.names, thetas[k]), d.toString()));
-              if (failure.hasErrors())
-                  return;
-              r = model.residual(results[0].fitted);
-              J.resize(m, n);
-              for (Eigen::Index j = 0; j < n; ++j) {
-                  const auto k = static_cast<std::size_t>(1 + 2 * j);
-                  J.col(j) = (results[k + 1].fitted - results[k].fitted)
-                      / (b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
-              }
-          };
-
-    Eigen::VectorXd r;
-    Eigen::MatrixXd J;
     Diagnostics failure;
-    linearise(theta, r, J, failure);
+    lineariseFit(model, settings.value(), search, search.theta, search.r, search.J, failure, where);
     if (failure.hasErrors())
         return Result<ExperimentResult>(failure);
-    const Eigen::VectorXd initialFitted = r + Eigen::Map<const Eigen::VectorXd>(model.y.data(), m);
-    const Eigen::VectorXd initialTheta = theta;
-    double cost = r.squaredNorm();
-    double lambda = -1.0, nu = 2.0;
-    int iterations = 0, rejected = 0;
-    QString reason = QStringLiteral("reached maxIterations");
-    bool converged = false;
-
-    // The result at the current estimate (the final one once the search ends); `sofar` are
-    // the notes up to now, to which it adds its own.
-    const auto assemble = [&](Diagnostics sofar) {
-        // Standard errors from s^2 (J^T J)^-1, computed in scaled parameters for conditioning.
-        const double dof = static_cast<double>(m - n);
-        const double s2 = cost / dof;
-        const Eigen::MatrixXd Js = J * scale.asDiagonal();
-        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Js);
-        qr.setThreshold(1e-10);
-        Eigen::MatrixXd covariance = Eigen::MatrixXd::Constant(n, n, kNotANumber);
-        if (qr.rank() == n) {
-            const Eigen::MatrixXd inverse = (Js.transpose() * Js).inverse();
-            covariance = s2 * scale.asDiagonal() * inverse * scale.asDiagonal();
-        } else {
-            sofar.warning(where,
-                QStringLiteral(
-                    "the data do not determine all parameters (the Jacobian has rank %1 of %2); no "
-                    "standard errors")
-                    .arg(qr.rank())
-                    .arg(n));
-        }
-
-        ExperimentResult result;
-        result.experiment = experiment.name;
-        result.kind = experiment.kind;
-        result.independent = model.t;
-        const Eigen::VectorXd fitted = r + Eigen::Map<const Eigen::VectorXd>(model.y.data(), m);
-        OutputColumn measured { QStringLiteral("measured"), dataUnit, 1.0, model.y };
-        OutputColumn curve { output->name + QStringLiteral(" fitted"), dataUnit, 1.0, {} };
-        OutputColumn residual { QStringLiteral("residual"), dataUnit, 1.0, {} };
-        OutputColumn initial { output->name + QStringLiteral(" initial"), dataUnit, 1.0, {} };
-        for (Eigen::Index i = 0; i < m; ++i) {
-            curve.values.push_back(fitted[i]);
-            residual.values.push_back(r[i]);
-            initial.values.push_back(initialFitted[i]);
-        }
-        result.columns = { measured, curve, residual, initial };
-
-        const double rms = std::sqrt(cost / static_cast<double>(m));
-        double dataToSi = 1.0;
-        QString siUnit;
-        if (const auto u = units::parse(dataUnit)) {
-            dataToSi = u->scale;
-            siUnit = dataUnit.isEmpty() ? QString() : units::resultText(u->dimension);
-        }
-        result.metrics.set({ .name = QStringLiteral("residual_rms"),
-            .value = rms * dataToSi,
-            .unit = siUnit,
-            .displayUnit = dataUnit });
-        result.metrics.set({ .name = QStringLiteral("iterations"),
-            .value = static_cast<double>(iterations),
-            .unit = QStringLiteral("1") });
-        QJsonArray estimates;
-        QJsonArray correlation;
-        for (Eigen::Index j = 0; j < n; ++j) {
-            const auto& p = entries[static_cast<std::size_t>(j)];
-            const int index = table.indexOf(model.names[j]);
-            const double toSi = table.scale(index);
-            QString unitSi;
-            if (const auto u = units::parse(p.unit); u && !p.unit.isEmpty())
-                unitSi = units::resultText(u->dimension);
-            const double se = std::sqrt(covariance(j, j));
-            const bool atBound = theta[j] == low[j] || theta[j] == high[j];
-            if (atBound)
-                sofar.warning(where,
-                    QStringLiteral(
-                        "the estimate of '%1' is at its bound %2; its standard error treats it as free")
-                        .arg(model.names[j])
-                        .arg(theta[j]));
-            // An estimate reads in its parameter's unit.
-            result.metrics.set(
-                { .name = model.names[j], .value = theta[j] * toSi, .unit = unitSi, .displayUnit = p.unit });
-            result.metrics.set({ .name = model.names[j] + QStringLiteral(".stderr"),
-                .value = se * toSi,
-                .unit = unitSi,
-                .displayUnit = p.unit });
-            estimates.append(QJsonObject { { QStringLiteral("name"), model.names[j] },
-                { QStringLiteral("unit"), p.unit }, { QStringLiteral("initial"), initialTheta[j] },
-                { QStringLiteral("estimate"), theta[j] }, { QStringLiteral("stderr"), jsonNumber(se) },
-                { QStringLiteral("min"), jsonNumber(low[j]) }, { QStringLiteral("max"), jsonNumber(high[j]) },
-                { QStringLiteral("atBound"), atBound } });
-            QJsonArray row;
-            for (Eigen::Index k = 0; k < n; ++k)
-                row.append(jsonNumber(covariance(j, k) / std::sqrt(covariance(j, j) * covariance(k, k))));
-            correlation.append(row);
-        }
-        result.details = QJsonObject { { QStringLiteral("child"), model.child->name },
-            { QStringLiteral("data"), path }, { QStringLiteral("points"), static_cast<qint64>(m) },
-            { QStringLiteral("estimates"), estimates }, { QStringLiteral("correlation"), correlation },
-            { QStringLiteral("residualRms"), rms }, { QStringLiteral("unit"), dataUnit },
-            { QStringLiteral("iterations"), iterations }, { QStringLiteral("rejectedSteps"), rejected },
-            { QStringLiteral("converged"), converged }, { QStringLiteral("reason"), reason },
-            { QStringLiteral("method"),
-                QStringLiteral("bounded Levenberg-Marquardt, central finite-difference Jacobian") } };
-        result.statistics = sumStatistics(model.runs);
-        result.notes = sofar;
-        result.notes.append(collectNotes(model.runs));
-        return result;
-    };
+    search.initialFitted = search.r + Eigen::Map<const Eigen::VectorXd>(model.y.data(), search.m);
+    search.initialTheta = search.theta;
+    search.cost = search.r.squaredNorm();
+    const FitReport report { experiment, output->name, dataUnit.value(), path.value(), table, where };
 
     // The live view: after each iteration (paced) the result at the estimate so far, with
     // the residual RMS and the estimates of every iteration in the table "iterations".
     LiveThrottle throttle(live);
-    IterationHistory history(model.names, entries, dataUnit);
-    history.add(0, std::sqrt(cost / static_cast<double>(m)), theta);
+    IterationHistory history(model.names, search.entries, dataUnit.value());
+    history.add(0, std::sqrt(search.cost / static_cast<double>(search.m)), search.theta);
     bool heldBack = false;
     const auto showIteration = [&](bool now) {
         if (!live)
@@ -518,9 +678,9 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
             heldBack = true;
             return;
         }
-        ExperimentResult partial = assemble(notes);
+        ExperimentResult partial = assembleFitResult(report, model, search, notes);
         partial.tables.push_back(history.table());
-        live->publish(std::move(partial), iterations);
+        live->publish(std::move(partial), search.iterations);
         heldBack = false;
     };
     showIteration(false);
@@ -532,85 +692,30 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
             showIteration(true);
         return Result<ExperimentResult>::failure(where, QStringLiteral("cancelled"));
     };
-    while (iterations < settings->maxIterations) {
+    while (search.iterations < settings->maxIterations) {
         if (cancel && cancel->load())
             return stop(true);
-        ++iterations;
-        const Eigen::MatrixXd Js = J * scale.asDiagonal();
-        const Eigen::MatrixXd A = Js.transpose() * Js;
-        const Eigen::VectorXd g = Js.transpose() * r;
-        if (g.lpNorm<Eigen::Infinity>() <= 1e-14 * std::max(cost, 1e-300)) {
-            converged = true;
-            reason = QStringLiteral("gradient vanished");
+        ++search.iterations;
+        Diagnostics f;
+        const FitIterationOutcome outcome
+            = fitIteration(model, settings.value(), search, cancel, where, notes, f);
+        if (outcome == FitIterationOutcome::GradientVanished)
             break;
-        }
-        const double largest = std::max(A.diagonal().maxCoeff(), 1e-300);
-        if (lambda < 0.0)
-            lambda = 1e-3;
-        Eigen::VectorXd diag = A.diagonal().cwiseMax(1e-12 * largest);
-        bool accepted = false;
-        while (!accepted) {
-            const Eigen::MatrixXd damped = A + lambda * Eigen::MatrixXd(diag.asDiagonal());
-            const Eigen::VectorXd dx = damped.ldlt().solve(-g);
-            Eigen::VectorXd trial = theta + scale.cwiseProduct(dx);
-            trial = trial.cwiseMax(low).cwiseMin(high);
-            const Eigen::VectorXd step = (trial - theta).cwiseQuotient(scale);
-            if (step.norm()
-                <= settings->tolerance * (theta.cwiseQuotient(scale).norm() + settings->tolerance)) {
-                converged = true;
-                reason = QStringLiteral("step below tolerance");
-                break;
-            }
-            auto evaluated = model.evaluate({ trial });
-            if (cancel && cancel->load())
-                return stop(false);
-            double trialCost = std::numeric_limits<double>::infinity();
-            if (evaluated[0].errors.hasErrors()) {
-                notes.warning(where,
-                    QStringLiteral("a trial step failed (%1) and was rejected: %2")
-                        .arg(describe(model.names, trial), evaluated[0].errors.items().front().message));
-            } else {
-                trialCost = model.residual(evaluated[0].fitted).squaredNorm();
-            }
-            const double predicted = -(2.0 * g.dot(step) + step.dot(A * step));
-            if (trialCost < cost) {
-                const double rho = predicted > 0.0 ? (cost - trialCost) / predicted : 1.0;
-                lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
-                nu = 2.0;
-                const double decrease = cost - trialCost;
-                theta = trial;
-                Diagnostics f;
-                linearise(theta, r, J, f);
-                if (f.hasErrors())
-                    return Result<ExperimentResult>(f);
-                cost = r.squaredNorm();
-                accepted = true;
-                if (decrease <= settings->tolerance * cost) {
-                    converged = true;
-                    reason = QStringLiteral("sum of squares settled");
-                }
-            } else {
-                ++rejected;
-                lambda *= nu;
-                nu *= 2.0;
-                if (lambda > 1e16) {
-                    converged = true;
-                    reason = QStringLiteral("no step reduces the sum of squares further");
-                    break;
-                }
-            }
-        }
-        history.add(iterations, std::sqrt(cost / static_cast<double>(m)), theta);
+        if (outcome == FitIterationOutcome::Cancelled)
+            return stop(false);
+        if (outcome == FitIterationOutcome::Failed)
+            return Result<ExperimentResult>(f);
+        history.add(search.iterations, std::sqrt(search.cost / static_cast<double>(search.m)), search.theta);
         showIteration(false);
-        if (converged)
+        if (search.converged)
             break;
     }
-    if (!converged)
+    if (!search.converged)
         notes.warning(where,
             QStringLiteral("did not converge in %1 iterations; the estimates are the best found")
                 .arg(settings->maxIterations));
 
-    ExperimentResult result = assemble(notes);
+    ExperimentResult result = assembleFitResult(report, model, search, notes);
     if (live)
         live->publishFinal(result);
     return result;

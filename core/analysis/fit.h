@@ -57,6 +57,6 @@ Result<FitSettings> readFitSettings(const Experiment& experiment, Diagnostics& n
 // progress counts iterations of maxIterations; at the end, the result itself.
 Result<ExperimentResult> runFit(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live = nullptr);
+    LiveResult* live = nullptr, WorkerPool* pool = nullptr);
 
 } // namespace paynter::analysis

@@ -410,7 +410,7 @@ ExperimentResult aggregateMonteCarlo(const PointPlan& plan, const Experiment& ex
 
 Result<ExperimentResult> runMonteCarlo(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live)
+    LiveResult* live, WorkerPool* pool)
 {
     auto plan = planMonteCarlo(project, experiment, overrides, sourceDirectory);
     if (!plan)
@@ -430,7 +430,7 @@ Result<ExperimentResult> runMonteCarlo(const Project& project, const Experiment&
         return aggregateMonteCarlo(plan.value(), experiment, sameIndices, same);
     };
     LivePoints<PointResult> feed(live, assemble({}, {}), plan->size(), assemble);
-    auto points = plan->run(project, all, cancel, sourceDirectory, feed.sink());
+    auto points = plan->run(project, all, cancel, sourceDirectory, feed.sink(), pool);
     feed.flush();
     if (!points)
         return Result<ExperimentResult>(points.errors());

@@ -69,6 +69,6 @@ ExperimentResult aggregateMonteCarlo(const PointPlan& plan, const Experiment& ex
 // `live`, when given, receives the partial result (the samples finished so far) as samples finish.
 Result<ExperimentResult> runMonteCarlo(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live = nullptr);
+    LiveResult* live = nullptr, WorkerPool* pool = nullptr);
 
 } // namespace paynter::analysis

@@ -131,14 +131,20 @@ Result<std::vector<PointResult>> runChildPoints(
         ? std::nullopt
         : RepeatedTransient::prepare(
             *runs.project, *runs.child, runs.overrides.front(), runs.sourceDirectory);
+    std::optional<WorkerPool> own; // when this is the outermost study of the run
+    WorkerPool& pool = runs.pool ? *runs.pool : own.emplace(runs.threads);
     auto task = [&](int i) {
         const auto index = static_cast<std::size_t>(i);
         std::optional<Result<ExperimentResult>> reused;
         if (repeated)
             reused = repeated->run(runs.overrides[index], runs.cancel);
         auto result = reused ? std::move(*reused)
-                             : runExperiment(*runs.project, *runs.child, runs.overrides[index], runs.cancel,
-                                 runs.sourceDirectory);
+                             : runExperiment(kinds::RunContext { .project = *runs.project,
+                                                 .overrides = runs.overrides[index],
+                                                 .cancel = runs.cancel,
+                                                 .sourceDirectory = runs.sourceDirectory,
+                                                 .pool = &pool },
+                                 *runs.child);
         if (!result) {
             failures[index] = result.errors();
             return;
@@ -158,7 +164,7 @@ Result<std::vector<PointResult>> runChildPoints(
         if (runs.onPoint)
             runs.onPoint(i, *slots[index]);
     };
-    const bool complete = parallelFor(count, runs.threads, task, runs.cancel);
+    const bool complete = pool.parallelFor(count, task, runs.cancel);
 
     Diagnostics errors;
     constexpr int kReported = 10; // a systematic failure would otherwise repeat at every point
@@ -222,7 +228,7 @@ std::vector<int> PointPlan::allIndices() const
 
 Result<std::vector<PointResult>> PointPlan::run(const Project& project, const std::vector<int>& indices,
     const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    const std::function<void(int, const PointResult&)>& onPoint) const
+    const std::function<void(int, const PointResult&)>& onPoint, WorkerPool* pool) const
 {
     const std::vector<int>& chosen = indices;
     ChildRuns runs;
@@ -232,6 +238,7 @@ Result<std::vector<PointResult>> PointPlan::run(const Project& project, const st
         runs.overrides.push_back(overrides(i));
     runs.seriesOutput = seriesOutput;
     runs.threads = threads;
+    runs.pool = pool;
     runs.cancel = cancel;
     runs.sourceDirectory = sourceDirectory;
     runs.onPoint = onPoint;

@@ -5,6 +5,7 @@
 // of the compiled model (a transient child is compiled once and copied with its values
 // changed, core/experiment/repeated_transient.h; other kinds compile their own), so points
 // share nothing mutable and their results do not depend on the number of threads.
+#include "core/analysis/worker_pool.h"
 #include "core/experiment/transient.h"
 #include "core/kinds/setting_field.h"
 
@@ -52,7 +53,8 @@ struct ChildRuns {
     const Experiment* child = nullptr;
     std::vector<QMap<QString, QString>> overrides; // complete overrides of each point
     QString seriesOutput; // output to keep as PointResult::series ("" = none)
-    int threads = 1;
+    int threads = 1; // when `pool` is null: the threads of a pool of these runs' own
+    WorkerPool* pool = nullptr; // the run's pool (kinds::RunContext::pool), shared by nested studies
     const std::atomic<bool>* cancel = nullptr;
     QString sourceDirectory;
     // Called on the worker thread as each point finishes (its index here, its result), for
@@ -60,7 +62,9 @@ struct ChildRuns {
     std::function<void(int, const PointResult&)> onPoint {};
 };
 
-// Runs the child at every point in parallel; results in point order. Errors name the
+// Runs the child at every point in parallel, on runs.pool (which the child, when it is a study
+// itself, runs its own children on), else on a pool of runs.threads threads that the child's
+// children share; results in point order. Errors name the
 // parent (`where`) and the point (`describePoint(i)`, e.g. "point 3 (k = 120)").
 Result<std::vector<PointResult>> runChildPoints(
     const ChildRuns& runs, const QString& where, const std::function<QString(int)>& describePoint);
@@ -84,9 +88,10 @@ struct PointPlan {
     std::vector<int> allIndices() const; // 0 .. size() - 1
     // Runs the points with the given indices in parallel; results in the same order.
     // `onPoint` (may be empty) hears of each finished point by its position in `indices`.
+    // On `pool` when given (the run's), else on a pool of `threads` threads of its own.
     Result<std::vector<PointResult>> run(const Project& project, const std::vector<int>& indices,
         const std::atomic<bool>* cancel, const QString& sourceDirectory,
-        const std::function<void(int, const PointResult&)>& onPoint = {}) const;
+        const std::function<void(int, const PointResult&)>& onPoint = {}, WorkerPool* pool = nullptr) const;
 };
 
 // The table entry `name` as the child sees it (its unit and nominal value in that unit),

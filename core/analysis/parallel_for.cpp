@@ -1,10 +1,11 @@
 #include "core/analysis/parallel_for.h"
 
+#include "core/analysis/worker_pool.h"
+
 #include <QtGlobal>
 
 #include <algorithm>
 #include <thread>
-#include <vector>
 
 namespace paynter::analysis {
 
@@ -29,27 +30,8 @@ int workerCount(const QJsonObject& analysis, QString* note)
 bool parallelFor(
     int count, int threads, const std::function<void(int)>& task, const std::atomic<bool>* cancel)
 {
-    std::atomic<int> next { 0 };
-    std::atomic<int> done { 0 };
-    auto work = [&] {
-        for (;;) {
-            if (cancel && cancel->load())
-                return;
-            const int i = next.fetch_add(1);
-            if (i >= count)
-                return;
-            task(i);
-            done.fetch_add(1);
-        }
-    };
-    const int extra = std::clamp(threads, 1, std::max(1, count)) - 1;
-    std::vector<std::jthread> pool;
-    pool.reserve(static_cast<std::size_t>(extra));
-    for (int t = 0; t < extra; ++t)
-        pool.emplace_back(work);
-    work();
-    pool.clear(); // joins
-    return done.load() == count;
+    WorkerPool pool(threads);
+    return pool.parallelFor(count, task, cancel);
 }
 
 } // namespace paynter::analysis

@@ -1,7 +1,7 @@
 #pragma once
-// A fixed pool of std::threads that runs independent tasks by index. Each task writes only
-// its own slot of a result vector, so the results never depend on how many threads ran
-// them or in which order.
+// How many threads an analysis runs on, and a one-off parallel loop for a caller without a
+// pool (core/analysis/worker_pool.h serves a whole run). Each task writes only its own slot of
+// a result vector, so the results never depend on how many threads ran them or in which order.
 #include <QJsonObject>
 #include <QString>
 
@@ -17,8 +17,8 @@ namespace paynter::analysis {
 int workerCount(const QJsonObject& analysis, QString* note = nullptr);
 
 // Calls task(i) for every i in [0, count) on `threads` threads (the calling thread is one
-// of them). Tasks are handed out in index order; once `cancel` is set no new task starts.
-// Returns false when cancelled before every task ran.
+// of them), on a WorkerPool of its own; inside a run, use the run's pool instead. Tasks are handed out in
+// index order; once `cancel` is set no new task starts. Returns false when cancelled before every task ran.
 bool parallelFor(
     int count, int threads, const std::function<void(int)>& task, const std::atomic<bool>* cancel = nullptr);
 

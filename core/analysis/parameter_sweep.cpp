@@ -246,7 +246,7 @@ ExperimentResult aggregateParameterSweep(const PointPlan& plan, const Experiment
 
 Result<ExperimentResult> runParameterSweep(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live)
+    LiveResult* live, WorkerPool* pool)
 {
     auto plan = planParameterSweep(project, experiment, overrides, sourceDirectory);
     if (!plan)
@@ -256,7 +256,7 @@ Result<ExperimentResult> runParameterSweep(const Project& project, const Experim
         return aggregateParameterSweep(plan.value(), experiment, indices, points);
     };
     LivePoints<PointResult> feed(live, assemble({}, {}), plan->size(), assemble);
-    auto points = plan->run(project, all, cancel, sourceDirectory, feed.sink());
+    auto points = plan->run(project, all, cancel, sourceDirectory, feed.sink(), pool);
     feed.flush();
     if (!points)
         return Result<ExperimentResult>(points.errors());

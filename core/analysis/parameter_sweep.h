@@ -47,6 +47,6 @@ ExperimentResult aggregateParameterSweep(const PointPlan& plan, const Experiment
 // `live`, when given, receives the partial result (the points finished so far) as points finish.
 Result<ExperimentResult> runParameterSweep(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live = nullptr);
+    LiveResult* live = nullptr, WorkerPool* pool = nullptr);
 
 } // namespace paynter::analysis

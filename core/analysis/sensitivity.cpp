@@ -259,10 +259,403 @@ Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment
     return settings;
 }
 
-// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
+namespace {
+
+    using SensitivityMatrix = std::vector<std::vector<double>>; // [metric][parameter]
+
+    // What a sensitivity study has decided: the parameters and metrics, the metrics' nominal
+    // values, the exact sensitivities CVODES gave (and why not where it gave none), and the
+    // parameters to difference.
+    struct SensitivityStudy {
+        const Experiment& experiment;
+        const SensitivitySettings& settings;
+        const Experiment& child;
+        const Subject& where;
+        std::vector<Chosen> chosen {};
+        std::vector<std::pair<QString, QString>> metrics {}; // name, unit
+        int rankColumn = -1;
+        QJsonArray skipped {}; // zero parameters left out
+        std::vector<double> m0 {}; // per metric: its nominal value
+        SensitivityMatrix exactS {};
+        std::vector<std::vector<bool>> isExact {};
+        std::vector<std::vector<QString>> reasons {}; // why not exact
+        QJsonObject cvodesDetails {};
+        long extraSteps = 0, extraRhs = 0; // of the CVODES run
+        std::vector<std::size_t> differenced {}; // parameters with finite differences
+        double h = 0.0; // their relative step
+
+        std::size_t metricCount() const { return metrics.size(); }
+        std::size_t parameterCount() const { return chosen.size(); }
+    };
+
+    // Which sensitivities CVODES can give, with the reasons for the others (errors for them
+    // when the method is "cvodes").
+    ExactPlan planExactSensitivities(
+        SensitivityStudy& study, const CompiledModel& model, Diagnostics& notes, Diagnostics& errors)
+    {
+        const Subject methodLocation = study.where.at(QStringLiteral("analysis.method"));
+        const bool strict = study.settings.method == SensitivityMethod::Cvodes;
+        std::vector<int> indices;
+        std::vector<QString> names;
+        for (const auto& c : study.chosen)
+            indices.push_back(c.index);
+        for (const auto& m : study.metrics)
+            names.push_back(m.first);
+        ExactPlan plan = planExact(model, study.child, indices, names);
+        if (!plan.stateSwitch.isEmpty() && plan.obstacle.isEmpty()) {
+            const QString message
+                = QStringLiteral("the equations of element '%1' switch on a model variable; the sensitivity "
+                                 "equations do not see the jumps at state-dependent switching times")
+                      .arg(plan.stateSwitch);
+            if (strict)
+                notes.warning(methodLocation, message + QStringLiteral(" (compare with \"check\": true)"));
+            else
+                plan.obstacle = message;
+        }
+        for (std::size_t m = 0; m < study.metricCount(); ++m)
+            for (std::size_t j = 0; j < study.parameterCount(); ++j) {
+                if (plan.exact(m, j))
+                    continue;
+                study.reasons[m][j] = !plan.obstacle.isEmpty() ? plan.obstacle
+                    : !plan.metricObstacle[m].isEmpty()
+                    ? QStringLiteral("metric '%1': %2").arg(study.metrics[m].first, plan.metricObstacle[m])
+                    : QStringLiteral("parameter '%1': %2")
+                          .arg(study.chosen[j].name, plan.parameterObstacle[j]);
+                if (strict)
+                    errors.error(methodLocation,
+                        QStringLiteral("CVODES cannot give the sensitivity of '%1' to '%2': %3")
+                            .arg(study.metrics[m].first, study.chosen[j].name, study.reasons[m][j]));
+            }
+        return plan;
+    }
+
+    bool anyExactSensitivity(const SensitivityStudy& study, const ExactPlan& plan)
+    {
+        for (std::size_t m = 0; m < study.metricCount(); ++m)
+            for (std::size_t j = 0; j < study.parameterCount(); ++j)
+                if (plan.exact(m, j))
+                    return true;
+        return false;
+    }
+
+    // The normalised sensitivities of a CVODES run, and its statistics for the details.
+    void takeExactSensitivities(SensitivityStudy& study, const ExactPlan& plan,
+        const ExactSensitivities& exact, Diagnostics& notes, Diagnostics& errors)
+    {
+        const Subject methodLocation = study.where.at(QStringLiteral("analysis.method"));
+        const bool strict = study.settings.method == SensitivityMethod::Cvodes;
+        for (std::size_t m = 0; m < study.metricCount(); ++m)
+            for (std::size_t j = 0; j < study.parameterCount(); ++j) {
+                const auto& d = exact.derivatives[m][j];
+                if (!plan.exact(m, j))
+                    continue;
+                if (!d) {
+                    study.reasons[m][j]
+                        = QStringLiteral("metric '%1': %2").arg(study.metrics[m].first, exact.reasons[m][j]);
+                    if (strict)
+                        errors.error(methodLocation,
+                            QStringLiteral("CVODES cannot give the sensitivity of '%1' to '%2': %3")
+                                .arg(study.metrics[m].first, study.chosen[j].name, study.reasons[m][j]));
+                    continue;
+                }
+                study.isExact[m][j] = true;
+                study.exactS[m][j] = normalised(*d, study.chosen[j].nominalSi, study.m0[m],
+                    study.metrics[m].first, study.chosen[j].name, study.where.text(), notes);
+            }
+        if (errors.hasErrors())
+            return;
+        const auto& st = exact.statistics;
+        study.cvodesDetails = QJsonObject { { QStringLiteral("solver"), st.method },
+            { QStringLiteral("linearSolver"), st.linearSolver },
+            { QStringLiteral("steps"), static_cast<double>(st.steps) },
+            { QStringLiteral("rhsEvaluations"), static_cast<double>(st.rhsEvaluations) },
+            { QStringLiteral("sensitivityRhsEvaluations"),
+                static_cast<double>(exact.sensitivityRhsEvaluations) } };
+        study.extraSteps = st.steps;
+        study.extraRhs = st.rhsEvaluations;
+    }
+
+    // The sensitivities CVODES gives (unless the method is "finite-difference"); errors where
+    // the method "cvodes" cannot give one, or the run failed for a stop or with that method.
+    Diagnostics exactSensitivities(
+        SensitivityStudy& study, CompiledModel& model, const std::atomic<bool>* cancel, Diagnostics& notes)
+    {
+        Diagnostics errors;
+        if (study.settings.method == SensitivityMethod::FiniteDifference)
+            return errors;
+        const ExactPlan plan = planExactSensitivities(study, model, notes, errors);
+        if (errors.hasErrors() || !anyExactSensitivity(study, plan))
+            return errors;
+        const bool strict = study.settings.method == SensitivityMethod::Cvodes;
+        auto exact = runExact(model, study.child, plan, cancel, study.where.text());
+        if (!exact && (strict || (cancel && cancel->load())))
+            return exact.errors();
+        if (!exact) {
+            notes.warning(study.where.at(QStringLiteral("analysis.method")),
+                QStringLiteral("CVODES with sensitivities failed, so finite differences were used: %1")
+                    .arg(exact.errors().items().front().message));
+            for (auto& row : study.reasons)
+                for (auto& reason : row)
+                    if (reason.isEmpty())
+                        reason = QStringLiteral("CVODES with sensitivities failed");
+            return errors;
+        }
+        takeExactSensitivities(study, plan, exact.value(), notes, errors);
+        return errors;
+    }
+
+    // The parameters to difference: those of a sensitivity CVODES did not give, or all of them
+    // (to check it, or by the method "finite-difference").
+    std::vector<std::size_t> parametersToDifference(const SensitivityStudy& study)
+    {
+        std::vector<std::size_t> differenced;
+        for (std::size_t j = 0; j < study.parameterCount(); ++j) {
+            bool need = study.settings.check || study.settings.method == SensitivityMethod::FiniteDifference;
+            for (std::size_t m = 0; m < study.metricCount() && !need; ++m)
+                need = !study.isExact[m][j];
+            if (need)
+                differenced.push_back(j);
+        }
+        return differenced;
+    }
+
+    // The finite differences of the pairs finished among `moved` (runs 2k and 2k+1 move
+    // parameter differenced[k]); undefined ones are reported into `into`.
+    SensitivityMatrix finiteDifferences(const SensitivityStudy& study, const std::vector<int>& indices,
+        const std::vector<PointResult>& moved, Diagnostics& into)
+    {
+        SensitivityMatrix fd(study.metricCount(), std::vector<double>(study.parameterCount(), kNotANumber));
+        std::map<int, const PointResult*> byIndex;
+        for (std::size_t i = 0; i < indices.size() && i < moved.size(); ++i)
+            byIndex[indices[i]] = &moved[i];
+        for (std::size_t k = 0; k < study.differenced.size(); ++k) {
+            const auto up = byIndex.find(static_cast<int>(2 * k));
+            const auto down = byIndex.find(static_cast<int>(2 * k + 1));
+            if (up == byIndex.end() || down == byIndex.end())
+                continue;
+            const std::size_t j = study.differenced[k];
+            const Chosen& p = study.chosen[j];
+            for (std::size_t m = 0; m < study.metricCount(); ++m) {
+                const double a = metricValue(*up->second, study.metrics[m].first);
+                const double b = metricValue(*down->second, study.metrics[m].first);
+                Diagnostics quiet; // an undefined S is reported once, for the value that is used
+                fd[m][j] = normalised((a - b) / (2.0 * study.h * p.nominalSi), p.nominalSi, study.m0[m],
+                    study.metrics[m].first, p.name, study.where.text(), study.isExact[m][j] ? quiet : into);
+            }
+        }
+        return fd;
+    }
+
+    // One row per parameter, its sensitivities (exact where known, else the differences),
+    // ranked by the largest |S| (of the rankBy metric when given), ties by name.
+    std::vector<Row> rankedSensitivityRows(const SensitivityStudy& study, const SensitivityMatrix& fdS)
+    {
+        std::vector<Row> rows;
+        for (std::size_t j = 0; j < study.parameterCount(); ++j) {
+            Row row { study.chosen[j].name, study.chosen[j].nominalSi, {}, {}, {}, -1.0 };
+            for (std::size_t m = 0; m < study.metricCount(); ++m) {
+                row.s.push_back(study.isExact[m][j] ? study.exactS[m][j] : fdS[m][j]);
+                row.fd.push_back(fdS[m][j]);
+                row.exact.push_back(study.isExact[m][j]);
+            }
+            for (std::size_t m = 0; m < row.s.size(); ++m)
+                if ((study.rankColumn < 0 || static_cast<int>(m) == study.rankColumn)
+                    && std::isfinite(row.s[m]))
+                    row.key = std::max(row.key, std::abs(row.s[m]));
+            rows.push_back(std::move(row));
+        }
+        auto byKey = [](const Row& a, const Row& b) {
+            return a.key != b.key ? a.key > b.key : a.parameter < b.parameter;
+        };
+        std::sort(rows.begin(), rows.end(), byKey);
+        return rows;
+    }
+
+    // The ranked table: nominal values, S per metric (and the differences when checking), the
+    // method of each; a metric S.<metric>.<parameter> per sensitivity.
+    void fillSensitivityTable(
+        const SensitivityStudy& study, const std::vector<Row>& rows, ExperimentResult& result)
+    {
+        const std::size_t metricCount = study.metricCount();
+        const bool check = study.settings.check;
+        result.labelName = QStringLiteral("parameter");
+        result.independentName = QStringLiteral("rank");
+        result.independentUnit = QString();
+        result.columns.push_back({ QStringLiteral("nominal"), QString(), 1.0, {} });
+        for (const auto& m : study.metrics)
+            result.columns.push_back({ QStringLiteral("S_") + m.first, QString(), 1.0, {} });
+        if (check)
+            for (const auto& m : study.metrics)
+                result.columns.push_back({ QStringLiteral("fd_") + m.first, QString(), 1.0, {} });
+        for (const auto& m : study.metrics)
+            result.textColumns.emplace_back(QStringLiteral("method_") + m.first, QStringList());
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+            result.labels << rows[r].parameter;
+            result.independent.push_back(static_cast<double>(r + 1));
+            result.columns[0].values.push_back(rows[r].nominalSi);
+            for (std::size_t m = 0; m < metricCount; ++m) {
+                result.columns[m + 1].values.push_back(rows[r].s[m]);
+                if (check)
+                    result.columns[m + 1 + metricCount].values.push_back(rows[r].fd[m]);
+                result.textColumns[m].second << (rows[r].exact[m] ? kCvodes : kFiniteDifference);
+                result.metrics.set(
+                    { .name = QStringLiteral("S.%1.%2").arg(study.metrics[m].first, rows[r].parameter),
+                        .value = rows[r].s[m],
+                        .unit = QStringLiteral("1") });
+            }
+        }
+    }
+
+    // The details: rankings, nominal values and methods per metric, the fallbacks from CVODES,
+    // the comparison of both methods when checking (and its metric check.max_rel_diff).
+    void describeSensitivities(const SensitivityStudy& study, const std::vector<Row>& rows,
+        const SensitivityMatrix& fdS, ExperimentResult& result, Diagnostics& notes)
+    {
+        const std::size_t metricCount = study.metricCount(), parameterCount = study.parameterCount();
+        const SensitivitySettings& settings = study.settings;
+        QJsonObject rankings, nominalJson, methods, checkJson;
+        QJsonArray fallbacks;
+        double maxRelDiff = -1.0;
+        int exactCount = 0;
+        for (std::size_t m = 0; m < metricCount; ++m) {
+            const QString& name = study.metrics[m].first;
+            std::vector<const Row*> order;
+            for (const auto& row : rows)
+                order.push_back(&row);
+            auto key = [m](const Row* r) { return std::isfinite(r->s[m]) ? std::abs(r->s[m]) : -1.0; };
+            std::stable_sort(order.begin(), order.end(), [&](const Row* a, const Row* b) {
+                return key(a) != key(b) ? key(a) > key(b) : a->parameter < b->parameter;
+            });
+            QJsonArray list;
+            for (const Row* r : order)
+                list.append(QJsonObject { { QStringLiteral("parameter"), r->parameter },
+                    { QStringLiteral("sensitivity"), jsonNumber(r->s[m]) } });
+            rankings.insert(name, list);
+            nominalJson.insert(name,
+                QJsonObject { { QStringLiteral("value"), jsonNumber(study.m0[m]) },
+                    { QStringLiteral("unit"), study.metrics[m].second } });
+            const auto& isExact = study.isExact[m];
+            const auto exactHere = static_cast<int>(std::count(isExact.begin(), isExact.end(), true));
+            exactCount += exactHere;
+            methods.insert(name,
+                exactHere == static_cast<int>(parameterCount) ? kCvodes
+                    : exactHere == 0                          ? kFiniteDifference
+                                                              : QStringLiteral("mixed"));
+            for (std::size_t j = 0; j < parameterCount; ++j)
+                if (!isExact[j] && settings.method != SensitivityMethod::FiniteDifference)
+                    fallbacks.append(QJsonObject { { QStringLiteral("metric"), name },
+                        { QStringLiteral("parameter"), study.chosen[j].name },
+                        { QStringLiteral("reason"), study.reasons[m][j] } });
+            if (!settings.check)
+                continue;
+            // The chart's scale: a sensitivity 1e-9 next to one of 1 needs no relative accuracy.
+            double scale = 0.0, diff = 0.0;
+            QJsonObject fd;
+            for (std::size_t j = 0; j < parameterCount; ++j) {
+                fd.insert(study.chosen[j].name, jsonNumber(fdS[m][j]));
+                if (!isExact[j] || !std::isfinite(study.exactS[m][j]) || !std::isfinite(fdS[m][j]))
+                    continue;
+                scale = std::max({ scale, std::abs(study.exactS[m][j]), std::abs(fdS[m][j]) });
+                diff = std::max(diff, std::abs(study.exactS[m][j] - fdS[m][j]));
+            }
+            const double relative
+                = scale > 0.0 ? diff / scale : (diff == 0.0 && exactHere > 0 ? 0.0 : kNotANumber);
+            if (std::isfinite(relative))
+                maxRelDiff = std::max(maxRelDiff, relative);
+            checkJson.insert(name,
+                QJsonObject { { QStringLiteral("maxRelDiff"), jsonNumber(relative) },
+                    { QStringLiteral("finiteDifference"), fd } });
+        }
+        if (settings.check) {
+            const double value = maxRelDiff >= 0.0 ? maxRelDiff : kNotANumber;
+            if (!(maxRelDiff >= 0.0))
+                notes.warning(
+                    study.where, QStringLiteral("check: no sensitivity was computed by both methods"));
+            result.metrics.set({ .name = QStringLiteral("check.max_rel_diff"),
+                .value = value,
+                .unit = QStringLiteral("1") });
+        }
+        const int total = static_cast<int>(metricCount * parameterCount);
+        result.details = QJsonObject { { QStringLiteral("child"), study.child.name },
+            { QStringLiteral("requestedMethod"), methodText(settings.method) },
+            { QStringLiteral("method"),
+                exactCount == total   ? kCvodes
+                    : exactCount == 0 ? kFiniteDifference
+                                      : QStringLiteral("mixed") },
+            { QStringLiteral("methods"), methods }, { QStringLiteral("nominal"), nominalJson },
+            { QStringLiteral("rankings"), rankings }, { QStringLiteral("skipped"), study.skipped } };
+        if (!study.differenced.empty())
+            result.details.insert(QStringLiteral("step"), study.h);
+        if (!fallbacks.isEmpty())
+            result.details.insert(QStringLiteral("fallbacks"), fallbacks);
+        if (!study.cvodesDetails.isEmpty())
+            result.details.insert(QStringLiteral("cvodes"), study.cvodesDetails);
+        if (settings.check)
+            result.details.insert(QStringLiteral("check"), checkJson);
+    }
+
+    // The ranked table from the sensitivities known (a live view: the pairs finished so far).
+    ExperimentResult assembleSensitivities(const SensitivityStudy& study, const SensitivityMatrix& fdS,
+        const std::vector<PointResult>& allPoints, Diagnostics notes)
+    {
+        const std::vector<Row> rows = rankedSensitivityRows(study, fdS);
+        ExperimentResult result;
+        result.experiment = study.experiment.name;
+        result.kind = study.experiment.kind;
+        fillSensitivityTable(study, rows, result);
+        describeSensitivities(study, rows, fdS, result, notes);
+        result.statistics = sumStatistics(allPoints);
+        result.statistics.steps += study.extraSteps;
+        result.statistics.rhsEvaluations += study.extraRhs;
+        result.notes = notes;
+        result.notes.append(collectNotes(allPoints));
+        return result;
+    }
+
+    // Runs 2k and 2k+1 move parameter differenced[k] up and down (feeding the live view); their
+    // differences; the runs are appended to `points`.
+    Result<SensitivityMatrix> runFiniteDifferences(const SensitivityStudy& study, ChildRuns& runs,
+        const QMap<QString, QString>& base, std::vector<PointResult>& points, LiveResult* live,
+        Diagnostics& notes)
+    {
+        runs.overrides.clear();
+        for (std::size_t j : study.differenced)
+            for (double sign : { 1.0, -1.0 }) {
+                QMap<QString, QString> o = base;
+                o.insert(study.chosen[j].name, exactText(study.chosen[j].nominal * (1.0 + sign * study.h)));
+                runs.overrides.push_back(o);
+            }
+        const auto partial = [&](const std::vector<int>& indices, const std::vector<PointResult>& moved) {
+            Diagnostics partialNotes = notes;
+            const auto fd = finiteDifferences(study, indices, moved, partialNotes);
+            std::vector<PointResult> all = points;
+            all.insert(all.end(), moved.begin(), moved.end());
+            return assembleSensitivities(study, fd, all, partialNotes);
+        };
+        LivePoints<PointResult> feed(live, partial({}, {}), static_cast<int>(runs.overrides.size()), partial);
+        runs.onPoint = feed.sink();
+        auto moved = runChildPoints(runs, study.where.text(), [&](int i) {
+            const auto& c = study.chosen[study.differenced[static_cast<std::size_t>(i / 2)]];
+            return QStringLiteral("%1 * (1 %2 %3)")
+                .arg(c.name, i % 2 ? QStringLiteral("-") : QStringLiteral("+"))
+                .arg(study.h);
+        });
+        feed.flush();
+        if (!moved)
+            return Result<SensitivityMatrix>(moved.errors());
+        std::vector<int> all(moved->size());
+        for (std::size_t i = 0; i < all.size(); ++i)
+            all[i] = static_cast<int>(i);
+        SensitivityMatrix fdS = finiteDifferences(study, all, moved.value(), notes);
+        points.insert(points.end(), moved.value().begin(), moved.value().end());
+        return fdS;
+    }
+
+} // namespace
+
 Result<ExperimentResult> runSensitivity(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live)
+    LiveResult* live, WorkerPool* pool)
 {
     const Subject where = Subject::experiment(experiment.name);
     Diagnostics notes;
@@ -279,12 +672,13 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     if (!model)
         return Result<ExperimentResult>(located(where, model.errors()));
 
-    QJsonArray skipped;
-    auto chosenParameters = chooseParameters(model->system.parameters, *settings, where, skipped);
+    SensitivityStudy study {
+        .experiment = experiment, .settings = settings.value(), .child = *child.value(), .where = where
+    };
+    auto chosenParameters = chooseParameters(model->system.parameters, *settings, where, study.skipped);
     if (!chosenParameters)
         return Result<ExperimentResult>(chosenParameters.errors());
-    const std::vector<Chosen> chosen = std::move(chosenParameters.value());
-    Diagnostics errors;
+    study.chosen = std::move(chosenParameters.value());
 
     ChildRuns runs;
     runs.project = &project;
@@ -294,6 +688,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     if (!threadNote.isEmpty())
         notes.warning(where, threadNote);
     runs.cancel = cancel;
+    runs.pool = pool;
     runs.sourceDirectory = sourceDirectory;
 
     // The nominal run first: its metrics say what there is to differentiate.
@@ -307,308 +702,30 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     auto chosenMetrics = chooseMetrics(nominal, *settings, child.value()->name, where);
     if (!chosenMetrics)
         return Result<ExperimentResult>(chosenMetrics.errors());
-    const std::vector<std::pair<QString, QString>> metrics = std::move(chosenMetrics->metrics);
-    const int rankColumn = chosenMetrics->rankColumn;
+    study.metrics = std::move(chosenMetrics->metrics);
+    study.rankColumn = chosenMetrics->rankColumn;
 
-    const std::size_t metricCount = metrics.size(), parameterCount = chosen.size();
-    std::vector<std::vector<double>> exactS(metricCount, std::vector<double>(parameterCount, kNotANumber));
-    std::vector<std::vector<bool>> isExact(metricCount, std::vector<bool>(parameterCount, false));
-    std::vector<std::vector<QString>> reasons(metricCount, std::vector<QString>(parameterCount));
-    std::vector<double> m0(metricCount);
+    const std::size_t metricCount = study.metricCount(), parameterCount = study.parameterCount();
+    study.exactS.assign(metricCount, std::vector<double>(parameterCount, kNotANumber));
+    study.isExact.assign(metricCount, std::vector<bool>(parameterCount, false));
+    study.reasons.assign(metricCount, std::vector<QString>(parameterCount));
+    study.m0.resize(metricCount);
     for (std::size_t m = 0; m < metricCount; ++m)
-        m0[m] = metricValue(nominal, metrics[m].first);
-    const Subject methodLocation = where.at(QStringLiteral("analysis.method"));
-    const bool strict = settings->method == SensitivityMethod::Cvodes;
-    QJsonObject cvodesDetails;
-    long extraSteps = 0, extraRhs = 0;
+        study.m0[m] = metricValue(nominal, study.metrics[m].first);
+    if (Diagnostics errors = exactSensitivities(study, model.value(), cancel, notes); errors.hasErrors())
+        return Result<ExperimentResult>(errors);
 
-    if (settings->method != SensitivityMethod::FiniteDifference) {
-        std::vector<int> indices;
-        std::vector<QString> names;
-        for (const auto& c : chosen)
-            indices.push_back(c.index);
-        for (const auto& m : metrics)
-            names.push_back(m.first);
-        ExactPlan plan = planExact(model.value(), *child.value(), indices, names);
-        if (!plan.stateSwitch.isEmpty() && plan.obstacle.isEmpty()) {
-            const QString message
-                = QStringLiteral("the equations of element '%1' switch on a model variable; the sensitivity "
-                                 "equations do not see the jumps at state-dependent switching times")
-                      .arg(plan.stateSwitch);
-            if (strict)
-                notes.warning(methodLocation, message + QStringLiteral(" (compare with \"check\": true)"));
-            else
-                plan.obstacle = message;
-        }
-        bool anyExact = false;
-        for (std::size_t m = 0; m < metricCount; ++m)
-            for (std::size_t j = 0; j < parameterCount; ++j) {
-                if (plan.exact(m, j)) {
-                    anyExact = true;
-                    continue;
-                }
-                reasons[m][j] = !plan.obstacle.isEmpty() ? plan.obstacle
-                    : !plan.metricObstacle[m].isEmpty()
-                    ? QStringLiteral("metric '%1': %2").arg(metrics[m].first, plan.metricObstacle[m])
-                    : QStringLiteral("parameter '%1': %2").arg(chosen[j].name, plan.parameterObstacle[j]);
-                if (strict)
-                    errors.error(methodLocation,
-                        QStringLiteral("CVODES cannot give the sensitivity of '%1' to '%2': %3")
-                            .arg(metrics[m].first, chosen[j].name, reasons[m][j]));
-            }
-        if (errors.hasErrors())
-            return Result<ExperimentResult>(errors);
-        if (anyExact) {
-            auto exact = runExact(model.value(), *child.value(), plan, cancel, where.text());
-            if (!exact && (strict || (cancel && cancel->load())))
-                return Result<ExperimentResult>(exact.errors());
-            if (!exact) {
-                notes.warning(methodLocation,
-                    QStringLiteral("CVODES with sensitivities failed, so finite differences were used: %1")
-                        .arg(exact.errors().items().front().message));
-                for (auto& row : reasons)
-                    for (auto& reason : row)
-                        if (reason.isEmpty())
-                            reason = QStringLiteral("CVODES with sensitivities failed");
-            } else {
-                for (std::size_t m = 0; m < metricCount; ++m)
-                    for (std::size_t j = 0; j < parameterCount; ++j) {
-                        const auto& d = exact->derivatives[m][j];
-                        if (!plan.exact(m, j))
-                            continue;
-                        if (!d) {
-                            reasons[m][j] = QStringLiteral("metric '%1': %2")
-                                                .arg(metrics[m].first, exact->reasons[m][j]);
-                            if (strict)
-                                errors.error(methodLocation,
-                                    QStringLiteral("CVODES cannot give the sensitivity of '%1' to '%2': %3")
-                                        .arg(metrics[m].first, chosen[j].name, reasons[m][j]));
-                            continue;
-                        }
-                        isExact[m][j] = true;
-                        exactS[m][j] = normalised(*d, chosen[j].nominalSi, m0[m], metrics[m].first,
-                            chosen[j].name, where.text(), notes);
-                    }
-                if (errors.hasErrors())
-                    return Result<ExperimentResult>(errors);
-                const auto& st = exact->statistics;
-                cvodesDetails = QJsonObject { { QStringLiteral("solver"), st.method },
-                    { QStringLiteral("linearSolver"), st.linearSolver },
-                    { QStringLiteral("steps"), static_cast<double>(st.steps) },
-                    { QStringLiteral("rhsEvaluations"), static_cast<double>(st.rhsEvaluations) },
-                    { QStringLiteral("sensitivityRhsEvaluations"),
-                        static_cast<double>(exact->sensitivityRhsEvaluations) } };
-                extraSteps = st.steps;
-                extraRhs = st.rhsEvaluations;
-            }
-        }
+    // Finite differences where CVODES gave nothing, or everywhere to check it.
+    study.h = settings->step;
+    study.differenced = parametersToDifference(study);
+    SensitivityMatrix fdS(metricCount, std::vector<double>(parameterCount, kNotANumber));
+    if (!study.differenced.empty()) {
+        auto differences = runFiniteDifferences(study, runs, base, points, live, notes);
+        if (!differences)
+            return Result<ExperimentResult>(differences.errors());
+        fdS = std::move(differences.value());
     }
-
-    // Finite differences where CVODES gave nothing, or everywhere to check it: runs 2k and
-    // 2k+1 of the batch move parameter differenced[k] up and down.
-    const double h = settings->step;
-    std::vector<std::size_t> differenced;
-    for (std::size_t j = 0; j < parameterCount; ++j) {
-        bool need = settings->check || settings->method == SensitivityMethod::FiniteDifference;
-        for (std::size_t m = 0; m < metricCount && !need; ++m)
-            need = !isExact[m][j];
-        if (need)
-            differenced.push_back(j);
-    }
-    // The finite differences of the pairs finished among `moved` (runs 2k and 2k+1 move
-    // parameter differenced[k]); undefined ones are reported into `into`.
-    const auto differences = [&](const std::vector<int>& indices, const std::vector<PointResult>& moved,
-                                 Diagnostics& into) {
-        std::vector<std::vector<double>> fd(metricCount, std::vector<double>(parameterCount, kNotANumber));
-        std::map<int, const PointResult*> byIndex;
-        for (std::size_t i = 0; i < indices.size() && i < moved.size(); ++i)
-            byIndex[indices[i]] = &moved[i];
-        for (std::size_t k = 0; k < differenced.size(); ++k) {
-            const auto up = byIndex.find(static_cast<int>(2 * k));
-            const auto down = byIndex.find(static_cast<int>(2 * k + 1));
-            if (up == byIndex.end() || down == byIndex.end())
-                continue;
-            const std::size_t j = differenced[k];
-            for (std::size_t m = 0; m < metricCount; ++m) {
-                const double a = metricValue(*up->second, metrics[m].first);
-                const double b = metricValue(*down->second, metrics[m].first);
-                Diagnostics quiet; // an undefined S is reported once, for the value that is used
-                fd[m][j] = normalised((a - b) / (2.0 * h * chosen[j].nominalSi), chosen[j].nominalSi, m0[m],
-                    metrics[m].first, chosen[j].name, where.text(), isExact[m][j] ? quiet : into);
-            }
-        }
-        return fd;
-    };
-    // The ranked table from the sensitivities known (a live view: the pairs finished so far).
-    const auto assemble = [&](const std::vector<std::vector<double>>& fdS,
-                              const std::vector<PointResult>& allPoints, Diagnostics notes) {
-        std::vector<Row> rows;
-        for (std::size_t j = 0; j < parameterCount; ++j) {
-            Row row { chosen[j].name, chosen[j].nominalSi, {}, {}, {}, -1.0 };
-            for (std::size_t m = 0; m < metricCount; ++m) {
-                row.s.push_back(isExact[m][j] ? exactS[m][j] : fdS[m][j]);
-                row.fd.push_back(fdS[m][j]);
-                row.exact.push_back(isExact[m][j]);
-            }
-            for (std::size_t m = 0; m < row.s.size(); ++m)
-                if ((rankColumn < 0 || static_cast<int>(m) == rankColumn) && std::isfinite(row.s[m]))
-                    row.key = std::max(row.key, std::abs(row.s[m]));
-            rows.push_back(std::move(row));
-        }
-        auto byKey = [](const Row& a, const Row& b) {
-            return a.key != b.key ? a.key > b.key : a.parameter < b.parameter;
-        };
-        std::sort(rows.begin(), rows.end(), byKey);
-
-        ExperimentResult result;
-        result.experiment = experiment.name;
-        result.kind = experiment.kind;
-        result.labelName = QStringLiteral("parameter");
-        result.independentName = QStringLiteral("rank");
-        result.independentUnit = QString();
-        result.columns.push_back({ QStringLiteral("nominal"), QString(), 1.0, {} });
-        for (const auto& m : metrics)
-            result.columns.push_back({ QStringLiteral("S_") + m.first, QString(), 1.0, {} });
-        if (settings->check)
-            for (const auto& m : metrics)
-                result.columns.push_back({ QStringLiteral("fd_") + m.first, QString(), 1.0, {} });
-        for (const auto& m : metrics)
-            result.textColumns.emplace_back(QStringLiteral("method_") + m.first, QStringList());
-        for (std::size_t r = 0; r < rows.size(); ++r) {
-            result.labels << rows[r].parameter;
-            result.independent.push_back(static_cast<double>(r + 1));
-            result.columns[0].values.push_back(rows[r].nominalSi);
-            for (std::size_t m = 0; m < metricCount; ++m) {
-                result.columns[m + 1].values.push_back(rows[r].s[m]);
-                if (settings->check)
-                    result.columns[m + 1 + metricCount].values.push_back(rows[r].fd[m]);
-                result.textColumns[m].second << (rows[r].exact[m] ? kCvodes : kFiniteDifference);
-                result.metrics.set(
-                    { .name = QStringLiteral("S.%1.%2").arg(metrics[m].first, rows[r].parameter),
-                        .value = rows[r].s[m],
-                        .unit = QStringLiteral("1") });
-            }
-        }
-
-        QJsonObject rankings, nominalJson, methods, checkJson;
-        QJsonArray fallbacks;
-        double maxRelDiff = -1.0;
-        int exactCount = 0;
-        for (std::size_t m = 0; m < metricCount; ++m) {
-            const QString& name = metrics[m].first;
-            std::vector<const Row*> order;
-            for (const auto& row : rows)
-                order.push_back(&row);
-            auto key = [m](const Row* r) { return std::isfinite(r->s[m]) ? std::abs(r->s[m]) : -1.0; };
-            std::stable_sort(order.begin(), order.end(), [&](const Row* a, const Row* b) {
-                return key(a) != key(b) ? key(a) > key(b) : a->parameter < b->parameter;
-            });
-            QJsonArray list;
-            for (const Row* r : order)
-                list.append(QJsonObject { { QStringLiteral("parameter"), r->parameter },
-                    { QStringLiteral("sensitivity"), jsonNumber(r->s[m]) } });
-            rankings.insert(name, list);
-            nominalJson.insert(name,
-                QJsonObject { { QStringLiteral("value"), jsonNumber(m0[m]) },
-                    { QStringLiteral("unit"), metrics[m].second } });
-            const auto exactHere = static_cast<int>(std::count(isExact[m].begin(), isExact[m].end(), true));
-            exactCount += exactHere;
-            methods.insert(name,
-                exactHere == static_cast<int>(parameterCount) ? kCvodes
-                    : exactHere == 0                          ? kFiniteDifference
-                                                              : QStringLiteral("mixed"));
-            for (std::size_t j = 0; j < parameterCount; ++j)
-                if (!isExact[m][j] && settings->method != SensitivityMethod::FiniteDifference)
-                    fallbacks.append(QJsonObject { { QStringLiteral("metric"), name },
-                        { QStringLiteral("parameter"), chosen[j].name },
-                        { QStringLiteral("reason"), reasons[m][j] } });
-            if (!settings->check)
-                continue;
-            // The chart's scale: a sensitivity 1e-9 next to one of 1 needs no relative accuracy.
-            double scale = 0.0, diff = 0.0;
-            QJsonObject fd;
-            for (std::size_t j = 0; j < parameterCount; ++j) {
-                fd.insert(chosen[j].name, jsonNumber(fdS[m][j]));
-                if (!isExact[m][j] || !std::isfinite(exactS[m][j]) || !std::isfinite(fdS[m][j]))
-                    continue;
-                scale = std::max({ scale, std::abs(exactS[m][j]), std::abs(fdS[m][j]) });
-                diff = std::max(diff, std::abs(exactS[m][j] - fdS[m][j]));
-            }
-            const double relative
-                = scale > 0.0 ? diff / scale : (diff == 0.0 && exactHere > 0 ? 0.0 : kNotANumber);
-            if (std::isfinite(relative))
-                maxRelDiff = std::max(maxRelDiff, relative);
-            checkJson.insert(name,
-                QJsonObject { { QStringLiteral("maxRelDiff"), jsonNumber(relative) },
-                    { QStringLiteral("finiteDifference"), fd } });
-        }
-        if (settings->check) {
-            const double value = maxRelDiff >= 0.0 ? maxRelDiff : kNotANumber;
-            if (!(maxRelDiff >= 0.0))
-                notes.warning(where, QStringLiteral("check: no sensitivity was computed by both methods"));
-            result.metrics.set({ .name = QStringLiteral("check.max_rel_diff"),
-                .value = value,
-                .unit = QStringLiteral("1") });
-        }
-        const int total = static_cast<int>(metricCount * parameterCount);
-        result.details = QJsonObject { { QStringLiteral("child"), child.value()->name },
-            { QStringLiteral("requestedMethod"), methodText(settings->method) },
-            { QStringLiteral("method"),
-                exactCount == total   ? kCvodes
-                    : exactCount == 0 ? kFiniteDifference
-                                      : QStringLiteral("mixed") },
-            { QStringLiteral("methods"), methods }, { QStringLiteral("nominal"), nominalJson },
-            { QStringLiteral("rankings"), rankings }, { QStringLiteral("skipped"), skipped } };
-        if (!differenced.empty())
-            result.details.insert(QStringLiteral("step"), h);
-        if (!fallbacks.isEmpty())
-            result.details.insert(QStringLiteral("fallbacks"), fallbacks);
-        if (!cvodesDetails.isEmpty())
-            result.details.insert(QStringLiteral("cvodes"), cvodesDetails);
-        if (settings->check)
-            result.details.insert(QStringLiteral("check"), checkJson);
-        result.statistics = sumStatistics(allPoints);
-        result.statistics.steps += extraSteps;
-        result.statistics.rhsEvaluations += extraRhs;
-        result.notes = notes;
-        result.notes.append(collectNotes(allPoints));
-        return result;
-    };
-
-    std::vector<std::vector<double>> fdS(metricCount, std::vector<double>(parameterCount, kNotANumber));
-    if (!differenced.empty()) {
-        runs.overrides.clear();
-        for (std::size_t j : differenced)
-            for (double sign : { 1.0, -1.0 }) {
-                QMap<QString, QString> o = base;
-                o.insert(chosen[j].name, exactText(chosen[j].nominal * (1.0 + sign * h)));
-                runs.overrides.push_back(o);
-            }
-        const auto partial = [&](const std::vector<int>& indices, const std::vector<PointResult>& moved) {
-            Diagnostics partialNotes = notes;
-            const auto fd = differences(indices, moved, partialNotes);
-            std::vector<PointResult> all = points;
-            all.insert(all.end(), moved.begin(), moved.end());
-            return assemble(fd, all, partialNotes);
-        };
-        LivePoints<PointResult> feed(live, partial({}, {}), static_cast<int>(runs.overrides.size()), partial);
-        runs.onPoint = feed.sink();
-        auto moved = runChildPoints(runs, where.text(), [&](int i) {
-            const auto& c = chosen[differenced[static_cast<std::size_t>(i / 2)]];
-            return QStringLiteral("%1 * (1 %2 %3)")
-                .arg(c.name, i % 2 ? QStringLiteral("-") : QStringLiteral("+"))
-                .arg(h);
-        });
-        feed.flush();
-        if (!moved)
-            return Result<ExperimentResult>(moved.errors());
-        std::vector<int> all(moved->size());
-        for (std::size_t i = 0; i < all.size(); ++i)
-            all[i] = static_cast<int>(i);
-        fdS = differences(all, moved.value(), notes);
-        points.insert(points.end(), moved.value().begin(), moved.value().end());
-    }
-    return assemble(fdS, points, notes);
+    return assembleSensitivities(study, fdS, points, notes);
 }
 
 } // namespace paynter::analysis

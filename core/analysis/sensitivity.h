@@ -61,6 +61,6 @@ Result<SensitivitySettings> readSensitivitySettings(const Experiment& experiment
 // parameter's pair at a time (the exact sensitivities arrive with the first).
 Result<ExperimentResult> runSensitivity(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live = nullptr);
+    LiveResult* live = nullptr, WorkerPool* pool = nullptr);
 
 } // namespace paynter::analysis

@@ -159,7 +159,7 @@ namespace {
 
 Result<ExperimentResult> runVariants(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live)
+    LiveResult* live, WorkerPool* pool)
 {
     const Subject where = Subject::experiment(experiment.name);
     Diagnostics notes;
@@ -188,6 +188,7 @@ Result<ExperimentResult> runVariants(const Project& project, const Experiment& e
     if (!threadNote.isEmpty())
         notes.warning(where, threadNote);
     runs.cancel = cancel;
+    runs.pool = pool;
     runs.sourceDirectory = sourceDirectory;
     const auto assemble = [&](const std::vector<int>& indices, const std::vector<PointResult>& done) {
         return assembleVariants(experiment, settings, child.value()->kind, notes, indices, done);

@@ -37,6 +37,6 @@ Result<VariantSettings> readVariantSettings(const Experiment& experiment, Diagno
 // `live`, when given, receives the partial result (the variants finished so far) as they finish.
 Result<ExperimentResult> runVariants(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live = nullptr);
+    LiveResult* live = nullptr, WorkerPool* pool = nullptr);
 
 } // namespace paynter::analysis

@@ -216,7 +216,7 @@ namespace {
 
 Result<ExperimentResult> runWorkspace(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live)
+    LiveResult* live, WorkerPool* pool)
 {
     const Subject where = Subject::experiment(experiment.name);
     Diagnostics notes;
@@ -245,6 +245,8 @@ Result<ExperimentResult> runWorkspace(const Project& project, const Experiment& 
     const int threads = workerCount(experiment.analysis, &threadNote);
     if (!threadNote.isEmpty())
         notes.warning(where, threadNote);
+    std::optional<WorkerPool> ownPool; // when the workspace is the outermost study of the run
+    WorkerPool& workers = pool ? *pool : ownPool.emplace(threads);
     std::vector<int> all(axes.size());
     for (std::size_t i = 0; i < all.size(); ++i)
         all[i] = static_cast<int>(i);
@@ -258,11 +260,16 @@ Result<ExperimentResult> runWorkspace(const Project& project, const Experiment& 
         return empty;
     };
     LivePoints<ExperimentResult> feed(live, assemble({}, {}), static_cast<int>(axes.size()), assemble);
-    const bool complete = parallelFor(
-        static_cast<int>(axes.size()), threads,
+    const bool complete = workers.parallelFor(
+        static_cast<int>(axes.size()),
         [&](int i) {
             const auto k = static_cast<std::size_t>(i);
-            auto r = runExperiment(project, *children[k], base, cancel, sourceDirectory);
+            auto r = runExperiment(kinds::RunContext { .project = project,
+                                       .overrides = base,
+                                       .cancel = cancel,
+                                       .sourceDirectory = sourceDirectory,
+                                       .pool = &workers },
+                *children[k]);
             if (r) {
                 results[k] = std::move(r.value());
                 feed.add(i, *results[k]);

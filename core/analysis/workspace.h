@@ -31,6 +31,6 @@ Result<std::vector<WorkspaceAxis>> readWorkspaceSettings(const Experiment& exper
 // `live`, when given, receives the box of the axes finished so far as each axis finishes.
 Result<ExperimentResult> runWorkspace(const Project& project, const Experiment& experiment,
     const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
-    LiveResult* live = nullptr);
+    LiveResult* live = nullptr, WorkerPool* pool = nullptr);
 
 } // namespace paynter::analysis

@@ -235,9 +235,25 @@ namespace {
                 }
                 return true;
             }
-            default:
-                return true;
+            case K::C:
+            case K::I:
+            case K::R:
+            case K::Constant:
+            case K::Step:
+            case K::Ramp:
+            case K::Sine:
+            case K::CycloidalStep:
+            case K::Chirp:
+            case K::Table:
+            case K::Gain:
+            case K::Sum:
+            case K::Product:
+            case K::Integrator:
+            case K::Sensor:
+            case K::Submodel:
+                return true; // nothing to propagate from these
             }
+            return true; // not a kind
         }
 
         QString neighbours(int e) const

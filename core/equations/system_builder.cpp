@@ -344,7 +344,19 @@ namespace {
             case K::OneJunction:
                 buildJunction(element);
                 break;
-            default:
+            case K::Constant:
+            case K::Step:
+            case K::Ramp:
+            case K::Sine:
+            case K::CycloidalStep:
+            case K::Chirp:
+            case K::Table:
+            case K::Gain:
+            case K::Sum:
+            case K::Product:
+            case K::Integrator:
+            case K::Sensor:
+            case K::Submodel:
                 break;
             }
         }
@@ -630,7 +642,20 @@ namespace {
             case K::Sensor:
                 buildSensor(element, out);
                 break;
-            default:
+            case K::Se:
+            case K::Sf:
+            case K::MSe:
+            case K::MSf:
+            case K::C:
+            case K::I:
+            case K::R:
+            case K::TF:
+            case K::MTF:
+            case K::GY:
+            case K::MGY:
+            case K::ZeroJunction:
+            case K::OneJunction:
+            case K::Submodel:
                 break;
             }
         }

@@ -21,6 +21,7 @@ namespace paynter {
 class LiveResult;
 
 namespace analysis {
+    class WorkerPool;
     struct PlotSpec;
     struct PointPlan;
     struct PointResult;
@@ -30,13 +31,17 @@ namespace kinds {
 
     // What every kind's run receives: the project, the caller's overrides (--set, a study's
     // point), a flag that stops it, the project file's folder (for data files and library
-    // components) and a live view to feed (may be nullptr).
+    // components), a live view to feed (may be nullptr) and the run's worker threads. The pool
+    // (core/analysis/worker_pool.h) belongs to whoever made it; a study given none makes one
+    // of its own `threads` (the outermost study of a run) and hands it to its children, so
+    // nested studies share it and never start threads of their own.
     struct RunContext {
         const Project& project;
         QMap<QString, QString> overrides {};
         const std::atomic<bool>* cancel = nullptr;
         QString sourceDirectory {};
         LiveResult* live = nullptr;
+        analysis::WorkerPool* pool = nullptr;
     };
 
     // The part of a study that splits into shards (core/analysis/shard.h): its points, and the

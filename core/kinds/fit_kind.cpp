@@ -43,7 +43,8 @@ ExperimentKind fitKind()
         .check = checkFit,
         .run =
             [](const RunContext& c, const Experiment& e) {
-                return analysis::runFit(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+                return analysis::runFit(
+                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live, c.pool);
             },
         .plot = analysis::fitPlot,
     };

@@ -34,7 +34,7 @@ ExperimentKind monteCarloKind()
         .run =
             [](const RunContext& c, const Experiment& e) {
                 return analysis::runMonteCarlo(
-                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live, c.pool);
             },
         .plot = analysis::monteCarloPlot,
         .shards = { analysis::planMonteCarlo, analysis::aggregateMonteCarlo },

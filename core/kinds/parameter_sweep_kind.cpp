@@ -34,7 +34,7 @@ ExperimentKind parameterSweepKind()
         .run =
             [](const RunContext& c, const Experiment& e) {
                 return analysis::runParameterSweep(
-                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live, c.pool);
             },
         .plot = analysis::parameterSweepPlot,
         .shards = { analysis::planParameterSweep, analysis::aggregateParameterSweep },

@@ -52,7 +52,7 @@ Result<ExperimentResult> runExperiment(const kinds::RunContext& context, const E
     Experiment selected = experiment;
     selected.model.clear();
     const kinds::RunContext flatContext { **flat, context.overrides, context.cancel, context.sourceDirectory,
-        context.live };
+        context.live, context.pool };
     return kind.value()->run(flatContext, selected);
 }
 
@@ -81,7 +81,7 @@ Diagnostics checkExperiment(const kinds::RunContext& context, const Experiment& 
     Experiment selected = experiment;
     selected.model.clear();
     const kinds::RunContext flatContext { **flat, context.overrides, context.cancel, context.sourceDirectory,
-        context.live };
+        context.live, context.pool };
     found.append(kind.value()->check(flatContext, selected));
     return found;
 }

@@ -19,7 +19,7 @@ ExperimentKind sensitivityKind()
         .run =
             [](const RunContext& c, const Experiment& e) {
                 return analysis::runSensitivity(
-                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live, c.pool);
             },
         .plot = analysis::sensitivityPlot,
     };

@@ -17,7 +17,8 @@ ExperimentKind variantsKind()
               const Experiment& e) { return checkSettingsAndChild(c, e, analysis::readVariantSettings); },
         .run =
             [](const RunContext& c, const Experiment& e) {
-                return analysis::runVariants(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+                return analysis::runVariants(
+                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live, c.pool);
             },
         .plot = analysis::variantsPlot,
     };

@@ -37,7 +37,8 @@ ExperimentKind workspaceKind()
         .check = checkWorkspace,
         .run =
             [](const RunContext& c, const Experiment& e) {
-                return analysis::runWorkspace(c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live);
+                return analysis::runWorkspace(
+                    c.project, e, c.overrides, c.cancel, c.sourceDirectory, c.live, c.pool);
             },
         .plot = analysis::workspacePlot,
     };

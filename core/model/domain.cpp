@@ -73,88 +73,114 @@ std::optional<Domain> DomainAssignment::of(BondId bond) const
     return it == bonds.end() ? std::nullopt : it->second;
 }
 
-// NOLINTNEXTLINE(readability-function-size): too long, to be split into named steps
-Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimension& parameterDimension)
-{
-    std::vector<BondId> bondIds;
-    std::map<BondId, std::size_t> position;
-    for (const auto& [id, bond] : graph.bonds) {
-        position[id] = bondIds.size();
-        bondIds.push_back(id);
-    }
-    // Which bond sits at each element port.
-    std::map<ElementId, std::vector<std::pair<QString, std::size_t>>> portsOf;
-    for (const auto& [id, bond] : graph.bonds) {
-        portsOf[bond.from.element].emplace_back(bond.from.port, position[id]);
-        portsOf[bond.to.element].emplace_back(bond.to.port, position[id]);
-    }
-    Clusters clusters(bondIds.size());
-    for (const auto& [id, element] : graph.elements)
-        if (isJunction(element.kind)) {
-            const auto& ports = portsOf[id];
-            for (std::size_t i = 1; i < ports.size(); ++i)
-                clusters.join(ports[0].second, ports[i].second);
-        }
+namespace {
 
-    Diagnostics errors;
-    std::map<std::size_t, std::vector<Statement>> statements; // cluster root -> statements
-    const auto bondAt = [&](ElementId id, const QString& port) -> std::optional<std::size_t> {
-        for (const auto& [name, bond] : portsOf[id])
-            if (port.isEmpty() || name == port)
-                return bond;
-        return std::nullopt;
-    };
-    const auto state = [&](const Element& element, const QString& key, const QString& port) {
-        const auto setting = element.settings.constFind(key);
-        if (setting == element.settings.constEnd())
-            return;
-        const std::optional<Domain> domain = domainFromName(*setting);
-        if (!domain) {
-            errors.error(QStringLiteral("element %1").arg(quoted(element.name)),
-                QStringLiteral("setting '%1': unknown domain %2; expected one of: %3")
-                    .arg(key, quoted(*setting), domainNames().join(QStringLiteral(", "))));
-            return;
-        }
-        if (const auto bond = bondAt(element.id, port))
-            statements[clusters.find(*bond)].push_back({ *domain, element.name, true, {} });
-    };
-    for (const auto& [id, element] : graph.elements) {
-        if (isSignalBlock(element.kind))
-            continue;
-        if (isTwoPort(element.kind)) {
-            const bool sided = element.settings.contains(QStringLiteral("domain1"))
-                || element.settings.contains(QStringLiteral("domain2"));
-            state(
-                element, sided ? QStringLiteral("domain1") : QStringLiteral("domain"), QStringLiteral("p1"));
-            state(
-                element, sided ? QStringLiteral("domain2") : QStringLiteral("domain"), QStringLiteral("p2"));
-        } else {
-            state(element, QStringLiteral("domain"), QString());
-        }
-    }
-    if (errors.hasErrors())
-        return errors;
+    // The bonds in id order, the bond at each element port, and the clusters of bonds joined
+    // through junctions (which share one domain).
+    struct DomainBondTopology {
+        std::vector<BondId> bondIds;
+        std::map<ElementId, std::vector<std::pair<QString, std::size_t>>> portsOf; // port name, bond position
+        Clusters clusters { 0 };
 
-    DomainAssignment result;
-    std::map<std::size_t, Domain> decided;
-    for (const auto& [root, list] : statements) {
-        for (const Statement& s : list)
-            if (s.domain != list.front().domain) {
-                errors.error(QStringLiteral("element %1").arg(quoted(s.element)),
-                    QStringLiteral("domain %1 conflicts with domain %2 stated by element %3; they are joined "
-                                   "through junctions")
-                        .arg(quoted(QLatin1String(domainInfo(s.domain).name)),
-                            quoted(QLatin1String(domainInfo(list.front().domain).name)),
-                            quoted(list.front().element)));
-                break;
+        // The bond at an element's port (any port when `port` is empty).
+        std::optional<std::size_t> bondAt(ElementId id, const QString& port) const
+        {
+            const auto ports = portsOf.find(id);
+            if (ports == portsOf.end())
+                return std::nullopt;
+            for (const auto& [name, bond] : ports->second)
+                if (port.isEmpty() || name == port)
+                    return bond;
+            return std::nullopt;
+        }
+    };
+
+    DomainBondTopology domainBondTopology(const Graph& graph)
+    {
+        DomainBondTopology topology;
+        std::map<BondId, std::size_t> position;
+        for (const auto& [id, bond] : graph.bonds) {
+            position[id] = topology.bondIds.size();
+            topology.bondIds.push_back(id);
+        }
+        for (const auto& [id, bond] : graph.bonds) {
+            topology.portsOf[bond.from.element].emplace_back(bond.from.port, position[id]);
+            topology.portsOf[bond.to.element].emplace_back(bond.to.port, position[id]);
+        }
+        topology.clusters = Clusters(topology.bondIds.size());
+        for (const auto& [id, element] : graph.elements)
+            if (isJunction(element.kind)) {
+                const auto& ports = topology.portsOf[id];
+                for (std::size_t i = 1; i < ports.size(); ++i)
+                    topology.clusters.join(ports[0].second, ports[i].second);
             }
-        decided[root] = list.front().domain;
+        return topology;
     }
-    if (errors.hasErrors())
-        return errors;
 
-    // What unstated clusters' parameters imply.
-    if (parameterDimension) {
+    using DomainStatements = std::map<std::size_t, std::vector<Statement>>; // cluster root -> statements
+
+    // The domains elements state with their settings `domain` (`domain1`, `domain2` at the two
+    // sides of a two-port), by cluster; an unknown domain name is an error.
+    DomainStatements statedDomains(const Graph& graph, DomainBondTopology& topology, Diagnostics& errors)
+    {
+        DomainStatements statements;
+        const auto state = [&](const Element& element, const QString& key, const QString& port) {
+            const auto setting = element.settings.constFind(key);
+            if (setting == element.settings.constEnd())
+                return;
+            const std::optional<Domain> domain = domainFromName(*setting);
+            if (!domain) {
+                errors.error(QStringLiteral("element %1").arg(quoted(element.name)),
+                    QStringLiteral("setting '%1': unknown domain %2; expected one of: %3")
+                        .arg(key, quoted(*setting), domainNames().join(QStringLiteral(", "))));
+                return;
+            }
+            if (const auto bond = topology.bondAt(element.id, port))
+                statements[topology.clusters.find(*bond)].push_back({ *domain, element.name, true, {} });
+        };
+        for (const auto& [id, element] : graph.elements) {
+            if (isSignalBlock(element.kind))
+                continue;
+            if (isTwoPort(element.kind)) {
+                const bool sided = element.settings.contains(QStringLiteral("domain1"))
+                    || element.settings.contains(QStringLiteral("domain2"));
+                state(element, sided ? QStringLiteral("domain1") : QStringLiteral("domain"),
+                    QStringLiteral("p1"));
+                state(element, sided ? QStringLiteral("domain2") : QStringLiteral("domain"),
+                    QStringLiteral("p2"));
+            } else {
+                state(element, QStringLiteral("domain"), QString());
+            }
+        }
+        return statements;
+    }
+
+    // Each cluster's stated domain; two different ones in a cluster are an error.
+    std::map<std::size_t, Domain> decideStatedDomains(const DomainStatements& statements, Diagnostics& errors)
+    {
+        std::map<std::size_t, Domain> decided;
+        for (const auto& [root, list] : statements) {
+            for (const Statement& s : list)
+                if (s.domain != list.front().domain) {
+                    errors.error(QStringLiteral("element %1").arg(quoted(s.element)),
+                        QStringLiteral(
+                            "domain %1 conflicts with domain %2 stated by element %3; they are joined "
+                            "through junctions")
+                            .arg(quoted(QLatin1String(domainInfo(s.domain).name)),
+                                quoted(QLatin1String(domainInfo(list.front().domain).name)),
+                                quoted(list.front().element)));
+                    break;
+                }
+            decided[root] = list.front().domain;
+        }
+        return decided;
+    }
+
+    // The domains that the units of one-port elements' parameters imply for clusters no element
+    // states a domain for (a C of 1/k in m/N is mechanical), by cluster.
+    DomainStatements domainsImpliedByUnits(const Graph& graph, DomainBondTopology& topology,
+        const ParameterDimension& parameterDimension, const std::map<std::size_t, Domain>& decided)
+    {
         using Which = units::Dimension (DomainInfo::*)() const;
         struct Implication {
             ElementKind kind;
@@ -168,7 +194,7 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
             { ElementKind::I, "p0", &DomainInfo::momentum },
             { ElementKind::R, "R", &DomainInfo::resistance },
         };
-        std::map<std::size_t, std::vector<Statement>> implied;
+        DomainStatements implied;
         const auto imply = [&](const Element& element, const QString& parameter, std::vector<Domain> matches,
                                std::size_t root) {
             if (matches.size() != 1)
@@ -183,10 +209,10 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
             const Element& element = entry.second;
             if (kindInfo(element.kind).ports != PortArity::OnePort)
                 continue;
-            const auto bond = bondAt(id, QString());
-            if (!bond || decided.contains(clusters.find(*bond)))
+            const auto bond = topology.bondAt(id, QString());
+            if (!bond || decided.contains(topology.clusters.find(*bond)))
                 continue;
-            const std::size_t root = clusters.find(*bond);
+            const std::size_t root = topology.clusters.find(*bond);
             for (const auto& i : implications)
                 if (i.kind == element.kind)
                     if (const auto d = parameterDimension(element, QLatin1String(i.parameter)))
@@ -207,12 +233,19 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
             if (element.kind == ElementKind::Sf)
                 sourceDimension("flow", &DomainInfo::flow);
         }
+        return implied;
+    }
+
+    // Decides the clusters whose implied domains agree; disagreeing ones are problems.
+    void decideImpliedDomains(
+        const DomainStatements& implied, std::map<std::size_t, Domain>& decided, Diagnostics& problems)
+    {
         for (const auto& [root, list] : implied) {
             bool agree = true;
             for (const Statement& s : list)
                 if (s.domain != list.front().domain) {
                     agree = false;
-                    result.problems.error(QStringLiteral("element %1").arg(quoted(s.element)),
+                    problems.error(QStringLiteral("element %1").arg(quoted(s.element)),
                         QStringLiteral(
                             "its parameters say %1 (%2) but element %3 joined to it through junctions says "
                             "%4 (%5); "
@@ -227,30 +260,53 @@ Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimens
         }
     }
 
-    std::map<std::size_t, QStringList> unresolved;
-    for (std::size_t i = 0; i < bondIds.size(); ++i) {
-        const std::size_t root = clusters.find(i);
-        const auto found = decided.find(root);
-        result.bonds[bondIds[i]]
-            = found == decided.end() ? std::nullopt : std::optional<Domain>(found->second);
-        if (found == decided.end()) {
-            const Bond& bond = graph.bonds.at(bondIds[i]);
-            for (ElementId end : { bond.from.element, bond.to.element })
-                if (const Element* e = graph.element(end); e && !unresolved[root].contains(e->name))
-                    unresolved[root] << e->name;
+    // Every bond's domain (its cluster's, or none), and a note per cluster left without one.
+    void assignClusterDomains(const Graph& graph, DomainBondTopology& topology,
+        const std::map<std::size_t, Domain>& decided, DomainAssignment& result)
+    {
+        std::map<std::size_t, QStringList> unresolved;
+        for (std::size_t i = 0; i < topology.bondIds.size(); ++i) {
+            const std::size_t root = topology.clusters.find(i);
+            const auto found = decided.find(root);
+            result.bonds[topology.bondIds[i]]
+                = found == decided.end() ? std::nullopt : std::optional<Domain>(found->second);
+            if (found == decided.end()) {
+                const Bond& bond = graph.bonds.at(topology.bondIds[i]);
+                for (ElementId end : { bond.from.element, bond.to.element })
+                    if (const Element* e = graph.element(end); e && !unresolved[root].contains(e->name))
+                        unresolved[root] << e->name;
+            }
+        }
+        for (auto& [root, names] : unresolved) {
+            const QString first = names.front();
+            QStringList shown = names.mid(0, 4);
+            if (names.size() > 4)
+                shown << QStringLiteral("...");
+            result.notes.warning(QStringLiteral("element %1").arg(quoted(first)),
+                QStringLiteral(
+                    "the domain of the bonds joining %1 is neither stated nor implied by units; treated as "
+                    "generic and not checked (state it with the setting 'domain')")
+                    .arg(shown.join(QStringLiteral(", "))));
         }
     }
-    for (auto& [root, names] : unresolved) {
-        const QString first = names.front();
-        QStringList shown = names.mid(0, 4);
-        if (names.size() > 4)
-            shown << QStringLiteral("...");
-        result.notes.warning(QStringLiteral("element %1").arg(quoted(first)),
-            QStringLiteral(
-                "the domain of the bonds joining %1 is neither stated nor implied by units; treated as "
-                "generic and not checked (state it with the setting 'domain')")
-                .arg(shown.join(QStringLiteral(", "))));
-    }
+
+} // namespace
+
+Result<DomainAssignment> assignDomains(const Graph& graph, const ParameterDimension& parameterDimension)
+{
+    DomainBondTopology topology = domainBondTopology(graph);
+    Diagnostics errors;
+    const DomainStatements statements = statedDomains(graph, topology, errors);
+    if (errors.hasErrors())
+        return errors;
+    std::map<std::size_t, Domain> decided = decideStatedDomains(statements, errors);
+    if (errors.hasErrors())
+        return errors;
+    DomainAssignment result;
+    if (parameterDimension)
+        decideImpliedDomains(
+            domainsImpliedByUnits(graph, topology, parameterDimension, decided), decided, result.problems);
+    assignClusterDomains(graph, topology, decided, result);
     return result;
 }
 

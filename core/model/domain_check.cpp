@@ -203,7 +203,20 @@ namespace {
                 if (parameter == QLatin1String("rise_time"))
                     return signal(dim::time, "s");
                 break;
-            default:
+            case K::MSe:
+            case K::MSf:
+            case K::MTF:
+            case K::MGY:
+            case K::ZeroJunction:
+            case K::OneJunction:
+            case K::Constant:
+            case K::Table:
+            case K::Gain:
+            case K::Sum:
+            case K::Product:
+            case K::Integrator:
+            case K::Sensor:
+            case K::Submodel:
                 break;
             }
             return std::nullopt;

@@ -6,7 +6,84 @@ namespace paynter {
 
 namespace {
 
-    std::vector<ElementKindInfo> makeTable()
+    // A kind's row in the table below. No default: a kind added to the enum is a -Wswitch
+    // error here until it has its row.
+    constexpr std::size_t tableRow(ElementKind kind)
+    {
+        using K = ElementKind;
+        switch (kind) {
+        case K::Se:
+            return 0;
+        case K::Sf:
+            return 1;
+        case K::MSe:
+            return 2;
+        case K::MSf:
+            return 3;
+        case K::C:
+            return 4;
+        case K::I:
+            return 5;
+        case K::R:
+            return 6;
+        case K::TF:
+            return 7;
+        case K::MTF:
+            return 8;
+        case K::GY:
+            return 9;
+        case K::MGY:
+            return 10;
+        case K::ZeroJunction:
+            return 11;
+        case K::OneJunction:
+            return 12;
+        case K::Constant:
+            return 13;
+        case K::Step:
+            return 14;
+        case K::Ramp:
+            return 15;
+        case K::Sine:
+            return 16;
+        case K::CycloidalStep:
+            return 17;
+        case K::Chirp:
+            return 18;
+        case K::Table:
+            return 19;
+        case K::Gain:
+            return 20;
+        case K::Sum:
+            return 21;
+        case K::Product:
+            return 22;
+        case K::Integrator:
+            return 23;
+        case K::Sensor:
+            return 24;
+        case K::Submodel:
+            return 25;
+        }
+        return kAllElementKinds.size(); // not a kind
+    }
+
+    // kAllElementKinds lists every kind once, in the enum's order, each at its table row.
+    constexpr bool kindsInTableOrder()
+    {
+        for (std::size_t i = 0; i < kAllElementKinds.size(); ++i)
+            if (kAllElementKinds[i] != static_cast<ElementKind>(i) || tableRow(kAllElementKinds[i]) != i)
+                return false;
+        return true;
+    }
+    static_assert(
+        kindsInTableOrder(), "kAllElementKinds and tableRow() must list the kinds in the enum's order");
+    // A kind after the last listed one would have a row of its own in tableRow().
+    static_assert(tableRow(static_cast<ElementKind>(kAllElementKinds.size())) == kAllElementKinds.size(),
+        "a kind of the enum is missing from kAllElementKinds");
+
+    // The rows in table order (row i describes kAllElementKinds[i]); makeTable() refuses any other.
+    std::vector<ElementKindInfo> tableRows()
     {
         using K = ElementKind;
         using P = PortArity;
@@ -66,6 +143,17 @@ namespace {
         };
     }
 
+    std::vector<ElementKindInfo> makeTable()
+    {
+        std::vector<ElementKindInfo> rows = tableRows();
+        bool inOrder = rows.size() == kAllElementKinds.size();
+        for (std::size_t i = 0; inOrder && i < rows.size(); ++i)
+            inOrder = rows[i].kind == kAllElementKinds[i];
+        if (!inOrder) // a programming error that every test would meet at once
+            qFatal("the element kind table is not in the order of ElementKind");
+        return rows;
+    }
+
 } // namespace
 
 const ElementKindInfo& kindInfo(ElementKind kind)
@@ -76,19 +164,17 @@ const ElementKindInfo& kindInfo(ElementKind kind)
 
 std::optional<ElementKind> kindFromTypeName(const QString& typeName)
 {
-    for (int k = 0; k <= static_cast<int>(ElementKind::Submodel); ++k) {
-        const auto kind = static_cast<ElementKind>(k);
+    for (const ElementKind kind : kAllElementKinds)
         if (kindInfo(kind).typeName == typeName)
             return kind;
-    }
     return std::nullopt;
 }
 
 QStringList allTypeNames()
 {
     QStringList names;
-    for (int k = 0; k <= static_cast<int>(ElementKind::Submodel); ++k)
-        names << kindInfo(static_cast<ElementKind>(k)).typeName;
+    for (const ElementKind kind : kAllElementKinds)
+        names << kindInfo(kind).typeName;
     return names;
 }
 

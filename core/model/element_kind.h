@@ -5,6 +5,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <array>
+#include <cstddef>
 #include <optional>
 
 namespace paynter {
@@ -39,6 +41,37 @@ enum class ElementKind {
     Sensor,
     // an instance of a submodel (core/model/submodel.h); flattened before causality
     Submodel,
+};
+
+// Every kind in the order of the enum, which is the order of the kind table that kindInfo()
+// indexes by the enum's value (core/model/element_kind.cpp checks both at compile time).
+inline constexpr std::array kAllElementKinds {
+    ElementKind::Se,
+    ElementKind::Sf,
+    ElementKind::MSe,
+    ElementKind::MSf,
+    ElementKind::C,
+    ElementKind::I,
+    ElementKind::R,
+    ElementKind::TF,
+    ElementKind::MTF,
+    ElementKind::GY,
+    ElementKind::MGY,
+    ElementKind::ZeroJunction,
+    ElementKind::OneJunction,
+    ElementKind::Constant,
+    ElementKind::Step,
+    ElementKind::Ramp,
+    ElementKind::Sine,
+    ElementKind::CycloidalStep,
+    ElementKind::Chirp,
+    ElementKind::Table,
+    ElementKind::Gain,
+    ElementKind::Sum,
+    ElementKind::Product,
+    ElementKind::Integrator,
+    ElementKind::Sensor,
+    ElementKind::Submodel,
 };
 
 // Named: the ports are those of the instance's submodel definition.
