@@ -4,7 +4,7 @@
 // kinds::RunContext::pool) and every level below runs its tasks on it: a parallelFor issued
 // from inside a task starts no thread, its tasks are taken by the threads already working (the
 // caller among them; a thread that waits for the last tasks of its own call helps with the calls
-// nested in them, never with unrelated work, so its stack stays as deep as the nesting), so a
+// nested in them, never with unrelated work, so its stack is no deeper than the nesting), so a
 // run never has more threads than the pool's size however deep its studies nest.
 //
 // Tasks are handed out in index order and each writes only its own slot of a result, so the
