@@ -1,5 +1,6 @@
 #include "core/expression/calculus.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <unordered_map>
@@ -182,6 +183,11 @@ namespace {
 
         Expr apply(const Expr& e)
         {
+            // A node held by one pointer (every node of a freshly parsed expression) has one
+            // parent, so it is reached once and needs no memo: the memo's hashing was most of
+            // the cost of resolving a parameter table's names.
+            if (e.use_count() == 1)
+                return compute(e);
             if (const auto found = m_memo.find(e.get()); found != m_memo.end())
                 return found->second;
             Expr result = compute(e);
@@ -214,16 +220,23 @@ namespace {
     // Visits every distinct node once, without recursion.
     template <typename Visit> void forEachNode(const Expr& e, Visit visit)
     {
-        std::vector<const Node*> pending { e.get() };
+        // Most parameter expressions are a single number: no work lists for them.
+        if (e && e->args.empty()) {
+            visit(*e);
+            return;
+        }
+        // Each entry: the node and whether it may be shared (held by more than one pointer);
+        // a node held by one pointer has one parent and is reached once, without the set.
+        std::vector<std::pair<const Node*, bool>> pending { { e.get(), false } };
         std::unordered_set<const Node*> visited;
         while (!pending.empty()) {
-            const Node* node = pending.back();
+            const auto [node, shared] = pending.back();
             pending.pop_back();
-            if (!node || !visited.insert(node).second)
+            if (!node || (shared && !visited.insert(node).second))
                 continue;
             visit(*node);
             for (const auto& arg : node->args)
-                pending.push_back(arg.get());
+                pending.emplace_back(arg.get(), arg.use_count() != 1);
         }
     }
 
@@ -301,6 +314,30 @@ namespace {
 
 } // namespace
 
+namespace {
+
+    constexpr int kShallowDepthBudget = 256;
+    constexpr int kShallowDepthLevels = 64;
+
+    // The depth of the tree under `node` at `level`, or -1 once `budget` visits are spent
+    // or the levels run out (a shared subtree counts at each visit, so the budget bounds
+    // the work).
+    int shallowTreeDepth(const Node& node, int level, int& budget)
+    {
+        if (--budget < 0 || level > kShallowDepthLevels)
+            return -1;
+        int deepest = 0;
+        for (const auto& arg : node.args) {
+            const int d = shallowTreeDepth(*arg, level + 1, budget);
+            if (d < 0)
+                return -1;
+            deepest = std::max(deepest, d);
+        }
+        return deepest + 1;
+    }
+
+} // namespace
+
 Expr differentiate(const Expr& e, Op leafOp, int leafIndex)
 {
     return Differentiator(leafOp, leafIndex).derivative(e);
@@ -342,6 +379,13 @@ int depth(const Expr& e)
 {
     if (!e)
         return 0;
+    if (e->args.empty())
+        return 1;
+    // Small trees (parameter expressions) recursively within a budget of visits; the
+    // iterative walk below for anything larger or deeper.
+    int budget = kShallowDepthBudget;
+    if (const int shallow = shallowTreeDepth(*e, 1, budget); shallow > 0)
+        return shallow;
     // Iterative post-order with memoised depths: safe for arbitrarily deep generated trees.
     std::unordered_map<const Node*, int> depthOf;
     std::vector<std::pair<const Node*, bool>> pending { { e.get(), false } };

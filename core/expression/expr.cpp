@@ -424,19 +424,24 @@ bool isNumber(const Expr& e, double value)
 
 bool isConstant(const Expr& e)
 {
+    // A leaf (most parameter expressions are one number) needs no work lists.
+    if (e && e->args.empty())
+        return e->op != Op::Symbol && e->op != Op::Variable && e->op != Op::Parameter;
     // Iterative so that very deep generated trees cannot exhaust the stack; the visited
     // set keeps shared subtrees (common after differentiation) from being walked twice.
-    std::vector<const Node*> pending { e.get() };
+    // A node held by one pointer has one parent and is reached once: only nodes that may
+    // be shared go through the visited set.
+    std::vector<std::pair<const Node*, bool>> pending { { e.get(), false } };
     std::unordered_set<const Node*> visited;
     while (!pending.empty()) {
-        const Node* node = pending.back();
+        const auto [node, shared] = pending.back();
         pending.pop_back();
-        if (!node || !visited.insert(node).second)
+        if (!node || (shared && !visited.insert(node).second))
             continue;
         if (node->op == Op::Symbol || node->op == Op::Variable || node->op == Op::Parameter)
             return false;
         for (const auto& arg : node->args)
-            pending.push_back(arg.get());
+            pending.emplace_back(arg.get(), arg.use_count() != 1);
     }
     return true;
 }

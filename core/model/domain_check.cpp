@@ -54,6 +54,7 @@ namespace {
                         m_elementParameter[index] = { &element, spec.name };
                 }
             orderTable();
+            summariseEntries();
         }
 
         ModelDimensions run()
@@ -66,7 +67,7 @@ namespace {
             auto domains = assignDomains(
                 m_graph, [&](const Element& element, const QString& parameter) -> std::optional<Dimension> {
                     const int index = m_table.indexOf(element.name + QLatin1Char('.') + parameter);
-                    if (index < 0 || expr::isConstant(m_table.resolvedExpression(index)))
+                    if (index < 0 || m_constant[static_cast<std::size_t>(index)])
                         return std::nullopt;
                     return m_dimensions[index];
                 });
@@ -92,10 +93,12 @@ namespace {
         void orderTable()
         {
             const int n = m_table.size();
+            // An entry's distinct dependencies, counted from the table's dependents lists
+            // (each dependency lists the entry once) instead of walking every expression.
             std::vector<int> unmet(n, 0);
             for (int i = 0; i < n; ++i)
-                unmet[i] = static_cast<int>(
-                    expr::leafIndices(m_table.resolvedExpression(i), expr::Op::Parameter).size());
+                for (int dependent : m_table.dependents(i))
+                    ++unmet[dependent];
             for (int i = 0; i < n; ++i)
                 if (unmet[i] == 0)
                     m_order.push_back(i);
@@ -103,6 +106,28 @@ namespace {
                 for (int dependent : m_table.dependents(m_order[next]))
                     if (--unmet[dependent] == 0)
                         m_order.push_back(dependent);
+        }
+
+        // What both passes of infer() ask of every entry, found once: whether its expression
+        // is constant, and its declared unit (each distinct unit text parsed once).
+        void summariseEntries()
+        {
+            const int n = m_table.size();
+            m_constant.resize(static_cast<std::size_t>(n));
+            m_declared.resize(static_cast<std::size_t>(n));
+            QHash<QString, std::optional<units::Unit>> parsedUnits;
+            for (int i = 0; i < n; ++i) {
+                m_constant[static_cast<std::size_t>(i)] = expr::isConstant(m_table.resolvedExpression(i));
+                const QString& text = m_table.parameter(i).unit;
+                if (text.trimmed().isEmpty())
+                    continue;
+                auto known = parsedUnits.constFind(text);
+                if (known == parsedUnits.constEnd()) {
+                    auto unit = units::parse(text);
+                    known = parsedUnits.insert(text, unit ? std::optional<units::Unit>(*unit) : std::nullopt);
+                }
+                m_declared[static_cast<std::size_t>(i)] = *known;
+            }
         }
 
         std::optional<Domain> domainAt(ElementId element, const QString& port) const
@@ -223,11 +248,8 @@ namespace {
                 std::optional<Required> needed;
                 if (domains && element != m_elementParameter.end())
                     needed = required(*element->second.element, element->second.parameter);
-                std::optional<units::Unit> declared;
-                if (!entry.unit.trimmed().isEmpty())
-                    if (auto unit = units::parse(entry.unit))
-                        declared = *unit;
-                if (expr::isConstant(e)) {
+                const std::optional<units::Unit>& declared = m_declared[static_cast<std::size_t>(i)];
+                if (m_constant[static_cast<std::size_t>(i)]) {
                     if (declared)
                         m_dimensions[i] = declared->dimension;
                     else if (needed)
@@ -235,23 +257,28 @@ namespace {
                     continue;
                 }
                 const auto inferred = units::inferDimension(e, leaves, names);
-                const QString location = element != m_elementParameter.end()
-                    ? QStringLiteral("element %1").arg(quoted(element->second.element->name))
-                    : QStringLiteral("parameter %1").arg(quoted(entry.name));
-                const QString what = element != m_elementParameter.end()
-                    ? QStringLiteral("parameter %1: ").arg(element->second.parameter)
-                    : QString();
+                // Written only for a problem: most entries have none.
+                const auto location = [&] {
+                    return element != m_elementParameter.end()
+                        ? QStringLiteral("element %1").arg(quoted(element->second.element->name))
+                        : QStringLiteral("parameter %1").arg(quoted(entry.name));
+                };
+                const auto what = [&] {
+                    return element != m_elementParameter.end()
+                        ? QStringLiteral("parameter %1: ").arg(element->second.parameter)
+                        : QString();
+                };
                 if (!inferred) {
                     for (const auto& d : inferred.errors())
-                        problems.error(location, what + d.message);
+                        problems.error(location(), what() + d.message);
                 } else if (declared) {
                     if (inferred->known && inferred->dimension != declared->dimension)
-                        problems.error(location,
+                        problems.error(location(),
                             QStringLiteral("expected %1, got %2 (expression '%3')")
                                 .arg(units::describe(declared->dimension),
                                     units::describe(inferred->dimension), entry.expression));
                     else if (std::abs(declared->scale - 1.0) > 1e-12)
-                        problems.error(location,
+                        problems.error(location(),
                             QStringLiteral("the unit '%1' would scale the formula's SI value by %2 "
                                            "(expression '%3'); formulas give SI "
                                            "values, so write the unit as '%4' or leave it empty")
@@ -259,9 +286,9 @@ namespace {
                                 .arg(declared->scale, 0, 'g', 6)
                                 .arg(entry.expression, units::describe(declared->dimension)));
                 } else if (needed && inferred->known && inferred->dimension != needed->dimension) {
-                    problems.error(location,
+                    problems.error(location(),
                         QStringLiteral("%1expected %2%3, got %4 (expression '%5')")
-                            .arg(what, needed->unit,
+                            .arg(what(), needed->unit,
                                 needed->context.isEmpty() ? QString()
                                                           : QStringLiteral(" (%1)").arg(needed->context),
                                 units::describe(inferred->dimension), entry.expression));
@@ -452,6 +479,8 @@ namespace {
         std::map<std::pair<ElementId, QString>, BondId> m_portBond;
         std::map<int, ElementParameter> m_elementParameter;
         std::vector<int> m_order;
+        std::vector<char> m_constant; // per entry: its expression has no leaves but numbers
+        std::vector<std::optional<units::Unit>> m_declared; // per entry: its unit, if given and valid
         std::vector<std::optional<Dimension>> m_dimensions;
         DomainAssignment m_domains;
     };

@@ -57,8 +57,13 @@ namespace {
                 errors.error(location, error.message);
             return nullptr;
         }
+        // A plain number (most entries) has no names to resolve: substitution would return
+        // the same node.
+        if ((*parsed)->op == expr::Op::Number)
+            return *parsed;
         const QString scope = scopeOf(entryName);
-        QHash<QString, int> indexOfSymbol;
+        // (name, entry) of each distinct symbol, sorted by name: a handful per expression.
+        std::vector<std::pair<QString, int>> indexOfSymbol;
         bool unknown = false;
         for (const QString& name : expr::symbolNames(*parsed)) {
             if (name == kPi)
@@ -73,16 +78,21 @@ namespace {
                 errors.error(location, message);
                 continue;
             }
-            indexOfSymbol.insert(name, index);
+            indexOfSymbol.emplace_back(name, index);
         }
         if (unknown)
             return nullptr;
+        const auto entryOf = [&](const QString& symbol) {
+            const auto found = std::lower_bound(indexOfSymbol.begin(), indexOfSymbol.end(), symbol,
+                [](const std::pair<QString, int>& known, const QString& name) { return known.first < name; });
+            return found != indexOfSymbol.end() && found->first == symbol ? found->second : 0;
+        };
         return expr::substitute(*parsed, [&](const expr::Node& node) -> expr::Expr {
             if (node.op != expr::Op::Symbol)
                 return nullptr;
             if (node.symbol == kPi)
                 return expr::number(std::numbers::pi);
-            return expr::parameter(indexOfSymbol.value(node.symbol));
+            return expr::parameter(entryOf(node.symbol));
         });
     }
 
@@ -146,14 +156,19 @@ Result<ParameterTable> ParameterTable::build(std::vector<Parameter> parameters)
     // errors are reported at once.
     table.m_scales.assign(count, 1.0);
     table.m_resolved.assign(count, nullptr);
+    // The flattened flagship has 296 entries in a dozen units: each text is parsed once.
+    QHash<QString, double> scaleOfUnit;
     for (int i = 0; i < count; ++i) {
         const Parameter& entry = table.m_parameters[i];
-        Result<units::Unit> unit = units::parse(entry.unit);
-        if (unit)
+        if (const auto known = scaleOfUnit.constFind(entry.unit); known != scaleOfUnit.constEnd()) {
+            table.m_scales[i] = *known;
+        } else if (Result<units::Unit> unit = units::parse(entry.unit)) {
             table.m_scales[i] = unit->scale;
-        else
+            scaleOfUnit.insert(entry.unit, unit->scale);
+        } else {
             for (const Diagnostic& error : unit.errors())
                 errors.error(locationOf(entry.name), error.message);
+        }
         table.m_resolved[i] = parseAndResolve(table, entry.name, entry.expression, errors);
     }
     if (errors.hasErrors())
