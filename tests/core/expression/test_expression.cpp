@@ -551,6 +551,54 @@ private Q_SLOTS:
         QVERIFY(leafIndices(chain, Op::Variable) == (std::set<int> { 0, 1, 2 }));
     }
 
+    void walksSharedSubtreesOnce()
+    {
+        // s(k+1) = s(k) + sin(s(k)): 2^40 paths through 81 distinct nodes. A walk that
+        // skipped the memo for a shared node would not finish.
+        Expr shared = symbol(QStringLiteral("x"));
+        for (int level = 0; level < 40; ++level)
+            shared = add(shared, call(Func::Sin, { shared }));
+        QCOMPARE(depth(shared), 81);
+        QVERIFY(!isConstant(shared));
+        QVERIFY(symbolNames(shared) == std::set<QString> { QStringLiteral("x") });
+        const Expr replaced = substitute(
+            shared, [](const Node& node) -> Expr { return node.op == Op::Symbol ? parameter(3) : nullptr; });
+        QCOMPARE(depth(replaced), 81);
+        QVERIFY(leafIndices(replaced, Op::Parameter) == std::set<int> { 3 });
+        QVERIFY(symbolNames(replaced).empty());
+        // A shared subtree stays shared after substitution.
+        QCOMPARE(replaced->args[0].get(), replaced->args[1]->args[0].get());
+        // Nodes held once (a parsed expression) are substituted alike.
+        const Expr parsed = parse(u"x*(x + sin(x))").value();
+        const Expr substituted = substitute(
+            parsed, [](const Node& node) -> Expr { return node.op == Op::Symbol ? parameter(1) : nullptr; });
+        QCOMPARE(toText(substituted, { {}, [](int i) { return QStringLiteral("P%1").arg(i); } }),
+            QStringLiteral("P1*(P1 + sin(P1))"));
+    }
+
+    void measuresDepthOfSmallAndBushyTrees()
+    {
+        // Around the recursive walk's limits (64 levels, 256 visits) and past them.
+        for (int levels : { 63, 64, 65, 300 }) {
+            Expr chain = variable(0);
+            for (int i = 1; i < levels; ++i)
+                chain = call(Func::Sin, { chain });
+            QCOMPARE(depth(chain), levels);
+        }
+        // A full binary tree of 1023 distinct nodes, 10 levels.
+        std::vector<Expr> row;
+        for (int i = 0; i < 512; ++i)
+            row.push_back(variable(i));
+        while (row.size() > 1) {
+            std::vector<Expr> above;
+            for (std::size_t i = 0; i + 1 < row.size(); i += 2)
+                above.push_back(mul(row[i], row[i + 1]));
+            row = above;
+        }
+        QCOMPARE(depth(row.front()), 10);
+        QCOMPARE(static_cast<int>(leafIndices(row.front(), Op::Variable).size()), 512);
+    }
+
     void printsLatex_data()
     {
         QTest::addColumn<QString>("text");
