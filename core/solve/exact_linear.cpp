@@ -58,6 +58,69 @@ namespace {
         return d.asDiagonal() * f * d.cwiseInverse().asDiagonal();
     }
 
+    // exp(M h) and, for the product with the state, the same matrix without what is exactly
+    // zero or exactly the identity: states held at rest (linearity.h) and the constant row
+    // are unit rows, and their columns are zero in every other row. Eigen's dense product
+    // sums each row's terms in column order from +0, and a sum that starts at +0 never
+    // becomes -0 in round-to-nearest, so leaving out exact-zero terms and copying unit rows
+    // as 0 + x gives the same bits (for finite states; otherwise the dense product runs).
+    struct ExactTransition {
+        double length = 0.0; // h
+        Eigen::MatrixXd phi;
+        std::vector<int> unitRows; // rows equal to a row of the identity
+        std::vector<int> rows; // the others
+        std::vector<int> columns; // columns with a non-zero in one of `rows`
+        Eigen::MatrixXd reduced; // phi(rows, columns)
+
+        ExactTransition(double h, Eigen::MatrixXd matrix)
+            : length(h)
+            , phi(std::move(matrix))
+        {
+            const Eigen::Index n = phi.rows();
+            for (Eigen::Index i = 0; i < n; ++i) {
+                bool unit = phi(i, i) == 1.0;
+                for (Eigen::Index j = 0; j < n && unit; ++j)
+                    unit = j == i || phi(i, j) == 0.0;
+                (unit ? unitRows : rows).push_back(static_cast<int>(i));
+            }
+            for (Eigen::Index j = 0; j < n; ++j)
+                if (std::any_of(rows.begin(), rows.end(), [&](int i) { return phi(i, j) != 0.0; }))
+                    columns.push_back(static_cast<int>(j));
+            reduced.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(columns.size()));
+            for (std::size_t r = 0; r < rows.size(); ++r)
+                for (std::size_t c = 0; c < columns.size(); ++c)
+                    reduced(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c))
+                        = phi(rows[r], columns[c]);
+        }
+
+        // Worth it with two rows or more: Eigen takes a one-row product as a dot product,
+        // which sums in another order.
+        bool reducible() const
+        {
+            return rows.size() >= 2
+                && static_cast<Eigen::Index>(rows.size() + columns.size()) < 2 * phi.rows();
+        }
+
+        // next = phi * state (next is resized; gathered and product are scratch space).
+        void apply(const Eigen::VectorXd& state, Eigen::VectorXd& next, Eigen::VectorXd& gathered,
+            Eigen::VectorXd& product) const
+        {
+            if (!reducible() || !state.allFinite()) {
+                next.noalias() = phi * state;
+                return;
+            }
+            next.resize(state.size());
+            gathered.resize(static_cast<Eigen::Index>(columns.size()));
+            for (std::size_t c = 0; c < columns.size(); ++c)
+                gathered[static_cast<Eigen::Index>(c)] = state[columns[c]];
+            product.noalias() = reduced * gathered;
+            for (std::size_t r = 0; r < rows.size(); ++r)
+                next[rows[r]] = product[static_cast<Eigen::Index>(r)];
+            for (int i : unitRows)
+                next[i] = 0.0 + state[i];
+        }
+    };
+
     class ExactRun {
     public:
         ExactRun(const EquationSystem& system, Tape& tape, const SimulationRequest& request,
@@ -134,16 +197,16 @@ namespace {
             return {};
         }
 
-        const Eigen::MatrixXd& transition(double h)
+        const ExactTransition& transition(double h)
         {
-            for (const auto& [length, phi] : m_transitions)
-                if (std::abs(length - h) <= kSameStep * h)
-                    return phi;
+            for (const auto& known : m_transitions)
+                if (std::abs(known.length - h) <= kSameStep * h)
+                    return known;
             Eigen::MatrixXd m = m_coupling;
             m.block(m_n, m_n, m_generators.size(), m_generators.size()) = m_generators.dynamics(h);
             m *= h;
             m_transitions.emplace_back(h, balancedExponential(m));
-            return m_transitions.back().second;
+            return m_transitions.back();
         }
 
         bool cancelled() const
@@ -173,7 +236,7 @@ namespace {
                     return false;
                 }
             }
-            m_next.noalias() = transition(h) * m_state;
+            transition(h).apply(m_state, m_next, m_gathered, m_product);
             m_state.swap(m_next);
             ++m_result.statistics.steps;
             return true;
@@ -182,7 +245,10 @@ namespace {
         // The tape's values of the signals with exact generators against the generators'.
         bool signalsAgree(double t, QString& whyNot)
         {
-            const Eigen::VectorXd w = m_generators.output() * m_state.segment(m_n, m_generators.size());
+            // Into a member: this runs at every output time, and the allocation cost as much
+            // as the product.
+            Eigen::VectorXd& w = m_signalValues;
+            w.noalias() = m_generators.output() * m_state.segment(m_n, m_generators.size());
             for (const Generator& g : m_generators.generators()) {
                 if (g.kind == Generator::Kind::Interpolated)
                     continue;
@@ -332,7 +398,9 @@ namespace {
         Eigen::MatrixXd m_coupling; // M without the generators' dynamics
         Eigen::VectorXd m_state; // (x, z, 1)
         Eigen::VectorXd m_next; // the state after a step, before it becomes m_state
-        std::vector<std::pair<double, Eigen::MatrixXd>> m_transitions; // (h, exp(M h))
+        Eigen::VectorXd m_gathered, m_product; // scratch of ExactTransition::apply
+        Eigen::VectorXd m_signalValues; // scratch of signalsAgree: the generators' outputs
+        std::vector<ExactTransition> m_transitions; // exp(M h) for each step length h
         std::vector<double> m_scale; // per signal: largest |w| seen
         double m_interpolationError = 0.0;
         SimulationResult m_result;

@@ -40,7 +40,8 @@ QString stateBlowUp(const EquationSystem& system, const double* state)
 {
     for (std::size_t i = 0; i < system.states.size(); ++i) {
         const double v = state[i];
-        if (std::isfinite(v) && std::abs(v) <= kBlowUpBound)
+        // False for NaN and for infinities too: one comparison per state on the fast path.
+        if (std::abs(v) <= kBlowUpBound)
             continue;
         const auto& s = system.states[i];
         const QString which
