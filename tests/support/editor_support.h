@@ -94,17 +94,12 @@ inline QString expressionOf(const widgets::EditorWindow& window, const QString& 
     return {};
 }
 
-// Types `text` into a cell of a parameter's row: F2 opens the editor, Enter commits.
-inline bool typeIntoParameterCell(widgets::EditorWindow& window, const QString& parameter,
-    widgets::ParameterTableModel::Column column, const QString& text)
+// Types `text` over a table's cell: F2 opens the editor, Enter commits.
+inline bool typeIntoCell(QTableView& table, const QModelIndex& cell, const QString& text)
 {
-    QTableView* table = parameterTable(window);
-    const int row = table ? parameterRow(*window.parameterModel(), parameter) : -1;
-    if (row < 0)
-        return false;
-    table->setFocus();
-    table->setCurrentIndex(window.parameterModel()->index(row, column));
-    QTest::keyClick(table, Qt::Key_F2);
+    table.setFocus();
+    table.setCurrentIndex(cell);
+    QTest::keyClick(&table, Qt::Key_F2);
     auto* editor = qobject_cast<QLineEdit*>(QApplication::focusWidget());
     if (!editor)
         return false;
@@ -113,6 +108,15 @@ inline bool typeIntoParameterCell(widgets::EditorWindow& window, const QString& 
     QTest::keyClick(editor, Qt::Key_Return);
     QCoreApplication::processEvents(); // the delegate commits and closes the editor queued
     return true;
+}
+
+// Types `text` into a cell of a parameter's row.
+inline bool typeIntoParameterCell(widgets::EditorWindow& window, const QString& parameter,
+    widgets::ParameterTableModel::Column column, const QString& text)
+{
+    QTableView* table = parameterTable(window);
+    const int row = table ? parameterRow(*window.parameterModel(), parameter) : -1;
+    return row >= 0 && typeIntoCell(*table, window.parameterModel()->index(row, column), text);
 }
 
 // Clicks the expression cell of `row` of the Element panel's table, opens its editor (F2),

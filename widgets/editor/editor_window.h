@@ -155,6 +155,8 @@ protected:
 private:
     // The constructor's steps (editor_window_docks.cpp): each builds a part of the window.
     void installDefaultPrompts(); // the dialogs a user answers (recover, open, save, name)
+    QDockWidget* addDock(
+        const QString& title, const QString& objectName, QWidget* content, Qt::DockWidgetArea area);
     void buildCanvasAndRunPanel(); // the central splitter: breadcrumb and canvas over the run panel
     QDockWidget* buildParametersDock(); // the table, with Add and Remove above it
     void addParameter(); // "p<n>" = 0 at the end, its name opened for typing; one step

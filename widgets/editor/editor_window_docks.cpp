@@ -39,6 +39,16 @@
 
 namespace paynter::widgets {
 
+QDockWidget* EditorWindow::addDock(
+    const QString& title, const QString& objectName, QWidget* content, Qt::DockWidgetArea area)
+{
+    auto* dock = new QDockWidget(title, this); // the window owns it
+    dock->setObjectName(objectName); // QMainWindow::saveState keeps docks by it
+    dock->setWidget(content);
+    addDockWidget(area, dock);
+    return dock;
+}
+
 void EditorWindow::installDefaultPrompts()
 {
     // The dialogs a user answers; a test replaces them.
@@ -111,10 +121,7 @@ QDockWidget* EditorWindow::buildParametersDock()
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->verticalHeader()->hide();
     layout->addWidget(m_table, 1);
-    auto* dock = new QDockWidget(tr("Parameters"), this);
-    dock->setObjectName(QStringLiteral("parameters"));
-    dock->setWidget(panel);
-    addDockWidget(Qt::RightDockWidgetArea, dock);
+    auto* dock = addDock(tr("Parameters"), QStringLiteral("parameters"), panel, Qt::RightDockWidgetArea);
     return dock;
 }
 
@@ -191,10 +198,8 @@ QDockWidget* EditorWindow::buildElementDock()
     elementLayout->addWidget(m_elementName);
     elementLayout->addWidget(m_elementTable);
     elementLayout->addLayout(outputRow);
-    auto* elementDock = new QDockWidget(tr("Element"), this);
-    elementDock->setObjectName(QStringLiteral("element"));
-    elementDock->setWidget(elementPanel);
-    addDockWidget(Qt::RightDockWidgetArea, elementDock);
+    auto* elementDock
+        = addDock(tr("Element"), QStringLiteral("element"), elementPanel, Qt::RightDockWidgetArea);
     connect(m_elementName, &QLineEdit::editingFinished, this, &EditorWindow::renameFromElementPanel);
     return elementDock;
 }
@@ -237,10 +242,7 @@ void EditorWindow::renameFromElementPanel()
 QDockWidget* EditorWindow::buildPaletteDock()
 {
     m_palette = new Palette(this);
-    auto* paletteDock = new QDockWidget(tr("Palette"), this);
-    paletteDock->setObjectName(QStringLiteral("palette"));
-    paletteDock->setWidget(m_palette);
-    addDockWidget(Qt::LeftDockWidgetArea, paletteDock);
+    auto* paletteDock = addDock(tr("Palette"), QStringLiteral("palette"), m_palette, Qt::LeftDockWidgetArea);
     connect(m_palette, &Palette::kindChosen, this, [this](const QString& kind) {
         if (GraphScene* scene = shownScene())
             scene->setPlacing(kind);
@@ -258,10 +260,8 @@ QDockWidget* EditorWindow::buildEquationsDock()
     m_equations->setToolTip(tr("Click an equation to select its element on the canvas"));
     connect(
         m_equations, &QPlainTextEdit::cursorPositionChanged, this, &EditorWindow::selectElementOfEquation);
-    auto* equationsDock = new QDockWidget(tr("Equations"), this);
-    equationsDock->setObjectName(QStringLiteral("equations"));
-    equationsDock->setWidget(m_equations);
-    addDockWidget(Qt::BottomDockWidgetArea, equationsDock);
+    auto* equationsDock
+        = addDock(tr("Equations"), QStringLiteral("equations"), m_equations, Qt::BottomDockWidgetArea);
     m_equationsTimer = new QTimer(this);
     m_equationsTimer->setSingleShot(true);
     m_equationsTimer->setInterval(250); // a burst of edits lists once
@@ -274,19 +274,14 @@ void EditorWindow::buildHistoryDock()
     auto* history = new QUndoView(&m_undoStack, this);
     history->setEmptyLabel(tr("<opened>"));
     history->setObjectName(QStringLiteral("history"));
-    auto* historyDock = new QDockWidget(tr("Undo history"), this);
-    historyDock->setObjectName(QStringLiteral("historyDock"));
-    historyDock->setWidget(history);
-    addDockWidget(Qt::LeftDockWidgetArea, historyDock);
+    addDock(tr("Undo history"), QStringLiteral("historyDock"), history, Qt::LeftDockWidgetArea);
 }
 
 void EditorWindow::buildPowerFlowDock(QDockWidget* besides)
 {
     m_powerFlow = new PowerFlowPanel(this);
-    auto* powerDock = new QDockWidget(tr("Power flow"), this);
-    powerDock->setObjectName(QStringLiteral("powerFlow"));
-    powerDock->setWidget(m_powerFlow);
-    addDockWidget(Qt::RightDockWidgetArea, powerDock);
+    auto* powerDock
+        = addDock(tr("Power flow"), QStringLiteral("powerFlow"), m_powerFlow, Qt::RightDockWidgetArea);
     tabifyDockWidget(besides, powerDock);
     buildSliders(powerDock);
     besides->raise();
@@ -295,10 +290,8 @@ void EditorWindow::buildPowerFlowDock(QDockWidget* besides)
 void EditorWindow::buildExperimentsDock(QDockWidget* besides)
 {
     m_experimentsPanel = new ExperimentsPanel(this);
-    auto* experimentsDock = new QDockWidget(tr("Experiments"), this);
-    experimentsDock->setObjectName(QStringLiteral("experiments"));
-    experimentsDock->setWidget(m_experimentsPanel);
-    addDockWidget(Qt::RightDockWidgetArea, experimentsDock);
+    auto* experimentsDock = addDock(
+        tr("Experiments"), QStringLiteral("experiments"), m_experimentsPanel, Qt::RightDockWidgetArea);
     tabifyDockWidget(besides, experimentsDock);
     besides->raise();
     // The panel's selection is what Run runs.
@@ -332,10 +325,7 @@ void EditorWindow::buildOutputsDock(QDockWidget* besides)
             || !m_outputs->removeOutput(m_outputTable->currentIndex().row()))
             statusBar()->showMessage(tr("Click the output to remove first"), 4000);
     });
-    auto* dock = new QDockWidget(tr("Outputs"), this);
-    dock->setObjectName(QStringLiteral("outputs"));
-    dock->setWidget(panel);
-    addDockWidget(Qt::RightDockWidgetArea, dock);
+    auto* dock = addDock(tr("Outputs"), QStringLiteral("outputs"), panel, Qt::RightDockWidgetArea);
     tabifyDockWidget(besides, dock);
     besides->raise();
 }
@@ -346,10 +336,8 @@ QDockWidget* EditorWindow::buildMessagesDock(QDockWidget* besides)
     m_messages->setObjectName(QStringLiteral("messagesPane"));
     connect(m_runPanel->plotView(), &InteractivePlot::message, m_messages, &QPlainTextEdit::appendPlainText);
     connect(m_messages, &MessagesPane::subjectActivated, this, &EditorWindow::showSubject);
-    auto* messagesDock = new QDockWidget(tr("Messages"), this);
-    messagesDock->setObjectName(QStringLiteral("messages"));
-    messagesDock->setWidget(m_messages);
-    addDockWidget(Qt::BottomDockWidgetArea, messagesDock);
+    auto* messagesDock
+        = addDock(tr("Messages"), QStringLiteral("messages"), m_messages, Qt::BottomDockWidgetArea);
     tabifyDockWidget(messagesDock, besides);
     messagesDock->raise();
     return messagesDock;

@@ -45,10 +45,7 @@ void EditorWindow::buildSliders(QDockWidget* besides)
 {
     m_sliders = new SliderPanel(this);
     m_sliders->setObjectName(QStringLiteral("sliderPanel"));
-    auto* dock = new QDockWidget(tr("Sliders"), this);
-    dock->setObjectName(QStringLiteral("sliders"));
-    dock->setWidget(m_sliders);
-    addDockWidget(Qt::RightDockWidgetArea, dock);
+    auto* dock = addDock(tr("Sliders"), QStringLiteral("sliders"), m_sliders, Qt::RightDockWidgetArea);
     tabifyDockWidget(besides, dock);
     connect(m_sliders, &SliderPanel::sliderAdded, dock, [dock] {
         dock->show();

@@ -42,7 +42,7 @@ namespace {
         return k && k->hasChildren && kinds::findSetting(k->settings, QStringLiteral("experiment"));
     }
 
-    QString number(double v)
+    QString settingNumber(double v)
     {
         return QString::number(v, 'g', 12);
     }
@@ -379,12 +379,12 @@ void ExperimentsPanel::showForm()
     }
     m_kind->setText(e->kind);
     m_description->setText(e->description);
-    m_start->setText(number(e->start));
-    m_stop->setText(number(e->stop));
-    m_interval->setText(number(e->outputInterval));
+    m_start->setText(settingNumber(e->start));
+    m_stop->setText(settingNumber(e->stop));
+    m_interval->setText(settingNumber(e->outputInterval));
     m_method->setCurrentText(methodName(e->solver.method));
-    m_relTol->setText(number(e->solver.relTol));
-    m_absTol->setText(number(e->solver.absTol));
+    m_relTol->setText(settingNumber(e->solver.relTol));
+    m_absTol->setText(settingNumber(e->solver.absTol));
     m_outputs->setText(e->outputs.join(QStringLiteral(", ")));
     m_model->setText(e->model);
     SettingsForm::Names names;

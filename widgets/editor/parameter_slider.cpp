@@ -12,7 +12,7 @@
 namespace paynter::widgets {
 
 namespace {
-    QString number(double value)
+    QString sliderNumber(double value)
     {
         return QString::number(value, 'g', 12);
     }
@@ -97,8 +97,8 @@ void ParameterSlider::setSetting(const SliderSetting& setting)
 {
     m_setting = setting;
     const QSignalBlocker quietLog(m_log);
-    m_min->setText(number(setting.minimum));
-    m_max->setText(number(setting.maximum));
+    m_min->setText(sliderNumber(setting.minimum));
+    m_max->setText(sliderNumber(setting.maximum));
     m_log->setChecked(setting.logScale);
     if (!m_slider->isDragging())
         placeHandle(m_value);

@@ -51,14 +51,14 @@ namespace {
             || series.style == analysis::SeriesStyle::Markers;
     }
 
-    QString number(double v)
+    QString readoutNumber(double v)
     {
         return std::isfinite(v) ? QString::number(v, 'g', 5) : QStringLiteral("-");
     }
 
     QString withUnit(double v, const QString& unit)
     {
-        return unit.isEmpty() ? number(v) : number(v) + QLatin1Char(' ') + unit;
+        return unit.isEmpty() ? readoutNumber(v) : readoutNumber(v) + QLatin1Char(' ') + unit;
     }
 
 } // namespace

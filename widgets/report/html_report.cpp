@@ -26,7 +26,7 @@ namespace {
         return text.toHtmlEscaped();
     }
 
-    QString number(double v)
+    QString reportNumber(double v)
     {
         return QString::number(v, 'g', 10);
     }
@@ -68,7 +68,7 @@ namespace {
                 override.isEmpty() ? p.expression
                                    : QStringLiteral("%1 (experiment; file: %2)").arg(override, p.expression),
                 p.unit,
-                i >= 0 ? number(t.value(i))
+                i >= 0 ? reportNumber(t.value(i))
                         + (si.isEmpty() || si == QLatin1String("1") ? QString() : QLatin1Char(' ') + si)
                        : QString(),
                 p.description });
@@ -85,7 +85,7 @@ namespace {
         std::vector<QStringList> rows;
         for (const Metric& m : result.metrics)
             rows.push_back({ m.name, formatMetric(m, 6),
-                std::isfinite(m.value) ? QStringLiteral("%1 %2").arg(number(m.value), m.unit).trimmed()
+                std::isfinite(m.value) ? QStringLiteral("%1 %2").arg(reportNumber(m.value), m.unit).trimmed()
                                        : QStringLiteral("-") });
         return rows.empty()
             ? QStringLiteral("<p>No metrics.</p>\n")
@@ -100,12 +100,12 @@ namespace {
             { QStringLiteral("kind"), e.kind },
             { QStringLiteral("start, stop, output interval"),
                 QStringLiteral("%1 s, %2 s, %3 s")
-                    .arg(number(e.start), number(e.stop), number(e.outputInterval)) },
+                    .arg(reportNumber(e.start), reportNumber(e.stop), reportNumber(e.outputInterval)) },
             { QStringLiteral("method"), methodName(s.method) },
             { QStringLiteral("relTol, absTol"),
-                QStringLiteral("%1, %2").arg(number(s.relTol), number(s.absTol)) },
+                QStringLiteral("%1, %2").arg(reportNumber(s.relTol), reportNumber(s.absTol)) },
             { QStringLiteral("maxStep"),
-                s.maxStep > 0 ? number(s.maxStep) + QStringLiteral(" s") : QStringLiteral("no limit") },
+                s.maxStep > 0 ? reportNumber(s.maxStep) + QStringLiteral(" s") : QStringLiteral("no limit") },
         };
         if (!st.method.isEmpty())
             rows.push_back({ QStringLiteral("integrator, linear solver"),

@@ -20,7 +20,7 @@ QTableView* outputTable(EditorWindow& window)
     return window.findChild<QTableView*>(QStringLiteral("outputTable"));
 }
 
-// F2 on the cell, the text typed over, Enter.
+// The Outputs tab brought to the front, the cell clicked, the text typed over it.
 bool typeIntoOutputCell(EditorWindow& window, int row, OutputTableModel::Column column, const QString& text)
 {
     QTableView* table = outputTable(window);
@@ -28,16 +28,7 @@ bool typeIntoOutputCell(EditorWindow& window, int row, OutputTableModel::Column 
     QCoreApplication::processEvents();
     const QModelIndex cell = table->model()->index(row, column);
     QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, table->visualRect(cell).center());
-    QTest::keyClick(table->viewport(), Qt::Key_F2);
-    auto* editor = qobject_cast<QLineEdit*>(QApplication::focusWidget());
-    if (!editor)
-        return false;
-    editor->selectAll();
-    QTest::keyClick(editor, Qt::Key_Backspace);
-    QTest::keyClicks(editor, text);
-    QTest::keyClick(editor, Qt::Key_Return);
-    QCoreApplication::processEvents();
-    return true;
+    return test::typeIntoCell(*table, cell, text);
 }
 
 QStringList outputNames(const EditorWindow& window)
