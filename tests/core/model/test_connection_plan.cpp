@@ -65,6 +65,23 @@ SubmodelDefinition sensorDefinition()
     return d;
 }
 
+// A project holding the local definition and one instance "m" (id 1) of it.
+Project withInstanceOf(SubmodelDefinition definition)
+{
+    Project p;
+    Element m = make(1, ElementKind::Submodel, QStringLiteral("m"));
+    m.settings.insert(QString(kDefinitionSetting), definition.name);
+    p.submodels.push_back(std::move(definition));
+    add(p.graph, m);
+    return p;
+}
+
+// The project's local definitions; `p` must outlive the lookup.
+DefinitionLookup localLookup(const Project& p)
+{
+    return [&p](const Element& e) { return localDefinition(p, e); };
+}
+
 } // namespace
 
 class TestConnectionPlan : public QObject {
@@ -123,15 +140,11 @@ private Q_SLOTS:
 
     void instancesOfferTheirDefinitionsPorts()
     {
-        Project p;
-        p.submodels.push_back(motorDefinition());
-        Element m = make(1, ElementKind::Submodel, QStringLiteral("m"));
-        m.settings.insert(QString(kDefinitionSetting), QStringLiteral("motor"));
-        add(p.graph, m);
+        Project p = withInstanceOf(motorDefinition());
         add(p.graph, make(2, ElementKind::OneJunction, QStringLiteral("a")));
         add(p.graph, make(3, ElementKind::OneJunction, QStringLiteral("b")));
         add(p.graph, make(4, ElementKind::Step, QStringLiteral("s")));
-        const DefinitionLookup lookup = [&](const Element& e) { return localDefinition(p, e); };
+        const DefinitionLookup lookup = localLookup(p);
         QCOMPARE(powerPorts(*p.graph.element(ElementId { 1 }), lookup),
             (QStringList { QStringLiteral("shaft"), QStringLiteral("wall") }));
         auto first = planBond(p.graph, ElementId { 1 }, {}, ElementId { 2 }, {}, lookup);
@@ -195,15 +208,11 @@ private Q_SLOTS:
     // in its "inputK" setting, and the setting follows its input when an earlier one goes.
     void signalsFromAnInstanceNameTheOutputTheyRead()
     {
-        Project p;
-        p.submodels.push_back(sensorDefinition());
-        Element m = make(1, ElementKind::Submodel, QStringLiteral("m"));
-        m.settings.insert(QString(kDefinitionSetting), QStringLiteral("sensors"));
-        add(p.graph, m);
+        Project p = withInstanceOf(sensorDefinition());
         add(p.graph, make(2, ElementKind::Sum, QStringLiteral("add")));
         add(p.graph, make(3, ElementKind::MSe, QStringLiteral("drive")));
         add(p.graph, make(4, ElementKind::Step, QStringLiteral("s")));
-        const DefinitionLookup lookup = [&](const Element& e) { return localDefinition(p, e); };
+        const DefinitionLookup lookup = localLookup(p);
         const Element& instance = *p.graph.element(ElementId { 1 });
         const Element& drive = *p.graph.element(ElementId { 3 });
         // From an output port: a signal; from the outline of an instance with a power port: a bond.
@@ -244,13 +253,9 @@ private Q_SLOTS:
     // feed the next free one; the drawn line ends at that port.
     void anInstancesInputsAreFedInOrder()
     {
-        Project p;
-        p.submodels.push_back(sensorDefinition());
-        Element m = make(1, ElementKind::Submodel, QStringLiteral("m"));
-        m.settings.insert(QString(kDefinitionSetting), QStringLiteral("sensors"));
-        add(p.graph, m);
+        Project p = withInstanceOf(sensorDefinition());
         add(p.graph, make(2, ElementKind::Step, QStringLiteral("s")));
-        const DefinitionLookup lookup = [&](const Element& e) { return localDefinition(p, e); };
+        const DefinitionLookup lookup = localLookup(p);
         QVERIFY(isSignalConnection(*p.graph.element(ElementId { 2 }), {}, *p.graph.element(ElementId { 1 }),
             QStringLiteral("b"), lookup));
         QCOMPARE(planSignal(p.graph, ElementId { 2 }, {}, ElementId { 1 }, QStringLiteral("b"), lookup)
