@@ -215,7 +215,8 @@ namespace {
             if (!object)
                 return;
             m_json.checkKeys(*object, path,
-                { "id", "type", "name", "position", "parameters", "law", "inputs", "settings", "table" });
+                { "id", "type", "name", "position", "parameters", "law", "inputs", "settings", "table",
+                    "notes" });
             Element element;
             bool idUsable = false;
             qint64 id = 0;
@@ -262,6 +263,12 @@ namespace {
             readInputs(*object, path, element);
             readSettings(*object, path, element);
             readTable(*object, path, element);
+            if (m_json.readString(*object, path, QStringLiteral("notes"), Presence::Optional, element.notes)
+                && element.notes.size() > limits::kMaxNotesLength)
+                m_json.error(memberPath(path, QStringLiteral("notes")),
+                    QStringLiteral("notes are %1 characters long; the limit is %2")
+                        .arg(element.notes.size())
+                        .arg(limits::kMaxNotesLength));
 
             if (!idUsable)
                 return;

@@ -97,6 +97,7 @@ namespace {
             table.append(std::move(row));
         }
         insertIfNotEmpty(object, QStringLiteral("table"), std::move(table));
+        insertIfNotEmpty(object, QStringLiteral("notes"), element.notes);
         return object;
     }
 

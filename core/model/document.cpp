@@ -352,6 +352,8 @@ bool Document::replaceProject(Project project)
             Q_EMIT elementChanged(id, ElementChange::Inputs);
         if (before->settings != element.settings)
             Q_EMIT elementChanged(id, ElementChange::Settings);
+        if (before->notes != element.notes)
+            Q_EMIT elementChanged(id, ElementChange::Notes);
     }
     for (const auto& [id, bond] : now.bonds)
         if (const Bond* before = old.graph.bond(id); before && !(*before == bond))
@@ -407,6 +409,17 @@ bool Document::setElementLaw(ElementId id, const QString& law)
         return false;
     element->law = law;
     elementChangedInModel(id, ElementChange::Law);
+    return true;
+}
+
+bool Document::setElementNotes(ElementId id, const QString& notes)
+{
+    Element* element = findElement(id);
+    if (!element || element->notes == notes || notes.size() > limits::kMaxNotesLength)
+        return false;
+    element->notes = notes;
+    Q_EMIT elementChanged(id, ElementChange::Notes);
+    setModified(true); // notes cannot change the equations, so no modelChanged()
     return true;
 }
 

@@ -23,7 +23,7 @@
 
 namespace paynter {
 
-enum class ElementChange { Name, Position, Parameters, Law, Inputs, Settings };
+enum class ElementChange { Name, Position, Parameters, Law, Inputs, Settings, Notes };
 
 class Document : public QObject {
     Q_OBJECT
@@ -82,6 +82,7 @@ public:
     // An empty expression removes the entry, so the kind's default applies again.
     bool setElementParameter(ElementId id, const QString& name, const QString& expression);
     bool setElementLaw(ElementId id, const QString& law);
+    bool setElementNotes(ElementId id, const QString& notes); // no effect on the equations
     // Refuses missing elements. `sourcePorts` names the output each input reads from a submodel
     // instance (Element::setInputs), "" or none for the instance's only one.
     bool setElementInputs(ElementId id, std::vector<ElementId> inputs, std::vector<QString> sourcePorts = {});

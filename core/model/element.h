@@ -28,6 +28,8 @@ struct Element {
     QMap<QString, QString> settings;
     // Piecewise-linear table: (time, value) pairs, times increasing.
     std::vector<std::pair<double, double>> table;
+    // Free text for whoever reads the model (a source, an assumption); no effect on the equations.
+    QString notes;
 
     bool operator==(const Element&) const = default;
 

@@ -15,5 +15,7 @@ inline constexpr qsizetype kMaxItems = 1'000'000;
 inline constexpr qsizetype kMaxNameLength = 256;
 // Parameter expressions, element parameters and constitutive laws (the parser's own limit).
 inline constexpr qsizetype kMaxExpressionLength = expr::kMaxLength;
+// An element's notes: pages of text, not a book.
+inline constexpr qsizetype kMaxNotesLength = 100'000;
 
 } // namespace paynter::limits

@@ -57,8 +57,10 @@ inline void chooseNewKind(widgets::ExperimentsPanel* panel, const QString& kind)
 inline void screenshot(QWidget& widget, const QString& name)
 {
     const QString dir = qEnvironmentVariable("PAYNTER_SCREENSHOT_DIR");
-    if (!dir.isEmpty())
-        widget.grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+    if (dir.isEmpty())
+        return;
+    QCoreApplication::processEvents(); // pending layouts first, as the screen would show them
+    widget.grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
 }
 
 // A writable copy of a shipped project in `dir`.

@@ -1,10 +1,11 @@
 #pragma once
 // A flagship whose load curve takes over a second, for the tests that watch a run grow, stop
 // it, or rerun it: load-z cut to 4 load masses on one thread, each point cut to its first
-// 0.3 s and solved by CVODE, about a third of a second a point in a release build and some
-// seconds under the sanitizers (the exact solver, chosen by "auto", finishes all four in
-// milliseconds). Longer points would only slow the suite: 1 s points made the tests that use
-// this take three minutes each under the sanitizers.
+// 0.3 s (a sixth of that under the sanitizers, which run the code six times slower) and solved
+// by CVODE, about a third of a second a point in either suite (the exact solver, chosen by
+// "auto", finishes all four in milliseconds). Longer points would only slow the suite: 1 s
+// points made the tests that use this take three minutes each under the sanitizers.
+#include "support/sanitizer_slowdown.h"
 #include "support/testsupport.h"
 
 #include <QFile>
@@ -26,7 +27,7 @@ inline QString slowLoadCurveFlagship(const QTemporaryDir& dir)
         QJsonObject e = experiments[i].toObject();
         const QString name = e.value(QStringLiteral("name")).toString();
         if (name == QLatin1String("load-z-point")) {
-            e.insert(QStringLiteral("stop"), 0.3);
+            e.insert(QStringLiteral("stop"), 0.3 / kSanitizerSlowdown);
             QJsonObject solver = e.value(QStringLiteral("solver")).toObject();
             solver.insert(QStringLiteral("method"), QStringLiteral("bdf"));
             e.insert(QStringLiteral("solver"), solver);

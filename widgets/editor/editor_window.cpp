@@ -10,6 +10,7 @@
 #include "core/model/element_kind.h"
 #include "core/model/rename.h"
 #include "widgets/editor/edit_commands.h"
+#include "widgets/editor/element_inspector.h"
 #include "widgets/editor/element_item.h"
 #include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/experiment_runner.h"
@@ -124,6 +125,7 @@ void EditorWindow::closeDocument()
     m_outputTable->setModel(nullptr);
     m_outputs.reset();
     m_elementTable->setModel(nullptr);
+    m_inspector->showElement(nullptr, nullptr, {}, true);
     m_elementParameters.reset();
     m_parameters.reset();
     m_scene.reset();
@@ -407,6 +409,11 @@ void EditorWindow::showSelectedElement()
     m_elementName->setPlaceholderText(bond ? tr("bond name (optional)") : tr("select an element"));
     m_elementName->setText(e ? e->name : bond ? bond->name : QString());
     m_elementTable->resizeColumnsToContents();
+    if (m_levels.empty())
+        m_inspector->showElement(m_document.get(), &m_undoStack, e ? id : ElementId {}, false);
+    else
+        m_inspector->showElement(m_levels.back()->document.get(), m_levels.back()->gestures.get(),
+            e ? id : ElementId {}, m_levels.back()->definition.isEmpty());
 }
 
 bool EditorWindow::openProject(const QString& path)
@@ -507,6 +514,7 @@ void EditorWindow::showDocument()
     connect(m_scene.get(), &GraphScene::elementSelectionChanged, this, &EditorWindow::showSelectedElement);
     connect(m_scene.get(), &GraphScene::message, m_messages, &QPlainTextEdit::appendPlainText);
     connect(m_scene.get(), &GraphScene::instanceOpened, this, &EditorWindow::openInstance);
+    connect(m_scene.get(), &GraphScene::labelEditRequested, this, &EditorWindow::editLabel);
     connect(m_scene.get(), &GraphScene::contextMenuRequested, this, &EditorWindow::showCanvasMenu);
     connect(m_document.get(), &Document::modelChanged, m_equationsTimer, qOverload<>(&QTimer::start));
     connect(m_document.get(), &Document::modelChanged, this, &EditorWindow::followDefinitions);
@@ -647,6 +655,7 @@ bool EditorWindow::saveProject(const QString& path)
 {
     if (!m_document)
         return false;
+    m_inspector->commitPendingEdits(); // typed but not yet left
     const Diagnostics problems = m_document->save(path);
     if (problems.hasErrors()) {
         report(problems, tr("Cannot save %1").arg(path));
@@ -745,6 +754,7 @@ QString EditorWindow::messages() const
 
 bool EditorWindow::maySwitchAway()
 {
+    m_inspector->commitPendingEdits();
     if (!isModified())
         return true;
     const auto answer = QMessageBox::question(this, tr("Unsaved changes"),

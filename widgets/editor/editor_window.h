@@ -9,6 +9,7 @@
 #include "core/io/autosave.h"
 #include "core/kinds/run_experiment.h"
 #include "core/model/document.h"
+#include "widgets/editor/element_item.h"
 
 #include <QMainWindow>
 #include <QUndoStack>
@@ -29,6 +30,8 @@ class QTimer;
 
 namespace paynter::widgets {
 
+class ElementInspector;
+class EquationView;
 class ElementParameterModel;
 class ExperimentRunner;
 class LiveRerun;
@@ -55,6 +58,7 @@ public:
 
     // A blank project with one transient experiment (File > New).
     bool newProject();
+    bool newFromComponent(const QString& componentPath); // an untitled copy of a library component
     // Opens a project; on failure the messages say why and the current project stays.
     bool openProject(const QString& path);
     bool revertProject(); // back to the file as saved (asks first when there are edits)
@@ -132,7 +136,7 @@ public:
     QCustomPlot* plot() const { return m_plot; }
     GraphView* view() const { return m_view; }
     Palette* palette() const { return m_palette; }
-    QPlainTextEdit* equations() const { return m_equations; }
+    EquationView* equations() const { return m_equations; }
     // Adds an output of the selected element ("effort", "flow", "state"); one undo step.
     bool addOutputOfSelection(const QString& quantity);
     RunPanel* runPanel() const { return m_runPanel; }
@@ -163,6 +167,10 @@ private:
     void removeSelectedParameter(); // one step
     QDockWidget* buildElementDock(); // name, parameters and "Add output" of the selection
     void renameFromElementPanel(); // the name field's edit: a bond or element rename, one step
+    bool renameElementTo(ElementId id, const QString& name); // of the project's graph; refusals reported
+    // The instance's library component copied into the project's definitions (one undo step).
+    bool embedComponentOf(ElementId instance);
+    void editLabel(ElementId id, ElementItem::LabelLine line); // a line edit over the label on the canvas
     QDockWidget* buildPaletteDock();
     QDockWidget* buildEquationsDock();
     void buildHistoryDock();
@@ -178,7 +186,6 @@ private:
     // The canvas's context menu on a right click at an element (selected first if it was
     // not): the Edit menu's actions on the selection.
     void showCanvasMenu(ElementId element, QPoint screenPosition);
-    void selectElementOfEquation(); // the line the user clicked in the Equations dock
     // A message double-clicked in the Messages dock: selects its element or bond on the canvas,
     // its parameter's row, or its experiment (whose form marks the setting).
     void showSubject(const Subject& subject);
@@ -263,6 +270,7 @@ private:
     QTableView* m_outputTable = nullptr;
     QTableView* m_elementTable = nullptr;
     QLineEdit* m_elementName = nullptr;
+    ElementInspector* m_inspector = nullptr; // law, settings, domain, notes of the selection
     QCustomPlot* m_plot = nullptr; // the run panel's
     RunPanel* m_runPanel = nullptr;
     PowerFlowPanel* m_powerFlow = nullptr; // in its dock
@@ -276,7 +284,7 @@ private:
     QStringList m_runAllQueue; // experiments Run all has still to start
     QComboBox* m_experiments = nullptr;
     MessagesPane* m_messages = nullptr;
-    QPlainTextEdit* m_equations = nullptr;
+    EquationView* m_equations = nullptr;
     QTimer* m_equationsTimer = nullptr; // child QObject
     Palette* m_palette = nullptr;
     QComboBox* m_outputQuantity = nullptr;

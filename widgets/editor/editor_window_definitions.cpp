@@ -92,6 +92,7 @@ bool EditorWindow::openInstance(ElementId id)
     connect(level->gestures.get(), &QUndoStack::indexChanged, this,
         [this, shown = level.get()] { commitDefinitionEdit(*shown); });
     connect(level->scene.get(), &GraphScene::instanceOpened, this, &EditorWindow::openInstance);
+    connect(level->scene.get(), &GraphScene::labelEditRequested, this, &EditorWindow::editLabel);
     connect(level->scene.get(), &GraphScene::message, m_messages, &QPlainTextEdit::appendPlainText);
     from->clearSelection(); // the menus' Delete must not act on an element out of sight
     m_levels.push_back(std::move(level));

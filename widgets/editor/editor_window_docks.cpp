@@ -5,10 +5,13 @@
 #include "core/experiment/compiled_model.h"
 #include "core/model/rename.h"
 #include "widgets/editor/edit_commands.h"
+#include "widgets/editor/element_inspector.h"
 #include "widgets/editor/element_parameter_model.h"
+#include "widgets/editor/equation_view.h"
 #include "widgets/editor/experiments_panel.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
+#include "widgets/editor/label_editor.h"
 #include "widgets/editor/messages_pane.h"
 #include "widgets/editor/output_table_model.h"
 #include "widgets/editor/palette.h"
@@ -28,7 +31,9 @@
 #include <QLocale>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPointer>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTableView>
@@ -174,7 +179,7 @@ void EditorWindow::removeSelectedParameter()
 
 QDockWidget* EditorWindow::buildElementDock()
 {
-    auto* elementPanel = new QWidget(this);
+    auto* elementPanel = new QWidget;
     auto* elementLayout = new QVBoxLayout(elementPanel);
     elementLayout->setContentsMargins(2, 2, 2, 2);
     m_elementName = new QLineEdit(elementPanel);
@@ -185,6 +190,9 @@ QDockWidget* EditorWindow::buildElementDock()
     m_elementTable->setObjectName(QStringLiteral("elementParameters"));
     m_elementTable->horizontalHeader()->setStretchLastSection(true);
     m_elementTable->verticalHeader()->hide();
+    // Three rows at least (a C's two and room), however short the dock: the panel scrolls instead.
+    m_elementTable->setMinimumHeight(m_elementTable->horizontalHeader()->sizeHint().height()
+        + 3 * m_elementTable->verticalHeader()->defaultSectionSize() + 4);
     auto* outputRow = new QHBoxLayout;
     m_outputQuantity = new QComboBox(elementPanel);
     m_outputQuantity->addItems({ QStringLiteral("state"), QStringLiteral("effort"), QStringLiteral("flow") });
@@ -197,9 +205,17 @@ QDockWidget* EditorWindow::buildElementDock()
         [this] { addOutputOfSelection(m_outputQuantity->currentText()); });
     elementLayout->addWidget(m_elementName);
     elementLayout->addWidget(m_elementTable);
+    m_inspector = new ElementInspector(elementPanel);
+    elementLayout->addWidget(m_inspector);
     elementLayout->addLayout(outputRow);
-    auto* elementDock
-        = addDock(tr("Element"), QStringLiteral("element"), elementPanel, Qt::RightDockWidgetArea);
+    // Scrolled when the dock is short rather than squeezing the inspector's rows to nothing.
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("elementScroll"));
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setWidget(elementPanel);
+    auto* elementDock = addDock(tr("Element"), QStringLiteral("element"), scroll, Qt::RightDockWidgetArea);
     connect(m_elementName, &QLineEdit::editingFinished, this, &EditorWindow::renameFromElementPanel);
     return elementDock;
 }
@@ -226,17 +242,62 @@ void EditorWindow::renameFromElementPanel()
     if (!m_elementParameters || !m_elementParameters->element().valid())
         return;
     const ElementId id = m_elementParameters->element();
+    if (!renameElementTo(id, m_elementName->text().trimmed()))
+        if (const Element* e = m_document->project().graph.element(id))
+            m_elementName->setText(e->name);
+}
+
+bool EditorWindow::renameElementTo(ElementId id, const QString& name)
+{
     const Element* e = m_document->project().graph.element(id);
-    const QString name = m_elementName->text().trimmed();
     if (!e || name == e->name)
-        return;
+        return false;
     // The core says why a name is refused (taken, invalid, already referred to).
     if (const auto refused = paynter::renameElement(m_document->project(), id, name); !refused) {
         report(refused.errors(), tr("Cannot rename '%1' to '%2'").arg(e->name, name));
-        m_elementName->setText(e->name);
-        return;
+        return false;
     }
     m_undoStack.push(new RenameElementCommand(*m_document, id, name)); // the stack owns it
+    return true;
+}
+
+void EditorWindow::editLabel(ElementId id, ElementItem::LabelLine line)
+{
+    GraphScene* scene = shownScene();
+    Document* document = m_levels.empty() ? m_document.get() : m_levels.back()->document.get();
+    QUndoStack* stack = m_levels.empty() ? &m_undoStack : m_levels.back()->gestures.get();
+    const ElementItem* item = scene ? scene->itemFor(id) : nullptr;
+    const Element* e = item ? document->project().graph.element(id) : nullptr;
+    if (!e)
+        return;
+    if (line == ElementItem::LabelLine::Name && definitionDepth() > 0) {
+        statusBar()->showMessage(m_elementName->toolTip(), 5000); // why names inside stay
+        return;
+    }
+    const auto& parameters = kindInfo(e->kind).parameters;
+    const QString parameter = parameters.empty() ? QString() : parameters.front().name;
+    const bool name = line == ElementItem::LabelLine::Name;
+    auto* editor = new LabelEditor(name ? e->name : e->parameterExpression(parameter), m_view->viewport());
+    const QRect over = m_view->mapFromScene(item->labelLineSceneRect(line)).boundingRect();
+    const int width
+        = std::max(over.width() + 16, editor->fontMetrics().horizontalAdvance(editor->text()) + 24);
+    editor->setGeometry(over.center().x() - width / 2, over.top(), width,
+        std::max(over.height(), editor->sizeHint().height()));
+    editor->setToolTip(name
+            ? tr("Name of %1: Enter renames it (with every reference), Esc leaves it").arg(e->name)
+            : tr("%1 of %2: Enter sets it, Esc leaves it").arg(parameter, e->name));
+    // The level may close while the editor is open (the breadcrumb clicked): then there is
+    // nothing left to edit.
+    connect(editor, &LabelEditor::committed, this,
+        [this, id, name, parameter, target = QPointer<Document>(document), on = QPointer<QUndoStack>(stack)](
+            const QString& text) {
+            if (name)
+                renameElementTo(id, text);
+            else if (target && on)
+                on->push(new SetElementParameterCommand(*target, id, parameter, text)); // the stack owns it
+        });
+    editor->show();
+    editor->setFocus();
 }
 
 QDockWidget* EditorWindow::buildPaletteDock()
@@ -253,15 +314,17 @@ QDockWidget* EditorWindow::buildPaletteDock()
 
 QDockWidget* EditorWindow::buildEquationsDock()
 {
-    m_equations = new QPlainTextEdit(this);
-    m_equations->setObjectName(QStringLiteral("equationsListing"));
-    m_equations->setReadOnly(true);
-    m_equations->setLineWrapMode(QPlainTextEdit::NoWrap);
-    m_equations->setToolTip(tr("Click an equation to select its element on the canvas"));
-    connect(
-        m_equations, &QPlainTextEdit::cursorPositionChanged, this, &EditorWindow::selectElementOfEquation);
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("equationsScroll"));
+    scroll->setWidgetResizable(true);
+    m_equations = new EquationView(scroll);
+    scroll->setWidget(m_equations);
+    connect(m_equations, &EquationView::elementClicked, this, [this](const QString& name) {
+        if (m_document && m_scene)
+            selectDrawnElement(name);
+    });
     auto* equationsDock
-        = addDock(tr("Equations"), QStringLiteral("equations"), m_equations, Qt::BottomDockWidgetArea);
+        = addDock(tr("Equations"), QStringLiteral("equations"), scroll, Qt::BottomDockWidgetArea);
     m_equationsTimer = new QTimer(this);
     m_equationsTimer->setSingleShot(true);
     m_equationsTimer->setInterval(250); // a burst of edits lists once

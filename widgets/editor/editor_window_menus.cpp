@@ -1,19 +1,23 @@
 // The window's File, View and Help menus and what they do: new, open, recent files
 // (QSettings), revert, save, export of the diagram, zoom, the docks, About; the Edit menu's
 // Align submenu and Make submodel action; the canvas's context menu.
+#include "core/io/library.h"
+#include "core/io/project_file.h"
 #include "core/io/project_format.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/messages_pane.h"
 #include "widgets/editor/placement.h"
 
-#include "core/equations/listing.h"
 #include "core/experiment/compiled_model.h"
+#include "widgets/editor/element_commands.h"
 #include "widgets/editor/element_item.h"
+#include "widgets/editor/equation_view.h"
 #include "widgets/editor/experiments_panel.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -23,12 +27,10 @@
 #include <QPainter>
 #include <QPdfWriter>
 #include <QPlainTextEdit>
-#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSvgGenerator>
 #include <QTableView>
-#include <QTextBlock>
 
 #include <algorithm>
 
@@ -69,6 +71,26 @@ void EditorWindow::buildFileMenu(QMenu* file)
 {
     QAction* create = file->addAction(tr("&New"), QKeySequence::New, this, [this] { newProject(); });
     create->setObjectName(QStringLiteral("new"));
+    QMenu* fromLibrary = file->addMenu(tr("New from &library component"));
+    fromLibrary->setObjectName(QStringLiteral("newFromLibraryMenu"));
+    connect(fromLibrary, &QMenu::aboutToShow, this, [this, fromLibrary] {
+        fromLibrary->clear();
+        const QString directory = m_document && !m_document->filePath().isEmpty()
+            ? QFileInfo(m_document->filePath()).absolutePath()
+            : QString();
+        QStringList seen;
+        for (const QString& folder : io::librarySearchPath(directory))
+            for (const QFileInfo& file :
+                QDir(folder).entryInfoList({ QStringLiteral("*.bgproj") }, QDir::Files, QDir::Name))
+                if (!seen.contains(file.completeBaseName())) { // the first on the path is the one used
+                    seen << file.completeBaseName();
+                    QAction* action = fromLibrary->addAction(file.completeBaseName(), this,
+                        [this, path = file.absoluteFilePath()] { newFromComponent(path); });
+                    action->setToolTip(file.absoluteFilePath());
+                }
+        if (seen.isEmpty())
+            fromLibrary->addAction(tr("(no components found)"))->setEnabled(false);
+    });
     file->addAction(tr("&Open..."), QKeySequence::Open, this, [this] {
         const QString path = m_chooseOpen(tr("Open project"), tr("Bond graph projects (*.bgproj)"), {});
         if (!path.isEmpty())
@@ -205,7 +227,38 @@ void EditorWindow::showCanvasMenu(ElementId element, QPoint screenPosition)
     for (const QString& quantity :
         { QStringLiteral("state"), QStringLiteral("effort"), QStringLiteral("flow") })
         outputs->addAction(quantity, this, [this, quantity] { addOutputOfSelection(quantity); });
+    const Element* e = m_document->project().graph.element(element);
+    if (e && !e->settings.value(kLibrarySetting).isEmpty() && definitionDepth() == 0) {
+        QAction* embed
+            = menu->addAction(tr("&Embed %1 in the project").arg(e->settings.value(kLibrarySetting)), this,
+                [this, element] { embedComponentOf(element); });
+        embed->setObjectName(QStringLiteral("embedComponent"));
+        embed->setToolTip(tr("A copy of the component becomes one of the project's own definitions, "
+                             "edited in place; the library file is no longer read for this instance"));
+    }
     menu->popup(screenPosition); // not exec(): the window goes on while it is open
+}
+
+bool EditorWindow::embedComponentOf(ElementId instance)
+{
+    const Element* e = m_document ? m_document->project().graph.element(instance) : nullptr;
+    if (!e)
+        return false;
+    const QString directory
+        = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
+    auto component = io::findLibraryComponent(e->settings.value(kLibrarySetting), directory);
+    auto embedded = component ? embedLibraryComponent(m_document->project(), instance, component.value())
+                              : Result<EmbeddedComponent>(component.errors());
+    if (!embedded) {
+        report(embedded.errors(), tr("Cannot embed the component of %1").arg(e->name));
+        return false;
+    }
+    const QString definition = embedded->definition;
+    const QString name = e->name;
+    m_undoStack.push(new EmbedComponentCommand(*m_document, std::move(embedded).value(), name)); // owned
+    statusBar()->showMessage(
+        tr("%1 now uses the project's definition %2: double-click it to edit it").arg(name, definition));
+    return true;
 }
 
 bool EditorWindow::newProject()
@@ -217,6 +270,27 @@ bool EditorWindow::newProject()
     m_view->setZoom(1.0);
     statusBar()->showMessage(
         tr("New project: drag elements from the palette, then bonds from element to element"));
+    return true;
+}
+
+bool EditorWindow::newFromComponent(const QString& componentPath)
+{
+    if (!maySwitchAway())
+        return false;
+    auto component = io::loadProjectFile(componentPath);
+    if (!component) {
+        report(component.errors(), tr("Cannot read the component %1").arg(componentPath));
+        return false;
+    }
+    // A copy to build on, untitled: Save asks where, the library file stays as it is.
+    Project project = std::move(component).value();
+    if (project.experiments.empty())
+        project.experiments = blankProject().experiments;
+    m_messages->clear();
+    adopt(std::make_unique<Document>(std::move(project)));
+    m_view->fitGraph();
+    statusBar()->showMessage(tr("New project from the component %1: Save As writes it where you choose")
+                                 .arg(QFileInfo(componentPath).completeBaseName()));
     return true;
 }
 
@@ -292,19 +366,6 @@ void EditorWindow::addRecentFile(const QString& path)
     QSettings().setValue(kRecentKey, files);
 }
 
-void EditorWindow::selectElementOfEquation()
-{
-    // Only a click or a key in the listing, not the cursor a refresh puts back.
-    if (!m_document || !m_scene || !m_equations->hasFocus())
-        return;
-    QString target = m_equations->textCursor().block().text().section(QStringLiteral(" = "), 0, 0).trimmed();
-    if (target.startsWith(QStringLiteral("d/dt ")))
-        target = target.mid(5);
-    if (target.startsWith(QStringLiteral("der(")) && target.endsWith(QLatin1Char(')')))
-        target = target.mid(4, target.size() - 5);
-    selectDrawnElement(target);
-}
-
 bool EditorWindow::selectDrawnElement(const QString& flattenedName)
 {
     // "R1.e" is R1's; "pzt_I.h_slider_1.f" is inside the instance pzt_I, which the canvas shows.
@@ -374,16 +435,16 @@ void EditorWindow::refreshEquations()
     if (!m_document)
         return;
     if (m_document->project().graph.elements.empty()) {
-        m_equations->setPlainText(tr("(no elements yet)"));
+        m_equations->showMessage(tr("(no elements yet)"));
         return;
     }
     const QString directory
         = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
     auto model = CompiledModel::build(m_document->project(), {}, {}, directory);
-    const int scroll = m_equations->verticalScrollBar() ? m_equations->verticalScrollBar()->value() : 0;
-    m_equations->setPlainText(model ? equations::listing(model->system, equations::ListingFormat::Text)
-                                    : tr("No equations yet:\n%1").arg(model.errorText()));
-    m_equations->verticalScrollBar()->setValue(scroll);
+    if (model)
+        m_equations->showSystem(model->system);
+    else
+        m_equations->showMessage(tr("No equations yet:\n%1").arg(model.errorText()));
 }
 
 } // namespace paynter::widgets

@@ -76,6 +76,32 @@ void ElementItem::show(const Element& element)
     update();
 }
 
+QRectF ElementItem::labelLineRect(LabelLine line) const
+{
+    if (m_detail.isEmpty())
+        return line == LabelLine::Name ? m_rect : QRectF();
+    QRectF name = m_rect;
+    name.setHeight(QFontMetricsF(labelFont()).height() + 6);
+    if (line == LabelLine::Name)
+        return name;
+    return { m_rect.left(), name.bottom() - 3, m_rect.width(), m_rect.bottom() - name.bottom() + 2 };
+}
+
+std::optional<ElementItem::LabelLine> ElementItem::labelLineAt(QPointF scenePosition) const
+{
+    const QPointF at = mapFromScene(scenePosition);
+    if (!m_detail.isEmpty() && labelLineRect(LabelLine::Parameter).contains(at))
+        return LabelLine::Parameter;
+    if (labelLineRect(LabelLine::Name).contains(at))
+        return LabelLine::Name;
+    return std::nullopt;
+}
+
+QRectF ElementItem::labelLineSceneRect(LabelLine line) const
+{
+    return mapRectToScene(labelLineRect(line));
+}
+
 void ElementItem::setPorts(InstancePorts ports)
 {
     prepareGeometryChange();
@@ -224,19 +250,13 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         painter->setBrush(m_boxed ? QBrush(QColor(245, 247, 250)) : QBrush(Qt::NoBrush));
         painter->drawRoundedRect(m_rect, 4, 4);
     }
-    const QFontMetricsF metrics(labelFont());
-    QRectF labelRect = m_rect;
-    if (!m_detail.isEmpty())
-        labelRect.setHeight(metrics.height() + 6);
     painter->setFont(labelFont());
     painter->setPen(m_problem.isEmpty() ? QColor(Qt::black) : problemColour);
-    painter->drawText(labelRect, Qt::AlignCenter, m_label);
+    painter->drawText(labelLineRect(LabelLine::Name), Qt::AlignCenter, m_label);
     if (!m_detail.isEmpty()) {
         painter->setFont(detailFont());
         painter->setPen(QColor(100, 100, 100));
-        painter->drawText(QRectF(m_rect.left(), labelRect.bottom() - 3, m_rect.width(),
-                              m_rect.bottom() - labelRect.bottom() + 2),
-            Qt::AlignCenter, m_detail);
+        painter->drawText(labelLineRect(LabelLine::Parameter), Qt::AlignCenter, m_detail);
     }
     painter->setFont(detailFont());
     for (const PortMark& mark : m_marks) {

@@ -42,6 +42,12 @@ public:
     QString portAt(QPointF scenePosition) const;
     // Where a bond or signal to the port attaches, in scene coordinates.
     std::optional<QPointF> portAnchor(const QString& port) const;
+    // The two lines of the label: the name ("C : spring") and the main parameter ("C = 1/k"),
+    // which a double click edits in place.
+    enum class LabelLine { Name, Parameter };
+    // The line under the point (scene coordinates); a label without a parameter line is all name.
+    std::optional<LabelLine> labelLineAt(QPointF scenePosition) const;
+    QRectF labelLineSceneRect(LabelLine line) const;
     // Drawn as the target of a connection being dragged.
     void setHighlighted(bool highlighted);
     // A causality problem (conflict, derivative causality) shown in colour with its reason.
@@ -60,6 +66,7 @@ private:
         QPointF at; // item coordinates
     };
     void layoutPorts();
+    QRectF labelLineRect(LabelLine line) const; // item coordinates
 
     ElementId m_id;
     QString m_label;

@@ -554,8 +554,12 @@ void GraphScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event)
     const Element* element = item ? m_document.project().graph.element(item->elementId()) : nullptr;
     QGraphicsScene::mouseDoubleClickEvent(event);
     rememberDragStart();
-    if (element && isSubmodelInstance(element->kind) && event->button() == Qt::LeftButton)
+    if (!element || event->button() != Qt::LeftButton)
+        return;
+    if (isSubmodelInstance(element->kind))
         Q_EMIT instanceOpened(element->id);
+    else if (const auto line = item->labelLineAt(event->scenePos()); line && !m_readOnly)
+        Q_EMIT labelEditRequested(element->id, *line);
 }
 
 void GraphScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event)
@@ -641,6 +645,11 @@ void GraphScene::keyPressEvent(QKeyEvent* event)
 {
     if (focusItem() || m_readOnly) {
         QGraphicsScene::keyPressEvent(event);
+        return;
+    }
+    if (event->key() == Qt::Key_F2 && m_selectionOrder.size() == 1) {
+        Q_EMIT labelEditRequested(m_selectionOrder.front(), ElementItem::LabelLine::Name);
+        event->accept();
         return;
     }
     if (event->key() == Qt::Key_Escape) {

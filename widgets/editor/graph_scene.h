@@ -14,6 +14,7 @@
 #include "core/model/connection_plan.h"
 #include "core/model/document.h"
 #include "widgets/editor/alignment.h"
+#include "widgets/editor/element_item.h"
 
 #include <QGraphicsScene>
 #include <QTimer>
@@ -28,7 +29,6 @@ class QGraphicsLineItem;
 namespace paynter::widgets {
 
 class ConnectionLayer;
-class ElementItem;
 
 // The palette's drag data: a type name ("C", "TF", "step") or "library:NAME".
 inline constexpr char kElementMimeType[] = "application/x-paynter-element";
@@ -92,6 +92,9 @@ Q_SIGNALS:
     void message(const QString& text);
     void placingChanged(const QString& kind);
     void instanceOpened(paynter::ElementId id); // a submodel instance was double-clicked
+    // A double click on another element's label (or F2 on the one selected): edit that line
+    // of its label in place. Not on a read-only canvas.
+    void labelEditRequested(paynter::ElementId id, paynter::widgets::ElementItem::LabelLine line);
     // A right click on an element, pressed and released in place (a right drag draws a
     // connection instead): the editor shows its context menu there.
     void contextMenuRequested(paynter::ElementId id, QPoint screenPosition);

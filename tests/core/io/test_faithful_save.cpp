@@ -213,6 +213,27 @@ private Q_SLOTS:
         QCOMPARE(changedLines(copy.original, saveAndRead(copy)).size(), 1);
     }
 
+    // Notes written on an element add their one member to it and touch no other line
+    // (its last member gains a comma), and clearing them gives the file back as it was.
+    void notesAreOneMemberOfTheirElement()
+    {
+        QTemporaryDir dir;
+        OpenedCopy copy = openCopy(test::sourcePath(QStringLiteral("projects/piezo-platform.bgproj")), dir);
+        QVERIFY(copy.document);
+        const ElementId id = copy.document->project().graph.elements.begin()->first;
+        const QString notes = QStringLiteral("Stiffness from FEA, \"run 3\"\nsee the paper's Table 2");
+        QVERIFY(copy.document->setElementNotes(id, notes));
+        QVERIFY(copy.document->isModified());
+        const QByteArray after = saveAndRead(copy);
+        const auto [removed, inserted] = lineDiff(copy.original, after);
+        QCOMPARE(removed, 1);
+        QCOMPARE(inserted, 2);
+        QVERIFY(after.contains("\"notes\": \"Stiffness from FEA, \\\"run 3\\\"\\nsee the paper's Table 2\""));
+        QVERIFY(reloadsAs(copy.path, copy.document->project()));
+        QVERIFY(copy.document->setElementNotes(id, QString()));
+        QCOMPARE(saveAndRead(copy), copy.original);
+    }
+
     // What the format does not define is kept where it was; defaults spelt out stay spelt out.
     void unknownContentAndExplicitDefaultsAreKept()
     {

@@ -28,6 +28,8 @@ QString changeName(ElementChange change)
         return QStringLiteral("Inputs");
     case ElementChange::Settings:
         return QStringLiteral("Settings");
+    case ElementChange::Notes:
+        return QStringLiteral("Notes");
     }
     return {};
 }
@@ -170,6 +172,10 @@ private Q_SLOTS:
         QVERIFY(doc.setElementSetting(kGain, QStringLiteral("x"), QStringLiteral("y")));
         QCOMPARE(log.take(), (QStringList { "elementChanged(5,Settings)", "modelChanged" }));
         QVERIFY(!doc.setElementSetting(kGain, QStringLiteral("x"), QStringLiteral("y")));
+        // Notes, like a position, leave the equations alone.
+        QVERIFY(doc.setElementNotes(kC, QStringLiteral("from the datasheet")));
+        QCOMPARE(log.take(), QStringList { "elementChanged(3,Notes)" });
+        QVERIFY(!doc.setElementNotes(kC, QStringLiteral("from the datasheet")));
         QVERIFY(doc.isModified());
     }
 

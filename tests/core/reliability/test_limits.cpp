@@ -92,6 +92,30 @@ private Q_SLOTS:
         QVERIFY(expr::parse(tooLong).errorText().contains(QStringLiteral("the limit is 100000")));
     }
 
+    void notesLongerThanTheLimitAreRefused()
+    {
+        const QString ok(limits::kMaxNotesLength, QLatin1Char('n'));
+        const auto element = [](const QString& notes) {
+            return QJsonObject { { QStringLiteral("id"), 1 }, { QStringLiteral("type"), QStringLiteral("C") },
+                { QStringLiteral("name"), QStringLiteral("c") }, { QStringLiteral("notes"), notes } };
+        };
+        const auto read100k = read(withElement(element(ok)));
+        QVERIFY2(read100k.ok(), qPrintable(read100k.errorText()));
+        QCOMPARE(read100k.value().graph.elementByName(QStringLiteral("c"))->notes, ok);
+        const auto refused = read(withElement(element(ok + QLatin1Char('n'))));
+        QVERIFY2(hasError(refused, QStringLiteral("elements[0].notes"),
+                     QStringLiteral("notes are 100001 characters long; the limit is 100000")),
+            qPrintable(refused.errorText()));
+
+        Document document;
+        Element e;
+        e.kind = ElementKind::C;
+        e.name = QStringLiteral("c");
+        const ElementId id = document.addElement(e);
+        QVERIFY(!document.setElementNotes(id, ok + QLatin1Char('n')));
+        QVERIFY(document.setElementNotes(id, ok));
+    }
+
     void tooManyElementsAreRefusedBeforeReadingThem()
     {
         // Minimal entries keep the file small; the count is checked before any is read.

@@ -15,6 +15,7 @@
 #include "support/rc_instance_project.h"
 
 #include <QLineEdit>
+#include <QMenu>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -193,6 +194,43 @@ private Q_SLOTS:
         test::press(window, QKeySequence::Redo); // the instance is back, on the project's graph
         QVERIFY(window.document()->project().submodel(QStringLiteral("source")));
         QCOMPARE(window.definitionDepth(), 0);
+    }
+
+    void anEmbeddedLibraryComponentIsEditedInPlace()
+    {
+        // The flagship's PZT drive refers to the library; its context menu embeds a copy, which
+        // opens editable; undo gives the library reference back.
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        test::Canvas canvas(window);
+        const ElementId pzt = test::named(*window.document(), QStringLiteral("pzt_I"));
+        QCOMPARE(window.document()->project().graph.element(pzt)->settings.value(kLibrarySetting),
+            QStringLiteral("pzt-actuator"));
+        QTest::mouseClick(canvas.viewport(), Qt::RightButton, {}, canvas.toView(canvas.centre(pzt)));
+        auto* menu = window.findChild<QMenu*>(QStringLiteral("canvasMenu"));
+        QVERIFY(menu);
+        QTRY_VERIFY(menu->isVisible());
+        QAction* embed = menu->findChild<QAction*>(QStringLiteral("embedComponent"));
+        QVERIFY(embed);
+        QCOMPARE(embed->text(), QStringLiteral("&Embed pzt-actuator in the project"));
+        QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(embed).center());
+        const Element& instance = *window.document()->project().graph.element(pzt);
+        QCOMPARE(instance.settings.value(kDefinitionSetting), QStringLiteral("pzt_actuator"));
+        QVERIFY(window.document()->project().submodel(QStringLiteral("pzt_actuator")));
+        QCOMPARE(window.undoStack().undoText(), QStringLiteral("embed pzt_actuator of pzt_I"));
+
+        openInstance(window, canvas, QStringLiteral("pzt_I"));
+        QCOMPARE(window.definitionDepth(), 1);
+        QVERIFY(!window.shownScene()->isReadOnly());
+        test::screenshot(window, QStringLiteral("embedded-component"));
+        QTest::mouseClick(window.findChild<QToolButton*>(QStringLiteral("crumb0")), Qt::LeftButton);
+        QCOMPARE(window.definitionDepth(), 0);
+        test::press(window, QKeySequence::Undo);
+        QCOMPARE(window.document()->project().graph.element(pzt)->settings.value(kLibrarySetting),
+            QStringLiteral("pzt-actuator"));
+        QVERIFY(!window.document()->project().submodel(QStringLiteral("pzt_actuator")));
     }
 };
 

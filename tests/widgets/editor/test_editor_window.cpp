@@ -20,6 +20,7 @@
 #include <QDateTime>
 #include <QFile>
 #include <QLineEdit>
+#include <QMenu>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -447,6 +448,46 @@ private Q_SLOTS:
         QVERIFY(!window.importBondGraphTools(broken));
         QVERIFY2(window.messages().contains(QStringLiteral("broken.bg:6")), qPrintable(window.messages()));
         QCOMPARE(window.document()->filePath(), saved);
+    }
+
+    // File > New from library component: the menu lists the shipped components; one picked is
+    // an untitled copy to build on (the library file untouched), with a transient to run, and
+    // Save asks where.
+    void startsANewProjectFromALibraryComponent()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QVERIFY(window.openProject(copyOf(QStringLiteral("projects/examples/rc-circuit.bgproj"), dir)));
+        auto* menu = window.findChild<QMenu*>(QStringLiteral("newFromLibraryMenu"));
+        QVERIFY(menu);
+        menu->popup(window.mapToGlobal(QPoint(40, 40))); // as hovering File > New from library component
+        QTRY_VERIFY(menu->isVisible());
+        QAction* pzt = nullptr;
+        QStringList listed;
+        for (QAction* action : menu->actions()) {
+            listed << action->text();
+            if (action->text() == QStringLiteral("pzt-actuator"))
+                pzt = action;
+        }
+        QVERIFY2(pzt, qPrintable(listed.join(QStringLiteral(", "))));
+        QVERIFY(listed.contains(QStringLiteral("bridge-amplifier")));
+        QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(pzt).center());
+        const QString library = test::sourcePath(QStringLiteral("resources/library/pzt-actuator.bgproj"));
+        auto component = io::loadProjectFile(library);
+        QVERIFY(component);
+        const Project& project = window.document()->project();
+        QVERIFY(window.document()->filePath().isEmpty());
+        QCOMPARE(project.graph, component->graph);
+        QCOMPARE(project.parameters, component->parameters);
+        QCOMPARE(project.experiments.size(), std::size_t(1)); // the component has none: a transient
+        QVERIFY(window.scene()->causality().has_value());
+        const QString saved = dir.filePath(QStringLiteral("my-drive.bgproj"));
+        window.setSaveFileChooser([&](const QString&, const QString&, const QString&) { return saved; });
+        QTest::keyClick(&window, Qt::Key_S, Qt::ControlModifier);
+        QCOMPARE(window.document()->filePath(), saved);
+        QVERIFY(io::loadProjectFile(saved).ok());
     }
 
     void aboutNamesTheProgramAndFileFormatVersions()

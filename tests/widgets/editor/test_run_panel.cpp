@@ -11,6 +11,7 @@
 #include "support/editor_support.h"
 #include "support/plot_studies.h"
 #include "support/project_support.h"
+#include "support/sanitizer_slowdown.h"
 #include "support/slow_load_curve.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/parameter_table_model.h"
@@ -116,7 +117,7 @@ QString slowMassSpringDamper(const QTemporaryDir& dir, const QString& experiment
         QJsonObject e = experiments[i].toObject();
         if (e.value(QStringLiteral("name")).toString() == experiment) {
             QJsonObject solver = e.value(QStringLiteral("solver")).toObject();
-            solver.insert(QStringLiteral("maxStep"), maxStep);
+            solver.insert(QStringLiteral("maxStep"), maxStep * test::kSanitizerSlowdown); // as long to watch
             e.insert(QStringLiteral("solver"), solver);
         }
         experiments[i] = e;

@@ -8,6 +8,7 @@
 #include "support/editor_support.h"
 #include "support/project_support.h"
 #include "widgets/editor/element_parameter_model.h"
+#include "widgets/editor/equation_view.h"
 
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -134,14 +135,14 @@ private Q_SLOTS:
         canvas.connect(source, node);
         canvas.connect(node, mass);
         QCOMPARE(window.document()->project().graph.bonds.size(), std::size_t(2));
-        QTRY_VERIFY2(window.equations()->toPlainText().contains(QStringLiteral("I1")),
-            qPrintable(window.equations()->toPlainText()));
-        QVERIFY(!window.equations()->toPlainText().contains(QStringLiteral("R1")));
+        QTRY_VERIFY2(window.equations()->text().contains(QStringLiteral("I1")),
+            qPrintable(window.equations()->text()));
+        QVERIFY(!window.equations()->text().contains(QStringLiteral("R1")));
         // A damper added: its equation appears after the edit.
         const ElementId damper = canvas.drop(QStringLiteral("R"), { 0, 80 });
         canvas.connect(node, damper);
-        QTRY_VERIFY2(window.equations()->toPlainText().contains(QStringLiteral("R1")),
-            qPrintable(window.equations()->toPlainText()));
+        QTRY_VERIFY2(window.equations()->text().contains(QStringLiteral("R1")),
+            qPrintable(window.equations()->text()));
         QCOMPARE(canvas.offCanvas(), 0);
     }
 };
