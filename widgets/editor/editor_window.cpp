@@ -414,6 +414,12 @@ void EditorWindow::showSelectedElement()
     else
         m_inspector->showElement(m_levels.back()->document.get(), m_levels.back()->gestures.get(),
             e ? id : ElementId {}, m_levels.back()->definition.isEmpty());
+    QString port; // of the open definition, leading to the element selected there
+    if (e && !m_levels.empty())
+        for (const SubmodelPort& p : m_levels.back()->document->project().ports)
+            if (p.element == e->name && port.isEmpty())
+                port = p.name;
+    m_inspector->showPort(port);
 }
 
 bool EditorWindow::openProject(const QString& path)

@@ -168,6 +168,7 @@ private:
     QDockWidget* buildElementDock(); // name, parameters and "Add output" of the selection
     void renameFromElementPanel(); // the name field's edit: a bond or element rename, one step
     bool renameElementTo(ElementId id, const QString& name); // of the project's graph; refusals reported
+    void renamePortOfShownDefinition(const QString& from, const QString& to); // one undo step, or why not
     // The instance's library component copied into the project's definitions (one undo step).
     bool embedComponentOf(ElementId instance);
     void editLabel(ElementId id, ElementItem::LabelLine line); // a line edit over the label on the canvas

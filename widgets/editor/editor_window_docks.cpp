@@ -5,6 +5,7 @@
 #include "core/experiment/compiled_model.h"
 #include "core/model/rename.h"
 #include "widgets/editor/edit_commands.h"
+#include "widgets/editor/element_commands.h"
 #include "widgets/editor/element_inspector.h"
 #include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/equation_view.h"
@@ -206,6 +207,8 @@ QDockWidget* EditorWindow::buildElementDock()
     elementLayout->addWidget(m_elementName);
     elementLayout->addWidget(m_elementTable);
     m_inspector = new ElementInspector(elementPanel);
+    connect(m_inspector, &ElementInspector::portRenameRequested, this,
+        &EditorWindow::renamePortOfShownDefinition);
     elementLayout->addWidget(m_inspector);
     elementLayout->addLayout(outputRow);
     // Scrolled when the dock is short rather than squeezing the inspector's rows to nothing.
@@ -245,6 +248,19 @@ void EditorWindow::renameFromElementPanel()
     if (!renameElementTo(id, m_elementName->text().trimmed()))
         if (const Element* e = m_document->project().graph.element(id))
             m_elementName->setText(e->name);
+}
+
+void EditorWindow::renamePortOfShownDefinition(const QString& from, const QString& to)
+{
+    const QString definition = m_levels.empty() ? QString() : m_levels.back()->definition;
+    if (definition.isEmpty())
+        return;
+    // On the project: the instances' bonds and signals name the port.
+    if (const auto refused = paynter::renamePort(m_document->project(), definition, from, to); !refused)
+        report(refused.errors(), tr("Cannot rename the port '%1' of %2 to '%3'").arg(from, definition, to));
+    else
+        m_undoStack.push(new RenamePortCommand(*m_document, definition, from, to)); // the stack owns it
+    showSelectedElement(); // the field shows the name the port has now
 }
 
 bool EditorWindow::renameElementTo(ElementId id, const QString& name)

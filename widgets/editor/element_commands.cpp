@@ -64,6 +64,26 @@ void SetElementTextCommand::undo()
     apply(m_before);
 }
 
+RenamePortCommand::RenamePortCommand(Document& document, QString definition, QString from, QString to)
+    : m_document(document)
+    , m_definition(std::move(definition))
+    , m_from(std::move(from))
+    , m_to(std::move(to))
+{
+    setText(QObject::tr("rename port %1 of %2 to %3").arg(m_from, m_definition, m_to));
+}
+
+void RenamePortCommand::redo()
+{
+    if (m_document.renamePort(m_definition, m_from, m_to).hasErrors())
+        setObsolete(true);
+}
+
+void RenamePortCommand::undo()
+{
+    m_document.renamePort(m_definition, m_to, m_from);
+}
+
 EmbedComponentCommand::EmbedComponentCommand(
     Document& document, EmbeddedComponent embedded, const QString& instanceName)
     : m_document(document)

@@ -34,6 +34,19 @@ private:
     QString m_before, m_after;
 };
 
+// Renaming a port of a local definition with every reference to it (Document::renamePort:
+// the instances' bonds and signal inputs); undo renames it back.
+class RenamePortCommand : public QUndoCommand {
+public:
+    RenamePortCommand(Document& document, QString definition, QString from, QString to);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document& m_document;
+    QString m_definition, m_from, m_to;
+};
+
 // An instance's library component copied into the project's definitions: the project before
 // and after, swapped whole (the graph and the definitions change together).
 class EmbedComponentCommand : public QUndoCommand {

@@ -131,6 +131,17 @@ ElementInspector::ElementInspector(QWidget* parent)
     m_domain2 = domainBox(QStringLiteral("elementDomain2"), QStringLiteral("domain2"));
     m_form->addRow(tr("Domain p2"), m_domain2);
 
+    m_port = new QLineEdit(this);
+    m_port->setObjectName(QStringLiteral("definitionPort"));
+    m_port->setToolTip(tr("The definition's port that leads here; a new name is given to every "
+                          "instance's bonds and signals at it"));
+    connect(m_port, &QLineEdit::editingFinished, this, [this] {
+        const QString typed = m_port->text().trimmed();
+        if (!m_portName.isEmpty() && !typed.isEmpty() && typed != m_portName)
+            Q_EMIT portRenameRequested(m_portName, typed);
+    });
+    m_form->addRow(tr("Port"), m_port);
+
     m_notes = new QPlainTextEdit(this);
     m_notes->setObjectName(QStringLiteral("elementNotes"));
     m_notes->setPlaceholderText(tr("Notes: a source, an assumption (no effect on the equations)"));
@@ -155,6 +166,14 @@ QComboBox* ElementInspector::domainBox(const QString& objectName, const QString&
     return box;
 }
 
+void ElementInspector::showPort(const QString& port)
+{
+    m_portName = port;
+    m_port->setText(port);
+    m_form->setRowVisible(m_port, element() && !port.isEmpty());
+    m_port->setEnabled(!m_readOnly);
+}
+
 void ElementInspector::showElement(Document* document, QUndoStack* undoStack, ElementId id, bool readOnly)
 {
     commitPendingEdits(); // typed into the element shown so far
@@ -164,6 +183,7 @@ void ElementInspector::showElement(Document* document, QUndoStack* undoStack, El
     m_element = id;
     m_readOnly = readOnly;
     m_lawProblem->clear();
+    m_portName.clear();
     if (document)
         m_changed = connect(
             document, &Document::elementChanged, this, [this](ElementId changed, ElementChange change) {
@@ -234,6 +254,7 @@ void ElementInspector::refresh()
         setChoice(m_domain2, e->settings.value(QStringLiteral("domain2")));
     }
 
+    m_form->setRowVisible(m_port, e && !m_portName.isEmpty());
     show(m_notes, true);
     m_notes->setReadOnly(m_readOnly);
     if (e && !m_notes->hasFocus() && m_notes->toPlainText() != e->notes)

@@ -32,6 +32,12 @@ public:
     void showElement(Document* document, QUndoStack* undoStack, ElementId id, bool readOnly);
     // The law or notes being typed, made an edit now (before a save, a close, another selection).
     void commitPendingEdits();
+    // The port of the open definition that leads to the element shown ("" = none): shown for
+    // renaming, which the window does on the project (the instances' bonds name the port).
+    void showPort(const QString& port);
+
+Q_SIGNALS:
+    void portRenameRequested(const QString& from, const QString& to);
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -62,6 +68,8 @@ private:
     QComboBox* m_domain1 = nullptr;
     QComboBox* m_domain2 = nullptr;
     QPlainTextEdit* m_notes = nullptr;
+    QLineEdit* m_port = nullptr;
+    QString m_portName;
 };
 
 } // namespace paynter::widgets

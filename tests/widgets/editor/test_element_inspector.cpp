@@ -4,6 +4,7 @@
 // the cursor still in them; inside a local definition the law lands in the definition, and a
 // library component's inside is shown read-only.
 #include "canvas_support.h"
+#include "core/experiment/compiled_model.h"
 #include "support/editor_support.h"
 #include "support/rc_instance_project.h"
 
@@ -226,6 +227,41 @@ private Q_SLOTS:
         QCOMPARE(rc->graph.element(c1)->law, QStringLiteral("e = q/C + q^3"));
         QCOMPARE(window.undoStack().undoText(), QStringLiteral("law of C1 in rc"));
         QVERIFY(window.document()->isModified());
+    }
+
+    void aPortOfALocalDefinitionIsRenamedWithItsBonds()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::writeRcInstanceProject(dir)));
+        QVERIFY(test::showAndActivate(window));
+        test::Canvas canvas(window);
+        const ElementId instance = test::named(*window.document(), QStringLiteral("Sub"));
+        QTest::mouseDClick(canvas.viewport(), Qt::LeftButton, {}, canvas.toView(canvas.centre(instance)));
+        auto* port = field<QLineEdit>(window, "definitionPort");
+        selectOnCanvas(window, canvas, test::named(*window.shownDocument(), QStringLiteral("C1")));
+        QVERIFY(!port->isVisibleTo(&window)); // no port leads to C1
+        selectOnCanvas(window, canvas, test::named(*window.shownDocument(), QStringLiteral("loop")));
+        QVERIFY(port->isVisibleTo(&window));
+        QCOMPARE(port->text(), QStringLiteral("p"));
+        typeIntoLine(port, QStringLiteral("pin"));
+        const Project& project = window.document()->project();
+        QCOMPARE(project.submodel(QStringLiteral("rc"))->ports.front().name, QStringLiteral("pin"));
+        QCOMPARE(project.graph.bonds.begin()->second.to.port, QStringLiteral("pin")); // the instance's bond
+        QCOMPARE(port->text(), QStringLiteral("pin"));
+        QCOMPARE(window.undoStack().undoText(), QStringLiteral("rename port p of rc to pin"));
+        QVERIFY(CompiledModel::build(project).ok());
+
+        typeIntoLine(port, QStringLiteral("2x")); // not a name: refused, with the reason
+        QCOMPARE(project.submodel(QStringLiteral("rc"))->ports.front().name, QStringLiteral("pin"));
+        QVERIFY2(window.messages().contains(QStringLiteral("Cannot rename the port 'pin' of rc to '2x'")),
+            qPrintable(window.messages()));
+        QCOMPARE(port->text(), QStringLiteral("pin"));
+
+        canvas.click(canvas.centre(test::named(*window.shownDocument(), QStringLiteral("loop"))));
+        test::press(window, QKeySequence::Undo);
+        QCOMPARE(window.document()->project().submodel(QStringLiteral("rc"))->ports.front().name,
+            QStringLiteral("p"));
     }
 
     void aLibraryComponentIsShownReadOnly()
