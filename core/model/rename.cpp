@@ -318,6 +318,94 @@ Result<Project> renameElement(const Project& project, ElementId id, const QStrin
     return result;
 }
 
+namespace {
+
+    void collectInstancePaths(const Project& project, const Graph& graph, const QString& definition,
+        const QString& prefix, int depth, QStringList& paths)
+    {
+        constexpr int kMaxDepth = 32; // FlattenOptions::maxDepth: deeper (or a cycle) does not flatten
+        if (depth > kMaxDepth)
+            return;
+        for (const auto& [id, e] : graph.elements) {
+            if (!isSubmodelInstance(e.kind) || e.settings.contains(kLibrarySetting))
+                continue;
+            const QString used = e.settings.value(kDefinitionSetting);
+            if (used == definition)
+                paths << prefix + e.name;
+            if (const SubmodelDefinition* inner = project.submodel(used); inner && used != definition)
+                collectInstancePaths(
+                    project, inner->graph, definition, prefix + e.name + QLatin1Char('.'), depth + 1, paths);
+        }
+    }
+
+    // A definition's body as a project of its own, and back.
+    Project asScope(const SubmodelDefinition& d)
+    {
+        Project scope;
+        scope.parameters = d.parameters;
+        scope.graph = d.graph;
+        scope.ports = d.ports;
+        return scope;
+    }
+
+    void adoptScope(SubmodelDefinition& d, Project scope)
+    {
+        d.parameters = std::move(scope.parameters);
+        d.graph = std::move(scope.graph);
+        d.ports = std::move(scope.ports);
+    }
+
+} // namespace
+
+QStringList instancePathsOf(const Project& project, const Graph& graph, const QString& definition)
+{
+    QStringList paths;
+    collectInstancePaths(project, graph, definition, QString(), 0, paths);
+    return paths;
+}
+
+Result<Project> renameDefinitionElement(
+    const Project& project, const QString& definition, ElementId id, const QString& name)
+{
+    const SubmodelDefinition* d = project.submodel(definition);
+    const Element* element = d ? d->graph.element(id) : nullptr;
+    if (!element)
+        return Result<Project>::failure(QStringLiteral("submodel %1").arg(quoted(definition)),
+            QStringLiteral("has no element %1").arg(id.value));
+    const QString what = QStringLiteral("element");
+    const QString from = element->name;
+    if (const QString problem = invalidName(name); !problem.isEmpty())
+        return refuse(what, from, problem);
+    if (name == from)
+        return refuse(what, from, QStringLiteral("it is called %1 already").arg(quoted(name)));
+    if (d->graph.elementByName(name))
+        return refuse(what, from,
+            QStringLiteral("another element of %1 is called %2").arg(quoted(definition), quoted(name)));
+    auto inside = renamed(asScope(*d), NameKind::Element, what, from, name);
+    if (!inside)
+        return inside.errors();
+    inside->graph.elements.at(id).name = name;
+
+    Project result = project;
+    for (const QString& path : instancePathsOf(result, result.graph, definition))
+        rewriteElementReferences(result, path + QLatin1Char('.') + from, path + QLatin1Char('.') + name);
+    for (SubmodelDefinition& other : result.submodels) {
+        if (other.name == definition)
+            continue;
+        const QStringList paths = instancePathsOf(result, other.graph, definition);
+        if (paths.isEmpty())
+            continue;
+        Project scope = asScope(other);
+        for (const QString& path : paths)
+            rewriteElementReferences(scope, path + QLatin1Char('.') + from, path + QLatin1Char('.') + name);
+        adoptScope(other, std::move(scope));
+    }
+    for (SubmodelDefinition& target : result.submodels)
+        if (target.name == definition)
+            adoptScope(target, std::move(inside).value());
+    return result;
+}
+
 Result<Project> renameParameter(const Project& project, const QString& from, const QString& to)
 {
     const QString what = QStringLiteral("parameter");

@@ -24,6 +24,15 @@ namespace paynter {
 Result<Project> renameElement(const Project& project, ElementId id, const QString& name);
 Result<Project> renameParameter(const Project& project, const QString& from, const QString& to);
 Result<Project> renameOutput(const Project& project, const QString& from, const QString& to);
+// An element of a local definition: inside it as renameElement does on the main graph (its
+// sensors, expressions, ports), and outside wherever an instance of it is reached, through
+// instances of other definitions too: `Sub.C1.e` becomes `Sub.cap.e` in the outputs, the
+// experiments, the main graph's and other definitions' sensors and expressions.
+Result<Project> renameDefinitionElement(
+    const Project& project, const QString& definition, ElementId id, const QString& name);
+// The paths of the instances of local definition `definition` seen from `graph` ("Sub",
+// "bridge.Sub"), through instances of other local definitions.
+QStringList instancePathsOf(const Project& project, const Graph& graph, const QString& definition);
 // `definition` is a local submodel definition's name, or "" for the project's own ports.
 Result<Project> renamePort(
     const Project& project, const QString& definition, const QString& from, const QString& to);

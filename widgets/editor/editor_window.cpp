@@ -399,13 +399,11 @@ void EditorWindow::showSelectedElement()
     const Element* e = id.valid() ? graph.element(id) : nullptr;
     const Bond* bond
         = !e && scene->selectedBonds().size() == 1 ? graph.bond(*scene->selectedBonds().begin()) : nullptr;
-    // Names inside a definition stay as they are: its instances' outputs and overrides, in the
-    // project, refer to them ("Sub.C1.e"), and a rename here would not reach those.
-    const bool nameable = definitionDepth() == 0;
+    // In a local definition a rename reaches every path to it in the project ("Sub.C1.e");
+    // a library component's names are its file's.
+    const bool nameable = m_levels.empty() || !m_levels.back()->definition.isEmpty();
     m_elementName->setEnabled((e || bond) && nameable);
-    m_elementName->setToolTip(nameable ? QString()
-                                       : tr("Inside a definition names are kept: the project's outputs "
-                                            "and its instances' overrides refer to them"));
+    m_elementName->setToolTip(nameable ? QString() : tr("A library component's names are its file's"));
     m_elementName->setPlaceholderText(bond ? tr("bond name (optional)") : tr("select an element"));
     m_elementName->setText(e ? e->name : bond ? bond->name : QString());
     m_elementTable->resizeColumnsToContents();

@@ -167,7 +167,9 @@ private:
     void removeSelectedParameter(); // one step
     QDockWidget* buildElementDock(); // name, parameters and "Add output" of the selection
     void renameFromElementPanel(); // the name field's edit: a bond or element rename, one step
-    bool renameElementTo(ElementId id, const QString& name); // of the project's graph; refusals reported
+    // Of the graph shown (a local definition's: with every path to it in the project); refusals reported.
+    bool renameElementTo(ElementId id, const QString& name);
+    bool renameDefinitionElementTo(ElementId id, const QString& name);
     void renamePortOfShownDefinition(const QString& from, const QString& to); // one undo step, or why not
     // The instance's library component copied into the project's definitions (one undo step).
     bool embedComponentOf(ElementId instance);

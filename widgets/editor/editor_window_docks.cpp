@@ -19,6 +19,7 @@
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_panel.h"
 #include "widgets/editor/run_panel.h"
+#include "widgets/editor/slider_settings.h"
 #include "widgets/plots/interactive_plot.h"
 
 #include <QComboBox>
@@ -242,11 +243,13 @@ void EditorWindow::renameFromElementPanel()
         }
         return;
     }
-    if (!m_elementParameters || !m_elementParameters->element().valid())
+    // Of the graph shown: the project's, or a local definition's.
+    const GraphScene* scene = shownScene();
+    if (!scene || scene->selectedElements().empty())
         return;
-    const ElementId id = m_elementParameters->element();
+    const ElementId id = scene->selectedElements().back();
     if (!renameElementTo(id, m_elementName->text().trimmed()))
-        if (const Element* e = m_document->project().graph.element(id))
+        if (const Element* e = shownDocument()->project().graph.element(id))
             m_elementName->setText(e->name);
 }
 
@@ -265,6 +268,8 @@ void EditorWindow::renamePortOfShownDefinition(const QString& from, const QStrin
 
 bool EditorWindow::renameElementTo(ElementId id, const QString& name)
 {
+    if (!m_levels.empty())
+        return renameDefinitionElementTo(id, name);
     const Element* e = m_document->project().graph.element(id);
     if (!e || name == e->name)
         return false;
@@ -277,6 +282,28 @@ bool EditorWindow::renameElementTo(ElementId id, const QString& name)
     return true;
 }
 
+bool EditorWindow::renameDefinitionElementTo(ElementId id, const QString& name)
+{
+    const QString definition = m_levels.back()->definition;
+    const Element* e = m_levels.back()->document->project().graph.element(id);
+    if (definition.isEmpty() || !e || name == e->name)
+        return false;
+    const Project& project = m_document->project();
+    auto renamed = paynter::renameDefinitionElement(project, definition, id, name);
+    if (!renamed) {
+        report(renamed.errors(), tr("Cannot rename '%1' in %2 to '%3'").arg(e->name, definition, name));
+        return false;
+    }
+    Project after = std::move(renamed).value();
+    for (const QString& path : instancePathsOf(project, project.graph, definition)) // their sliders follow
+        after.ui = withRenamedSliders(
+            after.ui, path + QLatin1Char('.') + e->name, path + QLatin1Char('.') + name, true);
+    const QString text = tr("rename %1 to %2 in %3").arg(e->name, name, definition);
+    m_undoStack.push(new ReplaceProjectCommand(*m_document, std::move(after), text)); // the stack owns it
+    showSelectedElement(); // the level shows the new name now
+    return true;
+}
+
 void EditorWindow::editLabel(ElementId id, ElementItem::LabelLine line)
 {
     GraphScene* scene = shownScene();
@@ -286,10 +313,6 @@ void EditorWindow::editLabel(ElementId id, ElementItem::LabelLine line)
     const Element* e = item ? document->project().graph.element(id) : nullptr;
     if (!e)
         return;
-    if (line == ElementItem::LabelLine::Name && definitionDepth() > 0) {
-        statusBar()->showMessage(m_elementName->toolTip(), 5000); // why names inside stay
-        return;
-    }
     const auto& parameters = kindInfo(e->kind).parameters;
     const QString parameter = parameters.empty() ? QString() : parameters.front().name;
     const bool name = line == ElementItem::LabelLine::Name;

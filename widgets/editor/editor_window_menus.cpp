@@ -4,6 +4,7 @@
 #include "core/io/library.h"
 #include "core/io/project_file.h"
 #include "core/io/project_format.h"
+#include "core/model/embed_component.h"
 #include "widgets/editor/editor_window.h"
 #include "widgets/editor/messages_pane.h"
 #include "widgets/editor/placement.h"
@@ -255,7 +256,8 @@ bool EditorWindow::embedComponentOf(ElementId instance)
     }
     const QString definition = embedded->definition;
     const QString name = e->name;
-    m_undoStack.push(new EmbedComponentCommand(*m_document, std::move(embedded).value(), name)); // owned
+    m_undoStack.push(new ReplaceProjectCommand(*m_document, std::move(embedded->project),
+        tr("embed %1 of %2").arg(definition, name))); // the stack owns it
     statusBar()->showMessage(
         tr("%1 now uses the project's definition %2: double-click it to edit it").arg(name, definition));
     return true;

@@ -84,22 +84,21 @@ void RenamePortCommand::undo()
     m_document.renamePort(m_definition, m_to, m_from);
 }
 
-EmbedComponentCommand::EmbedComponentCommand(
-    Document& document, EmbeddedComponent embedded, const QString& instanceName)
+ReplaceProjectCommand::ReplaceProjectCommand(Document& document, Project after, const QString& text)
     : m_document(document)
     , m_before(document.project())
-    , m_after(std::move(embedded.project))
+    , m_after(std::move(after))
 {
-    setText(QObject::tr("embed %1 of %2").arg(embedded.definition, instanceName));
+    setText(text);
 }
 
-void EmbedComponentCommand::redo()
+void ReplaceProjectCommand::redo()
 {
     if (!m_document.replaceProject(m_after))
         setObsolete(true);
 }
 
-void EmbedComponentCommand::undo()
+void ReplaceProjectCommand::undo()
 {
     m_document.replaceProject(m_before);
 }

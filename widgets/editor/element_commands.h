@@ -1,9 +1,8 @@
 #pragma once
 // Edits of one element besides its parameters: its nonlinear law, one of its settings (sensor
-// "of", sum "signs", a stated domain, ...) and its notes; and embedding the library component
-// an instance refers to. One undo step each.
+// "of", sum "signs", a stated domain, ...) and its notes; a definition's port renamed; and
+// edits that replace the project whole. One undo step each.
 #include "core/model/document.h"
-#include "core/model/embed_component.h"
 
 #include <QUndoCommand>
 
@@ -47,11 +46,12 @@ private:
     QString m_definition, m_from, m_to;
 };
 
-// An instance's library component copied into the project's definitions: the project before
-// and after, swapped whole (the graph and the definitions change together).
-class EmbedComponentCommand : public QUndoCommand {
+// An edit that changes the graph, the definitions and the references to them together
+// (embedding a library component, renaming an element inside a definition): the project
+// before and after, swapped whole.
+class ReplaceProjectCommand : public QUndoCommand {
 public:
-    EmbedComponentCommand(Document& document, EmbeddedComponent embedded, const QString& instanceName);
+    ReplaceProjectCommand(Document& document, Project after, const QString& text);
     void redo() override;
     void undo() override;
 

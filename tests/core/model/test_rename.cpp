@@ -333,6 +333,78 @@ private Q_SLOTS:
             p);
     }
 
+    // An element inside a local definition, reached directly (Sub) and through an instance of
+    // another definition (pair.inner): its name changes inside (the port leading to it, a sensor,
+    // the definition's expressions) and in every path outside, and the model runs the same.
+    void elementOfADefinitionIsRenamedInsideAndOutside()
+    {
+        const auto read = io::readProject(R"j({ "formatVersion": 1, "name": "nested",
+  "elements": [
+    { "id": 1, "type": "Se", "name": "Vs", "parameters": { "effort": "5" } },
+    { "id": 2, "type": "submodel", "name": "Sub", "settings": { "definition": "rc" } },
+    { "id": 3, "type": "Se", "name": "Vt", "parameters": { "effort": "2" } },
+    { "id": 4, "type": "submodel", "name": "pair", "settings": { "definition": "wrap" } } ],
+  "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2, "port": "p" } },
+             { "id": 2, "from": { "element": 3 }, "to": { "element": 4, "port": "q" } } ],
+  "submodels": [
+    { "name": "rc", "parameters": [ { "name": "Cap", "expression": "0.5" } ],
+      "ports": [ { "name": "p", "kind": "power", "element": "loop" },
+                 { "name": "v", "kind": "output", "element": "probe" } ],
+      "elements": [
+        { "id": 1, "type": "1", "name": "loop" },
+        { "id": 2, "type": "R", "name": "R1", "parameters": { "R": "2" } },
+        { "id": 3, "type": "C", "name": "C1", "parameters": { "C": "Cap" } },
+        { "id": 4, "type": "sensor", "name": "probe", "settings": { "of": "C1", "quantity": "effort" } } ],
+      "bonds": [ { "id": 1, "from": { "element": 1 }, "to": { "element": 2 } },
+                 { "id": 2, "from": { "element": 1 }, "to": { "element": 3 } } ] },
+    { "name": "wrap", "ports": [ { "name": "q", "kind": "power", "element": "inner", "port": "p" } ],
+      "elements": [ { "id": 1, "type": "submodel", "name": "inner", "settings": { "definition": "rc" } } ] } ],
+  "outputs": [ { "name": "v1", "quantity": "Sub.C1.e" }, { "name": "v2", "quantity": "pair.inner.C1.e" },
+               { "name": "vR", "quantity": "Sub.R1.e" } ],
+  "experiments": [ { "name": "charge", "kind": "transient", "stop": 2, "outputInterval": 0.5,
+      "parameters": { "Sub.C1.C": "0.25" } } ] })j",
+            QStringLiteral("nested.bgproj"));
+        QVERIFY2(read, qPrintable(read.errorText()));
+        const Project before = read.value();
+        QCOMPARE(instancePathsOf(before, before.graph, QStringLiteral("rc")),
+            (QStringList { QStringLiteral("Sub"), QStringLiteral("pair.inner") }));
+        const ElementId c1
+            = before.submodel(QStringLiteral("rc"))->graph.elementByName(QStringLiteral("C1"))->id;
+        const auto renamed = renameDefinitionElement(before, QStringLiteral("rc"), c1, QStringLiteral("cap"));
+        QVERIFY2(renamed, qPrintable(renamed.errorText()));
+        const SubmodelDefinition& rc = *renamed->submodel(QStringLiteral("rc"));
+        QCOMPARE(rc.graph.element(c1)->name, QStringLiteral("cap"));
+        QCOMPARE(rc.graph.elementByName(QStringLiteral("probe"))->settings.value(QStringLiteral("of")),
+            QStringLiteral("cap"));
+        QCOMPARE(renamed->outputs[0].quantity, QStringLiteral("Sub.cap.e"));
+        QCOMPARE(renamed->outputs[1].quantity, QStringLiteral("pair.inner.cap.e"));
+        QCOMPARE(renamed->outputs[2].quantity, QStringLiteral("Sub.R1.e")); // another element
+        QCOMPARE(
+            renamed->experiments[0].parameters.value(QStringLiteral("Sub.cap.C")), QStringLiteral("0.25"));
+
+        const auto old = runExperiment(before, before.experiments[0]);
+        const auto now = runExperiment(renamed.value(), renamed->experiments[0]);
+        QVERIFY2(old, qPrintable(old.errorText()));
+        QVERIFY2(now, qPrintable(now.errorText()));
+        // Sub's C is 0.25 (the override), pair's 0.5: v = E (1 - exp(-t/(R C))) with R = 2.
+        QVERIFY(test::closeRelative(
+            column(*now, QStringLiteral("v1")).back(), 5.0 * (1.0 - std::exp(-2.0 / 0.5)), 1e-5));
+        QVERIFY(test::closeRelative(
+            column(*now, QStringLiteral("v2")).back(), 2.0 * (1.0 - std::exp(-2.0 / 1.0)), 1e-5));
+        QCOMPARE(column(*now, QStringLiteral("v1")), column(*old, QStringLiteral("v1")));
+        QCOMPARE(column(*now, QStringLiteral("v2")), column(*old, QStringLiteral("v2")));
+
+        // Refused with the reason: a name taken inside, an invalid one; renaming back restores it all.
+        const auto taken = renameDefinitionElement(before, QStringLiteral("rc"), c1, QStringLiteral("R1"));
+        QVERIFY(!taken);
+        QVERIFY2(taken.errorText().contains(QStringLiteral("another element of 'rc' is called 'R1'")),
+            qPrintable(taken.errorText()));
+        QVERIFY(!renameDefinitionElement(before, QStringLiteral("rc"), c1, QStringLiteral("2c")));
+        QCOMPARE(
+            renameDefinitionElement(renamed.value(), QStringLiteral("rc"), c1, QStringLiteral("C1")).value(),
+            before);
+    }
+
     void undoRestoresTheSavedBytes()
     {
         QTemporaryDir dir;

@@ -1,9 +1,11 @@
 // Labels edited in place on the canvas, with clicks and keys: a double click on an element's
 // name opens a line edit over it (Enter renames with every reference, one undo step), on its
 // main parameter ("C = 1/k") edits that expression; F2 opens the name of the selected element;
-// Escape leaves the label as it was; a taken name is refused with the reason.
+// Escape leaves the label as it was; a taken name is refused with the reason; inside a local
+// definition a rename reaches the project's references through the instance.
 #include "canvas_support.h"
 #include "support/editor_support.h"
+#include "support/rc_instance_project.h"
 #include "widgets/editor/element_item.h"
 #include "widgets/editor/label_editor.h"
 
@@ -116,6 +118,35 @@ private Q_SLOTS:
         QCOMPARE(window.undoStack().count(), 0);
         QVERIFY2(window.messages().contains(QStringLiteral("Cannot rename 'damper' to 'mass'")),
             qPrintable(window.messages()));
+    }
+
+    void anElementOfALocalDefinitionIsRenamedEverywhere()
+    {
+        // Inside the definition rc of instance Sub: C1 renamed on its label; the project's
+        // output Sub.C1.e follows, one undo step of the project.
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::writeRcInstanceProject(dir)));
+        QVERIFY(test::showAndActivate(window));
+        test::Canvas canvas(window);
+        const ElementId instance = test::named(*window.document(), QStringLiteral("Sub"));
+        QTest::mouseDClick(canvas.viewport(), Qt::LeftButton, {}, canvas.toView(canvas.centre(instance)));
+        QCOMPARE(window.definitionDepth(), 1);
+        const ElementId c1 = test::named(*window.shownDocument(), QStringLiteral("C1"));
+        widgets::LabelEditor* editor = doubleClickLabel(window, canvas, c1, Line::Name);
+        QVERIFY(editor);
+        type(editor, QStringLiteral("cap"));
+        const Project& project = window.document()->project();
+        QCOMPARE(project.submodel(QStringLiteral("rc"))->graph.element(c1)->name, QStringLiteral("cap"));
+        QCOMPARE(project.outputs.front().quantity, QStringLiteral("Sub.cap.e"));
+        QCOMPARE(window.shownDocument()->project().graph.element(c1)->name, QStringLiteral("cap"));
+        QCOMPARE(canvas.item(c1)->label(), QStringLiteral("C : cap"));
+        QCOMPARE(window.undoStack().undoText(), QStringLiteral("rename C1 to cap in rc"));
+        QCOMPARE(window.findChild<QLineEdit*>(QStringLiteral("elementName"))->text(), QStringLiteral("cap"));
+        canvas.click(canvas.centre(c1));
+        test::press(window, QKeySequence::Undo);
+        QCOMPARE(window.document()->project().outputs.front().quantity, QStringLiteral("Sub.C1.e"));
+        QCOMPARE(canvas.item(c1)->label(), QStringLiteral("C : C1"));
     }
 
     void clickingElsewhereCommits()
