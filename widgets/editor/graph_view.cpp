@@ -15,6 +15,8 @@ GraphView::GraphView(QWidget* parent)
     setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
     setAcceptDrops(true);
     setMouseTracking(true); // the scene knows the cursor, where a typed kind is placed
+    // The diagram is drawn on paper, as it is exported: its ink stays readable in a dark theme.
+    setBackgroundBrush(QColor(255, 255, 255));
 }
 
 void GraphView::fitGraph()
