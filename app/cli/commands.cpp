@@ -3,6 +3,7 @@
 #include "cli_support.h"
 #include "plot_output.h"
 
+#include "core/analysis/run_pool.h"
 #include "core/equations/listing.h"
 #include "core/experiment/compiled_model.h"
 #include "core/experiment/transient.h"
@@ -105,6 +106,23 @@ namespace {
             }
             overrides.insert(set.left(eq).trimmed(), set.mid(eq + 1).trimmed());
         }
+        return true;
+    }
+
+    // --threads N: a positive integer, or nullopt when not given; false after a usage error.
+    bool parseThreads(
+        const QCommandLineParser& parser, const QCommandLineOption& option, std::optional<int>& threads)
+    {
+        if (!parser.isSet(option))
+            return true;
+        bool ok = false;
+        const int n = parser.value(option).toInt(&ok);
+        if (!ok || n < 1) {
+            err() << "paynter-cli: --threads expects a positive integer, got '" << parser.value(option)
+                  << "'\n";
+            return false;
+        }
+        threads = n;
         return true;
     }
 
@@ -231,7 +249,11 @@ int run(const QStringList& arguments)
     const QCommandLineOption plot(QStringLiteral("plot"),
         QStringLiteral("also draw each experiment's standard plot as DIR/NAME.FORMAT (png, svg or pdf)"),
         QStringLiteral("FORMAT"));
-    parser.addOptions({ experiment, all, set, outDir, shard, plot });
+    const QCommandLineOption threadsOption(QStringLiteral("threads"),
+        QStringLiteral("worker threads of every run, its nested studies included (default: PAYNTER_THREADS, "
+                       "else each experiment's threads setting, else the cores)"),
+        QStringLiteral("N"));
+    parser.addOptions({ experiment, all, set, outDir, shard, plot, threadsOption });
     int code = Ok;
     const auto path = parseProjectArgument(parser, arguments,
         QStringLiteral("Runs experiments and writes DIR/NAME.csv and DIR/NAME.json for each."), code);
@@ -248,6 +270,13 @@ int run(const QStringList& arguments)
     QMap<QString, QString> overrides;
     if (!parseSets(parser.values(set), overrides))
         return UsageError;
+    std::optional<int> threads;
+    if (!parseThreads(parser, threadsOption, threads))
+        return UsageError;
+    if (threads && parser.isSet(shard)) { // a shard's points run on a pool of their own (core/analysis/shard)
+        err() << "paynter-cli: --threads does not apply to --shard; set PAYNTER_THREADS instead\n";
+        return UsageError;
+    }
     const auto project = load(*path);
     if (!project)
         return ModelError;
@@ -278,8 +307,13 @@ int run(const QStringList& arguments)
         return ModelError;
     }
     int status = Ok;
+    analysis::RunPool pools(threads); // the experiments one after another reuse its threads
     for (const Experiment* e : selected) {
-        auto result = runExperiment(*project, *e, overrides, nullptr, QFileInfo(*path).absolutePath());
+        auto result = runExperiment(kinds::RunContext { .project = *project,
+                                        .overrides = overrides,
+                                        .sourceDirectory = QFileInfo(*path).absolutePath(),
+                                        .pool = &pools.forRun(*e) },
+            *e);
         if (!result) {
             printDiagnostics(*path, result.errors());
             status = ModelError;

@@ -20,10 +20,6 @@ public:
     explicit SettingsReader(const Experiment& experiment);
 
     Subject subject(const QString& key) const; // experiment E, part "analysis.KEY"
-    QString location(const QString& key) const
-    {
-        return subject(key).text();
-    } // "experiment 'E': analysis.KEY"
     Subject experimentSubject() const;
     bool has(const QString& key) const { return m_object.contains(key); }
     QJsonValue value(const QString& key) const { return m_object.value(key); }

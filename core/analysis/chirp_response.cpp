@@ -29,11 +29,11 @@ namespace {
         return name;
     }
 
-    Result<double> tableValue(const CompiledModel& model, const QString& name, const QString& location)
+    Result<double> tableValue(const CompiledModel& model, const QString& name, const Subject& where)
     {
         const int index = model.system.parameters.indexOf(name);
         if (index < 0)
-            return Result<double>::failure(location, QStringLiteral("no parameter '%1'").arg(name));
+            return Result<double>::failure(where, QStringLiteral("no parameter '%1'").arg(name));
         return model.system.parameters.value(index);
     }
 
@@ -109,11 +109,11 @@ Result<SweepResponseSettings> readSweepResponseSettings(const Experiment& experi
     SweepResponseSettings settings;
     Diagnostics errors;
     if (!reader.has(QStringLiteral("input"))) {
-        errors.error(reader.location(QStringLiteral("input")),
+        errors.error(reader.subject(QStringLiteral("input")),
             QStringLiteral("missing; name the signal source block the chirp drives (e.g. \"force\")"));
     } else {
         auto input
-            = readInputSpec(reader.value(QStringLiteral("input")), reader.location(QStringLiteral("input")));
+            = readInputSpec(reader.value(QStringLiteral("input")), reader.subject(QStringLiteral("input")));
         if (input)
             settings.input = input.value();
         else
@@ -148,7 +148,7 @@ double gateTime(double fStart, double fStop, double duration, bool logMode)
 }
 
 Result<Project> chirpProject(const Project& project, const SweepResponseSettings& settings,
-    const QString& location, QString& recorded, QString& gateName)
+    const Subject& where, QString& recorded, QString& gateName)
 {
     Project copy = project;
     Graph& graph = copy.graph;
@@ -157,7 +157,7 @@ Result<Project> chirpProject(const Project& project, const SweepResponseSettings
         if (element.name == settings.input.name)
             source = &element;
     if (!source || !isSource(source->kind))
-        return Result<Project>::failure(location + QStringLiteral(".input"),
+        return Result<Project>::failure(where.at(QStringLiteral("analysis.input")),
             source ? QStringLiteral("'%1' is a %2, not a signal source block (step, sine, chirp, ...)")
                          .arg(settings.input.name, kindInfo(source->kind).displayName)
                    : QStringLiteral("no signal block named '%1'").arg(settings.input.name));
@@ -168,7 +168,7 @@ Result<Project> chirpProject(const Project& project, const SweepResponseSettings
             { "f_stop", &settings.fStop }, { "duration", &settings.duration } };
         for (const auto& [key, value] : required)
             if (value->isEmpty())
-                errors.error(location + QLatin1String(".") + QLatin1String(key),
+                errors.error(where.at(QStringLiteral("analysis.") + QLatin1String(key)),
                     QStringLiteral("missing; '%1' is a %2, so the chirp that replaces it needs f_start, "
                                    "f_stop and duration")
                         .arg(settings.input.name, kindInfo(source->kind).displayName));
@@ -227,9 +227,9 @@ namespace {
         SweepResponseSettings& settings, const Subject& where)
     {
         const QString& chirp = settings.input.name;
-        Diagnostics errors = evaluateGridBounds(settings.grid, model.system.parameters, where.text());
+        Diagnostics errors = evaluateGridBounds(settings.grid, model.system.parameters, where);
         const auto number = [&](const char* key) {
-            auto v = tableValue(model, chirp + QLatin1Char('.') + QLatin1String(key), where.text());
+            auto v = tableValue(model, chirp + QLatin1Char('.') + QLatin1String(key), where);
             if (!v)
                 errors.append(v.errors());
             return v ? v.value() : 0.0;
@@ -286,7 +286,7 @@ namespace {
                     .arg(experiment.stop)
                     .arg(sweep.duration));
         auto outputs = resolveOutputs(driven, model, settings.outputs, experiment.outputs,
-            where.at(QStringLiteral("analysis.outputs")).text());
+            where.at(QStringLiteral("analysis.outputs")));
         if (!outputs)
             errors.append(outputs.errors());
         record.inputVariable = model.resolveQuantity(recorded);
@@ -298,8 +298,8 @@ namespace {
                 errors.error(where.at(QStringLiteral("metric '%1'").arg(spec.name)),
                     QStringLiteral("unknown metric kind '%1' (a sweep_response experiment computes: %2)")
                         .arg(spec.kind, sweepResponseMetricKinds().join(QStringLiteral(", "))));
-        auto grid = frequencyPoints(
-            settings.grid, fmin, record.fmax, where.at(QStringLiteral("analysis.fmin")).text());
+        auto grid
+            = frequencyPoints(settings.grid, fmin, record.fmax, where.at(QStringLiteral("analysis.fmin")));
         if (!grid)
             errors.append(grid.errors());
         if (errors.hasErrors())
@@ -455,8 +455,7 @@ Result<ExperimentResult> runSweepResponse(const Project& project, const Experime
     if (!settings)
         return Result<ExperimentResult>(settings.errors());
     QString recorded, gate;
-    auto driven = chirpProject(
-        project, settings.value(), where.at(QStringLiteral("analysis")).text(), recorded, gate);
+    auto driven = chirpProject(project, settings.value(), where, recorded, gate);
     if (!driven)
         return Result<ExperimentResult>(driven.errors());
     QMap<QString, QString> combined = experiment.parameters;

@@ -34,9 +34,10 @@ Result<SweepResponseSettings> readSweepResponseSettings(const Experiment& experi
 
 // The project with the chosen source replaced by (or set up as) the chirp and, when asked,
 // multiplied by a gate: a step from 1 to 0 named `gate` (its time set by the caller).
-// `recorded` receives the name of the signal to record as the input.
+// `recorded` receives the name of the signal to record as the input. Errors name the setting of
+// the experiment `where` (analysis.input, analysis.f_start, ...).
 Result<Project> chirpProject(const Project& project, const SweepResponseSettings& settings,
-    const QString& location, QString& recorded, QString& gate);
+    const Subject& where, QString& recorded, QString& gate);
 
 // The first time at or after the chirp's end at which its sine is zero (a whole number of
 // half cycles), so that switching it off there leaves no jump in the signal.

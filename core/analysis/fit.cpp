@@ -605,23 +605,20 @@ Result<ExperimentResult> runFit(const Project& project, const Experiment& experi
     auto settings = readFitSettings(experiment, notes);
     if (!settings)
         return Result<ExperimentResult>(settings.errors());
-    auto child = findChild(
-        project, experiment, settings->experiment, where.at(QStringLiteral("analysis.experiment")));
+    auto child = studyChild(
+        project, experiment, settings->experiment, overrides, cancel, sourceDirectory, pool, notes);
     if (!child)
         return Result<ExperimentResult>(child.errors());
 
     Model model;
     model.project = &project;
-    model.child = child.value();
-    model.base = parentOverrides(experiment, overrides);
+    model.child = child->child;
+    model.base = child->base;
     model.output = settings->output;
     model.cancel = cancel;
     model.sourceDirectory = sourceDirectory;
     model.where = where;
-    QString threadNote;
-    model.threads = workerCount(experiment.analysis, &threadNote);
-    if (!threadNote.isEmpty())
-        notes.warning(where, threadNote);
+    model.threads = child->runs.threads;
     std::optional<WorkerPool> ownPool; // when the fit is the outermost study of the run
     model.pool = pool ? pool : &ownPool.emplace(model.threads);
 

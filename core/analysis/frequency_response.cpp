@@ -49,18 +49,18 @@ FrequencyGridSettings readFrequencyGrid(SettingsReader& reader)
 }
 
 Diagnostics evaluateGridBounds(
-    FrequencyGridSettings& grid, const params::ParameterTable& table, const QString& where)
+    FrequencyGridSettings& grid, const params::ParameterTable& table, const Subject& where)
 {
     Diagnostics errors;
     const auto evaluate = [&](const QString& expression, const char* key, std::optional<double>& bound) {
         if (expression.isEmpty())
             return;
-        const QString location = where + QStringLiteral(": analysis.") + QLatin1String(key);
-        auto value = evaluateOverTable(table, expression, location);
+        const Subject setting = where.at(QStringLiteral("analysis.") + QLatin1String(key));
+        auto value = evaluateOverTable(table, expression, setting);
         if (!value)
             errors.append(value.errors());
         else if (!(value.value() > 0.0) || !std::isfinite(value.value()))
-            errors.error(location,
+            errors.error(setting,
                 QStringLiteral("'%1' is %2 Hz; a frequency must be above 0")
                     .arg(expression)
                     .arg(value.value()));
@@ -109,24 +109,24 @@ std::vector<kinds::SettingField> frequencyGridSettings(const QString& fminDefaul
 }
 
 Result<std::vector<double>> frequencyPoints(
-    const FrequencyGridSettings& grid, double fmin, double fmax, const QString& location)
+    const FrequencyGridSettings& grid, double fmin, double fmax, const Subject& where)
 {
     if (!grid.frequencies.empty())
         return grid.frequencies;
-    return frequencyGrid(grid.fmin.value_or(fmin), grid.fmax.value_or(fmax), grid.points, grid.log, location);
+    return frequencyGrid(grid.fmin.value_or(fmin), grid.fmax.value_or(fmax), grid.points, grid.log, where);
 }
 
 Result<std::vector<double>> frequencyGrid(
-    double fmin, double fmax, int points, bool log, const QString& location)
+    double fmin, double fmax, int points, bool log, const Subject& where)
 {
     if (!(fmin < fmax))
-        return Result<std::vector<double>>::failure(location,
+        return Result<std::vector<double>>::failure(where,
             QStringLiteral("the frequency grid is empty: fmin = %1 Hz is not below fmax = %2 Hz")
                 .arg(fmin)
                 .arg(fmax));
     if (log && !(fmin > 0.0))
         return Result<std::vector<double>>::failure(
-            location, QStringLiteral("a logarithmic frequency grid needs fmin > 0, got %1 Hz").arg(fmin));
+            where, QStringLiteral("a logarithmic frequency grid needs fmin > 0, got %1 Hz").arg(fmin));
     std::vector<double> f(static_cast<std::size_t>(points));
     for (int i = 0; i < points; ++i) {
         const double u = static_cast<double>(i) / (points - 1);

@@ -28,20 +28,21 @@ struct FrequencyGridSettings {
 
 FrequencyGridSettings readFrequencyGrid(SettingsReader& reader);
 // Sets fmin and fmax from their expressions over the compiled model's parameters; errors
-// (a bad expression, a bound not above 0) are located at "<where>: analysis.fmin".
+// (a bad expression, a bound not above 0) name the setting: where.at("analysis.fmin").
 Diagnostics evaluateGridBounds(
-    FrequencyGridSettings& grid, const params::ParameterTable& table, const QString& where);
+    FrequencyGridSettings& grid, const params::ParameterTable& table, const Subject& where);
 // The grid's settings as the kinds describe them; `fminDefault`, `fmaxDefault` say what
 // applies when fmin or fmax is absent.
 std::vector<kinds::SettingField> frequencyGridSettings(
     const QString& fminDefault, const QString& fmaxDefault);
 // The explicit frequencies when given, else the grid from fmin to fmax (their defaults
 // `fmin`, `fmax` when absent).
+// Errors name `where` (the setting the grid is blamed on, e.g. the experiment's analysis.fmin).
 Result<std::vector<double>> frequencyPoints(
-    const FrequencyGridSettings& grid, double fmin, double fmax, const QString& location);
-// The grid points; errors (fmin >= fmax, fmin <= 0 on a log grid) carry `location`.
+    const FrequencyGridSettings& grid, double fmin, double fmax, const Subject& where);
+// The grid points; errors (fmin >= fmax, fmin <= 0 on a log grid) name `where`.
 Result<std::vector<double>> frequencyGrid(
-    double fmin, double fmax, int points, bool log, const QString& location);
+    double fmin, double fmax, int points, bool log, const Subject& where);
 
 // Phase in degrees, unwrapped along the grid: each point is shifted by whole turns so that
 // it differs from its predecessor by at most 180 degrees; the first lies in (-180, 180].

@@ -158,8 +158,14 @@ namespace {
 
 } // namespace
 
-Result<LinearInput> readInputSpec(const QJsonValue& v, const QString& location)
+Result<LinearInput> readInputSpec(const QJsonValue& v, const Subject& where)
 {
+    // A key of the input's object, as a JSON path: analysis.inputs[0].unit.
+    const auto member = [&](const char* key) {
+        Subject field = where;
+        field.part += QLatin1Char('.') + QLatin1String(key);
+        return field;
+    };
     LinearInput input;
     if (v.isString()) {
         input.name = v.toString();
@@ -168,16 +174,15 @@ Result<LinearInput> readInputSpec(const QJsonValue& v, const QString& location)
         input.name = o.value(QStringLiteral("name")).toString();
         input.unit = o.value(QStringLiteral("unit")).toString();
         if (!o.value(QStringLiteral("name")).isString())
-            return Result<LinearInput>::failure(
-                location + QStringLiteral(".name"), QStringLiteral("expected the input's name"));
+            return Result<LinearInput>::failure(member("name"), QStringLiteral("expected the input's name"));
     } else {
         return Result<LinearInput>::failure(
-            location, QStringLiteral("expected a name or {\"name\": ..., \"unit\": ...}"));
+            where, QStringLiteral("expected a name or {\"name\": ..., \"unit\": ...}"));
     }
     if (!input.unit.isEmpty()) {
         auto unit = units::parse(input.unit);
         if (!unit)
-            return Result<LinearInput>::failure(location + QStringLiteral(".unit"), unit.errorText());
+            return Result<LinearInput>::failure(member("unit"), unit.errorText());
         input.scale = unit->scale;
         input.dimension = unit->dimension;
         input.dimensionKnown = true;
@@ -231,7 +236,7 @@ Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnost
     Diagnostics errors;
     const QJsonValue inputs = reader.value(QStringLiteral("inputs"));
     if (inputs.isString() || inputs.isObject()) {
-        auto input = readInputSpec(inputs, reader.location(QStringLiteral("inputs")));
+        auto input = readInputSpec(inputs, reader.subject(QStringLiteral("inputs")));
         if (input)
             settings.inputs.push_back(input.value());
         else
@@ -239,7 +244,7 @@ Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnost
     } else if (inputs.isArray()) {
         const QJsonArray array = inputs.toArray();
         for (int i = 0; i < array.size(); ++i) {
-            auto input = readInputSpec(array[i], reader.location(QStringLiteral("inputs[%1]").arg(i)));
+            auto input = readInputSpec(array[i], reader.subject(QStringLiteral("inputs[%1]").arg(i)));
             if (input)
                 settings.inputs.push_back(input.value());
             else
@@ -247,7 +252,7 @@ Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnost
         }
     }
     if (settings.inputs.empty() && !errors.hasErrors())
-        errors.error(reader.location(QStringLiteral("inputs")),
+        errors.error(reader.subject(QStringLiteral("inputs")),
             QStringLiteral("missing; name at least one input: a signal source block (\"force\"), an Se's "
                            "effort (\"Vs.e\") or an Sf's flow (\"Is.f\")"));
     settings.outputs = reader.stringList(QStringLiteral("outputs"));
@@ -265,13 +270,13 @@ Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnost
     return settings;
 }
 
-Result<int> resolveInputVariable(const CompiledModel& model, const QString& name, const QString& location)
+Result<int> resolveInputVariable(const CompiledModel& model, const QString& name, const Subject& where)
 {
     const int variable = model.resolveQuantity(name);
     if (variable < 0)
-        return Result<int>::failure(location, QStringLiteral("unknown input '%1'").arg(name));
+        return Result<int>::failure(where, QStringLiteral("unknown input '%1'").arg(name));
     if (model.system.variables[static_cast<std::size_t>(variable)].kind != equations::VariableKind::Input)
-        return Result<int>::failure(location,
+        return Result<int>::failure(where,
             QStringLiteral(
                 "'%1' is not a source value; an input is a signal source block (step, sine, chirp, ...), the "
                 "effort of an Se (\"Vs.e\") or the flow of an Sf (\"Is.f\"); for a modulated source name the "
@@ -310,11 +315,11 @@ namespace {
         CompiledModel& model = compiled.value();
         notes.append(model.notes);
 
-        Diagnostics errors = evaluateGridBounds(settings->grid, model.system.parameters, where.text());
+        Diagnostics errors = evaluateGridBounds(settings->grid, model.system.parameters, where);
         std::vector<int> inputVariables;
         for (std::size_t i = 0; i < settings->inputs.size(); ++i) {
-            auto v = resolveInputVariable(model, settings->inputs[i].name,
-                where.at(QStringLiteral("analysis.inputs[%1]").arg(i)).text());
+            auto v = resolveInputVariable(
+                model, settings->inputs[i].name, where.at(QStringLiteral("analysis.inputs[%1]").arg(i)));
             if (v)
                 inputVariables.push_back(v.value());
             else
@@ -327,7 +332,7 @@ namespace {
             }
         }
         auto outputs = resolveOutputs(project, model, settings->outputs, experiment.outputs,
-            where.at(QStringLiteral("analysis.outputs")).text());
+            where.at(QStringLiteral("analysis.outputs")));
         if (!outputs)
             errors.append(outputs.errors());
         if (errors.hasErrors())
@@ -361,15 +366,14 @@ Result<ExperimentResult> runLinear(const Project& project, const Experiment& exp
     const std::vector<int>& inputVariables = prepared->inputVariables;
     const std::vector<int>& outputVariables = prepared->outputVariables;
 
-    auto linear = linearise(
-        model, settings->operatingPoint, settings->time, inputVariables, outputVariables, where.text());
+    auto linear
+        = linearise(model, settings->operatingPoint, settings->time, inputVariables, outputVariables, where);
     if (!linear)
         return Result<ExperimentResult>(linear.errors());
     const std::vector<Mode> modes = modesOf(linear->a);
 
     const auto [bandLow, bandHigh] = defaultBand(modes);
-    auto grid = frequencyPoints(
-        settings->grid, bandLow, bandHigh, where.at(QStringLiteral("analysis.fmin")).text());
+    auto grid = frequencyPoints(settings->grid, bandLow, bandHigh, where.at(QStringLiteral("analysis.fmin")));
     if (!grid)
         return Result<ExperimentResult>(grid.errors());
 

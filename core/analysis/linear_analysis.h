@@ -33,7 +33,8 @@ struct LinearSettings {
 };
 
 // An input given as "name" or {"name": ..., "unit": ...}.
-Result<LinearInput> readInputSpec(const QJsonValue& value, const QString& location);
+// Errors name `where` (the setting), or its ".name" or ".unit".
+Result<LinearInput> readInputSpec(const QJsonValue& value, const Subject& where);
 
 // The settings a `linear` experiment reads.
 std::vector<kinds::SettingField> linearSettings();
@@ -41,8 +42,9 @@ std::vector<kinds::SettingField> linearSettings();
 // Reads and checks the settings; warnings (unknown keys) go to `notes`.
 Result<LinearSettings> readLinearSettings(const Experiment& experiment, Diagnostics& notes);
 
-// Resolves an input name to a source variable of the model; errors explain what can be one.
-Result<int> resolveInputVariable(const CompiledModel& model, const QString& name, const QString& location);
+// Resolves an input name to a source variable of the model; errors name `where` (the setting
+// that names the input) and explain what can be one.
+Result<int> resolveInputVariable(const CompiledModel& model, const QString& name, const Subject& where);
 
 // The metric kinds a `linear` experiment's "metrics" list may use.
 QStringList linearMetricKinds();

@@ -24,7 +24,7 @@ namespace {
     // sensor, a free rigid-body position) keep their initial values instead of making the
     // Jacobian singular.
     Diagnostics solveSteadyState(
-        CompiledModel& model, double time, std::vector<double>& x, const QString& location)
+        CompiledModel& model, double time, std::vector<double>& x, const Subject& where)
     {
         Diagnostics errors;
         const int n = model.tape.stateCount();
@@ -34,7 +34,7 @@ namespace {
         for (int step = 0; step <= kMaxNewtonSteps; ++step) {
             if (!model.tape.derivatives(time, x.data(), f.data())) {
                 errors.error(
-                    location, QStringLiteral("searching the steady state: %1").arg(model.tape.failure()));
+                    where, QStringLiteral("searching the steady state: %1").arg(model.tape.failure()));
                 return errors;
             }
             const Eigen::Map<Eigen::VectorXd> residual(f.data(), n);
@@ -46,7 +46,7 @@ namespace {
                 return errors;
             if (!model.tape.linearise(time, x.data(), {}, {}, a, b, c, d)) {
                 errors.error(
-                    location, QStringLiteral("searching the steady state: %1").arg(model.tape.failure()));
+                    where, QStringLiteral("searching the steady state: %1").arg(model.tape.failure()));
                 return errors;
             }
             const Eigen::VectorXd delta = a.completeOrthogonalDecomposition().solve(-residual);
@@ -61,7 +61,7 @@ namespace {
         for (int i = 1; i < n; ++i)
             if (std::abs(f[static_cast<std::size_t>(i)]) > std::abs(f[static_cast<std::size_t>(worst)]))
                 worst = i;
-        errors.error(location,
+        errors.error(where,
             QStringLiteral("no steady state for the inputs' values at t = %1 s: d/dt of '%2' stays %3 (the "
                            "inputs may drive "
                            "an integrator or a free motion); use \"operatingPoint\": \"initial\"")
@@ -94,18 +94,18 @@ namespace {
 } // namespace
 
 Result<LinearModel> linearise(CompiledModel& model, OperatingPoint point, double time,
-    const std::vector<int>& inputs, const std::vector<int>& outputs, const QString& location)
+    const std::vector<int>& inputs, const std::vector<int>& outputs, const Subject& where)
 {
     LinearModel linear;
     linear.time = time;
     linear.operatingPoint = model.tape.initialState(model.system);
     for (std::size_t i = 0; i < linear.operatingPoint.size(); ++i)
         if (!std::isfinite(linear.operatingPoint[i]))
-            return Result<LinearModel>::failure(location,
+            return Result<LinearModel>::failure(Subject::element(model.system.states[i].origin),
                 QStringLiteral("the initial value of state '%1' is not finite")
                     .arg(stateName(model, static_cast<int>(i))));
     if (point == OperatingPoint::Steady)
-        if (auto errors = solveSteadyState(model, time, linear.operatingPoint, location); errors.hasErrors())
+        if (auto errors = solveSteadyState(model, time, linear.operatingPoint, where); errors.hasErrors())
             return Result<LinearModel>(errors);
     // The inputs' time derivatives are inputs of their own (columns after the inputs').
     const std::vector<InputDerivativeSeed> seeds = inputDerivativeSeeds(model.system, inputs);
@@ -115,9 +115,9 @@ Result<LinearModel> linearise(CompiledModel& model, OperatingPoint point, double
     Eigen::MatrixXd b, d;
     if (!model.tape.linearise(time, linear.operatingPoint.data(), columns, outputs, linear.a, b, linear.c, d))
         return Result<LinearModel>::failure(
-            location, QStringLiteral("linearising: %1").arg(model.tape.failure()));
+            where, QStringLiteral("linearising: %1").arg(model.tape.failure()));
     if (!linear.a.allFinite() || !b.allFinite() || !linear.c.allFinite() || !d.allFinite())
-        return Result<LinearModel>::failure(location,
+        return Result<LinearModel>::failure(where,
             QStringLiteral(
                 "the Jacobian at the operating point is not finite (a law is not differentiable there)"));
     const Eigen::Index m = static_cast<Eigen::Index>(inputs.size());

@@ -37,9 +37,11 @@ enum class OperatingPoint {
 };
 
 // Linearises the compiled model at `time` about the chosen operating point, from the
-// given input variables to the given output variables. Errors carry `location`.
+// given input variables to the given output variables. A state without a finite initial value
+// is an error of its element; the other errors (no steady state, a Jacobian that is not
+// finite) name `where`, the analysis asked for.
 Result<LinearModel> linearise(CompiledModel& model, OperatingPoint point, double time,
-    const std::vector<int>& inputs, const std::vector<int>& outputs, const QString& location);
+    const std::vector<int>& inputs, const std::vector<int>& outputs, const Subject& where);
 
 struct Mode {
     Complex eigenvalue;

@@ -164,8 +164,8 @@ namespace {
             if (hasK && hasM) {
                 const QString k = spec.options.value(QStringLiteral("stiffness"));
                 const QString m = spec.options.value(QStringLiteral("mass"));
-                auto kv = evaluateOverTable(table, k, where.at(QStringLiteral("option 'stiffness'")).text());
-                auto mv = evaluateOverTable(table, m, where.at(QStringLiteral("option 'mass'")).text());
+                auto kv = evaluateOverTable(table, k, where.at(QStringLiteral("option 'stiffness'")));
+                auto mv = evaluateOverTable(table, m, where.at(QStringLiteral("option 'mass'")));
                 if (!kv)
                     errors.append(kv.errors());
                 else if (!(kv.value() > 0.0))
@@ -186,8 +186,8 @@ namespace {
             // over the table whose SI value is the overshoot as a fraction.
             if (spec.options.contains(QStringLiteral("measured_overshoot"))) {
                 const QString text = spec.options.value(QStringLiteral("measured_overshoot"));
-                auto mp = evaluateOverTable(
-                    table, text, where.at(QStringLiteral("option 'measured_overshoot'")).text());
+                auto mp
+                    = evaluateOverTable(table, text, where.at(QStringLiteral("option 'measured_overshoot'")));
                 if (!mp)
                     errors.append(mp.errors());
                 else if (!(mp.value() > 0.0 && mp.value() <= 1.0))

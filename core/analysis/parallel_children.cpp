@@ -94,6 +94,29 @@ QMap<QString, QString> parentOverrides(const Experiment& parent, const QMap<QStr
     return combined;
 }
 
+Result<StudyChild> studyChild(const Project& project, const Experiment& study, const QString& childName,
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
+    WorkerPool* pool, Diagnostics& notes)
+{
+    const Subject where = Subject::experiment(study.name);
+    auto child = findChild(project, study, childName, where.at(QStringLiteral("analysis.experiment")));
+    if (!child)
+        return Result<StudyChild>(child.errors());
+    StudyChild found;
+    found.child = child.value();
+    found.base = parentOverrides(study, overrides);
+    found.runs.project = &project;
+    found.runs.child = child.value();
+    QString threadNote;
+    found.runs.threads = workerCount(study.analysis, &threadNote);
+    if (!threadNote.isEmpty())
+        notes.warning(where, threadNote);
+    found.runs.pool = pool;
+    found.runs.cancel = cancel;
+    found.runs.sourceDirectory = sourceDirectory;
+    return found;
+}
+
 QString exactText(double value)
 {
     // 17 significant digits always read back as the same double.

@@ -62,6 +62,20 @@ struct ChildRuns {
     std::function<void(int, const PointResult&)> onPoint {};
 };
 
+// How a study runs its one child experiment (a fit, a sensitivity study, variants): the child
+// its "experiment" setting names (errors at analysis.experiment), the overrides it runs under
+// (parentOverrides: the study's parameters, then the caller's), and the run's part of the
+// child runs. The study adds its points to `runs`.
+struct StudyChild {
+    const Experiment* child = nullptr;
+    QMap<QString, QString> base;
+    ChildRuns runs; // project, child, threads (workerCount), pool, cancel and source folder set
+};
+// A malformed PAYNTER_THREADS is a warning of the study in `notes`.
+Result<StudyChild> studyChild(const Project& project, const Experiment& study, const QString& childName,
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
+    WorkerPool* pool, Diagnostics& notes);
+
 // Runs the child at every point in parallel, on runs.pool (which the child, when it is a study
 // itself, runs its own children on), else on a pool of runs.threads threads that the child's
 // children share; results in point order. Errors name the

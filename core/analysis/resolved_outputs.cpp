@@ -5,7 +5,7 @@
 namespace paynter::analysis {
 
 Result<std::vector<ResolvedOutput>> resolveOutputs(const Project& project, const CompiledModel& model,
-    const QStringList& names, const QStringList& experimentOutputs, const QString& location)
+    const QStringList& names, const QStringList& experimentOutputs, const Subject& where)
 {
     QStringList wanted = names.isEmpty() ? experimentOutputs : names;
     if (wanted.isEmpty())
@@ -14,14 +14,14 @@ Result<std::vector<ResolvedOutput>> resolveOutputs(const Project& project, const
     Diagnostics errors;
     std::vector<ResolvedOutput> outputs;
     if (wanted.isEmpty())
-        errors.error(location, QStringLiteral("no outputs: the project defines none"));
+        errors.error(where, QStringLiteral("no outputs: the project defines none"));
     for (const QString& name : wanted) {
         const OutputSpec* spec = project.output(name);
         if (!spec) {
             QStringList known;
             for (const auto& o : project.outputs)
                 known << o.name;
-            errors.error(location,
+            errors.error(where,
                 QStringLiteral("unknown output '%1' (the project has: %2)")
                     .arg(name, known.join(QStringLiteral(", "))));
             continue;

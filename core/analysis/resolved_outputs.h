@@ -20,9 +20,10 @@ struct ResolvedOutput {
 };
 
 // `names` (empty: the experiment's outputs, or all of the project's) resolved against the
-// compiled model; errors carry `location` and name the output.
+// compiled model. A name the project lacks is an error of `where` (the setting that lists it);
+// an output the model cannot compute is an error of the output.
 Result<std::vector<ResolvedOutput>> resolveOutputs(const Project& project, const CompiledModel& model,
-    const QStringList& names, const QStringList& experimentOutputs, const QString& location);
+    const QStringList& names, const QStringList& experimentOutputs, const Subject& where);
 
 // The display unit of a ratio output/input, e.g. "mm/N"; "" when both are SI.
 QString ratioUnit(const QString& numerator, const QString& denominator);

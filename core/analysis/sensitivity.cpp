@@ -662,34 +662,25 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     auto settings = readSensitivitySettings(experiment, notes);
     if (!settings)
         return Result<ExperimentResult>(settings.errors());
-    auto child = findChild(
-        project, experiment, settings->experiment, where.at(QStringLiteral("analysis.experiment")));
+    auto child = studyChild(
+        project, experiment, settings->experiment, overrides, cancel, sourceDirectory, pool, notes);
     if (!child)
         return Result<ExperimentResult>(child.errors());
-    const QMap<QString, QString> base = parentOverrides(experiment, overrides);
+    const QMap<QString, QString>& base = child->base;
     auto model = CompiledModel::build(
-        project, parentOverrides(*child.value(), base), child.value()->model, sourceDirectory);
+        project, parentOverrides(*child->child, base), child->child->model, sourceDirectory);
     if (!model)
         return Result<ExperimentResult>(located(where, model.errors()));
 
     SensitivityStudy study {
-        .experiment = experiment, .settings = settings.value(), .child = *child.value(), .where = where
+        .experiment = experiment, .settings = settings.value(), .child = *child->child, .where = where
     };
     auto chosenParameters = chooseParameters(model->system.parameters, *settings, where, study.skipped);
     if (!chosenParameters)
         return Result<ExperimentResult>(chosenParameters.errors());
     study.chosen = std::move(chosenParameters.value());
 
-    ChildRuns runs;
-    runs.project = &project;
-    runs.child = child.value();
-    QString threadNote;
-    runs.threads = workerCount(experiment.analysis, &threadNote);
-    if (!threadNote.isEmpty())
-        notes.warning(where, threadNote);
-    runs.cancel = cancel;
-    runs.pool = pool;
-    runs.sourceDirectory = sourceDirectory;
+    ChildRuns& runs = child->runs;
 
     // The nominal run first: its metrics say what there is to differentiate.
     runs.overrides = { base };
@@ -699,7 +690,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     std::vector<PointResult> points = std::move(nominalRun.value());
     const PointResult& nominal = points.front();
 
-    auto chosenMetrics = chooseMetrics(nominal, *settings, child.value()->name, where);
+    auto chosenMetrics = chooseMetrics(nominal, *settings, child->child->name, where);
     if (!chosenMetrics)
         return Result<ExperimentResult>(chosenMetrics.errors());
     study.metrics = std::move(chosenMetrics->metrics);

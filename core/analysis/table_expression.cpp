@@ -3,11 +3,11 @@
 namespace paynter::analysis {
 
 Result<double> evaluateOverTable(
-    const params::ParameterTable& table, const QString& expression, const QString& location)
+    const params::ParameterTable& table, const QString& expression, const Subject& where)
 {
     const QString trimmed = expression.trimmed();
     if (trimmed.isEmpty())
-        return Result<double>::failure(location, QStringLiteral("empty expression"));
+        return Result<double>::failure(where, QStringLiteral("empty expression"));
     if (const int index = table.indexOf(trimmed); index >= 0)
         return table.value(index);
     // A formula: evaluate it as one more entry of a copy of the table, so that name lookup,
@@ -24,7 +24,7 @@ Result<double> evaluateOverTable(
     if (!built) {
         Diagnostics errors;
         for (const auto& d : built.errors())
-            errors.error(location, QStringLiteral("'%1': %2").arg(trimmed, d.message));
+            errors.error(where, QStringLiteral("'%1': %2").arg(trimmed, d.message));
         return Result<double>(errors);
     }
     return built->value(built->size() - 1);

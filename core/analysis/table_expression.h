@@ -6,8 +6,8 @@
 
 namespace paynter::analysis {
 
-// The SI value of `expression`; errors carry the given location.
+// The SI value of `expression`; errors name `where` (the setting that holds the expression).
 Result<double> evaluateOverTable(
-    const params::ParameterTable& table, const QString& expression, const QString& location);
+    const params::ParameterTable& table, const QString& expression, const Subject& where);
 
 } // namespace paynter::analysis

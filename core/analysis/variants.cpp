@@ -167,31 +167,21 @@ Result<ExperimentResult> runVariants(const Project& project, const Experiment& e
     if (!read)
         return Result<ExperimentResult>(read.errors());
     const VariantSettings& settings = read.value();
-    auto child = findChild(
-        project, experiment, settings.experiment, where.at(QStringLiteral("analysis.experiment")));
+    auto child = studyChild(
+        project, experiment, settings.experiment, overrides, cancel, sourceDirectory, pool, notes);
     if (!child)
         return Result<ExperimentResult>(child.errors());
 
-    ChildRuns runs;
-    runs.project = &project;
-    runs.child = child.value();
-    const QMap<QString, QString> base = parentOverrides(experiment, overrides);
+    ChildRuns& runs = child->runs;
     for (const Variant& variant : settings.variants) {
-        QMap<QString, QString> combined = base;
+        QMap<QString, QString> combined = child->base;
         for (auto it = variant.parameters.begin(); it != variant.parameters.end(); ++it)
             combined.insert(it.key(), it.value());
         runs.overrides.push_back(std::move(combined));
     }
     runs.seriesOutput = settings.output;
-    QString threadNote;
-    runs.threads = workerCount(experiment.analysis, &threadNote);
-    if (!threadNote.isEmpty())
-        notes.warning(where, threadNote);
-    runs.cancel = cancel;
-    runs.pool = pool;
-    runs.sourceDirectory = sourceDirectory;
     const auto assemble = [&](const std::vector<int>& indices, const std::vector<PointResult>& done) {
-        return assembleVariants(experiment, settings, child.value()->kind, notes, indices, done);
+        return assembleVariants(experiment, settings, child->child->kind, notes, indices, done);
     };
     LivePoints<PointResult> feed(
         live, assemble({}, {}), static_cast<int>(settings.variants.size()), assemble);

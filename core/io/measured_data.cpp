@@ -1,37 +1,14 @@
 #include "core/io/measured_data.h"
 
-#include <QFile>
+#include "core/io/csv.h"
 
-#include <charconv>
-#include <cmath>
-#include <optional>
+#include <QFile>
 
 namespace paynter::io {
 
 namespace {
 
     constexpr int kMaxReported = 20;
-
-    QByteArray cell(QByteArray text)
-    {
-        text = text.trimmed();
-        if (text.size() >= 2 && text.startsWith('"') && text.endsWith('"'))
-            text = text.mid(1, text.size() - 2).trimmed();
-        return text;
-    }
-
-    std::optional<double> number(const QByteArray& text)
-    {
-        double value = 0.0;
-        const char* begin = text.constData();
-        const char* end = begin + text.size();
-        if (begin != end && *begin == '+')
-            ++begin; // from_chars refuses a leading plus
-        const auto [stop, error] = std::from_chars(begin, end, value);
-        if (error != std::errc() || stop != end || !std::isfinite(value) || begin == end)
-            return std::nullopt;
-        return value;
-    }
 
 } // namespace
 
@@ -56,10 +33,18 @@ Result<MeasuredData> parseMeasuredData(const QByteArray& text, const QString& so
         const QByteArray trimmed = line.trimmed();
         if (trimmed.isEmpty() || trimmed.startsWith('#'))
             continue;
-        const QList<QByteArray> cells = line.split(',');
+        // One line is one record: a quote left open is an error of that line (located by fail()).
+        auto records = csv::split(QString::fromUtf8(line), [](int) { return QString(); });
+        if (!records) {
+            fail(lineNumber, records.errors().items().front().message);
+            continue;
+        }
+        if (records->empty())
+            continue; // a lone "" field
+        const QStringList& cells = records->front().fields;
         if (first) {
             first = false;
-            if (!number(cell(cells.front())) && cells.size() == 2 && !number(cell(cells.back()))) {
+            if (!csv::parseNumber(cells.front()) && cells.size() == 2 && !csv::parseNumber(cells.back())) {
                 data.header = QString::fromUtf8(trimmed);
                 continue;
             }
@@ -68,16 +53,13 @@ Result<MeasuredData> parseMeasuredData(const QByteArray& text, const QString& so
             fail(lineNumber, QStringLiteral("expected 2 columns (time, value), found %1").arg(cells.size()));
             continue;
         }
-        const auto t = number(cell(cells[0]));
-        const auto v = number(cell(cells[1]));
+        const auto t = csv::parseNumber(cells[0]);
+        const auto v = csv::parseNumber(cells[1]);
         if (!t)
-            fail(lineNumber,
-                QStringLiteral("column 1 (time): '%1' is not a number")
-                    .arg(QString::fromUtf8(cell(cells[0]))));
+            fail(lineNumber, QStringLiteral("column 1 (time): '%1' is not a number").arg(cells[0].trimmed()));
         if (!v)
-            fail(lineNumber,
-                QStringLiteral("column 2 (value): '%1' is not a number")
-                    .arg(QString::fromUtf8(cell(cells[1]))));
+            fail(
+                lineNumber, QStringLiteral("column 2 (value): '%1' is not a number").arg(cells[1].trimmed()));
         if (!t || !v)
             continue;
         if (!data.time.empty() && !(*t > data.time.back())) {

@@ -3,7 +3,8 @@
 //
 // Accepted: comma-separated lines; blank lines and lines starting with '#' are skipped; a
 // first line whose cells are not numbers is a header ("time [s],x [mm]"); numbers in C
-// notation (1.5, -2e-3), surrounding spaces and double quotes ignored. Times must increase
+// notation (1.5, -2e-3), surrounding spaces ignored; a cell may be quoted as in any CSV
+// (core/io/csv.h). Times must increase
 // strictly. Errors name the file and line ("step.csv:7: column 2: 'abc' is not a number")
 // and all bad lines are reported (up to 20), not just the first.
 #include "core/util/result.h"

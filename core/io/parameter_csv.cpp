@@ -1,10 +1,10 @@
 #include "core/io/parameter_csv.h"
 
 #include "core/expression/parser.h"
+#include "core/io/csv.h"
 #include "core/units/unit.h"
 
 #include <QHash>
-#include <QLocale>
 #include <QStringList>
 
 #include <cmath>
@@ -16,15 +16,6 @@ namespace {
     const QStringList kColumns
         = { QStringLiteral("name"), QStringLiteral("expression"), QStringLiteral("unit"),
               QStringLiteral("description"), QStringLiteral("tolerance"), QStringLiteral("distribution") };
-
-    std::optional<double> parseNumber(QStringView text)
-    {
-        bool ok = false;
-        const double value = QLocale::c().toDouble(text.trimmed(), &ok);
-        if (!ok || !std::isfinite(value))
-            return std::nullopt;
-        return value;
-    }
 
     // A percentage is read as its decimal text with the exponent lowered by two, so that
     // "20%" is the double nearest to 0.2 (one rounding, not 20 rounded and then divided).
@@ -41,12 +32,12 @@ namespace {
         } else {
             e = body.size();
         }
-        return parseNumber(body.left(e).toString() + QStringLiteral("e%1").arg(exponent - 2));
+        return csv::parseNumber(body.left(e).toString() + QStringLiteral("e%1").arg(exponent - 2));
     }
 
     QString shortestPercent(double fraction)
     {
-        const QString shortest = QString::number(fraction * 100.0, 'g', QLocale::FloatingPointShortest);
+        const QString shortest = csv::exactNumber(fraction * 100.0);
         if (const auto read = parsePercent(shortest); read && *read == fraction)
             return shortest;
         for (int digits = 1; digits <= 17; ++digits) {
@@ -59,95 +50,6 @@ namespace {
         const QString text = QString::number(fraction, 'e', 16);
         const qsizetype e = text.indexOf(QLatin1Char('e'));
         return text.left(e) + QStringLiteral("e%1").arg(text.mid(e + 1).toInt() + 2);
-    }
-
-    QString shortestNumber(double value)
-    {
-        return QString::number(value, 'g', QLocale::FloatingPointShortest);
-    }
-
-    QString csvField(const QString& field)
-    {
-        // Quoted also when it starts or ends with white space, which the reader trims from
-        // unquoted fields (a description "a " came back as "a"; found by fuzz_parameter_csv).
-        const bool padded = !field.isEmpty() && (field.front().isSpace() || field.back().isSpace());
-        if (!padded && !field.contains(QLatin1Char(',')) && !field.contains(QLatin1Char('"'))
-            && !field.contains(QLatin1Char('\n')) && !field.contains(QLatin1Char('\r')))
-            return field;
-        QString escaped = field;
-        escaped.replace(QLatin1Char('"'), QStringLiteral("\"\""));
-        return QLatin1Char('"') + escaped + QLatin1Char('"');
-    }
-
-    struct CsvRecord {
-        QStringList fields;
-        int row = 0;
-    };
-
-    // RFC 4180: fields separated by ',', records by CRLF or LF, '"' quotes a field in which
-    // '""' is a quote. Blank records are skipped.
-    Result<std::vector<CsvRecord>> splitCsv(const QString& text, const QString& sourceName)
-    {
-        std::vector<CsvRecord> records;
-        CsvRecord current;
-        QString field;
-        bool quoted = false;
-        bool fieldWasQuoted = false;
-        int row = 1;
-        current.row = row;
-        const auto endField = [&] {
-            current.fields << (fieldWasQuoted ? field : field.trimmed());
-            field.clear();
-            fieldWasQuoted = false;
-        };
-        const auto endRecord = [&] {
-            endField();
-            if (!(current.fields.size() == 1 && current.fields.front().isEmpty()))
-                records.push_back(current);
-            current = CsvRecord {};
-            current.row = ++row;
-        };
-        for (qsizetype i = 0; i < text.size(); ++i) {
-            const QChar c = text[i];
-            if (quoted) {
-                if (c == QLatin1Char('"')) {
-                    if (i + 1 < text.size() && text[i + 1] == QLatin1Char('"')) {
-                        field += QLatin1Char('"');
-                        ++i;
-                    } else {
-                        quoted = false;
-                    }
-                } else {
-                    field += c;
-                }
-                continue;
-            }
-            if (c == QLatin1Char('"')) {
-                if (!field.trimmed().isEmpty())
-                    return Result<std::vector<CsvRecord>>::failure(
-                        QStringLiteral("%1: row %2").arg(sourceName).arg(row),
-                        QStringLiteral("a quote inside an unquoted field; quote the whole field"));
-                field.clear();
-                quoted = true;
-                fieldWasQuoted = true;
-            } else if (c == QLatin1Char(',')) {
-                endField();
-            } else if (c == QLatin1Char('\n')) {
-                endRecord();
-            } else if (c == QLatin1Char('\r')) {
-                if (i + 1 < text.size() && text[i + 1] == QLatin1Char('\n'))
-                    continue;
-                endRecord();
-            } else {
-                field += c;
-            }
-        }
-        if (quoted)
-            return Result<std::vector<CsvRecord>>::failure(
-                QStringLiteral("%1: row %2").arg(sourceName).arg(current.row),
-                QStringLiteral("unterminated quoted field"));
-        endRecord();
-        return records;
     }
 
 } // namespace
@@ -165,7 +67,7 @@ std::optional<ToleranceValue> parseTolerance(const QString& text, QString* error
     result.relative = body.endsWith(QLatin1Char('%'));
     if (result.relative)
         body.chop(1);
-    const std::optional<double> number = result.relative ? parsePercent(body) : parseNumber(body);
+    const std::optional<double> number = result.relative ? parsePercent(body) : csv::parseNumber(body);
     if (!number || *number < 0.0) {
         if (error)
             *error = QStringLiteral(
@@ -182,7 +84,7 @@ QString formatTolerance(const params::Parameter& parameter)
     if (parameter.tolerance == 0.0 && parameter.toleranceIsRelative)
         return {};
     if (!parameter.toleranceIsRelative)
-        return shortestNumber(parameter.tolerance);
+        return csv::exactNumber(parameter.tolerance);
     return shortestPercent(parameter.tolerance) + QLatin1Char('%');
 }
 
@@ -208,9 +110,7 @@ QByteArray parametersToCsv(const std::vector<params::Parameter>& parameters)
     for (const auto& p : parameters) {
         const QString distribution
             = p.distribution == params::Distribution::Uniform ? QString() : distributionName(p.distribution);
-        lines << QStringList { csvField(p.name), csvField(p.expression), csvField(p.unit),
-            csvField(p.description), csvField(formatTolerance(p)), csvField(distribution) }
-                     .join(QLatin1Char(','));
+        lines << csv::row({ p.name, p.expression, p.unit, p.description, formatTolerance(p), distribution });
     }
     return (lines.join(QLatin1Char('\n')) + QLatin1Char('\n')).toUtf8();
 }
@@ -220,18 +120,19 @@ Result<std::vector<params::Parameter>> parametersFromCsv(const QByteArray& csv, 
     QString text = QString::fromUtf8(csv);
     if (text.startsWith(QChar(0xfeff))) // a byte order mark, as spreadsheets write it
         text.remove(0, 1);
-    auto split = splitCsv(text, sourceName);
+    auto split
+        = csv::split(text, [&](int line) { return QStringLiteral("%1: row %2").arg(sourceName).arg(line); });
     if (!split)
         return Result<std::vector<params::Parameter>>(split.errors());
-    const std::vector<CsvRecord>& records = *split;
+    const std::vector<csv::Record>& records = *split;
     Diagnostics errors;
     if (records.empty())
         return Result<std::vector<params::Parameter>>::failure(sourceName,
             QStringLiteral("empty; expected a header row with the columns %1")
                 .arg(kColumns.join(QStringLiteral(", "))));
 
-    const CsvRecord& header = records.front();
-    const QString headerWhere = QStringLiteral("%1: row %2").arg(sourceName).arg(header.row);
+    const csv::Record& header = records.front();
+    const QString headerWhere = QStringLiteral("%1: row %2").arg(sourceName).arg(header.line);
     QHash<QString, int> columnOf;
     for (int i = 0; i < header.fields.size(); ++i) {
         const QString column = header.fields[i].trimmed().toLower();
@@ -253,8 +154,8 @@ Result<std::vector<params::Parameter>> parametersFromCsv(const QByteArray& csv, 
     std::vector<params::Parameter> parameters;
     QHash<QString, int> rowOfName;
     for (std::size_t r = 1; r < records.size(); ++r) {
-        const CsvRecord& record = records[r];
-        const QString where = QStringLiteral("%1: row %2").arg(sourceName).arg(record.row);
+        const csv::Record& record = records[r];
+        const QString where = QStringLiteral("%1: row %2").arg(sourceName).arg(record.line);
         if (record.fields.size() != header.fields.size()) {
             errors.error(where,
                 QStringLiteral("has %1 fields; the header has %2")
@@ -297,7 +198,7 @@ Result<std::vector<params::Parameter>> parametersFromCsv(const QByteArray& csv, 
             errors.error(
                 where, QStringLiteral("distribution: '%1' is not uniform or normal").arg(distribution));
         if (static_cast<int>(errors.size()) == before) {
-            rowOfName.insert(p.name, record.row);
+            rowOfName.insert(p.name, record.line);
             parameters.push_back(std::move(p));
         }
     }

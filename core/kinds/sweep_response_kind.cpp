@@ -15,8 +15,8 @@ namespace {
             return notes;
         }
         QString recorded, gate;
-        auto driven = analysis::chirpProject(context.project, settings.value(),
-            QStringLiteral("experiment '%1': analysis").arg(experiment.name), recorded, gate);
+        auto driven = analysis::chirpProject(
+            context.project, settings.value(), Subject::experiment(experiment.name), recorded, gate);
         if (!driven)
             return driven.errors();
         return notes;

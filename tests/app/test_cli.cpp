@@ -9,6 +9,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 
 using paynter::test::sourcePath;
 
@@ -28,6 +29,26 @@ Run cli(const QStringList& arguments)
         qFatal("paynter-cli did not finish");
     return { process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
         QString::fromUtf8(process.readAllStandardError()) };
+}
+
+// The most threads the running paynter-cli had (Linux: the entries of /proc/PID/task, sampled
+// until it exits), 0 where that cannot be seen.
+int peakThreads(const QStringList& arguments)
+{
+    QProcess process;
+    process.start(QStringLiteral(PAYNTER_CLI_PATH), arguments);
+    if (!process.waitForStarted())
+        qFatal("paynter-cli did not start");
+    const QString tasks = QStringLiteral("/proc/%1/task").arg(process.processId());
+    int peak = 0;
+    while (!process.waitForFinished(0)) {
+        peak = std::max(
+            peak, static_cast<int>(QDir(tasks).entryList(QDir::Dirs | QDir::NoDotAndDotDot).size()));
+        QThread::usleep(200);
+    }
+    if (process.exitCode() != 0)
+        qFatal("paynter-cli failed: %s", process.readAllStandardError().constData());
+    return peak;
 }
 
 QString example(const char* name)
@@ -193,6 +214,36 @@ private Q_SLOTS:
         QVERIFY2(r.err.contains(QStringLiteral("experiment 'load': analysis.thread: warning: unknown field")),
             qPrintable(r.err));
         QVERIFY2(r.out.contains(QStringLiteral(": ok: 2 elements")), qPrintable(r.out));
+    }
+
+    // run --threads N makes the run's pool: a Monte Carlo run of 200 samples (no threads setting
+    // of its own, so the machine's cores) runs on N threads, the main one included.
+    void threadsOptionSizesTheRunsPool()
+    {
+        if (!QDir(QStringLiteral("/proc/self/task")).exists())
+            QSKIP("counts threads through /proc/PID/task (Linux)");
+        QTemporaryDir out;
+        const auto run = [&](const char* experiment, const char* threads) {
+            return peakThreads({ QStringLiteral("run"), example("mass-spring-damper.bgproj"),
+                QStringLiteral("--experiment"), QLatin1String(experiment), QStringLiteral("--threads"),
+                QLatin1String(threads), QStringLiteral("--out"), out.path() });
+        };
+        const int alone = run("step", "1"); // a transient: no pool threads, whatever Qt starts
+        QVERIFY(alone >= 1);
+        QCOMPARE(run("tolerance", "1"), alone);
+        QCOMPARE(run("tolerance", "3"), alone + 2);
+
+        for (const char* bad : { "0", "-1", "two" })
+            QCOMPARE(cli({ QStringLiteral("run"), example("mass-spring-damper.bgproj"),
+                             QStringLiteral("--threads"), QLatin1String(bad) })
+                         .exitCode,
+                2);
+        const Run sharded = cli(
+            { QStringLiteral("run"), example("mass-spring-damper.bgproj"), QStringLiteral("--experiment"),
+                QStringLiteral("tolerance"), QStringLiteral("--shard"), QStringLiteral("1/2"),
+                QStringLiteral("--threads"), QStringLiteral("2"), QStringLiteral("--out"), out.path() });
+        QCOMPARE(sharded.exitCode, 2);
+        QVERIFY2(sharded.err.contains(QStringLiteral("PAYNTER_THREADS")), qPrintable(sharded.err));
     }
 };
 

@@ -26,13 +26,19 @@ bool ExperimentRunner::start(Project project, const QString& experiment, const Q
     m_live = std::make_shared<LiveResult>(); // a fresh one: the last run's view may still read the old
     m_worker = std::thread([this, live = m_live, project = std::move(project), experiment, sourceDirectory] {
         std::shared_ptr<const Result<ExperimentResult>> result;
-        if (const Experiment* e = project.experiment(experiment))
+        if (const Experiment* e = project.experiment(experiment)) {
+            const kinds::RunContext context { .project = project,
+                .cancel = &m_cancel,
+                .sourceDirectory = sourceDirectory,
+                .live = live.get(),
+                .pool = &m_pools.forRun(*e) };
             // A stopped run keeps what it computed (marked as stopped), as the live view showed it.
-            result = std::make_shared<const Result<ExperimentResult>>(keepStopped(
-                runExperiment(project, *e, {}, &m_cancel, sourceDirectory, live.get()), &m_cancel, *live));
-        else
+            result = std::make_shared<const Result<ExperimentResult>>(
+                keepStopped(runExperiment(context, *e), &m_cancel, *live));
+        } else {
             result = std::make_shared<const Result<ExperimentResult>>(Result<ExperimentResult>::failure(
                 QStringLiteral("experiment '%1'").arg(experiment), QStringLiteral("no such experiment")));
+        }
         // Back on the runner's thread; the destructor joins before `this` goes, so it is alive.
         QMetaObject::invokeMethod(
             this,

@@ -5,6 +5,9 @@
 // runExperiment() as paynter-cli, so the numbers are the CLI's. Cancel stops the solver at
 // its next step (a study after the children running); the result is then what was
 // computed, marked as stopped (keepStopped); destroying the runner cancels and waits.
+// The window's runs share one pool of threads (core/analysis/run_pool.h): a study's workers
+// start with the first run that needs them and serve the later ones.
+#include "core/analysis/run_pool.h"
 #include "core/experiment/live_result.h"
 #include "core/experiment/transient.h"
 
@@ -37,6 +40,7 @@ private:
     void join();
 
     std::shared_ptr<LiveResult> m_live = std::make_shared<LiveResult>();
+    analysis::RunPool m_pools; // used by the worker thread only, one run at a time
     std::thread m_worker;
     std::atomic<bool> m_cancel { false };
     bool m_running = false;

@@ -88,8 +88,8 @@ private Q_SLOTS:
         const int input = compiled->resolveQuantity(QStringLiteral("sweep_drive"));
         const int output = compiled->resolveQuantity(p.output(QStringLiteral("x"))->quantity);
         QVERIFY(input >= 0 && output >= 0);
-        auto linear = linearise(
-            compiled.value(), OperatingPoint::Initial, 0.0, { input }, { output }, QStringLiteral("test"));
+        auto linear = linearise(compiled.value(), OperatingPoint::Initial, 0.0, { input }, { output },
+            Subject::experiment(QStringLiteral("test")));
         QVERIFY2(linear.ok(), qPrintable(linear.errorText()));
         const double difference = largestDifference(linear.value(), logGrid(0.1, 1e5, 1000));
         qInfo("flagship, %d states: %.2g", static_cast<int>(linear->a.rows()), difference);
@@ -109,8 +109,8 @@ private Q_SLOTS:
         const int input = compiled->resolveQuantity(QStringLiteral("sine_drive"));
         const int output = compiled->resolveQuantity(p.output(QStringLiteral("x"))->quantity);
         QVERIFY(input >= 0 && output >= 0);
-        auto linear = linearise(
-            compiled.value(), OperatingPoint::Initial, 0.0, { input }, { output }, QStringLiteral("test"));
+        auto linear = linearise(compiled.value(), OperatingPoint::Initial, 0.0, { input }, { output },
+            Subject::experiment(QStringLiteral("test")));
         QVERIFY2(linear.ok(), qPrintable(linear.errorText()));
         const LinearModel& model = linear.value();
         const double error = largestPointwiseError(

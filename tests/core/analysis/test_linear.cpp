@@ -30,6 +30,17 @@ Experiment linearExperiment(const QString& name, QJsonObject analysis, QStringLi
     return e;
 }
 
+// The first error of a run that must fail, with the message it must contain.
+Diagnostic firstError(const Result<ExperimentResult>& r, const char* message)
+{
+    if (r.ok())
+        qFatal("the run succeeded; expected '%s'", message);
+    const Diagnostic& d = r.errors().items()[0];
+    if (!d.message.contains(QLatin1String(message)))
+        qFatal("expected '%s', got: %s", message, qPrintable(r.errorText()));
+    return d;
+}
+
 double metric(const ExperimentResult& r, const char* name)
 {
     const auto value = r.metrics.value(QLatin1String(name));
@@ -283,6 +294,73 @@ private Q_SLOTS:
                 { QStringLiteral("inputs"), QStringLiteral("force") }, { QStringLiteral("fmni"), 1.0 } });
         QVERIFY(readLinearSettings(typo, notes).ok());
         QCOMPARE(notes.items()[0].location, QStringLiteral("experiment 'e6': analysis.fmni"));
+    }
+
+    // The steps after reading the settings (inputs, outputs, grid bounds, grid, linearisation)
+    // name what is wrong as data, the experiment and the path of its setting, so the editor can
+    // open that setting without reading the text.
+    void errorsNameTheirSubjectAsData()
+    {
+        const Project p = test::loadExample(QStringLiteral("projects/examples/mass-spring-damper.bgproj"));
+        const auto run = [&](const char* name, QJsonObject analysis) {
+            if (!analysis.contains(QStringLiteral("inputs")))
+                analysis.insert(QStringLiteral("inputs"), QStringLiteral("force"));
+            return runExperiment(p, linearExperiment(QLatin1String(name), analysis));
+        };
+        const auto expectSubject = [](const Diagnostic& d, const char* experiment, const char* part) {
+            QCOMPARE(d.subject.kind, Subject::Kind::Experiment);
+            QCOMPARE(d.subject.name, QLatin1String(experiment));
+            QCOMPARE(d.subject.part, QLatin1String(part));
+            QCOMPARE(d.location, d.subject.text());
+        };
+        const auto sub = [](const QString& key, QJsonValue value) { return QJsonObject { { key, value } }; };
+
+        // resolveInputVariable
+        expectSubject(
+            firstError(run("unknown_input", sub(QStringLiteral("inputs"), QJsonArray { "nothing" })),
+                "unknown input 'nothing'"),
+            "unknown_input", "analysis.inputs[0]");
+        expectSubject(
+            firstError(run("not_a_source", sub(QStringLiteral("inputs"), QJsonArray { "force", "mass.f" })),
+                "not a source value"),
+            "not_a_source", "analysis.inputs[1]");
+        // readInputSpec
+        expectSubject(firstError(run("input_unit",
+                                     sub(QStringLiteral("inputs"),
+                                         QJsonObject { { "name", "force" }, { "unit", "furlong" } })),
+                          "furlong"),
+            "input_unit", "analysis.inputs.unit");
+        // resolveOutputs
+        expectSubject(firstError(run("unknown_output", sub(QStringLiteral("outputs"), QJsonArray { "nope" })),
+                          "unknown output 'nope'"),
+            "unknown_output", "analysis.outputs");
+        // evaluateGridBounds: an expression that does not evaluate, a bound not above 0
+        expectSubject(firstError(run("bad_fmin", sub(QStringLiteral("fmin"), "k/")), "'k/'"),
+            "bad_fmin", "analysis.fmin");
+        expectSubject(firstError(run("negative_fmax", sub(QStringLiteral("fmax"), "-k")),
+                          "a frequency must be above 0"),
+            "negative_fmax", "analysis.fmax");
+        // frequencyPoints
+        expectSubject(
+            firstError(run("empty_grid",
+                           QJsonObject { { QStringLiteral("fmin"), "k" }, { QStringLiteral("fmax"), "b" } }),
+                "not below fmax"),
+            "empty_grid", "analysis.fmin");
+
+        // linearise: no steady state for a free mass pushed by a constant force
+        Project free = p;
+        free.graph.elements.erase(ElementId { 5 });
+        free.graph.elements.erase(ElementId { 6 });
+        free.graph.bonds.erase(BondId { 3 });
+        free.graph.bonds.erase(BondId { 4 });
+        free.outputs = { { QStringLiteral("velocity"), QStringLiteral("mass.f"), QStringLiteral("m/s") } };
+        expectSubject(
+            firstError(runExperiment(free,
+                           linearExperiment(QStringLiteral("free"),
+                               QJsonObject { { QStringLiteral("inputs"), QStringLiteral("force") },
+                                   { QStringLiteral("operatingPoint"), QStringLiteral("steady") } })),
+                "no steady state"),
+            "free", "");
     }
 };
 

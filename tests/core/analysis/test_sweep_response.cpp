@@ -246,6 +246,8 @@ private Q_SLOTS:
         auto notSource = runExperiment(p, e);
         QVERIFY(!notSource.ok());
         QCOMPARE(notSource.errors().items()[0].location, QStringLiteral("experiment 's': analysis.input"));
+        QCOMPARE(notSource.errors().items()[0].subject,
+            Subject::experiment(QStringLiteral("s"), QStringLiteral("analysis.input")));
 
         e.analysis = QJsonObject { { QStringLiteral("input"), QStringLiteral("force") },
             { QStringLiteral("f_stop"), 5 } };
@@ -253,6 +255,8 @@ private Q_SLOTS:
         QVERIFY(!missing.ok());
         QCOMPARE(missing.errors().items()[0].location, QStringLiteral("experiment 's': analysis.f_start"));
         QCOMPARE(missing.errors().items()[1].location, QStringLiteral("experiment 's': analysis.duration"));
+        QCOMPARE(missing.errors().items()[1].subject,
+            Subject::experiment(QStringLiteral("s"), QStringLiteral("analysis.duration")));
 
         e.analysis = QJsonObject { { QStringLiteral("input"), QStringLiteral("force") },
             { QStringLiteral("f_start"), 1 }, { QStringLiteral("f_stop"), 80 },
@@ -266,6 +270,27 @@ private Q_SLOTS:
         auto badMode = runExperiment(p, e);
         QVERIFY(!badMode.ok());
         QCOMPARE(badMode.errors().items()[0].location, QStringLiteral("experiment 's': analysis.mode"));
+
+        // The grid's bounds and the outputs, checked once the model is built, name their setting as data.
+        const QJsonObject chirp { { QStringLiteral("input"), QStringLiteral("force") },
+            { QStringLiteral("f_start"), 1 }, { QStringLiteral("f_stop"), 20 },
+            { QStringLiteral("duration"), 5 } };
+        e.analysis = chirp;
+        e.analysis.insert(QStringLiteral("fmax"), QStringLiteral("-k"));
+        auto badBound = runExperiment(p, e);
+        QVERIFY(!badBound.ok());
+        QVERIFY2(badBound.errors().items()[0].message.contains(QStringLiteral("a frequency must be above 0")),
+            qPrintable(badBound.errorText()));
+        QCOMPARE(badBound.errors().items()[0].subject,
+            Subject::experiment(QStringLiteral("s"), QStringLiteral("analysis.fmax")));
+        e.analysis = chirp;
+        e.analysis.insert(QStringLiteral("outputs"), QJsonArray { QStringLiteral("nope") });
+        auto unknownOutput = runExperiment(p, e);
+        QVERIFY(!unknownOutput.ok());
+        QVERIFY2(unknownOutput.errors().items()[0].message.contains(QStringLiteral("unknown output 'nope'")),
+            qPrintable(unknownOutput.errorText()));
+        QCOMPARE(unknownOutput.errors().items()[0].subject,
+            Subject::experiment(QStringLiteral("s"), QStringLiteral("analysis.outputs")));
     }
 };
 

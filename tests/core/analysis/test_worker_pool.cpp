@@ -1,5 +1,6 @@
 // One worker pool serves a whole run: nested parallel loops (a sweep of Monte Carlo runs) run
 // on the threads the outermost level has, never more, and give the results of one thread.
+#include "core/analysis/run_pool.h"
 #include "core/analysis/worker_pool.h"
 #include "core/io/result_files.h"
 #include "core/kinds/run_experiment.h"
@@ -229,6 +230,39 @@ private Q_SLOTS:
         auto s = runExperiment(serial, *serial.experiment(QStringLiteral("sweep")));
         QVERIFY2(s.ok(), qPrintable(s.errorText()));
         QCOMPARE(io::resultCsv(r->value()), io::resultCsv(s.value()));
+    }
+
+    // A caller that runs one experiment after another keeps one pool (RunPool): the worker the
+    // first run started serves the second, which starts none; a run asking for another size
+    // gets a pool of that size.
+    void aRunPoolKeepsItsThreadsFromRunToRun()
+    {
+        if (processThreads() == 0)
+            QSKIP("counts threads through /proc/self/task (Linux)");
+        const Project p = sweepOfMonteCarloRuns(2);
+        const Experiment& sweep = *p.experiment(QStringLiteral("sweep"));
+        const int before = processThreads();
+        analysis::RunPool pools;
+        analysis::WorkerPool* first = &pools.forRun(sweep);
+        auto r1 = runExperiment(kinds::RunContext { .project = p, .pool = first }, sweep);
+        QVERIFY2(r1.ok(), qPrintable(r1.errorText()));
+        QCOMPARE(first->workersStarted(), 1);
+        QCOMPARE(processThreads(), before + 1); // the worker waits for the next run
+        analysis::WorkerPool* second = &pools.forRun(sweep);
+        QCOMPARE(second, first);
+        std::optional<Result<ExperimentResult>> r2;
+        const int extra = peakExtraThreads(
+            [&] { r2 = runExperiment(kinds::RunContext { .project = p, .pool = second }, sweep); });
+        QVERIFY2(r2->ok(), qPrintable(r2->errorText()));
+        QCOMPARE(extra, 0); // the kept worker was there before; no new one
+        QCOMPARE(second->workersStarted(), 1);
+        QCOMPARE(io::resultCsv(r2->value()), io::resultCsv(r1.value()));
+
+        const Project three = sweepOfMonteCarloRuns(3);
+        QCOMPARE(pools.forRun(*three.experiment(QStringLiteral("sweep"))).size(), 3);
+        QCOMPARE(processThreads(), before); // the pool of 2 went with its worker
+        analysis::RunPool single(1); // a caller's size comes before the experiment's threads
+        QCOMPARE(single.forRun(sweep).size(), 1);
     }
 };
 

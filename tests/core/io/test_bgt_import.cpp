@@ -46,8 +46,8 @@ StateSpace linearised(const Project& project, const QStringList& states, const Q
             qFatal("no input %s", qPrintable(q));
         in.push_back(v);
     }
-    auto linear
-        = analysis::linearise(*model, analysis::OperatingPoint::Initial, 0.0, in, {}, QStringLiteral("test"));
+    auto linear = analysis::linearise(
+        *model, analysis::OperatingPoint::Initial, 0.0, in, {}, Subject::experiment(QStringLiteral("test")));
     if (!linear)
         qFatal("linearise failed: %s", qPrintable(linear.errorText()));
     const auto& system = model->system;

@@ -1,6 +1,7 @@
 // Result files are replaced atomically without a sync: a rerun replaces NAME.csv and
 // NAME.json whole, leaves no temporary file behind, and a failed write names the path and
 // keeps the old files.
+#include "core/io/csv.h"
 #include "core/io/result_files.h"
 #include "support/file_faults.h"
 
@@ -65,6 +66,27 @@ private Q_SLOTS:
         QCOMPARE(contents(dir.filePath(QStringLiteral("run.csv"))), before);
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden),
             (QStringList { QStringLiteral("run.csv"), QStringLiteral("run.json") }));
+    }
+
+    // A label or column name with a line break, a quote or surrounding spaces is quoted, so
+    // the CSV reads back as the rows and columns written (a line break split the row before).
+    void textFieldsReadBackWhole()
+    {
+        ExperimentResult result = resultWith(1.0);
+        result.labelName = QStringLiteral("parameter");
+        result.labels = { QStringLiteral("two\nlines"), QStringLiteral(" padded ") };
+        result.columns.front().name = QStringLiteral("x, \"the\" output");
+        auto records
+            = io::csv::split(QString::fromUtf8(io::resultCsv(result)), [](int) { return QString(); });
+        QVERIFY2(records.ok(), qPrintable(records.errorText()));
+        QCOMPARE(records->size(), std::size_t(3));
+        QCOMPARE(records->at(0).fields,
+            (QStringList { QStringLiteral("parameter"), QStringLiteral("time [s]"),
+                QStringLiteral("x, \"the\" output [m]") }));
+        QCOMPARE(records->at(1).fields,
+            (QStringList { QStringLiteral("two\nlines"), QStringLiteral("0"), QStringLiteral("1") }));
+        QCOMPARE(records->at(2).fields,
+            (QStringList { QStringLiteral(" padded "), QStringLiteral("1"), QStringLiteral("2") }));
     }
 };
 
