@@ -335,8 +335,8 @@ private Q_SLOTS:
                           "unknown output 'nope'"),
             "unknown_output", "analysis.outputs");
         // evaluateGridBounds: an expression that does not evaluate, a bound not above 0
-        expectSubject(firstError(run("bad_fmin", sub(QStringLiteral("fmin"), "k/")), "'k/'"),
-            "bad_fmin", "analysis.fmin");
+        expectSubject(firstError(run("bad_fmin", sub(QStringLiteral("fmin"), "k/")), "'k/'"), "bad_fmin",
+            "analysis.fmin");
         expectSubject(firstError(run("negative_fmax", sub(QStringLiteral("fmax"), "-k")),
                           "a frequency must be above 0"),
             "negative_fmax", "analysis.fmax");
