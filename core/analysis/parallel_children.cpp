@@ -144,7 +144,7 @@ namespace {
 } // namespace
 
 Result<std::vector<PointResult>> runChildPoints(
-    const ChildRuns& runs, const QString& where, const std::function<QString(int)>& describePoint)
+    const ChildRuns& runs, const Subject& where, const std::function<QString(int)>& describePoint)
 {
     const int count = static_cast<int>(runs.overrides.size());
     std::vector<std::optional<PointResult>> slots(static_cast<std::size_t>(count));
@@ -265,8 +265,7 @@ Result<std::vector<PointResult>> PointPlan::run(const Project& project, const st
     runs.cancel = cancel;
     runs.sourceDirectory = sourceDirectory;
     runs.onPoint = onPoint;
-    return runChildPoints(
-        runs, where.text(), [&](int k) { return describe(chosen[static_cast<std::size_t>(k)]); });
+    return runChildPoints(runs, where, [&](int k) { return describe(chosen[static_cast<std::size_t>(k)]); });
 }
 
 Result<TableEntry> lookupParameter(

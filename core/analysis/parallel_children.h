@@ -81,7 +81,7 @@ Result<StudyChild> studyChild(const Project& project, const Experiment& study, c
 // children share; results in point order. Errors name the
 // parent (`where`) and the point (`describePoint(i)`, e.g. "point 3 (k = 120)").
 Result<std::vector<PointResult>> runChildPoints(
-    const ChildRuns& runs, const QString& where, const std::function<QString(int)>& describePoint);
+    const ChildRuns& runs, const Subject& where, const std::function<QString(int)>& describePoint);
 
 // A study that runs one child experiment at many points, each a set of parameter values
 // (a parameter sweep, a Monte Carlo run). A shard of it runs a subset of the points.

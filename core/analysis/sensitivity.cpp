@@ -634,7 +634,7 @@ namespace {
         };
         LivePoints<PointResult> feed(live, partial({}, {}), static_cast<int>(runs.overrides.size()), partial);
         runs.onPoint = feed.sink();
-        auto moved = runChildPoints(runs, study.where.text(), [&](int i) {
+        auto moved = runChildPoints(runs, study.where, [&](int i) {
             const auto& c = study.chosen[study.differenced[static_cast<std::size_t>(i / 2)]];
             return QStringLiteral("%1 * (1 %2 %3)")
                 .arg(c.name, i % 2 ? QStringLiteral("-") : QStringLiteral("+"))
@@ -684,7 +684,7 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
 
     // The nominal run first: its metrics say what there is to differentiate.
     runs.overrides = { base };
-    auto nominalRun = runChildPoints(runs, where.text(), [](int) { return QStringLiteral("nominal run"); });
+    auto nominalRun = runChildPoints(runs, where, [](int) { return QStringLiteral("nominal run"); });
     if (!nominalRun)
         return Result<ExperimentResult>(nominalRun.errors());
     std::vector<PointResult> points = std::move(nominalRun.value());

@@ -186,7 +186,7 @@ Result<ExperimentResult> runVariants(const Project& project, const Experiment& e
     LivePoints<PointResult> feed(
         live, assemble({}, {}), static_cast<int>(settings.variants.size()), assemble);
     runs.onPoint = feed.sink();
-    auto points = runChildPoints(runs, where.text(), [&](int i) {
+    auto points = runChildPoints(runs, where, [&](int i) {
         return QStringLiteral("variant '%1'").arg(settings.variants[static_cast<std::size_t>(i)].name);
     });
     feed.flush();

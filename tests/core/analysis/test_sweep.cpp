@@ -154,6 +154,7 @@ private Q_SLOTS:
         auto r = run(p, QStringLiteral("zero"));
         QVERIFY(!r.ok());
         QVERIFY2(r.errorText().contains(QStringLiteral("point 2 (k = 0 N/m)")), qPrintable(r.errorText()));
+        QCOMPARE(r.errors().items()[0].subject, Subject::experiment(QStringLiteral("zero"))); // as data too
     }
 };
 
