@@ -61,7 +61,7 @@ ExactPlan planExact(const CompiledModel& model, const Experiment& child, const s
 }
 
 Result<ExactSensitivities> runExact(CompiledModel& model, const Experiment& child, const ExactPlan& plan,
-    const std::atomic<bool>* cancel, const QString& where)
+    const std::atomic<bool>* cancel, const Subject& where)
 {
     const auto& table = model.system.parameters;
     // Only the exact parameter directions and the outputs of the exact metrics are solved for.

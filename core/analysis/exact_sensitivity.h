@@ -50,8 +50,8 @@ struct ExactSensitivities {
 };
 
 // Runs the child's simulation with sensitivities on `model` (compiled with the child's
-// overrides). Errors are the solver's, located at `where`.
+// overrides). Errors are the solver's, as errors of `where` (the study).
 Result<ExactSensitivities> runExact(CompiledModel& model, const Experiment& child, const ExactPlan& plan,
-    const std::atomic<bool>* cancel, const QString& where);
+    const std::atomic<bool>* cancel, const Subject& where);
 
 } // namespace paynter::analysis

@@ -66,7 +66,7 @@ namespace {
 
     // S from a derivative or a difference quotient, NaN (with a warning) where M(p) = 0.
     double normalised(double dm, double p, double m0, const QString& metric, const QString& parameter,
-        const QString& where, Diagnostics& notes)
+        const Subject& where, Diagnostics& notes)
     {
         const double s = dm * p / m0;
         if (m0 != 0.0 && std::isfinite(s))
@@ -85,9 +85,10 @@ namespace {
             return kCvodes;
         case SensitivityMethod::FiniteDifference:
             return kFiniteDifference;
-        default:
+        case SensitivityMethod::Auto:
             return QStringLiteral("auto");
         }
+        return {};
     }
 
     // The parameters to vary with their nominal values: the named ones, or every constant,
@@ -360,7 +361,7 @@ namespace {
                 }
                 study.isExact[m][j] = true;
                 study.exactS[m][j] = normalised(*d, study.chosen[j].nominalSi, study.m0[m],
-                    study.metrics[m].first, study.chosen[j].name, study.where.text(), notes);
+                    study.metrics[m].first, study.chosen[j].name, study.where, notes);
             }
         if (errors.hasErrors())
             return;
@@ -387,7 +388,7 @@ namespace {
         if (errors.hasErrors() || !anyExactSensitivity(study, plan))
             return errors;
         const bool strict = study.settings.method == SensitivityMethod::Cvodes;
-        auto exact = runExact(model, study.child, plan, cancel, study.where.text());
+        auto exact = runExact(model, study.child, plan, cancel, study.where);
         if (!exact && (strict || (cancel && cancel->load())))
             return exact.errors();
         if (!exact) {
@@ -440,7 +441,7 @@ namespace {
                 const double b = metricValue(*down->second, study.metrics[m].first);
                 Diagnostics quiet; // an undefined S is reported once, for the value that is used
                 fd[m][j] = normalised((a - b) / (2.0 * study.h * p.nominalSi), p.nominalSi, study.m0[m],
-                    study.metrics[m].first, p.name, study.where.text(), study.isExact[m][j] ? quiet : into);
+                    study.metrics[m].first, p.name, study.where, study.isExact[m][j] ? quiet : into);
             }
         }
         return fd;

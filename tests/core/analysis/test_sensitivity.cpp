@@ -328,6 +328,23 @@ private Q_SLOTS:
             QStringLiteral("experiment 'on_rk4_strict': analysis.method"));
     }
 
+    // A metric that is 0 at the nominal point (no force, no deflection) has no relative
+    // sensitivity: a warning of the study, which names it as data.
+    void undefinedSensitivityIsAWarningOfTheStudy()
+    {
+        const Project p = test::springProject(QStringLiteral(R"({ "name": "unloaded", "kind": "sensitivity",
+      "parameters": { "F": "0" }, "analysis": { "experiment": "static", "parameters": ["k"] } })"));
+        auto r = runExperiment(p, *p.experiment(QStringLiteral("unloaded")));
+        QVERIFY2(r.ok(), qPrintable(r.errorText()));
+        const Diagnostic* undefined = nullptr;
+        for (const Diagnostic& d : r->notes)
+            if (d.message.contains(QStringLiteral("the sensitivity of 'deflection' to 'k' is not defined")))
+                undefined = &d;
+        QVERIFY2(undefined, qPrintable(r->notes.toString()));
+        QCOMPARE(undefined->severity, Severity::Warning);
+        QCOMPARE(undefined->subject, Subject::experiment(QStringLiteral("unloaded")));
+    }
+
     void listedParametersAndErrors()
     {
         const Project p = test::springProject(kExperiments);
