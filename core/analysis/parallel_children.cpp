@@ -94,6 +94,29 @@ QMap<QString, QString> parentOverrides(const Experiment& parent, const QMap<QStr
     return combined;
 }
 
+Result<StudyChild> studyChild(const Project& project, const Experiment& study, const QString& childName,
+    const QMap<QString, QString>& overrides, const std::atomic<bool>* cancel, const QString& sourceDirectory,
+    WorkerPool* pool, Diagnostics& notes)
+{
+    const Subject where = Subject::experiment(study.name);
+    auto child = findChild(project, study, childName, where.at(QStringLiteral("analysis.experiment")));
+    if (!child)
+        return Result<StudyChild>(child.errors());
+    StudyChild found;
+    found.child = child.value();
+    found.base = parentOverrides(study, overrides);
+    found.runs.project = &project;
+    found.runs.child = child.value();
+    QString threadNote;
+    found.runs.threads = workerCount(study.analysis, &threadNote);
+    if (!threadNote.isEmpty())
+        notes.warning(where, threadNote);
+    found.runs.pool = pool;
+    found.runs.cancel = cancel;
+    found.runs.sourceDirectory = sourceDirectory;
+    return found;
+}
+
 QString exactText(double value)
 {
     // 17 significant digits always read back as the same double.
@@ -121,7 +144,7 @@ namespace {
 } // namespace
 
 Result<std::vector<PointResult>> runChildPoints(
-    const ChildRuns& runs, const QString& where, const std::function<QString(int)>& describePoint)
+    const ChildRuns& runs, const Subject& where, const std::function<QString(int)>& describePoint)
 {
     const int count = static_cast<int>(runs.overrides.size());
     std::vector<std::optional<PointResult>> slots(static_cast<std::size_t>(count));
@@ -242,8 +265,7 @@ Result<std::vector<PointResult>> PointPlan::run(const Project& project, const st
     runs.cancel = cancel;
     runs.sourceDirectory = sourceDirectory;
     runs.onPoint = onPoint;
-    return runChildPoints(
-        runs, where.text(), [&](int k) { return describe(chosen[static_cast<std::size_t>(k)]); });
+    return runChildPoints(runs, where, [&](int k) { return describe(chosen[static_cast<std::size_t>(k)]); });
 }
 
 Result<TableEntry> lookupParameter(

@@ -66,7 +66,7 @@ namespace {
 
     // S from a derivative or a difference quotient, NaN (with a warning) where M(p) = 0.
     double normalised(double dm, double p, double m0, const QString& metric, const QString& parameter,
-        const QString& where, Diagnostics& notes)
+        const Subject& where, Diagnostics& notes)
     {
         const double s = dm * p / m0;
         if (m0 != 0.0 && std::isfinite(s))
@@ -85,9 +85,10 @@ namespace {
             return kCvodes;
         case SensitivityMethod::FiniteDifference:
             return kFiniteDifference;
-        default:
+        case SensitivityMethod::Auto:
             return QStringLiteral("auto");
         }
+        return {};
     }
 
     // The parameters to vary with their nominal values: the named ones, or every constant,
@@ -360,7 +361,7 @@ namespace {
                 }
                 study.isExact[m][j] = true;
                 study.exactS[m][j] = normalised(*d, study.chosen[j].nominalSi, study.m0[m],
-                    study.metrics[m].first, study.chosen[j].name, study.where.text(), notes);
+                    study.metrics[m].first, study.chosen[j].name, study.where, notes);
             }
         if (errors.hasErrors())
             return;
@@ -387,7 +388,7 @@ namespace {
         if (errors.hasErrors() || !anyExactSensitivity(study, plan))
             return errors;
         const bool strict = study.settings.method == SensitivityMethod::Cvodes;
-        auto exact = runExact(model, study.child, plan, cancel, study.where.text());
+        auto exact = runExact(model, study.child, plan, cancel, study.where);
         if (!exact && (strict || (cancel && cancel->load())))
             return exact.errors();
         if (!exact) {
@@ -440,7 +441,7 @@ namespace {
                 const double b = metricValue(*down->second, study.metrics[m].first);
                 Diagnostics quiet; // an undefined S is reported once, for the value that is used
                 fd[m][j] = normalised((a - b) / (2.0 * study.h * p.nominalSi), p.nominalSi, study.m0[m],
-                    study.metrics[m].first, p.name, study.where.text(), study.isExact[m][j] ? quiet : into);
+                    study.metrics[m].first, p.name, study.where, study.isExact[m][j] ? quiet : into);
             }
         }
         return fd;
@@ -634,7 +635,7 @@ namespace {
         };
         LivePoints<PointResult> feed(live, partial({}, {}), static_cast<int>(runs.overrides.size()), partial);
         runs.onPoint = feed.sink();
-        auto moved = runChildPoints(runs, study.where.text(), [&](int i) {
+        auto moved = runChildPoints(runs, study.where, [&](int i) {
             const auto& c = study.chosen[study.differenced[static_cast<std::size_t>(i / 2)]];
             return QStringLiteral("%1 * (1 %2 %3)")
                 .arg(c.name, i % 2 ? QStringLiteral("-") : QStringLiteral("+"))
@@ -662,44 +663,35 @@ Result<ExperimentResult> runSensitivity(const Project& project, const Experiment
     auto settings = readSensitivitySettings(experiment, notes);
     if (!settings)
         return Result<ExperimentResult>(settings.errors());
-    auto child = findChild(
-        project, experiment, settings->experiment, where.at(QStringLiteral("analysis.experiment")));
+    auto child = studyChild(
+        project, experiment, settings->experiment, overrides, cancel, sourceDirectory, pool, notes);
     if (!child)
         return Result<ExperimentResult>(child.errors());
-    const QMap<QString, QString> base = parentOverrides(experiment, overrides);
+    const QMap<QString, QString>& base = child->base;
     auto model = CompiledModel::build(
-        project, parentOverrides(*child.value(), base), child.value()->model, sourceDirectory);
+        project, parentOverrides(*child->child, base), child->child->model, sourceDirectory);
     if (!model)
         return Result<ExperimentResult>(located(where, model.errors()));
 
     SensitivityStudy study {
-        .experiment = experiment, .settings = settings.value(), .child = *child.value(), .where = where
+        .experiment = experiment, .settings = settings.value(), .child = *child->child, .where = where
     };
     auto chosenParameters = chooseParameters(model->system.parameters, *settings, where, study.skipped);
     if (!chosenParameters)
         return Result<ExperimentResult>(chosenParameters.errors());
     study.chosen = std::move(chosenParameters.value());
 
-    ChildRuns runs;
-    runs.project = &project;
-    runs.child = child.value();
-    QString threadNote;
-    runs.threads = workerCount(experiment.analysis, &threadNote);
-    if (!threadNote.isEmpty())
-        notes.warning(where, threadNote);
-    runs.cancel = cancel;
-    runs.pool = pool;
-    runs.sourceDirectory = sourceDirectory;
+    ChildRuns& runs = child->runs;
 
     // The nominal run first: its metrics say what there is to differentiate.
     runs.overrides = { base };
-    auto nominalRun = runChildPoints(runs, where.text(), [](int) { return QStringLiteral("nominal run"); });
+    auto nominalRun = runChildPoints(runs, where, [](int) { return QStringLiteral("nominal run"); });
     if (!nominalRun)
         return Result<ExperimentResult>(nominalRun.errors());
     std::vector<PointResult> points = std::move(nominalRun.value());
     const PointResult& nominal = points.front();
 
-    auto chosenMetrics = chooseMetrics(nominal, *settings, child.value()->name, where);
+    auto chosenMetrics = chooseMetrics(nominal, *settings, child->child->name, where);
     if (!chosenMetrics)
         return Result<ExperimentResult>(chosenMetrics.errors());
     study.metrics = std::move(chosenMetrics->metrics);
