@@ -15,8 +15,9 @@ namespace {
 
     constexpr int kKindRole = Qt::UserRole;
 
-    // The symbol as drawn on the canvas: "Se", "0"; blocks in a box.
-    QIcon symbolIcon(const QString& symbol, bool boxed)
+    // The symbol as drawn on the canvas: "Se", "0"; blocks in a (light) box. A bare symbol is
+    // written in `ink`, the theme's text colour, so it reads on a dark panel too.
+    QIcon symbolIcon(const QString& symbol, bool boxed, const QColor& ink)
     {
         QPixmap pixmap(40, 22);
         pixmap.fill(Qt::transparent);
@@ -31,7 +32,7 @@ namespace {
         font.setPointSizeF(symbol.size() > 3 ? 6.5 : 9);
         font.setBold(!boxed);
         painter.setFont(font);
-        painter.setPen(Qt::black);
+        painter.setPen(boxed ? QColor(Qt::black) : ink);
         painter.drawText(QRectF(0, 0, 40, 22), Qt::AlignCenter, symbol);
         return QIcon(pixmap);
     }
@@ -76,7 +77,8 @@ Palette::Palette(QWidget* parent)
         for (ElementKind kind : group.kinds) {
             const ElementKindInfo& info = kindInfo(kind);
             auto* entry = new QTreeWidgetItem(heading, { info.displayName }); // the tree owns it
-            entry->setIcon(0, symbolIcon(info.typeName, isSignalBlock(kind)));
+            entry->setIcon(
+                0, symbolIcon(info.typeName, isSignalBlock(kind), palette().color(QPalette::Text)));
             entry->setData(0, kKindRole, info.typeName);
             entry->setToolTip(0,
                 QStringLiteral("%1 (type '%2'; type %2 on the canvas to place one at the cursor)")
@@ -116,7 +118,7 @@ void Palette::showLibrary(const QString& projectDirectory)
             for (const SubmodelPort& port : component->project->ports)
                 ports << QStringLiteral("%1 (%2)").arg(port.name, portKindName(port.kind));
             auto* entry = new QTreeWidgetItem(m_library, { name }); // the tree owns it
-            entry->setIcon(0, symbolIcon(QStringLiteral("sub"), true));
+            entry->setIcon(0, symbolIcon(QStringLiteral("sub"), true, palette().color(QPalette::Text)));
             entry->setData(0, kKindRole, QStringLiteral("library:") + name);
             entry->setToolTip(0,
                 QStringLiteral("%1\n%2\nports: %3")

@@ -1,9 +1,13 @@
 // The window in a dark theme: the diagram stays ink on white paper (as it is exported), so its
-// black labels and bonds stay readable; the Equations dock follows the theme (light text on the
-// dark base). Pixels of the rendered widgets are counted, as a user would look at them.
+// black labels and bonds stay readable; the palette's symbols and the Equations dock follow the
+// theme (light text on the dark base). Pixels of the rendered widgets are counted, as a user would look at
+// them.
 #include "support/editor_support.h"
 #include "widgets/editor/equation_view.h"
 #include "widgets/editor/graph_view.h"
+#include "widgets/editor/palette.h"
+
+#include <QTreeWidgetItem>
 
 #include <QPalette>
 #include <QTemporaryDir>
@@ -55,6 +59,15 @@ private Q_SLOTS:
         const QImage canvas = window.view()->viewport()->grab().toImage();
         QCOMPARE(QColor(canvas.pixel(3, 3)), QColor(255, 255, 255)); // the paper
         QVERIFY(pixelsDarkerThan(canvas, 100, true) > 200); // its ink: labels, bonds, strokes
+
+        // The palette's bare symbols ("Se") in the theme's light text; the boxed blocks keep their box.
+        const QImage se = window.palette()->entry(QStringLiteral("Se"))->icon(0).pixmap(40, 22).toImage();
+        int lightInk = 0;
+        for (int y = 0; y < se.height(); ++y)
+            for (int x = 0; x < se.width(); ++x)
+                if (qAlpha(se.pixel(x, y)) > 128 && qGray(se.pixel(x, y)) > 180)
+                    ++lightInk;
+        QVERIFY2(lightInk > 20, qPrintable(QString::number(lightInk)));
 
         auto* equations = window.findChild<widgets::EquationView*>(QStringLiteral("equationView"));
         widgets::raiseDockOf(equations);
