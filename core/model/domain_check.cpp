@@ -3,7 +3,6 @@
 #include "core/expression/calculus.h"
 #include "core/expression/parser.h"
 #include "core/units/dimension_check.h"
-#include "core/util/text.h"
 
 #include <cmath>
 #include <map>
@@ -15,8 +14,6 @@ namespace {
 
     using units::Dimension;
     namespace dim = units::dim;
-
-    using text::quoted;
 
     QString wrapped(const QString& unit)
     {
@@ -270,11 +267,12 @@ namespace {
                     continue;
                 }
                 const auto inferred = units::inferDimension(e, leaves, names);
-                // Written only for a problem: most entries have none.
+                // Written only for a problem: most entries have none. The subject lets the
+                // editor mark the parameter's row.
                 const auto location = [&] {
                     return element != m_elementParameter.end()
-                        ? QStringLiteral("element %1").arg(quoted(element->second.element->name))
-                        : QStringLiteral("parameter %1").arg(quoted(entry.name));
+                        ? Subject::element(element->second.element->name)
+                        : Subject::parameter(entry.name);
                 };
                 const auto what = [&] {
                     return element != m_elementParameter.end()
@@ -376,7 +374,7 @@ namespace {
                 const expr::LeafNames names { [&](int v) { return variables[v]; },
                     [&](int i) { return written.value(i); } };
                 const auto inferred = units::inferDimension(bound, leaves, names);
-                const QString where = QStringLiteral("element %1").arg(quoted(element.name));
+                const Subject where = Subject::element(element.name);
                 if (!inferred) {
                     for (const auto& e : inferred.errors())
                         problems.error(where, QStringLiteral("law '%1': %2").arg(element.law, e.message));
@@ -480,7 +478,7 @@ namespace {
                 if (q == quantities.constEnd() || !unit)
                     continue;
                 if (unit->dimension != q->dimension)
-                    problems.error(QStringLiteral("output %1").arg(quoted(output.name)),
+                    problems.error(Subject::output(output.name),
                         QStringLiteral("unit '%1' does not fit quantity '%2', which is in %3")
                             .arg(output.unit, output.quantity, q->unit));
             }

@@ -70,12 +70,16 @@ inline QString copyOf(const QString& relative, const QTemporaryDir& dir)
     return target;
 }
 
+// The Parameters dock's table; it shows the parameter model through the dock's filter.
 inline QTableView* parameterTable(widgets::EditorWindow& window)
 {
-    for (QTableView* view : window.findChildren<QTableView*>())
-        if (view->model() == window.parameterModel())
-            return view;
-    return nullptr;
+    return window.findChild<QTableView*>(QStringLiteral("parameterTable"));
+}
+
+// The Parameters dock's filter field.
+inline QLineEdit* parameterFilterField(widgets::EditorWindow& window)
+{
+    return window.findChild<QLineEdit*>(QStringLiteral("parameterFilter"));
 }
 
 inline int parameterRow(const widgets::ParameterTableModel& model, const QString& name)
@@ -110,13 +114,39 @@ inline bool typeIntoCell(QTableView& table, const QModelIndex& cell, const QStri
     return true;
 }
 
+// A parameter's cell as the table shows it (an index of the view's model, the filter), or
+// an invalid index when the row is not shown.
+inline QModelIndex shownParameterCell(
+    widgets::EditorWindow& window, const QString& parameter, widgets::ParameterTableModel::Column column)
+{
+    QTableView* table = parameterTable(window);
+    QAbstractItemModel* shown = table ? table->model() : nullptr;
+    for (int row = 0; shown && row < shown->rowCount(); ++row)
+        if (shown->index(row, widgets::ParameterTableModel::Name).data().toString() == parameter)
+            return shown->index(row, column);
+    return {};
+}
+
+// Clicks a cell of the parameter's row, as a user picks it.
+inline bool clickParameterCell(widgets::EditorWindow& window, const QString& parameter,
+    widgets::ParameterTableModel::Column column = widgets::ParameterTableModel::Name)
+{
+    QTableView* table = parameterTable(window);
+    const QModelIndex cell = shownParameterCell(window, parameter, column);
+    if (!cell.isValid())
+        return false;
+    table->scrollTo(cell);
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, table->visualRect(cell).center());
+    return table->currentIndex() == cell;
+}
+
 // Types `text` into a cell of a parameter's row.
 inline bool typeIntoParameterCell(widgets::EditorWindow& window, const QString& parameter,
     widgets::ParameterTableModel::Column column, const QString& text)
 {
     QTableView* table = parameterTable(window);
-    const int row = table ? parameterRow(*window.parameterModel(), parameter) : -1;
-    return row >= 0 && typeIntoCell(*table, window.parameterModel()->index(row, column), text);
+    const QModelIndex cell = shownParameterCell(window, parameter, column);
+    return cell.isValid() && typeIntoCell(*table, cell, text);
 }
 
 // Clicks the expression cell of `row` of the Element panel's table, opens its editor (F2),

@@ -20,6 +20,7 @@
 #include "widgets/editor/messages_pane.h"
 #include "widgets/editor/output_table_model.h"
 #include "widgets/editor/palette.h"
+#include "widgets/editor/parameter_filter_model.h"
 #include "widgets/editor/parameter_table_model.h"
 #include "widgets/editor/power_flow_panel.h"
 #include "widgets/editor/run_panel.h"
@@ -120,7 +121,7 @@ void EditorWindow::closeDocument()
     m_view->setScene(nullptr);
     m_levels.clear(); // the definitions opened from this project
     updateBreadcrumb();
-    m_table->setModel(nullptr);
+    m_parameterFilter->setSourceModel(nullptr);
     m_outputTable->setModel(nullptr);
     m_outputs.reset();
     m_elementTable->setModel(nullptr);
@@ -495,7 +496,7 @@ void EditorWindow::showDocument()
         [this](const QString& from, const QString& to, const Diagnostics& reason) {
             report(reason, tr("Cannot rename parameter '%1' to '%2'").arg(from, to));
         });
-    m_table->setModel(m_parameters.get());
+    showParameterModel();
     m_outputs = std::make_unique<OutputTableModel>(*m_document, m_undoStack);
     connect(m_outputs.get(), &OutputTableModel::editRefused, m_messages, &QPlainTextEdit::appendPlainText);
     m_outputTable->setModel(m_outputs.get());

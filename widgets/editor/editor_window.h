@@ -38,6 +38,7 @@ class GraphScene;
 class GraphView;
 class Palette;
 class OutputTableModel;
+class ParameterFilterModel;
 class ParameterTableModel;
 class ExperimentsPanel;
 class PowerFlowPanel;
@@ -67,6 +68,14 @@ public:
     bool importBondGraphTools(const QString& path);
     // File > Export report: the last run as one HTML file (widgets/report/html_report).
     bool writeReport(const QString& path);
+    // The Parameters dock's Export and Import (and the File menu's): the global parameters as
+    // CSV (core/io/parameter_csv.h). An import merges the file into the table (a name already
+    // there is replaced, new names are appended) as one undo step; a file with errors changes
+    // nothing, and the Messages list each error with its row and column.
+    bool exportParameters(const QString& path);
+    bool importParameters(const QString& path);
+    // Selects a global parameter's row (the filter is cleared if it hides it); false if none.
+    bool showParameter(const QString& name);
     // Runs the experiment selected in the tool bar (or `name`); the result arrives with runFinished().
     bool runExperiment(const QString& name = {});
     // Runs every experiment of the project, one after the other (Stop ends the series).
@@ -158,9 +167,16 @@ private:
     QDockWidget* addDock(
         const QString& title, const QString& objectName, QWidget* content, Qt::DockWidgetArea area);
     void buildCanvasAndRunPanel(); // the central splitter: breadcrumb and canvas over the run panel
-    QDockWidget* buildParametersDock(); // the table, with Add and Remove above it
+    // The Parameters dock (editor_window_parameters.cpp): the table through its filter, with
+    // Add, Remove, Import and Export above it.
+    QDockWidget* buildParametersDock();
+    void showParameterModel(); // the table of the document shown
+    int currentParameterRow() const; // the clicked row, in the document's table; -1 for none
     void addParameter(); // "p<n>" = 0 at the end, its name opened for typing; one step
     void removeSelectedParameter(); // one step
+    void chooseParameterImport(); // asks for the file (m_chooseOpen), then importParameters
+    void chooseParameterExport(); // asks for the file (m_chooseSave), then exportParameters
+    QString parameterCsvStart() const; // where the CSV file dialogs start
     QDockWidget* buildElementDock(); // name, parameters and "Add output" of the selection
     void renameFromElementPanel(); // the name field's edit: a bond or element rename, one step
     QDockWidget* buildPaletteDock();
@@ -259,7 +275,9 @@ private:
     QMetaObject::Connection m_cleanConnection; // the stack's cleanChanged while a document is shown
     std::size_t m_liveRowsShown = 0;
     GraphView* m_view = nullptr;
-    QTableView* m_table = nullptr;
+    QTableView* m_table = nullptr; // the parameter table, showing m_parameterFilter
+    ParameterFilterModel* m_parameterFilter = nullptr; // child QObject
+    QLineEdit* m_parameterFilterField = nullptr;
     QTableView* m_outputTable = nullptr;
     QTableView* m_elementTable = nullptr;
     QLineEdit* m_elementName = nullptr;

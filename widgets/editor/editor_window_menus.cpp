@@ -12,6 +12,7 @@
 #include "widgets/editor/experiments_panel.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
+#include "widgets/editor/parameter_table_model.h"
 
 #include <QApplication>
 #include <QDockWidget>
@@ -113,6 +114,9 @@ void EditorWindow::buildFileMenu(QMenu* file)
             writeReport(path);
     });
     exportReport->setObjectName(QStringLiteral("report"));
+    file->addSeparator();
+    file->addAction(tr("Import &parameters from CSV..."), this, &EditorWindow::chooseParameterImport);
+    file->addAction(tr("Export para&meters to CSV..."), this, &EditorWindow::chooseParameterExport);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 }
@@ -342,16 +346,7 @@ void EditorWindow::showSubject(const Subject& subject)
             }
         break;
     case Subject::Kind::Parameter:
-        if (QAbstractItemModel* model = m_table->model()) {
-            const auto found = model->match(
-                model->index(0, 0), Qt::DisplayRole, subject.name, 1, Qt::MatchExactly | Qt::MatchWrap);
-            if (!found.isEmpty()) {
-                raiseDockOf(m_table);
-                m_table->setCurrentIndex(found.first());
-                m_table->scrollTo(found.first());
-                shown = true;
-            }
-        }
+        shown = showParameter(subject.name);
         break;
     case Subject::Kind::Output:
         if (const OutputSpec* output = m_document->project().output(subject.name))
@@ -374,12 +369,15 @@ void EditorWindow::refreshEquations()
     if (!m_document)
         return;
     if (m_document->project().graph.elements.empty()) {
+        m_parameters->setModelProblems({});
         m_equations->setPlainText(tr("(no elements yet)"));
         return;
     }
     const QString directory
         = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
     auto model = CompiledModel::build(m_document->project(), {}, {}, directory);
+    // The same build marks the parameter rows its dimension check finds fault with.
+    m_parameters->setModelProblems(model ? model->dimensions.problems : Diagnostics {});
     const int scroll = m_equations->verticalScrollBar() ? m_equations->verticalScrollBar()->value() : 0;
     m_equations->setPlainText(model ? equations::listing(model->system, equations::ListingFormat::Text)
                                     : tr("No equations yet:\n%1").arg(model.errorText()));

@@ -73,15 +73,15 @@ QVariant ParameterTableModel::data(const QModelIndex& index, int role) const
     if (!index.isValid() || index.row() >= rowCount())
         return {};
     const params::Parameter& p = m_document.project().parameters[static_cast<std::size_t>(index.row())];
-    const auto problem = m_problems.find(p.name);
+    const QString problem = problemOf(index.row());
     const bool slider = index.column() == Name && hasSliderFor(m_document.project(), p.name);
     if (role == Qt::DecorationRole && slider)
         return sliderMarkIcon();
-    if (role == Qt::ToolTipRole && problem != m_problems.end())
-        return slider ? problem->second + QLatin1Char('\n') + sliderMarkToolTip() : problem->second;
+    if (role == Qt::ToolTipRole && !problem.isEmpty())
+        return slider ? problem + QLatin1Char('\n') + sliderMarkToolTip() : problem;
     if (role == Qt::ToolTipRole && slider)
         return sliderMarkToolTip();
-    if (role == Qt::ForegroundRole && index.column() == Value && problem != m_problems.end())
+    if (role == Qt::ForegroundRole && index.column() == Value && !problem.isEmpty())
         return QBrush(Qt::red);
     if (role != Qt::DisplayRole && role != Qt::EditRole)
         return {};
@@ -97,10 +97,11 @@ QVariant ParameterTableModel::data(const QModelIndex& index, int role) const
     case Value: {
         if (role == Qt::EditRole)
             return {};
-        if (problem != m_problems.end())
-            return problem->second;
         const auto value = m_values.find(p.name);
-        return value == m_values.end() ? QVariant() : QVariant(QString::number(value->second, 'g', 10));
+        if (value == m_values.end()) // not evaluated: the reason instead
+            return problem.isEmpty() ? QVariant() : QVariant(problem);
+        const QString number = QString::number(value->second, 'g', 10);
+        return problem.isEmpty() ? number : number + QStringLiteral(" \u2014 ") + problem;
     }
     default:
         return {};
@@ -153,6 +154,32 @@ bool ParameterTableModel::setData(const QModelIndex& index, const QVariant& valu
     m_undoStack.push(
         new SetParameterCommand(m_document, index.row(), std::move(edited))); // the stack owns it
     return m_undoStack.count() != before;
+}
+
+QString ParameterTableModel::problemOf(int row) const
+{
+    if (row < 0 || row >= rowCount())
+        return {};
+    const QString& name = m_document.project().parameters[static_cast<std::size_t>(row)].name;
+    if (const auto evaluation = m_problems.find(name); evaluation != m_problems.end())
+        return evaluation->second;
+    const auto model = m_modelProblems.find(name);
+    return model == m_modelProblems.end() ? QString() : model->second;
+}
+
+void ParameterTableModel::setModelProblems(const Diagnostics& problems)
+{
+    std::map<QString, QString> byParameter;
+    for (const Diagnostic& d : problems)
+        if (d.subject.kind == Subject::Kind::Parameter) {
+            QString& message = byParameter[d.subject.name];
+            message += (message.isEmpty() ? QString() : QStringLiteral("\n")) + d.message;
+        }
+    if (byParameter == m_modelProblems)
+        return;
+    m_modelProblems = std::move(byParameter);
+    if (m_rowsShown > 0)
+        Q_EMIT dataChanged(index(0, 0), index(m_rowsShown - 1, ColumnCount - 1));
 }
 
 void ParameterTableModel::reevaluate()

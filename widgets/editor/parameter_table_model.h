@@ -3,7 +3,8 @@
 // SI, description), 20-sim's parameter table. Edits become SetParameterCommands on the undo
 // stack; the value column is recomputed from the whole table after every change, and a
 // table that does not evaluate (an unknown name, a cycle, a division by zero) shows the
-// message on the parameter it names.
+// message on the parameter it names. The model's own checks (the dimension check of a build,
+// core/model/domain_check.h) mark their parameters' rows the same way (setModelProblems).
 #include "core/model/document.h"
 
 #include <QAbstractTableModel>
@@ -30,6 +31,12 @@ public:
 
     // What evaluating the table reported ("" when every value is known).
     const QString& problem() const { return m_problem; }
+    // What a build of the model found in the table beyond evaluation (a formula whose
+    // dimension is not its unit's): the problems naming a parameter mark its row, red value
+    // and tool tip, until the next call.
+    void setModelProblems(const Diagnostics& problems);
+    // The row's problem, evaluation or model ("" for none).
+    QString problemOf(int row) const;
 
 Q_SIGNALS:
     // An edit of a name that the core refused (taken, invalid, already referred to): the reason.
@@ -43,6 +50,7 @@ private:
     std::map<QString, double> m_values; // SI, by name
     int m_rowsShown = 0; // the rows the views know of, to tell a refresh from a reset
     std::map<QString, QString> m_problems; // message, by the parameter it names
+    std::map<QString, QString> m_modelProblems; // the build's (dimensions), by parameter
     QString m_problem;
 };
 

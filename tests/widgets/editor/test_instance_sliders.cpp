@@ -269,9 +269,9 @@ private Q_SLOTS:
         QVERIFY(test::showAndActivate(window));
         QVERIFY(window.openProject(writeRcInstanceProject(dir)));
         QTableView* table = test::parameterTable(window);
-        const int row = test::parameterRow(*window.parameterModel(), QStringLiteral("V0"));
-        const QModelIndex name = window.parameterModel()->index(row, widgets::ParameterTableModel::Name);
-        QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, table->visualRect(name).center());
+        const QModelIndex name
+            = test::shownParameterCell(window, QStringLiteral("V0"), widgets::ParameterTableModel::Name);
+        QVERIFY(test::clickParameterCell(window, QStringLiteral("V0")));
         QVERIFY(!marked(name));
         QTest::keyClick(table, Qt::Key_L, Qt::ControlModifier);
         QVERIFY(window.sliderPanel()->sliderFor(QStringLiteral("V0")));

@@ -59,10 +59,7 @@ private Q_SLOTS:
         QCOMPARE(window.document()->project().parameters.back().expression, QStringLiteral("2.5"));
 
         // Remove: the clicked row.
-        QTableView* table = test::parameterTable(window);
-        const int row = test::parameterRow(*window.parameterModel(), QStringLiteral("gain"));
-        QTest::mouseClick(table->viewport(), Qt::LeftButton, {},
-            table->visualRect(window.parameterModel()->index(row, ParameterTableModel::Name)).center());
+        QVERIFY(test::clickParameterCell(window, QStringLiteral("gain")));
         QTest::mouseClick(button(window, QStringLiteral("removeParameter")), Qt::LeftButton);
         QCOMPARE(parameterNames(window), original);
         QCOMPARE(window.undoStack().undoText(), QStringLiteral("remove parameter gain"));
@@ -81,10 +78,8 @@ private Q_SLOTS:
         QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/rc-circuit.bgproj"), dir)));
         QVERIFY(test::showAndActivate(window));
         const std::vector<params::Parameter> before = window.document()->project().parameters;
-        QTableView* table = test::parameterTable(window);
-        QTest::mouseClick(table->viewport(), Qt::LeftButton, {},
-            table->visualRect(window.parameterModel()->index(0, ParameterTableModel::Name)).center());
         const QString removed = before.front().name;
+        QVERIFY(test::clickParameterCell(window, removed));
         QTest::mouseClick(button(window, QStringLiteral("removeParameter")), Qt::LeftButton);
         QVERIFY(!parameterNames(window).contains(removed));
         // The message names what is left without it, at once.

@@ -57,14 +57,8 @@ namespace {
 // Clicks the parameter's row in the parameter table, as a user picks it.
 void clickParameterRow(EditorWindow& window, const QString& parameter)
 {
-    QTableView* table = test::parameterTable(window);
-    QVERIFY(table);
-    const int row = test::parameterRow(*window.parameterModel(), parameter);
-    QVERIFY(row >= 0);
-    const QModelIndex index = window.parameterModel()->index(row, widgets::ParameterTableModel::Name);
-    table->scrollTo(index);
-    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, table->visualRect(index).center());
-    QCOMPARE(table->currentIndex().row(), row);
+    QVERIFY(test::parameterTable(window));
+    QVERIFY(test::clickParameterCell(window, parameter));
 }
 
 // Right-clicks the row and picks "Add slider" from the context menu with a click.

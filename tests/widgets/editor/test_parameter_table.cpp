@@ -1,0 +1,351 @@
+// The Parameters dock beyond add and remove, through its widgets: the filter field shows the
+// rows whose name or description contains the text (any case), and Remove, Add, rename and
+// Add slider act on the parameter clicked in the filtered rows; Export writes the table as
+// CSV and Import merges a CSV file as one undo step, a file with an error changing nothing and
+// saying its row and column; the buttons ask with a file dialog; a dimension error of the
+// model marks the row of the parameter it names, as an evaluation error does.
+#include "core/io/parameter_csv.h"
+#include "support/editor_support.h"
+#include "widgets/editor/slider_panel.h"
+
+#include <QFileDialog>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace paynter;
+using widgets::EditorWindow;
+using widgets::ParameterTableModel;
+
+namespace {
+
+QStringList parameterNames(const EditorWindow& window)
+{
+    QStringList names;
+    for (const params::Parameter& p : window.document()->project().parameters)
+        names << p.name;
+    return names;
+}
+
+QStringList shownNames(EditorWindow& window)
+{
+    QStringList names;
+    const QAbstractItemModel* shown = test::parameterTable(window)->model();
+    for (int row = 0; row < shown->rowCount(); ++row)
+        names << shown->index(row, ParameterTableModel::Name).data().toString();
+    return names;
+}
+
+QToolButton* button(EditorWindow& window, const QString& name)
+{
+    return window.findChild<QToolButton*>(name);
+}
+
+bool typeFilter(EditorWindow& window, const QString& text)
+{
+    QLineEdit* field = test::parameterFilterField(window);
+    if (!field)
+        return false;
+    field->setFocus();
+    field->selectAll();
+    QTest::keyClick(field, Qt::Key_Backspace);
+    QTest::keyClicks(field, text);
+    return field->text() == text;
+}
+
+bool writeFile(const QString& path, const QByteArray& bytes)
+{
+    QFile file(path);
+    return file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size();
+}
+
+QByteArray readFile(const QString& path)
+{
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+const params::Parameter* parameterNamed(const EditorWindow& window, const QString& name)
+{
+    for (const params::Parameter& p : window.document()->project().parameters)
+        if (p.name == name)
+            return &p;
+    return nullptr;
+}
+
+} // namespace
+
+class TestParameterTable : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void filterShowsNameOrDescriptionMatchesInAnyCase()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        const auto& parameters = window.document()->project().parameters;
+        QCOMPARE(shownNames(window), parameterNames(window));
+
+        QVERIFY(typeFilter(window, QStringLiteral("k_")));
+        QStringList expected;
+        for (const params::Parameter& p : parameters)
+            if (p.name.contains(QStringLiteral("k_"), Qt::CaseInsensitive)
+                || p.description.contains(QStringLiteral("k_"), Qt::CaseInsensitive))
+                expected << p.name;
+        QCOMPARE(shownNames(window), expected);
+        QVERIFY(expected.contains(QStringLiteral("k_out")));
+        QVERIFY(!expected.contains(QStringLiteral("m_w")));
+        QVERIFY(expected.size() < static_cast<int>(parameters.size()));
+
+        // Any case, and the description counts: "YOUNG" finds E by "Young's modulus".
+        QVERIFY(typeFilter(window, QStringLiteral("YOUNG")));
+        QCOMPARE(shownNames(window), QStringList { QStringLiteral("E") });
+        QVERIFY(typeFilter(window, QString()));
+        QCOMPARE(shownNames(window), parameterNames(window));
+        QCOMPARE(window.undoStack().count(), 0); // filtering edits nothing
+    }
+
+    void removeRenameAndAddActOnTheFilteredRow()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        const QStringList original = parameterNames(window);
+        QVERIFY(typeFilter(window, QStringLiteral("stiffness")));
+        QVERIFY(!shownNames(window).contains(QStringLiteral("m_w")));
+
+        // Remove: the clicked row of the filtered view, not the row at that place in the table.
+        const QString second = shownNames(window).at(1);
+        QVERIFY(original.indexOf(second) != 1);
+        QVERIFY(test::clickParameterCell(window, second));
+        QTest::mouseClick(button(window, QStringLiteral("removeParameter")), Qt::LeftButton);
+        QStringList without = original;
+        without.removeAll(second);
+        QCOMPARE(parameterNames(window), without);
+        QCOMPARE(window.undoStack().undoText(), QStringLiteral("remove parameter %1").arg(second));
+        QTest::keyClick(test::parameterTable(window), Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(parameterNames(window), original);
+
+        // Rename through the filtered view: the typed name goes to that parameter.
+        QVERIFY(test::typeIntoParameterCell(
+            window, QStringLiteral("k_loadz"), ParameterTableModel::Name, QStringLiteral("k_vertical")));
+        QCOMPARE(parameterNames(window).at(original.indexOf(QStringLiteral("k_loadz"))),
+            QStringLiteral("k_vertical"));
+        QVERIFY(test::typeIntoParameterCell(window, QStringLiteral("k_vertical"),
+            ParameterTableModel::Expression, QStringLiteral("2*k_out")));
+        QCOMPARE(test::expressionOf(window, QStringLiteral("k_vertical")), QStringLiteral("2*k_out"));
+
+        // Add: "p1" does not match the filter, so the filter makes way and p1's name is open.
+        QTest::mouseClick(button(window, QStringLiteral("addParameter")), Qt::LeftButton);
+        QCOMPARE(parameterNames(window).back(), QStringLiteral("p1"));
+        QVERIFY(test::parameterFilterField(window)->text().isEmpty());
+        auto* editor = qobject_cast<QLineEdit*>(QApplication::focusWidget());
+        QVERIFY(editor);
+        editor->selectAll();
+        QTest::keyClicks(editor, QStringLiteral("preload"));
+        QTest::keyClick(editor, Qt::Key_Return);
+        QCoreApplication::processEvents();
+        QCOMPARE(parameterNames(window).back(), QStringLiteral("preload"));
+        for (int i = 0; i < 4; ++i)
+            test::press(window, QKeySequence::Undo);
+        QCOMPARE(parameterNames(window), original);
+        QVERIFY(!window.isModified());
+    }
+
+    void sliderOfAFilteredRowIsThatParameters()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        QVERIFY(typeFilter(window, QStringLiteral("overshoot")));
+        QCOMPARE(shownNames(window), (QStringList { QStringLiteral("Mp"), QStringLiteral("xi") }));
+        QVERIFY(test::clickParameterCell(window, QStringLiteral("Mp")));
+        QTest::keyClick(test::parameterTable(window), Qt::Key_L, Qt::ControlModifier);
+        QVERIFY(window.sliderPanel()->sliderFor(QStringLiteral("Mp")));
+        QCOMPARE(window.sliderPanel()->sliderCount(), 1);
+        // Its mark is on its row, seen through the filter.
+        QVERIFY(!test::shownParameterCell(window, QStringLiteral("Mp"), ParameterTableModel::Name)
+                     .data(Qt::DecorationRole)
+                     .isNull());
+    }
+
+    void aMessageShowsAParameterTheFilterHides()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        QVERIFY(typeFilter(window, QStringLiteral("mass")));
+        QVERIFY(!shownNames(window).contains(QStringLiteral("E")));
+        QVERIFY(window.showParameter(QStringLiteral("E")));
+        QVERIFY(test::parameterFilterField(window)->text().isEmpty());
+        QCOMPARE(test::parameterTable(window)->currentIndex().data().toString(), QStringLiteral("E"));
+    }
+
+    void exportWritesTheTableAsCsv()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        const QString path = dir.filePath(QStringLiteral("table.csv"));
+        QString asked;
+        window.setSaveFileChooser([&](const QString&, const QString& filter, const QString& start) {
+            asked = filter + QLatin1Char('|') + start;
+            return path;
+        });
+        QTest::mouseClick(button(window, QStringLiteral("exportParameters")), Qt::LeftButton);
+        QVERIFY2(asked.contains(QStringLiteral("*.csv")), qPrintable(asked));
+        QVERIFY2(asked.endsWith(QStringLiteral("piezo-platform-parameters.csv")), qPrintable(asked));
+        const QByteArray written = readFile(path);
+        QCOMPARE(written, io::parametersToCsv(window.document()->project().parameters));
+        auto back = io::parametersFromCsv(written, path);
+        QVERIFY2(back.ok(), qPrintable(back.errorText()));
+        QCOMPARE(back.value(), window.document()->project().parameters);
+        QCOMPARE(window.undoStack().count(), 0);
+
+        // The path-taking variant, as the menu's dialog calls it; an unwritable place is said.
+        QVERIFY(!window.exportParameters(dir.filePath(QStringLiteral("no/such/dir/table.csv"))));
+        QVERIFY2(window.messages().contains(QStringLiteral("Cannot write")), qPrintable(window.messages()));
+    }
+
+    void importMergesAsOneUndoStep()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/rc-circuit.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        const std::vector<params::Parameter> before = window.document()->project().parameters;
+        const QString path = dir.filePath(QStringLiteral("bench.csv"));
+        QVERIFY(writeFile(path,
+            "name,expression,unit,description,tolerance\n"
+            "R,2.2,kOhm,measured on the bench,5%\n"
+            "L_wire,10,nH,wire inductance,\n"));
+        window.setOpenFileChooser([&](const QString&, const QString&, const QString&) { return path; });
+        QTest::mouseClick(button(window, QStringLiteral("importParameters")), Qt::LeftButton);
+
+        // R replaced in place, L_wire appended, the rest untouched; one step.
+        QCOMPARE(window.undoStack().count(), 1);
+        QCOMPARE(window.undoStack().undoText(), QStringLiteral("import parameters from bench.csv"));
+        const auto& after = window.document()->project().parameters;
+        QCOMPARE(after.size(), before.size() + 1);
+        QCOMPARE(parameterNames(window).indexOf(QStringLiteral("R")), 1);
+        QCOMPARE(parameterNamed(window, QStringLiteral("R"))->expression, QStringLiteral("2.2"));
+        QCOMPARE(parameterNamed(window, QStringLiteral("R"))->description,
+            QStringLiteral("measured on the bench"));
+        QVERIFY(qAbs(parameterNamed(window, QStringLiteral("R"))->tolerance - 0.05) < 1e-12);
+        QCOMPARE(after.back().name, QStringLiteral("L_wire"));
+        QCOMPARE(after.back().unit, QStringLiteral("nH"));
+        QCOMPARE(parameterNamed(window, QStringLiteral("tau"))->expression, QStringLiteral("R*C"));
+        QVERIFY2(window.messages().contains(
+                     QStringLiteral("Imported 2 parameters from bench.csv (1 new, 1 replaced)")),
+            qPrintable(window.messages()));
+        // The table shows it: tau = R*C follows the new R.
+        const int tau = test::parameterRow(*window.parameterModel(), QStringLiteral("tau"));
+        QCOMPARE(window.parameterModel()->index(tau, ParameterTableModel::Value).data().toString(),
+            QStringLiteral("2.2"));
+
+        QTest::keyClick(test::parameterTable(window), Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(window.document()->project().parameters, before);
+        QVERIFY(!window.isModified());
+    }
+
+    void importWithAnErrorChangesNothingAndSaysWhere()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/rc-circuit.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        const std::vector<params::Parameter> before = window.document()->project().parameters;
+        const QString path = dir.filePath(QStringLiteral("broken.csv"));
+        QVERIFY(writeFile(path,
+            "name,expression,unit\n"
+            "R,2.2,kOhm\n"
+            "C,3*(1,uF\n"
+            "V0,5,furlongs\n"));
+        window.setOpenFileChooser([&](const QString&, const QString&, const QString&) { return path; });
+        QTest::mouseClick(button(window, QStringLiteral("importParameters")), Qt::LeftButton);
+        QCOMPARE(window.document()->project().parameters, before); // not even the good row
+        QCOMPARE(window.undoStack().count(), 0);
+        const QString messages = window.messages();
+        QVERIFY2(messages.contains(QStringLiteral("nothing was changed")), qPrintable(messages));
+        QVERIFY2(messages.contains(QStringLiteral("broken.csv: row 3")), qPrintable(messages));
+        QVERIFY2(messages.contains(QStringLiteral("expression '3*(1'")), qPrintable(messages));
+        QVERIFY2(messages.contains(QStringLiteral("broken.csv: row 4")), qPrintable(messages));
+        QVERIFY2(messages.contains(QStringLiteral("unit:")), qPrintable(messages));
+        QVERIFY(!window.isModified());
+        // A missing file too, in the path-taking variant.
+        QVERIFY(!window.importParameters(dir.filePath(QStringLiteral("missing.csv"))));
+        QVERIFY2(window.messages().contains(QStringLiteral("Cannot read")), qPrintable(window.messages()));
+    }
+
+    void theButtonsAskWithAFileDialog()
+    {
+        QTemporaryDir dir;
+        EditorWindow window; // the window's own choosers: real file dialogs
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/examples/rc-circuit.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        for (const QString& name :
+            { QStringLiteral("importParameters"), QStringLiteral("exportParameters") }) {
+            QString seen;
+            // The dialog runs its own loop; once it is up, note it and cancel it.
+            QTimer poll;
+            poll.setInterval(20);
+            connect(&poll, &QTimer::timeout, &poll, [&] {
+                if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                    seen = dialog->windowTitle() + QLatin1Char('|')
+                        + dialog->nameFilters().join(QLatin1Char(';'));
+                    dialog->reject();
+                }
+            });
+            poll.start();
+            QTest::mouseClick(button(window, name), Qt::LeftButton);
+            poll.stop();
+            QVERIFY2(seen.contains(QStringLiteral("parameters")), qPrintable(name + QLatin1Char(':') + seen));
+            QVERIFY2(seen.contains(QStringLiteral("*.csv")), qPrintable(seen));
+        }
+        QCOMPARE(window.undoStack().count(), 0); // cancelled: nothing read, nothing written
+        QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("rc-circuit-parameters.csv"))));
+    }
+
+    void aDimensionErrorMarksItsRow()
+    {
+        // The issue's case: Young's modulus typed in kg instead of GPa. The bridge stiffness
+        // k_out = 6*E*I_h/... [N/m] then is not N/m, and its row says so.
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        const auto value = [&] {
+            return test::shownParameterCell(window, QStringLiteral("k_out"), ParameterTableModel::Value);
+        };
+        QVERIFY(value().isValid());
+        QVERIFY(value().data(Qt::ToolTipRole).toString().isEmpty());
+        QVERIFY(value().data(Qt::ForegroundRole).isNull());
+
+        QVERIFY(test::typeIntoParameterCell(
+            window, QStringLiteral("E"), ParameterTableModel::Unit, QStringLiteral("kg")));
+        QTRY_VERIFY(!value().data(Qt::ToolTipRole).toString().isEmpty()); // after the next build
+        const QString why = value().data(Qt::ToolTipRole).toString();
+        QVERIFY2(why.contains(QStringLiteral("expected")), qPrintable(why));
+        QVERIFY2(value().data().toString().contains(why), qPrintable(value().data().toString()));
+        QCOMPARE(value().data(Qt::ForegroundRole).value<QBrush>().color(), QColor(Qt::red));
+        // E itself is a number in kg, which is fine on its own.
+        QVERIFY(test::shownParameterCell(window, QStringLiteral("E"), ParameterTableModel::Value)
+                    .data(Qt::ToolTipRole)
+                    .toString()
+                    .isEmpty());
+        test::screenshot(window, QStringLiteral("parameter-dimension-error"));
+
+        QTest::keyClick(test::parameterTable(window), Qt::Key_Z, Qt::ControlModifier);
+        QTRY_VERIFY(value().data(Qt::ToolTipRole).toString().isEmpty());
+        QVERIFY(value().data(Qt::ForegroundRole).isNull());
+    }
+};
+
+QTEST_MAIN(TestParameterTable)
+#include "test_parameter_table.moc"

@@ -1,0 +1,239 @@
+// The Parameters dock (built once by the constructor): the project's global parameters with a
+// filter field above them, Add, Remove, and CSV import and export. The view shows the table
+// through ParameterFilterModel, so every action maps the clicked row back to the table.
+#include "widgets/editor/editor_window.h"
+
+#include "core/experiment/compiled_model.h"
+#include "core/io/parameter_csv.h"
+#include "widgets/editor/edit_commands.h"
+#include "widgets/editor/messages_pane.h"
+#include "widgets/editor/parameter_filter_model.h"
+#include "widgets/editor/parameter_table_model.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLineEdit>
+#include <QSaveFile>
+#include <QStatusBar>
+#include <QTableView>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace paynter::widgets {
+
+QDockWidget* EditorWindow::buildParametersDock()
+{
+    auto* panel = new QWidget(this);
+    auto* layout = new QVBoxLayout(panel);
+    layout->setContentsMargins(2, 2, 2, 2);
+    auto* buttons = new QHBoxLayout;
+    const auto button = [panel, buttons](const QString& text, const QString& name, const QString& tip) {
+        auto* b = new QToolButton(panel);
+        b->setText(text);
+        b->setObjectName(name);
+        b->setToolTip(tip);
+        buttons->addWidget(b);
+        return b;
+    };
+    connect(button(tr("Add"), QStringLiteral("addParameter"), tr("A new parameter at the end of the table")),
+        &QToolButton::clicked, this, &EditorWindow::addParameter);
+    connect(button(tr("Remove"), QStringLiteral("removeParameter"), tr("Remove the selected parameter")),
+        &QToolButton::clicked, this, &EditorWindow::removeSelectedParameter);
+    buttons->addStretch(1);
+    connect(button(tr("Import..."), QStringLiteral("importParameters"),
+                tr("Read parameters from a CSV file: a name already in the table is replaced, new "
+                   "names are added")),
+        &QToolButton::clicked, this, &EditorWindow::chooseParameterImport);
+    connect(button(tr("Export..."), QStringLiteral("exportParameters"),
+                tr("Write the parameter table to a CSV file")),
+        &QToolButton::clicked, this, &EditorWindow::chooseParameterExport);
+    layout->addLayout(buttons);
+    m_parameterFilterField = new QLineEdit(panel);
+    m_parameterFilterField->setObjectName(QStringLiteral("parameterFilter"));
+    m_parameterFilterField->setPlaceholderText(tr("Filter by name or description"));
+    m_parameterFilterField->setClearButtonEnabled(true);
+    layout->addWidget(m_parameterFilterField);
+    m_parameterFilter = new ParameterFilterModel(this);
+    connect(m_parameterFilterField, &QLineEdit::textChanged, m_parameterFilter,
+        &ParameterFilterModel::setFilterText);
+    connect(
+        m_parameterFilter, &ParameterFilterModel::filterCleared, m_parameterFilterField, &QLineEdit::clear);
+    m_table = new QTableView(panel);
+    m_table->setObjectName(QStringLiteral("parameterTable"));
+    m_table->setModel(m_parameterFilter);
+    // The description stays readable: the last column takes the width the others leave.
+    m_table->horizontalHeader()->setStretchLastSection(true);
+    m_table->verticalHeader()->hide();
+    layout->addWidget(m_table, 1);
+    auto* dock = addDock(tr("Parameters"), QStringLiteral("parameters"), panel, Qt::RightDockWidgetArea);
+    return dock;
+}
+
+void EditorWindow::showParameterModel()
+{
+    m_parameterFilter->setSourceModel(m_parameters.get());
+    m_table->resizeColumnsToContents();
+    // A long formula must not push the description out of sight; its cell's tool tip and
+    // editor show it whole.
+    constexpr int kWidestExpression = 160;
+    if (m_table->columnWidth(ParameterTableModel::Expression) > kWidestExpression)
+        m_table->setColumnWidth(ParameterTableModel::Expression, kWidestExpression);
+}
+
+int EditorWindow::currentParameterRow() const
+{
+    const QModelIndex shown = m_table->currentIndex();
+    return shown.isValid() ? m_parameterFilter->mapToSource(shown).row() : -1;
+}
+
+bool EditorWindow::showParameter(const QString& name)
+{
+    const auto& parameters
+        = m_document ? m_document->project().parameters : std::vector<params::Parameter> {};
+    const auto found = std::find_if(
+        parameters.begin(), parameters.end(), [&](const params::Parameter& p) { return p.name == name; });
+    if (found == parameters.end())
+        return false;
+    const QModelIndex row = m_parameterFilter->showSourceRow(
+        static_cast<int>(found - parameters.begin()), ParameterTableModel::Name);
+    raiseDockOf(m_table);
+    m_table->setCurrentIndex(row);
+    m_table->scrollTo(row);
+    return row.isValid();
+}
+
+void EditorWindow::addParameter()
+{
+    if (!m_document)
+        return;
+    std::vector<params::Parameter> parameters = m_document->project().parameters;
+    QString name;
+    for (int n = 1; name.isEmpty(); ++n) // "p1", "p2", ...: the first name nothing has
+        if (const QString candidate = QStringLiteral("p%1").arg(n);
+            std::none_of(parameters.begin(), parameters.end(),
+                [&](const params::Parameter& p) { return p.name == candidate; })
+            && !m_document->project().graph.elementByName(candidate))
+            name = candidate;
+    params::Parameter added;
+    added.name = name;
+    added.expression = QStringLiteral("0");
+    parameters.push_back(std::move(added));
+    m_undoStack.push(new SetParameterListCommand(
+        *m_document, std::move(parameters), tr("add parameter %1").arg(name))); // the stack owns it
+    // Its name ready to be typed over (shown even if the filter would hide "p1").
+    const QModelIndex row
+        = m_parameterFilter->showSourceRow(m_parameters->rowCount() - 1, ParameterTableModel::Name);
+    raiseDockOf(m_table);
+    m_table->setFocus();
+    m_table->setCurrentIndex(row);
+    m_table->edit(row);
+}
+
+void EditorWindow::removeSelectedParameter()
+{
+    const int row = m_document ? currentParameterRow() : -1;
+    std::vector<params::Parameter> parameters
+        = m_document ? m_document->project().parameters : std::vector<params::Parameter> {};
+    if (row < 0 || row >= static_cast<int>(parameters.size())) {
+        statusBar()->showMessage(tr("Click the parameter to remove first"), 4000);
+        return;
+    }
+    const QString name = parameters[static_cast<std::size_t>(row)].name;
+    parameters.erase(parameters.begin() + row);
+    m_undoStack.push(new SetParameterListCommand(
+        *m_document, std::move(parameters), tr("remove parameter %1").arg(name))); // the stack owns it
+    // What still names it is said at once, with where; undo brings it back.
+    const QString directory
+        = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
+    if (auto model = CompiledModel::build(m_document->project(), {}, {}, directory); !model)
+        report(model.errors(),
+            tr("Removed parameter %1, which the model still needs (Undo brings it back):").arg(name));
+}
+
+QString EditorWindow::parameterCsvStart() const
+{
+    // Next to the project, named after it: "piezo-platform-parameters.csv".
+    if (!m_document || m_document->filePath().isEmpty())
+        return {};
+    const QFileInfo project(m_document->filePath());
+    return project.absoluteDir().filePath(project.completeBaseName() + QStringLiteral("-parameters.csv"));
+}
+
+void EditorWindow::chooseParameterImport()
+{
+    if (!m_document)
+        return;
+    const QString path = m_chooseOpen(tr("Import parameters"), tr("CSV files (*.csv)"), parameterCsvStart());
+    if (!path.isEmpty())
+        importParameters(path);
+}
+
+void EditorWindow::chooseParameterExport()
+{
+    if (!m_document)
+        return;
+    const QString path = m_chooseSave(tr("Export parameters"), tr("CSV files (*.csv)"), parameterCsvStart());
+    if (!path.isEmpty())
+        exportParameters(path);
+}
+
+bool EditorWindow::exportParameters(const QString& path)
+{
+    if (!m_document)
+        return false;
+    QSaveFile file(path); // all or nothing: a failed write leaves the old file
+    if (!file.open(QIODevice::WriteOnly)
+        || file.write(io::parametersToCsv(m_document->project().parameters)) < 0 || !file.commit()) {
+        m_messages->appendPlainText(tr("Cannot write %1: %2").arg(path, file.errorString()));
+        return false;
+    }
+    statusBar()->showMessage(tr("%1 parameters written to %2")
+                                 .arg(m_document->project().parameters.size())
+                                 .arg(QFileInfo(path).fileName()),
+        4000);
+    return true;
+}
+
+bool EditorWindow::importParameters(const QString& path)
+{
+    if (!m_document)
+        return false;
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        m_messages->appendPlainText(tr("Cannot read %1: %2").arg(path, file.errorString()));
+        return false;
+    }
+    const QString fileName = QFileInfo(path).fileName();
+    // Every error, each with its row and column; nothing changes unless the whole file reads.
+    auto imported = io::parametersFromCsv(file.readAll(), fileName);
+    if (!imported) {
+        report(imported.errors(), tr("Cannot import parameters from %1; nothing was changed:").arg(path));
+        raiseDockOf(m_messages);
+        return false;
+    }
+    const auto& before = m_document->project().parameters;
+    const auto added = std::count_if(imported->begin(), imported->end(), [&](const params::Parameter& p) {
+        return std::none_of(
+            before.begin(), before.end(), [&](const params::Parameter& old) { return old.name == p.name; });
+    });
+    std::vector<params::Parameter> merged = io::mergeParameters(before, imported.value());
+    if (merged == before) {
+        statusBar()->showMessage(tr("%1 holds the table as it is; nothing to change").arg(fileName), 4000);
+        return true;
+    }
+    m_undoStack.push(new SetParameterListCommand(
+        *m_document, std::move(merged), tr("import parameters from %1").arg(fileName))); // the stack owns it
+    m_messages->appendPlainText(
+        tr("Imported %1 parameters from %2 (%3 new, %4 replaced); Undo takes them back")
+            .arg(imported->size())
+            .arg(fileName)
+            .arg(added)
+            .arg(static_cast<long>(imported->size()) - added));
+    return true;
+}
+
+} // namespace paynter::widgets
