@@ -171,6 +171,10 @@ private:
     // Add, Remove, Import and Export above it.
     QDockWidget* buildParametersDock();
     void showParameterModel(); // the table of the document shown
+    // What a build of the main graph found for the table (its dimension problems, the values
+    // of the instances' parameters); nullptr when it does not build.
+    void showBuildInParameters(const CompiledModel* model);
+    void removeOverrideOfCurrentRow(); // the context menu's Remove override; one step
     int currentParameterRow() const; // the clicked row, in the document's table; -1 for none
     void addParameter(); // "p<n>" = 0 at the end, its name opened for typing; one step
     void removeSelectedParameter(); // one step

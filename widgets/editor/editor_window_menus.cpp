@@ -12,7 +12,6 @@
 #include "widgets/editor/experiments_panel.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
-#include "widgets/editor/parameter_table_model.h"
 
 #include <QApplication>
 #include <QDockWidget>
@@ -369,15 +368,14 @@ void EditorWindow::refreshEquations()
     if (!m_document)
         return;
     if (m_document->project().graph.elements.empty()) {
-        m_parameters->setModelProblems({});
+        showBuildInParameters(nullptr);
         m_equations->setPlainText(tr("(no elements yet)"));
         return;
     }
     const QString directory
         = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
     auto model = CompiledModel::build(m_document->project(), {}, {}, directory);
-    // The same build marks the parameter rows its dimension check finds fault with.
-    m_parameters->setModelProblems(model ? model->dimensions.problems : Diagnostics {});
+    showBuildInParameters(model ? &model.value() : nullptr); // the same build, for the table
     const int scroll = m_equations->verticalScrollBar() ? m_equations->verticalScrollBar()->value() : 0;
     m_equations->setPlainText(model ? equations::listing(model->system, equations::ListingFormat::Text)
                                     : tr("No equations yet:\n%1").arg(model.errorText()));

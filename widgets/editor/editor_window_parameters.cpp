@@ -6,10 +6,12 @@
 #include "core/experiment/compiled_model.h"
 #include "core/io/parameter_csv.h"
 #include "widgets/editor/edit_commands.h"
+#include "widgets/editor/graph_scene.h"
 #include "widgets/editor/messages_pane.h"
 #include "widgets/editor/parameter_filter_model.h"
 #include "widgets/editor/parameter_table_model.h"
 
+#include <QAction>
 #include <QFile>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -17,6 +19,7 @@
 #include <QLineEdit>
 #include <QSaveFile>
 #include <QStatusBar>
+#include <QStyledItemDelegate>
 #include <QTableView>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -24,6 +27,33 @@
 #include <algorithm>
 
 namespace paynter::widgets {
+
+namespace {
+
+    // A long formula must not push the description out of sight when the columns are sized
+    // to their contents; the cell's tool tip and editor show it whole.
+    class ExpressionWidthDelegate : public QStyledItemDelegate {
+    public:
+        using QStyledItemDelegate::QStyledItemDelegate;
+        QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override
+        {
+            constexpr int kWidest = 180;
+            QSize size = QStyledItemDelegate::sizeHint(option, index);
+            size.setWidth(std::min(size.width(), kWidest));
+            return size;
+        }
+    };
+
+    // The table's row of a global ("k_out") or an instance's parameter ("pzt_I.K_p"); -1 if none.
+    int rowNamed(const ParameterTableModel& model, const QString& name)
+    {
+        for (int row = 0; row < model.rowCount(); ++row)
+            if (model.index(row, ParameterTableModel::Name).data().toString() == name)
+                return row;
+        return -1;
+    }
+
+} // namespace
 
 QDockWidget* EditorWindow::buildParametersDock()
 {
@@ -67,21 +97,47 @@ QDockWidget* EditorWindow::buildParametersDock()
     m_table->setModel(m_parameterFilter);
     // The description stays readable: the last column takes the width the others leave.
     m_table->horizontalHeader()->setStretchLastSection(true);
+    m_table->setItemDelegateForColumn(ParameterTableModel::Expression, new ExpressionWidthDelegate(m_table));
     m_table->verticalHeader()->hide();
     layout->addWidget(m_table, 1);
+    // A right click on an instance's overridden parameter offers the default back (the
+    // sliders add their own entry to the same menu).
+    auto* removeOverride = new QAction(tr("Remove override"), m_table);
+    removeOverride->setObjectName(QStringLiteral("removeOverride"));
+    m_table->addAction(removeOverride);
+    m_table->setContextMenuPolicy(Qt::ActionsContextMenu);
+    connect(removeOverride, &QAction::triggered, this, &EditorWindow::removeOverrideOfCurrentRow);
     auto* dock = addDock(tr("Parameters"), QStringLiteral("parameters"), panel, Qt::RightDockWidgetArea);
     return dock;
 }
 
 void EditorWindow::showParameterModel()
 {
-    m_parameterFilter->setSourceModel(m_parameters.get());
-    m_table->resizeColumnsToContents();
-    // A long formula must not push the description out of sight; its cell's tool tip and
-    // editor show it whole.
-    constexpr int kWidestExpression = 160;
-    if (m_table->columnWidth(ParameterTableModel::Expression) > kWidestExpression)
-        m_table->setColumnWidth(ParameterTableModel::Expression, kWidestExpression);
+    m_parameters->setDefinitions(m_scene->definitions()); // the instances' rows
+    m_parameterFilter->setSourceModel(m_parameters.get()); // the columns are sized by showDocument
+}
+
+void EditorWindow::showBuildInParameters(const CompiledModel* model)
+{
+    if (!m_parameters)
+        return;
+    if (!model) {
+        m_parameters->setModelProblems({});
+        return;
+    }
+    std::map<QString, double> values; // of the flattened table, where the instances' rows find theirs
+    const params::ParameterTable& table = model->system.parameters;
+    for (int i = 0; i < table.size(); ++i)
+        values.emplace(table.parameter(i).name, table.value(i));
+    m_parameters->setModelProblems(model->dimensions.problems, std::move(values));
+}
+
+void EditorWindow::removeOverrideOfCurrentRow()
+{
+    const int row = m_parameters ? currentParameterRow() : -1;
+    if (!m_parameters || !m_parameters->removeOverride(row))
+        statusBar()->showMessage(
+            tr("Right-click an instance's overridden parameter (in bold) to remove its override"), 4000);
 }
 
 int EditorWindow::currentParameterRow() const
@@ -92,14 +148,10 @@ int EditorWindow::currentParameterRow() const
 
 bool EditorWindow::showParameter(const QString& name)
 {
-    const auto& parameters
-        = m_document ? m_document->project().parameters : std::vector<params::Parameter> {};
-    const auto found = std::find_if(
-        parameters.begin(), parameters.end(), [&](const params::Parameter& p) { return p.name == name; });
-    if (found == parameters.end())
+    const int source = m_parameters ? rowNamed(*m_parameters, name) : -1;
+    if (source < 0)
         return false;
-    const QModelIndex row = m_parameterFilter->showSourceRow(
-        static_cast<int>(found - parameters.begin()), ParameterTableModel::Name);
+    const QModelIndex row = m_parameterFilter->showSourceRow(source, ParameterTableModel::Name);
     raiseDockOf(m_table);
     m_table->setCurrentIndex(row);
     m_table->scrollTo(row);
@@ -124,9 +176,10 @@ void EditorWindow::addParameter()
     parameters.push_back(std::move(added));
     m_undoStack.push(new SetParameterListCommand(
         *m_document, std::move(parameters), tr("add parameter %1").arg(name))); // the stack owns it
-    // Its name ready to be typed over (shown even if the filter would hide "p1").
+    // Its name ready to be typed over (shown even if the filter would hide "p1"); the last
+    // global, above the instances' rows.
     const QModelIndex row
-        = m_parameterFilter->showSourceRow(m_parameters->rowCount() - 1, ParameterTableModel::Name);
+        = m_parameterFilter->showSourceRow(m_parameters->globalCount() - 1, ParameterTableModel::Name);
     raiseDockOf(m_table);
     m_table->setFocus();
     m_table->setCurrentIndex(row);
@@ -138,7 +191,14 @@ void EditorWindow::removeSelectedParameter()
     const int row = m_document ? currentParameterRow() : -1;
     std::vector<params::Parameter> parameters
         = m_document ? m_document->project().parameters : std::vector<params::Parameter> {};
-    if (row < 0 || row >= static_cast<int>(parameters.size())) {
+    if (row >= static_cast<int>(parameters.size())) { // an instance's: its definition has it
+        statusBar()->showMessage(
+            tr("An instance's parameter belongs to its definition; right-click > Remove override "
+               "gives it the default back"),
+            6000);
+        return;
+    }
+    if (row < 0) {
         statusBar()->showMessage(tr("Click the parameter to remove first"), 4000);
         return;
     }

@@ -83,7 +83,9 @@ private Q_SLOTS:
         const Project& project = window.document()->project();
         for (const auto& [id, element] : project.graph.elements)
             QVERIFY2(window.scene()->itemFor(id), qPrintable(element.name));
-        QCOMPARE(window.parameterModel()->rowCount(), static_cast<int>(project.parameters.size()));
+        // The globals, then the parameters of the instances (pzt_I.K_p).
+        QCOMPARE(window.parameterModel()->globalCount(), static_cast<int>(project.parameters.size()));
+        QVERIFY(window.parameterModel()->rowCount() > window.parameterModel()->globalCount());
         QVERIFY(window.parameterModel()->problem().isEmpty());
 
         QVERIFY(runAndWait(window, QStringLiteral("travel-x")));

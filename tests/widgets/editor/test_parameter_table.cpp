@@ -9,6 +9,8 @@
 #include "widgets/editor/slider_panel.h"
 
 #include <QFileDialog>
+#include <QFont>
+#include <QMenu>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
@@ -86,24 +88,34 @@ private Q_SLOTS:
         QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
         QVERIFY(test::showAndActivate(window));
         const auto& parameters = window.document()->project().parameters;
-        QCOMPARE(shownNames(window), parameterNames(window));
+        QCOMPARE(shownNames(window).mid(0, static_cast<int>(parameters.size())), parameterNames(window));
 
         QVERIFY(typeFilter(window, QStringLiteral("k_")));
-        QStringList expected;
-        for (const params::Parameter& p : parameters)
-            if (p.name.contains(QStringLiteral("k_"), Qt::CaseInsensitive)
-                || p.description.contains(QStringLiteral("k_"), Qt::CaseInsensitive))
-                expected << p.name;
+        QStringList expected; // of every row, the globals' and the instances'
+        const ParameterTableModel& model = *window.parameterModel();
+        for (int row = 0; row < model.rowCount(); ++row) {
+            const QString name = model.index(row, ParameterTableModel::Name).data().toString();
+            if (name.contains(QStringLiteral("k_"), Qt::CaseInsensitive)
+                || model.index(row, ParameterTableModel::Description)
+                       .data()
+                       .toString()
+                       .contains(QStringLiteral("k_"), Qt::CaseInsensitive))
+                expected << name;
+        }
         QCOMPARE(shownNames(window), expected);
+        QVERIFY(expected.contains(QStringLiteral("pzt_I.k_amp")));
         QVERIFY(expected.contains(QStringLiteral("k_out")));
         QVERIFY(!expected.contains(QStringLiteral("m_w")));
-        QVERIFY(expected.size() < static_cast<int>(parameters.size()));
+        QVERIFY(expected.size() < model.rowCount());
 
-        // Any case, and the description counts: "YOUNG" finds E by "Young's modulus".
+        // Any case, and the description counts: "YOUNG" finds E by "Young's modulus", and the
+        // bridges' own E.
         QVERIFY(typeFilter(window, QStringLiteral("YOUNG")));
-        QCOMPARE(shownNames(window), QStringList { QStringLiteral("E") });
+        QCOMPARE(shownNames(window),
+            (QStringList {
+                QStringLiteral("E"), QStringLiteral("bridge_I.E"), QStringLiteral("bridge_II.E") }));
         QVERIFY(typeFilter(window, QString()));
-        QCOMPARE(shownNames(window), parameterNames(window));
+        QCOMPARE(shownNames(window).size(), model.rowCount());
         QCOMPARE(window.undoStack().count(), 0); // filtering edits nothing
     }
 
@@ -344,6 +356,144 @@ private Q_SLOTS:
         QTest::keyClick(test::parameterTable(window), Qt::Key_Z, Qt::ControlModifier);
         QTRY_VERIFY(value().data(Qt::ToolTipRole).toString().isEmpty());
         QVERIFY(value().data(Qt::ForegroundRole).isNull());
+    }
+
+    void instancesParametersFollowTheGlobals()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        const ParameterTableModel& model = *window.parameterModel();
+        const QStringList names = shownNames(window);
+        const int globals = static_cast<int>(window.document()->project().parameters.size());
+        QCOMPARE(names.mid(0, globals), parameterNames(window));
+        // One group per instance, by name: bridge_I, bridge_II, pzt_I, pzt_II.
+        QVERIFY(names.indexOf(QStringLiteral("bridge_I.E")) >= globals);
+        QVERIFY(
+            names.indexOf(QStringLiteral("bridge_II.E")) > names.indexOf(QStringLiteral("bridge_I.k_out")));
+        QVERIFY(names.indexOf(QStringLiteral("pzt_I.K_p")) > names.indexOf(QStringLiteral("bridge_II.E")));
+        QVERIFY(names.indexOf(QStringLiteral("pzt_II.K_p")) > names.indexOf(QStringLiteral("pzt_I.R_slip")));
+
+        // The definition's default, greyed, with its unit and the value of the build (SI).
+        const auto cell = [&](const QString& name, ParameterTableModel::Column column) {
+            return test::shownParameterCell(window, name, column);
+        };
+        QCOMPARE(cell(QStringLiteral("pzt_I.K_p"), ParameterTableModel::Expression).data().toString(),
+            QStringLiteral("60"));
+        QCOMPARE(cell(QStringLiteral("pzt_I.K_p"), ParameterTableModel::Unit).data().toString(),
+            QStringLiteral("N/um"));
+        QCOMPARE(cell(QStringLiteral("pzt_I.K_p"), ParameterTableModel::Expression)
+                     .data(Qt::ForegroundRole)
+                     .value<QBrush>()
+                     .color(),
+            QColor(Qt::gray));
+        QVERIFY(!cell(QStringLiteral("pzt_I.K_p"), ParameterTableModel::Name)
+                     .data(Qt::FontRole)
+                     .value<QFont>()
+                     .bold());
+        QTRY_COMPARE(cell(QStringLiteral("pzt_I.K_p"), ParameterTableModel::Value).data().toString(),
+            QStringLiteral("60000000"));
+        // The file's override of k_amp is marked, and says what it overrides.
+        const QModelIndex kAmp = cell(QStringLiteral("pzt_I.k_amp"), ParameterTableModel::Name);
+        QVERIFY(kAmp.data(Qt::FontRole).value<QFont>().bold());
+        QVERIFY2(kAmp.data(Qt::ToolTipRole).toString().contains(QStringLiteral("overrides the default 15")),
+            qPrintable(kAmp.data(Qt::ToolTipRole).toString()));
+        QCOMPARE(cell(QStringLiteral("pzt_I.k_amp"), ParameterTableModel::Expression).data().toString(),
+            QStringLiteral("k_amp"));
+        // The name, unit and description are the definition's.
+        QVERIFY(!(cell(QStringLiteral("pzt_I.K_p"), ParameterTableModel::Name).flags() & Qt::ItemIsEditable));
+        QVERIFY(
+            cell(QStringLiteral("pzt_I.K_p"), ParameterTableModel::Expression).flags() & Qt::ItemIsEditable);
+        QVERIFY(model.isInstanceRow(test::parameterRow(model, QStringLiteral("pzt_I.K_p"))));
+
+        // Remove on an instance's row removes nothing and says why.
+        QVERIFY(test::clickParameterCell(window, QStringLiteral("pzt_I.K_p")));
+        QTest::mouseClick(button(window, QStringLiteral("removeParameter")), Qt::LeftButton);
+        QCOMPARE(window.undoStack().count(), 0);
+        QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("Remove override")),
+            qPrintable(window.statusBar()->currentMessage()));
+    }
+
+    void editingAnInstanceRowOverridesAndTheMenuRemovesIt()
+    {
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        const Element* pzt = window.document()->project().graph.elementByName(QStringLiteral("pzt_I"));
+        QVERIFY(pzt);
+        const ElementId id = pzt->id;
+        const auto overrideOf = [&](const QString& parameter) {
+            return window.document()->project().graph.element(id)->parameters.value(parameter);
+        };
+        const auto cell = [&](ParameterTableModel::Column column) {
+            return test::shownParameterCell(window, QStringLiteral("pzt_I.K_p"), column);
+        };
+        QVERIFY(test::typeIntoParameterCell(
+            window, QStringLiteral("pzt_I.K_p"), ParameterTableModel::Expression, QStringLiteral("45")));
+        QCOMPARE(overrideOf(QStringLiteral("K_p")), QStringLiteral("45"));
+        QVERIFY(window.document()
+                    ->project()
+                    .graph.elementByName(QStringLiteral("pzt_II"))
+                    ->parameters.value(QStringLiteral("K_p"))
+                    .isEmpty()); // that instance only
+        QCOMPARE(window.undoStack().count(), 1);
+        QVERIFY(cell(ParameterTableModel::Name).data(Qt::FontRole).value<QFont>().bold());
+        QVERIFY2(cell(ParameterTableModel::Name)
+                     .data(Qt::ToolTipRole)
+                     .toString()
+                     .contains(QStringLiteral("overrides the default 60 of pzt-actuator")),
+            qPrintable(cell(ParameterTableModel::Name).data(Qt::ToolTipRole).toString()));
+        QTRY_COMPARE(cell(ParameterTableModel::Value).data().toString(), QStringLiteral("45000000"));
+        // The Element panel's edit and this one are the same override.
+        QCOMPARE(test::expressionOf(window, QStringLiteral("K_p")), QString()); // no global K_p appeared
+
+        // Right click > Remove override: back to the default, one step.
+        QVERIFY(test::clickParameterCell(window, QStringLiteral("pzt_I.K_p")));
+        QTableView* table = test::parameterTable(window);
+        bool picked = false;
+        QTimer::singleShot(50, [&] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu)
+                return;
+            for (QAction* action : menu->actions())
+                if (action->text() == QLatin1String("Remove override")) {
+                    QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(action).center());
+                    picked = true;
+                }
+            if (!picked)
+                menu->close();
+        });
+        const QPoint at = table->visualRect(table->currentIndex()).center();
+        QContextMenuEvent event(QContextMenuEvent::Mouse, at, table->viewport()->mapToGlobal(at));
+        QApplication::sendEvent(table->viewport(), &event); // the menu runs its own loop until the pick
+        QTRY_VERIFY(picked);
+        QTRY_VERIFY(overrideOf(QStringLiteral("K_p")).isEmpty());
+        QCOMPARE(window.undoStack().count(), 2);
+        QVERIFY(!cell(ParameterTableModel::Name).data(Qt::FontRole).value<QFont>().bold());
+        QTRY_COMPARE(cell(ParameterTableModel::Value).data().toString(), QStringLiteral("60000000"));
+
+        QTest::keyClick(table, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(overrideOf(QStringLiteral("K_p")), QStringLiteral("45"));
+        QTest::keyClick(table, Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(overrideOf(QStringLiteral("K_p")).isEmpty());
+        QVERIFY(!window.isModified());
+        // Clearing the cell removes an override too (the file's k_amp = k_amp).
+        table->setFocus();
+        table->setCurrentIndex(
+            test::shownParameterCell(window, QStringLiteral("pzt_I.k_amp"), ParameterTableModel::Expression));
+        QTest::keyClick(table, Qt::Key_F2);
+        auto* editor = qobject_cast<QLineEdit*>(QApplication::focusWidget());
+        QVERIFY(editor);
+        QCOMPARE(editor->text(), QStringLiteral("k_amp"));
+        editor->selectAll();
+        QTest::keyClick(editor, Qt::Key_Backspace);
+        QTest::keyClick(editor, Qt::Key_Return);
+        QCoreApplication::processEvents();
+        QVERIFY(overrideOf(QStringLiteral("k_amp")).isEmpty());
+        QTest::keyClick(table, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(overrideOf(QStringLiteral("k_amp")), QStringLiteral("k_amp"));
     }
 };
 
