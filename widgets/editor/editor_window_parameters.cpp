@@ -30,18 +30,25 @@ namespace paynter::widgets {
 
 namespace {
 
-    // A long formula must not push the description out of sight when the columns are sized
-    // to their contents; the cell's tool tip and editor show it whole.
-    class ExpressionWidthDelegate : public QStyledItemDelegate {
+    // Long names ("bridge_II.c_guided_xy"), formulas and values must not push the description
+    // out of sight when the columns are sized to their contents: such a cell is elided, and
+    // its tool tip and editor show it whole.
+    class CappedWidthDelegate : public QStyledItemDelegate {
     public:
-        using QStyledItemDelegate::QStyledItemDelegate;
+        CappedWidthDelegate(int widest, QObject* parent)
+            : QStyledItemDelegate(parent)
+            , m_widest(widest)
+        {
+        }
         QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override
         {
-            constexpr int kWidest = 180;
             QSize size = QStyledItemDelegate::sizeHint(option, index);
-            size.setWidth(std::min(size.width(), kWidest));
+            size.setWidth(std::min(size.width(), m_widest));
             return size;
         }
+
+    private:
+        int m_widest;
     };
 
     // The table's row of a global ("k_out") or an instance's parameter ("pzt_I.K_p"); -1 if none.
@@ -97,7 +104,11 @@ QDockWidget* EditorWindow::buildParametersDock()
     m_table->setModel(m_parameterFilter);
     // The description stays readable: the last column takes the width the others leave.
     m_table->horizontalHeader()->setStretchLastSection(true);
-    m_table->setItemDelegateForColumn(ParameterTableModel::Expression, new ExpressionWidthDelegate(m_table));
+    m_table->setWordWrap(false);
+    for (const auto& [column, widest] :
+        { std::pair { ParameterTableModel::Name, 120 }, std::pair { ParameterTableModel::Expression, 110 },
+            std::pair { ParameterTableModel::Value, 90 } })
+        m_table->setItemDelegateForColumn(column, new CappedWidthDelegate(widest, m_table));
     m_table->verticalHeader()->hide();
     layout->addWidget(m_table, 1);
     // A right click on an instance's overridden parameter offers the default back (the

@@ -171,8 +171,8 @@ QVariant ParameterTableModel::data(const QModelIndex& index, int role) const
         return slider ? problem + QLatin1Char('\n') + sliderMarkToolTip() : problem;
     if (role == Qt::ToolTipRole && slider)
         return sliderMarkToolTip();
-    if (role == Qt::ToolTipRole && index.column() == Expression) // whole, where the column is narrow
-        return p.expression;
+    if (role == Qt::ToolTipRole && (index.column() == Name || index.column() == Expression))
+        return index.column() == Name ? p.name : p.expression; // whole, where the column is narrow
     if (role == Qt::ForegroundRole && index.column() == Value && !problem.isEmpty())
         return QBrush(Qt::red);
     if (role != Qt::DisplayRole && role != Qt::EditRole)
@@ -222,6 +222,8 @@ QVariant ParameterTableModel::instanceData(const InstanceRow& row, int column, i
         return column == Expression && own.isEmpty() ? QVariant(QBrush(Qt::gray)) : QVariant();
     case Qt::ToolTipRole: {
         QStringList tip;
+        if (column == Name || column == Expression) // whole, where the column is narrow
+            tip << (column == Name ? row.name : (own.isEmpty() ? row.defaults.expression : own));
         if (!problem.isEmpty())
             tip << problem;
         tip << (own.isEmpty() ? tr("the default of %1; type an expression to override it for '%2'")

@@ -119,6 +119,31 @@ private Q_SLOTS:
         QCOMPARE(window.undoStack().count(), 0); // filtering edits nothing
     }
 
+    void theDescriptionStaysReadable()
+    {
+        // The flagship's long formulas (k_out) and instance names (bridge_II.c_guided_xy) are
+        // elided, not given the width the description needs; their tool tips say them whole.
+        QTemporaryDir dir;
+        EditorWindow window;
+        window.resize(1400, 900);
+        QVERIFY(window.openProject(test::copyOf(QStringLiteral("projects/piezo-platform.bgproj"), dir)));
+        QVERIFY(test::showAndActivate(window));
+        QTableView* table = test::parameterTable(window);
+        const int description = table->columnWidth(ParameterTableModel::Description);
+        QVERIFY2(description >= 80, qPrintable(QString::number(description)));
+        QVERIFY(table->columnWidth(ParameterTableModel::Expression)
+            < table->fontMetrics().horizontalAdvance(test::expressionOf(window, QStringLiteral("k_out"))));
+        const QModelIndex name = test::shownParameterCell(
+            window, QStringLiteral("bridge_II.c_guided_xy"), ParameterTableModel::Name);
+        QVERIFY(table->columnWidth(ParameterTableModel::Name)
+            < table->fontMetrics().horizontalAdvance(name.data().toString()));
+        QVERIFY(name.data(Qt::ToolTipRole).toString().startsWith(QStringLiteral("bridge_II.c_guided_xy")));
+        QCOMPARE(test::shownParameterCell(window, QStringLiteral("k_out"), ParameterTableModel::Expression)
+                     .data(Qt::ToolTipRole)
+                     .toString(),
+            test::expressionOf(window, QStringLiteral("k_out")));
+    }
+
     void removeRenameAndAddActOnTheFilteredRow()
     {
         QTemporaryDir dir;
