@@ -10,6 +10,7 @@
 #include "core/model/element_kind.h"
 #include "core/model/rename.h"
 #include "widgets/editor/edit_commands.h"
+#include "widgets/editor/element_inspector.h"
 #include "widgets/editor/element_item.h"
 #include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/experiment_runner.h"
@@ -125,6 +126,7 @@ void EditorWindow::closeDocument()
     m_outputTable->setModel(nullptr);
     m_outputs.reset();
     m_elementTable->setModel(nullptr);
+    m_inspector->showElement(nullptr, nullptr, {}, true);
     m_elementParameters.reset();
     m_parameters.reset();
     m_scene.reset();
@@ -398,16 +400,25 @@ void EditorWindow::showSelectedElement()
     const Element* e = id.valid() ? graph.element(id) : nullptr;
     const Bond* bond
         = !e && scene->selectedBonds().size() == 1 ? graph.bond(*scene->selectedBonds().begin()) : nullptr;
-    // Names inside a definition stay as they are: its instances' outputs and overrides, in the
-    // project, refer to them ("Sub.C1.e"), and a rename here would not reach those.
-    const bool nameable = definitionDepth() == 0;
+    // In a local definition a rename reaches every path to it in the project ("Sub.C1.e");
+    // a library component's names are its file's.
+    const bool nameable = m_levels.empty() || !m_levels.back()->definition.isEmpty();
     m_elementName->setEnabled((e || bond) && nameable);
-    m_elementName->setToolTip(nameable ? QString()
-                                       : tr("Inside a definition names are kept: the project's outputs "
-                                            "and its instances' overrides refer to them"));
+    m_elementName->setToolTip(nameable ? QString() : tr("A library component's names are its file's"));
     m_elementName->setPlaceholderText(bond ? tr("bond name (optional)") : tr("select an element"));
     m_elementName->setText(e ? e->name : bond ? bond->name : QString());
     m_elementTable->resizeColumnsToContents();
+    if (m_levels.empty())
+        m_inspector->showElement(m_document.get(), &m_undoStack, e ? id : ElementId {}, false);
+    else
+        m_inspector->showElement(m_levels.back()->document.get(), m_levels.back()->gestures.get(),
+            e ? id : ElementId {}, m_levels.back()->definition.isEmpty());
+    QString port; // of the open definition, leading to the element selected there
+    if (e && !m_levels.empty())
+        for (const SubmodelPort& p : m_levels.back()->document->project().ports)
+            if (p.element == e->name && port.isEmpty())
+                port = p.name;
+    m_inspector->showPort(port);
 }
 
 bool EditorWindow::openProject(const QString& path)
@@ -508,6 +519,7 @@ void EditorWindow::showDocument()
     connect(m_scene.get(), &GraphScene::elementSelectionChanged, this, &EditorWindow::showSelectedElement);
     connect(m_scene.get(), &GraphScene::message, m_messages, &QPlainTextEdit::appendPlainText);
     connect(m_scene.get(), &GraphScene::instanceOpened, this, &EditorWindow::openInstance);
+    connect(m_scene.get(), &GraphScene::labelEditRequested, this, &EditorWindow::editLabel);
     connect(m_scene.get(), &GraphScene::contextMenuRequested, this, &EditorWindow::showCanvasMenu);
     connect(m_document.get(), &Document::modelChanged, m_equationsTimer, qOverload<>(&QTimer::start));
     connect(m_document.get(), &Document::modelChanged, this, &EditorWindow::followDefinitions);
@@ -648,6 +660,7 @@ bool EditorWindow::saveProject(const QString& path)
 {
     if (!m_document)
         return false;
+    m_inspector->commitPendingEdits(); // typed but not yet left
     const Diagnostics problems = m_document->save(path);
     if (problems.hasErrors()) {
         report(problems, tr("Cannot save %1").arg(path));
@@ -746,6 +759,7 @@ QString EditorWindow::messages() const
 
 bool EditorWindow::maySwitchAway()
 {
+    m_inspector->commitPendingEdits();
     if (!isModified())
         return true;
     const auto answer = QMessageBox::question(this, tr("Unsaved changes"),
