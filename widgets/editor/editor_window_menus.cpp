@@ -137,6 +137,9 @@ void EditorWindow::buildFileMenu(QMenu* file)
     });
     exportReport->setObjectName(QStringLiteral("report"));
     file->addSeparator();
+    file->addAction(tr("Import &parameters from CSV..."), this, &EditorWindow::chooseParameterImport);
+    file->addAction(tr("Export para&meters to CSV..."), this, &EditorWindow::chooseParameterExport);
+    file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 }
 
@@ -405,16 +408,7 @@ void EditorWindow::showSubject(const Subject& subject)
             }
         break;
     case Subject::Kind::Parameter:
-        if (QAbstractItemModel* model = m_table->model()) {
-            const auto found = model->match(
-                model->index(0, 0), Qt::DisplayRole, subject.name, 1, Qt::MatchExactly | Qt::MatchWrap);
-            if (!found.isEmpty()) {
-                raiseDockOf(m_table);
-                m_table->setCurrentIndex(found.first());
-                m_table->scrollTo(found.first());
-                shown = true;
-            }
-        }
+        shown = showParameter(subject.name);
         break;
     case Subject::Kind::Output:
         if (const OutputSpec* output = m_document->project().output(subject.name))
@@ -437,12 +431,14 @@ void EditorWindow::refreshEquations()
     if (!m_document)
         return;
     if (m_document->project().graph.elements.empty()) {
+        showBuildInParameters(nullptr);
         m_equations->showMessage(tr("(no elements yet)"));
         return;
     }
     const QString directory
         = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
     auto model = CompiledModel::build(m_document->project(), {}, {}, directory);
+    showBuildInParameters(model ? &model.value() : nullptr); // the same build, for the table
     if (model)
         m_equations->showSystem(model->system);
     else
