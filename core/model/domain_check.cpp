@@ -374,7 +374,7 @@ namespace {
                 const expr::LeafNames names { [&](int v) { return variables[v]; },
                     [&](int i) { return written.value(i); } };
                 const auto inferred = units::inferDimension(bound, leaves, names);
-                const QString where = QStringLiteral("element '%1'").arg(element.name);
+                const Subject where = Subject::element(element.name);
                 if (!inferred) {
                     for (const auto& e : inferred.errors())
                         problems.error(where, QStringLiteral("law '%1': %2").arg(element.law, e.message));
