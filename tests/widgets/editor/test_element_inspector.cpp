@@ -98,10 +98,16 @@ private Q_SLOTS:
         QVERIFY(law->isVisibleTo(&window));
         QCOMPARE(field<QLabel>(window, "elementKind")->text(), kindInfo(ElementKind::C).displayName);
         QCOMPARE(law->placeholderText(), QStringLiteral("linear: e = q/C"));
-        typeIntoLine(law, QStringLiteral("e = q/C + 1e9*q^3"));
-        QCOMPARE(element(window, QStringLiteral("spring")).law, QStringLiteral("e = q/C + 1e9*q^3"));
+        // A hardening spring, k q for small q: in newtons throughout, so nothing to say.
+        const QString hardening = QStringLiteral("e = F0*sinh(k*q/F0)");
+        typeIntoLine(law, hardening);
+        QCOMPARE(element(window, QStringLiteral("spring")).law, hardening);
         QVERIFY2(problem->text().isEmpty(), qPrintable(problem->text()));
         QCOMPARE(window.undoStack().undoText(), QStringLiteral("law of spring"));
+
+        // A bare coefficient makes the cubic term m^3: the dimension check's warning, under the field.
+        typeIntoLine(law, QStringLiteral("e = q/C + 1e9*q^3"));
+        QVERIFY2(problem->text().contains(QStringLiteral("mixes N and m^3")), qPrintable(problem->text()));
 
         // A law whose left side is no output of a C is refused by the equation builder, and
         // the panel says so at once; the edit itself stays (undo takes it back).
@@ -114,8 +120,9 @@ private Q_SLOTS:
         canvas.click(canvas.centre(test::named(*window.document(), QStringLiteral("spring"))));
         test::screenshot(window, QStringLiteral("element-inspector-law-problem"));
         test::press(window, QKeySequence::Undo);
-        QCOMPARE(element(window, QStringLiteral("spring")).law, QStringLiteral("e = q/C + 1e9*q^3"));
-        QCOMPARE(law->text(), QStringLiteral("e = q/C + 1e9*q^3"));
+        test::press(window, QKeySequence::Undo);
+        QCOMPARE(element(window, QStringLiteral("spring")).law, hardening);
+        QCOMPARE(law->text(), hardening);
         QVERIFY2(problem->text().isEmpty(), qPrintable(problem->text())); // the undone law's message goes
         test::press(window, QKeySequence::Undo);
         QCOMPARE(element(window, QStringLiteral("spring")).law, QString());
