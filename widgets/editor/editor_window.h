@@ -175,6 +175,13 @@ private:
     // Add, Remove, Import and Export above it.
     QDockWidget* buildParametersDock();
     void showParameterModel(); // the table of the document shown
+    // The Parameters dock follows the level: a local definition's own parameters while it is open.
+    struct DefinitionLevel;
+    DefinitionLevel* editedLevel() const; // the open local definition, if one is shown
+    ParameterTableModel* shownParameters() const;
+    Document* parameterDocument() const;
+    QUndoStack& parameterStack();
+    void followLevelInParameters();
     // What a build of the main graph found for the table (its dimension problems, the values
     // of the instances' parameters); nullptr when it does not build.
     void showBuildInParameters(const CompiledModel* model);
@@ -251,6 +258,7 @@ private:
         std::unique_ptr<Document> document;
         std::unique_ptr<QUndoStack> gestures; // the canvas's commands on `document`, never undone
         std::unique_ptr<ElementParameterModel> elementParameters; // of the element selected there
+        std::unique_ptr<ParameterTableModel> parameters; // a local definition's own, made when shown
         std::unique_ptr<GraphScene> scene;
         ~DefinitionLevel();
     };

@@ -10,6 +10,8 @@
 #include "widgets/editor/element_parameter_model.h"
 #include "widgets/editor/graph_scene.h"
 #include "widgets/editor/graph_view.h"
+#include "widgets/editor/parameter_filter_model.h"
+#include "widgets/editor/parameter_table_model.h"
 
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -34,6 +36,7 @@ const Document* EditorWindow::shownDocument() const
 
 void EditorWindow::showElementPanelOfLevel()
 {
+    followLevelInParameters();
     m_elementTable->setModel(
         m_levels.empty() ? m_elementParameters.get() : m_levels.back()->elementParameters.get());
     showSelectedElement();
@@ -154,6 +157,8 @@ void EditorWindow::showLevel(int depth)
     if (depth < 0 || depth >= definitionDepth()) // shown already, or no such level
         return;
     m_elementTable->setModel(m_elementParameters.get()); // before any level's model goes
+    if (m_parameterFilter)
+        m_parameterFilter->setSourceModel(m_parameters.get());
     while (definitionDepth() > depth) {
         m_view->setScene(nullptr);
         m_levels.pop_back();

@@ -12,6 +12,7 @@
 #include "widgets/editor/parameter_table_model.h"
 
 #include <QAction>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -125,7 +126,53 @@ QDockWidget* EditorWindow::buildParametersDock()
 void EditorWindow::showParameterModel()
 {
     m_parameters->setDefinitions(m_scene->definitions()); // the instances' rows
-    m_parameterFilter->setSourceModel(m_parameters.get()); // the columns are sized by showDocument
+    m_parameterFilter->setSourceModel(shownParameters()); // the columns are sized by showDocument
+}
+
+EditorWindow::DefinitionLevel* EditorWindow::editedLevel() const
+{
+    return !m_levels.empty() && !m_levels.back()->definition.isEmpty() ? m_levels.back().get() : nullptr;
+}
+
+ParameterTableModel* EditorWindow::shownParameters() const
+{
+    const DefinitionLevel* level = editedLevel();
+    return level ? level->parameters.get() : m_parameters.get();
+}
+
+void EditorWindow::followLevelInParameters()
+{
+    // An open local definition shows its own parameters (the defaults of every instance), edited
+    // on its canvas's stack like its graph; the project's table otherwise.
+    if (!m_parameterFilter)
+        return;
+    DefinitionLevel* level = editedLevel();
+    if (level && !level->parameters) {
+        level->parameters = std::make_unique<ParameterTableModel>(*level->document, *level->gestures);
+        level->parameters->setDefinitions(level->scene->definitions());
+        level->parameters->setNamesFixed(true);
+    }
+    m_parameterFilter->setSourceModel(shownParameters());
+    for (QWidget* w = m_table; w; w = w->parentWidget())
+        if (auto* dock = qobject_cast<QDockWidget*>(w)) {
+            dock->setWindowTitle(level
+                    ? tr("Parameters of %1 (defaults of every instance)").arg(level->definition)
+                    : tr("Parameters"));
+            break;
+        }
+    m_table->resizeColumnsToContents();
+}
+
+Document* EditorWindow::parameterDocument() const
+{
+    const DefinitionLevel* level = editedLevel();
+    return level ? level->document.get() : m_document.get();
+}
+
+QUndoStack& EditorWindow::parameterStack()
+{
+    DefinitionLevel* level = editedLevel();
+    return level ? *level->gestures : m_undoStack;
 }
 
 void EditorWindow::showBuildInParameters(const CompiledModel* model)
@@ -145,8 +192,9 @@ void EditorWindow::showBuildInParameters(const CompiledModel* model)
 
 void EditorWindow::removeOverrideOfCurrentRow()
 {
-    const int row = m_parameters ? currentParameterRow() : -1;
-    if (!m_parameters || !m_parameters->removeOverride(row))
+    ParameterTableModel* shown = shownParameters();
+    const int row = shown ? currentParameterRow() : -1;
+    if (!shown || !shown->removeOverride(row))
         statusBar()->showMessage(
             tr("Right-click an instance's overridden parameter (in bold) to remove its override"), 4000);
 }
@@ -159,7 +207,7 @@ int EditorWindow::currentParameterRow() const
 
 bool EditorWindow::showParameter(const QString& name)
 {
-    const int source = m_parameters ? rowNamed(*m_parameters, name) : -1;
+    const int source = shownParameters() ? rowNamed(*shownParameters(), name) : -1;
     if (source < 0)
         return false;
     const QModelIndex row = m_parameterFilter->showSourceRow(source, ParameterTableModel::Name);
@@ -171,26 +219,27 @@ bool EditorWindow::showParameter(const QString& name)
 
 void EditorWindow::addParameter()
 {
-    if (!m_document)
+    Document* document = parameterDocument();
+    if (!document)
         return;
-    std::vector<params::Parameter> parameters = m_document->project().parameters;
+    std::vector<params::Parameter> parameters = document->project().parameters;
     QString name;
     for (int n = 1; name.isEmpty(); ++n) // "p1", "p2", ...: the first name nothing has
         if (const QString candidate = QStringLiteral("p%1").arg(n);
             std::none_of(parameters.begin(), parameters.end(),
                 [&](const params::Parameter& p) { return p.name == candidate; })
-            && !m_document->project().graph.elementByName(candidate))
+            && !document->project().graph.elementByName(candidate))
             name = candidate;
     params::Parameter added;
     added.name = name;
     added.expression = QStringLiteral("0");
     parameters.push_back(std::move(added));
-    m_undoStack.push(new SetParameterListCommand(
-        *m_document, std::move(parameters), tr("add parameter %1").arg(name))); // the stack owns it
+    parameterStack().push(new SetParameterListCommand(
+        *document, std::move(parameters), tr("add parameter %1").arg(name))); // the stack owns it
     // Its name ready to be typed over (shown even if the filter would hide "p1"); the last
     // global, above the instances' rows.
     const QModelIndex row
-        = m_parameterFilter->showSourceRow(m_parameters->globalCount() - 1, ParameterTableModel::Name);
+        = m_parameterFilter->showSourceRow(shownParameters()->globalCount() - 1, ParameterTableModel::Name);
     raiseDockOf(m_table);
     m_table->setFocus();
     m_table->setCurrentIndex(row);
@@ -199,9 +248,10 @@ void EditorWindow::addParameter()
 
 void EditorWindow::removeSelectedParameter()
 {
-    const int row = m_document ? currentParameterRow() : -1;
+    Document* document = parameterDocument();
+    const int row = document ? currentParameterRow() : -1;
     std::vector<params::Parameter> parameters
-        = m_document ? m_document->project().parameters : std::vector<params::Parameter> {};
+        = document ? document->project().parameters : std::vector<params::Parameter> {};
     if (row >= static_cast<int>(parameters.size())) { // an instance's: its definition has it
         statusBar()->showMessage(
             tr("An instance's parameter belongs to its definition; right-click > Remove override "
@@ -215,9 +265,10 @@ void EditorWindow::removeSelectedParameter()
     }
     const QString name = parameters[static_cast<std::size_t>(row)].name;
     parameters.erase(parameters.begin() + row);
-    m_undoStack.push(new SetParameterListCommand(
-        *m_document, std::move(parameters), tr("remove parameter %1").arg(name))); // the stack owns it
-    // What still names it is said at once, with where; undo brings it back.
+    parameterStack().push(new SetParameterListCommand(
+        *document, std::move(parameters), tr("remove parameter %1").arg(name))); // the stack owns it
+    // What still names it is said at once, with where (of the whole project: a definition's
+    // parameter is named inside it); undo brings it back.
     const QString directory
         = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
     if (auto model = CompiledModel::build(m_document->project(), {}, {}, directory); !model)

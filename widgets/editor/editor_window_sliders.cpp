@@ -92,9 +92,10 @@ void EditorWindow::buildSliders(QDockWidget* besides)
                                              .arg(parameter, m_experiments->currentText()));
         });
     };
-    addSliderAction(m_table, [this](int row) { // a row of the filtered view
-        return m_table->model() ? m_table->model()->index(row, ParameterTableModel::Name).data().toString()
-                                : QString();
+    addSliderAction(m_table, [this](int row) { // a row of the filtered view; the project's table only
+        return m_table->model() && !editedLevel()
+            ? m_table->model()->index(row, ParameterTableModel::Name).data().toString()
+            : QString();
     });
     addSliderAction(m_elementTable, [this](int row) {
         const Element* e = m_document && m_elementParameters

@@ -267,7 +267,7 @@ Qt::ItemFlags ParameterTableModel::flags(const QModelIndex& index) const
     Qt::ItemFlags f = QAbstractTableModel::flags(index);
     if (isInstanceRow(index.row())) // only the override: the rest is the definition's
         return index.column() == Expression ? f | Qt::ItemIsEditable : f;
-    if (index.column() == Name || index.column() == Expression || index.column() == Unit
+    if ((index.column() == Name && !m_namesFixed) || index.column() == Expression || index.column() == Unit
         || index.column() == Description)
         f |= Qt::ItemIsEditable;
     return f;

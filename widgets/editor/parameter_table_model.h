@@ -38,6 +38,9 @@ public:
 
     // Where an instance's definition is found (the scene resolves library components).
     void setDefinitions(DefinitionLookup definitions);
+    // A local definition's table: its names are fixed here, since the instances' overrides in the
+    // project name them.
+    void setNamesFixed(bool fixed) { m_namesFixed = fixed; }
     int globalCount() const; // the rows of the global parameters come first
     bool isInstanceRow(int row) const;
     bool isOverride(int row) const; // an instance row whose instance sets its own expression
@@ -83,6 +86,7 @@ private:
     DefinitionLookup m_definitions;
     std::vector<InstanceRow> m_instanceRows; // as shown
     QString m_problem;
+    bool m_namesFixed = false;
 };
 
 } // namespace paynter::widgets

@@ -24,6 +24,7 @@
 
 using namespace paynter;
 using widgets::EditorWindow;
+using widgets::ParameterTableModel;
 
 namespace {
 
@@ -196,6 +197,36 @@ private Q_SLOTS:
         QCOMPARE(window.definitionDepth(), 0);
     }
 
+    void theParametersDockShowsTheOpenDefinitionsOwn()
+    {
+        // Inside rc the Parameters dock is rc's table: its default Cap edited there is one step of
+        // the project (every instance takes it); its names stay, as the overrides name them.
+        QTemporaryDir dir;
+        EditorWindow window;
+        QVERIFY(window.openProject(test::writeRcInstanceProject(dir)));
+        QVERIFY(test::showAndActivate(window));
+        test::Canvas canvas(window);
+        QVERIFY(test::shownParameterCell(window, QStringLiteral("V0"), ParameterTableModel::Name).isValid());
+        openInstance(window, canvas, QStringLiteral("Sub"));
+        QCOMPARE(window.definitionDepth(), 1);
+        QVERIFY(!test::shownParameterCell(window, QStringLiteral("V0"), ParameterTableModel::Name).isValid());
+        const QModelIndex name
+            = test::shownParameterCell(window, QStringLiteral("Cap"), ParameterTableModel::Name);
+        QVERIFY(name.isValid());
+        QVERIFY(!(name.flags() & Qt::ItemIsEditable));
+        QVERIFY(test::typeIntoParameterCell(
+            window, QStringLiteral("Cap"), ParameterTableModel::Expression, QStringLiteral("2000")));
+        QCOMPARE(rcDefinition(window).parameters.front().expression, QStringLiteral("2000"));
+        QVERIFY2(window.undoStack().undoText().endsWith(QStringLiteral(" in rc")),
+            qPrintable(window.undoStack().undoText()));
+        test::screenshot(window, QStringLiteral("definition-parameters"));
+
+        QTest::mouseClick(window.findChild<QToolButton*>(QStringLiteral("crumb0")), Qt::LeftButton);
+        QVERIFY(test::shownParameterCell(window, QStringLiteral("V0"), ParameterTableModel::Name).isValid());
+        test::press(window, QKeySequence::Undo);
+        QCOMPARE(rcDefinition(window).parameters.front().expression, QStringLiteral("1000"));
+    }
+
     void anEmbeddedLibraryComponentIsEditedInPlace()
     {
         // The flagship's PZT drive refers to the library; its context menu embeds a copy, which
@@ -227,6 +258,9 @@ private Q_SLOTS:
         test::screenshot(window, QStringLiteral("embedded-component"));
         QTest::mouseClick(window.findChild<QToolButton*>(QStringLiteral("crumb0")), Qt::LeftButton);
         QCOMPARE(window.definitionDepth(), 0);
+        window.activateWindow(); // the context menu had the keyboard
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        canvas.click(canvas.centre(pzt)); // the canvas has the keys, not a field of a dock
         test::press(window, QKeySequence::Undo);
         QCOMPARE(window.document()->project().graph.element(pzt)->settings.value(kLibrarySetting),
             QStringLiteral("pzt-actuator"));
